@@ -1,0 +1,1 @@
+i2a_module(assets DEPS i2a_core)

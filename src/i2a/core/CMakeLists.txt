@@ -1,0 +1,2 @@
+i2a_module(core DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(i2a_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
