@@ -9,7 +9,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 option(I2A_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
-find_package(mujoco REQUIRED)
+# Debian's mujocoConfig.cmake names a qhull include folder that no package installs, so the
+# library and headers are found directly
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)

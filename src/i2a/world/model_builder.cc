@@ -1,0 +1,209 @@
+#include "i2a/world/model_builder.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "i2a/assets/texture.h"
+#include "i2a/core/error.h"
+#include "i2a/world/camera.h"
+#include "i2a/world/workspace.h"
+
+namespace i2a::world {
+namespace {
+
+// the direction sunlight travels: down, towards +x and +y, so shadows fall down-right in the
+// top view as in VIMA-Bench's images
+constexpr Vec3 kSunDirection{0.35, 0.25, -1};
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string Vec(const Vec3& v) { return Num(v.x) + " " + Num(v.y) + " " + Num(v.z); }
+
+std::string Rgba(const cv::Vec3b& rgb) {
+  return Num(rgb[0] / 255.0) + " " + Num(rgb[1] / 255.0) + " " + Num(rgb[2] / 255.0) + " 1";
+}
+
+// an OBJ file of one convex mesh part, with texture coordinates
+std::vector<uint8_t> ObjFile(const assets::ConvexMesh& mesh) {
+  std::ostringstream out;
+  for (const Vec3& v : mesh.vertices) out << "v " << Vec(v) << "\n";
+  for (const auto& uv : mesh.uv) out << "vt " << Num(uv[0]) << " " << Num(uv[1]) << "\n";
+  bool has_uv = mesh.uv.size() == mesh.vertices.size();
+  for (const auto& t : mesh.triangles) {
+    out << "f";
+    for (int i : t) {
+      out << " " << i + 1;
+      if (has_uv) out << "/" << i + 1;
+    }
+    out << "\n";
+  }
+  std::string s = out.str();
+  return {s.begin(), s.end()};
+}
+
+void ValidateObject(const ObjectSpec& o, size_t index) {
+  std::string who = "scene object " + std::to_string(index) + " ('" + o.name + "')";
+  if (o.shape.parts.empty()) throw InputError(who + " has a shape with no parts");
+  for (const assets::Part& p : o.shape.parts) {
+    if (p.type == assets::Part::Type::kMesh && p.mesh.vertices.size() < 4) {
+      throw InputError(who + " has a mesh part with fewer than 4 vertices");
+    }
+  }
+}
+
+class Builder {
+ public:
+  Builder(const SceneSpec& scene, const WorldOptions& options)
+      : scene_(scene), options_(options) {}
+
+  ModelFiles Build() {
+    for (size_t i = 0; i < scene_.objects.size(); ++i) {
+      ValidateObject(scene_.objects[i], i);
+      AddObject(scene_.objects[i], i);
+    }
+    std::ostringstream xml;
+    xml << "<mujoco model=\"tabletop\">\n"
+        << "<compiler angle=\"radian\" autolimits=\"true\"/>\n"
+        << "<option timestep=\"" << Num(options_.timestep)
+        << "\" gravity=\"0 0 -9.8\" cone=\"elliptic\"/>\n"
+        << Header() << "<asset>\n"
+        << assets_.str() << "</asset>\n<worldbody>\n"
+        << Environment() << bodies_.str() << "</worldbody>\n</mujoco>\n";
+    files_.xml = xml.str();
+    return std::move(files_);
+  }
+
+ private:
+  std::string Header() const {
+    CameraModel top = TopCamera(options_.scale);
+    std::ostringstream h;
+    // extent 1 makes znear/zfar absolute metres; the cameras are 1 km away
+    h << "<statistic extent=\"1\" center=\"0.5 0 0\"/>\n"
+      << "<visual>\n"
+      << "<global offwidth=\"" << top.width << "\" offheight=\"" << top.height
+      << "\"/>\n"
+      << "<quality shadowsize=\"2048\" offsamples=\"0\"/>\n"
+      << "<map znear=\"" << Num(kCameraDistance - 2) << "\" zfar=\"" << Num(kCameraDistance + 2)
+      << "\" shadowclip=\"1.5\"/>\n"
+      << "<headlight ambient=\"0.45 0.45 0.45\" diffuse=\"0.35 0.35 0.35\" "
+         "specular=\"0 0 0\"/>\n"
+      << "</visual>\n"
+      << "<default>\n"
+      << "<geom condim=\"4\" friction=\"0.8 0.02 0.001\" solref=\"0.01 1\" "
+         "solimp=\"0.95 0.99 0.001\" margin=\"0\"/>\n"
+      << "<joint damping=\"0.0\"/>\n"
+      << "</default>\n";
+    return h.str();
+  }
+
+  std::string Environment() const {
+    std::ostringstream e;
+    // the shadow map shares the cameras' depth range (znear..zfar), so the sun sits as far
+    // from the table as the cameras do
+    Vec3 dir = kSunDirection * (1 / kSunDirection.Norm());
+    Vec3 sun = Vec3{0.5, 0, 0} - dir * kCameraDistance;
+    e << "<light name=\"sun\" directional=\"true\" pos=\"" << Vec(sun) << "\" dir=\""
+      << Vec(dir) << "\" diffuse=\"0.2 0.2 0.2\" specular=\"0 0 0\" castshadow=\""
+      << (options_.shadows ? "true" : "false") << "\"/>\n";
+    if (scene_.table) {
+      std::string grey = Num(kTableGrey);
+      e << "<geom name=\"" << kTableGeom << "\" type=\"plane\" size=\"3 3 0.1\" rgba=\"" << grey
+        << " " << grey << " " << grey << " 1\"/>\n";
+    } else {
+      // prompt assets are objects on black: an invisible floor still holds them up
+      e << "<geom name=\"" << kTableGeom << "\" type=\"plane\" size=\"3 3 0.1\" "
+        << "rgba=\"0 0 0 0\"/>\n";
+    }
+    e << Camera(TopCamera(options_.scale)) << Camera(FrontCamera(options_.scale));
+    // the floating suction cup: moved kinematically, invisible, never colliding
+    e << "<body name=\"" << kSuctionBody << "\" mocap=\"true\" pos=\"0.5 0 "
+      << Num(kTravelHeight) << "\">\n"
+      << "<geom type=\"sphere\" size=\"0.01\" group=\"" << kHiddenGroup
+      << "\" contype=\"0\" conaffinity=\"0\" rgba=\"1 1 1 0\"/>\n</body>\n";
+    return e.str();
+  }
+
+  static std::string Camera(const CameraModel& c) {
+    return "<camera name=\"" + c.name + "\" pos=\"" + Vec(c.position) + "\" xyaxes=\"" +
+           Vec(c.right) + " " + Vec(c.up) + "\" fovy=\"" + Num(c.fovy_deg) + "\"/>\n";
+  }
+
+  // the material attribute for an object's texture, declaring the texture on first use
+  std::string Material(const std::string& texture_name) {
+    const assets::Texture& t = assets::FindTexture(texture_name);
+    if (t.is_flat) return "rgba=\"" + Rgba(t.rgb) + "\"";
+    std::string id = "tex" + std::to_string(materials_.size());
+    auto [it, inserted] = materials_.emplace(texture_name, id);
+    if (inserted) {
+      files_.files[id + ".png"] = EncodePng(t.image);
+      assets_ << "<texture name=\"" << id << "\" type=\"2d\" file=\"" << id << ".png\"/>\n"
+              << "<material name=\"" << id << "\" texture=\"" << id
+              << "\" specular=\"0\" shininess=\"0\"/>\n";
+    }
+    return "material=\"" + it->second + "\"";
+  }
+
+  void AddObject(const ObjectSpec& o, size_t index) {
+    std::string body = ObjectBodyName(index);
+    std::string look = Material(o.texture);
+    std::string contact = o.collides ? "" : " contype=\"0\" conaffinity=\"0\"";
+    // start a hair above the stated height so resting contacts begin unpenetrated
+    Vec3 pos = o.position + Vec3{0, 0, o.fixed ? 0.0 : 1e-4};
+    bodies_ << "<body name=\"" << body << "\" pos=\"" << Vec(pos) << "\" euler=\"0 0 "
+            << Num(o.yaw) << "\">\n";
+    if (!o.fixed) bodies_ << "<freejoint/>\n";
+    for (size_t k = 0; k < o.shape.parts.size(); ++k) {
+      bodies_ << PartGeom(o.shape.parts[k], body + "_part" + std::to_string(k), look + contact);
+    }
+    bodies_ << "</body>\n";
+  }
+
+  std::string PartGeom(const assets::Part& p, const std::string& name, const std::string& attrs) {
+    std::ostringstream g;
+    g << "<geom name=\"" << name << "\" ";
+    switch (p.type) {
+      case assets::Part::Type::kBox:
+        g << "type=\"box\" size=\"" << Vec(p.half_size) << "\" pos=\"" << Vec(p.position)
+          << "\" euler=\"0 0 " << Num(p.yaw) << "\" ";
+        break;
+      case assets::Part::Type::kCylinder:
+        g << "type=\"cylinder\" size=\"" << Num(p.half_size.x) << " " << Num(p.half_size.z)
+          << "\" pos=\"" << Vec(p.position) << "\" ";
+        break;
+      case assets::Part::Type::kMesh: {
+        std::string file = name + ".obj";
+        files_.files[file] = ObjFile(p.mesh);
+        assets_ << "<mesh name=\"" << name << "\" file=\"" << file << "\"/>\n";
+        g << "type=\"mesh\" mesh=\"" << name << "\" ";
+        break;
+      }
+    }
+    g << attrs << "/>\n";
+    return g.str();
+  }
+
+  const SceneSpec& scene_;
+  const WorldOptions& options_;
+  ModelFiles files_;
+  std::ostringstream assets_;
+  std::ostringstream bodies_;
+  std::map<std::string, std::string> materials_;  // texture name -> material name
+};
+
+}  // namespace
+
+std::string ObjectBodyName(size_t index) { return "obj" + std::to_string(index + 1); }
+
+ModelFiles BuildModelFiles(const SceneSpec& scene, const WorldOptions& options) {
+  if (options.scale < 1 || options.scale > 8) {
+    throw InputError("image scale must be an integer from 1 to 8, got " +
+                     std::to_string(options.scale));
+  }
+  return Builder(scene, options).Build();
+}
+
+}  // namespace i2a::world

@@ -1,0 +1,37 @@
+// Turns a SceneSpec into MJCF text plus the in-memory files it names (OBJ meshes, PNG
+// textures), ready for MuJoCo's virtual file system. Nothing touches the disk.
+//
+//   world::ModelFiles files = world::BuildModelFiles(scene, options);
+//   // files.xml is the MJCF; files.files maps "obj3_part0.obj" -> bytes
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "i2a/world/scene.h"
+
+namespace i2a::world {
+
+struct WorldOptions {
+  int scale = 1;             // image size is 128*scale x 256*scale
+  double timestep = 0.002;   // physics step, seconds
+  bool shadows = true;       // the directional light casts shadows (what pre-processing removes)
+};
+
+struct ModelFiles {
+  std::string xml;
+  std::map<std::string, std::vector<uint8_t>> files;
+};
+
+// names used inside the model, shared by the builder and the world that reads the model back
+inline constexpr const char* kSuctionBody = "suction";
+inline constexpr const char* kTableGeom = "table";
+std::string ObjectBodyName(size_t index);
+
+// geom group that holds the invisible suction cup (never rendered, never ray-hit)
+inline constexpr int kHiddenGroup = 5;
+
+ModelFiles BuildModelFiles(const SceneSpec& scene, const WorldOptions& options);
+
+}  // namespace i2a::world

@@ -1,0 +1,342 @@
+#include "i2a/world/world.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "i2a/core/error.h"
+#include "i2a/world/renderer.h"
+
+namespace i2a::world {
+namespace {
+
+// the held object is lowered in steps of this size, then the contact height is bisected
+constexpr double kLowerStep = 0.002;
+constexpr int kBisections = 7;
+// settling never stops before this many steps: a body just let go starts at rest
+constexpr int kMinSettleSteps = 20;
+
+// MuJoCo's VFS is a 2 MB struct: keep it on the heap, freed on every path
+struct Vfs {
+  Vfs() { mj_defaultVFS(&vfs); }
+  ~Vfs() { mj_deleteVFS(&vfs); }
+  void Add(const std::string& name, const void* bytes, size_t size) {
+    if (mj_makeEmptyFileVFS(&vfs, name.c_str(), static_cast<int>(size)) != 0) {
+      throw Error("cannot add '" + name + "' to the model's virtual file system");
+    }
+    std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, name.c_str())], bytes, size);
+  }
+  mjVFS vfs;
+};
+
+Quat Yawed(double yaw, const Quat& q) { return (Quat::FromYaw(yaw) * q).Normalized(); }
+
+std::array<double, 2> ClampXY(std::array<double, 2> p) {
+  return {std::clamp(p[0], kBounds.x_min, kBounds.x_max),
+          std::clamp(p[1], kBounds.y_min, kBounds.y_max)};
+}
+
+std::array<double, 4> ClampQuat(std::array<double, 4> q) {
+  for (double& v : q) v = std::clamp(v, -1.0, 1.0);
+  return q;
+}
+
+// yaw of an xyzw quaternion; a zero quaternion means no turn
+double YawOf(const std::array<double, 4>& xyzw) {
+  Quat q = Quat::FromXyzw(xyzw);
+  if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return 0;
+  return q.Normalized().Yaw();
+}
+
+}  // namespace
+
+Action Action::Simple(std::array<double, 2> pick, double yaw0, std::array<double, 2> place,
+                      double yaw1) {
+  Action a;
+  a.pose0_position = pick;
+  a.pose0_rotation = Quat::FromYaw(yaw0).ToXyzw();
+  a.pose1_position = place;
+  a.pose1_rotation = Quat::FromYaw(yaw1).ToXyzw();
+  return a;
+}
+
+Action Action::Clamped() const {
+  Action a = *this;
+  a.pose0_position = ClampXY(a.pose0_position);
+  a.pose1_position = ClampXY(a.pose1_position);
+  a.pose0_rotation = ClampQuat(a.pose0_rotation);
+  a.pose1_rotation = ClampQuat(a.pose1_rotation);
+  return a;
+}
+
+World::World(SceneSpec scene, WorldOptions options)
+    : scene_(std::move(scene)),
+      options_(options),
+      top_camera_(TopCamera(options.scale)),
+      front_camera_(FrontCamera(options.scale)) {
+  if (scene_.objects.size() > 250) {
+    throw InputError("a scene holds at most 250 objects, got " +
+                     std::to_string(scene_.objects.size()));
+  }
+  Compile();
+  Settle();
+}
+
+World::~World() {
+  renderer_.reset();
+  if (data_) mj_deleteData(data_);
+  if (model_) mj_deleteModel(model_);
+}
+
+void World::Compile() {
+  ModelFiles files = BuildModelFiles(scene_, options_);
+  auto vfs = std::make_unique<Vfs>();
+  vfs->Add("scene.xml", files.xml.data(), files.xml.size());
+  for (const auto& [name, bytes] : files.files) vfs->Add(name, bytes.data(), bytes.size());
+  char error[1024] = "";
+  model_ = mj_loadXML("scene.xml", &vfs->vfs, error, sizeof error);
+  if (!model_) throw Error(std::string("cannot build the MuJoCo model: ") + error);
+  data_ = mj_makeData(model_);
+
+  geom_object_.assign(model_->ngeom, 0);
+  for (size_t i = 0; i < scene_.objects.size(); ++i) {
+    int body = mj_name2id(model_, mjOBJ_BODY, ObjectBodyName(i).c_str());
+    object_body_.push_back(body);
+    int jnt = model_->body_jntnum[body] > 0 ? model_->body_jntadr[body] : -1;
+    object_qpos_.push_back(jnt >= 0 ? model_->jnt_qposadr[jnt] : -1);
+    object_dof_.push_back(jnt >= 0 ? model_->jnt_dofadr[jnt] : -1);
+    for (int g = 0; g < model_->ngeom; ++g) {
+      if (model_->geom_bodyid[g] == body) geom_object_[g] = static_cast<uint8_t>(ObjectId(i));
+    }
+  }
+  suction_mocap_ = model_->body_mocapid[mj_name2id(model_, mjOBJ_BODY, kSuctionBody)];
+  top_camera_id_ = mj_name2id(model_, mjOBJ_CAMERA, "top");
+  front_camera_id_ = mj_name2id(model_, mjOBJ_CAMERA, "front");
+  Forward();
+}
+
+void World::Forward() {
+  mj_forward(model_, data_);
+  Invalidate();
+}
+
+void World::Step() {
+  mj_step(model_, data_);
+  ++physics_steps_;
+  Invalidate();
+}
+
+ObjectState World::Object(int id) const {
+  if (id < 1 || id > num_objects()) {
+    throw InputError("no object with id " + std::to_string(id) + "; ids run from 1 to " +
+                     std::to_string(num_objects()));
+  }
+  int body = object_body_[id - 1];
+  ObjectState s;
+  const double* p = data_->xpos + 3 * body;
+  const double* q = data_->xquat + 4 * body;
+  s.pose.position = {p[0], p[1], p[2]};
+  s.pose.orientation = {q[0], q[1], q[2], q[3]};
+  s.yaw = s.pose.orientation.Yaw();
+  int dof = object_dof_[id - 1];
+  if (dof >= 0) s.speed = std::sqrt(mju_dot3(data_->qvel + dof, data_->qvel + dof));
+  return s;
+}
+
+double World::MaxMovableSpeed() const {
+  double fastest = 0;
+  for (int dof : object_dof_) {
+    if (dof < 0) continue;
+    fastest = std::max(fastest, std::sqrt(mju_dot3(data_->qvel + dof, data_->qvel + dof)));
+  }
+  return fastest;
+}
+
+int World::Settle() {
+  for (int step = 1; step <= kMaxSettleSteps; ++step) {
+    Step();
+    if (step >= kMinSettleSteps && MaxMovableSpeed() < kRestSpeed) return step;
+  }
+  return -kMaxSettleSteps;
+}
+
+int World::RayDown(double x, double y, double* hit_z) const {
+  mjtNum from[3] = {x, y, kTravelHeight};
+  mjtNum down[3] = {0, 0, -1};
+  mjtByte groups[mjNGROUP];
+  for (int g = 0; g < mjNGROUP; ++g) groups[g] = g != kHiddenGroup;
+  int geom = -1;
+  mjtNum dist = mj_ray(model_, data_, from, down, groups, 1, -1, &geom);
+  if (geom < 0 || dist < 0) return -1;
+  *hit_z = kTravelHeight - dist;
+  return geom;
+}
+
+int World::ObjectBelow(double x, double y) const {
+  double z = 0;
+  int geom = RayDown(x, y, &z);
+  return geom < 0 ? 0 : geom_object_[geom];
+}
+
+void World::SetBodyPose(int object, const Vec3& position, const Quat& orientation) {
+  int adr = object_qpos_[object - 1];
+  double* q = data_->qpos + adr;
+  q[0] = position.x;
+  q[1] = position.y;
+  q[2] = position.z;
+  q[3] = orientation.w;
+  q[4] = orientation.x;
+  q[5] = orientation.y;
+  q[6] = orientation.z;
+  mju_zero(data_->qvel + object_dof_[object - 1], 6);
+}
+
+bool World::HeldTouches(int object) const {
+  mj_kinematics(model_, data_);
+  mj_collision(model_, data_);
+  int body = object_body_[object - 1];
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    bool mine = model_->geom_bodyid[c.geom1] == body || model_->geom_bodyid[c.geom2] == body;
+    if (mine && c.dist < 0) return true;
+  }
+  return false;
+}
+
+double World::LowerUntilTouch(int object, const Vec3& offset, const Quat& orientation,
+                              double cup_top) {
+  // the cup at height h carries the object's body frame to (cup xy + offset xy, h + offset.z)
+  auto touches_at = [&](double h) {
+    SetBodyPose(object, {offset.x, offset.y, h + offset.z}, orientation);
+    return HeldTouches(object);
+  };
+  double free_h = cup_top;
+  if (touches_at(free_h)) return free_h;
+  double floor_h = -kTravelHeight;  // far below anything: the table stops it first
+  double hit_h = free_h;
+  while (true) {
+    hit_h = free_h - kLowerStep;
+    if (hit_h < floor_h || touches_at(hit_h)) break;
+    free_h = hit_h;
+  }
+  for (int i = 0; i < kBisections; ++i) {
+    double mid = (free_h + hit_h) / 2;
+    (touches_at(mid) ? hit_h : free_h) = mid;
+  }
+  touches_at(free_h);
+  return free_h;
+}
+
+void World::MoveCup(const Vec3& position, double yaw) {
+  double* p = data_->mocap_pos + 3 * suction_mocap_;
+  double* q = data_->mocap_quat + 4 * suction_mocap_;
+  p[0] = position.x;
+  p[1] = position.y;
+  p[2] = position.z;
+  Quat r = Quat::FromYaw(yaw);
+  q[0] = r.w;
+  q[1] = r.x;
+  q[2] = r.y;
+  q[3] = r.z;
+}
+
+ActionResult World::Execute(const Action& raw) {
+  Action a = raw.Clamped();
+  double yaw0 = YawOf(a.pose0_rotation), yaw1 = YawOf(a.pose1_rotation);
+  Vec3 pick{a.pose0_position[0], a.pose0_position[1], kTravelHeight};
+  Vec3 place{a.pose1_position[0], a.pose1_position[1], kTravelHeight};
+  ActionResult result;
+
+  // approach above pose0, then descend until the cup touches something
+  MoveCup(pick, yaw0);
+  double touch_z = 0;
+  int geom = RayDown(pick.x, pick.y, &touch_z);
+  result.pick_point = {pick.x, pick.y, geom >= 0 ? touch_z : 0.0};
+  int object = geom >= 0 ? geom_object_[geom] : 0;
+  if (object == 0 || object_qpos_[object - 1] < 0) {
+    // nothing movable under the cup: it rises again holding nothing
+    MoveCup(pick, yaw0);
+    Forward();
+    return result;
+  }
+  result.picked = object;
+
+  // attach: keep the object's pose relative to the cup while the cup moves and turns
+  ObjectState held = Object(object);
+  Vec3 cup_at_pick = result.pick_point;
+  Quat unturn = Quat::FromYaw(-yaw0);
+  Vec3 local = unturn.Rotate(held.pose.position - cup_at_pick);
+  Quat local_orientation = (unturn * held.pose.orientation).Normalized();
+
+  // lift, move above pose1 turning to yaw1, descend until the held object touches
+  Quat turn = Quat::FromYaw(yaw1);
+  Vec3 offset = turn.Rotate(local);
+  Vec3 offset_xy{place.x + offset.x, place.y + offset.y, offset.z};
+  Quat orientation = Yawed(yaw1, local_orientation);
+  double release_h = LowerUntilTouch(object, offset_xy, orientation, kTravelHeight);
+  result.place_point = {place.x, place.y, release_h};
+  MoveCup({place.x, place.y, release_h}, yaw1);
+
+  // release, rise, and let everything come to rest
+  MoveCup(place, yaw1);
+  Forward();
+  int steps = Settle();
+  result.settled = steps > 0;
+  result.settle_steps = std::abs(steps);
+  return result;
+}
+
+const Observation& World::Observe() {
+  if (!observation_valid_) {
+    observation_.top = Render(ViewName::kTop);
+    observation_.front = Render(ViewName::kFront);
+    observation_valid_ = true;
+  }
+  return observation_;
+}
+
+View World::Render(ViewName view) {
+  if (!renderer_) {
+    renderer_ = std::make_unique<Renderer>(model_, geom_object_, top_camera_.width,
+                                           top_camera_.height);
+  }
+  View v;
+  int camera = view == ViewName::kTop ? top_camera_id_ : front_camera_id_;
+  renderer_->Render(data_, camera, &v.rgb, &v.segmentation);
+  return v;
+}
+
+Snapshot World::Save() const {
+  auto copy = [](const double* p, int n) { return std::vector<double>(p, p + n); };
+  Snapshot s;
+  s.time = data_->time;
+  s.qpos = copy(data_->qpos, model_->nq);
+  s.qvel = copy(data_->qvel, model_->nv);
+  s.act = copy(data_->act, model_->na);
+  s.qacc_warmstart = copy(data_->qacc_warmstart, model_->nv);
+  s.mocap_pos = copy(data_->mocap_pos, 3 * model_->nmocap);
+  s.mocap_quat = copy(data_->mocap_quat, 4 * model_->nmocap);
+  return s;
+}
+
+void World::Restore(const Snapshot& s) {
+  auto paste = [](const std::vector<double>& v, double* p, int n, const char* what) {
+    if (static_cast<int>(v.size()) != n) {
+      throw InputError(std::string("snapshot does not fit this world: ") + what + " has " +
+                       std::to_string(v.size()) + " values, expected " + std::to_string(n));
+    }
+    std::copy(v.begin(), v.end(), p);
+  };
+  paste(s.qpos, data_->qpos, model_->nq, "qpos");
+  paste(s.qvel, data_->qvel, model_->nv, "qvel");
+  paste(s.act, data_->act, model_->na, "act");
+  paste(s.qacc_warmstart, data_->qacc_warmstart, model_->nv, "qacc_warmstart");
+  paste(s.mocap_pos, data_->mocap_pos, 3 * model_->nmocap, "mocap_pos");
+  paste(s.mocap_quat, data_->mocap_quat, 4 * model_->nmocap, "mocap_quat");
+  data_->time = s.time;
+  Forward();
+}
+
+}  // namespace i2a::world

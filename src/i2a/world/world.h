@@ -1,0 +1,141 @@
+// The simulated tabletop: a MuJoCo model built from a SceneSpec, a floating suction cup that
+// does VIMA's pick-and-place primitive, settling, top and front cameras rendered offscreen,
+// ground-truth segmentation, and snapshots of the full state.
+//
+//   world::World w(scene);                       // builds the model, settles the objects
+//   const world::Observation& obs = w.Observe();  // top/front RGB + object ids, cached
+//   world::ActionResult r = w.Execute(world::Action::Simple({0.5, 0.1}, 0, {0.6, -0.2}, 0));
+//   world::Snapshot s = w.Save();  ...  w.Restore(s);
+//
+// A World is used from one thread at a time; many worlds may run on many threads.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "i2a/core/image.h"
+#include "i2a/core/pose.h"
+#include "i2a/world/camera.h"
+#include "i2a/world/model_builder.h"
+#include "i2a/world/scene.h"
+#include "i2a/world/workspace.h"
+
+struct mjModel_;
+struct mjData_;
+
+namespace i2a::world {
+
+// one VIMA action: suction at pose0, release at pose1 (positions world xy, quaternions xyzw)
+struct Action {
+  std::array<double, 2> pose0_position{};
+  std::array<double, 4> pose0_rotation{0, 0, 0, 1};
+  std::array<double, 2> pose1_position{};
+  std::array<double, 4> pose1_rotation{0, 0, 0, 1};
+
+  // pick at (x, y) with the cup at yaw0, place at (x, y) with the cup at yaw1 (radians)
+  static Action Simple(std::array<double, 2> pick, double yaw0, std::array<double, 2> place,
+                       double yaw1);
+  // positions clamped to the workspace, quaternion components to [-1, 1]
+  Action Clamped() const;
+};
+
+struct ActionResult {
+  int picked = 0;               // object id that was attached, 0 if the cup touched nothing movable
+  Vec3 pick_point;              // where the cup touched down
+  Vec3 place_point;             // where the cup released
+  int settle_steps = 0;         // physics steps until everything rested
+  bool settled = false;         // false when the step limit ran out first
+};
+
+struct ObjectState {
+  Pose pose;         // position of the body frame (footprint centre, bottom) and orientation
+  double yaw = 0;    // about world z
+  double speed = 0;  // linear speed, m/s
+};
+
+struct View {
+  Image rgb;           // CV_8UC3 RGB
+  cv::Mat segmentation;  // CV_8UC1 object ids, 0 = no object
+};
+
+struct Observation {
+  View top, front;
+};
+
+// the full simulation state, restorable bit for bit
+struct Snapshot {
+  double time = 0;
+  std::vector<double> qpos, qvel, act, qacc_warmstart, mocap_pos, mocap_quat;
+};
+
+class World {
+ public:
+  explicit World(SceneSpec scene, WorldOptions options = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const SceneSpec& scene() const { return scene_; }
+  const WorldOptions& options() const { return options_; }
+  int num_objects() const { return static_cast<int>(scene_.objects.size()); }
+  // the object of id `id` (1-based); throws InputError for an unknown id
+  ObjectState Object(int id) const;
+
+  // renders both views (RGB + segmentation) unless the state is unchanged since the last call
+  const Observation& Observe();
+  // one view, rendered now; for prompt assets and tests
+  View Render(ViewName view);
+  const CameraModel& camera(ViewName view) const {
+    return view == ViewName::kTop ? top_camera_ : front_camera_;
+  }
+
+  // runs the suction pick-and-place primitive, then settles
+  ActionResult Execute(const Action& action);
+  // steps physics until every movable body is slower than kRestSpeed, at most kMaxSettleSteps;
+  // returns the steps taken (negative when the limit ran out)
+  int Settle();
+
+  // the object whose material is hit by a ray straight down at (x, y), 0 for none/table
+  int ObjectBelow(double x, double y) const;
+
+  Snapshot Save() const;
+  void Restore(const Snapshot& snapshot);
+
+  // the number of physics steps since the world was built (for timing reports)
+  long physics_steps() const { return physics_steps_; }
+
+ private:
+  void Compile();
+  void Forward();
+  void Step();
+  double MaxMovableSpeed() const;
+  // the world point where a ray straight down from the travel height first hits, and its geom
+  int RayDown(double x, double y, double* hit_z) const;
+  void SetBodyPose(int object, const Vec3& position, const Quat& orientation);
+  bool HeldTouches(int object) const;
+  // lowers a held object from the cup height `cup_top` until it touches anything; `offset` is
+  // its body position with the cup at height 0; returns the last cup height free of contact
+  double LowerUntilTouch(int object, const Vec3& offset, const Quat& orientation, double cup_top);
+  void MoveCup(const Vec3& position, double yaw);
+  void Invalidate() { observation_valid_ = false; }
+
+  SceneSpec scene_;
+  WorldOptions options_;
+  CameraModel top_camera_, front_camera_;
+  mjModel_* model_ = nullptr;
+  mjData_* data_ = nullptr;
+  std::vector<int> object_body_;       // object index -> MuJoCo body id
+  std::vector<int> object_qpos_;       // object index -> qpos address, -1 when fixed
+  std::vector<int> object_dof_;        // object index -> dof address, -1 when fixed
+  std::vector<uint8_t> geom_object_;   // geom id -> object id (0 for table and cup)
+  int suction_mocap_ = -1;
+  int top_camera_id_ = -1, front_camera_id_ = -1;
+  std::unique_ptr<class Renderer> renderer_;
+  Observation observation_;
+  bool observation_valid_ = false;
+  long physics_steps_ = 0;
+};
+
+}  // namespace i2a::world

@@ -1,0 +1,222 @@
+#include "i2a/world/world.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "i2a/core/error.h"
+
+namespace i2a::world {
+namespace {
+
+ObjectSpec Box(const std::string& name, double x, double y, double yaw = 0,
+               const std::string& texture = "red", double side = 0.07) {
+  return {.name = name, .kind = "block", .shape = assets::MakeBox({side, side, side}),
+          .texture = texture, .position = {x, y, 0}, .yaw = yaw};
+}
+
+ObjectSpec Container(double x, double y) {
+  return {.name = "container", .kind = "container",
+          .shape = assets::MakeContainer({0.16, 0.16, 0.05}, 0.004), .texture = "blue",
+          .position = {x, y, 0}, .fixed = true};
+}
+
+SceneSpec Scene(std::vector<ObjectSpec> objects) {
+  SceneSpec s;
+  s.objects = std::move(objects);
+  return s;
+}
+
+double DistXY(const Vec3& a, double x, double y) { return std::hypot(a.x - x, a.y - y); }
+
+TEST(World, ObjectsRestOnTheTableAfterBuilding) {
+  World w(Scene({Box("a", 0.4, -0.2), Box("b", 0.6, 0.3)}));
+  for (int id : {1, 2}) {
+    ObjectState s = w.Object(id);
+    EXPECT_NEAR(s.pose.position.z, 0, 2e-3);
+    EXPECT_LT(s.speed, kRestSpeed);
+  }
+}
+
+TEST(World, PickAtCentreAndPlaceLandsWithinOneCentimetre) {
+  World w(Scene({Box("a", 0.4, -0.2), Box("b", 0.6, 0.3, 0, "green")}));
+  ActionResult r = w.Execute(Action::Simple({0.4, -0.2}, 0, {0.65, 0.1}, 0));
+  EXPECT_EQ(r.picked, 1);
+  EXPECT_TRUE(r.settled);
+  ObjectState s = w.Object(1);
+  EXPECT_LT(DistXY(s.pose.position, 0.65, 0.1), 0.01);
+  EXPECT_NEAR(s.pose.position.z, 0, 2e-3);
+  // the other box did not move
+  EXPECT_LT(DistXY(w.Object(2).pose.position, 0.6, 0.3), 1e-3);
+}
+
+TEST(World, PickWithYawNinetyTurnsTheObjectNinetyDegrees) {
+  // an elongated box, so a turn is a real change of pose
+  ObjectSpec bar = Box("bar", 0.5, 0.0, 0.2);
+  bar.shape = assets::MakeBox({0.1, 0.04, 0.03});
+  World w(Scene({bar}));
+  double before = w.Object(1).yaw;
+  w.Execute(Action::Simple({0.5, 0.0}, 0, {0.5, 0.0}, DegToRad(90)));
+  double turned = RadToDeg(AngleDiff(w.Object(1).yaw, before));
+  EXPECT_NEAR(turned, 90, 3);
+  EXPECT_LT(DistXY(w.Object(1).pose.position, 0.5, 0.0), 0.01);
+}
+
+TEST(World, OffCentrePickKeepsTheGraspOffset) {
+  // picking 2 cm off centre and placing at p puts the grasp point, not the centre, at p
+  World w(Scene({Box("a", 0.5, 0.0)}));
+  w.Execute(Action::Simple({0.52, 0.0}, 0, {0.4, 0.2}, 0));
+  EXPECT_LT(DistXY(w.Object(1).pose.position, 0.38, 0.2), 0.01);
+}
+
+TEST(World, BoxDroppedIntoContainerRestsInside) {
+  World w(Scene({Box("a", 0.35, -0.3, 0, "red", 0.05), Container(0.6, 0.2)}));
+  w.Execute(Action::Simple({0.35, -0.3}, 0, {0.6, 0.2}, 0));
+  ObjectState s = w.Object(1);
+  EXPECT_LT(std::abs(s.pose.position.x - 0.6), 0.08 - 0.004);
+  EXPECT_LT(std::abs(s.pose.position.y - 0.2), 0.08 - 0.004);
+  // resting on the container's floor, below its rim
+  EXPECT_GT(s.pose.position.z, 0.003);
+  EXPECT_LT(s.pose.position.z, 0.01);
+  EXPECT_LT(s.speed, kRestSpeed);
+}
+
+TEST(World, PickOnBareTableAttachesNothing) {
+  World w(Scene({Box("a", 0.4, -0.2)}));
+  Snapshot before = w.Save();
+  ActionResult r = w.Execute(Action::Simple({0.6, 0.3}, 0, {0.4, 0.3}, 0));
+  EXPECT_EQ(r.picked, 0);
+  EXPECT_EQ(w.Save().qpos, before.qpos);
+}
+
+TEST(World, FixedObjectsCannotBePicked) {
+  World w(Scene({Container(0.5, 0.0)}));
+  // the container wall is under the cup, but bases are fixed
+  ActionResult r = w.Execute(Action::Simple({0.5 + 0.078, 0.0}, 0, {0.4, 0.3}, 0));
+  EXPECT_EQ(r.picked, 0);
+  EXPECT_EQ(w.ObjectBelow(0.5 + 0.078, 0.0), 1);
+}
+
+TEST(World, ActionsAreClampedToTheWorkspace) {
+  World w(Scene({Box("a", 0.3, 0.45)}));
+  w.Execute(Action::Simple({0.3, 0.45}, 0, {2.0, -3.0}, 0));
+  ObjectState s = w.Object(1);
+  EXPECT_LT(DistXY(s.pose.position, kBounds.x_max, kBounds.y_min), 0.02);
+}
+
+TEST(Camera, KnownWorldPointsLandOnTheMappedPixel) {
+  for (int scale : {1, 2}) {
+    for (auto [x, y] : std::vector<std::pair<double, double>>{
+             {0.3, -0.4}, {0.5, 0.0}, {0.7, 0.35}, {0.42, 0.17}}) {
+      World w(Scene({Box("a", x, y, 0, "red", 0.02)}), {.scale = scale});
+      const View& top = w.Observe().top;
+      cv::Moments m = cv::moments(top.segmentation == 1, true);
+      ASSERT_GT(m.m00, 0);
+      PixelPoint p = w.camera(ViewName::kTop).WorldToPixel(x, y);
+      // the centroid of a pixel set sits at pixel centres, which are at +0.5
+      EXPECT_NEAR(m.m01 / m.m00 + 0.5, p.row, 1.0) << x << "," << y << " scale " << scale;
+      EXPECT_NEAR(m.m10 / m.m00 + 0.5, p.col, 1.0) << x << "," << y << " scale " << scale;
+      auto back = w.camera(ViewName::kTop).PixelToWorld(static_cast<int>(p.row),
+                                                        static_cast<int>(p.col));
+      EXPECT_NEAR(back[0], x, w.camera(ViewName::kTop).metres_per_pixel);
+      EXPECT_NEAR(back[1], y, w.camera(ViewName::kTop).metres_per_pixel);
+    }
+  }
+}
+
+TEST(Camera, ImagesHaveTheVimaSizeTimesScale) {
+  World w(Scene({Box("a", 0.5, 0.0)}), {.scale = 2});
+  const Observation& obs = w.Observe();
+  EXPECT_EQ(obs.top.rgb.size(), cv::Size(512, 256));
+  EXPECT_EQ(obs.front.rgb.size(), cv::Size(512, 256));
+  EXPECT_EQ(obs.top.segmentation.type(), CV_8UC1);
+  EXPECT_THROW(World(Scene({Box("a", 0.5, 0.0)}), {.scale = 0}), InputError);
+}
+
+TEST(Segmentation, IdsMatchTheSceneObjects) {
+  World w(Scene({Box("a", 0.35, -0.3), Box("b", 0.6, 0.3, 0.5, "green"), Container(0.5, 0.0)}));
+  for (ViewName view : {ViewName::kTop, ViewName::kFront}) {
+    cv::Mat seg = w.Render(view).segmentation;
+    double max_id = 0;
+    cv::minMaxLoc(seg, nullptr, &max_id);
+    EXPECT_EQ(max_id, 3) << ViewLabel(view);
+    for (int id = 1; id <= 3; ++id) EXPECT_GT(cv::countNonZero(seg == id), 50) << id;
+  }
+  // in the top view each object's pixels surround its own position
+  const View& top = w.Observe().top;
+  for (int id = 1; id <= 3; ++id) {
+    Vec3 p = w.Object(id).pose.position;
+    PixelPoint px = w.camera(ViewName::kTop).WorldToPixel(p.x, p.y);
+    EXPECT_EQ(top.segmentation.at<uint8_t>(static_cast<int>(px.row), static_cast<int>(px.col)),
+              id);
+  }
+  // the red box's pixels are red
+  cv::Scalar mean = cv::mean(top.rgb, top.segmentation == 1);
+  EXPECT_GT(mean[0], 200);
+  EXPECT_LT(mean[1], 120);
+}
+
+TEST(Segmentation, PromptScenesHaveNoTable) {
+  SceneSpec s = Scene({Box("a", 0.5, 0.0)});
+  s.table = false;
+  World w(s);
+  const View& top = w.Observe().top;
+  EXPECT_EQ(top.rgb.at<cv::Vec3b>(5, 5), cv::Vec3b(0, 0, 0));
+  EXPECT_EQ(top.segmentation.at<uint8_t>(64, 128), 1);
+}
+
+TEST(Snapshot, RestoreReproducesTheSameImages) {
+  World w(Scene({Box("a", 0.4, -0.2), Box("b", 0.6, 0.3, 0, "green")}));
+  Snapshot s = w.Save();
+  Observation before = w.Observe();
+  w.Execute(Action::Simple({0.4, -0.2}, 0, {0.6, 0.1}, 1.0));
+  Observation moved = w.Observe();
+  EXPECT_GT(cv::norm(before.top.rgb, moved.top.rgb, cv::NORM_L1), 0);
+  w.Restore(s);
+  const Observation& again = w.Observe();
+  EXPECT_EQ(cv::norm(before.top.rgb, again.top.rgb, cv::NORM_L1), 0);
+  EXPECT_EQ(cv::norm(before.front.rgb, again.front.rgb, cv::NORM_L1), 0);
+  EXPECT_EQ(cv::norm(before.top.segmentation, again.top.segmentation, cv::NORM_L1), 0);
+  // and the physics continues identically from the restored state
+  w.Execute(Action::Simple({0.4, -0.2}, 0, {0.6, 0.1}, 1.0));
+  EXPECT_EQ(cv::norm(moved.top.rgb, w.Observe().top.rgb, cv::NORM_L1), 0);
+}
+
+TEST(Snapshot, ForeignSnapshotIsRefused) {
+  World a(Scene({Box("a", 0.4, -0.2)}));
+  World b(Scene({Box("a", 0.4, -0.2), Box("b", 0.6, 0.3)}));
+  EXPECT_THROW(a.Restore(b.Save()), InputError);
+}
+
+TEST(Determinism, SameSceneAndActionsGiveTheSameImagesBitForBit) {
+  auto run = [] {
+    World w(Scene({Box("a", 0.4, -0.2, 0.3), Box("b", 0.6, 0.3, 0, "green"), Container(0.5, 0)}));
+    w.Execute(Action::Simple({0.4, -0.2}, 0.3, {0.5, 0.0}, 1.2));
+    w.Execute(Action::Simple({0.6, 0.3}, 0, {0.35, 0.3}, -0.4));
+    return std::make_pair(w.Observe(), w.Save());
+  };
+  auto [obs1, state1] = run();
+  auto [obs2, state2] = run();
+  EXPECT_EQ(state1.qpos, state2.qpos);
+  EXPECT_EQ(cv::norm(obs1.top.rgb, obs2.top.rgb, cv::NORM_L1), 0);
+  EXPECT_EQ(cv::norm(obs1.front.rgb, obs2.front.rgb, cv::NORM_L1), 0);
+}
+
+TEST(Scene, BadSpecsGetPreciseErrors) {
+  ObjectSpec bad = Box("a", 0.5, 0);
+  bad.texture = "no such texture";
+  try {
+    World w(Scene({bad}));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no such texture"), std::string::npos);
+  }
+  ObjectSpec empty = Box("empty", 0.5, 0);
+  empty.shape.parts.clear();
+  EXPECT_THROW(World(Scene({empty})), InputError);
+  World w(Scene({Box("a", 0.5, 0)}));
+  EXPECT_THROW(w.Object(2), InputError);
+}
+
+}  // namespace
+}  // namespace i2a::world
