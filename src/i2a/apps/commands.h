@@ -1,0 +1,16 @@
+// The `i2a` subcommands. Each Add*Command registers its options on the app and returns the
+// function that runs it; main() runs the one that was chosen and turns exceptions into exit
+// statuses (InputError 2, anything else 1).
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace i2a::apps {
+
+using Run = std::function<void()>;
+
+Run AddDemoCommand(CLI::App& app);
+
+}  // namespace i2a::apps
