@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/imgproc.hpp>
 
 #include "i2a/assets/texture_patterns.h"
 #include "i2a/core/error.h"
@@ -23,9 +22,9 @@ struct NamedColour {
 
 // VIMA's flat colours (RGB 0-255)
 const NamedColour kColours[] = {
-    {"blue", {78, 121, 167}},   {"red", {255, 87, 89}},    {"green", {89, 169, 79}},
+    {"blue", {78, 121, 167}},   {"red", {255, 87, 89}},     {"green", {89, 169, 79}},
     {"orange", {242, 142, 43}}, {"yellow", {237, 201, 72}}, {"purple", {176, 122, 161}},
-    {"pink", {255, 157, 167}},  {"cyan", {118, 183, 178}}, {"olive", {128, 128, 0}},
+    {"pink", {255, 157, 167}},  {"cyan", {118, 183, 178}},  {"olive", {128, 128, 0}},
 };
 
 // the colours that stripes, polka dots, swirls and paisleys are made of, in VIMA's order
@@ -120,7 +119,8 @@ const Recipes& GetRecipes() {
   return recipes;
 }
 
-const Recipe& FindRecipe(std::string_view name) {
+// the catalogue position of a texture name; throws InputError listing the known names
+size_t IndexOf(std::string_view name) {
   const Recipes& r = GetRecipes();
   auto it = r.index.find(name);
   if (it == r.index.end()) {
@@ -128,7 +128,7 @@ const Recipe& FindRecipe(std::string_view name) {
     for (const std::string& n : r.names) known += (known.empty() ? "" : ", ") + n;
     throw InputError("unknown texture '" + std::string(name) + "'; known textures: " + known);
   }
-  return r.list[it->second];
+  return it->second;
 }
 
 Texture Make(const Recipe& recipe) {
@@ -199,13 +199,9 @@ std::vector<std::string> WrapCaption(const std::string& name, int width) {
 
 }  // namespace
 
-const Texture& FindTexture(std::string_view name) {
-  const Recipes& r = GetRecipes();
-  FindRecipe(name);  // throws for an unknown name
-  return Catalogue()[r.index.find(name)->second];
-}
+const Texture& FindTexture(std::string_view name) { return Catalogue()[IndexOf(name)]; }
 
-Texture GenerateTexture(std::string_view name) { return Make(FindRecipe(name)); }
+Texture GenerateTexture(std::string_view name) { return Make(GetRecipes().list[IndexOf(name)]); }
 
 const std::vector<std::string>& TextureNames() { return GetRecipes().names; }
 const std::vector<std::string>& ColourNames() { return GetRecipes().colours; }
@@ -234,8 +230,8 @@ Image TextureSheet(int sample_px) {
     const std::vector<std::string>& lines = captions[i];
     for (size_t k = 0; k < lines.size(); ++k) {
       cv::Point origin(left, top + kTextureSize + (static_cast<int>(k) + 1) * kLineHeight - 3);
-      cv::putText(sheet, lines[k], origin, cv::FONT_HERSHEY_SIMPLEX, kFontScale, kCaptionColour,
-                  1, cv::LINE_AA);
+      cv::putText(sheet, lines[k], origin, cv::FONT_HERSHEY_SIMPLEX, kFontScale, kCaptionColour, 1,
+                  cv::LINE_AA);
     }
   }
   return sheet;

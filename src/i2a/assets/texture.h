@@ -8,7 +8,8 @@
 // "polka dot", "checkerboard", "tiger", "magma", "rainbow") and the dark variants of colours,
 // stripes, polka dots and swirls ("dark red", "dark red and yellow stripe"; value - 0.3 in HSV).
 // Every image is drawn by code from geometry and fixed-seed noise, the same on every machine.
-// The catalogue is built once, on first use, and is safe to read from many threads.
+// The catalogue is built once, on first use, and is safe to read from many threads. A copied
+// Texture shares its pixels with the catalogue (cv::Mat): clone the image before writing to it.
 //
 //   const assets::Texture& t = assets::FindTexture("red and yellow stripe");
 //   if (t.is_flat) use(t.rgb); else use(t.image);

@@ -28,7 +28,9 @@ Colour ToColour(Rgb c) { return {double(c[0]), double(c[1]), double(c[2])}; }
 
 Rgb Round(const Colour& c) {
   Rgb out;
-  for (int k = 0; k < 3; ++k) out[k] = static_cast<uchar>(std::lround(std::clamp(c[k], 0.0, 255.0)));
+  for (int k = 0; k < 3; ++k) {
+    out[k] = static_cast<uchar>(std::lround(std::clamp(c[k], 0.0, 255.0)));
+  }
   return out;
 }
 
@@ -201,6 +203,9 @@ constexpr int kSpinePoints = 20;
 constexpr double kSpineRadius = 1.5;  // curl of the tail, in head radii
 constexpr double kSpineTurn = 1.7;    // radians of curl from head to tip
 
+// the middle of a motif's bounding box in its own frame (head radius 1)
+const cv::Point2d kMotifMiddle(0.35, -0.35);
+
 // the swept circles of a motif in its own frame (head radius 1): centre and radius
 struct SpinePoint {
   double x, y, radius;
@@ -225,7 +230,9 @@ double MotifDistance(const Motif& m, double x, double y) {
   double qx = ((x - m.head.x) * c + (y - m.head.y) * s) / m.size;
   double qy = (-(x - m.head.x) * s + (y - m.head.y) * c) / m.size;
   double best = 1e9;
-  for (const SpinePoint& p : Spine()) best = std::min(best, std::hypot(qx - p.x, qy - p.y) - p.radius);
+  for (const SpinePoint& p : Spine()) {
+    best = std::min(best, std::hypot(qx - p.x, qy - p.y) - p.radius);
+  }
   return best * m.size;
 }
 
@@ -257,9 +264,8 @@ Image Stripes(Rgb first, Rgb second) {
 Image PolkaDots(Rgb ground, Rgb dot) {
   Colour g = ToColour(ground), d = ToColour(dot);
   double pitch = kSize / kDotsAcross;
-  return RenderShapes([&](double x, double y) {
-    return DistanceToDot(x, y, pitch) < kDotRadius * pitch ? d : g;
-  });
+  return RenderShapes(
+      [&](double x, double y) { return DistanceToDot(x, y, pitch) < kDotRadius * pitch ? d : g; });
 }
 
 Image ClassicPolkaDots() { return PolkaDots({22, 22, 24}, {245, 245, 245}); }
@@ -295,9 +301,9 @@ Image Paisley(Rgb colour) {
       double angle = (i + j) % 2 == 0 ? -kPi / 4 : 3 * kPi / 4;
       cv::Point2d centre((i + 0.5) * kCell, (j + 0.5) * kCell);
       // the head sits off the cell centre so that head and tail together are centred
-      cv::Point2d offset(-0.75 * kHead * std::cos(angle) - 0.6 * kHead * std::sin(angle),
-                         -0.75 * kHead * std::sin(angle) + 0.6 * kHead * std::cos(angle));
-      motifs.push_back({centre + offset, angle, kHead});
+      cv::Point2d turned(kMotifMiddle.x * std::cos(angle) - kMotifMiddle.y * std::sin(angle),
+                         kMotifMiddle.x * std::sin(angle) + kMotifMiddle.y * std::cos(angle));
+      motifs.push_back({centre - kHead * turned, angle, kHead});
     }
   }
   return RenderShapes([&](double x, double y) {
@@ -415,8 +421,8 @@ Image Plastic() {
     // a broad soft highlight and a narrow glint, as a glossy surface reflects a lamp
     double broad = std::exp(-(std::pow(x - 42, 2) + std::pow(y - 40, 2)) / (2 * 24.0 * 24.0));
     double along = (x + y) / std::sqrt(2.0), across = (x - y) / std::sqrt(2.0);
-    double glint = std::exp(-std::pow((across + 24) / 4.0, 2)) *
-                   Smoothstep(30, 70, along) * Smoothstep(150, 110, along);
+    double glint = std::exp(-std::pow((across + 24) / 4.0, 2)) * Smoothstep(30, 70, along) *
+                   Smoothstep(150, 110, along);
     return Mix(c, kWhite, std::min(1.0, 0.7 * broad + 0.8 * glint));
   });
 }
@@ -449,22 +455,21 @@ Image Tiger() {
 Image Magma() {
   Rng rng = PatternRng("magma");
   Fbm flow(rng, 3, 3, 4), crust(rng, 6, 6, 2);
-  const std::vector<Stop> glow = {{0.0, {0, 0, 0}},         {0.35, {150, 22, 8}},
-                                  {0.65, {232, 68, 10}},    {0.85, {255, 150, 28}},
-                                  {1.0, {255, 232, 140}}};
+  // from a dull red seam to a white-hot core
+  const std::vector<Stop> glow = {
+      {0.0, {120, 16, 6}}, {0.4, {232, 68, 10}}, {0.75, {255, 150, 28}}, {1.0, {255, 232, 140}}};
   return RenderSmooth([&](double x, double y) {
     // veins follow the mid-level contour of the flow noise
     double ridge = 1 - std::abs(2 * flow.At(x, y) - 1);
     double heat = Smoothstep(0.7, 1.0, ridge);
     Colour rock = Mix(Colour(16, 8, 8), Colour(58, 24, 16), crust.At(x, y));
-    return heat > 0 ? Mix(rock, Ramp(glow, heat), Smoothstep(0.0, 0.2, heat)) : rock;
+    return Mix(rock, Ramp(glow, heat), Smoothstep(0.0, 0.3, heat));
   });
 }
 
 Image Rainbow() {
-  const std::vector<Colour> bands = {{228, 32, 36},  {246, 132, 30}, {250, 222, 44},
-                                     {62, 176, 74},  {40, 112, 204}, {78, 52, 156},
-                                     {150, 62, 176}};
+  const std::vector<Colour> bands = {{228, 32, 36},  {246, 132, 30}, {250, 222, 44}, {62, 176, 74},
+                                     {40, 112, 204}, {78, 52, 156},  {150, 62, 176}};
   double height = static_cast<double>(kSize) / bands.size();
   return RenderShapes([&](double x, double y) {
     return bands[std::min(bands.size() - 1, static_cast<size_t>(y / height))];

@@ -7,12 +7,10 @@
 #include <cmath>
 #include <iostream>
 #include <map>
-#include <set>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <tuple>
 #include <vector>
-
-#include <opencv2/imgproc.hpp>
 
 #include "i2a/core/error.h"
 
@@ -20,27 +18,27 @@ namespace i2a::assets {
 namespace {
 
 // every VIMA texture name, written out so that a missing or misspelt one fails here
-const std::vector<std::string> kImageLike = {
-    "brick",     "tiles",        "wooden", "granite", "plastic",
-    "polka dot", "checkerboard", "tiger",  "magma",   "rainbow"};
-const std::vector<std::string> kStripes = {
-    "red and yellow stripe",  "red and green stripe",   "red and blue stripe",
-    "red and purple stripe",  "yellow and green stripe", "yellow and blue stripe",
-    "yellow and purple stripe", "green and blue stripe", "green and purple stripe",
-    "blue and purple stripe"};
+const std::vector<std::string> kImageLike = {"brick",   "tiles",     "wooden",       "granite",
+                                             "plastic", "polka dot", "checkerboard", "tiger",
+                                             "magma",   "rainbow"};
+const std::vector<std::string> kStripes = {"red and yellow stripe",    "red and green stripe",
+                                           "red and blue stripe",      "red and purple stripe",
+                                           "yellow and green stripe",  "yellow and blue stripe",
+                                           "yellow and purple stripe", "green and blue stripe",
+                                           "green and purple stripe",  "blue and purple stripe"};
 const std::vector<std::string> kPolkaDots = {
-    "red and yellow polka dot",    "red and green polka dot",   "red and blue polka dot",
+    "red and yellow polka dot",    "red and green polka dot",    "red and blue polka dot",
     "red and purple polka dot",    "yellow and green polka dot", "yellow and blue polka dot",
-    "yellow and purple polka dot", "green and blue polka dot",  "green and purple polka dot",
+    "yellow and purple polka dot", "green and blue polka dot",   "green and purple polka dot",
     "blue and purple polka dot"};
-const std::vector<std::string> kSwirls = {"red swirl", "yellow swirl", "green swirl",
-                                          "blue swirl", "purple swirl"};
+const std::vector<std::string> kSwirls = {"red swirl", "yellow swirl", "green swirl", "blue swirl",
+                                          "purple swirl"};
 const std::vector<std::string> kPaisleys = {"red paisley", "yellow paisley", "green paisley",
                                             "blue paisley", "purple paisley"};
 const std::map<std::string, cv::Vec3b> kVimaColours = {
-    {"blue", {78, 121, 167}},  {"red", {255, 87, 89}},     {"green", {89, 169, 79}},
+    {"blue", {78, 121, 167}},   {"red", {255, 87, 89}},     {"green", {89, 169, 79}},
     {"orange", {242, 142, 43}}, {"yellow", {237, 201, 72}}, {"purple", {176, 122, 161}},
-    {"pink", {255, 157, 167}}, {"cyan", {118, 183, 178}},  {"olive", {128, 128, 0}}};
+    {"pink", {255, 157, 167}},  {"cyan", {118, 183, 178}},  {"olive", {128, 128, 0}}};
 
 std::vector<std::string> Prefixed(const std::string& prefix, const std::vector<std::string>& v) {
   std::vector<std::string> out;
