@@ -12,5 +12,9 @@ namespace i2a::apps {
 using Run = std::function<void()>;
 
 Run AddDemoCommand(CLI::App& app);
+Run AddTasksCommand(CLI::App& app);
+Run AddRenderCommand(CLI::App& app);
+Run AddEpisodeCommand(CLI::App& app);
+Run AddBenchCommand(CLI::App& app);
 
 }  // namespace i2a::apps

@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1, 1);
   std::map<CLI::App*, i2a::apps::Run> runs;
   auto add = [&](i2a::apps::Run run) { runs[app.get_subcommands({}).back()] = std::move(run); };
+  add(i2a::apps::AddTasksCommand(app));
+  add(i2a::apps::AddEpisodeCommand(app));
+  add(i2a::apps::AddBenchCommand(app));
+  add(i2a::apps::AddRenderCommand(app));
   add(i2a::apps::AddDemoCommand(app));
   try {
     app.parse(argc, argv);

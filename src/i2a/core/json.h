@@ -11,7 +11,8 @@
 
 namespace i2a {
 
-using Json = nlohmann::json;
+// insertion-ordered, so records keep the field order of the contract
+using Json = nlohmann::ordered_json;
 
 // parses `text`; `source` names where it came from in the error message
 Json ParseJson(std::string_view text, const std::string& source);

@@ -22,6 +22,7 @@ struct ObjectSpec {
   std::string name;      // unique in the scene, e.g. "dragged_obj_0"
   std::string kind;      // catalogue kind, e.g. "letter R" (for records and descriptions)
   assets::Shape shape;   // in the shape frame: footprint centred at the origin, bottom at z = 0
+  double scale = 1;      // the catalogue scale `shape` was made at
   std::string texture;   // a name from assets::TextureNames()
   Vec3 position;         // world xy of the footprint centre; z of the bottom (0 = on the table)
   double yaw = 0;        // radians, about world z

@@ -1,0 +1,36 @@
+#include "i2a/agent/episode_record.h"
+
+namespace i2a::agent {
+
+Json EpisodeRecord::ToJson() const {
+  Json j = Json::object();
+  j["task"] = task;
+  j["level"] = level;
+  j["seed"] = seed;
+  j["modality"] = modality;
+  j["planner"] = planner;
+  j["instruction"] = instruction;
+  j["program"] = program ? Json(*program) : Json(nullptr);
+  j["attempts"] = attempts;
+  j["success"] = success;
+  j["failure"] = failure ? Json(*failure) : Json(nullptr);
+  j["steps"] = steps;
+  j["timings_ms"] = {{"world", timings.world},
+                     {"render", timings.render},
+                     {"perception", timings.perception},
+                     {"planning", timings.planning},
+                     {"interpreter", timings.interpreter},
+                     {"total", timings.total}};
+  return j;
+}
+
+std::string EpisodeRecord::Key(const Json& r) {
+  auto text = [&](const char* field) {
+    const Json& v = r.at(field);
+    return v.is_string() ? v.get<std::string>() : v.dump();
+  };
+  return text("task") + "|" + text("level") + "|" + text("seed") + "|" + text("modality") + "|" +
+         text("planner");
+}
+
+}  // namespace i2a::agent

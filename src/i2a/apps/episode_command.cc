@@ -1,0 +1,41 @@
+// `i2a episode`: one episode, its outcome on stdout and optionally its record as JSON.
+#include <cstdio>
+#include <fstream>
+
+#include "i2a/apps/commands.h"
+#include "i2a/apps/episode_options.h"
+#include "i2a/core/error.h"
+
+namespace i2a::apps {
+namespace {
+
+struct Options {
+  agent::EpisodeOptions episode;
+  std::string json;
+};
+
+void RunEpisodeCommand(const Options& o) {
+  agent::EpisodeRecord r = agent::RunEpisode(o.episode);
+  std::printf("%s %s seed %llu: %s in %d steps (%.0f ms)\n", r.task.c_str(), r.level.c_str(),
+              static_cast<unsigned long long>(r.seed),
+              r.success ? "success" : ("failure: " + r.failure.value_or("")).c_str(), r.steps,
+              r.timings.total);
+  if (!o.json.empty()) {
+    std::ofstream out(o.json);
+    out << r.ToJson().dump(2) << "\n";
+    if (!out) throw Error("cannot write '" + o.json + "'");
+  }
+}
+
+}  // namespace
+
+Run AddEpisodeCommand(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("episode", "run one episode");
+  AddSingleEpisodeOptions(cmd, o->episode);
+  AddEpisodeOptions(cmd, o->episode);
+  cmd->add_option("--json", o->json, "write the episode record to this file");
+  return [o] { RunEpisodeCommand(*o); };
+}
+
+}  // namespace i2a::apps

@@ -1,0 +1,21 @@
+#include "i2a/apps/episode_options.h"
+
+namespace i2a::apps {
+
+void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
+  cmd->add_option("--modality", o.modality, "multi, text or pointing")->capture_default_str();
+  cmd->add_option("--planner", o.planner, "oracle")->capture_default_str();
+  cmd->add_option("--instruction", o.instruction,
+                  "replaces the task's instruction; its {placeholders} name the task's assets");
+  cmd->add_option("--scale", o.world.scale, "image scale (128*scale x 256*scale)")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+}
+
+void AddSingleEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
+  cmd->add_option("--task", o.task, "task name (see i2a tasks)")->required();
+  cmd->add_option("--level", o.level, "L1, L2, L3 or L4")->capture_default_str();
+  cmd->add_option("--seed", o.seed, "episode seed")->capture_default_str();
+}
+
+}  // namespace i2a::apps

@@ -1,0 +1,1 @@
+i2a_module(bench DEPS i2a_agent)

@@ -1,0 +1,41 @@
+// Many episodes: the (task, level, seed) grid run by parallel workers, each record appended to
+// DIR/results.jsonl and flushed the moment it finishes, so a killed run loses nothing and a
+// rerun with the same DIR skips what is already there. Then DIR/summary.json.
+//
+//   bench::BenchOptions b{.tasks = {"rotate"}, .levels = {"L1"}, .seeds = {0, 1, 2}, .jobs = 2,
+//                         .out = "out/bench", .episode = episode_options};
+//   bench::BenchReport report = bench::RunBench(b);
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "i2a/agent/episode_runner.h"
+#include "i2a/core/json.h"
+
+namespace i2a::bench {
+
+struct BenchOptions {
+  std::vector<std::string> tasks;
+  std::vector<std::string> levels;
+  std::vector<uint64_t> seeds;
+  int jobs = 1;
+  int shard_index = 0, shard_count = 1;  // run every shard_count-th episode, from shard_index
+  std::string out;
+  agent::EpisodeOptions episode;  // task, level and seed are filled per episode
+};
+
+struct BenchReport {
+  int ran = 0, skipped = 0;
+  Json summary;
+};
+
+// "I/N" -> (I, N) with 0 <= I < N
+std::pair<int, int> ParseShard(const std::string& text);
+// "0,1,5-9" -> {0, 1, 5, 6, 7, 8, 9}
+std::vector<uint64_t> ParseSeeds(const std::string& text);
+
+BenchReport RunBench(const BenchOptions& options);
+
+}  // namespace i2a::bench

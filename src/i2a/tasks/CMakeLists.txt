@@ -1,0 +1,1 @@
+i2a_module(tasks DEPS i2a_world)

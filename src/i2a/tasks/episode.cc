@@ -1,0 +1,129 @@
+#include "i2a/tasks/episode.h"
+
+#include <cmath>
+
+#include "i2a/core/error.h"
+#include "i2a/tasks/goals.h"
+
+namespace i2a::tasks {
+
+Episode::Episode(EpisodeSpec spec, world::WorldOptions options)
+    : spec_(std::move(spec)),
+      task_(FindTask(spec_.task)),
+      world_(std::make_unique<world::World>(spec_.scene, options)) {
+  BeginStage();
+}
+
+void Episode::BeginStage() {
+  stage_start_.clear();
+  for (int id = 1; id <= world_->num_objects(); ++id) {
+    stage_start_.push_back(world_->Object(id).pose.position);
+  }
+}
+
+bool Episode::GoalMet(const Goal& g) const { return tasks::GoalMet(g, *world_, spec_.yaw_eps); }
+
+bool Episode::StageMet(size_t stage) const {
+  for (const Goal& g : spec_.stages[stage].goals) {
+    if (!GoalMet(g)) return false;
+  }
+  return true;
+}
+
+bool Episode::DistractorOnTarget(size_t stage) const {
+  for (int d : spec_.distractors) {
+    Vec3 p = world_->Object(d).pose.position;
+    for (const Goal& g : spec_.stages[stage].goals) {
+      if (DistXY(p, g.target) < g.pos_eps) return true;
+    }
+  }
+  return false;
+}
+
+std::string Episode::OutOfBounds() const {
+  for (int id : spec_.dragged) {
+    Vec3 p = world_->Object(id).pose.position;
+    if (!world::kBounds.ContainsXY(p.x, p.y)) return spec_.scene.objects[id - 1].name;
+  }
+  return "";
+}
+
+bool Episode::ReachedLaterGoalOutOfOrder() const {
+  // a later stage's target counts only when the object was not already there when the current
+  // stage began (the object starts on the restore target of pick_in_order_then_restore)
+  for (size_t later = stage_ + 1; later < spec_.stages.size(); ++later) {
+    for (const Goal& g : spec_.stages[later].goals) {
+      bool started_there = DistXY(stage_start_[g.object - 1], g.target) < g.pos_eps;
+      if (!started_there && GoalMet(g)) return true;
+    }
+  }
+  return false;
+}
+
+void Episode::Judge() {
+  if (std::string who = OutOfBounds(); !who.empty()) {
+    status_ = {true, false, "task: " + who + " left the workspace"};
+    return;
+  }
+  while (stage_ < spec_.stages.size() && StageMet(stage_) && !DistractorOnTarget(stage_)) {
+    ++stage_;
+    BeginStage();
+  }
+  if (stage_ == spec_.stages.size()) {
+    status_ = {true, true, ""};
+    return;
+  }
+  if (spec_.fail_out_of_order && ReachedLaterGoalOutOfOrder()) {
+    status_ = {true, false, "task: wrong order"};
+    return;
+  }
+  if (steps_ >= action_budget()) {
+    status_ = {true, false,
+               "task: step budget of " + std::to_string(action_budget()) + " actions used up (" +
+                   UnmetReason() + ")"};
+  }
+}
+
+std::string Episode::UnmetReason() const {
+  const GoalStage& stage = spec_.stages[stage_];
+  if (StageMet(stage_) && DistractorOnTarget(stage_)) return "distractor left on a target";
+  if (stage_ > 0) return stage.name + " not done";
+  for (const Goal& g : stage.goals) {
+    if (GoalMet(g)) continue;
+    world::ObjectState s = world_->Object(g.object);
+    if (DistXY(s.pose.position, g.target) < g.pos_eps) return "not rotated";
+    // resting in another base than the target one
+    for (int b : spec_.bases) {
+      Vec3 base = world_->Object(b).pose.position;
+      if (DistXY(base, g.target) > 1e-6 && DistXY(s.pose.position, base) < g.pos_eps) {
+        return "wrong container";
+      }
+    }
+    return spec_.scene.objects[g.object - 1].name + " not at its target";
+  }
+  return stage.name + " not done";
+}
+
+const Status& Episode::Act(const world::Action& action) {
+  if (status_.done) {
+    throw InputError("episode is over (" +
+                     std::string(status_.success ? "success" : status_.failure) +
+                     "): no more actions are accepted");
+  }
+  world_->Execute(action);
+  ++steps_;
+  Judge();
+  return status_;
+}
+
+const Status& Episode::Finish() {
+  if (!status_.done) status_ = {true, false, "task: " + UnmetReason()};
+  return status_;
+}
+
+std::optional<world::Action> Episode::OracleAction() const {
+  if (status_.done) return std::nullopt;
+  return task_.Oracle(spec_, *world_, progress());
+}
+
+}  // namespace i2a::tasks

@@ -1,0 +1,25 @@
+// Renders a prompt's placeholders: each object placeholder alone on black and each scene
+// placeholder as its own scene, in the top and front views with segmentation, by the same
+// cameras as the workspace (VIMA.md "Multimodal prompt assets").
+//
+//   std::vector<tasks::PromptImage> images = tasks::RenderPlaceholders(spec, {.scale = 1});
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "i2a/tasks/episode_spec.h"
+#include "i2a/world/world.h"
+
+namespace i2a::tasks {
+
+struct PromptImage {
+  std::string name;  // the placeholder
+  Placeholder::Type type = Placeholder::Type::kObject;
+  world::View top, front;
+};
+
+std::vector<PromptImage> RenderPlaceholders(const EpisodeSpec& spec,
+                                            const world::WorldOptions& options);
+
+}  // namespace i2a::tasks

@@ -1,0 +1,92 @@
+// Shared pieces of task sampling: catalogue objects as scene objects, free table space without
+// overlap, descriptions for pure-language prompts, and prompt-asset scenes.
+//
+//   tasks::Layout layout(rng);
+//   std::optional<Vec3> p = layout.Place(radius);       // a free spot, now taken
+//   world::ObjectSpec o = tasks::MakeObject("dragged_obj", "heart", "red", *p, yaw, false);
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "i2a/core/rng.h"
+#include "i2a/tasks/episode_spec.h"
+#include "i2a/tasks/task.h"
+#include "i2a/world/scene.h"
+
+namespace i2a::tasks {
+
+// a catalogue object at scale 1 with its footprint centre at `position` (z = its bottom)
+world::ObjectSpec MakeObject(const std::string& name, const std::string& kind,
+                             const std::string& texture, const Vec3& position, double yaw,
+                             bool fixed);
+// the radius of the circle around the footprint centre that holds the whole footprint
+double FootprintRadius(const world::ObjectSpec& object);
+// "red and blue stripe heart" (prompts add the article)
+std::string Describe(const world::ObjectSpec& object);
+// the prompt image scene of one object: alone, no table, at (0.5, 0) with yaw pi/2
+world::SceneSpec ObjectAssetScene(const world::ObjectSpec& object);
+
+// Free-space bookkeeping: circles on the workspace that sampled objects may not overlap.
+class Layout {
+ public:
+  explicit Layout(Rng& rng) : rng_(rng) {}
+  // a random spot whose circle of `radius` lies in the workspace and clears every occupied
+  // circle by `gap`; the circle is then occupied. Nothing after many failed draws.
+  std::optional<Vec3> Place(double radius, double gap = 0.01);
+  // whether that circle is free
+  bool IsFree(const Vec3& centre, double radius, double gap) const;
+  void Occupy(const Vec3& centre, double radius) { circles_.push_back({centre, radius}); }
+
+ private:
+  struct Circle {
+    Vec3 centre;
+    double radius;
+  };
+  Rng& rng_;
+  std::vector<Circle> circles_;
+};
+
+// a yaw uniform in [0, 2 pi)
+double RandomYaw(Rng& rng);
+
+// Thrown inside a sampler when a draw cannot be completed (no free space); the sampler retries
+// with the next attempt's stream, so the result still depends only on (level, seed).
+struct ResampleNeeded {};
+
+// runs `draw(rng)` with streams forked from the seed for attempt 0, 1, ... until one completes
+template <typename F>
+auto SampleWithRetries(uint64_t seed, F draw) {
+  Rng base(seed);
+  for (int attempt = 0;; ++attempt) {
+    Rng rng = base.Fork("attempt " + std::to_string(attempt));
+    try {
+      return draw(rng);
+    } catch (const ResampleNeeded&) {
+      if (attempt >= 100) throw;
+    }
+  }
+}
+
+// the spot or ResampleNeeded
+Vec3 PlaceOrRetry(Layout& layout, double radius, double gap = 0.01);
+
+// a new spec with the task's fixed fields filled in
+EpisodeSpec NewSpec(const TaskInfo& info, assets::Level level, uint64_t seed);
+// adds a catalogue object at a free random spot with a random yaw; returns its id
+int AddRandomObject(EpisodeSpec& spec, Layout& layout, Rng& rng, const std::string& name,
+                    const std::string& kind, const std::string& texture, bool fixed);
+// adds an object exactly as given; returns its id
+int AddObject(EpisodeSpec& spec, world::ObjectSpec object);
+// the placeholder showing object `id` alone
+Placeholder ObjectPlaceholder(const std::string& name, const world::ObjectSpec& object);
+// the template with each {name} replaced by its description: "the " is added unless the
+// template already says it ("Put the {dragged_obj}" -> "Put the red heart")
+std::string FillTemplate(const std::string& templ, const std::vector<Placeholder>& placeholders);
+// a (kind, texture) pair from the lists that differs from every pair in `avoid`
+std::pair<std::string, std::string> DrawDistinct(
+    Rng& rng, const std::vector<std::string>& kinds, const std::vector<std::string>& textures,
+    const std::vector<std::pair<std::string, std::string>>& avoid);
+
+}  // namespace i2a::tasks

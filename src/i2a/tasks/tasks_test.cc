@@ -1,0 +1,275 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "i2a/assets/catalogue.h"
+#include "i2a/core/error.h"
+#include "i2a/tasks/episode.h"
+#include "i2a/tasks/goals.h"
+#include "i2a/tasks/prompt_assets.h"
+#include "i2a/tasks/task.h"
+
+namespace i2a::tasks {
+namespace {
+
+using assets::Level;
+
+const Level kLevels[] = {Level::kL1, Level::kL2, Level::kL3};
+
+bool In(const std::vector<std::string>& list, const std::string& x) {
+  return std::find(list.begin(), list.end(), x) != list.end();
+}
+
+// runs the oracle to the end and returns the final status
+Status RunOracle(Episode& ep) {
+  while (!ep.status().done) {
+    std::optional<world::Action> a = ep.OracleAction();
+    if (!a) break;
+    ep.Act(*a);
+  }
+  return ep.Finish();
+}
+
+TEST(Registry, SixTasksByVimaName) {
+  EXPECT_EQ(TaskNames(), (std::vector<std::string>{"visual_manipulation", "scene_understanding",
+                                                   "rotate", "rearrange", "rearrange_then_restore",
+                                                   "pick_in_order_then_restore"}));
+  EXPECT_EQ(ParseTaskList("six").size(), 6u);
+  EXPECT_EQ(ParseTaskList("rotate,rearrange"), (std::vector<std::string>{"rotate", "rearrange"}));
+  EXPECT_THROW(ParseTaskList("rotate,,x"), InputError);
+  try {
+    FindTask("rotat");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rotate"), std::string::npos);
+  }
+  EXPECT_THROW(FindTask("rotate").Sample(Level::kL4, 0), InputError);
+}
+
+// every sampled object comes from its level's sets for its role
+TEST(Sampling, RespectsTheLevelSets) {
+  for (const std::string& name : TaskNames()) {
+    const Task& task = FindTask(name);
+    for (Level level : kLevels) {
+      const assets::LevelSets& sets = assets::LevelPartition(level);
+      bool has_base = name == "visual_manipulation" || name == "scene_understanding" ||
+                      name == "pick_in_order_then_restore";
+      const auto& drag_kinds =
+          name == "rotate" ? sets.asymmetric_dragged_objects : sets.dragged_objects;
+      const auto& drag_textures = has_base ? sets.dragged_textures
+                                           : sets.dragged_textures_without_base;
+      for (uint64_t seed = 0; seed < 15; ++seed) {
+        EpisodeSpec spec = task.Sample(level, seed);
+        std::string where = name + " " + assets::LevelName(level) + " seed " +
+                            std::to_string(seed);
+        for (int id : spec.dragged) {
+          const world::ObjectSpec& o = spec.scene.objects[id - 1];
+          EXPECT_TRUE(In(drag_kinds, o.kind)) << where << ": " << o.kind;
+          EXPECT_TRUE(In(drag_textures, o.texture)) << where << ": " << o.texture;
+          EXPECT_FALSE(o.fixed);
+        }
+        for (int id : spec.bases) {
+          const world::ObjectSpec& o = spec.scene.objects[id - 1];
+          EXPECT_TRUE(In(sets.BaseObjectsFor(name), o.kind)) << where << ": " << o.kind;
+          EXPECT_TRUE(In(sets.base_textures, o.texture)) << where << ": " << o.texture;
+          EXPECT_TRUE(o.fixed);
+        }
+        if (level == Level::kL3) {
+          for (int id : spec.dragged) {
+            EXPECT_TRUE(In(assets::LevelPartition(Level::kL3).dragged_objects,
+                           spec.scene.objects[id - 1].kind));
+            EXPECT_FALSE(In(assets::LevelPartition(Level::kL1).dragged_objects,
+                            spec.scene.objects[id - 1].kind));
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(Sampling, L2SwapsTheTextureSetsOfL1) {
+  const assets::LevelSets& l1 = assets::LevelPartition(Level::kL1);
+  const assets::LevelSets& l2 = assets::LevelPartition(Level::kL2);
+  EXPECT_EQ(l2.dragged_textures, l1.base_textures);
+  EXPECT_EQ(l2.base_textures, l1.dragged_textures);
+  EXPECT_EQ(l2.dragged_objects, l1.dragged_objects);
+  // an L2 visual_manipulation scene draws its dragged texture from L1's base textures
+  for (uint64_t seed = 0; seed < 10; ++seed) {
+    EpisodeSpec spec = FindTask("visual_manipulation").Sample(Level::kL2, seed);
+    EXPECT_TRUE(In(l1.base_textures, spec.scene.objects[spec.dragged[0] - 1].texture));
+  }
+}
+
+TEST(Sampling, ObjectsDoNotOverlapAndStayInTheWorkspace) {
+  for (const std::string& name : {"visual_manipulation", "rotate", "rearrange"}) {
+    for (uint64_t seed = 0; seed < 20; ++seed) {
+      EpisodeSpec spec = FindTask(name).Sample(Level::kL1, seed);
+      Episode ep(spec);
+      for (int id = 1; id <= ep.world().num_objects(); ++id) {
+        Vec3 p = ep.world().Object(id).pose.position;
+        EXPECT_TRUE(world::kBounds.ContainsXY(p.x, p.y));
+        // settling moved nothing: the spawn spots were free
+        EXPECT_LT(DistXY(p, spec.scene.objects[id - 1].position), 0.005)
+            << name << " seed " << seed << " object " << id;
+      }
+    }
+  }
+}
+
+TEST(Sampling, SameSeedSameSpecOtherSeedOtherSpec) {
+  for (const std::string& name : TaskNames()) {
+    EpisodeSpec a = FindTask(name).Sample(Level::kL1, 11);
+    EpisodeSpec b = FindTask(name).Sample(Level::kL1, 11);
+    EpisodeSpec c = FindTask(name).Sample(Level::kL1, 12);
+    ASSERT_EQ(a.scene.objects.size(), b.scene.objects.size());
+    for (size_t i = 0; i < a.scene.objects.size(); ++i) {
+      EXPECT_EQ(a.scene.objects[i].position.x, b.scene.objects[i].position.x);
+      EXPECT_EQ(a.scene.objects[i].texture, b.scene.objects[i].texture);
+    }
+    EXPECT_EQ(a.prompt, b.prompt);
+    bool differs = a.scene.objects.size() != c.scene.objects.size() ||
+                   a.scene.objects[0].position.x != c.scene.objects[0].position.x;
+    EXPECT_TRUE(differs) << name;
+  }
+}
+
+TEST(Prompts, TemplatesPlaceholdersAndLanguage) {
+  EpisodeSpec vm = FindTask("visual_manipulation").Sample(Level::kL1, 3);
+  EXPECT_EQ(vm.prompt, "Put the {dragged_obj} into the {base_obj}.");
+  const world::ObjectSpec& d = vm.scene.objects[vm.dragged[0] - 1];
+  const world::ObjectSpec& b = vm.scene.objects[vm.bases[0] - 1];
+  EXPECT_EQ(vm.language,
+            "Put the " + d.texture + " " + d.kind + " into the " + b.texture + " " + b.kind + ".");
+  ASSERT_NE(vm.FindPlaceholder("dragged_obj"), nullptr);
+  EXPECT_FALSE(vm.FindPlaceholder("dragged_obj")->scene.table);
+
+  EpisodeSpec rot = FindTask("rotate").Sample(Level::kL1, 3);
+  EXPECT_NE(rot.prompt.find(" degrees."), std::string::npos);
+  EpisodeSpec su = FindTask("scene_understanding").Sample(Level::kL1, 3);
+  EXPECT_EQ(su.prompt.find("{dragged_texture}"), std::string::npos);
+  EXPECT_NE(su.prompt.find("{scene}"), std::string::npos);
+  EXPECT_TRUE(su.language.empty());
+  EpisodeSpec pio = FindTask("pick_in_order_then_restore").Sample(Level::kL1, 3);
+  EXPECT_EQ(pio.language.rfind("Put the ", 0), 0u) << pio.language;
+}
+
+TEST(Prompts, AssetsRenderTheObjectAloneOnBlack) {
+  EpisodeSpec spec = FindTask("visual_manipulation").Sample(Level::kL1, 5);
+  std::vector<PromptImage> images = RenderPlaceholders(spec, {});
+  ASSERT_EQ(images.size(), 2u);
+  for (const PromptImage& p : images) {
+    // the object fills the centre, and everything it does not cover is black
+    EXPECT_EQ(p.top.segmentation.at<uint8_t>(64, 128), 1) << p.name;
+    cv::Mat background = p.top.segmentation == 0;
+    EXPECT_EQ(cv::mean(p.top.rgb, background)[0], 0.0) << p.name;
+    EXPECT_GT(cv::countNonZero(p.top.segmentation), 100);
+  }
+}
+
+TEST(Oracle, SucceedsOnEveryTaskAndLevel) {
+  for (const std::string& name : TaskNames()) {
+    for (Level level : kLevels) {
+      for (uint64_t seed = 0; seed < 4; ++seed) {
+        Episode ep(FindTask(name).Sample(level, seed));
+        Status s = RunOracle(ep);
+        EXPECT_TRUE(s.success) << name << " " << assets::LevelName(level) << " seed " << seed
+                               << ": " << s.failure;
+        EXPECT_LE(ep.steps(), ep.spec().max_steps);
+      }
+    }
+  }
+}
+
+// the index of the first base of pick_in_order_then_restore that is not a target
+int SpareBase(const EpisodeSpec& spec) { return spec.bases[3]; }
+
+TEST(Checks, WrongContainerFails) {
+  Episode ep(FindTask("pick_in_order_then_restore").Sample(Level::kL1, 2));
+  int spare = SpareBase(ep.spec());
+  ep.Act(MoveObjectAction(ep.world(), ep.spec().dragged[0],
+                          ep.world().Object(spare).pose.position));
+  Status s = ep.Finish();
+  EXPECT_FALSE(s.success);
+  EXPECT_EQ(s.failure, "task: wrong container");
+}
+
+TEST(Checks, WrongOrderFails) {
+  Episode ep(FindTask("pick_in_order_then_restore").Sample(Level::kL1, 2));
+  // base_obj_2 first
+  ep.Act(MoveObjectAction(ep.world(), ep.spec().dragged[0], ep.spec().stages[1].goals[0].target));
+  EXPECT_TRUE(ep.status().done);
+  EXPECT_EQ(ep.status().failure, "task: wrong order");
+}
+
+TEST(Checks, InOrderVisitsSucceed) {
+  Episode ep(FindTask("pick_in_order_then_restore").Sample(Level::kL1, 2));
+  for (const GoalStage& stage : ep.spec().stages) {
+    ep.Act(MoveObjectAction(ep.world(), ep.spec().dragged[0], stage.goals[0].target));
+  }
+  EXPECT_TRUE(ep.status().success) << ep.status().failure;
+}
+
+TEST(Checks, NotRotatedFails) {
+  Episode ep(FindTask("rotate").Sample(Level::kL1, 4));
+  int d = ep.spec().dragged[0];
+  // picked and put back in place without the turn
+  ep.Act(MoveObjectAction(ep.world(), d, ep.world().Object(d).pose.position));
+  EXPECT_FALSE(ep.status().done);
+  EXPECT_EQ(ep.Finish().failure, "task: not rotated");
+}
+
+TEST(Checks, RotatingTheWrongWayFails) {
+  Episode ep(FindTask("rotate").Sample(Level::kL1, 4));
+  const Goal& g = ep.spec().stages[0].goals[0];
+  world::ObjectState s = ep.world().Object(g.object);
+  double counter_clockwise = s.yaw + AngleDiff(s.yaw, g.yaw);
+  ep.Act(MoveObjectAction(ep.world(), g.object, s.pose.position, counter_clockwise));
+  EXPECT_FALSE(ep.Finish().success);
+}
+
+TEST(Checks, DistractorLeftOnTargetFails) {
+  // find a rearrange episode whose distractor starts on the target
+  for (uint64_t seed = 0; seed < 200; ++seed) {
+    EpisodeSpec spec = FindTask("rearrange").Sample(Level::kL1, seed);
+    if (spec.distractors.empty()) continue;
+    const Goal& g = spec.stages[0].goals[0];
+    if (DistXY(spec.scene.objects[spec.distractors[0] - 1].position, g.target) > 1e-9) continue;
+    Episode ep(spec);
+    ep.Act(MoveObjectAction(ep.world(), g.object, g.target));
+    Status s = ep.Finish();
+    EXPECT_FALSE(s.success);
+    EXPECT_EQ(s.failure, "task: distractor left on a target") << "seed " << seed;
+    // with the distractor moved away first, the same target succeeds
+    Episode again(spec);
+    Status ok = RunOracle(again);
+    EXPECT_TRUE(ok.success) << ok.failure;
+    return;
+  }
+  FAIL() << "no rearrange seed put the distractor on the target";
+}
+
+TEST(Checks, RestoreSkippedFails) {
+  Episode ep(FindTask("rearrange_then_restore").Sample(Level::kL1, 6));
+  for (const Goal& g : ep.spec().stages[0].goals) {
+    ep.Act(MoveObjectAction(ep.world(), g.object, g.target));
+  }
+  EXPECT_EQ(ep.progress().stage, 1u);
+  Status s = ep.Finish();
+  EXPECT_FALSE(s.success);
+  EXPECT_EQ(s.failure, "task: restore not done");
+}
+
+TEST(Checks, StepBudgetEndsTheEpisode) {
+  Episode ep(FindTask("visual_manipulation").Sample(Level::kL1, 1));
+  // picks on bare table corners change nothing
+  world::Action idle = world::Action::Simple({0.251, -0.499}, 0, {0.251, -0.499}, 0);
+  for (int i = 0; i < ep.action_budget(); ++i) ep.Act(idle);
+  EXPECT_TRUE(ep.status().done);
+  EXPECT_EQ(ep.status().failure.rfind("task: step budget of 5 actions used up", 0), 0u)
+      << ep.status().failure;
+  EXPECT_THROW(ep.Act(idle), InputError);
+}
+
+}  // namespace
+}  // namespace i2a::tasks
