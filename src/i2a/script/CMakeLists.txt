@@ -1,0 +1,1 @@
+i2a_module(script DEPS i2a_core)
