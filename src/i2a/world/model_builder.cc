@@ -15,6 +15,12 @@ namespace {
 // top view as in VIMA-Bench's images
 constexpr Vec3 kSunDirection{0.35, 0.25, -1};
 
+// Room for contacts: multi-part catalogue objects resting on the table make about 100 (measured
+// over oracle episodes of every task). MuJoCo 2.2 sizes some solver buffers by njmax, and step
+// time grows steeply with it, so it is no larger than 3 rows (condim 3) per contact.
+constexpr int kMaxContacts = 300;
+constexpr int kMaxConstraintRows = 3 * kMaxContacts + 100;
+
 std::string Num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v);
@@ -70,6 +76,8 @@ class Builder {
         << "<compiler angle=\"radian\" autolimits=\"true\"/>\n"
         << "<option timestep=\"" << Num(options_.timestep)
         << "\" gravity=\"0 0 -9.8\" cone=\"elliptic\"/>\n"
+        << "<size nconmax=\"" << kMaxContacts << "\" njmax=\"" << kMaxConstraintRows
+        << "\"/>\n"
         << Header() << "<asset>\n"
         << assets_.str() << "</asset>\n<worldbody>\n"
         << Environment() << bodies_.str() << "</worldbody>\n</mujoco>\n";
@@ -93,7 +101,7 @@ class Builder {
          "specular=\"0 0 0\"/>\n"
       << "</visual>\n"
       << "<default>\n"
-      << "<geom condim=\"4\" friction=\"0.8 0.02 0.001\" solref=\"0.01 1\" "
+      << "<geom condim=\"3\" friction=\"0.8 0.02 0.001\" solref=\"0.01 1\" "
          "solimp=\"0.95 0.99 0.001\" margin=\"0\"/>\n"
       << "<joint damping=\"0.0\"/>\n"
       << "</default>\n";

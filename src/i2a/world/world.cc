@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 
 #include "i2a/core/error.h"
 #include "i2a/world/renderer.h"
@@ -30,6 +31,15 @@ struct Vfs {
   }
   mjVFS vfs;
 };
+
+// MuJoCo reports trouble through a global callback that by default writes MUJOCO_LOG.TXT into
+// the working folder; the world checks the warning counters itself after each step instead
+void IgnoreMujocoWarning(const char*) {}
+
+void InstallWarningHandler() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = IgnoreMujocoWarning; });
+}
 
 Quat Yawed(double yaw, const Quat& q) { return (Quat::FromYaw(yaw) * q).Normalized(); }
 
@@ -80,6 +90,7 @@ World::World(SceneSpec scene, WorldOptions options)
     throw InputError("a scene holds at most 250 objects, got " +
                      std::to_string(scene_.objects.size()));
   }
+  InstallWarningHandler();
   Compile();
   Settle();
 }
@@ -126,6 +137,18 @@ void World::Step() {
   mj_step(model_, data_);
   ++physics_steps_;
   Invalidate();
+  CheckWarnings();
+}
+
+void World::CheckWarnings() const {
+  // a full buffer silently drops contacts and objects fall through the table: never go on
+  if (data_->warning[mjWARN_CONTACTFULL].number > 0 || data_->warning[mjWARN_CNSTRFULL].number > 0) {
+    throw Error("physics: more than " + std::to_string(model_->nconmax) +
+                " contacts in a scene of " + std::to_string(num_objects()) + " objects");
+  }
+  if (data_->warning[mjWARN_BADQACC].number > 0) {
+    throw Error("physics: the simulation became unstable");
+  }
 }
 
 ObjectState World::Object(int id) const {
@@ -196,6 +219,7 @@ void World::SetBodyPose(int object, const Vec3& position, const Quat& orientatio
 bool World::HeldTouches(int object) const {
   mj_kinematics(model_, data_);
   mj_collision(model_, data_);
+  CheckWarnings();
   int body = object_body_[object - 1];
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
@@ -307,6 +331,9 @@ View World::Render(ViewName view) {
   renderer_->Render(data_, camera, &v.rgb, &v.segmentation);
   return v;
 }
+
+int World::num_contacts() const { return data_->ncon; }
+int World::contact_capacity() const { return model_->nconmax; }
 
 Snapshot World::Save() const {
   auto copy = [](const double* p, int n) { return std::vector<double>(p, p + n); };

@@ -105,11 +105,15 @@ class World {
 
   // the number of physics steps since the world was built (for timing reports)
   long physics_steps() const { return physics_steps_; }
+  // contacts in the current state, and the most the model has room for
+  int num_contacts() const;
+  int contact_capacity() const;
 
  private:
   void Compile();
   void Forward();
   void Step();
+  void CheckWarnings() const;
   double MaxMovableSpeed() const;
   // the world point where a ray straight down from the travel height first hits, and its geom
   int RayDown(double x, double y, double* hit_z) const;
