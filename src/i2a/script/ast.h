@@ -312,6 +312,8 @@ struct ImportStmt : Stmt {
   struct Item {
     std::string module;  // dotted
     std::string alias;   // the bound name
+    // `import a.b` without `as` binds the top module a, as in Python
+    bool binds_top_module = false;
   };
   std::vector<Item> items;
 };

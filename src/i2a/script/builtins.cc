@@ -624,6 +624,9 @@ Table MakeTable() {
          .callback = [](const Args& a) { return AnyAll(a, false); }, .positional_only = 1});
   b.Add({.name = "all", .params = {{"iterable"}}, .doc = "Whether every item is true.",
          .callback = [](const Args& a) { return AnyAll(a, true); }, .positional_only = 1});
+  b.Add({.name = "hash", .params = {{"obj"}}, .doc = "The hash of a hashable value.",
+         .callback = [](const Args& a) { return Value::Int(static_cast<int64_t>(Hash(a[0]))); },
+         .positional_only = 1});
   b.Add({.name = "repr", .params = {{"obj"}}, .doc = "The printable representation.",
          .callback = [](const Args& a) { return Value::Str(Repr(a[0])); }, .positional_only = 1});
   b.Add({.name = "divmod", .params = {{"x"}, {"y"}}, .doc = "(x // y, x % y).", .callback = DivMod,

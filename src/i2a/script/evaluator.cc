@@ -274,11 +274,16 @@ void Evaluator::ExecAugAssign(const AugAssignStmt& s, Frame& f) {
 
 void Evaluator::ExecImport(const ImportStmt& s, Frame& f) {
   for (const ImportStmt::Item& item : s.items) {
-    auto it = modules_.find(item.module);
-    if (it == modules_.end()) {
-      throw ScriptError("ModuleNotFoundError", "No module named '" + item.module + "'");
+    // a.b.c needs a, a.b and a.b.c, and names the first one missing
+    for (size_t dot = item.module.find('.'); ; dot = item.module.find('.', dot + 1)) {
+      std::string prefix = item.module.substr(0, dot);
+      if (!modules_.count(prefix)) {
+        throw ScriptError("ModuleNotFoundError", "No module named '" + prefix + "'");
+      }
+      if (dot == std::string::npos) break;
     }
-    StoreName(item.alias, Value::Object(it->second), f);
+    const std::string& bound = item.binds_top_module ? item.alias : item.module;
+    StoreName(item.alias, Value::Object(modules_.at(bound)), f);
   }
 }
 

@@ -69,7 +69,7 @@ struct Interpreter::State {
 
 Interpreter::Interpreter(Limits limits) : state_(std::make_unique<State>()) {
   state_->limits = limits;
-  for (const std::shared_ptr<Module>& m : internal::DefaultModules()) state_->modules[m->name()] = m;
+  for (const std::shared_ptr<Module>& m : internal::DefaultModules()) RegisterModule(m);
 }
 
 Interpreter::~Interpreter() {
@@ -104,6 +104,10 @@ std::vector<std::shared_ptr<const HostFunction>> Interpreter::functions() const 
 }
 
 void Interpreter::RegisterModule(std::shared_ptr<Module> module) {
+  // submodules (numpy.linalg) are importable by their dotted names too
+  for (const auto& [name, value] : module->attributes()) {
+    if (auto sub = value.ObjectAs<Module>()) state_->modules[module->name() + "." + name] = sub;
+  }
   std::string name = module->name();
   state_->modules[name] = std::move(module);
 }

@@ -124,7 +124,7 @@ class Lexer {
     if (p >= src_.size() || src_[p] == '#' || src_[p] == '\n' || src_[p] == '\r') return;
     if (col > indents_.back()) {
       if (alt_col <= alt_indents_.back()) throw TabError();
-      if (static_cast<int>(indents_.size()) > kMaxIndentDepth) {
+      if (static_cast<int>(indents_.size()) >= kMaxIndentDepth) {
         throw ScriptError("IndentationError", "too many levels of indentation", line_);
       }
       indents_.push_back(col);
@@ -199,8 +199,10 @@ class Lexer {
     while (true) {
       if (pos_ >= src_.size()) {
         if (triple) {
+          // the line of the last character, as CPython counts
+          int last = src_.ends_with('\n') || src_.ends_with('\r') ? line_ - 1 : line_;
           throw SyntaxError("unterminated triple-quoted string literal (detected at line " +
-                                std::to_string(line_) + ")",
+                                std::to_string(last) + ")",
                             start_line);
         }
         throw SyntaxError(
@@ -387,6 +389,8 @@ class Lexer {
       throw SyntaxError(std::string("'") + brackets_.back().first + "' was never closed",
                         brackets_.back().second);
     }
+    // errors at the end of the text point at its last line, as CPython's do
+    if (!tokens_.empty()) line_ = tokens_.back().line;
     if (LineHasContent()) Emit(TokenKind::kNewline, "");
     while (indents_.size() > 1) {
       indents_.pop_back();

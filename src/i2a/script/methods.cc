@@ -120,11 +120,42 @@ Value AffixTest(const Args& a, bool prefix) {
   return Value::Bool(test(a[0]));
 }
 
-std::string MapAscii(const std::string& s, int (*f)(int)) {
-  std::string out = s;
-  for (char& c : out) {
-    if (static_cast<unsigned char>(c) < 0x80) c = static_cast<char>(f(static_cast<unsigned char>(c)));
+// simple case mapping: ASCII, Latin-1, Latin Extended-A, Greek and Cyrillic letters
+uint32_t ToUpper(uint32_t c) {
+  if (c < 0x80) return static_cast<uint32_t>(std::toupper(static_cast<int>(c)));
+  if (c == 0xFF) return 0x178;
+  if (c == 0x3C2) return 0x3A3;
+  if ((c >= 0xE0 && c <= 0xFE && c != 0xF7) || (c >= 0x3B1 && c <= 0x3CB) ||
+      (c >= 0x430 && c <= 0x44F)) {
+    return c - 0x20;
   }
+  if (c >= 0x450 && c <= 0x45F) return c - 0x50;
+  if (c >= 0x100 && c <= 0x17F && c != 0x130 && c != 0x131 && c != 0x138 && c != 0x149 &&
+      c != 0x17F && ((c < 0x139 || (c > 0x148 && c < 0x179)) ? (c & 1) : !(c & 1))) {
+    return c - 1;
+  }
+  return c;
+}
+
+uint32_t ToLower(uint32_t c) {
+  if (c < 0x80) return static_cast<uint32_t>(std::tolower(static_cast<int>(c)));
+  if (c == 0x178) return 0xFF;
+  if ((c >= 0xC0 && c <= 0xDE && c != 0xD7) || (c >= 0x391 && c <= 0x3AB && c != 0x3A2) ||
+      (c >= 0x410 && c <= 0x42F)) {
+    return c + 0x20;
+  }
+  if (c >= 0x400 && c <= 0x40F) return c + 0x50;
+  if (c >= 0x100 && c <= 0x17F && c != 0x130 && c != 0x131 && c != 0x138 && c != 0x149 &&
+      c != 0x17F && c != 0x178 && ((c < 0x139 || (c > 0x148 && c < 0x179)) ? !(c & 1) : (c & 1))) {
+    return c + 1;
+  }
+  return c;
+}
+
+std::string MapCase(const std::string& s, uint32_t (*f)(uint32_t)) {
+  std::string out;
+  out.reserve(s.size());
+  for (size_t pos = 0; pos < s.size();) utf8::Append(out, f(utf8::Decode(s, pos)));
   return out;
 }
 
@@ -141,7 +172,7 @@ Value Title(const Args& a) {
 }
 
 Value Capitalize(const Args& a) {
-  std::string out = MapAscii(Self(a), std::tolower);
+  std::string out = MapCase(Self(a), ToLower);
   if (!out.empty() && static_cast<unsigned char>(out[0]) < 0x80) {
     out[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(out[0])));
   }
@@ -597,8 +628,8 @@ std::vector<HostFunction> StrMethods() {
     return std::vector<Param>{{first}, {"start", none}, {"end", none}};
   };
   return {
-      {.name = "lower", .callback = [](const Args& a) { return NewStr(MapAscii(Self(a), std::tolower)); }},
-      {.name = "upper", .callback = [](const Args& a) { return NewStr(MapAscii(Self(a), std::toupper)); }},
+      {.name = "lower", .callback = [](const Args& a) { return NewStr(MapCase(Self(a), ToLower)); }},
+      {.name = "upper", .callback = [](const Args& a) { return NewStr(MapCase(Self(a), ToUpper)); }},
       unary("title", Title),
       unary("capitalize", Capitalize),
       {.name = "strip", .params = {{"chars", none}}, .callback = [](const Args& a) { return Strip(a, true, true); }, .positional_only = 1},

@@ -82,7 +82,7 @@ Value IntArithmetic(BinaryOp op, int64_t a, int64_t b) {
       return Value::Int(q);
     }
     case BinaryOp::kMod: {
-      if (b == 0) throw ScriptError("ZeroDivisionError", "integer modulo by zero");
+      if (b == 0) throw ScriptError("ZeroDivisionError", "integer division or modulo by zero");
       if (b == -1) return Value::Int(0);
       int64_t r = a % b;
       if (r != 0 && ((r < 0) != (b < 0))) r += b;
@@ -149,7 +149,7 @@ std::optional<Value> FloatArithmetic(BinaryOp op, double a, double b) {
       if (b == 0) throw ScriptError("ZeroDivisionError", "float floor division by zero");
       return Value::Float(FloatDivMod(a, b).first);
     case BinaryOp::kMod:
-      if (b == 0) throw ScriptError("ZeroDivisionError", "float modulo by zero");
+      if (b == 0) throw ScriptError("ZeroDivisionError", "float modulo");
       return Value::Float(FloatDivMod(a, b).second);
     case BinaryOp::kPow:
       return FloatPow(a, b);

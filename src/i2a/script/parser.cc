@@ -54,7 +54,13 @@ std::string TargetDescription(const Expr& e) {
     case ExprKind::kDict:
       return "dict literal";
     case ExprKind::kComprehension:
-      return "comprehension";
+      return static_cast<const ComprehensionExpr&>(e).type == ComprehensionExpr::Type::kList
+                 ? "list comprehension"
+                 : "dict comprehension";
+    case ExprKind::kTuple:
+      return "tuple";
+    case ExprKind::kList:
+      return "list";
     default:
       return "expression";
   }
@@ -333,11 +339,37 @@ class Parser {
     }
     assign->value = std::move(parts.back());
     parts.pop_back();
+    if (parts.size() == 1 && MaybeMeantEquals(*parts[0])) {
+      throw SyntaxError("cannot assign to " + TargetDescription(*parts[0]) +
+                            " here. Maybe you meant '==' instead of '='?",
+                        parts[0]->line);
+    }
     for (ExprPtr& target : parts) {
       CheckTarget(*target, "assign to");
       assign->targets.push_back(std::move(target));
     }
     return assign;
+  }
+
+  // `f() = 1`, `x + 1 = 2`: an expression that cannot be assigned to and reads like a
+  // comparison written with '=', which CPython points out
+  static bool MaybeMeantEquals(const Expr& target) {
+    switch (target.kind) {
+      case ExprKind::kCall:
+      case ExprKind::kFString:
+      case ExprKind::kBinary:
+      case ExprKind::kDict:
+      case ExprKind::kComprehension:
+        return true;
+      case ExprKind::kUnary:
+        return static_cast<const UnaryExpr&>(target).op != UnaryOp::kNot;
+      case ExprKind::kConstant: {
+        const Value& v = static_cast<const ConstantExpr&>(target).value;
+        return !v.is_none() && !v.is_bool();
+      }
+      default:
+        return false;
+    }
   }
 
   StmtPtr Simple(StmtKind kind) {
@@ -456,7 +488,12 @@ class Parser {
     do {
       ImportStmt::Item item;
       item.module = ParseDottedName();
-      item.alias = AcceptKeyword("as") ? ExpectName() : item.module.substr(0, item.module.find('.'));
+      if (AcceptKeyword("as")) {
+        item.alias = ExpectName();
+      } else {
+        item.alias = item.module.substr(0, item.module.find('.'));
+        item.binds_top_module = item.alias != item.module;
+      }
       stmt->items.push_back(std::move(item));
     } while (AcceptOp(","));
     return stmt;
@@ -665,14 +702,35 @@ class Parser {
     return v.is_str() ? v.AsStr() : "";
   }
 
-  static void AnalyzeScope(FunctionInfo& info) {
+  void AnalyzeScope(FunctionInfo& info) {
     BindingCollector collector(info.scope);
     collector.Block(info.body);
-    for (const ParamDecl& p : info.params) info.scope.locals.insert(p.name);
-    if (!info.var_positional.empty()) info.scope.locals.insert(info.var_positional);
-    if (!info.var_keyword.empty()) info.scope.locals.insert(info.var_keyword);
+    std::vector<std::string> params;
+    for (const ParamDecl& p : info.params) params.push_back(p.name);
+    if (!info.var_positional.empty()) params.push_back(info.var_positional);
+    if (!info.var_keyword.empty()) params.push_back(info.var_keyword);
+    for (const std::string& p : params) {
+      for (const auto* declared : {&info.scope.globals, &info.scope.nonlocals}) {
+        if (declared->count(p)) {
+          throw SyntaxError("name '" + p + "' is parameter and " +
+                                (declared == &info.scope.globals ? "global" : "nonlocal"),
+                            DeclarationLine(info.body, p));
+        }
+      }
+      info.scope.locals.insert(p);
+    }
     for (const std::string& n : info.scope.globals) info.scope.locals.erase(n);
     for (const std::string& n : info.scope.nonlocals) info.scope.locals.erase(n);
+  }
+
+  // the line of the global or nonlocal statement naming `name` (at the top of the body)
+  static int DeclarationLine(const Block& body, const std::string& name) {
+    for (const StmtPtr& s : body) {
+      if (s->kind != StmtKind::kGlobal && s->kind != StmtKind::kNonlocal) continue;
+      const auto& names = static_cast<const NamesStmt&>(*s).names;
+      if (std::find(names.begin(), names.end(), name) != names.end()) return s->line;
+    }
+    return body.empty() ? 0 : body[0]->line;
   }
 
   // def f(a, b: int = 1, *args, c, **kw) / lambda a, b=1: ...
@@ -690,7 +748,9 @@ class Parser {
       if (annotations && AcceptOp(":")) ParseTest();
     };
     while (!IsOp(end)) {
-      if (!info.var_keyword.empty()) throw InvalidSyntax();  // **kwargs comes last
+      if (!info.var_keyword.empty()) {
+        throw SyntaxError("arguments cannot follow var-keyword argument", Line());
+      }
       if (AcceptOp("**")) {
         info.var_keyword = ExpectName();
         add_name(info.var_keyword);
@@ -1167,7 +1227,10 @@ class Parser {
         dict->items.emplace_back(nullptr, ParseBitOr());
       } else {
         ExprPtr key = ParseTest();
-        if (!IsOp(":")) throw SyntaxError("set literals are not supported (use a list)", key->line);
+        if (!IsOp(":")) {
+          if (!dict->items.empty()) throw SyntaxError("':' expected after dictionary key", key->line);
+          throw SyntaxError("set literals are not supported (use a list)", key->line);
+        }
         Next();
         ExprPtr value = ParseTest();
         if (IsKeyword("for") && dict->items.empty()) {
