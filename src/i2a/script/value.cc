@@ -232,11 +232,13 @@ std::string SummarizeAt(const Value& v, size_t max_chars, int depth) {
       }
       if (depth >= 2 && !parts.empty()) return std::string(open) + "..." + close;
       std::string text = open;
+      std::string cut = "... (" + std::to_string(parts.size()) + " items)" + close;
       for (size_t i = 0; i < parts.size(); ++i) {
         std::string piece = (i > 0 ? ", " : "") + parts[i];
-        if (text.size() + piece.size() + 1 > max_chars) {
-          return text + (i > 0 ? ", " : "") + "... (" + std::to_string(parts.size()) + " items)" +
-                 close;
+        // leave room to say how many items there were when the rest does not fit
+        bool last = i + 1 == parts.size();
+        if (text.size() + piece.size() + (last ? 1 : cut.size() + 2) > max_chars) {
+          return text + (i > 0 ? ", " : "") + cut;
         }
         text += piece;
       }
