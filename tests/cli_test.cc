@@ -1,0 +1,123 @@
+// The command-line contract: outputs, JSON layouts, exit statuses and one-line errors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "i2a/core/json.h"
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result RunI2a(const std::string& args) {
+  std::string dir = testing::TempDir();
+  std::string out = dir + "/cli_out_" + std::to_string(getpid()),
+              err = dir + "/cli_err_" + std::to_string(getpid());
+  std::string cmd = std::string(I2A_BINARY) + " " + args + " >" + out + " 2>" + err;
+  int raw = std::system(cmd.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
+}
+
+std::string Dir(const std::string& name) {
+  std::string d = testing::TempDir() + "/cli_" + name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+TEST(Cli, TasksListsTheSixTasks) {
+  Result r = RunI2a("tasks --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  i2a::Json tasks = i2a::ParseJson(r.out, "i2a tasks --json");
+  ASSERT_EQ(tasks.size(), 6u);
+  EXPECT_EQ(tasks[0]["name"], "visual_manipulation");
+  EXPECT_EQ(tasks[0]["max_steps"], 3);
+  EXPECT_EQ(tasks[5]["name"], "pick_in_order_then_restore");
+}
+
+TEST(Cli, EpisodeJsonHasTheContractFields) {
+  std::string d = Dir("episode");
+  Result r = RunI2a("episode --task rotate --level L2 --seed 4 --planner oracle --json " + d +
+                 "/e.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  i2a::Json e = i2a::ParseJson(Slurp(d + "/e.json"), "e.json");
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : e.items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"task", "level", "seed", "modality", "planner",
+                                            "instruction", "program", "attempts", "success",
+                                            "failure", "steps", "timings_ms"}));
+  EXPECT_EQ(e["task"], "rotate");
+  EXPECT_EQ(e["level"], "L2");
+  EXPECT_EQ(e["seed"], 4);
+  EXPECT_TRUE(e["success"].get<bool>());
+  EXPECT_TRUE(e["failure"].is_null());
+  for (const char* stage : {"world", "render", "perception", "planning", "interpreter", "total"}) {
+    EXPECT_TRUE(e["timings_ms"].contains(stage)) << stage;
+  }
+}
+
+TEST(Cli, BenchWritesResultsAndSummary) {
+  std::string d = Dir("bench");
+  Result r = RunI2a("bench --tasks rotate,rearrange --levels L1,L3 --episodes 3 --planner oracle "
+                 "--jobs 2 --out " + d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream lines(d + "/results.jsonl");
+  int n = 0;
+  for (std::string line; std::getline(lines, line);) ++n;
+  EXPECT_EQ(n, 12);
+  i2a::Json s = i2a::ParseJson(Slurp(d + "/summary.json"), "summary.json");
+  EXPECT_EQ(s["episodes"], 12);
+  EXPECT_EQ(s["by_task"]["rotate"]["L3"]["n"], 3);
+  EXPECT_TRUE(s["timings_ms"]["total"].contains("p90"));
+  // a rerun has nothing left to do
+  Result again = RunI2a("bench --tasks rotate,rearrange --levels L1,L3 --episodes 3 --planner "
+                     "oracle --out " + d);
+  EXPECT_NE(again.out.find("ran 0 episodes, skipped 12"), std::string::npos) << again.out;
+}
+
+TEST(Cli, RenderWritesViewsAndPromptAssets) {
+  std::string d = Dir("render");
+  Result r = RunI2a("render --task visual_manipulation --seed 2 --out " + d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"top.png", "front.png", "overview.png", "dragged_obj_top.png",
+                        "dragged_obj_front.png", "base_obj_top.png", "base_obj_front.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(d + "/" + f)) << f;
+  }
+}
+
+// bad input: exit 2 and one line on stderr starting "error:"
+void ExpectUsageError(const std::string& args, const std::string& mention) {
+  Result r = RunI2a(args);
+  EXPECT_EQ(r.status, 2) << args;
+  EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
+}
+
+TEST(Cli, BadInputExitsTwoWithOneLine) {
+  ExpectUsageError("episode --task rotat", "unknown task 'rotat'");
+  ExpectUsageError("episode --task rotate --level L9", "L9");
+  ExpectUsageError("episode --task rotate --level L4", "has no level L4");
+  ExpectUsageError("episode --task rotate --modality smell", "unknown modality 'smell'");
+  ExpectUsageError("episode --task rearrange --modality text", "no pure-language prompt");
+  ExpectUsageError("bench --tasks six --levels L1 --out /tmp/x", "--episodes or --seeds");
+  ExpectUsageError("bench --tasks six --levels L1 --episodes 1 --shard 3/2 --out /tmp/x",
+                   "--shard");
+  ExpectUsageError("episode", "--task");
+}
+
+}  // namespace
