@@ -1,0 +1,54 @@
+// Retrievers: how well each crop matches a query (the paper's CLIP), for a text query ("the red
+// heart", "the letter R") or an image query (a prompt template or a crop of another image).
+// Backends sit behind one interface and are picked by name:
+//   "features"  colour, pattern and shape descriptors (the default)
+//   "oracle"    the ground-truth labels, for ablations
+//
+//   auto r = perception::MakeRetriever("oracle");
+//   int i = perception::Retrieve(*r, crops, perception::Query::Text("red heart"), {taken});
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "i2a/perception/frame.h"
+
+namespace i2a::perception {
+
+struct Query {
+  std::string text;  // a description, when the query is words
+  const Crop* image = nullptr;  // a crop, when the query is an image (not owned)
+  static Query Text(std::string t) { return {std::move(t), nullptr}; }
+  static Query Image(const Crop& c) { return {"", &c}; }
+  bool is_text() const { return image == nullptr; }
+};
+
+class Retriever {
+ public:
+  virtual ~Retriever() = default;
+  virtual std::string name() const = 0;
+  // a score per crop in [0, 1], higher is a better match; 0 means "cannot be this"
+  virtual std::vector<double> Scores(const std::vector<Crop>& crops, const Query& query) const = 0;
+  // similarity of every crop of `a` to every crop of `b` (rows a, columns b), in [0, 1]
+  virtual std::vector<std::vector<double>> Similarity(const std::vector<Crop>& a,
+                                                      const std::vector<Crop>& b) const;
+};
+
+// "features" or "oracle"; throws InputError listing the names otherwise
+std::unique_ptr<Retriever> MakeRetriever(const std::string& name);
+std::vector<std::string> RetrieverNames();
+std::unique_ptr<Retriever> MakeOracleRetriever();
+
+// Why a retrieval found nothing; the API turns it into the program's error.
+class NoMatch : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// the index of the best-scoring crop that is not in `excluded`; throws NoMatch when every
+// remaining crop scores 0 (nothing fits) or there is none
+int Retrieve(const Retriever& retriever, const std::vector<Crop>& crops, const Query& query,
+             const std::vector<int>& excluded = {});
+
+}  // namespace i2a::perception
