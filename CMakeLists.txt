@@ -80,6 +80,20 @@ if(I2A_BENCHMARK_SOURCES)
   target_link_libraries(i2a_benchmarks PRIVATE i2a_all benchmark::benchmark benchmark::benchmark_main)
 endif()
 
+# libFuzzer targets (make fuzz): the interpreter and what it links, with sanitizers that abort on
+# the first report so that libFuzzer records it
+if(I2A_FUZZ)
+  set(I2A_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all)
+  foreach(lib i2a_core i2a_script)
+    target_compile_options(${lib} PRIVATE ${I2A_SANITIZERS} -fsanitize=fuzzer-no-link)
+  endforeach()
+  add_executable(i2a_script_fuzz src/i2a/script/script_fuzz.cc)
+  target_compile_options(i2a_script_fuzz PRIVATE ${I2A_SANITIZERS} -fsanitize=fuzzer)
+  target_link_options(i2a_script_fuzz PRIVATE ${I2A_SANITIZERS} -fsanitize=fuzzer)
+  target_link_libraries(i2a_script_fuzz PRIVATE i2a_script)
+  set_target_properties(i2a_script_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()
+
 if(EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)
 endif()

@@ -27,8 +27,10 @@ bench: build
 fuzz: deps
 	@cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DI2A_FUZZ=ON > /dev/null
 	@cmake --build build-fuzz -j $(JOBS) --target i2a_script_fuzz
-	mkdir -p build-fuzz/corpus
-	build-fuzz/i2a_script_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=4096 build-fuzz/corpus tests/programs
+	mkdir -p build-fuzz/corpus build-fuzz/artifacts
+	build-fuzz/i2a_script_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
+	  -dict=src/i2a/script/script_fuzz.dict -artifact_prefix=build-fuzz/artifacts/ \
+	  build-fuzz/corpus tests/programs/fuzz_seeds
 
 format:
 	clang-format -i $$(git ls-files 'src/*.cc' 'src/*.h' 'tests/*.cc')

@@ -118,10 +118,15 @@ std::shared_ptr<Module> MakeMath() {
   m->AddFunction({.name = "isclose",
                   .params = {{"a"}, {"b"}, {"rel_tol", Value::Float(1e-9), true}, {"abs_tol", Value::Float(0), true}},
                   .doc = "Whether a and b are close.", .callback = IsClose, .positional_only = 2, .traced = false});
-  for (auto [name, test] : {std::pair{"isnan", +[](double x) { return std::isnan(x); }},
-                            std::pair{"isinf", +[](double x) { return std::isinf(x); }},
-                            std::pair{"isfinite", +[](double x) { return std::isfinite(x); }}}) {
-    m->AddFunction({.name = name, .params = {{"x"}}, .doc = std::string("Whether x is ") + (name + 2) + ".",
+  struct Test {
+    const char* name;
+    bool (*test)(double);
+  };
+  for (Test t : {Test{"isnan", [](double x) { return std::isnan(x); }},
+                 Test{"isinf", [](double x) { return std::isinf(x); }},
+                 Test{"isfinite", [](double x) { return std::isfinite(x); }}}) {
+    auto test = t.test;
+    m->AddFunction({.name = t.name, .params = {{"x"}}, .doc = std::string("Whether x is ") + (t.name + 2) + ".",
                     .callback = [test](const Args& a) { return Value::Bool(test(RealArgument(a[0]))); },
                     .positional_only = 1, .traced = false});
   }
