@@ -580,7 +580,8 @@ std::string Evaluator::EvalFStringParts(const std::vector<FStringPart>& parts, F
       out += part.literal;
     } else {
       Value v = Eval(*part.expr, f);
-      if (part.conversion == 'r' || part.conversion == 'a') v = Value::Str(Repr(v));
+      if (part.conversion == 'r') v = Value::Str(Repr(v));
+      if (part.conversion == 'a') v = Value::Str(AsciiRepr(v));
       if (part.conversion == 's') v = Value::Str(ToString(v));
       std::string spec = EvalFStringParts(part.spec, f);
       out += part.debug_text;

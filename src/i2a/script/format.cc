@@ -20,8 +20,9 @@ ScriptError TypeError(const std::string& message) { return ScriptError("TypeErro
 struct Spec {
   std::string fill = " ";
   char align = 0;
-  char sign = '-';
+  char sign = 0;  // '+', '-', ' ', or 0 when not given
   bool alternate = false;
+  bool zero = false;  // the 0 flag: zero padding after the sign for numbers
   int64_t width = -1;
   char grouping = 0;
   int64_t precision = -1;
@@ -59,11 +60,7 @@ Spec ParseSpec(std::string_view text, const Value& v) {
     ++i;
   }
   if (i < text.size() && text[i] == '0') {
-    // zero padding goes between the sign and the digits
-    if (spec.align == 0) {
-      spec.fill = "0";
-      spec.align = '=';
-    }
+    spec.zero = true;
     ++i;
   }
   if (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) {
@@ -118,6 +115,28 @@ std::string Group(const std::string& digits, size_t end, char separator, int gro
   return out + digits.substr(end);
 }
 
+// numbers pad with zeros between the sign and the digits under the 0 flag
+Spec NumberSpec(Spec spec) {
+  if (spec.zero && spec.align == 0) {
+    spec.fill = "0";
+    spec.align = '=';
+  }
+  return spec;
+}
+
+// digits[0, end) padded with zeros so that head + grouped digits reach the width, the way
+// CPython fills zero padding with group separators too ("0,000,042")
+std::string ZeroPadGrouped(std::string digits, size_t end, const Spec& spec, size_t head,
+                           int group) {
+  std::string grouped = Group(digits, end, spec.grouping, group);
+  while (head + utf8::Length(grouped) < static_cast<size_t>(std::max<int64_t>(spec.width, 0))) {
+    digits.insert(digits.begin(), '0');
+    ++end;
+    grouped = Group(digits, end, spec.grouping, group);
+  }
+  return grouped;
+}
+
 std::string SignOf(bool negative, const Spec& spec) {
   if (negative) return "-";
   if (spec.sign == '+') return "+";
@@ -147,6 +166,7 @@ std::string StripTrailingZeros(std::string s) {
 // Python's format of a float without a type but with a precision: like 'g', but fixed notation
 // keeps a digit after the point and exponents start at precision - 1
 std::string GeneralWithPoint(double d, int64_t precision) {
+  if (!std::isfinite(d)) return FloatRepr(d);
   int p = static_cast<int>(std::max<int64_t>(precision, 1));
   std::string sci = Printf("%.*e", p - 1, d);
   int exponent = std::stoi(sci.substr(sci.find('e') + 1));
@@ -156,7 +176,8 @@ std::string GeneralWithPoint(double d, int64_t precision) {
   return fixed;
 }
 
-std::string FormatFloat(double d, const Spec& spec) {
+std::string FormatFloat(double d, const Spec& given) {
+  Spec spec = NumberSpec(given);
   bool negative = std::signbit(d) && !std::isnan(d);
   double a = std::fabs(d);
   int p = static_cast<int>(spec.precision < 0 ? 6 : spec.precision);
@@ -192,17 +213,25 @@ std::string FormatFloat(double d, const Spec& spec) {
   if (spec.type == 'F') {
     for (char& c : digits) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   }
+  std::string sign = SignOf(negative, spec);
   if (spec.grouping && std::isfinite(a)) {
     size_t end = digits.find_first_not_of("0123456789");
-    digits = Group(digits, end == std::string::npos ? digits.size() : end, spec.grouping, 3);
+    end = end == std::string::npos ? digits.size() : end;
+    digits = spec.align == '=' && spec.fill == "0"
+                 ? ZeroPadGrouped(digits, end, spec, sign.size(), 3)
+                 : Group(digits, end, spec.grouping, 3);
   }
-  std::string sign = SignOf(negative, spec);
   return Pad(sign + digits, spec, '>', sign.size());
 }
 
-std::string FormatInt(int64_t v, const Spec& spec) {
-  if (std::string_view("eEfFgGn%").find(spec.type) != std::string_view::npos && spec.type != 0) {
-    return FormatFloat(static_cast<double>(v), spec);
+std::string FormatInt(int64_t v, const Spec& given, const std::string& type_name) {
+  Spec spec = NumberSpec(given);
+  if (spec.type != 0 && std::string_view("eEfFgG%").find(spec.type) != std::string_view::npos) {
+    return FormatFloat(static_cast<double>(v), given);
+  }
+  if (spec.type != 0 && std::string_view("dnbxXoc").find(spec.type) == std::string_view::npos) {
+    throw ValueError(std::string("Unknown format code '") + spec.type + "' for object of type '" +
+                     type_name + "'");
   }
   if (spec.precision >= 0) throw ValueError("Precision not allowed in integer format specifier");
   if (spec.type == 'c') {
@@ -216,6 +245,7 @@ std::string FormatInt(int64_t v, const Spec& spec) {
   switch (spec.type) {
     case 0:
     case 'd':
+    case 'n':
       break;
     case 'b':
       base = 2;
@@ -234,8 +264,7 @@ std::string FormatInt(int64_t v, const Spec& spec) {
       prefix = "0X";
       break;
     default:
-      throw ValueError(std::string("Unknown format code '") + spec.type +
-                       "' for object of type 'int'");
+      break;
   }
   if (spec.grouping == ',' && base != 10) {
     throw ValueError(std::string("Cannot specify ',' with '") + spec.type + "'.");
@@ -247,17 +276,24 @@ std::string FormatInt(int64_t v, const Spec& spec) {
     digits.insert(digits.begin(), symbols[magnitude % base]);
     magnitude /= base;
   } while (magnitude > 0);
-  if (spec.grouping) digits = Group(digits, digits.size(), spec.grouping, base == 10 ? 3 : 4);
   std::string head = SignOf(v < 0, spec) + (spec.alternate ? prefix : "");
+  if (spec.grouping) {
+    int group = base == 10 ? 3 : 4;
+    digits = spec.align == '=' && spec.fill == "0"
+                 ? ZeroPadGrouped(digits, digits.size(), spec, head.size(), group)
+                 : Group(digits, digits.size(), spec.grouping, group);
+  }
   return Pad(head + digits, spec, '>', head.size());
 }
 
-std::string FormatStr(const std::string& s, const Spec& spec) {
+std::string FormatStr(const std::string& s, Spec spec) {
+  if (spec.zero && spec.align == 0) spec.fill = "0";
   if (spec.type != 0 && spec.type != 's') {
     throw ValueError(std::string("Unknown format code '") + spec.type +
                      "' for object of type 'str'");
   }
-  if (spec.sign != '-') throw ValueError("Sign not allowed in string format specifier");
+  if (spec.sign == ' ') throw ValueError("Space not allowed in string format specifier");
+  if (spec.sign != 0) throw ValueError("Sign not allowed in string format specifier");
   if (spec.alternate) throw ValueError("Alternate form (#) not allowed in string format specifier");
   if (spec.align == '=') throw ValueError("'=' alignment not allowed in string format specifier");
   if (spec.grouping) throw ValueError(std::string("Cannot specify '") + spec.grouping + "' with 's'.");
@@ -336,7 +372,8 @@ class StringFormatter {
       spec = field.substr(name_end + 1);
     }
     Value value = Lookup(name);
-    if (conversion == 'r' || conversion == 'a') value = Value::Str(Repr(value));
+    if (conversion == 'r') value = Value::Str(Repr(value));
+    if (conversion == 'a') value = Value::Str(AsciiRepr(value));
     if (conversion == 's') value = Value::Str(ToString(value));
     std::string expanded = spec.find('{') == std::string_view::npos ? std::string(spec)
                                                                      : Format(spec, nesting + 1);
@@ -411,25 +448,34 @@ struct Directive {
   char conversion = 0;
 };
 
-std::string PrintfNumber(const Directive& d, char conversion, const Value& v) {
-  std::string format = "%" + d.flags + "*.*";
-  int width = static_cast<int>(std::max<int64_t>(d.width, 0));
-  if (std::string_view("diuxXo").find(conversion) != std::string_view::npos) {
-    format += std::string("ll") + (conversion == 'i' || conversion == 'u' ? 'd' : conversion);
-    long long n = v.is_float() ? FloatToInt(v.AsFloat()) : v.AsInt();
-    int precision = static_cast<int>(d.precision < 0 ? 1 : d.precision);
-    int size = std::snprintf(nullptr, 0, format.c_str(), width, precision, n);
-    std::string out(static_cast<size_t>(size) + 1, '\0');
-    std::snprintf(out.data(), out.size(), format.c_str(), width, precision, n);
-    out.resize(static_cast<size_t>(size));
-    // Python writes octal's alternate form as 0o17, C as 017
-    if (conversion == 'o' && d.flags.find('#') != std::string::npos) {
-      size_t zero = out.find('0');
-      if (zero != std::string::npos) out.insert(zero + 1, "o");
-    }
-    return out;
+// %d %i %u %x %X %o: built by hand, since C's flags differ from Python's for negative numbers
+std::string PercentInt(const Directive& d, char conversion, const Value& v) {
+  int64_t n = v.is_float() ? FloatToInt(v.AsFloat()) : v.AsInt();
+  int base = conversion == 'x' || conversion == 'X' ? 16 : conversion == 'o' ? 8 : 10;
+  const char* symbols = conversion == 'X' ? "0123456789ABCDEF" : "0123456789abcdef";
+  uint64_t magnitude = n < 0 ? 0 - static_cast<uint64_t>(n) : static_cast<uint64_t>(n);
+  std::string digits;
+  do {
+    digits.insert(digits.begin(), symbols[magnitude % base]);
+    magnitude /= base;
+  } while (magnitude > 0);
+  if (d.precision > static_cast<int64_t>(digits.size())) {
+    digits.insert(0, static_cast<size_t>(d.precision) - digits.size(), '0');
   }
-  format += conversion;
+  auto has = [&](char flag) { return d.flags.find(flag) != std::string::npos; };
+  std::string head = n < 0 ? "-" : has('+') ? "+" : has(' ') ? " " : "";
+  if (has('#') && base != 10) head += conversion == 'X' ? "0X" : conversion == 'x' ? "0x" : "0o";
+  int64_t missing = d.width - static_cast<int64_t>(head.size() + digits.size());
+  if (missing <= 0) return head + digits;
+  if (has('-')) return head + digits + std::string(static_cast<size_t>(missing), ' ');
+  if (has('0')) return head + std::string(static_cast<size_t>(missing), '0') + digits;
+  return std::string(static_cast<size_t>(missing), ' ') + head + digits;
+}
+
+// %e %f %g and friends, whose flags C's printf reads as Python does
+std::string PercentFloat(const Directive& d, char conversion, const Value& v) {
+  std::string format = "%" + d.flags + "*.*" + conversion;
+  int width = static_cast<int>(std::max<int64_t>(d.width, 0));
   int precision = static_cast<int>(d.precision < 0 ? 6 : d.precision);
   int size = std::snprintf(nullptr, 0, format.c_str(), width, precision, v.AsFloat());
   std::string out(static_cast<size_t>(size) + 1, '\0');
@@ -447,6 +493,22 @@ std::string PadText(std::string text, const Directive& d) {
 
 }  // namespace
 
+std::string AsciiRepr(const Value& v) {
+  std::string repr = Repr(v);
+  std::string out;
+  for (size_t pos = 0; pos < repr.size();) {
+    uint32_t cp = utf8::Decode(repr, pos);
+    char buf[16];
+    if (cp < 0x80) {
+      out += static_cast<char>(cp);
+      continue;
+    }
+    std::snprintf(buf, sizeof buf, cp < 0x100 ? "\\x%02x" : cp < 0x10000 ? "\\u%04x" : "\\U%08x", cp);
+    out += buf;
+  }
+  return out;
+}
+
 std::string FormatValue(const Value& v, std::string_view spec_text) {
   if (spec_text.empty()) return ToString(v);
   Spec spec = ParseSpec(spec_text, v);
@@ -455,7 +517,7 @@ std::string FormatValue(const Value& v, std::string_view spec_text) {
       return FormatStr(v.AsStr(), spec);
     case Value::Kind::kBool:
     case Value::Kind::kInt:
-      return FormatInt(v.AsInt(), spec);
+      return FormatInt(v.AsInt(), spec, TypeName(v));
     case Value::Kind::kFloat:
       return FormatFloat(v.AsFloat(), spec);
     default:
@@ -483,7 +545,7 @@ std::string PercentFormat(std::string_view format, const Value& args) {
       out += format[i];
       continue;
     }
-    size_t start = i++;
+    ++i;
     if (i >= format.size()) throw ValueError("incomplete format");
     Directive d;
     std::optional<Value> keyed;
@@ -530,7 +592,7 @@ std::string PercentFormat(std::string_view format, const Value& args) {
       case 's':
       case 'r':
       case 'a': {
-        std::string text = c == 's' ? ToString(v) : Repr(v);
+        std::string text = c == 's' ? ToString(v) : c == 'r' ? Repr(v) : AsciiRepr(v);
         if (d.precision >= 0 && static_cast<size_t>(d.precision) < utf8::Length(text)) {
           text = text.substr(0, utf8::Offsets(text)[d.precision]);
         }
@@ -541,10 +603,13 @@ std::string PercentFormat(std::string_view format, const Value& args) {
         std::string text;
         if (v.is_str() && v.AsStrObject().length() == 1) {
           text = v.AsStr();
-        } else if (v.is_integer() && v.AsInt() >= 0 && v.AsInt() <= 0x10FFFF) {
+        } else if (v.is_integer()) {
+          if (v.AsInt() < 0 || v.AsInt() > 0x10FFFF) {
+            throw ScriptError("OverflowError", "%c arg not in range(0x110000)");
+          }
           utf8::Append(text, static_cast<uint32_t>(v.AsInt()));
         } else {
-          throw TypeError("%c requires an int or a unicode character, not " + TypeName(v));
+          throw TypeError("%c requires int or char");
         }
         out += PadText(std::move(text), d);
         break;
@@ -556,7 +621,7 @@ std::string PercentFormat(std::string_view format, const Value& args) {
           throw TypeError(std::string("%") + c + " format: a real number is required, not " +
                           TypeName(v));
         }
-        out += PrintfNumber(d, c, v);
+        out += PercentInt(d, c, v);
         break;
       case 'x':
       case 'X':
@@ -565,7 +630,7 @@ std::string PercentFormat(std::string_view format, const Value& args) {
           throw TypeError(std::string("%") + c + " format: an integer is required, not " +
                           TypeName(v));
         }
-        out += PrintfNumber(d, c, v);
+        out += PercentInt(d, c, v);
         break;
       case 'e':
       case 'E':
@@ -574,7 +639,7 @@ std::string PercentFormat(std::string_view format, const Value& args) {
       case 'g':
       case 'G':
         if (!v.is_number()) throw TypeError("must be real number, not " + TypeName(v));
-        out += PrintfNumber(d, c, v);
+        out += PercentFloat(d, c, v);
         break;
       default: {
         char buf[16];
@@ -584,7 +649,6 @@ std::string PercentFormat(std::string_view format, const Value& args) {
       }
     }
     CheckStringSize(out.size());
-    (void)start;
   }
   if (!used_mapping && !mapping && next < items.size()) {
     throw TypeError("not all arguments converted during string formatting");

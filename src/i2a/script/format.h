@@ -23,5 +23,7 @@ std::string FormatString(std::string_view format, const std::vector<Value>& args
                          const std::vector<std::pair<std::string, Value>>& kwargs);
 // format % args
 std::string PercentFormat(std::string_view format, const Value& args);
+// ascii(v): repr with every non-ASCII character escaped
+std::string AsciiRepr(const Value& v);
 
 }  // namespace i2a::script::internal
