@@ -328,6 +328,16 @@ TEST(Trace, LongValuesAreSummarised) {
   EXPECT_THAT(r.trace[1].result, ::testing::StartsWith("'xxxx"));
 }
 
+TEST(Trace, SummarisesContainersInsideThemselves) {
+  Interpreter interp;
+  interp.RegisterFunction({.name = "f", .params = {{"x"}}, .callback = [](const Args& a) { return a.Get("x"); }});
+  RunResult r = interp.Run("a = [1]\na.append(a)\nd = {}\nd['d'] = d\nf(a)\nf(d)\n");
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.trace.size(), 2u);
+  EXPECT_EQ(r.trace[0].args[0], "x=[1, [1, [...]]]");
+  EXPECT_EQ(r.trace[1].result, "{'d': {'d': {...}}}");
+}
+
 TEST(Trace, IsBoundedByTheLimit) {
   Limits limits;
   limits.max_trace_entries = 5;

@@ -30,7 +30,9 @@ struct Limits {
   int64_t max_source_bytes = 100'000;
   // bytes print() may write
   int64_t max_output_bytes = 1'000'000;
-  // native stack the evaluator may use (deeply nested expressions inside deep recursion)
+  // native stack the evaluator may use (deeply nested expressions inside deep recursion); keep
+  // it well below the stack of the thread that runs the interpreter (8 MB by default on Linux).
+  // A call of the program costs about 2-4 KB in a release build.
   int64_t max_stack_bytes = 2ll << 20;
   // host calls kept in the trace; later ones are counted, not kept
   int64_t max_trace_entries = 10'000;

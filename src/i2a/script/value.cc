@@ -221,6 +221,9 @@ std::string SummarizeAt(const Value& v, size_t max_chars, int depth) {
       bool is_dict = v.is_dict();
       const char* open = v.is_list() ? "[" : is_dict ? "{" : "(";
       const char* close = v.is_list() ? "]" : is_dict ? "}" : ")";
+      bool empty = is_dict ? v.AsDict().size() == 0 : v.items().empty();
+      // two levels down is enough for a trace, and stops at containers inside themselves
+      if (depth >= 2 && !empty) return std::string(open) + "..." + close;
       std::vector<std::string> parts;
       if (is_dict) {
         for (const Dict::Entry* e : v.AsDict().Entries()) {
@@ -230,7 +233,6 @@ std::string SummarizeAt(const Value& v, size_t max_chars, int depth) {
       } else {
         for (const Value& item : v.items()) parts.push_back(SummarizeAt(item, 40, depth + 1));
       }
-      if (depth >= 2 && !parts.empty()) return std::string(open) + "..." + close;
       std::string text = open;
       std::string cut = "... (" + std::to_string(parts.size()) + " items)" + close;
       for (size_t i = 0; i < parts.size(); ++i) {
