@@ -171,26 +171,6 @@ const Value* OptionalArgument(const Args& a) {
   return a.rest().empty() ? nullptr : &a.rest()[0];
 }
 
-void UpdateDict(Dict& d, const Value& source) {
-  if (source.is_dict()) {
-    for (const Dict::Entry* e : source.AsDict().Entries()) d.Set(e->key, e->value);
-    return;
-  }
-  Iterator it(source);
-  for (size_t i = 0; std::optional<Value> item = it.Next(); ++i) {
-    if (!item->is_list() && !item->is_tuple() && !item->is_str()) {
-      throw TypeError("cannot convert dictionary update sequence element #" + std::to_string(i) +
-                      " to a sequence");
-    }
-    std::vector<Value> pair = Collect(*item);
-    if (pair.size() != 2) {
-      throw ValueError("dictionary update sequence element #" + std::to_string(i) +
-                       " has length " + std::to_string(pair.size()) + "; 2 is required");
-    }
-    d.Set(pair[0], pair[1]);
-  }
-}
-
 Value DictOf(const Args& a) {
   Value d = Value::NewDict();
   if (const Value* source = OptionalArgument(a)) UpdateDict(d.AsDict(), *source);
@@ -244,6 +224,7 @@ double RoundFloat(double x, int64_t ndigits) {
 Value Round(const Args& a) {
   const Value& x = a[0];
   const Value& n = a[1];
+  if (!x.is_number()) throw TypeError("type " + TypeName(x) + " doesn't define __round__ method");
   if (!n.is_none() && !n.is_integer()) {
     throw TypeError("'" + TypeName(n) + "' object cannot be interpreted as an integer");
   }
@@ -252,7 +233,7 @@ Value Round(const Args& a) {
     if (n.is_none()) return Value::Int(FloatToInt(std::nearbyint(x.AsFloat())));
     return Value::Float(RoundFloat(x.AsFloat(), n.AsInt()));
   }
-  throw TypeError("type " + TypeName(x) + " doesn't define __round__ method");
+  return Value();
 }
 
 Value Sum(const Args& a) {
@@ -264,6 +245,9 @@ Value Sum(const Args& a) {
 }
 
 Value DivMod(const Args& a) {
+  if (!a[0].is_number() || !a[1].is_number()) {
+    throw TypeError("unsupported operand type(s) for divmod(): " + Quoted(a[0]) + " and " + Quoted(a[1]));
+  }
   return Value::NewTuple({BinaryOperation(BinaryOp::kFloorDiv, a[0], a[1]),
                           BinaryOperation(BinaryOp::kMod, a[0], a[1])});
 }
@@ -374,8 +358,8 @@ Value Extreme(const Args& a, bool want_max) {
   Value best_key = key.is_none() ? items[0] : a.Call(key, {items[0]});
   for (size_t i = 1; i < items.size(); ++i) {
     Value k = key.is_none() ? items[i] : a.Call(key, {items[i]});
-    // the first of equal items wins, as in Python
-    if (want_max ? Less(best_key, k) : Less(k, best_key)) {
+    // the first of equal items wins; CPython asks item > best for max, item < best for min
+    if (want_max ? Compare(CompareOp::kGt, k, best_key) : Less(k, best_key)) {
       best = i;
       best_key = std::move(k);
     }
@@ -527,7 +511,23 @@ Value IsInstance(const Args& a) {
   return Value::Bool(IsInstanceOfClass(a[0], a[1]));
 }
 
-// type(x) for the built-in types, so that `type(x) == list` works
+// what type() gives for values of types that are not built-in classes here (NoneType, function,
+// host types): a name to print and compare
+class TypeTag : public HostObject {
+ public:
+  explicit TypeTag(std::string name) : name_(std::move(name)) {}
+  std::string TypeName() const override { return "type"; }
+  std::string Repr() const override { return "<class '" + name_ + "'>"; }
+  bool Equals(const HostObject& other) const override {
+    const auto* tag = dynamic_cast<const TypeTag*>(&other);
+    return tag && tag->name_ == name_;
+  }
+
+ private:
+  std::string name_;
+};
+
+// type(x): the built-in class for built-in types, so that `type(x) == list` works
 Value TypeOf(const Args& a) {
   for (const char* name : {"bool", "int", "float", "str", "list", "tuple", "dict"}) {
     const Value* cls = FindBuiltin(name);
@@ -536,7 +536,7 @@ Value TypeOf(const Args& a) {
   if (auto e = a[0].ObjectAs<ExceptionObject>()) {
     if (const Value* cls = FindBuiltin(e->type())) return *cls;
   }
-  throw TypeError("type() of " + Quoted(a[0]) + " objects is not supported");
+  return Value::Object(std::make_shared<TypeTag>(TypeName(a[0])));
 }
 
 class Builder {
@@ -705,6 +705,13 @@ Value MakeExceptionValue(const ScriptError& error) {
                           : error.type() == "KeyError" ? error.message()
                                                        : StrRepr(error.message());
   return Value::Object(std::make_shared<ExceptionObject>(error.type(), error.message(), args_repr));
+}
+
+std::optional<std::string> BuiltinClassName(const HostFunction& f) {
+  if (Builtins().types.count(&f)) return f.name;
+  auto it = Builtins().exception_classes.find(&f);
+  if (it != Builtins().exception_classes.end()) return it->second;
+  return std::nullopt;
 }
 
 std::optional<std::string> ExceptionClassName(const Value& v) {

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "i2a/script/host.h"
 #include "i2a/script/value.h"
 
 namespace i2a::script::internal {
@@ -36,6 +37,9 @@ class ExceptionObject : public HostObject {
   std::string args_repr_;
 };
 
+// the name of the built-in class (int, list, ValueError, ...) `f` constructs, or nullopt for a
+// function that is not a class
+std::optional<std::string> BuiltinClassName(const HostFunction& f);
 // the exception value for an error that was raised
 Value MakeExceptionValue(const ScriptError& error);
 // the name of the exception class `v` is (the built-in ValueError, ...), or nullopt

@@ -112,7 +112,8 @@ TEST(Errors, OperatorsAndTypes) {
 TEST(Errors, DivisionByZero) {
   EXPECT_EQ(Error("1/0"), "line 1: ZeroDivisionError: division by zero");
   EXPECT_EQ(Error("1//0"), "line 1: ZeroDivisionError: integer division or modulo by zero");
-  EXPECT_EQ(Error("1%0"), "line 1: ZeroDivisionError: integer division or modulo by zero");
+  EXPECT_EQ(Error("1%0"), "line 1: ZeroDivisionError: integer modulo by zero");
+  EXPECT_EQ(Error("divmod(1, 0)"), "line 1: ZeroDivisionError: integer division or modulo by zero");
   EXPECT_EQ(Error("1.0/0"), "line 1: ZeroDivisionError: float division by zero");
   EXPECT_EQ(Error("1.0//0"), "line 1: ZeroDivisionError: float floor division by zero");
   EXPECT_EQ(Error("1.0%0"), "line 1: ZeroDivisionError: float modulo");

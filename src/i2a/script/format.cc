@@ -650,7 +650,10 @@ std::string PercentFormat(std::string_view format, const Value& args) {
     }
     CheckStringSize(out.size());
   }
-  if (!used_mapping && !mapping && next < items.size()) {
+  // CPython takes any subscriptable argument but a tuple or str as a mapping, and then does not
+  // complain about unused arguments ('ab' % [1, 2] is 'ab')
+  bool mapping_like = mapping || args.is_list();
+  if (!used_mapping && !mapping_like && next < items.size()) {
     throw TypeError("not all arguments converted during string formatting");
   }
   return out;

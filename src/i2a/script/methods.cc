@@ -22,9 +22,13 @@ ScriptError ValueError(const std::string& message) { return ScriptError("ValueEr
 const std::string& Self(const Args& a) { return a.self().AsStr(); }
 std::vector<Value>& Items(const Args& a) { return a.self().AsList().items; }
 
-const std::string& StrArg(const Args& a, size_t i, const char* what) {
+// a str argument; `message` is CPython's for any other type, with %s for that type's name
+const std::string& StrArg(const Args& a, size_t i, const char* message) {
   if (!a[i].is_str()) {
-    throw TypeError(std::string(what) + " must be str, not " + TypeName(a[i]));
+    std::string text = message;
+    size_t at = text.find("%s");
+    if (at != std::string::npos) text.replace(at, 2, TypeName(a[i]));
+    throw TypeError(text);
   }
   return a[i].AsStr();
 }
@@ -79,7 +83,7 @@ std::pair<size_t, size_t> ByteRange(const Value& self, const Value& start, const
 // find / rfind / index / rindex: a code point index, or -1
 int64_t Find(const Args& a, bool from_right) {
   const std::string& s = Self(a);
-  const std::string& sub = StrArg(a, 0, "substring");
+  const std::string& sub = StrArg(a, 0, "must be str, not %s");
   auto [begin, end] = ByteRange(a.self(), a[1], a[2]);
   if (sub.size() > end - begin) return -1;
   std::string_view window = std::string_view(s).substr(begin, end - begin);
@@ -89,7 +93,7 @@ int64_t Find(const Args& a, bool from_right) {
 }
 
 Value Count(const Args& a) {
-  const std::string& sub = StrArg(a, 0, "substring");
+  const std::string& sub = StrArg(a, 0, "must be str, not %s");
   auto [begin, end] = ByteRange(a.self(), a[1], a[2]);
   std::string_view window = std::string_view(Self(a)).substr(begin, end - begin);
   if (sub.empty()) return Value::Int(static_cast<int64_t>(utf8::Length(window)) + 1);
@@ -159,14 +163,25 @@ std::string MapCase(const std::string& s, uint32_t (*f)(uint32_t)) {
   return out;
 }
 
+bool IsDigit(uint32_t c) { return c >= '0' && c <= '9'; }
+// letters: ASCII, and beyond it the scripts the case mapping knows plus CJK, kana and hangul
+bool IsAlpha(uint32_t c) {
+  if (c < 0x80) return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+  if (c == 0xAA || c == 0xB5 || c == 0xBA || (c >= 0xC0 && c <= 0x24F && c != 0xD7 && c != 0xF7)) {
+    return true;
+  }
+  return ToUpper(c) != c || ToLower(c) != c || (c >= 0x3040 && c <= 0x30FF) ||
+         (c >= 0x4E00 && c <= 0x9FFF) || (c >= 0xAC00 && c <= 0xD7A3);
+}
+bool IsAlnum(uint32_t c) { return IsDigit(c) || IsAlpha(c); }
+
 Value Title(const Args& a) {
-  std::string out = Self(a);
+  std::string out;
   bool previous_cased = false;
-  for (char& c : out) {
-    unsigned char u = static_cast<unsigned char>(c);
-    bool alpha = u < 0x80 && std::isalpha(u);
-    if (alpha) c = static_cast<char>(previous_cased ? std::tolower(u) : std::toupper(u));
-    previous_cased = alpha;
+  for (uint32_t c : CodePoints(Self(a))) {
+    bool cased = ToUpper(c) != c || ToLower(c) != c;
+    utf8::Append(out, cased ? (previous_cased ? ToLower(c) : ToUpper(c)) : c);
+    previous_cased = cased;
   }
   return NewStr(std::move(out));
 }
@@ -189,10 +204,6 @@ Value AllChars(const Args& a, bool (*test)(uint32_t)) {
   return Value::Bool(true);
 }
 
-bool IsDigit(uint32_t c) { return c >= '0' && c <= '9'; }
-bool IsAlpha(uint32_t c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
-bool IsAlnum(uint32_t c) { return IsDigit(c) || IsAlpha(c); }
-
 // isupper / islower: some cased character, and none of the other case
 Value CaseTest(const Args& a, bool upper) {
   bool cased = false;
@@ -211,7 +222,11 @@ Value CaseTest(const Args& a, bool upper) {
 // strip / lstrip / rstrip
 Value Strip(const Args& a, bool left, bool right) {
   std::vector<uint32_t> chars;
-  if (!a[0].is_none()) chars = CodePoints(StrArg(a, 0, "strip arg"));
+  if (!a[0].is_none() && !a[0].is_str()) {
+    const char* name = left && right ? "strip" : left ? "lstrip" : "rstrip";
+    throw TypeError(std::string(name) + " arg must be None or str");
+  }
+  if (!a[0].is_none()) chars = CodePoints(a[0].AsStr());
   auto strip = [&](uint32_t c) {
     return a[0].is_none() ? IsSpace(c) : std::find(chars.begin(), chars.end(), c) != chars.end();
   };
@@ -275,7 +290,7 @@ Value Split(const Args& a, bool from_right) {
     }
     return Value::NewList(std::move(pieces));
   }
-  const std::string& sep = StrArg(a, 0, "must be str or None: sep");
+  const std::string& sep = StrArg(a, 0, "must be str or None, not %s");
   if (sep.empty()) throw ValueError("empty separator");
   std::vector<Value> pieces;
   if (!from_right) {
@@ -320,6 +335,10 @@ Value SplitLines(const Args& a) {
 
 Value Join(const Args& a) {
   const std::string& sep = Self(a);
+  if (!a[0].is_list() && !a[0].is_tuple() && !a[0].is_str() && !a[0].is_dict() &&
+      !(a[0].is_object() && a[0].AsObject()->Iterable())) {
+    throw TypeError("can only join an iterable");
+  }
   std::vector<Value> items = Collect(a[0]);
   size_t total = 0;
   for (size_t i = 0; i < items.size(); ++i) {
@@ -341,8 +360,8 @@ Value Join(const Args& a) {
 
 Value Replace(const Args& a) {
   const std::string& s = Self(a);
-  const std::string& old_text = StrArg(a, 0, "replace() argument 1");
-  const std::string& new_text = StrArg(a, 1, "replace() argument 2");
+  const std::string& old_text = StrArg(a, 0, "replace() argument 1 must be str, not %s");
+  const std::string& new_text = StrArg(a, 1, "replace() argument 2 must be str, not %s");
   int64_t count = IntArg(a, 2);
   // where the replacements go (byte offsets), counted first so the size is checked up front
   std::vector<size_t> at;
@@ -373,7 +392,7 @@ Value Justify(const Args& a, char how) {
   int64_t width = IntArg(a, 0);
   std::string fill = " ";
   if (how != 'z') {
-    fill = StrArg(a, 1, "The fill character");
+    fill = StrArg(a, 1, "The fill character must be a unicode character, not %s");
     if (utf8::Length(fill) != 1) {
       throw TypeError("The fill character must be exactly one character long");
     }
@@ -406,7 +425,7 @@ Value Justify(const Args& a, char how) {
 
 Value Partition(const Args& a, bool from_right) {
   const std::string& s = Self(a);
-  const std::string& sep = StrArg(a, 0, "partition() argument");
+  const std::string& sep = StrArg(a, 0, "must be str, not %s");
   if (sep.empty()) throw ValueError("empty separator");
   size_t pos = from_right ? s.rfind(sep) : s.find(sep);
   if (pos == std::string::npos) {
@@ -451,9 +470,9 @@ Value Insert(const Args& a) {
 
 Value Pop(const Args& a) {
   std::vector<Value>& items = Items(a);
+  int64_t i = IntArg(a, 0);
   if (items.empty()) throw ScriptError("IndexError", "pop from empty list");
   int64_t n = static_cast<int64_t>(items.size());
-  int64_t i = IntArg(a, 0);
   if (i < 0) i += n;
   if (i < 0 || i >= n) throw ScriptError("IndexError", "pop index out of range");
   Value v = std::move(items[i]);
@@ -474,7 +493,12 @@ int64_t IndexOf(const std::vector<Value>& items, const Value& value, int64_t sta
 }
 
 Value SequenceIndex(const Args& a) {
-  int64_t i = IndexOf(a.self().items(), a[0], IntArg(a, 1), IntArg(a, 2));
+  for (size_t k = 1; k <= 2; ++k) {
+    if (!a[k].is_integer()) {
+      throw TypeError("slice indices must be integers or have an __index__ method");
+    }
+  }
+  int64_t i = IndexOf(a.self().items(), a[0], a[1].AsInt(), a[2].AsInt());
   if (i < 0) {
     if (a.self().is_list()) throw ValueError(Repr(a[0]) + " is not in list");
     throw ValueError("tuple.index(x): x not in tuple");
@@ -545,23 +569,7 @@ Value DictUpdate(const Args& a) {
     throw TypeError("update expected at most 1 argument, got " + std::to_string(a.rest().size()));
   }
   Dict& d = SelfDict(a);
-  if (!a.rest().empty()) {
-    const Value& other = a.rest()[0];
-    if (other.is_dict()) {
-      for (const Dict::Entry* e : other.AsDict().Entries()) d.Set(e->key, e->value);
-    } else {
-      Value pairs = Value::NewDict();
-      Iterator it(other);
-      for (size_t i = 0; std::optional<Value> item = it.Next(); ++i) {
-        std::vector<Value> pair = item->is_list() || item->is_tuple() ? item->items() : std::vector<Value>{};
-        if (pair.size() != 2) {
-          throw ValueError("dictionary update sequence element #" + std::to_string(i) +
-                           " has length " + std::to_string(pair.size()) + "; 2 is required");
-        }
-        d.Set(pair[0], pair[1]);
-      }
-    }
-  }
+  if (!a.rest().empty()) UpdateDict(d, a.rest()[0]);
   for (const auto& [k, v] : a.keywords()) d.Set(Value::Str(k), v);
   return Value();
 }
@@ -671,11 +679,11 @@ std::vector<HostFunction> StrMethods() {
       {.name = "partition", .params = {{"sep"}}, .callback = [](const Args& a) { return Partition(a, false); }, .positional_only = 1},
       {.name = "rpartition", .params = {{"sep"}}, .callback = [](const Args& a) { return Partition(a, true); }, .positional_only = 1},
       {.name = "removeprefix", .params = {{"prefix"}}, .callback = [](const Args& a) {
-         const std::string& p = StrArg(a, 0, "removeprefix() argument");
+         const std::string& p = StrArg(a, 0, "removeprefix() argument must be str, not %s");
          return Self(a).starts_with(p) ? NewStr(Self(a).substr(p.size())) : a.self();
        }, .positional_only = 1},
       {.name = "removesuffix", .params = {{"suffix"}}, .callback = [](const Args& a) {
-         const std::string& p = StrArg(a, 0, "removesuffix() argument");
+         const std::string& p = StrArg(a, 0, "removesuffix() argument must be str, not %s");
          return Self(a).ends_with(p) && !p.empty() ? NewStr(Self(a).substr(0, Self(a).size() - p.size())) : a.self();
        }, .positional_only = 1},
   };

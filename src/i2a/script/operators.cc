@@ -14,6 +14,7 @@ constexpr int64_t kIntMax = std::numeric_limits<int64_t>::max();
 constexpr int64_t kIntMin = std::numeric_limits<int64_t>::min();
 
 ScriptError TypeError(const std::string& message) { return ScriptError("TypeError", message); }
+ScriptError ValueError(const std::string& message) { return ScriptError("ValueError", message); }
 
 ScriptError IntOverflow() {
   return ScriptError("OverflowError", "integer result too large (ints are 64-bit)");
@@ -82,7 +83,7 @@ Value IntArithmetic(BinaryOp op, int64_t a, int64_t b) {
       return Value::Int(q);
     }
     case BinaryOp::kMod: {
-      if (b == 0) throw ScriptError("ZeroDivisionError", "integer division or modulo by zero");
+      if (b == 0) throw ScriptError("ZeroDivisionError", "integer modulo by zero");
       if (b == -1) return Value::Int(0);
       int64_t r = a % b;
       if (r != 0 && ((r < 0) != (b < 0))) r += b;
@@ -409,9 +410,7 @@ Value BinaryOperation(BinaryOp op, const Value& a, const Value& b, bool augmente
       break;
     case BinaryOp::kMul:
       if (std::optional<Value> r = Repeat(a, b)) return *r;
-      if (a.is_integer()) {
-        if (std::optional<Value> r = Repeat(b, a)) return *r;
-      }
+      if (std::optional<Value> r = Repeat(b, a)) return *r;
       break;
     case BinaryOp::kMod:
       if (a.is_str()) return Value::Str(PercentFormat(a.AsStr(), b));
@@ -815,6 +814,26 @@ std::optional<size_t> Iterator::SizeHint() const {
       return iterable_.AsDict().size();
     default:
       return std::nullopt;
+  }
+}
+
+void UpdateDict(Dict& d, const Value& source) {
+  if (source.is_dict()) {
+    for (const Dict::Entry* e : source.AsDict().Entries()) d.Set(e->key, e->value);
+    return;
+  }
+  Iterator it(source);
+  for (size_t i = 0; std::optional<Value> item = it.Next(); ++i) {
+    if (!item->is_list() && !item->is_tuple() && !item->is_str()) {
+      throw TypeError("cannot convert dictionary update sequence element #" + std::to_string(i) +
+                      " to a sequence");
+    }
+    std::vector<Value> pair = Collect(*item);
+    if (pair.size() != 2) {
+      throw ValueError("dictionary update sequence element #" + std::to_string(i) +
+                       " has length " + std::to_string(pair.size()) + "; 2 is required");
+    }
+    d.Set(pair[0], pair[1]);
   }
 }
 

@@ -95,5 +95,7 @@ class Iterator {
 
 // list(iterable)
 std::vector<Value> Collect(const Value& iterable);
+// d.update(source): a dict, or an iterable of (key, value) pairs
+void UpdateDict(Dict& d, const Value& source);
 
 }  // namespace i2a::script::internal

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "i2a/script/builtins.h"
 #include "i2a/script/function.h"
 #include "i2a/script/host.h"
 #include "i2a/script/runtime.h"
@@ -543,6 +544,7 @@ std::string TypeName(const Value& v) {
     case Value::Kind::kFunction:
       return "function";
     case Value::Kind::kHostFunction:
+      return internal::BuiltinClassName(v.AsHost()) ? "type" : "builtin_function_or_method";
     case Value::Kind::kMethod:
       return "builtin_function_or_method";
     case Value::Kind::kObject:
@@ -594,6 +596,9 @@ std::string Repr(const Value& v) {
     case Value::Kind::kFunction:
       return "<function " + v.AsFunction().info->name + ">";
     case Value::Kind::kHostFunction:
+      if (std::optional<std::string> cls = internal::BuiltinClassName(v.AsHost())) {
+        return "<class '" + *cls + "'>";
+      }
       return "<built-in function " + v.AsHost().name + ">";
     case Value::Kind::kMethod: {
       const BoundMethod& m = v.AsMethod();
