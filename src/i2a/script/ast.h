@@ -73,11 +73,11 @@ struct ConstantExpr : Expr {
 
 // f"text {expr!r:spec} text": literal parts and replacement fields in order
 struct FStringPart {
-  std::string literal;   // used when expr is null
+  std::string literal;  // used when expr is null
   ExprPtr expr;
-  char conversion = 0;   // 0, 'r', 's' or 'a'
+  char conversion = 0;            // 0, 'r', 's' or 'a'
   std::vector<FStringPart> spec;  // the format spec, itself possibly holding fields
-  std::string debug_text;  // "x=" for f"{x=}"
+  std::string debug_text;         // "x=" for f"{x=}"
 };
 
 struct FStringExpr : Expr {
@@ -88,7 +88,8 @@ struct FStringExpr : Expr {
 enum class UnaryOp { kNeg, kPos, kInvert, kNot };
 
 struct UnaryExpr : Expr {
-  UnaryExpr(int l, UnaryOp o, ExprPtr e) : Expr(ExprKind::kUnary, l), op(o), operand(std::move(e)) {}
+  UnaryExpr(int l, UnaryOp o, ExprPtr e)
+      : Expr(ExprKind::kUnary, l), op(o), operand(std::move(e)) {}
   UnaryOp op;
   ExprPtr operand;
 };

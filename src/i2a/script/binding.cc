@@ -27,18 +27,18 @@ ScriptError TooManyPositional(const SignatureView& s, size_t positional_params, 
                               size_t keyword_only_given) {
   size_t defaults = 0;
   for (size_t i = 0; i < positional_params; ++i) defaults += s.params[i].default_value ? 1 : 0;
-  std::string takes = defaults > 0 ? "from " + std::to_string(positional_params - defaults) +
-                                         " to " + std::to_string(positional_params) +
-                                         " positional arguments"
-                                   : Plural(positional_params, "positional argument");
+  std::string takes = defaults > 0
+                          ? "from " + std::to_string(positional_params - defaults) + " to " +
+                                std::to_string(positional_params) + " positional arguments"
+                          : Plural(positional_params, "positional argument");
   std::string keyword_part;
   if (keyword_only_given > 0) {
     keyword_part = std::string(" positional argument") + (given == 1 ? "" : "s") + " (and " +
                    Plural(keyword_only_given, "keyword-only argument") + ")";
   }
   const char* verb = given == 1 && keyword_only_given == 0 ? "was" : "were";
-  return TypeError(s, "takes " + takes + " but " + std::to_string(given) + keyword_part + " " +
-                          verb + " given");
+  return TypeError(
+      s, "takes " + takes + " but " + std::to_string(given) + keyword_part + " " + verb + " given");
 }
 
 }  // namespace
@@ -76,13 +76,15 @@ BoundArguments Bind(const SignatureView& s, std::vector<Value> positional,
   }
   if (!positional_only_by_keyword.empty()) {
     std::string names;
-    for (const std::string& n : positional_only_by_keyword) names += (names.empty() ? "" : ", ") + n;
-    throw TypeError(s, "got some positional-only arguments passed as keyword arguments: '" +
-                           names + "'");
+    for (const std::string& n : positional_only_by_keyword)
+      names += (names.empty() ? "" : ", ") + n;
+    throw TypeError(
+        s, "got some positional-only arguments passed as keyword arguments: '" + names + "'");
   }
   if (given > positional_params && s.var_positional.empty()) {
     size_t keyword_only_given = 0;
-    for (size_t j = positional_params; j < params.size(); ++j) keyword_only_given += slots[j] ? 1 : 0;
+    for (size_t j = positional_params; j < params.size(); ++j)
+      keyword_only_given += slots[j] ? 1 : 0;
     throw TooManyPositional(s, positional_params, given, keyword_only_given);
   }
   std::vector<std::string> missing;
@@ -95,12 +97,11 @@ BoundArguments Bind(const SignatureView& s, std::vector<Value> positional,
       (params[j].keyword_only ? missing_keyword_only : missing).push_back(params[j].name);
     }
   }
-  for (auto [names, kind] : {std::pair{&missing, "positional"},
-                             std::pair{&missing_keyword_only, "keyword-only"}}) {
+  for (auto [names, kind] :
+       {std::pair{&missing, "positional"}, std::pair{&missing_keyword_only, "keyword-only"}}) {
     if (names->empty()) continue;
     throw TypeError(s, "missing " + std::to_string(names->size()) + " required " + kind +
-                           " argument" + (names->size() == 1 ? "" : "s") + ": " +
-                           NameList(*names));
+                           " argument" + (names->size() == 1 ? "" : "s") + ": " + NameList(*names));
   }
   bound.values.reserve(slots.size());
   for (std::optional<Value>& slot : slots) bound.values.push_back(std::move(*slot));

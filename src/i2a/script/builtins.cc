@@ -73,7 +73,8 @@ int64_t ParseIntText(const std::string& original, int64_t base) {
   int radix = static_cast<int>(base);
   if (base == 0) {
     radix = has_prefix('x') ? 16 : has_prefix('o') ? 8 : has_prefix('b') ? 2 : 10;
-    if (radix == 10 && s.size() > 1 && s[0] == '0' && s.find_first_not_of("0_") != std::string_view::npos) {
+    if (radix == 10 && s.size() > 1 && s[0] == '0' &&
+        s.find_first_not_of("0_") != std::string_view::npos) {
       throw invalid();
     }
   }
@@ -103,7 +104,9 @@ int64_t ParseIntText(const std::string& original, int64_t base) {
 }
 
 double ParseFloatText(const std::string& original) {
-  auto invalid = [&] { return ValueError("could not convert string to float: " + StrRepr(original)); };
+  auto invalid = [&] {
+    return ValueError("could not convert string to float: " + StrRepr(original));
+  };
   std::string_view s = original;
   auto space = [](char c) { return c == ' ' || (c >= '\t' && c <= '\r'); };
   while (!s.empty() && space(s.front())) s.remove_prefix(1);
@@ -116,7 +119,8 @@ double ParseFloatText(const std::string& original) {
   std::string clean;
   for (size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '_') {
-      bool between_digits = i > 0 && i + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[i - 1])) &&
+      bool between_digits = i > 0 && i + 1 < s.size() &&
+                            std::isdigit(static_cast<unsigned char>(s[i - 1])) &&
                             std::isdigit(static_cast<unsigned char>(s[i + 1]));
       if (!between_digits) throw invalid();
       continue;
@@ -142,7 +146,8 @@ Value IntOf(const Args& a) {
   const Value& x = a[0];
   const Value& base = a[1];
   if (!base.is_none()) {
-    if (!base.is_integer()) throw TypeError("'" + TypeName(base) + "' object cannot be interpreted as an integer");
+    if (!base.is_integer())
+      throw TypeError("'" + TypeName(base) + "' object cannot be interpreted as an integer");
     if (!x.is_str()) throw TypeError("int() can't convert non-string with explicit base");
     int64_t b = base.AsInt();
     if (b != 0 && (b < 2 || b > 36)) throw ValueError("int() base must be >= 2 and <= 36, or 0");
@@ -246,7 +251,8 @@ Value Sum(const Args& a) {
 
 Value DivMod(const Args& a) {
   if (!a[0].is_number() || !a[1].is_number()) {
-    throw TypeError("unsupported operand type(s) for divmod(): " + Quoted(a[0]) + " and " + Quoted(a[1]));
+    throw TypeError("unsupported operand type(s) for divmod(): " + Quoted(a[0]) + " and " +
+                    Quoted(a[1]));
   }
   return Value::NewTuple({BinaryOperation(BinaryOp::kFloorDiv, a[0], a[1]),
                           BinaryOperation(BinaryOp::kMod, a[0], a[1])});
@@ -259,7 +265,8 @@ Value Pow(const Args& a) {
   }
   int64_t mod = a[2].AsInt();
   if (mod == 0) throw ValueError("pow() 3rd argument cannot be 0");
-  if (a[1].AsInt() < 0) throw ValueError("pow() with a negative exponent and a modulus is not supported");
+  if (a[1].AsInt() < 0)
+    throw ValueError("pow() with a negative exponent and a modulus is not supported");
   __int128 result = 1 % mod;
   __int128 base = ((a[0].AsInt() % mod) + mod) % mod;
   for (int64_t e = a[1].AsInt(); e > 0; e >>= 1) {
@@ -278,7 +285,8 @@ Value Len(const Args& a) { return Value::Int(Length(a[0])); }
 Value RangeOf(const Args& a) {
   const std::vector<Value>& r = a.rest();
   if (r.empty()) throw TypeError("range expected at least 1 argument, got 0");
-  if (r.size() > 3) throw TypeError("range expected at most 3 arguments, got " + std::to_string(r.size()));
+  if (r.size() > 3)
+    throw TypeError("range expected at most 3 arguments, got " + std::to_string(r.size()));
   for (const Value& v : r) {
     if (!v.is_integer()) throw TypeError(Quoted(v) + " object cannot be interpreted as an integer");
   }
@@ -290,7 +298,8 @@ Value RangeOf(const Args& a) {
 }
 
 Value Enumerate(const Args& a) {
-  if (!a[1].is_integer()) throw TypeError(Quoted(a[1]) + " object cannot be interpreted as an integer");
+  if (!a[1].is_integer())
+    throw TypeError(Quoted(a[1]) + " object cannot be interpreted as an integer");
   int64_t i = a[1].AsInt();
   std::vector<Value> out;
   Iterator it(a[0]);
@@ -347,7 +356,8 @@ Value Extreme(const Args& a, bool want_max) {
   const std::vector<Value>& args = a.rest();
   if (args.empty()) throw TypeError(std::string(name) + " expected at least 1 argument, got 0");
   if (args.size() > 1 && fallback) {
-    throw TypeError(std::string("Cannot specify a default for ") + name + "() with multiple positional arguments");
+    throw TypeError(std::string("Cannot specify a default for ") + name +
+                    "() with multiple positional arguments");
   }
   std::vector<Value> items = args.size() == 1 ? Collect(args[0]) : args;
   if (items.empty()) {
@@ -444,7 +454,8 @@ Value Print(const Args& a) {
   auto text_of = [&](const char* name, const char* fallback) {
     const Value& v = a.Get(name);
     if (v.is_none()) return std::string(fallback);
-    if (!v.is_str()) throw TypeError(std::string(name) + " must be None or a string, not " + TypeName(v));
+    if (!v.is_str())
+      throw TypeError(std::string(name) + " must be None or a string, not " + TypeName(v));
     return v.AsStr();
   };
   std::string sep = text_of("sep", " ");
@@ -460,7 +471,8 @@ Value Print(const Args& a) {
 }
 
 Value Chr(const Args& a) {
-  if (!a[0].is_integer()) throw TypeError(Quoted(a[0]) + " object cannot be interpreted as an integer");
+  if (!a[0].is_integer())
+    throw TypeError(Quoted(a[0]) + " object cannot be interpreted as an integer");
   int64_t i = a[0].AsInt();
   if (i < 0 || i > 0x10FFFF) throw ValueError("chr() arg not in range(0x110000)");
   std::string s;
@@ -469,10 +481,12 @@ Value Chr(const Args& a) {
 }
 
 Value Ord(const Args& a) {
-  if (!a[0].is_str()) throw TypeError("ord() expected string of length 1, but " + TypeName(a[0]) + " found");
+  if (!a[0].is_str())
+    throw TypeError("ord() expected string of length 1, but " + TypeName(a[0]) + " found");
   const StrObject& s = a[0].AsStrObject();
   if (s.length() != 1) {
-    throw TypeError("ord() expected a character, but string of length " + std::to_string(s.length()) + " found");
+    throw TypeError("ord() expected a character, but string of length " +
+                    std::to_string(s.length()) + " found");
   }
   size_t pos = 0;
   return Value::Int(utf8::Decode(s.text(), pos));
@@ -583,77 +597,144 @@ class Builder {
 Table MakeTable() {
   Builder b;
   b.Add({.name = "print",
-         .params = {{"sep", Value::Str(" "), true}, {"end", Value::Str("\n"), true},
+         .params = {{"sep", Value::Str(" "), true},
+                    {"end", Value::Str("\n"), true},
                     {"flush", Value::Bool(false), true}},
          .doc = "Writes the values, separated by sep and followed by end, to the run's output.",
          .callback = Print,
          .var_positional = "args"});
-  b.Add({.name = "len", .params = {{"obj"}}, .doc = "The number of items.", .callback = Len,
+  b.Add({.name = "len",
+         .params = {{"obj"}},
+         .doc = "The number of items.",
+         .callback = Len,
          .positional_only = 1});
-  b.Add({.name = "range", .doc = "range(stop) or range(start, stop[, step]).", .callback = RangeOf,
+  b.Add({.name = "range",
+         .doc = "range(stop) or range(start, stop[, step]).",
+         .callback = RangeOf,
          .var_positional = "args"});
-  b.Add({.name = "enumerate", .params = {{"iterable"}, {"start", Value::Int(0)}},
-         .doc = "A list of (index, item) pairs.", .callback = Enumerate});
-  b.Add({.name = "zip", .params = {{"strict", Value::Bool(false), true}},
-         .doc = "A list of tuples, one item from each iterable.", .callback = Zip,
+  b.Add({.name = "enumerate",
+         .params = {{"iterable"}, {"start", Value::Int(0)}},
+         .doc = "A list of (index, item) pairs.",
+         .callback = Enumerate});
+  b.Add({.name = "zip",
+         .params = {{"strict", Value::Bool(false), true}},
+         .doc = "A list of tuples, one item from each iterable.",
+         .callback = Zip,
          .var_positional = "iterables"});
-  b.Add({.name = "min", .doc = "The smallest item.",
-         .callback = [](const Args& a) { return Extreme(a, false); }, .var_positional = "args",
+  b.Add({.name = "min",
+         .doc = "The smallest item.",
+         .callback = [](const Args& a) { return Extreme(a, false); },
+         .var_positional = "args",
          .var_keyword = "kwargs"});
-  b.Add({.name = "max", .doc = "The largest item.",
-         .callback = [](const Args& a) { return Extreme(a, true); }, .var_positional = "args",
+  b.Add({.name = "max",
+         .doc = "The largest item.",
+         .callback = [](const Args& a) { return Extreme(a, true); },
+         .var_positional = "args",
          .var_keyword = "kwargs"});
-  b.Add({.name = "abs", .params = {{"x"}}, .doc = "Absolute value.", .callback = Abs,
+  b.Add({.name = "abs",
+         .params = {{"x"}},
+         .doc = "Absolute value.",
+         .callback = Abs,
          .positional_only = 1});
-  b.Add({.name = "round", .params = {{"number"}, {"ndigits", Value()}},
-         .doc = "Rounds half to even, to ndigits decimals.", .callback = Round});
-  b.Add({.name = "sum", .params = {{"iterable"}, {"start", Value::Int(0)}},
-         .doc = "The sum of the items.", .callback = Sum, .positional_only = 1});
+  b.Add({.name = "round",
+         .params = {{"number"}, {"ndigits", Value()}},
+         .doc = "Rounds half to even, to ndigits decimals.",
+         .callback = Round});
+  b.Add({.name = "sum",
+         .params = {{"iterable"}, {"start", Value::Int(0)}},
+         .doc = "The sum of the items.",
+         .callback = Sum,
+         .positional_only = 1});
   b.Add({.name = "sorted",
          .params = {{"iterable"}, {"key", Value(), true}, {"reverse", Value::Bool(false), true}},
-         .doc = "A new sorted list.", .callback = Sorted, .positional_only = 1});
-  b.Add({.name = "reversed", .params = {{"sequence"}}, .doc = "The items in reverse order, as a list.",
-         .callback = Reversed, .positional_only = 1});
-  b.Add({.name = "map", .params = {{"function"}, {"iterable"}},
-         .doc = "A list of function(item) for each item.", .callback = Map, .positional_only = 2,
+         .doc = "A new sorted list.",
+         .callback = Sorted,
+         .positional_only = 1});
+  b.Add({.name = "reversed",
+         .params = {{"sequence"}},
+         .doc = "The items in reverse order, as a list.",
+         .callback = Reversed,
+         .positional_only = 1});
+  b.Add({.name = "map",
+         .params = {{"function"}, {"iterable"}},
+         .doc = "A list of function(item) for each item.",
+         .callback = Map,
+         .positional_only = 2,
          .var_positional = "iterables"});
-  b.Add({.name = "filter", .params = {{"function"}, {"iterable"}},
-         .doc = "A list of the items for which function(item) is true.", .callback = Filter,
+  b.Add({.name = "filter",
+         .params = {{"function"}, {"iterable"}},
+         .doc = "A list of the items for which function(item) is true.",
+         .callback = Filter,
          .positional_only = 2});
-  b.Add({.name = "any", .params = {{"iterable"}}, .doc = "Whether any item is true.",
-         .callback = [](const Args& a) { return AnyAll(a, false); }, .positional_only = 1});
-  b.Add({.name = "all", .params = {{"iterable"}}, .doc = "Whether every item is true.",
-         .callback = [](const Args& a) { return AnyAll(a, true); }, .positional_only = 1});
-  b.Add({.name = "hash", .params = {{"obj"}}, .doc = "The hash of a hashable value.",
+  b.Add({.name = "any",
+         .params = {{"iterable"}},
+         .doc = "Whether any item is true.",
+         .callback = [](const Args& a) { return AnyAll(a, false); },
+         .positional_only = 1});
+  b.Add({.name = "all",
+         .params = {{"iterable"}},
+         .doc = "Whether every item is true.",
+         .callback = [](const Args& a) { return AnyAll(a, true); },
+         .positional_only = 1});
+  b.Add({.name = "hash",
+         .params = {{"obj"}},
+         .doc = "The hash of a hashable value.",
          .callback = [](const Args& a) { return Value::Int(static_cast<int64_t>(Hash(a[0]))); },
          .positional_only = 1});
-  b.Add({.name = "repr", .params = {{"obj"}}, .doc = "The printable representation.",
-         .callback = [](const Args& a) { return Value::Str(Repr(a[0])); }, .positional_only = 1});
-  b.Add({.name = "divmod", .params = {{"x"}, {"y"}}, .doc = "(x // y, x % y).", .callback = DivMod,
+  b.Add({.name = "repr",
+         .params = {{"obj"}},
+         .doc = "The printable representation.",
+         .callback = [](const Args& a) { return Value::Str(Repr(a[0])); },
+         .positional_only = 1});
+  b.Add({.name = "divmod",
+         .params = {{"x"}, {"y"}},
+         .doc = "(x // y, x % y).",
+         .callback = DivMod,
          .positional_only = 2});
-  b.Add({.name = "pow", .params = {{"base"}, {"exp"}, {"mod", Value()}},
-         .doc = "base ** exp, modulo mod if given.", .callback = Pow});
-  b.Add({.name = "chr", .params = {{"i"}}, .doc = "The character of a code point.", .callback = Chr,
+  b.Add({.name = "pow",
+         .params = {{"base"}, {"exp"}, {"mod", Value()}},
+         .doc = "base ** exp, modulo mod if given.",
+         .callback = Pow});
+  b.Add({.name = "chr",
+         .params = {{"i"}},
+         .doc = "The character of a code point.",
+         .callback = Chr,
          .positional_only = 1});
-  b.Add({.name = "ord", .params = {{"c"}}, .doc = "The code point of a character.", .callback = Ord,
+  b.Add({.name = "ord",
+         .params = {{"c"}},
+         .doc = "The code point of a character.",
+         .callback = Ord,
          .positional_only = 1});
-  b.Add({.name = "format", .params = {{"value"}, {"format_spec", Value::Str("")}},
-         .doc = "format(value, spec) as in f-strings.", .callback = Format, .positional_only = 2});
-  b.AddType({.name = "int", .params = {{"x", Value::Int(0)}, {"base", Value()}},
-             .doc = "An integer from a number or a string.", .callback = IntOf,
+  b.Add({.name = "format",
+         .params = {{"value"}, {"format_spec", Value::Str("")}},
+         .doc = "format(value, spec) as in f-strings.",
+         .callback = Format,
+         .positional_only = 2});
+  b.AddType({.name = "int",
+             .params = {{"x", Value::Int(0)}, {"base", Value()}},
+             .doc = "An integer from a number or a string.",
+             .callback = IntOf,
              .positional_only = 1},
             [](const Value& v) { return v.is_integer(); });
-  b.AddType({.name = "float", .params = {{"x", Value::Float(0)}}, .doc = "A float.",
-             .callback = FloatOf, .positional_only = 1},
+  b.AddType({.name = "float",
+             .params = {{"x", Value::Float(0)}},
+             .doc = "A float.",
+             .callback = FloatOf,
+             .positional_only = 1},
             [](const Value& v) { return v.is_float(); });
-  b.AddType({.name = "str", .params = {{"object", Value::Str("")}}, .doc = "The text of a value.",
+  b.AddType({.name = "str",
+             .params = {{"object", Value::Str("")}},
+             .doc = "The text of a value.",
              .callback = [](const Args& a) { return Value::Str(ToString(a[0])); }},
             [](const Value& v) { return v.is_str(); });
-  b.AddType({.name = "bool", .params = {{"x", Value::Bool(false)}}, .doc = "Truth value.",
+  b.AddType({.name = "bool",
+             .params = {{"x", Value::Bool(false)}},
+             .doc = "Truth value.",
              .callback = [](const Args& a) { return Value::Bool(Truthy(a[0])); },
              .positional_only = 1},
             [](const Value& v) { return v.is_bool(); });
-  b.AddType({.name = "list", .doc = "A new list of the items of an iterable.",
+  b.AddType({.name = "list",
+             .doc = "A new list of the items of an iterable.",
              .callback =
                  [](const Args& a) {
                    const Value* source = OptionalArgument(a);
@@ -661,7 +742,8 @@ Table MakeTable() {
                  },
              .var_positional = "args"},
             [](const Value& v) { return v.is_list(); });
-  b.AddType({.name = "tuple", .doc = "A tuple of the items of an iterable.",
+  b.AddType({.name = "tuple",
+             .doc = "A tuple of the items of an iterable.",
              .callback =
                  [](const Args& a) {
                    const Value* source = OptionalArgument(a);
@@ -670,14 +752,22 @@ Table MakeTable() {
                  },
              .var_positional = "args"},
             [](const Value& v) { return v.is_tuple(); });
-  b.AddType({.name = "dict", .doc = "A new dict from a mapping or (key, value) pairs, and keywords.",
-             .callback = DictOf, .var_positional = "args", .var_keyword = "kwargs"},
+  b.AddType({.name = "dict",
+             .doc = "A new dict from a mapping or (key, value) pairs, and keywords.",
+             .callback = DictOf,
+             .var_positional = "args",
+             .var_keyword = "kwargs"},
             [](const Value& v) { return v.is_dict(); });
-  b.Add({.name = "isinstance", .params = {{"obj"}, {"class_or_tuple"}},
-         .doc = "Whether obj is of the type (or one of the types).", .callback = IsInstance,
+  b.Add({.name = "isinstance",
+         .params = {{"obj"}, {"class_or_tuple"}},
+         .doc = "Whether obj is of the type (or one of the types).",
+         .callback = IsInstance,
          .positional_only = 2});
-  b.Add({.name = "type", .params = {{"obj"}}, .doc = "The type of a built-in value.",
-         .callback = TypeOf, .positional_only = 1});
+  b.Add({.name = "type",
+         .params = {{"obj"}},
+         .doc = "The type of a built-in value.",
+         .callback = TypeOf,
+         .positional_only = 1});
   b.AddException("BaseException");
   for (const auto& [name, parent] : ExceptionParents()) b.AddException(name);
   b.Set("__name__", Value::Str("__main__"));
@@ -701,7 +791,7 @@ ExceptionObject::ExceptionObject(std::string type, std::string message, std::str
 
 Value MakeExceptionValue(const ScriptError& error) {
   // a KeyError's message is already the key's repr
-  std::string args_repr = error.message().empty()       ? ""
+  std::string args_repr = error.message().empty()      ? ""
                           : error.type() == "KeyError" ? error.message()
                                                        : StrRepr(error.message());
   return Value::Object(std::make_shared<ExceptionObject>(error.type(), error.message(), args_repr));

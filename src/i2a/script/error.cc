@@ -25,6 +25,8 @@ void ScriptError::set_line(int line) {
 
 bool ScriptError::catchable() const { return type_ != "ResourceError" && type_ != "SandboxError"; }
 
-ScriptError ResourceError(const std::string& message) { return ScriptError("ResourceError", message); }
+ScriptError ResourceError(const std::string& message) {
+  return ScriptError("ResourceError", message);
+}
 
 }  // namespace i2a::script

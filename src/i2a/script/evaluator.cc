@@ -209,9 +209,9 @@ Evaluator::Flow Evaluator::ExecTryHandlers(const TryStmt& s, Frame& f) {
       for (const Value& cls : classes) {
         std::optional<std::string> name = ExceptionClassName(cls);
         if (!name) {
-          throw ScriptError("TypeError",
-                            "catching classes that do not inherit from BaseException is not allowed",
-                            h.line);
+          throw ScriptError(
+              "TypeError", "catching classes that do not inherit from BaseException is not allowed",
+              h.line);
         }
         matches = matches || ExceptionIsA(caught->type(), *name);
       }
@@ -275,7 +275,7 @@ void Evaluator::ExecAugAssign(const AugAssignStmt& s, Frame& f) {
 void Evaluator::ExecImport(const ImportStmt& s, Frame& f) {
   for (const ImportStmt::Item& item : s.items) {
     // a.b.c needs a, a.b and a.b.c, and names the first one missing
-    for (size_t dot = item.module.find('.'); ; dot = item.module.find('.', dot + 1)) {
+    for (size_t dot = item.module.find('.');; dot = item.module.find('.', dot + 1)) {
       std::string prefix = item.module.substr(0, dot);
       if (!modules_.count(prefix)) {
         throw ScriptError("ModuleNotFoundError", "No module named '" + prefix + "'");
@@ -454,7 +454,8 @@ void Evaluator::Unpack(const SequenceExpr& targets, const Value& value, Frame& f
   }
   if (star == n) {
     if (items.size() > n) {
-      throw ScriptError("ValueError", "too many values to unpack (expected " + std::to_string(n) + ")");
+      throw ScriptError("ValueError",
+                        "too many values to unpack (expected " + std::to_string(n) + ")");
     }
     if (items.size() < n) {
       throw ScriptError("ValueError", "not enough values to unpack (expected " + std::to_string(n) +
@@ -471,8 +472,10 @@ void Evaluator::Unpack(const SequenceExpr& targets, const Value& value, Frame& f
   size_t after = n - 1 - star;
   for (size_t i = 0; i < star; ++i) Assign(*elements[i], items[i], f);
   std::vector<Value> middle(items.begin() + star, items.end() - after);
-  Assign(*static_cast<const StarredExpr&>(*elements[star]).value, Value::NewList(std::move(middle)), f);
-  for (size_t i = 0; i < after; ++i) Assign(*elements[star + 1 + i], items[items.size() - after + i], f);
+  Assign(*static_cast<const StarredExpr&>(*elements[star]).value, Value::NewList(std::move(middle)),
+         f);
+  for (size_t i = 0; i < after; ++i)
+    Assign(*elements[star + 1 + i], items[items.size() - after + i], f);
 }
 
 Value Evaluator::GetAttribute(const Value& object, const std::string& name) const {
@@ -623,7 +626,8 @@ Value Evaluator::EvalDict(const DictExpr& e, Frame& f) {
     if (!key) {
       Value other = Eval(*value, f);
       if (!other.is_dict()) throw TypeError("'" + TypeName(other) + "' object is not a mapping");
-      for (const Dict::Entry* entry : other.AsDict().Entries()) dict.AsDict().Set(entry->key, entry->value);
+      for (const Dict::Entry* entry : other.AsDict().Entries())
+        dict.AsDict().Set(entry->key, entry->value);
       continue;
     }
     Value k = Eval(*key, f);
@@ -702,8 +706,8 @@ Value Evaluator::EvalCall(const CallExpr& e, Frame& f) {
         break;
       case Argument::Kind::kStar: {
         Value iterable = Eval(*arg.value, f);
-        if (!iterable.is_list() && !iterable.is_tuple() && !iterable.is_str() && !iterable.is_dict() &&
-            !(iterable.is_object() && iterable.AsObject()->Iterable())) {
+        if (!iterable.is_list() && !iterable.is_tuple() && !iterable.is_str() &&
+            !iterable.is_dict() && !(iterable.is_object() && iterable.AsObject()->Iterable())) {
           throw TypeError(CalleeName(callee) + "() argument after * must be an iterable, not " +
                           TypeName(iterable));
         }
@@ -753,7 +757,8 @@ Value Evaluator::Call(const Value& callee, std::vector<Value> positional, Keywor
   }
 }
 
-Value Evaluator::CallFunction(const Function& fn, std::vector<Value> positional, Keywords keywords) {
+Value Evaluator::CallFunction(const Function& fn, std::vector<Value> positional,
+                              Keywords keywords) {
   const FunctionInfo& info = *fn.info;
   BoundArguments bound =
       Bind({info.name, fn.params, info.positional_only, info.var_positional, info.var_keyword},
@@ -776,7 +781,8 @@ Value Evaluator::CallFunction(const Function& fn, std::vector<Value> positional,
   }
   if (!info.var_keyword.empty()) {
     Value kwargs = Value::NewDict();
-    for (auto& [name, value] : bound.extra_keywords) kwargs.AsDict().Set(Value::Str(name), std::move(value));
+    for (auto& [name, value] : bound.extra_keywords)
+      kwargs.AsDict().Set(Value::Str(name), std::move(value));
     frame.env->vars[info.var_keyword] = std::move(kwargs);
   }
   Flow flow = ExecBlock(info.body, frame);
@@ -798,7 +804,8 @@ Value Evaluator::CallHost(const HostFunction& fn, const Value& self, std::vector
       entry.args.push_back(fn.params[i].name + "=" + Summarize(bound.values[i]));
     }
     for (const Value& v : bound.extra_positional) entry.args.push_back(Summarize(v));
-    for (const auto& [name, value] : bound.extra_keywords) entry.args.push_back(name + "=" + Summarize(value));
+    for (const auto& [name, value] : bound.extra_keywords)
+      entry.args.push_back(name + "=" + Summarize(value));
   }
   Args args(fn, std::move(bound.values), std::move(bound.extra_positional),
             std::move(bound.extra_keywords), self, this);

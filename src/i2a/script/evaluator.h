@@ -37,8 +37,8 @@ class Evaluator : public Caller {
  private:
   enum class Flow { kNormal, kBreak, kContinue, kReturn };
   struct Frame {
-    std::shared_ptr<Env> env;     // null at module level
-    const Scope* scope = nullptr;  // null at module level
+    std::shared_ptr<Env> env;           // null at module level
+    const Scope* scope = nullptr;       // null at module level
     std::shared_ptr<const void> owner;  // keeps the syntax tree alive
     Value return_value;
   };
@@ -65,8 +65,8 @@ class Evaluator : public Caller {
   std::vector<Value> EvalElements(const std::vector<ExprPtr>& elements, Frame& f);
   Value EvalDict(const DictExpr& e, Frame& f);
   Value EvalComprehension(const ComprehensionExpr& e, Frame& f);
-  void ComprehensionLoop(const ComprehensionExpr& e, size_t level, const Value& iterable,
-                         Frame& f, const Value& result);
+  void ComprehensionLoop(const ComprehensionExpr& e, size_t level, const Value& iterable, Frame& f,
+                         const Value& result);
   Value MakeFunction(const FunctionInfo& info, Frame& f);
 
   Value CallFunction(const Function& fn, std::vector<Value> positional, Keywords keywords);

@@ -54,7 +54,8 @@ Spec ParseSpec(std::string_view text, const Value& v) {
     spec.align = text[0];
     i = 1;
   }
-  if (i < text.size() && (text[i] == '+' || text[i] == '-' || text[i] == ' ')) spec.sign = text[i++];
+  if (i < text.size() && (text[i] == '+' || text[i] == '-' || text[i] == ' '))
+    spec.sign = text[i++];
   if (i < text.size() && text[i] == '#') {
     spec.alternate = true;
     ++i;
@@ -296,7 +297,8 @@ std::string FormatStr(const std::string& s, Spec spec) {
   if (spec.sign != 0) throw ValueError("Sign not allowed in string format specifier");
   if (spec.alternate) throw ValueError("Alternate form (#) not allowed in string format specifier");
   if (spec.align == '=') throw ValueError("'=' alignment not allowed in string format specifier");
-  if (spec.grouping) throw ValueError(std::string("Cannot specify '") + spec.grouping + "' with 's'.");
+  if (spec.grouping)
+    throw ValueError(std::string("Cannot specify '") + spec.grouping + "' with 's'.");
   std::string body = s;
   if (spec.precision >= 0 && static_cast<size_t>(spec.precision) < utf8::Length(s)) {
     std::vector<size_t> offsets = utf8::Offsets(s);
@@ -348,8 +350,9 @@ class StringFormatter {
         --depth;
       }
     }
-    throw ValueError(depth > 0 || open + 1 >= text.size() ? "expected '}' before end of string"
-                                                          : "Single '{' encountered in format string");
+    throw ValueError(depth > 0 || open + 1 >= text.size()
+                         ? "expected '}' before end of string"
+                         : "Single '{' encountered in format string");
   }
 
   std::string Field(std::string_view field, int nesting) {
@@ -375,8 +378,8 @@ class StringFormatter {
     if (conversion == 'r') value = Value::Str(Repr(value));
     if (conversion == 'a') value = Value::Str(AsciiRepr(value));
     if (conversion == 's') value = Value::Str(ToString(value));
-    std::string expanded = spec.find('{') == std::string_view::npos ? std::string(spec)
-                                                                     : Format(spec, nesting + 1);
+    std::string expanded =
+        spec.find('{') == std::string_view::npos ? std::string(spec) : Format(spec, nesting + 1);
     return FormatValue(value, expanded);
   }
 
@@ -387,13 +390,16 @@ class StringFormatter {
     Value value;
     if (head.empty()) {
       if (manual_) {
-        throw ValueError("cannot switch from manual field specification to automatic field numbering");
+        throw ValueError(
+            "cannot switch from manual field specification to automatic field numbering");
       }
       automatic_ = true;
       value = Positional(next_++);
-    } else if (std::all_of(head.begin(), head.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
+    } else if (std::all_of(head.begin(), head.end(),
+                           [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
       if (automatic_) {
-        throw ValueError("cannot switch from automatic field numbering to manual field specification");
+        throw ValueError(
+            "cannot switch from automatic field numbering to manual field specification");
       }
       manual_ = true;
       size_t i = 0;
@@ -503,7 +509,11 @@ std::string AsciiRepr(const Value& v) {
       out += static_cast<char>(cp);
       continue;
     }
-    std::snprintf(buf, sizeof buf, cp < 0x100 ? "\\x%02x" : cp < 0x10000 ? "\\u%04x" : "\\U%08x", cp);
+    std::snprintf(buf, sizeof buf,
+                  cp < 0x100     ? "\\x%02x"
+                  : cp < 0x10000 ? "\\u%04x"
+                                 : "\\U%08x",
+                  cp);
     out += buf;
   }
   return out;
@@ -560,7 +570,8 @@ std::string PercentFormat(std::string_view format, const Value& args) {
       used_mapping = true;
       i = close + 1;
     }
-    while (i < format.size() && std::string_view("-+ #0").find(format[i]) != std::string_view::npos) {
+    while (i < format.size() &&
+           std::string_view("-+ #0").find(format[i]) != std::string_view::npos) {
       d.flags += format[i++];
     }
     auto number = [&]() -> int64_t {
@@ -573,7 +584,8 @@ std::string PercentFormat(std::string_view format, const Value& args) {
       }
       return ParseNumber(format, i);
     };
-    if (i < format.size() && (std::isdigit(static_cast<unsigned char>(format[i])) || format[i] == '*')) {
+    if (i < format.size() &&
+        (std::isdigit(static_cast<unsigned char>(format[i])) || format[i] == '*')) {
       d.width = number();
     }
     if (i < format.size() && format[i] == '.') {

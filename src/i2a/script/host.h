@@ -19,7 +19,8 @@
 //           throw script::HostError("ValueError", "tool must be 'suction'");
 //         return script::Value::Object(std::make_shared<Action>(...));
 //       }};
-//   pick_place.Signature();  // "PickPlace(pick, place, bounds, yaw_angle_degree=None, tool='suction')"
+//   pick_place.Signature();  // "PickPlace(pick, place, bounds, yaw_angle_degree=None,
+//   tool='suction')"
 //
 // A module is a host object whose attributes are values, typically host functions:
 //

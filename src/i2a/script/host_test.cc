@@ -3,11 +3,11 @@
 
 #include "i2a/script/host.h"
 
-#include <memory>
-#include <string>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
 
 #include "i2a/core/error.h"
 #include "i2a/script/interpreter.h"
@@ -49,23 +49,30 @@ class Points : public HostObject {
   bool Iterable() const override { return true; }
   std::optional<Value> GetItem(const Value& key) const override {
     if (!key.is_int()) throw HostError("TypeError", "Points indices must be integers");
-    if (key.AsInt() < 0 || key.AsInt() >= 3) throw HostError("IndexError", "point index out of range");
+    if (key.AsInt() < 0 || key.AsInt() >= 3)
+      throw HostError("IndexError", "point index out of range");
     return Value::Int(key.AsInt() * 10);
   }
 };
 
 HostFunction PickPlaceFunction(std::vector<std::string>* calls = nullptr) {
   return {.name = "PickPlace",
-          .params = {{"pick"}, {"place"}, {"bounds"}, {"yaw_angle_degree", Value()},
+          .params = {{"pick"},
+                     {"place"},
+                     {"bounds"},
+                     {"yaw_angle_degree", Value()},
                      {"tool", Value::Str("suction")}},
           .doc = "One pick-and-place action.",
           .callback = [calls](const Args& args) {
             auto pick = args.Object<Mask>("pick");
             double yaw = args.IsNone("yaw_angle_degree") ? 0 : args.Float("yaw_angle_degree");
             if (args.Str("tool") != "suction") {
-              throw HostError("ValueError", "tool must be 'suction', got '" + args.Str("tool") + "'");
+              throw HostError("ValueError",
+                              "tool must be 'suction', got '" + args.Str("tool") + "'");
             }
-            if (calls) calls->push_back("pick " + std::to_string(pick->id()) + " yaw " + std::to_string(int(yaw)));
+            if (calls)
+              calls->push_back("pick " + std::to_string(pick->id()) + " yaw " +
+                               std::to_string(int(yaw)));
             Value action = Value::NewDict();
             action.AsDict().Set(Value::Str("pick"), args.Get("pick"));
             action.AsDict().Set(Value::Str("yaw"), Value::Float(yaw));
@@ -85,23 +92,27 @@ void RegisterPerception(Interpreter& interp, int* alive = nullptr) {
                              }
                              return Value::NewList(std::move(masks));
                            }});
-  interp.RegisterFunction({.name = "ImageCrop",
-                           .params = {{"image"}, {"masks"}},
-                           .doc = "One crop per mask.",
-                           .callback = [](const Args& args) {
-                             std::vector<Value> crops;
-                             for (const Value& m : args.Get("masks").items()) {
-                               crops.push_back(Value::Str("crop" + std::to_string(m.ObjectAs<Mask>()->id())));
-                             }
-                             return Value::NewTuple({Value::NewList(std::move(crops)), args.Get("masks")});
-                           }});
+  interp.RegisterFunction(
+      {.name = "ImageCrop",
+       .params = {{"image"}, {"masks"}},
+       .doc = "One crop per mask.",
+       .callback = [](const Args& args) {
+         std::vector<Value> crops;
+         for (const Value& m : args.Get("masks").items()) {
+           crops.push_back(Value::Str("crop" + std::to_string(m.ObjectAs<Mask>()->id())));
+         }
+         return Value::NewTuple({Value::NewList(std::move(crops)), args.Get("masks")});
+       }});
 }
 
 TEST(HostFunction, SignatureReadsLikePython) {
   EXPECT_EQ(PickPlaceFunction().Signature(),
             "PickPlace(pick, place, bounds, yaw_angle_degree=None, tool='suction')");
   HostFunction f{.name = "f",
-                 .params = {{"a"}, {"b", Value::Int(1)}, {"k", Value::Float(0.5), true}, {"m", std::nullopt, true}},
+                 .params = {{"a"},
+                            {"b", Value::Int(1)},
+                            {"k", Value::Float(0.5), true},
+                            {"m", std::nullopt, true}},
                  .callback = [](const Args&) { return Value(); },
                  .positional_only = 1,
                  .var_keyword = "kw"};
@@ -113,12 +124,19 @@ TEST(HostFunction, SignatureReadsLikePython) {
 
 TEST(HostFunction, ValidationRefusesUnbindableSignatures) {
   auto cb = [](const Args&) { return Value(); };
-  EXPECT_THROW(ValidateHostFunction({.name = "f", .params = {{"a", Value()}, {"b"}}, .callback = cb}), Error);
-  EXPECT_THROW(ValidateHostFunction({.name = "f", .params = {{"a"}, {"a"}}, .callback = cb}), Error);
-  EXPECT_THROW(ValidateHostFunction({.name = "f", .params = {{"k", Value(), true}, {"b"}}, .callback = cb}), Error);
+  EXPECT_THROW(
+      ValidateHostFunction({.name = "f", .params = {{"a", Value()}, {"b"}}, .callback = cb}),
+      Error);
+  EXPECT_THROW(ValidateHostFunction({.name = "f", .params = {{"a"}, {"a"}}, .callback = cb}),
+               Error);
+  EXPECT_THROW(
+      ValidateHostFunction({.name = "f", .params = {{"k", Value(), true}, {"b"}}, .callback = cb}),
+      Error);
   EXPECT_THROW(ValidateHostFunction({.name = "f"}), Error);
   EXPECT_THROW(ValidateHostFunction({.name = "not a name", .callback = cb}), Error);
-  EXPECT_THROW(ValidateHostFunction({.name = "f", .params = {{"a"}}, .callback = cb, .positional_only = 2}), Error);
+  EXPECT_THROW(
+      ValidateHostFunction({.name = "f", .params = {{"a"}}, .callback = cb, .positional_only = 2}),
+      Error);
   Interpreter interp;
   EXPECT_THROW(interp.RegisterFunction({.name = "f", .params = {{"1x"}}, .callback = cb}), Error);
 }
@@ -148,11 +166,13 @@ TEST(HostFunction, BindingErrorsNameTheFunctionAndLine) {
             "line 3: TypeError: PickPlace() missing 1 required positional argument: 'place'");
   EXPECT_EQ(interp.Run(setup + "PickPlace(masks[0], masks[1], None, yaw=3)\n").error,
             "line 3: TypeError: PickPlace() got an unexpected keyword argument 'yaw'");
-  EXPECT_EQ(interp.Run(setup + "PickPlace(masks[0], masks[1], None, 1, 'suction', 3)\n").error,
-            "line 3: TypeError: PickPlace() takes from 3 to 5 positional arguments but 6 were given");
+  EXPECT_EQ(
+      interp.Run(setup + "PickPlace(masks[0], masks[1], None, 1, 'suction', 3)\n").error,
+      "line 3: TypeError: PickPlace() takes from 3 to 5 positional arguments but 6 were given");
   EXPECT_EQ(interp.Run(setup + "PickPlace(masks[0], masks[1], None, pick=1)\n").error,
             "line 3: TypeError: PickPlace() got multiple values for argument 'pick'");
-  EXPECT_EQ(interp.Run("SAM()\n").error, "line 1: TypeError: SAM() missing 1 required positional argument: 'image'");
+  EXPECT_EQ(interp.Run("SAM()\n").error,
+            "line 1: TypeError: SAM() missing 1 required positional argument: 'image'");
 }
 
 TEST(HostFunction, TypedArgumentsRaiseTypeErrors) {
@@ -161,8 +181,9 @@ TEST(HostFunction, TypedArgumentsRaiseTypeErrors) {
   RegisterPerception(interp);
   EXPECT_EQ(interp.Run("PickPlace('a', 'b', None)").error,
             "line 1: TypeError: PickPlace() argument 'pick' must be Mask, not str");
-  EXPECT_EQ(interp.Run("m = SAM(0)\nPickPlace(m[0], m[1], None, 'ninety')").error,
-            "line 2: TypeError: PickPlace() argument 'yaw_angle_degree' must be int or float, not str");
+  EXPECT_EQ(
+      interp.Run("m = SAM(0)\nPickPlace(m[0], m[1], None, 'ninety')").error,
+      "line 2: TypeError: PickPlace() argument 'yaw_angle_degree' must be int or float, not str");
   EXPECT_EQ(interp.Run("m = SAM(0)\nPickPlace(m[0], m[1], None, tool=5)").error,
             "line 2: TypeError: PickPlace() argument 'tool' must be str, not int");
 }
@@ -174,26 +195,32 @@ TEST(HostFunction, HostErrorsBecomePythonExceptionsAtTheCallLine) {
   EXPECT_EQ(interp.Run("m = SAM(0)\n\nPickPlace(m[0], m[1], None, tool='gripper')\n").error,
             "line 3: ValueError: tool must be 'suction', got 'gripper'");
   // inside a function, the line inside the function
-  EXPECT_EQ(interp.Run("def act(m):\n    return PickPlace(m[0], m[1], None, tool='x')\nact(SAM(0))\n").error,
-            "line 2: ValueError: tool must be 'suction', got 'x'");
+  EXPECT_EQ(
+      interp.Run("def act(m):\n    return PickPlace(m[0], m[1], None, tool='x')\nact(SAM(0))\n")
+          .error,
+      "line 2: ValueError: tool must be 'suction', got 'x'");
   // programs can catch them
-  RunResult r = interp.Run("m = SAM(0)\ntry:\n    PickPlace(m[0], m[1], None, tool='x')\n"
-                           "except ValueError as e:\n    print('recovered:', e)\n");
+  RunResult r = interp.Run(
+      "m = SAM(0)\ntry:\n    PickPlace(m[0], m[1], None, tool='x')\n"
+      "except ValueError as e:\n    print('recovered:', e)\n");
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.output, "recovered: tool must be 'suction', got 'x'\n");
   // a host type of its own is an Exception to the program
-  interp.RegisterFunction({.name = "Fail",
-                           .callback = [](const Args&) -> Value { throw HostError("PerceptionError", "no objects"); }});
+  interp.RegisterFunction({.name = "Fail", .callback = [](const Args&) -> Value {
+                             throw HostError("PerceptionError", "no objects");
+                           }});
   EXPECT_EQ(interp.Run("Fail()").error, "line 1: PerceptionError: no objects");
   EXPECT_EQ(interp.Run("try:\n    Fail()\nexcept Exception as e:\n    print(repr(e))\n").output,
             "PerceptionError('no objects')\n");
   // a C++ failure inside the host
-  interp.RegisterFunction({.name = "Broken",
-                           .callback = [](const Args&) -> Value { throw std::runtime_error("renderer died"); }});
+  interp.RegisterFunction({.name = "Broken", .callback = [](const Args&) -> Value {
+                             throw std::runtime_error("renderer died");
+                           }});
   EXPECT_EQ(interp.Run("Broken()").error, "line 1: RuntimeError: Broken() failed: renderer died");
   // a host may stop the run for good with an uncatchable ResourceError
-  interp.RegisterFunction({.name = "Budget",
-                           .callback = [](const Args&) -> Value { throw ResourceError("action budget 10 exceeded"); }});
+  interp.RegisterFunction({.name = "Budget", .callback = [](const Args&) -> Value {
+                             throw ResourceError("action budget 10 exceeded");
+                           }});
   EXPECT_EQ(interp.Run("try:\n    Budget()\nexcept:\n    pass\n").error,
             "line 2: ResourceError: action budget 10 exceeded");
 }
@@ -212,17 +239,23 @@ TEST(HostObject, OpaqueObjectsOfferOnlyTheirHooks) {
   EXPECT_EQ(r.output,
             "[<Mask 1>, <Mask 2>, <Mask 3>] ['crop1', 'crop2', 'crop3'] True 100 3 10 [0, 10, 20]\n"
             "0\n10\n20\nTrue True False\n");
-  EXPECT_EQ(interp.Run("SAM(0)[0].missing").error, "line 1: AttributeError: 'Mask' object has no attribute 'missing'");
-  EXPECT_EQ(interp.Run("SAM(0)[0][1]").error, "line 1: TypeError: 'Mask' object is not subscriptable");
-  EXPECT_EQ(interp.Run("len(SAM(0)[0])").error, "line 1: TypeError: object of type 'Mask' has no len()");
-  EXPECT_EQ(interp.Run("for x in SAM(0)[0]:\n    pass\n").error, "line 1: TypeError: 'Mask' object is not iterable");
+  EXPECT_EQ(interp.Run("SAM(0)[0].missing").error,
+            "line 1: AttributeError: 'Mask' object has no attribute 'missing'");
+  EXPECT_EQ(interp.Run("SAM(0)[0][1]").error,
+            "line 1: TypeError: 'Mask' object is not subscriptable");
+  EXPECT_EQ(interp.Run("len(SAM(0)[0])").error,
+            "line 1: TypeError: object of type 'Mask' has no len()");
+  EXPECT_EQ(interp.Run("for x in SAM(0)[0]:\n    pass\n").error,
+            "line 1: TypeError: 'Mask' object is not iterable");
   EXPECT_EQ(interp.Run("points[7]").error, "line 1: IndexError: point index out of range");
-  EXPECT_EQ(interp.Run("SAM(0)[0].__class__").error, "line 1: SandboxError: access to '__class__' is not allowed");
+  EXPECT_EQ(interp.Run("SAM(0)[0].__class__").error,
+            "line 1: SandboxError: access to '__class__' is not allowed");
   EXPECT_EQ(interp.Run("SAM(0)[0] + 1").error,
             "line 1: TypeError: unsupported operand type(s) for +: 'Mask' and 'int'");
   EXPECT_EQ(interp.Run("SAM(0)[0].area = 1").error,
             "line 1: AttributeError: 'Mask' object attribute 'area' is read-only");
-  EXPECT_EQ(interp.Run("d = {SAM(0)[0]: 1}\nprint(len(d))\n").output, "1\n");  // hashable by identity
+  EXPECT_EQ(interp.Run("d = {SAM(0)[0]: 1}\nprint(len(d))\n").output,
+            "1\n");  // hashable by identity
 }
 
 TEST(HostObject, DictsOfObjectsAsTemplatesAndObservations) {
@@ -248,10 +281,13 @@ TEST(HostObject, DictsOfObjectsAsTemplatesAndObservations) {
 
 TEST(HostFunction, CallbacksCanCallProgramFunctions) {
   Interpreter interp;
-  interp.RegisterFunction({.name = "apply",
-                           .params = {{"f"}, {"x"}},
-                           .callback = [](const Args& args) { return args.Call(args.Get("f"), {args.Get("x")}); }});
-  RunResult r = interp.Run("def double(v):\n    return v * 2\nprint(apply(double, 21), apply(lambda s: s + '!', 'hi'))\n");
+  interp.RegisterFunction(
+      {.name = "apply", .params = {{"f"}, {"x"}}, .callback = [](const Args& args) {
+         return args.Call(args.Get("f"), {args.Get("x")});
+       }});
+  RunResult r = interp.Run(
+      "def double(v):\n    return v * 2\nprint(apply(double, 21), apply(lambda s: s + '!', "
+      "'hi'))\n");
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.output, "42 hi!\n");
   EXPECT_EQ(interp.Run("def bad(v):\n    return v / 0\napply(bad, 1)\n").error,
@@ -318,7 +354,8 @@ TEST(Trace, RecordsEveryTracedHostCall) {
 
 TEST(Trace, LongValuesAreSummarised) {
   Interpreter interp;
-  interp.RegisterFunction({.name = "f", .params = {{"x"}}, .callback = [](const Args& a) { return a.Get("x"); }});
+  interp.RegisterFunction(
+      {.name = "f", .params = {{"x"}}, .callback = [](const Args& a) { return a.Get("x"); }});
   RunResult r = interp.Run("f(list(range(1000)))\nf('x' * 500)\n");
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(r.trace.size(), 2u);
@@ -330,7 +367,8 @@ TEST(Trace, LongValuesAreSummarised) {
 
 TEST(Trace, SummarisesContainersInsideThemselves) {
   Interpreter interp;
-  interp.RegisterFunction({.name = "f", .params = {{"x"}}, .callback = [](const Args& a) { return a.Get("x"); }});
+  interp.RegisterFunction(
+      {.name = "f", .params = {{"x"}}, .callback = [](const Args& a) { return a.Get("x"); }});
   RunResult r = interp.Run("a = [1]\na.append(a)\nd = {}\nd['d'] = d\nf(a)\nf(d)\n");
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(r.trace.size(), 2u);
@@ -358,21 +396,27 @@ TEST(Registry, ListsFunctionsWithSignaturesAndDocs) {
   interp.RegisterFunction(replacement);
   std::vector<std::string> listing;
   for (const auto& f : interp.functions()) listing.push_back(f->Signature() + ": " + f->doc);
-  EXPECT_THAT(listing, ElementsAre("PickPlace(pick, place, bounds, yaw_angle_degree=None, tool='suction'): Replaced.",
-                                   "SAM(image): Masks of every object.",
-                                   "ImageCrop(image, masks): One crop per mask."));
+  EXPECT_THAT(
+      listing,
+      ElementsAre(
+          "PickPlace(pick, place, bounds, yaw_angle_degree=None, tool='suction'): Replaced.",
+          "SAM(image): Masks of every object.", "ImageCrop(image, masks): One crop per mask."));
 }
 
 TEST(Registry, HostModulesAreImportable) {
   auto robot = std::make_shared<Module>("robot", "Hardware.");
   robot->Set("SPEED", Value::Float(0.5));
-  robot->AddFunction({.name = "home", .doc = "Go home.", .callback = [](const Args&) { return Value::Str("home"); }});
+  robot->AddFunction({.name = "home", .doc = "Go home.", .callback = [](const Args&) {
+                        return Value::Str("home");
+                      }});
   Interpreter interp;
   interp.RegisterModule(robot);
-  RunResult r = interp.Run("import robot\nfrom robot import home as h\nprint(robot.SPEED, robot.home(), h(), robot)\n");
+  RunResult r = interp.Run(
+      "import robot\nfrom robot import home as h\nprint(robot.SPEED, robot.home(), h(), robot)\n");
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.output, "0.5 home home <module 'robot'>\n");
-  EXPECT_EQ(interp.Run("import robot\nrobot.fly()").error, "line 2: AttributeError: module 'robot' has no attribute 'fly'");
+  EXPECT_EQ(interp.Run("import robot\nrobot.fly()").error,
+            "line 2: AttributeError: module 'robot' has no attribute 'fly'");
 }
 
 TEST(Memory, CyclesAreCollectedWhenTheRunEnds) {
@@ -380,8 +424,9 @@ TEST(Memory, CyclesAreCollectedWhenTheRunEnds) {
   {
     Interpreter interp;
     RegisterPerception(interp, &alive);
-    RunResult r = interp.Run("m = SAM(0)\na = [m]\na.append(a)\nd = {'d': None}\nd['d'] = d\nd['m'] = m\n"
-                             "def f():\n    return f\ng = f\ndel a, d, m\n");
+    RunResult r = interp.Run(
+        "m = SAM(0)\na = [m]\na.append(a)\nd = {'d': None}\nd['d'] = d\nd['m'] = m\n"
+        "def f():\n    return f\ng = f\ndel a, d, m\n");
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_EQ(alive, 0);  // the masks were only held by the cycles
     ASSERT_TRUE(interp.Run("keep = SAM(0)\nkeep.append(keep)\n").ok);
@@ -394,7 +439,8 @@ TEST(Memory, ValuesTheHostHoldsOutliveTheInterpreter) {
   Value kept;
   {
     Interpreter interp;
-    RunResult r = interp.RunMain("def main():\n    x = {'list': [1, 2]}\n    x['self'] = x\n    return x\n");
+    RunResult r =
+        interp.RunMain("def main():\n    x = {'list': [1, 2]}\n    x['self'] = x\n    return x\n");
     ASSERT_TRUE(r.ok) << r.error;
     kept = r.value;
   }

@@ -89,7 +89,9 @@ void Interpreter::RegisterFunction(HostFunction function) {
   ValidateHostFunction(function);
   auto shared = std::make_shared<const HostFunction>(std::move(function));
   auto& functions = state_->functions;
-  auto same_name = [&](const std::shared_ptr<const HostFunction>& f) { return f->name == shared->name; };
+  auto same_name = [&](const std::shared_ptr<const HostFunction>& f) {
+    return f->name == shared->name;
+  };
   auto it = std::find_if(functions.begin(), functions.end(), same_name);
   if (it != functions.end()) {
     *it = shared;

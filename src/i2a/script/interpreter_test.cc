@@ -111,8 +111,7 @@ TEST(Language, IndexingAndSlicing) {
             "[3, 5] {'k': [11]}\n");
   EXPECT_EQ(Output("d = {'n': 1}\nd['n'] += 1\nd['s'] = 'a'\nd['s'] += 'b'\nprint(d)\n"),
             "{'n': 2, 's': 'ab'}\n");
-  EXPECT_EQ(Eval("range(10)[2:5], range(10)[-1], len(range(0, 10, 3))"),
-            "(range(2, 5), 9, 4)");
+  EXPECT_EQ(Eval("range(10)[2:5], range(10)[-1], len(range(0, 10, 3))"), "(range(2, 5), 9, 4)");
 }
 
 TEST(Language, DictsKeepInsertionOrder) {
@@ -190,8 +189,7 @@ TEST(Language, FStrings) {
 TEST(Language, PercentFormatting) {
   EXPECT_EQ(Eval("'%d items' % 3"), "'3 items'");
   EXPECT_EQ(Eval("'%s and %r' % ('a', 'b')"), "\"a and 'b'\"");
-  EXPECT_EQ(Eval("'%.2f|%5d|%-4s|%x|%%' % (3.14159, 42, 'ab', 255)"),
-            "'3.14|   42|ab  |ff|%'");
+  EXPECT_EQ(Eval("'%.2f|%5d|%-4s|%x|%%' % (3.14159, 42, 'ab', 255)"), "'3.14|   42|ab  |ff|%'");
   EXPECT_EQ(Eval("'%(name)s=%(v)d' % {'name': 'n', 'v': 1}"), "'n=1'");
 }
 
@@ -224,11 +222,13 @@ TEST(Language, ScopesClosuresAndGlobals) {
   EXPECT_EQ(Output("def make(k):\n    return lambda v: v * k\ndouble = make(2)\n"
                    "print(double(21))\n"),
             "42\n");
-  EXPECT_EQ(Output("def outer():\n    def helper(n):\n        return 0 if n == 0 else helper(n - 1) + 1\n"
-                   "    return helper(5)\nprint(outer())\n"),
-            "5\n");
-  EXPECT_EQ(Output("x = 'global'\nfs = [lambda: x for x in range(3)]\nprint(x, [f() for f in fs])\n"),
-            "global [2, 2, 2]\n");
+  EXPECT_EQ(
+      Output("def outer():\n    def helper(n):\n        return 0 if n == 0 else helper(n - 1) + 1\n"
+             "    return helper(5)\nprint(outer())\n"),
+      "5\n");
+  EXPECT_EQ(
+      Output("x = 'global'\nfs = [lambda: x for x in range(3)]\nprint(x, [f() for f in fs])\n"),
+      "global [2, 2, 2]\n");
   EXPECT_EQ(Output("if __name__ == '__main__':\n    print('as a script')\n"), "as a script\n");
 }
 
@@ -243,8 +243,7 @@ TEST(Language, Loops) {
             "5\n");
   EXPECT_EQ(Output("for i, (a, b) in enumerate(zip('xy', [1, 2]), 1):\n    print(i, a, b)\n"),
             "1 x 1\n2 y 2\n");
-  EXPECT_EQ(Output("for a, *rest in [(1, 2, 3), (4,)]:\n    print(a, rest)\n"),
-            "1 [2, 3]\n4 []\n");
+  EXPECT_EQ(Output("for a, *rest in [(1, 2, 3), (4,)]:\n    print(a, rest)\n"), "1 [2, 3]\n4 []\n");
   EXPECT_EQ(Output("l = [1]\nfor x in l:\n    if x < 4:\n        l.append(x + 1)\nprint(l)\n"),
             "[1, 2, 3, 4]\n");
   EXPECT_EQ(Output("for i in range(10, 0, -3):\n    pass\nprint(i)\n"), "1\n");
@@ -267,13 +266,12 @@ TEST(Language, Unpacking) {
   EXPECT_EQ(Output("(a, b), c = [1, 2], 3\nfirst, *middle, last = range(5)\n"
                    "print(a, b, c, first, middle, last)\n"),
             "1 2 3 0 [1, 2, 3] 4\n");
-  EXPECT_EQ(Output("x = y = []\nx.append(1)\nprint(y)\na, b = 'hi'\nprint(a, b)\n"),
-            "[1]\nh i\n");
+  EXPECT_EQ(Output("x = y = []\nx.append(1)\nprint(y)\na, b = 'hi'\nprint(a, b)\n"), "[1]\nh i\n");
 }
 
 TEST(Language, Builtins) {
   EXPECT_EQ(Eval("len([1, 2]), len('abc'), len({'a': 1}), len(range(5)), len((1,))"),
-             "(2, 3, 1, 5, 1)");
+            "(2, 3, 1, 5, 1)");
   EXPECT_EQ(Eval("list(range(3)), list(range(5, 0, -2)), list('ab'), list({'k': 1})"),
             "([0, 1, 2], [5, 3, 1], ['a', 'b'], ['k'])");
   EXPECT_EQ(Eval("min([3, 1, 2]), max(3, 7, 5), max('ab', 'b', key=len), min([], default=0)"),
@@ -306,19 +304,23 @@ TEST(Language, Builtins) {
 TEST(Language, TryExceptFinally) {
   EXPECT_EQ(Output("try:\n    {}['k']\nexcept KeyError as e:\n    print('missing', e, repr(e))\n"),
             "missing 'k' KeyError('k')\n");
-  EXPECT_EQ(Output("try:\n    int('x')\nexcept (TypeError, ValueError) as e:\n    print(type(e) == ValueError)\n"),
+  EXPECT_EQ(Output("try:\n    int('x')\nexcept (TypeError, ValueError) as e:\n    print(type(e) == "
+                   "ValueError)\n"),
             "True\n");
-  EXPECT_EQ(Output("try:\n    [][1]\nexcept LookupError:\n    print('lookup')\nelse:\n    print('no')\n"
-                   "finally:\n    print('finally')\n"),
-            "lookup\nfinally\n");
-  EXPECT_EQ(Output("def f():\n    try:\n        return 'try'\n    finally:\n        print('cleanup')\n"
-                   "print(f())\n"),
-            "cleanup\ntry\n");
+  EXPECT_EQ(
+      Output("try:\n    [][1]\nexcept LookupError:\n    print('lookup')\nelse:\n    print('no')\n"
+             "finally:\n    print('finally')\n"),
+      "lookup\nfinally\n");
+  EXPECT_EQ(
+      Output("def f():\n    try:\n        return 'try'\n    finally:\n        print('cleanup')\n"
+             "print(f())\n"),
+      "cleanup\ntry\n");
   EXPECT_EQ(Output("try:\n    raise RuntimeError('boom')\nexcept Exception as e:\n    print(e)\n"
                    "try:\n    try:\n        1 / 0\n    except ZeroDivisionError:\n        raise\n"
                    "except Exception as e:\n    print('re-raised:', e)\n"),
             "boom\nre-raised: division by zero\n");
-  EXPECT_EQ(Output("try:\n    pass\nexcept:\n    print('no')\nelse:\n    print('else')\n"), "else\n");
+  EXPECT_EQ(Output("try:\n    pass\nexcept:\n    print('no')\nelse:\n    print('else')\n"),
+            "else\n");
   EXPECT_EQ(Output("e = ValueError('a', 2)\nprint(e, repr(e), isinstance(e, Exception))\n"),
             "('a', 2) ValueError('a', 2) True\n");
 }
@@ -328,8 +330,10 @@ TEST(Language, ImportsResolveToHostModules) {
                    "Tuple, Any, Optional\nfrom math import pi, sqrt as root\n"
                    "time.sleep(5)\nprint(np.pi == math.pi == pi, root(16))\n"),
             "True 4.0\n");
-  EXPECT_EQ(Output("from __future__ import annotations\nfrom math import *\nprint(floor(2.7), ceil(2.1))\n"),
-            "2 3\n");
+  EXPECT_EQ(
+      Output(
+          "from __future__ import annotations\nfrom math import *\nprint(floor(2.7), ceil(2.1))\n"),
+      "2 3\n");
   EXPECT_EQ(Output("def f():\n    import math\n    return math.degrees(math.pi)\nprint(f())\n"),
             "180.0\n");
 }
@@ -357,7 +361,9 @@ TEST(Language, TopLevelAndMainInteract) {
 
 TEST(Language, GlobalsPersistBetweenRunAndCall) {
   Interpreter interp;
-  ASSERT_TRUE(interp.Run("total = 0\ndef add(n):\n    global total\n    total += n\n    return total\n").ok);
+  ASSERT_TRUE(
+      interp.Run("total = 0\ndef add(n):\n    global total\n    total += n\n    return total\n")
+          .ok);
   EXPECT_TRUE(interp.HasGlobal("add"));
   EXPECT_FALSE(interp.WasCalled("add"));
   RunResult r = interp.Call("add", {Value::Int(5)});
@@ -366,7 +372,8 @@ TEST(Language, GlobalsPersistBetweenRunAndCall) {
   EXPECT_EQ(interp.Call("add", {Value::Int(2)}).value.AsInt(), 7);
   EXPECT_EQ(interp.GetGlobal("total")->AsInt(), 7);
   EXPECT_EQ(interp.Call("missing").error, "NameError: name 'missing' is not defined");
-  EXPECT_EQ(interp.Call("add").error, "TypeError: add() missing 1 required positional argument: 'n'");
+  EXPECT_EQ(interp.Call("add").error,
+            "TypeError: add() missing 1 required positional argument: 'n'");
 }
 
 TEST(Language, CommentsSemicolonsAndLineJoining) {

@@ -11,10 +11,10 @@ namespace {
 
 // longest first, so that "**=" wins over "**" and "*"
 constexpr const char* kOperators[] = {
-    "**=", "//=", ">>=", "<<=", "...", "->", "**", "//", "==", "!=", "<=", ">=", "<<", ">>",
-    "+=",  "-=",  "*=",  "/=",  "%=",  "&=", "|=", "^=", "@=", ":=", "+",  "-",  "*",  "/",
-    "%",   "@",   "&",   "|",   "^",   "~",  "<",  ">",  "(",  ")",  "[",  "]",  "{",  "}",
-    ",",   ":",   ".",   ";",   "=",   "!"};
+    "**=", "//=", ">>=", "<<=", "...", "->", "**", "//", "==", "!=", "<=", ">=",
+    "<<",  ">>",  "+=",  "-=",  "*=",  "/=", "%=", "&=", "|=", "^=", "@=", ":=",
+    "+",   "-",   "*",   "/",   "%",   "@",  "&",  "|",  "^",  "~",  "<",  ">",
+    "(",   ")",   "[",   "]",   "{",   "}",  ",",  ":",  ".",  ";",  "=",  "!"};
 
 bool IsNameStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool IsNameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
@@ -251,8 +251,8 @@ class Lexer {
       char p = static_cast<char>(std::tolower(static_cast<unsigned char>(src_[pos_ + 1])));
       base = p == 'x' ? 16 : p == 'o' ? 8 : 2;
       pos_ += 2;
-      while (pos_ < src_.size() && (std::isxdigit(static_cast<unsigned char>(src_[pos_])) ||
-                                    src_[pos_] == '_')) {
+      while (pos_ < src_.size() &&
+             (std::isxdigit(static_cast<unsigned char>(src_[pos_])) || src_[pos_] == '_')) {
         ++pos_;
       }
     } else {
@@ -286,10 +286,11 @@ class Lexer {
     std::string text(src_.substr(start, pos_ - start));
     if ((pos_ < src_.size() && IsNameChar(src_[pos_])) || text.back() == '_' ||
         text.find("__") != std::string::npos) {
-      throw SyntaxError(std::string("invalid ") + (base == 16   ? "hexadecimal"
-                                                   : base == 8  ? "octal"
-                                                   : base == 2  ? "binary"
-                                                                : "decimal") +
+      throw SyntaxError(std::string("invalid ") +
+                            (base == 16  ? "hexadecimal"
+                             : base == 8 ? "octal"
+                             : base == 2 ? "binary"
+                                         : "decimal") +
                             " literal",
                         line_);
     }
@@ -319,7 +320,8 @@ class Lexer {
   }
 
   Value ParseInt(const std::string& text, int base) {
-    std::string_view digits = base == 10 ? std::string_view(text) : std::string_view(text).substr(2);
+    std::string_view digits =
+        base == 10 ? std::string_view(text) : std::string_view(text).substr(2);
     if (digits.empty()) throw SyntaxError("invalid syntax", line_);
     if (base == 10 && digits.size() > 1 && digits[0] == '0' &&
         digits.find_first_not_of('0') != std::string_view::npos) {
@@ -354,9 +356,9 @@ class Lexer {
     if (cp >= 0x80) {
       char buf[16];
       std::snprintf(buf, sizeof buf, "U+%04X", cp);
-      throw SyntaxError("invalid character '" + std::string(src_.substr(pos_, p - pos_)) + "' (" +
-                            buf + ")",
-                        line_);
+      throw SyntaxError(
+          "invalid character '" + std::string(src_.substr(pos_, p - pos_)) + "' (" + buf + ")",
+          line_);
     }
     throw SyntaxError("invalid syntax", line_);
   }

@@ -22,9 +22,9 @@ struct Token {
   // a name, an operator, or a string's decoded text (an f-string's text as written)
   std::string text;
   int line = 0;
-  Value number;           // kNumber
-  bool fstring = false;   // kString with an f prefix
-  bool raw = false;       // kString with an r prefix
+  Value number;          // kNumber
+  bool fstring = false;  // kString with an f prefix
+  bool raw = false;      // kString with an r prefix
 };
 
 // most brackets open at once; also a guard against deep nesting

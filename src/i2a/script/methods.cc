@@ -44,8 +44,8 @@ int64_t IntArg(const Args& a, size_t i) {
 
 bool IsSpace(uint32_t c) {
   return c == ' ' || (c >= '\t' && c <= '\r') || (c >= 0x1C && c <= 0x1F) || c == 0x85 ||
-         c == 0xA0 || (c >= 0x2000 && c <= 0x200A) || c == 0x2028 || c == 0x2029 ||
-         c == 0x202F || c == 0x205F || c == 0x3000;
+         c == 0xA0 || (c >= 0x2000 && c <= 0x200A) || c == 0x2028 || c == 0x2029 || c == 0x202F ||
+         c == 0x205F || c == 0x3000;
 }
 
 std::vector<uint32_t> CodePoints(const std::string& s) {
@@ -98,7 +98,8 @@ Value Count(const Args& a) {
   std::string_view window = std::string_view(Self(a)).substr(begin, end - begin);
   if (sub.empty()) return Value::Int(static_cast<int64_t>(utf8::Length(window)) + 1);
   int64_t n = 0;
-  for (size_t pos = window.find(sub); pos != std::string_view::npos; pos = window.find(sub, pos + sub.size())) {
+  for (size_t pos = window.find(sub); pos != std::string_view::npos;
+       pos = window.find(sub, pos + sub.size())) {
     Tick();
     ++n;
   }
@@ -369,7 +370,8 @@ Value Replace(const Args& a) {
     std::vector<size_t> offsets = utf8::Offsets(s);
     at = offsets;
   } else {
-    for (size_t pos = s.find(old_text); pos != std::string::npos; pos = s.find(old_text, pos + old_text.size())) {
+    for (size_t pos = s.find(old_text); pos != std::string::npos;
+         pos = s.find(old_text, pos + old_text.size())) {
       at.push_back(pos);
     }
   }
@@ -432,7 +434,8 @@ Value Partition(const Args& a, bool from_right) {
     return from_right ? Value::NewTuple({NewStr(""), NewStr(""), a.self()})
                       : Value::NewTuple({a.self(), NewStr(""), NewStr("")});
   }
-  return Value::NewTuple({NewStr(s.substr(0, pos)), NewStr(sep), NewStr(s.substr(pos + sep.size()))});
+  return Value::NewTuple(
+      {NewStr(s.substr(0, pos)), NewStr(sep), NewStr(s.substr(pos + sep.size()))});
 }
 
 Value StrFormat(const Args& a) { return NewStr(FormatString(Self(a), a.rest(), a.keywords())); }
@@ -577,7 +580,8 @@ Value DictUpdate(const Args& a) {
 Value DictPop(const Args& a) {
   const std::vector<Value>& r = a.rest();
   if (r.empty()) throw TypeError("pop expected at least 1 argument, got 0");
-  if (r.size() > 2) throw TypeError("pop expected at most 2 arguments, got " + std::to_string(r.size()));
+  if (r.size() > 2)
+    throw TypeError("pop expected at most 2 arguments, got " + std::to_string(r.size()));
   Dict& d = SelfDict(a);
   if (const Value* v = d.Find(r[0])) {
     Value out = *v;
@@ -636,32 +640,70 @@ std::vector<HostFunction> StrMethods() {
     return std::vector<Param>{{first}, {"start", none}, {"end", none}};
   };
   return {
-      {.name = "lower", .callback = [](const Args& a) { return NewStr(MapCase(Self(a), ToLower)); }},
-      {.name = "upper", .callback = [](const Args& a) { return NewStr(MapCase(Self(a), ToUpper)); }},
+      {.name = "lower",
+       .callback = [](const Args& a) { return NewStr(MapCase(Self(a), ToLower)); }},
+      {.name = "upper",
+       .callback = [](const Args& a) { return NewStr(MapCase(Self(a), ToUpper)); }},
       unary("title", Title),
       unary("capitalize", Capitalize),
-      {.name = "strip", .params = {{"chars", none}}, .callback = [](const Args& a) { return Strip(a, true, true); }, .positional_only = 1},
-      {.name = "lstrip", .params = {{"chars", none}}, .callback = [](const Args& a) { return Strip(a, true, false); }, .positional_only = 1},
-      {.name = "rstrip", .params = {{"chars", none}}, .callback = [](const Args& a) { return Strip(a, false, true); }, .positional_only = 1},
-      {.name = "split", .params = {{"sep", none}, {"maxsplit", Value::Int(-1)}}, .callback = [](const Args& a) { return Split(a, false); }},
-      {.name = "rsplit", .params = {{"sep", none}, {"maxsplit", Value::Int(-1)}}, .callback = [](const Args& a) { return Split(a, true); }},
+      {.name = "strip",
+       .params = {{"chars", none}},
+       .callback = [](const Args& a) { return Strip(a, true, true); },
+       .positional_only = 1},
+      {.name = "lstrip",
+       .params = {{"chars", none}},
+       .callback = [](const Args& a) { return Strip(a, true, false); },
+       .positional_only = 1},
+      {.name = "rstrip",
+       .params = {{"chars", none}},
+       .callback = [](const Args& a) { return Strip(a, false, true); },
+       .positional_only = 1},
+      {.name = "split",
+       .params = {{"sep", none}, {"maxsplit", Value::Int(-1)}},
+       .callback = [](const Args& a) { return Split(a, false); }},
+      {.name = "rsplit",
+       .params = {{"sep", none}, {"maxsplit", Value::Int(-1)}},
+       .callback = [](const Args& a) { return Split(a, true); }},
       {.name = "splitlines", .params = {{"keepends", Value::Bool(false)}}, .callback = SplitLines},
       {.name = "join", .params = {{"iterable"}}, .callback = Join, .positional_only = 1},
-      {.name = "replace", .params = {{"old"}, {"new"}, {"count", Value::Int(-1)}}, .callback = Replace, .positional_only = 3},
-      {.name = "startswith", .params = range_params("prefix"), .callback = [](const Args& a) { return AffixTest(a, true); }, .positional_only = 3},
-      {.name = "endswith", .params = range_params("suffix"), .callback = [](const Args& a) { return AffixTest(a, false); }, .positional_only = 3},
-      {.name = "find", .params = range_params("sub"), .callback = [](const Args& a) { return Value::Int(Find(a, false)); }, .positional_only = 3},
-      {.name = "rfind", .params = range_params("sub"), .callback = [](const Args& a) { return Value::Int(Find(a, true)); }, .positional_only = 3},
-      {.name = "index", .params = range_params("sub"), .callback = [](const Args& a) {
-         int64_t i = Find(a, false);
-         if (i < 0) throw ValueError("substring not found");
-         return Value::Int(i);
-       }, .positional_only = 3},
-      {.name = "rindex", .params = range_params("sub"), .callback = [](const Args& a) {
-         int64_t i = Find(a, true);
-         if (i < 0) throw ValueError("substring not found");
-         return Value::Int(i);
-       }, .positional_only = 3},
+      {.name = "replace",
+       .params = {{"old"}, {"new"}, {"count", Value::Int(-1)}},
+       .callback = Replace,
+       .positional_only = 3},
+      {.name = "startswith",
+       .params = range_params("prefix"),
+       .callback = [](const Args& a) { return AffixTest(a, true); },
+       .positional_only = 3},
+      {.name = "endswith",
+       .params = range_params("suffix"),
+       .callback = [](const Args& a) { return AffixTest(a, false); },
+       .positional_only = 3},
+      {.name = "find",
+       .params = range_params("sub"),
+       .callback = [](const Args& a) { return Value::Int(Find(a, false)); },
+       .positional_only = 3},
+      {.name = "rfind",
+       .params = range_params("sub"),
+       .callback = [](const Args& a) { return Value::Int(Find(a, true)); },
+       .positional_only = 3},
+      {.name = "index",
+       .params = range_params("sub"),
+       .callback =
+           [](const Args& a) {
+             int64_t i = Find(a, false);
+             if (i < 0) throw ValueError("substring not found");
+             return Value::Int(i);
+           },
+       .positional_only = 3},
+      {.name = "rindex",
+       .params = range_params("sub"),
+       .callback =
+           [](const Args& a) {
+             int64_t i = Find(a, true);
+             if (i < 0) throw ValueError("substring not found");
+             return Value::Int(i);
+           },
+       .positional_only = 3},
       {.name = "count", .params = range_params("sub"), .callback = Count, .positional_only = 3},
       {.name = "format", .callback = StrFormat, .var_positional = "args", .var_keyword = "kwargs"},
       {.name = "isdigit", .callback = [](const Args& a) { return AllChars(a, IsDigit); }},
@@ -672,20 +714,48 @@ std::vector<HostFunction> StrMethods() {
       {.name = "isspace", .callback = [](const Args& a) { return AllChars(a, IsSpace); }},
       {.name = "isupper", .callback = [](const Args& a) { return CaseTest(a, true); }},
       {.name = "islower", .callback = [](const Args& a) { return CaseTest(a, false); }},
-      {.name = "zfill", .params = {{"width"}}, .callback = [](const Args& a) { return Justify(a, 'z'); }, .positional_only = 1},
-      {.name = "ljust", .params = {{"width"}, {"fillchar", Value::Str(" ")}}, .callback = [](const Args& a) { return Justify(a, 'l'); }, .positional_only = 2},
-      {.name = "rjust", .params = {{"width"}, {"fillchar", Value::Str(" ")}}, .callback = [](const Args& a) { return Justify(a, 'r'); }, .positional_only = 2},
-      {.name = "center", .params = {{"width"}, {"fillchar", Value::Str(" ")}}, .callback = [](const Args& a) { return Justify(a, 'c'); }, .positional_only = 2},
-      {.name = "partition", .params = {{"sep"}}, .callback = [](const Args& a) { return Partition(a, false); }, .positional_only = 1},
-      {.name = "rpartition", .params = {{"sep"}}, .callback = [](const Args& a) { return Partition(a, true); }, .positional_only = 1},
-      {.name = "removeprefix", .params = {{"prefix"}}, .callback = [](const Args& a) {
-         const std::string& p = StrArg(a, 0, "removeprefix() argument must be str, not %s");
-         return Self(a).starts_with(p) ? NewStr(Self(a).substr(p.size())) : a.self();
-       }, .positional_only = 1},
-      {.name = "removesuffix", .params = {{"suffix"}}, .callback = [](const Args& a) {
-         const std::string& p = StrArg(a, 0, "removesuffix() argument must be str, not %s");
-         return Self(a).ends_with(p) && !p.empty() ? NewStr(Self(a).substr(0, Self(a).size() - p.size())) : a.self();
-       }, .positional_only = 1},
+      {.name = "zfill",
+       .params = {{"width"}},
+       .callback = [](const Args& a) { return Justify(a, 'z'); },
+       .positional_only = 1},
+      {.name = "ljust",
+       .params = {{"width"}, {"fillchar", Value::Str(" ")}},
+       .callback = [](const Args& a) { return Justify(a, 'l'); },
+       .positional_only = 2},
+      {.name = "rjust",
+       .params = {{"width"}, {"fillchar", Value::Str(" ")}},
+       .callback = [](const Args& a) { return Justify(a, 'r'); },
+       .positional_only = 2},
+      {.name = "center",
+       .params = {{"width"}, {"fillchar", Value::Str(" ")}},
+       .callback = [](const Args& a) { return Justify(a, 'c'); },
+       .positional_only = 2},
+      {.name = "partition",
+       .params = {{"sep"}},
+       .callback = [](const Args& a) { return Partition(a, false); },
+       .positional_only = 1},
+      {.name = "rpartition",
+       .params = {{"sep"}},
+       .callback = [](const Args& a) { return Partition(a, true); },
+       .positional_only = 1},
+      {.name = "removeprefix",
+       .params = {{"prefix"}},
+       .callback =
+           [](const Args& a) {
+             const std::string& p = StrArg(a, 0, "removeprefix() argument must be str, not %s");
+             return Self(a).starts_with(p) ? NewStr(Self(a).substr(p.size())) : a.self();
+           },
+       .positional_only = 1},
+      {.name = "removesuffix",
+       .params = {{"suffix"}},
+       .callback =
+           [](const Args& a) {
+             const std::string& p = StrArg(a, 0, "removesuffix() argument must be str, not %s");
+             return Self(a).ends_with(p) && !p.empty()
+                        ? NewStr(Self(a).substr(0, Self(a).size() - p.size()))
+                        : a.self();
+           },
+       .positional_only = 1},
   };
 }
 
@@ -693,47 +763,70 @@ std::vector<HostFunction> ListMethods() {
   return {
       {.name = "append", .params = {{"object"}}, .callback = Append, .positional_only = 1},
       {.name = "extend", .params = {{"iterable"}}, .callback = Extend, .positional_only = 1},
-      {.name = "insert", .params = {{"index"}, {"object"}}, .callback = Insert, .positional_only = 2},
+      {.name = "insert",
+       .params = {{"index"}, {"object"}},
+       .callback = Insert,
+       .positional_only = 2},
       {.name = "pop", .params = {{"index", Value::Int(-1)}}, .callback = Pop, .positional_only = 1},
       {.name = "remove", .params = {{"value"}}, .callback = Remove, .positional_only = 1},
-      {.name = "index", .params = {{"value"}, {"start", Value::Int(0)}, {"stop", kMaxIndex}}, .callback = SequenceIndex, .positional_only = 3},
+      {.name = "index",
+       .params = {{"value"}, {"start", Value::Int(0)}, {"stop", kMaxIndex}},
+       .callback = SequenceIndex,
+       .positional_only = 3},
       {.name = "count", .params = {{"value"}}, .callback = SequenceCount, .positional_only = 1},
-      {.name = "sort", .params = {{"key", kNone, true}, {"reverse", Value::Bool(false), true}}, .callback = Sort},
-      {.name = "reverse", .callback = [](const Args& a) {
-         std::reverse(Items(a).begin(), Items(a).end());
-         return Value();
-       }},
-      {.name = "clear", .callback = [](const Args& a) {
-         std::vector<Value> old = std::move(Items(a));
-         Items(a).clear();
-         ReleaseDeferred(old);
-         return Value();
-       }},
+      {.name = "sort",
+       .params = {{"key", kNone, true}, {"reverse", Value::Bool(false), true}},
+       .callback = Sort},
+      {.name = "reverse",
+       .callback =
+           [](const Args& a) {
+             std::reverse(Items(a).begin(), Items(a).end());
+             return Value();
+           }},
+      {.name = "clear",
+       .callback =
+           [](const Args& a) {
+             std::vector<Value> old = std::move(Items(a));
+             Items(a).clear();
+             ReleaseDeferred(old);
+             return Value();
+           }},
       {.name = "copy", .callback = [](const Args& a) { return Value::NewList(Items(a)); }},
   };
 }
 
 std::vector<HostFunction> DictMethods() {
   return {
-      {.name = "get", .params = {{"key"}, {"default", kNone}}, .callback = DictGet, .positional_only = 2},
+      {.name = "get",
+       .params = {{"key"}, {"default", kNone}},
+       .callback = DictGet,
+       .positional_only = 2},
       {.name = "keys", .callback = [](const Args& a) { return DictKeys(a, 0); }},
       {.name = "values", .callback = [](const Args& a) { return DictKeys(a, 1); }},
       {.name = "items", .callback = [](const Args& a) { return DictKeys(a, 2); }},
       {.name = "update", .callback = DictUpdate, .var_positional = "args", .var_keyword = "kwargs"},
       {.name = "pop", .callback = DictPop, .var_positional = "args"},
       {.name = "popitem", .callback = DictPopItem},
-      {.name = "setdefault", .params = {{"key"}, {"default", kNone}}, .callback = DictSetDefault, .positional_only = 2},
-      {.name = "clear", .callback = [](const Args& a) {
-         SelfDict(a).Clear();
-         return Value();
-       }},
+      {.name = "setdefault",
+       .params = {{"key"}, {"default", kNone}},
+       .callback = DictSetDefault,
+       .positional_only = 2},
+      {.name = "clear",
+       .callback =
+           [](const Args& a) {
+             SelfDict(a).Clear();
+             return Value();
+           }},
       {.name = "copy", .callback = DictCopy},
   };
 }
 
 std::vector<HostFunction> TupleMethods() {
   return {
-      {.name = "index", .params = {{"value"}, {"start", Value::Int(0)}, {"stop", kMaxIndex}}, .callback = SequenceIndex, .positional_only = 3},
+      {.name = "index",
+       .params = {{"value"}, {"start", Value::Int(0)}, {"stop", kMaxIndex}},
+       .callback = SequenceIndex,
+       .positional_only = 3},
       {.name = "count", .params = {{"value"}}, .callback = SequenceCount, .positional_only = 1},
   };
 }
@@ -741,8 +834,9 @@ std::vector<HostFunction> TupleMethods() {
 const MethodTable* TableFor(const Value& v) {
   static const auto tables = [] {
     ActiveRuntime no_run(nullptr);  // shared by every run, so owned by none
-    return std::vector<MethodTable>{MakeTable("str", StrMethods()), MakeTable("list", ListMethods()),
-                                    MakeTable("dict", DictMethods()), MakeTable("tuple", TupleMethods())};
+    return std::vector<MethodTable>{
+        MakeTable("str", StrMethods()), MakeTable("list", ListMethods()),
+        MakeTable("dict", DictMethods()), MakeTable("tuple", TupleMethods())};
   }();
   switch (v.kind()) {
     case Value::Kind::kStr:

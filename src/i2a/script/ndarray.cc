@@ -149,14 +149,15 @@ bool Children(const Value& v, std::vector<Value>& out) {
   return false;
 }
 
-void Fill(const Value& v, size_t depth, const std::vector<int64_t>& shape, std::vector<double>& data,
-          bool& integer) {
+void Fill(const Value& v, size_t depth, const std::vector<int64_t>& shape,
+          std::vector<double>& data, bool& integer) {
   std::vector<Value> children;
   if (Children(v, children)) {
     if (depth >= shape.size() || static_cast<int64_t>(children.size()) != shape[depth]) {
       throw ValueError(
           "setting an array element with a sequence. The requested array has an inhomogeneous "
-          "shape after " + std::to_string(depth) + " dimensions.");
+          "shape after " +
+          std::to_string(depth) + " dimensions.");
     }
     for (const Value& c : children) Fill(c, depth + 1, shape, data, integer);
     return;
@@ -164,7 +165,8 @@ void Fill(const Value& v, size_t depth, const std::vector<int64_t>& shape, std::
   if (depth != shape.size()) {
     throw ValueError(
         "setting an array element with a sequence. The requested array has an inhomogeneous "
-        "shape after " + std::to_string(depth) + " dimensions.");
+        "shape after " +
+        std::to_string(depth) + " dimensions.");
   }
   if (auto array = v.ObjectAs<Array>()) {  // a 0-d array inside a list
     data.push_back(array->data()[0]);
@@ -172,8 +174,8 @@ void Fill(const Value& v, size_t depth, const std::vector<int64_t>& shape, std::
     return;
   }
   if (!v.is_number()) {
-    throw ValueError("could not convert " + TypeName(v) + " to a number for an array: " +
-                     Summarize(v, 40));
+    throw ValueError("could not convert " + TypeName(v) +
+                     " to a number for an array: " + Summarize(v, 40));
   }
   data.push_back(v.AsFloat());
   integer = integer && v.is_integer();
@@ -224,13 +226,15 @@ double Apply(BinaryOp op, double x, double y, bool integer) {
 
 std::string ShapeText(const std::vector<int64_t>& shape) {
   std::string s = "(";
-  for (size_t i = 0; i < shape.size(); ++i) s += std::to_string(shape[i]) + (shape.size() == 1 || i + 1 < shape.size() ? "," : "");
+  for (size_t i = 0; i < shape.size(); ++i)
+    s += std::to_string(shape[i]) + (shape.size() == 1 || i + 1 < shape.size() ? "," : "");
   return s + ")";
 }
 
 std::optional<Value> Array::Arithmetic(BinaryOp op, const Value& other, bool reflected) const {
-  if (op != BinaryOp::kAdd && op != BinaryOp::kSub && op != BinaryOp::kMul && op != BinaryOp::kDiv &&
-      op != BinaryOp::kFloorDiv && op != BinaryOp::kMod && op != BinaryOp::kPow) {
+  if (op != BinaryOp::kAdd && op != BinaryOp::kSub && op != BinaryOp::kMul &&
+      op != BinaryOp::kDiv && op != BinaryOp::kFloorDiv && op != BinaryOp::kMod &&
+      op != BinaryOp::kPow) {
     return std::nullopt;
   }
   if (!other.is_number() && !other.is_list() && !other.is_tuple() && !other.ObjectAs<Array>()) {
@@ -264,9 +268,11 @@ Value Reduce(const Value& v, const char* what) {
   std::shared_ptr<const Array> a = ToArray(v);
   std::string name = what;
   if (name == "mean") {
-    return Value::Float(a->data().empty() ? std::nan("") : Sum(*a) / static_cast<double>(a->data().size()));
+    return Value::Float(a->data().empty() ? std::nan("")
+                                          : Sum(*a) / static_cast<double>(a->data().size()));
   }
-  if (name == "sum") return a->integer() ? Value::Int(static_cast<int64_t>(Sum(*a))) : Value::Float(Sum(*a));
+  if (name == "sum")
+    return a->integer() ? Value::Int(static_cast<int64_t>(Sum(*a))) : Value::Float(Sum(*a));
   if (a->data().empty()) {
     throw ValueError("zero-size array to reduction operation " + name + " which has no identity");
   }
@@ -299,7 +305,8 @@ std::optional<Value> Array::GetAttr(std::string_view name) const {
     return Value::Host(std::make_shared<const HostFunction>(std::move(fn)));
   };
   if (name == "tolist") return method("tolist", [](const Array& a) { return a.ToList(); });
-  if (name == "copy") return method("copy", [](const Array& a) { return Value::Object(std::make_shared<Array>(a)); });
+  if (name == "copy")
+    return method("copy", [](const Array& a) { return Value::Object(std::make_shared<Array>(a)); });
   if (name == "flatten") {
     return method("flatten", [](const Array& a) {
       return ArrayValue(a.data(), {static_cast<int64_t>(a.data().size())}, a.integer());
@@ -338,7 +345,7 @@ HostFunction UnaryFunction(const char* name, double (*f)(double), bool keeps_int
 
 bool IntegerDtype(const Value& dtype) {
   if (dtype.is_none()) return false;
-  std::string name = dtype.is_str() ? dtype.AsStr()
+  std::string name = dtype.is_str()                               ? dtype.AsStr()
                      : dtype.kind() == Value::Kind::kHostFunction ? dtype.AsHost().name
                                                                   : "";
   if (name == "int" || name == "int32" || name == "int64") return true;
@@ -376,13 +383,15 @@ Value Clip(const Args& a) {
   double hi = a[2].is_none() ? HUGE_VAL : RealArgument(a[2]);
   if (a[0].is_number()) {
     double r = std::min(std::max(a[0].AsFloat(), lo), hi);
-    bool integer = a[0].is_integer() && (a[1].is_none() || a[1].is_integer()) && (a[2].is_none() || a[2].is_integer());
+    bool integer = a[0].is_integer() && (a[1].is_none() || a[1].is_integer()) &&
+                   (a[2].is_none() || a[2].is_integer());
     return integer ? Value::Int(static_cast<int64_t>(r)) : Value::Float(r);
   }
   std::shared_ptr<const Array> array = ToArray(a[0]);
   std::vector<double> out = array->data();
   for (double& d : out) d = std::min(std::max(d, lo), hi);
-  return ArrayValue(std::move(out), array->shape(), array->integer() && std::floor(lo) == lo && std::floor(hi) == hi);
+  return ArrayValue(std::move(out), array->shape(),
+                    array->integer() && std::floor(lo) == lo && std::floor(hi) == hi);
 }
 
 Value Round(const Args& a) {
@@ -406,48 +415,84 @@ Value Norm(const Args& a) {
 }
 
 HostFunction Reduction(const char* name, const char* what, const char* doc) {
-  return {.name = name, .params = {{"a"}}, .doc = doc,
-          .callback = [what](const Args& a) { return Reduce(a[0], what); }, .traced = false};
+  return {.name = name,
+          .params = {{"a"}},
+          .doc = doc,
+          .callback = [what](const Args& a) { return Reduce(a[0], what); },
+          .traced = false};
 }
 
 }  // namespace
 
 std::shared_ptr<Module> MakeNumpyModule() {
   constexpr double kPi = std::numbers::pi;
-  auto np = std::make_shared<Module>("numpy", "A small part of numpy: angles, elementwise math, small arrays.");
+  auto np = std::make_shared<Module>(
+      "numpy", "A small part of numpy: angles, elementwise math, small arrays.");
   np->Set("pi", Value::Float(kPi));
   np->Set("e", Value::Float(std::numbers::e));
   np->Set("inf", Value::Float(HUGE_VAL));
   np->Set("nan", Value::Float(std::nan("")));
-  np->AddFunction({.name = "array", .params = {{"object"}, {"dtype", Value()}},
-                   .doc = "An array from a (nested) list of numbers.", .callback = MakeArray, .traced = false});
-  np->AddFunction({.name = "asarray", .params = {{"a"}, {"dtype", Value()}},
-                   .doc = "An array from a (nested) list of numbers.", .callback = MakeArray, .traced = false});
-  np->AddFunction({.name = "zeros", .params = {{"shape"}, {"dtype", Value()}}, .doc = "An array of zeros.",
-                   .callback = [](const Args& a) { return Filled(a, 0); }, .traced = false});
-  np->AddFunction({.name = "ones", .params = {{"shape"}, {"dtype", Value()}}, .doc = "An array of ones.",
-                   .callback = [](const Args& a) { return Filled(a, 1); }, .traced = false});
-  np->AddFunction(UnaryFunction("deg2rad", [](double x) { return x * kPi / 180; }, false, "Degrees to radians."));
-  np->AddFunction(UnaryFunction("radians", [](double x) { return x * kPi / 180; }, false, "Degrees to radians."));
-  np->AddFunction(UnaryFunction("rad2deg", [](double x) { return x * 180 / kPi; }, false, "Radians to degrees."));
-  np->AddFunction(UnaryFunction("degrees", [](double x) { return x * 180 / kPi; }, false, "Radians to degrees."));
-  np->AddFunction(UnaryFunction("abs", [](double x) { return std::fabs(x); }, true, "Absolute value."));
-  np->AddFunction(UnaryFunction("absolute", [](double x) { return std::fabs(x); }, true, "Absolute value."));
-  np->AddFunction(UnaryFunction("sqrt", [](double x) { return std::sqrt(x); }, false, "Square root."));
-  np->AddFunction(UnaryFunction("sin", [](double x) { return std::sin(x); }, false, "Sine."));
-  np->AddFunction(UnaryFunction("cos", [](double x) { return std::cos(x); }, false, "Cosine."));
-  np->AddFunction(UnaryFunction("tan", [](double x) { return std::tan(x); }, false, "Tangent."));
-  np->AddFunction(UnaryFunction("arcsin", [](double x) { return std::asin(x); }, false, "Arc sine."));
-  np->AddFunction(UnaryFunction("arccos", [](double x) { return std::acos(x); }, false, "Arc cosine."));
-  np->AddFunction(UnaryFunction("arctan", [](double x) { return std::atan(x); }, false, "Arc tangent."));
-  np->AddFunction(UnaryFunction("exp", [](double x) { return std::exp(x); }, false, "e ** x."));
-  np->AddFunction(UnaryFunction("log", [](double x) { return std::log(x); }, false, "Natural logarithm."));
-  np->AddFunction(UnaryFunction("floor", [](double x) { return std::floor(x); }, true, "Floor."));
-  np->AddFunction(UnaryFunction("ceil", [](double x) { return std::ceil(x); }, true, "Ceiling."));
-  np->AddFunction({.name = "arctan2", .params = {{"y"}, {"x"}}, .doc = "Arc tangent of y/x in the right quadrant.",
-                   .callback = [](const Args& a) {
-                     return Value::Float(std::atan2(RealArgument(a[0]), RealArgument(a[1])));
-                   },
+  np->AddFunction({.name = "array",
+                   .params = {{"object"}, {"dtype", Value()}},
+                   .doc = "An array from a (nested) list of numbers.",
+                   .callback = MakeArray,
+                   .traced = false});
+  np->AddFunction({.name = "asarray",
+                   .params = {{"a"}, {"dtype", Value()}},
+                   .doc = "An array from a (nested) list of numbers.",
+                   .callback = MakeArray,
+                   .traced = false});
+  np->AddFunction({.name = "zeros",
+                   .params = {{"shape"}, {"dtype", Value()}},
+                   .doc = "An array of zeros.",
+                   .callback = [](const Args& a) { return Filled(a, 0); },
+                   .traced = false});
+  np->AddFunction({.name = "ones",
+                   .params = {{"shape"}, {"dtype", Value()}},
+                   .doc = "An array of ones.",
+                   .callback = [](const Args& a) { return Filled(a, 1); },
+                   .traced = false});
+  np->AddFunction(UnaryFunction(
+      "deg2rad", [](double x) { return x * kPi / 180; }, false, "Degrees to radians."));
+  np->AddFunction(UnaryFunction(
+      "radians", [](double x) { return x * kPi / 180; }, false, "Degrees to radians."));
+  np->AddFunction(UnaryFunction(
+      "rad2deg", [](double x) { return x * 180 / kPi; }, false, "Radians to degrees."));
+  np->AddFunction(UnaryFunction(
+      "degrees", [](double x) { return x * 180 / kPi; }, false, "Radians to degrees."));
+  np->AddFunction(UnaryFunction(
+      "abs", [](double x) { return std::fabs(x); }, true, "Absolute value."));
+  np->AddFunction(UnaryFunction(
+      "absolute", [](double x) { return std::fabs(x); }, true, "Absolute value."));
+  np->AddFunction(UnaryFunction(
+      "sqrt", [](double x) { return std::sqrt(x); }, false, "Square root."));
+  np->AddFunction(UnaryFunction(
+      "sin", [](double x) { return std::sin(x); }, false, "Sine."));
+  np->AddFunction(UnaryFunction(
+      "cos", [](double x) { return std::cos(x); }, false, "Cosine."));
+  np->AddFunction(UnaryFunction(
+      "tan", [](double x) { return std::tan(x); }, false, "Tangent."));
+  np->AddFunction(UnaryFunction(
+      "arcsin", [](double x) { return std::asin(x); }, false, "Arc sine."));
+  np->AddFunction(UnaryFunction(
+      "arccos", [](double x) { return std::acos(x); }, false, "Arc cosine."));
+  np->AddFunction(UnaryFunction(
+      "arctan", [](double x) { return std::atan(x); }, false, "Arc tangent."));
+  np->AddFunction(UnaryFunction(
+      "exp", [](double x) { return std::exp(x); }, false, "e ** x."));
+  np->AddFunction(UnaryFunction(
+      "log", [](double x) { return std::log(x); }, false, "Natural logarithm."));
+  np->AddFunction(UnaryFunction(
+      "floor", [](double x) { return std::floor(x); }, true, "Floor."));
+  np->AddFunction(UnaryFunction(
+      "ceil", [](double x) { return std::ceil(x); }, true, "Ceiling."));
+  np->AddFunction({.name = "arctan2",
+                   .params = {{"y"}, {"x"}},
+                   .doc = "Arc tangent of y/x in the right quadrant.",
+                   .callback =
+                       [](const Args& a) {
+                         return Value::Float(std::atan2(RealArgument(a[0]), RealArgument(a[1])));
+                       },
                    .traced = false});
   np->AddFunction(Reduction("mean", "mean", "Mean of the elements."));
   np->AddFunction(Reduction("sum", "sum", "Sum of the elements."));
@@ -455,23 +500,42 @@ std::shared_ptr<Module> MakeNumpyModule() {
   np->AddFunction(Reduction("max", "max", "Largest element."));
   np->AddFunction(Reduction("amin", "min", "Smallest element."));
   np->AddFunction(Reduction("amax", "max", "Largest element."));
-  np->AddFunction({.name = "clip", .params = {{"a"}, {"a_min"}, {"a_max"}}, .doc = "Values limited to [a_min, a_max].",
-                   .callback = Clip, .traced = false});
-  np->AddFunction({.name = "round", .params = {{"a"}, {"decimals", Value::Int(0)}}, .doc = "Rounds half to even.",
-                   .callback = Round, .traced = false});
-  np->AddFunction({.name = "around", .params = {{"a"}, {"decimals", Value::Int(0)}}, .doc = "Rounds half to even.",
-                   .callback = Round, .traced = false});
+  np->AddFunction({.name = "clip",
+                   .params = {{"a"}, {"a_min"}, {"a_max"}},
+                   .doc = "Values limited to [a_min, a_max].",
+                   .callback = Clip,
+                   .traced = false});
+  np->AddFunction({.name = "round",
+                   .params = {{"a"}, {"decimals", Value::Int(0)}},
+                   .doc = "Rounds half to even.",
+                   .callback = Round,
+                   .traced = false});
+  np->AddFunction({.name = "around",
+                   .params = {{"a"}, {"decimals", Value::Int(0)}},
+                   .doc = "Rounds half to even.",
+                   .callback = Round,
+                   .traced = false});
   for (const char* name : {"float32", "float64"}) {
-    np->AddFunction({.name = name, .params = {{"x", Value::Float(0)}}, .doc = "A float.",
-                     .callback = [](const Args& a) { return Value::Float(RealArgument(a[0])); }, .traced = false});
-  }
-  for (const char* name : {"int32", "int64"}) {
-    np->AddFunction({.name = name, .params = {{"x", Value::Int(0)}}, .doc = "An int.",
-                     .callback = [](const Args& a) { return Value::Int(FloatToInt(RealArgument(a[0]))); },
+    np->AddFunction({.name = name,
+                     .params = {{"x", Value::Float(0)}},
+                     .doc = "A float.",
+                     .callback = [](const Args& a) { return Value::Float(RealArgument(a[0])); },
                      .traced = false});
   }
+  for (const char* name : {"int32", "int64"}) {
+    np->AddFunction(
+        {.name = name,
+         .params = {{"x", Value::Int(0)}},
+         .doc = "An int.",
+         .callback = [](const Args& a) { return Value::Int(FloatToInt(RealArgument(a[0]))); },
+         .traced = false});
+  }
   auto linalg = std::make_shared<Module>("numpy.linalg", "Vector norms.");
-  linalg->AddFunction({.name = "norm", .params = {{"x"}}, .doc = "Euclidean norm.", .callback = Norm, .traced = false});
+  linalg->AddFunction({.name = "norm",
+                       .params = {{"x"}},
+                       .doc = "Euclidean norm.",
+                       .callback = Norm,
+                       .traced = false});
   np->Set("linalg", Value::Object(linalg));
   return np;
 }

@@ -215,8 +215,8 @@ std::optional<Value> SequenceAdd(const Value& a, const Value& b) {
   }
   if (a.is_list() || a.is_tuple()) {
     if (a.kind() != b.kind()) {
-      throw TypeError("can only concatenate " + TypeName(a) + " (not \"" + TypeName(b) +
-                      "\") to " + TypeName(a));
+      throw TypeError("can only concatenate " + TypeName(a) + " (not \"" + TypeName(b) + "\") to " +
+                      TypeName(a));
     }
     if (a.is_list()) return Value::NewList(Concatenate(a.items(), b.items(), "list"));
     return Value::NewTuple(Concatenate(a.items(), b.items(), "tuple"));
@@ -236,8 +236,7 @@ std::optional<Value> ObjectArithmetic(BinaryOp op, const Value& a, const Value& 
 
 // Python orders an int and a float exactly; long double holds every int64 exactly
 long double AsLongDouble(const Value& v) {
-  return v.is_float() ? static_cast<long double>(v.AsFloat())
-                      : static_cast<long double>(v.AsInt());
+  return v.is_float() ? static_cast<long double>(v.AsFloat()) : static_cast<long double>(v.AsInt());
 }
 
 template <typename T>
@@ -334,8 +333,7 @@ int64_t NormalizeIndex(int64_t i, int64_t length) {
   return i >= 0 && i < length ? i : -1;
 }
 
-int64_t IndexOrThrow(const Value& key, int64_t length, const std::string& type,
-                     const char* what) {
+int64_t IndexOrThrow(const Value& key, int64_t length, const std::string& type, const char* what) {
   if (!key.is_integer()) {
     throw TypeError(type + " indices must be integers or slices, not " + TypeName(key));
   }
@@ -684,14 +682,16 @@ void DelSlice(const Value& object, const Value& lower, const Value& upper, const
   for (int64_t k = 0, i = r.start; k < r.length; ++k, i += r.step) drop[i] = 1;
   std::vector<Value> kept;
   std::vector<Value> removed;
-  for (size_t i = 0; i < items.size(); ++i) (drop[i] ? removed : kept).push_back(std::move(items[i]));
+  for (size_t i = 0; i < items.size(); ++i)
+    (drop[i] ? removed : kept).push_back(std::move(items[i]));
   items = std::move(kept);
   ReleaseDeferred(removed);
 }
 
 Range::Range(int64_t start, int64_t stop, int64_t step) : start_(start), stop_(stop), step_(step) {
   // computed in unsigned 128 bits so that no start/stop/step overflows
-  __int128 span = step > 0 ? static_cast<__int128>(stop) - start : static_cast<__int128>(start) - stop;
+  __int128 span =
+      step > 0 ? static_cast<__int128>(stop) - start : static_cast<__int128>(start) - stop;
   __int128 s = step > 0 ? step : -static_cast<__int128>(step);
   size_ = span <= 0 ? 0 : static_cast<int64_t>((span - 1) / s + 1);
 }
@@ -793,7 +793,8 @@ std::optional<Value> Iterator::Next() {
       return Value::Int(range_->At(static_cast<int64_t>(index_++)));
     case Source::kObject: {
       if (static_cast<int64_t>(index_) >= length_) return std::nullopt;
-      std::optional<Value> v = iterable_.AsObject()->GetItem(Value::Int(static_cast<int64_t>(index_++)));
+      std::optional<Value> v =
+          iterable_.AsObject()->GetItem(Value::Int(static_cast<int64_t>(index_++)));
       if (!v) throw NotSubscriptable(iterable_);
       return v;
     }
@@ -830,8 +831,8 @@ void UpdateDict(Dict& d, const Value& source) {
     }
     std::vector<Value> pair = Collect(*item);
     if (pair.size() != 2) {
-      throw ValueError("dictionary update sequence element #" + std::to_string(i) +
-                       " has length " + std::to_string(pair.size()) + "; 2 is required");
+      throw ValueError("dictionary update sequence element #" + std::to_string(i) + " has length " +
+                       std::to_string(pair.size()) + "; 2 is required");
     }
     d.Set(pair[0], pair[1]);
   }

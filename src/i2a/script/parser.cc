@@ -10,11 +10,10 @@ namespace {
 
 const std::unordered_set<std::string>& Keywords() {
   static const std::unordered_set<std::string> keywords = {
-      "False",  "None",   "True",    "and",      "as",     "assert", "async", "await",
-      "break",  "class",  "continue", "def",     "del",    "elif",   "else",  "except",
-      "finally", "for",   "from",    "global",   "if",     "import", "in",    "is",
-      "lambda", "nonlocal", "not",   "or",       "pass",   "raise",  "return", "try",
-      "while",  "with",   "yield"};
+      "False", "None",     "True",  "and",    "as",   "assert", "async",  "await",    "break",
+      "class", "continue", "def",   "del",    "elif", "else",   "except", "finally",  "for",
+      "from",  "global",   "if",    "import", "in",   "is",     "lambda", "nonlocal", "not",
+      "or",    "pass",     "raise", "return", "try",  "while",  "with",   "yield"};
   return keywords;
 }
 
@@ -149,7 +148,8 @@ class BindingCollector {
         for (const ExprPtr& t : static_cast<const DelStmt&>(s).targets) Target(*t);
         break;
       case StmtKind::kGlobal:
-        for (const std::string& n : static_cast<const NamesStmt&>(s).names) scope_.globals.insert(n);
+        for (const std::string& n : static_cast<const NamesStmt&>(s).names)
+          scope_.globals.insert(n);
         break;
       case StmtKind::kNonlocal:
         for (const std::string& n : static_cast<const NamesStmt&>(s).names) {
@@ -253,8 +253,8 @@ class Parser {
                t.text == "None" || t.text == "not" || t.text == "lambda" || t.text == "await" ||
                t.text == "yield";
       case TokenKind::kOp:
-        return t.text == "(" || t.text == "[" || t.text == "{" || t.text == "-" ||
-               t.text == "+" || t.text == "~" || t.text == "*" || t.text == "...";
+        return t.text == "(" || t.text == "[" || t.text == "{" || t.text == "-" || t.text == "+" ||
+               t.text == "~" || t.text == "*" || t.text == "...";
       default:
         return false;
     }
@@ -269,7 +269,8 @@ class Parser {
 
   void ParseStatement(Block& out) {
     const Token& t = Peek();
-    if (t.kind == TokenKind::kIndent) throw ScriptError("IndentationError", "unexpected indent", t.line);
+    if (t.kind == TokenKind::kIndent)
+      throw ScriptError("IndentationError", "unexpected indent", t.line);
     if (IsOp("@")) throw SandboxError("decorators are not allowed", t.line);
     if (t.kind == TokenKind::kName) {
       if (t.text == "if") return out.push_back(ParseIf());
@@ -316,8 +317,9 @@ class Parser {
       if (w == "assert") return ParseAssert();
       if (w == "del") return ParseDel();
       if (w == "yield") throw SandboxError("'yield' is not allowed (no generators)", line);
-      if (w == "print" && (Peek(1).kind == TokenKind::kString || Peek(1).kind == TokenKind::kNumber ||
-                           (Peek(1).kind == TokenKind::kName && !Keywords().count(Peek(1).text)))) {
+      if (w == "print" &&
+          (Peek(1).kind == TokenKind::kString || Peek(1).kind == TokenKind::kNumber ||
+           (Peek(1).kind == TokenKind::kName && !Keywords().count(Peek(1).text)))) {
         throw SyntaxError("Missing parentheses in call to 'print'. Did you mean print(...)?", line);
       }
     }
@@ -379,10 +381,10 @@ class Parser {
 
   std::optional<BinaryOp> AugmentedOp() const {
     static const std::pair<const char*, BinaryOp> kOps[] = {
-        {"+=", BinaryOp::kAdd},       {"-=", BinaryOp::kSub},     {"*=", BinaryOp::kMul},
-        {"/=", BinaryOp::kDiv},       {"//=", BinaryOp::kFloorDiv}, {"%=", BinaryOp::kMod},
-        {"**=", BinaryOp::kPow},      {"<<=", BinaryOp::kLShift}, {">>=", BinaryOp::kRShift},
-        {"&=", BinaryOp::kBitAnd},    {"|=", BinaryOp::kBitOr},   {"^=", BinaryOp::kBitXor}};
+        {"+=", BinaryOp::kAdd},    {"-=", BinaryOp::kSub},       {"*=", BinaryOp::kMul},
+        {"/=", BinaryOp::kDiv},    {"//=", BinaryOp::kFloorDiv}, {"%=", BinaryOp::kMod},
+        {"**=", BinaryOp::kPow},   {"<<=", BinaryOp::kLShift},   {">>=", BinaryOp::kRShift},
+        {"&=", BinaryOp::kBitAnd}, {"|=", BinaryOp::kBitOr},     {"^=", BinaryOp::kBitXor}};
     for (const auto& [text, op] : kOps) {
       if (IsOp(text)) return op;
     }
@@ -394,9 +396,9 @@ class Parser {
     Next();
     if (target->kind != ExprKind::kName && target->kind != ExprKind::kAttribute &&
         target->kind != ExprKind::kSubscript) {
-      throw SyntaxError("'" + TargetDescription(*target) +
-                            "' is an illegal expression for augmented assignment",
-                        line);
+      throw SyntaxError(
+          "'" + TargetDescription(*target) + "' is an illegal expression for augmented assignment",
+          line);
     }
     auto stmt = std::make_unique<AugAssignStmt>(line, op);
     stmt->target = std::move(target);
@@ -848,7 +850,8 @@ class Parser {
     if (!AcceptKeyword("else")) throw SyntaxError("expected 'else' after 'if' expression", Line());
     ExprPtr orelse = ParseTest();
     int depth = std::max({body->depth, test->depth, orelse->depth});
-    auto e = std::make_unique<IfElseExpr>(line, std::move(test), std::move(body), std::move(orelse));
+    auto e =
+        std::make_unique<IfElseExpr>(line, std::move(test), std::move(body), std::move(orelse));
     Deepen(*e, depth);
     return e;
   }
@@ -943,7 +946,7 @@ class Parser {
          {"%", BinaryOp::kMod}}};
     auto operand = [&] {
       return level + 1 < static_cast<int>(kLevels.size()) ? ParseBinaryLevel(level + 1)
-                                                           : ParseFactor();
+                                                          : ParseFactor();
     };
     ExprPtr left = operand();
     while (true) {
@@ -994,7 +997,8 @@ class Parser {
     Next();
     ExprPtr exponent = ParseFactor();
     int depth = std::max(base->depth, exponent->depth);
-    auto e = std::make_unique<BinaryExpr>(line, BinaryOp::kPow, std::move(base), std::move(exponent));
+    auto e =
+        std::make_unique<BinaryExpr>(line, BinaryOp::kPow, std::move(base), std::move(exponent));
     Deepen(*e, depth);
     return e;
   }
@@ -1060,8 +1064,8 @@ class Parser {
         }
         if (IsKeyword("for")) {
           // f(x for x in y): a generator expression, the only argument
-          arg.value = ParseComprehension(std::move(arg.value), nullptr,
-                                         ComprehensionExpr::Type::kList);
+          arg.value =
+              ParseComprehension(std::move(arg.value), nullptr, ComprehensionExpr::Type::kList);
           if (!call->args.empty() || !IsOp(")")) {
             throw SyntaxError("Generator expression must be parenthesized", line);
           }
@@ -1083,7 +1087,8 @@ class Parser {
   // the closing bracket of a display or call, with CPython's hint for a missing comma
   void ExpectClosing(std::string_view bracket) {
     if (AcceptOp(bracket)) return;
-    if (StartsExpression()) throw SyntaxError("invalid syntax. Perhaps you forgot a comma?", Line());
+    if (StartsExpression())
+      throw SyntaxError("invalid syntax. Perhaps you forgot a comma?", Line());
     throw InvalidSyntax();
   }
 
@@ -1228,20 +1233,22 @@ class Parser {
       } else {
         ExprPtr key = ParseTest();
         if (!IsOp(":")) {
-          if (!dict->items.empty()) throw SyntaxError("':' expected after dictionary key", key->line);
+          if (!dict->items.empty())
+            throw SyntaxError("':' expected after dictionary key", key->line);
           throw SyntaxError("set literals are not supported (use a list)", key->line);
         }
         Next();
         ExprPtr value = ParseTest();
         if (IsKeyword("for") && dict->items.empty()) {
-          ExprPtr comp = ParseComprehension(std::move(key), std::move(value),
-                                            ComprehensionExpr::Type::kDict);
+          ExprPtr comp =
+              ParseComprehension(std::move(key), std::move(value), ComprehensionExpr::Type::kDict);
           ExpectClosing("}");
           return comp;
         }
         dict->items.emplace_back(std::move(key), std::move(value));
       }
-      depth = std::max({depth, DepthOf(dict->items.back().first), dict->items.back().second->depth});
+      depth =
+          std::max({depth, DepthOf(dict->items.back().first), dict->items.back().second->depth});
       if (!AcceptOp(",")) break;
     }
     ExpectClosing("}");
@@ -1287,7 +1294,8 @@ class Parser {
         continue;
       }
       any_fstring = true;
-      for (FStringPart& part : ParseFString(t.text, t.raw, t.line, 0)) parts.push_back(std::move(part));
+      for (FStringPart& part : ParseFString(t.text, t.raw, t.line, 0))
+        parts.push_back(std::move(part));
     }
     if (!any_fstring) {
       std::string text;
@@ -1383,7 +1391,8 @@ class Parser {
     }
     part.expr = ParseFieldExpression(expr_text, field_line);
     if (text[i] == '!') {
-      if (i + 1 >= text.size() || std::string_view("rsa").find(text[i + 1]) == std::string_view::npos) {
+      if (i + 1 >= text.size() ||
+          std::string_view("rsa").find(text[i + 1]) == std::string_view::npos) {
         throw SyntaxError("f-string: invalid conversion character: expected 's', 'r', or 'a'",
                           field_line);
       }
@@ -1401,10 +1410,12 @@ class Parser {
         }
       }
       if (i >= text.size()) throw SyntaxError("f-string: expecting '}'", field_line);
-      part.spec = ParseFString(text.substr(spec_start, i - spec_start), raw, field_line, nesting + 1);
+      part.spec =
+          ParseFString(text.substr(spec_start, i - spec_start), raw, field_line, nesting + 1);
       if (!part.debug_text.empty() && part.conversion == 'r') part.conversion = 0;
     }
-    if (i >= text.size() || text[i] != '}') throw SyntaxError("f-string: expecting '}'", field_line);
+    if (i >= text.size() || text[i] != '}')
+      throw SyntaxError("f-string: expecting '}'", field_line);
     ++i;
     return part;
   }

@@ -75,7 +75,9 @@ class Runtime {
   void DropTrace() { ++trace_dropped_; }
   std::vector<TraceEntry>& trace() { return trace_; }
   int64_t trace_dropped() const { return trace_dropped_; }
-  bool trace_enabled() const { return static_cast<int64_t>(trace_.size()) < limits_.max_trace_entries; }
+  bool trace_enabled() const {
+    return static_cast<int64_t>(trace_.size()) < limits_.max_trace_entries;
+  }
 
   // names of the program's functions called so far
   void NoteCall(const std::string& function) { called_.insert(function); }

@@ -1,9 +1,9 @@
 // Escape and abuse: each attempt is refused with its own error, the process is unharmed, and
 // the interpreter runs the next program normally.
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "i2a/script/interpreter.h"
 #include "i2a/script/test_helpers.h"
@@ -31,7 +31,8 @@ TEST(Sandbox, NoReflection) {
             "line 2: SandboxError: access to '__dict__' is not allowed");
   EXPECT_EQ(RefusedThenUsable("def f():\n    pass\nf.__globals__"),
             "line 3: SandboxError: access to '__globals__' is not allowed");
-  EXPECT_EQ(RefusedThenUsable("'a'._private"), "line 1: SandboxError: access to '_private' is not allowed");
+  EXPECT_EQ(RefusedThenUsable("'a'._private"),
+            "line 1: SandboxError: access to '_private' is not allowed");
   EXPECT_EQ(RefusedThenUsable("from math import _private"),
             "line 1: SandboxError: access to '_private' is not allowed");
   // refused before anything runs, even in code that would never run
@@ -45,16 +46,19 @@ TEST(Sandbox, NoReflection) {
 }
 
 TEST(Sandbox, DangerousNamesDoNotExist) {
-  for (const char* name : {"eval", "exec", "compile", "open", "input", "getattr", "setattr",
-                           "delattr", "globals", "locals", "vars", "dir", "__import__",
-                           "breakpoint", "exit", "quit", "help", "memoryview", "object",
-                           "__builtins__", "__loader__", "__spec__", "__file__"}) {
+  for (const char* name :
+       {"eval",       "exec",         "compile",    "open",     "input",   "getattr",
+        "setattr",    "delattr",      "globals",    "locals",   "vars",    "dir",
+        "__import__", "breakpoint",   "exit",       "quit",     "help",    "memoryview",
+        "object",     "__builtins__", "__loader__", "__spec__", "__file__"}) {
     EXPECT_EQ(RefusedThenUsable(std::string("x = ") + name),
               std::string("line 1: NameError: name '") + name + "' is not defined");
   }
-  EXPECT_EQ(RefusedThenUsable("open('/etc/passwd').read()"), "line 1: NameError: name 'open' is not defined");
+  EXPECT_EQ(RefusedThenUsable("open('/etc/passwd').read()"),
+            "line 1: NameError: name 'open' is not defined");
   EXPECT_EQ(RefusedThenUsable("eval('1')"), "line 1: NameError: name 'eval' is not defined");
-  EXPECT_EQ(RefusedThenUsable("exec('import os')"), "line 1: NameError: name 'exec' is not defined");
+  EXPECT_EQ(RefusedThenUsable("exec('import os')"),
+            "line 1: NameError: name 'exec' is not defined");
   EXPECT_EQ(RefusedThenUsable("__import__('os').system('ls')"),
             "line 1: NameError: name '__import__' is not defined");
   EXPECT_EQ(RefusedThenUsable("print('x', file=None)"),
@@ -80,8 +84,10 @@ TEST(Sandbox, RefusedConstructs) {
             "line 1: SandboxError: 'with' statements are not allowed");
   EXPECT_EQ(RefusedThenUsable("def g():\n    yield 1\n"),
             "line 2: SandboxError: 'yield' is not allowed (no generators)");
-  EXPECT_EQ(RefusedThenUsable("async def f():\n    pass\n"), "line 1: SandboxError: 'async' is not allowed");
-  EXPECT_EQ(RefusedThenUsable("def f():\n    await x\n"), "line 2: SandboxError: 'await' is not allowed");
+  EXPECT_EQ(RefusedThenUsable("async def f():\n    pass\n"),
+            "line 1: SandboxError: 'async' is not allowed");
+  EXPECT_EQ(RefusedThenUsable("def f():\n    await x\n"),
+            "line 2: SandboxError: 'await' is not allowed");
 }
 
 TEST(Sandbox, StepLimit) {
@@ -90,16 +96,20 @@ TEST(Sandbox, StepLimit) {
   EXPECT_EQ(RefusedThenUsable("while True:\n    pass\n", limits),
             "line 2: ResourceError: step limit 10000 exceeded");
   // with the default limits too
-  EXPECT_EQ(RefusedThenUsable("while True: pass"), "line 1: ResourceError: step limit 1000000 exceeded");
+  EXPECT_EQ(RefusedThenUsable("while True: pass"),
+            "line 1: ResourceError: step limit 1000000 exceeded");
   // work without loops: exponential recursion
-  EXPECT_EQ(RefusedThenUsable("def f(n):\n    return 1 if n == 0 else f(n - 1) + f(n - 1)\nf(40)\n"),
-            "line 2: ResourceError: step limit 1000000 exceeded");
+  EXPECT_EQ(
+      RefusedThenUsable("def f(n):\n    return 1 if n == 0 else f(n - 1) + f(n - 1)\nf(40)\n"),
+      "line 2: ResourceError: step limit 1000000 exceeded");
   // the limit cannot be caught
   EXPECT_EQ(RefusedThenUsable("while True:\n    try:\n        while True:\n            pass\n"
-                              "    except:\n        pass\n", limits),
+                              "    except:\n        pass\n",
+                              limits),
             "line 3: ResourceError: step limit 10000 exceeded");
-  EXPECT_EQ(RefusedThenUsable("try:\n    while True:\n        pass\nfinally:\n    print('no')\n", limits),
-            "line 2: ResourceError: step limit 10000 exceeded");
+  EXPECT_EQ(
+      RefusedThenUsable("try:\n    while True:\n        pass\nfinally:\n    print('no')\n", limits),
+      "line 2: ResourceError: step limit 10000 exceeded");
 }
 
 TEST(Sandbox, LoopIterationLimit) {
@@ -132,18 +142,26 @@ TEST(Sandbox, RecursionLimit) {
 }
 
 TEST(Sandbox, HugeAllocationsAreRefusedBeforeAllocating) {
-  EXPECT_EQ(RefusedThenUsable("x = [0] * 10**9"), "line 1: ResourceError: list size limit 100000 exceeded");
-  EXPECT_EQ(RefusedThenUsable("x = [0] * 10**18"), "line 1: ResourceError: list size limit 100000 exceeded");
-  EXPECT_EQ(RefusedThenUsable("x = 'a' * 10**9"), "line 1: ResourceError: string size limit 1000000 exceeded");
+  EXPECT_EQ(RefusedThenUsable("x = [0] * 10**9"),
+            "line 1: ResourceError: list size limit 100000 exceeded");
+  EXPECT_EQ(RefusedThenUsable("x = [0] * 10**18"),
+            "line 1: ResourceError: list size limit 100000 exceeded");
+  EXPECT_EQ(RefusedThenUsable("x = 'a' * 10**9"),
+            "line 1: ResourceError: string size limit 1000000 exceeded");
   EXPECT_EQ(RefusedThenUsable("x = 'ab' * 9223372036854775807"),
             "line 1: ResourceError: string size limit 1000000 exceeded");
-  EXPECT_EQ(RefusedThenUsable("x = (1, 2) * 10**6"), "line 1: ResourceError: tuple size limit 100000 exceeded");
-  EXPECT_EQ(RefusedThenUsable("x = list(range(10**9))"), "line 1: ResourceError: list size limit 100000 exceeded");
-  EXPECT_EQ(RefusedThenUsable("x = f'{1:>1000000000}'"), "line 1: ResourceError: string size limit 1000000 exceeded");
+  EXPECT_EQ(RefusedThenUsable("x = (1, 2) * 10**6"),
+            "line 1: ResourceError: tuple size limit 100000 exceeded");
+  EXPECT_EQ(RefusedThenUsable("x = list(range(10**9))"),
+            "line 1: ResourceError: list size limit 100000 exceeded");
+  EXPECT_EQ(RefusedThenUsable("x = f'{1:>1000000000}'"),
+            "line 1: ResourceError: string size limit 1000000 exceeded");
   EXPECT_EQ(RefusedThenUsable("x = '{:>999999999}'.format(1)"),
             "line 1: ResourceError: string size limit 1000000 exceeded");
-  EXPECT_EQ(RefusedThenUsable("x = '%999999999d' % 1"), "line 1: ResourceError: string size limit 1000000 exceeded");
-  EXPECT_EQ(RefusedThenUsable("x = 'a'.zfill(10**9)"), "line 1: ResourceError: string size limit 1000000 exceeded");
+  EXPECT_EQ(RefusedThenUsable("x = '%999999999d' % 1"),
+            "line 1: ResourceError: string size limit 1000000 exceeded");
+  EXPECT_EQ(RefusedThenUsable("x = 'a'.zfill(10**9)"),
+            "line 1: ResourceError: string size limit 1000000 exceeded");
   EXPECT_EQ(RefusedThenUsable("x = ('x' * 1000).replace('x', 'y' * 10000)"),
             "line 1: ResourceError: string size limit 1000000 exceeded");
   Limits small_memory;
@@ -176,13 +194,18 @@ TEST(Sandbox, HugeIntegersOverflowInsteadOfGrowing) {
             "line 1: OverflowError: integer result too large (ints are 64-bit)");
   EXPECT_EQ(RefusedThenUsable("x = (-9223372036854775807 - 1) // -1"),
             "line 1: OverflowError: integer result too large (ints are 64-bit)");
-  EXPECT_EQ(RefusedThenUsable("x = 1 << 64"), "line 1: OverflowError: integer result too large (ints are 64-bit)");
-  EXPECT_EQ(RefusedThenUsable("x = 10.0 ** 400"), "line 1: OverflowError: (34, 'Numerical result out of range')");
-  EXPECT_EQ(RefusedThenUsable("x = int(1e300)"), "line 1: OverflowError: integer result too large (ints are 64-bit)");
-  EXPECT_EQ(RefusedThenUsable("x = int('9' * 30)"), "line 1: OverflowError: int too large (ints are 64-bit)");
+  EXPECT_EQ(RefusedThenUsable("x = 1 << 64"),
+            "line 1: OverflowError: integer result too large (ints are 64-bit)");
+  EXPECT_EQ(RefusedThenUsable("x = 10.0 ** 400"),
+            "line 1: OverflowError: (34, 'Numerical result out of range')");
+  EXPECT_EQ(RefusedThenUsable("x = int(1e300)"),
+            "line 1: OverflowError: integer result too large (ints are 64-bit)");
+  EXPECT_EQ(RefusedThenUsable("x = int('9' * 30)"),
+            "line 1: OverflowError: int too large (ints are 64-bit)");
   // results that fit are exact
-  EXPECT_EQ(testing::Eval("(-9223372036854775807 - 1) % -1, 3 ** 39, -(2 ** 62) * 2, 1 ** 10 ** 18"),
-            "(0, 4052555153018976267, -9223372036854775808, 1)");
+  EXPECT_EQ(
+      testing::Eval("(-9223372036854775807 - 1) % -1, 3 ** 39, -(2 ** 62) * 2, 1 ** 10 ** 18"),
+      "(0, 4052555153018976267, -9223372036854775808, 1)");
 }
 
 TEST(Sandbox, TimeLimit) {
@@ -219,25 +242,31 @@ TEST(Sandbox, DeepNestingInTheParser) {
             "line 1: SyntaxError: expression is nested too deeply");
   std::string nots;
   for (int i = 0; i < 50'000; ++i) nots += "not ";
-  EXPECT_EQ(RefusedThenUsable("x = " + nots + "1", limits), "line 1: SyntaxError: expression is nested too deeply");
+  EXPECT_EQ(RefusedThenUsable("x = " + nots + "1", limits),
+            "line 1: SyntaxError: expression is nested too deeply");
   std::string sum = "x = 1";
   for (int i = 0; i < 50'000; ++i) sum += "+1";
   EXPECT_EQ(RefusedThenUsable(sum, limits), "line 1: SyntaxError: expression is nested too deeply");
   std::string attributes = "x = y";
   for (int i = 0; i < 50'000; ++i) attributes += ".a";
-  EXPECT_EQ(RefusedThenUsable(attributes, limits), "line 1: SyntaxError: expression is nested too deeply");
+  EXPECT_EQ(RefusedThenUsable(attributes, limits),
+            "line 1: SyntaxError: expression is nested too deeply");
   std::string calls = "x = f";
   for (int i = 0; i < 50'000; ++i) calls += "()";
-  EXPECT_EQ(RefusedThenUsable(calls, limits), "line 1: SyntaxError: expression is nested too deeply");
+  EXPECT_EQ(RefusedThenUsable(calls, limits),
+            "line 1: SyntaxError: expression is nested too deeply");
   std::string powers = "x = 2";
   for (int i = 0; i < 50'000; ++i) powers += "**2";
-  EXPECT_EQ(RefusedThenUsable(powers, limits), "line 1: SyntaxError: expression is nested too deeply");
+  EXPECT_EQ(RefusedThenUsable(powers, limits),
+            "line 1: SyntaxError: expression is nested too deeply");
   std::string ternary = "x = 1";
   for (int i = 0; i < 50'000; ++i) ternary += " if 1 else 1";
-  EXPECT_EQ(RefusedThenUsable(ternary, limits), "line 1: SyntaxError: expression is nested too deeply");
+  EXPECT_EQ(RefusedThenUsable(ternary, limits),
+            "line 1: SyntaxError: expression is nested too deeply");
   std::string lambdas = "x = ";
   for (int i = 0; i < 50'000; ++i) lambdas += "lambda: ";
-  EXPECT_EQ(RefusedThenUsable(lambdas + "1", limits), "line 1: SyntaxError: expression is nested too deeply");
+  EXPECT_EQ(RefusedThenUsable(lambdas + "1", limits),
+            "line 1: SyntaxError: expression is nested too deeply");
   std::string blocks;
   for (int i = 0; i < 150; ++i) blocks += std::string(i, ' ') + "if True:\n";
   EXPECT_EQ(RefusedThenUsable(blocks + std::string(150, ' ') + "pass\n", limits),
@@ -299,8 +328,10 @@ TEST(Sandbox, LimitsAreSettable) {
   limits.max_container_size = 10;
   limits.max_string_bytes = 10;
   Interpreter interp(limits);
-  EXPECT_EQ(interp.Run("x = list(range(11))").error, "line 1: ResourceError: list size limit 10 exceeded");
-  EXPECT_EQ(interp.Run("x = 'a' * 11").error, "line 1: ResourceError: string size limit 10 exceeded");
+  EXPECT_EQ(interp.Run("x = list(range(11))").error,
+            "line 1: ResourceError: list size limit 10 exceeded");
+  EXPECT_EQ(interp.Run("x = 'a' * 11").error,
+            "line 1: ResourceError: string size limit 10 exceeded");
   limits.max_container_size = 100;
   interp.set_limits(limits);
   EXPECT_TRUE(interp.Run("x = list(range(11))").ok);

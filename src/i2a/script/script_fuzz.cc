@@ -27,7 +27,8 @@ class Thing : public HostObject {
   std::optional<int64_t> Len() const override { return 2; }
   bool Iterable() const override { return true; }
   std::optional<Value> GetItem(const Value& key) const override {
-    if (!key.is_int() || key.AsInt() < 0 || key.AsInt() > 1) throw HostError("IndexError", "bad index");
+    if (!key.is_int() || key.AsInt() < 0 || key.AsInt() > 1)
+      throw HostError("IndexError", "bad index");
     return Value::Int(id_ + key.AsInt());
   }
 
@@ -53,26 +54,30 @@ Limits TightLimits() {
 
 void RegisterHost(Interpreter& interp) {
   interp.RegisterFunction({.name = "PickPlace",
-                           .params = {{"pick"}, {"place"}, {"bounds", Value()},
-                                      {"yaw_angle_degree", Value()}, {"tool", Value::Str("suction")}},
+                           .params = {{"pick"},
+                                      {"place"},
+                                      {"bounds", Value()},
+                                      {"yaw_angle_degree", Value()},
+                                      {"tool", Value::Str("suction")}},
                            .doc = "A pick-and-place action.",
                            .callback = [](const Args& a) {
                              if (!a.IsNone("yaw_angle_degree")) a.Float("yaw_angle_degree");
-                             if (a.Str("tool") != "suction") throw HostError("ValueError", "bad tool");
+                             if (a.Str("tool") != "suction")
+                               throw HostError("ValueError", "bad tool");
                              return Value::NewTuple({a.Get("pick"), a.Get("place")});
                            }});
-  interp.RegisterFunction({.name = "Make",
-                           .params = {{"id", Value::Int(0)}, {"tag", Value(), true}},
-                           .doc = "A Thing.",
-                           .callback = [](const Args& a) {
-                             return Value::Object(std::make_shared<Thing>(a.Int("id")));
-                           },
-                           .var_positional = "rest",
-                           .var_keyword = "options"});
-  interp.RegisterFunction({.name = "Apply",
-                           .params = {{"f"}, {"x"}},
-                           .doc = "f(x).",
-                           .callback = [](const Args& a) { return a.Call(a.Get("f"), {a.Get("x")}); }});
+  interp.RegisterFunction(
+      {.name = "Make",
+       .params = {{"id", Value::Int(0)}, {"tag", Value(), true}},
+       .doc = "A Thing.",
+       .callback =
+           [](const Args& a) { return Value::Object(std::make_shared<Thing>(a.Int("id"))); },
+       .var_positional = "rest",
+       .var_keyword = "options"});
+  interp.RegisterFunction(
+      {.name = "Apply", .params = {{"f"}, {"x"}}, .doc = "f(x).", .callback = [](const Args& a) {
+         return a.Call(a.Get("f"), {a.Get("x")});
+       }});
   interp.RegisterFunction({.name = "Only",
                            .params = {{"a"}, {"b", Value::Int(1)}},
                            .callback = [](const Args& a) { return a.Get("a"); },

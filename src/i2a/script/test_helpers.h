@@ -4,9 +4,9 @@
 //   EXPECT_EQ(Error("x = y"), "line 1: NameError: name 'y' is not defined");
 #pragma once
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "i2a/script/interpreter.h"
 

@@ -161,7 +161,9 @@ bool EqualsAt(const Value& a, const Value& b, int depth) {
   }
 }
 
-size_t CombineHash(size_t seed, size_t h) { return seed ^ (h + 0x9e3779b97f4a7c15ull + (seed << 6) + (seed >> 2)); }
+size_t CombineHash(size_t seed, size_t h) {
+  return seed ^ (h + 0x9e3779b97f4a7c15ull + (seed << 6) + (seed >> 2));
+}
 
 size_t HashAt(const Value& v, int depth) {
   using K = Value::Kind;
@@ -705,8 +707,8 @@ std::string StrRepr(std::string_view s) {
     } else if (cp < 0x20 || (cp >= 0x7F && cp <= 0xA0) || cp == 0xAD) {
       std::snprintf(buf, sizeof buf, "\\x%02x", cp);
       out += buf;
-    } else if ((cp >= 0xD800 && cp <= 0xDFFF) || (cp >= 0x200B && cp <= 0x200F) ||
-               cp == 0x2028 || cp == 0x2029 || cp == 0xFEFF) {
+    } else if ((cp >= 0xD800 && cp <= 0xDFFF) || (cp >= 0x200B && cp <= 0x200F) || cp == 0x2028 ||
+               cp == 0x2029 || cp == 0xFEFF) {
       std::snprintf(buf, sizeof buf, "\\u%04x", cp);
       out += buf;
     } else {

@@ -90,9 +90,6 @@ class Value {
   static Value NewDict();
   static Value Object(std::shared_ptr<HostObject> object);
   static Value Host(std::shared_ptr<const HostFunction> function);
-  static Value FromList(std::shared_ptr<List> list);
-  static Value FromTuple(std::shared_ptr<Tuple> tuple);
-  static Value FromDict(std::shared_ptr<Dict> dict);
   static Value FromFunction(std::shared_ptr<Function> function);
   static Value FromMethod(std::shared_ptr<BoundMethod> method);
 
@@ -118,12 +115,16 @@ class Value {
   // bool, int or float
   double AsFloat() const;
   const std::string& AsStr() const { return AsStrObject().text(); }
-  const StrObject& AsStrObject() const { return *std::get<std::shared_ptr<const StrObject>>(data_); }
+  const StrObject& AsStrObject() const {
+    return *std::get<std::shared_ptr<const StrObject>>(data_);
+  }
   List& AsList() const { return *std::get<std::shared_ptr<List>>(data_); }
   const Tuple& AsTuple() const { return *std::get<std::shared_ptr<Tuple>>(data_); }
   Dict& AsDict() const { return *std::get<std::shared_ptr<Dict>>(data_); }
   Function& AsFunction() const { return *std::get<std::shared_ptr<Function>>(data_); }
-  const HostFunction& AsHost() const { return *std::get<std::shared_ptr<const HostFunction>>(data_); }
+  const HostFunction& AsHost() const {
+    return *std::get<std::shared_ptr<const HostFunction>>(data_);
+  }
   const BoundMethod& AsMethod() const { return *std::get<std::shared_ptr<BoundMethod>>(data_); }
   const std::shared_ptr<HostObject>& AsObject() const {
     return std::get<std::shared_ptr<HostObject>>(data_);

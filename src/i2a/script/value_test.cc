@@ -3,10 +3,10 @@
 
 #include "i2a/script/value.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 #include "i2a/script/host.h"
 
@@ -49,15 +49,27 @@ TEST(Value, FloatReprIsShortestRoundTrip) {
     double value;
     const char* repr;
   };
-  for (Case c : {Case{0.1, "0.1"}, Case{0.1 + 0.2, "0.30000000000000004"}, Case{1.0, "1.0"},
-                 Case{-1.5, "-1.5"}, Case{100.0, "100.0"}, Case{1e16, "1e+16"},
-                 Case{1e15, "1000000000000000.0"}, Case{123456789.123, "123456789.123"},
-                 Case{0.0001, "0.0001"}, Case{0.00001, "1e-05"}, Case{1.5e-7, "1.5e-07"},
-                 Case{1e22, "1e+22"}, Case{1e100, "1e+100"}, Case{5e-324, "5e-324"},
-                 Case{1.7976931348623157e308, "1.7976931348623157e+308"}, Case{0.0, "0.0"},
-                 Case{-0.0, "-0.0"}, Case{2.0 * (1ll << 62), "9.223372036854776e+18"},
+  for (Case c : {Case{0.1, "0.1"},
+                 Case{0.1 + 0.2, "0.30000000000000004"},
+                 Case{1.0, "1.0"},
+                 Case{-1.5, "-1.5"},
+                 Case{100.0, "100.0"},
+                 Case{1e16, "1e+16"},
+                 Case{1e15, "1000000000000000.0"},
+                 Case{123456789.123, "123456789.123"},
+                 Case{0.0001, "0.0001"},
+                 Case{0.00001, "1e-05"},
+                 Case{1.5e-7, "1.5e-07"},
+                 Case{1e22, "1e+22"},
+                 Case{1e100, "1e+100"},
+                 Case{5e-324, "5e-324"},
+                 Case{1.7976931348623157e308, "1.7976931348623157e+308"},
+                 Case{0.0, "0.0"},
+                 Case{-0.0, "-0.0"},
+                 Case{2.0 * (1ll << 62), "9.223372036854776e+18"},
                  Case{std::numeric_limits<double>::infinity(), "inf"},
-                 Case{-std::numeric_limits<double>::infinity(), "-inf"}, Case{std::nan(""), "nan"}}) {
+                 Case{-std::numeric_limits<double>::infinity(), "-inf"},
+                 Case{std::nan(""), "nan"}}) {
     EXPECT_EQ(FloatRepr(c.value), c.repr);
   }
 }
@@ -174,7 +186,8 @@ TEST(Value, SummariesAreShortAndNeverThrow) {
   EXPECT_NE(s.find("(1000 items)]"), std::string::npos);
   EXPECT_EQ(Summarize(Value::Str(std::string(200, 'x')), 20), "'xxxxxxxxxxxxxxx...'");
   EXPECT_EQ(Summarize(Value::NewTuple({Value::Int(1)})), "(1,)");
-  Value nested = Value::NewList({Value::NewList({Value::NewList({Value::NewList({Value::Int(1)})})})});
+  Value nested =
+      Value::NewList({Value::NewList({Value::NewList({Value::NewList({Value::Int(1)})})})});
   EXPECT_EQ(Summarize(nested), "[[[...]]]");
   Value self = Value::NewList();
   self.AsList().items.push_back(self);
