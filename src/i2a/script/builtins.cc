@@ -265,16 +265,19 @@ Value Pow(const Args& a) {
   }
   int64_t mod = a[2].AsInt();
   if (mod == 0) throw ValueError("pow() 3rd argument cannot be 0");
-  if (a[1].AsInt() < 0)
+  if (a[1].AsInt() < 0) {
     throw ValueError("pow() with a negative exponent and a modulus is not supported");
-  __int128 result = 1 % mod;
-  __int128 base = ((a[0].AsInt() % mod) + mod) % mod;
-  for (int64_t e = a[1].AsInt(); e > 0; e >>= 1) {
-    if (e & 1) result = result * base % mod;
-    base = base * base % mod;
   }
+  // in 128 bits: products of two residues, and INT64_MIN % -1, stay defined
+  __int128 m = mod;
+  __int128 result = 1 % m;
+  __int128 base = a[0].AsInt() % m;
+  for (int64_t e = a[1].AsInt(); e > 0; e >>= 1) {
+    if (e & 1) result = result * base % m;
+    base = base * base % m;
+  }
+  if (result != 0 && ((result < 0) != (m < 0))) result += m;
   int64_t r = static_cast<int64_t>(result);
-  if (r != 0 && ((r < 0) != (mod < 0))) r += mod;
   return Value::Int(r);
 }
 

@@ -402,6 +402,7 @@ Value Justify(const Args& a, char how) {
   int64_t length = static_cast<int64_t>(a.self().AsStrObject().length());
   if (width <= length) return a.self();
   int64_t margin = width - length;
+  CheckStringSize(static_cast<size_t>(margin));  // first, so the product below cannot wrap
   CheckStringSize(s.size() + static_cast<size_t>(margin) * fill.size());
   auto repeat = [&](int64_t n, const std::string& f) {
     std::string out;

@@ -17,6 +17,14 @@ constexpr size_t kMaxDims = 32;
 
 ScriptError ValueError(const std::string& message) { return ScriptError("ValueError", message); }
 
+// an integer element as a Python int while it fits in 64 bits (a float beyond)
+Value IntOrFloat(double d) {
+  if (d >= -9.2233720368547758e18 && d < 9.2233720368547758e18) {
+    return Value::Int(static_cast<int64_t>(d));
+  }
+  return Value::Float(d);
+}
+
 class Array : public HostObject {
  public:
   static constexpr const char* kTypeName = "ndarray";
@@ -32,7 +40,7 @@ class Array : public HostObject {
   bool integer() const { return integer_; }
 
   Value Element(size_t i) const {
-    return integer_ ? Value::Int(static_cast<int64_t>(data_[i])) : Value::Float(data_[i]);
+    return integer_ ? IntOrFloat(data_[i]) : Value::Float(data_[i]);
   }
 
   // a[i]: a number for a 1-d array, else the sub-array
@@ -106,7 +114,7 @@ class Array : public HostObject {
 
  private:
   std::string FormatElement(double d) const {
-    if (integer_) return std::to_string(static_cast<int64_t>(d));
+    if (integer_) return script::Repr(IntOrFloat(d));
     if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 1e16) {
       std::string s = FloatRepr(d);
       return s.substr(0, s.size() - 1);  // numpy writes 1.0 as "1."
@@ -272,13 +280,13 @@ Value Reduce(const Value& v, const char* what) {
                                           : Sum(*a) / static_cast<double>(a->data().size()));
   }
   if (name == "sum")
-    return a->integer() ? Value::Int(static_cast<int64_t>(Sum(*a))) : Value::Float(Sum(*a));
+    return a->integer() ? IntOrFloat(Sum(*a)) : Value::Float(Sum(*a));
   if (a->data().empty()) {
     throw ValueError("zero-size array to reduction operation " + name + " which has no identity");
   }
   double best = a->data()[0];
   for (double d : a->data()) best = name == "min" ? std::min(best, d) : std::max(best, d);
-  return a->integer() ? Value::Int(static_cast<int64_t>(best)) : Value::Float(best);
+  return a->integer() ? IntOrFloat(best) : Value::Float(best);
 }
 
 std::optional<Value> Array::GetAttr(std::string_view name) const {
@@ -326,7 +334,7 @@ std::optional<Value> Array::GetAttr(std::string_view name) const {
 Value Elementwise(const Value& x, double (*f)(double), bool keeps_int) {
   if (x.is_number()) {
     double r = f(x.AsFloat());
-    return keeps_int && x.is_integer() ? Value::Int(static_cast<int64_t>(r)) : Value::Float(r);
+    return keeps_int && x.is_integer() ? IntOrFloat(r) : Value::Float(r);
   }
   std::shared_ptr<const Array> a = ToArray(x);
   std::vector<double> out = a->data();
@@ -385,7 +393,7 @@ Value Clip(const Args& a) {
     double r = std::min(std::max(a[0].AsFloat(), lo), hi);
     bool integer = a[0].is_integer() && (a[1].is_none() || a[1].is_integer()) &&
                    (a[2].is_none() || a[2].is_integer());
-    return integer ? Value::Int(static_cast<int64_t>(r)) : Value::Float(r);
+    return integer ? IntOrFloat(r) : Value::Float(r);
   }
   std::shared_ptr<const Array> array = ToArray(a[0]);
   std::vector<double> out = array->data();

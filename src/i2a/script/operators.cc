@@ -291,6 +291,9 @@ bool OrderedCompare(CompareOp op, const Value& a, const Value& b) {
 // Python's slice.indices(): clamped start, stop and step, and the number of items
 struct SliceRange {
   int64_t start, step, length;
+  // the k-th index of the slice, k < length (computed from k, so that stepping past the end
+  // cannot overflow)
+  int64_t At(int64_t k) const { return start + k * step; }
 };
 
 int64_t SliceBound(const Value& v) {
@@ -352,11 +355,12 @@ std::string StrSlice(const StrObject& s, const SliceRange& r) {
   std::string out;
   if (s.ascii()) {
     if (r.step == 1) return s.text().substr(static_cast<size_t>(r.start), r.length);
-    for (int64_t k = 0, i = r.start; k < r.length; ++k, i += r.step) out += s.text()[i];
+    for (int64_t k = 0; k < r.length; ++k) out += s.text()[r.At(k)];
     return out;
   }
   std::vector<size_t> offsets = utf8::Offsets(s.text());
-  for (int64_t k = 0, i = r.start; k < r.length; ++k, i += r.step) {
+  for (int64_t k = 0; k < r.length; ++k) {
+    int64_t i = r.At(k);
     out.append(s.text(), offsets[i], offsets[i + 1] - offsets[i]);
   }
   return out;
@@ -365,7 +369,7 @@ std::string StrSlice(const StrObject& s, const SliceRange& r) {
 std::vector<Value> SliceItems(const std::vector<Value>& items, const SliceRange& r) {
   std::vector<Value> out;
   out.reserve(r.length);
-  for (int64_t k = 0, i = r.start; k < r.length; ++k, i += r.step) out.push_back(items[i]);
+  for (int64_t k = 0; k < r.length; ++k) out.push_back(items[r.At(k)]);
   return out;
 }
 
@@ -607,8 +611,9 @@ Value GetSlice(const Value& object, const Value& lower, const Value& upper, cons
     case Value::Kind::kObject:
       if (auto range = object.ObjectAs<Range>()) {
         SliceRange r = ComputeSlice(lower, upper, step, range->size());
-        int64_t start = range->At(r.start);
         int64_t new_step = CheckedMul(range->step(), r.step);
+        if (r.length == 0) return Value::Object(std::make_shared<Range>(0, 0, new_step));
+        int64_t start = range->At(r.start);
         return Value::Object(std::make_shared<Range>(
             start, CheckedAdd(start, CheckedMul(new_step, r.length)), new_step));
       }
@@ -656,7 +661,7 @@ void SetSlice(const Value& object, const Value& lower, const Value& upper, const
                                         std::to_string(replacement.size()) +
                                         " to extended slice of size " + std::to_string(r.length));
   }
-  for (int64_t k = 0, i = r.start; k < r.length; ++k, i += r.step) items[i] = replacement[k];
+  for (int64_t k = 0; k < r.length; ++k) items[r.At(k)] = replacement[k];
 }
 
 void DelItem(const Value& object, const Value& key) {
@@ -679,7 +684,7 @@ void DelSlice(const Value& object, const Value& lower, const Value& upper, const
   std::vector<Value>& items = object.AsList().items;
   SliceRange r = ComputeSlice(lower, upper, step, static_cast<int64_t>(items.size()));
   std::vector<char> drop(items.size(), 0);
-  for (int64_t k = 0, i = r.start; k < r.length; ++k, i += r.step) drop[i] = 1;
+  for (int64_t k = 0; k < r.length; ++k) drop[r.At(k)] = 1;
   std::vector<Value> kept;
   std::vector<Value> removed;
   for (size_t i = 0; i < items.size(); ++i)
@@ -693,7 +698,11 @@ Range::Range(int64_t start, int64_t stop, int64_t step) : start_(start), stop_(s
   __int128 span =
       step > 0 ? static_cast<__int128>(stop) - start : static_cast<__int128>(start) - stop;
   __int128 s = step > 0 ? step : -static_cast<__int128>(step);
-  size_ = span <= 0 ? 0 : static_cast<int64_t>((span - 1) / s + 1);
+  __int128 size = span <= 0 ? 0 : (span - 1) / s + 1;
+  if (size > std::numeric_limits<int64_t>::max()) {
+    throw ScriptError("OverflowError", "range() has more than 2**63 - 1 items");
+  }
+  size_ = static_cast<int64_t>(size);
 }
 
 bool Range::Has(int64_t v) const {
