@@ -514,6 +514,8 @@ bool IsInstanceOfClass(const Value& v, const Value& cls) {
       auto object = v.ObjectAs<ExceptionObject>();
       return object && ExceptionIsA(object->type(), exception->second);
     }
+    // a host function named like a host type stands for it (np.ndarray)
+    return v.is_object() && v.AsObject()->TypeName() == f->name;
   }
   throw TypeError("isinstance() arg 2 must be a type, a tuple of types, or a union");
 }

@@ -24,7 +24,8 @@
 // A reference cycle the program makes (a list appended to itself) is broken when the run ends,
 // unless something outside the interpreter still holds a part of it.
 //
-// One interpreter serves one thread at a time; use one per thread.
+// One interpreter serves one thread at a time; use one per thread, and do not share mutable
+// values (lists, dicts) between interpreters that run at the same time.
 #pragma once
 
 #include <cstdint>

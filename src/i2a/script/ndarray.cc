@@ -445,6 +445,11 @@ std::shared_ptr<Module> MakeNumpyModule() {
                    .doc = "An array from a (nested) list of numbers.",
                    .callback = MakeArray,
                    .traced = false});
+  np->AddFunction({.name = "ndarray",
+                   .params = {{"object"}, {"dtype", Value()}},
+                   .doc = "The array type (for isinstance); called, like array().",
+                   .callback = MakeArray,
+                   .traced = false});
   np->AddFunction({.name = "asarray",
                    .params = {{"a"}, {"dtype", Value()}},
                    .doc = "An array from a (nested) list of numbers.",

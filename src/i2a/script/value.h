@@ -244,7 +244,9 @@ class Dict : public GcObject {
 
 // A program's object of a type defined by the host (images, masks, locations, modules, ...).
 // The interpreter never looks inside; it uses only these hooks. Attribute names starting with
-// '_' never reach GetAttr.
+// '_' never reach GetAttr. An object that keeps Values the program gave it (lists, dicts) hides
+// them from the cycle collector: a cycle through it is not broken, so keep what you need as C++
+// data instead.
 class HostObject {
  public:
   virtual ~HostObject() = default;
