@@ -78,7 +78,8 @@ TEST(NumpyModule, SmallArrays) {
           "np.mean(np.array([[1, 2], [3, 4]])), np.array([1, 5]).max(), np.linalg.norm([3, 4]), "
           "np.array([1, 2], dtype=float), np.deg2rad(np.array([0, 180]))"),
       "(2.5, 5, 5.0, array([1., 2.]), array([0., 3.141592653589793]))");
-  EXPECT_EQ(NumpyEval("isinstance(np.array([1]), np.ndarray), isinstance([1], np.ndarray)"), "(True, False)");
+  EXPECT_EQ(NumpyEval("isinstance(np.array([1]), np.ndarray), isinstance([1], np.ndarray)"),
+            "(True, False)");
   EXPECT_EQ(Output("import numpy as np\nprint(np.array([1, 2]), np.array([0.5, 1.0]))\n"),
             "[1 2] [0.5 1.]\n");
   EXPECT_EQ(Error("import numpy as np\nnp.array([1, 2]) + np.array([1, 2, 3])\n"),

@@ -39,9 +39,7 @@ class Array : public HostObject {
   const std::vector<int64_t>& shape() const { return shape_; }
   bool integer() const { return integer_; }
 
-  Value Element(size_t i) const {
-    return integer_ ? IntOrFloat(data_[i]) : Value::Float(data_[i]);
-  }
+  Value Element(size_t i) const { return integer_ ? IntOrFloat(data_[i]) : Value::Float(data_[i]); }
 
   // a[i]: a number for a 1-d array, else the sub-array
   Value Sub(int64_t i) const {
@@ -279,8 +277,7 @@ Value Reduce(const Value& v, const char* what) {
     return Value::Float(a->data().empty() ? std::nan("")
                                           : Sum(*a) / static_cast<double>(a->data().size()));
   }
-  if (name == "sum")
-    return a->integer() ? IntOrFloat(Sum(*a)) : Value::Float(Sum(*a));
+  if (name == "sum") return a->integer() ? IntOrFloat(Sum(*a)) : Value::Float(Sum(*a));
   if (a->data().empty()) {
     throw ValueError("zero-size array to reduction operation " + name + " which has no identity");
   }

@@ -213,14 +213,18 @@ TEST(Sandbox, ExtremeIntegersNeverReachUndefinedBehaviour) {
   // out-of-range float to an int
   EXPECT_EQ(testing::Eval("pow(-9223372036854775807 - 1, 3, -1), pow(3, 200, 1000), pow(-7, 3, 5)"),
             "(0, 1, 2)");
-  EXPECT_EQ(testing::Eval("[1, 2, 3, 4, 5, 6][5::9223372036854775807], 'abcdef'[1::9223372036854775807], "
-                          "[1, 2, 3][::-9223372036854775807 - 1]"),
-            "([6], 'b', [3])");
-  EXPECT_EQ(testing::Output("import numpy as np\nprint(np.array([2**62]) * 4, np.sum(np.array([2**62, 2**62])))\n"),
-            "[1.8446744073709552e+19] 9.223372036854776e+18\n");
+  EXPECT_EQ(
+      testing::Eval("[1, 2, 3, 4, 5, 6][5::9223372036854775807], 'abcdef'[1::9223372036854775807], "
+                    "[1, 2, 3][::-9223372036854775807 - 1]"),
+      "([6], 'b', [3])");
+  EXPECT_EQ(
+      testing::Output(
+          "import numpy as np\nprint(np.array([2**62]) * 4, np.sum(np.array([2**62, 2**62])))\n"),
+      "[1.8446744073709552e+19] 9.223372036854776e+18\n");
   EXPECT_EQ(RefusedThenUsable("range(-9223372036854775807 - 1, 9223372036854775807)"),
             "line 1: OverflowError: range() has more than 2**63 - 1 items");
-  EXPECT_EQ(RefusedThenUsable("'a'.center(2**62)"), "line 1: ResourceError: string size limit 1000000 exceeded");
+  EXPECT_EQ(RefusedThenUsable("'a'.center(2**62)"),
+            "line 1: ResourceError: string size limit 1000000 exceeded");
   EXPECT_EQ(RefusedThenUsable("'a'.ljust(9223372036854775807, 'é')"),
             "line 1: ResourceError: string size limit 1000000 exceeded");
 }
