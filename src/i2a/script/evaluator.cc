@@ -438,9 +438,7 @@ void Evaluator::Unpack(const SequenceExpr& targets, const Value& value, Frame& f
   if (value.is_list() || value.is_tuple()) {
     items = value.items();
   } else {
-    if (value.is_number() || value.is_none() || value.kind() == Value::Kind::kFunction ||
-        value.kind() == Value::Kind::kHostFunction || value.kind() == Value::Kind::kMethod ||
-        (value.is_object() && !value.AsObject()->Iterable() && !value.ObjectAs<Range>())) {
+    if (!IsIterable(value)) {
       throw TypeError("cannot unpack non-iterable " + TypeName(value) + " object");
     }
     // without a starred target, reading one item more than needed tells "too many"
@@ -706,8 +704,7 @@ Value Evaluator::EvalCall(const CallExpr& e, Frame& f) {
         break;
       case Argument::Kind::kStar: {
         Value iterable = Eval(*arg.value, f);
-        if (!iterable.is_list() && !iterable.is_tuple() && !iterable.is_str() &&
-            !iterable.is_dict() && !(iterable.is_object() && iterable.AsObject()->Iterable())) {
+        if (!IsIterable(iterable)) {
           throw TypeError(CalleeName(callee) + "() argument after * must be an iterable, not " +
                           TypeName(iterable));
         }

@@ -336,10 +336,7 @@ Value SplitLines(const Args& a) {
 
 Value Join(const Args& a) {
   const std::string& sep = Self(a);
-  if (!a[0].is_list() && !a[0].is_tuple() && !a[0].is_str() && !a[0].is_dict() &&
-      !(a[0].is_object() && a[0].AsObject()->Iterable())) {
-    throw TypeError("can only join an iterable");
-  }
+  if (!IsIterable(a[0])) throw TypeError("can only join an iterable");
   std::vector<Value> items = Collect(a[0]);
   size_t total = 0;
   for (size_t i = 0; i < items.size(); ++i) {

@@ -847,6 +847,12 @@ void UpdateDict(Dict& d, const Value& source) {
   }
 }
 
+bool IsIterable(const Value& v) {
+  if (v.is_list() || v.is_tuple() || v.is_str() || v.is_dict()) return true;
+  return v.is_object() &&
+         (v.ObjectAs<Range>() || (v.AsObject()->Iterable() && v.AsObject()->Len()));
+}
+
 std::vector<Value> Collect(const Value& iterable) {
   if (iterable.is_list() || iterable.is_tuple()) return iterable.items();
   Iterator it(iterable);

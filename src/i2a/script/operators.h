@@ -93,6 +93,8 @@ class Iterator {
   int64_t length_ = 0;
 };
 
+// whether `for x in v` works
+bool IsIterable(const Value& v);
 // list(iterable)
 std::vector<Value> Collect(const Value& iterable);
 // d.update(source): a dict, or an iterable of (key, value) pairs
