@@ -380,8 +380,9 @@ Value Extreme(const Args& a, bool want_max) {
   return items[best];
 }
 
-// sorts `items` by key(item) (or the items), stable, optionally reversed
-void SortByKey(std::vector<Value>& items, const Value& key, bool reverse, const Args& a) {
+}  // namespace
+
+void SortItems(std::vector<Value>& items, const Value& key, bool reverse, const Args& a) {
   std::vector<Value> keys;
   if (!key.is_none()) {
     keys.reserve(items.size());
@@ -402,9 +403,11 @@ void SortByKey(std::vector<Value>& items, const Value& key, bool reverse, const 
   items = std::move(sorted);
 }
 
+namespace {
+
 Value Sorted(const Args& a) {
   std::vector<Value> items = Collect(a[0]);
-  SortByKey(items, a[1], Truthy(a[2]), a);
+  SortItems(items, a[1], Truthy(a[2]), a);
   return Value::NewList(std::move(items));
 }
 

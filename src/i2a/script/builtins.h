@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "i2a/script/host.h"
 #include "i2a/script/value.h"
@@ -18,6 +19,10 @@ namespace i2a::script::internal {
 
 // null when there is no such built-in
 const Value* FindBuiltin(const std::string& name);
+
+// sorts `items` by key(item) (by the items when `key` is None), stable like Python's sort,
+// optionally reversed; `caller` calls the key function
+void SortItems(std::vector<Value>& items, const Value& key, bool reverse, const Args& caller);
 
 // An exception as a value: what `except ValueError as e` binds and `raise e` raises.
 class ExceptionObject : public HostObject {

@@ -257,13 +257,10 @@ void Evaluator::ExecAugAssign(const AugAssignStmt& s, Frame& f) {
   const auto& sub = static_cast<const SubscriptExpr&>(target);
   Value object = Eval(*sub.object, f);
   if (sub.index->kind == ExprKind::kSlice) {
-    const auto& slice = static_cast<const SliceExpr&>(*sub.index);
-    Value lower = slice.lower ? Eval(*slice.lower, f) : Value();
-    Value upper = slice.upper ? Eval(*slice.upper, f) : Value();
-    Value step = slice.step ? Eval(*slice.step, f) : Value();
-    Value current = GetSlice(object, lower, upper, step);
+    SliceBounds b = EvalSlice(static_cast<const SliceExpr&>(*sub.index), f);
+    Value current = GetSlice(object, b.lower, b.upper, b.step);
     Value result = InPlaceOperation(s.op, current, Eval(*s.value, f));
-    SetSlice(object, lower, upper, step, result);
+    SetSlice(object, b.lower, b.upper, b.step, result);
     return;
   }
   Value key = Eval(*sub.index, f);
@@ -326,10 +323,8 @@ void Evaluator::Delete(const Expr& target, Frame& f) {
         const auto& sub = static_cast<const SubscriptExpr&>(target);
         Value object = Eval(*sub.object, f);
         if (sub.index->kind == ExprKind::kSlice) {
-          const auto& slice = static_cast<const SliceExpr&>(*sub.index);
-          DelSlice(object, slice.lower ? Eval(*slice.lower, f) : Value(),
-                   slice.upper ? Eval(*slice.upper, f) : Value(),
-                   slice.step ? Eval(*slice.step, f) : Value());
+          SliceBounds b = EvalSlice(static_cast<const SliceExpr&>(*sub.index), f);
+          DelSlice(object, b.lower, b.upper, b.step);
         } else {
           DelItem(object, Eval(*sub.index, f));
         }
@@ -400,11 +395,8 @@ void Evaluator::Assign(const Expr& target, const Value& value, Frame& f) {
       const auto& sub = static_cast<const SubscriptExpr&>(target);
       Value object = Eval(*sub.object, f);
       if (sub.index->kind == ExprKind::kSlice) {
-        const auto& slice = static_cast<const SliceExpr&>(*sub.index);
-        Value lower = slice.lower ? Eval(*slice.lower, f) : Value();
-        Value upper = slice.upper ? Eval(*slice.upper, f) : Value();
-        Value step = slice.step ? Eval(*slice.step, f) : Value();
-        WithLine(target.line, [&] { SetSlice(object, lower, upper, step, value); });
+        SliceBounds b = EvalSlice(static_cast<const SliceExpr&>(*sub.index), f);
+        WithLine(target.line, [&] { SetSlice(object, b.lower, b.upper, b.step, value); });
         return;
       }
       Value key = Eval(*sub.index, f);
@@ -596,11 +588,16 @@ std::string Evaluator::EvalFStringParts(const std::vector<FStringPart>& parts, F
 Value Evaluator::EvalSubscript(const SubscriptExpr& e, Frame& f) {
   Value object = Eval(*e.object, f);
   if (e.index->kind != ExprKind::kSlice) return GetItem(object, Eval(*e.index, f));
-  const auto& slice = static_cast<const SliceExpr&>(*e.index);
-  Value lower = slice.lower ? Eval(*slice.lower, f) : Value();
-  Value upper = slice.upper ? Eval(*slice.upper, f) : Value();
-  Value step = slice.step ? Eval(*slice.step, f) : Value();
-  return GetSlice(object, lower, upper, step);
+  SliceBounds b = EvalSlice(static_cast<const SliceExpr&>(*e.index), f);
+  return GetSlice(object, b.lower, b.upper, b.step);
+}
+
+Evaluator::SliceBounds Evaluator::EvalSlice(const SliceExpr& slice, Frame& f) {
+  SliceBounds b;
+  if (slice.lower) b.lower = Eval(*slice.lower, f);
+  if (slice.upper) b.upper = Eval(*slice.upper, f);
+  if (slice.step) b.step = Eval(*slice.step, f);
+  return b;
 }
 
 std::vector<Value> Evaluator::EvalElements(const std::vector<ExprPtr>& elements, Frame& f) {

@@ -62,6 +62,10 @@ class Evaluator : public Caller {
   std::string EvalFStringParts(const std::vector<FStringPart>& parts, Frame& f);
   Value EvalCall(const CallExpr& e, Frame& f);
   Value EvalSubscript(const SubscriptExpr& e, Frame& f);
+  struct SliceBounds {
+    Value lower, upper, step;  // None when omitted
+  };
+  SliceBounds EvalSlice(const SliceExpr& slice, Frame& f);
   std::vector<Value> EvalElements(const std::vector<ExprPtr>& elements, Frame& f);
   Value EvalDict(const DictExpr& e, Frame& f);
   Value EvalComprehension(const ComprehensionExpr& e, Frame& f);

@@ -145,10 +145,12 @@ std::string SignOf(bool negative, const Spec& spec) {
   return "";
 }
 
-std::string Printf(const char* format, int precision, double d) {
-  int n = std::snprintf(nullptr, 0, format, precision, d);
+// C's snprintf into a string of the right size
+template <typename... A>
+std::string CFormat(const char* format, A... args) {
+  int n = std::snprintf(nullptr, 0, format, args...);
   std::string out(static_cast<size_t>(n) + 1, '\0');
-  std::snprintf(out.data(), out.size(), format, precision, d);
+  std::snprintf(out.data(), out.size(), format, args...);
   out.resize(static_cast<size_t>(n));
   return out;
 }
@@ -169,10 +171,10 @@ std::string StripTrailingZeros(std::string s) {
 std::string GeneralWithPoint(double d, int64_t precision) {
   if (!std::isfinite(d)) return FloatRepr(d);
   int p = static_cast<int>(std::max<int64_t>(precision, 1));
-  std::string sci = Printf("%.*e", p - 1, d);
+  std::string sci = CFormat("%.*e", p - 1, d);
   int exponent = std::stoi(sci.substr(sci.find('e') + 1));
   if (exponent < -4 || exponent >= p - 1) return StripTrailingZeros(sci);
-  std::string fixed = StripTrailingZeros(Printf("%.*f", p - 1 - exponent, d));
+  std::string fixed = StripTrailingZeros(CFormat("%.*f", p - 1 - exponent, d));
   if (fixed.find('.') == std::string::npos) fixed += ".0";
   return fixed;
 }
@@ -189,23 +191,23 @@ std::string FormatFloat(double d, const Spec& given) {
       break;
     case 'f':
     case 'F':
-      digits = Printf(spec.alternate ? "%#.*f" : "%.*f", p, a);
+      digits = CFormat(spec.alternate ? "%#.*f" : "%.*f", p, a);
       break;
     case 'e':
-      digits = Printf(spec.alternate ? "%#.*e" : "%.*e", p, a);
+      digits = CFormat(spec.alternate ? "%#.*e" : "%.*e", p, a);
       break;
     case 'E':
-      digits = Printf(spec.alternate ? "%#.*E" : "%.*E", p, a);
+      digits = CFormat(spec.alternate ? "%#.*E" : "%.*E", p, a);
       break;
     case 'g':
     case 'n':
-      digits = Printf(spec.alternate ? "%#.*g" : "%.*g", p == 0 ? 1 : p, a);
+      digits = CFormat(spec.alternate ? "%#.*g" : "%.*g", p == 0 ? 1 : p, a);
       break;
     case 'G':
-      digits = Printf(spec.alternate ? "%#.*G" : "%.*G", p == 0 ? 1 : p, a);
+      digits = CFormat(spec.alternate ? "%#.*G" : "%.*G", p == 0 ? 1 : p, a);
       break;
     case '%':
-      digits = Printf(spec.alternate ? "%#.*f" : "%.*f", p, a * 100) + "%";
+      digits = CFormat(spec.alternate ? "%#.*f" : "%.*f", p, a * 100) + "%";
       break;
     default:
       throw ValueError(std::string("Unknown format code '") + spec.type +
@@ -483,11 +485,7 @@ std::string PercentFloat(const Directive& d, char conversion, const Value& v) {
   std::string format = "%" + d.flags + "*.*" + conversion;
   int width = static_cast<int>(std::max<int64_t>(d.width, 0));
   int precision = static_cast<int>(d.precision < 0 ? 6 : d.precision);
-  int size = std::snprintf(nullptr, 0, format.c_str(), width, precision, v.AsFloat());
-  std::string out(static_cast<size_t>(size) + 1, '\0');
-  std::snprintf(out.data(), out.size(), format.c_str(), width, precision, v.AsFloat());
-  out.resize(static_cast<size_t>(size));
-  return out;
+  return CFormat(format.c_str(), width, precision, v.AsFloat());
 }
 
 std::string PadText(std::string text, const Directive& d) {

@@ -4,6 +4,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "i2a/script/builtins.h"
 #include "i2a/script/format.h"
 #include "i2a/script/function.h"
 #include "i2a/script/host.h"
@@ -528,21 +529,8 @@ Value Remove(const Args& a) {
 Value Sort(const Args& a) {
   // sort a copy, so that a key function changing the list cannot break the sort
   std::vector<Value> items = Items(a);
-  std::vector<Value> keys;
-  const Value& key = a[0];
-  if (!key.is_none()) {
-    for (const Value& item : items) keys.push_back(a.Call(key, {item}));
-  }
-  const std::vector<Value>& by = key.is_none() ? items : keys;
-  bool reverse = Truthy(a[1]);
-  std::vector<Value> order;
-  for (size_t i = 0; i < items.size(); ++i) order.push_back(Value::Int(static_cast<int64_t>(i)));
-  SortValues(order, [&](const Value& x, const Value& y) {
-    return reverse ? Less(by[y.AsInt()], by[x.AsInt()]) : Less(by[x.AsInt()], by[y.AsInt()]);
-  });
-  std::vector<Value> sorted;
-  for (const Value& i : order) sorted.push_back(items[i.AsInt()]);
-  Items(a) = std::move(sorted);
+  SortItems(items, a[0], Truthy(a[1]), a);
+  Items(a) = std::move(items);
   return Value();
 }
 
