@@ -72,10 +72,14 @@ class Builder {
       AddObject(scene_.objects[i], i);
     }
     std::ostringstream xml;
+    // multiccd: a convex mesh part resting on another (an object on a container's floor or a
+    // pallet's deck) otherwise gets one contact point, rocks on it without ever coming to rest
+    // and sinks up to 3 mm into the floor; several points let it lie flat
     xml << "<mujoco model=\"tabletop\">\n"
         << "<compiler angle=\"radian\" autolimits=\"true\"/>\n"
         << "<option timestep=\"" << Num(options_.timestep)
-        << "\" gravity=\"0 0 -9.8\" cone=\"elliptic\"/>\n"
+        << "\" gravity=\"0 0 -9.8\" cone=\"elliptic\">\n"
+        << "<flag multiccd=\"enable\"/>\n</option>\n"
         << "<size nconmax=\"" << kMaxContacts << "\" njmax=\"" << kMaxConstraintRows
         << "\"/>\n"
         << Header() << "<asset>\n"
