@@ -118,6 +118,8 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
   ExpectUsageError("bench --tasks six --levels L1 --episodes 1 --shard 3/2 --out /tmp/x",
                    "--shard");
   ExpectUsageError("episode", "--task");
+  ExpectUsageError("render --out /tmp/x", "exactly one of --task NAME or --catalogue");
+  ExpectUsageError("render --catalogue --task rotate --out /tmp/x", "excludes");
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 // `i2a render --task NAME [--level L] [--seed N] --out DIR`: the episode's top and front views,
 // every prompt asset, and one overview picture with the prompt text.
+// `i2a render --catalogue --out DIR`: contact sheets of every object kind and every texture.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include <opencv2/imgproc.hpp>
 
+#include "i2a/apps/catalogue_sheets.h"
 #include "i2a/apps/commands.h"
 #include "i2a/core/error.h"
 #include "i2a/core/image.h"
@@ -19,6 +21,7 @@ struct Options {
   std::string task, level = "L1", out;
   uint64_t seed = 0;
   int scale = 1;
+  bool catalogue = false;
 };
 
 // object ids painted in distinct colours, for looking at segmentation
@@ -95,17 +98,46 @@ void RenderTask(const Options& o) {
               spec.prompt.c_str(), o.out.c_str(), spec.placeholders.size());
 }
 
+void RenderCatalogue(const Options& o) {
+  std::filesystem::create_directories(o.out);
+  WritePng(o.out + "/objects.png", ObjectSheet());
+  WritePng(o.out + "/textures.png", TextureBlockSheet());
+  std::printf("wrote %s/objects.png and %s/textures.png\n", o.out.c_str(), o.out.c_str());
+}
+
+void Render(const Options& o) {
+  if (o.catalogue == !o.task.empty()) {
+    throw InputError("render needs exactly one of --task NAME or --catalogue");
+  }
+  if (o.catalogue) {
+    RenderCatalogue(o);
+  } else {
+    RenderTask(o);
+  }
+}
+
 }  // namespace
 
 Run AddRenderCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("render", "write an episode's views and prompt assets");
-  cmd->add_option("--task", o->task, "task name")->required();
-  cmd->add_option("--level", o->level, "L1, L2, L3 or L4")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "episode seed")->capture_default_str();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "write an episode's views and prompt assets, or the catalogue's contact sheets");
+  CLI::Option* task = cmd->add_option("--task", o->task, "task name");
+  CLI::Option* level = cmd->add_option("--level", o->level, "L1, L2, L3 or L4");
+  level->capture_default_str();
+  CLI::Option* seed = cmd->add_option("--seed", o->seed, "episode seed")->capture_default_str();
   cmd->add_option("--out", o->out, "output folder")->required();
-  cmd->add_option("--scale", o->scale, "image scale")->check(CLI::Range(1, 8))->capture_default_str();
-  return [o] { RenderTask(*o); };
+  CLI::Option* scale = cmd->add_option("--scale", o->scale, "image scale");
+  scale->check(CLI::Range(1, 8))->capture_default_str();
+  // the sheets have their own framing: the episode options mean nothing to them
+  cmd->add_flag("--catalogue", o->catalogue,
+                "instead of a task: objects.png (every object kind) and textures.png (every "
+                "texture on a block)")
+      ->excludes(task)
+      ->excludes(level)
+      ->excludes(seed)
+      ->excludes(scale);
+  return [o] { Render(*o); };
 }
 
 }  // namespace i2a::apps
