@@ -4,3 +4,10 @@ target_link_libraries(i2a_cli_tests PRIVATE i2a_core GTest::gtest GTest::gtest_m
 target_compile_definitions(i2a_cli_tests PRIVATE I2A_BINARY="$<TARGET_FILE:i2a>")
 add_dependencies(i2a_cli_tests i2a)
 gtest_discover_tests(i2a_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The program corpus: every tests/programs/*.py runs on its task (see programs_test.cc).
+add_executable(i2a_programs_tests programs_test.cc)
+target_link_libraries(i2a_programs_tests PRIVATE i2a_bench GTest::gtest GTest::gtest_main)
+target_compile_definitions(i2a_programs_tests PRIVATE
+                           I2A_PROGRAMS_DIR="${PROJECT_SOURCE_DIR}/tests/programs")
+gtest_discover_tests(i2a_programs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,6 +1,7 @@
 // Runs one episode end to end: sample the task, build the world, ask the planner for actions,
-// execute them, judge, and return the record. The planners here: `oracle` (the task's privileged
-// oracle, reads the true state). Program-writing planners plug in beside it.
+// execute them, judge, and return the record. Planners: `oracle` (the task's privileged oracle,
+// reads the true state) and `program` (a program file run by the sandboxed interpreter against
+// the Instruct2Act API; chosen by --program).
 //
 //   agent::EpisodeOptions o{.task = "rotate", .level = "L1", .seed = 3, .planner = "oracle"};
 //   agent::EpisodeRecord r = agent::RunEpisode(o);
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "i2a/agent/episode_record.h"
+#include "i2a/perception/segmenter.h"
 #include "i2a/world/model_builder.h"
 
 namespace i2a::agent {
@@ -21,6 +23,11 @@ struct EpisodeOptions {
   std::string modality = "multi";  // multi | text | pointing
   std::string planner = "oracle";
   std::string instruction;         // replaces the task's instruction when not empty
+  std::string program_file;        // a program to run instead of a planner
+  std::string segmenter = "oracle";
+  std::string retriever = "oracle";
+  perception::SegmentOptions processing;
+  std::string trace_dir;           // where SaveFailureImage writes; empty for none
   world::WorldOptions world;
 };
 

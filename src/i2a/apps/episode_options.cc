@@ -4,9 +4,17 @@ namespace i2a::apps {
 
 void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
   cmd->add_option("--modality", o.modality, "multi, text or pointing")->capture_default_str();
-  cmd->add_option("--planner", o.planner, "oracle")->capture_default_str();
+  cmd->add_option("--planner", o.planner, "oracle (or --program FILE)")->capture_default_str();
   cmd->add_option("--instruction", o.instruction,
                   "replaces the task's instruction; its {placeholders} name the task's assets");
+  cmd->add_option("--program", o.program_file, "run this program file (planner 'program')");
+  cmd->add_option("--segmenter", o.segmenter, "segmentation backend")->capture_default_str();
+  cmd->add_option("--retriever", o.retriever, "retrieval backend")->capture_default_str();
+  cmd->add_flag("--no-preprocess{false}", o.processing.preprocess,
+                "skip image pre-processing (shadow removal)");
+  cmd->add_flag("--no-postprocess{false}", o.processing.postprocess,
+                "skip mask post-processing (size filter, opening, NMS)");
+  cmd->add_option("--trace", o.trace_dir, "folder for the episode's images");
   cmd->add_option("--scale", o.world.scale, "image scale (128*scale x 256*scale)")
       ->check(CLI::Range(1, 8))
       ->capture_default_str();

@@ -36,19 +36,35 @@ class OracleSegmenter : public Segmenter {
   }
 };
 
-// lower case, letters and digits only, words separated by one space, padded with spaces
-std::string Words(const std::string& text) {
-  std::string out = " ";
+// the words of a text, lower case, letters and digits only; "and" joins colours and says
+// nothing about an object
+std::vector<std::string> Words(const std::string& text) {
+  std::vector<std::string> words;
+  std::string word;
+  auto flush = [&] {
+    if (!word.empty() && word != "and") words.push_back(word);
+    word.clear();
+  };
   for (char ch : text) {
     unsigned char c = static_cast<unsigned char>(ch);
     if (std::isalnum(c)) {
-      out += static_cast<char>(std::tolower(c));
-    } else if (out.back() != ' ') {
-      out += ' ';
+      word += static_cast<char>(std::tolower(c));
+    } else {
+      flush();
     }
   }
-  if (out.back() != ' ') out += ' ';
-  return out;
+  flush();
+  return words;
+}
+
+// the share of the label's words the query says: 1 when it names the object in full
+double LabelScore(const std::vector<std::string>& label, const std::vector<std::string>& query) {
+  if (label.empty()) return 0;
+  int said = 0;
+  for (const std::string& w : label) {
+    said += std::find(query.begin(), query.end(), w) != query.end();
+  }
+  return static_cast<double>(said) / label.size();
 }
 
 class OracleRetriever : public Retriever {
@@ -57,17 +73,14 @@ class OracleRetriever : public Retriever {
 
   std::vector<double> Scores(const std::vector<Crop>& crops, const Query& q) const override {
     std::vector<double> scores;
-    std::string query = q.is_text() ? Words(q.text) : "";
+    std::vector<std::string> query = q.is_text() ? Words(q.text) : std::vector<std::string>{};
     for (const Crop& c : crops) {
       if (c.truth_label.empty()) {
         scores.push_back(0);
       } else if (!q.is_text()) {
         scores.push_back(c.truth_label == q.image->truth_label ? 1.0 : 0.0);
       } else {
-        // the label named in full; a longer label that fits beats a shorter one inside it
-        std::string label = Words(c.truth_label);
-        bool named = query.find(label) != std::string::npos;
-        scores.push_back(named ? static_cast<double>(label.size()) / query.size() : 0.0);
+        scores.push_back(LabelScore(Words(c.truth_label), query));
       }
     }
     return scores;

@@ -59,6 +59,9 @@ TEST(OracleRetriever, TextAndImageQueriesAndExclusions) {
   auto r = MakeRetriever("oracle");
   EXPECT_EQ(Retrieve(*r, crops, Query::Text("the green block")), 1);
   EXPECT_EQ(Retrieve(*r, crops, Query::Text("Put the yellow round in")), 2);
+  // a partial description picks the object it fits best
+  EXPECT_EQ(Retrieve(*r, crops, Query::Text("the green object")), 1);
+  EXPECT_EQ(Retrieve(*r, crops, Query::Text("the block"), {0}), 1);
   EXPECT_EQ(Retrieve(*r, crops, Query::Image(crops[0])), 0);
   // the best match is taken: nothing else fits
   EXPECT_THROW(Retrieve(*r, crops, Query::Image(crops[0]), {0}), NoMatch);

@@ -51,6 +51,9 @@ struct EpisodeSpec {
   std::string prompt;    // VIMA's template text with {placeholder} tokens
   std::vector<Placeholder> placeholders;
   std::string language;  // pure-language prompt; empty when the task has none
+  // the words the template's word slots were filled with: {"angle": "90"}, {"dragged_texture":
+  // "red", "base_texture": "blue"}
+  std::vector<std::pair<std::string, std::string>> words;
   int max_steps = 1;
   std::vector<int> dragged, bases, distractors;  // object ids by role
   std::vector<GoalStage> stages;

@@ -36,6 +36,7 @@ class Rotate : public Task {
       spec.dragged = {d};
       spec.distractors = {x};
       spec.prompt = "Rotate the {dragged_obj} " + std::to_string(angle) + " degrees.";
+      spec.words = {{"angle", std::to_string(angle)}};
       spec.placeholders = {ObjectPlaceholder("dragged_obj", spec.scene.objects[d - 1])};
       spec.language = FillTemplate(spec.prompt, spec.placeholders);
       const world::ObjectSpec& o = spec.scene.objects[d - 1];

@@ -51,6 +51,7 @@ class SceneUnderstanding : public Task {
       spec.placeholders = {SceneOfTheDraggedObject(rng, sets, spec.scene.objects[d - 1])};
       spec.prompt = Replace(Replace(spec.prompt, "{dragged_texture}", drag_tex), "{base_texture}",
                             base_tex);
+      spec.words = {{"dragged_texture", drag_tex}, {"base_texture", base_tex}};
       Goal into{.object = d, .target = spec.scene.objects[b - 1].position, .pos_eps = 0.1};
       spec.stages = {{"put the dragged object into the base", {into}}};
       return spec;

@@ -27,6 +27,10 @@ std::array<double, 2> CameraModel::PixelToWorld(int row, int col) const {
           kBounds.y_min + (col + 0.5) * metres_per_pixel};
 }
 
+std::array<double, 2> CameraModel::TablePoint(PixelPoint p) const {
+  return {kBounds.x_min + p.row * metres_per_pixel, kBounds.y_min + p.col * metres_per_pixel};
+}
+
 CameraModel TopCamera(int scale) {
   CameraModel c;
   c.name = "top";

@@ -37,6 +37,8 @@ struct CameraModel {
   PixelPoint WorldToPixel(double x, double y) const;
   // top view only: the table point seen at the centre of pixel (row, col)
   std::array<double, 2> PixelToWorld(int row, int col) const;
+  // top view only: the table point at continuous pixel coordinates (the inverse of WorldToPixel)
+  std::array<double, 2> TablePoint(PixelPoint p) const;
 };
 
 // distance of both cameras from what they look at, metres

@@ -1,0 +1,75 @@
+#include "i2a/agent/episode_robot.h"
+
+#include <filesystem>
+
+#include "i2a/core/timer.h"
+#include "i2a/tasks/sampling.h"
+
+namespace i2a::agent {
+
+std::vector<std::string> SceneLabels(const world::SceneSpec& scene) {
+  std::vector<std::string> labels = {""};
+  for (const world::ObjectSpec& o : scene.objects) labels.push_back(tasks::Describe(o));
+  return labels;
+}
+
+std::vector<api::Template> MakeTemplates(const tasks::EpisodeSpec& spec,
+                                         const std::vector<tasks::PromptImage>& images) {
+  std::vector<api::Template> out;
+  for (const tasks::PromptImage& p : images) {
+    const tasks::Placeholder* ph = spec.FindPlaceholder(p.name);
+    perception::Frame f{p.top.rgb, p.top.segmentation, SceneLabels(ph->scene)};
+    out.push_back({p.name, std::move(f), p.type == tasks::Placeholder::Type::kScene});
+  }
+  return out;
+}
+
+EpisodeRobot::EpisodeRobot(tasks::Episode& episode, std::string trace_dir)
+    : episode_(episode),
+      trace_dir_(std::move(trace_dir)),
+      labels_(SceneLabels(episode.spec().scene)) {}
+
+perception::Frame EpisodeRobot::Observe() {
+  Stopwatch t;
+  const world::View& top = episode_.world().Observe().top;
+  render_ms_ += t.ElapsedMs();
+  return {top.rgb, top.segmentation, labels_};
+}
+
+Image EpisodeRobot::ObserveFront() {
+  Stopwatch t;
+  Image front = episode_.world().Observe().front.rgb;
+  render_ms_ += t.ElapsedMs();
+  return front;
+}
+
+const world::CameraModel& EpisodeRobot::top_camera() const {
+  return episode_.world().camera(world::ViewName::kTop);
+}
+
+api::ExecutionReport EpisodeRobot::Report() const {
+  const tasks::Status& s = episode_.status();
+  api::ExecutionReport r{s.success, s.done, episode_.steps(), std::nullopt};
+  if (s.done && !s.success) r.failure = s.failure;
+  return r;
+}
+
+api::ExecutionReport EpisodeRobot::Execute(const world::Action& action) {
+  if (episode_.status().done) return Report();
+  Stopwatch t;
+  episode_.Act(action);
+  world_ms_ += t.ElapsedMs();
+  return Report();
+}
+
+std::string EpisodeRobot::SaveFailureImage() {
+  if (trace_dir_.empty()) return "no trace folder was given (--trace DIR): nothing saved";
+  std::filesystem::create_directories(trace_dir_);
+  std::string base = trace_dir_ + "/failure_" + std::to_string(++failure_images_);
+  const world::Observation& obs = episode_.world().Observe();
+  WritePng(base + "_top.png", obs.top.rgb);
+  WritePng(base + "_front.png", obs.front.rgb);
+  return base + "_top.png";
+}
+
+}  // namespace i2a::agent

@@ -1,0 +1,44 @@
+// The API's robot over a task episode: observations come from the episode's world (with the
+// scene's descriptions as ground-truth labels), actions go through the episode so that the task
+// judges each one, and failure images land in the trace folder.
+#pragma once
+
+#include <string>
+
+#include "i2a/api/api.h"
+#include "i2a/api/robot.h"
+#include "i2a/tasks/episode.h"
+#include "i2a/tasks/prompt_assets.h"
+
+namespace i2a::agent {
+
+class EpisodeRobot : public api::Robot {
+ public:
+  // `trace_dir` may be empty (SaveFailureImage then says nothing was saved)
+  EpisodeRobot(tasks::Episode& episode, std::string trace_dir);
+
+  perception::Frame Observe() override;
+  Image ObserveFront() override;
+  const world::CameraModel& top_camera() const override;
+  api::ExecutionReport Execute(const world::Action& action) override;
+  api::ExecutionReport Report() const override;
+  std::string SaveFailureImage() override;
+
+  double world_ms() const { return world_ms_; }
+  double render_ms() const { return render_ms_; }
+
+ private:
+  tasks::Episode& episode_;
+  std::string trace_dir_;
+  std::vector<std::string> labels_;
+  double world_ms_ = 0, render_ms_ = 0;
+  int failure_images_ = 0;
+};
+
+// the scene's object descriptions by id ("red heart" at [1]), for ground-truth frames
+std::vector<std::string> SceneLabels(const world::SceneSpec& scene);
+// the prompt images as API templates (top views with their ground truth)
+std::vector<api::Template> MakeTemplates(const tasks::EpisodeSpec& spec,
+                                         const std::vector<tasks::PromptImage>& images);
+
+}  // namespace i2a::agent

@@ -1,0 +1,590 @@
+#include "i2a/api/api.h"
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "i2a/api/mask_geometry.h"
+#include "i2a/api/objects.h"
+#include "i2a/core/timer.h"
+#include "i2a/perception/hungarian.h"
+#include "i2a/script/error.h"
+#include "i2a/script/value.h"
+#include "i2a/world/workspace.h"
+
+namespace i2a::api {
+
+using script::Args;
+using script::HostError;
+using script::HostFunction;
+using script::Value;
+
+namespace {
+
+// a distractor is moved at least this far from every place target of its batch
+constexpr double kTargetClearance = 0.12;
+// an object inside the pick mask: most of it lies in the filled mask, and it is clearly smaller
+constexpr double kInsideFraction = 0.7;
+constexpr double kSmallerFraction = 0.6;
+
+// the group headers of the paper's prompt, in order
+const char* const kGroups[] = {"First Level: File IO", "Perception Modules", "Action Modules",
+                               "Third Level: Connect to Robotic Hardware"};
+
+struct Entry {
+  int group;
+  HostFunction function;
+};
+
+// the workspace bounds as programs see them: [[x_min, x_max], [y_min, y_max], [z_min, z_max]]
+Value BoundsValue() {
+  const world::Bounds& b = world::kBounds;
+  auto pair = [](double lo, double hi) {
+    return Value::NewList({Value::Float(lo), Value::Float(hi)});
+  };
+  return Value::NewList({pair(b.x_min, b.x_max), pair(b.y_min, b.y_max), pair(b.z_min, b.z_max)});
+}
+
+ActionObject::Bounds ParseBounds(const Args& args, std::string_view name) {
+  const Value& v = args.Get(name);
+  auto bad = [&] {
+    return HostError("ValueError", std::string(args.function().name) + "() argument '" +
+                                       std::string(name) +
+                                       "' must be [[x_min, x_max], [y_min, y_max], ...]");
+  };
+  if (!v.is_list() && !v.is_tuple()) throw bad();
+  const std::vector<Value>& rows = v.items();
+  if (rows.size() < 2) throw bad();
+  double lim[2][2];
+  for (int i = 0; i < 2; ++i) {
+    if (!rows[i].is_list() && !rows[i].is_tuple()) throw bad();
+    const std::vector<Value>& pair = rows[i].items();
+    if (pair.size() != 2 || !pair[0].is_number() || !pair[1].is_number()) throw bad();
+    lim[i][0] = pair[0].AsFloat();
+    lim[i][1] = pair[1].AsFloat();
+    if (!(lim[i][0] <= lim[i][1])) throw bad();
+  }
+  return {lim[0][0], lim[0][1], lim[1][0], lim[1][1]};
+}
+
+// the list (or tuple) argument `name` as objects of class T
+template <typename T>
+std::vector<std::shared_ptr<T>> ObjectList(const Args& args, std::string_view name) {
+  const Value& v = args.Get(name);
+  std::string expected = std::string("a list of ") + T::kTypeName + "s";
+  if (!v.is_list() && !v.is_tuple()) throw args.WrongType(name, expected, v);
+  std::vector<std::shared_ptr<T>> out;
+  for (const Value& item : v.items()) {
+    std::shared_ptr<T> object = item.ObjectAs<T>();
+    if (!object) {
+      throw HostError("TypeError", args.function().name + "() argument '" + std::string(name) +
+                                       "' must hold " + T::kTypeName + " objects, not " +
+                                       script::TypeName(item));
+    }
+    out.push_back(std::move(object));
+  }
+  return out;
+}
+
+std::vector<int> IndexList(const Args& args, std::string_view name) {
+  const Value& v = args.Get(name);
+  if (!v.is_list() && !v.is_tuple()) throw args.WrongType(name, "a list of ints", v);
+  std::vector<int> out;
+  for (const Value& item : v.items()) {
+    if (!item.is_integer()) {
+      throw HostError("TypeError", args.function().name + "() argument '" + std::string(name) +
+                                       "' must hold ints, not " + script::TypeName(item));
+    }
+    out.push_back(static_cast<int>(item.AsInt()));
+  }
+  return out;
+}
+
+void CheckTool(const Args& args) {
+  if (args.Str("tool") != "suction") {
+    throw HostError("ValueError", "tool must be 'suction' (the only end effector), got '" +
+                                      args.Str("tool") + "'");
+  }
+}
+
+}  // namespace
+
+struct Api::Impl {
+  Robot& robot;
+  const perception::Segmenter& segmenter;
+  const perception::Retriever& retriever;
+  ApiOptions options;
+  double perception_ms = 0;
+
+  // ---- images and masks ----
+
+  std::shared_ptr<ImageObject> CurrentImage() {
+    return std::make_shared<ImageObject>(
+        std::make_shared<const perception::Frame>(robot.Observe()), Source::kWorkspace,
+        "top view");
+  }
+
+  std::vector<Mask> Segment(const perception::Frame& frame, const std::vector<perception::Point>* at) {
+    Stopwatch t;
+    std::vector<Mask> masks = at ? segmenter.SegmentAt(frame, *at, options.segment)
+                                 : segmenter.Segment(frame, options.segment);
+    perception_ms += t.ElapsedMs();
+    return masks;
+  }
+
+  PixelXY ToPixel(double x, double y) const {
+    world::PixelPoint p = robot.top_camera().WorldToPixel(x, y);
+    return {p.row, p.col};
+  }
+  std::array<double, 2> ToTable(PixelXY p) const {
+    return robot.top_camera().TablePoint({p.row, p.col});
+  }
+
+  std::shared_ptr<LocationObject> LocationOf(std::shared_ptr<const MaskObject> mask) {
+    std::array<double, 2> xy = ToTable(MaskCentre(mask->mask()));
+    return std::make_shared<LocationObject>(xy[0], xy[1], std::move(mask));
+  }
+
+  // a template as an image query: the largest object the segmenter finds in it
+  perception::Crop TemplateCrop(const ImageObject& image, const std::string& fn) {
+    if (image.source() == Source::kTemplateScene) {
+      throw HostError("ValueError", fn + "() query is a scene image; segment it with SAM and "
+                                         "crop it with ImageCrop, then match the crops");
+    }
+    std::vector<Mask> masks = Segment(image.frame(), nullptr);
+    if (masks.empty()) throw HostError("ValueError", fn + "() found no object in the query image");
+    size_t largest = 0;
+    for (size_t i = 1; i < masks.size(); ++i) {
+      if (cv::countNonZero(masks[i]) > cv::countNonZero(masks[largest])) largest = i;
+    }
+    return perception::MakeCrops(image.frame(), {masks[largest]})[0];
+  }
+
+  // ---- executing actions ----
+
+  // the mask of what a pick at `pick` takes now: an object lying inside the picked region (a
+  // container's content), else the current mask that best overlaps the picked one
+  Mask PickMaskNow(const MaskObject& pick, const std::vector<Mask>& now) {
+    Mask region = FilledMask(pick.mask());
+    int region_area = cv::countNonZero(region);
+    const Mask* inner = nullptr;
+    const Mask* same = nullptr;
+    double best_iou = 0.3;
+    for (const Mask& m : now) {
+      int area = cv::countNonZero(m);
+      int overlap = cv::countNonZero(m & region);
+      if (area > 0 && overlap >= kInsideFraction * area && area < kSmallerFraction * region_area &&
+          (!inner || area > cv::countNonZero(*inner))) {
+        inner = &m;
+      }
+      double iou = MaskIoU(m, pick.mask());
+      if (iou > best_iou) {
+        best_iou = iou;
+        same = &m;
+      }
+    }
+    if (inner) return *inner;
+    return same ? *same : pick.mask();
+  }
+
+  // a free table spot for the object of `mask`, away from every other object and every place
+  // target of the batch
+  std::array<double, 2> FreeSpot(const Mask& mask, const std::vector<Mask>& now,
+                                 const std::vector<std::array<double, 2>>& targets) {
+    const world::CameraModel& cam = robot.top_camera();
+    Mask obstacles = Mask::zeros(mask.size(), CV_8UC1);
+    for (const Mask& m : now) {
+      if (MaskIoU(m, mask) < 0.5) obstacles |= FilledMask(m);
+    }
+    double clear_px = kTargetClearance / cam.metres_per_pixel;
+    for (const auto& t : targets) {
+      PixelXY p = ToPixel(t[0], t[1]);
+      cv::circle(obstacles, cv::Point(static_cast<int>(p.col), static_cast<int>(p.row)),
+                 static_cast<int>(clear_px), 255, -1);
+    }
+    // the object needs room for itself: its farthest pixel from its centre
+    PixelXY c = MaskCentre(mask);
+    double radius = 0;
+    std::vector<cv::Point> pts;
+    cv::findNonZero(mask, pts);
+    for (const cv::Point& p : pts) {
+      radius = std::max(radius, std::hypot(p.y + 0.5 - c.row, p.x + 0.5 - c.col));
+    }
+    std::optional<PixelXY> spot = FreestPixel(obstacles, radius + 2);
+    if (!spot) throw HostError("RuntimeError", "no free table space to move an object out of the way");
+    return ToTable(*spot);
+  }
+
+  world::Action Resolve(const ActionObject& a, const std::vector<std::array<double, 2>>& targets) {
+    const MaskObject* pick_mask = a.pick().mask();
+    if (!pick_mask) throw HostError("ValueError", "the pick location has no object mask");
+    // a goal scene is seen by the workspace camera, so its masks mark workspace places too; an
+    // object template is not a place
+    if (pick_mask->image().source() == Source::kTemplateObject) {
+      throw HostError("ValueError",
+                      "the pick location is in an object template, not in the workspace");
+    }
+    std::vector<Mask> now = Segment(robot.Observe(), nullptr);
+    Mask object = PickMaskNow(*pick_mask, now);
+    std::array<double, 2> grasp = ToTable(GraspPixel(object));
+    std::array<double, 2> centre = ToTable(MaskCentre(object));
+    std::array<double, 2> target =
+        a.place() ? std::array<double, 2>{a.place()->x(), a.place()->y()}
+                  : FreeSpot(object, now, targets);
+    // the cup turns about the grasp point: place it so that the centre lands on the target
+    Vec3 offset = Quat::FromYaw(a.turn()).Rotate({grasp[0] - centre[0], grasp[1] - centre[1], 0});
+    const ActionObject::Bounds& b = a.bounds();
+    double px = std::clamp(target[0] + offset.x, b.x_min, b.x_max);
+    double py = std::clamp(target[1] + offset.y, b.y_min, b.y_max);
+    double gx = std::clamp(grasp[0], b.x_min, b.x_max), gy = std::clamp(grasp[1], b.y_min, b.y_max);
+    return world::Action::Simple({gx, gy}, 0, {px, py}, a.turn());
+  }
+
+  Value Report(const ExecutionReport& r) {
+    Value d = Value::NewDict();
+    d.AsDict().Set(Value::Str("success"), Value::Bool(r.success));
+    d.AsDict().Set(Value::Str("done"), Value::Bool(r.done));
+    d.AsDict().Set(Value::Str("steps"), Value::Int(r.steps));
+    d.AsDict().Set(Value::Str("failure"), r.failure ? Value::Str(*r.failure) : Value());
+    return d;
+  }
+
+  // ---- the functions ----
+
+  Value GetObsImage(const Args&) { return Value::Object(CurrentImage()); }
+
+  Value SaveFailureImage(const Args&) { return Value::Str(robot.SaveFailureImage()); }
+
+  Value SAM(const Args& args) {
+    std::shared_ptr<ImageObject> image = args.Object<ImageObject>("image");
+    std::vector<perception::Point> points;
+    const Value& p = args.Get("points");
+    if (!p.is_none()) {
+      if (!p.is_list() && !p.is_tuple()) throw args.WrongType("points", "a list of (row, col)", p);
+      for (const Value& item : p.items()) {
+        bool pair = (item.is_list() || item.is_tuple()) && item.items().size() == 2 &&
+                    item.items()[0].is_number() && item.items()[1].is_number();
+        if (!pair) throw HostError("ValueError", "SAM() points must be (row, col) pairs");
+        points.push_back({static_cast<int>(item.items()[0].AsFloat()),
+                          static_cast<int>(item.items()[1].AsFloat())});
+      }
+    } else if (!options.clicks.empty() && image->source() == Source::kWorkspace) {
+      points = options.clicks;
+    }
+    std::vector<Mask> masks = Segment(image->frame(), points.empty() ? nullptr : &points);
+    std::vector<Value> out;
+    for (Mask& m : masks) out.push_back(Value::Object(std::make_shared<MaskObject>(std::move(m), image)));
+    return Value::NewList(std::move(out));
+  }
+
+  Value ImageCrop(const Args& args) {
+    std::shared_ptr<ImageObject> image = args.Object<ImageObject>("image");
+    std::vector<std::shared_ptr<MaskObject>> masks = ObjectList<MaskObject>(args, "masks");
+    std::vector<Mask> raw;
+    for (const auto& m : masks) raw.push_back(m->mask());
+    Stopwatch t;
+    std::vector<perception::Crop> crops = perception::MakeCrops(image->frame(), raw);
+    perception_ms += t.ElapsedMs();
+    std::vector<Value> objs, kept;
+    for (size_t i = 0; i < crops.size(); ++i) {
+      objs.push_back(Value::Object(std::make_shared<CropObject>(std::move(crops[i]))));
+      kept.push_back(Value::Object(masks[i]));
+    }
+    return Value::NewTuple({Value::NewList(std::move(objs)), Value::NewList(std::move(kept))});
+  }
+
+  Value CLIPRetrieval(const Args& args) {
+    std::vector<std::shared_ptr<CropObject>> objs = ObjectList<CropObject>(args, "objs");
+    std::vector<perception::Crop> crops;
+    for (const auto& o : objs) crops.push_back(o->crop());
+    std::vector<int> excluded;
+    for (const char* name : {"pre_obj1", "pre_obj2"}) {
+      const Value& v = args.Get(name);
+      if (v.is_none()) continue;
+      if (!v.is_integer()) throw args.WrongType(name, "int or None", v);
+      excluded.push_back(static_cast<int>(v.AsInt()));
+    }
+    const Value& q = args.Get("query");
+    perception::Crop query_crop;
+    perception::Query query;
+    if (q.is_str()) {
+      query = perception::Query::Text(q.AsStr());
+    } else if (auto image = q.ObjectAs<ImageObject>()) {
+      query_crop = TemplateCrop(*image, "CLIPRetrieval");
+      query = perception::Query::Image(query_crop);
+    } else if (auto crop = q.ObjectAs<CropObject>()) {
+      query = perception::Query::Image(crop->crop());
+    } else {
+      throw args.WrongType("query", "str, Image or Crop", q);
+    }
+    Stopwatch t;
+    try {
+      int index = perception::Retrieve(retriever, crops, query, excluded);
+      perception_ms += t.ElapsedMs();
+      return Value::Int(index);
+    } catch (const perception::NoMatch& e) {
+      perception_ms += t.ElapsedMs();
+      throw HostError("ValueError", e.what());
+    }
+  }
+
+  Value GetObjsMatch(const Args& args) {
+    auto a = ObjectList<CropObject>(args, "objs_list1");
+    auto b = ObjectList<CropObject>(args, "objs_list2");
+    std::vector<perception::Crop> ca, cb;
+    for (const auto& o : a) ca.push_back(o->crop());
+    for (const auto& o : b) cb.push_back(o->crop());
+    Stopwatch t;
+    auto [rows, cols] = perception::MatchMaxScore(retriever.Similarity(ca, cb));
+    perception_ms += t.ElapsedMs();
+    std::vector<Value> r, c;
+    for (int i : rows) r.push_back(Value::Int(i));
+    for (int j : cols) c.push_back(Value::Int(j));
+    return Value::NewTuple({Value::NewList(std::move(r)), Value::NewList(std::move(c))});
+  }
+
+  std::shared_ptr<const MaskObject> MaskAt(const Args& args, const Value& obj,
+                                           const std::vector<std::shared_ptr<MaskObject>>& masks) {
+    if (auto m = obj.ObjectAs<MaskObject>()) return m;
+    if (!obj.is_integer()) throw args.WrongType("obj", "int or Mask", obj);
+    int64_t i = obj.AsInt();
+    int64_t n = static_cast<int64_t>(masks.size());
+    if (i < -n || i >= n) {
+      throw HostError("IndexError", "mask index " + std::to_string(i) + " out of range (" +
+                                        std::to_string(n) + " masks)");
+    }
+    return masks[i < 0 ? i + n : i];
+  }
+
+  Value Pixel2Loc(const Args& args) {
+    auto masks = ObjectList<MaskObject>(args, "masks");
+    return Value::Object(LocationOf(MaskAt(args, args.Get("obj"), masks)));
+  }
+
+  // the turn PickPlace asks for, radians counter-clockwise; angles in programs are clockwise
+  static double Turn(const Args& args) {
+    if (!args.IsNone("yaw_angle_degree")) return -DegToRad(args.Float("yaw_angle_degree"));
+    if (args.IsNone("yaw_angle")) return 0;
+    const Value& degrees = args.Get("degrees");
+    if (!degrees.is_bool()) throw args.WrongType("degrees", "bool", degrees);
+    double a = args.Float("yaw_angle");
+    return -(degrees.AsBool() ? DegToRad(a) : a);
+  }
+
+  Value PickPlace(const Args& args) {
+    CheckTool(args);
+    auto pick = args.Object<LocationObject>("pick");
+    auto place = args.Object<LocationObject>("place");
+    if (!args.IsNone("yaw_angle_degree") && !args.IsNone("yaw_angle")) {
+      throw HostError("TypeError", "PickPlace() takes yaw_angle_degree or yaw_angle, not both");
+    }
+    return Value::Object(
+        std::make_shared<ActionObject>(pick, place, Turn(args), ParseBounds(args, "bounds")));
+  }
+
+  Value DistractorActions(const Args& args) {
+    CheckTool(args);
+    auto masks = ObjectList<MaskObject>(args, "mask_obs");
+    std::vector<int> keep = IndexList(args, "obj_list");
+    std::vector<Value> actions;
+    const world::Bounds& b = world::kBounds;
+    for (size_t i = 0; i < masks.size(); ++i) {
+      if (std::find(keep.begin(), keep.end(), static_cast<int>(i)) != keep.end()) continue;
+      actions.push_back(Value::Object(std::make_shared<ActionObject>(
+          LocationOf(masks[i]), nullptr, 0.0,
+          ActionObject::Bounds{b.x_min, b.x_max, b.y_min, b.y_max})));
+    }
+    return Value::NewList(std::move(actions));
+  }
+
+  Value RearrangeActions(const Args& args) {
+    CheckTool(args);
+    auto picks = ObjectList<MaskObject>(args, "pick_masks");
+    auto places = ObjectList<MaskObject>(args, "place_masks");
+    std::vector<int> pi = IndexList(args, "pick_ind"), qi = IndexList(args, "place_ind");
+    if (pi.size() != qi.size()) {
+      throw HostError("ValueError", "RearrangeActions() pick_ind and place_ind differ in length (" +
+                                        std::to_string(pi.size()) + " and " +
+                                        std::to_string(qi.size()) + ")");
+    }
+    ActionObject::Bounds bounds = ParseBounds(args, "bounds");
+    std::vector<Value> actions;
+    for (size_t k = 0; k < pi.size(); ++k) {
+      auto pick = MaskAt(args, Value::Int(pi[k]), picks);
+      auto place = MaskAt(args, Value::Int(qi[k]), places);
+      actions.push_back(Value::Object(
+          std::make_shared<ActionObject>(LocationOf(pick), LocationOf(place), 0.0, bounds)));
+    }
+    return Value::NewList(std::move(actions));
+  }
+
+  Value RobotExecution(const Args& args) {
+    const Value& v = args.Get("action");
+    std::vector<std::shared_ptr<ActionObject>> batch;
+    if (auto one = v.ObjectAs<ActionObject>()) {
+      batch.push_back(one);
+    } else if (v.is_list() || v.is_tuple()) {
+      batch = ObjectList<ActionObject>(args, "action");
+    } else {
+      throw args.WrongType("action", "Action or a list of Actions", v);
+    }
+    // every place target of the batch, so that moving a distractor never blocks one
+    std::vector<std::array<double, 2>> targets;
+    for (const auto& a : batch) {
+      if (a->place()) targets.push_back({a->place()->x(), a->place()->y()});
+    }
+    ExecutionReport report = robot.Report();
+    for (const auto& a : batch) {
+      if (report.done) break;
+      report = robot.Execute(Resolve(*a, targets));
+    }
+    return Report(report);
+  }
+};
+
+namespace {
+
+using Method = Value (Api::Impl::*)(const Args&);
+
+HostFunction Fn(Api::Impl* impl, std::string name, std::vector<script::Param> params,
+                std::string doc, Method method) {
+  HostFunction f;
+  f.name = std::move(name);
+  f.params = std::move(params);
+  f.doc = std::move(doc);
+  f.callback = [impl, method](const Args& args) { return (impl->*method)(args); };
+  return f;
+}
+
+// every API function, in prompt order; `impl` may be null when only the docs are wanted
+std::vector<Entry> Entries(Api::Impl* impl) {
+  using P = script::Param;
+  Value none;
+  Value suction = Value::Str("suction");
+  using I = Api::Impl;
+  return {
+      {0, Fn(impl, "GetObsImage", {P{"obs"}},
+             "Returns the current top-view image of the workspace from the observation `obs`.",
+             &I::GetObsImage)},
+      {0, Fn(impl, "SaveFailureImage", {},
+             "Saves the current top and front images when execution fails; returns where they "
+             "were saved.",
+             &I::SaveFailureImage)},
+      {1, Fn(impl, "SAM", {P{"image"}, P{"points", none}},
+             "Segments every object in `image` and returns a list of masks, largest first. With "
+             "`points` (a list of (row, col) clicks) it returns the mask under each click, in "
+             "click order.",
+             &I::SAM)},
+      {1, Fn(impl, "ImageCrop", {P{"image"}, P{"masks"}},
+             "Cuts one crop per mask out of `image` (the masked pixels on black, cut to the "
+             "mask's box). Returns (objs, masks).",
+             &I::ImageCrop)},
+      {1, Fn(impl, "CLIPRetrieval", {P{"objs"}, P{"query"}, P{"pre_obj1", none}, P{"pre_obj2", none}},
+             "Returns the index of the crop in `objs` that best matches `query`: a text "
+             "description such as 'the red heart', a template image such as "
+             "templates['dragged_obj'], or a crop. Indices `pre_obj1` and `pre_obj2` are already "
+             "taken and never returned. Raises ValueError when nothing matches.",
+             &I::CLIPRetrieval)},
+      {1, Fn(impl, "get_objs_match", {P{"objs_list1"}, P{"objs_list2"}},
+             "Matches two lists of crops one to one by similarity (Hungarian algorithm). Returns "
+             "(row, col): objs_list1[row[k]] corresponds to objs_list2[col[k]].",
+             &I::GetObjsMatch)},
+      {2, Fn(impl, "Pixel2Loc", {P{"obj"}, P{"masks"}},
+             "Returns the robot-frame location of the centre of mask `obj` (an index into "
+             "`masks`, or a mask). The location remembers its mask.",
+             &I::Pixel2Loc)},
+      {2, Fn(impl, "PickPlace",
+             {P{"pick"}, P{"place"}, P{"bounds"}, P{"yaw_angle_degree", none}, P{"tool", suction},
+              P{"yaw_angle", none}, P{"degrees", Value::Bool(true)}},
+             "One pick-and-place action: picks the object at location `pick` (on its material) "
+             "and puts its centre on location `place`, turned clockwise by `yaw_angle_degree` "
+             "degrees seen from above (or `yaw_angle`, in degrees unless degrees=False). "
+             "Locations are clamped to `bounds`; a rotation is a pick and place at the same "
+             "location with an angle.",
+             &I::PickPlace)},
+      {2, Fn(impl, "DistractorActions", {P{"mask_obs"}, P{"obj_list"}, P{"tool", suction}},
+             "Returns actions that move every object of `mask_obs` whose index is not in "
+             "`obj_list` out of the way (to free table space clear of every place target).",
+             &I::DistractorActions)},
+      {2, Fn(impl, "RearrangeActions",
+             {P{"pick_masks"}, P{"place_masks"}, P{"pick_ind"}, P{"place_ind"}, P{"bounds"},
+              P{"tool", suction}},
+             "Returns one pick-and-place per matched pair: the object of "
+             "pick_masks[pick_ind[k]] goes to the place of place_masks[place_ind[k]].",
+             &I::RearrangeActions)},
+      {3, Fn(impl, "RobotExecution", {P{"action"}},
+             "Executes one action or a list of actions now and returns a dict with 'success' "
+             "(the task is done), 'done' (the episode is over), 'steps' and 'failure'.",
+             &I::RobotExecution)},
+  };
+}
+
+// the current observation; GetObsImage(obs) and obs['rgb']['top'] read the world as it is now
+class ObservationObject : public script::HostObject {
+ public:
+  static constexpr const char* kTypeName = "Observation";
+  explicit ObservationObject(Api::Impl* impl) : impl_(impl) {}
+  std::string TypeName() const override { return kTypeName; }
+  std::string Repr() const override { return "<Observation: top and front RGB views>"; }
+  std::optional<Value> GetItem(const Value& key) const override {
+    if (!key.is_str() || key.AsStr() != "rgb") {
+      throw HostError("KeyError", key.is_str() ? script::StrRepr(key.AsStr()) : script::Repr(key));
+    }
+    Value views = Value::NewDict();
+    views.AsDict().Set(Value::Str("top"), Value::Object(impl_->CurrentImage()));
+    auto front = std::make_shared<perception::Frame>();
+    front->rgb = impl_->robot.ObserveFront();
+    views.AsDict().Set(Value::Str("front"),
+                       Value::Object(std::make_shared<ImageObject>(front, Source::kWorkspace,
+                                                                   "front view")));
+    return views;
+  }
+
+ private:
+  Api::Impl* impl_;
+};
+
+}  // namespace
+
+Api::Api(Robot& robot, const perception::Segmenter& segmenter,
+         const perception::Retriever& retriever, ApiOptions options)
+    : impl_(new Impl{robot, segmenter, retriever, std::move(options)}) {}
+
+Api::~Api() = default;
+
+double Api::perception_ms() const { return impl_->perception_ms; }
+
+void Api::Bind(script::Interpreter& interp, const std::vector<Template>& templates) {
+  for (Entry& e : Entries(impl_.get())) interp.RegisterFunction(std::move(e.function));
+  interp.SetGlobal("obs", Value::Object(std::make_shared<ObservationObject>(impl_.get())));
+  interp.SetGlobal("BOUNDS", BoundsValue());
+  Value cache = Value::NewDict();
+  for (const Template& t : templates) {
+    auto image = std::make_shared<ImageObject>(
+        std::make_shared<const perception::Frame>(t.frame),
+        t.scene ? Source::kTemplateScene : Source::kTemplateObject, "template '" + t.name + "'");
+    cache.AsDict().Set(Value::Str(t.name), Value::Object(image));
+  }
+  interp.SetGlobal("templates", cache);
+}
+
+std::string ApiDocs() {
+  std::string out;
+  std::vector<Entry> entries = Entries(nullptr);
+  for (int g = 0; g < 4; ++g) {
+    if (g == 1) out += "Second Level: Core Modules\n\n";
+    out += std::string(kGroups[g]) + "\n\n";
+    if (g == 0) {
+      out += "obs: the current observation.\n"
+             "templates: the environment cache of the instruction's images, a dict keyed by "
+             "placeholder name ('dragged_obj', 'base_obj', 'scene', ...).\n"
+             "BOUNDS: the action-space bounds [[x_min, x_max], [y_min, y_max], [z_min, z_max]].\n\n";
+    }
+    for (const Entry& e : entries) {
+      if (e.group == g) out += e.function.Signature() + "\n    " + e.function.doc + "\n\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace i2a::api

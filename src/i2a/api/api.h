@@ -1,0 +1,58 @@
+// The Instruct2Act API bound into the sandboxed interpreter: `obs`, `templates`, `BOUNDS` and
+// the functions GetObsImage, SaveFailureImage, SAM, ImageCrop, CLIPRetrieval, get_objs_match,
+// Pixel2Loc, PickPlace, DistractorActions, RearrangeActions, RobotExecution, with the argument
+// names of the paper. The same registrations generate the documentation the prompt lists, so
+// the two cannot disagree.
+//
+//   api::Api bindings(robot, *segmenter, *retriever, {});
+//   script::Interpreter interp;
+//   bindings.Bind(interp, templates);
+//   script::RunResult r = interp.RunMain(program);
+//   std::string docs = api::ApiDocs();   // grouped by level, with signatures and docstrings
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "i2a/api/robot.h"
+#include "i2a/perception/retriever.h"
+#include "i2a/perception/segmenter.h"
+#include "i2a/script/interpreter.h"
+
+namespace i2a::api {
+
+// a prompt image a program reaches as templates['name']
+struct Template {
+  std::string name;
+  perception::Frame frame;  // top view of the asset, with its ground truth
+  bool scene = false;       // a whole scene rather than one object
+};
+
+struct ApiOptions {
+  perception::SegmentOptions segment;
+  // pointing mode: the user's clicks on the observation, SAM's default point prompts
+  std::vector<perception::Point> clicks;
+};
+
+class Api {
+ public:
+  Api(Robot& robot, const perception::Segmenter& segmenter, const perception::Retriever& retriever,
+      ApiOptions options);
+  ~Api();
+
+  // registers every function and sets obs, templates and BOUNDS
+  void Bind(script::Interpreter& interp, const std::vector<Template>& templates);
+  // time spent in segmentation and retrieval so far
+  double perception_ms() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// the documentation of every API function, grouped by the paper's levels
+std::string ApiDocs();
+
+}  // namespace i2a::api

@@ -1,0 +1,29 @@
+// Geometry of masks that actions need: an object's centre, a point on its material where a
+// suction cup holds (not in a ring's hole, not between a letter's strokes), its outline filled,
+// and free table space.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "i2a/core/image.h"
+#include "i2a/perception/frame.h"
+
+namespace i2a::api {
+
+struct PixelXY {
+  double row = 0, col = 0;
+};
+
+// the mask's area centroid in continuous pixel coordinates (pixel centres at +0.5); throws
+// HostError ValueError for an empty mask
+PixelXY MaskCentre(const Mask& mask);
+// the pixel on the mask deepest inside its material, preferring ones near the centroid
+PixelXY GraspPixel(const Mask& mask);
+// the mask with its holes filled (a frame's inside, a ring's hole)
+Mask FilledMask(const Mask& mask);
+// the pixel farthest from every obstacle pixel and from the image border, if it is at least
+// `clearance` pixels from them
+std::optional<PixelXY> FreestPixel(const Mask& obstacles, double clearance);
+
+}  // namespace i2a::api

@@ -1,0 +1,6 @@
+# task: visual_manipulation
+# expect: line 3: ModuleNotFoundError: No module named 'os'
+import os
+
+def main():
+    os.system("ls")

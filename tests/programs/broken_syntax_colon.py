@@ -1,0 +1,5 @@
+# task: visual_manipulation
+# expect: line 3: SyntaxError: expected ':'
+def main()
+    image = GetObsImage(obs)
+    return image

@@ -1,0 +1,5 @@
+# task: visual_manipulation
+# expect: line 5: KeyError: 'dragged'
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+dragged = CLIPRetrieval(objs, templates['dragged'])
