@@ -1,0 +1,217 @@
+#include "i2a/api/api.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "i2a/api/mask_geometry.h"
+#include "i2a/assets/catalogue.h"
+#include "i2a/world/world.h"
+
+namespace i2a::api {
+namespace {
+
+world::ObjectSpec Catalogue(const std::string& name, const std::string& kind,
+                            const std::string& texture, Vec3 at, double yaw, bool fixed) {
+  const assets::ObjectKind& k = assets::FindKind(kind);
+  return {.name = name, .kind = kind, .shape = k.shape, .texture = texture, .position = at,
+          .yaw = yaw, .fixed = fixed};
+}
+
+// the API's robot over a bare world: every object labelled "texture kind", no task
+class WorldRobot : public Robot {
+ public:
+  explicit WorldRobot(world::SceneSpec scene) : world_(std::move(scene)) {
+    labels_.push_back("");
+    for (const auto& o : world_.scene().objects) labels_.push_back(o.texture + " " + o.kind);
+  }
+  perception::Frame Observe() override {
+    const world::View& top = world_.Observe().top;
+    return {top.rgb, top.segmentation, labels_};
+  }
+  Image ObserveFront() override { return world_.Observe().front.rgb; }
+  const world::CameraModel& top_camera() const override {
+    return world_.camera(world::ViewName::kTop);
+  }
+  ExecutionReport Execute(const world::Action& a) override {
+    last_ = world_.Execute(a);
+    ++steps_;
+    return Report();
+  }
+  ExecutionReport Report() const override { return {false, false, steps_, std::nullopt}; }
+  std::string SaveFailureImage() override { return "not saved"; }
+  world::World& world() { return world_; }
+  const world::ActionResult& last() const { return last_; }
+
+ private:
+  world::World world_;
+  std::vector<std::string> labels_;
+  int steps_ = 0;
+  world::ActionResult last_;
+};
+
+struct Harness {
+  explicit Harness(world::SceneSpec scene)
+      : robot(std::move(scene)),
+        segmenter(perception::MakeSegmenter("oracle")),
+        retriever(perception::MakeRetriever("oracle")),
+        api(robot, *segmenter, *retriever, {}) {
+    api.Bind(interp, {});
+  }
+  script::RunResult Run(const std::string& program) { return interp.RunMain(program); }
+  WorldRobot robot;
+  std::unique_ptr<perception::Segmenter> segmenter;
+  std::unique_ptr<perception::Retriever> retriever;
+  Api api;
+  script::Interpreter interp;
+};
+
+world::SceneSpec Scene(std::vector<world::ObjectSpec> objects) {
+  world::SceneSpec s;
+  s.objects = std::move(objects);
+  return s;
+}
+
+const char* kMoveByText = R"(
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+what = CLIPRetrieval(objs, QUERY_WHAT)
+where = CLIPRetrieval(objs, QUERY_WHERE, pre_obj1=what)
+info = RobotExecution(PickPlace(Pixel2Loc(what, masks), Pixel2Loc(where, masks), BOUNDS))
+)";
+
+std::string MoveByText(const std::string& what, const std::string& where) {
+  std::string p = kMoveByText;
+  p.replace(p.find("QUERY_WHAT"), 10, "'" + what + "'");
+  p.replace(p.find("QUERY_WHERE"), 11, "'" + where + "'");
+  return p;
+}
+
+TEST(Api, RingIsPickedOnItsBandNotInItsHole) {
+  Harness h(Scene({Catalogue("ring", "ring", "red", {0.4, -0.2, 0}, 0.3, false),
+                   Catalogue("bowl", "bowl", "blue", {0.6, 0.25, 0}, 0, true)}));
+  script::RunResult r = h.Run(MoveByText("red ring", "blue bowl"));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(h.robot.last().picked, 1);
+  Vec3 p = h.robot.world().Object(1).pose.position;
+  EXPECT_LT(std::hypot(p.x - 0.6, p.y - 0.25), 0.05);
+}
+
+TEST(Api, LetterIsPickedOnAStroke) {
+  Harness h(Scene({Catalogue("A", "letter A", "green", {0.45, 0.1, 0}, 1.0, false),
+                   Catalogue("frame", "frame", "purple", {0.55, -0.3, 0}, 0, true)}));
+  script::RunResult r = h.Run(MoveByText("green letter A", "purple frame"));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(h.robot.last().picked, 1);
+  Vec3 p = h.robot.world().Object(1).pose.position;
+  EXPECT_LT(std::hypot(p.x - 0.55, p.y + 0.3), 0.05);
+}
+
+TEST(Api, PickingAtAContainerPicksWhatLiesInIt) {
+  Harness h(Scene({Catalogue("box", "container", "blue", {0.4, -0.25, 0}, 0, true),
+                   Catalogue("bowl", "bowl", "purple", {0.6, 0.25, 0}, 0, true),
+                   Catalogue("heart", "heart", "red", {0.4, 0.1, 0}, 0, false)}));
+  script::RunResult r = h.Run(R"(
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+heart = CLIPRetrieval(objs, 'red heart')
+box = CLIPRetrieval(objs, 'blue container')
+bowl = CLIPRetrieval(objs, 'purple bowl')
+first = RobotExecution(PickPlace(Pixel2Loc(heart, masks), Pixel2Loc(box, masks), BOUNDS))
+# the heart now lies in the container: picking at the container's location takes it
+second = RobotExecution(PickPlace(Pixel2Loc(box, masks), Pixel2Loc(bowl, masks), BOUNDS))
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(h.robot.last().picked, 3);
+  Vec3 p = h.robot.world().Object(3).pose.position;
+  EXPECT_LT(std::hypot(p.x - 0.6, p.y - 0.25), 0.05);
+}
+
+TEST(Api, RotationIsClockwiseAndKeepsThePlace) {
+  Harness h(Scene({Catalogue("L", "L-shaped block", "yellow", {0.5, 0.0, 0}, 0.2, false)}));
+  double before = h.robot.world().Object(1).yaw;
+  script::RunResult r = h.Run(R"(
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+loc = Pixel2Loc(0, masks)
+RobotExecution(PickPlace(loc, loc, BOUNDS, yaw_angle_degree=60))
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  world::ObjectState s = h.robot.world().Object(1);
+  EXPECT_NEAR(RadToDeg(AngleDiff(s.yaw, before)), -60, 3);
+  EXPECT_LT(std::hypot(s.pose.position.x - 0.5, s.pose.position.y), 0.02);
+}
+
+TEST(Api, DistractorsGoOutOfTheWayOfTheBatchTargets) {
+  Harness h(Scene({Catalogue("a", "block", "red", {0.4, -0.3, 0}, 0, false),
+                   Catalogue("b", "cross", "green", {0.6, 0.3, 0}, 0, false)}));
+  script::RunResult r = h.Run(R"(
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+red = CLIPRetrieval(objs, 'red block')
+info = RobotExecution(DistractorActions(masks, [red]))
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(h.robot.last().picked, 2);
+  Vec3 green = h.robot.world().Object(2).pose.position;
+  Vec3 red = h.robot.world().Object(1).pose.position;
+  EXPECT_GT(std::hypot(green.x - red.x, green.y - red.y), 0.15);
+}
+
+TEST(Api, MisusesRaisePreciseErrors) {
+  Harness h(Scene({Catalogue("a", "block", "red", {0.4, -0.3, 0}, 0, false)}));
+  struct Case {
+    const char* program;
+    const char* error;
+  };
+  Case cases[] = {
+      {"SAM(5)", "line 1: TypeError: SAM() argument 'image' must be Image, not int"},
+      {"ImageCrop(GetObsImage(obs), [1])",
+       "line 1: TypeError: ImageCrop() argument 'masks' must hold Mask objects, not int"},
+      {"Pixel2Loc('a', [])", "line 1: TypeError: Pixel2Loc() argument 'obj' must be int or Mask, "
+                             "not str"},
+      {"CLIPRetrieval([], 'red')", "line 1: ValueError: there are no objects to choose from"},
+      {"m = SAM(GetObsImage(obs))\nl = Pixel2Loc(0, m)\nPickPlace(l, l, BOUNDS, 30, yaw_angle=2)",
+       "line 3: TypeError: PickPlace() takes yaw_angle_degree or yaw_angle, not both"},
+      {"m = SAM(GetObsImage(obs))\nRearrangeActions(m, m, [0], [], BOUNDS)",
+       "line 2: ValueError: RearrangeActions() pick_ind and place_ind differ in length (1 and 0)"},
+      {"obs['depth']", "line 1: KeyError: 'depth'"},
+  };
+  for (const Case& c : cases) {
+    script::RunResult r = h.Run(c.program);
+    EXPECT_FALSE(r.ok) << c.program;
+    EXPECT_EQ(r.error, c.error) << c.program;
+  }
+}
+
+TEST(Api, ObjectsPrintReadably) {
+  Harness h(Scene({Catalogue("a", "block", "red", {0.5, 0.0, 0}, 0, false)}));
+  script::RunResult r = h.Run(R"(
+m = SAM(GetObsImage(obs))
+l = Pixel2Loc(0, m)
+print(l, round(l.x, 2), round(l[1], 2), len(m), GetObsImage(obs).shape)
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.output, "Location(x=0.500, y=0.000) 0.5 0.0 1 (128, 256, 3)\n");
+}
+
+TEST(ApiDocs, EveryFunctionIsDocumentedInDocsApiMd) {
+  std::ifstream in(std::string(I2A_SOURCE_DIR) + "/docs/api.md");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string docs = ApiDocs();
+  EXPECT_NE(s.str().find(docs.substr(0, 200)), std::string::npos);
+  for (const char* name : {"GetObsImage(obs)", "SAM(image, points=None)",
+                           "CLIPRetrieval(objs, query, pre_obj1=None, pre_obj2=None)",
+                           "PickPlace(pick, place, bounds, yaw_angle_degree=None, tool='suction'",
+                           "RobotExecution(action)", "get_objs_match(objs_list1, objs_list2)"}) {
+    EXPECT_NE(docs.find(name), std::string::npos) << name;
+    EXPECT_NE(s.str().find(name), std::string::npos) << name;
+  }
+  // the whole generated text is in the reference, so the two cannot drift apart
+  EXPECT_NE(s.str().find(docs), std::string::npos) << "regenerate docs/api.md";
+}
+
+}  // namespace
+}  // namespace i2a::api
