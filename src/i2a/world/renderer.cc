@@ -3,28 +3,44 @@
 #include <GL/osmesa.h>
 
 #include <cstring>
+#include <thread>
 
 #include "i2a/core/error.h"
 #include "i2a/world/model_builder.h"
 
 namespace i2a::world {
 
-// the OSMesa context and the tiny default framebuffer it needs; drawing goes to MuJoCo's
-// offscreen framebuffer object, sized by the model's visual/global offwidth and offheight
+// One OSMesa context per thread, shared by every renderer made on it: llvmpipe compiles its
+// shaders again for each new context, which cost more than the rest of a world's first image.
+// Drawing goes to each renderer's own offscreen framebuffer (MuJoCo's, sized by the model's
+// offwidth/offheight), so the context's default framebuffer is a tiny dummy.
 struct Renderer::Gl {
   OSMesaContext context = nullptr;
   std::vector<uint8_t> buffer = std::vector<uint8_t>(16 * 16 * 4);
+  std::thread::id thread = std::this_thread::get_id();
+  Gl() : context(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr)) {}
+  ~Gl() {
+    if (context) OSMesaDestroyContext(context);
+  }
 };
+
+namespace {
+
+Renderer::Gl& ThreadGl() {
+  thread_local Renderer::Gl gl;
+  if (!gl.context) throw Error("cannot create an OSMesa rendering context");
+  return gl;
+}
+
+}  // namespace
 
 Renderer::Renderer(const mjModel* model, std::vector<uint8_t> geom_object, int width, int height)
     : model_(model),
       geom_object_(std::move(geom_object)),
       width_(width),
       height_(height),
-      gl_(std::make_unique<Gl>()),
+      gl_(&ThreadGl()),
       pixels_(static_cast<size_t>(width) * height * 3) {
-  gl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-  if (!gl_->context) throw Error("cannot create an OSMesa rendering context");
   MakeCurrent();
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
@@ -36,17 +52,21 @@ Renderer::Renderer(const mjModel* model, std::vector<uint8_t> geom_object, int w
   if (context_.offWidth < width_ || context_.offHeight < height_) {
     throw Error("offscreen buffer smaller than the requested image");
   }
-  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
 }
 
 Renderer::~Renderer() {
-  MakeCurrent();
-  mjr_freeContext(&context_);
+  // the GL objects belong to the thread's context; a renderer is freed on its own thread
+  if (std::this_thread::get_id() == gl_->thread) {
+    MakeCurrent();
+    mjr_freeContext(&context_);
+  }
   mjv_freeScene(&scene_);
-  OSMesaDestroyContext(gl_->context);
 }
 
 void Renderer::MakeCurrent() {
+  if (std::this_thread::get_id() != gl_->thread) {
+    throw Error("a world renders only on the thread that made its first image");
+  }
   if (!OSMesaMakeCurrent(gl_->context, gl_->buffer.data(), GL_UNSIGNED_BYTE, 16, 16)) {
     throw Error("cannot make the OSMesa context current");
   }
@@ -68,6 +88,8 @@ void Renderer::Draw(const mjData* data, int camera_id, bool segment) {
 
 void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* segmentation) {
   MakeCurrent();
+  // other renderers share the context: draw into this one's framebuffer
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   size_t row_bytes = static_cast<size_t>(width_) * 3;
   if (rgb) {
     Draw(data, camera_id, false);

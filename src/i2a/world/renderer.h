@@ -1,6 +1,7 @@
 // Offscreen rendering of a MuJoCo model on the CPU (OSMesa): RGB and object-id segmentation
-// images of a named camera. Used by world::World; one renderer per model, owning its own GL
-// context, so worlds on different threads never share GL state.
+// images of a named camera. Used by world::World; one renderer per model. Renderers made on one
+// thread share that thread's GL context (each with its own framebuffer), so worlds on different
+// threads never share GL state; a renderer is used and freed on the thread that made it.
 #pragma once
 
 #include <memory>
@@ -20,18 +21,19 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  struct Gl;
+
   // RGB image and object-id image (CV_8UC1) of camera `camera_id` for the state in `data`
   void Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* segmentation);
 
  private:
-  struct Gl;
   void MakeCurrent();
   void Draw(const mjData* data, int camera_id, bool segment);
 
   const mjModel* model_;
   std::vector<uint8_t> geom_object_;
   int width_, height_;
-  std::unique_ptr<Gl> gl_;
+  Gl* gl_;  // the thread's context, owned by the thread
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;

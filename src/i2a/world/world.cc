@@ -36,9 +36,18 @@ struct Vfs {
 // the working folder; the world checks the warning counters itself after each step instead
 void IgnoreMujocoWarning(const char*) {}
 
-void InstallWarningHandler() {
+// MuJoCo's default error handler prints "Press Enter to exit" and ends the process; an error is
+// an exception here, so one bad model or renderer state never takes a benchmark down
+[[noreturn]] void ThrowMujocoError(const char* message) {
+  throw Error(std::string("mujoco: ") + message);
+}
+
+void InstallMujocoHandlers() {
   static std::once_flag once;
-  std::call_once(once, [] { mju_user_warning = IgnoreMujocoWarning; });
+  std::call_once(once, [] {
+    mju_user_warning = IgnoreMujocoWarning;
+    mju_user_error = ThrowMujocoError;
+  });
 }
 
 Quat Yawed(double yaw, const Quat& q) { return (Quat::FromYaw(yaw) * q).Normalized(); }
@@ -90,7 +99,7 @@ World::World(SceneSpec scene, WorldOptions options)
     throw InputError("a scene holds at most 250 objects, got " +
                      std::to_string(scene_.objects.size()));
   }
-  InstallWarningHandler();
+  InstallMujocoHandlers();
   Compile();
   Settle();
 }
