@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "i2a/apps/commands.h"
+#include "i2a/assets/texture.h"
 #include "i2a/core/image.h"
 #include "i2a/core/timer.h"
 #include "i2a/world/world.h"
@@ -51,6 +52,10 @@ void WriteViews(const std::string& prefix, const world::Observation& obs) {
 
 void RunDemo(const DemoOptions& o) {
   std::filesystem::create_directories(o.out);
+  // every texture is generated once per process, on first use
+  Stopwatch catalogue_time;
+  assets::FindTexture("red");
+  double catalogue_ms = catalogue_time.ElapsedMs();
   Stopwatch build_time;
   world::World w(DemoScene(), {.scale = o.scale});
   double build_ms = build_time.ElapsedMs();
@@ -67,6 +72,7 @@ void RunDemo(const DemoOptions& o) {
   WriteViews(o.out + "/after", w.Observe());
 
   world::ObjectState after = w.Object(1);
+  std::printf("generated the texture catalogue in %.0f ms (once per process)\n", catalogue_ms);
   std::printf("built a %d-object world in %.1f ms\n", w.num_objects(), build_ms);
   std::printf("picked object %d ('%s') and placed it in %.1f ms (%d settle steps)\n", r.picked,
               r.picked ? w.scene().objects[r.picked - 1].name.c_str() : "nothing", act_ms,
