@@ -16,5 +16,6 @@ Run AddTasksCommand(CLI::App& app);
 Run AddRenderCommand(CLI::App& app);
 Run AddEpisodeCommand(CLI::App& app);
 Run AddBenchCommand(CLI::App& app);
+Run AddPerceiveCommand(CLI::App& app);
 
 }  // namespace i2a::apps

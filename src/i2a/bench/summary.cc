@@ -13,7 +13,8 @@ struct Rate {
   double Percent() const { return n ? 100.0 * ok / n : 0.0; }
 };
 
-// the value at quantile q of sorted values, by linear interpolation
+}  // namespace
+
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -22,8 +23,6 @@ double Quantile(std::vector<double> v, double q) {
   size_t hi = std::min(lo + 1, v.size() - 1);
   return v[lo] + (v[hi] - v[lo]) * (pos - lo);
 }
-
-}  // namespace
 
 Json Summarize(const std::vector<Json>& records) {
   std::map<std::string, std::map<std::string, Rate>> by_task;

@@ -12,4 +12,7 @@ namespace i2a::bench {
 //  "average", "timings_ms": {stage: {"median","p90"}}}, rates in percent
 Json Summarize(const std::vector<Json>& records);
 
+// the value at quantile q (0..1) of the values, by linear interpolation; 0 when there are none
+double Quantile(std::vector<double> values, double q);
+
 }  // namespace i2a::bench

@@ -1,5 +1,6 @@
 // Backends by name.
 #include "i2a/core/error.h"
+#include "i2a/perception/classic_segmenter.h"
 #include "i2a/perception/retriever.h"
 #include "i2a/perception/segmenter.h"
 
@@ -14,10 +15,11 @@ std::string Joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
-std::vector<std::string> SegmenterNames() { return {"oracle"}; }
+std::vector<std::string> SegmenterNames() { return {"classic", "oracle"}; }
 std::vector<std::string> RetrieverNames() { return {"oracle"}; }
 
 std::unique_ptr<Segmenter> MakeSegmenter(const std::string& name) {
+  if (name == "classic") return MakeClassicSegmenter();
   if (name == "oracle") return MakeOracleSegmenter();
   throw InputError("unknown segmenter '" + name + "'; accepted: " + Joined(SegmenterNames()));
 }

@@ -1,0 +1,109 @@
+// `i2a perceive`: segmentation and retrieval measured against the ground truth over many
+// episodes (bench/perceive.h), written as JSON with a table on stdout.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "i2a/apps/commands.h"
+#include "i2a/bench/bench_runner.h"
+#include "i2a/bench/perceive.h"
+#include "i2a/core/error.h"
+#include "i2a/tasks/task.h"
+
+namespace i2a::apps {
+namespace {
+
+struct Options {
+  bench::PerceiveOptions perceive;
+  std::string tasks = "six", levels = "L1", seeds, json;
+  int episodes = 0;
+};
+
+std::vector<std::string> SplitLevels(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    assets::ParseLevel(item);
+    out.push_back(item);
+  }
+  return out;
+}
+
+// "99.5" or "-" for a rate with nothing to count
+std::string Cell(const Json& v, const char* format) {
+  if (v.is_null()) return "-";
+  char text[32];
+  std::snprintf(text, sizeof(text), format, v.get<double>());
+  return text;
+}
+
+void PrintRow(const std::string& name, const Json& counts) {
+  const Json& s = counts["segmentation"];
+  const Json& r = counts["retrieval"];
+  std::printf("%-28s %7s %9s %8s %6s %6s %6s\n", name.c_str(), Cell(s["recall"], "%.1f").c_str(),
+              Cell(s["precision"], "%.1f").c_str(), Cell(s["mean_iou"], "%.3f").c_str(),
+              Cell(r["text_top1"], "%.1f").c_str(), Cell(r["image_top1"], "%.1f").c_str(),
+              Cell(r["scene_match"], "%.1f").c_str());
+}
+
+void RunPerceiveCommand(Options& o) {
+  bench::PerceiveOptions& p = o.perceive;
+  p.tasks = tasks::ParseTaskList(o.tasks);
+  p.levels = SplitLevels(o.levels);
+  if (!o.seeds.empty()) {
+    p.seeds = bench::ParseSeeds(o.seeds);
+  } else {
+    for (int i = 0; i < o.episodes; ++i) p.seeds.push_back(static_cast<uint64_t>(i));
+  }
+  Json report = bench::RunPerceive(p);
+  std::ofstream out(o.json);
+  out << report.dump(2) << "\n";
+  if (!out) throw Error("cannot write '" + o.json + "'");
+  std::printf("%-28s %7s %9s %8s %6s %6s %6s\n", "task / level", "recall", "precision", "mean IoU",
+              "text", "image", "scene");
+  for (const auto& [task, levels] : report["per_task"].items()) {
+    for (const auto& [level, counts] : levels.items()) PrintRow(task + " " + level, counts);
+  }
+  for (const auto& [level, counts] : report["per_level"].items()) PrintRow("all " + level, counts);
+  PrintRow("all", report);
+  const Json& t = report["timings_ms"];
+  std::printf(
+      "median ms: segmentation %.2f, retrieval %.2f per query, observation %.2f; "
+      "wrote %s\n",
+      t["segmentation"]["median"].get<double>(), t["retrieval"]["median"].get<double>(),
+      t["observation"]["median"].get<double>(), o.json.c_str());
+}
+
+}  // namespace
+
+Run AddPerceiveCommand(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd =
+      app.add_subcommand("perceive", "measure segmentation and retrieval against the ground truth");
+  cmd->add_option("--tasks", o->tasks, "comma-separated task names, 'six' or 'all'")
+      ->capture_default_str();
+  cmd->add_option("--levels", o->levels, "comma-separated levels, e.g. L1,L2,L3")
+      ->capture_default_str();
+  auto* episodes = cmd->add_option("--episodes", o->episodes, "seeds 0..N-1 per task and level");
+  cmd->add_option("--seeds", o->seeds, "explicit seeds, e.g. 0,4,10-19")->excludes(episodes);
+  cmd->add_option("--segmenter", o->perceive.segmenter, "segmentation backend")
+      ->capture_default_str();
+  cmd->add_option("--retriever", o->perceive.retriever, "retrieval backend")->capture_default_str();
+  cmd->add_flag("--no-preprocess{false}", o->perceive.processing.preprocess,
+                "skip image pre-processing (shadow removal)");
+  cmd->add_flag("--no-postprocess{false}", o->perceive.processing.postprocess,
+                "skip mask post-processing (size filter, opening, NMS)");
+  cmd->add_option("--jobs", o->perceive.jobs, "parallel workers")->capture_default_str();
+  cmd->add_option("--scale", o->perceive.scale, "image scale (128*scale x 256*scale)")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+  cmd->add_option("--json", o->json, "report file")->required();
+  cmd->callback([cmd, episodes] {
+    if (episodes->count() == 0 && cmd->get_option("--seeds")->count() == 0) {
+      throw CLI::RequiredError("--episodes or --seeds");
+    }
+  });
+  return [o] { RunPerceiveCommand(*o); };
+}
+
+}  // namespace i2a::apps

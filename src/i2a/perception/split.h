@@ -1,0 +1,17 @@
+// Splitting a connected piece of foreground into the objects it holds: an object resting
+// inside a bowl, a container or a pan, or objects that touch. See split.cc for how.
+//
+//   std::vector<Mask> objects = perception::SplitComponent(rgb, component, shadows);
+#pragma once
+
+#include <vector>
+
+#include "i2a/core/image.h"
+
+namespace i2a::perception {
+
+// one mask per object in `component` (a CV_8UC1 mask of the image's size); `table_shadow`
+// marks the shadows on the table that pre-processing painted over (empty when it did not run)
+std::vector<Mask> SplitComponent(const Image& rgb, const Mask& component, const Mask& table_shadow);
+
+}  // namespace i2a::perception
