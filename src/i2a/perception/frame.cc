@@ -26,6 +26,7 @@ std::vector<Crop> MakeCrops(const Frame& frame, const std::vector<Mask>& masks) 
   crops.reserve(masks.size());
   for (const Mask& m : masks) {
     Crop c;
+    c.frame_size = frame.rgb.size();
     c.box = cv::boundingRect(m);
     if (c.box.area() > 0) {
       c.mask = m(c.box).clone();

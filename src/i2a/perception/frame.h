@@ -30,10 +30,11 @@ struct Point {
 
 // one object cut out of a frame: the masked pixels on black, cut to the mask's box
 struct Crop {
-  Image image;        // CV_8UC3, black outside the mask
-  Mask mask;          // CV_8UC1, the mask inside the box
-  cv::Rect box;       // where the box sits in the frame
-  int truth_id = 0;   // the ground-truth object most of the mask covers (0: none or unknown)
+  Image image;              // CV_8UC3, black outside the mask
+  Mask mask;                // CV_8UC1, the mask inside the box
+  cv::Rect box;             // where the box sits in the frame
+  cv::Size frame_size;      // the size of the frame it was cut from (its scale: 128 rows is 1)
+  int truth_id = 0;         // the ground-truth object most of the mask covers (0: none or unknown)
   std::string truth_label;  // that object's label, "" when unknown
 };
 

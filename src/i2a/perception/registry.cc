@@ -1,6 +1,7 @@
 // Backends by name.
 #include "i2a/core/error.h"
 #include "i2a/perception/classic_segmenter.h"
+#include "i2a/perception/features_retriever.h"
 #include "i2a/perception/retriever.h"
 #include "i2a/perception/segmenter.h"
 
@@ -16,7 +17,7 @@ std::string Joined(const std::vector<std::string>& names) {
 }  // namespace
 
 std::vector<std::string> SegmenterNames() { return {"classic", "oracle"}; }
-std::vector<std::string> RetrieverNames() { return {"oracle"}; }
+std::vector<std::string> RetrieverNames() { return {"features", "oracle"}; }
 
 std::unique_ptr<Segmenter> MakeSegmenter(const std::string& name) {
   if (name == "classic") return MakeClassicSegmenter();
@@ -25,6 +26,7 @@ std::unique_ptr<Segmenter> MakeSegmenter(const std::string& name) {
 }
 
 std::unique_ptr<Retriever> MakeRetriever(const std::string& name) {
+  if (name == "features") return MakeFeaturesRetriever();
   if (name == "oracle") return MakeOracleRetriever();
   throw InputError("unknown retriever '" + name + "'; accepted: " + Joined(RetrieverNames()));
 }

@@ -1,0 +1,216 @@
+#include "i2a/perception/descriptors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <opencv2/imgproc.hpp>
+
+namespace i2a::perception {
+namespace {
+
+// views are 128 rows at scale 1
+constexpr double kBaseRows = 128;
+constexpr double kLightStep = 100.0 / kLightBins;
+constexpr double kChromaLow = -80, kChromaStep = 160.0 / kChromaBins;
+// gradients are read this far inside the mask, away from the object's own outline
+constexpr double kInteriorMargin = 2;
+// holes smaller than this (pixels at scale 1) are speckles, not holes
+constexpr double kMinHole = 3;
+// the radial profile is sampled at this many angles
+constexpr int kRadialSamples = 64;
+
+// the position of `v` among `bins` bins of width `step` from `low`, as the lower bin and the
+// weight of the upper one (linear interpolation between bin centres)
+std::pair<int, double> SoftBin(double v, double low, double step, int bins) {
+  double u = std::clamp((v - low) / step - 0.5, 0.0, bins - 1.0);
+  int lo = std::min(static_cast<int>(u), bins - 2);
+  return {lo, u - lo};
+}
+
+Image ToLab(const Image& rgb) {
+  cv::Mat f, lab;
+  rgb.convertTo(f, CV_32FC3, 1.0 / 255);
+  cv::cvtColor(f, lab, cv::COLOR_RGB2Lab);
+  return lab;
+}
+
+// the radial profile harmonics 1..6 over the mean radius of the largest outline
+std::array<double, 6> RadialHarmonics(const std::vector<cv::Point>& outline, cv::Point2d centre) {
+  std::array<double, kRadialSamples> radius{};
+  for (const cv::Point& p : outline) {
+    double dx = p.x - centre.x, dy = p.y - centre.y;
+    double angle = std::atan2(dy, dx) + M_PI;
+    int bin = std::min(kRadialSamples - 1, static_cast<int>(angle / (2 * M_PI) * kRadialSamples));
+    radius[bin] = std::max(radius[bin], std::hypot(dx, dy));
+  }
+  // an angle no outline point fell in takes its nearest sampled neighbour's radius
+  for (int pass = 0; pass < kRadialSamples; ++pass) {
+    bool filled = true;
+    for (int i = 0; i < kRadialSamples; ++i) {
+      if (radius[i] > 0) continue;
+      filled = false;
+      radius[i] = std::max(radius[(i + 1) % kRadialSamples],
+                           radius[(i + kRadialSamples - 1) % kRadialSamples]);
+    }
+    if (filled) break;
+  }
+  std::array<double, 6> h{};
+  double mean = 0;
+  for (double r : radius) mean += r;
+  mean /= kRadialSamples;
+  if (mean <= 0) return h;
+  for (int k = 1; k <= 6; ++k) {
+    std::complex<double> sum = 0;
+    for (int i = 0; i < kRadialSamples; ++i) {
+      sum += radius[i] * std::polar(1.0, -2 * M_PI * k * i / kRadialSamples);
+    }
+    h[k - 1] = std::abs(sum) / kRadialSamples / mean;
+  }
+  return h;
+}
+
+}  // namespace
+
+ColourHistogram ColourOf(const Image& rgb, const Mask& mask) {
+  ColourHistogram h{};
+  if (rgb.empty()) return h;
+  Image lab = ToLab(rgb);
+  double total = 0;
+  for (int r = 0; r < lab.rows; ++r) {
+    const cv::Vec3f* row = lab.ptr<cv::Vec3f>(r);
+    const uint8_t* m = mask.ptr<uint8_t>(r);
+    for (int c = 0; c < lab.cols; ++c) {
+      if (!m[c]) continue;
+      auto [l, wl] = SoftBin(row[c][0], 0, kLightStep, kLightBins);
+      auto [a, wa] = SoftBin(row[c][1], kChromaLow, kChromaStep, kChromaBins);
+      auto [b, wb] = SoftBin(row[c][2], kChromaLow, kChromaStep, kChromaBins);
+      for (int dl = 0; dl < 2; ++dl) {
+        for (int da = 0; da < 2; ++da) {
+          for (int db = 0; db < 2; ++db) {
+            double w = (dl ? wl : 1 - wl) * (da ? wa : 1 - wa) * (db ? wb : 1 - wb);
+            h[((l + dl) * kChromaBins + a + da) * kChromaBins + b + db] += static_cast<float>(w);
+          }
+        }
+      }
+      total += 1;
+    }
+  }
+  if (total > 0) {
+    for (float& v : h) v = static_cast<float>(v / total);
+  }
+  return h;
+}
+
+PatternStats PatternOf(const Image& rgb, const Mask& mask, double scale) {
+  PatternStats p;
+  if (rgb.empty()) return p;
+  Image lab = ToLab(rgb);
+  cv::Mat gx, gy;
+  cv::Sobel(lab, gx, CV_32F, 1, 0, 3, 1.0 / 8);
+  cv::Sobel(lab, gy, CV_32F, 0, 1, 3, 1.0 / 8);
+  Mask interior;
+  int margin = std::max(1, static_cast<int>(std::lround(kInteriorMargin * scale)));
+  cv::erode(mask, interior,
+            cv::getStructuringElement(cv::MORPH_RECT, {2 * margin + 1, 2 * margin + 1}), {-1, -1},
+            1, cv::BORDER_CONSTANT, 0);
+  // the structure tensor of the three channels at each pixel gives its edge direction (as
+  // the doubled angle) and strength
+  std::complex<double> second = 0, fourth = 0;
+  double weight = 0, strength = 0;
+  int n = 0;
+  for (int r = 0; r < lab.rows; ++r) {
+    const cv::Vec3f* x = gx.ptr<cv::Vec3f>(r);
+    const cv::Vec3f* y = gy.ptr<cv::Vec3f>(r);
+    const uint8_t* m = interior.ptr<uint8_t>(r);
+    for (int c = 0; c < lab.cols; ++c) {
+      if (!m[c]) continue;
+      double jxx = x[c].dot(x[c]), jyy = y[c].dot(y[c]), jxy = x[c].dot(y[c]);
+      double w = jxx + jyy;
+      n++;
+      strength += std::sqrt(w);
+      if (w <= 1e-9) continue;
+      std::complex<double> doubled(jxx - jyy, 2 * jxy);  // w * e^(2i theta)
+      second += doubled;
+      fourth += doubled * doubled / w;
+      weight += w;
+    }
+  }
+  if (n) p.edge_density = strength / n * scale;
+  if (weight > 0) {
+    p.stripes = std::abs(second) / weight;
+    p.grid = std::abs(fourth) / weight;
+  }
+  return p;
+}
+
+ShapeStats ShapeOf(const Mask& mask, double scale) {
+  ShapeStats s;
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> tree;
+  cv::findContours(mask.clone(), contours, tree, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  if (contours.empty()) return s;
+  double area = cv::countNonZero(mask);
+  s.area = area / (scale * scale);
+  std::vector<cv::Point> all;
+  size_t largest = 0;
+  for (size_t i = 0; i < contours.size(); ++i) {
+    bool hole = tree[i][3] >= 0;
+    if (hole) {
+      s.holes += cv::contourArea(contours[i]) >= kMinHole * scale * scale;
+      continue;
+    }
+    all.insert(all.end(), contours[i].begin(), contours[i].end());
+    if (contours[i].size() > contours[largest].size() || tree[largest][3] >= 0) largest = i;
+  }
+  std::vector<cv::Point> hull;
+  cv::convexHull(all, hull);
+  double hull_area = cv::contourArea(hull);
+  s.solidity = hull_area > 0 ? std::min(1.0, area / hull_area) : 1;
+  cv::Moments m = cv::moments(mask, true);
+  if (m.m00 <= 0) return s;
+  double a = m.mu20 / m.m00, b = m.mu02 / m.m00, c = m.mu11 / m.m00;
+  double spread = std::sqrt(std::max(0.0, (a - b) * (a - b) + 4 * c * c));
+  double major = (a + b + spread) / 2, minor = (a + b - spread) / 2;
+  s.elongation = minor > 1e-9 ? std::sqrt(major / minor) : 10;
+  double hu[7];
+  cv::HuMoments(m, hu);
+  for (int i = 0; i < 4; ++i) s.hu[i] = std::log10(std::max(std::abs(hu[i]), 1e-12));
+  s.radial = RadialHarmonics(all, {m.m10 / m.m00, m.m01 / m.m00});
+  return s;
+}
+
+Descriptor Describe(const Crop& crop) {
+  Descriptor d;
+  if (crop.mask.empty() || cv::countNonZero(crop.mask) == 0) return d;
+  double scale = crop.frame_size.height > 0 ? crop.frame_size.height / kBaseRows : 1;
+  d.colour = ColourOf(crop.image, crop.mask);
+  d.pattern = PatternOf(crop.image, crop.mask, scale);
+  d.shape = ShapeOf(crop.mask, scale);
+  d.empty = false;
+  return d;
+}
+
+double ColourSimilarity(const ColourHistogram& a, const ColourHistogram& b) {
+  double bc = 0;
+  for (int i = 0; i < kColourBins; ++i) bc += std::sqrt(static_cast<double>(a[i]) * b[i]);
+  return std::min(1.0, bc);
+}
+
+double PatternSimilarity(const PatternStats& a, const PatternStats& b) {
+  double density = std::abs(a.edge_density - b.edge_density) /
+                   (0.3 * std::max(a.edge_density, b.edge_density) + 2);
+  return std::exp(-std::abs(a.stripes - b.stripes) / 0.25 - std::abs(a.grid - b.grid) / 0.25 -
+                  density);
+}
+
+double ShapeSimilarity(const ShapeStats& a, const ShapeStats& b, bool with_size) {
+  double d = 0.7 * std::abs(a.holes - b.holes);
+  d += std::abs(a.solidity - b.solidity) / 0.08;
+  d += std::abs(std::log(a.elongation / b.elongation)) / 0.15;
+  for (int i = 0; i < 2; ++i) d += std::abs(a.hu[i] - b.hu[i]) / (i == 0 ? 0.08 : 0.6);
+  for (int i = 0; i < 6; ++i) d += std::abs(a.radial[i] - b.radial[i]) / 0.06;
+  if (with_size && a.area > 0 && b.area > 0) d += std::abs(std::log(a.area / b.area)) / 0.2;
+  return std::exp(-d / 4);
+}
+
+}  // namespace i2a::perception

@@ -1,0 +1,129 @@
+#include "i2a/perception/features_retriever.h"
+
+#include <cmath>
+
+#include "i2a/perception/descriptors.h"
+#include "i2a/perception/text_query.h"
+
+namespace i2a::perception {
+namespace {
+
+// views are 128 rows at scale 1
+constexpr double kBaseRows = 128;
+// texture logits are this times the colour similarity, plus the log pattern similarity
+constexpr double kColourSharpness = 20;
+// kind logits are minus the shape distance over this
+constexpr double kShapeTemperature = 1;
+// scores below these mean "cannot be this": an image that shares next to nothing with the
+// query, a text whose every attribute is all but ruled out
+constexpr double kImageFloor = 0.01, kTextFloor = 1e-4;
+
+// how alike two crops look: colours, pattern and shape (sizes too: same cameras)
+double ImageSimilarity(const Descriptor& a, const Descriptor& b) {
+  if (a.empty || b.empty) return 0;
+  double colour = ColourSimilarity(a.colour, b.colour);
+  double s =
+      colour * colour *
+      std::sqrt(PatternSimilarity(a.pattern, b.pattern) * ShapeSimilarity(a.shape, b.shape, true));
+  return s < kImageFloor ? 0 : s;
+}
+
+// the look of a texture nearest in size to an object of `area` pixels (scale 1)
+const TextureLook& NearestLook(const TextureWord& t, double area) {
+  // a footprint's side is about the square root of the area a solid shape covers
+  double side = std::sqrt(area) * 1.2;
+  const TextureLook* best = &t.looks.front();
+  for (const TextureLook& look : t.looks) {
+    if (std::abs(std::log(look.size / side)) < std::abs(std::log(best->size / side))) {
+      best = &look;
+    }
+  }
+  return *best;
+}
+
+// the softmax share of the chosen entries among all logits
+double Share(const std::vector<double>& logits, const std::vector<int>& chosen) {
+  if (chosen.empty()) return 1;
+  double top = *std::max_element(logits.begin(), logits.end());
+  double all = 0, picked = 0;
+  for (double l : logits) all += std::exp(l - top);
+  for (int i : chosen) picked += std::exp(logits[i] - top);
+  return picked / all;
+}
+
+class FeaturesRetriever : public Retriever {
+ public:
+  explicit FeaturesRetriever(const Vocabulary& v) : vocabulary_(v) {}
+  std::string name() const override { return "features"; }
+
+  std::vector<double> Scores(const std::vector<Crop>& crops, const Query& query) const override {
+    std::vector<Descriptor> described = DescribeAll(crops);
+    std::vector<double> scores;
+    if (query.is_text()) {
+      TextQuery q = ParseTextQuery(query.text, vocabulary_);
+      if (q.Empty()) {
+        throw NoMatch("'" + query.text + "' names no colour, texture or shape the retriever knows");
+      }
+      for (const Descriptor& d : described) scores.push_back(TextScore(d, q));
+    } else {
+      Descriptor q = Describe(*query.image);
+      for (const Descriptor& d : described) scores.push_back(ImageSimilarity(q, d));
+    }
+    return scores;
+  }
+
+  std::vector<std::vector<double>> Similarity(const std::vector<Crop>& a,
+                                              const std::vector<Crop>& b) const override {
+    std::vector<Descriptor> da = DescribeAll(a), db = DescribeAll(b);
+    std::vector<std::vector<double>> s(a.size(), std::vector<double>(b.size()));
+    for (size_t i = 0; i < a.size(); ++i) {
+      for (size_t j = 0; j < b.size(); ++j) s[i][j] = ImageSimilarity(da[i], db[j]);
+    }
+    return s;
+  }
+
+ private:
+  static std::vector<Descriptor> DescribeAll(const std::vector<Crop>& crops) {
+    std::vector<Descriptor> d;
+    d.reserve(crops.size());
+    for (const Crop& c : crops) d.push_back(Describe(c));
+    return d;
+  }
+
+  double TextScore(const Descriptor& d, const TextQuery& q) const {
+    if (d.empty) return 0;
+    double score = 1;
+    if (!q.textures.empty()) {
+      std::vector<double> logits;
+      for (const TextureWord& t : vocabulary_.textures) {
+        const TextureLook& look = NearestLook(t, d.shape.area);
+        logits.push_back(kColourSharpness * ColourSimilarity(d.colour, look.colour) +
+                         std::log(PatternSimilarity(d.pattern, look.pattern)));
+      }
+      score *= Share(logits, q.textures);
+    }
+    if (!q.kinds.empty()) {
+      std::vector<double> logits;
+      for (const KindWord& k : vocabulary_.kinds) {
+        double similarity = ShapeSimilarity(d.shape, k.shape, true);
+        logits.push_back(std::log(std::max(similarity, 1e-300)) / kShapeTemperature);
+      }
+      score *= Share(logits, q.kinds);
+    }
+    return score < kTextFloor ? 0 : score;
+  }
+
+  const Vocabulary& vocabulary_;
+};
+
+}  // namespace
+
+std::unique_ptr<Retriever> MakeFeaturesRetriever() {
+  return MakeFeaturesRetriever(CatalogueVocabulary());
+}
+
+std::unique_ptr<Retriever> MakeFeaturesRetriever(const Vocabulary& vocabulary) {
+  return std::make_unique<FeaturesRetriever>(vocabulary);
+}
+
+}  // namespace i2a::perception

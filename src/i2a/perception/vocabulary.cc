@@ -1,0 +1,93 @@
+#include "i2a/perception/vocabulary.h"
+
+#include <cctype>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "i2a/assets/catalogue.h"
+#include "i2a/assets/texture.h"
+
+namespace i2a::perception {
+namespace {
+
+// VIMA's top view shows 0.5 m of table over its 128 rows (3.9 mm per pixel)
+constexpr double kMetresPerPixel = 0.5 / 128;
+// the catalogue renders a texture's colours about this much darker on a lit top face
+constexpr double kLitGain = 0.984;
+
+const char* const kPatternWords[] = {"stripe", "polka dot", "swirl", "paisley"};
+
+// the footprint of a kind as the top camera sees it at scale 1 (a union of its convex parts)
+Mask FootprintMask(const assets::ObjectKind& kind) {
+  std::vector<assets::Polygon> outline = assets::KindOutline(kind, 1.0);
+  const assets::Vec2 lo = kind.footprint_min, hi = kind.footprint_max;
+  constexpr int kMargin = 3;
+  int rows = static_cast<int>(std::ceil((hi.x - lo.x) / kMetresPerPixel)) + 2 * kMargin;
+  int cols = static_cast<int>(std::ceil((hi.y - lo.y) / kMetresPerPixel)) + 2 * kMargin;
+  Mask mask = Mask::zeros(rows, cols, CV_8UC1);
+  for (const assets::Polygon& part : outline) {
+    std::vector<cv::Point> points;
+    for (const assets::Vec2& v : part) {
+      // rows run along +x and columns along +y, as in the top view
+      points.push_back({static_cast<int>(std::lround((v.y - lo.y) / kMetresPerPixel)) + kMargin,
+                        static_cast<int>(std::lround((v.x - lo.x) / kMetresPerPixel)) + kMargin});
+    }
+    cv::fillConvexPoly(mask, points, 255);
+  }
+  return mask;
+}
+
+TextureWord TextureEntry(const std::string& name) {
+  const assets::Texture& t = assets::FindTexture(name);
+  Image image =
+      t.is_flat ? Image(8, 8, CV_8UC3, cv::Scalar(t.rgb[0], t.rgb[1], t.rgb[2])) : t.image;
+  Image lit;
+  image.convertTo(lit, -1, kLitGain);
+  return {name, WordsOf(name), LooksOf(lit)};
+}
+
+Vocabulary BuildCatalogueVocabulary() {
+  Vocabulary v;
+  for (const std::string& name : assets::TextureNames()) v.textures.push_back(TextureEntry(name));
+  for (const assets::ObjectKind& kind : assets::Kinds()) {
+    v.kinds.push_back({kind.name, WordsOf(kind.name), ShapeOf(FootprintMask(kind), 1.0)});
+  }
+  v.colours = assets::ColourNames();
+  v.patterns.assign(std::begin(kPatternWords), std::end(kPatternWords));
+  return v;
+}
+
+}  // namespace
+
+std::vector<TextureLook> LooksOf(const Image& texture) {
+  std::vector<TextureLook> looks;
+  for (double size : kTextureLookSizes) {
+    int side = static_cast<int>(size);
+    Image small;
+    cv::resize(texture, small, {side, side}, 0, 0, cv::INTER_AREA);
+    Mask all(small.size(), CV_8UC1, cv::Scalar(255));
+    looks.push_back({size, ColourOf(small, all), PatternOf(small, all, 1.0)});
+  }
+  return looks;
+}
+
+std::vector<std::string> WordsOf(const std::string& text) {
+  std::vector<std::string> words(1);
+  for (char ch : text) {
+    unsigned char c = static_cast<unsigned char>(ch);
+    if (std::isalnum(c)) {
+      words.back() += static_cast<char>(std::tolower(c));
+    } else if (!words.back().empty()) {
+      words.emplace_back();
+    }
+  }
+  if (words.back().empty()) words.pop_back();
+  return words;
+}
+
+const Vocabulary& CatalogueVocabulary() {
+  static const Vocabulary vocabulary = BuildCatalogueVocabulary();
+  return vocabulary;
+}
+
+}  // namespace i2a::perception

@@ -1,0 +1,58 @@
+// The words a text query may use and what each looks like: for every texture name its colour
+// histogram and pattern (at a few on-screen sizes, since a texture is stretched once over each
+// object's footprint), and for every object kind its footprint's shape as the top camera sees
+// it. Text retrieval scores a crop against these, as CLIP scores an image against prompts.
+//
+// The catalogue vocabulary is built once from the object and texture catalogues (assets/); a
+// vocabulary can also be built by hand (tests) from the same pieces.
+//
+//   const perception::Vocabulary& v = perception::CatalogueVocabulary();
+//   for (const perception::TextureWord& t : v.textures) ...   // "red and blue stripe", ...
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "i2a/perception/descriptors.h"
+
+namespace i2a::perception {
+
+// a texture as it looks on an object whose footprint spans `size` pixels at scale 1
+struct TextureLook {
+  double size = 0;
+  ColourHistogram colour{};
+  PatternStats pattern;
+};
+
+struct TextureWord {
+  std::string name;                // "red and blue stripe"
+  std::vector<std::string> words;  // {"red", "and", "blue", "stripe"}
+  std::vector<TextureLook> looks;  // by increasing size
+};
+
+struct KindWord {
+  std::string name;                // "letter R"
+  std::vector<std::string> words;  // {"letter", "r"}
+  ShapeStats shape;                // the footprint at scale 1
+};
+
+struct Vocabulary {
+  std::vector<TextureWord> textures;
+  std::vector<KindWord> kinds;
+  std::vector<std::string> colours;   // colour words ("red", ...), for partial descriptions
+  std::vector<std::string> patterns;  // pattern words ("stripe", "polka dot", "swirl", ...)
+};
+
+// the on-screen footprint sizes (pixels at scale 1) texture looks are made at
+inline constexpr double kTextureLookSizes[] = {20, 32, 48, 72};
+
+// the looks of a texture image (RGB, any size) at the sizes above
+std::vector<TextureLook> LooksOf(const Image& texture);
+
+// lower case, letters and digits only, split at everything else
+std::vector<std::string> WordsOf(const std::string& text);
+
+// every texture and kind of the catalogues; built on first use, safe from many threads
+const Vocabulary& CatalogueVocabulary();
+
+}  // namespace i2a::perception
