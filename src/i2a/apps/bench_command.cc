@@ -16,25 +16,11 @@ struct Options {
   int episodes = 0;
 };
 
-std::vector<std::string> SplitLevels(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    assets::ParseLevel(item);
-    out.push_back(item);
-  }
-  return out;
-}
-
 void RunBenchCommand(Options& o) {
   bench::BenchOptions& b = o.bench;
   b.tasks = tasks::ParseTaskList(o.tasks);
-  b.levels = SplitLevels(o.levels);
-  if (!o.seeds.empty()) {
-    b.seeds = bench::ParseSeeds(o.seeds);
-  } else {
-    for (int i = 0; i < o.episodes; ++i) b.seeds.push_back(static_cast<uint64_t>(i));
-  }
+  b.levels = ParseLevelList(o.levels);
+  b.seeds = SeedList(o.seeds, o.episodes);
   std::tie(b.shard_index, b.shard_count) = bench::ParseShard(o.shard);
   bench::BenchReport report = bench::RunBench(b);
   std::printf("ran %d episodes, skipped %d already in %s/results.jsonl\n", report.ran,

@@ -1,5 +1,10 @@
 #include "i2a/apps/episode_options.h"
 
+#include <sstream>
+
+#include "i2a/assets/partitions.h"
+#include "i2a/bench/bench_runner.h"
+
 namespace i2a::apps {
 
 void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
@@ -24,6 +29,23 @@ void AddSingleEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
   cmd->add_option("--task", o.task, "task name (see i2a tasks)")->required();
   cmd->add_option("--level", o.level, "L1, L2, L3 or L4")->capture_default_str();
   cmd->add_option("--seed", o.seed, "episode seed")->capture_default_str();
+}
+
+std::vector<std::string> ParseLevelList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    assets::ParseLevel(item);
+    out.push_back(item);
+  }
+  return out;
+}
+
+std::vector<uint64_t> SeedList(const std::string& seeds, int episodes) {
+  if (!seeds.empty()) return bench::ParseSeeds(seeds);
+  std::vector<uint64_t> out;
+  for (int i = 0; i < episodes; ++i) out.push_back(static_cast<uint64_t>(i));
+  return out;
 }
 
 }  // namespace i2a::apps

@@ -12,4 +12,9 @@ void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o);
 // --task, --level, --seed for one episode
 void AddSingleEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o);
 
+// "L1,L3" -> {"L1", "L3"}, each checked
+std::vector<std::string> ParseLevelList(const std::string& text);
+// the seeds of --seeds LIST when given, else 0..episodes-1
+std::vector<uint64_t> SeedList(const std::string& seeds, int episodes);
+
 }  // namespace i2a::apps

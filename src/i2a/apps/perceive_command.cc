@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "i2a/apps/commands.h"
+#include "i2a/apps/episode_options.h"
 #include "i2a/bench/bench_runner.h"
 #include "i2a/bench/perceive.h"
 #include "i2a/core/error.h"
@@ -18,16 +19,6 @@ struct Options {
   std::string tasks = "six", levels = "L1", seeds, json;
   int episodes = 0;
 };
-
-std::vector<std::string> SplitLevels(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    assets::ParseLevel(item);
-    out.push_back(item);
-  }
-  return out;
-}
 
 // "99.5" or "-" for a rate with nothing to count
 std::string Cell(const Json& v, const char* format) {
@@ -49,12 +40,8 @@ void PrintRow(const std::string& name, const Json& counts) {
 void RunPerceiveCommand(Options& o) {
   bench::PerceiveOptions& p = o.perceive;
   p.tasks = tasks::ParseTaskList(o.tasks);
-  p.levels = SplitLevels(o.levels);
-  if (!o.seeds.empty()) {
-    p.seeds = bench::ParseSeeds(o.seeds);
-  } else {
-    for (int i = 0; i < o.episodes; ++i) p.seeds.push_back(static_cast<uint64_t>(i));
-  }
+  p.levels = ParseLevelList(o.levels);
+  p.seeds = SeedList(o.seeds, o.episodes);
   Json report = bench::RunPerceive(p);
   std::ofstream out(o.json);
   out << report.dump(2) << "\n";

@@ -23,10 +23,7 @@ class Rotate : public Task {
       const std::vector<std::string>& kinds = sets.asymmetric_dragged_objects;
       const std::vector<std::string>& textures = sets.dragged_textures_without_base;
       std::pair<std::string, std::string> dragged{rng.Choice(kinds), rng.Choice(textures)};
-      std::string distractor_tex;
-      do {
-        distractor_tex = rng.Choice(textures);
-      } while (distractor_tex == dragged.second);
+      std::string distractor_tex = DrawOther(rng, textures, dragged.second);
       std::string distractor_kind = rng.Choice(kinds);
       int angle = rng.Choice(kAngles);
       int d = AddRandomObject(spec, layout, rng, "dragged_obj", dragged.first, dragged.second,

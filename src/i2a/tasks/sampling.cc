@@ -121,6 +121,14 @@ std::string FillTemplate(const std::string& templ, const std::vector<Placeholder
   return out;
 }
 
+std::string DrawOther(Rng& rng, const std::vector<std::string>& list, const std::string& not_this) {
+  for (int i = 0; i < 1000; ++i) {
+    const std::string& pick = rng.Choice(list);
+    if (pick != not_this) return pick;
+  }
+  throw ResampleNeeded{};
+}
+
 std::pair<std::string, std::string> DrawDistinct(
     Rng& rng, const std::vector<std::string>& kinds, const std::vector<std::string>& textures,
     const std::vector<std::pair<std::string, std::string>>& avoid) {

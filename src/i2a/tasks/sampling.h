@@ -84,6 +84,8 @@ Placeholder ObjectPlaceholder(const std::string& name, const world::ObjectSpec& 
 // the template with each {name} replaced by its description: "the " is added unless the
 // template already says it ("Put the {dragged_obj}" -> "Put the red heart")
 std::string FillTemplate(const std::string& templ, const std::vector<Placeholder>& placeholders);
+// an item of `list` other than `not_this` (ResampleNeeded when there is none)
+std::string DrawOther(Rng& rng, const std::vector<std::string>& list, const std::string& not_this);
 // a (kind, texture) pair from the lists that differs from every pair in `avoid`
 std::pair<std::string, std::string> DrawDistinct(
     Rng& rng, const std::vector<std::string>& kinds, const std::vector<std::string>& textures,

@@ -15,14 +15,6 @@ std::string Replace(std::string text, const std::string& token, const std::strin
   return text;
 }
 
-std::string OtherThan(Rng& rng, const std::vector<std::string>& list, const std::string& not_this) {
-  for (int i = 0; i < 1000; ++i) {
-    const std::string& pick = rng.Choice(list);
-    if (pick != not_this) return pick;
-  }
-  throw ResampleNeeded{};
-}
-
 class SceneUnderstanding : public Task {
  public:
   const TaskInfo& info() const override { return info_; }
@@ -41,10 +33,10 @@ class SceneUnderstanding : public Task {
       int d = AddRandomObject(spec, layout, rng, "dragged_obj", drag_kind, drag_tex, false);
       int x = rng.Bernoulli(0.5)
                   ? AddRandomObject(spec, layout, rng, "distractor",
-                                    OtherThan(rng, sets.dragged_objects, drag_kind), drag_tex,
+                                    DrawOther(rng, sets.dragged_objects, drag_kind), drag_tex,
                                     false)
                   : AddRandomObject(spec, layout, rng, "distractor", base_kind,
-                                    OtherThan(rng, sets.base_textures, base_tex), true);
+                                    DrawOther(rng, sets.base_textures, base_tex), true);
       spec.bases = {b};
       spec.dragged = {d};
       spec.distractors = {x};
@@ -66,7 +58,7 @@ class SceneUnderstanding : public Task {
     Layout layout(rng);
     AddRandomObject(scene, layout, rng, "dragged_obj", dragged.kind, dragged.texture, true);
     std::string other_kind = rng.Choice(sets.dragged_objects);
-    std::string other_tex = OtherThan(rng, sets.dragged_textures, dragged.texture);
+    std::string other_tex = DrawOther(rng, sets.dragged_textures, dragged.texture);
     AddRandomObject(scene, layout, rng, "scene_distractor", other_kind, other_tex, true);
     const world::ObjectSpec& o = scene.scene.objects[1];
     return {"scene", Placeholder::Type::kScene, scene.scene,
