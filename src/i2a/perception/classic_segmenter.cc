@@ -42,9 +42,10 @@ void FillSpeckles(Mask& fg, double scale) {
 
 // pieces facing each other across a slit this narrow (at scale 1)...
 constexpr int kSlitWidth = 1;
-// ... along at least this many pixels are one object: a pallet's slats, with the table showing
-// between them (objects the tasks place apart are at least 2.5 px apart and meet at a point)
-constexpr int kSlitLength = 12;
+// ... along at least this many pixels are one object: a pallet's slats with the table showing
+// between them, or an object cut by a line of its own pattern's darkest blend that matches the
+// table grey (objects the tasks place apart are at least 2.5 px apart)
+constexpr int kSlitLength = 4;
 
 // how many background pixels of each row (or column) lie in a slit between two labels
 void CountSlits(const cv::Mat1i& labels, int width, bool along_rows,

@@ -12,12 +12,22 @@ namespace {
 constexpr double kBaseRows = 128;
 constexpr double kLightStep = 100.0 / kLightBins;
 constexpr double kChromaLow = -80, kChromaStep = 160.0 / kChromaBins;
-// gradients are read this far inside the mask, away from the object's own outline
-constexpr double kInteriorMargin = 2;
+// a pattern is read from at least this many pixels (with four neighbours on the object)
+constexpr int kMinPatternPixels = 20;
+// edge densities compare relative to the larger, with a floor (Lab units per pixel)
+constexpr double kDensitySpread = 0.3, kDensityFloor = 2;
+// edge directions count for half when the sparser pattern has this edge density; their
+// harmonics differ by this much between unlike patterns
+constexpr double kDirectionTrust = 5, kDirectionSpread = 0.35;
 // holes smaller than this (pixels at scale 1) are speckles, not holes
 constexpr double kMinHole = 3;
 // the radial profile is sampled at this many angles
 constexpr int kRadialSamples = 64;
+// shape distance: a hole more or less costs this; the others are differences over their usual
+// spread between two views of one object, summed and scaled
+constexpr double kHoleCost = 0.7, kSoliditySpread = 0.08, kElongationSpread = 0.15,
+                 kCompactnessSpread = 0.08, kRadialSpread = 0.06, kAreaSpread = 0.2,
+                 kShapeScale = 4;
 
 // the position of `v` among `bins` bins of width `step` from `low`, as the lower bin and the
 // weight of the upper one (linear interpolation between bin centres)
@@ -34,7 +44,7 @@ Image ToLab(const Image& rgb) {
   return lab;
 }
 
-// the radial profile harmonics 1..6 over the mean radius of the largest outline
+// the radial profile harmonics 1..6 over the mean radius of the outline points
 std::array<double, 6> RadialHarmonics(const std::vector<cv::Point>& outline, cv::Point2d centre) {
   std::array<double, kRadialSamples> radius{};
   for (const cv::Point& p : outline) {
@@ -105,36 +115,34 @@ PatternStats PatternOf(const Image& rgb, const Mask& mask, double scale) {
   PatternStats p;
   if (rgb.empty()) return p;
   Image lab = ToLab(rgb);
-  cv::Mat gx, gy;
-  cv::Sobel(lab, gx, CV_32F, 1, 0, 3, 1.0 / 8);
-  cv::Sobel(lab, gy, CV_32F, 0, 1, 3, 1.0 / 8);
-  Mask interior;
-  int margin = std::max(1, static_cast<int>(std::lround(kInteriorMargin * scale)));
-  cv::erode(mask, interior,
-            cv::getStructuringElement(cv::MORPH_RECT, {2 * margin + 1, 2 * margin + 1}), {-1, -1},
-            1, cv::BORDER_CONSTANT, 0);
-  // the structure tensor of the three channels at each pixel gives its edge direction (as
-  // the doubled angle) and strength
+  // central differences between pixels that are both on the object (its outline, against the
+  // black around a crop, is no part of its pattern); the structure tensor of the three channels
+  // gives each pixel's edge direction (as the doubled angle) and strength
   std::complex<double> second = 0, fourth = 0;
   double weight = 0, strength = 0;
   int n = 0;
-  for (int r = 0; r < lab.rows; ++r) {
-    const cv::Vec3f* x = gx.ptr<cv::Vec3f>(r);
-    const cv::Vec3f* y = gy.ptr<cv::Vec3f>(r);
-    const uint8_t* m = interior.ptr<uint8_t>(r);
-    for (int c = 0; c < lab.cols; ++c) {
-      if (!m[c]) continue;
-      double jxx = x[c].dot(x[c]), jyy = y[c].dot(y[c]), jxy = x[c].dot(y[c]);
+  for (int r = 1; r + 1 < lab.rows; ++r) {
+    const cv::Vec3f* up = lab.ptr<cv::Vec3f>(r - 1);
+    const cv::Vec3f* row = lab.ptr<cv::Vec3f>(r);
+    const cv::Vec3f* down = lab.ptr<cv::Vec3f>(r + 1);
+    const uint8_t* m_up = mask.ptr<uint8_t>(r - 1);
+    const uint8_t* m = mask.ptr<uint8_t>(r);
+    const uint8_t* m_down = mask.ptr<uint8_t>(r + 1);
+    for (int c = 1; c + 1 < lab.cols; ++c) {
+      if (!m[c] || !m[c - 1] || !m[c + 1] || !m_up[c] || !m_down[c]) continue;
+      cv::Vec3f x = (row[c + 1] - row[c - 1]) * 0.5f, y = (down[c] - up[c]) * 0.5f;
+      double jxx = x.dot(x), jyy = y.dot(y), jxy = x.dot(y);
       double w = jxx + jyy;
       n++;
       strength += std::sqrt(w);
-      if (w <= 1e-9) continue;
+      if (w <= 0) continue;
       std::complex<double> doubled(jxx - jyy, 2 * jxy);  // w * e^(2i theta)
       second += doubled;
       fourth += doubled * doubled / w;
       weight += w;
     }
   }
+  p.pixels = n;
   if (n) p.edge_density = strength / n * scale;
   if (weight > 0) {
     p.stripes = std::abs(second) / weight;
@@ -151,16 +159,13 @@ ShapeStats ShapeOf(const Mask& mask, double scale) {
   if (contours.empty()) return s;
   double area = cv::countNonZero(mask);
   s.area = area / (scale * scale);
-  std::vector<cv::Point> all;
-  size_t largest = 0;
+  std::vector<cv::Point> all;  // every outer outline point
   for (size_t i = 0; i < contours.size(); ++i) {
-    bool hole = tree[i][3] >= 0;
-    if (hole) {
+    if (tree[i][3] >= 0) {
       s.holes += cv::contourArea(contours[i]) >= kMinHole * scale * scale;
-      continue;
+    } else {
+      all.insert(all.end(), contours[i].begin(), contours[i].end());
     }
-    all.insert(all.end(), contours[i].begin(), contours[i].end());
-    if (contours[i].size() > contours[largest].size() || tree[largest][3] >= 0) largest = i;
   }
   std::vector<cv::Point> hull;
   cv::convexHull(all, hull);
@@ -174,7 +179,7 @@ ShapeStats ShapeOf(const Mask& mask, double scale) {
   s.elongation = minor > 1e-9 ? std::sqrt(major / minor) : 10;
   double hu[7];
   cv::HuMoments(m, hu);
-  for (int i = 0; i < 4; ++i) s.hu[i] = std::log10(std::max(std::abs(hu[i]), 1e-12));
+  s.hu[0] = std::log10(std::max(hu[0], 1e-12));
   s.radial = RadialHarmonics(all, {m.m10 / m.m00, m.m01 / m.m00});
   return s;
 }
@@ -197,20 +202,26 @@ double ColourSimilarity(const ColourHistogram& a, const ColourHistogram& b) {
 }
 
 double PatternSimilarity(const PatternStats& a, const PatternStats& b) {
+  // too few pixels to tell (a thin strip): no evidence either way
+  if (a.pixels < kMinPatternPixels || b.pixels < kMinPatternPixels) return 1;
   double density = std::abs(a.edge_density - b.edge_density) /
-                   (0.3 * std::max(a.edge_density, b.edge_density) + 2);
-  return std::exp(-std::abs(a.stripes - b.stripes) / 0.25 - std::abs(a.grid - b.grid) / 0.25 -
-                  density);
+                   (kDensitySpread * std::max(a.edge_density, b.edge_density) + kDensityFloor);
+  // edge directions mean something only where there are edges (not on a flat colour)
+  double low = std::min(a.edge_density, b.edge_density);
+  double trust = low / (low + kDirectionTrust);
+  double direction =
+      (std::abs(a.stripes - b.stripes) + std::abs(a.grid - b.grid)) / kDirectionSpread;
+  return std::exp(-density - trust * direction);
 }
 
 double ShapeSimilarity(const ShapeStats& a, const ShapeStats& b, bool with_size) {
-  double d = 0.7 * std::abs(a.holes - b.holes);
-  d += std::abs(a.solidity - b.solidity) / 0.08;
-  d += std::abs(std::log(a.elongation / b.elongation)) / 0.15;
-  for (int i = 0; i < 2; ++i) d += std::abs(a.hu[i] - b.hu[i]) / (i == 0 ? 0.08 : 0.6);
-  for (int i = 0; i < 6; ++i) d += std::abs(a.radial[i] - b.radial[i]) / 0.06;
-  if (with_size && a.area > 0 && b.area > 0) d += std::abs(std::log(a.area / b.area)) / 0.2;
-  return std::exp(-d / 4);
+  double d = kHoleCost * std::abs(a.holes - b.holes);
+  d += std::abs(a.solidity - b.solidity) / kSoliditySpread;
+  d += std::abs(std::log(a.elongation / b.elongation)) / kElongationSpread;
+  d += std::abs(a.hu[0] - b.hu[0]) / kCompactnessSpread;
+  for (int i = 0; i < 6; ++i) d += std::abs(a.radial[i] - b.radial[i]) / kRadialSpread;
+  if (with_size && a.area > 0 && b.area > 0) d += std::abs(std::log(a.area / b.area)) / kAreaSpread;
+  return std::exp(-d / kShapeScale);
 }
 
 }  // namespace i2a::perception

@@ -6,7 +6,7 @@
 // changes inside the object (edge density) and how the edge directions line up (stripes run one
 // way, a checkerboard two ways at right angles, dots and swirls every way), from the 2nd and
 // 4th circular harmonics of the gradient directions. Shape: area, holes, solidity, elongation,
-// log Hu moments and the harmonics of the radial profile around the centroid.
+// the first Hu moment and the harmonics of the radial profile around the centroid.
 //
 //   perception::Descriptor a = perception::Describe(crop), b = perception::Describe(other);
 //   double s = perception::ColourSimilarity(a.colour, b.colour) * ShapeSimilarity(a.shape, ...);
@@ -26,6 +26,7 @@ inline constexpr int kColourBins = kLightBins * kChromaBins * kChromaBins;
 using ColourHistogram = std::array<float, kColourBins>;  // sums to 1 (or all 0 when empty)
 
 struct PatternStats {
+  int pixels = 0;           // how many pixels it was read from
   double edge_density = 0;  // mean colour gradient (Lab units per pixel) inside the object
   double stripes = 0;       // 2nd harmonic of gradient directions: 1 when all run one way
   double grid = 0;          // 4th harmonic: 1 for edges at right angles only (and stripes)

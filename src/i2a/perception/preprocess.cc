@@ -11,9 +11,9 @@ namespace {
 // a pixel is neutral grey when its channels differ by at most this
 constexpr int kNeutralSpread = 3;
 // a background pixel is within this many levels of the background colour in every channel
-constexpr int kBackgroundTolerance = 4;
+constexpr int kBackgroundTolerance = 2;
 // a shadow pixel is within this many levels of the shadow grey
-constexpr int kShadowTolerance = 3;
+constexpr int kShadowTolerance = 2;
 // shadows are this much darker than the lit table (renders give 41 / 50)
 constexpr double kShadowMin = 0.6, kShadowMax = 0.92;
 // a grey level must cover this share of the image to count as the shadow grey

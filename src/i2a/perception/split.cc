@@ -1,32 +1,46 @@
-// How a piece of foreground is split. An object's top face shows one texture: a flat colour,
-// or a pattern of a few colours repeated over the whole face. So the piece's pixels are first
-// grouped into colour classes (regions of near-equal colour, then regions of similar mean
-// colour). A class that is found everywhere in the piece (its pixels are within a few pixels of
-// most of the piece) is the base's; so are its shades (the shadow an object casts on it, a
-// bowl's inner wall) and the thin blends between two base colours where a pattern's edges were
-// filtered. What is left is foreign: an object resting inside. Its pixels, closed over a few
-// pixels (so that its own stripes or dots of a colour the base shares are taken in) and filled,
-// are its mask; the base keeps the rest.
+// How a piece of foreground is split into objects.
+//
+// An object's top face shows one texture: a flat colour, or a few colours repeated over the
+// whole face. The piece's colours are grouped into classes (coarse colour bins; the commonest
+// lead, each bin joins its nearest leader).
+//
+// An object resting inside a base: the base's core classes are those found all along the
+// piece's rim or within a few pixels of most of the piece; its shades (the shadow an object
+// casts on it, a bowl's inner wall) and the filtered edges between two of them are the base's
+// too. What is left is foreign. Solid foreign pixels (a print's thin outlines dropped), closed
+// over the object's own pattern, are candidates; a candidate's mask is redrawn from the classes
+// lying mostly on it (a print's colours, though foreign, lie mostly elsewhere), and it is an
+// object when it is large, solid, mostly foreign, not a ring round most of itself, and casts a
+// shadow on the base below and right of it. The base keeps the rest of the piece.
+//
+// Objects side by side: classes that mix (dots on a ground) or whose edges face each other
+// along much of their length (stripes, bands) or that shade one another belong to one object.
+// Groups of large classes that do not mix are separate objects when they meet along a hard edge
+// (the renderer blends a texture's bands into each other, never two objects' outlines), look
+// unlike, and are each one solid blob.
 #include "i2a/perception/split.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
+
+#include "i2a/perception/descriptors.h"
 
 namespace i2a::perception {
 namespace {
 
 // views are 128 rows at scale 1; the sizes below are at scale 1
 constexpr double kBaseRows = 128;
+
+// colours within this RGB distance of a class's leading colour are in that class
+constexpr double kClassDistance = 24;
+
+// -- an object inside a base --
 // only pieces this large can hold an object inside another (the smallest base, a container,
 // covers ~1600 px; the largest dragged object ~700 px)
 constexpr int kMinHolderArea = 1000;
-// neighbouring pixels whose channels differ by at most this belong to one colour region
-// (smooth textures such as wood grow into one region; a pattern's hard edges stop it)
-constexpr int kRegionStep = 14;
-// regions whose mean colours differ by at most this (RGB distance) are one colour class
-constexpr double kClassDistance = 24;
 // a class is the base's when the pixels within kSpreadRadius of it cover this share of the
 // piece (a pattern repeats everywhere, an object inside covers a part only), and it holds at
 // least kBaseShare of the piece's pixels; or when it covers kRimShare of the piece's rim, the
@@ -40,24 +54,38 @@ constexpr double kShadeMin = 0.4, kShadeMax = 1.05, kExplainResidual = 14;
 // its pixels touch both (8-neighbours)
 constexpr double kBlendBetween = 0.6;
 // the foreign pixels of an object inside are closed over this radius (its own stripes or dots
-// of a colour the base shares) before they make its mask
-constexpr double kCloseRadius = 3;
-// an object inside covers at least this many pixels, at most this share of the piece, and at
-// least this share of its mask is foreign (scattered odd pixels of the base are not one)
-constexpr int kMinInnerArea = 80;
-constexpr double kMaxInnerShare = 0.6, kMinForeignDensity = 0.35;
+// of a colour the base shares), and holes up to kMaxFilledHole pixels left in them filled
+constexpr double kCloseRadius = 3, kMaxFilledHole = 40;
 // a foreign class is the object's own when this share of its pixels lie on the object's body
 constexpr double kOwnShare = 0.6;
-// holes up to this many pixels in an object's foreign pixels are gaps in its pattern, filled
-constexpr double kMaxFilledHole = 40;
-// ... and its foreign pixels keep at least this many pixels when eroded (a solid face, not
-// the thin lines of a print)
-constexpr int kMinSolidArea = 20;
-// ... and at least this share of the band up to kShadowReach pixels below and right of it is
-// the base in shadow (an object casts one; a print on the base does not), more than above-left
+// an object inside covers at least kMinInnerArea pixels and at most kMaxInnerShare of the
+// piece; at least kMinForeignDensity of its mask is foreign (scattered odd pixels of the base
+// are not an object), its foreign pixels keep kMinSolidArea pixels when eroded (a solid face,
+// not the thin lines of a print), and its holes cover at most kMaxInnerHole of its outline
+constexpr int kMinInnerArea = 80, kMinSolidArea = 20;
+constexpr double kMaxInnerShare = 0.6, kMinForeignDensity = 0.35, kMaxInnerHole = 0.45;
+// ... and at least kMinShadowShare of the band up to kShadowReach pixels below and right of it
+// is the base in shadow (an object casts one; a print on the base does not), more than
+// above-left; a base pixel is in shadow when it is a base colour (or blend) times a factor in
+// [kShadowMin, kShadowMax]
 constexpr double kShadowReach = 3, kMinShadowShare = 0.2;
-// a base pixel is in shadow when it is a base colour (or blend) times a factor in this range
 constexpr double kShadowMin = 0.7, kShadowMax = 0.88;
+
+// -- objects side by side --
+// only pieces this large can be two objects side by side (the smallest object covers ~220 px)
+constexpr int kMinPairArea = 300;
+// a class counts in telling objects side by side apart when it holds kMajorShare of the piece
+// and kMinMajorArea pixels; two classes mix when kMixShare of the smaller one's pixels lie
+// within kMixRadius pixels of the other, or when kMinFacing of one's edge zone (its pixels
+// within kEdgeReach of another colour) faces the other (objects side by side share a short
+// stretch of their outlines)
+constexpr double kMajorShare = 0.05, kMinMajorArea = 12, kMixRadius = 3, kMixShare = 0.5;
+constexpr double kEdgeReach = 2, kMinFacing = 0.35;
+// objects side by side meet along a hard edge (at least kMinHardEdge of the pixel pairs across
+// it are both of large classes: no filtered blend between them), are each one blob
+// (kMinBlobShare of its pixels) and look alike no more than kMaxPairLikeness (colour
+// similarity)
+constexpr double kMinHardEdge = 0.6, kMinBlobShare = 0.85, kMaxPairLikeness = 0.5;
 
 // disjoint sets over indices
 class UnionFind {
@@ -72,11 +100,6 @@ class UnionFind {
  private:
   std::vector<int> parent_;
 };
-
-bool Near(const cv::Vec3b& a, const cv::Vec3b& b) {
-  return std::abs(a[0] - b[0]) <= kRegionStep && std::abs(a[1] - b[1]) <= kRegionStep &&
-         std::abs(a[2] - b[2]) <= kRegionStep;
-}
 
 Mask Disc(double radius) {
   int d = 2 * static_cast<int>(std::round(radius)) + 1;
@@ -102,46 +125,13 @@ struct Piece {
   std::vector<ColourClass> classes;
 };
 
-// labels 4-connected regions of near-equal colour; returns their count
-int LabelRegions(const Piece& p, cv::Mat1i& region) {
-  int w = p.box.width, h = p.box.height;
-  UnionFind sets(w * h);
-  for (int r = 0; r < h; ++r) {
-    const cv::Vec3b* row = p.rgb.ptr<cv::Vec3b>(r);
-    const uint8_t* in = p.inside.ptr<uint8_t>(r);
-    const cv::Vec3b* up = r ? p.rgb.ptr<cv::Vec3b>(r - 1) : nullptr;
-    const uint8_t* in_up = r ? p.inside.ptr<uint8_t>(r - 1) : nullptr;
-    for (int c = 0; c < w; ++c) {
-      if (!in[c]) continue;
-      if (c && in[c - 1] && Near(row[c], row[c - 1])) sets.Unite(r * w + c, r * w + c - 1);
-      if (r && in_up[c] && Near(row[c], up[c])) sets.Unite(r * w + c, (r - 1) * w + c);
-    }
-  }
-  region.create(h, w);
-  std::vector<int> id(w * h, -1);
-  int n = 0;
-  for (int r = 0; r < h; ++r) {
-    const uint8_t* in = p.inside.ptr<uint8_t>(r);
-    for (int c = 0; c < w; ++c) {
-      if (!in[c]) {
-        region(r, c) = -1;
-        continue;
-      }
-      int root = sets.Find(r * w + c);
-      if (id[root] < 0) id[root] = n++;
-      region(r, c) = id[root];
-    }
-  }
-  return n;
-}
-
-// mean colour and pixel count of each label
-std::vector<ColourClass> Measure(const Piece& p, const cv::Mat1i& label, int n) {
+// the mean colour and count of each label
+std::vector<ColourClass> Measure(const Piece& p, int n) {
   std::vector<ColourClass> s(n);
-  for (int r = 0; r < label.rows; ++r) {
+  for (int r = 0; r < p.label.rows; ++r) {
     const cv::Vec3b* row = p.rgb.ptr<cv::Vec3b>(r);
-    for (int c = 0; c < label.cols; ++c) {
-      int l = label(r, c);
+    for (int c = 0; c < p.label.cols; ++c) {
+      int l = p.label(r, c);
       if (l < 0) continue;
       s[l].mean += cv::Vec3d(row[c][0], row[c][1], row[c][2]);
       s[l].count++;
@@ -153,27 +143,54 @@ std::vector<ColourClass> Measure(const Piece& p, const cv::Mat1i& label, int n) 
   return s;
 }
 
-// regions of similar mean colour become one class, the largest regions leading; returns the
-// number of classes
-int GroupRegions(cv::Mat1i& label, const std::vector<ColourClass>& regions) {
-  std::vector<int> order(regions.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return regions[a].count > regions[b].count; });
-  std::vector<int> into(regions.size(), -1);
-  std::vector<cv::Vec3d> leaders;
-  for (int i : order) {
-    for (size_t k = 0; k < leaders.size() && into[i] < 0; ++k) {
-      if (cv::norm(regions[i].mean - leaders[k]) <= kClassDistance) into[i] = static_cast<int>(k);
-    }
-    if (into[i] < 0) {
-      into[i] = static_cast<int>(leaders.size());
-      leaders.push_back(regions[i].mean);
+// Colour classes: the piece's colours binned coarsely; the most common bins lead, each bin
+// farther than kClassDistance from every leader so far leading a class of its own; every bin
+// then joins its nearest leader. Returns the number of classes.
+int LabelClasses(Piece& p) {
+  constexpr int kShift = 4, kLevels = 256 >> kShift;
+  auto bin_of = [](const cv::Vec3b& v) {
+    return ((v[0] >> kShift) * kLevels + (v[1] >> kShift)) * kLevels + (v[2] >> kShift);
+  };
+  std::vector<int> count(kLevels * kLevels * kLevels, 0);
+  std::vector<cv::Vec3d> sum(count.size(), cv::Vec3d(0, 0, 0));
+  for (int r = 0; r < p.inside.rows; ++r) {
+    const cv::Vec3b* row = p.rgb.ptr<cv::Vec3b>(r);
+    const uint8_t* in = p.inside.ptr<uint8_t>(r);
+    for (int c = 0; c < p.inside.cols; ++c) {
+      if (!in[c]) continue;
+      int b = bin_of(row[c]);
+      count[b]++;
+      sum[b] += cv::Vec3d(row[c][0], row[c][1], row[c][2]);
     }
   }
-  label.forEach([&](int& l, const int*) {
-    if (l >= 0) l = into[l];
-  });
+  std::vector<int> used;
+  for (int b = 0; b < static_cast<int>(count.size()); ++b) {
+    if (count[b]) used.push_back(b);
+  }
+  std::stable_sort(used.begin(), used.end(), [&](int a, int b) { return count[a] > count[b]; });
+  std::vector<cv::Vec3d> leaders;
+  for (int b : used) {
+    cv::Vec3d mean = sum[b] / count[b];
+    bool near = std::any_of(leaders.begin(), leaders.end(), [&](const cv::Vec3d& l) {
+      return cv::norm(mean - l) <= kClassDistance;
+    });
+    if (!near) leaders.push_back(mean);
+  }
+  std::vector<int> class_of(count.size(), -1);
+  for (int b : used) {
+    cv::Vec3d mean = sum[b] / count[b];
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < leaders.size(); ++k) {
+      double d = cv::norm(mean - leaders[k]);
+      if (d < best) best = d, class_of[b] = static_cast<int>(k);
+    }
+  }
+  p.label.create(p.inside.size());
+  for (int r = 0; r < p.inside.rows; ++r) {
+    const cv::Vec3b* row = p.rgb.ptr<cv::Vec3b>(r);
+    const uint8_t* in = p.inside.ptr<uint8_t>(r);
+    for (int c = 0; c < p.inside.cols; ++c) p.label(r, c) = in[c] ? class_of[bin_of(row[c])] : -1;
+  }
   return static_cast<int>(leaders.size());
 }
 
@@ -220,9 +237,7 @@ Piece Cut(const Image& rgb, const Mask& component, const Mask& table_shadow, dou
   p.rgb = rgb(p.box);
   p.inside = component(p.box);
   if (!table_shadow.empty()) p.table_shadow = table_shadow(p.box);
-  int n = LabelRegions(p, p.label);
-  n = GroupRegions(p.label, Measure(p, p.label, n));
-  p.classes = Measure(p, p.label, n);
+  p.classes = Measure(p, LabelClasses(p));
   MeasureSpread(p, kSpreadRadius * scale);
   MeasureRim(p, scale);
   return p;
@@ -390,6 +405,11 @@ bool IsInnerObject(const Piece& p, const BaseColours& colours, const Mask& blob,
   double above = ShadowShare(p, blob, colours.core, -1, -1, reach);
   if (area < kMinInnerArea * scale * scale) return false;
   if (area > kMaxInnerShare * cv::countNonZero(p.inside)) return false;
+  // a ring round most of its own area is a bowl's steep inner wall (which the renderer draws in
+  // the texture's mean colour), not an object (a ring-shaped object's hole is a quarter of it)
+  double outline = 0;
+  for (const Mask& whole : Blobs(blob, area)) outline += cv::countNonZero(whole);
+  if (outline - area > kMaxInnerHole * outline) return false;
   if (density < kMinForeignDensity) return false;
   if (cv::countNonZero(core) < kMinSolidArea * scale * scale) return false;
   return below >= kMinShadowShare && below >= above;
@@ -444,6 +464,138 @@ std::vector<Mask> InnerObjects(const Piece& p, const BaseColours& colours, doubl
   return objects;
 }
 
+// the base (its own pixels) and the objects resting inside it, or nothing
+std::vector<Mask> BaseAndInnerObjects(const Piece& p, double scale) {
+  BaseColours colours = FindBase(p);
+  if (!colours.any()) return {};
+  std::vector<Mask> inner = InnerObjects(p, colours, scale);
+  if (inner.empty()) return {};
+  Mask base = p.inside.clone();
+  for (const Mask& o : inner) base.setTo(0, o);
+  inner.insert(inner.begin(), base);
+  return inner;
+}
+
+// Objects side by side. Classes that mix (most pixels of the smaller one lie within a few
+// pixels of the other: a pattern's colours) or shade one another belong to one object; when
+// the large classes fall into groups that do not mix, each group's pixels and the pixels nearest
+// to them are one object, provided the groups look unlike and each is one solid blob.
+std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale) {
+  int n = static_cast<int>(p.classes.size());
+  double area = cv::countNonZero(p.inside);
+  std::vector<int> major;
+  for (int k = 0; k < n; ++k) {
+    if (p.classes[k].count >= std::max(kMajorShare * area, kMinMajorArea * scale * scale)) {
+      major.push_back(k);
+    }
+  }
+  if (major.size() < 2) return {};
+  std::vector<Mask> masks = ClassMasks(p), near(n), edge(n);
+  Mask touch = Disc(kEdgeReach * scale);
+  for (int k : major) {
+    cv::dilate(masks[k], near[k], Disc(kMixRadius * scale));
+    // the class's pixels near anything else: its edge zone
+    Mask others;
+    cv::dilate(~masks[k], others, touch);
+    edge[k] = masks[k] & others;
+  }
+  // the share of a's edge zone that faces b
+  auto facing = [&](int a, int b) {
+    Mask b_near;
+    cv::dilate(masks[b], b_near, touch);
+    return cv::countNonZero(edge[a] & b_near) / std::max(1.0, 1.0 * cv::countNonZero(edge[a]));
+  };
+  UnionFind groups(n);
+  for (size_t i = 0; i < major.size(); ++i) {
+    for (size_t j = i + 1; j < major.size(); ++j) {
+      int a = major[i], b = major[j];
+      int small = p.classes[a].count < p.classes[b].count ? a : b, large = a + b - small;
+      // the pixels of the smaller one lie near the other (dots on a ground), or their edges
+      // face each other along much of their length (stripes, bands)
+      bool mix =
+          cv::countNonZero(masks[small] & near[large]) >= kMixShare * p.classes[small].count ||
+          std::max(facing(a, b), facing(b, a)) >= kMinFacing;
+      const cv::Vec3d& ca = p.classes[a].mean;
+      const cv::Vec3d& cb = p.classes[b].mean;
+      bool shade = Residual(ca, cb, cb, false, kShadeMin, kShadeMax) <= kExplainResidual ||
+                   Residual(cb, ca, ca, false, kShadeMin, kShadeMax) <= kExplainResidual;
+      if (mix || (shade && cv::countNonZero(masks[a] & near[b]) > 0)) groups.Unite(a, b);
+    }
+  }
+  // each group's seed pixels, then every pixel of the piece to the nearest seed
+  std::vector<int> roots;
+  for (int k : major) {
+    if (std::find(roots.begin(), roots.end(), groups.Find(k)) == roots.end()) {
+      roots.push_back(groups.Find(k));
+    }
+  }
+  if (roots.size() < 2) return {};
+  std::vector<cv::Mat1f> distance(roots.size());
+  for (size_t g = 0; g < roots.size(); ++g) {
+    Mask seed = Mask::zeros(p.inside.size(), CV_8UC1);
+    for (int k : major) {
+      if (groups.Find(k) == roots[g]) seed |= masks[k];
+    }
+    cv::distanceTransform(~seed, distance[g], cv::DIST_L2, 3);
+  }
+  std::vector<Mask> objects(roots.size());
+  for (Mask& o : objects) o = Mask::zeros(p.inside.size(), CV_8UC1);
+  for (int r = 0; r < p.inside.rows; ++r) {
+    for (int c = 0; c < p.inside.cols; ++c) {
+      if (!p.inside.at<uint8_t>(r, c)) continue;
+      size_t best = 0;
+      for (size_t g = 1; g < roots.size(); ++g) {
+        if (distance[g](r, c) < distance[best](r, c)) best = g;
+      }
+      objects[best].at<uint8_t>(r, c) = 255;
+    }
+  }
+  // the parts must meet along a hard edge: two objects' outlines are not blended into each
+  // other, while the bands of one texture are, by the renderer's texture filtering
+  std::vector<int> part(p.inside.total(), -1);
+  for (size_t g = 0; g < objects.size(); ++g) {
+    for (int r = 0; r < p.inside.rows; ++r) {
+      for (int c = 0; c < p.inside.cols; ++c) {
+        if (objects[g].at<uint8_t>(r, c)) part[r * p.inside.cols + c] = static_cast<int>(g);
+      }
+    }
+  }
+  std::vector<bool> is_major(n, false);
+  for (int k : major) is_major[k] = true;
+  int meeting = 0, hard = 0;
+  for (int r = 0; r < p.inside.rows; ++r) {
+    for (int c = 0; c < p.inside.cols; ++c) {
+      int here = part[r * p.inside.cols + c];
+      if (here < 0) continue;
+      for (auto [dr, dc] : {std::pair{0, 1}, std::pair{1, 0}}) {
+        if (r + dr >= p.inside.rows || c + dc >= p.inside.cols) continue;
+        int there = part[(r + dr) * p.inside.cols + c + dc];
+        if (there < 0 || there == here) continue;
+        meeting++;
+        hard += is_major[p.label(r, c)] && is_major[p.label(r + dr, c + dc)];
+      }
+    }
+  }
+  if (hard < kMinHardEdge * meeting) return {};
+  // every part must be one solid blob, and no two alike
+  std::vector<ColourHistogram> looks;
+  for (const Mask& o : objects) {
+    double part = cv::countNonZero(o);
+    if (part < kMinInnerArea * scale * scale) return {};
+    std::vector<Mask> blobs = Blobs(o, 0);
+    double largest = 0;
+    for (const Mask& b : blobs) largest = std::max<double>(largest, cv::countNonZero(b & o));
+    if (largest < kMinBlobShare * part) return {};
+    looks.push_back(ColourOf(p.rgb, o));
+  }
+  for (size_t i = 0; i < looks.size(); ++i) {
+    for (size_t j = i + 1; j < looks.size(); ++j) {
+      if (ColourSimilarity(looks[i], looks[j]) > kMaxPairLikeness) return {};
+    }
+  }
+  return objects;
+}
+
 // a mask of the full image from a mask of the piece's box
 Mask Place(const Mask& part, const cv::Rect& box, cv::Size size) {
   Mask full = Mask::zeros(size, CV_8UC1);
@@ -456,19 +608,14 @@ Mask Place(const Mask& part, const cv::Rect& box, cv::Size size) {
 std::vector<Mask> SplitComponent(const Image& rgb, const Mask& component,
                                  const Mask& table_shadow) {
   double scale = rgb.rows / kBaseRows;
-  if (cv::countNonZero(component) < kMinHolderArea * scale * scale) return {component};
+  double area = cv::countNonZero(component);
+  if (area < kMinPairArea * scale * scale) return {component};
   Piece p = Cut(rgb, component, table_shadow, scale);
-  BaseColours colours = FindBase(p);
-  if (!colours.any()) return {component};
-  std::vector<Mask> inner = InnerObjects(p, colours, scale);
-  if (inner.empty()) return {component};
-  Mask rest = p.inside.clone();
   std::vector<Mask> objects;
-  for (const Mask& o : inner) {
-    rest.setTo(0, o);
-    objects.push_back(Place(o, p.box, rgb.size()));
-  }
-  objects.insert(objects.begin(), Place(rest, p.box, rgb.size()));
+  if (area >= kMinHolderArea * scale * scale) objects = BaseAndInnerObjects(p, scale);
+  if (objects.empty()) objects = ObjectsSideBySide(p, scale);
+  if (objects.empty()) return {component};
+  for (Mask& o : objects) o = Place(o, p.box, rgb.size());
   return objects;
 }
 

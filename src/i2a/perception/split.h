@@ -1,5 +1,7 @@
 // Splitting a connected piece of foreground into the objects it holds: an object resting
-// inside a bowl, a container or a pan, or objects that touch. See split.cc for how.
+// inside a bowl, a container or a pan (the base's mask then holds the base's own pixels only),
+// or objects of unlike looks that touch. Pieces of one look stay whole (a striped or dotted
+// object, a frame, a letter). See split.cc for how.
 //
 //   std::vector<Mask> objects = perception::SplitComponent(rgb, component, shadows);
 #pragma once
