@@ -21,12 +21,10 @@ constexpr double kDensitySpread = 0.3, kDensityFloor = 2;
 constexpr double kDirectionTrust = 5, kDirectionSpread = 0.35;
 // holes smaller than this (pixels at scale 1) are speckles, not holes
 constexpr double kMinHole = 3;
-// the radial profile is sampled at this many angles
-constexpr int kRadialSamples = 64;
 // shape distance: a hole more or less costs this; the others are differences over their usual
 // spread between two views of one object, summed and scaled
 constexpr double kHoleCost = 0.7, kSoliditySpread = 0.08, kElongationSpread = 0.15,
-                 kCompactnessSpread = 0.08, kRadialSpread = 0.06, kAreaSpread = 0.2,
+                 kCompactnessSpread = 0.08, kAngularSpread = 0.04, kAreaSpread = 0.2,
                  kShapeScale = 4;
 
 // the position of `v` among `bins` bins of width `step` from `low`, as the lower bin and the
@@ -44,38 +42,29 @@ Image ToLab(const Image& rgb) {
   return lab;
 }
 
-// the radial profile harmonics 1..6 over the mean radius of the outline points
-std::array<double, 6> RadialHarmonics(const std::vector<cv::Point>& outline, cv::Point2d centre) {
-  std::array<double, kRadialSamples> radius{};
-  for (const cv::Point& p : outline) {
-    double dx = p.x - centre.x, dy = p.y - centre.y;
-    double angle = std::atan2(dy, dx) + M_PI;
-    int bin = std::min(kRadialSamples - 1, static_cast<int>(angle / (2 * M_PI) * kRadialSamples));
-    radius[bin] = std::max(radius[bin], std::hypot(dx, dy));
-  }
-  // an angle no outline point fell in takes its nearest sampled neighbour's radius
-  for (int pass = 0; pass < kRadialSamples; ++pass) {
-    bool filled = true;
-    for (int i = 0; i < kRadialSamples; ++i) {
-      if (radius[i] > 0) continue;
-      filled = false;
-      radius[i] = std::max(radius[(i + 1) % kRadialSamples],
-                           radius[(i + kRadialSamples - 1) % kRadialSamples]);
+// how strongly the mask's pixels repeat every 360/k degrees around its centroid, k = 2..6: the
+// magnitudes of sum(r e^(i k theta)) over sum(r), which turning the mask leaves alone (an
+// elongated shape scores at k = 2, a triangle at 3, a square or cross at 4, a pentagon or
+// star at 5, a hexagon at 6)
+std::array<double, 5> AngularHarmonics(const Mask& mask, cv::Point2d centre) {
+  std::array<std::complex<double>, 5> sum{};
+  double total = 0;
+  for (int r = 0; r < mask.rows; ++r) {
+    const uint8_t* m = mask.ptr<uint8_t>(r);
+    for (int c = 0; c < mask.cols; ++c) {
+      if (!m[c]) continue;
+      double dx = c - centre.x, dy = r - centre.y, radius = std::hypot(dx, dy);
+      if (radius <= 0) continue;
+      std::complex<double> turn(dx / radius, dy / radius), power = turn;
+      for (int k = 2; k <= 6; ++k) {
+        power *= turn;
+        sum[k - 2] += radius * power;
+      }
+      total += radius;
     }
-    if (filled) break;
   }
-  std::array<double, 6> h{};
-  double mean = 0;
-  for (double r : radius) mean += r;
-  mean /= kRadialSamples;
-  if (mean <= 0) return h;
-  for (int k = 1; k <= 6; ++k) {
-    std::complex<double> sum = 0;
-    for (int i = 0; i < kRadialSamples; ++i) {
-      sum += radius[i] * std::polar(1.0, -2 * M_PI * k * i / kRadialSamples);
-    }
-    h[k - 1] = std::abs(sum) / kRadialSamples / mean;
-  }
+  std::array<double, 5> h{};
+  for (int k = 0; k < 5; ++k) h[k] = total > 0 ? std::abs(sum[k]) / total : 0;
   return h;
 }
 
@@ -180,7 +169,7 @@ ShapeStats ShapeOf(const Mask& mask, double scale) {
   double hu[7];
   cv::HuMoments(m, hu);
   s.hu[0] = std::log10(std::max(hu[0], 1e-12));
-  s.radial = RadialHarmonics(all, {m.m10 / m.m00, m.m01 / m.m00});
+  s.angular = AngularHarmonics(mask, {m.m10 / m.m00, m.m01 / m.m00});
   return s;
 }
 
@@ -219,7 +208,9 @@ double ShapeSimilarity(const ShapeStats& a, const ShapeStats& b, bool with_size)
   d += std::abs(a.solidity - b.solidity) / kSoliditySpread;
   d += std::abs(std::log(a.elongation / b.elongation)) / kElongationSpread;
   d += std::abs(a.hu[0] - b.hu[0]) / kCompactnessSpread;
-  for (int i = 0; i < 6; ++i) d += std::abs(a.radial[i] - b.radial[i]) / kRadialSpread;
+  for (size_t i = 0; i < a.angular.size(); ++i) {
+    d += std::abs(a.angular[i] - b.angular[i]) / kAngularSpread;
+  }
   if (with_size && a.area > 0 && b.area > 0) d += std::abs(std::log(a.area / b.area)) / kAreaSpread;
   return std::exp(-d / kShapeScale);
 }

@@ -6,7 +6,7 @@
 // changes inside the object (edge density) and how the edge directions line up (stripes run one
 // way, a checkerboard two ways at right angles, dots and swirls every way), from the 2nd and
 // 4th circular harmonics of the gradient directions. Shape: area, holes, solidity, elongation,
-// the first Hu moment and the harmonics of the radial profile around the centroid.
+// the first Hu moment and how strongly the mask repeats every 360/k degrees (k = 2..6).
 //
 //   perception::Descriptor a = perception::Describe(crop), b = perception::Describe(other);
 //   double s = perception::ColourSimilarity(a.colour, b.colour) * ShapeSimilarity(a.shape, ...);
@@ -38,7 +38,7 @@ struct ShapeStats {
   double solidity = 0;         // area / convex hull area
   double elongation = 1;       // sqrt of the ratio of the inertia axes, >= 1
   std::array<double, 4> hu{};  // log10 |Hu moment| 1..4, sign-free
-  std::array<double, 6> radial{};  // radial profile harmonics 1..6 over its mean
+  std::array<double, 5> angular{};  // k-fold symmetry around the centroid, k = 2..6 (0..1)
 };
 
 struct Descriptor {

@@ -69,8 +69,13 @@ std::vector<Mask> Postprocess(std::vector<Mask> masks, const PostprocessParams& 
     int k = std::max(1, static_cast<int>(p.open_kernel * scale));
     cv::Rect roi = (s.box + cv::Size(2 * k, 2 * k) - cv::Point(k, k)) &
                    cv::Rect(0, 0, s.mask.cols, s.mask.rows);
-    Mask part = s.mask(roi);
-    cv::morphologyEx(part, part, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {k, k}));
+    Mask part = s.mask(roi), opened;
+    Mask kernel = cv::getStructuringElement(cv::MORPH_RECT, {k, k});
+    cv::morphologyEx(part, opened, cv::MORPH_OPEN, kernel);
+    // the mask's own pixels next to what the opening kept come back: slivers and specks go,
+    // an object's corners stay
+    cv::dilate(opened, opened, kernel);
+    part &= opened;
     s = Measure(std::move(s.mask));
     if (s.area < p.min_area_after_open * scale * scale) continue;
     kept.push_back(std::move(s));

@@ -1,5 +1,6 @@
 // Mask post-processing (the paper's, with sizes tuned for this world): drop masks whose box is
-// too small or too large to be an object, open each mask (3 x 3) to cut off slivers, drop what
+// too small or too large to be an object, open each mask (3 x 3) to cut off slivers and specks
+// (the mask's own pixels next to what the opening kept come back, so corners stay), drop what
 // is left too small, and suppress masks that overlap a larger one (non-maximum suppression).
 //
 // Sizes are in pixels of a 128-row view and grow with the image: a 256-row view doubles every

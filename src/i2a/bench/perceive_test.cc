@@ -1,0 +1,239 @@
+// The classic segmenter and features retriever on scenes rendered by the world: the hard cases
+// one by one (an object inside a bowl, a container, a pan; objects that touch; patterned
+// objects; outlines; a letter; the image border), point prompts, and the perceive report.
+#include "i2a/bench/perceive.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "i2a/assets/catalogue.h"
+#include "i2a/core/error.h"
+#include "i2a/perception/retriever.h"
+#include "i2a/perception/segmenter.h"
+#include "i2a/tasks/sampling.h"
+#include "i2a/world/camera.h"
+#include "i2a/world/world.h"
+
+namespace i2a::bench {
+namespace {
+
+using perception::Frame;
+
+struct Placed {
+  std::string kind, texture;
+  double x, y, yaw = 0;
+  std::string on;  // the kind of base it rests in, "" for the table
+};
+
+// the scene rendered from the top, with its ground truth
+Frame Render(const std::vector<Placed>& objects) {
+  world::SceneSpec scene;
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const Placed& o = objects[i];
+    double z = o.on.empty() ? 0 : assets::TopSurfaceHeight(assets::FindKind(o.on), 1, 0, 0).value();
+    scene.objects.push_back(tasks::MakeObject("object" + std::to_string(i), o.kind, o.texture,
+                                              {o.x, o.y, z}, o.yaw, true));
+  }
+  world::World w(scene);
+  Frame f{.rgb = w.Observe().top.rgb, .truth = w.Observe().top.segmentation, .labels = {""}};
+  for (const world::ObjectSpec& o : scene.objects) f.labels.push_back(tasks::Describe(o));
+  return f;
+}
+
+// the best IoU of any mask with each ground-truth object, in id order
+std::vector<double> BestIoUs(const Frame& f, const std::vector<Mask>& masks) {
+  std::vector<double> best;
+  for (const Mask& t : perception::TruthMasks(f)) {
+    double b = 0;
+    for (const Mask& m : masks) b = std::max(b, MaskIoU(t, m));
+    best.push_back(b);
+  }
+  return best;
+}
+
+// the classic segmenter finds exactly one mask per object, each close to the truth
+void ExpectObjects(const std::vector<Placed>& objects, double min_iou = 0.85) {
+  Frame f = Render(objects);
+  std::vector<Mask> masks = perception::MakeSegmenter("classic")->Segment(f, {});
+  EXPECT_EQ(masks.size(), objects.size());
+  std::vector<double> best = BestIoUs(f, masks);
+  ASSERT_EQ(best.size(), objects.size());
+  for (size_t i = 0; i < best.size(); ++i) {
+    EXPECT_GE(best[i], min_iou) << f.labels[i + 1];
+  }
+}
+
+TEST(ClassicSegmenter, ObjectInsideABowl) {
+  ExpectObjects(
+      {{"bowl", "cyan", 0.5, 0.0}, {"heart", "red and yellow stripe", 0.5, 0.0, 0.5, "bowl"}});
+}
+
+TEST(ClassicSegmenter, ObjectInsideAContainer) {
+  ExpectObjects(
+      {{"container", "purple", 0.5, 0.0}, {"letter A", "red", 0.5, 0.0, 1.0, "container"}});
+}
+
+TEST(ClassicSegmenter, ObjectInsideAPan) {
+  ExpectObjects(
+      {{"pan", "green and purple polka dot", 0.5, 0.0}, {"star", "yellow", 0.5, 0.0, 0.3, "pan"}});
+}
+
+TEST(ClassicSegmenter, BaseMaskHoldsTheBasesOwnPixels) {
+  Frame f =
+      Render({{"container", "blue", 0.5, 0.0}, {"block", "yellow", 0.5, 0.0, 0, "container"}});
+  std::vector<Mask> masks = perception::MakeSegmenter("classic")->Segment(f, {});
+  ASSERT_EQ(masks.size(), 2u);
+  // largest first: the container, without the block on its floor
+  EXPECT_EQ(perception::MajorityTruth(f, masks[0]), 1);
+  EXPECT_EQ(cv::countNonZero(masks[0] & masks[1]), 0);
+  EXPECT_GE(MaskIoU(masks[0], f.truth == 1), 0.9);
+}
+
+TEST(ClassicSegmenter, TouchingObjectsOfUnlikeColours) {
+  // two blocks side by side (0.07 m apart: their faces meet), a heart against a disc
+  ExpectObjects({{"block", "red", 0.5, -0.2},
+                 {"block", "blue", 0.5, -0.13},
+                 {"heart", "green", 0.4, 0.1, 0.3},
+                 {"round", "yellow", 0.475, 0.17}});
+}
+
+TEST(ClassicSegmenter, PatternedObjectsAreOneMaskEach) {
+  ExpectObjects({{"block", "red and yellow stripe", 0.4, -0.3, 0.4},
+                 {"heart", "green and purple polka dot", 0.6, -0.1, 1.1},
+                 {"round", "rainbow", 0.4, 0.15},
+                 {"flower", "tiger", 0.6, 0.3, 0.2}});
+}
+
+TEST(ClassicSegmenter, OutlinesAreOneMaskWithTableInside) {
+  Frame f =
+      Render({{"frame", "red and blue stripe", 0.5, -0.25, 0.2}, {"square", "wooden", 0.5, 0.25}});
+  std::vector<Mask> masks = perception::MakeSegmenter("classic")->Segment(f, {});
+  ASSERT_EQ(masks.size(), 2u);
+  for (double iou : BestIoUs(f, masks)) EXPECT_GE(iou, 0.9);
+  for (const Mask& m : masks) {
+    // the centre of each outline is table
+    cv::Moments mo = cv::moments(m, true);
+    EXPECT_EQ(m.at<uint8_t>(static_cast<int>(mo.m01 / mo.m00), static_cast<int>(mo.m10 / mo.m00)),
+              0);
+  }
+}
+
+TEST(ClassicSegmenter, LetterIsOneMaskWithItsStrokes) {
+  ExpectObjects(
+      {{"letter M", "yellow and blue stripe", 0.5, -0.1, 0.7}, {"letter R", "red", 0.5, 0.2, 2.0}});
+}
+
+TEST(ClassicSegmenter, ObjectAtTheImageBorder) {
+  // half a block's width from the workspace's near edge: its top face reaches row 0
+  ExpectObjects({{"block", "green", 0.26, 0.0, 0.3}, {"triangle", "red", 0.6, 0.47}}, 0.9);
+}
+
+TEST(ClassicSegmenter, PromptAssetOnBlack) {
+  world::SceneSpec asset = tasks::ObjectAssetScene(
+      tasks::MakeObject("dragged_obj", "letter G", "polka dot", {0.5, 0, 0}, 0, true));
+  world::World w(asset);
+  Frame f{.rgb = w.Observe().top.rgb, .truth = w.Observe().top.segmentation};
+  std::vector<Mask> masks = perception::MakeSegmenter("classic")->Segment(f, {});
+  ASSERT_EQ(masks.size(), 1u);
+  EXPECT_GE(MaskIoU(masks[0], f.truth == 1), 0.9);
+}
+
+TEST(ClassicSegmenter, PointPromptsReturnTheClickedObjectsInClickOrder) {
+  Frame f = Render({{"bowl", "olive", 0.5, -0.25},
+                    {"cross", "red", 0.5, -0.25, 0, "bowl"},
+                    {"pentagon", "blue", 0.4, 0.2}});
+  world::CameraModel top = world::TopCamera(1);
+  auto pixel = [&](double x, double y) {
+    world::PixelPoint p = top.WorldToPixel(x, y);
+    return perception::Point{static_cast<int>(p.row), static_cast<int>(p.col)};
+  };
+  // the pentagon, the cross in the bowl, the bowl's rim, the bare table
+  std::vector<perception::Point> clicks = {pixel(0.4, 0.2), pixel(0.5, -0.25),
+                                           pixel(0.5, -0.25 + 0.09), pixel(0.7, 0.4)};
+  std::vector<Mask> at = perception::MakeSegmenter("classic")->SegmentAt(f, clicks, {});
+  ASSERT_EQ(at.size(), 4u);
+  EXPECT_EQ(perception::MajorityTruth(f, at[0]), 3);
+  EXPECT_EQ(perception::MajorityTruth(f, at[1]), 2);
+  EXPECT_EQ(perception::MajorityTruth(f, at[2]), 1);
+  EXPECT_EQ(cv::countNonZero(at[3]), 0);
+}
+
+TEST(FeaturesRetriever, FindsTheTemplateAndTheDescriptionInAScene) {
+  Frame f = Render({{"heart", "red and yellow stripe", 0.4, -0.2, 0.3},
+                    {"heart", "red and yellow polka dot", 0.6, 0.0, 2.0},
+                    {"letter A", "red and yellow stripe", 0.4, 0.25, 1.0}});
+  auto seg = perception::MakeSegmenter("classic");
+  auto r = perception::MakeRetriever("features");
+  std::vector<perception::Crop> crops = perception::MakeCrops(f, seg->Segment(f, {}));
+  ASSERT_EQ(crops.size(), 3u);
+  world::World asset(tasks::ObjectAssetScene(
+      tasks::MakeObject("q", "heart", "red and yellow stripe", {0.5, 0, 0}, 0, true)));
+  Frame a{.rgb = asset.Observe().top.rgb};
+  perception::Crop query = perception::MakeCrops(a, seg->Segment(a, {}))[0];
+  int i = perception::Retrieve(*r, crops, perception::Query::Image(query));
+  EXPECT_EQ(crops[i].truth_id, 1);
+  int j = perception::Retrieve(*r, crops,
+                               perception::Query::Text("the red and yellow polka dot heart"));
+  EXPECT_EQ(crops[j].truth_id, 2);
+  int k = perception::Retrieve(*r, crops, perception::Query::Text("the striped letter A"));
+  EXPECT_EQ(crops[k].truth_id, 3);
+}
+
+PerceiveOptions Small(int jobs) {
+  PerceiveOptions o;
+  o.tasks = {"visual_manipulation", "rearrange"};
+  o.levels = {"L1"};
+  o.seeds = {0, 1};
+  o.jobs = jobs;
+  return o;
+}
+
+TEST(Perceive, ReportsEveryRateAndTheSameForAnyJobs) {
+  Json one = RunPerceive(Small(1));
+  Json two = RunPerceive(Small(2));
+  for (const char* key : {"segmentation", "retrieval", "per_task", "timings_ms"}) {
+    EXPECT_TRUE(one.contains(key)) << key;
+  }
+  EXPECT_EQ(one["segmentation"], two["segmentation"]);
+  EXPECT_EQ(one["retrieval"], two["retrieval"]);
+  EXPECT_EQ(one["per_task"], two["per_task"]);
+  const Json& seg = one["segmentation"];
+  EXPECT_GE(seg["recall"].get<double>(), 90);
+  EXPECT_LE(seg["recall"].get<double>(), 100);
+  EXPECT_GE(seg["mean_iou"].get<double>(), 0.9);
+  EXPECT_LE(seg["mean_iou"].get<double>(), 1);
+  // visual_manipulation has object placeholders only, rearrange a scene only
+  const Json& vm = one["per_task"]["visual_manipulation"]["L1"]["retrieval"];
+  EXPECT_TRUE(vm["scene_match"].is_null());
+  EXPECT_EQ(vm["image_queries"], 4);
+  const Json& ra = one["per_task"]["rearrange"]["L1"]["retrieval"];
+  EXPECT_TRUE(ra["text_top1"].is_null());
+  EXPECT_GT(ra["scene_objects"].get<int>(), 0);
+}
+
+TEST(Perceive, OracleBackendsAreExact) {
+  PerceiveOptions o = Small(1);
+  o.segmenter = "oracle";
+  o.retriever = "oracle";
+  Json r = RunPerceive(o);
+  EXPECT_EQ(r["segmentation"]["recall"], 100.0);
+  EXPECT_EQ(r["segmentation"]["precision"], 100.0);
+  EXPECT_EQ(r["segmentation"]["mean_iou"], 1.0);
+  EXPECT_EQ(r["retrieval"]["image_top1"], 100.0);
+  EXPECT_EQ(r["retrieval"]["scene_match"], 100.0);
+}
+
+TEST(Perceive, RejectsBadOptions) {
+  PerceiveOptions o = Small(1);
+  o.segmenter = "sam";
+  EXPECT_THROW(RunPerceive(o), InputError);
+  o = Small(0);
+  EXPECT_THROW(RunPerceive(o), InputError);
+  o = Small(1);
+  o.seeds.clear();
+  EXPECT_THROW(RunPerceive(o), InputError);
+}
+
+}  // namespace
+}  // namespace i2a::bench

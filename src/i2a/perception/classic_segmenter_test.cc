@@ -1,0 +1,139 @@
+// The classic segmenter's stages on drawn images: background and shadow estimation, shadow
+// removal, post-processing, and the whole segmenter (which never reads the ground truth).
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "i2a/perception/postprocess.h"
+#include "i2a/perception/preprocess.h"
+#include "i2a/perception/segmenter.h"
+
+namespace i2a::perception {
+namespace {
+
+const cv::Scalar kTable(50, 50, 50), kShadow(41, 41, 41);
+
+Image Table() { return Image(128, 256, CV_8UC3, kTable); }
+
+// a filled rectangle with its shadow two pixels down and right
+void Block(Image& rgb, cv::Rect r, const cv::Scalar& colour) {
+  cv::rectangle(rgb, r + cv::Point(2, 2), kShadow, cv::FILLED);
+  cv::rectangle(rgb, r, colour, cv::FILLED);
+}
+
+Mask RectMask(cv::Rect r) {
+  Mask m = Mask::zeros(128, 256, CV_8UC1);
+  cv::rectangle(m, r, 255, cv::FILLED);
+  return m;
+}
+
+TEST(Preprocess, FindsTheTableAndItsShadowGrey) {
+  Image rgb = Table();
+  Block(rgb, {20, 20, 30, 30}, {255, 87, 89});
+  Background bg = EstimateBackground(rgb);
+  EXPECT_EQ(bg.colour, cv::Vec3b(50, 50, 50));
+  EXPECT_TRUE(bg.has_shadow);
+  EXPECT_EQ(bg.shadow, 41);
+  Image clean = RemoveShadows(rgb, bg);
+  EXPECT_EQ(clean.at<cv::Vec3b>(51, 51), cv::Vec3b(50, 50, 50));  // shadow corner
+  EXPECT_EQ(cv::countNonZero(ForegroundMask(clean, bg)), 900);
+}
+
+TEST(Preprocess, BlackBackgroundHasNoShadow) {
+  Image rgb(128, 256, CV_8UC3, cv::Scalar(0, 0, 0));
+  cv::circle(rgb, {128, 64}, 12, {89, 169, 79}, cv::FILLED);
+  Background bg = EstimateBackground(rgb);
+  EXPECT_EQ(bg.colour, cv::Vec3b(0, 0, 0));
+  EXPECT_FALSE(bg.has_shadow);
+  EXPECT_EQ(RemoveShadows(rgb, bg).data, rgb.data);  // nothing to paint: no copy
+}
+
+TEST(Preprocess, ShadowGreyInsideAnObjectIsNotAShadow) {
+  Image rgb = Table();
+  Block(rgb, {100, 40, 30, 30}, {150, 150, 150});
+  cv::rectangle(rgb, {110, 50, 4, 4}, kShadow, cv::FILLED);  // a dark grain of granite
+  Background bg = EstimateBackground(rgb);
+  Mask shadow = ShadowMask(rgb, bg);
+  EXPECT_EQ(shadow.at<uint8_t>(51, 111), 0);
+  EXPECT_EQ(shadow.at<uint8_t>(71, 131), 255);
+}
+
+TEST(Postprocess, DropsWhatCannotBeAnObjectAndKeepsCorners) {
+  std::vector<Mask> masks = {RectMask({10, 10, 20, 20}), RectMask({60, 10, 2, 2}),
+                             RectMask({0, 0, 256, 128})};
+  // a one-pixel sliver off the square goes (but for its root), the square's corners stay
+  cv::line(masks[0], {30, 20}, {45, 20}, 255);
+  std::vector<Mask> kept = Postprocess(masks);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_LE(cv::countNonZero(kept[0]), 401);
+  EXPECT_EQ(kept[0].at<uint8_t>(20, 45), 0);
+  EXPECT_EQ(kept[0].at<uint8_t>(10, 10), 255);
+  EXPECT_EQ(kept[0].at<uint8_t>(29, 29), 255);
+}
+
+TEST(Postprocess, SuppressesTheSmallerOfOverlappingMasks) {
+  std::vector<Mask> kept = SuppressOverlaps(
+      {RectMask({10, 10, 20, 20}), RectMask({12, 12, 20, 20}), RectMask({100, 50, 10, 10})}, 0.3);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(cv::countNonZero(kept[1]), 100);
+}
+
+TEST(ClassicSegmenter, OneMaskPerObjectLargestFirstWithoutShadows) {
+  Frame f{.rgb = Table()};
+  Block(f.rgb, {20, 20, 20, 20}, {255, 87, 89});
+  Block(f.rgb, {100, 60, 30, 30}, {78, 121, 167});
+  // stripes: one object of two colours
+  Block(f.rgb, {180, 30, 24, 24}, {237, 201, 72});
+  for (int x = 180; x < 204; x += 6)
+    cv::rectangle(f.rgb, {x, 30, 3, 24}, {89, 169, 79}, cv::FILLED);
+  std::vector<Mask> masks = MakeSegmenter("classic")->Segment(f, {});
+  ASSERT_EQ(masks.size(), 3u);
+  EXPECT_EQ(cv::countNonZero(masks[0]), 900);
+  EXPECT_EQ(cv::countNonZero(masks[1]), 576);
+  EXPECT_EQ(cv::countNonZero(masks[2]), 400);
+}
+
+TEST(ClassicSegmenter, WithoutPreprocessingShadowsJoinTheirObjects) {
+  Frame f{.rgb = Table()};
+  Block(f.rgb, {20, 20, 20, 20}, {255, 87, 89});
+  std::vector<Mask> masks = MakeSegmenter("classic")->Segment(f, {.preprocess = false});
+  ASSERT_EQ(masks.size(), 1u);
+  EXPECT_GT(cv::countNonZero(masks[0]), 400);
+}
+
+TEST(ClassicSegmenter, NeverReadsTheGroundTruth) {
+  Frame f{.rgb = Table()};
+  Block(f.rgb, {40, 40, 25, 25}, {176, 122, 161});
+  std::vector<Mask> plain = MakeSegmenter("classic")->Segment(f, {});
+  f.truth = cv::Mat(128, 256, CV_8UC1, cv::Scalar(7));
+  f.labels.assign(8, "a wrong label");
+  std::vector<Mask> with_truth = MakeSegmenter("classic")->Segment(f, {});
+  ASSERT_EQ(plain.size(), with_truth.size());
+  EXPECT_EQ(cv::countNonZero(plain[0] != with_truth[0]), 0);
+}
+
+TEST(ClassicSegmenter, PointPromptsInClickOrder) {
+  Frame f{.rgb = Table()};
+  Block(f.rgb, {20, 20, 20, 20}, {255, 87, 89});
+  Block(f.rgb, {100, 60, 30, 30}, {78, 121, 167});
+  std::vector<Mask> at =
+      MakeSegmenter("classic")->SegmentAt(f, {{70, 110}, {5, 200}, {25, 25}, {-3, 900}}, {});
+  ASSERT_EQ(at.size(), 4u);
+  EXPECT_EQ(at[0].at<uint8_t>(75, 115), 255);
+  EXPECT_EQ(cv::countNonZero(at[0]), 900);
+  EXPECT_EQ(cv::countNonZero(at[1]), 0);  // the table
+  EXPECT_EQ(cv::countNonZero(at[2]), 400);
+  EXPECT_EQ(cv::countNonZero(at[3]), 0);  // outside the image
+}
+
+TEST(ClassicSegmenter, ScalesWithTheImage) {
+  Frame f{.rgb = Image(256, 512, CV_8UC3, kTable)};
+  cv::rectangle(f.rgb, {44, 44, 40, 40}, kShadow, cv::FILLED);
+  cv::rectangle(f.rgb, {40, 40, 40, 40}, {89, 169, 79}, cv::FILLED);
+  std::vector<Mask> masks = MakeSegmenter("classic")->Segment(f, {});
+  ASSERT_EQ(masks.size(), 1u);
+  EXPECT_EQ(cv::countNonZero(masks[0]), 1600);
+}
+
+}  // namespace
+}  // namespace i2a::perception
