@@ -83,14 +83,22 @@ std::vector<Mask> Components(const Mask& fg, double scale) {
   for (const auto& [pair, count] : slits) {
     if (count >= kSlitLength * scale) root[find(pair.first)] = find(pair.second);
   }
+  // one mask per joined label, filled in one pass
+  std::vector<int> piece_of(n, -1);
   std::vector<Mask> pieces;
   for (int i = 1; i < n; ++i) {
-    if (find(i) != i) continue;
-    Mask piece = Mask::zeros(fg.size(), CV_8UC1);
-    for (int j = 1; j < n; ++j) {
-      if (find(j) == i) piece.setTo(255, labels == j);
+    int r = find(i);
+    if (piece_of[r] < 0) {
+      piece_of[r] = static_cast<int>(pieces.size());
+      pieces.push_back(Mask::zeros(fg.size(), CV_8UC1));
     }
-    pieces.push_back(piece);
+    piece_of[i] = piece_of[r];
+  }
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* l = labels[r];
+    for (int c = 0; c < labels.cols; ++c) {
+      if (l[c]) pieces[piece_of[l[c]]].at<uint8_t>(r, c) = 255;
+    }
   }
   return pieces;
 }

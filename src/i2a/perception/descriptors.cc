@@ -53,7 +53,7 @@ std::array<double, 5> AngularHarmonics(const Mask& mask, cv::Point2d centre) {
     const uint8_t* m = mask.ptr<uint8_t>(r);
     for (int c = 0; c < mask.cols; ++c) {
       if (!m[c]) continue;
-      double dx = c - centre.x, dy = r - centre.y, radius = std::hypot(dx, dy);
+      double dx = c - centre.x, dy = r - centre.y, radius = std::sqrt(dx * dx + dy * dy);
       if (radius <= 0) continue;
       std::complex<double> turn(dx / radius, dy / radius), power = turn;
       for (int k = 2; k <= 6; ++k) {
@@ -68,12 +68,8 @@ std::array<double, 5> AngularHarmonics(const Mask& mask, cv::Point2d centre) {
   return h;
 }
 
-}  // namespace
-
-ColourHistogram ColourOf(const Image& rgb, const Mask& mask) {
+ColourHistogram ColourOfLab(const Image& lab, const Mask& mask) {
   ColourHistogram h{};
-  if (rgb.empty()) return h;
-  Image lab = ToLab(rgb);
   double total = 0;
   for (int r = 0; r < lab.rows; ++r) {
     const cv::Vec3f* row = lab.ptr<cv::Vec3f>(r);
@@ -95,15 +91,13 @@ ColourHistogram ColourOf(const Image& rgb, const Mask& mask) {
     }
   }
   if (total > 0) {
-    for (float& v : h) v = static_cast<float>(v / total);
+    for (float& v : h) v = static_cast<float>(std::sqrt(v / total));
   }
   return h;
 }
 
-PatternStats PatternOf(const Image& rgb, const Mask& mask, double scale) {
+PatternStats PatternOfLab(const Image& lab, const Mask& mask, double scale) {
   PatternStats p;
-  if (rgb.empty()) return p;
-  Image lab = ToLab(rgb);
   // central differences between pixels that are both on the object (its outline, against the
   // black around a crop, is no part of its pattern); the structure tensor of the three channels
   // gives each pixel's edge direction (as the doubled angle) and strength
@@ -138,6 +132,16 @@ PatternStats PatternOf(const Image& rgb, const Mask& mask, double scale) {
     p.grid = std::abs(fourth) / weight;
   }
   return p;
+}
+
+}  // namespace
+
+ColourHistogram ColourOf(const Image& rgb, const Mask& mask) {
+  return rgb.empty() ? ColourHistogram{} : ColourOfLab(ToLab(rgb), mask);
+}
+
+PatternStats PatternOf(const Image& rgb, const Mask& mask, double scale) {
+  return rgb.empty() ? PatternStats{} : PatternOfLab(ToLab(rgb), mask, scale);
 }
 
 ShapeStats ShapeOf(const Mask& mask, double scale) {
@@ -177,17 +181,19 @@ Descriptor Describe(const Crop& crop) {
   Descriptor d;
   if (crop.mask.empty() || cv::countNonZero(crop.mask) == 0) return d;
   double scale = crop.frame_size.height > 0 ? crop.frame_size.height / kBaseRows : 1;
-  d.colour = ColourOf(crop.image, crop.mask);
-  d.pattern = PatternOf(crop.image, crop.mask, scale);
+  Image lab = ToLab(crop.image);
+  d.colour = ColourOfLab(lab, crop.mask);
+  d.pattern = PatternOfLab(lab, crop.mask, scale);
   d.shape = ShapeOf(crop.mask, scale);
   d.empty = false;
   return d;
 }
 
 double ColourSimilarity(const ColourHistogram& a, const ColourHistogram& b) {
-  double bc = 0;
-  for (int i = 0; i < kColourBins; ++i) bc += std::sqrt(static_cast<double>(a[i]) * b[i]);
-  return std::min(1.0, bc);
+  // the Bhattacharyya coefficient: the bins hold square roots of the shares
+  float bc = 0;
+  for (int i = 0; i < kColourBins; ++i) bc += a[i] * b[i];
+  return std::min(1.0, static_cast<double>(bc));
 }
 
 double PatternSimilarity(const PatternStats& a, const PatternStats& b) {

@@ -23,7 +23,9 @@ namespace i2a::perception {
 inline constexpr int kLightBins = 8, kChromaBins = 8;
 inline constexpr int kColourBins = kLightBins * kChromaBins * kChromaBins;
 
-using ColourHistogram = std::array<float, kColourBins>;  // sums to 1 (or all 0 when empty)
+// the square roots of the bins' shares of the pixels (their squares sum to 1, or all are 0
+// when there are no pixels), so that the Bhattacharyya coefficient is a dot product
+using ColourHistogram = std::array<float, kColourBins>;
 
 struct PatternStats {
   int pixels = 0;           // how many pixels it was read from

@@ -194,27 +194,28 @@ int LabelClasses(Piece& p) {
   return static_cast<int>(leaders.size());
 }
 
-// the share of the piece within `radius` of each class
+// the share of the piece within `radius` of each class large enough to be a base's core
 void MeasureSpread(Piece& p, double radius) {
   double area = cv::countNonZero(p.inside);
   Mask disc = Disc(radius), near;
   for (size_t k = 0; k < p.classes.size(); ++k) {
+    if (p.classes[k].count < kBaseShare * area) continue;
     cv::dilate(p.label == static_cast<int>(k), near, disc);
     near &= p.inside;
     p.classes[k].spread = cv::countNonZero(near) / area;
   }
 }
 
-// the share of the piece's rim in each class: the rim is the band along the outer edge of the
-// piece with its holes and slits filled
+// the share of the piece's rim in each class: the rim is the band kRimWidth wide along the
+// outer edge of the piece with its holes and slits filled
 void MeasureRim(Piece& p, double scale) {
   Mask whole;
   cv::morphologyEx(p.inside, whole, cv::MORPH_CLOSE, Disc(1.5 * scale));
   std::vector<std::vector<cv::Point>> outline;
-  cv::findContours(whole, outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  cv::findContours(whole, outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   Mask rim = Mask::zeros(p.inside.size(), CV_8UC1);
   int width = std::max(1, static_cast<int>(std::lround(2 * kRimWidth * scale)));
-  cv::drawContours(rim, outline, -1, 255, width);
+  cv::drawContours(rim, outline, -1, 255, width);  // kRimWidth each side of the outline
   rim &= p.inside;
   double total = std::max(1, cv::countNonZero(rim));
   std::vector<int> count(p.classes.size(), 0);
@@ -238,8 +239,6 @@ Piece Cut(const Image& rgb, const Mask& component, const Mask& table_shadow, dou
   p.inside = component(p.box);
   if (!table_shadow.empty()) p.table_shadow = table_shadow(p.box);
   p.classes = Measure(p, LabelClasses(p));
-  MeasureSpread(p, kSpreadRadius * scale);
-  MeasureRim(p, scale);
   return p;
 }
 
@@ -465,7 +464,9 @@ std::vector<Mask> InnerObjects(const Piece& p, const BaseColours& colours, doubl
 }
 
 // the base (its own pixels) and the objects resting inside it, or nothing
-std::vector<Mask> BaseAndInnerObjects(const Piece& p, double scale) {
+std::vector<Mask> BaseAndInnerObjects(Piece& p, double scale) {
+  MeasureSpread(p, kSpreadRadius * scale);
+  MeasureRim(p, scale);
   BaseColours colours = FindBase(p);
   if (!colours.any()) return {};
   std::vector<Mask> inner = InnerObjects(p, colours, scale);
@@ -490,10 +491,12 @@ std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale) {
     }
   }
   if (major.size() < 2) return {};
-  std::vector<Mask> masks = ClassMasks(p), near(n), edge(n);
-  Mask touch = Disc(kEdgeReach * scale);
+  std::vector<Mask> masks(n), near(n), touched(n), edge(n);
+  Mask touch = Disc(kEdgeReach * scale), mix = Disc(kMixRadius * scale);
   for (int k : major) {
-    cv::dilate(masks[k], near[k], Disc(kMixRadius * scale));
+    masks[k] = p.label == k;
+    cv::dilate(masks[k], near[k], mix);
+    cv::dilate(masks[k], touched[k], touch);
     // the class's pixels near anything else: its edge zone
     Mask others;
     cv::dilate(~masks[k], others, touch);
@@ -501,9 +504,7 @@ std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale) {
   }
   // the share of a's edge zone that faces b
   auto facing = [&](int a, int b) {
-    Mask b_near;
-    cv::dilate(masks[b], b_near, touch);
-    return cv::countNonZero(edge[a] & b_near) / std::max(1.0, 1.0 * cv::countNonZero(edge[a]));
+    return cv::countNonZero(edge[a] & touched[b]) / std::max(1.0, 1.0 * cv::countNonZero(edge[a]));
   };
   UnionFind groups(n);
   for (size_t i = 0; i < major.size(); ++i) {

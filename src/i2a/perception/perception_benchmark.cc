@@ -1,0 +1,73 @@
+// Benchmarks of perception on one 128 x 256 top view rendered by the world: the classic
+// segmenter alone, and segmentation plus retrieval as a program does it (crops, one image query
+// with the prompt template, one text query). Scenes are the seed-0 episodes of a task with
+// three objects (visual_manipulation) and of the busiest one, seven objects with one inside a
+// base (pick_in_order_then_restore).
+//
+//   taskset -c 0 build/i2a_benchmarks --benchmark_filter=Perception --benchmark_repetitions=5
+#include <benchmark/benchmark.h>
+
+#include <opencv2/core.hpp>
+
+#include "i2a/perception/retriever.h"
+#include "i2a/perception/segmenter.h"
+#include "i2a/tasks/prompt_assets.h"
+#include "i2a/tasks/task.h"
+
+namespace i2a::perception {
+namespace {
+
+const char* const kTasks[] = {"visual_manipulation", "pick_in_order_then_restore"};
+
+// the task's top view and its dragged object's template, rendered once
+struct Observation {
+  Frame top, dragged;
+  std::string description;
+};
+
+const Observation& Rendered(int task) {
+  // one core: OpenCV's own thread pool only adds overhead on images this small
+  cv::setNumThreads(1);
+  static Observation cache[std::size(kTasks)];
+  Observation& o = cache[task];
+  if (o.top.rgb.empty()) {
+    tasks::EpisodeSpec spec = tasks::FindTask(kTasks[task]).Sample(assets::Level::kL1, 0);
+    world::World w(spec.scene);
+    o.top.rgb = w.Observe().top.rgb.clone();
+    const tasks::Placeholder* p = spec.FindPlaceholder("dragged_obj");
+    for (const tasks::PromptImage& image : tasks::RenderPlaceholders(spec, {})) {
+      if (image.name == "dragged_obj") o.dragged.rgb = image.top.rgb.clone();
+    }
+    o.description = p->description;
+  }
+  return o;
+}
+
+void BM_PerceptionSegment(benchmark::State& state) {
+  const Observation& o = Rendered(static_cast<int>(state.range(0)));
+  auto segmenter = MakeSegmenter("classic");
+  size_t masks = 0;
+  for (auto _ : state) masks = segmenter->Segment(o.top, {}).size();
+  state.SetLabel(kTasks[state.range(0)]);
+  state.counters["masks"] = static_cast<double>(masks);
+}
+BENCHMARK(BM_PerceptionSegment)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_PerceptionSegmentAndRetrieve(benchmark::State& state) {
+  const Observation& o = Rendered(static_cast<int>(state.range(0)));
+  auto segmenter = MakeSegmenter("classic");
+  auto retriever = MakeRetriever("features");
+  // the template's crop is made once, as a program's first query makes it
+  Crop query = MakeCrops(o.dragged, segmenter->Segment(o.dragged, {}))[0];
+  Retrieve(*retriever, {query}, Query::Text(o.description));  // builds the vocabulary
+  for (auto _ : state) {
+    std::vector<Crop> crops = MakeCrops(o.top, segmenter->Segment(o.top, {}));
+    benchmark::DoNotOptimize(Retrieve(*retriever, crops, Query::Image(query)));
+    benchmark::DoNotOptimize(Retrieve(*retriever, crops, Query::Text(o.description)));
+  }
+  state.SetLabel(kTasks[state.range(0)]);
+}
+BENCHMARK(BM_PerceptionSegmentAndRetrieve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace i2a::perception
