@@ -1,5 +1,6 @@
 // The program corpus: programs in the styles language models write, run by the sandboxed
-// interpreter against the Instruct2Act API on real episodes (oracle perception).
+// interpreter against the Instruct2Act API on real episodes, seen through the default perception
+// (classic segmentation, features retrieval) as an agent sees them.
 //
 // Each tests/programs/*.py opens with header comments:
 //   # task: rotate              the task it is written for
@@ -90,8 +91,6 @@ agent::EpisodeRecord RunProgram(const Program& p, uint64_t seed) {
   o.seed = seed;
   o.modality = p.modality;
   o.program_file = file;
-  o.segmenter = "oracle";
-  o.retriever = "oracle";
   return agent::RunEpisode(o);
 }
 

@@ -24,8 +24,8 @@ struct EpisodeOptions {
   std::string planner = "oracle";
   std::string instruction;         // replaces the task's instruction when not empty
   std::string program_file;        // a program to run instead of a planner
-  std::string segmenter = "oracle";
-  std::string retriever = "oracle";
+  std::string segmenter = "classic";
+  std::string retriever = "features";
   perception::SegmentOptions processing;
   std::string trace_dir;           // where SaveFailureImage writes; empty for none
   world::WorldOptions world;

@@ -1,6 +1,7 @@
 // `i2a perceive`: segmentation and retrieval measured against the ground truth over many
 // episodes (bench/perceive.h), written as JSON with a table on stdout.
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -42,6 +43,7 @@ void RunPerceiveCommand(Options& o) {
   p.tasks = tasks::ParseTaskList(o.tasks);
   p.levels = ParseLevelList(o.levels);
   p.seeds = SeedList(o.seeds, o.episodes);
+  if (!p.pictures_dir.empty()) std::filesystem::create_directories(p.pictures_dir);
   Json report = bench::RunPerceive(p);
   std::ofstream out(o.json);
   out << report.dump(2) << "\n";
@@ -85,6 +87,10 @@ Run AddPerceiveCommand(CLI::App& app) {
       ->check(CLI::Range(1, 8))
       ->capture_default_str();
   cmd->add_option("--json", o->json, "report file")->required();
+  cmd->add_flag("--after-actions", o->perceive.after_actions,
+                "also score segmentation after each oracle action (objects inside bases)");
+  cmd->add_option("--pictures", o->perceive.pictures_dir,
+                  "folder for one picture per episode with a failure (view, truth, masks)");
   cmd->callback([cmd, episodes] {
     if (episodes->count() == 0 && cmd->get_option("--seeds")->count() == 0) {
       throw CLI::RequiredError("--episodes or --seeds");

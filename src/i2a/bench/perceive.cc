@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <thread>
@@ -10,7 +11,9 @@
 #include "i2a/core/error.h"
 #include "i2a/core/timer.h"
 #include "i2a/perception/hungarian.h"
+#include "i2a/perception/overlay.h"
 #include "i2a/perception/retriever.h"
+#include "i2a/tasks/episode.h"
 #include "i2a/tasks/prompt_assets.h"
 #include "i2a/tasks/sampling.h"
 #include "i2a/tasks/task.h"
@@ -59,15 +62,36 @@ class Evaluator {
     tasks::EpisodeSpec spec = task.Sample(assets::ParseLevel(e_.level), e_.seed);
     world::WorldOptions world_options;
     world_options.scale = o_.scale;
-    world::World world(spec.scene, world_options);
-    Frame top = MakeFrame(world.Observe().top, spec.scene);
+    tasks::Episode episode(spec, world_options);
+    Frame top = MakeFrame(episode.world().Observe().top, spec.scene);
     Stopwatch segment;
     std::vector<Mask> masks = segmenter_.Segment(top, o_.processing);
     e_.segmentation_ms = segment.ElapsedMs();
-    ScoreSegmentation(top, masks);
+    ScoreSegmentation(top, masks, "");
     std::vector<Crop> crops = perception::MakeCrops(top, masks);
-
     std::vector<tasks::PromptImage> images = tasks::RenderPlaceholders(spec, world_options);
+    RunQueries(spec, images, top, crops);
+    Picture(top, masks, "");
+    if (o_.after_actions) ScoreAfterActions(episode);
+  }
+
+  // the top view after each oracle action, segmented and scored
+  void ScoreAfterActions(tasks::Episode& episode) {
+    for (int action = 1; !episode.status().done; ++action) {
+      std::optional<world::Action> a = episode.OracleAction();
+      if (!a) break;
+      episode.Act(*a);
+      Frame top = MakeFrame(episode.world().Observe().top, episode.spec().scene);
+      std::vector<Mask> masks = segmenter_.Segment(top, o_.processing);
+      std::string when = "after action " + std::to_string(action);
+      ScoreSegmentation(top, masks, when + ": ");
+      Picture(top, masks, "_action" + std::to_string(action));
+    }
+  }
+
+ private:
+  void RunQueries(const tasks::EpisodeSpec& spec, const std::vector<tasks::PromptImage>& images,
+                  const Frame& top, const std::vector<Crop>& crops) {
     for (size_t i = 0; i < spec.placeholders.size(); ++i) {
       const tasks::Placeholder& p = spec.placeholders[i];
       Frame asset = MakeFrame(images[i].top, p.scene);
@@ -80,10 +104,25 @@ class Evaluator {
     }
   }
 
- private:
+  // the picture of a view when something failed since the last one
+  void Picture(const Frame& top, const std::vector<Mask>& masks, const std::string& suffix) {
+    if (o_.pictures_dir.empty() || e_.failures.size() == pictured_) return;
+    pictured_ = e_.failures.size();
+    constexpr int kZoom = 3;
+    Image picture = HConcat({perception::PaintMasks(top.rgb, {}, kZoom),
+                             perception::PaintMasks(top.rgb, perception::TruthMasks(top), kZoom),
+                             perception::PaintMasks(top.rgb, masks, kZoom)},
+                            4);
+    WritePng(o_.pictures_dir + "/" + e_.task + "_" + e_.level + "_" + std::to_string(e_.seed) +
+                 suffix + ".png",
+             picture);
+  }
+
   void Fail(const std::string& what) { e_.failures.push_back(what); }
 
-  void ScoreSegmentation(const Frame& top, const std::vector<Mask>& masks) {
+  // `when` prefixes the failure notes ("" for the first view)
+  void ScoreSegmentation(const Frame& top, const std::vector<Mask>& masks,
+                         const std::string& when) {
     std::vector<Mask> truth = perception::TruthMasks(top);
     PerceiveCounts& c = e_.counts;
     c.objects += static_cast<int>(truth.size());
@@ -111,11 +150,11 @@ class Evaluator {
       for (double v : iou[t]) closest = std::max(closest, v);
       char note[64];
       std::snprintf(note, sizeof(note), " (best IoU %.2f)", closest);
-      Fail("segmentation: missed " + Label(top, perception::MajorityTruth(top, truth[t])) + note);
+      Fail(when + "segmentation: missed " + Label(top, perception::MajorityTruth(top, truth[t])) + note);
     }
     for (size_t m = 0; m < masks.size(); ++m) {
       if (used[m]) continue;
-      Fail("segmentation: extra mask of " + std::to_string(cv::countNonZero(masks[m])) + " px on " +
+      Fail(when + "segmentation: extra mask of " + std::to_string(cv::countNonZero(masks[m])) + " px on " +
            Label(top, perception::MajorityTruth(top, masks[m])));
     }
   }
@@ -196,6 +235,7 @@ class Evaluator {
   const perception::Segmenter& segmenter_;
   const perception::Retriever& retriever_;
   PerceiveEpisode& e_;
+  size_t pictured_ = 0;  // failures shown in pictures so far
 };
 
 Json Timing(const std::vector<double>& ms) {
@@ -208,6 +248,9 @@ void Validate(const PerceiveOptions& o) {
   }
   if (o.tasks.empty() || o.levels.empty() || o.seeds.empty()) {
     throw InputError("perceive needs at least one task, level and seed");
+  }
+  if (!o.pictures_dir.empty() && !std::filesystem::is_directory(o.pictures_dir)) {
+    throw InputError("--pictures: '" + o.pictures_dir + "' is not a folder");
   }
   perception::MakeSegmenter(o.segmenter);
   perception::MakeRetriever(o.retriever);
@@ -314,6 +357,7 @@ Json RunPerceive(const PerceiveOptions& o) {
                         {"retriever", o.retriever},
                         {"preprocess", o.processing.preprocess},
                         {"postprocess", o.processing.postprocess},
+                        {"after_actions", o.after_actions},
                         {"episodes", episodes.size()},
                         {"scale", o.scale}};
   report["failures"] = failures;

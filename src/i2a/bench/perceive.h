@@ -36,6 +36,12 @@ struct PerceiveOptions {
   std::string segmenter = "classic", retriever = "features";
   perception::SegmentOptions processing;
   int max_failures = 200;  // how many failure notes the report keeps
+  // when set, each episode with a failure leaves TASK_LEVEL_SEED.png here: the top view, its
+  // ground truth and the predicted masks, numbered as the crops are
+  std::string pictures_dir;
+  // also score segmentation on the top view after each action of the task's oracle (objects
+  // placed inside containers, on pallets, in bowls); retrieval is scored on the first view only
+  bool after_actions = false;
 };
 
 // counts over one or more episodes
@@ -55,10 +61,10 @@ struct PerceiveCounts {
 struct PerceiveEpisode {
   std::string task, level;
   uint64_t seed = 0;
-  PerceiveCounts counts;
-  std::vector<std::string> failures;  // "missed object 'red heart' (best IoU 0.31)", ...
+  PerceiveCounts counts{};
+  std::vector<std::string> failures{};// "missed object 'red heart' (best IoU 0.31)", ...
   double segmentation_ms = 0;         // the top view
-  std::vector<double> retrieval_ms;   // one per query (scene matching counts as one)
+  std::vector<double> retrieval_ms{}; // one per query (scene matching counts as one)
 };
 
 // one episode with the given backends (they are used from many threads at once)
