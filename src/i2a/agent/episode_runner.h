@@ -22,12 +22,12 @@ struct EpisodeOptions {
   uint64_t seed = 0;
   std::string modality = "multi";  // multi | text | pointing
   std::string planner = "oracle";
-  std::string instruction;         // replaces the task's instruction when not empty
-  std::string program_file;        // a program to run instead of a planner
+  std::string instruction;   // replaces the task's instruction when not empty
+  std::string program_file;  // a program to run instead of a planner
   std::string segmenter = "classic";
   std::string retriever = "features";
   perception::SegmentOptions processing;
-  std::string trace_dir;           // where SaveFailureImage writes; empty for none
+  std::string trace_dir;  // where SaveFailureImage writes; empty for none
   world::WorldOptions world;
 };
 

@@ -150,12 +150,13 @@ class Evaluator {
       for (double v : iou[t]) closest = std::max(closest, v);
       char note[64];
       std::snprintf(note, sizeof(note), " (best IoU %.2f)", closest);
-      Fail(when + "segmentation: missed " + Label(top, perception::MajorityTruth(top, truth[t])) + note);
+      Fail(when + "segmentation: missed " + Label(top, perception::MajorityTruth(top, truth[t])) +
+           note);
     }
     for (size_t m = 0; m < masks.size(); ++m) {
       if (used[m]) continue;
-      Fail(when + "segmentation: extra mask of " + std::to_string(cv::countNonZero(masks[m])) + " px on " +
-           Label(top, perception::MajorityTruth(top, masks[m])));
+      Fail(when + "segmentation: extra mask of " + std::to_string(cv::countNonZero(masks[m])) +
+           " px on " + Label(top, perception::MajorityTruth(top, masks[m])));
     }
   }
 

@@ -62,9 +62,9 @@ struct PerceiveEpisode {
   std::string task, level;
   uint64_t seed = 0;
   PerceiveCounts counts{};
-  std::vector<std::string> failures{};// "missed object 'red heart' (best IoU 0.31)", ...
-  double segmentation_ms = 0;         // the top view
-  std::vector<double> retrieval_ms{}; // one per query (scene matching counts as one)
+  std::vector<std::string> failures{};  // "missed object 'red heart' (best IoU 0.31)", ...
+  double segmentation_ms = 0;           // the top view
+  std::vector<double> retrieval_ms{};   // one per query (scene matching counts as one)
 };
 
 // one episode with the given backends (they are used from many threads at once)

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <string>
-
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 namespace i2a::perception {
 namespace {
