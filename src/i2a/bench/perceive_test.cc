@@ -1,10 +1,12 @@
 // The classic segmenter and features retriever on scenes rendered by the world: the hard cases
 // one by one (an object inside a bowl, a container, a pan; objects that touch; patterned
-// objects; outlines; a letter; the image border), point prompts, and the perceive report.
+// objects; outlines; a letter; the image border), point prompts, and the perceive report with
+// its pictures of failures.
 #include "i2a/bench/perceive.h"
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/assets/catalogue.h"
@@ -224,6 +226,51 @@ TEST(Perceive, OracleBackendsAreExact) {
   EXPECT_EQ(r["retrieval"]["scene_match"], 100.0);
 }
 
+TEST(Perceive, AfterActionsScoresTheViewsOfTheOraclesRun) {
+  PerceiveOptions o = Small(1);
+  o.segmenter = "oracle";
+  o.retriever = "oracle";
+  Json first = RunPerceive(o);
+  o.after_actions = true;
+  Json all = RunPerceive(o);
+  // every action adds a view of the same objects; retrieval is scored on the first view only
+  EXPECT_GT(all["segmentation"]["objects"].get<int>(), first["segmentation"]["objects"].get<int>());
+  EXPECT_EQ(all["segmentation"]["recall"], 100.0);
+  EXPECT_EQ(all["retrieval"], first["retrieval"]);
+  EXPECT_EQ(all["settings"]["after_actions"], true);
+}
+
+// a segmenter that finds nothing, so that every object is missed
+class BlindSegmenter : public perception::Segmenter {
+ public:
+  std::string name() const override { return "blind"; }
+  std::vector<Mask> Segment(const Frame&, const perception::SegmentOptions&) const override {
+    return {};
+  }
+};
+
+TEST(Perceive, PicturesShowEachViewWithAFailure) {
+  std::string dir = testing::TempDir() + "/perceive_pictures";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  PerceiveOptions o = Small(1);
+  o.pictures_dir = dir;
+  o.after_actions = true;
+  BlindSegmenter blind;
+  auto retriever = perception::MakeRetriever("oracle");
+  PerceiveEpisode e = EvaluateEpisode(o, blind, *retriever, "visual_manipulation", "L1", 0);
+  EXPECT_EQ(e.counts.matched, 0);
+  ASSERT_FALSE(e.failures.empty());
+  EXPECT_NE(e.failures[0].find("segmentation: missed"), std::string::npos) << e.failures[0];
+  // the first view and the view after the oracle's one action, each: view | truth | masks
+  for (const char* name :
+       {"visual_manipulation_L1_0.png", "visual_manipulation_L1_0_action1.png"}) {
+    Image picture = ReadImage(dir + "/" + name);
+    EXPECT_EQ(picture.rows, 3 * 128) << name;
+    EXPECT_EQ(picture.cols, 3 * 3 * 256 + 2 * 4) << name;
+  }
+}
+
 TEST(Perceive, RejectsBadOptions) {
   PerceiveOptions o = Small(1);
   o.segmenter = "sam";
@@ -232,6 +279,9 @@ TEST(Perceive, RejectsBadOptions) {
   EXPECT_THROW(RunPerceive(o), InputError);
   o = Small(1);
   o.seeds.clear();
+  EXPECT_THROW(RunPerceive(o), InputError);
+  o = Small(1);
+  o.pictures_dir = testing::TempDir() + "/no_such_folder/pictures";
   EXPECT_THROW(RunPerceive(o), InputError);
 }
 
