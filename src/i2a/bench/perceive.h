@@ -11,7 +11,9 @@
 // for the image query and for the placeholder's description as a text query. scene_match =
 // how often a scene placeholder's object, matched to the workspace crops by the Hungarian
 // assignment on crop similarity, lands on the same object (objects of the scene that are not in
-// the workspace do not count). Rates are percent; mean IoU is a fraction.
+// the workspace do not count). Rates are percent; mean IoU is a fraction. With after_actions the
+// views after each action of the task's oracle are segmented and scored too, so objects placed
+// inside bases count.
 //
 //   bench::PerceiveOptions o{.tasks = {"rotate"}, .levels = {"L1"}, .seeds = {0, 1, 2}};
 //   Json report = bench::RunPerceive(o);   // {"segmentation": {...}, "retrieval": {...}, ...}
