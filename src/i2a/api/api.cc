@@ -1,7 +1,6 @@
 #include "i2a/api/api.h"
 
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/api/mask_geometry.h"
@@ -26,6 +25,8 @@ constexpr double kTargetClearance = 0.12;
 // an object inside the pick mask: most of it lies in the filled mask, and it is clearly smaller
 constexpr double kInsideFraction = 0.7;
 constexpr double kSmallerFraction = 0.6;
+// a current mask overlapping the picked one at least this much is the picked object itself
+constexpr double kSameObjectIoU = 0.5;
 
 // the group headers of the paper's prompt, in order
 const char* const kGroups[] = {"First Level: File IO", "Perception Modules", "Action Modules",
@@ -119,12 +120,12 @@ struct Api::Impl {
   // ---- images and masks ----
 
   std::shared_ptr<ImageObject> CurrentImage() {
-    return std::make_shared<ImageObject>(
-        std::make_shared<const perception::Frame>(robot.Observe()), Source::kWorkspace,
-        "top view");
+    return std::make_shared<ImageObject>(std::make_shared<const perception::Frame>(robot.Observe()),
+                                         Source::kWorkspace, "top view");
   }
 
-  std::vector<Mask> Segment(const perception::Frame& frame, const std::vector<perception::Point>* at) {
+  std::vector<Mask> Segment(const perception::Frame& frame,
+                            const std::vector<perception::Point>* at) {
     Stopwatch t;
     std::vector<Mask> masks = at ? segmenter.SegmentAt(frame, *at, options.segment)
                                  : segmenter.Segment(frame, options.segment);
@@ -173,11 +174,14 @@ struct Api::Impl {
     for (const Mask& m : now) {
       int area = cv::countNonZero(m);
       int overlap = cv::countNonZero(m & region);
-      if (area > 0 && overlap >= kInsideFraction * area && area < kSmallerFraction * region_area &&
-          (!inner || area > cv::countNonZero(*inner))) {
+      double iou = MaskIoU(m, pick.mask());
+      // the picked object itself is not inside itself (a frame's thin outline covers a small
+      // part of its filled region)
+      bool itself = iou >= kSameObjectIoU;
+      if (!itself && area > 0 && overlap >= kInsideFraction * area &&
+          area < kSmallerFraction * region_area && (!inner || area > cv::countNonZero(*inner))) {
         inner = &m;
       }
-      double iou = MaskIoU(m, pick.mask());
       if (iou > best_iou) {
         best_iou = iou;
         same = &m;
@@ -211,7 +215,8 @@ struct Api::Impl {
       radius = std::max(radius, std::hypot(p.y + 0.5 - c.row, p.x + 0.5 - c.col));
     }
     std::optional<PixelXY> spot = FreestPixel(obstacles, radius + 2);
-    if (!spot) throw HostError("RuntimeError", "no free table space to move an object out of the way");
+    if (!spot)
+      throw HostError("RuntimeError", "no free table space to move an object out of the way");
     return ToTable(*spot);
   }
 
@@ -228,9 +233,8 @@ struct Api::Impl {
     Mask object = PickMaskNow(*pick_mask, now);
     std::array<double, 2> grasp = ToTable(GraspPixel(object));
     std::array<double, 2> centre = ToTable(MaskCentre(object));
-    std::array<double, 2> target =
-        a.place() ? std::array<double, 2>{a.place()->x(), a.place()->y()}
-                  : FreeSpot(object, now, targets);
+    std::array<double, 2> target = a.place() ? std::array<double, 2>{a.place()->x(), a.place()->y()}
+                                             : FreeSpot(object, now, targets);
     // the cup turns about the grasp point: place it so that the centre lands on the target
     Vec3 offset = Quat::FromYaw(a.turn()).Rotate({grasp[0] - centre[0], grasp[1] - centre[1], 0});
     const ActionObject::Bounds& b = a.bounds();
@@ -273,7 +277,8 @@ struct Api::Impl {
     }
     std::vector<Mask> masks = Segment(image->frame(), points.empty() ? nullptr : &points);
     std::vector<Value> out;
-    for (Mask& m : masks) out.push_back(Value::Object(std::make_shared<MaskObject>(std::move(m), image)));
+    for (Mask& m : masks)
+      out.push_back(Value::Object(std::make_shared<MaskObject>(std::move(m), image)));
     return Value::NewList(std::move(out));
   }
 
@@ -479,12 +484,13 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "Cuts one crop per mask out of `image` (the masked pixels on black, cut to the "
              "mask's box). Returns (objs, masks).",
              &I::ImageCrop)},
-      {1, Fn(impl, "CLIPRetrieval", {P{"objs"}, P{"query"}, P{"pre_obj1", none}, P{"pre_obj2", none}},
-             "Returns the index of the crop in `objs` that best matches `query`: a text "
-             "description such as 'the red heart', a template image such as "
-             "templates['dragged_obj'], or a crop. Indices `pre_obj1` and `pre_obj2` are already "
-             "taken and never returned. Raises ValueError when nothing matches.",
-             &I::CLIPRetrieval)},
+      {1,
+       Fn(impl, "CLIPRetrieval", {P{"objs"}, P{"query"}, P{"pre_obj1", none}, P{"pre_obj2", none}},
+          "Returns the index of the crop in `objs` that best matches `query`: a text "
+          "description such as 'the red heart', a template image such as "
+          "templates['dragged_obj'], or a crop. Indices `pre_obj1` and `pre_obj2` are already "
+          "taken and never returned. Raises ValueError when nothing matches.",
+          &I::CLIPRetrieval)},
       {1, Fn(impl, "get_objs_match", {P{"objs_list1"}, P{"objs_list2"}},
              "Matches two lists of crops one to one by similarity (Hungarian algorithm). Returns "
              "(row, col): objs_list1[row[k]] corresponds to objs_list2[col[k]].",
@@ -534,9 +540,8 @@ class ObservationObject : public script::HostObject {
     views.AsDict().Set(Value::Str("top"), Value::Object(impl_->CurrentImage()));
     auto front = std::make_shared<perception::Frame>();
     front->rgb = impl_->robot.ObserveFront();
-    views.AsDict().Set(Value::Str("front"),
-                       Value::Object(std::make_shared<ImageObject>(front, Source::kWorkspace,
-                                                                   "front view")));
+    views.AsDict().Set(Value::Str("front"), Value::Object(std::make_shared<ImageObject>(
+                                                front, Source::kWorkspace, "front view")));
     return views;
   }
 
@@ -575,10 +580,11 @@ std::string ApiDocs() {
     if (g == 1) out += "Second Level: Core Modules\n\n";
     out += std::string(kGroups[g]) + "\n\n";
     if (g == 0) {
-      out += "obs: the current observation.\n"
-             "templates: the environment cache of the instruction's images, a dict keyed by "
-             "placeholder name ('dragged_obj', 'base_obj', 'scene', ...).\n"
-             "BOUNDS: the action-space bounds [[x_min, x_max], [y_min, y_max], [z_min, z_max]].\n\n";
+      out +=
+          "obs: the current observation.\n"
+          "templates: the environment cache of the instruction's images, a dict keyed by "
+          "placeholder name ('dragged_obj', 'base_obj', 'scene', ...).\n"
+          "BOUNDS: the action-space bounds [[x_min, x_max], [y_min, y_max], [z_min, z_max]].\n\n";
     }
     for (const Entry& e : entries) {
       if (e.group == g) out += e.function.Signature() + "\n    " + e.function.doc + "\n\n";

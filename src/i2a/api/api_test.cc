@@ -15,8 +15,13 @@ namespace {
 world::ObjectSpec Catalogue(const std::string& name, const std::string& kind,
                             const std::string& texture, Vec3 at, double yaw, bool fixed) {
   const assets::ObjectKind& k = assets::FindKind(kind);
-  return {.name = name, .kind = kind, .shape = k.shape, .texture = texture, .position = at,
-          .yaw = yaw, .fixed = fixed};
+  return {.name = name,
+          .kind = kind,
+          .shape = k.shape,
+          .texture = texture,
+          .position = at,
+          .yaw = yaw,
+          .fixed = fixed};
 }
 
 // the API's robot over a bare world: every object labelled "texture kind", no task
@@ -108,24 +113,31 @@ TEST(Api, LetterIsPickedOnAStroke) {
   EXPECT_LT(std::hypot(p.x - 0.55, p.y + 0.3), 0.05);
 }
 
-TEST(Api, PickingAtAContainerPicksWhatLiesInIt) {
-  Harness h(Scene({Catalogue("box", "container", "blue", {0.4, -0.25, 0}, 0, true),
-                   Catalogue("bowl", "bowl", "purple", {0.6, 0.25, 0}, 0, true),
-                   Catalogue("heart", "heart", "red", {0.4, 0.1, 0}, 0, false)}));
-  script::RunResult r = h.Run(R"(
+TEST(Api, PickingAtABasePicksWhatLiesInIt) {
+  // a container holds the heart on its floor; a frame and a square (thin outlines) hold it on
+  // the table inside them, where the outline covers a small part of its own filled region
+  for (const char* base : {"container", "frame", "square"}) {
+    SCOPED_TRACE(base);
+    Harness h(Scene({Catalogue("base", base, "blue", {0.4, -0.25, 0}, 0, true),
+                     Catalogue("bowl", "bowl", "purple", {0.6, 0.25, 0}, 0, true),
+                     Catalogue("heart", "heart", "red", {0.4, 0.1, 0}, 0, false)}));
+    std::string program = R"(
 image = GetObsImage(obs)
 objs, masks = ImageCrop(image, SAM(image))
 heart = CLIPRetrieval(objs, 'red heart')
-box = CLIPRetrieval(objs, 'blue container')
+base = CLIPRetrieval(objs, 'blue BASE')
 bowl = CLIPRetrieval(objs, 'purple bowl')
-first = RobotExecution(PickPlace(Pixel2Loc(heart, masks), Pixel2Loc(box, masks), BOUNDS))
-# the heart now lies in the container: picking at the container's location takes it
-second = RobotExecution(PickPlace(Pixel2Loc(box, masks), Pixel2Loc(bowl, masks), BOUNDS))
-)");
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(h.robot.last().picked, 3);
-  Vec3 p = h.robot.world().Object(3).pose.position;
-  EXPECT_LT(std::hypot(p.x - 0.6, p.y - 0.25), 0.05);
+first = RobotExecution(PickPlace(Pixel2Loc(heart, masks), Pixel2Loc(base, masks), BOUNDS))
+# the heart now lies in the base: picking at the base's location takes it
+second = RobotExecution(PickPlace(Pixel2Loc(base, masks), Pixel2Loc(bowl, masks), BOUNDS))
+)";
+    program.replace(program.find("BASE"), 4, base);
+    script::RunResult r = h.Run(program);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(h.robot.last().picked, 3);
+    Vec3 p = h.robot.world().Object(3).pose.position;
+    EXPECT_LT(std::hypot(p.x - 0.6, p.y - 0.25), 0.05);
+  }
 }
 
 TEST(Api, RotationIsClockwiseAndKeepsThePlace) {
@@ -169,8 +181,9 @@ TEST(Api, MisusesRaisePreciseErrors) {
       {"SAM(5)", "line 1: TypeError: SAM() argument 'image' must be Image, not int"},
       {"ImageCrop(GetObsImage(obs), [1])",
        "line 1: TypeError: ImageCrop() argument 'masks' must hold Mask objects, not int"},
-      {"Pixel2Loc('a', [])", "line 1: TypeError: Pixel2Loc() argument 'obj' must be int or Mask, "
-                             "not str"},
+      {"Pixel2Loc('a', [])",
+       "line 1: TypeError: Pixel2Loc() argument 'obj' must be int or Mask, "
+       "not str"},
       {"CLIPRetrieval([], 'red')", "line 1: ValueError: there are no objects to choose from"},
       {"m = SAM(GetObsImage(obs))\nl = Pixel2Loc(0, m)\nPickPlace(l, l, BOUNDS, 30, yaw_angle=2)",
        "line 3: TypeError: PickPlace() takes yaw_angle_degree or yaw_angle, not both"},
