@@ -126,6 +126,36 @@ TEST(ClassicSegmenter, PointPromptsInClickOrder) {
   EXPECT_EQ(cv::countNonZero(at[3]), 0);  // outside the image
 }
 
+// a striped container seen from above (light from the top left): its wall, the floor inset by
+// `wall` pixels with the texture's stripes filtered into the ground, the wall's shadow along the
+// floor's top and left, and its own shadow on the table
+void StripedContainer(Image& rgb, cv::Rect r, int wall, const cv::Scalar& ground,
+                      const cv::Scalar& stripe) {
+  Block(rgb, r, ground);
+  cv::Rect floor(r.x + wall, r.y + wall, r.width - 2 * wall, r.height - 2 * wall);
+  for (int x = floor.x + 4; x + 4 < floor.br().x; x += 10) {
+    cv::rectangle(rgb, {x - 1, floor.y, 5, floor.height}, (ground + stripe) / 2, cv::FILLED);
+    cv::rectangle(rgb, {x, floor.y, 3, floor.height}, stripe, cv::FILLED);
+  }
+  rgb({floor.x, floor.y, floor.width, 3}) *= 0.8;
+  rgb({floor.x, floor.y + 3, 3, floor.height - 3}) *= 0.8;
+}
+
+TEST(ClassicSegmenter, ObjectPlacedAgainstTheWallOfAStripedContainer) {
+  Frame f{.rgb = Table()};
+  cv::Rect container(60, 24, 64, 64), object(67, 31, 16, 16);
+  StripedContainer(f.rgb, container, 4, {78, 121, 167}, {237, 201, 72});
+  // placed into the corner: the band above and left of it is the wall's shadow, darker than the
+  // object's own shadow below and right of it
+  f.rgb(object + cv::Point(2, 2)) *= 0.8;
+  cv::rectangle(f.rgb, object, {255, 87, 89}, cv::FILLED);
+  std::vector<Mask> masks = MakeSegmenter("classic")->Segment(f, {});
+  ASSERT_EQ(masks.size(), 2u);
+  Mask floor = RectMask(container) & ~RectMask(object);
+  EXPECT_GE(MaskIoU(masks[0], floor), 0.9);
+  EXPECT_GE(MaskIoU(masks[1], RectMask(object)), 0.9);
+}
+
 TEST(ClassicSegmenter, ScalesWithTheImage) {
   Frame f{.rgb = Image(256, 512, CV_8UC3, kTable)};
   cv::rectangle(f.rgb, {44, 44, 40, 40}, kShadow, cv::FILLED);

@@ -10,8 +10,12 @@
 // too. What is left is foreign. Solid foreign pixels (a print's thin outlines dropped), closed
 // over the object's own pattern, are candidates; a candidate's mask is redrawn from the classes
 // lying mostly on it (a print's colours, though foreign, lie mostly elsewhere), and it is an
-// object when it is large, solid, mostly foreign, not a ring round most of itself, and casts a
-// shadow on the base below and right of it. The base keeps the rest of the piece.
+// object when it is large, solid, mostly foreign, not a ring round most of itself, and either
+// its outline is a hard step most of the way round (the renderer draws a shape's outline
+// aliased, with no blended pixels, and filters a texture's bands, dots and motifs into each
+// other) or it casts a shadow on the base below and right of it. A candidate that fails is cut
+// to the regions enclosed by hard steps lying mostly on it (a print it swallowed runs on into
+// the base with no hard step between) and tested again. The base keeps the rest of the piece.
 //
 // Objects side by side: classes that mix (dots on a ground) or whose edges face each other
 // along much of their length (stripes, bands) or that shade one another belong to one object.
@@ -70,6 +74,15 @@ constexpr double kMaxInnerShare = 0.6, kMinForeignDensity = 0.35, kMaxInnerHole 
 // [kShadowMin, kShadowMax]
 constexpr double kShadowReach = 3, kMinShadowShare = 0.2;
 constexpr double kShadowMin = 0.7, kShadowMax = 0.88;
+// a hard step: 4-neighbours at least kHardStep apart (RGB distance), neither a blend (kBlendMin
+// to 1 - kBlendMin of the way) between its neighbours across the step
+constexpr double kHardStep = 40, kBlendMin = 0.15;
+// ... an object inside is one whose outline is a hard step along kMinHardOutline of its length
+// (a print's outline is filtered), or that casts a shadow
+constexpr double kMinHardOutline = 0.6;
+// a candidate that fails is cut to the regions enclosed by hard steps with kEnclosedShare of
+// their pixels on it
+constexpr double kEnclosedShare = 0.8;
 
 // -- objects side by side --
 // only pieces this large can be two objects side by side (the smallest object covers ~220 px)
@@ -391,10 +404,56 @@ Mask Closed(const Mask& mask, double radius) {
   return out;
 }
 
+// the pixels on either side of a hard step: two 4-neighbours of very different colours, neither
+// of which is a blend of its neighbours across the step (the renderer's aliased outlines of a
+// shape; a texture's bands are filtered into each other over a pixel or two)
+Mask HardEdges(const Piece& p) {
+  Mask hard = Mask::zeros(p.inside.size(), CV_8UC1);
+  auto colour = [&](int r, int c) {
+    cv::Vec3b v = p.rgb.at<cv::Vec3b>(r, c);
+    return cv::Vec3d(v[0], v[1], v[2]);
+  };
+  // whether x lies between a and b, well inside the segment from one to the other
+  auto blend = [](const cv::Vec3d& x, const cv::Vec3d& a, const cv::Vec3d& b) {
+    cv::Vec3d ab = b - a;
+    double t = (x - a).dot(ab) / std::max(ab.dot(ab), 1.0);
+    return t >= kBlendMin && t <= 1 - kBlendMin && cv::norm(x - a - t * ab) <= kExplainResidual;
+  };
+  for (int r = 0; r < p.inside.rows; ++r) {
+    for (int c = 0; c < p.inside.cols; ++c) {
+      if (!p.inside.at<uint8_t>(r, c)) continue;
+      for (auto [dr, dc] : {std::pair{0, 1}, std::pair{1, 0}}) {
+        int r2 = r + dr, c2 = c + dc;
+        if (r2 >= p.inside.rows || c2 >= p.inside.cols || !p.inside.at<uint8_t>(r2, c2)) continue;
+        cv::Vec3d a = colour(r, c), b = colour(r2, c2);
+        if (cv::norm(a - b) < kHardStep) continue;
+        bool soft = false;
+        if (r - dr >= 0 && c - dc >= 0 && p.inside.at<uint8_t>(r - dr, c - dc))
+          soft = blend(a, colour(r - dr, c - dc), b);
+        if (r2 + dr < p.inside.rows && c2 + dc < p.inside.cols &&
+            p.inside.at<uint8_t>(r2 + dr, c2 + dc))
+          soft = soft || blend(b, a, colour(r2 + dr, c2 + dc));
+        if (soft) continue;
+        hard.at<uint8_t>(r, c) = hard.at<uint8_t>(r2, c2) = 255;
+      }
+    }
+  }
+  return hard;
+}
+
+// the share of the blob's outline inside the piece that lies on a hard step
+double HardOutlineShare(const Piece& p, const Mask& blob, const Mask& hard) {
+  Mask grown, outline;
+  cv::dilate(blob, grown, cv::getStructuringElement(cv::MORPH_CROSS, {3, 3}));
+  outline = grown & ~blob & p.inside;
+  double n = cv::countNonZero(outline);
+  return n ? cv::countNonZero(outline & hard) / n : 0;
+}
+
 // whether a blob of foreign pixels is an object resting on the base: large, mostly foreign,
-// solid, and casting a shadow down and to the right
+// solid, and outlined by a hard step or casting a shadow down and to the right
 bool IsInnerObject(const Piece& p, const BaseColours& colours, const Mask& blob,
-                   const Mask& foreign, const Mask& solid, double scale) {
+                   const Mask& foreign, const Mask& solid, const Mask& hard, double scale) {
   double area = cv::countNonZero(blob);
   double density = cv::countNonZero(blob & foreign) / std::max(area, 1.0);
   Mask core;
@@ -411,7 +470,52 @@ bool IsInnerObject(const Piece& p, const BaseColours& colours, const Mask& blob,
   if (outline - area > kMaxInnerHole * outline) return false;
   if (density < kMinForeignDensity) return false;
   if (cv::countNonZero(core) < kMinSolidArea * scale * scale) return false;
+  // an object's outline is a hard step most of the way round, whatever the shadows nearby (a
+  // wall's own shadow can darken the band above-left of it); a print's is filtered
+  if (HardOutlineShare(p, blob, hard) >= kMinHardOutline) return true;
   return below >= kMinShadowShare && below >= above;
+}
+
+// the regions of the piece enclosed by hard steps: 4-connected pixels off them, labelled from 1
+struct HardRegions {
+  cv::Mat1i label;
+  int count = 0;
+};
+
+HardRegions EnclosedRegions(const Piece& p, const Mask& hard) {
+  HardRegions regions;
+  regions.count = cv::connectedComponents(p.inside & ~hard, regions.label, 4, CV_32S);
+  return regions;
+}
+
+// the candidate cut to the regions enclosed by hard steps that lie mostly on it, with the hard
+// steps along them: a print the candidate swallowed runs on into the base beyond it with no hard
+// step between, an object's face ends at its outline
+Mask WithinHardOutline(const Mask& object, const HardRegions& regions, const Mask& hard,
+                       double max_hole) {
+  std::vector<int> all(regions.count, 0), on(regions.count, 0);
+  for (int r = 0; r < object.rows; ++r) {
+    const int* l = regions.label[r];
+    const uint8_t* o = object.ptr<uint8_t>(r);
+    for (int c = 0; c < object.cols; ++c) {
+      all[l[c]]++;
+      on[l[c]] += o[c] != 0;
+    }
+  }
+  Mask kept = Mask::zeros(object.size(), CV_8UC1);
+  for (int r = 0; r < object.rows; ++r) {
+    const int* l = regions.label[r];
+    uint8_t* k = kept.ptr<uint8_t>(r);
+    for (int c = 0; c < object.cols; ++c) {
+      k[c] = l[c] > 0 && on[l[c]] >= kEnclosedShare * all[l[c]] ? 255 : 0;
+    }
+  }
+  Mask steps;
+  cv::dilate(kept, steps, cv::getStructuringElement(cv::MORPH_CROSS, {3, 3}));
+  kept |= steps & hard & object;
+  Mask cut = Mask::zeros(object.size(), CV_8UC1);
+  for (const Mask& blob : Blobs(kept, max_hole)) cut |= blob;
+  return cut & object;
 }
 
 // the pixels an object inside is made of: the foreign pixels of the classes whose foreign
@@ -444,6 +548,8 @@ std::vector<Mask> InnerObjects(const Piece& p, const BaseColours& colours, doubl
   double radius = kCloseRadius * scale;
   std::vector<Mask> objects;
   double max_hole = kMaxFilledHole * scale * scale;
+  Mask hard = HardEdges(p);
+  HardRegions regions = EnclosedRegions(p, hard);
   for (Mask& seed : Blobs(Closed(solid, radius) & p.inside, max_hole)) {
     seed &= p.inside;
     if (cv::countNonZero(seed) < kMinInnerArea * scale * scale) continue;
@@ -458,7 +564,17 @@ std::vector<Mask> InnerObjects(const Piece& p, const BaseColours& colours, doubl
       if (cv::countNonZero(blob & seed) > 0) object |= blob;
     }
     object &= p.inside;
-    if (IsInnerObject(p, colours, object, foreign, solid, scale)) objects.push_back(object);
+    if (IsInnerObject(p, colours, object, foreign, solid, hard, scale)) {
+      objects.push_back(object);
+      continue;
+    }
+    // a mask swallowing a print on the base (its colours counted foreign) fails the tests
+    // above; cut to the object's hard outline it may pass them
+    Mask cut = WithinHardOutline(object, regions, hard, max_hole);
+    if (cv::countNonZero(cut) < cv::countNonZero(object) &&
+        IsInnerObject(p, colours, cut, foreign, solid, hard, scale)) {
+      objects.push_back(cut);
+    }
   }
   return objects;
 }
