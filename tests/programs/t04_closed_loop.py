@@ -1,4 +1,6 @@
 # task: rearrange
+# seeds: 0-4,10,18
+# (on seeds 10 and 18 the freest spot for the distractor is where the goal scene puts an object)
 def look():
     image = GetObsImage(obs)
     return ImageCrop(image, SAM(image))

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "i2a/api/mask_geometry.h"
 #include "i2a/api/objects.h"
@@ -116,6 +117,9 @@ struct Api::Impl {
   const perception::Retriever& retriever;
   ApiOptions options;
   double perception_ms = 0;
+  // the prompt's scene images, and where their objects stand on the table once segmented
+  std::vector<std::shared_ptr<const perception::Frame>> prompt_scenes;
+  std::optional<std::vector<std::array<double, 2>>> prompt_scene_places;
 
   // ---- images and masks ----
 
@@ -191,8 +195,23 @@ struct Api::Impl {
     return same ? *same : pick.mask();
   }
 
-  // a free table spot for the object of `mask`, away from every other object and every place
-  // target of the batch
+  // where the objects of the prompt's scenes stand on the table (a scene is seen by the
+  // workspace camera): a distractor moved there would block a goal of a program that moves
+  // distractors in a batch of their own
+  const std::vector<std::array<double, 2>>& PromptScenePlaces() {
+    if (!prompt_scene_places) {
+      prompt_scene_places.emplace();
+      for (const auto& scene : prompt_scenes) {
+        for (const Mask& m : Segment(*scene, nullptr)) {
+          prompt_scene_places->push_back(ToTable(MaskCentre(m)));
+        }
+      }
+    }
+    return *prompt_scene_places;
+  }
+
+  // a free table spot for the object of `mask`, away from every other object, every place
+  // target of the batch and every object of the prompt's scenes
   std::array<double, 2> FreeSpot(const Mask& mask, const std::vector<Mask>& now,
                                  const std::vector<std::array<double, 2>>& targets) {
     const world::CameraModel& cam = robot.top_camera();
@@ -201,7 +220,9 @@ struct Api::Impl {
       if (MaskIoU(m, mask) < 0.5) obstacles |= FilledMask(m);
     }
     double clear_px = kTargetClearance / cam.metres_per_pixel;
-    for (const auto& t : targets) {
+    std::vector<std::array<double, 2>> keep_clear = targets;
+    for (const auto& p : PromptScenePlaces()) keep_clear.push_back(p);
+    for (const auto& t : keep_clear) {
       PixelXY p = ToPixel(t[0], t[1]);
       cv::circle(obstacles, cv::Point(static_cast<int>(p.col), static_cast<int>(p.row)),
                  static_cast<int>(clear_px), 255, -1);
@@ -564,10 +585,14 @@ void Api::Bind(script::Interpreter& interp, const std::vector<Template>& templat
   interp.SetGlobal("obs", Value::Object(std::make_shared<ObservationObject>(impl_.get())));
   interp.SetGlobal("BOUNDS", BoundsValue());
   Value cache = Value::NewDict();
+  impl_->prompt_scenes.clear();
+  impl_->prompt_scene_places.reset();
   for (const Template& t : templates) {
+    auto frame = std::make_shared<const perception::Frame>(t.frame);
+    if (t.scene) impl_->prompt_scenes.push_back(frame);
     auto image = std::make_shared<ImageObject>(
-        std::make_shared<const perception::Frame>(t.frame),
-        t.scene ? Source::kTemplateScene : Source::kTemplateObject, "template '" + t.name + "'");
+        frame, t.scene ? Source::kTemplateScene : Source::kTemplateObject,
+        "template '" + t.name + "'");
     cache.AsDict().Set(Value::Str(t.name), Value::Object(image));
   }
   interp.SetGlobal("templates", cache);
