@@ -69,6 +69,16 @@ double SelfIoU(const ObjectKind& kind, double yaw) {
   return MaskIoU(RasteriseOutline(kind, 0), RasteriseOutline(kind, yaw));
 }
 
+TEST(Polygon, ClipConvexKeepsTheOverlap) {
+  Polygon a = Rect(0, 0, 2, 2), b = Rect(1, 1, 3, 4);
+  EXPECT_NEAR(SignedArea(ClipConvex(a, b)), 1.0, 1e-12);
+  EXPECT_NEAR(SignedArea(ClipConvex(b, a)), 1.0, 1e-12);
+  // a diamond inside a square, corners cut off by it
+  Polygon diamond = {{1, -0.5}, {2.5, 1}, {1, 2.5}, {-0.5, 1}};
+  EXPECT_NEAR(SignedArea(ClipConvex(diamond, a)), 4.5 - 4 * 0.25, 1e-12);
+  EXPECT_TRUE(ClipConvex(a, Rect(5, 5, 6, 6)).empty());
+}
+
 TEST(Catalogue, ListsEveryVimaKindByItsName) {
   EXPECT_THAT(
       KindNames(),
@@ -288,9 +298,10 @@ TEST(Catalogue, GraspPointsSitOnTheTopSurfaceNearTheCentre) {
       EXPECT_TRUE(IsOnMaterial(k, 1.0, g.x + 0.005 * std::cos(a), g.y + 0.005 * std::sin(a)));
     }
   }
+  // the tops of overlapping strokes are raised 0.01 mm a step (shape_parts.cc)
   for (const std::string& name : kLetters) {
     Vec3 g = GraspPointLocal(FindKind(name));
-    EXPECT_NEAR(g.z, 0.033, 1e-9) << name;
+    EXPECT_NEAR(g.z, 0.033, 1e-4) << name;
   }
 }
 

@@ -82,6 +82,25 @@ bool ContainsConvex(const Polygon& convex, Vec2 p, double eps) {
   return !convex.empty();
 }
 
+Polygon ClipConvex(const Polygon& subject, const Polygon& clip) {
+  Polygon out = subject;
+  for (size_t i = 0; i < clip.size() && !out.empty(); ++i) {
+    const Vec2& a = clip[i];
+    const Vec2& b = clip[(i + 1) % clip.size()];
+    Polygon in = std::move(out);
+    out.clear();
+    for (size_t j = 0; j < in.size(); ++j) {
+      const Vec2& p = in[j];
+      const Vec2& q = in[(j + 1) % in.size()];
+      double sp = Cross(a, b, p), sq = Cross(a, b, q);
+      if (sp >= 0) out.push_back(p);
+      // the edge p-q crosses the clip line: keep the crossing point
+      if ((sp >= 0) != (sq >= 0)) out.push_back(p + (q - p) * (sp / (sp - sq)));
+    }
+  }
+  return out;
+}
+
 Polygon Transformed(const Polygon& polygon, double yaw, double scale) {
   double c = std::cos(yaw), s = std::sin(yaw);
   Polygon out;

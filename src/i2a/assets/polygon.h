@@ -44,6 +44,9 @@ Polygon ConvexHull(std::vector<Vec2> points);
 
 // whether `p` is inside (or within `eps` of) a convex counter-clockwise polygon
 bool ContainsConvex(const Polygon& convex, Vec2 p, double eps = 1e-12);
+// the part of convex polygon `subject` inside convex polygon `clip` (both counter-clockwise;
+// Sutherland-Hodgman), empty when they do not overlap
+Polygon ClipConvex(const Polygon& subject, const Polygon& clip);
 // the polygon turned by `yaw` about the origin, then scaled by `scale`
 Polygon Transformed(const Polygon& polygon, double yaw, double scale = 1.0);
 

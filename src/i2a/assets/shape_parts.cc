@@ -23,6 +23,59 @@ void AddFace(ConvexMesh& mesh, const std::vector<Vec3>& face) {
 
 bool SamePoint(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y) < kDegenerate; }
 
+// a top raised above an overlapping one sits this much above it (metres)
+constexpr double kTopStep = 1e-5;
+// tops this close above one another count as one level (far more than the steps of any shape)
+constexpr double kLevelRange = 1e-3;
+// footprints overlap when they share more than this area (square metres)
+constexpr double kOverlapArea = 1e-9;
+
+// a part's top: its height and the footprint of its highest vertices
+struct Top {
+  double z = -std::numeric_limits<double>::infinity();
+  Polygon footprint;
+};
+
+Top TopOf(const Part& part) {
+  Top top;
+  for (const Vec3& v : part.mesh.vertices) top.z = std::max(top.z, v.z);
+  std::vector<Vec2> points;
+  for (const Vec3& v : part.mesh.vertices) {
+    if (v.z > top.z - kDegenerate) points.push_back({v.x, v.y});
+  }
+  top.footprint = ConvexHull(points);
+  return top;
+}
+
+bool Overlap(const Top& a, const Top& b) {
+  if (a.footprint.size() < 3 || b.footprint.size() < 3) return false;
+  return SignedArea(ClipConvex(a.footprint, b.footprint)) > kOverlapArea;
+}
+
+// Where two parts overlap (a letter's strokes at a joint, a flower's petals over its heart)
+// their tops would be coplanar, and the renderer's additive light pass lit both, so the overlap
+// showed up to ~18% brighter. Each top that overlaps an earlier one at its height is raised a
+// step above it: exactly one top is then in front (the depth buffer resolves ~1 um at the
+// cameras' range), and 0.01 mm a step is far below anything physics or a pixel can see. Parts
+// that only touch keep their heights.
+void StaggerTops(std::vector<Part>& parts) {
+  std::vector<Top> tops;
+  for (Part& part : parts) {
+    Top top = TopOf(part);
+    double raised = top.z;
+    for (const Top& earlier : tops) {
+      // an earlier top at this height, or already raised a few steps above it
+      bool level = earlier.z > top.z - kDegenerate && earlier.z < top.z + kLevelRange;
+      if (level && Overlap(top, earlier)) raised = std::max(raised, earlier.z + kTopStep);
+    }
+    for (Vec3& v : part.mesh.vertices) {
+      if (v.z > top.z - kDegenerate) v.z = raised;
+    }
+    top.z = raised;
+    tops.push_back(std::move(top));
+  }
+}
+
 }  // namespace
 
 Part Loft(const Polygon& bottom_in, double z0, const Polygon& top_in, double z1) {
@@ -93,6 +146,7 @@ std::vector<Polygon> RectOutline(double sx, double sy, double w, int sides) {
 }
 
 Shape Assemble(std::vector<Part> parts, Origin origin) {
+  StaggerTops(parts);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Vec3 lo{kInf, kInf, kInf}, hi{-kInf, -kInf, -kInf};
   for (const Part& p : parts) {

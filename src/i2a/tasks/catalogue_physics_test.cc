@@ -1,6 +1,7 @@
 // Physics acceptance of the object catalogue in the world: every dragged kind is held where the
 // catalogue says a suction cup can hold it, goes into (or onto) every base kind, and a ray
-// through a hole or between a letter's strokes holds nothing.
+// through a hole or between a letter's strokes holds nothing. And how the catalogue renders: a
+// flat-coloured kind shows one colour over its whole top, where its parts overlap too.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -267,6 +268,36 @@ TEST(CataloguePhysics, ALetterPickedBetweenItsStrokesHoldsNothing) {
     std::optional<Vec2> gap = PointBetweenStrokes(assets::FindKind(letter), 0.003, Enclosure::kGap);
     ASSERT_TRUE(gap) << letter << " has no gap 6 mm wide between its strokes";
     ExpectMissThenHold(letter, *gap);
+  }
+}
+
+TEST(CatalogueRendering, EveryKindShowsOneColourOverItsTop) {
+  // the top view of each kind alone in flat blue (no channel near saturation): the pixels of its
+  // top face (its segmentation, one pixel in from the outline, where side faces and edges show)
+  // are within a few grey levels of their median; where parts overlap they once rendered up to
+  // ~18% brighter
+  constexpr int kMaxLevels = 6;
+  for (const std::string& kind : DraggedKinds()) {
+    SCOPED_TRACE(kind);
+    world::SceneSpec scene;
+    scene.objects.push_back(MakeObject(kind, kind, "blue", {0.5, 0, 0}, 0, true));
+    world::World w(scene);
+    const world::View& top = w.Observe().top;
+    Mask inside;
+    cv::erode(top.segmentation == 1, inside, cv::Mat());
+    cv::Mat grey;
+    cv::cvtColor(top.rgb, grey, cv::COLOR_RGB2GRAY);
+    std::vector<uint8_t> values;
+    for (int r = 0; r < grey.rows; ++r) {
+      for (int c = 0; c < grey.cols; ++c) {
+        if (inside.at<uint8_t>(r, c)) values.push_back(grey.at<uint8_t>(r, c));
+      }
+    }
+    ASSERT_FALSE(values.empty());
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    int median = values[values.size() / 2];
+    int brightest = *std::max_element(values.begin(), values.end());
+    EXPECT_LE(brightest - median, kMaxLevels) << "median " << median;
   }
 }
 
