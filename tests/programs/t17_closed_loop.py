@@ -1,7 +1,4 @@
 # task: pick_in_order_then_restore
-# seeds: 0,1,3,4,7
-# (seeds 2 and 5 are left out: classic segmentation misses the object once it lies inside a
-# container, a known miss listed in docs/perception.md)
 def look():
     image = GetObsImage(obs)
     return ImageCrop(image, SAM(image))

@@ -1,7 +1,4 @@
 # task: pick_in_order_then_restore
-# seeds: 0,1,3,4,5
-# (seed 2 is left out: classic segmentation misses its ring inside a paisley container, a known
-# miss listed in docs/perception.md)
 from typing import List
 
 def locate(objs, masks, name: str, taken: List[int]):

@@ -1,7 +1,4 @@
 # task: pick_in_order_then_restore
-# seeds: 0,1,3,4,5
-# (seed 2 is left out: classic segmentation misses its ring inside a paisley container, a known
-# miss listed in docs/perception.md)
 def main() -> dict:
     """Put {dragged_obj} into {base_obj_1} then {base_obj_2}. Finally restore it into its
     original container."""

@@ -76,6 +76,28 @@ TEST(ClassicSegmenter, ObjectInsideAContainer) {
       {{"container", "purple", 0.5, 0.0}, {"letter A", "red", 0.5, 0.0, 1.0, "container"}});
 }
 
+TEST(ClassicSegmenter, ObjectAgainstAContainersShadowedWall) {
+  // pushed towards the top-left wall, whose own shadow darkens the floor above and left of it
+  ExpectObjects({{"container", "yellow and blue stripe", 0.5, 0.0},
+                 {"block", "red", 0.46, -0.04, 0, "container"}});
+}
+
+TEST(ClassicSegmenter, EpisodesWithTheDraggedObjectInsideAContainer) {
+  // task 17 scenes where the object inside once merged into its container: a ring on a paisley
+  // print, a striped L-block and a wooden one against a wall, an olive block on a rainbow
+  // container (olive is a shade of its yellow band)
+  auto segmenter = perception::MakeSegmenter("classic");
+  auto retriever = perception::MakeRetriever("oracle");
+  PerceiveOptions o;
+  for (auto [level, seed] :
+       {std::pair{"L1", 2}, std::pair{"L2", 10}, std::pair{"L2", 35}, std::pair{"L2", 93}}) {
+    PerceiveEpisode e =
+        EvaluateEpisode(o, *segmenter, *retriever, "pick_in_order_then_restore", level, seed);
+    EXPECT_EQ(e.counts.matched, e.counts.objects) << level << " seed " << seed;
+    EXPECT_GE(e.counts.iou_sum / e.counts.objects, 0.9) << level << " seed " << seed;
+  }
+}
+
 TEST(ClassicSegmenter, ObjectInsideAPan) {
   ExpectObjects(
       {{"pan", "green and purple polka dot", 0.5, 0.0}, {"star", "yellow", 0.5, 0.0, 0.3, "pan"}});
