@@ -1,4 +1,7 @@
 # task: pick_in_order_then_restore
+# seeds: 0-4,6,24
+# (on seeds 6 and 24 the letter A's hole and the V's notch show the container below: a grasp
+# there would touch the container)
 def main() -> dict:
     """Put {dragged_obj} into {base_obj_1} then {base_obj_2}. Finally restore it into its
     original container."""

@@ -80,6 +80,9 @@ constexpr double kHardStep = 40, kBlendMin = 0.15;
 // ... an object inside is one whose outline is a hard step along kMinHardOutline of its length
 // (a print's outline is filtered), or that casts a shadow
 constexpr double kMinHardOutline = 0.6;
+// base colours showing through an object inside (a letter's hole, the notch between its
+// strokes) are cut out of its mask from this many pixels
+constexpr double kMinBaseGap = 6;
 // a candidate that fails is cut to the regions enclosed by hard steps with kEnclosedShare of
 // their pixels on it
 constexpr double kEnclosedShare = 0.8;
@@ -518,6 +521,29 @@ Mask WithinHardOutline(const Mask& object, const HardRegions& regions, const Mas
   return cut & object;
 }
 
+// The object's mask without the base where it shows through: its holes and notches were closed
+// over to join the object's own pattern, but a patch of base colours inside the mask that is
+// outlined by hard steps most of the way round is the base seen through a letter's hole or
+// between its strokes (a dot of the object's pattern in a base colour is filtered into the
+// object around it). A suction cup aimed there would touch the base.
+Mask WithoutBaseShowingThrough(const Mask& object, const Mask& foreign, const Mask& hard,
+                               double scale) {
+  Mask gaps = object & ~foreign;
+  cv::Mat1i label;
+  int n = cv::connectedComponents(gaps, label, 4, CV_32S);
+  Mask out = object.clone();
+  for (int k = 1; k < n; ++k) {
+    Mask gap = label == k;
+    if (cv::countNonZero(gap) < kMinBaseGap * scale * scale) continue;
+    Mask inner, border;
+    cv::erode(gap, inner, cv::getStructuringElement(cv::MORPH_CROSS, {3, 3}));
+    border = gap & ~inner;
+    double share = cv::countNonZero(border & hard) / std::max(1.0, 1.0 * cv::countNonZero(border));
+    if (share >= kMinHardOutline) out.setTo(0, gap);
+  }
+  return out;
+}
+
 // the pixels an object inside is made of: the foreign pixels of the classes whose foreign
 // pixels lie mostly on its body (a print's colours on the base, though foreign, lie mostly
 // elsewhere)
@@ -565,7 +591,7 @@ std::vector<Mask> InnerObjects(const Piece& p, const BaseColours& colours, doubl
     }
     object &= p.inside;
     if (IsInnerObject(p, colours, object, foreign, solid, hard, scale)) {
-      objects.push_back(object);
+      objects.push_back(WithoutBaseShowingThrough(object, foreign, hard, scale));
       continue;
     }
     // a mask swallowing a print on the base (its colours counted foreign) fails the tests
@@ -573,7 +599,7 @@ std::vector<Mask> InnerObjects(const Piece& p, const BaseColours& colours, doubl
     Mask cut = WithinHardOutline(object, regions, hard, max_hole);
     if (cv::countNonZero(cut) < cv::countNonZero(object) &&
         IsInnerObject(p, colours, cut, foreign, solid, hard, scale)) {
-      objects.push_back(cut);
+      objects.push_back(WithoutBaseShowingThrough(cut, foreign, hard, scale));
     }
   }
   return objects;
