@@ -15,7 +15,9 @@
 // aliased, with no blended pixels, and filters a texture's bands, dots and motifs into each
 // other) or it casts a shadow on the base below and right of it. A candidate that fails is cut
 // to the regions enclosed by hard steps lying mostly on it (a print it swallowed runs on into
-// the base with no hard step between) and tested again. The base keeps the rest of the piece.
+// the base with no hard step between) and tested again. Patches of base colours inside an
+// accepted object that hard steps outline (a letter's hole, a V's notch, closed over with the
+// object's pattern) are cut out of it again. The base keeps the rest of the piece.
 //
 // Objects side by side: classes that mix (dots on a ground) or whose edges face each other
 // along much of their length (stripes, bands) or that shade one another belong to one object.
