@@ -3,9 +3,8 @@
 // statuses (InputError 2, anything else 1).
 #pragma once
 
-#include <functional>
-
 #include <CLI/CLI.hpp>
+#include <functional>
 
 namespace i2a::apps {
 

@@ -65,9 +65,9 @@ void RunDemo(const DemoOptions& o) {
   world::ObjectState block = w.Object(1);
   world::ObjectState bin = w.Object(2);
   Stopwatch act_time;
-  world::ActionResult r = w.Execute(world::Action::Simple(
-      {block.pose.position.x, block.pose.position.y}, 0,
-      {bin.pose.position.x, bin.pose.position.y}, DegToRad(45)));
+  world::ActionResult r =
+      w.Execute(world::Action::Simple({block.pose.position.x, block.pose.position.y}, 0,
+                                      {bin.pose.position.x, bin.pose.position.y}, DegToRad(45)));
   double act_ms = act_time.ElapsedMs();
   WriteViews(o.out + "/after", w.Observe());
 

@@ -4,6 +4,7 @@
 
 #include "i2a/assets/partitions.h"
 #include "i2a/bench/bench_runner.h"
+#include "i2a/tasks/task.h"
 
 namespace i2a::apps {
 
@@ -13,12 +14,7 @@ void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
   cmd->add_option("--instruction", o.instruction,
                   "replaces the task's instruction; its {placeholders} name the task's assets");
   cmd->add_option("--program", o.program_file, "run this program file (planner 'program')");
-  cmd->add_option("--segmenter", o.segmenter, "segmentation backend")->capture_default_str();
-  cmd->add_option("--retriever", o.retriever, "retrieval backend")->capture_default_str();
-  cmd->add_flag("--no-preprocess{false}", o.processing.preprocess,
-                "skip image pre-processing (shadow removal)");
-  cmd->add_flag("--no-postprocess{false}", o.processing.postprocess,
-                "skip mask post-processing (size filter, opening, NMS)");
+  AddPerceptionOptions(cmd, o.segmenter, o.retriever, o.processing);
   cmd->add_option("--trace", o.trace_dir, "folder for the episode's images");
   cmd->add_option("--scale", o.world.scale, "image scale (128*scale x 256*scale)")
       ->check(CLI::Range(1, 8))
@@ -31,9 +27,37 @@ void AddSingleEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
   cmd->add_option("--seed", o.seed, "episode seed")->capture_default_str();
 }
 
-std::vector<std::string> ParseLevelList(const std::string& text) {
+void AddPerceptionOptions(CLI::App* cmd, std::string& segmenter, std::string& retriever,
+                          perception::SegmentOptions& processing) {
+  cmd->add_option("--segmenter", segmenter, "segmentation backend")->capture_default_str();
+  cmd->add_option("--retriever", retriever, "retrieval backend")->capture_default_str();
+  cmd->add_flag("--no-preprocess{false}", processing.preprocess,
+                "skip image pre-processing (shadow removal)");
+  cmd->add_flag("--no-postprocess{false}", processing.postprocess,
+                "skip mask post-processing (size filter, opening, NMS)");
+}
+
+void AddGridOptions(CLI::App* cmd, GridOptions& o) {
+  cmd->add_option("--tasks", o.tasks, "comma-separated task names, 'six' or 'all'")
+      ->capture_default_str();
+  cmd->add_option("--levels", o.levels, "comma-separated levels, e.g. L1,L2,L3")
+      ->capture_default_str();
+  CLI::Option* episodes =
+      cmd->add_option("--episodes", o.episodes, "seeds 0..N-1 per task and level");
+  CLI::Option* seeds =
+      cmd->add_option("--seeds", o.seeds, "explicit seeds, e.g. 0,4,10-19")->excludes(episodes);
+  cmd->callback([episodes, seeds] {
+    if (episodes->count() == 0 && seeds->count() == 0) {
+      throw CLI::RequiredError("--episodes or --seeds");
+    }
+  });
+}
+
+std::vector<std::string> GridOptions::TaskList() const { return tasks::ParseTaskList(tasks); }
+
+std::vector<std::string> GridOptions::LevelList() const {
   std::vector<std::string> out;
-  std::stringstream in(text);
+  std::stringstream in(levels);
   for (std::string item; std::getline(in, item, ',');) {
     assets::ParseLevel(item);
     out.push_back(item);
@@ -41,7 +65,7 @@ std::vector<std::string> ParseLevelList(const std::string& text) {
   return out;
 }
 
-std::vector<uint64_t> SeedList(const std::string& seeds, int episodes) {
+std::vector<uint64_t> GridOptions::SeedList() const {
   if (!seeds.empty()) return bench::ParseSeeds(seeds);
   std::vector<uint64_t> out;
   for (int i = 0; i < episodes; ++i) out.push_back(static_cast<uint64_t>(i));

@@ -1,4 +1,6 @@
-// The episode options shared by `i2a episode` and `i2a bench`, registered on a CLI11 command.
+// The options shared by the commands, registered on a CLI11 command: an episode's (`i2a
+// episode`, `i2a bench`), the perception backends and stages (those two and `i2a perceive`), and
+// the grid of tasks, levels and seeds (`i2a bench`, `i2a perceive`).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -7,14 +9,24 @@
 
 namespace i2a::apps {
 
-// --modality, --planner, --instruction and the world's --scale
+// --tasks, --levels and --episodes N or --seeds LIST, one of which is required
+struct GridOptions {
+  std::string tasks = "six", levels = "L1", seeds;
+  int episodes = 0;
+  std::vector<std::string> TaskList() const;
+  std::vector<std::string> LevelList() const;
+  std::vector<uint64_t> SeedList() const;
+};
+// registers them, and a callback on `cmd` that requires --episodes or --seeds
+void AddGridOptions(CLI::App* cmd, GridOptions& o);
+
+// --segmenter, --retriever, --no-preprocess, --no-postprocess
+void AddPerceptionOptions(CLI::App* cmd, std::string& segmenter, std::string& retriever,
+                          perception::SegmentOptions& processing);
+
+// --modality, --planner, --program, the perception options, --trace and the world's --scale
 void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o);
 // --task, --level, --seed for one episode
 void AddSingleEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o);
-
-// "L1,L3" -> {"L1", "L3"}, each checked
-std::vector<std::string> ParseLevelList(const std::string& text);
-// the seeds of --seeds LIST when given, else 0..episodes-1
-std::vector<uint64_t> SeedList(const std::string& seeds, int episodes);
 
 }  // namespace i2a::apps

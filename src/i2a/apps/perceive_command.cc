@@ -17,8 +17,8 @@ namespace {
 
 struct Options {
   bench::PerceiveOptions perceive;
-  std::string tasks = "six", levels = "L1", seeds, json;
-  int episodes = 0;
+  GridOptions grid;
+  std::string json;
 };
 
 // "99.5" or "-" for a rate with nothing to count
@@ -40,9 +40,9 @@ void PrintRow(const std::string& name, const Json& counts) {
 
 void RunPerceiveCommand(Options& o) {
   bench::PerceiveOptions& p = o.perceive;
-  p.tasks = tasks::ParseTaskList(o.tasks);
-  p.levels = ParseLevelList(o.levels);
-  p.seeds = SeedList(o.seeds, o.episodes);
+  p.tasks = o.grid.TaskList();
+  p.levels = o.grid.LevelList();
+  p.seeds = o.grid.SeedList();
   if (!p.pictures_dir.empty()) std::filesystem::create_directories(p.pictures_dir);
   Json report = bench::RunPerceive(p);
   std::ofstream out(o.json);
@@ -69,19 +69,9 @@ Run AddPerceiveCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd =
       app.add_subcommand("perceive", "measure segmentation and retrieval against the ground truth");
-  cmd->add_option("--tasks", o->tasks, "comma-separated task names, 'six' or 'all'")
-      ->capture_default_str();
-  cmd->add_option("--levels", o->levels, "comma-separated levels, e.g. L1,L2,L3")
-      ->capture_default_str();
-  auto* episodes = cmd->add_option("--episodes", o->episodes, "seeds 0..N-1 per task and level");
-  cmd->add_option("--seeds", o->seeds, "explicit seeds, e.g. 0,4,10-19")->excludes(episodes);
-  cmd->add_option("--segmenter", o->perceive.segmenter, "segmentation backend")
-      ->capture_default_str();
-  cmd->add_option("--retriever", o->perceive.retriever, "retrieval backend")->capture_default_str();
-  cmd->add_flag("--no-preprocess{false}", o->perceive.processing.preprocess,
-                "skip image pre-processing (shadow removal)");
-  cmd->add_flag("--no-postprocess{false}", o->perceive.processing.postprocess,
-                "skip mask post-processing (size filter, opening, NMS)");
+  AddGridOptions(cmd, o->grid);
+  bench::PerceiveOptions& p = o->perceive;
+  AddPerceptionOptions(cmd, p.segmenter, p.retriever, p.processing);
   cmd->add_option("--jobs", o->perceive.jobs, "parallel workers")->capture_default_str();
   cmd->add_option("--scale", o->perceive.scale, "image scale (128*scale x 256*scale)")
       ->check(CLI::Range(1, 8))
@@ -91,11 +81,6 @@ Run AddPerceiveCommand(CLI::App& app) {
                 "also score segmentation after each oracle action (objects inside bases)");
   cmd->add_option("--pictures", o->perceive.pictures_dir,
                   "folder for one picture per episode with a failure (view, truth, masks)");
-  cmd->callback([cmd, episodes] {
-    if (episodes->count() == 0 && cmd->get_option("--seeds")->count() == 0) {
-      throw CLI::RequiredError("--episodes or --seeds");
-    }
-  });
   return [o] { RunPerceiveCommand(*o); };
 }
 

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/apps/catalogue_sheets.h"
@@ -82,20 +81,19 @@ void RenderTask(const Options& o) {
   prompt << spec.prompt << "\n";
   if (!spec.language.empty()) prompt << spec.language << "\n";
 
-  std::vector<Image> rows = {HConcat({Labelled(obs.top.rgb, "top"),
-                                      Labelled(obs.front.rgb, "front")},
-                                     4)};
+  std::vector<Image> rows = {
+      HConcat({Labelled(obs.top.rgb, "top"), Labelled(obs.front.rgb, "front")}, 4)};
   for (size_t i = 0; i < assets_row.size(); i += 2) {
     rows.push_back(HConcat({assets_row[i], assets_row[i + 1]}, 4));
   }
   Image overview = Stack(rows);
   Image title(26, overview.cols, CV_8UC3, cv::Scalar(255, 255, 255));
-  cv::putText(title, spec.task + " " + o.level + " seed " + std::to_string(o.seed) + ": " +
-                         spec.prompt,
+  cv::putText(title,
+              spec.task + " " + o.level + " seed " + std::to_string(o.seed) + ": " + spec.prompt,
               {4, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   WritePng(o.out + "/overview.png", VConcat({title, overview}));
-  std::printf("%s\nwrote %s/{top,front,overview}.png and %zu prompt assets\n",
-              spec.prompt.c_str(), o.out.c_str(), spec.placeholders.size());
+  std::printf("%s\nwrote %s/{top,front,overview}.png and %zu prompt assets\n", spec.prompt.c_str(),
+              o.out.c_str(), spec.placeholders.size());
 }
 
 void RenderCatalogue(const Options& o) {

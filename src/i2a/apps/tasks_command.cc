@@ -11,9 +11,8 @@ namespace {
 Json TaskJson(const tasks::TaskInfo& t) {
   Json levels = Json::array();
   for (assets::Level l : t.levels) levels.push_back(assets::LevelName(l));
-  return {{"name", t.name},           {"number", t.number},
-          {"levels", levels},         {"template", t.templ},
-          {"max_steps", t.max_steps}, {"action_budget", t.max_steps + 2}};
+  return {{"name", t.name},      {"number", t.number},       {"levels", levels},
+          {"template", t.templ}, {"max_steps", t.max_steps}, {"action_budget", t.max_steps + 2}};
 }
 
 void RunTasks(bool json) {
