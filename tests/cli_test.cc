@@ -51,8 +51,8 @@ TEST(Cli, TasksListsTheSixTasks) {
 
 TEST(Cli, EpisodeJsonHasTheContractFields) {
   std::string d = Dir("episode");
-  Result r = RunI2a("episode --task rotate --level L2 --seed 4 --planner oracle --json " + d +
-                 "/e.json");
+  Result r =
+      RunI2a("episode --task rotate --level L2 --seed 4 --planner oracle --json " + d + "/e.json");
   ASSERT_EQ(r.status, 0) << r.err;
   i2a::Json e = i2a::ParseJson(Slurp(d + "/e.json"), "e.json");
   std::vector<std::string> keys;
@@ -72,8 +72,10 @@ TEST(Cli, EpisodeJsonHasTheContractFields) {
 
 TEST(Cli, BenchWritesResultsAndSummary) {
   std::string d = Dir("bench");
-  Result r = RunI2a("bench --tasks rotate,rearrange --levels L1,L3 --episodes 3 --planner oracle "
-                 "--jobs 2 --out " + d);
+  Result r = RunI2a(
+      "bench --tasks rotate,rearrange --levels L1,L3 --episodes 3 --planner oracle "
+      "--jobs 2 --out " +
+      d);
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream lines(d + "/results.jsonl");
   int n = 0;
@@ -84,8 +86,10 @@ TEST(Cli, BenchWritesResultsAndSummary) {
   EXPECT_EQ(s["by_task"]["rotate"]["L3"]["n"], 3);
   EXPECT_TRUE(s["timings_ms"]["total"].contains("p90"));
   // a rerun has nothing left to do
-  Result again = RunI2a("bench --tasks rotate,rearrange --levels L1,L3 --episodes 3 --planner "
-                     "oracle --out " + d);
+  Result again = RunI2a(
+      "bench --tasks rotate,rearrange --levels L1,L3 --episodes 3 --planner "
+      "oracle --out " +
+      d);
   EXPECT_NE(again.out.find("ran 0 episodes, skipped 12"), std::string::npos) << again.out;
 }
 
@@ -120,6 +124,27 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
   ExpectUsageError("episode", "--task");
   ExpectUsageError("render --out /tmp/x", "exactly one of --task NAME or --catalogue");
   ExpectUsageError("render --catalogue --task rotate --out /tmp/x", "excludes");
+  ExpectUsageError("perceive --tasks rotate --levels L1 --json /tmp/x.json",
+                   "--episodes or --seeds");
+  ExpectUsageError("perceive --tasks rotate --episodes 1 --segmenter sam --json /tmp/x.json",
+                   "sam");
+}
+
+TEST(Cli, AnOutputPathThatCannotBeWrittenIsRefusedBeforeTheRun) {
+  std::string dir = Dir("unwritable");
+  std::string file = dir + "/a_file";
+  std::ofstream(file) << "not a folder";
+  // the JSON would go into a folder that is a file
+  ExpectUsageError(
+      "perceive --tasks six --levels L1,L2,L3 --episodes 100 --json " + file + "/perceive.json",
+      "cannot make the folder '" + file + "'");
+  ExpectUsageError("episode --task rotate --json " + file + "/episode.json", file);
+  ExpectUsageError("render --task rotate --out " + file + "/views", file);
+  // a folder that does not exist yet is made
+  Result ok = RunI2a("perceive --tasks rotate --levels L1 --seeds 0 --json " + dir +
+                     "/new/folder/perceive.json");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/new/folder/perceive.json"));
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 // `i2a demo`: builds a small tabletop, renders both views, runs one pick-and-place into a
 // container and writes the frames before and after.
 #include <cstdio>
-#include <filesystem>
 
 #include "i2a/apps/commands.h"
+#include "i2a/apps/output_file.h"
 #include "i2a/assets/texture.h"
 #include "i2a/core/image.h"
 #include "i2a/core/timer.h"
@@ -51,7 +51,7 @@ void WriteViews(const std::string& prefix, const world::Observation& obs) {
 }
 
 void RunDemo(const DemoOptions& o) {
-  std::filesystem::create_directories(o.out);
+  MakeFolder(o.out);
   // every texture is generated once per process, on first use
   Stopwatch catalogue_time;
   assets::FindTexture("red");

@@ -4,7 +4,7 @@
 
 #include "i2a/apps/commands.h"
 #include "i2a/apps/episode_options.h"
-#include "i2a/core/error.h"
+#include "i2a/apps/output_file.h"
 
 namespace i2a::apps {
 namespace {
@@ -15,16 +15,14 @@ struct Options {
 };
 
 void RunEpisodeCommand(const Options& o) {
+  std::ofstream out;
+  if (!o.json.empty()) out = OpenOutput(o.json);
   agent::EpisodeRecord r = agent::RunEpisode(o.episode);
   std::printf("%s %s seed %llu: %s in %d steps (%.0f ms)\n", r.task.c_str(), r.level.c_str(),
               static_cast<unsigned long long>(r.seed),
               r.success ? "success" : ("failure: " + r.failure.value_or("")).c_str(), r.steps,
               r.timings.total);
-  if (!o.json.empty()) {
-    std::ofstream out(o.json);
-    out << r.ToJson().dump(2) << "\n";
-    if (!out) throw Error("cannot write '" + o.json + "'");
-  }
+  if (!o.json.empty()) WriteJson(out, o.json, r.ToJson());
 }
 
 }  // namespace

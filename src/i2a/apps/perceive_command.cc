@@ -1,15 +1,14 @@
 // `i2a perceive`: segmentation and retrieval measured against the ground truth over many
 // episodes (bench/perceive.h), written as JSON with a table on stdout.
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "i2a/apps/commands.h"
 #include "i2a/apps/episode_options.h"
+#include "i2a/apps/output_file.h"
 #include "i2a/bench/bench_runner.h"
 #include "i2a/bench/perceive.h"
-#include "i2a/core/error.h"
 #include "i2a/tasks/task.h"
 
 namespace i2a::apps {
@@ -43,11 +42,10 @@ void RunPerceiveCommand(Options& o) {
   p.tasks = o.grid.TaskList();
   p.levels = o.grid.LevelList();
   p.seeds = o.grid.SeedList();
-  if (!p.pictures_dir.empty()) std::filesystem::create_directories(p.pictures_dir);
+  if (!p.pictures_dir.empty()) MakeFolder(p.pictures_dir);
+  std::ofstream out = OpenOutput(o.json);
   Json report = bench::RunPerceive(p);
-  std::ofstream out(o.json);
-  out << report.dump(2) << "\n";
-  if (!out) throw Error("cannot write '" + o.json + "'");
+  WriteJson(out, o.json, report);
   std::printf("%-28s %7s %9s %8s %6s %6s %6s\n", "task / level", "recall", "precision", "mean IoU",
               "text", "image", "scene");
   for (const auto& [task, levels] : report["per_task"].items()) {

@@ -2,12 +2,12 @@
 // every prompt asset, and one overview picture with the prompt text.
 // `i2a render --catalogue --out DIR`: contact sheets of every object kind and every texture.
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/apps/catalogue_sheets.h"
 #include "i2a/apps/commands.h"
+#include "i2a/apps/output_file.h"
 #include "i2a/core/error.h"
 #include "i2a/core/image.h"
 #include "i2a/tasks/prompt_assets.h"
@@ -62,7 +62,7 @@ Image Stack(const std::vector<Image>& rows) {
 void RenderTask(const Options& o) {
   const tasks::Task& task = tasks::FindTask(o.task);
   tasks::EpisodeSpec spec = task.Sample(assets::ParseLevel(o.level), o.seed);
-  std::filesystem::create_directories(o.out);
+  MakeFolder(o.out);
   world::WorldOptions options{.scale = o.scale};
   world::World w(spec.scene, options);
   const world::Observation& obs = w.Observe();
@@ -97,7 +97,7 @@ void RenderTask(const Options& o) {
 }
 
 void RenderCatalogue(const Options& o) {
-  std::filesystem::create_directories(o.out);
+  MakeFolder(o.out);
   WritePng(o.out + "/objects.png", ObjectSheet());
   WritePng(o.out + "/textures.png", TextureBlockSheet());
   std::printf("wrote %s/objects.png and %s/textures.png\n", o.out.c_str(), o.out.c_str());
