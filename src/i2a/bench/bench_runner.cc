@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "i2a/bench/summary.h"
+#include "i2a/bench/summary_report.h"
 #include "i2a/core/error.h"
 
 namespace i2a::bench {
@@ -62,8 +63,11 @@ std::vector<Job> PlanJobs(const BenchOptions& o, const std::set<std::string>& do
     for (const std::string& level : o.levels) {
       for (uint64_t seed : o.seeds) {
         if (static_cast<int>(index++ % o.shard_count) != o.shard_index) continue;
-        Json key = {{"task", task}, {"level", level}, {"seed", seed},
-                    {"modality", o.episode.modality}, {"planner", o.episode.planner}};
+        Json key = {{"task", task},
+                    {"level", level},
+                    {"seed", seed},
+                    {"modality", o.episode.modality},
+                    {"planner", o.episode.planner}};
         if (done.count(agent::EpisodeRecord::Key(key))) {
           ++*skipped;
           continue;
@@ -90,8 +94,8 @@ Json RunOne(const BenchOptions& o, const Job& job) {
     r.seed = e.seed;
     r.modality = e.modality;
     r.planner = e.planner;
-    r.failure = std::string(dynamic_cast<const InputError*>(&ex) ? "input: " : "internal: ") +
-                ex.what();
+    r.failure =
+        std::string(dynamic_cast<const InputError*>(&ex) ? "input: " : "internal: ") + ex.what();
     return r.ToJson();
   }
 }
@@ -174,6 +178,10 @@ BenchReport RunBench(const BenchOptions& o) {
   std::ofstream summary(o.out + "/summary.json");
   summary << report.summary.dump(2) << "\n";
   if (!summary) throw Error("cannot write '" + o.out + "/summary.json'");
+  std::ofstream markdown(o.out + "/summary.md");
+  markdown << SummaryMarkdown(report.summary);
+  if (!markdown) throw Error("cannot write '" + o.out + "/summary.md'");
+  WritePng(o.out + "/summary.png", SummaryPlot(report.summary));
   return report;
 }
 

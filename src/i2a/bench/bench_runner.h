@@ -1,6 +1,7 @@
 // Many episodes: the (task, level, seed) grid run by parallel workers, each record appended to
 // DIR/results.jsonl and flushed the moment it finishes, so a killed run loses nothing and a
-// rerun with the same DIR skips what is already there. Then DIR/summary.json.
+// rerun with the same DIR skips what is already there. Then DIR/summary.json, summary.md and
+// summary.png (bench/summary_report.h).
 //
 //   bench::BenchOptions b{.tasks = {"rotate"}, .levels = {"L1"}, .seeds = {0, 1, 2}, .jobs = 2,
 //                         .out = "out/bench", .episode = episode_options};

@@ -1,12 +1,14 @@
-#include "i2a/bench/bench_runner.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <opencv2/core.hpp>
+#include <sstream>
 
+#include "i2a/bench/bench_runner.h"
 #include "i2a/bench/summary.h"
+#include "i2a/bench/summary_report.h"
 #include "i2a/core/error.h"
 
 namespace i2a::bench {
@@ -58,6 +60,10 @@ TEST(Bench, SameResultsWhateverTheJobs) {
   EXPECT_EQ(a.size(), 18u);
   EXPECT_EQ(a, b);
   EXPECT_EQ(r1.summary["average"], 100.0);
+  // the summaries for people beside summary.json
+  EXPECT_EQ(Lines(one + "/summary.md").at(2),
+            "| level | 01 visual_manipulation | 03 rotate | 05 rearrange_then_restore | average |");
+  EXPECT_FALSE(ReadImage(one + "/summary.png").empty());
 }
 
 TEST(Bench, RerunSkipsWhatIsDoneAndResumesATornFile) {
@@ -107,6 +113,21 @@ TEST(Bench, SummaryFollowsTheContract) {
   // tasks weigh equally: rotate (50 + 100) / 2 = 75, rearrange 100
   EXPECT_EQ(s["average"], 87.5);
   EXPECT_EQ(s["timings_ms"]["total"]["median"], 2.5);
+
+  // the table: tasks in VIMA's order with their numbers, a row per level, "-" where nothing ran
+  std::vector<std::string> md;
+  std::istringstream in(SummaryMarkdown(s));
+  for (std::string line; std::getline(in, line);) md.push_back(line);
+  ASSERT_GE(md.size(), 6u);
+  EXPECT_EQ(md[2], "| level | 03 rotate | 04 rearrange | average |");
+  EXPECT_EQ(md[4], "| L1 | 50.0 (n=2) | 100.0 (n=1) | 66.7 |");
+  EXPECT_EQ(md[5], "| L2 | 100.0 (n=1) | - | 100.0 |");
+  EXPECT_NE(SummaryMarkdown(s).find("4 episodes, average 87.5%."), std::string::npos);
+  // the plot: bars in the first level's colour (RGB 0, 114, 178) for L1's two tasks
+  Image plot = SummaryPlot(s);
+  cv::Mat l1;
+  cv::inRange(plot, cv::Scalar(0, 114, 178), cv::Scalar(0, 114, 178), l1);
+  EXPECT_GT(cv::countNonZero(l1), 0);
 }
 
 TEST(Bench, BadArgumentsAreRefused) {
