@@ -21,6 +21,11 @@ find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+# cpp-httplib (HTTP client and server) ships a compiled library found through pkg-config;
+# OpenSSL gives SHA-256 for replay keys
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(OpenSSL REQUIRED)
 
 enable_testing()
 include(GoogleTest)
