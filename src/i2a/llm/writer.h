@@ -87,6 +87,7 @@ struct WriterOptions {
   int max_tokens = 1024;
   double timeout_seconds = 60;
   int max_retries = 4;  // on 429 and 5xx, with backoff honouring Retry-After
+  int concurrency = 4;  // requests in flight at once, over every thread that shares the writer
   // replay: the JSONL file of recorded answers; cache: where live answers are appended
   std::string replay_file;
   std::string cache_file;
