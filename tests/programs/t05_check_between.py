@@ -7,8 +7,9 @@ def main():
     row, col = get_objs_match(objs, scene_objs)
     info = RobotExecution(DistractorActions(masks, row) +
                           RearrangeActions(masks, scene_masks, row, col, BOUNDS))
-    if info['done']:
-        return info
+    if not info['success']:
+        # a pick held nothing: look again before restoring anything
+        SaveFailureImage()
     now_objs, now_masks = ImageCrop(GetObsImage(obs), SAM(GetObsImage(obs)))
     back = []
     for i in row:

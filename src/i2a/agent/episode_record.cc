@@ -21,6 +21,16 @@ Json EpisodeRecord::ToJson() const {
                      {"planning", timings.planning},
                      {"interpreter", timings.interpreter},
                      {"total", timings.total}};
+  j["tries"] = Json::array();
+  for (const Try& t : tries) {
+    j["tries"].push_back(
+        {{"program", t.program ? Json(*t.program) : Json(nullptr)},
+         {"error", t.error ? Json(*t.error) : Json(nullptr)},
+         {"usage",
+          {{"prompt_tokens", t.prompt_tokens}, {"completion_tokens", t.completion_tokens}}},
+         {"ms", t.ms}});
+  }
+  j["actions"] = actions;
   return j;
 }
 

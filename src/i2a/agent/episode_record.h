@@ -1,6 +1,9 @@
 // The record of one episode, in the JSON layout of the command-line contract:
 // {"task","level","seed","modality","planner","instruction","program","attempts","success",
-//  "failure","steps","timings_ms":{"world","render","perception","planning","interpreter","total"}}
+//  "failure","steps","timings_ms":{"world","render","perception","planning","interpreter","total"},
+//  "tries":[{"program","error","usage":{"prompt_tokens","completion_tokens"},"ms"}],"actions"}
+// with one try per answer of the program writer (`attempts` is their count) and the actions
+// the robot executed, as it knows them.
 //
 //   agent::EpisodeRecord r = agent::RunEpisode(options);
 //   std::string line = r.ToJson().dump();
@@ -9,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "i2a/core/json.h"
 
@@ -16,6 +20,14 @@ namespace i2a::agent {
 
 struct Timings {
   double world = 0, render = 0, perception = 0, planning = 0, interpreter = 0, total = 0;
+};
+
+// one answer of the program writer and what became of it
+struct Try {
+  std::optional<std::string> program;  // null when the writer gave none
+  std::optional<std::string> error;    // why it was sent back or ended the episode; null if ran
+  int prompt_tokens = 0, completion_tokens = 0;
+  double ms = 0;  // the writer's time
 };
 
 struct EpisodeRecord {
@@ -31,6 +43,8 @@ struct EpisodeRecord {
   std::optional<std::string> failure;  // null on success
   int steps = 0;
   Timings timings;
+  std::vector<Try> tries;
+  std::vector<std::string> actions;
 
   Json ToJson() const;
   // the fields that identify an episode in a results file: task, level, seed, modality, planner
@@ -38,7 +52,7 @@ struct EpisodeRecord {
 };
 
 // the names of the stages in `timings_ms`, in contract order
-const char* const kTimingStages[] = {"world", "render", "perception", "planning", "interpreter",
-                                     "total"};
+const char* const kTimingStages[] = {"world",    "render",      "perception",
+                                     "planning", "interpreter", "total"};
 
 }  // namespace i2a::agent

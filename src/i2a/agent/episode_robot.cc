@@ -1,11 +1,23 @@
 #include "i2a/agent/episode_robot.h"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "i2a/core/timer.h"
 #include "i2a/tasks/sampling.h"
 
 namespace i2a::agent {
+std::string DescribeAction(const world::Action& a, bool held) {
+  char text[160];
+  // programs count turns clockwise; the world's yaw is counter-clockwise
+  double clockwise = -RadToDeg(
+      AngleDiff(Quat::FromXyzw(a.pose1_rotation).Yaw(), Quat::FromXyzw(a.pose0_rotation).Yaw()));
+  std::snprintf(text, sizeof text,
+                "pick at (%.3f, %.3f), place at (%.3f, %.3f), turned %.0f degrees clockwise: %s",
+                a.pose0_position[0], a.pose0_position[1], a.pose1_position[0], a.pose1_position[1],
+                clockwise + 0.0, held ? "held an object" : "held nothing");
+  return text;
+}
 
 std::vector<std::string> SceneLabels(const world::SceneSpec& scene) {
   std::vector<std::string> labels = {""};
@@ -47,19 +59,16 @@ const world::CameraModel& EpisodeRobot::top_camera() const {
   return episode_.world().camera(world::ViewName::kTop);
 }
 
-api::ExecutionReport EpisodeRobot::Report() const {
-  const tasks::Status& s = episode_.status();
-  api::ExecutionReport r{s.success, s.done, episode_.steps(), std::nullopt};
-  if (s.done && !s.success) r.failure = s.failure;
-  return r;
-}
+bool EpisodeRobot::accepting() const { return !episode_.status().done; }
+
+int EpisodeRobot::steps() const { return episode_.steps(); }
 
 api::ExecutionReport EpisodeRobot::Execute(const world::Action& action) {
-  if (episode_.status().done) return Report();
   Stopwatch t;
-  episode_.Act(action);
+  world::ActionResult result = episode_.Act(action);
   world_ms_ += t.ElapsedMs();
-  return Report();
+  executed_.push_back(DescribeAction(action, result.picked != 0));
+  return {result.picked != 0, episode_.steps()};
 }
 
 std::string EpisodeRobot::SaveFailureImage() {

@@ -20,12 +20,16 @@ class EpisodeRobot : public api::Robot {
   perception::Frame Observe() override;
   Image ObserveFront() override;
   const world::CameraModel& top_camera() const override;
+  bool accepting() const override;
   api::ExecutionReport Execute(const world::Action& action) override;
-  api::ExecutionReport Report() const override;
+  int steps() const override;
   std::string SaveFailureImage() override;
 
   double world_ms() const { return world_ms_; }
   double render_ms() const { return render_ms_; }
+  // the actions executed through this robot, as the robot knows them ("pick at (0.512,
+  // -0.103), place at (0.600, 0.200), turned 0 degrees: held an object")
+  const std::vector<std::string>& executed() const { return executed_; }
 
  private:
   tasks::Episode& episode_;
@@ -33,7 +37,12 @@ class EpisodeRobot : public api::Robot {
   std::vector<std::string> labels_;
   double world_ms_ = 0, render_ms_ = 0;
   int failure_images_ = 0;
+  std::vector<std::string> executed_;
 };
+
+// an executed action as the robot knows it: "pick at (0.512, -0.103), place at (0.600, 0.200),
+// turned 0 degrees clockwise: held an object"
+std::string DescribeAction(const world::Action& action, bool held);
 
 // the scene's object descriptions by id ("red heart" at [1]), for ground-truth frames
 std::vector<std::string> SceneLabels(const world::SceneSpec& scene);

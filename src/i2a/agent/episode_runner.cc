@@ -4,8 +4,11 @@
 #include <sstream>
 
 #include "i2a/agent/episode_robot.h"
+#include "i2a/agent/pointing.h"
+#include "i2a/agent/program_check.h"
 #include "i2a/core/error.h"
 #include "i2a/core/timer.h"
+#include "i2a/llm/prompt.h"
 #include "i2a/perception/retriever.h"
 #include "i2a/script/interpreter.h"
 #include "i2a/tasks/episode.h"
@@ -16,9 +19,17 @@ namespace i2a::agent {
 namespace {
 
 const char* const kModalities[] = {"multi", "text", "pointing"};
-const char* const kPlanners[] = {"oracle", "program"};
+const char* const kPlanners[] = {"offline", "openai", "replay", "oracle", "program"};
 // program files are small; anything bigger is not a program
 constexpr size_t kMaxProgramBytes = 1 << 20;
+
+template <size_t N>
+bool OneOf(const std::string& v, const char* const (&list)[N]) {
+  for (const char* x : list) {
+    if (v == x) return true;
+  }
+  return false;
+}
 
 // the instruction the planner is given, in the chosen modality
 std::string Instruction(const tasks::EpisodeSpec& spec, const EpisodeOptions& o) {
@@ -31,7 +42,20 @@ std::string Instruction(const tasks::EpisodeSpec& spec, const EpisodeOptions& o)
     }
     return spec.language;
   }
+  if (o.modality == "pointing") return PointingInstruction(spec);
   return spec.prompt;
+}
+
+// the placeholders an instruction names whose images come with it (multimodal only)
+std::vector<std::string> InstructionImages(const std::string& instruction,
+                                           const tasks::EpisodeSpec& spec,
+                                           const std::string& modality) {
+  std::vector<std::string> out;
+  if (modality != "multi") return out;
+  for (const tasks::Placeholder& p : spec.placeholders) {
+    if (instruction.find("{" + p.name + "}") != std::string::npos) out.push_back(p.name);
+  }
+  return out;
 }
 
 std::string ReadProgram(const std::string& path) {
@@ -47,65 +71,188 @@ std::string ReadProgram(const std::string& path) {
 }
 
 // the oracle acts until the task is met or it sees nothing left to do
-void RunOracle(tasks::Episode& episode, Timings& t) {
+void RunOracle(tasks::Episode& episode, EpisodeRecord& r) {
   while (!episode.status().done) {
     Stopwatch plan;
     std::optional<world::Action> a = episode.OracleAction();
-    t.planning += plan.ElapsedMs();
+    r.timings.planning += plan.ElapsedMs();
     if (!a) break;
     Stopwatch act;
-    episode.Act(*a);
-    t.world += act.ElapsedMs();
+    world::ActionResult result = episode.Act(*a);
+    r.timings.world += act.ElapsedMs();
+    r.actions.push_back(DescribeAction(*a, result.picked != 0));
   }
 }
 
-// runs the program against the API; returns the script error, if any
-std::optional<std::string> RunProgram(const std::string& program, tasks::Episode& episode,
-                                      const EpisodeOptions& o, EpisodeRecord& r) {
-  Stopwatch render;
-  std::vector<tasks::PromptImage> images =
-      o.modality == "text" ? std::vector<tasks::PromptImage>{}
-                           : tasks::RenderPlaceholders(episode.spec(), o.world);
-  r.timings.render += render.ElapsedMs();
-  std::unique_ptr<perception::Segmenter> segmenter = perception::MakeSegmenter(o.segmenter);
-  std::unique_ptr<perception::Retriever> retriever = perception::MakeRetriever(o.retriever);
-  EpisodeRobot robot(episode, o.trace_dir);
-  api::Api bindings(robot, *segmenter, *retriever, {.segment = o.processing});
-  script::Interpreter interp;
-  bindings.Bind(interp, MakeTemplates(episode.spec(), images));
-  Stopwatch run;
-  script::RunResult result = interp.RunMain(program, "<program>");
-  double run_ms = run.ElapsedMs();
-  r.timings.world += robot.world_ms();
-  r.timings.render += robot.render_ms();
-  r.timings.perception += bindings.perception_ms();
-  r.timings.interpreter +=
-      std::max(0.0, run_ms - robot.world_ms() - robot.render_ms() - bindings.perception_ms());
-  r.attempts = 1;
-  if (!result.ok) return "script: " + result.error;
-  return std::nullopt;
+// what one run of a program left behind
+struct RunOutcome {
+  std::optional<std::string> error;   // the check's or the interpreter's; none when it ran
+  std::vector<std::string> executed;  // the actions it ran, as the robot knows them
+};
+
+// Runs programs against one episode: each in a fresh interpreter with the API bound, against
+// the world as earlier programs left it.
+class ProgramRunner {
+ public:
+  ProgramRunner(tasks::Episode& episode, const EpisodeOptions& o, Timings& timings)
+      : episode_(episode),
+        o_(o),
+        timings_(timings),
+        segmenter_(perception::MakeSegmenter(o.segmenter)),
+        retriever_(perception::MakeRetriever(o.retriever)) {
+    Stopwatch render;
+    if (o.modality == "pointing") {
+      // the user clicks on the first top view, before anything moves
+      clicks_ = SimulatedClicks(episode.spec(), episode.world().Observe().top, o.seed);
+    } else if (o.modality == "multi") {
+      templates_ =
+          MakeTemplates(episode.spec(), tasks::RenderPlaceholders(episode.spec(), o.world));
+    }
+    timings_.render += render.ElapsedMs();
+  }
+
+  int clicks() const { return static_cast<int>(clicks_.size()); }
+
+  // runs `program`; checks it first when `images` is given (writer programs)
+  RunOutcome Run(const std::string& program, const std::vector<std::string>* images) {
+    EpisodeRobot robot(episode_, o_.trace_dir);
+    api::Api bindings(robot, *segmenter_, *retriever_,
+                      {.segment = o_.processing, .clicks = clicks_});
+    script::Interpreter interp;
+    bindings.Bind(interp, templates_);
+    if (images) {
+      if (std::optional<std::string> why = CheckProgram(program, interp, *images)) {
+        return {why, {}};
+      }
+    }
+    Stopwatch run;
+    script::RunResult result = interp.RunMain(program, "<program>");
+    double run_ms = run.ElapsedMs();
+    timings_.world += robot.world_ms();
+    timings_.render += robot.render_ms();
+    timings_.perception += bindings.perception_ms();
+    timings_.interpreter +=
+        std::max(0.0, run_ms - robot.world_ms() - robot.render_ms() - bindings.perception_ms());
+    RunOutcome out{std::nullopt, robot.executed()};
+    // a halt is the robot stopped at the end of the episode, not a fault of the program
+    if (!result.ok && result.error_type != "Halt") out.error = "script: " + result.error;
+    return out;
+  }
+
+ private:
+  tasks::Episode& episode_;
+  const EpisodeOptions& o_;
+  Timings& timings_;
+  std::unique_ptr<perception::Segmenter> segmenter_;
+  std::unique_ptr<perception::Retriever> retriever_;
+  std::vector<api::Template> templates_;
+  std::vector<perception::Point> clicks_;
+};
+
+std::shared_ptr<llm::ProgramWriter> Writer(const EpisodeOptions& o) {
+  if (o.shared_writer) return o.shared_writer;
+  llm::WriterOptions w = o.writer;
+  w.name = o.planner;
+  return llm::MakeWriter(w);
+}
+
+// The Instruct2Act loop: prompt, write, check, run; errors go back to the writer until a
+// program runs, the episode is over or the attempts are used up. Returns the error that ended
+// it, if any.
+std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner& runner,
+                                         const EpisodeOptions& o, CpuGate::Slot& slot,
+                                         EpisodeRecord& r) {
+  llm::PromptInput prompt = PromptFor(episode.spec(), o);
+  llm::Request request;
+  request.model = o.writer.model;
+  request.temperature = o.writer.temperature;
+  request.max_tokens = o.writer.max_tokens;
+  request.instruction = r.instruction;
+  request.clicks = runner.clicks();
+  request.messages = {{"user", llm::BuildPrompt(prompt)}};
+  std::shared_ptr<llm::ProgramWriter> writer = Writer(o);
+  std::optional<std::string> error;
+  for (int attempt = 1; attempt <= o.attempts; ++attempt) {
+    request.attempt = attempt;
+    Try t;
+    llm::Answer answer;
+    Stopwatch write;
+    try {
+      CpuGate::Away waiting(slot);
+      answer = writer->Write(request);
+    } catch (const llm::WriteFailure& e) {
+      t.ms = write.ElapsedMs();
+      t.error = e.what();
+      r.timings.planning += t.ms;
+      r.tries.push_back(t);
+      return t.error;
+    }
+    t.ms = write.ElapsedMs();
+    r.timings.planning += t.ms;
+    t.prompt_tokens = answer.usage.prompt_tokens;
+    t.completion_tokens = answer.usage.completion_tokens;
+    if (!answer.declined.empty()) {
+      t.error = answer.declined;
+      r.tries.push_back(t);
+      return t.error;
+    }
+    t.program = answer.program;
+    r.program = answer.program;
+    bool repeated = false;
+    for (const Try& earlier : r.tries) repeated |= earlier.program == answer.program;
+    if (repeated) {
+      // a writer that answers the same program to its error would fail the same way again
+      t.error = "agent: the writer wrote the same program again after: " + *error;
+      r.tries.push_back(t);
+      return error;
+    }
+    RunOutcome run = runner.Run(answer.program, &prompt.images);
+    for (const std::string& a : run.executed) r.actions.push_back(a);
+    t.error = run.error;
+    r.tries.push_back(t);
+    error = run.error;
+    if (!error || episode.status().done) return error;
+    request.messages.push_back({"assistant", answer.text});
+    request.messages.push_back(
+        {"user", llm::FollowUp(*error, r.actions, episode.action_budget() - episode.steps())});
+    request.last_error = *error;
+  }
+  return error;
 }
 
 }  // namespace
 
+llm::PromptInput PromptFor(const tasks::EpisodeSpec& spec, const EpisodeOptions& o) {
+  std::string instruction = Instruction(spec, o);
+  int clicks = o.modality == "pointing" ? static_cast<int>(PointedPlaceholders(spec).size()) : 0;
+  return {.instruction = instruction,
+          .modality = o.modality,
+          .style = o.prompt_style,
+          .images = InstructionImages(instruction, spec, o.modality),
+          .clicks = clicks};
+}
+
+bool IsWriter(const std::string& planner) {
+  return planner == "offline" || planner == "openai" || planner == "replay";
+}
+
 void ValidateOptions(const EpisodeOptions& o) {
   tasks::FindTask(o.task);
   assets::ParseLevel(o.level);
-  auto one_of = [](const std::string& v, const auto& list) {
-    for (const char* x : list) {
-      if (v == x) return true;
-    }
-    return false;
-  };
-  if (!one_of(o.modality, kModalities)) {
+  if (!OneOf(o.modality, kModalities)) {
     throw InputError("unknown modality '" + o.modality + "'; accepted: multi, text, pointing");
   }
-  if (!one_of(o.planner, kPlanners)) {
-    throw InputError("unknown planner '" + o.planner + "'; accepted: oracle, or --program FILE");
+  if (!OneOf(o.planner, kPlanners)) {
+    throw InputError("unknown planner '" + o.planner +
+                     "'; accepted: offline, openai, replay, oracle, or --program FILE");
   }
   if (o.planner == "program" && o.program_file.empty()) {
     throw InputError("planner 'program' needs --program FILE");
   }
+  if (o.attempts < 1 || o.attempts > 10) {
+    throw InputError("--attempts must be from 1 to 10, got " + std::to_string(o.attempts));
+  }
+  llm::BuildPrompt({.modality = o.modality, .style = o.prompt_style});
   perception::MakeSegmenter(o.segmenter);
   perception::MakeRetriever(o.retriever);
 }
@@ -115,6 +262,7 @@ EpisodeRecord RunEpisode(const EpisodeOptions& options) {
   if (!o.program_file.empty()) o.planner = "program";
   ValidateOptions(o);
   std::string program = o.program_file.empty() ? "" : ReadProgram(o.program_file);
+  CpuGate::Slot slot(o.cpu_gate.get());
   Stopwatch total;
   EpisodeRecord r;
   r.task = o.task;
@@ -129,16 +277,25 @@ EpisodeRecord RunEpisode(const EpisodeOptions& options) {
   tasks::Episode episode(std::move(spec), o.world);
   r.timings.world = build.ElapsedMs();
 
-  std::optional<std::string> script_error;
+  std::optional<std::string> error;
   if (o.planner == "oracle") {
-    RunOracle(episode, r.timings);
+    RunOracle(episode, r);
   } else {
-    r.program = program;
-    script_error = RunProgram(program, episode, o, r);
+    ProgramRunner runner(episode, o, r.timings);
+    if (o.planner == "program") {
+      r.program = program;
+      RunOutcome run = runner.Run(program, nullptr);
+      error = run.error;
+      r.actions = run.executed;
+      r.tries.push_back({program, error, 0, 0, 0});
+    } else {
+      error = RunWriterLoop(episode, runner, o, slot, r);
+    }
   }
+  r.attempts = static_cast<int>(r.tries.size());
   episode.Finish();
   r.success = episode.status().success;
-  if (!r.success) r.failure = script_error ? *script_error : episode.status().failure;
+  if (!r.success) r.failure = error ? *error : episode.status().failure;
   r.steps = episode.steps();
   r.timings.total = total.ElapsedMs();
   return r;

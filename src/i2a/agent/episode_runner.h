@@ -1,17 +1,27 @@
-// Runs one episode end to end: sample the task, build the world, ask the planner for actions,
-// execute them, judge, and return the record. Planners: `oracle` (the task's privileged oracle,
-// reads the true state) and `program` (a program file run by the sandboxed interpreter against
-// the Instruct2Act API; chosen by --program).
+// Runs one episode end to end: sample the task, build the world, get actions, execute them,
+// judge, and return the record. Planners:
+// - `offline`, `openai`, `replay`: the Instruct2Act loop. The prompt (llm/prompt.h) goes to a
+//   program writer (llm/writer.h); its program is checked (agent/program_check.h) and run by
+//   the sandboxed interpreter against the Instruct2Act API; a check failure or an interpreter
+//   error (exact message and line) goes back to the writer, which tries again from the world as
+//   it now is, up to `attempts` answers in all. The task's verdict is never shown to it.
+// - `program`: a program file run once (--program FILE).
+// - `oracle`: the task's privileged oracle, which reads the true state.
 //
-//   agent::EpisodeOptions o{.task = "rotate", .level = "L1", .seed = 3, .planner = "oracle"};
+//   agent::EpisodeOptions o{.task = "rotate", .level = "L1", .seed = 3};   // offline writer
 //   agent::EpisodeRecord r = agent::RunEpisode(o);
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
+#include "i2a/agent/cpu_gate.h"
 #include "i2a/agent/episode_record.h"
+#include "i2a/llm/prompt.h"
+#include "i2a/llm/writer.h"
 #include "i2a/perception/segmenter.h"
+#include "i2a/tasks/episode_spec.h"
 #include "i2a/world/model_builder.h"
 
 namespace i2a::agent {
@@ -20,20 +30,34 @@ struct EpisodeOptions {
   std::string task;
   std::string level = "L1";
   uint64_t seed = 0;
-  std::string modality = "multi";  // multi | text | pointing
-  std::string planner = "oracle";
-  std::string instruction;   // replaces the task's instruction when not empty
-  std::string program_file;  // a program to run instead of a planner
+  std::string modality = "multi";   // multi | text | pointing
+  std::string planner = "offline";  // offline | openai | replay | oracle | program
+  std::string instruction;          // replaces the task's instruction when not empty
+  std::string program_file;         // a program to run instead of a planner
   std::string segmenter = "classic";
   std::string retriever = "features";
   perception::SegmentOptions processing;
+  std::string prompt_style = "full";  // full | api | examples
+  int attempts = 3;                   // answers the writer may give in one episode
+  llm::WriterOptions writer;          // its name is the planner's
+  // a writer shared by many episodes (a bench); made from `writer` when null
+  std::shared_ptr<llm::ProgramWriter> shared_writer;
+  // bounds the episodes doing CPU work at once; null for no bound
+  std::shared_ptr<CpuGate> cpu_gate;
   std::string trace_dir;  // where SaveFailureImage writes; empty for none
   world::WorldOptions world;
 };
 
-// checks option values that do not depend on the episode (names, modality, planner)
+// whether a planner is a program writer (offline, openai, replay)
+bool IsWriter(const std::string& planner);
+
+// checks option values that do not depend on the episode (names, modality, planner, style)
 void ValidateOptions(const EpisodeOptions& options);
 
 EpisodeRecord RunEpisode(const EpisodeOptions& options);
+
+// the prompt input of an episode's instruction in the options' modality and style (the clicks
+// a pointing user makes are one per object placeholder)
+llm::PromptInput PromptFor(const tasks::EpisodeSpec& spec, const EpisodeOptions& options);
 
 }  // namespace i2a::agent

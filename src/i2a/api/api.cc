@@ -265,12 +265,12 @@ struct Api::Impl {
     return world::Action::Simple({gx, gy}, 0, {px, py}, a.turn());
   }
 
-  Value Report(const ExecutionReport& r) {
+  // the dict RobotExecution returns: what the robot knows, never the task's verdict
+  static Value Report(bool all_held, int executed, int steps) {
     Value d = Value::NewDict();
-    d.AsDict().Set(Value::Str("success"), Value::Bool(r.success));
-    d.AsDict().Set(Value::Str("done"), Value::Bool(r.done));
-    d.AsDict().Set(Value::Str("steps"), Value::Int(r.steps));
-    d.AsDict().Set(Value::Str("failure"), r.failure ? Value::Str(*r.failure) : Value());
+    d.AsDict().Set(Value::Str("success"), Value::Bool(all_held));
+    d.AsDict().Set(Value::Str("executed"), Value::Int(executed));
+    d.AsDict().Set(Value::Str("steps"), Value::Int(steps));
     return d;
   }
 
@@ -459,12 +459,17 @@ struct Api::Impl {
     for (const auto& a : batch) {
       if (a->place()) targets.push_back({a->place()->x(), a->place()->y()});
     }
-    ExecutionReport report = robot.Report();
+    bool all_held = true;
+    int executed = 0;
     for (const auto& a : batch) {
-      if (report.done) break;
-      report = robot.Execute(Resolve(*a, targets));
+      if (!robot.accepting()) {
+        throw script::Halt("the episode is over after " + std::to_string(robot.steps()) +
+                           " actions; the robot takes no more");
+      }
+      all_held = robot.Execute(Resolve(*a, targets)).held && all_held;
+      ++executed;
     }
-    return Report(report);
+    return Report(all_held, executed, robot.steps());
   }
 };
 
@@ -540,8 +545,10 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "pick_masks[pick_ind[k]] goes to the place of place_masks[place_ind[k]].",
              &I::RearrangeActions)},
       {3, Fn(impl, "RobotExecution", {P{"action"}},
-             "Executes one action or a list of actions now and returns a dict with 'success' "
-             "(the task is done), 'done' (the episode is over), 'steps' and 'failure'.",
+             "Executes one action or a list of actions now, one after the other, and returns a "
+             "dict with 'success' (every action's pick held an object), 'executed' (actions "
+             "run by this call) and 'steps' (actions run so far). Once the episode is over the "
+             "robot stops and the program ends.",
              &I::RobotExecution)},
   };
 }

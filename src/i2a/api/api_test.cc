@@ -39,12 +39,14 @@ class WorldRobot : public Robot {
   const world::CameraModel& top_camera() const override {
     return world_.camera(world::ViewName::kTop);
   }
+  bool accepting() const override { return steps_ < budget_; }
   ExecutionReport Execute(const world::Action& a) override {
     last_ = world_.Execute(a);
     ++steps_;
-    return Report();
+    return {last_.picked != 0, steps_};
   }
-  ExecutionReport Report() const override { return {false, false, steps_, std::nullopt}; }
+  int steps() const override { return steps_; }
+  void set_budget(int budget) { budget_ = budget; }
   std::string SaveFailureImage() override { return "not saved"; }
   world::World& world() { return world_; }
   const world::ActionResult& last() const { return last_; }
@@ -53,6 +55,7 @@ class WorldRobot : public Robot {
   world::World world_;
   std::vector<std::string> labels_;
   int steps_ = 0;
+  int budget_ = 100;
   world::ActionResult last_;
 };
 
@@ -153,6 +156,29 @@ RobotExecution(PickPlace(loc, loc, BOUNDS, yaw_angle_degree=60))
   world::ObjectState s = h.robot.world().Object(1);
   EXPECT_NEAR(RadToDeg(AngleDiff(s.yaw, before)), -60, 3);
   EXPECT_LT(std::hypot(s.pose.position.x - 0.5, s.pose.position.y), 0.02);
+}
+
+TEST(Api, ExecutionReportsWhatTheRobotKnowsAndStopsWhenTheEpisodeIsOver) {
+  Harness h(Scene({Catalogue("a", "block", "red", {0.4, -0.3, 0}, 0, false),
+                   Catalogue("b", "cross", "green", {0.6, 0.3, 0}, 0, false)}));
+  h.robot.set_budget(2);
+  script::RunResult r = h.Run(R"(
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+red = Pixel2Loc(CLIPRetrieval(objs, 'red block'), masks)
+empty = Pixel2Loc(CLIPRetrieval(objs, 'green cross'), masks)
+info = RobotExecution(PickPlace(red, empty, BOUNDS))
+print(sorted(info.keys()), info['success'], info['executed'], info['steps'])
+try:
+    RobotExecution([PickPlace(red, red, BOUNDS), PickPlace(red, red, BOUNDS)])
+except BaseException:
+    print('never printed: a halt is not catchable')
+)");
+  // the report holds no verdict of the task, only the cup's sensor and the count
+  EXPECT_EQ(r.output, "['executed', 'steps', 'success'] True 1 1\n");
+  EXPECT_EQ(r.error_type, "Halt");
+  EXPECT_EQ(r.error_message, "the episode is over after 2 actions; the robot takes no more");
+  EXPECT_EQ(h.robot.steps(), 2);
 }
 
 TEST(Api, DistractorsGoOutOfTheWayOfTheBatchTargets) {

@@ -2,7 +2,6 @@
 // implements it over a task episode; tests implement it over a bare world.
 #pragma once
 
-#include <optional>
 #include <string>
 
 #include "i2a/perception/frame.h"
@@ -11,11 +10,12 @@
 
 namespace i2a::api {
 
+// what the robot itself knows after an action: whether the suction cup held an object (its
+// vacuum sensor) and how many actions it has executed. Never the task's verdict: a program (and
+// the writer that reads its errors) must not learn whether the task succeeded.
 struct ExecutionReport {
-  bool success = false;  // the task's goals hold
-  bool done = false;     // the episode is over (success, failure, or the step budget used up)
-  int steps = 0;         // actions executed in the episode so far
-  std::optional<std::string> failure;
+  bool held = false;  // the cup held an object while it moved
+  int steps = 0;      // actions executed in the episode so far
 };
 
 class Robot {
@@ -26,9 +26,12 @@ class Robot {
   // the front view now (RGB only is enough)
   virtual Image ObserveFront() = 0;
   virtual const world::CameraModel& top_camera() const = 0;
-  // executes one action; once the episode is over it executes nothing and says so
+  // whether the robot still takes actions: false once the episode is over (the evaluation
+  // stops the robot, as VIMA's loop stops at done); a program that acts then is halted
+  virtual bool accepting() const = 0;
+  // executes one action (only while accepting)
   virtual ExecutionReport Execute(const world::Action& action) = 0;
-  virtual ExecutionReport Report() const = 0;
+  virtual int steps() const = 0;
   // saves the current images for a failure; returns where, or why nothing was saved
   virtual std::string SaveFailureImage() = 0;
 };

@@ -22,6 +22,7 @@ void RunBenchCommand(Options& o) {
   b.levels = o.grid.LevelList();
   b.seeds = o.grid.SeedList();
   std::tie(b.shard_index, b.shard_count) = bench::ParseShard(o.shard);
+  ReadWriterEnvironment(b.episode.writer);
   bench::BenchReport report = bench::RunBench(b);
   std::printf("ran %d episodes, skipped %d already in %s/results.jsonl\n", report.ran,
               report.skipped, b.out.c_str());

@@ -16,5 +16,6 @@ Run AddRenderCommand(CLI::App& app);
 Run AddEpisodeCommand(CLI::App& app);
 Run AddBenchCommand(CLI::App& app);
 Run AddPerceiveCommand(CLI::App& app);
+Run AddPromptCommand(CLI::App& app);
 
 }  // namespace i2a::apps

@@ -1,7 +1,10 @@
 // `i2a demo`: builds a small tabletop, renders both views, runs one pick-and-place into a
-// container and writes the frames before and after.
+// container and writes the frames before and after; then runs one whole Instruct2Act episode
+// with the defaults and prints its instruction, the program written, each action and the
+// outcome.
 #include <cstdio>
 
+#include "i2a/agent/episode_runner.h"
 #include "i2a/apps/commands.h"
 #include "i2a/apps/output_file.h"
 #include "i2a/assets/texture.h"
@@ -84,16 +87,40 @@ void RunDemo(const DemoOptions& o) {
   std::printf("wrote %s/{before,after}_{top,front}.png\n", o.out.c_str());
 }
 
+// one episode of the Instruct2Act loop with the defaults (offline writer, classic perception)
+void RunInstruct2ActEpisode(const DemoOptions& o) {
+  agent::EpisodeOptions e{.task = "visual_manipulation", .level = "L1", .seed = 0};
+  e.world.scale = o.scale;
+  e.trace_dir = o.out + "/episode";
+  agent::EpisodeRecord r = agent::RunEpisode(e);
+  std::printf("\nInstruct2Act episode: %s %s seed %llu, planner %s\n", r.task.c_str(),
+              r.level.c_str(), static_cast<unsigned long long>(r.seed), r.planner.c_str());
+  std::printf("instruction: %s\n", r.instruction.c_str());
+  std::printf("program written (attempt %d of %d):\n%s", r.attempts, e.attempts,
+              r.program.value_or("(none)\n").c_str());
+  for (const std::string& a : r.actions) std::printf("action: %s\n", a.c_str());
+  std::printf(
+      "outcome: %s in %d steps (%.0f ms: world %.0f, render %.0f, perception %.0f, "
+      "planning %.1f, interpreter %.1f)\n",
+      r.success ? "success" : ("failure: " + r.failure.value_or("")).c_str(), r.steps,
+      r.timings.total, r.timings.world, r.timings.render, r.timings.perception, r.timings.planning,
+      r.timings.interpreter);
+}
+
 }  // namespace
 
 Run AddDemoCommand(CLI::App& app) {
   auto o = std::make_shared<DemoOptions>();
-  CLI::App* cmd = app.add_subcommand("demo", "render a scene and run one pick-and-place");
+  CLI::App* cmd = app.add_subcommand(
+      "demo", "render a scene, run one pick-and-place, then one whole Instruct2Act episode");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
   cmd->add_option("--scale", o->scale, "image scale (128*scale x 256*scale)")
       ->check(CLI::Range(1, 8))
       ->capture_default_str();
-  return [o] { RunDemo(*o); };
+  return [o] {
+    RunDemo(*o);
+    RunInstruct2ActEpisode(*o);
+  };
 }
 
 }  // namespace i2a::apps

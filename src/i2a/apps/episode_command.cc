@@ -14,9 +14,10 @@ struct Options {
   std::string json;
 };
 
-void RunEpisodeCommand(const Options& o) {
+void RunEpisodeCommand(Options& o) {
   std::ofstream out;
   if (!o.json.empty()) out = OpenOutput(o.json);
+  ReadWriterEnvironment(o.episode.writer);
   agent::EpisodeRecord r = agent::RunEpisode(o.episode);
   std::printf("%s %s seed %llu: %s in %d steps (%.0f ms)\n", r.task.c_str(), r.level.c_str(),
               static_cast<unsigned long long>(r.seed),

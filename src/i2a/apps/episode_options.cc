@@ -1,5 +1,6 @@
 #include "i2a/apps/episode_options.h"
 
+#include <cstdlib>
 #include <sstream>
 
 #include "i2a/assets/partitions.h"
@@ -8,12 +9,40 @@
 
 namespace i2a::apps {
 
+void AddWriterOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
+  llm::WriterOptions& w = o.writer;
+  cmd->add_option("--prompt-style", o.prompt_style, "full, api or examples (the paper's ablation)")
+      ->capture_default_str();
+  cmd->add_option("--attempts", o.attempts, "answers the writer may give (errors go back to it)")
+      ->capture_default_str();
+  cmd->add_option("--llm-url", w.url,
+                  "OpenAI-compatible base URL, e.g. http://127.0.0.1:8080/v1 "
+                  "(default: $OPENAI_BASE_URL)");
+  cmd->add_option("--model", w.model, "model name for --planner openai");
+  cmd->add_option("--temperature", w.temperature, "sampling temperature")->capture_default_str();
+  cmd->add_option("--max-tokens", w.max_tokens, "longest answer, in tokens")
+      ->check(CLI::Range(16, 32768))
+      ->capture_default_str();
+  cmd->add_option("--llm-timeout", w.timeout_seconds, "seconds to wait for one answer")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--llm-concurrency", w.concurrency, "requests to the writer in flight at once")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--replay", w.replay_file, "JSONL of recorded answers for --planner replay");
+  cmd->add_option("--llm-cache", w.cache_file,
+                  "append every live answer to this JSONL file "
+                  "(and answer from it when it has the request)");
+}
+
 void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
   cmd->add_option("--modality", o.modality, "multi, text or pointing")->capture_default_str();
-  cmd->add_option("--planner", o.planner, "oracle (or --program FILE)")->capture_default_str();
+  cmd->add_option("--planner", o.planner, "offline, openai, replay or oracle (or --program FILE)")
+      ->capture_default_str();
   cmd->add_option("--instruction", o.instruction,
                   "replaces the task's instruction; its {placeholders} name the task's assets");
   cmd->add_option("--program", o.program_file, "run this program file (planner 'program')");
+  AddWriterOptions(cmd, o);
   AddPerceptionOptions(cmd, o.segmenter, o.retriever, o.processing);
   cmd->add_option("--trace", o.trace_dir, "folder for the episode's images");
   cmd->add_option("--scale", o.world.scale, "image scale (128*scale x 256*scale)")
@@ -51,6 +80,13 @@ void AddGridOptions(CLI::App* cmd, GridOptions& o) {
       throw CLI::RequiredError("--episodes or --seeds");
     }
   });
+}
+
+void ReadWriterEnvironment(llm::WriterOptions& w) {
+  if (w.url.empty()) {
+    if (const char* url = std::getenv("OPENAI_BASE_URL")) w.url = url;
+  }
+  if (const char* key = std::getenv("OPENAI_API_KEY")) w.api_key = key;
 }
 
 std::vector<std::string> GridOptions::TaskList() const { return tasks::ParseTaskList(tasks); }

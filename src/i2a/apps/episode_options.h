@@ -24,8 +24,13 @@ void AddGridOptions(CLI::App* cmd, GridOptions& o);
 void AddPerceptionOptions(CLI::App* cmd, std::string& segmenter, std::string& retriever,
                           perception::SegmentOptions& processing);
 
-// --modality, --planner, --program, the perception options, --trace and the world's --scale
+// --modality, --planner, --program, the writer's and the perception options, --trace and the
+// world's --scale
 void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o);
+// --prompt-style, --attempts and the options of the openai and replay writers
+void AddWriterOptions(CLI::App* cmd, agent::EpisodeOptions& o);
+// OPENAI_BASE_URL (when --llm-url is not given) and OPENAI_API_KEY from the environment
+void ReadWriterEnvironment(llm::WriterOptions& w);
 // --task, --level, --seed for one episode
 void AddSingleEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o);
 

@@ -100,6 +100,20 @@ Json RunOne(const BenchOptions& o, const Job& job) {
   }
 }
 
+// One writer serves every worker (its cache file and its bound on requests in flight are
+// shared). A remote writer keeps most episodes waiting for answers, so more episodes run than
+// --jobs, each holding one of --jobs CPU slots except while it waits. Returns the thread count.
+int ShareWriter(BenchOptions& o) {
+  agent::EpisodeOptions& e = o.episode;
+  if (!agent::IsWriter(e.planner) || !e.program_file.empty()) return o.jobs;
+  llm::WriterOptions w = e.writer;
+  w.name = e.planner;
+  e.shared_writer = llm::MakeWriter(w);
+  if (e.planner != "openai") return o.jobs;
+  e.cpu_gate = std::make_shared<agent::CpuGate>(o.jobs);
+  return o.jobs + e.writer.concurrency;
+}
+
 }  // namespace
 
 std::pair<int, int> ParseShard(const std::string& text) {
@@ -134,7 +148,10 @@ std::vector<uint64_t> ParseSeeds(const std::string& text) {
   return seeds;
 }
 
-BenchReport RunBench(const BenchOptions& o) {
+BenchReport RunBench(const BenchOptions& options) {
+  BenchOptions o = options;
+  // records of a program file say planner 'program'; the resume keys must too
+  if (!o.episode.program_file.empty()) o.episode.planner = "program";
   if (o.jobs < 1 || o.jobs > 256) {
     throw InputError("--jobs must be from 1 to 256, got " + std::to_string(o.jobs));
   }
@@ -146,6 +163,7 @@ BenchReport RunBench(const BenchOptions& o) {
       agent::ValidateOptions(e);
     }
   }
+  int threads = ShareWriter(o);
   std::filesystem::create_directories(o.out);
   std::string results_path = o.out + "/results.jsonl";
   std::vector<Json> records = LoadResults(results_path);
@@ -170,7 +188,7 @@ BenchReport RunBench(const BenchOptions& o) {
     }
   };
   std::vector<std::thread> workers;
-  for (int j = 0; j < o.jobs; ++j) workers.emplace_back(worker);
+  for (int j = 0; j < threads; ++j) workers.emplace_back(worker);
   for (std::thread& t : workers) t.join();
   std::fclose(out);
 

@@ -8,9 +8,7 @@
 namespace i2a::llm {
 namespace {
 
-bool StartsWith(const std::string& line, const char* prefix) {
-  return line.rfind(prefix, 0) == 0;
-}
+bool StartsWith(const std::string& line, const char* prefix) { return line.rfind(prefix, 0) == 0; }
 
 // the first ``` fenced block, its language tag dropped; nullopt when there is none
 std::optional<std::string> FencedBlock(const std::string& answer) {
@@ -20,9 +18,8 @@ std::optional<std::string> FencedBlock(const std::string& answer) {
   if (body == std::string::npos) return std::nullopt;
   size_t close = answer.find("```", body + 1);
   // an unclosed fence (the answer was cut at max_tokens) holds code to its end
-  std::string code = answer.substr(body + 1, close == std::string::npos
-                                                 ? std::string::npos
-                                                 : close - body - 1);
+  std::string code =
+      answer.substr(body + 1, close == std::string::npos ? std::string::npos : close - body - 1);
   return code;
 }
 
@@ -32,7 +29,8 @@ Json Request::ChatBody() const {
   Json body;
   body["model"] = model;
   body["messages"] = Json::array();
-  for (const Message& m : messages) body["messages"].push_back({{"role", m.role}, {"content", m.content}});
+  for (const Message& m : messages)
+    body["messages"].push_back({{"role", m.role}, {"content", m.content}});
   body["temperature"] = temperature;
   body["max_tokens"] = max_tokens;
   return body;
@@ -44,8 +42,8 @@ std::string ExtractCode(const std::string& answer) {
   std::string line, code;
   bool started = false;
   while (std::getline(in, line)) {
-    if (!started && (StartsWith(line, "def ") || StartsWith(line, "import ") ||
-                     StartsWith(line, "from "))) {
+    if (!started &&
+        (StartsWith(line, "def ") || StartsWith(line, "import ") || StartsWith(line, "from "))) {
       started = true;
     }
     if (started) code += line + "\n";

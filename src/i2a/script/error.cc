@@ -23,10 +23,14 @@ void ScriptError::set_line(int line) {
   text_ = Format(type_, message_, line_);
 }
 
-bool ScriptError::catchable() const { return type_ != "ResourceError" && type_ != "SandboxError"; }
+bool ScriptError::catchable() const {
+  return type_ != "ResourceError" && type_ != "SandboxError" && type_ != "Halt";
+}
 
 ScriptError ResourceError(const std::string& message) {
   return ScriptError("ResourceError", message);
 }
+
+ScriptError Halt(const std::string& reason) { return ScriptError("Halt", reason); }
 
 }  // namespace i2a::script

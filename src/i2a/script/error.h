@@ -7,7 +7,8 @@
 //   throw script::HostError("ValueError", "no object matches 'red block'");
 //   // the program's run then fails with "line 7: ValueError: no object matches 'red block'"
 //
-// `ResourceError` (a limit was hit) and `SandboxError` (the program tried something refused) are
+// `ResourceError` (a limit was hit), `SandboxError` (the program tried something refused) and
+// `Halt` (the host ended the run on purpose, as a robot is stopped when its episode is over) are
 // not catchable: no `except` clause of the program stops them.
 #pragma once
 
@@ -42,5 +43,8 @@ using HostError = ScriptError;
 
 // "ResourceError: <what> limit <n> exceeded", never catchable by the program
 ScriptError ResourceError(const std::string& message);
+// "Halt: <reason>": a host callback throws it to end the run for good; the run's result then
+// has error_type "Halt"
+ScriptError Halt(const std::string& reason);
 
 }  // namespace i2a::script

@@ -223,6 +223,16 @@ TEST(HostFunction, HostErrorsBecomePythonExceptionsAtTheCallLine) {
                            }});
   EXPECT_EQ(interp.Run("try:\n    Budget()\nexcept:\n    pass\n").error,
             "line 2: ResourceError: action budget 10 exceeded");
+  // or end it on purpose: no except clause and no finally block runs after a Halt
+  interp.RegisterFunction({.name = "Stop", .callback = [](const Args&) -> Value {
+                             throw Halt("the episode is over");
+                           }});
+  RunResult halted = interp.Run(
+      "try:\n    Stop()\nexcept BaseException:\n    print('caught')\nfinally:\n"
+      "    print('finally')\n");
+  EXPECT_EQ(halted.error_type, "Halt");
+  EXPECT_EQ(halted.error, "line 2: Halt: the episode is over");
+  EXPECT_EQ(halted.output, "");
 }
 
 TEST(HostObject, OpaqueObjectsOfferOnlyTheirHooks) {

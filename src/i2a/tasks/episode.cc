@@ -104,16 +104,16 @@ std::string Episode::UnmetReason() const {
   return stage.name + " not done";
 }
 
-const Status& Episode::Act(const world::Action& action) {
+world::ActionResult Episode::Act(const world::Action& action) {
   if (status_.done) {
     throw InputError("episode is over (" +
                      std::string(status_.success ? "success" : status_.failure) +
                      "): no more actions are accepted");
   }
-  world_->Execute(action);
+  world::ActionResult result = world_->Execute(action);
   ++steps_;
   Judge();
-  return status_;
+  return result;
 }
 
 const Status& Episode::Finish() {

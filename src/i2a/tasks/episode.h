@@ -43,8 +43,9 @@ class Episode {
   // the most actions this episode accepts
   int action_budget() const { return spec_.max_steps + 2; }
 
-  // executes one action and judges the new state; refused with InputError once done
-  const Status& Act(const world::Action& action);
+  // executes one action and judges the new state (status() then says where the episode
+  // stands); refused with InputError once done
+  world::ActionResult Act(const world::Action& action);
   // the planner has no more actions: a running episode ends as a failure naming what is missing
   const Status& Finish();
   // the task's oracle for the current state (nothing when it sees nothing left to do)

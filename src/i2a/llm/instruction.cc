@@ -1,0 +1,716 @@
+#include "i2a/llm/instruction.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "i2a/assets/catalogue.h"
+#include "i2a/assets/texture.h"
+#include "i2a/llm/writer.h"
+
+namespace i2a::llm {
+namespace {
+
+// ---- tokens ----
+
+struct Token {
+  enum class Kind { kWord, kNumber, kPlaceholder, kPunct };
+  Kind kind;
+  std::string text;  // lower-case word, number text, placeholder name, or the punctuation
+  double number = 0;
+
+  bool Is(const char* word) const { return kind == Kind::kWord && text == word; }
+  bool IsPunct(char c) const { return kind == Kind::kPunct && text[0] == c; }
+  bool EndsSentence() const { return IsPunct('.') || IsPunct('!') || IsPunct('?') || IsPunct(';'); }
+};
+using Tokens = std::vector<Token>;
+
+[[noreturn]] void CannotRead(const std::string& why) {
+  throw WriteFailure("planner: cannot read instruction: " + why);
+}
+
+bool IsWordChar(unsigned char c) { return std::isalpha(c) || c == '\''; }
+
+// words (hyphens split them), numbers, {placeholders} and punctuation; "°" reads as "degrees"
+Tokens Tokenize(const std::string& text) {
+  Tokens out;
+  for (size_t i = 0; i < text.size();) {
+    unsigned char c = text[i];
+    if (c == '{') {
+      size_t close = text.find('}', i);
+      if (close == std::string::npos) CannotRead("a '{' without its '}'");
+      out.push_back({Token::Kind::kPlaceholder, text.substr(i + 1, close - i - 1)});
+      i = close + 1;
+    } else if (std::isdigit(c) || (c == '.' && i + 1 < text.size() && std::isdigit(text[i + 1]))) {
+      size_t end = i;
+      while (end < text.size() && (std::isdigit(static_cast<unsigned char>(text[end])) ||
+                                   (text[end] == '.' && end + 1 < text.size() &&
+                                    std::isdigit(static_cast<unsigned char>(text[end + 1]))))) {
+        ++end;
+      }
+      std::string n = text.substr(i, end - i);
+      out.push_back({Token::Kind::kNumber, n, std::stod(n)});
+      i = end;
+    } else if (IsWordChar(c)) {
+      size_t end = i;
+      while (end < text.size() && IsWordChar(static_cast<unsigned char>(text[end]))) ++end;
+      std::string w = text.substr(i, end - i);
+      std::transform(w.begin(), w.end(), w.begin(),
+                     [](unsigned char x) { return std::tolower(x); });
+      w.erase(std::remove(w.begin(), w.end(), '\''), w.end());
+      if (!w.empty()) out.push_back({Token::Kind::kWord, w});
+      i = end;
+    } else if (text.compare(i, 2, "\xc2\xb0") == 0) {  // the degree sign in UTF-8
+      out.push_back({Token::Kind::kWord, "degrees"});
+      i += 2;
+    } else if (c == '-' && i + 1 < text.size() && std::isdigit(text[i + 1]) &&
+               (out.empty() || out.back().kind != Token::Kind::kNumber)) {
+      out.push_back({Token::Kind::kPunct, "-"});
+      ++i;
+    } else {
+      if (std::string(".,;:!?/*").find(c) != std::string::npos) {
+        out.push_back({Token::Kind::kPunct, std::string(1, c)});
+      }
+      ++i;
+    }
+  }
+  return out;
+}
+
+// ---- the words it knows ----
+
+const char* const kPutVerbs[] = {"put",      "place",   "move", "drop", "set",      "bring",
+                                 "stack",    "insert",  "pick", "take", "carry",    "lay",
+                                 "transfer", "deposit", "load", "get",  "position", "relocate"};
+const char* const kRotateVerbs[] = {"rotate", "spin", "turn", "twist", "revolve", "swivel"};
+const char* const kRearrangeVerbs[] = {"rearrange", "arrange", "reorganize", "reorganise",
+                                       "reposition"};
+const char* const kRestoreWords[] = {"restore",    "back",    "return", "original",
+                                     "originally", "started", "initial"};
+const char* const kPrepositions[] = {"into", "in",     "inside", "onto", "on",
+                                     "to",   "within", "atop",   "over"};
+const char* const kThenWords[] = {"then", "next", "afterwards", "after", "later", "followed"};
+const char* const kPointingWords[] = {"this", "that", "these", "those", "here", "there"};
+const char* const kCancelWords[] = {"cancel", "abort", "stop", "halt", "nevermind"};
+const char* const kOtherWords[] = {"the",
+                                   "a",
+                                   "an",
+                                   "object",
+                                   "objects",
+                                   "one",
+                                   "it",
+                                   "its",
+                                   "and",
+                                   "of",
+                                   "from",
+                                   "by",
+                                   "degrees",
+                                   "degree",
+                                   "deg",
+                                   "radians",
+                                   "radian",
+                                   "rad",
+                                   "pi",
+                                   "clockwise",
+                                   "anticlockwise",
+                                   "counterclockwise",
+                                   "counter",
+                                   "anti",
+                                   "finally",
+                                   "please",
+                                   "now",
+                                   "scene",
+                                   "setup",
+                                   "this",
+                                   "use",
+                                   "instruction",
+                                   "wrong",
+                                   "instead",
+                                   "meant",
+                                   "correction",
+                                   "actually",
+                                   "sorry",
+                                   "task",
+                                   "container",
+                                   "up",
+                                   "over",
+                                   "half",
+                                   "quarter",
+                                   "full",
+                                   "times",
+                                   "twice",
+                                   "where",
+                                   "was",
+                                   "same",
+                                   "place",
+                                   "position",
+                                   "first",
+                                   "second",
+                                   "again",
+                                   "i",
+                                   "you",
+                                   "could",
+                                   "would",
+                                   "kindly",
+                                   "carefully",
+                                   "mind",
+                                   "never",
+                                   "forget",
+                                   "nothing",
+                                   "do",
+                                   "dont",
+                                   "not",
+                                   "is",
+                                   "are",
+                                   "with",
+                                   "shown",
+                                   "seen",
+                                   "picture",
+                                   "image",
+                                   "left",
+                                   "right",
+                                   "zero",
+                                   "one",
+                                   "two",
+                                   "three",
+                                   "four",
+                                   "five",
+                                   "six",
+                                   "seven",
+                                   "eight",
+                                   "nine",
+                                   "ten",
+                                   "fifteen",
+                                   "twenty",
+                                   "thirty",
+                                   "forty",
+                                   "fifty",
+                                   "sixty",
+                                   "seventy",
+                                   "eighty",
+                                   "ninety",
+                                   "hundred",
+                                   "forty",
+                                   "turn"};
+
+template <size_t N>
+bool OneOf(const std::string& w, const char* const (&list)[N]) {
+  for (const char* x : list) {
+    if (w == x) return true;
+  }
+  return false;
+}
+
+template <size_t N>
+bool IsWordOf(const Token& t, const char* const (&list)[N]) {
+  return t.kind == Token::Kind::kWord && OneOf(t.text, list);
+}
+
+// the catalogue's words: colours, texture words and shape words
+const std::set<std::string>& CatalogueWords() {
+  static const std::set<std::string> words = [] {
+    std::set<std::string> out;
+    auto add = [&out](const std::string& name) {
+      for (const Token& t : Tokenize(name)) {
+        if (t.kind == Token::Kind::kWord) out.insert(t.text);
+      }
+    };
+    for (const std::string& n : assets::TextureNames()) add(n);
+    for (const std::string& n : assets::KindNames()) add(n);
+    add("stripes striped dots dotted dark");
+    return out;
+  }();
+  return words;
+}
+
+const std::set<std::string>& KnownWords() {
+  static const std::set<std::string> words = [] {
+    std::set<std::string> out = CatalogueWords();
+    auto add = [&out](const auto& list) {
+      for (const char* w : list) out.insert(w);
+    };
+    add(kPutVerbs);
+    add(kRotateVerbs);
+    add(kRearrangeVerbs);
+    add(kRestoreWords);
+    add(kPrepositions);
+    add(kThenWords);
+    add(kPointingWords);
+    add(kCancelWords);
+    add(kOtherWords);
+    return out;
+  }();
+  return words;
+}
+
+// the optimal string alignment distance (edits, with swaps of neighbours as one edit)
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<int>> d(a.size() + 1, std::vector<int>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = static_cast<int>(i);
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    for (size_t j = 1; j <= b.size(); ++j) {
+      int cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+// a misspelt word becomes the one known word closest to it, when only one is that close (one
+// edit for words of 4 letters or more, two from 8); short words stay as written
+std::string Corrected(const std::string& word) {
+  const std::set<std::string>& known = KnownWords();
+  if (known.count(word) || word.size() < 4) return word;
+  // a word one letter off a short cancel word ("step", "salt") is too likely another word
+  static const std::set<std::string> kNeverGuessed = {"stop", "halt"};
+  int allowed = word.size() >= 8 ? 2 : 1;
+  std::string best;
+  int best_distance = allowed + 1, ties = 0;
+  for (const std::string& k : known) {
+    if (kNeverGuessed.count(k)) continue;
+    if (std::abs(static_cast<int>(k.size()) - static_cast<int>(word.size())) > allowed) continue;
+    int d = EditDistance(word, k);
+    if (d < best_distance) {
+      best_distance = d;
+      best = k;
+      ties = 1;
+    } else if (d == best_distance) {
+      ++ties;
+    }
+  }
+  return best_distance <= allowed && ties == 1 ? best : word;
+}
+
+void CorrectSpelling(Tokens& tokens) {
+  for (Token& t : tokens) {
+    if (t.kind == Token::Kind::kWord) t.text = Corrected(t.text);
+  }
+}
+
+// ---- corrections and cancellations ----
+
+bool MatchesAt(const Tokens& t, size_t i, const std::vector<std::string>& words) {
+  if (i + words.size() > t.size()) return false;
+  for (size_t k = 0; k < words.size(); ++k) {
+    if (!t[i + k].Is(words[k].c_str())) return false;
+  }
+  return true;
+}
+
+// the tokens after the last correction ("use this one:", "instead:", "I meant"), or all
+Tokens FollowCorrection(const Tokens& t) {
+  static const std::vector<std::vector<std::string>> kMarkers = {
+      {"use", "this", "one"}, {"use", "this", "instead"},
+      {"use", "this"},        {"instead"},
+      {"i", "meant"},         {"correction"},
+      {"no", "wait"}};
+  size_t from = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    for (const auto& m : kMarkers) {
+      if (!MatchesAt(t, i, m)) continue;
+      size_t after = i + m.size();
+      while (after < t.size() && t[after].kind == Token::Kind::kPunct) ++after;
+      // "put it there instead." ends on the marker: nothing follows to replace the rest
+      bool words_follow = false;
+      for (size_t k = after; k < t.size(); ++k) words_follow |= t[k].kind != Token::Kind::kPunct;
+      if (words_follow) from = after;
+      break;
+    }
+  }
+  return Tokens(t.begin() + static_cast<long>(from), t.end());
+}
+
+bool Cancels(const Tokens& t) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (IsWordOf(t[i], kCancelWords) || MatchesAt(t, i, {"never", "mind"}) ||
+        MatchesAt(t, i, {"forget", "it"}) || MatchesAt(t, i, {"do", "nothing"}) ||
+        MatchesAt(t, i, {"dont", "do"}) || MatchesAt(t, i, {"do", "not", "do"})) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string Join(const Tokens& t, size_t from, size_t to) {
+  std::string out;
+  for (size_t i = from; i < to && i < t.size(); ++i) {
+    const Token& x = t[i];
+    bool glue = x.kind == Token::Kind::kPunct && x.text != "-";
+    if (!out.empty() && !glue) out += ' ';
+    out += x.kind == Token::Kind::kPlaceholder ? "{" + x.text + "}" : x.text;
+  }
+  return out;
+}
+
+// ---- angles ----
+
+const std::map<std::string, int>& NumberWords() {
+  static const std::map<std::string, int> words = {
+      {"zero", 0},   {"one", 1},      {"two", 2},      {"three", 3},   {"four", 4},
+      {"five", 5},   {"six", 6},      {"seven", 7},    {"eight", 8},   {"nine", 9},
+      {"ten", 10},   {"fifteen", 15}, {"twenty", 20},  {"thirty", 30}, {"forty", 40},
+      {"fifty", 50}, {"sixty", 60},   {"seventy", 70}, {"eighty", 80}, {"ninety", 90}};
+  return words;
+}
+
+// "one hundred and twenty", "forty five", "ninety" at `i`; the tokens it took in `*used`
+std::optional<double> NumberInWords(const Tokens& t, size_t i, size_t* used) {
+  double value = 0;
+  bool any = false;
+  size_t k = i;
+  for (; k < t.size(); ++k) {
+    if (t[k].kind != Token::Kind::kWord) break;
+    auto it = NumberWords().find(t[k].text);
+    if (it != NumberWords().end()) {
+      value += it->second;
+    } else if (t[k].text == "hundred") {
+      value = (any ? value : 1) * 100;
+    } else if (t[k].text == "a" && !any && k + 1 < t.size() && t[k + 1].Is("hundred")) {
+      continue;  // "a hundred"
+    } else if (t[k].text == "and" && any) {
+      continue;
+    } else {
+      break;
+    }
+    any = true;
+  }
+  if (!any) return std::nullopt;
+  *used = k - i;
+  return value;
+}
+
+bool IsUnit(const Token& t, bool* radians) {
+  if (t.Is("degrees") || t.Is("degree") || t.Is("deg")) {
+    *radians = false;
+    return true;
+  }
+  if (t.Is("radians") || t.Is("radian") || t.Is("rad")) {
+    *radians = true;
+    return true;
+  }
+  return false;
+}
+
+std::string Number(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+// the angle among tokens [from, to): a number or number words with an optional unit, a
+// multiple of pi ("pi/3", "2 pi / 3", "0.5 pi"), "a quarter turn"; clockwise unless
+// anticlockwise is said. Where the angle starts is stored in `*at`.
+std::optional<Angle> FindAngle(const Tokens& t, size_t from, size_t to, size_t* at) {
+  std::optional<Angle> angle;
+  for (size_t i = from; i < to && !angle; ++i) {
+    size_t used = 0;
+    std::optional<double> n;
+    if (t[i].kind == Token::Kind::kNumber) {
+      n = t[i].number;
+      used = 1;
+    } else {
+      n = NumberInWords(t, i, &used);
+    }
+    size_t next = i + used;
+    bool negative = i > 0 && t[i - 1].IsPunct('-');
+    if (t[i].Is("pi") || (n && next < to && t[next].Is("pi")) ||
+        (n && next + 1 < to && t[next].IsPunct('*') && t[next + 1].Is("pi"))) {
+      // a multiple of pi, maybe divided: "2 pi / 3", "pi/2"
+      double factor = n.value_or(1);
+      size_t k = t[i].Is("pi") ? i + 1 : (t[next].Is("pi") ? next + 1 : next + 2);
+      double divisor = 1;
+      if (k + 1 < to && (t[k].IsPunct('/') || t[k].Is("over")) &&
+          t[k + 1].kind == Token::Kind::kNumber) {
+        divisor = t[k + 1].number;
+        k += 2;
+      }
+      if (divisor == 0) CannotRead("an angle divided by zero");
+      std::string written = factor == 1 ? "math.pi" : Number(factor) + " * math.pi";
+      if (divisor != 1) written += " / " + Number(divisor);
+      angle = Angle{factor * M_PI / divisor, true, written};
+      *at = i;
+    } else if (n) {
+      bool radians = false;
+      if (next < to && IsUnit(t[next], &radians)) {
+        angle = Angle{*n, radians, Number(*n)};
+      } else if (t[i].kind == Token::Kind::kNumber) {
+        angle = Angle{*n, false, Number(*n)};  // VIMA's angles are degrees
+      } else {
+        continue;
+      }
+      if (negative) {
+        angle->value = -angle->value;
+        angle->written = "-" + angle->written;
+      }
+      *at = negative ? i - 1 : i;
+    } else if ((t[i].Is("quarter") || t[i].Is("half")) && i + 1 < to && t[i + 1].Is("turn")) {
+      angle = Angle{t[i].Is("quarter") ? 90.0 : 180.0, false, t[i].Is("quarter") ? "90" : "180"};
+      *at = i;
+    }
+  }
+  if (!angle) return std::nullopt;
+  for (size_t i = from; i < to; ++i) {
+    bool anti = t[i].Is("anticlockwise") || t[i].Is("counterclockwise") ||
+                ((t[i].Is("counter") || t[i].Is("anti")) && i + 1 < to && t[i + 1].Is("clockwise"));
+    if (anti) {
+      angle->value = -angle->value;
+      angle->written = angle->written[0] == '-' ? angle->written.substr(1) : "-" + angle->written;
+      break;
+    }
+  }
+  return angle;
+}
+
+// ---- objects ----
+
+class ObjectReader {
+ public:
+  ObjectReader(const Tokens& t, int clicks) : t_(t), clicks_(clicks) {}
+
+  // the object named by tokens [from, to)
+  ObjectRef Read(size_t from, size_t to, const std::string& role) {
+    for (size_t i = from; i < to; ++i) {
+      if (t_[i].kind == Token::Kind::kPlaceholder)
+        return {ObjectRef::Kind::kPlaceholder, t_[i].text};
+    }
+    for (size_t i = from; i < to; ++i) {
+      if (IsWordOf(t_[i], kPointingWords) || (t_[i].Is("it") && next_click_ == 0 && clicks_ > 0)) {
+        if (next_click_ >= clicks_) {
+          CannotRead("it points at more objects than the user clicked (" + std::to_string(clicks_) +
+                     (clicks_ == 1 ? " click)" : " clicks)"));
+        }
+        return {ObjectRef::Kind::kClick, "", next_click_++};
+      }
+    }
+    std::string words = Description(from, to);
+    if (words.empty()) CannotRead("it does not say which object is the " + RoleName(role));
+    return {ObjectRef::Kind::kText, "the " + words};
+  }
+
+  int clicks_used() const { return next_click_; }
+
+ private:
+  static std::string RoleName(const std::string& role) {
+    return role == "dragged_obj" ? "one to move" : "target";
+  }
+
+  // the words of [from, to) that describe an object: articles, politeness and verbs dropped;
+  // empty unless one of them is a catalogue word
+  std::string Description(size_t from, size_t to) const {
+    static const std::set<std::string> kDrop = {"the", "a",      "an",        "please", "now",
+                                                "up",  "kindly", "carefully", "gently", "one"};
+    std::string out;
+    bool named = false;
+    for (size_t i = from; i < to; ++i) {
+      const Token& x = t_[i];
+      // "letter a" is a shape, not an article
+      bool letter_name = i > from && t_[i - 1].Is("letter");
+      if (x.kind != Token::Kind::kWord || (kDrop.count(x.text) && !letter_name)) continue;
+      named |= CatalogueWords().count(x.text) > 0;
+      out += (out.empty() ? "" : " ") + x.text;
+    }
+    return named ? out : "";
+  }
+
+  const Tokens& t_;
+  int clicks_;
+  int next_click_ = 0;
+};
+
+// ---- the families ----
+
+size_t SentenceEnd(const Tokens& t, size_t from) {
+  while (from < t.size() && !t[from].EndsSentence()) ++from;
+  return from;
+}
+
+template <size_t N>
+std::optional<size_t> FindWord(const Tokens& t, const char* const (&list)[N], size_t from = 0,
+                               size_t to = std::string::npos) {
+  for (size_t i = from; i < t.size() && i < to; ++i) {
+    if (IsWordOf(t[i], list)) return i;
+  }
+  return std::nullopt;
+}
+
+bool HasRestore(const Tokens& t, size_t from, size_t to) {
+  return FindWord(t, kRestoreWords, from, to).has_value();
+}
+
+std::optional<std::string> ScenePlaceholder(const Tokens& t) {
+  for (const Token& x : t) {
+    if (x.kind == Token::Kind::kPlaceholder && x.text.find("scene") != std::string::npos) {
+      return x.text;
+    }
+  }
+  return std::nullopt;
+}
+
+// where the object phrase after a put verb ends: the first preposition not followed by the
+// scene (02's "the red object in {scene}")
+std::optional<size_t> PutPreposition(const Tokens& t, size_t from, size_t to) {
+  for (size_t i = from; i < to; ++i) {
+    if (!IsWordOf(t[i], kPrepositions)) continue;
+    size_t k = i + 1;
+    if (k < to && t[k].Is("the")) ++k;
+    bool before_scene = k < to && t[k].kind == Token::Kind::kPlaceholder &&
+                        t[k].text.find("scene") != std::string::npos;
+    if (!before_scene) return i;
+  }
+  return std::nullopt;
+}
+
+// the object phrase ends before "and put it ..." ("pick up the block and put it in the bowl")
+size_t PhraseEnd(const Tokens& t, size_t from, size_t to) {
+  for (size_t i = from; i + 1 < to; ++i) {
+    if (t[i].Is("and") && (IsWordOf(t[i + 1], kPutVerbs) || t[i + 1].Is("it"))) return i;
+  }
+  return to;
+}
+
+// [from, to) without leading words that only join ("then put it into the ..." -> "the ...")
+size_t SkipJoiners(const Tokens& t, size_t from, size_t to) {
+  while (from < to && (t[from].kind == Token::Kind::kPunct || t[from].Is("and") ||
+                       IsWordOf(t[from], kThenWords) || IsWordOf(t[from], kPutVerbs) ||
+                       IsWordOf(t[from], kPrepositions) || t[from].Is("it") || t[from].Is("by") ||
+                       t[from].Is("that") || t[from].Is("finally"))) {
+    if (t[from].Is("that") && from + 1 < to && t[from + 1].Is("one")) break;
+    ++from;
+  }
+  return from;
+}
+
+Reading ReadPut(const Tokens& t, size_t verb, int clicks) {
+  size_t end = SentenceEnd(t, verb);
+  std::optional<size_t> prep = PutPreposition(t, verb + 1, end);
+  if (!prep) CannotRead("it does not say where to put the object (into, onto, in ...)");
+  Reading r;
+  ObjectReader objects(t, clicks);
+  size_t dragged_end = PhraseEnd(t, verb + 1, *prep);
+  std::optional<std::string> scene = ScenePlaceholder(Tokens(t.begin() + verb, t.begin() + *prep));
+  // the base phrases: one, or two joined by "then"
+  std::optional<size_t> then = FindWord(t, kThenWords, *prep + 1, end);
+  size_t base1_end = then ? *then : end;
+  while (base1_end > *prep + 1 && (t[base1_end - 1].IsPunct(',') || t[base1_end - 1].Is("and"))) {
+    --base1_end;
+  }
+  if (scene) {
+    r.family = Family::kPutFromScene;
+    r.scene = *scene;
+    size_t in_scene = verb + 1;
+    while (in_scene < *prep && !(IsWordOf(t[in_scene], kPrepositions) || t[in_scene].Is("from") ||
+                                 t[in_scene].Is("of"))) {
+      ++in_scene;
+    }
+    ObjectRef dragged = objects.Read(verb + 1, in_scene, "dragged_obj");
+    ObjectRef base = objects.Read(*prep + 1, base1_end, "base_obj");
+    if (dragged.kind != ObjectRef::Kind::kText || base.kind != ObjectRef::Kind::kText) {
+      CannotRead("an object seen in a scene image must be named by its texture");
+    }
+    r.dragged_texture = dragged.text.substr(4);  // without "the "
+    r.base_texture = base.text.substr(4);
+    return r;
+  }
+  r.objects["dragged_obj"] = objects.Read(verb + 1, dragged_end, "dragged_obj");
+  size_t rest_end = t.size();
+  bool second_is_restore = then && HasRestore(t, *then, end);
+  if (then && !second_is_restore) {
+    r.family = Family::kPutInOrder;
+    r.objects["base_obj_1"] = objects.Read(*prep + 1, base1_end, "base_obj_1");
+    size_t from = SkipJoiners(t, *then + 1, end);
+    r.objects["base_obj_2"] = objects.Read(from, end, "base_obj_2");
+    r.restore = HasRestore(t, end, rest_end);
+  } else {
+    r.family = Family::kPut;
+    r.objects["base_obj"] = objects.Read(*prep + 1, base1_end, "base_obj");
+    if (HasRestore(t, then ? *then : end, rest_end)) {
+      CannotRead("putting an object back after one base is not a task it knows");
+    }
+  }
+  if (objects.clicks_used() != clicks) {
+    CannotRead("it points at " + std::to_string(objects.clicks_used()) +
+               " objects but the user clicked " + std::to_string(clicks) + " points");
+  }
+  return r;
+}
+
+Reading ReadRotate(const Tokens& t, size_t verb, int clicks) {
+  size_t end = SentenceEnd(t, verb);
+  size_t angle_at = end;
+  std::optional<Angle> angle = FindAngle(t, verb + 1, end, &angle_at);
+  if (!angle) CannotRead("it does not say by how much to rotate (an angle in degrees or radians)");
+  size_t object_end = angle_at;
+  for (size_t i = verb + 1; i < angle_at; ++i) {
+    if (t[i].Is("by") || t[i].Is("clockwise") || t[i].Is("anticlockwise") ||
+        t[i].Is("counterclockwise") || t[i].Is("counter") || t[i].Is("anti")) {
+      object_end = i;
+      break;
+    }
+  }
+  Reading r;
+  r.family = Family::kRotate;
+  r.angle = *angle;
+  ObjectReader objects(t, clicks);
+  r.objects["dragged_obj"] = objects.Read(verb + 1, object_end, "dragged_obj");
+  if (objects.clicks_used() != clicks) {
+    CannotRead("it points at " + std::to_string(objects.clicks_used()) +
+               " objects but the user clicked " + std::to_string(clicks) + " points");
+  }
+  return r;
+}
+
+Reading ReadRearrange(const Tokens& t) {
+  std::optional<std::string> scene = ScenePlaceholder(t);
+  if (!scene) CannotRead("rearranging needs the goal scene as an image ({scene})");
+  Reading r;
+  r.family = HasRestore(t, 0, t.size()) ? Family::kRearrangeRestore : Family::kRearrange;
+  r.scene = *scene;
+  return r;
+}
+
+}  // namespace
+
+Reading ReadInstruction(const std::string& text, int clicks) {
+  Tokens all = Tokenize(text);
+  CorrectSpelling(all);
+  Tokens t = FollowCorrection(all);
+  if (t.empty()) CannotRead("it is empty");
+  Reading r;
+  if (Cancels(t)) {
+    r.cancelled = Join(t, 0, t.size());
+    return r;
+  }
+  std::optional<size_t> rotate = FindWord(t, kRotateVerbs);
+  std::optional<size_t> put = FindWord(t, kPutVerbs);
+  size_t angle_at = 0;
+  // "turn" with no angle beside a put verb is not a rotation ("put it in, then turn back")
+  bool rotates = rotate && (!put || FindAngle(t, *rotate + 1, t.size(), &angle_at));
+  if (FindWord(t, kRearrangeVerbs)) {
+    r = ReadRearrange(t);
+  } else if (rotates) {
+    r = ReadRotate(t, *rotate, clicks);
+  } else if (put) {
+    r = ReadPut(t, *put, clicks);
+  } else {
+    CannotRead("no action it knows (put, rotate, rearrange, ...) in '" + text + "'");
+  }
+  r.pointing = clicks > 0;
+  for (const auto& [role, ref] : r.objects) {
+    if ((ref.kind == ObjectRef::Kind::kClick) != r.pointing) {
+      CannotRead(r.pointing ? "the user clicked, but the " + role + " is named otherwise"
+                            : "'this' or 'that' needs the user's clicks (pointing mode)");
+    }
+  }
+  return r;
+}
+
+}  // namespace i2a::llm

@@ -1,0 +1,53 @@
+// Reading an instruction the way the offline writer needs it: which task family it asks for,
+// which objects it names (by a {placeholder}, by words, or by the user's clicks), its angle and
+// whether it asks to restore. It reads only the text (and how many clicks came with it).
+//
+// It takes what people write besides VIMA's templates: synonyms (place/move/drop/set for put,
+// spin/turn/twist for rotate, put back/return for restore), extra words, punctuation and case,
+// dropped articles, small misspellings (corrected against the words it knows: its verbs and
+// the catalogue's colours, textures and shapes), angles in degrees, radians or multiples of pi,
+// clockwise or anticlockwise, a cancellation ("I cancel this task. Stop!") and a correction
+// ("That instruction is wrong, use this one: ..."), of which it follows the latter.
+//
+//   llm::Reading r = llm::ReadInstruction("Spin the red letter A 0.5 radians.", 0);
+//   r.family == llm::Family::kRotate; r.objects["dragged_obj"].text == "the red letter A"
+//   // throws llm::WriteFailure("planner: cannot read instruction: ...") when it cannot
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "i2a/llm/examples.h"
+
+namespace i2a::llm {
+
+struct ObjectRef {
+  enum class Kind { kPlaceholder, kText, kClick };
+  Kind kind = Kind::kText;
+  std::string text;  // the placeholder name, or the description ("the red heart")
+  int click = 0;     // the click's index, in click order
+};
+
+struct Angle {
+  double value = 0;      // as written, signed clockwise
+  bool radians = false;  // value is in radians (pi multiples included)
+  std::string written;   // the value as a Python expression in its unit: "0.5", "math.pi / 3"
+};
+
+struct Reading {
+  Family family = Family::kPut;
+  // by role: "dragged_obj", "base_obj" (kPut), "base_obj_1", "base_obj_2" (kPutInOrder)
+  std::map<std::string, ObjectRef> objects;
+  std::string scene;                          // the scene placeholder's name (02, 04, 05)
+  std::string dragged_texture, base_texture;  // kPutFromScene: "red swirl object"
+  Angle angle;                                // kRotate
+  bool restore = false;                       // kPutInOrder: back into the first base
+  bool pointing = false;                      // every object is named by a click
+  // set instead of the rest when the instruction cancels the task
+  std::string cancelled;
+};
+
+// reads `text`; `clicks` is how many points the user clicked (0 outside pointing mode)
+Reading ReadInstruction(const std::string& text, int clicks);
+
+}  // namespace i2a::llm

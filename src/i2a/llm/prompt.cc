@@ -1,0 +1,108 @@
+#include "i2a/llm/prompt.h"
+
+#include <algorithm>
+
+#include "i2a/api/api.h"
+#include "i2a/core/error.h"
+#include "i2a/llm/examples.h"
+
+namespace i2a::llm {
+namespace {
+
+const char* const kIntroduction =
+    "You write Python programs that control a robot arm with a suction cup above a tabletop. "
+    "A camera looks down at the workspace; the functions below perceive it and act in it. The "
+    "program runs in a restricted Python interpreter: only the modules listed below can be "
+    "imported, and there is no file, network or process access.\n\n";
+
+const char* const kLibraries =
+    "Python libraries you may import:\n"
+    "import math\n"
+    "import numpy as np   # a small part: np.pi, np.deg2rad, np.rad2deg, np.array, ...\n"
+    "import time          # time.sleep returns at once\n"
+    "from typing import Dict, List, Optional, Tuple\n\n";
+
+const char* const kThink = "Think step by step to carry out the instruction.\n\n";
+
+std::string ApiSection() { return "The API, by level:\n\n" + api::ApiDocs(); }
+
+std::string ExamplesSection(const std::string& modality) {
+  std::string out = "Examples of complete programs:\n\n";
+  int k = 0;
+  for (const Example& e : PromptExamples(modality)) {
+    out += "# Instruction: " + e.instruction + "\n";
+    if (e.clicks > 0) {
+      out += "# The user clicked " + std::to_string(e.clicks) + " points on the top view.\n";
+    }
+    out += ExampleProgram(e, "main_" + std::to_string(++k)) + "\n";
+  }
+  return out;
+}
+
+// what comes with the instruction, in the modality's terms
+std::string Context(const PromptInput& in) {
+  if (in.modality == "text") {
+    return "The instruction is in words only: templates is empty, so name objects to "
+           "CLIPRetrieval by their words.\n";
+  }
+  if (in.modality == "pointing") {
+    return "The user clicked " + std::to_string(in.clicks) +
+           " points on the top view, in the order the instruction names the objects; "
+           "SAM(image) on the top view returns the mask under each click, in click order.\n";
+  }
+  if (in.images.empty()) return "";
+  std::string out = "Its images are in the environment cache:";
+  for (size_t i = 0; i < in.images.size(); ++i) {
+    out += (i ? ", " : " ") + std::string("templates['") + in.images[i] + "']";
+  }
+  return out + ".\n";
+}
+
+void Check(const std::string& value, const std::vector<std::string>& accepted,
+           const std::string& what) {
+  if (std::find(accepted.begin(), accepted.end(), value) != accepted.end()) return;
+  std::string list;
+  for (const std::string& a : accepted) list += (list.empty() ? "" : ", ") + a;
+  throw InputError("unknown " + what + " '" + value + "'; accepted: " + list);
+}
+
+}  // namespace
+
+const std::vector<std::string>& PromptStyles() {
+  static const std::vector<std::string> styles = {"full", "api", "examples"};
+  return styles;
+}
+
+std::string BuildPrompt(const PromptInput& in) {
+  Check(in.modality, {"multi", "text", "pointing"}, "modality");
+  Check(in.style, PromptStyles(), "prompt style");
+  std::string out = kIntroduction;
+  out += kLibraries;
+  if (in.style != "examples") out += ApiSection();
+  if (in.style != "api") out += ExamplesSection(in.modality);
+  out += kThink;
+  out += "Instruction: " + in.instruction + "\n";
+  out += Context(in);
+  out +=
+      "\nImplement only main() -> dict, in one ```python code block, calling only the "
+      "functions above.\n";
+  return out;
+}
+
+std::string FollowUp(const std::string& error, const std::vector<std::string>& actions_run,
+                     int actions_left) {
+  std::string out = "Your program failed: " + error + "\n\n";
+  if (actions_run.empty()) {
+    out += "The robot executed no action.";
+  } else {
+    out += "Before that the robot executed:\n";
+    for (const std::string& a : actions_run) out += "- " + a + "\n";
+    out += "The workspace stays as those actions left it.";
+  }
+  out += " The robot may take " + std::to_string(actions_left) +
+         " more actions. Write main() again, in one ```python code block, to carry out the "
+         "instruction from the workspace as it is now.\n";
+  return out;
+}
+
+}  // namespace i2a::llm

@@ -1,0 +1,39 @@
+// The prompt a program writer is sent, built from the paper's sections: the libraries a program
+// may import, the API grouped by level with signatures and docstrings (generated from the api/
+// registrations, never a second copy), in-context examples (llm/examples.h), "Think step by
+// step to carry out the instruction", the instruction with what comes with it (its template
+// images, or the user's clicks), and the request to implement only main(). Styles for the
+// paper's ablation: `full` (API and examples), `api` (API only), `examples` (examples only).
+//
+//   llm::PromptInput in{.instruction = "Put the {dragged_obj} into the {base_obj}.",
+//                       .modality = "multi", .images = {"dragged_obj", "base_obj"}};
+//   std::string prompt = llm::BuildPrompt(in);
+//   std::string again = llm::FollowUp(error, actions_run, actions_left);
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace i2a::llm {
+
+struct PromptInput {
+  std::string instruction;
+  std::string modality = "multi";  // multi | text | pointing
+  std::string style = "full";      // full | api | examples
+  // the placeholders whose images are in `templates` (multi)
+  std::vector<std::string> images;
+  int clicks = 0;  // pointing: points the user clicked
+};
+
+// throws InputError for a modality or style it does not know
+std::string BuildPrompt(const PromptInput& input);
+
+// the message that sends a failed program back: its error (exact, with its line), the actions
+// the robot already ran (the world stays as they left it) and how many it may still take
+std::string FollowUp(const std::string& error, const std::vector<std::string>& actions_run,
+                     int actions_left);
+
+// the prompt styles BuildPrompt accepts
+const std::vector<std::string>& PromptStyles();
+
+}  // namespace i2a::llm
