@@ -264,8 +264,22 @@ int EditDistance(const std::string& a, const std::string& b) {
   return d[a.size()][b.size()];
 }
 
-// a misspelt word becomes the one known word closest to it, when only one is that close (one
-// edit for words of 4 letters or more, two from 8); short words stay as written
+// whether `b` is `a` with two neighbouring letters swapped
+bool IsSwap(const std::string& a, const std::string& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i + 1 < a.size(); ++i) {
+    if (a[i] != b[i]) {
+      return a[i] == b[i + 1] && a[i + 1] == b[i] &&
+             a.compare(i + 2, std::string::npos, b, i + 2) == 0;
+    }
+  }
+  return false;
+}
+
+// a misspelt word becomes the one known word closest to it, when only one is that close: in a
+// word of 4 letters two neighbouring letters swapped ("inot") or one left out ("hart"), one
+// edit from 5 letters ("plcae"), two from 8; other words stay as written (a one-letter change
+// of a short word is too often another word: "make", "take")
 std::string Corrected(const std::string& word) {
   const std::set<std::string>& known = KnownWords();
   if (known.count(word) || word.size() < 4) return word;
@@ -277,6 +291,7 @@ std::string Corrected(const std::string& word) {
   for (const std::string& k : known) {
     if (kNeverGuessed.count(k)) continue;
     if (std::abs(static_cast<int>(k.size()) - static_cast<int>(word.size())) > allowed) continue;
+    if (word.size() == 4 && !IsSwap(word, k) && k.size() != 5) continue;
     int d = EditDistance(word, k);
     if (d < best_distance) {
       best_distance = d;
@@ -589,52 +604,79 @@ size_t SkipJoiners(const Tokens& t, size_t from, size_t to) {
   return from;
 }
 
+struct Span {
+  size_t from, to;
+};
+
+// the phrases after the put preposition up to the sentence's end, split at "then", "finally"
+// and the like: "{base_obj_1}", "then in {base_obj_2}", "and finally put it back ..."
+std::vector<Span> PlacePhrases(const Tokens& t, size_t from, size_t to) {
+  std::vector<Span> out;
+  size_t start = from;
+  for (size_t i = from; i <= to; ++i) {
+    if (i < to && !IsWordOf(t[i], kThenWords) && !t[i].Is("finally")) continue;
+    size_t end = i;
+    while (end > start && (t[end - 1].IsPunct(',') || t[end - 1].Is("and"))) --end;
+    if (end > start) out.push_back({start, end});
+    start = i + 1;
+  }
+  return out;
+}
+
+Reading ReadPutFromScene(const Tokens& t, size_t verb, size_t prep, const Span& base,
+                         const std::string& scene) {
+  Reading r;
+  r.family = Family::kPutFromScene;
+  r.scene = scene;
+  size_t in_scene = verb + 1;
+  while (in_scene < prep && !(IsWordOf(t[in_scene], kPrepositions) || t[in_scene].Is("from") ||
+                              t[in_scene].Is("of"))) {
+    ++in_scene;
+  }
+  ObjectReader objects(t, 0);
+  ObjectRef dragged = objects.Read(verb + 1, in_scene, "dragged_obj");
+  ObjectRef target = objects.Read(base.from, base.to, "base_obj");
+  if (dragged.kind != ObjectRef::Kind::kText || target.kind != ObjectRef::Kind::kText) {
+    CannotRead("an object seen in a scene image must be named by its texture");
+  }
+  r.dragged_texture = dragged.text.substr(4);  // without "the "
+  r.base_texture = target.text.substr(4);
+  return r;
+}
+
 Reading ReadPut(const Tokens& t, size_t verb, int clicks) {
   size_t end = SentenceEnd(t, verb);
   std::optional<size_t> prep = PutPreposition(t, verb + 1, end);
   if (!prep) CannotRead("it does not say where to put the object (into, onto, in ...)");
+  // the places, in order, and whether anything after them asks to put the object back
+  std::vector<Span> places;
+  bool restore = HasRestore(t, end, t.size());
+  for (const Span& p : PlacePhrases(t, *prep + 1, end)) {
+    if (HasRestore(t, p.from, p.to)) {
+      restore = true;
+    } else {
+      places.push_back({places.empty() ? p.from : SkipJoiners(t, p.from, p.to), p.to});
+    }
+  }
+  if (places.empty()) CannotRead("it does not say where to put the object");
+  if (std::optional<std::string> scene =
+          ScenePlaceholder(Tokens(t.begin() + verb, t.begin() + *prep))) {
+    return ReadPutFromScene(t, verb, *prep, places[0], *scene);
+  }
   Reading r;
   ObjectReader objects(t, clicks);
-  size_t dragged_end = PhraseEnd(t, verb + 1, *prep);
-  std::optional<std::string> scene = ScenePlaceholder(Tokens(t.begin() + verb, t.begin() + *prep));
-  // the base phrases: one, or two joined by "then"
-  std::optional<size_t> then = FindWord(t, kThenWords, *prep + 1, end);
-  size_t base1_end = then ? *then : end;
-  while (base1_end > *prep + 1 && (t[base1_end - 1].IsPunct(',') || t[base1_end - 1].Is("and"))) {
-    --base1_end;
-  }
-  if (scene) {
-    r.family = Family::kPutFromScene;
-    r.scene = *scene;
-    size_t in_scene = verb + 1;
-    while (in_scene < *prep && !(IsWordOf(t[in_scene], kPrepositions) || t[in_scene].Is("from") ||
-                                 t[in_scene].Is("of"))) {
-      ++in_scene;
-    }
-    ObjectRef dragged = objects.Read(verb + 1, in_scene, "dragged_obj");
-    ObjectRef base = objects.Read(*prep + 1, base1_end, "base_obj");
-    if (dragged.kind != ObjectRef::Kind::kText || base.kind != ObjectRef::Kind::kText) {
-      CannotRead("an object seen in a scene image must be named by its texture");
-    }
-    r.dragged_texture = dragged.text.substr(4);  // without "the "
-    r.base_texture = base.text.substr(4);
-    return r;
-  }
-  r.objects["dragged_obj"] = objects.Read(verb + 1, dragged_end, "dragged_obj");
-  size_t rest_end = t.size();
-  bool second_is_restore = then && HasRestore(t, *then, end);
-  if (then && !second_is_restore) {
-    r.family = Family::kPutInOrder;
-    r.objects["base_obj_1"] = objects.Read(*prep + 1, base1_end, "base_obj_1");
-    size_t from = SkipJoiners(t, *then + 1, end);
-    r.objects["base_obj_2"] = objects.Read(from, end, "base_obj_2");
-    r.restore = HasRestore(t, end, rest_end);
-  } else {
+  r.objects["dragged_obj"] = objects.Read(verb + 1, PhraseEnd(t, verb + 1, *prep), "dragged_obj");
+  if (places.size() == 1) {
+    if (restore) CannotRead("putting an object back after one base is not a task it knows");
     r.family = Family::kPut;
-    r.objects["base_obj"] = objects.Read(*prep + 1, base1_end, "base_obj");
-    if (HasRestore(t, then ? *then : end, rest_end)) {
-      CannotRead("putting an object back after one base is not a task it knows");
-    }
+    r.objects["base_obj"] = objects.Read(places[0].from, places[0].to, "base_obj");
+  } else if (places.size() == 2) {
+    r.family = Family::kPutInOrder;
+    r.objects["base_obj_1"] = objects.Read(places[0].from, places[0].to, "base_obj_1");
+    r.objects["base_obj_2"] = objects.Read(places[1].from, places[1].to, "base_obj_2");
+    r.restore = restore;
+  } else {
+    CannotRead("it names more than two places in turn");
   }
   if (objects.clicks_used() != clicks) {
     CannotRead("it points at " + std::to_string(objects.clicks_used()) +

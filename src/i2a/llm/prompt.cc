@@ -24,6 +24,8 @@ const char* const kLibraries =
 
 const char* const kThink = "Think step by step to carry out the instruction.\n\n";
 
+std::string Points(int n) { return std::to_string(n) + (n == 1 ? " point" : " points"); }
+
 std::string ApiSection() { return "The API, by level:\n\n" + api::ApiDocs(); }
 
 std::string ExamplesSection(const std::string& modality) {
@@ -32,7 +34,7 @@ std::string ExamplesSection(const std::string& modality) {
   for (const Example& e : PromptExamples(modality)) {
     out += "# Instruction: " + e.instruction + "\n";
     if (e.clicks > 0) {
-      out += "# The user clicked " + std::to_string(e.clicks) + " points on the top view.\n";
+      out += "# The user clicked " + Points(e.clicks) + " on the top view.\n";
     }
     out += ExampleProgram(e, "main_" + std::to_string(++k)) + "\n";
   }
@@ -46,8 +48,8 @@ std::string Context(const PromptInput& in) {
            "CLIPRetrieval by their words.\n";
   }
   if (in.modality == "pointing") {
-    return "The user clicked " + std::to_string(in.clicks) +
-           " points on the top view, in the order the instruction names the objects; "
+    return "The user clicked " + Points(in.clicks) +
+           " on the top view, in the order the instruction names the objects; "
            "SAM(image) on the top view returns the mask under each click, in click order.\n";
   }
   if (in.images.empty()) return "";

@@ -1,0 +1,256 @@
+// The instruction reader and the offline writer on their own: what an instruction is read as,
+// and the program written for it. (End-to-end episodes are in agent/offline_writer_test.cc.)
+#include "i2a/llm/instruction.h"
+
+#include <gtest/gtest.h>
+
+#include "i2a/llm/offline_writer.h"
+#include "i2a/llm/writer.h"
+
+namespace i2a::llm {
+namespace {
+
+const ObjectRef& Object(const Reading& r, const std::string& role) { return r.objects.at(role); }
+
+std::string FailureOf(const std::string& text, int clicks = 0) {
+  try {
+    ReadInstruction(text, clicks);
+  } catch (const WriteFailure& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ReadInstruction, VimaTemplatesOfTheSixTasks) {
+  Reading put = ReadInstruction("Put the {dragged_obj} into the {base_obj}.", 0);
+  EXPECT_EQ(put.family, Family::kPut);
+  EXPECT_EQ(Object(put, "dragged_obj").kind, ObjectRef::Kind::kPlaceholder);
+  EXPECT_EQ(Object(put, "dragged_obj").text, "dragged_obj");
+  EXPECT_EQ(Object(put, "base_obj").text, "base_obj");
+
+  Reading scene = ReadInstruction(
+      "Put the red and blue polka dot object in {scene} into the green swirl object.", 0);
+  EXPECT_EQ(scene.family, Family::kPutFromScene);
+  EXPECT_EQ(scene.scene, "scene");
+  EXPECT_EQ(scene.dragged_texture, "red and blue polka dot object");
+  EXPECT_EQ(scene.base_texture, "green swirl object");
+
+  Reading rotate = ReadInstruction("Rotate the {dragged_obj} 150 degrees.", 0);
+  EXPECT_EQ(rotate.family, Family::kRotate);
+  EXPECT_EQ(rotate.angle.value, 150);
+  EXPECT_FALSE(rotate.angle.radians);
+
+  EXPECT_EQ(ReadInstruction("Rearrange to this {scene}.", 0).family, Family::kRearrange);
+  EXPECT_EQ(ReadInstruction("Rearrange objects to this setup {scene} and then restore.", 0).family,
+            Family::kRearrangeRestore);
+
+  Reading order = ReadInstruction(
+      "Put {dragged_obj} into {base_obj_1} then {base_obj_2}. Finally restore it into its "
+      "original container.",
+      0);
+  EXPECT_EQ(order.family, Family::kPutInOrder);
+  EXPECT_EQ(Object(order, "base_obj_1").text, "base_obj_1");
+  EXPECT_EQ(Object(order, "base_obj_2").text, "base_obj_2");
+  EXPECT_TRUE(order.restore);
+}
+
+TEST(ReadInstruction, PureLanguageDescriptionsBecomeTextQueries) {
+  Reading r = ReadInstruction("Put the red and blue stripe heart into the green bowl.", 0);
+  EXPECT_EQ(Object(r, "dragged_obj").kind, ObjectRef::Kind::kText);
+  EXPECT_EQ(Object(r, "dragged_obj").text, "the red and blue stripe heart");
+  EXPECT_EQ(Object(r, "base_obj").text, "the green bowl");
+  // a letter's name is not an article
+  Reading letter = ReadInstruction("Rotate the tiger letter A 30 degrees.", 0);
+  EXPECT_EQ(Object(letter, "dragged_obj").text, "the tiger letter a");
+  Reading shaped = ReadInstruction("move an L-shaped block onto the pallet", 0);
+  EXPECT_EQ(Object(shaped, "dragged_obj").text, "the l shaped block");
+}
+
+TEST(ReadInstruction, SynonymsExtraWordsAndCase) {
+  for (const char* text :
+       {"place {dragged_obj} in {base_obj}", "Move the {dragged_obj} onto the {base_obj}, please.",
+        "DROP THE {dragged_obj} INTO THE {base_obj}!!!",
+        "Could you kindly set the {dragged_obj} inside the {base_obj}?",
+        "Pick up the {dragged_obj} and put it in the {base_obj}.",
+        "Transfer {dragged_obj} to {base_obj}"}) {
+    SCOPED_TRACE(text);
+    Reading r = ReadInstruction(text, 0);
+    EXPECT_EQ(r.family, Family::kPut);
+    EXPECT_EQ(Object(r, "dragged_obj").text, "dragged_obj");
+    EXPECT_EQ(Object(r, "base_obj").text, "base_obj");
+  }
+  for (const char* text : {"Spin the {dragged_obj} by 60 degrees", "turn {dragged_obj} 60\xc2\xb0",
+                           "Twist the {dragged_obj} 60 deg clockwise"}) {
+    SCOPED_TRACE(text);
+    Reading r = ReadInstruction(text, 0);
+    EXPECT_EQ(r.family, Family::kRotate);
+    EXPECT_EQ(r.angle.value, 60);
+  }
+}
+
+TEST(ReadInstruction, AnglesInDegreesRadiansPiAndWords) {
+  auto angle = [](const char* text) { return ReadInstruction(text, 0).angle; };
+  EXPECT_NEAR(angle("Rotate the {dragged_obj} 0.5 radians").value, 0.5, 1e-12);
+  EXPECT_TRUE(angle("Rotate the {dragged_obj} 0.5 radians").radians);
+  EXPECT_EQ(angle("Rotate the {dragged_obj} pi/3 radians").written, "math.pi / 3");
+  EXPECT_NEAR(angle("Rotate the {dragged_obj} 2 pi / 3").value, 2 * M_PI / 3, 1e-12);
+  EXPECT_EQ(angle("Rotate the {dragged_obj} 2pi/3").written, "2 * math.pi / 3");
+  EXPECT_EQ(angle("Rotate the {dragged_obj} ninety degrees").value, 90);
+  EXPECT_EQ(angle("Rotate the {dragged_obj} one hundred and twenty degrees").value, 120);
+  EXPECT_EQ(angle("Rotate the {dragged_obj} a hundred and fifty degrees").value, 150);
+  EXPECT_EQ(angle("Rotate the {dragged_obj} forty-five degrees").value, 45);
+  EXPECT_EQ(angle("Rotate the {dragged_obj} a quarter turn").value, 90);
+  EXPECT_EQ(angle("Rotate the {dragged_obj} 90 degrees anticlockwise").value, -90);
+  EXPECT_EQ(angle("Rotate the {dragged_obj} 90 degrees counter-clockwise").written, "-90");
+  EXPECT_EQ(angle("Rotate the {dragged_obj} by -30 degrees").value, -30);
+}
+
+TEST(ReadInstruction, SmallMisspellingsAreCorrected) {
+  Reading r = ReadInstruction("Plcae the red hart inot the gren bowl.", 0);
+  EXPECT_EQ(r.family, Family::kPut);
+  EXPECT_EQ(Object(r, "dragged_obj").text, "the red heart");
+  EXPECT_EQ(Object(r, "base_obj").text, "the green bowl");
+  Reading spin = ReadInstruction("Rotaet the {dragged_obj} 90 degres.", 0);
+  EXPECT_EQ(spin.family, Family::kRotate);
+  EXPECT_EQ(spin.angle.value, 90);
+  Reading order = ReadInstruction(
+      "Put {dragged_obj} inot {base_obj_1} thne {base_obj_2}. Finaly restroe it into its "
+      "orignal contaner.",
+      0);
+  EXPECT_EQ(order.family, Family::kPutInOrder);
+  EXPECT_TRUE(order.restore);
+  // a word one letter off a short cancel word is not taken for one
+  EXPECT_TRUE(ReadInstruction("Put the {dragged_obj} into the {base_obj} step by step.", 0)
+                  .cancelled.empty());
+}
+
+TEST(ReadInstruction, CancellationAndCorrection) {
+  Reading cancel = ReadInstruction(
+      "Put the {dragged_obj} into the {base_obj}. I cancel this "
+      "task. Stop!",
+      0);
+  EXPECT_FALSE(cancel.cancelled.empty());
+  EXPECT_FALSE(ReadInstruction("Never mind.", 0).cancelled.empty());
+  Reading fixed = ReadInstruction(
+      "Put the {base_obj} into the {dragged_obj}. That instruction is wrong, use this one: Put "
+      "the {dragged_obj} into the {base_obj}.",
+      0);
+  EXPECT_TRUE(fixed.cancelled.empty());
+  EXPECT_EQ(Object(fixed, "dragged_obj").text, "dragged_obj");
+  Reading meant = ReadInstruction(
+      "Rotate the {dragged_obj} 45 degrees. Sorry, I meant: rotate "
+      "the {dragged_obj} 120 degrees",
+      0);
+  EXPECT_EQ(meant.angle.value, 120);
+}
+
+TEST(ReadInstruction, PointingNamesObjectsByClicksInOrder) {
+  Reading r = ReadInstruction("Put this object into that one.", 2);
+  EXPECT_TRUE(r.pointing);
+  EXPECT_EQ(Object(r, "dragged_obj").kind, ObjectRef::Kind::kClick);
+  EXPECT_EQ(Object(r, "dragged_obj").click, 0);
+  EXPECT_EQ(Object(r, "base_obj").click, 1);
+  Reading order = ReadInstruction(
+      "Put this object into this one then that one. Finally restore it into its original "
+      "container.",
+      3);
+  EXPECT_EQ(Object(order, "base_obj_2").click, 2);
+  EXPECT_EQ(FailureOf("Put this object into that one.", 1),
+            "planner: cannot read instruction: it points at more objects than the user clicked "
+            "(1 click)");
+  EXPECT_EQ(FailureOf("Rotate this object 60 degrees.", 2),
+            "planner: cannot read instruction: it points at 1 objects but the user clicked 2 "
+            "points");
+  EXPECT_EQ(FailureOf("Put this object into the {base_obj}.", 1),
+            "planner: cannot read instruction: the user clicked, but the base_obj is named "
+            "otherwise");
+}
+
+TEST(ReadInstruction, WhatItCannotReadItSaysAndNeverGuesses) {
+  EXPECT_EQ(FailureOf("Make me a sandwich."),
+            "planner: cannot read instruction: no action it knows (put, rotate, rearrange, ...) "
+            "in 'Make me a sandwich.'");
+  EXPECT_EQ(FailureOf("Put the {dragged_obj}."),
+            "planner: cannot read instruction: it does not say where to put the object (into, "
+            "onto, in ...)");
+  EXPECT_EQ(FailureOf("Rotate the {dragged_obj}."),
+            "planner: cannot read instruction: it does not say by how much to rotate (an angle "
+            "in degrees or radians)");
+  EXPECT_EQ(FailureOf("Put the thing into the other thing."),
+            "planner: cannot read instruction: it does not say which object is the one to move");
+  EXPECT_EQ(FailureOf("Rearrange everything nicely."),
+            "planner: cannot read instruction: rearranging needs the goal scene as an image "
+            "({scene})");
+  EXPECT_EQ(FailureOf(""), "planner: cannot read instruction: it is empty");
+  EXPECT_EQ(FailureOf("Put the {dragged_obj into the bowl"),
+            "planner: cannot read instruction: a '{' without its '}'");
+}
+
+TEST(OfflineWriter, WritesTheExampleProgramWithTheInstructionFilledIn) {
+  std::unique_ptr<ProgramWriter> w = MakeOfflineWriter();
+  Request q;
+  q.instruction = "Spin the {dragged_obj} 0.5 radians anticlockwise.";
+  Answer a = w->Write(q);
+  EXPECT_NE(a.text.find("not a language model"), std::string::npos);
+  EXPECT_EQ(a.program.rfind("# written by the offline writer", 0), 0u);
+  EXPECT_NE(a.program.find("import math\n"), std::string::npos);
+  EXPECT_NE(a.program.find("yaw_angle_degree=-math.degrees(0.5)"), std::string::npos);
+  EXPECT_NE(a.program.find("query=templates['dragged_obj']"), std::string::npos);
+  EXPECT_NE(a.program.find("\"\"\"Spin the {dragged_obj} 0.5 radians anticlockwise.\"\"\""),
+            std::string::npos);
+  // quotes in the instruction cannot break out of the docstring or a query
+  q.instruction = "Put the \"red\" heart's twin \"\"\" into the blue bowl \\";
+  Answer quoted = w->Write(q);
+  EXPECT_NE(quoted.program.find("query='the red heart twin'"), std::string::npos) << quoted.program;
+  EXPECT_NE(quoted.program.find("\\\"\\\"\\\""), std::string::npos);
+  // a cancelled task gets no program
+  q.instruction = "Put the {dragged_obj} into the {base_obj}. I cancel this task. Stop!";
+  Answer cancelled = w->Write(q);
+  EXPECT_TRUE(cancelled.program.empty());
+  EXPECT_EQ(cancelled.declined.rfind("planner: the instruction cancels the task", 0), 0u);
+}
+
+TEST(OfflineWriter, ReadsOnlyTheRequest) {
+  // the same request gives the same program, whatever episode it came from: a Request holds
+  // the chat and the instruction, never a task's spec (llm/ does not link tasks/)
+  std::unique_ptr<ProgramWriter> a = MakeOfflineWriter(), b = MakeOfflineWriter();
+  Request q;
+  q.instruction = "Put the {dragged_obj} into the {base_obj}.";
+  Request other = q;
+  other.messages = {{"user", "a different prompt"}};
+  EXPECT_EQ(a->Write(q).program, b->Write(other).program);
+}
+
+TEST(ExtractCode, FencedBlockElseFromTheFirstDefOrImport) {
+  EXPECT_EQ(ExtractCode("Sure! Here it is:\n```python\ndef main():\n    pass\n```\nDone."),
+            "def main():\n    pass\n");
+  EXPECT_EQ(ExtractCode("```\nx = 1\n```"), "x = 1\n");
+  EXPECT_EQ(ExtractCode("I think\nimport math\ndef main():\n    return 1\n"),
+            "import math\ndef main():\n    return 1\n");
+  EXPECT_EQ(ExtractCode("no code here"), "");
+  // an answer cut at max_tokens keeps its unclosed block
+  EXPECT_EQ(ExtractCode("```python\ndef main():\n    x ="), "def main():\n    x =");
+}
+
+TEST(RequestKey, StableAndSensitiveToWhatIsSent) {
+  Request q;
+  q.model = "m";
+  q.messages = {{"user", "hello"}};
+  std::string key = RequestKey(q);
+  EXPECT_EQ(key.size(), 64u);
+  EXPECT_EQ(key, RequestKey(q));
+  Request other_model = q, other_text = q, other_temperature = q;
+  other_model.model = "n";
+  other_text.messages[0].content = "hello!";
+  other_temperature.temperature = 0.5;
+  EXPECT_NE(key, RequestKey(other_model));
+  EXPECT_NE(key, RequestKey(other_text));
+  EXPECT_NE(key, RequestKey(other_temperature));
+  // what only non-chat writers read is not part of it
+  Request structured = q;
+  structured.instruction = "anything";
+  EXPECT_EQ(key, RequestKey(structured));
+}
+
+}  // namespace
+}  // namespace i2a::llm
