@@ -1,0 +1,273 @@
+// The Instruct2Act loop with a scripted program writer: checks before a program runs, errors
+// fed back with their exact line, retries from the world as it is, the task's verdict never
+// shown to the writer, and every in-context example of the prompt run on a real episode.
+#include <gtest/gtest.h>
+
+#include <mutex>
+
+#include "i2a/agent/episode_runner.h"
+#include "i2a/agent/pointing.h"
+#include "i2a/llm/examples.h"
+#include "i2a/tasks/episode.h"
+#include "i2a/tasks/task.h"
+
+namespace i2a::agent {
+namespace {
+
+// answers with the given programs in turn and keeps every request
+class ScriptedWriter : public llm::ProgramWriter {
+ public:
+  explicit ScriptedWriter(std::vector<std::string> answers) : answers_(std::move(answers)) {}
+  std::string name() const override { return "scripted"; }
+  llm::Answer Write(const llm::Request& request) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    requests.push_back(request);
+    std::string text = answers_.at(std::min(requests.size(), answers_.size()) - 1);
+    return {text, llm::ExtractCode(text), "", {10, 20}};
+  }
+  std::vector<llm::Request> requests;
+
+ private:
+  std::mutex mu_;
+  std::vector<std::string> answers_;
+};
+
+const char* const kMisspelt = R"(Here is the program:
+```python
+def main() -> dict:
+    image = GetObsImage(obs)
+    masks = SAM(image)
+    objs, masks = ImageCrop(image, masks)
+    base = CLIPRetrieval(objs, templates['base_obj'])
+    dragged = CLIPRetrival(objs, templates['dragged_obj'], pre_obj1=base)
+    return RobotExecution(PickPlace(Pixel2Loc(dragged, masks), Pixel2Loc(base, masks), BOUNDS))
+```
+It picks the object and places it.)";
+
+const char* const kCorrect = R"(```python
+def main() -> dict:
+    image = GetObsImage(obs)
+    masks = SAM(image)
+    objs, masks = ImageCrop(image, masks)
+    base = CLIPRetrieval(objs, templates['base_obj'])
+    dragged = CLIPRetrieval(objs, templates['dragged_obj'], pre_obj1=base)
+    return RobotExecution(PickPlace(Pixel2Loc(dragged, masks), Pixel2Loc(base, masks), BOUNDS))
+```)";
+
+EpisodeRecord RunWith(std::shared_ptr<ScriptedWriter> writer, EpisodeOptions o) {
+  o.planner = "offline";  // the record's name; the shared writer answers
+  o.shared_writer = writer;
+  return RunEpisode(o);
+}
+
+TEST(Loop, MisspeltApiNameIsSentBackAndRepaired) {
+  auto writer = std::make_shared<ScriptedWriter>(std::vector<std::string>{kMisspelt, kCorrect});
+  EpisodeRecord r = RunWith(writer, {.task = "visual_manipulation", .seed = 2});
+  EXPECT_TRUE(r.success) << r.failure.value_or("");
+  ASSERT_EQ(r.attempts, 2);
+  EXPECT_EQ(*r.tries[0].error,
+            "script: line 6: NameError: name 'CLIPRetrival' is not defined. Did you mean: "
+            "'CLIPRetrieval'?");
+  EXPECT_FALSE(r.tries[1].error.has_value());
+  EXPECT_EQ(r.tries[0].prompt_tokens, 10);
+  EXPECT_EQ(r.tries[1].completion_tokens, 20);
+  // the follow-up holds the exact error and says no action ran (the check stopped it first)
+  ASSERT_EQ(writer->requests.size(), 2u);
+  const std::vector<llm::Message>& chat = writer->requests[1].messages;
+  ASSERT_EQ(chat.size(), 3u);
+  EXPECT_EQ(chat[1].role, "assistant");
+  EXPECT_EQ(chat[1].content, kMisspelt);
+  EXPECT_EQ(chat[2].role, "user");
+  EXPECT_NE(chat[2].content.find("Your program failed: script: line 6: NameError: name "
+                                 "'CLIPRetrival' is not defined"),
+            std::string::npos);
+  EXPECT_NE(chat[2].content.find("The robot executed no action. The robot may take 5 more"),
+            std::string::npos);
+  EXPECT_EQ(writer->requests[1].attempt, 2);
+  EXPECT_EQ(writer->requests[1].last_error, *r.tries[0].error);
+}
+
+TEST(Loop, RetryContinuesFromTheWorldAsItIsAndSaysWhatRan) {
+  // the first program acts, then fails at run time: its action stays done and is reported
+  const char* acts_then_fails = R"(```python
+def main():
+    image = GetObsImage(obs)
+    objs, masks = ImageCrop(image, SAM(image))
+    loc = Pixel2Loc(CLIPRetrieval(objs, templates['dragged_obj']), masks)
+    RobotExecution(PickPlace(loc, loc, BOUNDS))
+    return masks[10]
+```)";
+  auto writer =
+      std::make_shared<ScriptedWriter>(std::vector<std::string>{acts_then_fails, kCorrect});
+  EpisodeRecord r = RunWith(writer, {.task = "visual_manipulation", .seed = 2});
+  ASSERT_EQ(r.attempts, 2);
+  EXPECT_EQ(*r.tries[0].error, "script: line 6: IndexError: list index out of range");
+  EXPECT_EQ(r.steps, 2);
+  ASSERT_EQ(r.actions.size(), 2u);
+  const std::string& follow_up = writer->requests[1].messages[2].content;
+  EXPECT_NE(follow_up.find("Before that the robot executed:\n- " + r.actions[0] + "\n"),
+            std::string::npos);
+  EXPECT_NE(follow_up.find("may take 4 more actions"), std::string::npos);
+  EXPECT_TRUE(r.success) << r.failure.value_or("");
+}
+
+TEST(Loop, TheTaskVerdictNeverReachesTheWriter) {
+  // a program that runs without error but only lifts the object and sets it down again: the
+  // task fails, and the writer is not asked again (it would learn the verdict)
+  const char* wrong = R"(```python
+def main():
+    image = GetObsImage(obs)
+    objs, masks = ImageCrop(image, SAM(image))
+    loc = Pixel2Loc(CLIPRetrieval(objs, templates['dragged_obj']), masks)
+    RobotExecution(PickPlace(loc, loc, BOUNDS))
+    return {}
+```)";
+  auto writer = std::make_shared<ScriptedWriter>(std::vector<std::string>{wrong});
+  EpisodeRecord r = RunWith(writer, {.task = "visual_manipulation", .seed = 2});
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.failure.value_or("").rfind("task: ", 0), 0u);
+  EXPECT_EQ(r.attempts, 1);
+  EXPECT_EQ(writer->requests.size(), 1u);
+}
+
+TEST(Loop, ProgramsThatCannotRunFailBeforeTheyRun) {
+  struct Case {
+    const char* answer;
+    const char* error;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"```python\nx = 1\n```",
+            "check: the program defines no main() and does nothing at its top level"},
+           {"```python\ndef solve():\n    return 1\n```",
+            "check: the program defines no main() and does nothing at its top level"},
+           {"```python\ndef main():\n    image = GetObsImage(obs)\n    objs, masks = "
+            "ImageCrop(image, SAM(image))\n    return RobotExecution(PickPlace(Pixel2Loc(0, "
+            "masks), Pixel2Loc(1, masks), BOUNDS))\n```",
+            "check: the instruction comes with images ({dragged_obj}, {base_obj}) but the "
+            "program never reads templates, where they are"},
+           {"```python\ndef main(:\n    pass\n```",
+            "script: line 1: SyntaxError: '(' was never closed"},
+           {"I cannot help with that.",
+            "check: the program defines no main() and does nothing "
+            "at its top level"}}) {
+    SCOPED_TRACE(c.answer);
+    auto writer = std::make_shared<ScriptedWriter>(std::vector<std::string>{c.answer});
+    EpisodeRecord r = RunWith(writer, {.task = "visual_manipulation", .seed = 2, .attempts = 2});
+    EXPECT_EQ(r.steps, 0);
+    ASSERT_EQ(r.attempts, 2);
+    EXPECT_EQ(r.tries[0].error.value_or(""), c.error);
+    // the same answer again is not run again
+    EXPECT_EQ(r.tries[1].error.value_or("").rfind("agent: the writer wrote the same program", 0),
+              0u);
+    EXPECT_EQ(r.failure.value_or(""), c.error);
+  }
+}
+
+TEST(Loop, TopLevelProgramsAndKnownFunctionsPassTheCheck) {
+  const char* top_level = R"(```python
+import math
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+base = CLIPRetrieval(objs, templates['base_obj'])
+dragged = CLIPRetrieval(objs, templates['dragged_obj'], pre_obj1=base)
+def place(i, j):
+    return PickPlace(Pixel2Loc(i, masks), Pixel2Loc(j, masks), BOUNDS)
+info = RobotExecution(place(dragged, base))
+print(len(objs), math.pi, sorted([3, 1]))
+```)";
+  auto writer = std::make_shared<ScriptedWriter>(std::vector<std::string>{top_level});
+  EpisodeRecord r = RunWith(writer, {.task = "visual_manipulation", .seed = 2});
+  EXPECT_TRUE(r.success) << r.failure.value_or("");
+  EXPECT_EQ(r.attempts, 1);
+}
+
+TEST(Loop, TheEpisodeEndsTheProgramWithoutBlame) {
+  // a program acting past the step budget is halted when the episode is over: not an error
+  const char* busy = R"(```python
+def main():
+    image = GetObsImage(obs)
+    objs, masks = ImageCrop(image, SAM(image))
+    loc = Pixel2Loc(CLIPRetrieval(objs, templates['dragged_obj']), masks)
+    while True:
+        RobotExecution(PickPlace(loc, loc, BOUNDS))
+```)";
+  auto writer = std::make_shared<ScriptedWriter>(std::vector<std::string>{busy});
+  EpisodeRecord r = RunWith(writer, {.task = "rotate", .seed = 2});
+  EXPECT_EQ(r.attempts, 1);
+  EXPECT_FALSE(r.tries[0].error.has_value());
+  EXPECT_EQ(r.steps, 5);  // max steps 3, plus 2
+  EXPECT_EQ(r.failure.value_or("").rfind("task: ", 0), 0u);
+}
+
+// the example's program with this episode's own words in its slots
+std::string ForEpisode(const llm::Example& e, const tasks::EpisodeSpec& spec) {
+  llm::Slots slots = e.slots;
+  for (const auto& [slot, word] : spec.words) {
+    if (slot == "angle") slots["angle"] = word;
+    if (slot == "dragged_texture" || slot == "base_texture") slots[slot] = "'" + word + " object'";
+  }
+  if (e.naming == llm::Naming::kQuery && e.slots.count("dragged_obj") &&
+      e.slots.at("dragged_obj")[0] == '\'') {
+    for (const tasks::Placeholder& p : spec.placeholders)
+      slots[p.name] = "'the " + p.description + "'";
+  }
+  slots["imports"] = "";
+  slots["function"] = "main";
+  slots["instruction"] = e.instruction;
+  return llm::FillProgram(e.family, e.naming, slots);
+}
+
+TEST(Loop, EveryInContextExampleSucceedsOnAnEpisodeOfItsTask) {
+  for (const char* modality : {"multi", "text", "pointing"}) {
+    for (const llm::Example& e : llm::PromptExamples(modality)) {
+      SCOPED_TRACE(std::string(modality) + ": " + e.instruction);
+      std::string task = llm::FamilyTask(e.family);
+      tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(assets::Level::kL1, 3);
+      auto writer = std::make_shared<ScriptedWriter>(
+          std::vector<std::string>{"```python\n" + ForEpisode(e, spec) + "```"});
+      EpisodeRecord r = RunWith(writer, {.task = task, .seed = 3, .modality = modality});
+      EXPECT_TRUE(r.success) << r.failure.value_or("") << "\n" << r.program.value_or("");
+    }
+  }
+}
+
+TEST(Pointing, InstructionsSayThisAndThatAndClicksLandOnTheirObjects) {
+  tasks::EpisodeSpec put = tasks::FindTask("visual_manipulation").Sample(assets::Level::kL1, 4);
+  EXPECT_EQ(PointingInstruction(put), "Put this object into that one.");
+  tasks::EpisodeSpec order =
+      tasks::FindTask("pick_in_order_then_restore").Sample(assets::Level::kL1, 4);
+  EXPECT_EQ(PointingInstruction(order),
+            "Put this object into this one then that one. Finally restore it into its original "
+            "container.");
+  tasks::EpisodeSpec rotate = tasks::FindTask("rotate").Sample(assets::Level::kL1, 4);
+  EXPECT_EQ(PointingInstruction(rotate).rfind("Rotate this object ", 0), 0u);
+  tasks::EpisodeSpec scene = tasks::FindTask("rearrange").Sample(assets::Level::kL1, 4);
+  EXPECT_THROW(PointingInstruction(scene), InputError);
+
+  tasks::Episode episode(order);
+  const world::View& top = episode.world().Observe().top;
+  std::vector<perception::Point> clicks = SimulatedClicks(order, top, 4);
+  ASSERT_EQ(clicks.size(), 3u);
+  // each click is on the object its placeholder shows, and the same seed clicks the same
+  std::vector<int> ids = {order.dragged[0], order.bases[1], order.bases[2]};
+  for (size_t k = 0; k < clicks.size(); ++k) {
+    EXPECT_EQ(top.segmentation.at<uint8_t>(clicks[k].row, clicks[k].col), ids[k]);
+  }
+  std::vector<perception::Point> again = SimulatedClicks(order, top, 4);
+  EXPECT_EQ(again[2].row, clicks[2].row);
+  EXPECT_EQ(again[2].col, clicks[2].col);
+}
+
+TEST(Loop, SameSeedSameRecord) {
+  EpisodeOptions o{.task = "pick_in_order_then_restore", .seed = 7, .modality = "pointing"};
+  Json a = RunEpisode(o).ToJson(), b = RunEpisode(o).ToJson();
+  a.erase("timings_ms");
+  b.erase("timings_ms");
+  for (Json* j : {&a, &b}) {
+    for (Json& t : (*j)["tries"]) t.erase("ms");
+  }
+  EXPECT_EQ(a, b);
+}
+
+}  // namespace
+}  // namespace i2a::agent
