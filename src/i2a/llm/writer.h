@@ -80,17 +80,17 @@ class ProgramWriter {
 struct WriterOptions {
   std::string name = "offline";  // offline | openai | replay
   // openai
-  std::string url;      // base URL, e.g. http://127.0.0.1:8000/v1 ("/chat/completions" added)
-  std::string api_key;  // never logged, traced, recorded or put in an error message
-  std::string model;
+  std::string url = {};      // base URL, e.g. http://127.0.0.1:8000/v1 ("/chat/completions" added)
+  std::string api_key = {};  // never logged, traced, recorded or put in an error message
+  std::string model = {};
   double temperature = 0;
   int max_tokens = 1024;
   double timeout_seconds = 60;
   int max_retries = 4;  // on 429 and 5xx, with backoff honouring Retry-After
   int concurrency = 4;  // requests in flight at once, over every thread that shares the writer
   // replay: the JSONL file of recorded answers; cache: where live answers are appended
-  std::string replay_file;
-  std::string cache_file;
+  std::string replay_file = {};
+  std::string cache_file = {};
 };
 
 // the writer of that name (with the cache decorator when `cache_file` is set); throws
