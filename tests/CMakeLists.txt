@@ -1,6 +1,6 @@
 # End-to-end tests: the i2a binary run as a user runs it.
 add_executable(i2a_cli_tests cli_test.cc)
-target_link_libraries(i2a_cli_tests PRIVATE i2a_core GTest::gtest GTest::gtest_main)
+target_link_libraries(i2a_cli_tests PRIVATE i2a_core PkgConfig::HTTPLIB GTest::gtest GTest::gtest_main)
 target_compile_definitions(i2a_cli_tests PRIVATE I2A_BINARY="$<TARGET_FILE:i2a>")
 add_dependencies(i2a_cli_tests i2a)
 gtest_discover_tests(i2a_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

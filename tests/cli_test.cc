@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "i2a/core/json.h"
+#include "i2a/llm/fake_chat_server.h"
 
 namespace {
 
@@ -23,11 +24,13 @@ std::string Slurp(const std::string& path) {
   return s.str();
 }
 
-Result RunI2a(const std::string& args) {
+// runs `i2a ARGS` under `env ENV` (variables to set or -u NAME to unset)
+Result RunI2a(const std::string& args, const std::string& env = "") {
   std::string dir = testing::TempDir();
   std::string out = dir + "/cli_out_" + std::to_string(getpid()),
               err = dir + "/cli_err_" + std::to_string(getpid());
-  std::string cmd = std::string(I2A_BINARY) + " " + args + " >" + out + " 2>" + err;
+  std::string cmd =
+      "env " + env + " " + std::string(I2A_BINARY) + " " + args + " >" + out + " 2>" + err;
   int raw = std::system(cmd.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
 }
@@ -51,15 +54,23 @@ TEST(Cli, TasksListsTheSixTasks) {
 
 TEST(Cli, EpisodeJsonHasTheContractFields) {
   std::string d = Dir("episode");
-  Result r =
-      RunI2a("episode --task rotate --level L2 --seed 4 --planner oracle --json " + d + "/e.json");
+  // the defaults: the offline writer, classic perception
+  Result r = RunI2a("episode --task rotate --level L2 --seed 4 --json " + d + "/e.json");
   ASSERT_EQ(r.status, 0) << r.err;
   i2a::Json e = i2a::ParseJson(Slurp(d + "/e.json"), "e.json");
   std::vector<std::string> keys;
   for (const auto& [k, v] : e.items()) keys.push_back(k);
   EXPECT_EQ(keys, (std::vector<std::string>{"task", "level", "seed", "modality", "planner",
                                             "instruction", "program", "attempts", "success",
-                                            "failure", "steps", "timings_ms"}));
+                                            "failure", "steps", "timings_ms", "tries", "actions"}));
+  EXPECT_EQ(e["planner"], "offline");
+  EXPECT_EQ(e["attempts"], 1);
+  ASSERT_EQ(e["tries"].size(), 1u);
+  EXPECT_EQ(e["tries"][0]["program"], e["program"]);
+  EXPECT_TRUE(e["tries"][0]["error"].is_null());
+  EXPECT_EQ(e["tries"][0]["usage"]["prompt_tokens"], 0);
+  EXPECT_TRUE(e["tries"][0].contains("ms"));
+  EXPECT_EQ(e["actions"].size(), 1u);
   EXPECT_EQ(e["task"], "rotate");
   EXPECT_EQ(e["level"], "L2");
   EXPECT_EQ(e["seed"], 4);
@@ -67,6 +78,71 @@ TEST(Cli, EpisodeJsonHasTheContractFields) {
   EXPECT_TRUE(e["failure"].is_null());
   for (const char* stage : {"world", "render", "perception", "planning", "interpreter", "total"}) {
     EXPECT_TRUE(e["timings_ms"].contains(stage)) << stage;
+  }
+}
+
+TEST(Cli, PromptPrintsWhatTheWriterIsSent) {
+  Result r = RunI2a("prompt --task rotate --seed 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* part :
+       {"Python libraries you may import:", "First Level: File IO", "Perception Modules",
+        "Action Modules", "Third Level: Connect to Robotic Hardware",
+        "PickPlace(pick, place, bounds, yaw_angle_degree=None",
+        "def main_1() -> dict:", "Think step by step to carry out the instruction.",
+        "Instruction: Rotate the "
+        "{dragged_obj}",
+        "templates['dragged_obj']", "Implement only main()"}) {
+    EXPECT_NE(r.out.find(part), std::string::npos) << part;
+  }
+  // the ablation's styles leave out the examples or the API
+  Result api = RunI2a("prompt --task rotate --seed 3 --prompt-style api");
+  EXPECT_EQ(api.out.find("def main_1"), std::string::npos);
+  EXPECT_NE(api.out.find("Perception Modules"), std::string::npos);
+  Result examples = RunI2a("prompt --task rotate --seed 3 --prompt-style examples");
+  EXPECT_NE(examples.out.find("def main_1"), std::string::npos);
+  EXPECT_EQ(examples.out.find("Perception Modules"), std::string::npos);
+  Result pointing = RunI2a("prompt --task visual_manipulation --modality pointing");
+  EXPECT_NE(pointing.out.find("Instruction: Put this object into that one.\nThe user clicked 2 "
+                              "points"),
+            std::string::npos);
+}
+
+TEST(Cli, WriterOptionsAreCheckedBeforeAnyEpisode) {
+  struct Case {
+    const char* args;
+    const char* message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"episode --task rotate --prompt-style fancy", "unknown prompt style 'fancy'"},
+           {"episode --task rotate --attempts 0", "--attempts must be from 1 to 10"},
+           {"episode --task rotate --planner gpt", "unknown planner 'gpt'"},
+           {"episode --task rotate --planner replay", "planner 'replay' needs --replay FILE"},
+           {"episode --task rotate --planner openai --model m",
+            "give --llm-url URL or set OPENAI_BASE_URL"},
+           {"episode --task rearrange --modality pointing", "cannot be pointed at"},
+       }) {
+    SCOPED_TRACE(c.args);
+    Result r = RunI2a(c.args, "-u OPENAI_BASE_URL");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+  }
+}
+
+TEST(Cli, TheApiKeyNeverReachesAnyOutput) {
+  const std::string key = "sk-cli-8d1e5b2a90c4f7";
+  i2a::llm::FakeChatServer server;
+  server.Push({.status = 401, .body = "invalid key " + key});
+  std::string d = Dir("key");
+  Result r = RunI2a("episode --task visual_manipulation --planner openai --model m --llm-url " +
+                        server.url() + " --json " + d + "/e.json --llm-cache " + d + "/cache.jsonl",
+                    "OPENAI_API_KEY=" + key);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("failure: llm: HTTP 401"), std::string::npos) << r.out;
+  ASSERT_EQ(server.received().size(), 1u);
+  EXPECT_EQ(server.received()[0].headers.find("Authorization")->second, "Bearer " + key);
+  for (const std::string& text : {r.out, r.err, Slurp(d + "/e.json"), Slurp(d + "/cache.jsonl")}) {
+    EXPECT_EQ(text.find(key), std::string::npos) << text;
   }
 }
 

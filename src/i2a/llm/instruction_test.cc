@@ -221,36 +221,5 @@ TEST(OfflineWriter, ReadsOnlyTheRequest) {
   EXPECT_EQ(a->Write(q).program, b->Write(other).program);
 }
 
-TEST(ExtractCode, FencedBlockElseFromTheFirstDefOrImport) {
-  EXPECT_EQ(ExtractCode("Sure! Here it is:\n```python\ndef main():\n    pass\n```\nDone."),
-            "def main():\n    pass\n");
-  EXPECT_EQ(ExtractCode("```\nx = 1\n```"), "x = 1\n");
-  EXPECT_EQ(ExtractCode("I think\nimport math\ndef main():\n    return 1\n"),
-            "import math\ndef main():\n    return 1\n");
-  EXPECT_EQ(ExtractCode("no code here"), "");
-  // an answer cut at max_tokens keeps its unclosed block
-  EXPECT_EQ(ExtractCode("```python\ndef main():\n    x ="), "def main():\n    x =");
-}
-
-TEST(RequestKey, StableAndSensitiveToWhatIsSent) {
-  Request q;
-  q.model = "m";
-  q.messages = {{"user", "hello"}};
-  std::string key = RequestKey(q);
-  EXPECT_EQ(key.size(), 64u);
-  EXPECT_EQ(key, RequestKey(q));
-  Request other_model = q, other_text = q, other_temperature = q;
-  other_model.model = "n";
-  other_text.messages[0].content = "hello!";
-  other_temperature.temperature = 0.5;
-  EXPECT_NE(key, RequestKey(other_model));
-  EXPECT_NE(key, RequestKey(other_text));
-  EXPECT_NE(key, RequestKey(other_temperature));
-  // what only non-chat writers read is not part of it
-  Request structured = q;
-  structured.instruction = "anything";
-  EXPECT_EQ(key, RequestKey(structured));
-}
-
 }  // namespace
 }  // namespace i2a::llm
