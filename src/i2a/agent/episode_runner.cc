@@ -7,6 +7,7 @@
 #include "i2a/agent/pointing.h"
 #include "i2a/agent/program_check.h"
 #include "i2a/core/error.h"
+#include "i2a/core/rng.h"
 #include "i2a/core/timer.h"
 #include "i2a/llm/prompt.h"
 #include "i2a/perception/retriever.h"
@@ -149,6 +150,12 @@ class ProgramRunner {
   std::vector<perception::Point> clicks_;
 };
 
+// the writer's sampling seed for this episode: from its task, level and seed, 31 bits (what
+// servers accept)
+int64_t SampleSeed(const EpisodeOptions& o) {
+  return static_cast<int64_t>(Rng(o.seed).Fork(o.task + "/" + o.level).seed() & 0x7fffffff);
+}
+
 std::shared_ptr<llm::ProgramWriter> Writer(const EpisodeOptions& o) {
   if (o.shared_writer) return o.shared_writer;
   llm::WriterOptions w = o.writer;
@@ -167,6 +174,7 @@ std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner&
   request.model = o.writer.model;
   request.temperature = o.writer.temperature;
   request.max_tokens = o.writer.max_tokens;
+  request.seed = SampleSeed(o);
   request.instruction = r.instruction;
   request.clicks = runner.clicks();
   request.messages = {{"user", llm::BuildPrompt(prompt)}};

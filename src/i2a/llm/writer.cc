@@ -33,6 +33,7 @@ Json Request::ChatBody() const {
     body["messages"].push_back({{"role", m.role}, {"content", m.content}});
   body["temperature"] = temperature;
   body["max_tokens"] = max_tokens;
+  if (seed >= 0) body["seed"] = seed;
   return body;
 }
 

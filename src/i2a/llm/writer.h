@@ -14,6 +14,7 @@
 //   a.program                                 // the code taken from the answer
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +37,10 @@ struct Request {
   std::string model;  // empty for writers without models
   double temperature = 0;
   int max_tokens = 1024;
+  // the sampling seed sent to the server (servers that honour it sample reproducibly); one
+  // per episode, so that episodes never share one sample through the cache, as the original's
+  // cache by instruction text made them do. Negative: none sent.
+  int64_t seed = -1;
   // the same facts in structured form (a chat model reads them from the messages)
   std::string instruction;  // the instruction as the prompt states it
   int clicks = 0;           // pointing mode: how many points the user clicked, in order
