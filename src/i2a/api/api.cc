@@ -28,6 +28,10 @@ constexpr double kInsideFraction = 0.7;
 constexpr double kSmallerFraction = 0.6;
 // a current mask overlapping the picked one at least this much is the picked object itself
 constexpr double kSameObjectIoU = 0.5;
+// what changed inside a base since its mask was seen, by more than this many grey levels, is
+// something put there; at least this many pixels (at 128 x 256) make an object
+constexpr int kChangeLevel = 30;
+constexpr int kMinObjectPixels = 60;
 
 // the group headers of the paper's prompt, in order
 const char* const kGroups[] = {"First Level: File IO", "Perception Modules", "Action Modules",
@@ -168,8 +172,9 @@ struct Api::Impl {
   // ---- executing actions ----
 
   // the mask of what a pick at `pick` takes now: an object lying inside the picked region (a
-  // container's content), else the current mask that best overlaps the picked one
-  Mask PickMaskNow(const MaskObject& pick, const std::vector<Mask>& now) {
+  // container's content), else what changed inside it since the pick's image was taken, else
+  // the current mask that best overlaps the picked one
+  Mask PickMaskNow(const MaskObject& pick, const std::vector<Mask>& now, const Image& view) {
     Mask region = FilledMask(pick.mask());
     int region_area = cv::countNonZero(region);
     const Mask* inner = nullptr;
@@ -192,7 +197,31 @@ struct Api::Impl {
       }
     }
     if (inner) return *inner;
+    if (same && best_iou >= kSameObjectIoU) {
+      if (std::optional<Mask> put = ContentPutSince(pick, region, view)) return *put;
+    }
     return same ? *same : pick.mask();
+  }
+
+  // An object put into a base after the base's mask was seen, found by what changed inside it:
+  // the segmenter can miss an object inside a base that looks like the base (a yellow heart on
+  // yellow stripes), and then the pick would go to the fixed base and hold nothing. Only for a
+  // base still where it was (the caller checks), so that a moved object's old place is never
+  // taken for new content.
+  std::optional<Mask> ContentPutSince(const MaskObject& pick, const Mask& region,
+                                      const Image& view) {
+    const Image& before = pick.image().frame().rgb;
+    if (pick.image().source() != Source::kWorkspace || before.size() != view.size()) {
+      return std::nullopt;
+    }
+    Mask blob = ChangedBlob(before, view, region, kChangeLevel);
+    int area = cv::countNonZero(blob);
+    double scale = view.rows / 128.0;
+    if (area < kMinObjectPixels * scale * scale ||
+        area >= kSmallerFraction * cv::countNonZero(region)) {
+      return std::nullopt;
+    }
+    return blob;
   }
 
   // where the objects of the prompt's scenes stand on the table (a scene is seen by the
@@ -250,8 +279,9 @@ struct Api::Impl {
       throw HostError("ValueError",
                       "the pick location is in an object template, not in the workspace");
     }
-    std::vector<Mask> now = Segment(robot.Observe(), nullptr);
-    Mask object = PickMaskNow(*pick_mask, now);
+    perception::Frame view = robot.Observe();
+    std::vector<Mask> now = Segment(view, nullptr);
+    Mask object = PickMaskNow(*pick_mask, now, view.rgb);
     std::array<double, 2> grasp = ToTable(GraspPixel(object));
     std::array<double, 2> centre = ToTable(MaskCentre(object));
     std::array<double, 2> target = a.place() ? std::array<double, 2>{a.place()->x(), a.place()->y()}

@@ -59,10 +59,34 @@ class WorldRobot : public Robot {
   world::ActionResult last_;
 };
 
+// the ground truth, except that an object lying inside a base is missed: the failure of a
+// segmenter on an object that looks like its base
+class MissingSegmenter : public perception::Segmenter {
+ public:
+  std::string name() const override { return "missing"; }
+  std::vector<Mask> Segment(const perception::Frame& frame,
+                            const perception::SegmentOptions& options) const override {
+    std::vector<Mask> masks = oracle_->Segment(frame, options), out;
+    for (const Mask& m : masks) {
+      bool inside_another = false;
+      for (const Mask& other : masks) {
+        inside_another |= &other != &m && cv::countNonZero(m) < cv::countNonZero(other) &&
+                          cv::countNonZero(m & FilledMask(other)) > 0.7 * cv::countNonZero(m);
+      }
+      if (!inside_another) out.push_back(m);
+    }
+    return out;
+  }
+
+ private:
+  std::unique_ptr<perception::Segmenter> oracle_ = perception::MakeSegmenter("oracle");
+};
+
 struct Harness {
-  explicit Harness(world::SceneSpec scene)
+  explicit Harness(world::SceneSpec scene,
+                   std::unique_ptr<perception::Segmenter> seg = perception::MakeSegmenter("oracle"))
       : robot(std::move(scene)),
-        segmenter(perception::MakeSegmenter("oracle")),
+        segmenter(std::move(seg)),
         retriever(perception::MakeRetriever("oracle")),
         api(robot, *segmenter, *retriever, {}) {
     api.Bind(interp, {});
@@ -141,6 +165,32 @@ second = RobotExecution(PickPlace(Pixel2Loc(base, masks), Pixel2Loc(bowl, masks)
     Vec3 p = h.robot.world().Object(3).pose.position;
     EXPECT_LT(std::hypot(p.x - 0.6, p.y - 0.25), 0.05);
   }
+}
+
+TEST(Api, PickingAtABaseTakesWhatWasPutThereEvenWhenSegmentationMissesIt) {
+  // the segmenter misses the heart once it lies in the frame's hole; what changed inside the
+  // frame since its mask was seen is the heart, and the pick takes it (not the fixed frame)
+  Harness h(Scene({Catalogue("base", "frame", "blue", {0.4, -0.25, 0}, 0, true),
+                   Catalogue("bowl", "bowl", "purple", {0.6, 0.25, 0}, 0, true),
+                   Catalogue("heart", "heart", "red", {0.4, 0.1, 0}, 0, false)}),
+            std::make_unique<MissingSegmenter>());
+  script::RunResult r = h.Run(R"(
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+heart = CLIPRetrieval(objs, 'red heart')
+base = CLIPRetrieval(objs, 'blue frame')
+bowl = CLIPRetrieval(objs, 'purple bowl')
+first = RobotExecution(PickPlace(Pixel2Loc(heart, masks), Pixel2Loc(base, masks), BOUNDS))
+now = GetObsImage(obs)
+print(len(SAM(now)))
+second = RobotExecution(PickPlace(Pixel2Loc(base, masks), Pixel2Loc(bowl, masks), BOUNDS))
+print(second['success'])
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.output, "2\nTrue\n");  // the heart is not seen in the frame, yet picked
+  EXPECT_EQ(h.robot.last().picked, 3);
+  Vec3 p = h.robot.world().Object(3).pose.position;
+  EXPECT_LT(std::hypot(p.x - 0.6, p.y - 0.25), 0.05);
 }
 
 TEST(Api, RotationIsClockwiseAndKeepsThePlace) {

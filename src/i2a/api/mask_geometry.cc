@@ -1,7 +1,6 @@
 #include "i2a/api/mask_geometry.h"
 
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/script/error.h"
@@ -69,6 +68,27 @@ std::optional<PixelXY> FreestPixel(const Mask& obstacles, double clearance) {
   cv::minMaxLoc(dist, nullptr, &max_dist, nullptr, &at);
   if (max_dist < clearance) return std::nullopt;
   return PixelXY{at.y + 0.5, at.x + 0.5};
+}
+
+Mask ChangedBlob(const Image& before, const Image& after, const Mask& region, int level) {
+  cv::Mat diff;
+  cv::absdiff(before, after, diff);
+  std::vector<cv::Mat> channels;
+  cv::split(diff, channels);
+  cv::Mat most = cv::max(cv::max(channels[0], channels[1]), channels[2]);
+  Mask changed = (most > level) & region;
+  cv::morphologyEx(changed, changed, cv::MORPH_OPEN, cv::Mat::ones(3, 3, CV_8UC1));
+  cv::Mat labels, stats, centroids;
+  int n = cv::connectedComponentsWithStats(changed, labels, stats, centroids, 8);
+  int largest = 0;
+  for (int i = 1; i < n; ++i) {
+    if (!largest || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) {
+      largest = i;
+    }
+  }
+  if (!largest) return Mask::zeros(region.size(), CV_8UC1);
+  Mask blob = labels == largest;
+  return blob;
 }
 
 }  // namespace i2a::api

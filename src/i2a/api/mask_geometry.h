@@ -22,6 +22,9 @@ PixelXY MaskCentre(const Mask& mask);
 PixelXY GraspPixel(const Mask& mask);
 // the mask with its holes filled (a frame's inside, a ring's hole)
 Mask FilledMask(const Mask& mask);
+// the largest blob inside `region` where `before` and `after` (RGB, same size) differ by more
+// than `level` in some channel, opened by 3 x 3 to drop speckle; empty when nothing changed
+Mask ChangedBlob(const Image& before, const Image& after, const Mask& region, int level);
 // the pixel farthest from every obstacle pixel and from the image border, if it is at least
 // `clearance` pixels from them
 std::optional<PixelXY> FreestPixel(const Mask& obstacles, double clearance);

@@ -1,7 +1,6 @@
 #include "i2a/api/objects.h"
 
 #include <cstdio>
-
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/script/error.h"
@@ -19,8 +18,7 @@ std::string Fixed(double v) {
 
 std::string ImageObject::Repr() const {
   const Image& rgb = frame_->rgb;
-  return "<Image " + name_ + " " + std::to_string(rgb.rows) + "x" + std::to_string(rgb.cols) +
-         ">";
+  return "<Image " + name_ + " " + std::to_string(rgb.rows) + "x" + std::to_string(rgb.cols) + ">";
 }
 
 std::optional<script::Value> ImageObject::GetAttr(std::string_view name) const {
@@ -41,7 +39,8 @@ std::string MaskObject::Repr() const {
 std::optional<script::Value> MaskObject::GetAttr(std::string_view name) const {
   if (name == "area") return script::Value::Int(cv::countNonZero(mask_));
   if (name == "shape") {
-    return script::Value::NewTuple({script::Value::Int(mask_.rows), script::Value::Int(mask_.cols)});
+    return script::Value::NewTuple(
+        {script::Value::Int(mask_.rows), script::Value::Int(mask_.cols)});
   }
   return std::nullopt;
 }

@@ -116,14 +116,18 @@ TEST(ClassicSegmenter, PointPromptsInClickOrder) {
   Frame f{.rgb = Table()};
   Block(f.rgb, {20, 20, 20, 20}, {255, 87, 89});
   Block(f.rgb, {100, 60, 30, 30}, {78, 121, 167});
-  std::vector<Mask> at =
-      MakeSegmenter("classic")->SegmentAt(f, {{70, 110}, {5, 200}, {25, 25}, {-3, 900}}, {});
-  ASSERT_EQ(at.size(), 4u);
+  // (row, col): in the blue block, on the table, in the red one, outside the image, two pixels
+  // off the red block's edge (a click on its rim means it), six pixels off (the table)
+  std::vector<Mask> at = MakeSegmenter("classic")->SegmentAt(
+      f, {{70, 110}, {5, 200}, {25, 25}, {-3, 900}, {30, 41}, {30, 45}}, {});
+  ASSERT_EQ(at.size(), 6u);
   EXPECT_EQ(at[0].at<uint8_t>(75, 115), 255);
   EXPECT_EQ(cv::countNonZero(at[0]), 900);
-  EXPECT_EQ(cv::countNonZero(at[1]), 0);  // the table
+  EXPECT_EQ(cv::countNonZero(at[1]), 0);
   EXPECT_EQ(cv::countNonZero(at[2]), 400);
-  EXPECT_EQ(cv::countNonZero(at[3]), 0);  // outside the image
+  EXPECT_EQ(cv::countNonZero(at[3]), 0);
+  EXPECT_EQ(cv::countNonZero(at[4]), 400);
+  EXPECT_EQ(cv::countNonZero(at[5]), 0);
 }
 
 // a striped container seen from above (light from the top left): its wall, the floor inset by
