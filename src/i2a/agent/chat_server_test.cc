@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "i2a/agent/episode_runner.h"
+#include "i2a/agent/test_programs.h"
 #include "i2a/llm/fake_chat_server.h"
 
 namespace i2a::agent {
@@ -13,32 +14,11 @@ namespace {
 
 const char* const kKey = "sk-test-4f9a1c77e2b0d35e";
 
-const char* const kChattyMisspelt = R"(Sure! To put the object into the base, I find both with
-CLIP and then pick and place:
-
-```python
-def main() -> dict:
-    image = GetObsImage(obs)
-    masks = SAM(image)
-    objs, masks = ImageCrop(image, masks)
-    base = CLIPRetrieval(objs, templates['base_obj'])
-    dragged = CLIPRetreival(objs, templates['dragged_obj'], pre_obj1=base)
-    return RobotExecution(PickPlace(Pixel2Loc(dragged, masks), Pixel2Loc(base, masks), BOUNDS))
-```
-
-Let me know if you need anything else!)";
-
-const char* const kRepaired = R"(You are right, the name is CLIPRetrieval:
-
-```python
-def main() -> dict:
-    image = GetObsImage(obs)
-    masks = SAM(image)
-    objs, masks = ImageCrop(image, masks)
-    base = CLIPRetrieval(objs, templates['base_obj'])
-    dragged = CLIPRetrieval(objs, templates['dragged_obj'], pre_obj1=base)
-    return RobotExecution(PickPlace(Pixel2Loc(dragged, masks), Pixel2Loc(base, masks), BOUNDS))
-```)";
+const std::string kChattyMisspelt =
+    "Sure! To put the object into the base, I find both with CLIP and then pick and place:\n\n" +
+    Fenced(PutProgram("CLIPRetreival")) + "\nLet me know if you need anything else!";
+const std::string kRepaired =
+    "You are right, the name is CLIPRetrieval:\n\n" + Fenced(PutProgram());
 
 EpisodeOptions OpenAi(const llm::FakeChatServer& server) {
   EpisodeOptions o{.task = "visual_manipulation", .seed = 5, .planner = "openai"};
@@ -129,7 +109,7 @@ TEST(ChatServer, EachServerFailureEndsWithItsLlmReason) {
 TEST(ChatServer, TheKeyIsSentToTheServerAndNowhereElse) {
   llm::FakeChatServer server;
   // a server that quotes the key back in its answer
-  server.Push({.body = llm::ChatReply(std::string(kChattyMisspelt) + "\nYour key: " + kKey)});
+  server.Push({.body = llm::ChatReply(kChattyMisspelt + "\nYour key: " + kKey)});
   server.Push({.body = llm::ChatReply(kRepaired)});
   EpisodeRecord r = RunEpisode(OpenAi(server));
   ASSERT_EQ(server.received().size(), 2u);

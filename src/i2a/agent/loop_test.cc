@@ -7,6 +7,7 @@
 
 #include "i2a/agent/episode_runner.h"
 #include "i2a/agent/pointing.h"
+#include "i2a/agent/test_programs.h"
 #include "i2a/llm/examples.h"
 #include "i2a/tasks/episode.h"
 #include "i2a/tasks/task.h"
@@ -32,27 +33,9 @@ class ScriptedWriter : public llm::ProgramWriter {
   std::vector<std::string> answers_;
 };
 
-const char* const kMisspelt = R"(Here is the program:
-```python
-def main() -> dict:
-    image = GetObsImage(obs)
-    masks = SAM(image)
-    objs, masks = ImageCrop(image, masks)
-    base = CLIPRetrieval(objs, templates['base_obj'])
-    dragged = CLIPRetrival(objs, templates['dragged_obj'], pre_obj1=base)
-    return RobotExecution(PickPlace(Pixel2Loc(dragged, masks), Pixel2Loc(base, masks), BOUNDS))
-```
-It picks the object and places it.)";
-
-const char* const kCorrect = R"(```python
-def main() -> dict:
-    image = GetObsImage(obs)
-    masks = SAM(image)
-    objs, masks = ImageCrop(image, masks)
-    base = CLIPRetrieval(objs, templates['base_obj'])
-    dragged = CLIPRetrieval(objs, templates['dragged_obj'], pre_obj1=base)
-    return RobotExecution(PickPlace(Pixel2Loc(dragged, masks), Pixel2Loc(base, masks), BOUNDS))
-```)";
+const std::string kMisspelt =
+    "Here is the program:\n" + Fenced(PutProgram("CLIPRetrival")) + "It picks and places.";
+const std::string kCorrect = Fenced(PutProgram());
 
 EpisodeRecord RunWith(std::shared_ptr<ScriptedWriter> writer, EpisodeOptions o) {
   o.planner = "offline";  // the record's name; the shared writer answers

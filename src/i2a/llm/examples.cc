@@ -9,99 +9,27 @@ namespace {
 
 // ---- the templates ----
 // Each reads like a program a careful person writes against the API: comments say why, and a
-// failed pick saves the images for the trace.
+// failed pick saves the images for the trace. They are put together from the pieces below.
 
-const char* const kPut = R"(def <<function>>() -> dict:
+const std::string kDef = R"(def <<function>>() -> dict:
     """<<instruction>>"""
-    # see the workspace and cut every object out of the top view
-    image = GetObsImage(obs)
+)";
+
+// every object of the top view, cut out for retrieval
+const std::string kLook = R"(    image = GetObsImage(obs)
     masks = SAM(image=image)
     objs, masks = ImageCrop(image=image, masks=masks)
-    # the base first, then the object to move, which must be another one
-    base_obj = CLIPRetrieval(objs=objs, query=<<base_obj>>)
-    dragged_obj = CLIPRetrieval(objs=objs, query=<<dragged_obj>>, pre_obj1=base_obj)
-    pick_loc = Pixel2Loc(obj=dragged_obj, masks=masks)
-    place_loc = Pixel2Loc(obj=base_obj, masks=masks)
-    action = PickPlace(pick=pick_loc, place=place_loc, bounds=BOUNDS)
-    info = RobotExecution(action=action)
-    if not info['success']:
-        SaveFailureImage()
-    return info
 )";
 
-const char* const kPutPointing = R"(def <<function>>() -> dict:
-    """<<instruction>>"""
-    # SAM returns the mask under each of the user's clicks, in click order
+// the masks of the user's clicks, in click order
+const std::string kLookAtClicks =
+    R"(    # SAM returns the mask under each of the user's clicks, in click order
     image = GetObsImage(obs)
     masks = SAM(image=image)
-    pick_loc = Pixel2Loc(obj=<<dragged_obj>>, masks=masks)
-    place_loc = Pixel2Loc(obj=<<base_obj>>, masks=masks)
-    action = PickPlace(pick=pick_loc, place=place_loc, bounds=BOUNDS)
-    info = RobotExecution(action=action)
-    if not info['success']:
-        SaveFailureImage()
-    return info
 )";
 
-const char* const kPutFromScene = R"(def <<function>>() -> dict:
-    """<<instruction>>"""
-    # the scene image shows the object by its texture: find it there first
-    scene = <<scene>>
-    scene_masks = SAM(image=scene)
-    scene_objs, scene_masks = ImageCrop(image=scene, masks=scene_masks)
-    in_scene = CLIPRetrieval(objs=scene_objs, query=<<dragged_texture>>)
-    # then find the same object, and the base named by its texture, in the workspace
-    image = GetObsImage(obs)
-    masks = SAM(image=image)
-    objs, masks = ImageCrop(image=image, masks=masks)
-    dragged_obj = CLIPRetrieval(objs=objs, query=scene_objs[in_scene])
-    base_obj = CLIPRetrieval(objs=objs, query=<<base_texture>>, pre_obj1=dragged_obj)
-    pick_loc = Pixel2Loc(obj=dragged_obj, masks=masks)
-    place_loc = Pixel2Loc(obj=base_obj, masks=masks)
-    info = RobotExecution(action=PickPlace(pick=pick_loc, place=place_loc, bounds=BOUNDS))
-    if not info['success']:
-        SaveFailureImage()
-    return info
-)";
-
-const char* const kRotate = R"(<<imports>>
-def <<function>>() -> dict:
-    """<<instruction>>"""
-    image = GetObsImage(obs)
-    masks = SAM(image=image)
-    objs, masks = ImageCrop(image=image, masks=masks)
-    dragged_obj = CLIPRetrieval(objs=objs, query=<<dragged_obj>>)
-    loc = Pixel2Loc(obj=dragged_obj, masks=masks)
-    # a rotation picks and places at the same spot; the angle is clockwise seen from above
-    action = PickPlace(pick=loc, place=loc, bounds=BOUNDS, yaw_angle_degree=<<angle>>)
-    info = RobotExecution(action=action)
-    if not info['success']:
-        SaveFailureImage()
-    return info
-)";
-
-const char* const kRotatePointing = R"(<<imports>>
-def <<function>>() -> dict:
-    """<<instruction>>"""
-    # SAM returns the mask under the user's click
-    image = GetObsImage(obs)
-    masks = SAM(image=image)
-    loc = Pixel2Loc(obj=<<dragged_obj>>, masks=masks)
-    # a rotation picks and places at the same spot; the angle is clockwise seen from above
-    action = PickPlace(pick=loc, place=loc, bounds=BOUNDS, yaw_angle_degree=<<angle>>)
-    info = RobotExecution(action=action)
-    if not info['success']:
-        SaveFailureImage()
-    return info
-)";
-
-const char* const kRearrange = R"(def <<function>>() -> dict:
-    """<<instruction>>"""
-    image = GetObsImage(obs)
-    masks = SAM(image=image)
-    objs, masks = ImageCrop(image=image, masks=masks)
-    # the goal scene is seen by the same camera: its masks mark the places
-    scene = <<scene>>
+// the goal scene's masks and its objects matched to the workspace's
+const std::string kMatchScene = R"(    scene = <<scene>>
     scene_masks = SAM(image=scene)
     scene_objs, scene_masks = ImageCrop(image=scene, masks=scene_masks)
     row, col = get_objs_match(objs_list1=objs, objs_list2=scene_objs)
@@ -109,25 +37,68 @@ const char* const kRearrange = R"(def <<function>>() -> dict:
     actions = DistractorActions(mask_obs=masks, obj_list=row)
     actions.extend(RearrangeActions(pick_masks=masks, place_masks=scene_masks, pick_ind=row,
                                     place_ind=col, bounds=BOUNDS))
-    info = RobotExecution(action=actions)
+)";
+
+// executes `actions` and saves the images when a pick held nothing
+std::string Execute(const std::string& actions) {
+  return "    info = RobotExecution(action=" + actions + R"()
     if not info['success']:
         SaveFailureImage()
     return info
 )";
+}
 
-const char* const kRearrangeRestore = R"(def <<function>>() -> dict:
-    """<<instruction>>"""
-    image = GetObsImage(obs)
-    masks = SAM(image=image)
-    objs, masks = ImageCrop(image=image, masks=masks)
+const std::string kPutMove = R"(    pick_loc = Pixel2Loc(obj=dragged_obj, masks=masks)
+    place_loc = Pixel2Loc(obj=base_obj, masks=masks)
+    action = PickPlace(pick=pick_loc, place=place_loc, bounds=BOUNDS)
+)";
+
+const std::string kPut = kDef +
+                         "    # see the workspace and cut every object out of the top view\n" +
+                         kLook +
+                         R"(    # the base first, then the object to move, which must be another one
+    base_obj = CLIPRetrieval(objs=objs, query=<<base_obj>>)
+    dragged_obj = CLIPRetrieval(objs=objs, query=<<dragged_obj>>, pre_obj1=base_obj)
+)" + kPutMove + Execute("action");
+
+const std::string kPutPointing = kDef + kLookAtClicks + R"(    dragged_obj = <<dragged_obj>>
+    base_obj = <<base_obj>>
+)" + kPutMove + Execute("action");
+
+const std::string kPutFromScene =
+    kDef + R"(    # the scene image shows the object by its texture: find it there first
     scene = <<scene>>
     scene_masks = SAM(image=scene)
     scene_objs, scene_masks = ImageCrop(image=scene, masks=scene_masks)
-    row, col = get_objs_match(objs_list1=objs, objs_list2=scene_objs)
-    actions = DistractorActions(mask_obs=masks, obj_list=row)
-    actions.extend(RearrangeActions(pick_masks=masks, place_masks=scene_masks, pick_ind=row,
-                                    place_ind=col, bounds=BOUNDS))
-    RobotExecution(action=actions)
+    in_scene = CLIPRetrieval(objs=scene_objs, query=<<dragged_texture>>)
+    # then find the same object, and the base named by its texture, in the workspace
+)" + kLook +
+    R"(    dragged_obj = CLIPRetrieval(objs=objs, query=scene_objs[in_scene])
+    base_obj = CLIPRetrieval(objs=objs, query=<<base_texture>>, pre_obj1=dragged_obj)
+)" + kPutMove +
+    Execute("action");
+
+const std::string kRotateTurn =
+    R"(    # a rotation picks and places at the same spot; the angle is clockwise seen from above
+    action = PickPlace(pick=loc, place=loc, bounds=BOUNDS, yaw_angle_degree=<<angle>>)
+)";
+
+const std::string kRotate = "<<imports>>\n" + kDef + kLook +
+                            R"(    dragged_obj = CLIPRetrieval(objs=objs, query=<<dragged_obj>>)
+    loc = Pixel2Loc(obj=dragged_obj, masks=masks)
+)" + kRotateTurn + Execute("action");
+
+const std::string kRotatePointing = "<<imports>>\n" + kDef + kLookAtClicks +
+                                    "    loc = Pixel2Loc(obj=<<dragged_obj>>, masks=masks)\n" +
+                                    kRotateTurn + Execute("action");
+
+const std::string kRearrange = kDef + kLook +
+                               "    # the goal scene is seen by the same camera: its masks mark "
+                               "the places\n" +
+                               kMatchScene + Execute("actions");
+
+const std::string kRearrangeRestore =
+    kDef + kLook + kMatchScene + R"(    RobotExecution(action=actions)
     # restore: look again, and bring each moved object back to where it was at the start
     now = GetObsImage(obs)
     now_masks = SAM(image=now)
@@ -137,66 +108,46 @@ const char* const kRearrangeRestore = R"(def <<function>>() -> dict:
         j = CLIPRetrieval(objs=now_objs, query=objs[i])
         restore.append(PickPlace(pick=Pixel2Loc(obj=j, masks=now_masks),
                                  place=Pixel2Loc(obj=i, masks=masks), bounds=BOUNDS))
-    info = RobotExecution(action=restore)
-    if not info['success']:
-        SaveFailureImage()
-    return info
-)";
+)" + Execute("restore");
 
-const char* const kPutInOrder = R"(def <<function>>() -> dict:
-    """<<instruction>>"""
-    image = GetObsImage(obs)
-    masks = SAM(image=image)
-    objs, masks = ImageCrop(image=image, masks=masks)
-    dragged_obj = CLIPRetrieval(objs=objs, query=<<dragged_obj>>)
+// the visits of kPutInOrder, whichever way its objects were found
+const std::string kVisits = R"(    # picking at a base's location takes the object lying in it
+    actions = [PickPlace(pick=start, place=loc1, bounds=BOUNDS),
+               PickPlace(pick=loc1, place=loc2, bounds=BOUNDS)]
+<<restore>>
+)" + Execute("actions");
+
+const std::string kPutInOrder =
+    kDef + kLook + R"(    dragged_obj = CLIPRetrieval(objs=objs, query=<<dragged_obj>>)
     first = CLIPRetrieval(objs=objs, query=<<base_obj_1>>, pre_obj1=dragged_obj)
     second = CLIPRetrieval(objs=objs, query=<<base_obj_2>>, pre_obj1=dragged_obj, pre_obj2=first)
     start = Pixel2Loc(obj=dragged_obj, masks=masks)
     loc1 = Pixel2Loc(obj=first, masks=masks)
     loc2 = Pixel2Loc(obj=second, masks=masks)
-    # picking at a base's location takes the object lying in it
-    actions = [PickPlace(pick=start, place=loc1, bounds=BOUNDS),
-               PickPlace(pick=loc1, place=loc2, bounds=BOUNDS)]
-<<restore>>
-    info = RobotExecution(action=actions)
-    if not info['success']:
-        SaveFailureImage()
-    return info
-)";
+)" + kVisits;
 
-const char* const kPutInOrderPointing = R"(def <<function>>() -> dict:
-    """<<instruction>>"""
-    # SAM returns the mask under each of the user's clicks, in click order
-    image = GetObsImage(obs)
-    masks = SAM(image=image)
-    start = Pixel2Loc(obj=<<dragged_obj>>, masks=masks)
+const std::string kPutInOrderPointing =
+    kDef + kLookAtClicks + R"(    start = Pixel2Loc(obj=<<dragged_obj>>, masks=masks)
     loc1 = Pixel2Loc(obj=<<base_obj_1>>, masks=masks)
     loc2 = Pixel2Loc(obj=<<base_obj_2>>, masks=masks)
-    # picking at a base's location takes the object lying in it
-    actions = [PickPlace(pick=start, place=loc1, bounds=BOUNDS),
-               PickPlace(pick=loc1, place=loc2, bounds=BOUNDS)]
-<<restore>>
-    info = RobotExecution(action=actions)
-    if not info['success']:
-        SaveFailureImage()
-    return info
-)";
+)" + kVisits;
 
-const char* Template(Family family, Naming naming) {
+// the template of a family named that way; null when there is none
+const std::string* Template(Family family, Naming naming) {
   bool pointing = naming == Naming::kPointing;
   switch (family) {
     case Family::kPut:
-      return pointing ? kPutPointing : kPut;
+      return pointing ? &kPutPointing : &kPut;
     case Family::kPutFromScene:
-      return pointing ? nullptr : kPutFromScene;
+      return pointing ? nullptr : &kPutFromScene;
     case Family::kRotate:
-      return pointing ? kRotatePointing : kRotate;
+      return pointing ? &kRotatePointing : &kRotate;
     case Family::kRearrange:
-      return pointing ? nullptr : kRearrange;
+      return pointing ? nullptr : &kRearrange;
     case Family::kRearrangeRestore:
-      return pointing ? nullptr : kRearrangeRestore;
+      return pointing ? nullptr : &kRearrangeRestore;
     case Family::kPutInOrder:
-      return pointing ? kPutInOrderPointing : kPutInOrder;
+      return pointing ? &kPutInOrderPointing : &kPutInOrder;
   }
   return nullptr;
 }
@@ -246,9 +197,9 @@ const char* const kRestoreLine =
 bool HasProgram(Family family, Naming naming) { return Template(family, naming) != nullptr; }
 
 std::string FillProgram(Family family, Naming naming, const Slots& slots) {
-  const char* templ = Template(family, naming);
+  const std::string* templ = Template(family, naming);
   if (!templ) throw Error(std::string("no pointing program for task family ") + FamilyTask(family));
-  return WithoutEmptyLines(Fill(templ, slots));
+  return WithoutEmptyLines(Fill(*templ, slots));
 }
 
 const char* FamilyTask(Family family) {
