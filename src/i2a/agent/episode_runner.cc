@@ -163,6 +163,27 @@ std::shared_ptr<llm::ProgramWriter> Writer(const EpisodeOptions& o) {
   return llm::MakeWriter(w);
 }
 
+// one answer of the writer, timed into `t` and the planning stage, the CPU slot given back
+// while waiting; nothing when the writer failed (`t.error` says why)
+std::optional<llm::Answer> Ask(llm::ProgramWriter& writer, const llm::Request& request,
+                               CpuGate::Slot& slot, Try& t, Timings& timings) {
+  Stopwatch write;
+  std::optional<llm::Answer> answer;
+  try {
+    CpuGate::Away waiting(slot);
+    answer = writer.Write(request);
+  } catch (const llm::WriteFailure& e) {
+    t.error = e.what();
+  }
+  t.ms = write.ElapsedMs();
+  timings.planning += t.ms;
+  if (answer) {
+    t.prompt_tokens = answer->usage.prompt_tokens;
+    t.completion_tokens = answer->usage.completion_tokens;
+  }
+  return answer;
+}
+
 // The Instruct2Act loop: prompt, write, check, run; errors go back to the writer until a
 // program runs, the episode is over or the attempts are used up. Returns the error that ended
 // it, if any.
@@ -180,47 +201,24 @@ std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner&
   request.messages = {{"user", llm::BuildPrompt(prompt)}};
   std::shared_ptr<llm::ProgramWriter> writer = Writer(o);
   std::optional<std::string> error;
-  for (int attempt = 1; attempt <= o.attempts; ++attempt) {
-    request.attempt = attempt;
-    Try t;
-    llm::Answer answer;
-    Stopwatch write;
-    try {
-      CpuGate::Away waiting(slot);
-      answer = writer->Write(request);
-    } catch (const llm::WriteFailure& e) {
-      t.ms = write.ElapsedMs();
-      t.error = e.what();
-      r.timings.planning += t.ms;
-      r.tries.push_back(t);
-      return t.error;
-    }
-    t.ms = write.ElapsedMs();
-    r.timings.planning += t.ms;
-    t.prompt_tokens = answer.usage.prompt_tokens;
-    t.completion_tokens = answer.usage.completion_tokens;
-    if (!answer.declined.empty()) {
-      t.error = answer.declined;
-      r.tries.push_back(t);
-      return t.error;
-    }
-    t.program = answer.program;
-    r.program = answer.program;
+  for (request.attempt = 1; request.attempt <= o.attempts; ++request.attempt) {
+    Try& t = r.tries.emplace_back();
+    std::optional<llm::Answer> answer = Ask(*writer, request, slot, t, r.timings);
+    if (!answer) return t.error;
+    if (!answer->declined.empty()) return t.error = answer->declined;
     bool repeated = false;
-    for (const Try& earlier : r.tries) repeated |= earlier.program == answer.program;
+    for (const Try& earlier : r.tries) repeated |= earlier.program == answer->program;
+    t.program = r.program = answer->program;
     if (repeated) {
       // a writer that answers the same program to its error would fail the same way again
       t.error = "agent: the writer wrote the same program again after: " + *error;
-      r.tries.push_back(t);
       return error;
     }
-    RunOutcome run = runner.Run(answer.program, &prompt.images);
-    for (const std::string& a : run.executed) r.actions.push_back(a);
-    t.error = run.error;
-    r.tries.push_back(t);
-    error = run.error;
+    RunOutcome run = runner.Run(answer->program, &prompt.images);
+    r.actions.insert(r.actions.end(), run.executed.begin(), run.executed.end());
+    t.error = error = run.error;
     if (!error || episode.status().done) return error;
-    request.messages.push_back({"assistant", answer.text});
+    request.messages.push_back({"assistant", answer->text});
     request.messages.push_back(
         {"user", llm::FollowUp(*error, r.actions, episode.action_budget() - episode.steps())});
     request.last_error = *error;
