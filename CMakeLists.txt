@@ -83,6 +83,8 @@ add_subdirectory(src/i2a/apps)
 if(I2A_BENCHMARK_SOURCES)
   add_executable(i2a_benchmarks ${I2A_BENCHMARK_SOURCES})
   target_link_libraries(i2a_benchmarks PRIVATE i2a_all benchmark::benchmark benchmark::benchmark_main)
+  # benchmarks that run corpus programs read them from the source tree
+  target_compile_definitions(i2a_benchmarks PRIVATE I2A_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # libFuzzer targets (make fuzz): the interpreter and what it links, with sanitizers that abort on
