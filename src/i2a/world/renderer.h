@@ -1,7 +1,8 @@
 // Offscreen rendering of a MuJoCo model on the CPU (OSMesa): RGB and object-id segmentation
 // images of a named camera. Used by world::World; one renderer per model. Renderers made on one
-// thread share that thread's GL context (each with its own framebuffer), so worlds on different
-// threads never share GL state; a renderer is used and freed on the thread that made it.
+// thread share that thread's GL context, offscreen framebuffer and shadow map (each uploads only
+// its model's textures and meshes), so worlds on different threads never share GL state; a
+// renderer is used and freed on the thread that made it.
 #pragma once
 
 #include <memory>
@@ -37,7 +38,7 @@ class Renderer {
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;
-  mjrContext context_;
+  mjrContext context_;  // the thread's shared objects plus this model's textures and meshes
   std::vector<uint8_t> pixels_;
 };
 
