@@ -1,5 +1,6 @@
 #include "i2a/world/model_builder.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -15,11 +16,22 @@ namespace {
 // top view as in VIMA-Bench's images
 constexpr Vec3 kSunDirection{0.35, 0.25, -1};
 
-// Room for contacts: multi-part catalogue objects resting on the table make about 100 (measured
-// over oracle episodes of every task). MuJoCo 2.2 sizes some solver buffers by njmax, and step
-// time grows steeply with it, so it is no larger than 3 rows (condim 3) per contact.
+// Room for contacts. Multi-part catalogue objects resting on the table or in a base make up to
+// 136 contacts, at most 3.7 per geom (measured over oracle episodes of the six tasks), and
+// running out is an error. MuJoCo 2.2 sizes its solver buffers by njmax, 3 rows (condim 3) per
+// contact: with njmax^2 of them (12 bytes each) cleared on every model load, room for 300
+// contacts costs 12 MB per mjData, twice per load (the compiler makes its own). So a scene gets
+// room for 10 contacts per geom, up to 300: a lone prompt-asset object needs a fraction of it.
+constexpr int kContactsPerGeom = 10;
 constexpr int kMaxContacts = 300;
-constexpr int kMaxConstraintRows = 3 * kMaxContacts + 100;
+
+int ContactRoom(const SceneSpec& scene) {
+  int geoms = 2;  // the table and the cup
+  for (const ObjectSpec& o : scene.objects) geoms += static_cast<int>(o.shape.parts.size());
+  return std::min(kMaxContacts, kContactsPerGeom * geoms);
+}
+
+int ConstraintRows(int contacts) { return 3 * contacts + 100; }
 
 std::string Num(double v) {
   char buf[32];
@@ -80,8 +92,8 @@ class Builder {
         << "<option timestep=\"" << Num(options_.timestep)
         << "\" gravity=\"0 0 -9.8\" cone=\"elliptic\">\n"
         << "<flag multiccd=\"enable\"/>\n</option>\n"
-        << "<size nconmax=\"" << kMaxContacts << "\" njmax=\"" << kMaxConstraintRows
-        << "\"/>\n"
+        << "<size nconmax=\"" << ContactRoom(scene_) << "\" njmax=\""
+        << ConstraintRows(ContactRoom(scene_)) << "\"/>\n"
         << Header() << "<asset>\n"
         << assets_.str() << "</asset>\n<worldbody>\n"
         << Environment() << bodies_.str() << "</worldbody>\n</mujoco>\n";
