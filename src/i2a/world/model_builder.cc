@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 
 #include "i2a/assets/texture.h"
@@ -61,6 +62,18 @@ std::vector<uint8_t> ObjFile(const assets::ConvexMesh& mesh) {
   }
   std::string s = out.str();
   return {s.begin(), s.end()};
+}
+
+// a texture image in MuJoCo's custom texture format (a file not named .png): width and height
+// as 32-bit integers, then the RGB rows. PNG would be encoded here and decoded again by MuJoCo
+// for every world, for the same pixels.
+std::vector<uint8_t> RawTexture(const Image& rgb) {
+  CV_Assert(rgb.type() == CV_8UC3 && rgb.isContinuous());
+  int32_t size[2] = {rgb.cols, rgb.rows};
+  std::vector<uint8_t> file(sizeof size + rgb.total() * 3);
+  std::memcpy(file.data(), size, sizeof size);
+  std::memcpy(file.data() + sizeof size, rgb.data, rgb.total() * 3);
+  return file;
 }
 
 void ValidateObject(const ObjectSpec& o, size_t index) {
@@ -163,8 +176,8 @@ class Builder {
     std::string id = "tex" + std::to_string(materials_.size());
     auto [it, inserted] = materials_.emplace(texture_name, id);
     if (inserted) {
-      files_.files[id + ".png"] = EncodePng(t.image);
-      assets_ << "<texture name=\"" << id << "\" type=\"2d\" file=\"" << id << ".png\"/>\n"
+      files_.files[id + ".rgb"] = RawTexture(t.image);
+      assets_ << "<texture name=\"" << id << "\" type=\"2d\" file=\"" << id << ".rgb\"/>\n"
               << "<material name=\"" << id << "\" texture=\"" << id
               << "\" specular=\"0\" shininess=\"0\"/>\n";
     }
