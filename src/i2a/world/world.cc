@@ -1,5 +1,6 @@
 #include "i2a/world/world.h"
 
+#include <malloc.h>
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
@@ -42,11 +43,24 @@ void IgnoreMujocoWarning(const char*) {}
   throw Error(std::string("mujoco: ") + message);
 }
 
-void InstallMujocoHandlers() {
+// Every world allocates and frees megabytes (MuJoCo's model and data arrays, the renderer's
+// uploads, images), and by default glibc hands freed memory at the top of a heap back to the
+// kernel and maps each block over a threshold afresh, so the next world pays a page fault for
+// every 4 KB it touches: 6000 faults a visual_manipulation episode, a third of its time on a
+// virtual machine where faults are dear (200 with this). Freed memory is kept for reuse instead
+// (blocks up to 32 MB come from the heap, which is trimmed only past 256 MB free): the process
+// holds its peak working set, which is what it peaks at anyway.
+void KeepFreedMemory() {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+}
+
+void InstallProcessSettings() {
   static std::once_flag once;
   std::call_once(once, [] {
     mju_user_warning = IgnoreMujocoWarning;
     mju_user_error = ThrowMujocoError;
+    KeepFreedMemory();
   });
 }
 
@@ -99,7 +113,7 @@ World::World(SceneSpec scene, WorldOptions options)
     throw InputError("a scene holds at most 250 objects, got " +
                      std::to_string(scene_.objects.size()));
   }
-  InstallMujocoHandlers();
+  InstallProcessSettings();
   Compile();
   Settle();
 }
