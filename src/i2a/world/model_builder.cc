@@ -22,14 +22,19 @@ constexpr Vec3 kSunDirection{0.35, 0.25, -1};
 // running out is an error. MuJoCo 2.2 sizes its solver buffers by njmax, 3 rows (condim 3) per
 // contact: with njmax^2 of them (12 bytes each) cleared on every model load, room for 300
 // contacts costs 12 MB per mjData, twice per load (the compiler makes its own). So a scene gets
-// room for 10 contacts per geom, up to 300: a lone prompt-asset object needs a fraction of it.
+// room for 10 contacts per geom, up to 300. Fixed bodies never collide with each other or the
+// table, so a scene with nothing movable (a prompt asset's picture) needs no room at all.
 constexpr int kContactsPerGeom = 10;
 constexpr int kMaxContacts = 300;
 
 int ContactRoom(const SceneSpec& scene) {
+  bool movable = false;
   int geoms = 2;  // the table and the cup
-  for (const ObjectSpec& o : scene.objects) geoms += static_cast<int>(o.shape.parts.size());
-  return std::min(kMaxContacts, kContactsPerGeom * geoms);
+  for (const ObjectSpec& o : scene.objects) {
+    movable = movable || !o.fixed;
+    geoms += static_cast<int>(o.shape.parts.size());
+  }
+  return movable ? std::min(kMaxContacts, kContactsPerGeom * geoms) : 0;
 }
 
 int ConstraintRows(int contacts) { return 3 * contacts + 100; }

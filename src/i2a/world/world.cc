@@ -201,6 +201,8 @@ double World::MaxMovableSpeed() const {
 }
 
 int World::Settle() {
+  // nothing can move (a prompt asset's picture): there is nothing to settle
+  if (model_->nv == 0) return 0;
   for (int step = 1; step <= kMaxSettleSteps; ++step) {
     Step();
     if (step >= kMinSettleSteps && MaxMovableSpeed() < kRestSpeed) return step;

@@ -93,8 +93,9 @@ class World {
 
   // runs the suction pick-and-place primitive, then settles
   ActionResult Execute(const Action& action);
-  // steps physics until every movable body is slower than kRestSpeed, at most kMaxSettleSteps;
-  // returns the steps taken (negative when the limit ran out)
+  // steps physics until every movable body is slower than kRestSpeed, at least 20 steps
+  // and at most kMaxSettleSteps; returns the steps taken (negative when the limit ran out, 0
+  // when nothing is movable)
   int Settle();
 
   // the object whose material is hit by a ray straight down at (x, y), 0 for none/table
