@@ -102,11 +102,14 @@ class Builder {
       AddObject(scene_.objects[i], i);
     }
     std::ostringstream xml;
+    // convexhull off: MuJoCo would run qhull on every mesh of every model load to speed up
+    // collisions with big meshes, a fifth of building a world; each part here is already convex
+    // with at most 192 vertices (most have a few dozen), which collision searches directly.
     // multiccd: a convex mesh part resting on another (an object on a container's floor or a
     // pallet's deck) otherwise gets one contact point, rocks on it without ever coming to rest
     // and sinks up to 3 mm into the floor; several points let it lie flat
     xml << "<mujoco model=\"tabletop\">\n"
-        << "<compiler angle=\"radian\" autolimits=\"true\"/>\n"
+        << "<compiler angle=\"radian\" autolimits=\"true\" convexhull=\"false\"/>\n"
         << "<option timestep=\"" << Num(options_.timestep)
         << "\" gravity=\"0 0 -9.8\" cone=\"elliptic\">\n"
         << "<flag multiccd=\"enable\"/>\n</option>\n"
