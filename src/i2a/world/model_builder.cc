@@ -17,6 +17,16 @@ namespace {
 // top view as in VIMA-Bench's images
 constexpr Vec3 kSunDirection{0.35, 0.25, -1};
 
+// The sun's shadow map covers a square of +-kShadowClip metres (across its rays) around the
+// workspace centre. Every table point either camera sees lies within 0.62 m of the centre across
+// the rays (the far corners of the front view); outside the map a point would take the edge's
+// depth and could come out shadowed. 1024 texels over 1.5 m are 1.46 mm each, under half a
+// scale-1 pixel (3.9 mm). Drawing the map is most of an RGB image's cost: the 2048 texels over
+// 3 m this replaces had the same texel size and grid, and made an observation of both views
+// 5.6 ms instead of 3.3.
+constexpr double kShadowClip = 0.75;
+constexpr int kShadowMapSize = 1024;
+
 // Room for contacts. Multi-part catalogue objects resting on the table or in a base make up to
 // 136 contacts, at most 3.7 per geom (measured over oracle episodes of the six tasks), and
 // running out is an error. MuJoCo 2.2 sizes its solver buffers by njmax, 3 rows (condim 3) per
@@ -131,9 +141,9 @@ class Builder {
       << "<visual>\n"
       << "<global offwidth=\"" << top.width << "\" offheight=\"" << top.height
       << "\"/>\n"
-      << "<quality shadowsize=\"2048\" offsamples=\"0\"/>\n"
+      << "<quality shadowsize=\"" << kShadowMapSize << "\" offsamples=\"0\"/>\n"
       << "<map znear=\"" << Num(kCameraDistance - 2) << "\" zfar=\"" << Num(kCameraDistance + 2)
-      << "\" shadowclip=\"1.5\"/>\n"
+      << "\" shadowclip=\"" << Num(kShadowClip) << "\"/>\n"
       << "<headlight ambient=\"0.45 0.45 0.45\" diffuse=\"0.35 0.35 0.35\" "
          "specular=\"0 0 0\"/>\n"
       << "</visual>\n"
