@@ -18,8 +18,8 @@ namespace {
 std::vector<mjtNum> PlaneSizes(const mjModel* m) {
   std::vector<mjtNum> sizes;
   for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_type[g] == mjGEOM_PLANE) sizes.insert(sizes.end(), m->geom_size + 3 * g,
-                                                      m->geom_size + 3 * g + 3);
+    if (m->geom_type[g] != mjGEOM_PLANE) continue;
+    sizes.insert(sizes.end(), m->geom_size + 3 * g, m->geom_size + 3 * g + 3);
   }
   return sizes;
 }
@@ -99,8 +99,9 @@ struct Renderer::Gl {
     // draw with another model's plane or shadow map
     if (PlaneSizes(m) != s.plane_sizes || m->vis.quality.shadowsize != s.context.shadowSize ||
         m->nhfield > 0 || m->nskin > 0) {
-      throw Error("renderer: a model differs from the tabletop in its planes, shadow map, "
-                  "height fields or skins");
+      throw Error(
+          "renderer: a model differs from the tabletop in its planes, shadow map, "
+          "height fields or skins");
     }
     return s.context;
   }
