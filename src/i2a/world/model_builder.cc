@@ -1,6 +1,8 @@
 #include "i2a/world/model_builder.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 
 #include "i2a/assets/texture.h"
@@ -15,11 +17,37 @@ namespace {
 // top view as in VIMA-Bench's images
 constexpr Vec3 kSunDirection{0.35, 0.25, -1};
 
-// Room for contacts: multi-part catalogue objects resting on the table make about 100 (measured
-// over oracle episodes of every task). MuJoCo 2.2 sizes some solver buffers by njmax, and step
-// time grows steeply with it, so it is no larger than 3 rows (condim 3) per contact.
+// The sun's shadow map covers a square of +-kShadowClip metres (across its rays) around the
+// workspace centre. Every table point either camera sees lies within 0.62 m of the centre across
+// the rays (the far corners of the front view); outside the map a point would take the edge's
+// depth and could come out shadowed. 1024 texels over 1.5 m are 1.46 mm each, under half a
+// scale-1 pixel (3.9 mm). Drawing the map is most of an RGB image's cost: the 2048 texels over
+// 3 m this replaces had the same texel size and grid, and made an observation of both views
+// 5.6 ms instead of 3.3.
+constexpr double kShadowClip = 0.75;
+constexpr int kShadowMapSize = 1024;
+
+// Room for contacts. Multi-part catalogue objects resting on the table or in a base make up to
+// 136 contacts, at most 3.7 per geom (measured over oracle episodes of the six tasks), and
+// running out is an error. MuJoCo 2.2 sizes its solver buffers by njmax, 3 rows (condim 3) per
+// contact: with njmax^2 of them (12 bytes each) cleared on every model load, room for 300
+// contacts costs 12 MB per mjData, twice per load (the compiler makes its own). So a scene gets
+// room for 10 contacts per geom, up to 300. Fixed bodies never collide with each other or the
+// table, so a scene with nothing movable (a prompt asset's picture) needs no room at all.
+constexpr int kContactsPerGeom = 10;
 constexpr int kMaxContacts = 300;
-constexpr int kMaxConstraintRows = 3 * kMaxContacts + 100;
+
+int ContactRoom(const SceneSpec& scene) {
+  bool movable = false;
+  int geoms = 2;  // the table and the cup
+  for (const ObjectSpec& o : scene.objects) {
+    movable = movable || !o.fixed;
+    geoms += static_cast<int>(o.shape.parts.size());
+  }
+  return movable ? std::min(kMaxContacts, kContactsPerGeom * geoms) : 0;
+}
+
+int ConstraintRows(int contacts) { return 3 * contacts + 100; }
 
 std::string Num(double v) {
   char buf[32];
@@ -51,6 +79,18 @@ std::vector<uint8_t> ObjFile(const assets::ConvexMesh& mesh) {
   return {s.begin(), s.end()};
 }
 
+// a texture image in MuJoCo's custom texture format (a file not named .png): width and height
+// as 32-bit integers, then the RGB rows. PNG would be encoded here and decoded again by MuJoCo
+// for every world, for the same pixels.
+std::vector<uint8_t> RawTexture(const Image& rgb) {
+  CV_Assert(rgb.type() == CV_8UC3 && rgb.isContinuous());
+  int32_t size[2] = {rgb.cols, rgb.rows};
+  std::vector<uint8_t> file(sizeof size + rgb.total() * 3);
+  std::memcpy(file.data(), size, sizeof size);
+  std::memcpy(file.data() + sizeof size, rgb.data, rgb.total() * 3);
+  return file;
+}
+
 void ValidateObject(const ObjectSpec& o, size_t index) {
   std::string who = "scene object " + std::to_string(index) + " ('" + o.name + "')";
   if (o.shape.parts.empty()) throw InputError(who + " has a shape with no parts");
@@ -72,16 +112,19 @@ class Builder {
       AddObject(scene_.objects[i], i);
     }
     std::ostringstream xml;
+    // convexhull off: MuJoCo would run qhull on every mesh of every model load to speed up
+    // collisions with big meshes, a fifth of building a world; each part here is already convex
+    // with at most 192 vertices (most have a few dozen), which collision searches directly.
     // multiccd: a convex mesh part resting on another (an object on a container's floor or a
     // pallet's deck) otherwise gets one contact point, rocks on it without ever coming to rest
     // and sinks up to 3 mm into the floor; several points let it lie flat
     xml << "<mujoco model=\"tabletop\">\n"
-        << "<compiler angle=\"radian\" autolimits=\"true\"/>\n"
+        << "<compiler angle=\"radian\" autolimits=\"true\" convexhull=\"false\"/>\n"
         << "<option timestep=\"" << Num(options_.timestep)
         << "\" gravity=\"0 0 -9.8\" cone=\"elliptic\">\n"
         << "<flag multiccd=\"enable\"/>\n</option>\n"
-        << "<size nconmax=\"" << kMaxContacts << "\" njmax=\"" << kMaxConstraintRows
-        << "\"/>\n"
+        << "<size nconmax=\"" << ContactRoom(scene_) << "\" njmax=\""
+        << ConstraintRows(ContactRoom(scene_)) << "\"/>\n"
         << Header() << "<asset>\n"
         << assets_.str() << "</asset>\n<worldbody>\n"
         << Environment() << bodies_.str() << "</worldbody>\n</mujoco>\n";
@@ -98,9 +141,9 @@ class Builder {
       << "<visual>\n"
       << "<global offwidth=\"" << top.width << "\" offheight=\"" << top.height
       << "\"/>\n"
-      << "<quality shadowsize=\"2048\" offsamples=\"0\"/>\n"
+      << "<quality shadowsize=\"" << kShadowMapSize << "\" offsamples=\"0\"/>\n"
       << "<map znear=\"" << Num(kCameraDistance - 2) << "\" zfar=\"" << Num(kCameraDistance + 2)
-      << "\" shadowclip=\"1.5\"/>\n"
+      << "\" shadowclip=\"" << Num(kShadowClip) << "\"/>\n"
       << "<headlight ambient=\"0.45 0.45 0.45\" diffuse=\"0.35 0.35 0.35\" "
          "specular=\"0 0 0\"/>\n"
       << "</visual>\n"
@@ -151,8 +194,8 @@ class Builder {
     std::string id = "tex" + std::to_string(materials_.size());
     auto [it, inserted] = materials_.emplace(texture_name, id);
     if (inserted) {
-      files_.files[id + ".png"] = EncodePng(t.image);
-      assets_ << "<texture name=\"" << id << "\" type=\"2d\" file=\"" << id << ".png\"/>\n"
+      files_.files[id + ".rgb"] = RawTexture(t.image);
+      assets_ << "<texture name=\"" << id << "\" type=\"2d\" file=\"" << id << ".rgb\"/>\n"
               << "<material name=\"" << id << "\" texture=\"" << id
               << "\" specular=\"0\" shininess=\"0\"/>\n";
     }
