@@ -3,12 +3,13 @@
 namespace i2a::tasks {
 
 std::vector<PromptImage> RenderPlaceholders(const EpisodeSpec& spec,
-                                            const world::WorldOptions& options) {
+                                            const world::WorldOptions& options, PromptViews views) {
   std::vector<PromptImage> images;
   for (const Placeholder& p : spec.placeholders) {
     world::World w(p.scene, options);
-    const world::Observation& obs = w.Observe();
-    images.push_back({p.name, p.type, obs.top, obs.front});
+    PromptImage image{p.name, p.type, w.Observe(world::ViewName::kTop), {}};
+    if (views == PromptViews::kTopAndFront) image.front = w.Observe(world::ViewName::kFront);
+    images.push_back(std::move(image));
   }
   return images;
 }

@@ -3,6 +3,8 @@
 // cameras as the workspace (VIMA.md "Multimodal prompt assets").
 //
 //   std::vector<tasks::PromptImage> images = tasks::RenderPlaceholders(spec, {.scale = 1});
+//   // a program reads only the top views: the front ones need not be drawn
+//   images = tasks::RenderPlaceholders(spec, {}, tasks::PromptViews::kTop);
 #pragma once
 
 #include <string>
@@ -16,10 +18,13 @@ namespace i2a::tasks {
 struct PromptImage {
   std::string name;  // the placeholder
   Placeholder::Type type = Placeholder::Type::kObject;
-  world::View top, front;
+  world::View top, front;  // front is empty when only the top view was asked for
 };
 
+enum class PromptViews { kTopAndFront, kTop };
+
 std::vector<PromptImage> RenderPlaceholders(const EpisodeSpec& spec,
-                                            const world::WorldOptions& options);
+                                            const world::WorldOptions& options,
+                                            PromptViews views = PromptViews::kTopAndFront);
 
 }  // namespace i2a::tasks

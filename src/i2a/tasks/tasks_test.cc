@@ -167,6 +167,19 @@ TEST(Prompts, AssetsRenderTheObjectAloneOnBlack) {
   }
 }
 
+TEST(Prompts, TopViewsAloneAreTheSameAsWithTheFrontViews) {
+  EpisodeSpec spec = FindTask("pick_in_order_then_restore").Sample(Level::kL2, 7);
+  std::vector<PromptImage> both = RenderPlaceholders(spec, {});
+  std::vector<PromptImage> top = RenderPlaceholders(spec, {}, PromptViews::kTop);
+  ASSERT_EQ(top.size(), both.size());
+  for (size_t i = 0; i < top.size(); ++i) {
+    EXPECT_EQ(top[i].name, both[i].name);
+    EXPECT_EQ(cv::norm(top[i].top.rgb, both[i].top.rgb, cv::NORM_L1), 0) << top[i].name;
+    EXPECT_TRUE(top[i].front.rgb.empty()) << top[i].name;
+    EXPECT_FALSE(both[i].front.rgb.empty()) << both[i].name;
+  }
+}
+
 TEST(Oracle, SucceedsOnEveryTaskAndLevel) {
   for (const std::string& name : TaskNames()) {
     for (Level level : kLevels) {

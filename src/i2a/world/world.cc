@@ -337,12 +337,20 @@ ActionResult World::Execute(const Action& raw) {
   return result;
 }
 
-const Observation& World::Observe() {
-  if (!observation_valid_) {
-    observation_.top = Render(ViewName::kTop);
-    observation_.front = Render(ViewName::kFront);
-    observation_valid_ = true;
+const View& World::Observe(ViewName view) {
+  bool top = view == ViewName::kTop;
+  bool& valid = top ? top_valid_ : front_valid_;
+  View& v = top ? observation_.top : observation_.front;
+  if (!valid) {
+    v = Render(view);
+    valid = true;
   }
+  return v;
+}
+
+const Observation& World::Observe() {
+  Observe(ViewName::kTop);
+  Observe(ViewName::kFront);
   return observation_;
 }
 

@@ -4,6 +4,7 @@
 //
 //   world::World w(scene);                       // builds the model, settles the objects
 //   const world::Observation& obs = w.Observe();  // top/front RGB + object ids, cached
+//   const world::View& top = w.Observe(world::ViewName::kTop);  // only the view needed
 //   world::ActionResult r = w.Execute(world::Action::Simple({0.5, 0.1}, 0, {0.6, -0.2}, 0));
 //   world::Snapshot s = w.Save();  ...  w.Restore(s);
 //
@@ -83,7 +84,9 @@ class World {
   // the object of id `id` (1-based); throws InputError for an unknown id
   ObjectState Object(int id) const;
 
-  // renders both views (RGB + segmentation) unless the state is unchanged since the last call
+  // one view (RGB + segmentation), rendered unless the state is unchanged since it last was
+  const View& Observe(ViewName view);
+  // both views, each rendered unless the state is unchanged since it last was
   const Observation& Observe();
   // one view, rendered now; for prompt assets and tests
   View Render(ViewName view);
@@ -124,7 +127,7 @@ class World {
   // its body position with the cup at height 0; returns the last cup height free of contact
   double LowerUntilTouch(int object, const Vec3& offset, const Quat& orientation, double cup_top);
   void MoveCup(const Vec3& position, double yaw);
-  void Invalidate() { observation_valid_ = false; }
+  void Invalidate() { top_valid_ = front_valid_ = false; }
 
   SceneSpec scene_;
   WorldOptions options_;
@@ -139,7 +142,7 @@ class World {
   int top_camera_id_ = -1, front_camera_id_ = -1;
   std::unique_ptr<class Renderer> renderer_;
   Observation observation_;
-  bool observation_valid_ = false;
+  bool top_valid_ = false, front_valid_ = false;  // observation_'s views show the current state
   long physics_steps_ = 0;
 };
 

@@ -1,5 +1,7 @@
 #include "i2a/world/world.h"
 
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -163,6 +165,56 @@ TEST(Segmentation, PromptScenesHaveNoTable) {
   const View& top = w.Observe().top;
   EXPECT_EQ(top.rgb.at<cv::Vec3b>(5, 5), cv::Vec3b(0, 0, 0));
   EXPECT_EQ(top.segmentation.at<uint8_t>(64, 128), 1);
+}
+
+TEST(Segmentation, OneViewIsTheSameAsInTheFullObservation) {
+  World w(Scene({Box("a", 0.4, -0.2), Container(0.6, 0.2)}));
+  View top = w.Observe(ViewName::kTop);
+  View front = w.Observe(ViewName::kFront);
+  const Observation& both = w.Observe();
+  EXPECT_EQ(cv::norm(top.rgb, both.top.rgb, cv::NORM_L1), 0);
+  EXPECT_EQ(cv::norm(top.segmentation, both.top.segmentation, cv::NORM_L1), 0);
+  EXPECT_EQ(cv::norm(front.rgb, both.front.rgb, cv::NORM_L1), 0);
+  // a change of state shows in the next view asked for
+  w.Execute(Action::Simple({0.4, -0.2}, 0, {0.6, 0.2}, 0));
+  EXPECT_GT(cv::norm(top.segmentation, w.Observe(ViewName::kTop).segmentation, cv::NORM_L1), 0);
+}
+
+// renderers on one thread share its GL context, framebuffer and shadow map: a world must draw
+// the same whether it is the thread's first or comes after worlds of other meshes and textures
+TEST(Rendering, AWorldDrawsTheSameAfterOtherWorldsOnItsThread) {
+  auto scene = [] {
+    return Scene({Box("a", 0.4, -0.2, 0.3, "red and yellow stripe"), Container(0.6, 0.2),
+                  Box("b", 0.5, 0.3, 0, "tiger", 0.05)});
+  };
+  auto others = [] {
+    ObjectSpec bar = Box("bar", 0.45, 0.1, 1.0, "green and blue polka dot");
+    bar.shape = assets::MakeBox({0.12, 0.03, 0.04});
+    return Scene({bar, Box("c", 0.7, -0.3, 0.2, "brick"), Container(0.35, 0.3)});
+  };
+  Observation first, later;
+  std::thread([&] { first = World(scene()).Observe(); }).join();
+  std::thread([&] {
+    World other(others());
+    other.Observe();
+    SceneSpec prompt = others();
+    prompt.table = false;
+    World(prompt).Observe();
+    later = World(scene()).Observe();
+  }).join();
+  EXPECT_EQ(cv::norm(first.top.rgb, later.top.rgb, cv::NORM_L1), 0);
+  EXPECT_EQ(cv::norm(first.front.rgb, later.front.rgb, cv::NORM_L1), 0);
+  EXPECT_EQ(cv::norm(first.top.segmentation, later.top.segmentation, cv::NORM_L1), 0);
+}
+
+TEST(Physics, NothingMovableNeedsNoContactsAndNoSettling) {
+  World fixed(Scene({Container(0.5, 0.0)}));
+  EXPECT_EQ(fixed.contact_capacity(), 0);
+  EXPECT_EQ(fixed.Settle(), 0);
+  EXPECT_EQ(fixed.physics_steps(), 0);
+  World movable(Scene({Box("a", 0.4, -0.2), Container(0.5, 0.0)}));
+  EXPECT_GT(movable.contact_capacity(), 0);
+  EXPECT_GE(movable.physics_steps(), 20);
 }
 
 TEST(Snapshot, RestoreReproducesTheSameImages) {
