@@ -31,14 +31,14 @@ EpisodeRobot::EpisodeRobot(tasks::Episode& episode, std::string trace_dir)
 
 perception::Frame EpisodeRobot::Observe() {
   Stopwatch t;
-  const world::View& top = episode_.world().Observe().top;
+  const world::View& top = episode_.world().Observe(world::ViewName::kTop);
   render_ms_ += t.ElapsedMs();
   return {top.rgb, top.segmentation, labels_};
 }
 
 Image EpisodeRobot::ObserveFront() {
   Stopwatch t;
-  Image front = episode_.world().Observe().front.rgb;
+  Image front = episode_.world().Observe(world::ViewName::kFront).rgb;
   render_ms_ += t.ElapsedMs();
   return front;
 }

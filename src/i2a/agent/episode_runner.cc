@@ -64,8 +64,9 @@ std::optional<std::string> RunProgram(const std::string& program, tasks::Episode
                                       const EpisodeOptions& o, EpisodeRecord& r) {
   Stopwatch render;
   std::vector<tasks::PromptImage> images =
-      o.modality == "text" ? std::vector<tasks::PromptImage>{}
-                           : tasks::RenderPlaceholders(episode.spec(), o.world);
+      o.modality == "text"
+          ? std::vector<tasks::PromptImage>{}
+          : tasks::RenderPlaceholders(episode.spec(), o.world, tasks::PromptViews::kTop);
   r.timings.render += render.ElapsedMs();
   std::unique_ptr<perception::Segmenter> segmenter = perception::MakeSegmenter(o.segmenter);
   std::unique_ptr<perception::Retriever> retriever = perception::MakeRetriever(o.retriever);
