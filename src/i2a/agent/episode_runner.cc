@@ -104,10 +104,13 @@ class ProgramRunner {
     Stopwatch render;
     if (o.modality == "pointing") {
       // the user clicks on the first top view, before anything moves
-      clicks_ = SimulatedClicks(episode.spec(), episode.world().Observe().top, o.seed);
+      clicks_ =
+          SimulatedClicks(episode.spec(), episode.world().Observe(world::ViewName::kTop), o.seed);
     } else if (o.modality == "multi") {
-      templates_ =
-          MakeTemplates(episode.spec(), tasks::RenderPlaceholders(episode.spec(), o.world));
+      // a program reads only the prompt images' top views
+      templates_ = MakeTemplates(
+          episode.spec(),
+          tasks::RenderPlaceholders(episode.spec(), o.world, tasks::PromptViews::kTop));
     }
     timings_.render += render.ElapsedMs();
   }
