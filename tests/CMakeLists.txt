@@ -11,3 +11,10 @@ target_link_libraries(i2a_programs_tests PRIVATE i2a_bench GTest::gtest GTest::g
 target_compile_definitions(i2a_programs_tests PRIVATE
                            I2A_PROGRAMS_DIR="${PROJECT_SOURCE_DIR}/tests/programs")
 gtest_discover_tests(i2a_programs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Kill and resume: `i2a bench` killed with SIGKILL mid-run and resumed (see resume_test.cc).
+add_executable(i2a_resume_tests resume_test.cc)
+target_link_libraries(i2a_resume_tests PRIVATE i2a_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(i2a_resume_tests PRIVATE I2A_BINARY="$<TARGET_FILE:i2a>")
+add_dependencies(i2a_resume_tests i2a)
+gtest_discover_tests(i2a_resume_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

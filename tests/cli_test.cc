@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "i2a/core/json.h"
@@ -204,6 +205,101 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
                    "--episodes or --seeds");
   ExpectUsageError("perceive --tasks rotate --episodes 1 --segmenter sam --json /tmp/x.json",
                    "sam");
+}
+
+TEST(Cli, BenchRefusesBadInputBeforeAnyEpisode) {
+  std::string d = Dir("bench_bad");
+  const std::string grid = "bench --tasks rotate --levels L1 --planner oracle ";
+  ExpectUsageError(grid + "--episodes 0 --out " + d + "/a", "--episodes");
+  ExpectUsageError(grid + "--seeds '' --out " + d + "/a", "--seeds: no seed");
+  ExpectUsageError(grid + "--seeds , --out " + d + "/a", "--seeds");
+  ExpectUsageError(grid + "--episodes 2 --shard 3/2 --out " + d + "/a", "0 <= I < N");
+  ExpectUsageError(grid + "--episodes 2 --shard 1 --out " + d + "/a", "expected I/N");
+  ExpectUsageError(grid + "--episodes 2 --program " + d + "/missing.py --out " + d + "/a",
+                   "cannot read program file");
+  EXPECT_FALSE(std::filesystem::exists(d + "/a/results.jsonl"));
+  std::ofstream(d + "/file") << "not a folder";
+  ExpectUsageError(grid + "--episodes 2 --out " + d + "/file/run",
+                   "cannot make the folder '" + d + "/file/run'");
+
+  // a folder made with other options
+  ASSERT_EQ(RunI2a(grid + "--episodes 2 --out " + d + "/run").status, 0);
+  for (const char* other :
+       {"--planner offline", "--planner oracle --modality pointing",
+        "--planner oracle --segmenter oracle", "--planner oracle --retriever oracle",
+        "--planner oracle --no-preprocess", "--planner oracle --prompt-style api",
+        "--planner oracle --attempts 2",
+        "--planner oracle --instruction 'Rotate the {dragged_obj} by 30 degrees.'"}) {
+    ExpectUsageError("bench --tasks rotate --levels L1 --episodes 2 --out " + d + "/run " + other,
+                     "holds results of a run with other options");
+  }
+  std::ifstream lines(d + "/run/results.jsonl");
+  EXPECT_EQ(
+      std::count(std::istreambuf_iterator<char>(lines), std::istreambuf_iterator<char>(), '\n'), 2);
+}
+
+TEST(Cli, BenchShowsItsProgressOnStderr) {
+  std::string d = Dir("bench_progress");
+  Result r = RunI2a("bench --tasks rotate --levels L1 --episodes 4 --planner oracle --out " + d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  // not a terminal: plain lines, the last at the end
+  EXPECT_NE(r.err.find("bench: 4/4 episodes, 100.0% success, "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("ran 4 episodes"), std::string::npos) << r.out;
+}
+
+// the commands of docs/cluster.md, with a small grid: shard I of 3 into shard-I, then the merge
+TEST(Cli, ShardsRunAsTheClusterDocsSayMergeIntoOneRun) {
+  std::string d = Dir("cluster");
+  const std::string grid =
+      "--tasks visual_manipulation,rotate --levels L1,L2 --episodes 4 "
+      "--planner oracle";
+  for (int index = 0; index < 3; ++index) {
+    std::string i = std::to_string(index);
+    Result r = RunI2a("bench " + grid + " --shard " + i + "/3 --out " + d + "/shard-" + i);
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  Result merged = RunI2a("bench --merge " + d + "/shard-* --out " + d + "/merged");
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  EXPECT_NE(merged.out.find("merged 16 episodes from 3 folders"), std::string::npos) << merged.out;
+  ASSERT_EQ(RunI2a("bench " + grid + " --out " + d + "/whole").status, 0);
+
+  auto records = [](const std::string& dir) {
+    std::map<std::string, std::string> out;
+    std::ifstream in(dir + "/results.jsonl");
+    for (std::string line; std::getline(in, line);) {
+      i2a::Json r = i2a::ParseJson(line, dir);
+      r.erase("timings_ms");
+      std::string key = r["task"].get<std::string>() + "|" + r["level"].get<std::string>() + "|" +
+                        r["seed"].dump();
+      EXPECT_TRUE(out.emplace(key, r.dump()).second) << "twice: " << key;
+    }
+    return out;
+  };
+  EXPECT_EQ(records(d + "/merged").size(), 16u);
+  EXPECT_EQ(records(d + "/merged"), records(d + "/whole"));
+  i2a::Json a = i2a::ParseJson(Slurp(d + "/merged/summary.json"), "merged");
+  i2a::Json b = i2a::ParseJson(Slurp(d + "/whole/summary.json"), "whole");
+  a.erase("timings_ms");
+  b.erase("timings_ms");
+  EXPECT_EQ(a, b);
+}
+
+TEST(Cli, MergeTakesOnlyFoldersAndOut) {
+  std::string d = Dir("merge_bad");
+  ASSERT_EQ(RunI2a("bench --tasks rotate --episodes 2 --planner oracle --out " + d + "/a").status,
+            0);
+  ExpectUsageError("bench --merge " + d + "/a --tasks rotate --out " + d + "/m",
+                   "--merge excludes --tasks");
+  ExpectUsageError("bench --merge " + d + "/a --episodes 3 --out " + d + "/m",
+                   "--merge excludes --episodes");
+  ExpectUsageError("bench --merge " + d + "/a --shard 0/2 --out " + d + "/m",
+                   "--merge excludes --shard");
+  ExpectUsageError("bench --merge " + d + "/a --planner offline --out " + d + "/m",
+                   "--merge excludes --planner");
+  ExpectUsageError("bench --merge " + d + "/a " + d + "/none --out " + d + "/m",
+                   "holds no results.jsonl");
+  EXPECT_FALSE(std::filesystem::exists(d + "/m"));
 }
 
 TEST(Cli, AnOutputPathThatCannotBeWrittenIsRefusedBeforeTheRun) {

@@ -59,18 +59,6 @@ std::vector<std::string> InstructionImages(const std::string& instruction,
   return out;
 }
 
-std::string ReadProgram(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read program file '" + path + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  std::string text = s.str();
-  if (text.size() > kMaxProgramBytes) {
-    throw InputError("program file '" + path + "' is larger than 1 MiB");
-  }
-  return text;
-}
-
 // the oracle acts until the task is met or it sees nothing left to do
 void RunOracle(tasks::Episode& episode, EpisodeRecord& r) {
   while (!episode.status().done) {
@@ -238,6 +226,18 @@ llm::PromptInput PromptFor(const tasks::EpisodeSpec& spec, const EpisodeOptions&
           .style = o.prompt_style,
           .images = InstructionImages(instruction, spec, o.modality),
           .clicks = clicks};
+}
+
+std::string ReadProgram(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot read program file '" + path + "'");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  if (text.size() > kMaxProgramBytes) {
+    throw InputError("program file '" + path + "' is larger than 1 MiB");
+  }
+  return text;
 }
 
 bool IsWriter(const std::string& planner) {

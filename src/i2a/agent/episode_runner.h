@@ -51,6 +51,10 @@ struct EpisodeOptions {
 // whether a planner is a program writer (offline, openai, replay)
 bool IsWriter(const std::string& planner);
 
+// the text of a program file (--program FILE); throws InputError when it cannot be read or is
+// larger than 1 MiB
+std::string ReadProgram(const std::string& path);
+
 // checks option values that do not depend on the episode (names, modality, planner, style)
 void ValidateOptions(const EpisodeOptions& options);
 

@@ -66,16 +66,18 @@ void AddPerceptionOptions(CLI::App* cmd, std::string& segmenter, std::string& re
                 "skip mask post-processing (size filter, opening, NMS)");
 }
 
-void AddGridOptions(CLI::App* cmd, GridOptions& o) {
+void AddGridOptions(CLI::App* cmd, GridOptions& o, const CLI::Option* instead) {
   cmd->add_option("--tasks", o.tasks, "comma-separated task names, 'six' or 'all'")
       ->capture_default_str();
   cmd->add_option("--levels", o.levels, "comma-separated levels, e.g. L1,L2,L3")
       ->capture_default_str();
   CLI::Option* episodes =
-      cmd->add_option("--episodes", o.episodes, "seeds 0..N-1 per task and level");
+      cmd->add_option("--episodes", o.episodes, "seeds 0..N-1 per task and level")
+          ->check(CLI::Range(1, 1000000));
   CLI::Option* seeds =
       cmd->add_option("--seeds", o.seeds, "explicit seeds, e.g. 0,4,10-19")->excludes(episodes);
-  cmd->callback([episodes, seeds] {
+  cmd->callback([episodes, seeds, instead] {
+    if (instead && instead->count() > 0) return;
     if (episodes->count() == 0 && seeds->count() == 0) {
       throw CLI::RequiredError("--episodes or --seeds");
     }
@@ -102,7 +104,8 @@ std::vector<std::string> GridOptions::LevelList() const {
 }
 
 std::vector<uint64_t> GridOptions::SeedList() const {
-  if (!seeds.empty()) return bench::ParseSeeds(seeds);
+  // --episodes is at least 1 when given (its check), so 0 means --seeds was given, maybe empty
+  if (episodes == 0) return bench::ParseSeeds(seeds);
   std::vector<uint64_t> out;
   for (int i = 0; i < episodes; ++i) out.push_back(static_cast<uint64_t>(i));
   return out;

@@ -9,7 +9,7 @@
 
 namespace i2a::apps {
 
-// --tasks, --levels and --episodes N or --seeds LIST, one of which is required
+// --tasks, --levels and --episodes N (N >= 1) or --seeds LIST, one of which is required
 struct GridOptions {
   std::string tasks = "six", levels = "L1", seeds;
   int episodes = 0;
@@ -17,8 +17,9 @@ struct GridOptions {
   std::vector<std::string> LevelList() const;
   std::vector<uint64_t> SeedList() const;
 };
-// registers them, and a callback on `cmd` that requires --episodes or --seeds
-void AddGridOptions(CLI::App* cmd, GridOptions& o);
+// registers them, and a callback on `cmd` that requires --episodes or --seeds unless `instead`
+// (an option that replaces the grid, such as --merge) is given
+void AddGridOptions(CLI::App* cmd, GridOptions& o, const CLI::Option* instead = nullptr);
 
 // --segmenter, --retriever, --no-preprocess, --no-postprocess
 void AddPerceptionOptions(CLI::App* cmd, std::string& segmenter, std::string& retriever,

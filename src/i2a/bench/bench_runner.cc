@@ -3,13 +3,15 @@
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
 
+#include "i2a/bench/results_file.h"
+#include "i2a/bench/run_config.h"
 #include "i2a/bench/summary.h"
 #include "i2a/bench/summary_report.h"
 #include "i2a/core/error.h"
@@ -30,45 +32,51 @@ uint64_t ParseUnsigned(const std::string& text, const std::string& what) {
   return std::stoull(text);
 }
 
-// reads DIR/results.jsonl; a torn last line (a run killed mid-write) is cut off so that the
-// episode runs again, and said on stderr
+// the records already in the results file; a torn last line (a run killed mid-write) is cut
+// off so that its episode runs again, and said on stderr
 std::vector<Json> LoadResults(const std::string& path) {
-  std::vector<Json> records;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return records;
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = buffer.str();
-  size_t complete = text.rfind('\n');
-  complete = complete == std::string::npos ? 0 : complete + 1;
-  if (complete < text.size()) {
+  ResultsFile file = ReadResults(path);
+  if (file.torn) {
     std::cerr << "note: " << path << " ends in an unfinished line (an interrupted run); it is "
               << "dropped and that episode runs again\n";
-    in.close();
-    std::filesystem::resize_file(path, complete);
+    std::filesystem::resize_file(path, file.complete_bytes);
   }
-  std::istringstream lines(text.substr(0, complete));
-  std::string line;
-  for (int n = 1; std::getline(lines, line); ++n) {
-    if (line.empty()) continue;
-    records.push_back(ParseJson(line, path + " line " + std::to_string(n)));
-  }
-  return records;
+  return std::move(file.records);
 }
 
+// the folder's results were made with the options of this run, or there are none yet
+void CheckSameConfig(const std::string& dir, const std::vector<Json>& records, const Json& config) {
+  if (auto d = FindConfigDifference(StoredConfig(dir, records), config)) {
+    throw InputError("'" + dir + "' holds results of a run with other options (" +
+                     d->Describe("its config.json", "this run") +
+                     "); rerun with the same options or give another --out");
+  }
+}
+
+void CheckGridNotEmpty(const BenchOptions& o) {
+  if (o.tasks.empty() || o.levels.empty() || o.seeds.empty()) {
+    throw InputError("the grid is empty: give tasks, levels and --episodes N (N >= 1) or --seeds");
+  }
+}
+
+// the shard's episodes of the grid not yet done; an episode the grid names twice (a seed
+// listed twice) is planned once
 std::vector<Job> PlanJobs(const BenchOptions& o, const std::set<std::string>& done, int* skipped) {
   std::vector<Job> jobs;
+  std::set<std::string> planned;
   size_t index = 0;
   for (const std::string& task : o.tasks) {
     for (const std::string& level : o.levels) {
       for (uint64_t seed : o.seeds) {
-        if (static_cast<int>(index++ % o.shard_count) != o.shard_index) continue;
         Json key = {{"task", task},
                     {"level", level},
                     {"seed", seed},
                     {"modality", o.episode.modality},
                     {"planner", o.episode.planner}};
-        if (done.count(agent::EpisodeRecord::Key(key))) {
+        std::string k = agent::EpisodeRecord::Key(key);
+        if (!planned.insert(k).second) continue;
+        if (static_cast<int>(index++ % o.shard_count) != o.shard_index) continue;
+        if (done.count(k)) {
           ++*skipped;
           continue;
         }
@@ -155,6 +163,7 @@ BenchReport RunBench(const BenchOptions& options) {
   if (o.jobs < 1 || o.jobs > 256) {
     throw InputError("--jobs must be from 1 to 256, got " + std::to_string(o.jobs));
   }
+  CheckGridNotEmpty(o);
   for (const std::string& task : o.tasks) {
     agent::EpisodeOptions e = o.episode;
     e.task = task;
@@ -163,17 +172,22 @@ BenchReport RunBench(const BenchOptions& options) {
       agent::ValidateOptions(e);
     }
   }
-  int threads = ShareWriter(o);
-  std::filesystem::create_directories(o.out);
-  std::string results_path = o.out + "/results.jsonl";
+  Json config = RunConfig(o.episode);
+  MakeResultsFolder(o.out);
+  std::string results_path = ResultsPath(o.out);
   std::vector<Json> records = LoadResults(results_path);
+  CheckSameConfig(o.out, records, config);
+  int threads = ShareWriter(o);
+  std::unique_ptr<FILE, int (*)(FILE*)> out(std::fopen(results_path.c_str(), "ab"), std::fclose);
+  if (!out) throw InputError("cannot write '" + results_path + "'");
+  WriteConfig(o.out, config);
   std::set<std::string> done;
   for (const Json& r : records) done.insert(agent::EpisodeRecord::Key(r));
 
   BenchReport report;
   std::vector<Job> jobs = PlanJobs(o, done, &report.skipped);
-  FILE* out = std::fopen(results_path.c_str(), "ab");
-  if (!out) throw Error("cannot open '" + results_path + "' for appending");
+  ProgressCounts progress{.total = static_cast<int>(jobs.size())};
+  if (o.on_progress) o.on_progress(progress);
   std::mutex mu;
   std::atomic<size_t> next{0};
   auto worker = [&] {
@@ -181,8 +195,11 @@ BenchReport RunBench(const BenchOptions& options) {
       Json record = RunOne(o, jobs[i]);
       std::string line = record.dump() + "\n";
       std::lock_guard<std::mutex> lock(mu);
-      std::fwrite(line.data(), 1, line.size(), out);
-      std::fflush(out);
+      std::fwrite(line.data(), 1, line.size(), out.get());
+      std::fflush(out.get());
+      ++progress.done;
+      progress.succeeded += record.at("success").get<bool>();
+      if (o.on_progress) o.on_progress(progress);
       records.push_back(std::move(record));
       ++report.ran;
     }
@@ -190,16 +207,10 @@ BenchReport RunBench(const BenchOptions& options) {
   std::vector<std::thread> workers;
   for (int j = 0; j < threads; ++j) workers.emplace_back(worker);
   for (std::thread& t : workers) t.join();
-  std::fclose(out);
+  out.reset();
 
   report.summary = Summarize(records);
-  std::ofstream summary(o.out + "/summary.json");
-  summary << report.summary.dump(2) << "\n";
-  if (!summary) throw Error("cannot write '" + o.out + "/summary.json'");
-  std::ofstream markdown(o.out + "/summary.md");
-  markdown << SummaryMarkdown(report.summary);
-  if (!markdown) throw Error("cannot write '" + o.out + "/summary.md'");
-  WritePng(o.out + "/summary.png", SummaryPlot(report.summary));
+  WriteSummaries(o.out, report.summary);
   return report;
 }
 

@@ -1,7 +1,8 @@
 // Many episodes: the (task, level, seed) grid run by parallel workers, each record appended to
 // DIR/results.jsonl and flushed the moment it finishes, so a killed run loses nothing and a
-// rerun with the same DIR skips what is already there. Then DIR/summary.json, summary.md and
-// summary.png (bench/summary_report.h).
+// rerun with the same DIR skips what is already there. DIR/config.json keeps the options the
+// folder was made with (bench/run_config.h): a rerun with other options is refused before any
+// episode runs. Then DIR/summary.json, summary.md and summary.png (bench/summary_report.h).
 //
 //   bench::BenchOptions b{.tasks = {"rotate"}, .levels = {"L1"}, .seeds = {0, 1, 2}, .jobs = 2,
 //                         .out = "out/bench", .episode = episode_options};
@@ -9,10 +10,12 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "i2a/agent/episode_runner.h"
+#include "i2a/bench/progress.h"
 #include "i2a/core/json.h"
 
 namespace i2a::bench {
@@ -25,6 +28,8 @@ struct BenchOptions {
   int shard_index = 0, shard_count = 1;  // run every shard_count-th episode, from shard_index
   std::string out;
   agent::EpisodeOptions episode;  // task, level and seed are filled per episode
+  // called once before the first episode and after each, one call at a time
+  std::function<void(const ProgressCounts&)> on_progress;
 };
 
 struct BenchReport {
@@ -34,7 +39,7 @@ struct BenchReport {
 
 // "I/N" -> (I, N) with 0 <= I < N
 std::pair<int, int> ParseShard(const std::string& text);
-// "0,1,5-9" -> {0, 1, 5, 6, 7, 8, 9}
+// "0,1,5-9" -> {0, 1, 5, 6, 7, 8, 9}; a seed given twice counts once
 std::vector<uint64_t> ParseSeeds(const std::string& text);
 
 BenchReport RunBench(const BenchOptions& options);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -7,6 +8,7 @@
 #include <sstream>
 
 #include "i2a/bench/bench_runner.h"
+#include "i2a/bench/merge.h"
 #include "i2a/bench/summary.h"
 #include "i2a/bench/summary_report.h"
 #include "i2a/core/error.h"
@@ -20,6 +22,11 @@ std::string FreshDir(const std::string& name) {
   return dir;
 }
 
+Json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return ParseJson(std::string(std::istreambuf_iterator<char>(in), {}), path);
+}
+
 std::vector<std::string> Lines(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> lines;
@@ -27,16 +34,17 @@ std::vector<std::string> Lines(const std::string& path) {
   return lines;
 }
 
-// each record without its timings, keyed by (task, level, seed)
-std::map<std::string, std::string> WithoutTimings(const std::string& path) {
+// each record without its timings, keyed by its episode
+std::map<std::string, std::string> RecordsOf(const std::string& path) {
   std::map<std::string, std::string> out;
   for (const std::string& line : Lines(path)) {
     Json r = ParseJson(line, path);
-    r.erase("timings_ms");
-    out[agent::EpisodeRecord::Key(r)] = r.dump();
+    out[agent::EpisodeRecord::Key(r)] = WithoutTimings(r).dump();
   }
   return out;
 }
+
+std::string ResultsPathOf(const BenchOptions& b) { return b.out + "/results.jsonl"; }
 
 BenchOptions Oracle(const std::string& out, int jobs) {
   BenchOptions b;
@@ -55,14 +63,15 @@ TEST(Bench, SameResultsWhateverTheJobs) {
   BenchReport r2 = RunBench(Oracle(two, 2));
   EXPECT_EQ(r1.ran, 18);
   EXPECT_EQ(r2.ran, 18);
-  auto a = WithoutTimings(one + "/results.jsonl");
-  auto b = WithoutTimings(two + "/results.jsonl");
+  auto a = RecordsOf(one + "/results.jsonl");
+  auto b = RecordsOf(two + "/results.jsonl");
   EXPECT_EQ(a.size(), 18u);
   EXPECT_EQ(a, b);
   EXPECT_EQ(r1.summary["average"], 100.0);
   // the summaries for people beside summary.json
-  EXPECT_EQ(Lines(one + "/summary.md").at(2),
-            "| level | 01 visual_manipulation | 03 rotate | 05 rearrange_then_restore | average |");
+  EXPECT_EQ(Lines(one + "/summary.md").at(4),
+            "| run | modality | level | 01 visual_manipulation | 03 rotate | "
+            "05 rearrange_then_restore | average |");
   EXPECT_FALSE(ReadImage(one + "/summary.png").empty());
 }
 
@@ -95,17 +104,36 @@ TEST(Bench, ShardsSplitTheGrid) {
   EXPECT_EQ(Lines(dir + "/results.jsonl").size(), 18u);
 }
 
+Json Record(const char* task, const char* level, bool ok, double total,
+            const char* modality = "multi", const char* failure = "task: wrong container") {
+  agent::EpisodeRecord r;
+  r.task = task;
+  r.level = level;
+  r.modality = modality;
+  r.success = ok;
+  if (!ok) r.failure = failure;
+  r.timings.total = total;
+  return r.ToJson();
+}
+
+std::vector<std::string> MarkdownLines(const Json& summary) {
+  std::vector<std::string> md;
+  std::istringstream in(SummaryMarkdown(summary));
+  for (std::string line; std::getline(in, line);) md.push_back(line);
+  return md;
+}
+
+bool Has(const std::vector<std::string>& lines, const std::string& line) {
+  return std::find(lines.begin(), lines.end(), line) != lines.end();
+}
+
 TEST(Bench, SummaryFollowsTheContract) {
-  auto record = [](const char* task, const char* level, bool ok, double total) {
-    agent::EpisodeRecord r;
-    r.task = task;
-    r.level = level;
-    r.success = ok;
-    r.timings.total = total;
-    return r.ToJson();
-  };
-  Json s = Summarize({record("rotate", "L1", true, 1), record("rotate", "L1", false, 2),
-                      record("rotate", "L2", true, 3), record("rearrange", "L1", true, 4)});
+  Json s = Summarize({Record("rotate", "L1", true, 1), Record("rotate", "L1", false, 2),
+                      Record("rotate", "L2", true, 3), Record("rearrange", "L1", true, 4)});
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : s.items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"episodes", "by_task", "by_level", "average",
+                                            "timings_ms", "by_modality", "failures"}));
   EXPECT_EQ(s["episodes"], 4);
   EXPECT_EQ(s["by_task"]["rotate"]["L1"]["n"], 2);
   EXPECT_EQ(s["by_task"]["rotate"]["L1"]["success_rate"], 50.0);
@@ -113,21 +141,76 @@ TEST(Bench, SummaryFollowsTheContract) {
   // tasks weigh equally: rotate (50 + 100) / 2 = 75, rearrange 100
   EXPECT_EQ(s["average"], 87.5);
   EXPECT_EQ(s["timings_ms"]["total"]["median"], 2.5);
+  EXPECT_EQ(s["by_modality"]["multi"]["average"], 87.5);
+  EXPECT_EQ(s["failures"], (Json{{"task: wrong container", 1}}));
 
-  // the table: tasks in VIMA's order with their numbers, a row per level, "-" where nothing ran
-  std::vector<std::string> md;
-  std::istringstream in(SummaryMarkdown(s));
-  for (std::string line; std::getline(in, line);) md.push_back(line);
-  ASSERT_GE(md.size(), 6u);
-  EXPECT_EQ(md[2], "| level | 03 rotate | 04 rearrange | average |");
-  EXPECT_EQ(md[4], "| L1 | 50.0 (n=2) | 100.0 (n=1) | 66.7 |");
-  EXPECT_EQ(md[5], "| L2 | 100.0 (n=1) | - | 100.0 |");
-  EXPECT_NE(SummaryMarkdown(s).find("4 episodes, average 87.5%."), std::string::npos);
+  // the table: tasks in VIMA's order with their numbers, a row per level, "-" where nothing ran,
+  // a row's average the mean over its tasks; then the paper's rows for the same tasks
+  std::vector<std::string> md = MarkdownLines(s);
+  ASSERT_GE(md.size(), 8u);
+  EXPECT_EQ(md[4], "| run | modality | level | 03 rotate | 04 rearrange | average |");
+  EXPECT_EQ(md[6], "| ours (MuJoCo) | multimodal | L1 | 50.0 (n=2) | 100.0 (n=1) | 75.0 |");
+  EXPECT_EQ(md[7], "| ours (MuJoCo) | multimodal | L2 | 100.0 (n=1) | - | 100.0 |");
+  EXPECT_EQ(md[8], "| VIMA-20M, paper (PyBullet) | multimodal | L1 | 100.0 | 99.5 | 99.8 |");
+  EXPECT_TRUE(Has(md, "| Instruct2Act, paper (PyBullet) | pure language | L1 | 94.6 | - | - |"));
+  EXPECT_TRUE(Has(md,
+                  "| Instruct2Act, paper (PyBullet) | pointing + language | L1 | 98.0 | - "
+                  "| - |"));
+  EXPECT_NE(md[2].find("measured by their authors on PyBullet"), std::string::npos);
+  EXPECT_TRUE(Has(md,
+                  "4 episodes, average 87.5% (each task averaged over its levels, then over "
+                  "tasks)."));
+  EXPECT_TRUE(Has(md, "| reason | episodes |"));
+  EXPECT_TRUE(Has(md, "| task: wrong container | 1 |"));
+  EXPECT_TRUE(Has(md, "| total | 2.5 | 3.7 |"));
   // the plot: bars in the first level's colour (RGB 0, 114, 178) for L1's two tasks
   Image plot = SummaryPlot(s);
   cv::Mat l1;
   cv::inRange(plot, cv::Scalar(0, 114, 178), cv::Scalar(0, 114, 178), l1);
   EXPECT_GT(cv::countNonZero(l1), 0);
+}
+
+TEST(Bench, SummarySplitsModalitiesAndCountsFailureReasons) {
+  Json s = Summarize(
+      {Record("visual_manipulation", "L1", true, 1),
+       Record("visual_manipulation", "L1", false, 1, "text", "llm: timeout"),
+       Record("visual_manipulation", "L1", false, 1, "text", "llm: timeout"),
+       Record("visual_manipulation", "L1", false, 1, "pointing",
+              "script: line 7: ValueError: no object matches 'the red a|b'"),
+       Record("visual_manipulation", "L1", false, 1, "pointing",
+              "script: line 7: ValueError: no object matches 'the blue heart'"),
+       Record("visual_manipulation", "L1", false, 1, "pointing",
+              "script: line 9: ValueError: no object matches 'the blue heart'"),
+       Record("visual_manipulation", "L1", false, 1, "pointing", "llm: HTTP 500 | retried")});
+  EXPECT_EQ(s["by_modality"]["text"]["by_task"]["visual_manipulation"]["L1"]["success_rate"], 0.0);
+  EXPECT_EQ(s["by_modality"]["multi"]["episodes"], 1);
+  EXPECT_EQ(s["failures"]["llm: timeout"], 2);
+  EXPECT_EQ(s["failures"]["script: line 7: ValueError: no object matches 'the blue heart'"], 1);
+  std::vector<std::string> md = MarkdownLines(s);
+  // ours in the paper's order of modalities, each beside the paper's row of that modality
+  EXPECT_EQ(md[6], "| ours (MuJoCo) | multimodal | L1 | 100.0 (n=1) | 100.0 |");
+  EXPECT_EQ(md[7], "| ours (MuJoCo) | pure language | L1 | 0.0 (n=2) | 0.0 |");
+  EXPECT_EQ(md[8], "| ours (MuJoCo) | pointing + language | L1 | 0.0 (n=4) | 0.0 |");
+  EXPECT_TRUE(Has(md, "| Instruct2Act, paper (PyBullet) | pure language | L1 | 86.7 | 86.7 |"));
+  // kinds of reasons, most frequent first: quoted text elided, line numbers kept, pipes escaped
+  auto row = [&](const std::string& line) { return std::find(md.begin(), md.end(), line); };
+  auto line_7 = row("| script: line 7: ValueError: no object matches '...' | 2 |");
+  auto timeout = row("| llm: timeout | 2 |");
+  auto line_9 = row("| script: line 9: ValueError: no object matches '...' | 1 |");
+  auto http = row("| llm: HTTP 500 \\| retried | 1 |");
+  for (auto it : {line_7, timeout, line_9, http}) ASSERT_NE(it, md.end());
+  EXPECT_LT(timeout, line_7);  // equal counts: in the order of their text
+  EXPECT_LT(line_7, http);
+  EXPECT_LT(http, line_9);
+}
+
+TEST(Bench, ASummaryOfNoEpisodesGivesNoRate) {
+  Json s = Summarize({});
+  EXPECT_EQ(s["episodes"], 0);
+  EXPECT_TRUE(s["average"].is_null());
+  EXPECT_TRUE(s["timings_ms"]["total"]["median"].is_null());
+  EXPECT_EQ(SummaryMarkdown(s), "# Success rate (%)\n\nNo episodes.\n");
+  EXPECT_FALSE(SummaryPlot(s).empty());
 }
 
 TEST(Bench, BadArgumentsAreRefused) {
@@ -155,6 +238,105 @@ TEST(Bench, AnEpisodeThatCannotRunIsRecordedWithItsReason) {
   Json r = ParseJson(Lines(dir + "/results.jsonl").at(0), "results");
   EXPECT_FALSE(r["success"].get<bool>());
   EXPECT_NE(r["failure"].get<std::string>().find("no pure-language prompt"), std::string::npos);
+}
+
+// RunBench refuses `b` with an InputError that mentions `mention`, and runs nothing
+void ExpectRefused(const BenchOptions& b, const std::string& mention) {
+  SCOPED_TRACE(mention);
+  size_t before = Lines(ResultsPathOf(b)).size();
+  try {
+    RunBench(b);
+    ADD_FAILURE() << "not refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(mention), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(Lines(ResultsPathOf(b)).size(), before);
+}
+
+TEST(Bench, ARerunWithOtherOptionsIsRefusedBeforeAnyEpisode) {
+  std::string dir = FreshDir("config");
+  BenchOptions b = Oracle(dir, 1);
+  b.seeds = {0};
+  RunBench(b);
+  Json config = ReadJson(dir + "/config.json");
+  EXPECT_EQ(config["planner"], "oracle");
+  EXPECT_EQ(config["modality"], "multi");
+  EXPECT_EQ(config["segmenter"], "classic");
+  // more seeds into the same folder: the same configuration, resumed
+  b.seeds = {0, 1};
+  EXPECT_EQ(RunBench(b).ran, 6);
+
+  auto with = [&](auto change) {
+    BenchOptions other = b;
+    change(other.episode);
+    return other;
+  };
+  using E = agent::EpisodeOptions;
+  ExpectRefused(with([](E& e) { e.planner = "offline"; }),
+                "planner \"oracle\" in its config.json, \"offline\" in this run");
+  ExpectRefused(with([](E& e) { e.modality = "text"; }), "modality");
+  ExpectRefused(with([](E& e) { e.segmenter = "oracle"; }), "segmenter");
+  ExpectRefused(with([](E& e) { e.retriever = "oracle"; }), "retriever");
+  ExpectRefused(with([](E& e) { e.processing.postprocess = false; }), "no-postprocess");
+  ExpectRefused(with([](E& e) { e.prompt_style = "api"; }), "prompt-style");
+  ExpectRefused(with([](E& e) { e.attempts = 2; }), "attempts");
+  ExpectRefused(with([](E& e) { e.instruction = "Put the {dragged_obj} in the {base_obj}."; }),
+                "instruction");
+
+  // a folder of an older run, without config.json: its records tell the planner and modality
+  std::filesystem::remove(dir + "/config.json");
+  ExpectRefused(with([](E& e) { e.planner = "offline"; }), "planner \"oracle\"");
+  EXPECT_EQ(RunBench(b).skipped, 12);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/config.json"));  // written again
+}
+
+TEST(Bench, AProgramFileIsPartOfTheConfiguration) {
+  std::string dir = FreshDir("program");
+  std::string program = dir + "_program.py";
+  std::ofstream(program) << "def main():\n    return {}\n";
+  BenchOptions b = Oracle(dir, 1);
+  b.tasks = {"rotate"};
+  b.levels = {"L1"};
+  b.seeds = {0};
+  b.episode.program_file = program;
+  RunBench(b);
+  EXPECT_EQ(ReadJson(dir + "/config.json")["planner"], "program");
+  // the same path with another text
+  std::ofstream(program) << "def main():\n    return None\n";
+  ExpectRefused(b, "program-text");
+  // a program file that cannot be read is refused before any episode
+  b.episode.program_file = dir + "_missing.py";
+  b.out = FreshDir("program_missing");
+  ExpectRefused(b, "cannot read program file");
+}
+
+TEST(Bench, AnOutFolderThatCannotBeMadeIsRefused) {
+  std::string file = FreshDir("out_file");
+  std::ofstream(file) << "not a folder";
+  BenchOptions b = Oracle(file + "/run", 1);
+  EXPECT_THROW(RunBench(b), InputError);
+  b.seeds = {};
+  b.out = FreshDir("no_seeds");
+  ExpectRefused(b, "the grid is empty");
+}
+
+TEST(Bench, ProgressCountsEveryEpisodeInTurn) {
+  BenchOptions b = Oracle(FreshDir("progress"), 2);
+  std::vector<ProgressCounts> seen;
+  b.on_progress = [&](const ProgressCounts& c) { seen.push_back(c); };
+  RunBench(b);
+  ASSERT_EQ(seen.size(), 19u);  // before the first episode, then after each
+  for (size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_EQ(seen[i].done, static_cast<int>(i));
+    EXPECT_EQ(seen[i].total, 18);
+    EXPECT_EQ(seen[i].succeeded, static_cast<int>(i));  // the oracle succeeds
+  }
+}
+
+TEST(Bench, ASeedGivenTwiceRunsOnce) {
+  BenchOptions b = Oracle(FreshDir("twice"), 1);
+  b.seeds = {0, 1, 0};
+  EXPECT_EQ(RunBench(b).ran, 12);
 }
 
 }  // namespace

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <map>
 #include <opencv2/imgproc.hpp>
 #include <set>
 #include <vector>
 
+#include "i2a/bench/results_file.h"
 #include "i2a/tasks/task.h"
 
 namespace i2a::bench {
@@ -52,33 +54,193 @@ std::vector<std::string> Levels(const Json& summary) {
   return {levels.begin(), levels.end()};
 }
 
-}  // namespace
+// The Instruct2Act paper's L1 rates (spec/VIMA.md), measured by their authors on PyBullet,
+// VIMA-Bench's simulator; kNotReported where the paper has none.
+constexpr double kNotReported = -1;
+constexpr const char* kPaperTasks[] = {
+    "visual_manipulation", "scene_understanding",    "rotate",
+    "rearrange",           "rearrange_then_restore", "pick_in_order_then_restore"};
+struct PaperRow {
+  const char* model;
+  const char* modality;
+  std::array<double, 6> rates;  // in the order of kPaperTasks
+};
+constexpr PaperRow kPaperRows[] = {
+    {"VIMA-20M", "multi", {100, 100, 100, 99.5, 59.5, 47.5}},
+    {"Instruct2Act", "multi", {91.3, 81.4, 98.2, 78.5, 72.0, 85.2}},
+    {"Instruct2Act", "text", {86.7, kNotReported, 94.6, kNotReported, kNotReported, 63.0}},
+    {"Instruct2Act",
+     "pointing",
+     {90.7, kNotReported, 98.0, kNotReported, kNotReported, kNotReported}},
+};
 
-std::string SummaryMarkdown(const Json& summary) {
-  std::vector<std::string> levels = Levels(summary), names = Tasks(summary);
-  std::string md = "# Success rate (%)\n\n| level |";
-  for (const std::string& task : names) md += " " + TaskHeading(task) + " |";
-  md += " average |\n|---|";
-  for (size_t i = 0; i <= names.size(); ++i) md += "---|";
-  md += "\n";
-  for (const std::string& level : levels) {
-    md += "| " + level + " |";
-    for (const std::string& task : names) {
-      const Json& cells = summary["by_task"][task];
-      md += cells.contains(level)
-                ? " " + Rate(cells[level]["success_rate"]) +
-                      " (n=" + std::to_string(cells[level]["n"].get<int>()) + ") |"
-                : " - |";
-    }
-    md += " " + Rate(summary["by_level"].value(level, Json())) + " |\n";
+// the paper's rate for a task, null where it reports none
+Json PaperRate(const PaperRow& row, const std::string& task) {
+  for (size_t i = 0; i < std::size(kPaperTasks); ++i) {
+    if (task == kPaperTasks[i] && row.rates[i] != kNotReported) return row.rates[i];
   }
-  md += "\n" + std::to_string(summary["episodes"].get<int>()) + " episodes, average " +
-        Rate(summary["average"]) + "%.\n\n";
-  md += "# Timings (ms)\n\n| stage | median | p90 |\n|---|---|---|\n";
-  for (const auto& [stage, t] : summary["timings_ms"].items()) {
+  return nullptr;
+}
+
+std::string ModalityName(const std::string& modality) {
+  if (modality == "multi") return "multimodal";
+  if (modality == "text") return "pure language";
+  if (modality == "pointing") return "pointing + language";
+  return modality;
+}
+
+// the summary's modalities: the paper's order, then any other
+std::vector<std::string> Modalities(const Json& summary) {
+  std::vector<std::string> out;
+  for (const char* m : {"multi", "text", "pointing"}) {
+    if (summary["by_modality"].contains(m)) out.push_back(m);
+  }
+  for (const auto& [m, rates] : summary["by_modality"].items()) {
+    if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+  }
+  return out;
+}
+
+// one table row: the cells, then their mean (the paper's "avg"), "-" when a cell is missing
+// and `need_all` or when there is none
+std::string TableRow(const std::string& head, const std::vector<std::string>& cells,
+                     const std::vector<Json>& rates, bool need_all) {
+  std::string row = "| " + head + " |";
+  for (const std::string& cell : cells) row += " " + cell + " |";
+  double sum = 0;
+  int n = 0;
+  for (const Json& rate : rates) {
+    if (rate.is_number()) {
+      sum += rate.get<double>();
+      ++n;
+    }
+  }
+  bool complete = n == static_cast<int>(rates.size());
+  Json mean = n > 0 && (complete || !need_all) ? Json(sum / n) : Json();
+  return row + " " + Rate(mean) + " |\n";
+}
+
+// our rows: one per modality and level, each cell the rate and its episode count
+std::string OurRows(const Json& summary, const std::vector<std::string>& tasks) {
+  std::string md;
+  for (const std::string& modality : Modalities(summary)) {
+    const Json& part = summary["by_modality"][modality];
+    for (const std::string& level : Levels(summary)) {
+      std::vector<std::string> cells;
+      std::vector<Json> rates;
+      for (const std::string& task : tasks) {
+        const Json& by_level = part["by_task"].value(task, Json::object());
+        if (!by_level.contains(level)) {
+          cells.push_back("-");
+          continue;
+        }
+        rates.push_back(by_level[level]["success_rate"]);
+        cells.push_back(Rate(rates.back()) +
+                        " (n=" + std::to_string(by_level[level]["n"].get<int>()) + ")");
+      }
+      if (rates.empty()) continue;
+      md += TableRow("ours (MuJoCo) | " + ModalityName(modality) + " | " + level, cells, rates,
+                     false);
+    }
+  }
+  return md;
+}
+
+// the paper's rows that report any of the tasks; their average only where they report all
+std::string PaperRows(const std::vector<std::string>& tasks) {
+  std::string md;
+  for (const PaperRow& row : kPaperRows) {
+    std::vector<std::string> cells;
+    std::vector<Json> rates;
+    for (const std::string& task : tasks) {
+      rates.push_back(PaperRate(row, task));
+      cells.push_back(Rate(rates.back()));
+    }
+    if (std::none_of(rates.begin(), rates.end(), [](const Json& r) { return r.is_number(); })) {
+      continue;
+    }
+    md += TableRow(
+        std::string(row.model) + ", paper (PyBullet) | " + ModalityName(row.modality) + " | L1",
+        cells, rates, true);
+  }
+  return md;
+}
+
+// a failure reason fit for a table cell: pipes escaped, on one line
+std::string Cell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += '\\';
+    out += c == '\n' ? ' ' : c;
+  }
+  return out;
+}
+
+// the kind of a failure reason: quoted text (an object's description, a name) elided, so that
+// one mistake made on many objects counts as one; line numbers are kept
+std::string ReasonKind(const std::string& reason) {
+  std::string kind;
+  size_t at = 0;
+  for (size_t open; (open = reason.find('\'', at)) != std::string::npos;) {
+    size_t close = reason.find('\'', open + 1);
+    if (close == std::string::npos) break;
+    kind += reason.substr(at, open - at) + "'...'";
+    at = close + 1;
+  }
+  return kind + reason.substr(at);
+}
+
+// the kinds of failure reasons, most frequent first
+std::string FailureTable(const Json& failures) {
+  if (failures.empty()) return "No failures.\n";
+  std::map<std::string, int> kinds;
+  for (const auto& [reason, n] : failures.items()) kinds[ReasonKind(reason)] += n.get<int>();
+  std::vector<std::pair<int, std::string>> rows;
+  for (const auto& [kind, n] : kinds) rows.emplace_back(-n, kind);
+  std::sort(rows.begin(), rows.end());
+  std::string md =
+      "Quoted text elided ('...'); summary.json counts each reason as recorded.\n\n"
+      "| reason | episodes |\n|---|---|\n";
+  for (const auto& [minus_n, kind] : rows) {
+    md += "| " + Cell(kind) + " | " + std::to_string(-minus_n) + " |\n";
+  }
+  return md;
+}
+
+std::string TimingTable(const Json& timings) {
+  std::string md = "| stage | median | p90 |\n|---|---|---|\n";
+  for (const auto& [stage, t] : timings.items()) {
     md += "| " + stage + " | " + Rate(t["median"]) + " | " + Rate(t["p90"]) + " |\n";
   }
   return md;
+}
+
+}  // namespace
+
+std::string SummaryMarkdown(const Json& summary) {
+  std::string md = "# Success rate (%)\n\n";
+  if (summary["episodes"].get<int>() == 0) return md + "No episodes.\n";
+  std::vector<std::string> tasks = Tasks(summary);
+  md +=
+      "Ours: measured on this MuJoCo rebuild of VIMA-Bench. Paper: the Instruct2Act paper's "
+      "rates (L1, 3 seeds x 150 instances), measured by their authors on PyBullet, VIMA-Bench's "
+      "original simulator. Each cell is a success rate, with its number of episodes n for ours; "
+      "a row's average is the mean over its tasks.\n\n| run | modality | level |";
+  for (const std::string& task : tasks) md += " " + TaskHeading(task) + " |";
+  md += " average |\n|---|---|---|";
+  for (size_t i = 0; i <= tasks.size(); ++i) md += "---|";
+  md += "\n" + OurRows(summary, tasks) + PaperRows(tasks);
+  md += "\n" + std::to_string(summary["episodes"].get<int>()) + " episodes, average " +
+        Rate(summary["average"]) + "% (each task averaged over its levels, then over tasks).\n";
+  md += "\n# Failures\n\n" + FailureTable(summary["failures"]);
+  md += "\n# Timings (ms)\n\n" + TimingTable(summary["timings_ms"]);
+  return md;
+}
+
+void WriteSummaries(const std::string& dir, const Json& summary) {
+  ReplaceFile(dir + "/summary.json", summary.dump(2) + "\n");
+  ReplaceFile(dir + "/summary.md", SummaryMarkdown(summary));
+  WritePng(dir + "/summary.png", SummaryPlot(summary));
 }
 
 Image SummaryPlot(const Json& summary) {
