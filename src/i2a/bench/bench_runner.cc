@@ -32,18 +32,6 @@ uint64_t ParseUnsigned(const std::string& text, const std::string& what) {
   return std::stoull(text);
 }
 
-// the records already in the results file; a torn last line (a run killed mid-write) is cut
-// off so that its episode runs again, and said on stderr
-std::vector<Json> LoadResults(const std::string& path) {
-  ResultsFile file = ReadResults(path);
-  if (file.torn) {
-    std::cerr << "note: " << path << " ends in an unfinished line (an interrupted run); it is "
-              << "dropped and that episode runs again\n";
-    std::filesystem::resize_file(path, file.complete_bytes);
-  }
-  return std::move(file.records);
-}
-
 // the folder's results were made with the options of this run, or there are none yet
 void CheckSameConfig(const std::string& dir, const std::vector<Json>& records, const Json& config) {
   if (auto d = FindConfigDifference(StoredConfig(dir, records), config)) {
@@ -53,9 +41,36 @@ void CheckSameConfig(const std::string& dir, const std::vector<Json>& records, c
   }
 }
 
-void CheckGridNotEmpty(const BenchOptions& o) {
+// the records already in the folder, made with this run's configuration; a torn last line (a
+// run killed mid-write) is cut off so that its episode runs again, and said on stderr
+std::vector<Json> OpenFolder(const std::string& dir, const Json& config) {
+  MakeResultsFolder(dir);
+  std::string path = ResultsPath(dir);
+  ResultsFile file = ReadResults(path);
+  CheckSameConfig(dir, file.records, config);
+  if (file.torn) {
+    std::cerr << "note: " << path << " ends in an unfinished line (an interrupted run); it is "
+              << "dropped and that episode runs again\n";
+    std::filesystem::resize_file(path, file.complete_bytes);
+  }
+  return std::move(file.records);
+}
+
+// what can be checked before the folder is touched: --jobs, the grid, the episode options
+void ValidateRun(const BenchOptions& o) {
+  if (o.jobs < 1 || o.jobs > 256) {
+    throw InputError("--jobs must be from 1 to 256, got " + std::to_string(o.jobs));
+  }
   if (o.tasks.empty() || o.levels.empty() || o.seeds.empty()) {
     throw InputError("the grid is empty: give tasks, levels and --episodes N (N >= 1) or --seeds");
+  }
+  for (const std::string& task : o.tasks) {
+    agent::EpisodeOptions e = o.episode;
+    e.task = task;
+    for (const std::string& level : o.levels) {
+      e.level = level;
+      agent::ValidateOptions(e);
+    }
   }
 }
 
@@ -160,23 +175,10 @@ BenchReport RunBench(const BenchOptions& options) {
   BenchOptions o = options;
   // records of a program file say planner 'program'; the resume keys must too
   if (!o.episode.program_file.empty()) o.episode.planner = "program";
-  if (o.jobs < 1 || o.jobs > 256) {
-    throw InputError("--jobs must be from 1 to 256, got " + std::to_string(o.jobs));
-  }
-  CheckGridNotEmpty(o);
-  for (const std::string& task : o.tasks) {
-    agent::EpisodeOptions e = o.episode;
-    e.task = task;
-    for (const std::string& level : o.levels) {
-      e.level = level;
-      agent::ValidateOptions(e);
-    }
-  }
+  ValidateRun(o);
   Json config = RunConfig(o.episode);
-  MakeResultsFolder(o.out);
+  std::vector<Json> records = OpenFolder(o.out, config);
   std::string results_path = ResultsPath(o.out);
-  std::vector<Json> records = LoadResults(results_path);
-  CheckSameConfig(o.out, records, config);
   int threads = ShareWriter(o);
   std::unique_ptr<FILE, int (*)(FILE*)> out(std::fopen(results_path.c_str(), "ab"), std::fclose);
   if (!out) throw InputError("cannot write '" + results_path + "'");

@@ -61,6 +61,7 @@ ProgressMeter::ProgressMeter(std::ostream& out, ProgressStyle style, double inte
 ProgressMeter::~ProgressMeter() { Finish(); }
 
 void ProgressMeter::Update(const ProgressCounts& counts) {
+  if (counts.total == 0) return;  // nothing to run: nothing to watch
   counts_ = counts;
   updated_ = true;
   double now = clock_();

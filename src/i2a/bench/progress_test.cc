@@ -84,7 +84,11 @@ TEST(Progress, LogsGetAPlainLineEachIntervalAndAtTheEnd) {
 
 TEST(Progress, NothingToRunPrintsNothing) {
   std::ostringstream out;
-  { ProgressMeter meter(out, ProgressStyle::kTerminal); }
+  {
+    ProgressMeter meter(out, ProgressStyle::kTerminal);
+    meter.Update({.done = 0, .total = 0});  // every episode was done before
+  }
+  { ProgressMeter meter(out, ProgressStyle::kLines); }
   EXPECT_EQ(out.str(), "");
 }
 
