@@ -61,22 +61,39 @@ std::string Rgba(const cv::Vec3b& rgb) {
   return Num(rgb[0] / 255.0) + " " + Num(rgb[1] / 255.0) + " " + Num(rgb[2] / 255.0) + " 1";
 }
 
-// an OBJ file of one convex mesh part, with texture coordinates
-std::vector<uint8_t> ObjFile(const assets::ConvexMesh& mesh) {
-  std::ostringstream out;
-  for (const Vec3& v : mesh.vertices) out << "v " << Vec(v) << "\n";
-  for (const auto& uv : mesh.uv) out << "vt " << Num(uv[0]) << " " << Num(uv[1]) << "\n";
+// one convex mesh part in MuJoCo's binary MSH format: the counts of vertices, normals (none:
+// MuJoCo computes them), texture coordinates and faces as 32-bit integers, then the vertices
+// and texture coordinates as floats and the faces' vertex indices. An OBJ file would be printed
+// here and parsed again by MuJoCo for every world, for the same floats.
+std::vector<uint8_t> MshFile(const assets::ConvexMesh& mesh) {
+  auto vertices = static_cast<int32_t>(mesh.vertices.size());
   bool has_uv = mesh.uv.size() == mesh.vertices.size();
-  for (const auto& t : mesh.triangles) {
-    out << "f";
-    for (int i : t) {
-      out << " " << i + 1;
-      if (has_uv) out << "/" << i + 1;
-    }
-    out << "\n";
+  int32_t counts[4] = {vertices, 0, has_uv ? vertices : 0,
+                       static_cast<int32_t>(mesh.triangles.size())};
+  std::vector<float> floats;
+  for (const Vec3& v : mesh.vertices) {
+    floats.insert(floats.end(),
+                  {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)});
   }
-  std::string s = out.str();
-  return {s.begin(), s.end()};
+  if (has_uv) {
+    // MuJoCo flips v when it reads an OBJ file, not an MSH one; the parts are made for OBJ
+    for (const auto& uv : mesh.uv) {
+      floats.insert(floats.end(), {static_cast<float>(uv[0]), 1.0f - static_cast<float>(uv[1])});
+    }
+  }
+  std::vector<int32_t> faces;
+  for (const auto& t : mesh.triangles) faces.insert(faces.end(), t.begin(), t.end());
+  std::vector<uint8_t> file(sizeof counts + floats.size() * sizeof(float) +
+                            faces.size() * sizeof(int32_t));
+  uint8_t* at = file.data();
+  auto put = [&at](const void* bytes, size_t size) {
+    std::memcpy(at, bytes, size);
+    at += size;
+  };
+  put(counts, sizeof counts);
+  put(floats.data(), floats.size() * sizeof(float));
+  put(faces.data(), faces.size() * sizeof(int32_t));
+  return file;
 }
 
 // a texture image in MuJoCo's custom texture format (a file not named .png): width and height
@@ -230,8 +247,8 @@ class Builder {
           << "\" pos=\"" << Vec(p.position) << "\" ";
         break;
       case assets::Part::Type::kMesh: {
-        std::string file = name + ".obj";
-        files_.files[file] = ObjFile(p.mesh);
+        std::string file = name + ".msh";
+        files_.files[file] = MshFile(p.mesh);
         assets_ << "<mesh name=\"" << name << "\" file=\"" << file << "\"/>\n";
         g << "type=\"mesh\" mesh=\"" << name << "\" ";
         break;

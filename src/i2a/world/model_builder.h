@@ -1,8 +1,8 @@
-// Turns a SceneSpec into MJCF text plus the in-memory files it names (OBJ meshes, PNG
-// textures), ready for MuJoCo's virtual file system. Nothing touches the disk.
+// Turns a SceneSpec into MJCF text plus the in-memory files it names (meshes and textures in
+// MuJoCo's binary formats), ready for MuJoCo's virtual file system. Nothing touches the disk.
 //
 //   world::ModelFiles files = world::BuildModelFiles(scene, options);
-//   // files.xml is the MJCF; files.files maps "obj3_part0.obj" -> bytes
+//   // files.xml is the MJCF; files.files maps "obj3_part0.msh" -> bytes
 #pragma once
 
 #include <map>
