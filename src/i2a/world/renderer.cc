@@ -2,8 +2,12 @@
 
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <thread>
 #include <utility>
 
@@ -24,30 +28,88 @@ std::vector<mjtNum> PlaneSizes(const mjModel* m) {
   return sizes;
 }
 
-// the model's textures and meshes, in the model's order, uploaded into `context`'s GL names
-void UploadModelAssets(const mjModel* m, mjrContext* context) {
-  if (m->ntex > static_cast<int>(std::size(context->texture))) {
-    throw Error("a model has " + std::to_string(m->ntex) + " textures; the renderer holds " +
-                std::to_string(std::size(context->texture)));
-  }
-  context->ntexture = m->ntex;
-  if (m->ntex > 0) glGenTextures(m->ntex, context->texture);
-  for (int t = 0; t < m->ntex; ++t) {
-    context->textureType[t] = m->tex_type[t];
-    mjr_uploadTexture(m, context, t);
-  }
-  // two lists per mesh: the mesh and its convex hull
+// the model's meshes, uploaded into display lists of `context`: two per mesh, the mesh and its
+// convex hull
+void UploadMeshes(const mjModel* m, mjrContext* context) {
   context->rangeMesh = 2 * m->nmesh;
   context->baseMesh = m->nmesh > 0 ? glGenLists(context->rangeMesh) : 0;
   for (int k = 0; k < m->nmesh; ++k) mjr_uploadMesh(m, context, k);
 }
 
-void FreeModelAssets(mjrContext* context) {
-  if (context->ntexture > 0) glDeleteTextures(context->ntexture, context->texture);
+void FreeMeshes(mjrContext* context) {
   if (context->rangeMesh > 0) glDeleteLists(context->baseMesh, context->rangeMesh);
-  context->ntexture = 0;
   context->rangeMesh = 0;
 }
+
+// The thread's GL textures by content. Worlds use the same catalogue textures over and over,
+// and uploading one (with llvmpipe building its mipmaps) cost more than drawing it; a texture
+// is uploaded once and shared by every renderer that uses its pixels. Up to kIdle textures no
+// renderer uses are kept, the least recently used going first.
+class TextureCache {
+ public:
+  static constexpr size_t kIdle = 48;
+
+  ~TextureCache() {
+    for (const Entry& e : entries_) glDeleteTextures(1, &e.name);
+  }
+
+  // 2D texture t of m in context->texture[t], uploaded unless the cache holds its pixels
+  void Acquire(const mjModel* m, int t, mjrContext* context) {
+    std::string_view pixels = Pixels(m, t);
+    for (Entry& e : entries_) {
+      if (e.width == m->tex_width[t] && e.pixels == pixels) {
+        ++e.users;
+        context->texture[t] = e.name;
+        return;
+      }
+    }
+    glGenTextures(1, &context->texture[t]);
+    mjr_uploadTexture(m, context, t);
+    entries_.push_back({std::string(pixels), m->tex_width[t], context->texture[t], 1, 0});
+  }
+
+  void Release(unsigned int name) {
+    for (Entry& e : entries_) {
+      if (e.name == name) {
+        --e.users;
+        e.last_use = ++clock_;
+      }
+    }
+    EvictIdle();
+  }
+
+ private:
+  struct Entry {
+    std::string pixels;
+    int width;
+    unsigned int name;
+    int users;
+    uint64_t last_use;
+  };
+
+  // the RGB bytes of 2D texture t
+  static std::string_view Pixels(const mjModel* m, int t) {
+    size_t bytes = 3 * static_cast<size_t>(m->tex_width[t]) * m->tex_height[t];
+    return {reinterpret_cast<const char*>(m->tex_rgb) + m->tex_adr[t], bytes};
+  }
+
+  void EvictIdle() {
+    auto idle = [](const Entry& e) { return e.users == 0; };
+    while (static_cast<size_t>(std::count_if(entries_.begin(), entries_.end(), idle)) > kIdle) {
+      auto oldest = entries_.end();
+      for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+        if (idle(*it) && (oldest == entries_.end() || it->last_use < oldest->last_use)) {
+          oldest = it;
+        }
+      }
+      glDeleteTextures(1, &oldest->name);
+      entries_.erase(oldest);
+    }
+  }
+
+  std::vector<Entry> entries_;
+  uint64_t clock_ = 0;
+};
 
 }  // namespace
 
@@ -57,10 +119,10 @@ void FreeModelAssets(mjrContext* context) {
 // framebuffer.
 //
 // What mjr_makeContext makes that does not depend on the model's objects (the offscreen
-// framebuffer, the 2048 x 2048 shadow map, fonts, the built-in shapes, the table plane) is made
-// once per thread and image size, and shared by every renderer of that size; each renderer
-// uploads only its model's textures and meshes. A shadow map per world cost a 16 MB allocation
-// cleared page by page, most of the time to a world's first image.
+// framebuffer, the shadow map, fonts, the built-in shapes, the table plane) is made once per
+// thread and image size, and shared by every renderer of that size; textures are shared by
+// content; each renderer uploads only its model's meshes. A shadow map per world cost a 16 MB
+// allocation cleared page by page, most of the time to a world's first image.
 struct Renderer::Gl {
   OSMesaContext context = nullptr;
   std::vector<uint8_t> buffer = std::vector<uint8_t>(16 * 16 * 4);
@@ -71,11 +133,14 @@ struct Renderer::Gl {
     std::vector<mjtNum> plane_sizes;  // of the model the shared objects were made from
   };
   std::map<std::pair<int, int>, Shared> shared;  // by offscreen width and height
+  std::optional<TextureCache> textures{std::in_place};
 
   Gl() : context(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr)) {}
   ~Gl() {
     if (!context) return;
+    // GL objects are freed with the context current, before it goes
     if (MakeCurrent()) {
+      textures.reset();
       for (auto& [size, s] : shared) mjr_freeContext(&s.context);
     }
     OSMesaDestroyContext(context);
@@ -89,21 +154,46 @@ struct Renderer::Gl {
     auto it = shared.find(key);
     if (it == shared.end()) {
       it = shared.emplace(key, Shared{}).first;
-      mjr_defaultContext(&it->second.context);
-      mjr_makeContext(m, &it->second.context, mjFONTSCALE_50);
-      FreeModelAssets(&it->second.context);
+      mjrContext& c = it->second.context;
+      mjr_defaultContext(&c);
+      mjr_makeContext(m, &c, mjFONTSCALE_50);
+      if (c.ntexture > 0) glDeleteTextures(c.ntexture, c.texture);
+      c.ntexture = 0;
+      FreeMeshes(&c);
       it->second.plane_sizes = PlaneSizes(m);
     }
     const Shared& s = it->second;
     // every tabletop model has the same table plane and quality settings; anything else would
     // draw with another model's plane or shadow map
+    bool flat_textures = std::all_of(m->tex_type, m->tex_type + m->ntex,
+                                     [](int type) { return type == mjTEXTURE_2D; });
     if (PlaneSizes(m) != s.plane_sizes || m->vis.quality.shadowsize != s.context.shadowSize ||
-        m->nhfield > 0 || m->nskin > 0) {
+        m->nhfield > 0 || m->nskin > 0 || !flat_textures) {
       throw Error(
           "renderer: a model differs from the tabletop in its planes, shadow map, "
-          "height fields or skins");
+          "height fields, skins or texture types");
     }
     return s.context;
+  }
+
+  // `m`'s textures and meshes in `context` (a copy of the shared objects)
+  void UploadModel(const mjModel* m, mjrContext* context) {
+    if (m->ntex > static_cast<int>(std::size(context->texture))) {
+      throw Error("a model has " + std::to_string(m->ntex) + " textures; the renderer holds " +
+                  std::to_string(std::size(context->texture)));
+    }
+    context->ntexture = m->ntex;
+    for (int t = 0; t < m->ntex; ++t) {
+      context->textureType[t] = m->tex_type[t];
+      textures->Acquire(m, t, context);
+    }
+    UploadMeshes(m, context);
+  }
+
+  void FreeModel(mjrContext* context) {
+    for (int t = 0; t < context->ntexture; ++t) textures->Release(context->texture[t]);
+    context->ntexture = 0;
+    FreeMeshes(context);
   }
 };
 
@@ -129,9 +219,10 @@ Renderer::Renderer(const mjModel* model, std::vector<uint8_t> geom_object, int w
   mjv_defaultOption(&option_);
   mjv_defaultCamera(&camera_);
   for (int g = 0; g < mjNGROUP; ++g) option_.geomgroup[g] = g != kHiddenGroup;
-  mjv_makeScene(model_, &scene_, 2000);
+  // the scene holds the model's geoms (no decorations are drawn), not MuJoCo's usual 2000
+  mjv_makeScene(model_, &scene_, model_->ngeom);
   context_ = gl_->SharedFor(model_);
-  UploadModelAssets(model_, &context_);
+  gl_->UploadModel(model_, &context_);
   if (context_.offWidth < width_ || context_.offHeight < height_) {
     throw Error("offscreen buffer smaller than the requested image");
   }
@@ -140,7 +231,7 @@ Renderer::Renderer(const mjModel* model, std::vector<uint8_t> geom_object, int w
 Renderer::~Renderer() {
   // the GL objects belong to the thread's context; a renderer is freed on its own thread
   if (std::this_thread::get_id() == gl_->thread && gl_->MakeCurrent()) {
-    FreeModelAssets(&context_);
+    gl_->FreeModel(&context_);
   }
   mjv_freeScene(&scene_);
 }
@@ -155,8 +246,12 @@ void Renderer::MakeCurrent() {
 void Renderer::Draw(const mjData* data, int camera_id, bool segment) {
   camera_.type = mjCAMERA_FIXED;
   camera_.fixedcamid = camera_id;
-  mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL,
-                  &scene_);
+  mjData* d = const_cast<mjData*>(data);
+  int full = d->warning[mjWARN_VGEOMFULL].number;
+  mjv_updateScene(model_, d, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  if (d->warning[mjWARN_VGEOMFULL].number > full) {
+    throw Error("renderer: more geoms to draw than the model has");
+  }
   scene_.flags[mjRND_SEGMENT] = segment;
   scene_.flags[mjRND_IDCOLOR] = segment;
   scene_.flags[mjRND_SHADOW] = !segment;
