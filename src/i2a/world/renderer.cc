@@ -44,10 +44,11 @@ void FreeMeshes(mjrContext* context) {
 // The thread's GL textures by content. Worlds use the same catalogue textures over and over,
 // and uploading one (with llvmpipe building its mipmaps) cost more than drawing it; a texture
 // is uploaded once and shared by every renderer that uses its pixels. Up to kIdle textures no
-// renderer uses are kept, the least recently used going first.
+// renderer uses are kept (the catalogue's 65 pattern textures nearly all fit, about 9 MB with
+// their copies here), the least recently used going first.
 class TextureCache {
  public:
-  static constexpr size_t kIdle = 48;
+  static constexpr size_t kIdle = 64;
 
   ~TextureCache() {
     for (const Entry& e : entries_) glDeleteTextures(1, &e.name);
