@@ -27,25 +27,25 @@
 namespace i2a::agent {
 
 struct EpisodeOptions {
-  std::string task;
+  std::string task = {};
   std::string level = "L1";
   uint64_t seed = 0;
   std::string modality = "multi";   // multi | text | pointing
   std::string planner = "offline";  // offline | openai | replay | oracle | program
-  std::string instruction;          // replaces the task's instruction when not empty
-  std::string program_file;         // a program to run instead of a planner
+  std::string instruction = {};     // replaces the task's instruction when not empty
+  std::string program_file = {};    // a program to run instead of a planner
   std::string segmenter = "classic";
   std::string retriever = "features";
-  perception::SegmentOptions processing;
+  perception::SegmentOptions processing = {};
   std::string prompt_style = "full";  // full | api | examples
   int attempts = 3;                   // answers the writer may give in one episode
-  llm::WriterOptions writer;          // its name is the planner's
+  llm::WriterOptions writer = {};     // its name is the planner's
   // a writer shared by many episodes (a bench); made from `writer` when null
-  std::shared_ptr<llm::ProgramWriter> shared_writer;
+  std::shared_ptr<llm::ProgramWriter> shared_writer = {};
   // bounds the episodes doing CPU work at once; null for no bound
-  std::shared_ptr<CpuGate> cpu_gate;
-  std::string trace_dir;  // where SaveFailureImage writes; empty for none
-  world::WorldOptions world;
+  std::shared_ptr<CpuGate> cpu_gate = {};
+  std::string trace_dir = {};  // where SaveFailureImage writes; empty for none
+  world::WorldOptions world = {};
 };
 
 // whether a planner is a program writer (offline, openai, replay)

@@ -17,11 +17,11 @@
 namespace i2a::llm {
 
 struct PromptInput {
-  std::string instruction;
+  std::string instruction = {};
   std::string modality = "multi";  // multi | text | pointing
   std::string style = "full";      // full | api | examples
   // the placeholders whose images are in `templates` (multi)
-  std::vector<std::string> images;
+  std::vector<std::string> images = {};
   int clicks = 0;  // pointing: points the user clicked
 };
 
