@@ -254,6 +254,36 @@ bool World::HeldTouches(int object) const {
   return false;
 }
 
+int World::StepsClearOfEverything(int object) const {
+  int body = object_body_[object - 1];
+  const mjModel* m = model_;
+  auto collide = [m](int a, int b) {
+    return (m->geom_contype[a] & m->geom_conaffinity[b]) ||
+           (m->geom_contype[b] & m->geom_conaffinity[a]);
+  };
+  // how far the object can drop with no bounding sphere of its geoms meeting another's (or the
+  // table plane)
+  double clear = 2 * kTravelHeight;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != body) continue;
+    const double* pg = data_->geom_xpos + 3 * g;
+    for (int o = 0; o < m->ngeom; ++o) {
+      if (m->geom_bodyid[o] == body || !collide(g, o)) continue;
+      const double* po = data_->geom_xpos + 3 * o;
+      if (m->geom_type[o] == mjGEOM_PLANE) {
+        clear = std::min(clear, pg[2] - m->geom_rbound[g] - po[2]);
+        continue;
+      }
+      double reach = m->geom_rbound[g] + m->geom_rbound[o];
+      double dxy2 = (pg[0] - po[0]) * (pg[0] - po[0]) + (pg[1] - po[1]) * (pg[1] - po[1]);
+      if (dxy2 >= reach * reach) continue;
+      clear = std::min(clear, pg[2] - po[2] - std::sqrt(reach * reach - dxy2));
+    }
+  }
+  // one step of slack for rounding
+  return std::max(0, static_cast<int>(std::floor(clear / kLowerStep)) - 1);
+}
+
 double World::LowerUntilTouch(int object, const Vec3& offset, const Quat& orientation,
                               double cup_top) {
   // the cup at height h carries the object's body frame to (cup xy + offset xy, h + offset.z)
@@ -265,6 +295,13 @@ double World::LowerUntilTouch(int object, const Vec3& offset, const Quat& orient
   if (touches_at(free_h)) return free_h;
   double floor_h = -kTravelHeight;  // far below anything: the table stops it first
   double hit_h = free_h;
+  // the first steps cannot touch anything: take them without collision checks, on the same
+  // grid of heights, so the object stops where checking every step would stop it
+  for (int skip = StepsClearOfEverything(object); skip > 0; --skip) {
+    hit_h = free_h - kLowerStep;
+    if (hit_h < floor_h) break;
+    free_h = hit_h;
+  }
   while (true) {
     hit_h = free_h - kLowerStep;
     if (hit_h < floor_h || touches_at(hit_h)) break;

@@ -123,6 +123,10 @@ class World {
   int RayDown(double x, double y, double* hit_z) const;
   void SetBodyPose(int object, const Vec3& position, const Quat& orientation);
   bool HeldTouches(int object) const;
+  // how many kLowerStep steps a held object can be lowered from its pose in data_ before it
+  // could touch anything: its geoms' bounding spheres stay clear of every other geom's and of
+  // the table plane
+  int StepsClearOfEverything(int object) const;
   // lowers a held object from the cup height `cup_top` until it touches anything; `offset` is
   // its body position with the cup at height 0; returns the last cup height free of contact
   double LowerUntilTouch(int object, const Vec3& offset, const Quat& orientation, double cup_top);
