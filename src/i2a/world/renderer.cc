@@ -5,10 +5,9 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
-#include <optional>
+#include <mutex>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <utility>
 
 #include "i2a/core/error.h"
@@ -49,10 +48,6 @@ void FreeMeshes(mjrContext* context) {
 class TextureCache {
  public:
   static constexpr size_t kIdle = 64;
-
-  ~TextureCache() {
-    for (const Entry& e : entries_) glDeleteTextures(1, &e.name);
-  }
 
   // 2D texture t of m in context->texture[t], uploaded unless the cache holds its pixels
   void Acquire(const mjModel* m, int t, mjrContext* context) {
@@ -114,39 +109,30 @@ class TextureCache {
 
 }  // namespace
 
-// One OSMesa context per thread, shared by every renderer made on it: llvmpipe compiles its
-// shaders again for each new context, which cost more than the rest of a world's first image.
+// The process's one OSMesa context, used by one thread at a time. llvmpipe compiles its shaders
+// again for each new context, which cost more than the rest of a world's first image, and
+// contexts used at once on several threads are unsafe: mapping a resource (a texture upload, a
+// read of pixels) walks every context's queued drawing (llvmpipe_flush_resource), which the
+// other threads change under it. So every renderer draws in this context, holding its mutex.
 // The context's default framebuffer is a tiny dummy; drawing goes to MuJoCo's offscreen
 // framebuffer.
 //
 // What mjr_makeContext makes that does not depend on the model's objects (the offscreen
 // framebuffer, the shadow map, fonts, the built-in shapes, the table plane) is made once per
-// thread and image size, and shared by every renderer of that size; textures are shared by
-// content; each renderer uploads only its model's meshes. A shadow map per world cost a 16 MB
-// allocation cleared page by page, most of the time to a world's first image.
+// image size and shared by every renderer of that size; textures are shared by content; each
+// renderer uploads only its model's meshes. A shadow map per world cost a 16 MB allocation
+// cleared page by page, most of the time to a world's first image.
 struct Renderer::Gl {
-  OSMesaContext context = nullptr;
+  std::mutex mutex;
+  OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   std::vector<uint8_t> buffer = std::vector<uint8_t>(16 * 16 * 4);
-  std::thread::id thread = std::this_thread::get_id();
 
   struct Shared {
     mjrContext context;
     std::vector<mjtNum> plane_sizes;  // of the model the shared objects were made from
   };
   std::map<std::pair<int, int>, Shared> shared;  // by offscreen width and height
-  std::optional<TextureCache> textures{std::in_place};
-
-  Gl() : context(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr)) {}
-  ~Gl() {
-    if (!context) return;
-    // GL objects are freed with the context current, before it goes
-    if (MakeCurrent()) {
-      textures.reset();
-      for (auto& [size, s] : shared) mjr_freeContext(&s.context);
-    }
-    OSMesaDestroyContext(context);
-  }
-  bool MakeCurrent() { return OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, 16, 16); }
+  TextureCache textures;
 
   // the shared objects for `m`'s image size, made from `m` (without its textures and meshes) the
   // first time
@@ -186,13 +172,13 @@ struct Renderer::Gl {
     context->ntexture = m->ntex;
     for (int t = 0; t < m->ntex; ++t) {
       context->textureType[t] = m->tex_type[t];
-      textures->Acquire(m, t, context);
+      textures.Acquire(m, t, context);
     }
     UploadMeshes(m, context);
   }
 
   void FreeModel(mjrContext* context) {
-    for (int t = 0; t < context->ntexture; ++t) textures->Release(context->texture[t]);
+    for (int t = 0; t < context->ntexture; ++t) textures.Release(context->texture[t]);
     context->ntexture = 0;
     FreeMeshes(context);
   }
@@ -200,11 +186,35 @@ struct Renderer::Gl {
 
 namespace {
 
-Renderer::Gl& ThreadGl() {
-  thread_local Renderer::Gl gl;
-  if (!gl.context) throw Error("cannot create an OSMesa rendering context");
-  return gl;
+// never destroyed: the process's end frees it, after no thread draws any more
+Renderer::Gl& ProcessGl() {
+  static Renderer::Gl* gl = new Renderer::Gl;
+  if (!gl->context) throw Error("cannot create an OSMesa rendering context");
+  return *gl;
 }
+
+// the process's GL context, current on this thread for this object's life
+class GlTurn {
+ public:
+  explicit GlTurn(Renderer::Gl& gl) : lock_(gl.mutex) {
+    current_ = OSMesaMakeCurrent(gl.context, gl.buffer.data(), GL_UNSIGNED_BYTE, 16, 16);
+  }
+  ~GlTurn() {
+    // a context is current on one thread at a time: let go before the next thread takes it
+    if (current_) OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+  }
+  GlTurn(const GlTurn&) = delete;
+  GlTurn& operator=(const GlTurn&) = delete;
+
+  bool current() const { return current_; }
+  void Check() const {
+    if (!current_) throw Error("cannot make the OSMesa context current");
+  }
+
+ private:
+  std::lock_guard<std::mutex> lock_;
+  bool current_ = false;
+};
 
 }  // namespace
 
@@ -213,15 +223,16 @@ Renderer::Renderer(const mjModel* model, std::vector<uint8_t> geom_object, int w
       geom_object_(std::move(geom_object)),
       width_(width),
       height_(height),
-      gl_(&ThreadGl()),
+      gl_(&ProcessGl()),
       pixels_(static_cast<size_t>(width) * height * 3) {
-  MakeCurrent();
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
   mjv_defaultCamera(&camera_);
   for (int g = 0; g < mjNGROUP; ++g) option_.geomgroup[g] = g != kHiddenGroup;
   // the scene holds the model's geoms (no decorations are drawn), not MuJoCo's usual 2000
   mjv_makeScene(model_, &scene_, model_->ngeom);
+  GlTurn turn(*gl_);
+  turn.Check();
   context_ = gl_->SharedFor(model_);
   gl_->UploadModel(model_, &context_);
   if (context_.offWidth < width_ || context_.offHeight < height_) {
@@ -230,18 +241,11 @@ Renderer::Renderer(const mjModel* model, std::vector<uint8_t> geom_object, int w
 }
 
 Renderer::~Renderer() {
-  // the GL objects belong to the thread's context; a renderer is freed on its own thread
-  if (std::this_thread::get_id() == gl_->thread && gl_->MakeCurrent()) {
-    gl_->FreeModel(&context_);
+  {
+    GlTurn turn(*gl_);
+    if (turn.current()) gl_->FreeModel(&context_);
   }
   mjv_freeScene(&scene_);
-}
-
-void Renderer::MakeCurrent() {
-  if (std::this_thread::get_id() != gl_->thread) {
-    throw Error("a world renders only on the thread that made its first image");
-  }
-  if (!gl_->MakeCurrent()) throw Error("cannot make the OSMesa context current");
 }
 
 void Renderer::Draw(const mjData* data, int camera_id, bool segment) {
@@ -263,8 +267,8 @@ void Renderer::Draw(const mjData* data, int camera_id, bool segment) {
 }
 
 void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* segmentation) {
-  MakeCurrent();
-  // other renderers share the context: draw into this one's framebuffer
+  GlTurn turn(*gl_);
+  turn.Check();
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   size_t row_bytes = static_cast<size_t>(width_) * 3;
   if (rgb) {

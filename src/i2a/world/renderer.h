@@ -1,8 +1,8 @@
 // Offscreen rendering of a MuJoCo model on the CPU (OSMesa): RGB and object-id segmentation
-// images of a named camera. Used by world::World; one renderer per model. Renderers made on one
-// thread share that thread's GL context, offscreen framebuffer and shadow map (each uploads only
-// its model's textures and meshes), so worlds on different threads never share GL state; a
-// renderer is used and freed on the thread that made it.
+// images of a named camera. Used by world::World; one renderer per model. Every renderer draws
+// in the process's one GL context, one thread at a time, sharing its offscreen framebuffer,
+// shadow map and textures (each uploads only its model's meshes); renderers may be used from
+// any thread.
 #pragma once
 
 #include <memory>
@@ -28,17 +28,16 @@ class Renderer {
   void Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* segmentation);
 
  private:
-  void MakeCurrent();
   void Draw(const mjData* data, int camera_id, bool segment);
 
   const mjModel* model_;
   std::vector<uint8_t> geom_object_;
   int width_, height_;
-  Gl* gl_;  // the thread's context, owned by the thread
+  Gl* gl_;  // the process's context
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;
-  mjrContext context_;  // the thread's shared objects plus this model's textures and meshes
+  mjrContext context_;  // the shared objects plus this model's textures and meshes
   std::vector<uint8_t> pixels_;
 };
 

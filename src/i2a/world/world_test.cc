@@ -180,31 +180,49 @@ TEST(Segmentation, OneViewIsTheSameAsInTheFullObservation) {
   EXPECT_GT(cv::norm(top.segmentation, w.Observe(ViewName::kTop).segmentation, cv::NORM_L1), 0);
 }
 
-// renderers on one thread share its GL context, framebuffer and shadow map: a world must draw
-// the same whether it is the thread's first or comes after worlds of other meshes and textures
-TEST(Rendering, AWorldDrawsTheSameAfterOtherWorldsOnItsThread) {
-  auto scene = [] {
-    return Scene({Box("a", 0.4, -0.2, 0.3, "red and yellow stripe"), Container(0.6, 0.2),
-                  Box("b", 0.5, 0.3, 0, "tiger", 0.05)});
+SceneSpec TexturedScene() {
+  return Scene({Box("a", 0.4, -0.2, 0.3, "red and yellow stripe"), Container(0.6, 0.2),
+                Box("b", 0.5, 0.3, 0, "tiger", 0.05)});
+}
+
+SceneSpec OtherTexturedScene() {
+  ObjectSpec bar = Box("bar", 0.45, 0.1, 1.0, "green and blue polka dot");
+  bar.shape = assets::MakeBox({0.12, 0.03, 0.04});
+  return Scene({bar, Box("c", 0.7, -0.3, 0.2, "brick"), Container(0.35, 0.3)});
+}
+
+void ExpectSameImages(const Observation& a, const Observation& b) {
+  EXPECT_EQ(cv::norm(a.top.rgb, b.top.rgb, cv::NORM_L1), 0);
+  EXPECT_EQ(cv::norm(a.front.rgb, b.front.rgb, cv::NORM_L1), 0);
+  EXPECT_EQ(cv::norm(a.top.segmentation, b.top.segmentation, cv::NORM_L1), 0);
+}
+
+// renderers share the process's GL context, framebuffer, shadow map and textures: a world must
+// draw the same whether it comes first or after worlds of other meshes and textures
+TEST(Rendering, AWorldDrawsTheSameAfterOtherWorlds) {
+  Observation first = World(TexturedScene()).Observe();
+  World other(OtherTexturedScene());
+  other.Observe();
+  SceneSpec prompt = OtherTexturedScene();
+  prompt.table = false;
+  World(prompt).Observe();
+  ExpectSameImages(first, World(TexturedScene()).Observe());
+}
+
+// and worlds on several threads take turns in it without disturbing each other's images
+TEST(Rendering, WorldsOnSeveralThreadsDrawTheSameAsAlone) {
+  Observation alone = World(TexturedScene()).Observe();
+  Observation other_alone = World(OtherTexturedScene()).Observe();
+  std::vector<Observation> seen(4), other_seen(4);
+  auto draw = [](SceneSpec scene, std::vector<Observation>* out) {
+    for (Observation& o : *out) o = World(scene).Observe();
   };
-  auto others = [] {
-    ObjectSpec bar = Box("bar", 0.45, 0.1, 1.0, "green and blue polka dot");
-    bar.shape = assets::MakeBox({0.12, 0.03, 0.04});
-    return Scene({bar, Box("c", 0.7, -0.3, 0.2, "brick"), Container(0.35, 0.3)});
-  };
-  Observation first, later;
-  std::thread([&] { first = World(scene()).Observe(); }).join();
-  std::thread([&] {
-    World other(others());
-    other.Observe();
-    SceneSpec prompt = others();
-    prompt.table = false;
-    World(prompt).Observe();
-    later = World(scene()).Observe();
-  }).join();
-  EXPECT_EQ(cv::norm(first.top.rgb, later.top.rgb, cv::NORM_L1), 0);
-  EXPECT_EQ(cv::norm(first.front.rgb, later.front.rgb, cv::NORM_L1), 0);
-  EXPECT_EQ(cv::norm(first.top.segmentation, later.top.segmentation, cv::NORM_L1), 0);
+  std::thread one(draw, TexturedScene(), &seen);
+  std::thread two(draw, OtherTexturedScene(), &other_seen);
+  one.join();
+  two.join();
+  for (const Observation& o : seen) ExpectSameImages(alone, o);
+  for (const Observation& o : other_seen) ExpectSameImages(other_alone, o);
 }
 
 TEST(Physics, NothingMovableNeedsNoContactsAndNoSettling) {
