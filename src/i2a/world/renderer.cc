@@ -3,6 +3,7 @@
 #include <GL/osmesa.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -186,9 +187,20 @@ struct Renderer::Gl {
 
 namespace {
 
+// llvmpipe hands each drawing to rasterizer threads (one per core unless LP_NUM_THREADS says
+// otherwise). For images of 256 x 128 the hand-over costs more than the threads save (an
+// observation: 5.3 ms drawn by the calling thread, 6-8 ms with two rasterizer threads, which
+// also compete with the other benchmark workers for the two cores), so the context rasterizes on
+// the thread that draws, unless the user chose otherwise. Mesa reads the variable when the first
+// context is made.
+void RasterizeOnTheCallingThread() { setenv("LP_NUM_THREADS", "0", /*overwrite=*/0); }
+
 // never destroyed: the process's end frees it, after no thread draws any more
 Renderer::Gl& ProcessGl() {
-  static Renderer::Gl* gl = new Renderer::Gl;
+  static Renderer::Gl* gl = [] {
+    RasterizeOnTheCallingThread();
+    return new Renderer::Gl;
+  }();
   if (!gl->context) throw Error("cannot create an OSMesa rendering context");
   return *gl;
 }
