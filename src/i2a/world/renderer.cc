@@ -260,7 +260,7 @@ Renderer::~Renderer() {
   mjv_freeScene(&scene_);
 }
 
-void Renderer::Draw(const mjData* data, int camera_id, bool segment) {
+void Renderer::UpdateScene(const mjData* data, int camera_id) {
   camera_.type = mjCAMERA_FIXED;
   camera_.fixedcamid = camera_id;
   mjData* d = const_cast<mjData*>(data);
@@ -269,6 +269,9 @@ void Renderer::Draw(const mjData* data, int camera_id, bool segment) {
   if (d->warning[mjWARN_VGEOMFULL].number > full) {
     throw Error("renderer: more geoms to draw than the model has");
   }
+}
+
+void Renderer::Draw(bool segment) {
   scene_.flags[mjRND_SEGMENT] = segment;
   scene_.flags[mjRND_IDCOLOR] = segment;
   scene_.flags[mjRND_SHADOW] = !segment;
@@ -279,12 +282,14 @@ void Renderer::Draw(const mjData* data, int camera_id, bool segment) {
 }
 
 void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* segmentation) {
+  // the scene is the same for both images, and needs no GL: made before this thread's GL turn
+  UpdateScene(data, camera_id);
   GlTurn turn(*gl_);
   turn.Check();
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   size_t row_bytes = static_cast<size_t>(width_) * 3;
   if (rgb) {
-    Draw(data, camera_id, false);
+    Draw(false);
     rgb->create(height_, width_, CV_8UC3);
     // OpenGL rows run bottom-up
     for (int r = 0; r < height_; ++r) {
@@ -292,7 +297,7 @@ void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* se
     }
   }
   if (segmentation) {
-    Draw(data, camera_id, true);
+    Draw(true);
     segmentation->create(height_, width_, CV_8UC1);
     for (int r = 0; r < height_; ++r) {
       const uint8_t* src = pixels_.data() + (height_ - 1 - r) * row_bytes;

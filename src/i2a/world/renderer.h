@@ -28,7 +28,10 @@ class Renderer {
   void Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* segmentation);
 
  private:
-  void Draw(const mjData* data, int camera_id, bool segment);
+  // the scene of camera `camera_id` for the state in `data`
+  void UpdateScene(const mjData* data, int camera_id);
+  // the scene drawn as RGB or as object ids, into pixels_
+  void Draw(bool segment);
 
   const mjModel* model_;
   std::vector<uint8_t> geom_object_;
