@@ -12,6 +12,7 @@ packages=(
   libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
+  libpocketsphinx-dev pocketsphinx-en-us espeak-ng libsoxr-dev
 )
 
 missing=()
