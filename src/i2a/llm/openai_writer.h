@@ -5,7 +5,8 @@
 // It retries 429 and 5xx replies with exponential backoff, honouring Retry-After (and holding
 // back every thread that shares the writer until then), and fails at once on a refused API key,
 // a timeout or a connection that cannot be made; every failure is one `llm: ...` line that never
-// holds the API key. `concurrency` bounds the requests in flight over all threads.
+// holds the API key. `concurrency` bounds the requests in flight over all threads. These HTTP
+// rules are core/http_client.h's, shared with the transcription client.
 //
 //   llm::WriterOptions o{.name = "openai", .url = "http://127.0.0.1:8080/v1", .model = "qwen"};
 //   std::unique_ptr<llm::ProgramWriter> writer = llm::MakeOpenAiWriter(o);  // InputError: no url
