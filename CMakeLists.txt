@@ -68,7 +68,7 @@ function(i2a_module name)
 endfunction()
 
 # modules in dependency order (each depends only on those above it)
-foreach(m core assets world tasks script perception api llm agent bench trace web)
+foreach(m core assets world tasks script perception api llm speech agent bench trace web)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/i2a/${m}/CMakeLists.txt)
     add_subdirectory(src/i2a/${m})
   endif()
