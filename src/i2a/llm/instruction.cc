@@ -184,7 +184,15 @@ const char* const kOtherWords[] = {"the",
                                    "eight",
                                    "nine",
                                    "ten",
+                                   "eleven",
+                                   "twelve",
+                                   "thirteen",
+                                   "fourteen",
                                    "fifteen",
+                                   "sixteen",
+                                   "seventeen",
+                                   "eighteen",
+                                   "nineteen",
                                    "twenty",
                                    "thirty",
                                    "forty",
@@ -369,10 +377,12 @@ std::string Join(const Tokens& t, size_t from, size_t to) {
 
 const std::map<std::string, int>& NumberWords() {
   static const std::map<std::string, int> words = {
-      {"zero", 0},   {"one", 1},      {"two", 2},      {"three", 3},   {"four", 4},
-      {"five", 5},   {"six", 6},      {"seven", 7},    {"eight", 8},   {"nine", 9},
-      {"ten", 10},   {"fifteen", 15}, {"twenty", 20},  {"thirty", 30}, {"forty", 40},
-      {"fifty", 50}, {"sixty", 60},   {"seventy", 70}, {"eighty", 80}, {"ninety", 90}};
+      {"zero", 0},     {"one", 1},      {"two", 2},        {"three", 3},     {"four", 4},
+      {"five", 5},     {"six", 6},      {"seven", 7},      {"eight", 8},     {"nine", 9},
+      {"ten", 10},     {"eleven", 11},  {"twelve", 12},    {"thirteen", 13}, {"fourteen", 14},
+      {"fifteen", 15}, {"sixteen", 16}, {"seventeen", 17}, {"eighteen", 18}, {"nineteen", 19},
+      {"twenty", 20},  {"thirty", 30},  {"forty", 40},     {"fifty", 50},    {"sixty", 60},
+      {"seventy", 70}, {"eighty", 80},  {"ninety", 90}};
   return words;
 }
 
@@ -719,7 +729,17 @@ Reading ReadRearrange(const Tokens& t) {
   return r;
 }
 
+template <size_t N>
+std::vector<std::string> ListOf(const char* const (&list)[N]) {
+  return {std::begin(list), std::end(list)};
+}
+
 }  // namespace
+
+const ReaderWords& InstructionWords() {
+  static const ReaderWords words{ListOf(kPutVerbs), ListOf(kRotateVerbs), ListOf(kPrepositions)};
+  return words;
+}
 
 Reading ReadInstruction(const std::string& text, int clicks) {
   Tokens all = Tokenize(text);

@@ -16,6 +16,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "i2a/llm/examples.h"
 
@@ -49,5 +50,12 @@ struct Reading {
 
 // reads `text`; `clicks` is how many points the user clicked (0 outside pointing mode)
 Reading ReadInstruction(const std::string& text, int clicks);
+
+// the verbs and prepositions the reader takes, by what they ask for (what the grammar of spoken
+// instructions offers, so that it allows what the reader reads)
+struct ReaderWords {
+  std::vector<std::string> put_verbs, rotate_verbs, prepositions;
+};
+const ReaderWords& InstructionWords();
 
 }  // namespace i2a::llm

@@ -99,10 +99,25 @@ TEST(ReadInstruction, AnglesInDegreesRadiansPiAndWords) {
   EXPECT_EQ(angle("Rotate the {dragged_obj} one hundred and twenty degrees").value, 120);
   EXPECT_EQ(angle("Rotate the {dragged_obj} a hundred and fifty degrees").value, 150);
   EXPECT_EQ(angle("Rotate the {dragged_obj} forty-five degrees").value, 45);
+  EXPECT_EQ(angle("Rotate the {dragged_obj} one hundred seventeen degrees").value, 117);
   EXPECT_EQ(angle("Rotate the {dragged_obj} a quarter turn").value, 90);
   EXPECT_EQ(angle("Rotate the {dragged_obj} 90 degrees anticlockwise").value, -90);
   EXPECT_EQ(angle("Rotate the {dragged_obj} 90 degrees counter-clockwise").written, "-90");
   EXPECT_EQ(angle("Rotate the {dragged_obj} by -30 degrees").value, -30);
+}
+
+TEST(ReadInstruction, ReadsTranscriptsOfSpokenInstructions) {
+  // lower case, no punctuation, numbers as words: what a recogniser writes
+  Reading put = ReadInstruction(
+      "put the red paisley ring into the yellow and blue stripe square then the purple swirl "
+      "square finally restore it into its original container",
+      0);
+  EXPECT_EQ(put.family, Family::kPutInOrder);
+  EXPECT_EQ(put.objects["base_obj_2"].text, "the purple swirl square");
+  EXPECT_TRUE(put.restore);
+  Reading turn = ReadInstruction("rotate the green letter t thirty degrees", 0);
+  EXPECT_EQ(turn.objects["dragged_obj"].text, "the green letter t");
+  EXPECT_EQ(turn.angle.value, 30);
 }
 
 TEST(ReadInstruction, SmallMisspellingsAreCorrected) {
