@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "i2a/core/fake_http_server.h"
 #include "i2a/core/json.h"
 #include "i2a/llm/fake_chat_server.h"
 
@@ -169,6 +170,80 @@ TEST(Cli, BenchWritesResultsAndSummary) {
   EXPECT_NE(again.out.find("ran 0 episodes, skipped 12"), std::string::npos) << again.out;
 }
 
+// bad input: exit 2 and one line on stderr starting "error:"
+void ExpectUsageError(const std::string& args, const std::string& mention) {
+  Result r = RunI2a(args);
+  EXPECT_EQ(r.status, 2) << args;
+  EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
+}
+
+// `text` spoken by espeak-ng into `path`
+void Speak(const std::string& text, const std::string& path) {
+  std::string cmd = "espeak-ng -v en-us -s 150 -w " + path + " '" + text + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+TEST(Cli, ASpokenEpisodeFollowsWhatItHeard) {
+  std::string d = Dir("spoken");
+  Speak("Rotate the granite heart 60 degrees.", d + "/rotate_L1_6.wav");
+  Result r = RunI2a("episode --task rotate --seed 6 --audio " + d + "/rotate_L1_6.wav --json " + d +
+                    "/e.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("heard (offline, confidence 0.9"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"rotate the granite heart sixty degrees\""), std::string::npos) << r.out;
+  i2a::Json e = i2a::ParseJson(Slurp(d + "/e.json"), "e.json");
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : e.items()) keys.push_back(k);
+  EXPECT_EQ(std::vector<std::string>(keys.begin() + 5, keys.begin() + 10),
+            (std::vector<std::string>{"instruction", "audio", "transcript", "task_instruction",
+                                      "program"}));
+  EXPECT_EQ(e["modality"], "text");
+  EXPECT_EQ(e["instruction"], "rotate the granite heart sixty degrees");
+  EXPECT_EQ(e["transcript"]["asr"], "offline");
+  EXPECT_EQ(e["task_instruction"], "Rotate the granite heart 60 degrees.");
+  EXPECT_TRUE(e["success"].get<bool>()) << e["failure"];
+
+  // a bench finds each episode's recording as DIR/TASK_LEVEL_SEED.wav
+  Result bench = RunI2a("bench --tasks rotate --seeds 6 --audio-dir " + d + " --out " + d + "/b");
+  ASSERT_EQ(bench.status, 0) << bench.err;
+  i2a::Json line = i2a::ParseJson(Slurp(d + "/b/results.jsonl"), "results.jsonl");
+  EXPECT_EQ(line["transcript"]["text"], e["instruction"]);
+  ExpectUsageError("bench --tasks rotate --seeds 6,7 --audio-dir " + d + " --out " + d + "/b2",
+                   "has no recording for 1 of the 2 episodes");
+  ExpectUsageError("episode --task rotate --audio " + d + "/none.wav", "cannot read audio file");
+  ExpectUsageError("episode --task rotate --modality multi --audio " + d + "/rotate_L1_6.wav",
+                   "its modality is text");
+  ExpectUsageError("episode --task rearrange --audio " + d + "/rotate_L1_6.wav",
+                   "cannot be spoken");
+}
+
+TEST(Cli, ASpokenInstructionCanBeHeardByATranscriptionServer) {
+  const std::string key = "sk-asr-5c9e1f0b7d";
+  i2a::FakeHttpServer server;
+  server.Push({.body = R"({"text": "Rotate the granite heart 60 degrees."})"});
+  std::string d = Dir("asr");
+  Speak("Rotate the granite heart 60 degrees.", d + "/r.wav");
+  // the transcription server is the chat server's when --asr-url is not given
+  Result r = RunI2a("episode --task rotate --seed 6 --audio " + d +
+                        "/r.wav --asr openai --asr-model whisper-1 --json " + d + "/e.json",
+                    "OPENAI_API_KEY=" + key + " OPENAI_BASE_URL=" + server.url());
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(server.received().size(), 1u);
+  const i2a::ReceivedRequest sent = server.received()[0];
+  EXPECT_EQ(sent.path, "/v1/audio/transcriptions");
+  EXPECT_EQ(sent.headers.find("Authorization")->second, "Bearer " + key);
+  EXPECT_EQ(sent.files.find("model")->second.content, "whisper-1");
+  i2a::Json e = i2a::ParseJson(Slurp(d + "/e.json"), "e.json");
+  EXPECT_EQ(e["transcript"]["asr"], "openai");
+  EXPECT_TRUE(e["transcript"]["confidence"].is_null());
+  EXPECT_TRUE(e["success"].get<bool>()) << e["failure"];
+  for (const std::string& text : {r.out, r.err, Slurp(d + "/e.json")}) {
+    EXPECT_EQ(text.find(key), std::string::npos) << text;
+  }
+}
+
 TEST(Cli, RenderWritesViewsAndPromptAssets) {
   std::string d = Dir("render");
   Result r = RunI2a("render --task visual_manipulation --seed 2 --out " + d);
@@ -177,15 +252,6 @@ TEST(Cli, RenderWritesViewsAndPromptAssets) {
                         "dragged_obj_front.png", "base_obj_top.png", "base_obj_front.png"}) {
     EXPECT_TRUE(std::filesystem::exists(d + "/" + f)) << f;
   }
-}
-
-// bad input: exit 2 and one line on stderr starting "error:"
-void ExpectUsageError(const std::string& args, const std::string& mention) {
-  Result r = RunI2a(args);
-  EXPECT_EQ(r.status, 2) << args;
-  EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
 }
 
 TEST(Cli, BadInputExitsTwoWithOneLine) {

@@ -1,6 +1,16 @@
 #include "i2a/agent/episode_record.h"
 
 namespace i2a::agent {
+namespace {
+
+Json TranscriptJson(const speech::Transcript& t) {
+  return {{"text", t.text},
+          {"confidence", t.confidence ? Json(*t.confidence) : Json(nullptr)},
+          {"asr", t.asr},
+          {"ms", t.ms}};
+}
+
+}  // namespace
 
 Json EpisodeRecord::ToJson() const {
   Json j = Json::object();
@@ -10,6 +20,11 @@ Json EpisodeRecord::ToJson() const {
   j["modality"] = modality;
   j["planner"] = planner;
   j["instruction"] = instruction;
+  if (!audio.empty()) {
+    j["audio"] = audio;
+    j["transcript"] = transcript ? TranscriptJson(*transcript) : Json(nullptr);
+    j["task_instruction"] = task_instruction;
+  }
   j["program"] = program ? Json(*program) : Json(nullptr);
   j["attempts"] = attempts;
   j["success"] = success;

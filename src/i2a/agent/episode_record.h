@@ -3,7 +3,10 @@
 //  "failure","steps","timings_ms":{"world","render","perception","planning","interpreter","total"},
 //  "tries":[{"program","error","usage":{"prompt_tokens","completion_tokens"},"ms"}],"actions"}
 // with one try per answer of the program writer (`attempts` is their count) and the actions
-// the robot executed, as it knows them.
+// the robot executed, as it knows them. A spoken episode's record also has, after
+// "instruction" (the transcript's text, which the writer got), "audio" (the recording),
+// "transcript": {"text","confidence","asr","ms"} (null when the recogniser failed) and
+// "task_instruction" (the task's own pure-language instruction).
 //
 //   agent::EpisodeRecord r = agent::RunEpisode(options);
 //   std::string line = r.ToJson().dump();
@@ -15,6 +18,7 @@
 #include <vector>
 
 #include "i2a/core/json.h"
+#include "i2a/speech/recogniser.h"
 
 namespace i2a::agent {
 
@@ -37,6 +41,10 @@ struct EpisodeRecord {
   std::string modality;
   std::string planner;
   std::string instruction;
+  // a spoken instruction's recording, what the recogniser heard, and the task's own words
+  std::string audio;
+  std::optional<speech::Transcript> transcript;
+  std::string task_instruction;
   std::optional<std::string> program;  // null for the oracle, which writes no program
   int attempts = 0;
   bool success = false;

@@ -6,6 +6,7 @@
 #include "i2a/agent/episode_robot.h"
 #include "i2a/agent/pointing.h"
 #include "i2a/agent/program_check.h"
+#include "i2a/agent/spoken_instruction.h"
 #include "i2a/core/error.h"
 #include "i2a/core/rng.h"
 #include "i2a/core/timer.h"
@@ -228,6 +229,65 @@ std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner&
   return error;
 }
 
+// gets the actions of the episode's planner and executes them; returns the error that ended it
+std::optional<std::string> Act(tasks::Episode& episode, const EpisodeOptions& o,
+                               const std::string& program, CpuGate::Slot& slot, EpisodeRecord& r) {
+  if (o.planner == "oracle") {
+    RunOracle(episode, r);
+    return std::nullopt;
+  }
+  ProgramRunner runner(episode, o, r.timings);
+  if (o.planner != "program") return RunWriterLoop(episode, runner, o, slot, r);
+  r.program = program;
+  RunOutcome run = runner.Run(program, nullptr);
+  r.actions = run.executed;
+  r.tries.push_back({program, run.error, 0, 0, 0});
+  return run.error;
+}
+
+// Hears the episode's recording: its transcript becomes the instruction (`o.instruction`) and
+// goes into the record with the task's own words. Returns why the episode cannot go on: the
+// recogniser failed or heard nothing. A recording that cannot be read is an InputError.
+std::optional<std::string> HearInstruction(const tasks::EpisodeSpec& spec, EpisodeOptions& o,
+                                           EpisodeRecord& r) {
+  if (spec.language.empty()) {
+    throw InputError("task " + spec.task +
+                     " has no pure-language prompt (its placeholders are scenes), so it cannot "
+                     "be spoken; use --modality multi without --audio");
+  }
+  speech::Audio audio = speech::ReadWav(o.audio_file);
+  std::shared_ptr<speech::Recogniser> asr =
+      o.shared_recogniser ? o.shared_recogniser : MakeEpisodeRecogniser(o.asr);
+  r.audio = o.audio_file;
+  r.task_instruction = spec.language;
+  try {
+    r.transcript = asr->Transcribe(audio);
+  } catch (const speech::TranscriptionFailure& e) {
+    return e.what();
+  }
+  o.instruction = r.transcript->text;
+  if (o.instruction.empty()) return "asr: nothing was recognised in " + o.audio_file;
+  return std::nullopt;
+}
+
+// a spoken instruction is pure language, for a program writer, in place of a written one
+void ValidateSpoken(const EpisodeOptions& o) {
+  if (o.modality != "text") {
+    throw InputError(
+        "a spoken instruction (--audio) is pure language: its modality is text, got '" +
+        o.modality + "'");
+  }
+  if (!IsWriter(o.planner)) {
+    throw InputError(
+        "a spoken instruction (--audio) needs a program writer (--planner offline, "
+        "openai or replay), got '" +
+        o.planner + "'");
+  }
+  if (!o.instruction.empty()) {
+    throw InputError("give either --instruction or --audio, not both");
+  }
+}
+
 }  // namespace
 
 llm::PromptInput PromptFor(const tasks::EpisodeSpec& spec, const EpisodeOptions& o) {
@@ -260,6 +320,7 @@ void ValidateOptions(const EpisodeOptions& o) {
   if (o.attempts < 1 || o.attempts > 10) {
     throw InputError("--attempts must be from 1 to 10, got " + std::to_string(o.attempts));
   }
+  if (!o.audio_file.empty()) ValidateSpoken(o);
   llm::BuildPrompt({.modality = o.modality, .style = o.prompt_style});
   perception::MakeSegmenter(o.segmenter);
   perception::MakeRetriever(o.retriever);
@@ -281,25 +342,16 @@ EpisodeRecord RunEpisode(const EpisodeOptions& options) {
 
   Stopwatch build;
   tasks::EpisodeSpec spec = tasks::FindTask(o.task).Sample(assets::ParseLevel(o.level), o.seed);
-  r.instruction = Instruction(spec, o);
-  tasks::Episode episode(std::move(spec), o.world);
   r.timings.world = build.ElapsedMs();
-
   std::optional<std::string> error;
-  if (o.planner == "oracle") {
-    RunOracle(episode, r);
-  } else {
-    ProgramRunner runner(episode, o, r.timings);
-    if (o.planner == "program") {
-      r.program = program;
-      RunOutcome run = runner.Run(program, nullptr);
-      error = run.error;
-      r.actions = run.executed;
-      r.tries.push_back({program, error, 0, 0, 0});
-    } else {
-      error = RunWriterLoop(episode, runner, o, slot, r);
-    }
-  }
+  if (!o.audio_file.empty()) error = HearInstruction(spec, o, r);
+  r.instruction = error ? o.instruction : Instruction(spec, o);
+  build.Reset();
+  tasks::Episode episode(std::move(spec), o.world);
+  r.timings.world += build.ElapsedMs();
+
+  // without an instruction to act on (nothing heard) the robot stays still
+  if (!error) error = Act(episode, o, program, slot, r);
   r.attempts = static_cast<int>(r.tries.size());
   episode.Finish();
   r.success = episode.status().success;

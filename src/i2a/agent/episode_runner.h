@@ -7,9 +7,12 @@
 //   it now is, up to `attempts` answers in all. The task's verdict is never shown to it.
 // - `program`: a program file run once (--program FILE).
 // - `oracle`: the task's privileged oracle, which reads the true state.
+// A spoken instruction (`audio_file`) is heard first (speech/), and its transcript is the
+// instruction a writer gets.
 //
 //   agent::EpisodeOptions o{.task = "rotate", .level = "L1", .seed = 3};   // offline writer
 //   agent::EpisodeRecord r = agent::RunEpisode(o);
+//   o.audio_file = "rotate.wav";  o.modality = "text";           // spoken
 #pragma once
 
 #include <cstdint>
@@ -21,6 +24,7 @@
 #include "i2a/llm/prompt.h"
 #include "i2a/llm/writer.h"
 #include "i2a/perception/segmenter.h"
+#include "i2a/speech/recogniser.h"
 #include "i2a/tasks/episode_spec.h"
 #include "i2a/world/model_builder.h"
 
@@ -46,6 +50,12 @@ struct EpisodeOptions {
   std::shared_ptr<CpuGate> cpu_gate;
   std::string trace_dir;  // where SaveFailureImage writes; empty for none
   world::WorldOptions world;
+  // a spoken instruction: its recording (WAV) replaces the instruction, heard by the recogniser
+  // of `asr` (offline by default); the episode is then pure language (modality text)
+  std::string audio_file;
+  speech::RecogniserOptions asr;
+  // a recogniser shared by many episodes (a bench); made from `asr` when null
+  std::shared_ptr<speech::Recogniser> shared_recogniser;
 };
 
 // whether a planner is a program writer (offline, openai, replay)

@@ -23,6 +23,7 @@ void RunBenchCommand(Options& o) {
   b.seeds = o.grid.SeedList();
   std::tie(b.shard_index, b.shard_count) = bench::ParseShard(o.shard);
   ReadWriterEnvironment(b.episode.writer);
+  ReadSpeechEnvironment(b.episode);
   bench::BenchReport report = bench::RunBench(b);
   std::printf("ran %d episodes, skipped %d already in %s/results.jsonl\n", report.ran,
               report.skipped, b.out.c_str());
@@ -48,7 +49,12 @@ Run AddBenchCommand(CLI::App& app) {
   cmd->add_option("--shard", o->shard, "run shard I of N, e.g. 0/4")->capture_default_str();
   cmd->add_option("--out", o->bench.out, "output folder")->required();
   AddEpisodeOptions(cmd, o->bench.episode);
-  return [o] { RunBenchCommand(*o); };
+  cmd->add_option("--audio-dir", o->bench.audio_dir,
+                  "spoken instructions: DIR/TASK_LEVEL_SEED.wav for each episode");
+  return [o, cmd] {
+    if (!o->bench.audio_dir.empty()) UseSpokenModality(*cmd, o->bench.episode);
+    RunBenchCommand(*o);
+  };
 }
 
 }  // namespace i2a::apps

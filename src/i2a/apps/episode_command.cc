@@ -14,11 +14,19 @@ struct Options {
   std::string json;
 };
 
+void PrintTranscript(const speech::Transcript& t) {
+  std::string confidence = t.confidence ? std::to_string(*t.confidence).substr(0, 4) : "none";
+  std::printf("heard (%s, confidence %s): \"%s\"\n", t.asr.c_str(), confidence.c_str(),
+              t.text.c_str());
+}
+
 void RunEpisodeCommand(Options& o) {
   std::ofstream out;
   if (!o.json.empty()) out = OpenOutput(o.json);
   ReadWriterEnvironment(o.episode.writer);
+  ReadSpeechEnvironment(o.episode);
   agent::EpisodeRecord r = agent::RunEpisode(o.episode);
+  if (r.transcript) PrintTranscript(*r.transcript);
   std::printf("%s %s seed %llu: %s in %d steps (%.0f ms)\n", r.task.c_str(), r.level.c_str(),
               static_cast<unsigned long long>(r.seed),
               r.success ? "success" : ("failure: " + r.failure.value_or("")).c_str(), r.steps,
@@ -34,7 +42,10 @@ Run AddEpisodeCommand(CLI::App& app) {
   AddSingleEpisodeOptions(cmd, o->episode);
   AddEpisodeOptions(cmd, o->episode);
   cmd->add_option("--json", o->json, "write the episode record to this file");
-  return [o] { RunEpisodeCommand(*o); };
+  return [o, cmd] {
+    if (!o->episode.audio_file.empty()) UseSpokenModality(*cmd, o->episode);
+    RunEpisodeCommand(*o);
+  };
 }
 
 }  // namespace i2a::apps

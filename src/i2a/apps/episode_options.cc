@@ -44,6 +44,7 @@ void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
   cmd->add_option("--program", o.program_file, "run this program file (planner 'program')");
   AddWriterOptions(cmd, o);
   AddPerceptionOptions(cmd, o.segmenter, o.retriever, o.processing);
+  AddSpeechOptions(cmd, o.asr);
   cmd->add_option("--trace", o.trace_dir, "folder for the episode's images");
   cmd->add_option("--scale", o.world.scale, "image scale (128*scale x 256*scale)")
       ->check(CLI::Range(1, 8))
@@ -54,6 +55,32 @@ void AddSingleEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
   cmd->add_option("--task", o.task, "task name (see i2a tasks)")->required();
   cmd->add_option("--level", o.level, "L1, L2, L3 or L4")->capture_default_str();
   cmd->add_option("--seed", o.seed, "episode seed")->capture_default_str();
+  cmd->add_option("--audio", o.audio_file,
+                  "a spoken instruction (WAV) to hear and follow instead of the task's words");
+}
+
+void AddSpeechOptions(CLI::App* cmd, speech::RecogniserOptions& asr) {
+  cmd->add_option("--asr", asr.name, "speech recogniser for --audio: offline or openai")
+      ->capture_default_str();
+  cmd->add_flag("--asr-dictation", asr.dictation,
+                "offline: free dictation instead of the grammar of instructions");
+  cmd->add_option("--asr-url", asr.url,
+                  "OpenAI-compatible transcription server's base URL, e.g. "
+                  "http://127.0.0.1:8081/v1 (default: the --llm-url server)");
+  cmd->add_option("--asr-model", asr.model, "transcription model for --asr openai")
+      ->capture_default_str();
+  cmd->add_option("--asr-timeout", asr.timeout_seconds, "seconds to wait for one transcript")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+}
+
+void UseSpokenModality(const CLI::App& cmd, agent::EpisodeOptions& o) {
+  if (cmd.get_option("--modality")->count() == 0) o.modality = "text";
+}
+
+void ReadSpeechEnvironment(agent::EpisodeOptions& o) {
+  o.asr.api_key = o.writer.api_key;
+  if (o.asr.url.empty()) o.asr.url = o.writer.url;
 }
 
 void AddPerceptionOptions(CLI::App* cmd, std::string& segmenter, std::string& retriever,

@@ -31,7 +31,16 @@ void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o);
 void AddWriterOptions(CLI::App* cmd, agent::EpisodeOptions& o);
 // OPENAI_BASE_URL (when --llm-url is not given) and OPENAI_API_KEY from the environment
 void ReadWriterEnvironment(llm::WriterOptions& w);
-// --task, --level, --seed for one episode
+// --task, --level, --seed and --audio for one episode
 void AddSingleEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o);
+// --asr, --asr-dictation, --asr-url, --asr-model, --asr-timeout: how a spoken instruction is
+// heard
+void AddSpeechOptions(CLI::App* cmd, speech::RecogniserOptions& asr);
+// a spoken episode is pure language: --modality becomes text when the command line leaves it
+// out (any other given value is refused when the episode is checked)
+void UseSpokenModality(const CLI::App& cmd, agent::EpisodeOptions& o);
+// the transcription server's key (OPENAI_API_KEY) and URL: --asr-url, else the chat server's
+// (--llm-url or OPENAI_BASE_URL); after ReadWriterEnvironment
+void ReadSpeechEnvironment(agent::EpisodeOptions& o);
 
 }  // namespace i2a::apps

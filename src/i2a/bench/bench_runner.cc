@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "i2a/agent/spoken_instruction.h"
 #include "i2a/bench/summary.h"
 #include "i2a/bench/summary_report.h"
 #include "i2a/core/error.h"
@@ -85,6 +86,9 @@ Json RunOne(const BenchOptions& o, const Job& job) {
   e.task = job.task;
   e.level = job.level;
   e.seed = job.seed;
+  if (!o.audio_dir.empty()) {
+    e.audio_file = agent::RecordingPath(o.audio_dir, e.task, e.level, e.seed);
+  }
   try {
     return agent::RunEpisode(e).ToJson();
   } catch (const std::exception& ex) {
@@ -112,6 +116,31 @@ int ShareWriter(BenchOptions& o) {
   if (e.planner != "openai") return o.jobs;
   e.cpu_gate = std::make_shared<agent::CpuGate>(o.jobs);
   return o.jobs + e.writer.concurrency;
+}
+
+// one recogniser hears every recording (the offline one builds its grammar and dictionary once)
+void ShareRecogniser(BenchOptions& o) {
+  if (!o.audio_dir.empty()) {
+    o.episode.shared_recogniser = agent::MakeEpisodeRecogniser(o.episode.asr);
+  }
+}
+
+// every episode to run has its recording, so that none is recorded as failed for a file that
+// is only missing (a rerun would skip it)
+void CheckRecordings(const BenchOptions& o, const std::vector<Job>& jobs) {
+  if (o.audio_dir.empty()) return;
+  std::vector<std::string> missing;
+  for (const Job& job : jobs) {
+    std::string path = agent::RecordingPath(o.audio_dir, job.task, job.level, job.seed);
+    if (!std::filesystem::is_regular_file(path)) missing.push_back(path);
+  }
+  if (missing.empty()) return;
+  std::string list;
+  for (size_t i = 0; i < missing.size() && i < 3; ++i) list += (i ? ", " : "") + missing[i];
+  if (missing.size() > 3) list += ", ...";
+  throw InputError("--audio-dir " + o.audio_dir + " has no recording for " +
+                   std::to_string(missing.size()) + " of the " + std::to_string(jobs.size()) +
+                   " episodes (each is DIR/TASK_LEVEL_SEED.wav): " + list);
 }
 
 }  // namespace
@@ -160,10 +189,12 @@ BenchReport RunBench(const BenchOptions& options) {
     e.task = task;
     for (const std::string& level : o.levels) {
       e.level = level;
+      if (!o.audio_dir.empty()) e.audio_file = agent::RecordingPath(o.audio_dir, task, level, 0);
       agent::ValidateOptions(e);
     }
   }
   int threads = ShareWriter(o);
+  ShareRecogniser(o);
   std::filesystem::create_directories(o.out);
   std::string results_path = o.out + "/results.jsonl";
   std::vector<Json> records = LoadResults(results_path);
@@ -172,6 +203,7 @@ BenchReport RunBench(const BenchOptions& options) {
 
   BenchReport report;
   std::vector<Job> jobs = PlanJobs(o, done, &report.skipped);
+  CheckRecordings(o, jobs);
   FILE* out = std::fopen(results_path.c_str(), "ab");
   if (!out) throw Error("cannot open '" + results_path + "' for appending");
   std::mutex mu;

@@ -25,6 +25,9 @@ struct BenchOptions {
   int shard_index = 0, shard_count = 1;  // run every shard_count-th episode, from shard_index
   std::string out;
   agent::EpisodeOptions episode;  // task, level and seed are filled per episode
+  // spoken instructions: each episode's recording is AUDIO_DIR/TASK_LEVEL_SEED.wav
+  // (agent::RecordingPath); empty for written ones
+  std::string audio_dir;
 };
 
 struct BenchReport {
