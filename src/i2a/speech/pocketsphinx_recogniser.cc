@@ -85,7 +85,7 @@ struct Hypothesis {
 
 // One PocketSphinx decoder, for one utterance: a decoder carries its noise estimate from one
 // utterance to the next, so a fresh one for each keeps transcripts the same whatever was heard
-// before (it takes a few tens of milliseconds to start with a grammar's small dictionary).
+// before (with a grammar's small dictionary it starts in under a tenth of a second).
 class Decoder {
  public:
   Decoder(const Setup& setup, const Beams& beams) {
