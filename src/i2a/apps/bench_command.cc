@@ -47,6 +47,7 @@ void RunGrid(Options& o) {
   b.seeds = o.grid.SeedList();
   std::tie(b.shard_index, b.shard_count) = bench::ParseShard(o.shard);
   ReadWriterEnvironment(b.episode.writer);
+  ReadSpeechEnvironment(b.episode);
   bench::ProgressMeter meter(std::cerr, isatty(STDERR_FILENO) ? bench::ProgressStyle::kTerminal
                                                               : bench::ProgressStyle::kLines);
   b.on_progress = [&meter](const bench::ProgressCounts& counts) { meter.Update(counts); };
@@ -89,12 +90,15 @@ Run AddBenchCommand(CLI::App& app) {
   cmd->add_option("--shard", o->shard, "run shard I of N, e.g. 0/4")->capture_default_str();
   cmd->add_option("--out", o->bench.out, "output folder")->required();
   AddEpisodeOptions(cmd, o->bench.episode);
+  cmd->add_option("--audio-dir", o->bench.audio_dir,
+                  "spoken instructions: DIR/TASK_LEVEL_SEED.wav for each episode");
   return [o, cmd] {
-    if (o->merge.empty()) {
-      RunGrid(*o);
-    } else {
+    if (!o->merge.empty()) {
       RunMerge(*cmd, *o);
+      return;
     }
+    if (!o->bench.audio_dir.empty()) UseSpokenModality(*cmd, o->bench.episode);
+    RunGrid(*o);
   };
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "i2a/agent/spoken_instruction.h"
 #include "i2a/bench/results_file.h"
 #include "i2a/bench/run_config.h"
 #include "i2a/bench/summary.h"
@@ -69,6 +70,7 @@ void ValidateRun(const BenchOptions& o) {
     e.task = task;
     for (const std::string& level : o.levels) {
       e.level = level;
+      if (!o.audio_dir.empty()) e.audio_file = agent::RecordingPath(o.audio_dir, task, level, 0);
       agent::ValidateOptions(e);
     }
   }
@@ -108,6 +110,9 @@ Json RunOne(const BenchOptions& o, const Job& job) {
   e.task = job.task;
   e.level = job.level;
   e.seed = job.seed;
+  if (!o.audio_dir.empty()) {
+    e.audio_file = agent::RecordingPath(o.audio_dir, e.task, e.level, e.seed);
+  }
   try {
     return agent::RunEpisode(e).ToJson();
   } catch (const std::exception& ex) {
@@ -135,6 +140,41 @@ int ShareWriter(BenchOptions& o) {
   if (e.planner != "openai") return o.jobs;
   e.cpu_gate = std::make_shared<agent::CpuGate>(o.jobs);
   return o.jobs + e.writer.concurrency;
+}
+
+// one recogniser hears every recording (the offline one builds its grammar and dictionary once)
+void ShareRecogniser(BenchOptions& o) {
+  if (!o.audio_dir.empty()) {
+    o.episode.shared_recogniser = agent::MakeEpisodeRecogniser(o.episode.asr);
+  }
+}
+
+// a spoken run differs from a typed one by its recordings and by how they are heard; a typed
+// run says it has no recordings, so that the two never share a folder
+void AddSpeechConfig(const BenchOptions& o, Json& config) {
+  config["audio-dir"] = o.audio_dir;
+  if (o.audio_dir.empty()) return;
+  config["asr"] = o.episode.asr.name;
+  config["asr-dictation"] = o.episode.asr.dictation;
+  if (o.episode.asr.name == "openai") config["asr-model"] = o.episode.asr.model;
+}
+
+// every episode to run has its recording, so that none is recorded as failed for a file that
+// is only missing (a rerun would skip it)
+void CheckRecordings(const BenchOptions& o, const std::vector<Job>& jobs) {
+  if (o.audio_dir.empty()) return;
+  std::vector<std::string> missing;
+  for (const Job& job : jobs) {
+    std::string path = agent::RecordingPath(o.audio_dir, job.task, job.level, job.seed);
+    if (!std::filesystem::is_regular_file(path)) missing.push_back(path);
+  }
+  if (missing.empty()) return;
+  std::string list;
+  for (size_t i = 0; i < missing.size() && i < 3; ++i) list += (i ? ", " : "") + missing[i];
+  if (missing.size() > 3) list += ", ...";
+  throw InputError("--audio-dir " + o.audio_dir + " has no recording for " +
+                   std::to_string(missing.size()) + " of the " + std::to_string(jobs.size()) +
+                   " episodes (each is DIR/TASK_LEVEL_SEED.wav): " + list);
 }
 
 }  // namespace
@@ -177,9 +217,11 @@ BenchReport RunBench(const BenchOptions& options) {
   if (!o.episode.program_file.empty()) o.episode.planner = "program";
   ValidateRun(o);
   Json config = RunConfig(o.episode);
+  AddSpeechConfig(o, config);
   std::vector<Json> records = OpenFolder(o.out, config);
   std::string results_path = ResultsPath(o.out);
   int threads = ShareWriter(o);
+  ShareRecogniser(o);
   std::unique_ptr<FILE, int (*)(FILE*)> out(std::fopen(results_path.c_str(), "ab"), std::fclose);
   if (!out) throw InputError("cannot write '" + results_path + "'");
   WriteConfig(o.out, config);
@@ -188,6 +230,7 @@ BenchReport RunBench(const BenchOptions& options) {
 
   BenchReport report;
   std::vector<Job> jobs = PlanJobs(o, done, &report.skipped);
+  CheckRecordings(o, jobs);
   ProgressCounts progress{.total = static_cast<int>(jobs.size())};
   if (o.on_progress) o.on_progress(progress);
   std::mutex mu;

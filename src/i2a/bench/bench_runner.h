@@ -30,6 +30,9 @@ struct BenchOptions {
   agent::EpisodeOptions episode;  // task, level and seed are filled per episode
   // called once before the first episode and after each, one call at a time
   std::function<void(const ProgressCounts&)> on_progress;
+  // spoken instructions: each episode's recording is AUDIO_DIR/TASK_LEVEL_SEED.wav
+  // (agent::RecordingPath); empty for written ones
+  std::string audio_dir;
 };
 
 struct BenchReport {
