@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 
 #include "i2a/agent/episode_runner.h"
 #include "i2a/agent/test_programs.h"
 #include "i2a/llm/fake_chat_server.h"
+#include "i2a/llm/prompt.h"
 
 namespace i2a::agent {
 namespace {
@@ -149,6 +151,51 @@ TEST(ChatServer, ARecordedRunReplaysToAnIdenticalRecord) {
   EpisodeRecord other = RunEpisode(o);
   EXPECT_EQ(other.failure.value_or("").rfind("llm: replay file", 0), 0u)
       << other.failure.value_or("");
+}
+
+// The prompt-style ablation needs a language model; what can be checked without one is that the
+// three styles send three different prompts and that a recorded run of each replays from its own
+// answers, never another style's.
+TEST(ChatServer, EachPromptStyleSendsItsOwnPromptAndReplaysItsOwnAnswer) {
+  std::string cache = testing::TempDir() + "/style_cache.jsonl";
+  std::filesystem::remove(cache);
+  std::map<std::string, std::string> prompts;
+  {
+    llm::FakeChatServer server;
+    for (const std::string& style : llm::PromptStyles()) {
+      server.Push({.body = llm::ChatReply(Fenced("# for the " + style + " prompt\n" + PutProgram()))});
+      EpisodeOptions o = OpenAi(server);
+      o.prompt_style = style;
+      o.writer.cache_file = cache;
+      EpisodeRecord r = RunEpisode(o);
+      EXPECT_TRUE(r.success) << style << ": " << r.failure.value_or("");
+      prompts[style] = UserMessages(server.received().back()).at(0);
+    }
+  }
+  ASSERT_EQ(prompts.size(), 3u);
+  const std::string signature = "CLIPRetrieval(objs, query, pre_obj1=None, pre_obj2=None)";
+  const std::string example = "def main_1() -> dict:";
+  auto holds = [&](const std::string& style, const std::string& part) {
+    return prompts[style].find(part) != std::string::npos;
+  };
+  EXPECT_TRUE(holds("full", signature) && holds("full", example));
+  EXPECT_TRUE(holds("api", signature) && !holds("api", example));
+  EXPECT_TRUE(!holds("examples", signature) && holds("examples", example));
+  EXPECT_NE(prompts["full"], prompts["api"]);
+  EXPECT_NE(prompts["full"], prompts["examples"]);
+  EXPECT_NE(prompts["api"], prompts["examples"]);
+  // the server is gone: each style's episode gets back the answer to its own prompt
+  for (const std::string& style : llm::PromptStyles()) {
+    EpisodeOptions o{.task = "visual_manipulation", .seed = 5, .planner = "replay"};
+    o.prompt_style = style;
+    o.writer.model = "test-model";
+    o.writer.replay_file = cache;
+    EpisodeRecord r = RunEpisode(o);
+    EXPECT_TRUE(r.success) << style << ": " << r.failure.value_or("");
+    ASSERT_EQ(r.tries.size(), 1u);
+    EXPECT_EQ(r.tries[0].program.value_or("").rfind("# for the " + style + " prompt\n", 0), 0u)
+        << r.tries[0].program.value_or("");
+  }
 }
 
 }  // namespace
