@@ -2,26 +2,13 @@
 
 #include <algorithm>
 
+#include "i2a/core/edit_distance.h"
 #include "i2a/script/error.h"
 #include "i2a/script/outline.h"
 
 namespace i2a::agent {
 namespace {
 
-int EditDistance(const std::string& a, const std::string& b) {
-  std::vector<int> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    int diagonal = row[0];
-    row[0] = static_cast<int>(i);
-    for (size_t j = 1; j <= b.size(); ++j) {
-      int above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
 
 // CPython's hint for a misspelt name: the closest API function, when it is close
 std::string Suggestion(const std::string& name, const script::Interpreter& interp) {

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "i2a/core/edit_distance.h"
 #include "i2a/core/error.h"
 #include "i2a/core/image.h"
 #include "i2a/core/json.h"
@@ -75,6 +76,17 @@ TEST(Pose, AngleHelpers) {
   EXPECT_NEAR(YawErrorModulo(0, M_PI, M_PI), 0, 1e-12);
   EXPECT_NEAR(YawErrorModulo(0, DegToRad(80), M_PI / 2), DegToRad(10), 1e-12);
   EXPECT_EQ(YawErrorModulo(0, 1, 0), 0);
+}
+
+TEST(EditDistance, CountsEditsOfLettersOrWords) {
+  EXPECT_EQ(EditDistance(std::string("kitten"), std::string("sitting")), 3);
+  EXPECT_EQ(EditDistance(std::string(""), std::string("abc")), 3);
+  // a swap of neighbours is two edits, or one when swaps count
+  EXPECT_EQ(EditDistance(std::string("clip"), std::string("cilp")), 2);
+  EXPECT_EQ(EditDistance(std::string("clip"), std::string("cilp"), /*swaps=*/true), 1);
+  std::vector<std::string> said = {"put", "the", "red", "heart"};
+  std::vector<std::string> heard = {"put", "a", "red", "heart", "in"};
+  EXPECT_EQ(EditDistance(said, heard), 2);
 }
 
 TEST(Image, IoUAndPngRoundTrip) {

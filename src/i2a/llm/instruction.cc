@@ -10,6 +10,7 @@
 
 #include "i2a/assets/catalogue.h"
 #include "i2a/assets/texture.h"
+#include "i2a/core/edit_distance.h"
 #include "i2a/llm/writer.h"
 
 namespace i2a::llm {
@@ -255,22 +256,6 @@ const std::set<std::string>& KnownWords() {
   return words;
 }
 
-// the optimal string alignment distance (edits, with swaps of neighbours as one edit)
-int EditDistance(const std::string& a, const std::string& b) {
-  std::vector<std::vector<int>> d(a.size() + 1, std::vector<int>(b.size() + 1));
-  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = static_cast<int>(i);
-  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    for (size_t j = 1; j <= b.size(); ++j) {
-      int cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
-  }
-  return d[a.size()][b.size()];
-}
 
 // whether `b` is `a` with two neighbouring letters swapped
 bool IsSwap(const std::string& a, const std::string& b) {
@@ -300,7 +285,7 @@ std::string Corrected(const std::string& word) {
     if (kNeverGuessed.count(k)) continue;
     if (std::abs(static_cast<int>(k.size()) - static_cast<int>(word.size())) > allowed) continue;
     if (word.size() == 4 && !IsSwap(word, k) && k.size() != 5) continue;
-    int d = EditDistance(word, k);
+    int d = EditDistance(word, k, /*swaps=*/true);
     if (d < best_distance) {
       best_distance = d;
       best = k;

@@ -5,6 +5,8 @@
 #include <map>
 #include <optional>
 
+#include "i2a/core/edit_distance.h"
+
 namespace i2a::speech {
 namespace {
 
@@ -87,20 +89,6 @@ class NumberReader {
   NumberWord::Kind last_ = NumberWord::Kind::kUnit;
 };
 
-int EditDistance(const std::vector<std::string>& a, const std::vector<std::string>& b) {
-  std::vector<int> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    int diagonal = row[0];
-    row[0] = static_cast<int>(i);
-    for (size_t j = 1; j <= b.size(); ++j) {
-      int above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
 
 // lower-case words and digit runs; other characters separate them
 std::vector<std::string> Tokens(const std::string& text) {
