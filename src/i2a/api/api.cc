@@ -122,8 +122,8 @@ struct Api::Impl {
   ApiOptions options;
   double perception_ms = 0;
   // the prompt's scene images, and where their objects stand on the table once segmented
-  std::vector<std::shared_ptr<const perception::Frame>> prompt_scenes;
-  std::optional<std::vector<std::array<double, 2>>> prompt_scene_places;
+  std::vector<std::shared_ptr<const perception::Frame>> prompt_scenes = {};
+  std::optional<std::vector<std::array<double, 2>>> prompt_scene_places = {};
 
   // ---- images and masks ----
 

@@ -21,18 +21,18 @@
 namespace i2a::bench {
 
 struct BenchOptions {
-  std::vector<std::string> tasks;
-  std::vector<std::string> levels;
-  std::vector<uint64_t> seeds;
+  std::vector<std::string> tasks = {};
+  std::vector<std::string> levels = {};
+  std::vector<uint64_t> seeds = {};
   int jobs = 1;
   int shard_index = 0, shard_count = 1;  // run every shard_count-th episode, from shard_index
-  std::string out;
-  agent::EpisodeOptions episode;  // task, level and seed are filled per episode
+  std::string out = {};
+  agent::EpisodeOptions episode = {};  // task, level and seed are filled per episode
   // called once before the first episode and after each, one call at a time
-  std::function<void(const ProgressCounts&)> on_progress;
+  std::function<void(const ProgressCounts&)> on_progress = {};
   // spoken instructions: each episode's recording is AUDIO_DIR/TASK_LEVEL_SEED.wav
   // (agent::RecordingPath); empty for written ones
-  std::string audio_dir;
+  std::string audio_dir = {};
 };
 
 struct BenchReport {

@@ -25,7 +25,7 @@ using perception::Frame;
 struct Placed {
   std::string kind, texture;
   double x, y, yaw = 0;
-  std::string on;  // the kind of base it rests in, "" for the table
+  std::string on = {};  // the kind of base it rests in, "" for the table
 };
 
 // the scene rendered from the top, with its ground truth

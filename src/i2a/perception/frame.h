@@ -18,9 +18,9 @@
 namespace i2a::perception {
 
 struct Frame {
-  Image rgb;                        // CV_8UC3 RGB
-  cv::Mat truth;                    // CV_8UC1 object ids, 0 = none; may be empty
-  std::vector<std::string> labels;  // labels[id] describes object id (labels[0] unused)
+  Image rgb = {};                        // CV_8UC3 RGB
+  cv::Mat truth = {};                    // CV_8UC1 object ids, 0 = none; may be empty
+  std::vector<std::string> labels = {};  // labels[id] describes object id (labels[0] unused)
 };
 
 // a pixel the user clicked (pointing mode)
