@@ -5,6 +5,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "i2a/assets/catalogue.h"
+#include "i2a/assets/texture.h"
 #include "i2a/perception/retriever.h"
 #include "i2a/perception/segmenter.h"
 
@@ -67,6 +69,62 @@ double LabelScore(const std::vector<std::string>& label, const std::vector<std::
   return static_cast<double>(said) / label.size();
 }
 
+using Name = std::vector<std::string>;  // a catalogue name as Words() reads it
+
+std::vector<Name> NamesAsWords(const std::vector<std::string>& names) {
+  std::vector<Name> out;
+  for (const std::string& n : names) out.push_back(Words(n));
+  return out;
+}
+
+const std::vector<Name>& TextureNameWords() {
+  static const std::vector<Name> names = NamesAsWords(assets::TextureNames());
+  return names;
+}
+
+const std::vector<Name>& KindNameWords() {
+  static const std::vector<Name> names = NamesAsWords(assets::KindNames());
+  return names;
+}
+
+// the longest of `names` that `words` holds as a run of words; empty when it holds none
+Name LongestNamed(const std::vector<std::string>& words, const std::vector<Name>& names) {
+  Name best;
+  for (const Name& n : names) {
+    if (n.size() <= best.size()) continue;
+    if (std::search(words.begin(), words.end(), n.begin(), n.end()) != words.end()) best = n;
+  }
+  return best;
+}
+
+// the longest of `names` that `words` begins with; empty when none
+Name LongestPrefix(const std::vector<std::string>& words, const std::vector<Name>& names) {
+  Name best;
+  for (const Name& n : names) {
+    if (n.size() > best.size() && n.size() <= words.size() &&
+        std::equal(n.begin(), n.end(), words.begin())) {
+      best = n;
+    }
+  }
+  return best;
+}
+
+// A label is "texture kind" (tasks::Describe). A query naming a texture or a kind means exactly
+// that one: "red" is not "red swirl", which word overlap alone would score alike. The score is
+// the share of the named attributes the object has; a query naming neither falls back to the
+// share of the label's words it says.
+double TextScore(const std::string& label, const std::vector<std::string>& query) {
+  std::vector<std::string> words = Words(label);
+  Name texture = LongestNamed(query, TextureNameWords());
+  Name kind = LongestNamed(query, KindNameWords());
+  if (texture.empty() && kind.empty()) return LabelScore(words, query);
+  Name label_texture = LongestPrefix(words, TextureNameWords());
+  Name label_kind(words.begin() + label_texture.size(), words.end());
+  int named = !texture.empty() + !kind.empty();
+  int held = (!texture.empty() && texture == label_texture) + (!kind.empty() && kind == label_kind);
+  return static_cast<double>(held) / named;
+}
+
 class OracleRetriever : public Retriever {
  public:
   std::string name() const override { return "oracle"; }
@@ -80,7 +138,7 @@ class OracleRetriever : public Retriever {
       } else if (!q.is_text()) {
         scores.push_back(c.truth_label == q.image->truth_label ? 1.0 : 0.0);
       } else {
-        scores.push_back(LabelScore(Words(c.truth_label), query));
+        scores.push_back(TextScore(c.truth_label, query));
       }
     }
     return scores;

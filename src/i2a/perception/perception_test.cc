@@ -75,6 +75,18 @@ TEST(OracleRetriever, TextAndImageQueriesAndExclusions) {
   }
 }
 
+// a texture named is that texture: "red" is not "red swirl", though both labels say "red"
+TEST(OracleRetriever, ATextureOrKindNamedMeansExactlyThatOne) {
+  Frame f = ThreeObjects();
+  f.labels = {"", "red swirl pentagon", "red letter M", "red and yellow stripe pentagon"};
+  std::vector<Crop> crops = MakeCrops(f, TruthMasks(f));
+  auto r = MakeRetriever("oracle");
+  EXPECT_EQ(Retrieve(*r, crops, Query::Text("the red object")), 1);
+  EXPECT_EQ(Retrieve(*r, crops, Query::Text("the red swirl object")), 0);
+  EXPECT_EQ(Retrieve(*r, crops, Query::Text("the red and yellow stripe pentagon")), 2);
+  EXPECT_EQ(Retrieve(*r, crops, Query::Text("the letter M")), 1);
+}
+
 TEST(Hungarian, MaximisesTotalScoreOnRectangularInputs) {
   auto [r, c] = MatchMaxScore({{0.9, 0.8}, {0.85, 0.1}});
   EXPECT_EQ(r, (std::vector<int>{0, 1}));
