@@ -26,6 +26,17 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(OpenSSL REQUIRED)
+# ICU (Unicode classes and case mapping) and zlib for CLIP's tokenizer and its gzip vocabulary
+find_package(ICU REQUIRED COMPONENTS uc)
+find_package(ZLIB REQUIRED)
+# libtorch (Debian's libtorch-dev) runs the sam and clip backends; without it the build leaves
+# them out and names them in its errors
+find_package(Torch QUIET)
+if(Torch_FOUND)
+  message(STATUS "libtorch found: the sam and clip perception backends are built")
+else()
+  message(STATUS "libtorch not found: the sam and clip perception backends are left out")
+endif()
 
 enable_testing()
 include(GoogleTest)

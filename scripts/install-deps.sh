@@ -13,6 +13,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   libpocketsphinx-dev pocketsphinx-en-us espeak-ng libsoxr-dev
+  libicu-dev zlib1g-dev
+  libtorch-dev python3-torch python3-pil
 )
 
 missing=()

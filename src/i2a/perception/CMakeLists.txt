@@ -1,1 +1,6 @@
-i2a_module(perception DEPS i2a_core i2a_assets)
+i2a_module(perception DEPS i2a_core i2a_assets ICU::uc ZLIB::ZLIB)
+if(Torch_FOUND)
+  add_subdirectory(torch)
+  target_link_libraries(i2a_perception PUBLIC i2a_perception_torch)
+  target_compile_definitions(i2a_perception PRIVATE I2A_HAVE_TORCH)
+endif()

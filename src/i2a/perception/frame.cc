@@ -54,4 +54,12 @@ std::vector<Mask> TruthMasks(const Frame& frame) {
   return masks;
 }
 
+std::string ContentKey(const cv::Mat& image) {
+  std::string key = std::to_string(image.rows) + "x" + std::to_string(image.cols) + "x" +
+                    std::to_string(image.type()) + ":";
+  cv::Mat c = image.isContinuous() ? image : image.clone();
+  key.append(reinterpret_cast<const char*>(c.data), c.total() * c.elemSize());
+  return key;
+}
+
 }  // namespace i2a::perception

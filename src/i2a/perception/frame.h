@@ -47,4 +47,7 @@ std::vector<Crop> MakeCrops(const Frame& frame, const std::vector<Mask>& masks);
 // the frame's ground-truth masks, one per object id present, in id order
 std::vector<Mask> TruthMasks(const Frame& frame);
 
+// an image's identity for the model backends' caches: its shape and pixels
+std::string ContentKey(const cv::Mat& image);
+
 }  // namespace i2a::perception

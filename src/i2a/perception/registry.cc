@@ -1,9 +1,14 @@
-// Backends by name.
+// Backends by name. The weight-backed ones (sam, clip) are compiled when libtorch is found
+// (I2A_HAVE_TORCH); a build without it names them and says how to get them.
 #include "i2a/core/error.h"
 #include "i2a/perception/classic_segmenter.h"
 #include "i2a/perception/features_retriever.h"
 #include "i2a/perception/retriever.h"
 #include "i2a/perception/segmenter.h"
+#ifdef I2A_HAVE_TORCH
+#include "i2a/perception/clip_retriever.h"
+#include "i2a/perception/sam_segmenter.h"
+#endif
 
 namespace i2a::perception {
 namespace {
@@ -14,20 +19,38 @@ std::string Joined(const std::vector<std::string>& names) {
   return s;
 }
 
+#ifndef I2A_HAVE_TORCH
+[[noreturn]] void NoTorch(const std::string& name) {
+  throw InputError("'" + name +
+                   "' needs libtorch, which this build was made without: install libtorch-dev "
+                   "(scripts/install-deps.sh) and build again");
+}
+#endif
+
 }  // namespace
 
-std::vector<std::string> SegmenterNames() { return {"classic", "oracle"}; }
-std::vector<std::string> RetrieverNames() { return {"features", "oracle"}; }
+std::vector<std::string> SegmenterNames() { return {"classic", "oracle", "sam"}; }
+std::vector<std::string> RetrieverNames() { return {"features", "oracle", "clip"}; }
 
-std::unique_ptr<Segmenter> MakeSegmenter(const std::string& name) {
+std::unique_ptr<Segmenter> MakeSegmenter(const std::string& name, const ModelFiles& files) {
   if (name == "classic") return MakeClassicSegmenter();
   if (name == "oracle") return MakeOracleSegmenter();
+#ifdef I2A_HAVE_TORCH
+  if (name == "sam") return MakeSamSegmenter(files);
+#else
+  if (name == "sam") NoTorch(name);
+#endif
   throw InputError("unknown segmenter '" + name + "'; accepted: " + Joined(SegmenterNames()));
 }
 
-std::unique_ptr<Retriever> MakeRetriever(const std::string& name) {
+std::unique_ptr<Retriever> MakeRetriever(const std::string& name, const ModelFiles& files) {
   if (name == "features") return MakeFeaturesRetriever();
   if (name == "oracle") return MakeOracleRetriever();
+#ifdef I2A_HAVE_TORCH
+  if (name == "clip") return MakeClipRetriever(files);
+#else
+  if (name == "clip") NoTorch(name);
+#endif
   throw InputError("unknown retriever '" + name + "'; accepted: " + Joined(RetrieverNames()));
 }
 

@@ -3,6 +3,7 @@
 // Backends sit behind one interface and are picked by name:
 //   "features"  colour, pattern and shape descriptors (the default)
 //   "oracle"    the ground-truth labels, for ablations
+//   "clip"      CLIP in TorchScript (clip_retriever.h), when built with libtorch
 //
 //   auto r = perception::MakeRetriever("oracle");
 //   int i = perception::Retrieve(*r, crops, perception::Query::Text("red heart"), {taken});
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "i2a/perception/frame.h"
+#include "i2a/perception/model_files.h"
 
 namespace i2a::perception {
 
@@ -35,8 +37,9 @@ class Retriever {
                                                       const std::vector<Crop>& b) const;
 };
 
-// "features" or "oracle"; throws InputError listing the names otherwise
-std::unique_ptr<Retriever> MakeRetriever(const std::string& name);
+// "features", "oracle" or "clip" (which loads `files`); throws InputError listing the names
+// otherwise, or saying what is wrong with the files
+std::unique_ptr<Retriever> MakeRetriever(const std::string& name, const ModelFiles& files = {});
 std::vector<std::string> RetrieverNames();
 std::unique_ptr<Retriever> MakeOracleRetriever();
 

@@ -2,6 +2,7 @@
 // clicked points. Backends sit behind one interface and are picked by name:
 //   "classic"  colour and geometry on the RGB image alone (the default)
 //   "oracle"   the renderer's ground truth, for ablations
+//   "sam"      SAM in TorchScript (sam_segmenter.h), when built with libtorch
 //
 //   std::unique_ptr<perception::Segmenter> seg = perception::MakeSegmenter("oracle");
 //   std::vector<Mask> masks = seg->Segment(frame, {.preprocess = true, .postprocess = true});
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "i2a/perception/frame.h"
+#include "i2a/perception/model_files.h"
 
 namespace i2a::perception {
 
@@ -32,8 +34,9 @@ class Segmenter {
                                       const SegmentOptions& options) const;
 };
 
-// "classic" or "oracle"; throws InputError listing the names otherwise
-std::unique_ptr<Segmenter> MakeSegmenter(const std::string& name);
+// "classic", "oracle" or "sam" (which loads `files`); throws InputError listing the names
+// otherwise, or saying what is wrong with the files
+std::unique_ptr<Segmenter> MakeSegmenter(const std::string& name, const ModelFiles& files = {});
 std::vector<std::string> SegmenterNames();
 
 // the ground-truth segmenter (also what MakeSegmenter("oracle") returns)
