@@ -3,7 +3,14 @@ add_executable(i2a_cli_tests cli_test.cc)
 target_link_libraries(i2a_cli_tests PRIVATE i2a_core PkgConfig::HTTPLIB GTest::gtest GTest::gtest_main)
 target_compile_definitions(i2a_cli_tests PRIVATE I2A_BINARY="$<TARGET_FILE:i2a>")
 add_dependencies(i2a_cli_tests i2a)
-gtest_discover_tests(i2a_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+if(Torch_FOUND)
+  # the sam and clip backends run end to end on the torch tests' tiny models
+  target_compile_definitions(i2a_cli_tests PRIVATE I2A_TORCH_REFERENCE_DIR="${I2A_TORCH_REFERENCE_DIR}")
+  gtest_discover_tests(i2a_cli_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED torch_reference)
+else()
+  gtest_discover_tests(i2a_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
 
 # The program corpus: every tests/programs/*.py runs on its task (see programs_test.cc).
 add_executable(i2a_programs_tests programs_test.cc)

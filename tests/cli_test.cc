@@ -271,7 +271,57 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
                    "--episodes or --seeds");
   ExpectUsageError("perceive --tasks rotate --episodes 1 --segmenter sam --json /tmp/x.json",
                    "sam");
+  ExpectUsageError("perceive --tasks rotate --episodes 1 --segmenter watershed --json /tmp/x.json",
+                   "unknown segmenter 'watershed'; accepted: classic, oracle, sam");
 }
+
+#ifdef I2A_TORCH_REFERENCE_DIR
+// the sam and clip backends with the tiny random models of the torch tests' reference (made by
+// src/i2a/perception/torch/reference.py): their numbers mean nothing, the runs must complete
+std::string TinyModels() {
+  std::string r = I2A_TORCH_REFERENCE_DIR;
+  return " --segmenter sam --sam-encoder " + r + "/sam_encoder.pt --sam-decoder " + r +
+         "/sam_decoder.pt --retriever clip --clip-model " + r + "/clip.pt --clip-vocab " + r +
+         "/vocab.txt.gz ";
+}
+
+TEST(Cli, SamAndClipRunPerceiveAndBenchEndToEnd) {
+  std::string d = Dir("torch_models");
+  Result p = RunI2a("perceive --tasks visual_manipulation --levels L1 --seeds 0" + TinyModels() +
+                    "--json " + d + "/perceive.json");
+  ASSERT_EQ(p.status, 0) << p.err;
+  i2a::Json report = i2a::ParseJson(Slurp(d + "/perceive.json"), "perceive.json");
+  EXPECT_EQ(report["settings"]["segmenter"], "sam");
+  EXPECT_EQ(report["settings"]["retriever"], "clip");
+  EXPECT_EQ(report["settings"]["models"]["clip_vocab"],
+            std::string(I2A_TORCH_REFERENCE_DIR) + "/vocab.txt.gz");
+  EXPECT_TRUE(report["segmentation"]["objects"].is_number());
+  // a pointing episode: the clicks become point prompts
+  Result b = RunI2a("bench --tasks visual_manipulation --levels L1 --seeds 0 --modality pointing" +
+                    TinyModels() + "--out " + d + "/bench");
+  ASSERT_EQ(b.status, 0) << b.err;
+  i2a::Json record = i2a::ParseJson(Slurp(d + "/bench/results.jsonl"), "results.jsonl");
+  EXPECT_EQ(record["task"], "visual_manipulation");
+  i2a::Json config = i2a::ParseJson(Slurp(d + "/bench/config.json"), "config.json");
+  EXPECT_EQ(config["sam-encoder"], std::string(I2A_TORCH_REFERENCE_DIR) + "/sam_encoder.pt");
+}
+
+TEST(Cli, BadModelFilesExitTwoBeforeAnyEpisode) {
+  std::string d = Dir("torch_bad");
+  std::string r = I2A_TORCH_REFERENCE_DIR;
+  ExpectUsageError("perceive --tasks rotate --levels L1 --seeds 0" + TinyModels() +
+                       "--clip-model " + r + "/not_torchscript.pt --json " + d + "/p.json",
+                   "is not a TorchScript archive");
+  EXPECT_FALSE(std::filesystem::exists(d + "/p.json"));
+  ExpectUsageError("bench --tasks rotate --levels L1 --seeds 0" + TinyModels() +
+                       "--device cuda --out " + d + "/b",
+                   "--device cuda");
+  EXPECT_FALSE(std::filesystem::exists(d + "/b/results.jsonl"));
+  ExpectUsageError("episode --task rotate" + TinyModels() + "--clip-vocab " + r +
+                       "/not_merges.txt",
+                   "not a CLIP merges file");
+}
+#endif
 
 TEST(Cli, BenchRefusesBadInputBeforeAnyEpisode) {
   std::string d = Dir("bench_bad");

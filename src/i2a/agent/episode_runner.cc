@@ -88,8 +88,8 @@ class ProgramRunner {
       : episode_(episode),
         o_(o),
         timings_(timings),
-        segmenter_(perception::MakeSegmenter(o.segmenter)),
-        retriever_(perception::MakeRetriever(o.retriever)) {
+        segmenter_(perception::MakeSegmenter(o.segmenter, o.models)),
+        retriever_(perception::MakeRetriever(o.retriever, o.models)) {
     Stopwatch render;
     if (o.modality == "pointing") {
       // the user clicks on the first top view, before anything moves
@@ -323,8 +323,9 @@ void ValidateOptions(const EpisodeOptions& o) {
   }
   if (!o.audio_file.empty()) ValidateSpoken(o);
   llm::BuildPrompt({.modality = o.modality, .style = o.prompt_style});
-  perception::MakeSegmenter(o.segmenter);
-  perception::MakeRetriever(o.retriever);
+  // loads and checks the model files of sam and clip (once per process)
+  perception::MakeSegmenter(o.segmenter, o.models);
+  perception::MakeRetriever(o.retriever, o.models);
 }
 
 EpisodeRecord RunEpisode(const EpisodeOptions& options) {

@@ -41,6 +41,7 @@ struct EpisodeOptions {
   std::string segmenter = "classic";
   std::string retriever = "features";
   perception::SegmentOptions processing = {};
+  perception::ModelFiles models = {};  // the sam and clip backends' files and device
   std::string prompt_style = "full";  // full | api | examples
   int attempts = 3;                   // answers the writer may give in one episode
   llm::WriterOptions writer = {};     // its name is the planner's

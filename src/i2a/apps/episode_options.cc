@@ -43,7 +43,7 @@ void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
                   "replaces the task's instruction; its {placeholders} name the task's assets");
   cmd->add_option("--program", o.program_file, "run this program file (planner 'program')");
   AddWriterOptions(cmd, o);
-  AddPerceptionOptions(cmd, o.segmenter, o.retriever, o.processing);
+  AddPerceptionOptions(cmd, o.segmenter, o.retriever, o.processing, o.models);
   AddSpeechOptions(cmd, o.asr);
   cmd->add_option("--trace", o.trace_dir, "folder for the episode's images");
   cmd->add_option("--scale", o.world.scale, "image scale (128*scale x 256*scale)")
@@ -84,9 +84,22 @@ void ReadSpeechEnvironment(agent::EpisodeOptions& o) {
 }
 
 void AddPerceptionOptions(CLI::App* cmd, std::string& segmenter, std::string& retriever,
-                          perception::SegmentOptions& processing) {
-  cmd->add_option("--segmenter", segmenter, "segmentation backend")->capture_default_str();
-  cmd->add_option("--retriever", retriever, "retrieval backend")->capture_default_str();
+                          perception::SegmentOptions& processing, perception::ModelFiles& models) {
+  cmd->add_option("--segmenter", segmenter, "segmentation backend: classic, oracle or sam")
+      ->capture_default_str();
+  cmd->add_option("--retriever", retriever, "retrieval backend: features, oracle or clip")
+      ->capture_default_str();
+  cmd->add_option("--sam-encoder", models.sam_encoder,
+                  "--segmenter sam: SAM's image encoder (TorchScript, scripts/export_sam.py)");
+  cmd->add_option("--sam-decoder", models.sam_decoder,
+                  "--segmenter sam: SAM's prompt decoder (TorchScript, scripts/export_sam.py)");
+  cmd->add_option("--clip-model", models.clip_model,
+                  "--retriever clip: a CLIP TorchScript archive (OpenAI's, or "
+                  "scripts/export_open_clip.py)");
+  cmd->add_option("--clip-vocab", models.clip_vocab,
+                  "--retriever clip: CLIP's byte-pair merges, bpe_simple_vocab_16e6.txt(.gz)");
+  cmd->add_option("--device", models.device, "where sam and clip run: cpu or cuda")
+      ->capture_default_str();
   cmd->add_flag("--no-preprocess{false}", processing.preprocess,
                 "skip image pre-processing (shadow removal)");
   cmd->add_flag("--no-postprocess{false}", processing.postprocess,

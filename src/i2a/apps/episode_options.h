@@ -21,9 +21,10 @@ struct GridOptions {
 // (an option that replaces the grid, such as --merge) is given
 void AddGridOptions(CLI::App* cmd, GridOptions& o, const CLI::Option* instead = nullptr);
 
-// --segmenter, --retriever, --no-preprocess, --no-postprocess
+// --segmenter, --retriever, --no-preprocess, --no-postprocess, and the files and device of the
+// sam and clip backends
 void AddPerceptionOptions(CLI::App* cmd, std::string& segmenter, std::string& retriever,
-                          perception::SegmentOptions& processing);
+                          perception::SegmentOptions& processing, perception::ModelFiles& models);
 
 // --modality, --planner, --program, the writer's and the perception options, --trace and the
 // world's --scale

@@ -69,7 +69,7 @@ Run AddPerceiveCommand(CLI::App& app) {
       app.add_subcommand("perceive", "measure segmentation and retrieval against the ground truth");
   AddGridOptions(cmd, o->grid);
   bench::PerceiveOptions& p = o->perceive;
-  AddPerceptionOptions(cmd, p.segmenter, p.retriever, p.processing);
+  AddPerceptionOptions(cmd, p.segmenter, p.retriever, p.processing, p.models);
   cmd->add_option("--jobs", o->perceive.jobs, "parallel workers")->capture_default_str();
   cmd->add_option("--scale", o->perceive.scale, "image scale (128*scale x 256*scale)")
       ->check(CLI::Range(1, 8))

@@ -243,6 +243,16 @@ Json Timing(const std::vector<double>& ms) {
   return {{"median", Quantile(ms, 0.5)}, {"p90", Quantile(ms, 0.9)}};
 }
 
+// the model files the backends read, and where they run
+Json ModelSettings(const PerceiveOptions& o) {
+  perception::ModelFiles f = perception::UsedModelFiles(o.segmenter, o.retriever, o.models);
+  return {{"sam_encoder", f.sam_encoder},
+          {"sam_decoder", f.sam_decoder},
+          {"clip_model", f.clip_model},
+          {"clip_vocab", f.clip_vocab},
+          {"device", f.device}};
+}
+
 void Validate(const PerceiveOptions& o) {
   if (o.jobs < 1 || o.jobs > 256) {
     throw InputError("--jobs must be from 1 to 256, got " + std::to_string(o.jobs));
@@ -253,8 +263,8 @@ void Validate(const PerceiveOptions& o) {
   if (!o.pictures_dir.empty() && !std::filesystem::is_directory(o.pictures_dir)) {
     throw InputError("--pictures: '" + o.pictures_dir + "' is not a folder");
   }
-  perception::MakeSegmenter(o.segmenter);
-  perception::MakeRetriever(o.retriever);
+  perception::MakeSegmenter(o.segmenter, o.models);
+  perception::MakeRetriever(o.retriever, o.models);
   for (const std::string& level : o.levels) assets::ParseLevel(level);
   for (const std::string& task : o.tasks) tasks::FindTask(task);
 }
@@ -301,8 +311,10 @@ PerceiveEpisode EvaluateEpisode(const PerceiveOptions& options,
 
 Json RunPerceive(const PerceiveOptions& o) {
   Validate(o);
-  std::unique_ptr<perception::Segmenter> segmenter = perception::MakeSegmenter(o.segmenter);
-  std::unique_ptr<perception::Retriever> retriever = perception::MakeRetriever(o.retriever);
+  std::unique_ptr<perception::Segmenter> segmenter =
+      perception::MakeSegmenter(o.segmenter, o.models);
+  std::unique_ptr<perception::Retriever> retriever =
+      perception::MakeRetriever(o.retriever, o.models);
   std::vector<PerceiveEpisode> episodes;
   for (const std::string& task : o.tasks) {
     for (const std::string& level : o.levels) {
@@ -356,6 +368,7 @@ Json RunPerceive(const PerceiveOptions& o) {
   report["per_level"] = per_level;
   report["settings"] = {{"segmenter", o.segmenter},
                         {"retriever", o.retriever},
+                        {"models", ModelSettings(o)},
                         {"preprocess", o.processing.preprocess},
                         {"postprocess", o.processing.postprocess},
                         {"after_actions", o.after_actions},

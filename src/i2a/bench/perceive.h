@@ -37,6 +37,7 @@ struct PerceiveOptions {
   int scale = 1;  // image scale (128*scale x 256*scale)
   std::string segmenter = "classic", retriever = "features";
   perception::SegmentOptions processing;
+  perception::ModelFiles models;  // the sam and clip backends' files and device
   int max_failures = 200;  // how many failure notes the report keeps
   // when set, each episode with a failure leaves TASK_LEVEL_SEED.png here: the top view, its
   // ground truth and the predicted masks, numbered as the crops are

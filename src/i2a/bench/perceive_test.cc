@@ -295,7 +295,7 @@ TEST(Perceive, PicturesShowEachViewWithAFailure) {
 
 TEST(Perceive, RejectsBadOptions) {
   PerceiveOptions o = Small(1);
-  o.segmenter = "sam";
+  o.segmenter = "watershed";
   EXPECT_THROW(RunPerceive(o), InputError);
   o = Small(0);
   EXPECT_THROW(RunPerceive(o), InputError);

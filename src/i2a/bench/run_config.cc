@@ -35,6 +35,7 @@ std::string ConfigPath(const std::string& dir) { return dir + "/config.json"; }
 
 Json RunConfig(const agent::EpisodeOptions& e) {
   std::string program = e.program_file.empty() ? "" : agent::ReadProgram(e.program_file);
+  perception::ModelFiles models = perception::UsedModelFiles(e.segmenter, e.retriever, e.models);
   return {{"planner", e.program_file.empty() ? e.planner : "program"},
           {"modality", e.modality},
           {"instruction", e.instruction},
@@ -42,6 +43,10 @@ Json RunConfig(const agent::EpisodeOptions& e) {
           {"program-text", program.empty() ? "" : Fingerprint(program)},
           {"segmenter", e.segmenter},
           {"retriever", e.retriever},
+          {"sam-encoder", models.sam_encoder},
+          {"sam-decoder", models.sam_decoder},
+          {"clip-model", models.clip_model},
+          {"clip-vocab", models.clip_vocab},
           {"no-preprocess", !e.processing.preprocess},
           {"no-postprocess", !e.processing.postprocess},
           {"prompt-style", e.prompt_style},

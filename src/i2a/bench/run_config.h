@@ -21,7 +21,8 @@
 namespace i2a::bench {
 
 // {"planner", "modality", "instruction", "program", "program-text", "segmenter", "retriever",
-//  "no-preprocess", "no-postprocess", "prompt-style", "attempts", "model", "temperature",
+//  "sam-encoder", "sam-decoder", "clip-model", "clip-vocab" (the files the backends read, else
+//  ""), "no-preprocess", "no-postprocess", "prompt-style", "attempts", "model", "temperature",
 //  "max-tokens", "replay", "scale"}; "program-text" is a hash of the program file's text
 Json RunConfig(const agent::EpisodeOptions& episode);
 

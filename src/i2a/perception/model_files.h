@@ -14,4 +14,12 @@ struct ModelFiles {
   std::string device = "cpu";  // cpu or cuda (--device)
 };
 
+// the files the chosen backends read (the others emptied): what a run's configuration records
+inline ModelFiles UsedModelFiles(const std::string& segmenter, const std::string& retriever,
+                                 ModelFiles files) {
+  if (segmenter != "sam") files.sam_encoder = files.sam_decoder = "";
+  if (retriever != "clip") files.clip_model = files.clip_vocab = "";
+  return files;
+}
+
 }  // namespace i2a::perception

@@ -50,7 +50,7 @@ TEST(OracleSegmenter, MasksLargestFirstAndPointPrompts) {
   EXPECT_EQ(MajorityTruth(f, at[0]), 3);
   EXPECT_EQ(cv::countNonZero(at[1]), 0);
   EXPECT_EQ(MajorityTruth(f, at[2]), 1);
-  EXPECT_THROW(MakeSegmenter("sam"), InputError);
+  EXPECT_THROW(MakeSegmenter("watershed"), InputError);
 }
 
 TEST(OracleRetriever, TextAndImageQueriesAndExclusions) {

@@ -48,12 +48,20 @@ class SamSegmenter : public Segmenter {
     for (size_t first = 0; first < points.size(); first += params_.points_per_batch) {
       size_t last = std::min(points.size(), first + params_.points_per_batch);
       std::vector<std::array<float, 2>> batch(points.begin() + first, points.begin() + last);
-      SamModel::Prediction p = model_->Decode(*e.embedding, batch, e.input_rows, e.input_cols,
-                                              image.rows, image.cols);
-      std::vector<cv::Mat1f> logits;
-      for (int m = 0; m < p.prompts * p.per_prompt; ++m) logits.push_back(Logits(p, m));
+      SamModel::Prediction p = model_->Decode(*e.embedding, batch);
+      // SAM's first filter, on predicted IoU, before anything is upsampled
+      std::vector<int> wanted;
+      std::vector<float> iou;
+      for (int m = 0; m < static_cast<int>(p.iou.size()); ++m) {
+        if (params_.pred_iou_thresh <= 0 || p.iou[m] > params_.pred_iou_thresh) {
+          wanted.push_back(m);
+          iou.push_back(p.iou[m]);
+        }
+      }
+      torchscript::SamModel::Logits l =
+          model_->Upscale(p, wanted, e.input_rows, e.input_cols, image.rows, image.cols);
       for (MaskCandidate& c :
-           FilterCandidates(logits, p.iou, model_->info().mask_threshold, params_)) {
+           FilterCandidates(Planes(l), iou, model_->info().mask_threshold, params_)) {
         candidates.push_back(std::move(c));
       }
     }
@@ -75,15 +83,19 @@ class SamSegmenter : public Segmenter {
       prompts.push_back({static_cast<float>(p.col * static_cast<double>(e.input_cols) / image.cols),
                          static_cast<float>(p.row * static_cast<double>(e.input_rows) / image.rows)});
     }
-    SamModel::Prediction p =
-        model_->Decode(*e.embedding, prompts, e.input_rows, e.input_cols, image.rows, image.cols);
-    std::vector<Mask> out;
+    SamModel::Prediction p = model_->Decode(*e.embedding, prompts);
+    // of SAM's masks for each click, the one with the highest predicted IoU
+    std::vector<int> best;
     for (int i = 0; i < p.prompts; ++i) {
-      int best = 0;
-      for (int m = 1; m < p.per_prompt; ++m) {
-        if (p.iou[i * p.per_prompt + m] > p.iou[i * p.per_prompt + best]) best = m;
-      }
-      Mask mask = Logits(p, i * p.per_prompt + best) > model_->info().mask_threshold;
+      auto first = p.iou.begin() + i * p.per_prompt;
+      best.push_back(i * p.per_prompt +
+                     static_cast<int>(std::max_element(first, first + p.per_prompt) - first));
+    }
+    SamModel::Logits chosen =
+        model_->Upscale(p, best, e.input_rows, e.input_cols, image.rows, image.cols);
+    std::vector<Mask> out;
+    for (const cv::Mat1f& logits : Planes(chosen)) {
+      Mask mask = logits > model_->info().mask_threshold;
       if (options.postprocess) {
         std::vector<Mask> kept = Postprocess({mask});
         mask = kept.empty() ? Mask::zeros(image.size(), CV_8UC1) : kept.front();
@@ -107,10 +119,14 @@ class SamSegmenter : public Segmenter {
     return p;
   }
 
-  // mask `m` of a prediction, a view of its logits
-  static cv::Mat1f Logits(const SamModel::Prediction& p, int m) {
-    size_t plane = static_cast<size_t>(p.height) * p.width;
-    return cv::Mat1f(p.height, p.width, const_cast<float*>(p.logits.data() + m * plane));
+  // each mask of upscaled logits, a view of them
+  static std::vector<cv::Mat1f> Planes(const SamModel::Logits& l) {
+    size_t plane = static_cast<size_t>(l.height) * l.width;
+    std::vector<cv::Mat1f> out;
+    for (int m = 0; m < l.count; ++m) {
+      out.push_back(cv::Mat1f(l.height, l.width, const_cast<float*>(l.values.data() + m * plane)));
+    }
+    return out;
   }
 
   // the image's embedding, from the cache or the encoder

@@ -7,7 +7,7 @@ target_compile_options(i2a_perception_torch PRIVATE ${TORCH_CXX_FLAGS})
 
 # tests against reference.py, which builds tiny models and the Python reference outputs in the
 # system python3 (Debian's python3-torch installs there; a python3 earlier on PATH may lack it)
-set(I2A_TORCH_REFERENCE_DIR ${CMAKE_CURRENT_BINARY_DIR}/reference)
+set(I2A_TORCH_REFERENCE_DIR ${CMAKE_CURRENT_BINARY_DIR}/reference CACHE INTERNAL "")
 add_executable(i2a_perception_torch_tests backends_test.cc)
 target_link_libraries(i2a_perception_torch_tests PRIVATE i2a_perception GTest::gtest GTest::gtest_main)
 target_compile_definitions(i2a_perception_torch_tests PRIVATE
@@ -15,8 +15,7 @@ target_compile_definitions(i2a_perception_torch_tests PRIVATE
   I2A_TORCH_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/reference.py"
   I2A_TORCH_REFERENCE_DIR="${I2A_TORCH_REFERENCE_DIR}")
 add_test(NAME torch_reference
-  COMMAND ${CMAKE_COMMAND} -E env /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference.py
-          ${I2A_TORCH_REFERENCE_DIR})
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference.py ${I2A_TORCH_REFERENCE_DIR})
 set_tests_properties(torch_reference PROPERTIES FIXTURES_SETUP torch_reference TIMEOUT 300)
 gtest_discover_tests(i2a_perception_torch_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED torch_reference)

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -25,6 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kTolerance = 1e-4;
+
+// within 1e-4, relative beyond 1 (a float's step at 1000 is 6e-5)
+double Tolerance(double want) { return kTolerance * std::max(1.0, std::abs(want)); }
 
 class TorchBackends : public ::testing::Test {
  protected:
@@ -145,27 +149,39 @@ TEST_F(TorchBackends, ClipPreprocessingMatchesPillowAndTorchvision) {
   for (size_t i = 0; i < got.size(); ++i) ASSERT_NEAR(got[i], want[i], 1e-5) << i;
 }
 
+// each crop's embedding by the archive at `path`, against the reference's `key`
+void ExpectEmbeddings(const std::string& path, const Json& want, const std::vector<Crop>& crops) {
+  auto model = torchscript::ClipModel::Load(path, "cpu");
+  torchscript::ImageBatch batch{.n = 0, .height = 32, .width = 32, .data = {}};
+  for (const Crop& c : crops) {
+    std::vector<float> p = ClipPreprocess(c.image, 32);
+    batch.data.insert(batch.data.end(), p.begin(), p.end());
+    ++batch.n;
+  }
+  std::vector<std::vector<float>> got = model->EncodeImages(batch);
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t i = 0; i < got.size(); ++i) {
+    ASSERT_EQ(got[i].size(), want[i].size());
+    for (size_t j = 0; j < got[i].size(); ++j) {
+      EXPECT_NEAR(got[i][j], want[i][j].get<float>(), kTolerance) << path;
+    }
+  }
+}
+
 TEST_F(TorchBackends, ClipEmbeddingsMatchTheReference) {
   // the archive casts images to half, as OpenAI's do: it runs only once the cast is patched
   auto model = torchscript::ClipModel::Load(Path("clip.pt"), "cpu");
   EXPECT_EQ(model->info().input_resolution, 32);
   EXPECT_EQ(model->info().context_length, 77);
   EXPECT_EQ(model->info().vocab_size, Ref()["clip"]["vocab_size"].get<int>());
-  torchscript::ImageBatch batch{.n = 0, .height = 32, .width = 32, .data = {}};
-  for (const Crop& c : Crops()) {
-    std::vector<float> p = ClipPreprocess(c.image, 32);
-    batch.data.insert(batch.data.end(), p.begin(), p.end());
-    ++batch.n;
-  }
-  std::vector<std::vector<float>> got = model->EncodeImages(batch);
-  const Json& want = Ref()["clip"]["embeddings"];
-  ASSERT_EQ(got.size(), want.size());
-  for (size_t i = 0; i < got.size(); ++i) {
-    ASSERT_EQ(got[i].size(), want[i].size());
-    for (size_t j = 0; j < got[i].size(); ++j) EXPECT_NEAR(got[i][j], want[i][j].get<float>(), kTolerance);
-  }
+  EXPECT_EQ(model->info().embed_dim, 16);
+  ExpectEmbeddings(Path("clip.pt"), Ref()["clip"]["embeddings"], Crops());
   // one load per process: the same model again
   EXPECT_EQ(model.get(), torchscript::ClipModel::Load(Path("clip.pt"), "cpu").get());
+  // a model through scripts/export_open_clip.py (its attributes are tensors)
+  auto open = torchscript::ClipModel::Load(Path("clip_open.pt"), "cpu");
+  EXPECT_EQ(open->info().vocab_size, Ref()["clip"]["vocab_size"].get<int>());
+  ExpectEmbeddings(Path("clip_open.pt"), Ref()["clip"]["open_embeddings"], Crops());
 }
 
 TEST_F(TorchBackends, ClipScoresTextAndImageQueriesAsThePaper) {
@@ -210,12 +226,25 @@ TEST_F(TorchBackends, SamPointPromptsMatchTheReference) {
     points.push_back({static_cast<float>(c[1].get<int>() * static_cast<double>(input_cols) / cols),
                       static_cast<float>(c[0].get<int>() * static_cast<double>(input_rows) / rows)});
   }
-  auto embedding = model->Embed(mine);
-  torchscript::SamModel::Prediction p =
-      model->Decode(*embedding, points, input_rows, input_cols, rows, cols);
   std::vector<float> want = Floats("sam_point_logits.bin");
-  ASSERT_EQ(p.logits.size(), want.size());
-  for (size_t i = 0; i < want.size(); ++i) ASSERT_NEAR(p.logits[i], want[i], kTolerance) << i;
+  // every mask of every prompt, upscaled to the image
+  auto all_logits = [&](const torchscript::SamModel& m) {
+    torchscript::SamModel::Prediction p = m.Decode(*m.Embed(mine), points);
+    std::vector<int> every(p.prompts * p.per_prompt);
+    std::iota(every.begin(), every.end(), 0);
+    return std::pair(p.iou, m.Upscale(p, every, input_rows, input_cols, rows, cols).values);
+  };
+  auto [iou, logits] = all_logits(*model);
+  ASSERT_EQ(logits.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) ASSERT_NEAR(logits[i], want[i], Tolerance(want[i])) << i;
+  // the export script's other form of the decoder, one prompt at a time, gives the same
+  auto looped = torchscript::SamModel::Load(Path("sam_encoder.pt"), Path("sam_decoder_loop.pt"), "cpu");
+  auto [looped_iou, looped_logits] = all_logits(*looped);
+  ASSERT_EQ(looped_logits.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) {
+    ASSERT_NEAR(looped_logits[i], want[i], Tolerance(want[i])) << i;
+  }
+  for (size_t i = 0; i < iou.size(); ++i) EXPECT_NEAR(looped_iou[i], iou[i], kTolerance);
   // through the segmenter: the best of SAM's three masks for each click
   auto seg = MakeSegmenter("sam", Files());
   Frame frame{.rgb = image, .truth = {}, .labels = {}};

@@ -207,6 +207,13 @@ class TorchEmbedding : public SamModel::Embedding {
   torch::Tensor tensor;
 };
 
+// [prompts * per_prompt, h, w]
+class TorchLowRes : public SamModel::LowResMasks {
+ public:
+  explicit TorchLowRes(torch::Tensor t) : planes(std::move(t)) {}
+  torch::Tensor planes;
+};
+
 std::array<float, 3> Triple(const torch::jit::Module& m, const std::string& name,
                             const std::string& path) {
   if (!m.hasattr(name) || !m.attr(name).isTensor() || m.attr(name).toTensor().numel() != 3) {
@@ -251,12 +258,10 @@ class TorchSam : public SamModel {
     return std::make_shared<TorchEmbedding>(out.toTensor());
   }
 
-  Prediction Decode(const Embedding& embedding, const std::vector<std::array<float, 2>>& points,
-                    int input_rows, int input_cols, int rows, int cols) const override {
+  Prediction Decode(const Embedding& embedding,
+                    const std::vector<std::array<float, 2>>& points) const override {
     Prediction p;
     p.prompts = static_cast<int>(points.size());
-    p.height = rows;
-    p.width = cols;
     if (points.empty()) return p;
     c10::InferenceMode guard;
     int64_t n = static_cast<int64_t>(points.size());
@@ -270,21 +275,33 @@ class TorchSam : public SamModel {
     c10::IValue out = m.forward({static_cast<const TorchEmbedding&>(embedding).tensor,
                                  coords.to(device_), labels.to(device_)});
     auto [low, iou] = Outputs(out, n);
+    torch::Tensor scores = iou.to(torch::kCPU, torch::kFloat).contiguous();
+    p.per_prompt = static_cast<int>(low.size(1));
+    p.iou.assign(scores.data_ptr<float>(), scores.data_ptr<float>() + scores.numel());
+    p.masks = std::make_shared<TorchLowRes>(low.flatten(0, 1));
+    return p;
+  }
+
+  Logits Upscale(const Prediction& prediction, const std::vector<int>& which, int input_rows,
+                 int input_cols, int rows, int cols) const override {
+    Logits out{.count = static_cast<int>(which.size()), .height = rows, .width = cols, .values = {}};
+    if (which.empty()) return out;
+    c10::InferenceMode guard;
+    const torch::Tensor& all = static_cast<const TorchLowRes&>(*prediction.masks).planes;
+    torch::Tensor index = torch::tensor(std::vector<int64_t>(which.begin(), which.end()));
+    torch::Tensor masks = all.index_select(0, index.to(all.device())).unsqueeze(1);
     // SAM's postprocess_masks: up to the padded square, cut to the resized image, down to the
     // original size (bilinear, corners not aligned)
     auto bilinear = [](const torch::Tensor& t, int64_t h, int64_t w) {
       return at::upsample_bilinear2d(t, {h, w}, /*align_corners=*/false);
     };
-    torch::Tensor masks = bilinear(low, info_.image_size, info_.image_size);
+    masks = bilinear(masks, info_.image_size, info_.image_size);
     masks = masks.index({torch::indexing::Slice(), torch::indexing::Slice(),
                          torch::indexing::Slice(0, input_rows),
                          torch::indexing::Slice(0, input_cols)});
     masks = bilinear(masks, rows, cols).to(torch::kCPU, torch::kFloat).contiguous();
-    torch::Tensor scores = iou.to(torch::kCPU, torch::kFloat).contiguous();
-    p.per_prompt = static_cast<int>(masks.size(1));
-    p.logits.assign(masks.data_ptr<float>(), masks.data_ptr<float>() + masks.numel());
-    p.iou.assign(scores.data_ptr<float>(), scores.data_ptr<float>() + scores.numel());
-    return p;
+    out.values.assign(masks.data_ptr<float>(), masks.data_ptr<float>() + masks.numel());
+    return out;
   }
 
  private:
@@ -318,7 +335,8 @@ class TorchSam : public SamModel {
                        std::string(err.what_without_backtrace()).substr(0, 200) + ")");
     }
     try {
-      Decode(*e, {{0.5f * s, 0.5f * s}}, s, s, 8, 8);
+      Prediction p = Decode(*e, {{0.5f * s, 0.5f * s}});
+      Upscale(p, {0}, s, s, 8, 8);
     } catch (const c10::Error& err) {
       throw InputError("--sam-decoder '" + decoder +
                        "' does not take the encoder's embedding, point coordinates [B, N, 2] and "

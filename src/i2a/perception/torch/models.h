@@ -65,11 +65,21 @@ class SamModel {
    public:
     virtual ~Embedding() = default;
   };
-  // mask logits at the original image's size, `per_prompt` masks for each prompt
+  // the decoder's output for some prompts: `per_prompt` masks each, at low resolution
+  class LowResMasks {
+   public:
+    virtual ~LowResMasks() = default;
+  };
   struct Prediction {
-    int prompts = 0, per_prompt = 0, height = 0, width = 0;
-    std::vector<float> logits;  // [prompts][per_prompt][height][width]
-    std::vector<float> iou;     // [prompts][per_prompt]
+    int prompts = 0, per_prompt = 0;
+    std::vector<float> iou;  // [prompts][per_prompt]
+    std::shared_ptr<const LowResMasks> masks;
+  };
+  // masks of a prediction at the original image's size, as segment_anything's
+  // postprocess_masks makes them
+  struct Logits {
+    int count = 0, height = 0, width = 0;
+    std::vector<float> values;  // [count][height][width]
   };
   virtual ~SamModel() = default;
   static std::shared_ptr<const SamModel> Load(const std::string& encoder,
@@ -78,11 +88,15 @@ class SamModel {
   virtual const Info& info() const = 0;
   // `image` is one normalised image, padded to image_size x image_size
   virtual std::shared_ptr<const Embedding> Embed(const ImageBatch& image) const = 0;
-  // one positive point per prompt, (x, y) in the resized image's pixels; `input_rows/cols` is
-  // the resized image's size inside the padded square, `rows/cols` the original's
+  // one positive point per prompt, (x, y) in the resized image's pixels
   virtual Prediction Decode(const Embedding& embedding,
-                            const std::vector<std::array<float, 2>>& points, int input_rows,
-                            int input_cols, int rows, int cols) const = 0;
+                            const std::vector<std::array<float, 2>>& points) const = 0;
+  // masks `which` (indices prompt * per_prompt + mask) of a prediction, upsampled to the padded
+  // square, cut to the resized image (`input_rows` x `input_cols`) and resized to the original
+  // (`rows` x `cols`); upsampling only the masks still wanted is most of what the automatic
+  // mask generator saves by filtering on predicted IoU first
+  virtual Logits Upscale(const Prediction& prediction, const std::vector<int>& which,
+                         int input_rows, int input_cols, int rows, int cols) const = 0;
 };
 
 }  // namespace i2a::perception::torchscript

@@ -4,8 +4,10 @@
 Writes into OUT_DIR:
 - tiny random models with CLIP's interface (clip.pt: methods encode_image and encode_text,
   attributes input_resolution, context_length, vocab_size; its image path casts to half as
-  OpenAI's archives do) and SAM's as scripts/export_sam.py writes it (sam_encoder.pt,
-  sam_decoder.pt), plus files that are not what they should be;
+  OpenAI's archives do; clip_open.pt, the same model through scripts/export_open_clip.py) and
+  with SAM's, through scripts/export_sam.py (sam_encoder.pt, sam_decoder.pt, and
+  sam_decoder_loop.pt, its one-prompt-at-a-time form), plus files that are not what they should
+  be;
 - a byte-pair vocabulary learnt from a generated text (vocab.txt and vocab.txt.gz) and the ids
   CLIP's tokenizer gives for texts with unicode, punctuation, entities and more tokens than fit;
 - crops, their embeddings and the paper's scores for text and image queries;
@@ -29,6 +31,12 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 from PIL import Image
+
+# the export scripts users run on real checkpoints; the tiny models go through them too
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "..",
+                                "scripts"))
+import export_open_clip  # noqa: E402
+import export_sam  # noqa: E402
 
 torch.manual_seed(0)
 RNG = np.random.default_rng(0)
@@ -243,29 +251,49 @@ class TinyClip(torch.nn.Module):
     def cast(self, image: torch.Tensor) -> torch.Tensor:
         return image.float()
 
-    @torch.jit.export
-    def encode_image(self, image: torch.Tensor) -> torch.Tensor:
+    def image_features(self, image: torch.Tensor) -> torch.Tensor:
         x = self.cast(image)
         x = torch.relu(self.conv(x)).flatten(1)
         return self.visual_proj(x)
 
-    @torch.jit.export
-    def encode_text(self, text: torch.Tensor) -> torch.Tensor:
+    def text_features(self, text: torch.Tensor) -> torch.Tensor:
         x = self.token_embedding(text) + self.positional
         x = torch.cumsum(x, dim=1) / 4.0
         x = x[torch.arange(x.shape[0]), text.argmax(dim=-1)]
         return self.text_proj(x)
 
+    # plain methods, as open_clip's models have them
+    def encode_image(self, image):
+        return self.image_features(image)
+
+    def encode_text(self, text):
+        return self.text_features(text)
+
+
+class HalfCastClip(TinyClip):
+    """The same, scripted, with the image cast to half first as in OpenAI's archives (made on a
+    GPU in half precision): a CPU runs it only once the cast is made a cast to float."""
+
+    def cast(self, image: torch.Tensor) -> torch.Tensor:
+        return image.to(torch.float16)
+
+    @torch.jit.export
+    def encode_image(self, image: torch.Tensor) -> torch.Tensor:
+        return self.image_features(image)
+
+    @torch.jit.export
+    def encode_text(self, text: torch.Tensor) -> torch.Tensor:
+        return self.text_features(text)
+
     def forward(self, image: torch.Tensor, text: torch.Tensor) -> torch.Tensor:
         return self.encode_image(image) @ self.encode_text(text).t()
 
 
-class HalfCastClip(TinyClip):
-    """The same with the image cast to half first, as in OpenAI's archives (traced on a GPU in
-    half precision): a CPU runs it only once the cast is made a cast to float."""
+class ScriptedClip(HalfCastClip):
+    """Scripted, in single precision."""
 
     def cast(self, image: torch.Tensor) -> torch.Tensor:
-        return image.to(torch.float16)
+        return image.float()
 
 
 def clip_preprocess(img, r):
@@ -308,7 +336,10 @@ def write_clip(tok):
     archive = HalfCastClip(tok.vocab_size)
     archive.load_state_dict(reference.state_dict())
     torch.jit.script(archive.eval()).save(os.path.join(OUT, "clip.pt"))
-    wrong_vocab = TinyClip(tok.vocab_size + 5)
+    export_open_clip.export(TinyClip(tok.vocab_size), 32, 77, tok.vocab_size,
+                            os.path.join(OUT, "clip_open.pt"))
+    opened = torch.jit.load(os.path.join(OUT, "clip_open.pt"))
+    wrong_vocab = ScriptedClip(tok.vocab_size + 5)
     torch.jit.script(wrong_vocab.eval()).save(os.path.join(OUT, "clip_wrong_vocab.pt"))
     sizes = [(20, 30), (32, 32), (50, 41), (7, 90), (33, 33), (64, 20)]
     crops = []
@@ -329,8 +360,9 @@ def write_clip(tok):
         turned = query.rotate(90, expand=True)
         rot = scores(reference, crops, reference.encode_image(clip_preprocess(turned, 32)[None]))
         image_scores = floor((up + rot) / 2).tolist()
+        open_emb = opened.encode_image(torch.stack([clip_preprocess(c, 32) for c in crops]))
     save_f32("crop0_preprocessed.bin", pre.numpy())
-    return {"crops": len(crops), "embeddings": emb.tolist(), "text_queries": text,
+    return {"crops": len(crops), "embeddings": emb.tolist(), "open_embeddings": open_emb.tolist(), "text_queries": text,
             "image_query": 2, "image_scores": image_scores, "vocab_size": tok.vocab_size}
 
 
@@ -340,6 +372,8 @@ SAM_SIZE = 64
 
 
 class TinyImageEncoder(torch.nn.Module):
+    img_size = SAM_SIZE
+
     def __init__(self):
         super().__init__()
         self.conv = torch.nn.Conv2d(3, 8, 4, stride=4)
@@ -348,9 +382,20 @@ class TinyImageEncoder(torch.nn.Module):
         return torch.tanh(self.conv(x))
 
 
-class TinyPromptDecoder(torch.nn.Module):
-    """SAM's prompt encoder and mask decoder interface: 3 masks per prompt at a quarter of the
-    input size, each a bump of its own radius around the point plus image features."""
+class TinyPromptEncoder(torch.nn.Module):
+    """PromptEncoder's interface: the points as the sparse embedding, no dense one."""
+
+    def forward(self, points, boxes, masks):
+        coords, labels = points
+        return torch.cat([coords + 0.5, labels[..., None]], dim=-1), torch.zeros(1, 1, 1, 1)
+
+    def get_dense_pe(self):
+        return torch.zeros(1, 1, 1, 1)
+
+
+class TinyMaskDecoder(torch.nn.Module):
+    """MaskDecoder's interface: 3 masks per prompt at a quarter of the input size, each a bump of
+    its own radius around the point plus image features, and a predicted IoU."""
 
     def __init__(self):
         super().__init__()
@@ -358,37 +403,34 @@ class TinyPromptDecoder(torch.nn.Module):
         self.iou_head = torch.nn.Linear(3, 3)
         self.register_buffer("radii", torch.tensor([5.0, 9.0, 15.0]))
 
-    def forward(self, image_embeddings, point_coords, point_labels):
+    def forward(self, image_embeddings, image_pe, sparse_prompt_embeddings,
+                dense_prompt_embeddings, multimask_output):
         low = SAM_SIZE // 4
         f = F.interpolate(self.features(image_embeddings), size=(low, low), mode="bilinear",
                           align_corners=False)  # [1, 3, low, low]
         centres = (torch.arange(low, dtype=torch.float32) + 0.5) * 4
-        p = point_coords[:, 0, :] + 0.5  # [B, 2]
+        p = sparse_prompt_embeddings[:, 0, :]  # [B, 3]: x, y, label
         dy = centres[None, :, None] - p[:, 1, None, None]
         dx = centres[None, None, :] - p[:, 0, None, None]
         d2 = (dx * dx + dy * dy)[:, None, :, :]  # [B, 1, low, low]
         bump = 12.0 * (1 - d2 / (self.radii[None, :, None, None] ** 2))
-        masks = bump * point_labels[:, 0, None, None, None] + 2.0 * f
+        masks = bump * p[:, 2, None, None, None] + 2.0 * f + image_pe + dense_prompt_embeddings
         pooled = torch.tanh(masks).mean(dim=(2, 3))  # [B, 3]
         iou = 0.8 + 0.2 * torch.sigmoid(self.iou_head(pooled) * 4)
         return masks, iou
 
 
-class SamEncoderExport(torch.nn.Module):
-    """What scripts/export_sam.py writes: the traced encoder and SAM's constants."""
-    image_size: int
-    mask_threshold: float
+class TinySam(torch.nn.Module):
+    """segment_anything's Sam as the export script reads it."""
+    mask_threshold = 0.0
 
-    def __init__(self, traced):
+    def __init__(self):
         super().__init__()
-        self.encoder = traced
-        self.image_size = SAM_SIZE
-        self.mask_threshold = 0.0
-        self.register_buffer("pixel_mean", torch.tensor([123.675, 116.28, 103.53]))
-        self.register_buffer("pixel_std", torch.tensor([58.395, 57.12, 57.375]))
-
-    def forward(self, x):
-        return self.encoder(x)
+        self.image_encoder = TinyImageEncoder()
+        self.prompt_encoder = TinyPromptEncoder()
+        self.mask_decoder = TinyMaskDecoder()
+        self.register_buffer("pixel_mean", torch.tensor([123.675, 116.28, 103.53]).view(-1, 1, 1))
+        self.register_buffer("pixel_std", torch.tensor([58.395, 57.12, 57.375]).view(-1, 1, 1))
 
 
 def sam_preprocess(arr):
@@ -411,15 +453,16 @@ def postprocess_masks(masks, input_size, original_size):
     return F.interpolate(masks, original_size, mode="bilinear", align_corners=False)
 
 
-def predict(encoder, decoder, x, input_size, original_size, points_xy):
+def predict(sam, x, input_size, original_size, points_xy):
     """SamPredictor.predict_torch with one positive point per prompt, multimask, logits."""
     h, w = original_size
     coords = np.array(points_xy, dtype=float)
     coords[:, 0] *= input_size[1] / w
     coords[:, 1] *= input_size[0] / h
-    emb = encoder(x)
-    low, iou = decoder(emb, torch.as_tensor(coords, dtype=torch.float32)[:, None, :],
-                       torch.ones(len(points_xy), 1))
+    emb = sam.image_encoder(x)
+    low, iou = export_sam.PointDecoder(sam)(
+        emb, torch.as_tensor(coords, dtype=torch.float32)[:, None, :],
+        torch.ones(len(points_xy), 1))
     return postprocess_masks(low, input_size, original_size), iou
 
 
@@ -558,23 +601,25 @@ def sam_image():
 
 
 def write_sam():
-    encoder = TinyImageEncoder().eval()
-    decoder = TinyPromptDecoder().eval()
+    sam = TinySam().eval()
+    how = export_sam.export(sam, os.path.join(OUT, "sam_encoder.pt"),
+                            os.path.join(OUT, "sam_decoder.pt"))
+    assert how == "batched", how
     with torch.no_grad():
-        traced_encoder = torch.jit.trace(encoder, torch.zeros(1, 3, SAM_SIZE, SAM_SIZE))
-        torch.jit.script(SamEncoderExport(traced_encoder)).save(os.path.join(OUT, "sam_encoder.pt"))
-        emb = encoder(torch.zeros(1, 3, SAM_SIZE, SAM_SIZE))
-        traced_decoder = torch.jit.trace(
-            decoder, (emb, torch.zeros(2, 1, 2), torch.ones(2, 1)))
-        traced_decoder.save(os.path.join(OUT, "sam_decoder.pt"))
-        traced_encoder.save(os.path.join(OUT, "sam_encoder_bare.pt"))
+        emb = sam.image_encoder(torch.zeros(1, 3, SAM_SIZE, SAM_SIZE))
+        single = torch.jit.trace(export_sam.PointDecoder(sam),
+                                 (emb, torch.zeros(1, 1, 2), torch.ones(1, 1)))
+        torch.jit.script(export_sam.LoopDecoder(single)).save(
+            os.path.join(OUT, "sam_decoder_loop.pt"))
+        torch.jit.trace(sam.image_encoder, torch.zeros(1, 3, SAM_SIZE, SAM_SIZE)).save(
+            os.path.join(OUT, "sam_encoder_bare.pt"))
 
         img = sam_image()
         Image.fromarray(img).save(os.path.join(OUT, "sam_image.png"))
         x, input_size = sam_preprocess(img)
         save_f32("sam_input.bin", x.numpy())
         clicks = [(7, 9), (20, 25), (12, 40), (28, 2), (0, 49)]  # (row, col)
-        masks, iou = predict(encoder, decoder, x, input_size, img.shape[:2],
+        masks, iou = predict(sam, x, input_size, img.shape[:2],
                              [(c, r) for r, c in clicks])
         save_f32("sam_point_logits.bin", masks.numpy())
         best = iou.argmax(dim=1)
@@ -589,7 +634,7 @@ def write_sam():
         points = point_grid(params["points_per_side"]) * np.array([[w, h]])
         all_logits, all_iou = [], []
         for b in range(0, len(points), params["points_per_batch"]):
-            m, q = predict(encoder, decoder, x, input_size, (h, w),
+            m, q = predict(sam, x, input_size, (h, w),
                            points[b:b + params["points_per_batch"]].tolist())
             all_logits.append(m.flatten(0, 1))
             all_iou.append(q.flatten(0, 1))
