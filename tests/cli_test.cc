@@ -278,11 +278,13 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
 #ifdef I2A_TORCH_REFERENCE_DIR
 // the sam and clip backends with the tiny random models of the torch tests' reference (made by
 // src/i2a/perception/torch/reference.py): their numbers mean nothing, the runs must complete
-std::string TinyModels() {
+// (a file of the reference in place of the CLIP model or vocabulary when given)
+std::string TinyModels(const std::string& clip_model = "clip.pt",
+                       const std::string& clip_vocab = "vocab.txt.gz") {
   std::string r = I2A_TORCH_REFERENCE_DIR;
   return " --segmenter sam --sam-encoder " + r + "/sam_encoder.pt --sam-decoder " + r +
-         "/sam_decoder.pt --retriever clip --clip-model " + r + "/clip.pt --clip-vocab " + r +
-         "/vocab.txt.gz ";
+         "/sam_decoder.pt --retriever clip --clip-model " + r + "/" + clip_model +
+         " --clip-vocab " + r + "/" + clip_vocab + " ";
 }
 
 TEST(Cli, SamAndClipRunPerceiveAndBenchEndToEnd) {
@@ -308,17 +310,15 @@ TEST(Cli, SamAndClipRunPerceiveAndBenchEndToEnd) {
 
 TEST(Cli, BadModelFilesExitTwoBeforeAnyEpisode) {
   std::string d = Dir("torch_bad");
-  std::string r = I2A_TORCH_REFERENCE_DIR;
-  ExpectUsageError("perceive --tasks rotate --levels L1 --seeds 0" + TinyModels() +
-                       "--clip-model " + r + "/not_torchscript.pt --json " + d + "/p.json",
+  ExpectUsageError("perceive --tasks rotate --levels L1 --seeds 0" +
+                       TinyModels("not_torchscript.pt") + "--json " + d + "/p.json",
                    "is not a TorchScript archive");
-  EXPECT_FALSE(std::filesystem::exists(d + "/p.json"));
+  EXPECT_EQ(Slurp(d + "/p.json"), "");  // opened to be sure it can be written, nothing in it
   ExpectUsageError("bench --tasks rotate --levels L1 --seeds 0" + TinyModels() +
                        "--device cuda --out " + d + "/b",
                    "--device cuda");
   EXPECT_FALSE(std::filesystem::exists(d + "/b/results.jsonl"));
-  ExpectUsageError("episode --task rotate" + TinyModels() + "--clip-vocab " + r +
-                       "/not_merges.txt",
+  ExpectUsageError("episode --task rotate" + TinyModels("clip.pt", "not_merges.txt"),
                    "not a CLIP merges file");
 }
 #endif

@@ -413,7 +413,7 @@ class TinyMaskDecoder(torch.nn.Module):
         dy = centres[None, :, None] - p[:, 1, None, None]
         dx = centres[None, None, :] - p[:, 0, None, None]
         d2 = (dx * dx + dy * dy)[:, None, :, :]  # [B, 1, low, low]
-        bump = 12.0 * (1 - d2 / (self.radii[None, :, None, None] ** 2))
+        bump = 60.0 * (1 - d2 / (self.radii[None, :, None, None] ** 2))
         masks = bump * p[:, 2, None, None, None] + 2.0 * f + image_pe + dense_prompt_embeddings
         pooled = torch.tanh(masks).mean(dim=(2, 3))  # [B, 3]
         iou = 0.8 + 0.2 * torch.sigmoid(self.iou_head(pooled) * 4)
