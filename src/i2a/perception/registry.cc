@@ -27,12 +27,22 @@ std::string Joined(const std::vector<std::string>& names) {
 }
 #endif
 
+// model files given to a backend that reads none are a mistake worth saying, not ignoring
+void RefuseUnusedFiles(bool used, const std::string& a, const std::string& b,
+                       const std::string& options, const std::string& backend) {
+  if (!used && (!a.empty() || !b.empty())) {
+    throw InputError(options + " are for " + backend + " only");
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> SegmenterNames() { return {"classic", "oracle", "sam"}; }
 std::vector<std::string> RetrieverNames() { return {"features", "oracle", "clip"}; }
 
 std::unique_ptr<Segmenter> MakeSegmenter(const std::string& name, const ModelFiles& files) {
+  RefuseUnusedFiles(name == "sam", files.sam_encoder, files.sam_decoder,
+                    "--sam-encoder and --sam-decoder", "--segmenter sam");
   if (name == "classic") return MakeClassicSegmenter();
   if (name == "oracle") return MakeOracleSegmenter();
 #ifdef I2A_HAVE_TORCH
@@ -44,6 +54,8 @@ std::unique_ptr<Segmenter> MakeSegmenter(const std::string& name, const ModelFil
 }
 
 std::unique_ptr<Retriever> MakeRetriever(const std::string& name, const ModelFiles& files) {
+  RefuseUnusedFiles(name == "clip", files.clip_model, files.clip_vocab,
+                    "--clip-model and --clip-vocab", "--retriever clip");
   if (name == "features") return MakeFeaturesRetriever();
   if (name == "oracle") return MakeOracleRetriever();
 #ifdef I2A_HAVE_TORCH

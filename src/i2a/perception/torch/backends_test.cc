@@ -308,6 +308,10 @@ TEST_F(TorchBackends, BadFilesAndDevicesAreClearErrors) {
   f.sam_decoder = "";
   EXPECT_NE(ExpectInputError([&] { MakeSegmenter("sam", f); }).find("needs --sam-encoder"),
             std::string::npos);
+  EXPECT_NE(ExpectInputError([&] { MakeRetriever("features", Files()); }).find("--retriever clip"),
+            std::string::npos);
+  EXPECT_NE(ExpectInputError([&] { MakeSegmenter("classic", Files()); }).find("--segmenter sam"),
+            std::string::npos);
   f = Files();
   f.device = "tpu";
   EXPECT_NE(ExpectInputError([&] { MakeSegmenter("sam", f); }).find("accepted: cpu, cuda"),

@@ -32,7 +32,9 @@ import torch
 import torch.nn.functional as F
 from PIL import Image
 
-# the export scripts users run on real checkpoints; the tiny models go through them too
+# the export scripts users run on real checkpoints; the tiny models go through them too (no
+# bytecode left in the source tree)
+sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "..",
                                 "scripts"))
 import export_open_clip  # noqa: E402
