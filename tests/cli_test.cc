@@ -271,7 +271,57 @@ TEST(Cli, BadInputExitsTwoWithOneLine) {
                    "--episodes or --seeds");
   ExpectUsageError("perceive --tasks rotate --episodes 1 --segmenter sam --json /tmp/x.json",
                    "sam");
+  ExpectUsageError("perceive --tasks rotate --episodes 1 --segmenter watershed --json /tmp/x.json",
+                   "unknown segmenter 'watershed'; accepted: classic, oracle, sam");
 }
+
+#ifdef I2A_TORCH_REFERENCE_DIR
+// the sam and clip backends with the tiny random models of the torch tests' reference (made by
+// src/i2a/perception/torch/reference.py): their numbers mean nothing, the runs must complete
+// (a file of the reference in place of the CLIP model or vocabulary when given)
+std::string TinyModels(const std::string& clip_model = "clip.pt",
+                       const std::string& clip_vocab = "vocab.txt.gz") {
+  std::string r = I2A_TORCH_REFERENCE_DIR;
+  return " --segmenter sam --sam-encoder " + r + "/sam_encoder.pt --sam-decoder " + r +
+         "/sam_decoder.pt --retriever clip --clip-model " + r + "/" + clip_model +
+         " --clip-vocab " + r + "/" + clip_vocab + " ";
+}
+
+TEST(Cli, SamAndClipRunPerceiveAndBenchEndToEnd) {
+  std::string d = Dir("torch_models");
+  Result p = RunI2a("perceive --tasks visual_manipulation --levels L1 --seeds 0" + TinyModels() +
+                    "--json " + d + "/perceive.json");
+  ASSERT_EQ(p.status, 0) << p.err;
+  i2a::Json report = i2a::ParseJson(Slurp(d + "/perceive.json"), "perceive.json");
+  EXPECT_EQ(report["settings"]["segmenter"], "sam");
+  EXPECT_EQ(report["settings"]["retriever"], "clip");
+  EXPECT_EQ(report["settings"]["models"]["clip_vocab"],
+            std::string(I2A_TORCH_REFERENCE_DIR) + "/vocab.txt.gz");
+  EXPECT_TRUE(report["segmentation"]["objects"].is_number());
+  // a pointing episode: the clicks become point prompts
+  Result b = RunI2a("bench --tasks visual_manipulation --levels L1 --seeds 0 --modality pointing" +
+                    TinyModels() + "--out " + d + "/bench");
+  ASSERT_EQ(b.status, 0) << b.err;
+  i2a::Json record = i2a::ParseJson(Slurp(d + "/bench/results.jsonl"), "results.jsonl");
+  EXPECT_EQ(record["task"], "visual_manipulation");
+  i2a::Json config = i2a::ParseJson(Slurp(d + "/bench/config.json"), "config.json");
+  EXPECT_EQ(config["sam-encoder"], std::string(I2A_TORCH_REFERENCE_DIR) + "/sam_encoder.pt");
+}
+
+TEST(Cli, BadModelFilesExitTwoBeforeAnyEpisode) {
+  std::string d = Dir("torch_bad");
+  ExpectUsageError("perceive --tasks rotate --levels L1 --seeds 0" +
+                       TinyModels("not_torchscript.pt") + "--json " + d + "/p.json",
+                   "is not a TorchScript archive");
+  EXPECT_EQ(Slurp(d + "/p.json"), "");  // opened to be sure it can be written, nothing in it
+  ExpectUsageError("bench --tasks rotate --levels L1 --seeds 0" + TinyModels() +
+                       "--device cuda --out " + d + "/b",
+                   "--device cuda");
+  EXPECT_FALSE(std::filesystem::exists(d + "/b/results.jsonl"));
+  ExpectUsageError("episode --task rotate" + TinyModels("clip.pt", "not_merges.txt"),
+                   "not a CLIP merges file");
+}
+#endif
 
 TEST(Cli, BenchRefusesBadInputBeforeAnyEpisode) {
   std::string d = Dir("bench_bad");
