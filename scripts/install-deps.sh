@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   libpocketsphinx-dev pocketsphinx-en-us espeak-ng libsoxr-dev
+  libgif-dev
 )
 
 missing=()
@@ -22,8 +23,18 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# the browser tests' chromium and playwright-core, after the packages above
+browser_deps() {
+  if [ "${1:-}" = "--check" ]; then
+    "$(dirname "$0")/install-browser-deps.sh" --check
+  else
+    "$(dirname "$0")/install-browser-deps.sh"
+  fi
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+  browser_deps "${1:-}"
+  exit $?
 fi
 if [ "${1:-}" = "--check" ]; then
   echo "missing packages: ${missing[*]}"
@@ -35,7 +46,8 @@ if [ "$(id -u)" -ne 0 ]; then
   if command -v sudo >/dev/null 2>&1; then
     sudo apt-get update
     sudo DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
-    exit 0
+    browser_deps
+    exit $?
   fi
   echo "error: not root and no sudo; run as root:" >&2
   echo "  apt-get update && apt-get install -y ${missing[*]}" >&2
@@ -43,3 +55,4 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 apt-get update
 DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+browser_deps

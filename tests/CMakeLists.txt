@@ -1,7 +1,8 @@
 # End-to-end tests: the i2a binary run as a user runs it.
 add_executable(i2a_cli_tests cli_test.cc)
 target_link_libraries(i2a_cli_tests PRIVATE i2a_core PkgConfig::HTTPLIB GTest::gtest GTest::gtest_main)
-target_compile_definitions(i2a_cli_tests PRIVATE I2A_BINARY="$<TARGET_FILE:i2a>")
+target_compile_definitions(i2a_cli_tests PRIVATE I2A_BINARY="$<TARGET_FILE:i2a>"
+                           I2A_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(i2a_cli_tests i2a)
 gtest_discover_tests(i2a_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
@@ -18,3 +19,9 @@ target_link_libraries(i2a_resume_tests PRIVATE i2a_core GTest::gtest GTest::gtes
 target_compile_definitions(i2a_resume_tests PRIVATE I2A_BINARY="$<TARGET_FILE:i2a>")
 add_dependencies(i2a_resume_tests i2a)
 gtest_discover_tests(i2a_resume_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The trace page in headless Chromium (tests/browser/; skipped when there is no chromium).
+add_test(NAME trace_page_in_browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/trace_page_test.sh $<TARGET_FILE:i2a>
+                 ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(trace_page_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -171,6 +171,25 @@ TEST(Cli, BenchWritesResultsAndSummary) {
   EXPECT_NE(again.out.find("ran 0 episodes, skipped 12"), std::string::npos) << again.out;
 }
 
+TEST(Cli, BenchKeepsTracesOfFailedEpisodesAndLinksThem) {
+  std::string d = Dir("bench_traces");
+  // a fixed wrong program: every episode fails on the task's check
+  Result r = RunI2a("bench --tasks visual_manipulation --levels L1 --seeds 3,4 --program " +
+                    std::string(I2A_SOURCE_DIR) + "/tests/browser/wrong_container.py " +
+                    "--trace-failures --trace " + d + "/all --out " + d + "/out");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string md = Slurp(d + "/out/summary.md");
+  ASSERT_NE(md.find("# Traces of failed episodes"), std::string::npos) << md;
+  for (const char* seed : {"3", "4"}) {
+    std::string name = std::string("visual_manipulation_L1_") + seed + "_multi";
+    EXPECT_TRUE(std::filesystem::is_regular_file(d + "/out/traces/" + name + "/index.html"));
+    EXPECT_TRUE(std::filesystem::is_regular_file(d + "/all/" + name + "/index.html"));
+    EXPECT_NE(md.find("[" + name + "](traces/" + name + "/index.html)"), std::string::npos) << md;
+  }
+  // both failed the same way: one row of the traces table, counting two
+  EXPECT_NE(md.find(" | 2 | [visual_manipulation_L1_3_multi]"), std::string::npos) << md;
+}
+
 // bad input: exit 2 and one line on stderr starting "error:"
 void ExpectUsageError(const std::string& args, const std::string& mention) {
   Result r = RunI2a(args);

@@ -1,7 +1,6 @@
 #include "i2a/agent/episode_robot.h"
 
 #include <cstdio>
-#include <filesystem>
 
 #include "i2a/core/timer.h"
 #include "i2a/tasks/sampling.h"
@@ -36,10 +35,35 @@ std::vector<api::Template> MakeTemplates(const tasks::EpisodeSpec& spec,
   return out;
 }
 
-EpisodeRobot::EpisodeRobot(tasks::Episode& episode, std::string trace_dir)
-    : episode_(episode),
-      trace_dir_(std::move(trace_dir)),
-      labels_(SceneLabels(episode.spec().scene)) {}
+world::ActionResult ActShown(tasks::Episode& episode, const world::Action& action,
+                             EpisodeObserver* observer) {
+  if (!observer) return episode.Act(action);
+  world::World& w = episode.world();
+  w.set_motion_hook(observer->Motion());
+  world::ActionResult result;
+  try {
+    result = episode.Act(action);
+  } catch (...) {
+    w.set_motion_hook({});
+    throw;
+  }
+  w.set_motion_hook({});
+  const world::Observation& after = w.Observe();
+  observer->Executed({action, result, after.top.rgb, after.front.rgb});
+  return result;
+}
+
+void ShowStart(tasks::Episode& episode, EpisodeObserver* observer,
+               const std::vector<api::Template>& prompt,
+               const std::vector<perception::Point>& clicks) {
+  if (!observer) return;
+  const world::Observation& now = episode.world().Observe();
+  observer->Started(
+      {now.top.rgb, now.front.rgb, &episode.world().camera(world::ViewName::kTop), prompt, clicks});
+}
+
+EpisodeRobot::EpisodeRobot(tasks::Episode& episode, EpisodeObserver* observer)
+    : episode_(episode), observer_(observer), labels_(SceneLabels(episode.spec().scene)) {}
 
 perception::Frame EpisodeRobot::Observe() {
   Stopwatch t;
@@ -65,20 +89,16 @@ int EpisodeRobot::steps() const { return episode_.steps(); }
 
 api::ExecutionReport EpisodeRobot::Execute(const world::Action& action) {
   Stopwatch t;
-  world::ActionResult result = episode_.Act(action);
+  world::ActionResult result = ActShown(episode_, action, observer_);
   world_ms_ += t.ElapsedMs();
   executed_.push_back(DescribeAction(action, result.picked != 0));
   return {result.picked != 0, episode_.steps()};
 }
 
 std::string EpisodeRobot::SaveFailureImage() {
-  if (trace_dir_.empty()) return "no trace folder was given (--trace DIR): nothing saved";
-  std::filesystem::create_directories(trace_dir_);
-  std::string base = trace_dir_ + "/failure_" + std::to_string(++failure_images_);
-  const world::Observation& obs = episode_.world().Observe();
-  WritePng(base + "_top.png", obs.top.rgb);
-  WritePng(base + "_front.png", obs.front.rgb);
-  return base + "_top.png";
+  if (!observer_) return "no trace was asked for (--trace DIR): nothing saved";
+  const world::Observation& now = episode_.world().Observe();
+  return observer_->FailureImage(now.top.rgb, now.front.rgb);
 }
 
 }  // namespace i2a::agent

@@ -1,10 +1,12 @@
 // The API's robot over a task episode: observations come from the episode's world (with the
 // scene's descriptions as ground-truth labels), actions go through the episode so that the task
-// judges each one, and failure images land in the trace folder.
+// judges each one, and the episode's observer (its trace), when there is one, sees each action
+// and keeps the failure images.
 #pragma once
 
 #include <string>
 
+#include "i2a/agent/episode_observer.h"
 #include "i2a/api/api.h"
 #include "i2a/api/robot.h"
 #include "i2a/tasks/episode.h"
@@ -14,8 +16,8 @@ namespace i2a::agent {
 
 class EpisodeRobot : public api::Robot {
  public:
-  // `trace_dir` may be empty (SaveFailureImage then says nothing was saved)
-  EpisodeRobot(tasks::Episode& episode, std::string trace_dir);
+  // `observer` may be null (SaveFailureImage then says nothing was saved)
+  EpisodeRobot(tasks::Episode& episode, EpisodeObserver* observer);
 
   perception::Frame Observe() override;
   Image ObserveFront() override;
@@ -33,12 +35,20 @@ class EpisodeRobot : public api::Robot {
 
  private:
   tasks::Episode& episode_;
-  std::string trace_dir_;
+  EpisodeObserver* observer_;
   std::vector<std::string> labels_;
   double world_ms_ = 0, render_ms_ = 0;
-  int failure_images_ = 0;
   std::vector<std::string> executed_;
 };
+
+// executes `action` in the episode and shows it to `observer` (null for none): the frames while
+// it runs and the views after it
+world::ActionResult ActShown(tasks::Episode& episode, const world::Action& action,
+                             EpisodeObserver* observer);
+// shows the episode as it starts to `observer` (null for none)
+void ShowStart(tasks::Episode& episode, EpisodeObserver* observer,
+               const std::vector<api::Template>& prompt,
+               const std::vector<perception::Point>& clicks);
 
 // an executed action as the robot knows it: "pick at (0.512, -0.103), place at (0.600, 0.200),
 // turned 0 degrees clockwise: held an object"

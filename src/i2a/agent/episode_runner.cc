@@ -61,14 +61,14 @@ std::vector<std::string> InstructionImages(const std::string& instruction,
 }
 
 // the oracle acts until the task is met or it sees nothing left to do
-void RunOracle(tasks::Episode& episode, EpisodeRecord& r) {
+void RunOracle(tasks::Episode& episode, EpisodeObserver* observer, EpisodeRecord& r) {
   while (!episode.status().done) {
     Stopwatch plan;
     std::optional<world::Action> a = episode.OracleAction();
     r.timings.planning += plan.ElapsedMs();
     if (!a) break;
     Stopwatch act;
-    world::ActionResult result = episode.Act(*a);
+    world::ActionResult result = ActShown(episode, *a, observer);
     r.timings.world += act.ElapsedMs();
     r.actions.push_back(DescribeAction(*a, result.picked != 0));
   }
@@ -102,15 +102,19 @@ class ProgramRunner {
           tasks::RenderPlaceholders(episode.spec(), o.world, tasks::PromptViews::kTop));
     }
     timings_.render += render.ElapsedMs();
+    ShowStart(episode, o.observer.get(), templates_, clicks_);
   }
 
   int clicks() const { return static_cast<int>(clicks_.size()); }
 
-  // runs `program`; checks it first when `images` is given (writer programs)
-  RunOutcome Run(const std::string& program, const std::vector<std::string>* images) {
-    EpisodeRobot robot(episode_, o_.trace_dir);
+  // runs `program`, the writer's answer `attempt`; checks it first when `images` is given
+  // (writer programs)
+  RunOutcome Run(const std::string& program, const std::vector<std::string>* images, int attempt) {
+    EpisodeObserver* observer = o_.observer.get();
+    if (observer) observer->ProgramStarted(attempt);
+    EpisodeRobot robot(episode_, observer);
     api::Api bindings(robot, *segmenter_, *retriever_,
-                      {.segment = o_.processing, .clicks = clicks_});
+                      {.segment = o_.processing, .clicks = clicks_, .observer = observer});
     script::Interpreter interp;
     bindings.Bind(interp, templates_);
     if (images) {
@@ -121,6 +125,7 @@ class ProgramRunner {
     Stopwatch run;
     script::RunResult result = interp.RunMain(program, "<program>");
     double run_ms = run.ElapsedMs();
+    if (observer) observer->ProgramRan(result);
     timings_.world += robot.world_ms();
     timings_.render += robot.render_ms();
     timings_.perception += bindings.perception_ms();
@@ -206,7 +211,7 @@ std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner&
       t.error = "agent: the writer wrote the same program again after: " + *error;
       return error;
     }
-    RunOutcome run = runner.Run(answer->program, &prompt.images);
+    RunOutcome run = runner.Run(answer->program, &prompt.images, request.attempt);
     r.actions.insert(r.actions.end(), run.executed.begin(), run.executed.end());
     t.error = error = run.error;
     if (!error || episode.status().done) return error;
@@ -222,13 +227,14 @@ std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner&
 std::optional<std::string> Act(tasks::Episode& episode, const EpisodeOptions& o,
                                const std::string& program, CpuGate::Slot& slot, EpisodeRecord& r) {
   if (o.planner == "oracle") {
-    RunOracle(episode, r);
+    ShowStart(episode, o.observer.get(), {}, {});
+    RunOracle(episode, o.observer.get(), r);
     return std::nullopt;
   }
   ProgramRunner runner(episode, o, r.timings);
   if (o.planner != "program") return RunWriterLoop(episode, runner, o, slot, r);
   r.program = program;
-  RunOutcome run = runner.Run(program, nullptr);
+  RunOutcome run = runner.Run(program, nullptr, 1);
   r.actions = run.executed;
   r.tries.push_back({program, run.error, 0, 0, 0});
   return run.error;
@@ -359,6 +365,7 @@ EpisodeRecord RunEpisode(const EpisodeOptions& options) {
   if (!r.success) r.failure = error ? *error : episode.status().failure;
   r.steps = episode.steps();
   r.timings.total = total.ElapsedMs();
+  if (o.observer) o.observer->Finished(r);
   return r;
 }
 

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "i2a/agent/cpu_gate.h"
+#include "i2a/agent/episode_observer.h"
 #include "i2a/agent/episode_record.h"
 #include "i2a/llm/prompt.h"
 #include "i2a/llm/writer.h"
@@ -48,7 +49,8 @@ struct EpisodeOptions {
   std::shared_ptr<llm::ProgramWriter> shared_writer = {};
   // bounds the episodes doing CPU work at once; null for no bound
   std::shared_ptr<CpuGate> cpu_gate = {};
-  std::string trace_dir = {};  // where SaveFailureImage writes; empty for none
+  // shown the episode as it runs (a trace, trace/); null for none
+  std::shared_ptr<EpisodeObserver> observer = {};
   world::WorldOptions world = {};
   // a spoken instruction: its recording (WAV) replaces the instruction, heard by the recogniser
   // of `asr` (offline by default); the episode is then pure language (modality text)

@@ -121,6 +121,8 @@ struct Api::Impl {
   const perception::Retriever& retriever;
   ApiOptions options;
   double perception_ms = 0;
+  // API calls so far: the index of the current one is calls - 1 (for the observer)
+  int calls = 0;
   // the prompt's scene images, and where their objects stand on the table once segmented
   std::vector<std::shared_ptr<const perception::Frame>> prompt_scenes;
   std::optional<std::vector<std::array<double, 2>>> prompt_scene_places;
@@ -327,6 +329,8 @@ struct Api::Impl {
       points = options.clicks;
     }
     std::vector<Mask> masks = Segment(image->frame(), points.empty() ? nullptr : &points);
+    if (options.observer)
+      options.observer->Segmented(calls - 1, {image->frame().rgb, masks, points});
     std::vector<Value> out;
     for (Mask& m : masks)
       out.push_back(Value::Object(std::make_shared<MaskObject>(std::move(m), image)));
@@ -374,14 +378,28 @@ struct Api::Impl {
       throw args.WrongType("query", "str, Image or Crop", q);
     }
     Stopwatch t;
+    std::vector<double> scores =
+        crops.empty() ? std::vector<double>{} : retriever.Scores(crops, query);
+    perception_ms += t.ElapsedMs();
+    std::optional<int> chosen;
+    std::string why;
     try {
-      int index = perception::Retrieve(retriever, crops, query, excluded);
-      perception_ms += t.ElapsedMs();
-      return Value::Int(index);
+      chosen = perception::BestMatch(scores, query, excluded);
     } catch (const perception::NoMatch& e) {
-      perception_ms += t.ElapsedMs();
-      throw HostError("ValueError", e.what());
+      why = e.what();
     }
+    if (options.observer) ShowRetrieval(crops, query, scores, excluded, chosen);
+    if (!chosen) throw HostError("ValueError", why);
+    return Value::Int(*chosen);
+  }
+
+  void ShowRetrieval(const std::vector<perception::Crop>& crops, const perception::Query& query,
+                     const std::vector<double>& scores, const std::vector<int>& excluded,
+                     std::optional<int> chosen) {
+    Retrieval r{.text_query = query.text, .scores = scores, .excluded = excluded, .chosen = chosen};
+    for (const perception::Crop& c : crops) r.crops.push_back(c.image);
+    if (!query.is_text()) r.image_query = query.image->image;
+    options.observer->Retrieved(calls - 1, r);
   }
 
   Value GetObjsMatch(const Args& args) {
@@ -513,7 +531,10 @@ HostFunction Fn(Api::Impl* impl, std::string name, std::vector<script::Param> pa
   f.name = std::move(name);
   f.params = std::move(params);
   f.doc = std::move(doc);
-  f.callback = [impl, method](const Args& args) { return (impl->*method)(args); };
+  f.callback = [impl, method](const Args& args) {
+    ++impl->calls;
+    return (impl->*method)(args);
+  };
   return f;
 }
 

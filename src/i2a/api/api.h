@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "i2a/api/observer.h"
 #include "i2a/api/robot.h"
 #include "i2a/perception/retriever.h"
 #include "i2a/perception/segmenter.h"
@@ -33,6 +34,8 @@ struct ApiOptions {
   perception::SegmentOptions segment;
   // pointing mode: the user's clicks on the observation, SAM's default point prompts
   std::vector<perception::Point> clicks;
+  // shown what segmentations and retrievals found (a trace); null for none
+  ApiObserver* observer = nullptr;
 };
 
 class Api {

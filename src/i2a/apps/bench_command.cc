@@ -3,15 +3,19 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "i2a/apps/commands.h"
 #include "i2a/apps/episode_options.h"
+#include "i2a/apps/output_file.h"
 #include "i2a/bench/bench_runner.h"
 #include "i2a/bench/merge.h"
+#include "i2a/bench/summary_report.h"
 #include "i2a/core/error.h"
 #include "i2a/tasks/task.h"
+#include "i2a/trace/recorder.h"
 
 namespace i2a::apps {
 namespace {
@@ -21,7 +25,25 @@ struct Options {
   GridOptions grid;
   std::string shard = "0/1";
   std::vector<std::string> merge;
+  bool trace_failures = false;
+  std::string trace;
 };
+
+// --trace-failures: OUT/traces/NAME/ for each failed episode; --trace DIR: DIR/NAME/ for each
+void AddTraces(Options& o) {
+  if (!o.trace.empty()) MakeFolder(o.trace);
+  if (!o.trace_failures && o.trace.empty()) return;
+  std::string out = o.bench.out, all = o.trace;
+  bool failures = o.trace_failures;
+  o.bench.observer_for = [out, all, failures](const agent::EpisodeOptions& e) {
+    std::string page = bench::TracePage(e.task, e.level, e.seed, e.modality);
+    std::string folder = std::filesystem::path(page).parent_path().filename();
+    std::vector<trace::Destination> to;
+    if (failures) to.push_back({out + "/traces/" + folder, trace::Keep::kFailures});
+    if (!all.empty()) to.push_back({all + "/" + folder, trace::Keep::kAlways});
+    return std::make_shared<trace::Recorder>(std::move(to));
+  };
+}
 
 // the rates by task and level, and the average
 void PrintSummary(const Json& s, const std::string& out) {
@@ -51,6 +73,7 @@ void RunGrid(Options& o) {
   bench::ProgressMeter meter(std::cerr, isatty(STDERR_FILENO) ? bench::ProgressStyle::kTerminal
                                                               : bench::ProgressStyle::kLines);
   b.on_progress = [&meter](const bench::ProgressCounts& counts) { meter.Update(counts); };
+  AddTraces(o);
   bench::BenchReport report = bench::RunBench(b);
   meter.Finish();
   std::printf("ran %d episodes, skipped %d already in %s/results.jsonl\n", report.ran,
@@ -90,6 +113,11 @@ Run AddBenchCommand(CLI::App& app) {
   cmd->add_option("--shard", o->shard, "run shard I of N, e.g. 0/4")->capture_default_str();
   cmd->add_option("--out", o->bench.out, "output folder")->required();
   AddEpisodeOptions(cmd, o->bench.episode);
+  cmd->add_flag("--trace-failures", o->trace_failures,
+                "keep a trace page of each failed episode in OUT/traces/TASK_LEVEL_SEED_MODALITY/, "
+                "linked from summary.md");
+  cmd->add_option("--trace", o->trace,
+                  "keep a trace page of every episode in DIR/TASK_LEVEL_SEED_MODALITY/");
   cmd->add_option("--audio-dir", o->bench.audio_dir,
                   "spoken instructions: DIR/TASK_LEVEL_SEED.wav for each episode");
   return [o, cmd] {

@@ -10,6 +10,7 @@
 #include "i2a/assets/texture.h"
 #include "i2a/core/image.h"
 #include "i2a/core/timer.h"
+#include "i2a/trace/recorder.h"
 #include "i2a/world/world.h"
 
 namespace i2a::apps {
@@ -91,7 +92,7 @@ void RunDemo(const DemoOptions& o) {
 void RunInstruct2ActEpisode(const DemoOptions& o) {
   agent::EpisodeOptions e{.task = "visual_manipulation", .level = "L1", .seed = 0};
   e.world.scale = o.scale;
-  e.trace_dir = o.out + "/episode";
+  e.observer = std::make_shared<trace::Recorder>(o.out + "/episode", trace::Keep::kAlways);
   agent::EpisodeRecord r = agent::RunEpisode(e);
   std::printf("\nInstruct2Act episode: %s %s seed %llu, planner %s\n", r.task.c_str(),
               r.level.c_str(), static_cast<unsigned long long>(r.seed), r.planner.c_str());
@@ -105,6 +106,7 @@ void RunInstruct2ActEpisode(const DemoOptions& o) {
       r.success ? "success" : ("failure: " + r.failure.value_or("")).c_str(), r.steps,
       r.timings.total, r.timings.world, r.timings.render, r.timings.perception, r.timings.planning,
       r.timings.interpreter);
+  std::printf("wrote its trace %s/episode/index.html\n", o.out.c_str());
 }
 
 }  // namespace

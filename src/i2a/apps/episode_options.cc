@@ -45,7 +45,6 @@ void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
   AddWriterOptions(cmd, o);
   AddPerceptionOptions(cmd, o.segmenter, o.retriever, o.processing);
   AddSpeechOptions(cmd, o.asr);
-  cmd->add_option("--trace", o.trace_dir, "folder for the episode's images");
   cmd->add_option("--scale", o.world.scale, "image scale (128*scale x 256*scale)")
       ->check(CLI::Range(1, 8))
       ->capture_default_str();

@@ -114,6 +114,7 @@ Json RunOne(const BenchOptions& o, const Job& job) {
     e.audio_file = agent::RecordingPath(o.audio_dir, e.task, e.level, e.seed);
   }
   try {
+    if (o.observer_for) e.observer = o.observer_for(e);
     return agent::RunEpisode(e).ToJson();
   } catch (const std::exception& ex) {
     agent::EpisodeRecord r;
@@ -255,7 +256,7 @@ BenchReport RunBench(const BenchOptions& options) {
   out.reset();
 
   report.summary = Summarize(records);
-  WriteSummaries(o.out, report.summary);
+  WriteSummaries(o.out, report.summary, FindTraces(o.out, records));
   return report;
 }
 

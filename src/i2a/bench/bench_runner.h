@@ -33,6 +33,10 @@ struct BenchOptions {
   // spoken instructions: each episode's recording is AUDIO_DIR/TASK_LEVEL_SEED.wav
   // (agent::RecordingPath); empty for written ones
   std::string audio_dir;
+  // makes the observer of each episode (its trace, which writes itself when the episode ends);
+  // null for none. Trace pages kept under traces/ (bench::TracePage) are linked from summary.md.
+  std::function<std::shared_ptr<agent::EpisodeObserver>(const agent::EpisodeOptions&)>
+      observer_for;
 };
 
 struct BenchReport {

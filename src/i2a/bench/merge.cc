@@ -154,7 +154,7 @@ MergeReport MergeShards(const std::vector<std::string>& dirs, const std::string&
   report.folders = static_cast<int>(dirs.size());
   report.episodes = static_cast<int>(records.size());
   report.summary = Summarize(records);
-  WriteSummaries(out, report.summary);
+  WriteSummaries(out, report.summary, FindTraces(out, records));
   return report;
 }
 

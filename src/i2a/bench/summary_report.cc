@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <set>
@@ -13,6 +14,9 @@
 
 namespace i2a::bench {
 namespace {
+
+// the trace pages summary.md links for each kind of failure reason
+constexpr size_t kLinksPerReason = 10;
 
 // VIMA's two-digit number of a task ("01"), "?" for a name the registry does not know
 std::string TaskNumber(const std::string& name) {
@@ -207,6 +211,30 @@ std::string FailureTable(const Json& failures) {
   return md;
 }
 
+// the trace pages linked under each kind of failure reason, most frequent first
+std::string TraceTable(const std::vector<TraceLink>& traces) {
+  std::map<std::string, std::vector<const TraceLink*>> kinds;
+  for (const TraceLink& t : traces) kinds[ReasonKind(t.reason)].push_back(&t);
+  std::vector<std::pair<int, std::string>> order;
+  for (const auto& [kind, links] : kinds) order.emplace_back(-static_cast<int>(links.size()), kind);
+  std::sort(order.begin(), order.end());
+  std::string md =
+      "Each failed episode's trace page (i2a bench --trace-failures), by failure "
+      "reason; the first " +
+      std::to_string(kLinksPerReason) + " of each.\n\n";
+  md += "| reason | episodes | traces |\n|---|---|---|\n";
+  for (const auto& [minus_n, kind] : order) {
+    std::string links;
+    const std::vector<const TraceLink*>& here = kinds[kind];
+    for (size_t i = 0; i < here.size() && i < kLinksPerReason; ++i) {
+      std::string name = std::filesystem::path(here[i]->path).parent_path().filename();
+      links += (i ? ", " : "") + std::string("[") + name + "](" + here[i]->path + ")";
+    }
+    md += "| " + Cell(kind) + " | " + std::to_string(-minus_n) + " | " + links + " |\n";
+  }
+  return md;
+}
+
 std::string TimingTable(const Json& timings) {
   std::string md = "| stage | median | p90 |\n|---|---|---|\n";
   for (const auto& [stage, t] : timings.items()) {
@@ -217,7 +245,28 @@ std::string TimingTable(const Json& timings) {
 
 }  // namespace
 
-std::string SummaryMarkdown(const Json& summary) {
+std::string TracePage(const std::string& task, const std::string& level, uint64_t seed,
+                      const std::string& modality) {
+  return "traces/" + task + "_" + level + "_" + std::to_string(seed) + "_" + modality +
+         "/index.html";
+}
+
+std::vector<TraceLink> FindTraces(const std::string& dir, const std::vector<Json>& records) {
+  std::vector<TraceLink> out;
+  for (const Json& r : records) {
+    if (r.value("success", false) || !r.contains("failure") || !r["failure"].is_string()) continue;
+    std::string page = TracePage(r.at("task").get<std::string>(), r.at("level").get<std::string>(),
+                                 r.at("seed").get<uint64_t>(), r.at("modality").get<std::string>());
+    if (std::filesystem::is_regular_file(dir + "/" + page)) {
+      out.push_back({r["failure"].get<std::string>(), page});
+    }
+  }
+  std::sort(out.begin(), out.end(),
+            [](const TraceLink& a, const TraceLink& b) { return a.path < b.path; });
+  return out;
+}
+
+std::string SummaryMarkdown(const Json& summary, const std::vector<TraceLink>& traces) {
   std::string md = "# Success rate (%)\n\n";
   if (summary["episodes"].get<int>() == 0) return md + "No episodes.\n";
   std::vector<std::string> tasks = Tasks(summary);
@@ -233,13 +282,15 @@ std::string SummaryMarkdown(const Json& summary) {
   md += "\n" + std::to_string(summary["episodes"].get<int>()) + " episodes, average " +
         Rate(summary["average"]) + "% (each task averaged over its levels, then over tasks).\n";
   md += "\n# Failures\n\n" + FailureTable(summary["failures"]);
+  if (!traces.empty()) md += "\n# Traces of failed episodes\n\n" + TraceTable(traces);
   md += "\n# Timings (ms)\n\n" + TimingTable(summary["timings_ms"]);
   return md;
 }
 
-void WriteSummaries(const std::string& dir, const Json& summary) {
+void WriteSummaries(const std::string& dir, const Json& summary,
+                    const std::vector<TraceLink>& traces) {
   ReplaceFile(dir + "/summary.json", summary.dump(2) + "\n");
-  ReplaceFile(dir + "/summary.md", SummaryMarkdown(summary));
+  ReplaceFile(dir + "/summary.md", SummaryMarkdown(summary, traces));
   WritePng(dir + "/summary.png", SummaryPlot(summary));
 }
 

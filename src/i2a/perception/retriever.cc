@@ -14,7 +14,12 @@ std::vector<std::vector<double>> Retriever::Similarity(const std::vector<Crop>& 
 int Retrieve(const Retriever& retriever, const std::vector<Crop>& crops, const Query& query,
              const std::vector<int>& excluded) {
   if (crops.empty()) throw NoMatch("there are no objects to choose from");
-  std::vector<double> scores = retriever.Scores(crops, query);
+  return BestMatch(retriever.Scores(crops, query), query, excluded);
+}
+
+int BestMatch(const std::vector<double>& scores, const Query& query,
+              const std::vector<int>& excluded) {
+  if (scores.empty()) throw NoMatch("there are no objects to choose from");
   int best = -1;
   for (int i = 0; i < static_cast<int>(scores.size()); ++i) {
     if (std::find(excluded.begin(), excluded.end(), i) != excluded.end()) continue;
@@ -22,9 +27,8 @@ int Retrieve(const Retriever& retriever, const std::vector<Crop>& crops, const Q
   }
   if (best < 0) {
     std::string what = query.is_text() ? "'" + query.text + "'" : "the query image";
-    bool all_taken = excluded.size() >= crops.size();
-    throw NoMatch(all_taken ? "every object is already taken"
-                            : "no object matches " + what);
+    bool all_taken = excluded.size() >= scores.size();
+    throw NoMatch(all_taken ? "every object is already taken" : "no object matches " + what);
   }
   return best;
 }

@@ -50,5 +50,8 @@ class NoMatch : public std::runtime_error {
 // remaining crop scores 0 (nothing fits) or there is none
 int Retrieve(const Retriever& retriever, const std::vector<Crop>& crops, const Query& query,
              const std::vector<int>& excluded = {});
+// the same choice among scores already computed (one per crop)
+int BestMatch(const std::vector<double>& scores, const Query& query,
+              const std::vector<int>& excluded = {});
 
 }  // namespace i2a::perception

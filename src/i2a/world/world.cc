@@ -121,6 +121,7 @@ World::World(SceneSpec scene, WorldOptions options)
 World::~World() {
   renderer_.reset();
   if (data_) mj_deleteData(data_);
+  if (motion_data_) mj_deleteData(motion_data_);
   if (model_) mj_deleteModel(model_);
 }
 
@@ -165,7 +166,8 @@ void World::Step() {
 
 void World::CheckWarnings() const {
   // a full buffer silently drops contacts and objects fall through the table: never go on
-  if (data_->warning[mjWARN_CONTACTFULL].number > 0 || data_->warning[mjWARN_CNSTRFULL].number > 0) {
+  if (data_->warning[mjWARN_CONTACTFULL].number > 0 ||
+      data_->warning[mjWARN_CNSTRFULL].number > 0) {
     throw Error("physics: more than " + std::to_string(model_->nconmax) +
                 " contacts in a scene of " + std::to_string(num_objects()) + " objects");
   }
@@ -205,6 +207,7 @@ int World::Settle() {
   if (model_->nv == 0) return 0;
   for (int step = 1; step <= kMaxSettleSteps; ++step) {
     Step();
+    if (motion_.frame && step % motion_.settle_every == 0) ShowMotion();
     if (step >= kMinSettleSteps && MaxMovableSpeed() < kRestSpeed) return step;
   }
   return -kMaxSettleSteps;
@@ -228,9 +231,10 @@ int World::ObjectBelow(double x, double y) const {
   return geom < 0 ? 0 : geom_object_[geom];
 }
 
-void World::SetBodyPose(int object, const Vec3& position, const Quat& orientation) {
+void World::SetBodyPose(mjData* data, int object, const Vec3& position,
+                        const Quat& orientation) const {
   int adr = object_qpos_[object - 1];
-  double* q = data_->qpos + adr;
+  double* q = data->qpos + adr;
   q[0] = position.x;
   q[1] = position.y;
   q[2] = position.z;
@@ -238,7 +242,7 @@ void World::SetBodyPose(int object, const Vec3& position, const Quat& orientatio
   q[4] = orientation.x;
   q[5] = orientation.y;
   q[6] = orientation.z;
-  mju_zero(data_->qvel + object_dof_[object - 1], 6);
+  mju_zero(data->qvel + object_dof_[object - 1], 6);
 }
 
 bool World::HeldTouches(int object) const {
@@ -315,9 +319,48 @@ double World::LowerUntilTouch(int object, const Vec3& offset, const Quat& orient
   return free_h;
 }
 
-void World::MoveCup(const Vec3& position, double yaw) {
-  double* p = data_->mocap_pos + 3 * suction_mocap_;
-  double* q = data_->mocap_quat + 4 * suction_mocap_;
+void World::ShowMotion(const Carried* carried) {
+  if (!motion_data_) motion_data_ = mj_makeData(model_);
+  mj_copyData(motion_data_, model_, data_);
+  if (carried) {
+    MoveCup(motion_data_, carried->cup, carried->yaw);
+    if (carried->held) {
+      SetBodyPose(motion_data_, carried->held,
+                  carried->cup + Quat::FromYaw(carried->yaw).Rotate(carried->local),
+                  Yawed(carried->yaw, carried->local_orientation));
+    }
+  }
+  // positions only: what the renderer reads
+  mj_kinematics(model_, motion_data_);
+  Image rgb;
+  Draw(motion_data_, motion_.view == ViewName::kTop ? top_camera_id_ : front_camera_id_, &rgb,
+       nullptr);
+  motion_.frame(rgb);
+}
+
+void World::Draw(const mjData* data, int camera, Image* rgb, cv::Mat* segmentation) {
+  if (!renderer_) {
+    renderer_ =
+        std::make_unique<Renderer>(model_, geom_object_, top_camera_.width, top_camera_.height);
+  }
+  renderer_->Render(data, camera, rgb, segmentation);
+}
+
+void World::ShowCarry(Carried from, const Vec3& to, double yaw1) {
+  int n = std::max(1, motion_.carry_frames);
+  Vec3 start = from.cup;
+  double yaw0 = from.yaw;
+  for (int i = 0; i <= n; ++i) {
+    double t = static_cast<double>(i) / n;
+    from.cup = start + (to - start) * t;
+    from.yaw = yaw0 + AngleDiff(yaw1, yaw0) * t;
+    ShowMotion(&from);
+  }
+}
+
+void World::MoveCup(mjData* data, const Vec3& position, double yaw) const {
+  double* p = data->mocap_pos + 3 * suction_mocap_;
+  double* q = data->mocap_quat + 4 * suction_mocap_;
   p[0] = position.x;
   p[1] = position.y;
   p[2] = position.z;
@@ -341,6 +384,10 @@ ActionResult World::Execute(const Action& raw) {
   int geom = RayDown(pick.x, pick.y, &touch_z);
   result.pick_point = {pick.x, pick.y, geom >= 0 ? touch_z : 0.0};
   int object = geom >= 0 ? geom_object_[geom] : 0;
+  if (motion_.frame) {
+    Carried down{.cup = result.pick_point, .yaw = yaw0};
+    ShowMotion(&down);
+  }
   if (object == 0 || object_qpos_[object - 1] < 0) {
     // nothing movable under the cup: it rises again holding nothing
     MoveCup(pick, yaw0);
@@ -361,13 +408,17 @@ ActionResult World::Execute(const Action& raw) {
   Vec3 offset = turn.Rotate(local);
   Vec3 offset_xy{place.x + offset.x, place.y + offset.y, offset.z};
   Quat orientation = Yawed(yaw1, local_orientation);
+  // the carry is shown, not simulated: the primitive sets the object down from above the place
+  if (motion_.frame) ShowCarry({pick, yaw0, object, local, local_orientation}, place, yaw1);
   double release_h = LowerUntilTouch(object, offset_xy, orientation, kTravelHeight);
   result.place_point = {place.x, place.y, release_h};
   MoveCup({place.x, place.y, release_h}, yaw1);
+  if (motion_.frame) ShowMotion();
 
   // release, rise, and let everything come to rest
   MoveCup(place, yaw1);
   Forward();
+  if (motion_.frame) ShowMotion();
   int steps = Settle();
   result.settled = steps > 0;
   result.settle_steps = std::abs(steps);
@@ -392,13 +443,9 @@ const Observation& World::Observe() {
 }
 
 View World::Render(ViewName view) {
-  if (!renderer_) {
-    renderer_ = std::make_unique<Renderer>(model_, geom_object_, top_camera_.width,
-                                           top_camera_.height);
-  }
   View v;
   int camera = view == ViewName::kTop ? top_camera_id_ : front_camera_id_;
-  renderer_->Render(data_, camera, &v.rgb, &v.segmentation);
+  Draw(data_, camera, &v.rgb, &v.segmentation);
   return v;
 }
 

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,11 +44,11 @@ struct Action {
 };
 
 struct ActionResult {
-  int picked = 0;               // object id that was attached, 0 if the cup touched nothing movable
-  Vec3 pick_point;              // where the cup touched down
-  Vec3 place_point;             // where the cup released
-  int settle_steps = 0;         // physics steps until everything rested
-  bool settled = false;         // false when the step limit ran out first
+  int picked = 0;        // object id that was attached, 0 if the cup touched nothing movable
+  Vec3 pick_point;       // where the cup touched down
+  Vec3 place_point;      // where the cup released
+  int settle_steps = 0;  // physics steps until everything rested
+  bool settled = false;  // false when the step limit ran out first
 };
 
 struct ObjectState {
@@ -57,12 +58,24 @@ struct ObjectState {
 };
 
 struct View {
-  Image rgb;           // CV_8UC3 RGB
+  Image rgb;             // CV_8UC3 RGB
   cv::Mat segmentation;  // CV_8UC1 object ids, 0 = no object
 };
 
 struct Observation {
   View top, front;
+};
+
+// What an action looks like while it runs, for people (an episode's animation): `frame` gets
+// the RGB image of `view` at the moments worth seeing (the cup down on the pick point, the object
+// carried at travel height, set down, released) and every `settle_every` physics steps while
+// everything comes to rest. The frames are drawn from a copy of the state, so an action runs
+// bit for bit the same with or without them.
+struct MotionHook {
+  std::function<void(const Image&)> frame;
+  ViewName view = ViewName::kTop;
+  int carry_frames = 6;  // frames along the carry from above the pick to above the place
+  int settle_every = 10;
 };
 
 // the full simulation state, restorable bit for bit
@@ -96,6 +109,8 @@ class World {
 
   // runs the suction pick-and-place primitive, then settles
   ActionResult Execute(const Action& action);
+  // shows the actions that follow to `hook`; an empty `frame` (the default) for none
+  void set_motion_hook(MotionHook hook) { motion_ = std::move(hook); }
   // steps physics until every movable body is slower than kRestSpeed, at least 20 steps
   // and at most kMaxSettleSteps; returns the steps taken (negative when the limit ran out, 0
   // when nothing is movable)
@@ -121,7 +136,10 @@ class World {
   double MaxMovableSpeed() const;
   // the world point where a ray straight down from the travel height first hits, and its geom
   int RayDown(double x, double y, double* hit_z) const;
-  void SetBodyPose(int object, const Vec3& position, const Quat& orientation);
+  void SetBodyPose(int object, const Vec3& position, const Quat& orientation) {
+    SetBodyPose(data_, object, position, orientation);
+  }
+  void SetBodyPose(mjData_* data, int object, const Vec3& position, const Quat& orientation) const;
   bool HeldTouches(int object) const;
   // how many kLowerStep steps a held object can be lowered from its pose in data_ before it
   // could touch anything: its geoms' bounding spheres stay clear of every other geom's and of
@@ -130,7 +148,22 @@ class World {
   // lowers a held object from the cup height `cup_top` until it touches anything; `offset` is
   // its body position with the cup at height 0; returns the last cup height free of contact
   double LowerUntilTouch(int object, const Vec3& offset, const Quat& orientation, double cup_top);
-  void MoveCup(const Vec3& position, double yaw);
+  void MoveCup(const Vec3& position, double yaw) { MoveCup(data_, position, yaw); }
+  void MoveCup(mjData_* data, const Vec3& position, double yaw) const;
+  // the motion hook's frame of the state as it is now, with the cup moved to `cup` at `yaw` when
+  // given (and the object `held`, if any, carried with it at `local` from the cup)
+  struct Carried {
+    Vec3 cup;
+    double yaw = 0;
+    int held = 0;
+    Vec3 local = {};
+    Quat local_orientation = {};
+  };
+  void ShowMotion(const Carried* carried = nullptr);
+  // frames of the carry of a held object from above the pick to above the place
+  void ShowCarry(Carried from, const Vec3& to, double yaw1);
+  // renders the state in `data` through camera `camera` (the renderer is made on first use)
+  void Draw(const mjData_* data, int camera, Image* rgb, cv::Mat* segmentation);
   void Invalidate() { top_valid_ = front_valid_ = false; }
 
   SceneSpec scene_;
@@ -138,16 +171,18 @@ class World {
   CameraModel top_camera_, front_camera_;
   mjModel_* model_ = nullptr;
   mjData_* data_ = nullptr;
-  std::vector<int> object_body_;       // object index -> MuJoCo body id
-  std::vector<int> object_qpos_;       // object index -> qpos address, -1 when fixed
-  std::vector<int> object_dof_;        // object index -> dof address, -1 when fixed
-  std::vector<uint8_t> geom_object_;   // geom id -> object id (0 for table and cup)
+  std::vector<int> object_body_;      // object index -> MuJoCo body id
+  std::vector<int> object_qpos_;      // object index -> qpos address, -1 when fixed
+  std::vector<int> object_dof_;       // object index -> dof address, -1 when fixed
+  std::vector<uint8_t> geom_object_;  // geom id -> object id (0 for table and cup)
   int suction_mocap_ = -1;
   int top_camera_id_ = -1, front_camera_id_ = -1;
   std::unique_ptr<class Renderer> renderer_;
   Observation observation_;
   bool top_valid_ = false, front_valid_ = false;  // observation_'s views show the current state
   long physics_steps_ = 0;
+  MotionHook motion_;
+  mjData_* motion_data_ = nullptr;  // the copy of the state the motion frames are drawn from
 };
 
 }  // namespace i2a::world
