@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages instruct2act needs, and only those that are missing.
 # Usage: scripts/install-deps.sh [--check]   (--check lists what is missing and exits 1 if any)
+# Then scripts/install-browser-deps.sh installs what the browser tests need.
 set -euo pipefail
 
 packages=(
@@ -24,16 +25,10 @@ for p in "${packages[@]}"; do
 done
 
 # the browser tests' chromium and playwright-core, after the packages above
-browser_deps() {
-  if [ "${1:-}" = "--check" ]; then
-    "$(dirname "$0")/install-browser-deps.sh" --check
-  else
-    "$(dirname "$0")/install-browser-deps.sh"
-  fi
-}
+browser_deps() { "$(dirname "$0")/install-browser-deps.sh" "$@"; }
 
 if [ ${#missing[@]} -eq 0 ]; then
-  browser_deps "${1:-}"
+  browser_deps "$@"
   exit $?
 fi
 if [ "${1:-}" = "--check" ]; then

@@ -17,7 +17,8 @@ namespace i2a::trace {
 namespace {
 
 // views are 128 rows at scale 1: enlarged for drawing on, so that marks and numbers read well
-constexpr int kZoom = 2;
+// (masks more, for their numbers)
+constexpr int kZoom = 2, kMaskZoom = 4;
 // the calls shown beside one program line (a loop repeats them)
 constexpr size_t kCallsPerLine = 6;
 // the animation's pace, in hundredths of a second per frame, and how long its end stays
@@ -245,7 +246,7 @@ std::string Segmentations(const AttemptTrace& a, Files& files) {
   std::string html;
   for (const auto& [call, s] : a.segmentations) {
     std::string name = "a" + std::to_string(a.attempt) + "_c" + std::to_string(call) + "_masks";
-    std::string file = files.Png(name, perception::PaintMasks(s.image, s.masks, 3));
+    std::string file = files.Png(name, perception::PaintMasks(s.image, s.masks, kMaskZoom));
     html += "<h4>Segmentation (" + EscapeHtml(CallName(a, call)) +
             "): " + std::to_string(s.masks.size()) +
             " masks, numbered as the program got them</h4>\n" +
@@ -351,9 +352,10 @@ std::string Actions(const Trace& t, Files& files) {
     }
     std::string top = files.Png("action" + n + "_top", e.top);
     std::string front = files.Png("action" + n + "_front", e.front);
-    html += Figure(Img(top, "top view after action " + n, "px", e.top.cols * kZoom), "top after") +
-            Figure(Img(front, "front view after action " + n, "px", e.front.cols * kZoom),
-                   "front after") +
+    // the views after are shown a little smaller, so that an action's three pictures fit a line
+    int after_width = e.top.cols * 5 / 4;
+    html += Figure(Img(top, "top view after action " + n, "px", after_width), "top after") +
+            Figure(Img(front, "front view after action " + n, "px", after_width), "front after") +
             "\n";
     before = e.top;
   }
