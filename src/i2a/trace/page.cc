@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "i2a/agent/episode_robot.h"
+#include "i2a/api/mask_geometry.h"
 #include "i2a/core/error.h"
 #include "i2a/perception/overlay.h"
 #include "i2a/trace/gif.h"
@@ -63,10 +64,24 @@ cv::Point ToCanvas(const world::CameraModel& camera, const std::array<double, 2>
   return {static_cast<int>(p.col * zoom), static_cast<int>(p.row * zoom)};
 }
 
-void Label(Image& canvas, const std::string& text, cv::Point at, const cv::Scalar& colour) {
-  cv::putText(canvas, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 3,
+void Label(Image& canvas, const std::string& text, cv::Point at, const cv::Scalar& colour,
+           double scale = 0.45) {
+  int thickness = scale > 0.6 ? 2 : 1;
+  cv::putText(canvas, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), thickness + 2,
               cv::LINE_AA);
-  cv::putText(canvas, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1, cv::LINE_AA);
+  cv::putText(canvas, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness, cv::LINE_AA);
+}
+
+// the masks as perception paints them, their numbers written large enough to read at a glance
+Image DrawMasks(const api::Segmentation& s) {
+  Image canvas = perception::PaintMasks(s.image, s.masks, kMaskZoom);
+  for (size_t i = 0; i < s.masks.size(); ++i) {
+    if (cv::countNonZero(s.masks[i]) == 0) continue;
+    api::PixelXY c = api::MaskCentre(s.masks[i]);
+    cv::Point at(static_cast<int>(c.col * kMaskZoom) - 9, static_cast<int>(c.row * kMaskZoom) + 10);
+    Label(canvas, std::to_string(i), at, cv::Scalar(255, 255, 255), 1.0);
+  }
+  return canvas;
 }
 
 // the top view an action was planned from, with its pick (red) and place (green) points and an
@@ -246,7 +261,7 @@ std::string Segmentations(const AttemptTrace& a, Files& files) {
   std::string html;
   for (const auto& [call, s] : a.segmentations) {
     std::string name = "a" + std::to_string(a.attempt) + "_c" + std::to_string(call) + "_masks";
-    std::string file = files.Png(name, perception::PaintMasks(s.image, s.masks, kMaskZoom));
+    std::string file = files.Png(name, DrawMasks(s));
     html += "<h4>Segmentation (" + EscapeHtml(CallName(a, call)) +
             "): " + std::to_string(s.masks.size()) +
             " masks, numbered as the program got them</h4>\n" +
