@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages instruct2act needs, and only those that are missing.
 # Usage: scripts/install-deps.sh [--check]   (--check lists what is missing and exits 1 if any)
+# Then scripts/install-browser-deps.sh installs what the browser tests need.
 set -euo pipefail
 
 packages=(
@@ -15,6 +16,7 @@ packages=(
   libpocketsphinx-dev pocketsphinx-en-us espeak-ng libsoxr-dev
   libicu-dev zlib1g-dev
   libtorch-dev python3-torch python3-pil
+  libgif-dev
 )
 
 missing=()
@@ -24,8 +26,12 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# the browser tests' chromium and playwright-core, after the packages above
+browser_deps() { "$(dirname "$0")/install-browser-deps.sh" "$@"; }
+
 if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+  browser_deps "$@"
+  exit $?
 fi
 if [ "${1:-}" = "--check" ]; then
   echo "missing packages: ${missing[*]}"
@@ -37,7 +43,8 @@ if [ "$(id -u)" -ne 0 ]; then
   if command -v sudo >/dev/null 2>&1; then
     sudo apt-get update
     sudo DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
-    exit 0
+    browser_deps
+    exit $?
   fi
   echo "error: not root and no sudo; run as root:" >&2
   echo "  apt-get update && apt-get install -y ${missing[*]}" >&2
@@ -45,3 +52,4 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 apt-get update
 DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+browser_deps
