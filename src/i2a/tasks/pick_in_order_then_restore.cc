@@ -18,10 +18,8 @@ class PickInOrderThenRestore : public Task {
   const TaskInfo& info() const override { return info_; }
 
   EpisodeSpec Sample(assets::Level level, uint64_t seed) const override {
-    CheckLevel(info_, level);
-    const assets::LevelSets& sets = assets::LevelPartition(level);
-    return SampleWithRetries(seed, [&](Rng& rng) {
-      EpisodeSpec spec = NewSpec(info_, level, seed);
+    return SampleEpisode(info_, level, seed, [&](Rng& rng, const assets::LevelSets& sets,
+                                                 EpisodeSpec& spec, Layout&) {
       std::string base_kind = rng.Choice(sets.BaseObjectsFor(info_.name));
       std::vector<std::string> textures = sets.base_textures;
       rng.Shuffle(textures);
@@ -55,7 +53,6 @@ class PickInOrderThenRestore : public Task {
                      {"then into base_obj_2", {visit(2)}},
                      {"restore", {visit(0)}}};
       spec.fail_out_of_order = true;
-      return spec;
     });
   }
 

@@ -28,10 +28,8 @@ class Rearrange : public Task {
   const TaskInfo& info() const override { return info_; }
 
   EpisodeSpec Sample(assets::Level level, uint64_t seed) const override {
-    CheckLevel(info_, level);
-    const assets::LevelSets& sets = assets::LevelPartition(level);
-    return SampleWithRetries(seed, [&](Rng& rng) {
-      EpisodeSpec spec = NewSpec(info_, level, seed);
+    return SampleEpisode(info_, level, seed, [&](Rng& rng, const assets::LevelSets& sets,
+                                                 EpisodeSpec& spec, Layout& layout) {
       const std::vector<std::string>& kinds = sets.dragged_objects;
       const std::vector<std::string>& textures = sets.dragged_textures_without_base;
       int n = 1 + static_cast<int>(rng.Weighted({0.4, 0.4, 0.2}));
@@ -51,7 +49,6 @@ class Rearrange : public Task {
       }
 
       // starts clear every target circle by 0.01 m, and each other
-      Layout layout(rng);
       for (const Drawn& d : drawn) layout.Occupy(d.target.position, FootprintRadius(d.target));
       for (const Drawn& d : drawn) {
         int id = AddRandomObject(spec, layout, rng, d.target.name, d.kind, d.texture, false);
@@ -69,7 +66,6 @@ class Rearrange : public Task {
       }
       spec.stages = {arrange};
       if (restore_) spec.stages.push_back(back);
-      return spec;
     });
   }
 

@@ -15,11 +15,8 @@ class Rotate : public Task {
   const TaskInfo& info() const override { return info_; }
 
   EpisodeSpec Sample(assets::Level level, uint64_t seed) const override {
-    CheckLevel(info_, level);
-    const assets::LevelSets& sets = assets::LevelPartition(level);
-    return SampleWithRetries(seed, [&](Rng& rng) {
-      EpisodeSpec spec = NewSpec(info_, level, seed);
-      Layout layout(rng);
+    return SampleEpisode(info_, level, seed, [&](Rng& rng, const assets::LevelSets& sets,
+                                                 EpisodeSpec& spec, Layout& layout) {
       const std::vector<std::string>& kinds = sets.asymmetric_dragged_objects;
       const std::vector<std::string>& textures = sets.dragged_textures_without_base;
       std::pair<std::string, std::string> dragged{rng.Choice(kinds), rng.Choice(textures)};
@@ -44,7 +41,6 @@ class Rotate : public Task {
                   .yaw = o.yaw - DegToRad(angle),
                   .symmetry = assets::FindKind(o.kind).symmetry};
       spec.stages = {{"rotate the dragged object", {turned}}};
-      return spec;
     });
   }
 

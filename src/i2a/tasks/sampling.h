@@ -51,6 +51,9 @@ class Layout {
 // a yaw uniform in [0, 2 pi)
 double RandomYaw(Rng& rng);
 
+// a new spec with the task's fixed fields filled in
+EpisodeSpec NewSpec(const TaskInfo& info, assets::Level level, uint64_t seed);
+
 // Thrown inside a sampler when a draw cannot be completed (no free space); the sampler retries
 // with the next attempt's stream, so the result still depends only on (level, seed).
 struct ResampleNeeded {};
@@ -69,11 +72,24 @@ auto SampleWithRetries(uint64_t seed, F draw) {
   }
 }
 
+// The sampling every task shares: the level checked, then, on the streams of SampleWithRetries,
+// a new spec for (level, seed) that `fill(rng, sets, spec, layout)` completes with the level's
+// sets and a free workspace.
+template <typename F>
+EpisodeSpec SampleEpisode(const TaskInfo& info, assets::Level level, uint64_t seed, F fill) {
+  CheckLevel(info, level);
+  const assets::LevelSets& sets = assets::LevelPartition(level);
+  return SampleWithRetries(seed, [&](Rng& rng) {
+    EpisodeSpec spec = NewSpec(info, level, seed);
+    Layout layout(rng);
+    fill(rng, sets, spec, layout);
+    return spec;
+  });
+}
+
 // the spot or ResampleNeeded
 Vec3 PlaceOrRetry(Layout& layout, double radius, double gap = 0.01);
 
-// a new spec with the task's fixed fields filled in
-EpisodeSpec NewSpec(const TaskInfo& info, assets::Level level, uint64_t seed);
 // adds a catalogue object at a free random spot with a random yaw; returns its id
 int AddRandomObject(EpisodeSpec& spec, Layout& layout, Rng& rng, const std::string& name,
                     const std::string& kind, const std::string& texture, bool fixed);

@@ -20,11 +20,8 @@ class SceneUnderstanding : public Task {
   const TaskInfo& info() const override { return info_; }
 
   EpisodeSpec Sample(assets::Level level, uint64_t seed) const override {
-    CheckLevel(info_, level);
-    const assets::LevelSets& sets = assets::LevelPartition(level);
-    return SampleWithRetries(seed, [&](Rng& rng) {
-      EpisodeSpec spec = NewSpec(info_, level, seed);
-      Layout layout(rng);
+    return SampleEpisode(info_, level, seed, [&](Rng& rng, const assets::LevelSets& sets,
+                                                 EpisodeSpec& spec, Layout& layout) {
       std::string base_kind = rng.Choice(sets.BaseObjectsFor(info_.name));
       std::string base_tex = rng.Choice(sets.base_textures);
       std::string drag_kind = rng.Choice(sets.dragged_objects);
@@ -46,7 +43,6 @@ class SceneUnderstanding : public Task {
       spec.words = {{"dragged_texture", drag_tex}, {"base_texture", base_tex}};
       Goal into{.object = d, .target = spec.scene.objects[b - 1].position, .pos_eps = 0.1};
       spec.stages = {{"put the dragged object into the base", {into}}};
-      return spec;
     });
   }
 

@@ -95,18 +95,22 @@ std::vector<std::string> ParseTaskList(std::string_view text) {
   return out;
 }
 
-namespace internal {
-
-std::vector<assets::Level> StandardLevels() {
-  return {assets::Level::kL1, assets::Level::kL2, assets::Level::kL3};
+bool HasLevel(const TaskInfo& info, assets::Level level) {
+  return std::find(info.levels.begin(), info.levels.end(), level) != info.levels.end();
 }
 
 void CheckLevel(const TaskInfo& info, assets::Level level) {
-  if (std::find(info.levels.begin(), info.levels.end(), level) != info.levels.end()) return;
+  if (HasLevel(info, level)) return;
   std::string levels;
   for (assets::Level l : info.levels) levels += (levels.empty() ? "" : ", ") + assets::LevelName(l);
   throw InputError("task " + info.name + " has no level " + assets::LevelName(level) +
                    "; it runs at " + levels);
+}
+
+namespace internal {
+
+std::vector<assets::Level> StandardLevels() {
+  return {assets::Level::kL1, assets::Level::kL2, assets::Level::kL3};
 }
 
 }  // namespace internal

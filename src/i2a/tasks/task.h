@@ -40,6 +40,11 @@ class Task {
                                               const Progress& progress) const;
 };
 
+// whether the task runs at that level
+bool HasLevel(const TaskInfo& info, assets::Level level);
+// throws InputError naming the task's levels unless it runs at `level`
+void CheckLevel(const TaskInfo& info, assets::Level level);
+
 // the task of that name; throws InputError listing the known names
 const Task& FindTask(std::string_view name);
 // every task name, in VIMA's task order

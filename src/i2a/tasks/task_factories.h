@@ -14,8 +14,7 @@ std::unique_ptr<Task> MakeRearrange();
 std::unique_ptr<Task> MakeRearrangeThenRestore();
 std::unique_ptr<Task> MakePickInOrderThenRestore();
 
-// the levels the six tasks run at, and the check that a sampler was asked for one of them
+// the levels the six tasks run at
 std::vector<assets::Level> StandardLevels();
-void CheckLevel(const TaskInfo& info, assets::Level level);
 
 }  // namespace i2a::tasks::internal

@@ -11,11 +11,8 @@ class VisualManipulation : public Task {
   const TaskInfo& info() const override { return info_; }
 
   EpisodeSpec Sample(assets::Level level, uint64_t seed) const override {
-    CheckLevel(info_, level);
-    const assets::LevelSets& sets = assets::LevelPartition(level);
-    return SampleWithRetries(seed, [&](Rng& rng) {
-      EpisodeSpec spec = NewSpec(info_, level, seed);
-      Layout layout(rng);
+    return SampleEpisode(info_, level, seed, [&](Rng& rng, const assets::LevelSets& sets,
+                                                 EpisodeSpec& spec, Layout& layout) {
       std::pair<std::string, std::string> base{rng.Choice(sets.BaseObjectsFor(info_.name)),
                                                rng.Choice(sets.base_textures)};
       std::pair<std::string, std::string> dragged{rng.Choice(sets.dragged_objects),
@@ -35,7 +32,6 @@ class VisualManipulation : public Task {
       spec.language = FillTemplate(spec.prompt, spec.placeholders);
       Goal into{.object = d, .target = spec.scene.objects[b - 1].position, .pos_eps = 0.1};
       spec.stages = {{"put the dragged object into the base", {into}}};
-      return spec;
     });
   }
 
