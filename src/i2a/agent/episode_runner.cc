@@ -306,8 +306,7 @@ bool IsWriter(const std::string& planner) {
 }
 
 void ValidateOptions(const EpisodeOptions& o) {
-  tasks::FindTask(o.task);
-  assets::ParseLevel(o.level);
+  tasks::CheckLevel(tasks::FindTask(o.task).info(), assets::ParseLevel(o.level));
   if (!OneOf(o.modality, kModalities)) {
     throw InputError("unknown modality '" + o.modality + "'; accepted: multi, text, pointing");
   }

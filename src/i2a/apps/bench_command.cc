@@ -44,6 +44,7 @@ void RunGrid(Options& o) {
   bench::BenchOptions& b = o.bench;
   b.tasks = o.grid.TaskList();
   b.levels = o.grid.LevelList();
+  b.tasks_named = o.grid.TasksNamed();
   b.seeds = o.grid.SeedList();
   std::tie(b.shard_index, b.shard_count) = bench::ParseShard(o.shard);
   ReadWriterEnvironment(b.episode.writer);

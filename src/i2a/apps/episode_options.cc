@@ -120,6 +120,8 @@ void ReadWriterEnvironment(llm::WriterOptions& w) {
 
 std::vector<std::string> GridOptions::TaskList() const { return tasks::ParseTaskList(tasks); }
 
+bool GridOptions::TasksNamed() const { return !tasks::IsTaskKeyword(tasks); }
+
 std::vector<std::string> GridOptions::LevelList() const {
   std::vector<std::string> out;
   std::stringstream in(levels);

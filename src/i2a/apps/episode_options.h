@@ -14,6 +14,8 @@ struct GridOptions {
   std::string tasks = "six", levels = "L1", seeds;
   int episodes = 0;
   std::vector<std::string> TaskList() const;
+  // the tasks were given by name, not as "six" or "all" (every pair they make must then exist)
+  bool TasksNamed() const;
   std::vector<std::string> LevelList() const;
   std::vector<uint64_t> SeedList() const;
 };

@@ -41,6 +41,7 @@ void RunPerceiveCommand(Options& o) {
   bench::PerceiveOptions& p = o.perceive;
   p.tasks = o.grid.TaskList();
   p.levels = o.grid.LevelList();
+  p.tasks_named = o.grid.TasksNamed();
   p.seeds = o.grid.SeedList();
   if (!p.pictures_dir.empty()) MakeFolder(p.pictures_dir);
   std::ofstream out = OpenOutput(o.json);

@@ -16,6 +16,7 @@
 #include "i2a/bench/summary.h"
 #include "i2a/bench/summary_report.h"
 #include "i2a/core/error.h"
+#include "i2a/tasks/task.h"
 
 namespace i2a::bench {
 namespace {
@@ -65,10 +66,14 @@ void ValidateRun(const BenchOptions& o) {
   if (o.tasks.empty() || o.levels.empty() || o.seeds.empty()) {
     throw InputError("the grid is empty: give tasks, levels and --episodes N (N >= 1) or --seeds");
   }
+  if (std::string note = tasks::CheckGridPairs(o.tasks, o.levels, o.tasks_named); !note.empty()) {
+    std::cerr << note << "\n";
+  }
   for (const std::string& task : o.tasks) {
     agent::EpisodeOptions e = o.episode;
     e.task = task;
     for (const std::string& level : o.levels) {
+      if (!tasks::DefinesPair(task, level)) continue;
       e.level = level;
       if (!o.audio_dir.empty()) e.audio_file = agent::RecordingPath(o.audio_dir, task, level, 0);
       agent::ValidateOptions(e);
@@ -84,6 +89,7 @@ std::vector<Job> PlanJobs(const BenchOptions& o, const std::set<std::string>& do
   size_t index = 0;
   for (const std::string& task : o.tasks) {
     for (const std::string& level : o.levels) {
+      if (!tasks::DefinesPair(task, level)) continue;
       for (uint64_t seed : o.seeds) {
         Json key = {{"task", task},
                     {"level", level},

@@ -23,6 +23,9 @@ namespace i2a::bench {
 struct BenchOptions {
   std::vector<std::string> tasks;
   std::vector<std::string> levels;
+  // the tasks were named one by one, so every (task, level) pair must exist; false for the
+  // keyword lists ("six", "all"), which run the pairs that exist and skip the others
+  bool tasks_named = true;
   std::vector<uint64_t> seeds;
   int jobs = 1;
   int shard_index = 0, shard_count = 1;  // run every shard_count-th episode, from shard_index

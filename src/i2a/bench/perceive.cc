@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <optional>
 #include <thread>
@@ -255,8 +256,9 @@ void Validate(const PerceiveOptions& o) {
   }
   perception::MakeSegmenter(o.segmenter);
   perception::MakeRetriever(o.retriever);
-  for (const std::string& level : o.levels) assets::ParseLevel(level);
-  for (const std::string& task : o.tasks) tasks::FindTask(task);
+  if (std::string note = tasks::CheckGridPairs(o.tasks, o.levels, o.tasks_named); !note.empty()) {
+    std::cerr << note << "\n";
+  }
 }
 
 }  // namespace
@@ -306,6 +308,7 @@ Json RunPerceive(const PerceiveOptions& o) {
   std::vector<PerceiveEpisode> episodes;
   for (const std::string& task : o.tasks) {
     for (const std::string& level : o.levels) {
+      if (!tasks::DefinesPair(task, level)) continue;
       for (uint64_t seed : o.seeds)
         episodes.push_back({.task = task, .level = level, .seed = seed});
     }
@@ -346,7 +349,9 @@ Json RunPerceive(const PerceiveOptions& o) {
   // tasks and levels in the order asked for
   Json per_task = Json::object(), per_level = Json::object();
   for (const std::string& task : o.tasks) {
-    for (const std::string& level : o.levels) per_task[task][level] = by_task[task][level].ToJson();
+    for (const std::string& level : o.levels) {
+      if (tasks::DefinesPair(task, level)) per_task[task][level] = by_task[task][level].ToJson();
+    }
   }
   for (const std::string& level : o.levels) per_level[level] = by_level[level].ToJson();
   report["per_task"] = per_task;

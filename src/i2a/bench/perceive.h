@@ -32,6 +32,7 @@ namespace i2a::bench {
 struct PerceiveOptions {
   std::vector<std::string> tasks;
   std::vector<std::string> levels;
+  bool tasks_named = true;  // as BenchOptions::tasks_named
   std::vector<uint64_t> seeds;
   int jobs = 1;
   int scale = 1;  // image scale (128*scale x 256*scale)

@@ -36,6 +36,12 @@ const Registry& GetRegistry() {
   return registry;
 }
 
+// the tasks Instruct2Act reports, in VIMA's order
+std::vector<std::string> SixTaskNames() {
+  return {"visual_manipulation", "scene_understanding", "rotate",
+          "rearrange", "rearrange_then_restore", "pick_in_order_then_restore"};
+}
+
 std::string Joined(const std::vector<std::string>& names) {
   std::string s;
   for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
@@ -80,7 +86,8 @@ std::vector<std::string> TaskNames() {
 }
 
 std::vector<std::string> ParseTaskList(std::string_view text) {
-  if (text == "six" || text == "all") return TaskNames();
+  if (text == "all") return TaskNames();
+  if (text == "six") return SixTaskNames();
   std::vector<std::string> out;
   size_t start = 0;
   while (start <= text.size()) {
@@ -105,6 +112,28 @@ void CheckLevel(const TaskInfo& info, assets::Level level) {
   for (assets::Level l : info.levels) levels += (levels.empty() ? "" : ", ") + assets::LevelName(l);
   throw InputError("task " + info.name + " has no level " + assets::LevelName(level) +
                    "; it runs at " + levels);
+}
+
+bool IsTaskKeyword(std::string_view text) { return text == "six" || text == "all"; }
+
+bool DefinesPair(const std::string& task, const std::string& level) {
+  return HasLevel(FindTask(task).info(), assets::ParseLevel(level));
+}
+
+std::string CheckGridPairs(const std::vector<std::string>& tasks,
+                           const std::vector<std::string>& levels, bool named) {
+  std::vector<std::string> missing;
+  for (const std::string& task : tasks) {
+    for (const std::string& level : levels) {
+      if (!DefinesPair(task, level)) missing.push_back(task + " " + level);
+    }
+  }
+  if (missing.empty()) return "";
+  if (named || missing.size() == tasks.size() * levels.size()) {
+    throw InputError("no such task and level: " + Joined(missing) +
+                     " (see i2a tasks; --tasks all or six runs only the pairs that exist)");
+  }
+  return "note: skipping the pairs no level defines: " + Joined(missing);
 }
 
 namespace internal {

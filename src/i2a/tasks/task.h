@@ -52,5 +52,15 @@ std::vector<std::string> TaskNames();
 // "six" -> the six tasks Instruct2Act reports, "all" -> every task, else a comma-separated list
 // of task names (each checked)
 std::vector<std::string> ParseTaskList(std::string_view text);
+// whether the list is one of the keywords "six" and "all" rather than task names
+bool IsTaskKeyword(std::string_view text);
+// The grid tasks x levels asks for pairs no task defines (rotate has no L4, L4 holds four tasks
+// only). With `named` tasks each pair was asked for, and such a pair is an InputError naming
+// them, as is a grid with no pair that exists; with a keyword list the grid means the pairs that exist, and the answer is the note
+// saying which were skipped ("" when none were).
+std::string CheckGridPairs(const std::vector<std::string>& tasks,
+                           const std::vector<std::string>& levels, bool named);
+// whether task `task` runs at the level called `level`
+bool DefinesPair(const std::string& task, const std::string& level);
 
 }  // namespace i2a::tasks

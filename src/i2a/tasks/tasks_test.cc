@@ -32,10 +32,11 @@ Status RunOracle(Episode& ep) {
 }
 
 TEST(Registry, SixTasksByVimaName) {
-  EXPECT_EQ(TaskNames(), (std::vector<std::string>{"visual_manipulation", "scene_understanding",
-                                                   "rotate", "rearrange", "rearrange_then_restore",
-                                                   "pick_in_order_then_restore"}));
-  EXPECT_EQ(ParseTaskList("six").size(), 6u);
+  EXPECT_EQ(ParseTaskList("six"),
+            (std::vector<std::string>{"visual_manipulation", "scene_understanding", "rotate",
+                                      "rearrange", "rearrange_then_restore",
+                                      "pick_in_order_then_restore"}));
+  EXPECT_EQ(ParseTaskList("all"), TaskNames());
   EXPECT_EQ(ParseTaskList("rotate,rearrange"), (std::vector<std::string>{"rotate", "rearrange"}));
   EXPECT_THROW(ParseTaskList("rotate,,x"), InputError);
   try {
@@ -45,6 +46,24 @@ TEST(Registry, SixTasksByVimaName) {
     EXPECT_NE(std::string(e.what()).find("rotate"), std::string::npos);
   }
   EXPECT_THROW(FindTask("rotate").Sample(Level::kL4, 0), InputError);
+}
+
+TEST(Registry, GridPairsThatNoLevelDefines) {
+  EXPECT_TRUE(DefinesPair("rotate", "L3"));
+  EXPECT_FALSE(DefinesPair("rotate", "L4"));
+  EXPECT_EQ(CheckGridPairs({"rotate"}, {"L1", "L2"}, true), "");
+  // a keyword list skips them and says which
+  std::string note = CheckGridPairs({"rotate", "rearrange"}, {"L1", "L4"}, false);
+  EXPECT_NE(note.find("rotate L4, rearrange L4"), std::string::npos) << note;
+  // named tasks asked for each pair
+  try {
+    CheckGridPairs({"rotate", "rearrange"}, {"L1", "L4"}, true);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rotate L4, rearrange L4"), std::string::npos);
+  }
+  // nothing left to run is an error either way
+  EXPECT_THROW(CheckGridPairs({"rotate"}, {"L4"}, false), InputError);
 }
 
 // every sampled object comes from its level's sets for its role
@@ -102,7 +121,7 @@ TEST(Sampling, L2SwapsTheTextureSetsOfL1) {
 }
 
 TEST(Sampling, ObjectsDoNotOverlapAndStayInTheWorkspace) {
-  for (const std::string& name : {"visual_manipulation", "rotate", "rearrange"}) {
+  for (std::string name : {"visual_manipulation", "rotate", "rearrange"}) {
     for (uint64_t seed = 0; seed < 20; ++seed) {
       EpisodeSpec spec = FindTask(name).Sample(Level::kL1, seed);
       Episode ep(spec);
