@@ -30,14 +30,17 @@ bool Episode::StageMet(size_t stage) const {
   return true;
 }
 
-bool Episode::DistractorOnTarget(size_t stage) const {
+std::string Episode::DistractorConflict(size_t stage) const {
   for (int d : spec_.distractors) {
     Vec3 p = world_->Object(d).pose.position;
     for (const Goal& g : spec_.stages[stage].goals) {
-      if (DistXY(p, g.target) < g.pos_eps) return true;
+      if (DistXY(p, g.target) < g.pos_eps) return "distractor left on a target";
+      if (DistXY(p, world_->Object(g.object).pose.position) < g.pos_eps) {
+        return "goal object beside a distractor";
+      }
     }
   }
-  return false;
+  return "";
 }
 
 std::string Episode::OutOfBounds() const {
@@ -65,7 +68,7 @@ void Episode::Judge() {
     status_ = {true, false, "task: " + who + " left the workspace"};
     return;
   }
-  while (stage_ < spec_.stages.size() && StageMet(stage_) && !DistractorOnTarget(stage_)) {
+  while (stage_ < spec_.stages.size() && StageMet(stage_) && DistractorConflict(stage_).empty()) {
     ++stage_;
     BeginStage();
   }
@@ -86,7 +89,9 @@ void Episode::Judge() {
 
 std::string Episode::UnmetReason() const {
   const GoalStage& stage = spec_.stages[stage_];
-  if (StageMet(stage_) && DistractorOnTarget(stage_)) return "distractor left on a target";
+  if (StageMet(stage_)) {
+    if (std::string conflict = DistractorConflict(stage_); !conflict.empty()) return conflict;
+  }
   if (stage_ > 0) return stage.name + " not done";
   for (const Goal& g : stage.goals) {
     if (GoalMet(g)) continue;

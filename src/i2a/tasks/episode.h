@@ -1,6 +1,6 @@
 // A running task instance: the world built from an EpisodeSpec, the actions taken so far, and
 // the judgement after each one (VIMA's rules: goals met stage by stage, distractors off the
-// targets, goal objects inside the workspace, at most max_steps + 2 actions).
+// targets and away from the goal objects, goal objects inside the workspace, at most max_steps + 2 actions).
 //
 //   tasks::Episode ep(tasks::FindTask("rotate").Sample(assets::Level::kL1, 3));
 //   while (!ep.status().done) {
@@ -55,7 +55,9 @@ class Episode {
   void Judge();
   bool StageMet(size_t stage) const;
   bool GoalMet(const Goal& goal) const;
-  bool DistractorOnTarget(size_t stage) const;
+  // VIMA's distractor check on a stage, both branches: a distractor within pos_eps of a goal's
+  // target, or a goal object within pos_eps of a distractor; the reason, "" when it passes
+  std::string DistractorConflict(size_t stage) const;
   std::string OutOfBounds() const;
   bool ReachedLaterGoalOutOfOrder() const;
   std::string UnmetReason() const;

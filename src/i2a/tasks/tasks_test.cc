@@ -8,6 +8,7 @@
 #include "i2a/tasks/episode.h"
 #include "i2a/tasks/goals.h"
 #include "i2a/tasks/prompt_assets.h"
+#include "i2a/tasks/sampling.h"
 #include "i2a/tasks/task.h"
 
 namespace i2a::tasks {
@@ -279,6 +280,33 @@ TEST(Checks, DistractorLeftOnTargetFails) {
     return;
   }
   FAIL() << "no rearrange seed put the distractor on the target";
+}
+
+// a goal met by a round disc 0.08 m from its target, with a small block `gap` metres from the
+// disc on the far side (so farther than pos_eps from the target)
+EpisodeSpec DiscBesideABlock(double gap) {
+  EpisodeSpec spec;
+  spec.task = "rearrange";
+  spec.max_steps = 1;
+  spec.scene.objects = {
+      MakeObject("dragged_obj_0", "round", "red", {0.5, 0.0, 0}, 0, false),
+      MakeObject("distractor", "small block", "blue", {0.5, gap, 0}, 0, false)};
+  spec.dragged = {1};
+  spec.distractors = {2};
+  spec.stages = {{"rearrange", {{.object = 1, .target = {0.5, -0.08, 0}, .pos_eps = 0.1}}}};
+  return spec;
+}
+
+TEST(Checks, GoalObjectBesideADistractorFails) {
+  // picks on bare table corners change nothing
+  world::Action idle = world::Action::Simple({0.251, -0.499}, 0, {0.251, -0.499}, 0);
+  Episode near(DiscBesideABlock(0.095));
+  near.Act(idle);
+  EXPECT_FALSE(near.status().success);
+  EXPECT_EQ(near.Finish().failure, "task: goal object beside a distractor");
+  Episode clear(DiscBesideABlock(0.11));
+  clear.Act(idle);
+  EXPECT_TRUE(clear.status().success) << clear.status().failure;
 }
 
 TEST(Checks, RestoreSkippedFails) {
