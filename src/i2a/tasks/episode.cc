@@ -63,7 +63,7 @@ bool Episode::ReachedLaterGoalOutOfOrder() const {
   return false;
 }
 
-void Episode::Judge() {
+void Episode::Judge(size_t stage_before) {
   if (std::string who = OutOfBounds(); !who.empty()) {
     status_ = {true, false, "task: " + who + " left the workspace"};
     return;
@@ -77,7 +77,11 @@ void Episode::Judge() {
     return;
   }
   if (spec_.fail_out_of_order && ReachedLaterGoalOutOfOrder()) {
-    status_ = {true, false, "task: wrong order"};
+    status_ = {true, false, "task: " + spec_.order_failure};
+    return;
+  }
+  if (spec_.fail_without_progress && stage_ == stage_before) {
+    status_ = {true, false, "task: an action met no next goal (" + UnmetReason() + ")"};
     return;
   }
   if (steps_ >= action_budget()) {
@@ -115,9 +119,10 @@ world::ActionResult Episode::Act(const world::Action& action) {
                      std::string(status_.success ? "success" : status_.failure) +
                      "): no more actions are accepted");
   }
+  size_t stage_before = stage_;
   world::ActionResult result = world_->Execute(action);
   ++steps_;
-  Judge();
+  Judge(stage_before);
   return result;
 }
 

@@ -52,7 +52,8 @@ class Episode {
   std::optional<world::Action> OracleAction() const;
 
  private:
-  void Judge();
+  // the state after an action taken at stage `stage_before`
+  void Judge(size_t stage_before);
   bool StageMet(size_t stage) const;
   bool GoalMet(const Goal& goal) const;
   // VIMA's distractor check on a stage, both branches: a distractor within pos_eps of a goal's

@@ -57,8 +57,11 @@ struct EpisodeSpec {
   int max_steps = 1;
   std::vector<int> dragged, bases, distractors;  // object ids by role
   std::vector<GoalStage> stages;
-  // pick_in_order_then_restore: resting on a later stage's target before its turn fails
+  // resting on a later stage's target before its turn fails, with this reason
   bool fail_out_of_order = false;
+  std::string order_failure = "wrong order";
+  // follow_motion, follow_order: an action that meets no new stage fails
+  bool fail_without_progress = false;
   double yaw_eps = DegToRad(15);
 
   const Placeholder* FindPlaceholder(const std::string& name) const {

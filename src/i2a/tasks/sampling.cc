@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "i2a/assets/catalogue.h"
+#include "i2a/assets/partitions.h"
 #include "i2a/world/workspace.h"
 
 namespace i2a::tasks {
@@ -47,6 +48,39 @@ world::SceneSpec ObjectAssetScene(const world::ObjectSpec& object) {
   o.fixed = true;  // a picture, not a simulation: nothing should tip over
   s.objects.push_back(o);
   return s;
+}
+
+namespace {
+
+std::vector<std::string> Concatenated(const std::vector<std::string>& a,
+                                      const std::vector<std::string>& b) {
+  std::vector<std::string> out = a;
+  out.insert(out.end(), b.begin(), b.end());
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& DefaultDraggedObjects() {
+  static const std::vector<std::string> kinds =
+      Concatenated(assets::LevelPartition(assets::Level::kL1).dragged_objects,
+                   assets::LevelPartition(assets::Level::kL3).dragged_objects);
+  return kinds;
+}
+
+const std::vector<std::string>& DefaultBaseObjects() {
+  static const std::vector<std::string> kinds =
+      Concatenated(assets::LevelPartition(assets::Level::kL1).base_objects,
+                   assets::LevelPartition(assets::Level::kL3).base_objects);
+  return kinds;
+}
+
+std::vector<std::string> WithShorterBlock(const std::vector<std::string>& kinds) {
+  std::vector<std::string> out = {"shorter block"};
+  for (const std::string& k : kinds) {
+    if (k != "block") out.push_back(k);
+  }
+  return out;
 }
 
 bool Layout::IsFree(const Vec3& c, double radius, double gap) const {
@@ -109,12 +143,27 @@ Placeholder ObjectPlaceholder(const std::string& name, const world::ObjectSpec& 
   return {name, Placeholder::Type::kObject, ObjectAssetScene(object), Describe(object)};
 }
 
+Placeholder ScenePlaceholder(const std::string& name, std::vector<world::ObjectSpec> objects,
+                             const std::string& description) {
+  world::SceneSpec scene;
+  for (world::ObjectSpec& o : objects) o.fixed = true;
+  scene.objects = std::move(objects);
+  return {name, Placeholder::Type::kScene, std::move(scene), description};
+}
+
+std::string ReplaceToken(std::string text, const std::string& token, const std::string& with) {
+  size_t at = text.find(token);
+  if (at != std::string::npos) text.replace(at, token.size(), with);
+  return text;
+}
+
 std::string FillTemplate(const std::string& templ, const std::vector<Placeholder>& placeholders) {
   std::string out = templ;
   for (const Placeholder& p : placeholders) {
     std::string token = "{" + p.name + "}";
     for (size_t at = out.find(token); at != std::string::npos; at = out.find(token)) {
-      bool has_article = at >= 4 && out.compare(at - 4, 4, "the ") == 0;
+      bool has_article = (at >= 4 && out.compare(at - 4, 4, "the ") == 0) ||
+                         (at >= 5 && out.compare(at - 5, 5, "same ") == 0);
       out.replace(at, token.size(), (has_article ? "" : "the ") + p.description);
     }
   }

@@ -27,6 +27,12 @@ double FootprintRadius(const world::ObjectSpec& object);
 std::string Describe(const world::ObjectSpec& object);
 // the prompt image scene of one object: alone, no table, at (0.5, 0) with yaw pi/2
 world::SceneSpec ObjectAssetScene(const world::ObjectSpec& object);
+// VIMA's default object lists, for tasks (L4) whose partition gives none: the 19 dragged kinds
+// (OBJ19: L1's and L3's) and the 6 bases (BASE6)
+const std::vector<std::string>& DefaultDraggedObjects();
+const std::vector<std::string>& DefaultBaseObjects();
+// `kinds` with the block replaced by the shorter block, as the same-attribute tasks draw
+std::vector<std::string> WithShorterBlock(const std::vector<std::string>& kinds);
 
 // Free-space bookkeeping: circles on the workspace that sampled objects may not overlap.
 class Layout {
@@ -97,8 +103,13 @@ int AddRandomObject(EpisodeSpec& spec, Layout& layout, Rng& rng, const std::stri
 int AddObject(EpisodeSpec& spec, world::ObjectSpec object);
 // the placeholder showing object `id` alone
 Placeholder ObjectPlaceholder(const std::string& name, const world::ObjectSpec& object);
+// a scene placeholder: the objects as a picture on the table (nothing in it moves)
+Placeholder ScenePlaceholder(const std::string& name, std::vector<world::ObjectSpec> objects,
+                             const std::string& description);
+// the first {token} of `text` replaced by `with` (for word slots: "{angle}" -> "90")
+std::string ReplaceToken(std::string text, const std::string& token, const std::string& with);
 // the template with each {name} replaced by its description: "the " is added unless the
-// template already says it ("Put the {dragged_obj}" -> "Put the red heart")
+// template already says it or "same" ("Put the {dragged_obj}" -> "Put the red heart")
 std::string FillTemplate(const std::string& templ, const std::vector<Placeholder>& placeholders);
 // an item of `list` other than `not_this` (ResampleNeeded when there is none)
 std::string DrawOther(Rng& rng, const std::vector<std::string>& list, const std::string& not_this);

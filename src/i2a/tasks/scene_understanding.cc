@@ -9,12 +9,6 @@
 namespace i2a::tasks::internal {
 namespace {
 
-std::string Replace(std::string text, const std::string& token, const std::string& with) {
-  size_t at = text.find(token);
-  if (at != std::string::npos) text.replace(at, token.size(), with);
-  return text;
-}
-
 class SceneUnderstanding : public Task {
  public:
   const TaskInfo& info() const override { return info_; }
@@ -38,8 +32,8 @@ class SceneUnderstanding : public Task {
       spec.dragged = {d};
       spec.distractors = {x};
       spec.placeholders = {SceneOfTheDraggedObject(rng, sets, spec.scene.objects[d - 1])};
-      spec.prompt = Replace(Replace(spec.prompt, "{dragged_texture}", drag_tex), "{base_texture}",
-                            base_tex);
+      spec.prompt = ReplaceToken(ReplaceToken(spec.prompt, "{dragged_texture}", drag_tex),
+                                 "{base_texture}", base_tex);
       spec.words = {{"dragged_texture", drag_tex}, {"base_texture", base_tex}};
       Goal into{.object = d, .target = spec.scene.objects[b - 1].position, .pos_eps = 0.1};
       spec.stages = {{"put the dragged object into the base", {into}}};

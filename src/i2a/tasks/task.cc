@@ -27,6 +27,12 @@ struct Registry {
     tasks.push_back(internal::MakeRotate());
     tasks.push_back(internal::MakeRearrange());
     tasks.push_back(internal::MakeRearrangeThenRestore());
+    tasks.push_back(internal::MakeTwist());
+    tasks.push_back(internal::MakeFollowMotion());
+    tasks.push_back(internal::MakeFollowOrder());
+    tasks.push_back(internal::MakeSameTexture());
+    tasks.push_back(internal::MakeSameShape());
+    tasks.push_back(internal::MakeManipulateOldNeighbor());
     tasks.push_back(internal::MakePickInOrderThenRestore());
   }
 };

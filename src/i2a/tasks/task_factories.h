@@ -12,6 +12,12 @@ std::unique_ptr<Task> MakeSceneUnderstanding();
 std::unique_ptr<Task> MakeRotate();
 std::unique_ptr<Task> MakeRearrange();
 std::unique_ptr<Task> MakeRearrangeThenRestore();
+std::unique_ptr<Task> MakeTwist();
+std::unique_ptr<Task> MakeFollowMotion();
+std::unique_ptr<Task> MakeFollowOrder();
+std::unique_ptr<Task> MakeSameTexture();
+std::unique_ptr<Task> MakeSameShape();
+std::unique_ptr<Task> MakeManipulateOldNeighbor();
 std::unique_ptr<Task> MakePickInOrderThenRestore();
 
 // the levels the six tasks run at

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "i2a/assets/catalogue.h"
+#include "i2a/assets/partitions.h"
 #include "i2a/core/error.h"
 #include "i2a/tasks/episode.h"
 #include "i2a/tasks/goals.h"
@@ -15,8 +16,6 @@ namespace i2a::tasks {
 namespace {
 
 using assets::Level;
-
-const Level kLevels[] = {Level::kL1, Level::kL2, Level::kL3};
 
 bool In(const std::vector<std::string>& list, const std::string& x) {
   return std::find(list.begin(), list.end(), x) != list.end();
@@ -67,44 +66,93 @@ TEST(Registry, GridPairsThatNoLevelDefines) {
   EXPECT_THROW(CheckGridPairs({"rotate"}, {"L4"}, false), InputError);
 }
 
+// what a task may draw its goal objects and bases from at a level
+struct Pools {
+  std::vector<std::string> kinds, textures, base_kinds;
+};
+
+Pools PoolsOf(const std::string& name, const assets::LevelSets& sets) {
+  bool has_base = name == "visual_manipulation" || name == "scene_understanding" ||
+                  name == "pick_in_order_then_restore" || name == "same_shape" ||
+                  name == "same_texture" || name == "manipulate_old_neighbor";
+  Pools p{sets.dragged_objects,
+          has_base ? sets.dragged_textures : sets.dragged_textures_without_base,
+          sets.BaseObjectsFor(name)};
+  if (name == "rotate" || name == "twist") p.kinds = sets.asymmetric_dragged_objects;
+  if (name == "same_shape") p.kinds = WithShorterBlock(sets.dragged_objects);
+  if (name == "follow_motion") p.kinds = DefaultDraggedObjects();
+  if (name == "same_texture") {
+    p.kinds = WithShorterBlock(DefaultDraggedObjects());
+    p.textures = sets.base_textures;  // the targets share the base's texture
+    p.base_kinds = DefaultBaseObjects();
+  }
+  return p;
+}
+
 // every sampled object comes from its level's sets for its role
 TEST(Sampling, RespectsTheLevelSets) {
   for (const std::string& name : TaskNames()) {
     const Task& task = FindTask(name);
-    for (Level level : kLevels) {
+    for (Level level : task.info().levels) {
       const assets::LevelSets& sets = assets::LevelPartition(level);
-      bool has_base = name == "visual_manipulation" || name == "scene_understanding" ||
-                      name == "pick_in_order_then_restore";
-      const auto& drag_kinds =
-          name == "rotate" ? sets.asymmetric_dragged_objects : sets.dragged_objects;
-      const auto& drag_textures = has_base ? sets.dragged_textures
-                                           : sets.dragged_textures_without_base;
+      Pools pools = PoolsOf(name, sets);
       for (uint64_t seed = 0; seed < 15; ++seed) {
         EpisodeSpec spec = task.Sample(level, seed);
         std::string where = name + " " + assets::LevelName(level) + " seed " +
                             std::to_string(seed);
         for (int id : spec.dragged) {
           const world::ObjectSpec& o = spec.scene.objects[id - 1];
-          EXPECT_TRUE(In(drag_kinds, o.kind)) << where << ": " << o.kind;
-          EXPECT_TRUE(In(drag_textures, o.texture)) << where << ": " << o.texture;
+          EXPECT_TRUE(In(pools.kinds, o.kind)) << where << ": " << o.kind;
+          EXPECT_TRUE(In(pools.textures, o.texture)) << where << ": " << o.texture;
           EXPECT_FALSE(o.fixed);
         }
         for (int id : spec.bases) {
           const world::ObjectSpec& o = spec.scene.objects[id - 1];
-          EXPECT_TRUE(In(sets.BaseObjectsFor(name), o.kind)) << where << ": " << o.kind;
+          EXPECT_TRUE(In(pools.base_kinds, o.kind)) << where << ": " << o.kind;
           EXPECT_TRUE(In(sets.base_textures, o.texture)) << where << ": " << o.texture;
           EXPECT_TRUE(o.fixed);
         }
         if (level == Level::kL3) {
           for (int id : spec.dragged) {
-            EXPECT_TRUE(In(assets::LevelPartition(Level::kL3).dragged_objects,
-                           spec.scene.objects[id - 1].kind));
-            EXPECT_FALSE(In(assets::LevelPartition(Level::kL1).dragged_objects,
-                            spec.scene.objects[id - 1].kind));
+            const std::string& kind = spec.scene.objects[id - 1].kind;
+            EXPECT_TRUE(kind == "shorter block" ||
+                        !In(assets::LevelPartition(Level::kL1).dragged_objects, kind))
+                << where << ": " << kind;
           }
         }
       }
     }
+  }
+}
+
+TEST(Levels, VimasPartitions) {
+  std::vector<std::string> l3, l4;
+  for (const std::string& name : TaskNames()) {
+    const TaskInfo& info = FindTask(name).info();
+    if (HasLevel(info, Level::kL3)) l3.push_back(name);
+    if (HasLevel(info, Level::kL4)) l4.push_back(name);
+    // L1 and L2 hold every task outside L4
+    EXPECT_EQ(HasLevel(info, Level::kL1), !HasLevel(info, Level::kL4)) << name;
+    EXPECT_EQ(HasLevel(info, Level::kL2), !HasLevel(info, Level::kL4)) << name;
+  }
+  for (const std::string& name : l4) {
+    EXPECT_TRUE(In(assets::LevelPartition(Level::kL4).tasks, name)) << name;
+  }
+}
+
+// the same-attribute tasks: targets share the base's texture or profile, the distractor not
+TEST(Sampling, SameTextureAndSameShapeTargets) {
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    EpisodeSpec t = FindTask("same_texture").Sample(Level::kL4, seed);
+    const world::ObjectSpec& base = t.scene.objects[t.bases[0] - 1];
+    for (int id : t.dragged) EXPECT_EQ(t.scene.objects[id - 1].texture, base.texture);
+    EXPECT_NE(t.scene.objects[t.distractors[0] - 1].texture, base.texture);
+    EpisodeSpec s = FindTask("same_shape").Sample(Level::kL1, seed);
+    auto profile = [&](int id) { return assets::FindKind(s.scene.objects[id - 1].kind).profile; };
+    for (int id : s.dragged) EXPECT_EQ(profile(id), profile(s.bases[0]));
+    EXPECT_NE(profile(s.distractors[0]), profile(s.bases[0]));
+    EXPECT_EQ(s.stages[0].goals[0].pos_eps,
+              s.scene.objects[s.bases[0] - 1].kind == "bowl" ? 0.0875 : 0.125);
   }
 }
 
@@ -139,17 +187,20 @@ TEST(Sampling, ObjectsDoNotOverlapAndStayInTheWorkspace) {
 
 TEST(Sampling, SameSeedSameSpecOtherSeedOtherSpec) {
   for (const std::string& name : TaskNames()) {
-    EpisodeSpec a = FindTask(name).Sample(Level::kL1, 11);
-    EpisodeSpec b = FindTask(name).Sample(Level::kL1, 11);
-    EpisodeSpec c = FindTask(name).Sample(Level::kL1, 12);
+    Level level = FindTask(name).info().levels[0];
+    EpisodeSpec a = FindTask(name).Sample(level, 11);
+    EpisodeSpec b = FindTask(name).Sample(level, 11);
+    EpisodeSpec c = FindTask(name).Sample(level, 12);
     ASSERT_EQ(a.scene.objects.size(), b.scene.objects.size());
     for (size_t i = 0; i < a.scene.objects.size(); ++i) {
       EXPECT_EQ(a.scene.objects[i].position.x, b.scene.objects[i].position.x);
       EXPECT_EQ(a.scene.objects[i].texture, b.scene.objects[i].texture);
     }
     EXPECT_EQ(a.prompt, b.prompt);
-    bool differs = a.scene.objects.size() != c.scene.objects.size() ||
-                   a.scene.objects[0].position.x != c.scene.objects[0].position.x;
+    bool differs = a.scene.objects.size() != c.scene.objects.size() || a.prompt != c.prompt ||
+                   a.scene.objects[0].position.x != c.scene.objects[0].position.x ||
+                   a.scene.objects[0].texture != c.scene.objects[0].texture ||
+                   a.stages[0].goals[0].target.y != c.stages[0].goals[0].target.y;
     EXPECT_TRUE(differs) << name;
   }
 }
@@ -172,6 +223,27 @@ TEST(Prompts, TemplatesPlaceholdersAndLanguage) {
   EXPECT_TRUE(su.language.empty());
   EpisodeSpec pio = FindTask("pick_in_order_then_restore").Sample(Level::kL1, 3);
   EXPECT_EQ(pio.language.rfind("Put the ", 0), 0u) << pio.language;
+}
+
+// every {token} left in a prompt is a placeholder, every placeholder is in the prompt, and each
+// renders something
+TEST(Prompts, EveryTaskHasItsPlaceholders) {
+  for (const std::string& name : TaskNames()) {
+    Level level = FindTask(name).info().levels[0];
+    EpisodeSpec spec = FindTask(name).Sample(level, 2);
+    std::set<std::string> tokens;
+    for (size_t at = spec.prompt.find('{'); at != std::string::npos;
+         at = spec.prompt.find('{', at + 1)) {
+      tokens.insert(spec.prompt.substr(at + 1, spec.prompt.find('}', at) - at - 1));
+    }
+    std::set<std::string> names;
+    for (const Placeholder& p : spec.placeholders) names.insert(p.name);
+    EXPECT_EQ(tokens, names) << name << ": " << spec.prompt;
+    for (const PromptImage& image : RenderPlaceholders(spec, {}, PromptViews::kTop)) {
+      EXPECT_GT(cv::countNonZero(image.top.segmentation), 50) << name << " " << image.name;
+    }
+    if (!spec.language.empty()) EXPECT_EQ(spec.language.find('{'), std::string::npos) << name;
+  }
 }
 
 TEST(Prompts, AssetsRenderTheObjectAloneOnBlack) {
@@ -202,7 +274,7 @@ TEST(Prompts, TopViewsAloneAreTheSameAsWithTheFrontViews) {
 
 TEST(Oracle, SucceedsOnEveryTaskAndLevel) {
   for (const std::string& name : TaskNames()) {
-    for (Level level : kLevels) {
+    for (Level level : FindTask(name).info().levels) {
       for (uint64_t seed = 0; seed < 4; ++seed) {
         Episode ep(FindTask(name).Sample(level, seed));
         Status s = RunOracle(ep);
@@ -318,6 +390,57 @@ TEST(Checks, RestoreSkippedFails) {
   Status s = ep.Finish();
   EXPECT_FALSE(s.success);
   EXPECT_EQ(s.failure, "task: restore not done");
+}
+
+TEST(Checks, NeighbourFirstFails) {
+  Episode ep(FindTask("manipulate_old_neighbor").Sample(Level::kL1, 3));
+  const Goal& neighbour = ep.spec().stages[1].goals[1];
+  ep.Act(MoveObjectAction(ep.world(), neighbour.object, neighbour.target));
+  EXPECT_TRUE(ep.status().done);
+  EXPECT_EQ(ep.status().failure, "task: neighbour put first");
+}
+
+TEST(Checks, FollowOrderOutOfOrderFails) {
+  Episode ep(FindTask("follow_order").Sample(Level::kL1, 5));
+  // the second move first: it meets no next goal
+  const Goal& second = ep.spec().stages[1].goals[0];
+  ep.Act(MoveObjectAction(ep.world(), second.object, second.target));
+  EXPECT_TRUE(ep.status().done);
+  EXPECT_EQ(ep.status().failure.rfind("task: an action met no next goal", 0), 0u)
+      << ep.status().failure;
+}
+
+TEST(Checks, FollowMotionSkippingAFrameFails) {
+  Episode ep(FindTask("follow_motion").Sample(Level::kL4, 5));
+  const Goal& last = ep.spec().stages[1].goals[0];
+  const Goal& first = ep.spec().stages[0].goals[0];
+  if (DistXY(first.target, last.target) < first.pos_eps) GTEST_SKIP() << "path returns";
+  ep.Act(MoveObjectAction(ep.world(), last.object, last.target));
+  EXPECT_TRUE(ep.status().done);
+  EXPECT_FALSE(ep.status().success);
+}
+
+TEST(Checks, WrongTwistAngleFails) {
+  EpisodeSpec spec = FindTask("twist").Sample(Level::kL1, 4);
+  Episode ep(spec);
+  // each target turned by the angle the other way
+  for (const Goal& g : spec.stages[0].goals) {
+    world::ObjectState s = ep.world().Object(g.object);
+    ep.Act(MoveObjectAction(ep.world(), g.object, s.pose.position,
+                            s.yaw + AngleDiff(s.yaw, g.yaw)));
+  }
+  Status s = ep.Finish();
+  EXPECT_FALSE(s.success);
+  EXPECT_EQ(s.failure, "task: not rotated");
+}
+
+TEST(Checks, SameTextureNeedsEveryTarget) {
+  Episode ep(FindTask("same_texture").Sample(Level::kL4, 6));
+  const Goal& g = ep.spec().stages[0].goals[0];
+  ep.Act(MoveObjectAction(ep.world(), g.object, g.target));
+  Status s = ep.Finish();
+  EXPECT_FALSE(s.success);
+  EXPECT_EQ(s.failure, "task: dragged_obj_1 not at its target");
 }
 
 TEST(Checks, StepBudgetEndsTheEpisode) {

@@ -34,8 +34,12 @@ constexpr int kShadowMapSize = 1024;
 // contacts costs 12 MB per mjData, twice per load (the compiler makes its own). So a scene gets
 // room for 10 contacts per geom, up to 300. Fixed bodies never collide with each other or the
 // table, so a scene with nothing movable (a prompt asset's picture) needs no room at all.
+// Multi-part objects stacked on each other (follow_order's letters, two objects in one base)
+// touch part to part and made more than 300: such scenes say so and get room for 600, which
+// makes their loads about three times slower.
 constexpr int kContactsPerGeom = 10;
 constexpr int kMaxContacts = 300;
+constexpr int kMaxStackedContacts = 600;
 
 int ContactRoom(const SceneSpec& scene) {
   bool movable = false;
@@ -44,7 +48,8 @@ int ContactRoom(const SceneSpec& scene) {
     movable = movable || !o.fixed;
     geoms += static_cast<int>(o.shape.parts.size());
   }
-  return movable ? std::min(kMaxContacts, kContactsPerGeom * geoms) : 0;
+  int most = scene.stacked ? kMaxStackedContacts : kMaxContacts;
+  return movable ? std::min(most, kContactsPerGeom * geoms) : 0;
 }
 
 int ConstraintRows(int contacts) { return 3 * contacts + 100; }

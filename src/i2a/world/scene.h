@@ -33,6 +33,8 @@ struct ObjectSpec {
 struct SceneSpec {
   std::vector<ObjectSpec> objects;
   bool table = true;  // false renders objects on black, for prompt assets
+  // multi-part objects will be stacked on each other: room for more contacts (slower loads)
+  bool stacked = false;
 };
 
 // object id of objects[i]
