@@ -1,14 +1,11 @@
 // Task 03 rotate: "Rotate the {dragged_obj} {angle} degrees." One asymmetric dragged object and
 // one distractor of the same shape pool with another texture. Positive angles turn clockwise
 // seen from above, so the target yaw is the start yaw minus the angle.
-#include "i2a/assets/catalogue.h"
 #include "i2a/tasks/sampling.h"
 #include "i2a/tasks/task_factories.h"
 
 namespace i2a::tasks::internal {
 namespace {
-
-const std::vector<int> kAngles = {30, 60, 90, 120, 150};
 
 class Rotate : public Task {
  public:
@@ -22,7 +19,7 @@ class Rotate : public Task {
       std::pair<std::string, std::string> dragged{rng.Choice(kinds), rng.Choice(textures)};
       std::string distractor_tex = DrawOther(rng, textures, dragged.second);
       std::string distractor_kind = rng.Choice(kinds);
-      int angle = rng.Choice(kAngles);
+      int angle = rng.Choice(kRotationAngles);
       int d = AddRandomObject(spec, layout, rng, "dragged_obj", dragged.first, dragged.second,
                               false);
       int x = AddRandomObject(spec, layout, rng, "distractor", distractor_kind, distractor_tex,
@@ -33,14 +30,8 @@ class Rotate : public Task {
       spec.words = {{"angle", std::to_string(angle)}};
       spec.placeholders = {ObjectPlaceholder("dragged_obj", spec.scene.objects[d - 1])};
       spec.language = FillTemplate(spec.prompt, spec.placeholders);
-      const world::ObjectSpec& o = spec.scene.objects[d - 1];
-      Goal turned{.object = d,
-                  .target = o.position,
-                  .pos_eps = 0.1,
-                  .check_yaw = true,
-                  .yaw = o.yaw - DegToRad(angle),
-                  .symmetry = assets::FindKind(o.kind).symmetry};
-      spec.stages = {{"rotate the dragged object", {turned}}};
+      spec.stages = {
+          {"rotate the dragged object", {TurnedGoal(d, spec.scene.objects[d - 1], angle, 0.1)}}};
     });
   }
 

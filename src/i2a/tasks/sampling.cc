@@ -110,6 +110,15 @@ std::optional<Vec3> Layout::Place(double radius, double gap) {
 
 double RandomYaw(Rng& rng) { return rng.Uniform(0, 2 * M_PI); }
 
+Goal TurnedGoal(int id, const world::ObjectSpec& object, int angle, double pos_eps) {
+  return {.object = id,
+          .target = object.position,
+          .pos_eps = pos_eps,
+          .check_yaw = true,
+          .yaw = object.yaw - DegToRad(angle),
+          .symmetry = assets::FindKind(object.kind).symmetry};
+}
+
 Vec3 PlaceOrRetry(Layout& layout, double radius, double gap) {
   std::optional<Vec3> p = layout.Place(radius, gap);
   if (!p) throw ResampleNeeded{};

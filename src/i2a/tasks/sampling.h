@@ -56,6 +56,11 @@ class Layout {
 
 // a yaw uniform in [0, 2 pi)
 double RandomYaw(Rng& rng);
+// VIMA's rotation angles in degrees (rotate, twist); positive turns clockwise seen from above
+inline const std::vector<int> kRotationAngles = {30, 60, 90, 120, 150};
+// the goal that object `id`, sampled as `object`, stays within `pos_eps` of its start turned
+// `angle` degrees clockwise (target yaw = start yaw - angle), modulo its symmetry
+Goal TurnedGoal(int id, const world::ObjectSpec& object, int angle, double pos_eps);
 
 // a new spec with the task's fixed fields filled in
 EpisodeSpec NewSpec(const TaskInfo& info, assets::Level level, uint64_t seed);

@@ -4,14 +4,12 @@
 // one object of a target's shape in another texture. One or two targets share texture T; the
 // other objects of the three are distractors in other textures. Every target must stay within
 // 0.05 m of its start with its yaw within 15 degrees of start - angle.
-#include "i2a/assets/catalogue.h"
 #include "i2a/tasks/sampling.h"
 #include "i2a/tasks/task_factories.h"
 
 namespace i2a::tasks::internal {
 namespace {
 
-const std::vector<int> kAngles = {30, 60, 90, 120, 150};
 constexpr int kObjects = 3, kDemos = 3;
 
 class Twist : public Task {
@@ -25,7 +23,7 @@ class Twist : public Task {
       const std::vector<std::string>& textures = sets.dragged_textures_without_base;
       std::string texture = rng.Choice(textures);
       int targets = static_cast<int>(rng.UniformInt(1, 2));
-      int angle = rng.Choice(kAngles);
+      int angle = rng.Choice(kRotationAngles);
       for (int i = 0; i < kObjects; ++i) {
         bool target = i < targets;
         std::string name = target ? "dragged_obj_" + std::to_string(i)
@@ -50,13 +48,7 @@ class Twist : public Task {
       spec.words = {{"twist_obj_texture", texture}};
       GoalStage twisted{"twist every target", {}};
       for (int id : spec.dragged) {
-        const world::ObjectSpec& o = spec.scene.objects[id - 1];
-        twisted.goals.push_back({.object = id,
-                                 .target = o.position,
-                                 .pos_eps = 0.05,
-                                 .check_yaw = true,
-                                 .yaw = o.yaw - DegToRad(angle),
-                                 .symmetry = assets::FindKind(o.kind).symmetry});
+        twisted.goals.push_back(TurnedGoal(id, spec.scene.objects[id - 1], angle, 0.05));
       }
       spec.stages = {twisted};
     });
