@@ -44,14 +44,18 @@ std::string Dir(const std::string& name) {
   return d;
 }
 
-TEST(Cli, TasksListsTheSixTasks) {
+TEST(Cli, TasksListsEveryTaskWithItsLevels) {
   Result r = RunI2a("tasks --json");
   ASSERT_EQ(r.status, 0) << r.err;
   i2a::Json tasks = i2a::ParseJson(r.out, "i2a tasks --json");
-  ASSERT_EQ(tasks.size(), 6u);
+  ASSERT_EQ(tasks.size(), 12u);
   EXPECT_EQ(tasks[0]["name"], "visual_manipulation");
   EXPECT_EQ(tasks[0]["max_steps"], 3);
-  EXPECT_EQ(tasks[5]["name"], "pick_in_order_then_restore");
+  EXPECT_EQ(tasks[0]["levels"], i2a::Json::array({"L1", "L2", "L3"}));
+  EXPECT_EQ(tasks.back()["name"], "pick_in_order_then_restore");
+  for (const i2a::Json& t : tasks) {
+    if (t["name"] == "same_texture") EXPECT_EQ(t["levels"], i2a::Json::array({"L4"}));
+  }
 }
 
 TEST(Cli, EpisodeJsonHasTheContractFields) {
@@ -178,6 +182,18 @@ void ExpectUsageError(const std::string& args, const std::string& mention) {
   EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
+}
+
+// --tasks all runs the pairs that exist and says which it skipped; a named pair must exist
+TEST(Cli, BenchSkipsThePairsNoLevelDefines) {
+  std::string d = Dir("bench_pairs");
+  Result r = RunI2a("bench --tasks all --levels L4 --seeds 0 --planner oracle --out " + d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("ran 2 episodes"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("note: skipping the pairs no level defines: visual_manipulation L4"), 0u)
+      << r.err;
+  ExpectUsageError("bench --tasks same_texture --levels L1 --seeds 0 --out " + d + "/x",
+                   "no such task and level: same_texture L1");
 }
 
 // `text` spoken by espeak-ng into `path`
