@@ -30,14 +30,17 @@ bool Episode::StageMet(size_t stage) const {
   return true;
 }
 
-bool Episode::DistractorOnTarget(size_t stage) const {
+std::string Episode::DistractorConflict(size_t stage) const {
   for (int d : spec_.distractors) {
     Vec3 p = world_->Object(d).pose.position;
     for (const Goal& g : spec_.stages[stage].goals) {
-      if (DistXY(p, g.target) < g.pos_eps) return true;
+      if (DistXY(p, g.target) < g.pos_eps) return "distractor left on a target";
+      if (DistXY(p, world_->Object(g.object).pose.position) < g.pos_eps) {
+        return "goal object beside a distractor";
+      }
     }
   }
-  return false;
+  return "";
 }
 
 std::string Episode::OutOfBounds() const {
@@ -60,12 +63,12 @@ bool Episode::ReachedLaterGoalOutOfOrder() const {
   return false;
 }
 
-void Episode::Judge() {
+void Episode::Judge(size_t stage_before) {
   if (std::string who = OutOfBounds(); !who.empty()) {
     status_ = {true, false, "task: " + who + " left the workspace"};
     return;
   }
-  while (stage_ < spec_.stages.size() && StageMet(stage_) && !DistractorOnTarget(stage_)) {
+  while (stage_ < spec_.stages.size() && StageMet(stage_) && DistractorConflict(stage_).empty()) {
     ++stage_;
     BeginStage();
   }
@@ -74,7 +77,11 @@ void Episode::Judge() {
     return;
   }
   if (spec_.fail_out_of_order && ReachedLaterGoalOutOfOrder()) {
-    status_ = {true, false, "task: wrong order"};
+    status_ = {true, false, "task: " + spec_.order_failure};
+    return;
+  }
+  if (spec_.fail_without_progress && stage_ == stage_before) {
+    status_ = {true, false, "task: an action met no next goal (" + UnmetReason() + ")"};
     return;
   }
   if (steps_ >= action_budget()) {
@@ -86,7 +93,9 @@ void Episode::Judge() {
 
 std::string Episode::UnmetReason() const {
   const GoalStage& stage = spec_.stages[stage_];
-  if (StageMet(stage_) && DistractorOnTarget(stage_)) return "distractor left on a target";
+  if (StageMet(stage_)) {
+    if (std::string conflict = DistractorConflict(stage_); !conflict.empty()) return conflict;
+  }
   if (stage_ > 0) return stage.name + " not done";
   for (const Goal& g : stage.goals) {
     if (GoalMet(g)) continue;
@@ -110,9 +119,10 @@ world::ActionResult Episode::Act(const world::Action& action) {
                      std::string(status_.success ? "success" : status_.failure) +
                      "): no more actions are accepted");
   }
+  size_t stage_before = stage_;
   world::ActionResult result = world_->Execute(action);
   ++steps_;
-  Judge();
+  Judge(stage_before);
   return result;
 }
 

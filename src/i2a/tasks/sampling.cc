@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "i2a/assets/catalogue.h"
+#include "i2a/assets/partitions.h"
 #include "i2a/world/workspace.h"
 
 namespace i2a::tasks {
@@ -49,6 +50,39 @@ world::SceneSpec ObjectAssetScene(const world::ObjectSpec& object) {
   return s;
 }
 
+namespace {
+
+std::vector<std::string> Concatenated(const std::vector<std::string>& a,
+                                      const std::vector<std::string>& b) {
+  std::vector<std::string> out = a;
+  out.insert(out.end(), b.begin(), b.end());
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& DefaultDraggedObjects() {
+  static const std::vector<std::string> kinds =
+      Concatenated(assets::LevelPartition(assets::Level::kL1).dragged_objects,
+                   assets::LevelPartition(assets::Level::kL3).dragged_objects);
+  return kinds;
+}
+
+const std::vector<std::string>& DefaultBaseObjects() {
+  static const std::vector<std::string> kinds =
+      Concatenated(assets::LevelPartition(assets::Level::kL1).base_objects,
+                   assets::LevelPartition(assets::Level::kL3).base_objects);
+  return kinds;
+}
+
+std::vector<std::string> WithShorterBlock(const std::vector<std::string>& kinds) {
+  std::vector<std::string> out = {"shorter block"};
+  for (const std::string& k : kinds) {
+    if (k != "block") out.push_back(k);
+  }
+  return out;
+}
+
 bool Layout::IsFree(const Vec3& c, double radius, double gap) const {
   const world::Bounds& b = world::kBounds;
   if (c.x - radius < b.x_min || c.x + radius > b.x_max || c.y - radius < b.y_min ||
@@ -75,6 +109,15 @@ std::optional<Vec3> Layout::Place(double radius, double gap) {
 }
 
 double RandomYaw(Rng& rng) { return rng.Uniform(0, 2 * M_PI); }
+
+Goal TurnedGoal(int id, const world::ObjectSpec& object, int angle, double pos_eps) {
+  return {.object = id,
+          .target = object.position,
+          .pos_eps = pos_eps,
+          .check_yaw = true,
+          .yaw = object.yaw - DegToRad(angle),
+          .symmetry = assets::FindKind(object.kind).symmetry};
+}
 
 Vec3 PlaceOrRetry(Layout& layout, double radius, double gap) {
   std::optional<Vec3> p = layout.Place(radius, gap);
@@ -109,12 +152,27 @@ Placeholder ObjectPlaceholder(const std::string& name, const world::ObjectSpec& 
   return {name, Placeholder::Type::kObject, ObjectAssetScene(object), Describe(object)};
 }
 
+Placeholder ScenePlaceholder(const std::string& name, std::vector<world::ObjectSpec> objects,
+                             const std::string& description) {
+  world::SceneSpec scene;
+  for (world::ObjectSpec& o : objects) o.fixed = true;
+  scene.objects = std::move(objects);
+  return {name, Placeholder::Type::kScene, std::move(scene), description};
+}
+
+std::string ReplaceToken(std::string text, const std::string& token, const std::string& with) {
+  size_t at = text.find(token);
+  if (at != std::string::npos) text.replace(at, token.size(), with);
+  return text;
+}
+
 std::string FillTemplate(const std::string& templ, const std::vector<Placeholder>& placeholders) {
   std::string out = templ;
   for (const Placeholder& p : placeholders) {
     std::string token = "{" + p.name + "}";
     for (size_t at = out.find(token); at != std::string::npos; at = out.find(token)) {
-      bool has_article = at >= 4 && out.compare(at - 4, 4, "the ") == 0;
+      bool has_article = (at >= 4 && out.compare(at - 4, 4, "the ") == 0) ||
+                         (at >= 5 && out.compare(at - 5, 5, "same ") == 0);
       out.replace(at, token.size(), (has_article ? "" : "the ") + p.description);
     }
   }

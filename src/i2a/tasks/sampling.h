@@ -27,6 +27,12 @@ double FootprintRadius(const world::ObjectSpec& object);
 std::string Describe(const world::ObjectSpec& object);
 // the prompt image scene of one object: alone, no table, at (0.5, 0) with yaw pi/2
 world::SceneSpec ObjectAssetScene(const world::ObjectSpec& object);
+// VIMA's default object lists, for tasks (L4) whose partition gives none: the 19 dragged kinds
+// (OBJ19: L1's and L3's) and the 6 bases (BASE6)
+const std::vector<std::string>& DefaultDraggedObjects();
+const std::vector<std::string>& DefaultBaseObjects();
+// `kinds` with the block replaced by the shorter block, as the same-attribute tasks draw
+std::vector<std::string> WithShorterBlock(const std::vector<std::string>& kinds);
 
 // Free-space bookkeeping: circles on the workspace that sampled objects may not overlap.
 class Layout {
@@ -50,6 +56,14 @@ class Layout {
 
 // a yaw uniform in [0, 2 pi)
 double RandomYaw(Rng& rng);
+// VIMA's rotation angles in degrees (rotate, twist); positive turns clockwise seen from above
+inline const std::vector<int> kRotationAngles = {30, 60, 90, 120, 150};
+// the goal that object `id`, sampled as `object`, stays within `pos_eps` of its start turned
+// `angle` degrees clockwise (target yaw = start yaw - angle), modulo its symmetry
+Goal TurnedGoal(int id, const world::ObjectSpec& object, int angle, double pos_eps);
+
+// a new spec with the task's fixed fields filled in
+EpisodeSpec NewSpec(const TaskInfo& info, assets::Level level, uint64_t seed);
 
 // Thrown inside a sampler when a draw cannot be completed (no free space); the sampler retries
 // with the next attempt's stream, so the result still depends only on (level, seed).
@@ -69,11 +83,24 @@ auto SampleWithRetries(uint64_t seed, F draw) {
   }
 }
 
+// The sampling every task shares: the level checked, then, on the streams of SampleWithRetries,
+// a new spec for (level, seed) that `fill(rng, sets, spec, layout)` completes with the level's
+// sets and a free workspace.
+template <typename F>
+EpisodeSpec SampleEpisode(const TaskInfo& info, assets::Level level, uint64_t seed, F fill) {
+  CheckLevel(info, level);
+  const assets::LevelSets& sets = assets::LevelPartition(level);
+  return SampleWithRetries(seed, [&](Rng& rng) {
+    EpisodeSpec spec = NewSpec(info, level, seed);
+    Layout layout(rng);
+    fill(rng, sets, spec, layout);
+    return spec;
+  });
+}
+
 // the spot or ResampleNeeded
 Vec3 PlaceOrRetry(Layout& layout, double radius, double gap = 0.01);
 
-// a new spec with the task's fixed fields filled in
-EpisodeSpec NewSpec(const TaskInfo& info, assets::Level level, uint64_t seed);
 // adds a catalogue object at a free random spot with a random yaw; returns its id
 int AddRandomObject(EpisodeSpec& spec, Layout& layout, Rng& rng, const std::string& name,
                     const std::string& kind, const std::string& texture, bool fixed);
@@ -81,8 +108,13 @@ int AddRandomObject(EpisodeSpec& spec, Layout& layout, Rng& rng, const std::stri
 int AddObject(EpisodeSpec& spec, world::ObjectSpec object);
 // the placeholder showing object `id` alone
 Placeholder ObjectPlaceholder(const std::string& name, const world::ObjectSpec& object);
+// a scene placeholder: the objects as a picture on the table (nothing in it moves)
+Placeholder ScenePlaceholder(const std::string& name, std::vector<world::ObjectSpec> objects,
+                             const std::string& description);
+// the first {token} of `text` replaced by `with` (for word slots: "{angle}" -> "90")
+std::string ReplaceToken(std::string text, const std::string& token, const std::string& with);
 // the template with each {name} replaced by its description: "the " is added unless the
-// template already says it ("Put the {dragged_obj}" -> "Put the red heart")
+// template already says it or "same" ("Put the {dragged_obj}" -> "Put the red heart")
 std::string FillTemplate(const std::string& templ, const std::vector<Placeholder>& placeholders);
 // an item of `list` other than `not_this` (ResampleNeeded when there is none)
 std::string DrawOther(Rng& rng, const std::vector<std::string>& list, const std::string& not_this);

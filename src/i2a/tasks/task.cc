@@ -27,6 +27,12 @@ struct Registry {
     tasks.push_back(internal::MakeRotate());
     tasks.push_back(internal::MakeRearrange());
     tasks.push_back(internal::MakeRearrangeThenRestore());
+    tasks.push_back(internal::MakeTwist());
+    tasks.push_back(internal::MakeFollowMotion());
+    tasks.push_back(internal::MakeFollowOrder());
+    tasks.push_back(internal::MakeSameTexture());
+    tasks.push_back(internal::MakeSameShape());
+    tasks.push_back(internal::MakeManipulateOldNeighbor());
     tasks.push_back(internal::MakePickInOrderThenRestore());
   }
 };
@@ -34,6 +40,12 @@ struct Registry {
 const Registry& GetRegistry() {
   static const Registry registry;
   return registry;
+}
+
+// the tasks Instruct2Act reports, in VIMA's order
+std::vector<std::string> SixTaskNames() {
+  return {"visual_manipulation", "scene_understanding", "rotate",
+          "rearrange", "rearrange_then_restore", "pick_in_order_then_restore"};
 }
 
 std::string Joined(const std::vector<std::string>& names) {
@@ -80,7 +92,8 @@ std::vector<std::string> TaskNames() {
 }
 
 std::vector<std::string> ParseTaskList(std::string_view text) {
-  if (text == "six" || text == "all") return TaskNames();
+  if (text == "all") return TaskNames();
+  if (text == "six") return SixTaskNames();
   std::vector<std::string> out;
   size_t start = 0;
   while (start <= text.size()) {
@@ -95,18 +108,44 @@ std::vector<std::string> ParseTaskList(std::string_view text) {
   return out;
 }
 
-namespace internal {
-
-std::vector<assets::Level> StandardLevels() {
-  return {assets::Level::kL1, assets::Level::kL2, assets::Level::kL3};
+bool HasLevel(const TaskInfo& info, assets::Level level) {
+  return std::find(info.levels.begin(), info.levels.end(), level) != info.levels.end();
 }
 
 void CheckLevel(const TaskInfo& info, assets::Level level) {
-  if (std::find(info.levels.begin(), info.levels.end(), level) != info.levels.end()) return;
+  if (HasLevel(info, level)) return;
   std::string levels;
   for (assets::Level l : info.levels) levels += (levels.empty() ? "" : ", ") + assets::LevelName(l);
   throw InputError("task " + info.name + " has no level " + assets::LevelName(level) +
                    "; it runs at " + levels);
+}
+
+bool IsTaskKeyword(std::string_view text) { return text == "six" || text == "all"; }
+
+bool DefinesPair(const std::string& task, const std::string& level) {
+  return HasLevel(FindTask(task).info(), assets::ParseLevel(level));
+}
+
+std::string CheckGridPairs(const std::vector<std::string>& tasks,
+                           const std::vector<std::string>& levels, bool named) {
+  std::vector<std::string> missing;
+  for (const std::string& task : tasks) {
+    for (const std::string& level : levels) {
+      if (!DefinesPair(task, level)) missing.push_back(task + " " + level);
+    }
+  }
+  if (missing.empty()) return "";
+  if (named || missing.size() == tasks.size() * levels.size()) {
+    throw InputError("no such task and level: " + Joined(missing) +
+                     " (see i2a tasks; --tasks all or six runs only the pairs that exist)");
+  }
+  return "note: skipping the pairs no level defines: " + Joined(missing);
+}
+
+namespace internal {
+
+std::vector<assets::Level> StandardLevels() {
+  return {assets::Level::kL1, assets::Level::kL2, assets::Level::kL3};
 }
 
 }  // namespace internal
