@@ -54,7 +54,9 @@ TEST(Cli, TasksListsEveryTaskWithItsLevels) {
   EXPECT_EQ(tasks[0]["levels"], i2a::Json::array({"L1", "L2", "L3"}));
   EXPECT_EQ(tasks.back()["name"], "pick_in_order_then_restore");
   for (const i2a::Json& t : tasks) {
-    if (t["name"] == "same_texture") EXPECT_EQ(t["levels"], i2a::Json::array({"L4"}));
+    if (t["name"] == "same_texture") {
+      EXPECT_EQ(t["levels"], i2a::Json::array({"L4"}));
+    }
   }
 }
 

@@ -242,7 +242,9 @@ TEST(Prompts, EveryTaskHasItsPlaceholders) {
     for (const PromptImage& image : RenderPlaceholders(spec, {}, PromptViews::kTop)) {
       EXPECT_GT(cv::countNonZero(image.top.segmentation), 50) << name << " " << image.name;
     }
-    if (!spec.language.empty()) EXPECT_EQ(spec.language.find('{'), std::string::npos) << name;
+    if (!spec.language.empty()) {
+      EXPECT_EQ(spec.language.find('{'), std::string::npos) << name;
+    }
   }
 }
 
