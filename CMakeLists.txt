@@ -40,6 +40,11 @@ endif()
 
 enable_testing()
 include(GoogleTest)
+# Every test's temporary files go under the build tree (GoogleTest's TempDir() reads
+# TEST_TMPDIR), so two builds testing at once on one machine never share a file.
+set(I2A_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${I2A_TEST_TMPDIR})
+set(I2A_TEST_PROPERTIES TIMEOUT 600 ENVIRONMENT TEST_TMPDIR=${I2A_TEST_TMPDIR})
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -71,7 +76,7 @@ function(i2a_module name)
   if(test_sources)
     add_executable(i2a_${name}_tests ${test_sources})
     target_link_libraries(i2a_${name}_tests PRIVATE i2a_${name} GTest::gtest GTest::gmock GTest::gtest_main)
-    gtest_discover_tests(i2a_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(i2a_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${I2A_TEST_PROPERTIES})
   endif()
   foreach(b ${bench_sources})
     set(I2A_BENCHMARK_SOURCES ${I2A_BENCHMARK_SOURCES} ${b} CACHE INTERNAL "")

@@ -8,9 +8,9 @@ if(Torch_FOUND)
   # the sam and clip backends run end to end on the torch tests' tiny models
   target_compile_definitions(i2a_cli_tests PRIVATE I2A_TORCH_REFERENCE_DIR="${I2A_TORCH_REFERENCE_DIR}")
   gtest_discover_tests(i2a_cli_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED torch_reference)
+                       PROPERTIES ${I2A_TEST_PROPERTIES} FIXTURES_REQUIRED torch_reference)
 else()
-  gtest_discover_tests(i2a_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(i2a_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${I2A_TEST_PROPERTIES})
 endif()
 
 # The program corpus: every tests/programs/*.py runs on its task (see programs_test.cc).
@@ -18,14 +18,14 @@ add_executable(i2a_programs_tests programs_test.cc)
 target_link_libraries(i2a_programs_tests PRIVATE i2a_bench GTest::gtest GTest::gtest_main)
 target_compile_definitions(i2a_programs_tests PRIVATE
                            I2A_PROGRAMS_DIR="${PROJECT_SOURCE_DIR}/tests/programs")
-gtest_discover_tests(i2a_programs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(i2a_programs_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${I2A_TEST_PROPERTIES})
 
 # Kill and resume: `i2a bench` killed with SIGKILL mid-run and resumed (see resume_test.cc).
 add_executable(i2a_resume_tests resume_test.cc)
 target_link_libraries(i2a_resume_tests PRIVATE i2a_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(i2a_resume_tests PRIVATE I2A_BINARY="$<TARGET_FILE:i2a>")
 add_dependencies(i2a_resume_tests i2a)
-gtest_discover_tests(i2a_resume_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(i2a_resume_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${I2A_TEST_PROPERTIES})
 
 # The trace page in headless Chromium (tests/browser/; skipped when there is no chromium).
 add_test(NAME trace_page_in_browser

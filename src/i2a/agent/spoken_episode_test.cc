@@ -128,7 +128,7 @@ TEST(SpokenEpisode, HeardInstructionsSucceedAsOftenAsTypedOnes) {
 }
 
 TEST(SpokenEpisode, KeepsTheTranscriptAndTheTasksOwnWordsInTheRecord) {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "i2a_spoken_episode";
+  std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "i2a_spoken_episode";
   std::filesystem::create_directories(dir);
   std::string said = tasks::FindTask("rotate").Sample(assets::Level::kL1, 6).language;
   std::string path = RecordingPath(dir.string(), "rotate", "L1", 6);
@@ -158,7 +158,7 @@ TEST(SpokenEpisode, KeepsTheTranscriptAndTheTasksOwnWordsInTheRecord) {
 TEST(SpokenEpisode, ATranscriptionServersFailureIsTheEpisodesFailure) {
   FakeHttpServer server;
   server.Push({.status = 500, .body = R"({"error": {"message": "model not loaded"}})"});
-  std::filesystem::path path = std::filesystem::temp_directory_path() / "i2a_asr_failure.wav";
+  std::filesystem::path path = std::filesystem::path(testing::TempDir()) / "i2a_asr_failure.wav";
   std::ofstream(path, std::ios::binary)
       << speech::EncodeWav({std::vector<int16_t>(speech::kSampleRate / 2, 0)});
   EpisodeOptions o = Typed("visual_manipulation", 0);

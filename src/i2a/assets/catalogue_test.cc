@@ -472,7 +472,7 @@ TEST(Catalogue, DrawsAContactSheet) {
                   cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
     }
   }
-  WritePng("/tmp/shapes_sheet.png", sheet);
+  WritePng(testing::TempDir() + "shapes_sheet.png", sheet);
 }
 
 }  // namespace

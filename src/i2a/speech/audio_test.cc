@@ -139,7 +139,7 @@ TEST(Audio, TakesTheBytesOfAStreamedDataChunk) {
 }
 
 TEST(Audio, ReadsFilesAndNamesTheOnesItCannotRead) {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "i2a_audio_test";
+  std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "i2a_audio_test";
   std::filesystem::create_directories(dir);
   std::string path = (dir / "tone.wav").string();
   std::ofstream(path, std::ios::binary) << ToneWav(22050, 2, 16, 1, 22050);

@@ -18,4 +18,4 @@ add_test(NAME torch_reference
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference.py ${I2A_TORCH_REFERENCE_DIR})
 set_tests_properties(torch_reference PROPERTIES FIXTURES_SETUP torch_reference TIMEOUT 300)
 gtest_discover_tests(i2a_perception_torch_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED torch_reference)
+  PROPERTIES ${I2A_TEST_PROPERTIES} FIXTURES_REQUIRED torch_reference)
