@@ -410,6 +410,30 @@ TEST(Catalogue, ScaledShapesScaleEverything) {
   EXPECT_THROW(IsOnMaterial(k, -1, 0, 0), InputError);
 }
 
+TEST(Catalogue, HeightScalingKeepsTheFootprint) {
+  const ObjectKind& k = FindKind("letter G");
+  Shape tall = ScaledHeight(k.shape, 2.3);
+  EXPECT_NEAR(tall.size.x, k.shape.size.x, 1e-12);
+  EXPECT_NEAR(tall.size.y, k.shape.size.y, 1e-12);
+  EXPECT_NEAR(tall.size.z, 2.3 * k.shape.size.z, 1e-12);
+  ASSERT_EQ(tall.parts.size(), k.shape.parts.size());
+  for (size_t p = 0; p < tall.parts.size(); ++p) {
+    const ConvexMesh &before = k.shape.parts[p].mesh, &after = tall.parts[p].mesh;
+    ASSERT_EQ(after.vertices.size(), before.vertices.size());
+    for (size_t v = 0; v < after.vertices.size(); ++v) {
+      EXPECT_EQ(after.vertices[v].x, before.vertices[v].x);
+      EXPECT_EQ(after.vertices[v].y, before.vertices[v].y);
+      EXPECT_NEAR(after.vertices[v].z, 2.3 * before.vertices[v].z, 1e-12);
+    }
+    EXPECT_EQ(after.uv, before.uv);
+  }
+  // a box part keeps its footprint and stands on the table still
+  Shape flat = ScaledHeight(MakeBox({0.07, 0.05, 0.03}), 0.4);
+  EXPECT_NEAR(flat.parts[0].half_size.x, 0.035, 1e-12);
+  EXPECT_NEAR(flat.parts[0].half_size.z, 0.006, 1e-12);
+  EXPECT_NEAR(flat.parts[0].position.z - flat.parts[0].half_size.z, 0, 1e-12);
+}
+
 TEST(Catalogue, GraspPointFollowsThePose) {
   const ObjectKind& k = FindKind("L-shaped block");
   Vec3 local = GraspPointLocal(k);

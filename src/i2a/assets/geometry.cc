@@ -57,4 +57,15 @@ Shape Scaled(const Shape& shape, double k) {
   return out;
 }
 
+Shape ScaledHeight(const Shape& shape, double k) {
+  Shape out = shape;
+  for (Part& p : out.parts) {
+    p.position.z *= k;
+    p.half_size.z *= k;
+    for (Vec3& v : p.mesh.vertices) v.z *= k;
+  }
+  out.size.z *= k;
+  return out;
+}
+
 }  // namespace i2a::assets

@@ -48,5 +48,8 @@ Shape MakeContainer(const Vec3& size, double wall);
 
 // the shape scaled by `s` in every direction
 Shape Scaled(const Shape& shape, double s);
+// the shape scaled by `s` in height only (VIMA's shorter and taller objects): the footprint and
+// the texture mapping, which is taken from the top, stay as they are
+Shape ScaledHeight(const Shape& shape, double s);
 
 }  // namespace i2a::assets

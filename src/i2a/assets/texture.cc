@@ -197,11 +197,26 @@ std::vector<std::string> WrapCaption(const std::string& name, int width) {
   return lines;
 }
 
+// kept apart from the recipes, so that neither the names nor the sheet list it
+const Recipe& NeutralRecipe() {
+  static const Recipe neutral = Flat(std::string(kNeutralTexture), {186, 176, 172});
+  return neutral;
+}
+
 }  // namespace
 
-const Texture& FindTexture(std::string_view name) { return Catalogue()[IndexOf(name)]; }
+const Texture& FindTexture(std::string_view name) {
+  if (name == kNeutralTexture) {
+    static const Texture neutral = Make(NeutralRecipe());
+    return neutral;
+  }
+  return Catalogue()[IndexOf(name)];
+}
 
-Texture GenerateTexture(std::string_view name) { return Make(GetRecipes().list[IndexOf(name)]); }
+Texture GenerateTexture(std::string_view name) {
+  if (name == kNeutralTexture) return Make(NeutralRecipe());
+  return Make(GetRecipes().list[IndexOf(name)]);
+}
 
 const std::vector<std::string>& TextureNames() { return GetRecipes().names; }
 const std::vector<std::string>& ColourNames() { return GetRecipes().colours; }

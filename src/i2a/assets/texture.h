@@ -8,6 +8,9 @@
 // "polka dot", "checkerboard", "tiger", "magma", "rainbow") and the dark variants of colours,
 // stripes, polka dots and swirls ("dark red", "dark red and yellow stripe"; value - 0.3 in HSV).
 // Every image is drawn by code from geometry and fixed-seed noise, the same on every machine.
+// One more name, kNeutralTexture, is VIMA's neutral grey for prompt images that show an object's
+// shape without its texture (the novel-word tasks); FindTexture knows it, but TextureNames, the
+// vocabulary perception and program writers read, does not list it: no scene object wears it.
 // The catalogue is built once, on first use, and is safe to read from many threads. A copied
 // Texture shares its pixels with the catalogue (cv::Mat): clone the image before writing to it.
 //
@@ -25,6 +28,8 @@ namespace i2a::assets {
 
 // side of every pattern image in pixels
 inline constexpr int kTextureSize = 128;
+// the flat grey (186, 176, 172) of VIMA's neutral prompt images
+inline constexpr std::string_view kNeutralTexture = "neutral grey";
 
 struct Texture {
   std::string name;
@@ -37,7 +42,7 @@ struct Texture {
 const Texture& FindTexture(std::string_view name);
 // the same texture generated afresh rather than taken from the cache (for tests and tools)
 Texture GenerateTexture(std::string_view name);
-// every known texture name, in catalogue order
+// every texture name of the catalogue, in catalogue order (kNeutralTexture is not one of them)
 const std::vector<std::string>& TextureNames();
 // the nine VIMA flat colours (blue, red, green, orange, yellow, purple, pink, cyan, olive)
 const std::vector<std::string>& ColourNames();

@@ -221,6 +221,16 @@ TEST(TextureCatalogue, FlatColoursHaveVimaRgb) {
   }
 }
 
+// the neutral grey of prompt images is found by name but is no name of the vocabulary
+TEST(TextureCatalogue, NeutralGreyIsKnownButNotListed) {
+  const Texture& t = FindTexture(kNeutralTexture);
+  EXPECT_EQ(t.name, kNeutralTexture);
+  EXPECT_TRUE(t.is_flat);
+  EXPECT_EQ(t.rgb, cv::Vec3b(186, 176, 172));
+  EXPECT_EQ(GenerateTexture(kNeutralTexture).rgb, t.rgb);
+  EXPECT_EQ(std::count(TextureNames().begin(), TextureNames().end(), kNeutralTexture), 0);
+}
+
 TEST(TextureCatalogue, DarkColoursHaveValueLoweredByPointThree) {
   for (const auto& [name, rgb] : kVimaColours) {
     const Texture& dark = FindTexture("dark " + name);

@@ -161,8 +161,17 @@ Placeholder ScenePlaceholder(const std::string& name, std::vector<world::ObjectS
 }
 
 std::string ReplaceToken(std::string text, const std::string& token, const std::string& with) {
-  size_t at = text.find(token);
-  if (at != std::string::npos) text.replace(at, token.size(), with);
+  for (size_t at = text.find(token); at != std::string::npos;
+       at = text.find(token, at + with.size())) {
+    text.replace(at, token.size(), with);
+  }
+  return text;
+}
+
+std::string WithWords(std::string text,
+                      const std::vector<std::pair<std::string, std::string>>& words) {
+  for (const auto& [slot, word] : words)
+    text = ReplaceToken(std::move(text), "{" + slot + "}", word);
   return text;
 }
 

@@ -111,8 +111,12 @@ Placeholder ObjectPlaceholder(const std::string& name, const world::ObjectSpec& 
 // a scene placeholder: the objects as a picture on the table (nothing in it moves)
 Placeholder ScenePlaceholder(const std::string& name, std::vector<world::ObjectSpec> objects,
                              const std::string& description);
-// the first {token} of `text` replaced by `with` (for word slots: "{angle}" -> "90")
+// every {token} of `text` replaced by `with` (for word slots: "{angle}" -> "90"; a novel word may
+// appear several times)
 std::string ReplaceToken(std::string text, const std::string& token, const std::string& with);
+// `text` with every {slot} of `words` replaced by its word
+std::string WithWords(std::string text,
+                      const std::vector<std::pair<std::string, std::string>>& words);
 // the template with each {name} replaced by its description: "the " is added unless the
 // template already says it or "same" ("Put the {dragged_obj}" -> "Put the red heart")
 std::string FillTemplate(const std::string& templ, const std::vector<Placeholder>& placeholders);

@@ -27,6 +27,9 @@ struct Registry {
     tasks.push_back(internal::MakeRotate());
     tasks.push_back(internal::MakeRearrange());
     tasks.push_back(internal::MakeRearrangeThenRestore());
+    tasks.push_back(internal::MakeNovelAdj());
+    tasks.push_back(internal::MakeNovelNoun());
+    tasks.push_back(internal::MakeNovelAdjAndNoun());
     tasks.push_back(internal::MakeTwist());
     tasks.push_back(internal::MakeFollowMotion());
     tasks.push_back(internal::MakeFollowOrder());

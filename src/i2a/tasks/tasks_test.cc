@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -5,9 +6,11 @@
 
 #include "i2a/assets/catalogue.h"
 #include "i2a/assets/partitions.h"
+#include "i2a/assets/texture.h"
 #include "i2a/core/error.h"
 #include "i2a/tasks/episode.h"
 #include "i2a/tasks/goals.h"
+#include "i2a/tasks/novel_words.h"
 #include "i2a/tasks/prompt_assets.h"
 #include "i2a/tasks/sampling.h"
 #include "i2a/tasks/task.h"
@@ -71,10 +74,45 @@ struct Pools {
   std::vector<std::string> kinds, textures, base_kinds;
 };
 
+bool EndsWith(const std::string& s, const std::string& end) {
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+// VIMA's light-and-dark textures among `names` (the colours but olive, the two-colour stripes
+// and polka dots, the swirls), each with its dark version
+std::vector<std::string> LightAndDarkOf(const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (const std::string& t : names) {
+    bool two_colours = t.find(" and ") != std::string::npos &&
+                       (EndsWith(t, " stripe") || EndsWith(t, " polka dot"));
+    bool colour = In(assets::ColourNames(), t) && t != "olive";
+    if (two_colours || colour || EndsWith(t, " swirl")) {
+      out.push_back(t);
+      out.push_back("dark " + t);
+    }
+  }
+  return out;
+}
+
+// the novel-adjective tasks' pools: no block; L3 and L4 fall back to all 49 textures' light and
+// dark versions, L4 to the default kinds
+Pools NovelAdjectivePools(const std::string& name, const assets::LevelSets& sets) {
+  bool l4 = sets.level == Level::kL4;
+  Pools p{{}, {}, l4 ? DefaultBaseObjects() : sets.BaseObjectsFor(name)};
+  for (const std::string& k : l4 ? DefaultDraggedObjects() : sets.dragged_objects) {
+    if (k != "block") p.kinds.push_back(k);
+  }
+  bool defaults = sets.level == Level::kL3 || l4;
+  p.textures = LightAndDarkOf(defaults ? assets::VimaTextureOrder() : sets.dragged_textures);
+  return p;
+}
+
 Pools PoolsOf(const std::string& name, const assets::LevelSets& sets) {
+  if (name == "novel_adj" || name == "novel_adj_and_noun") return NovelAdjectivePools(name, sets);
   bool has_base = name == "visual_manipulation" || name == "scene_understanding" ||
-                  name == "pick_in_order_then_restore" || name == "same_shape" ||
-                  name == "same_texture" || name == "manipulate_old_neighbor";
+                  name == "novel_noun" || name == "pick_in_order_then_restore" ||
+                  name == "same_shape" || name == "same_texture" ||
+                  name == "manipulate_old_neighbor";
   Pools p{sets.dragged_objects,
           has_base ? sets.dragged_textures : sets.dragged_textures_without_base,
           sets.BaseObjectsFor(name)};
@@ -153,6 +191,155 @@ TEST(Sampling, SameTextureAndSameShapeTargets) {
     EXPECT_NE(profile(s.distractors[0]), profile(s.bases[0]));
     EXPECT_EQ(s.stages[0].goals[0].pos_eps,
               s.scene.objects[s.bases[0] - 1].kind == "bowl" ? 0.0875 : 0.125);
+  }
+}
+
+TEST(Sampling, NovelAdjectiveTextureListsHaveVimasSizes) {
+  const std::vector<std::string>& l1 = assets::LevelPartition(Level::kL1).dragged_textures;
+  const std::vector<std::string>& l2 = assets::LevelPartition(Level::kL2).dragged_textures;
+  EXPECT_EQ(LightAndDark(l1).size(), 24u);
+  EXPECT_EQ(LightAndDark(l2).size(), 28u);
+  EXPECT_EQ(LightAndDark(assets::VimaTextureOrder()).size(), 66u);
+  for (const auto* list : {&l1, &l2, &assets::VimaTextureOrder()}) {
+    EXPECT_THAT(LightAndDark(*list), ::testing::UnorderedElementsAreArray(LightAndDarkOf(*list)));
+  }
+  EXPECT_EQ(LightVersion("dark red swirl"), "red swirl");
+  EXPECT_EQ(DarkVersion("red swirl"), "dark red swirl");
+  EXPECT_EQ(DarkVersion("dark red"), "dark red");
+}
+
+// the height scale of an object against its catalogue shape
+double HeightScale(const world::ObjectSpec& o) {
+  return o.shape.size.z / assets::FindKind(o.kind).shape.size.z;
+}
+
+bool IsDark(const std::string& texture) { return texture.rfind("dark ", 0) == 0; }
+
+// The demos define the adjective; the dragged object has it (or, with "less", lacks it) and the
+// confusion object of its shape is the opposite. The images of the dragged object and the base
+// show the shape alone, in neutral grey at normal height.
+TEST(Sampling, NovelAdjectiveObjectsFollowTheDemos) {
+  std::set<std::string> meanings;
+  std::set<bool> adverbs;
+  const std::vector<std::pair<std::string, Level>> cases = {{"novel_adj", Level::kL1},
+                                                            {"novel_adj", Level::kL2},
+                                                            {"novel_adj", Level::kL3},
+                                                            {"novel_adj_and_noun", Level::kL4}};
+  for (const auto& [name, level] : cases) {
+    for (uint64_t seed = 0; seed < 40; ++seed) {
+      EpisodeSpec spec = FindTask(name).Sample(level, seed);
+      std::string where = name + " seed " + std::to_string(seed);
+      const world::ObjectSpec& d = spec.scene.objects[spec.dragged[0] - 1];
+      const world::ObjectSpec& c = spec.scene.objects[spec.distractors[0] - 1];
+      bool less = spec.prompt.find("Put the less ") != std::string::npos;
+      adverbs.insert(less);
+      EXPECT_EQ(d.kind, c.kind) << where;
+      for (int k = 1; k <= 3; ++k) {
+        const world::ObjectSpec& with =
+            spec.FindPlaceholder("demo_blicker_obj_" + std::to_string(k))->scene.objects[0];
+        const world::ObjectSpec& without =
+            spec.FindPlaceholder("demo_less_blicker_obj_" + std::to_string(k))->scene.objects[0];
+        ASSERT_EQ(with.kind, without.kind) << where;
+        if (with.texture == without.texture) {  // shorter or taller
+          meanings.insert(HeightScale(with) < 1 ? "shorter" : "taller");
+          EXPECT_EQ(d.texture, c.texture) << where;
+          double low = std::min(HeightScale(d), HeightScale(c));
+          EXPECT_GE(low, 0.3) << where;
+          EXPECT_LE(low, 0.4) << where;
+          EXPECT_NEAR(std::max(HeightScale(d), HeightScale(c)), low + 2, 1e-9) << where;
+          EXPECT_NEAR(HeightScale(with) + HeightScale(without), 2 * low + 2, 1e-9) << where;
+          EXPECT_EQ(HeightScale(d) < 1, (HeightScale(with) < 1) != less) << where;
+        } else {  // lighter or darker
+          meanings.insert(IsDark(with.texture) ? "darker" : "lighter");
+          EXPECT_EQ(LightVersion(with.texture), LightVersion(without.texture)) << where;
+          EXPECT_NE(IsDark(with.texture), IsDark(without.texture)) << where;
+          EXPECT_EQ(LightVersion(d.texture), LightVersion(c.texture)) << where;
+          EXPECT_EQ(IsDark(d.texture), IsDark(with.texture) != less) << where;
+          EXPECT_EQ(HeightScale(d), 1.0) << where;
+          EXPECT_EQ(HeightScale(with), 1.0) << where;
+        }
+      }
+      for (const char* image : {"dragged_obj", "base_obj"}) {
+        const world::ObjectSpec& o = spec.FindPlaceholder(image)->scene.objects[0];
+        EXPECT_EQ(o.texture, assets::kNeutralTexture) << where;
+        EXPECT_NEAR(HeightScale(o), 1.0, 1e-12) << where;
+      }
+      const std::string& adjective = spec.words[0].second;
+      EXPECT_TRUE(In(NovelAdjectives(), adjective)) << where;
+      // as a word: "blicker" is also in the names of the demos' placeholders
+      std::string word = " " + adjective + " ";
+      size_t said = 0;
+      for (size_t at = spec.prompt.find(word); at != std::string::npos;
+           at = spec.prompt.find(word, at + 1)) {
+        ++said;
+      }
+      EXPECT_EQ(said, 4u) << spec.prompt;
+      EXPECT_TRUE(spec.language.empty()) << where;
+    }
+  }
+  EXPECT_EQ(meanings, (std::set<std::string>{"darker", "lighter", "shorter", "taller"}));
+  EXPECT_EQ(adverbs.size(), 2u);
+}
+
+// the word of a slot
+std::string Word(const EpisodeSpec& spec, const std::string& slot) {
+  for (const auto& [s, w] : spec.words) {
+    if (s == slot) return w;
+  }
+  return "";
+}
+
+bool Has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(Sampling, NovelNounDefinesTwoNounsByImages) {
+  std::set<bool> dragged_first;
+  for (Level level : {Level::kL1, Level::kL2, Level::kL3}) {
+    for (uint64_t seed = 0; seed < 20; ++seed) {
+      EpisodeSpec spec = FindTask("novel_noun").Sample(level, seed);
+      std::string n1 = Word(spec, "novel_name_dragged_obj"), n2 = Word(spec, "novel_name_base_obj");
+      EXPECT_TRUE(In(NovelNouns(), n1) && In(NovelNouns(), n2) && n1 != n2) << spec.prompt;
+      std::string defines_dragged = "This is a " + n1 + " {dragged_obj_1}.";
+      std::string defines_base = "This is a " + n2 + " {base_obj}.";
+      EXPECT_TRUE(Has(spec.prompt, defines_dragged) && Has(spec.prompt, defines_base))
+          << spec.prompt;
+      EXPECT_TRUE(EndsWith(spec.prompt, " Put a " + n1 + " into a " + n2 + ".")) << spec.prompt;
+      dragged_first.insert(spec.prompt.rfind(defines_dragged, 0) == 0);
+      const world::ObjectSpec& d = spec.scene.objects[spec.dragged[0] - 1];
+      const world::ObjectSpec& b = spec.scene.objects[spec.bases[0] - 1];
+      const world::ObjectSpec& x = spec.scene.objects[spec.distractors[0] - 1];
+      EXPECT_NE(x.kind, d.kind);
+      EXPECT_NE(x.kind, b.kind);
+      for (const Placeholder& p : spec.placeholders) {
+        EXPECT_EQ(p.scene.objects[0].texture, assets::kNeutralTexture) << p.name;
+      }
+      EXPECT_TRUE(Has(spec.language, "This is a " + n1 + " " + d.kind + ".")) << spec.language;
+      EXPECT_TRUE(Has(spec.language, "This is a " + n2 + " " + b.kind + ".")) << spec.language;
+    }
+  }
+  EXPECT_EQ(dragged_first.size(), 2u);  // both orders of the definitions
+}
+
+TEST(Sampling, NovelAdjAndNounSaysTheNounsAndAddsTwoDistractors) {
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    EpisodeSpec spec = FindTask("novel_adj_and_noun").Sample(Level::kL4, seed);
+    std::string n1 = Word(spec, "novel_name_dragged_obj"), n2 = Word(spec, "novel_name_base_obj");
+    EXPECT_NE(n1, n2);
+    EXPECT_TRUE(Has(spec.prompt, "This is a " + n1 + " {dragged_obj}.")) << spec.prompt;
+    EXPECT_TRUE(Has(spec.prompt, "This is a " + n2 + " {base_obj}.")) << spec.prompt;
+    EXPECT_TRUE(EndsWith(spec.prompt, "Put the " + Word(spec, "adv") + Word(spec, "novel_adj") +
+                                          " " + n1 + " into the " + n2 + "."))
+        << spec.prompt;
+    const world::ObjectSpec& d = spec.scene.objects[spec.dragged[0] - 1];
+    const world::ObjectSpec& b = spec.scene.objects[spec.bases[0] - 1];
+    ASSERT_EQ(spec.distractors.size(), 3u);
+    for (size_t i = 1; i < 3; ++i) {
+      const world::ObjectSpec& x = spec.scene.objects[spec.distractors[i] - 1];
+      EXPECT_NE(x.kind, d.kind);
+      EXPECT_NE(x.kind, b.kind);
+      EXPECT_EQ(x.fixed, In(DefaultBaseObjects(), x.kind)) << x.kind;
+    }
   }
 }
 
@@ -443,6 +630,55 @@ TEST(Checks, SameTextureNeedsEveryTarget) {
   Status s = ep.Finish();
   EXPECT_FALSE(s.success);
   EXPECT_EQ(s.failure, "task: dragged_obj_1 not at its target");
+}
+
+// the wrong one of the two look-alikes into the base
+TEST(Checks, NovelAdjConfusionObjectInsteadFails) {
+  Episode ep(FindTask("novel_adj").Sample(Level::kL1, 3));
+  const Goal& g = ep.spec().stages[0].goals[0];
+  ep.Act(MoveObjectAction(ep.world(), ep.spec().distractors[0], g.target));
+  Status s = ep.Finish();
+  EXPECT_FALSE(s.success);
+  EXPECT_EQ(s.failure, "task: dragged_obj not at its target");
+}
+
+// both look-alikes into the base: the confusion object sits on the target
+TEST(Checks, NovelAdjConfusionObjectAlsoInTheBaseFails) {
+  Episode ep(FindTask("novel_adj").Sample(Level::kL2, 5));
+  const Goal& g = ep.spec().stages[0].goals[0];
+  ep.Act(MoveObjectAction(ep.world(), ep.spec().distractors[0], g.target));
+  ep.Act(MoveObjectAction(ep.world(), g.object, g.target));
+  EXPECT_TRUE(GoalMet(g, ep.world(), ep.spec().yaw_eps));
+  Status s = ep.Finish();
+  EXPECT_FALSE(s.success);
+  EXPECT_EQ(s.failure, "task: distractor left on a target");
+}
+
+TEST(Checks, NovelNounDistractorInsteadFails) {
+  Episode ep(FindTask("novel_noun").Sample(Level::kL3, 4));
+  ep.Act(
+      MoveObjectAction(ep.world(), ep.spec().distractors[0], ep.spec().stages[0].goals[0].target));
+  Status s = ep.Finish();
+  EXPECT_FALSE(s.success);
+  EXPECT_EQ(s.failure, "task: dragged_obj not at its target");
+}
+
+// 08's extra distractors are checked too
+TEST(Checks, NovelAdjAndNounExtraDistractorInTheBaseFails) {
+  for (uint64_t seed = 0; seed < 50; ++seed) {
+    EpisodeSpec spec = FindTask("novel_adj_and_noun").Sample(Level::kL4, seed);
+    int extra = spec.distractors[1];
+    if (spec.scene.objects[extra - 1].fixed) continue;
+    Episode ep(spec);
+    const Goal& g = spec.stages[0].goals[0];
+    ep.Act(MoveObjectAction(ep.world(), extra, g.target));
+    ep.Act(MoveObjectAction(ep.world(), g.object, g.target));
+    Status s = ep.Finish();
+    EXPECT_FALSE(s.success) << "seed " << seed;
+    EXPECT_EQ(s.failure, "task: distractor left on a target") << "seed " << seed;
+    return;
+  }
+  FAIL() << "no seed had a movable extra distractor";
 }
 
 TEST(Checks, StepBudgetEndsTheEpisode) {
