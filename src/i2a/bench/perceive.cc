@@ -98,7 +98,8 @@ class Evaluator {
       Frame asset = MakeFrame(images[i].top, p.scene);
       if (p.type == tasks::Placeholder::Type::kObject) {
         int target = IdByName(spec.scene, p.scene.objects.at(0).name);
-        QueryObject(p, asset, top, crops, target);
+        // an example image (novel_adj's demos) shows an object the workspace does not hold
+        if (target) QueryObject(p, asset, top, crops, target);
       } else {
         MatchScene(p, asset, spec.scene, top, crops);
       }

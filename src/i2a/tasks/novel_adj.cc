@@ -47,6 +47,7 @@ std::pair<Look, Look> Looks(Meaning meaning, const std::string& t, double short_
     case Meaning::kDarker:
       break;
   }
+  // darker
   return {{DarkVersion(t), 1}, {LightVersion(t), 1}};
 }
 
