@@ -32,3 +32,12 @@ add_test(NAME trace_page_in_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/trace_page_test.sh $<TARGET_FILE:i2a>
                  ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(trace_page_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The web UI in headless Chromium (tests/browser/; skipped when there is no chromium): pointing
+# at the true pixels of the objects, which i2a_pointing_clicks gives from the test's side.
+add_executable(i2a_pointing_clicks pointing_clicks.cc)
+target_link_libraries(i2a_pointing_clicks PRIVATE i2a_agent)
+add_test(NAME web_ui_in_browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/web_ui_test.sh $<TARGET_FILE:i2a>
+                 $<TARGET_FILE:i2a_pointing_clicks> ${CMAKE_CURRENT_BINARY_DIR}/browser_web)
+set_tests_properties(web_ui_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

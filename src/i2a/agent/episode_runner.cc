@@ -92,9 +92,15 @@ class ProgramRunner {
         retriever_(perception::MakeRetriever(o.retriever, o.models)) {
     Stopwatch render;
     if (o.modality == "pointing") {
-      // the user clicks on the first top view, before anything moves
-      clicks_ =
-          SimulatedClicks(episode.spec(), episode.world().Observe(world::ViewName::kTop), o.seed);
+      // the user clicks on the first top view, before anything moves: a person's clicks when
+      // given, else the simulated user's
+      world::View top = episode.world().Observe(world::ViewName::kTop);
+      if (o.clicks.empty()) {
+        clicks_ = SimulatedClicks(episode.spec(), top, o.seed);
+      } else {
+        CheckClicks(o.clicks, PointedPlaceholders(episode.spec()).size(), top.rgb.size());
+        clicks_ = o.clicks;
+      }
     } else if (o.modality == "multi") {
       // a program reads only the prompt images' top views
       templates_ = MakeTemplates(
@@ -184,18 +190,24 @@ std::optional<llm::Answer> Ask(llm::ProgramWriter& writer, const llm::Request& r
 // The Instruct2Act loop: prompt, write, check, run; errors go back to the writer until a
 // program runs, the episode is over or the attempts are used up. Returns the error that ended
 // it, if any.
-std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner& runner,
-                                         const EpisodeOptions& o, CpuGate::Slot& slot,
-                                         EpisodeRecord& r) {
-  llm::PromptInput prompt = PromptFor(episode.spec(), o);
+// the writer's first request of an episode: the prompt alone
+llm::Request FirstRequest(const llm::PromptInput& prompt, const EpisodeOptions& o) {
   llm::Request request;
   request.model = o.writer.model;
   request.temperature = o.writer.temperature;
   request.max_tokens = o.writer.max_tokens;
   request.seed = SampleSeed(o);
-  request.instruction = r.instruction;
-  request.clicks = runner.clicks();
+  request.instruction = prompt.instruction;
+  request.clicks = prompt.clicks;
   request.messages = {{"user", llm::BuildPrompt(prompt)}};
+  return request;
+}
+
+std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner& runner,
+                                         const EpisodeOptions& o, CpuGate::Slot& slot,
+                                         EpisodeRecord& r) {
+  llm::PromptInput prompt = PromptFor(episode.spec(), o);
+  llm::Request request = FirstRequest(prompt, o);
   std::shared_ptr<llm::ProgramWriter> writer = Writer(o);
   std::optional<std::string> error;
   for (request.attempt = 1; request.attempt <= o.attempts; ++request.attempt) {
@@ -285,6 +297,25 @@ void ValidateSpoken(const EpisodeOptions& o) {
 
 }  // namespace
 
+Draft DraftProgram(const EpisodeOptions& o) {
+  ValidateOptions(o);
+  if (!IsWriter(o.planner)) {
+    throw InputError("only a program writer (offline, openai, replay) drafts a program, not '" +
+                     o.planner + "'");
+  }
+  tasks::EpisodeSpec spec = tasks::FindTask(o.task).Sample(assets::ParseLevel(o.level), o.seed);
+  llm::Request request = FirstRequest(PromptFor(spec, o), o);
+  Draft d;
+  try {
+    llm::Answer answer = Writer(o)->Write(request);
+    d.program = answer.program;
+    if (!answer.declined.empty()) d.error = answer.declined;
+  } catch (const llm::WriteFailure& e) {
+    d.error = e.what();
+  }
+  return d;
+}
+
 llm::PromptInput PromptFor(const tasks::EpisodeSpec& spec, const EpisodeOptions& o) {
   std::string instruction = Instruction(spec, o);
   int clicks = o.modality == "pointing" ? static_cast<int>(PointedPlaceholders(spec).size()) : 0;
@@ -320,7 +351,7 @@ void ValidateOptions(const EpisodeOptions& o) {
     throw InputError("unknown planner '" + o.planner +
                      "'; accepted: offline, openai, replay, oracle, or --program FILE");
   }
-  if (o.planner == "program" && o.program_file.empty()) {
+  if (o.planner == "program" && o.program_file.empty() && o.program.empty()) {
     throw InputError("planner 'program' needs --program FILE");
   }
   if (o.attempts < 1 || o.attempts > 10) {
@@ -335,9 +366,9 @@ void ValidateOptions(const EpisodeOptions& o) {
 
 EpisodeRecord RunEpisode(const EpisodeOptions& options) {
   EpisodeOptions o = options;
-  if (!o.program_file.empty()) o.planner = "program";
+  if (!o.program_file.empty() || !o.program.empty()) o.planner = "program";
   ValidateOptions(o);
-  std::string program = o.program_file.empty() ? "" : ReadProgram(o.program_file);
+  std::string program = o.program_file.empty() ? o.program : ReadProgram(o.program_file);
   CpuGate::Slot slot(o.cpu_gate.get());
   Stopwatch total;
   EpisodeRecord r;

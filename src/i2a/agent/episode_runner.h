@@ -5,7 +5,8 @@
 //   the sandboxed interpreter against the Instruct2Act API; a check failure or an interpreter
 //   error (exact message and line) goes back to the writer, which tries again from the world as
 //   it now is, up to `attempts` answers in all. The task's verdict is never shown to it.
-// - `program`: a program file run once (--program FILE).
+// - `program`: a program run once: a file (--program FILE) or its text (`program`, what a
+//   person edited in the web UI).
 // - `oracle`: the task's privileged oracle, which reads the true state.
 // A spoken instruction (`audio_file`) is heard first (speech/), and its transcript is the
 // instruction a writer gets.
@@ -13,11 +14,14 @@
 //   agent::EpisodeOptions o{.task = "rotate", .level = "L1", .seed = 3};   // offline writer
 //   agent::EpisodeRecord r = agent::RunEpisode(o);
 //   o.audio_file = "rotate.wav";  o.modality = "text";           // spoken
+//   agent::Draft d = agent::DraftProgram(o);   // the writer's first program, not run
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "i2a/agent/cpu_gate.h"
 #include "i2a/agent/episode_observer.h"
@@ -39,6 +43,10 @@ struct EpisodeOptions {
   std::string planner = "offline";  // offline | openai | replay | oracle | program
   std::string instruction = {};     // replaces the task's instruction when not empty
   std::string program_file = {};    // a program to run instead of a planner
+  std::string program = {};         // a program's text to run instead of a planner
+  // pointing mode: a person's clicks on the first top view (row, col), one per object
+  // placeholder in the prompt's order (CheckClicks); empty: the simulated user clicks
+  std::vector<perception::Point> clicks = {};
   std::string segmenter = "classic";
   std::string retriever = "features";
   perception::SegmentOptions processing = {};
@@ -72,6 +80,15 @@ std::string ReadProgram(const std::string& path);
 void ValidateOptions(const EpisodeOptions& options);
 
 EpisodeRecord RunEpisode(const EpisodeOptions& options);
+
+// the program writer's first answer for an episode, not run
+struct Draft {
+  std::string program;                // empty when the writer gave none
+  std::optional<std::string> error;   // why not: the writer failed or declined
+};
+// asks the options' writer (a planner of IsWriter) for its first program, as RunEpisode's loop
+// asks it; throws InputError for options it cannot ask with
+Draft DraftProgram(const EpisodeOptions& options);
 
 // the prompt input of an episode's instruction in the options' modality and style (the clicks
 // a pointing user makes are one per object placeholder)

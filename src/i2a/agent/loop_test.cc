@@ -241,6 +241,62 @@ TEST(Pointing, InstructionsSayThisAndThatAndClicksLandOnTheirObjects) {
   EXPECT_EQ(again[2].col, clicks[2].col);
 }
 
+// the JSON of a record without what depends on the machine's speed
+Json Untimed(const EpisodeRecord& r) {
+  Json j = r.ToJson();
+  j.erase("timings_ms");
+  for (Json& t : j["tries"]) t.erase("ms");
+  return j;
+}
+
+TEST(Pointing, APersonsClicksAreTheProgramsAndBadOnesAreNamed) {
+  EpisodeOptions o{.task = "visual_manipulation", .seed = 3, .modality = "pointing"};
+  tasks::EpisodeSpec spec = tasks::FindTask(o.task).Sample(assets::Level::kL1, o.seed);
+  tasks::Episode episode(spec);
+  std::vector<perception::Point> simulated = SimulatedClicks(spec, episode.world().Observe().top, 3);
+  // a person who clicks where the simulated user does gets the same episode
+  EpisodeOptions person = o;
+  person.clicks = simulated;
+  EXPECT_EQ(Untimed(RunEpisode(person)), Untimed(RunEpisode(o)));
+  // the other way round, the base is taken for the object to move
+  std::swap(person.clicks[0], person.clicks[1]);
+  EpisodeRecord swapped = RunEpisode(person);
+  EXPECT_FALSE(swapped.success);
+
+  cv::Size size(256, 128);
+  CheckClicks({{0, 0}, {127, 255}}, 2, size);
+  auto message = [&](const std::vector<perception::Point>& clicks) {
+    try {
+      CheckClicks(clicks, 2, size);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message({{0, 0}, {128, 3}}),
+            "click 2 (row 128, col 3) is outside the 256x128 top view");
+  EXPECT_EQ(message({{0, -1}, {1, 1}}), "click 1 (row 0, col -1) is outside the 256x128 top view");
+  EXPECT_EQ(message({{0, 0}}),
+            "pointing needs one click per object the instruction points at: 2 clicks, got 1");
+  person.clicks = {{5, 5}};
+  EXPECT_THROW(RunEpisode(person), InputError);
+}
+
+TEST(Loop, TheDraftIsTheLoopsFirstProgram) {
+  for (const char* modality : {"multi", "pointing"}) {
+    EpisodeOptions o{.task = "visual_manipulation", .seed = 3, .modality = modality};
+    Draft d = DraftProgram(o);
+    EXPECT_FALSE(d.error.has_value()) << *d.error;
+    EpisodeRecord r = RunEpisode(o);
+    ASSERT_FALSE(r.tries.empty());
+    EXPECT_EQ(d.program, r.tries[0].program.value_or(""));
+    // the draft, run as a program's text, does what the writer's run did
+    o.program = d.program;
+    EXPECT_EQ(RunEpisode(o).actions, r.actions);
+  }
+  EXPECT_THROW(DraftProgram({.task = "visual_manipulation", .planner = "oracle"}), InputError);
+}
+
 TEST(Loop, SameSeedSameRecord) {
   EpisodeOptions o{.task = "pick_in_order_then_restore", .seed = 7, .modality = "pointing"};
   Json a = RunEpisode(o).ToJson(), b = RunEpisode(o).ToJson();

@@ -72,6 +72,22 @@ std::string PointingInstruction(const tasks::EpisodeSpec& spec) {
   return out;
 }
 
+void CheckClicks(const std::vector<perception::Point>& clicks, size_t needed, cv::Size size) {
+  if (clicks.size() != needed) {
+    throw InputError("pointing needs one click per object the instruction points at: " +
+                     std::to_string(needed) + " clicks, got " + std::to_string(clicks.size()));
+  }
+  for (size_t i = 0; i < clicks.size(); ++i) {
+    const perception::Point& c = clicks[i];
+    if (c.row < 0 || c.row >= size.height || c.col < 0 || c.col >= size.width) {
+      throw InputError("click " + std::to_string(i + 1) + " (row " + std::to_string(c.row) +
+                       ", col " + std::to_string(c.col) + ") is outside the " +
+                       std::to_string(size.width) + "x" + std::to_string(size.height) +
+                       " top view");
+    }
+  }
+}
+
 std::vector<perception::Point> SimulatedClicks(const tasks::EpisodeSpec& spec,
                                                const world::View& top, uint64_t seed) {
   Rng rng = Rng(seed).Fork("pointing user");

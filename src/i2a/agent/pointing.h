@@ -5,6 +5,7 @@
 //
 //   std::string text = agent::PointingInstruction(spec);   // "Rotate this object 60 degrees."
 //   std::vector<perception::Point> clicks = agent::SimulatedClicks(spec, top_view, seed);
+//   agent::CheckClicks(person_clicks, clicks.size(), top_view.rgb.size());   // a person's
 #pragma once
 
 #include <cstdint>
@@ -23,6 +24,10 @@ std::string PointingInstruction(const tasks::EpisodeSpec& spec);
 
 // the object placeholders of the prompt in the order it names them
 std::vector<std::string> PointedPlaceholders(const tasks::EpisodeSpec& spec);
+
+// throws InputError unless there is one click per pointed placeholder (`needed`), each inside
+// a view of `size`; the message names the click that is not
+void CheckClicks(const std::vector<perception::Point>& clicks, size_t needed, cv::Size size);
 
 // one click per pointed placeholder on the object it shows: a random visible pixel (row, col)
 std::vector<perception::Point> SimulatedClicks(const tasks::EpisodeSpec& spec,

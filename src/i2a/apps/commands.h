@@ -17,5 +17,6 @@ Run AddEpisodeCommand(CLI::App& app);
 Run AddBenchCommand(CLI::App& app);
 Run AddPerceiveCommand(CLI::App& app);
 Run AddPromptCommand(CLI::App& app);
+Run AddServeCommand(CLI::App& app);
 
 }  // namespace i2a::apps

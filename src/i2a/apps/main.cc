@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   add(i2a::apps::AddPerceiveCommand(app));
   add(i2a::apps::AddRenderCommand(app));
   add(i2a::apps::AddDemoCommand(app));
+  add(i2a::apps::AddServeCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,141 @@
+#include "i2a/web/run_events.h"
+
+#include <openssl/evp.h>
+
+#include "i2a/agent/episode_robot.h"
+#include "i2a/perception/overlay.h"
+
+namespace i2a::web {
+namespace {
+
+// masks are painted enlarged so that their numbers read on the page
+constexpr int kMaskZoom = 3;
+
+Json PointsJson(const std::vector<perception::Point>& points) {
+  Json out = Json::array();
+  for (const perception::Point& p : points) out.push_back({{"row", p.row}, {"col", p.col}});
+  return out;
+}
+
+}  // namespace
+
+std::string PngDataUrl(const Image& rgb) {
+  std::vector<uint8_t> png = EncodePng(rgb);
+  std::string text(4 * ((png.size() + 2) / 3) + 1, '\0');
+  int n = EVP_EncodeBlock(reinterpret_cast<unsigned char*>(text.data()), png.data(),
+                          static_cast<int>(png.size()));
+  text.resize(static_cast<size_t>(n));
+  return "data:image/png;base64," + text;
+}
+
+void RunLog::Add(Json event) {
+  std::lock_guard lock(mutex_);
+  events_.push_back(std::move(event));
+}
+
+void RunLog::Finish(Json event) {
+  std::lock_guard lock(mutex_);
+  events_.push_back(std::move(event));
+  done_ = true;
+}
+
+bool RunLog::done() const {
+  std::lock_guard lock(mutex_);
+  return done_;
+}
+
+Json RunLog::Since(size_t from) const {
+  std::lock_guard lock(mutex_);
+  Json events = Json::array();
+  for (size_t i = from; i < events_.size(); ++i) events.push_back(events_[i]);
+  return {{"events", events}, {"next", std::max(from, events_.size())}, {"done", done_}};
+}
+
+RunObserver::RunObserver(std::shared_ptr<RunLog> log, std::string trace_dir,
+                         std::string trace_url)
+    : log_(std::move(log)),
+      recorder_({{std::move(trace_dir), trace::Keep::kAlways}}),
+      trace_url_(std::move(trace_url)) {}
+
+world::MotionHook RunObserver::Motion() {
+  world::MotionHook hook = recorder_.Motion();
+  auto keep = hook.frame;
+  hook.frame = [this, keep](const Image& frame) {
+    keep(frame);
+    // as many frames as the trace's animation keeps
+    if (frames_++ < trace::kMaxFrames) log_->Add({{"type", "frame"}, {"image", PngDataUrl(frame)}});
+  };
+  return hook;
+}
+
+void RunObserver::Started(const agent::EpisodeStart& start) {
+  recorder_.Started(start);
+  log_->Add({{"type", "start"},
+             {"top", PngDataUrl(start.top)},
+             {"front", PngDataUrl(start.front)},
+             {"clicks", PointsJson(start.clicks)}});
+}
+
+void RunObserver::ProgramStarted(int attempt) {
+  recorder_.ProgramStarted(attempt);
+  log_->Add({{"type", "program"}, {"attempt", attempt}});
+}
+
+void RunObserver::ProgramRan(const script::RunResult& result) {
+  recorder_.ProgramRan(result);
+  Json event = {{"type", "ran"}, {"ok", result.ok}};
+  if (!result.ok) {
+    event["error"] = result.error;
+    event["line"] = result.error_line;
+  }
+  log_->Add(event);
+}
+
+void RunObserver::Segmented(int call, const api::Segmentation& segmentation) {
+  recorder_.Segmented(call, segmentation);
+  log_->Add({{"type", "segmentation"},
+             {"masks", segmentation.masks.size()},
+             {"points", PointsJson(segmentation.points)},
+             {"overlay", PngDataUrl(perception::PaintMasks(segmentation.image,
+                                                           segmentation.masks, kMaskZoom))}});
+}
+
+void RunObserver::Retrieved(int call, const api::Retrieval& retrieval) {
+  recorder_.Retrieved(call, retrieval);
+  Json event = {{"type", "retrieval"},
+                {"query", retrieval.text_query.empty() ? "an image" : retrieval.text_query},
+                {"chosen", nullptr}};
+  if (retrieval.chosen) {
+    event["chosen"] = *retrieval.chosen;
+    event["crop"] = PngDataUrl(retrieval.crops.at(static_cast<size_t>(*retrieval.chosen)));
+  }
+  log_->Add(event);
+}
+
+void RunObserver::Executed(const agent::ExecutedAction& action) {
+  recorder_.Executed(action);
+  log_->Add({{"type", "action"},
+             {"action", agent::DescribeAction(action.action, action.result.picked != 0)},
+             {"top", PngDataUrl(action.top)},
+             {"front", PngDataUrl(action.front)}});
+}
+
+std::string RunObserver::FailureImage(const Image& top, const Image& front) {
+  return recorder_.FailureImage(top, front);
+}
+
+void RunObserver::Finished(const agent::EpisodeRecord& record) {
+  recorder_.Finished(record);
+  log_->Finish({{"type", "finished"},
+                {"task", record.task},
+                {"level", record.level},
+                {"seed", record.seed},
+                {"modality", record.modality},
+                {"success", record.success},
+                {"failure", record.failure ? Json(*record.failure) : Json(nullptr)},
+                {"steps", record.steps},
+                {"actions", record.actions},
+                {"trace", trace_url_ + "index.html"}});
+}
+
+}  // namespace i2a::web

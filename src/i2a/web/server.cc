@@ -1,0 +1,228 @@
+#include "i2a/web/server.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "i2a/agent/episode_preview.h"
+#include "i2a/agent/pointing.h"
+#include "i2a/tasks/task.h"
+#include "i2a/web/page.h"
+
+namespace i2a::web {
+namespace fs = std::filesystem;
+namespace {
+
+using ApiHandler = std::function<Json(const httplib::Request&)>;
+
+void SendJson(httplib::Response& res, int status, const Json& body) {
+  res.status = status;
+  res.set_content(body.dump(), "application/json");
+}
+
+// an API route: its JSON answer, or {"error"} with the status the failure calls for
+httplib::Server::Handler Api(ApiHandler handler) {
+  return [handler](const httplib::Request& req, httplib::Response& res) {
+    try {
+      SendJson(res, 200, handler(req));
+    } catch (const HttpError& e) {
+      SendJson(res, e.status(), {{"error", e.what()}});
+    } catch (const InputError& e) {
+      SendJson(res, 400, {{"error", e.what()}});
+    } catch (const std::exception& e) {
+      SendJson(res, 500, {{"error", std::string("internal error: ") + e.what()}});
+    }
+  };
+}
+
+// what httplib answers by itself (no route, a body over the limit), as the API's errors
+std::string StatusMessage(const httplib::Request& req, int status, size_t max_body) {
+  if (status == 413) {
+    return "the request body is larger than the limit of " + std::to_string(max_body) + " bytes";
+  }
+  if (status == 404) return "no such path: " + req.path;
+  if (status == 405) return "method " + req.method + " is not allowed for " + req.path;
+  return "HTTP " + std::to_string(status) + " for " + req.method + " " + req.path;
+}
+
+const char* ContentType(const fs::path& path) {
+  std::string ext = path.extension().string();
+  if (ext == ".html") return "text/html; charset=utf-8";
+  if (ext == ".png") return "image/png";
+  if (ext == ".gif") return "image/gif";
+  if (ext == ".json") return "application/json";
+  return "application/octet-stream";
+}
+
+// the file under `root` that `rel` names, or nothing when `rel` would leave it (a "..", an
+// absolute part, a link out) or names no regular file
+std::optional<fs::path> FileUnder(const fs::path& root, const std::string& rel) {
+  fs::path path = root;
+  std::stringstream parts(rel);
+  for (std::string part; std::getline(parts, part, '/');) {
+    if (part.empty() || part == "." || part == ".." || part.find('\\') != std::string::npos ||
+        part.find('\0') != std::string::npos) {
+      return std::nullopt;
+    }
+    path /= part;
+  }
+  std::error_code ec;
+  fs::path real = fs::canonical(path, ec);
+  fs::path real_root = fs::canonical(root, ec);
+  if (ec || !fs::is_regular_file(real, ec)) return std::nullopt;
+  auto [r, p] = std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end());
+  if (r != real_root.end()) return std::nullopt;
+  return real;
+}
+
+Json PreviewJson(const agent::EpisodePreview& p) {
+  Json images = Json::array();
+  for (const agent::PromptPicture& image : p.images) {
+    images.push_back({{"name", image.name}, {"image", PngDataUrl(image.top)}});
+  }
+  return {{"instruction", p.instruction},
+          {"top", PngDataUrl(p.top)},
+          {"front", PngDataUrl(p.front)},
+          {"width", p.top.cols},
+          {"height", p.top.rows},
+          {"images", images},
+          {"clicks", p.clicks}};
+}
+
+}  // namespace
+
+bool IsLoopback(const std::string& host) {
+  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+Server::Server(ServeOptions options) : options_(std::move(options)), sessions_(options_.limits) {
+  if (!agent::IsWriter(options_.episode.planner)) {
+    throw InputError("i2a serve needs a program writer (--planner offline, openai or replay), got '" +
+                     options_.episode.planner + "'");
+  }
+  Routes();
+}
+
+void Server::Routes() {
+  http_.set_payload_max_length(options_.limits.max_body_bytes);
+  size_t max_body = options_.limits.max_body_bytes;
+  http_.set_error_handler([max_body](const httplib::Request& req, httplib::Response& res) {
+    if (res.body.empty()) SendJson(res, res.status, {{"error", StatusMessage(req, res.status, max_body)}});
+  });
+  http_.set_exception_handler(
+      [](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
+        SendJson(res, 500, {{"error", "internal error"}});
+      });
+  http_.Get("/", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(PageHtml(), "text/html; charset=utf-8");
+  });
+  http_.Get("/api/config", Api([this](const httplib::Request&) { return Config(); }));
+  http_.Post("/api/sessions", Api([this](const httplib::Request& req) {
+               ParseBody(req.body.empty() ? "{}" : req.body);
+               return Json{{"session", sessions_.Create()}};
+             }));
+  http_.Post("/api/preview",
+             Api([this](const httplib::Request& req) { return Preview(ParseBody(req.body)); }));
+  http_.Post("/api/draft",
+             Api([this](const httplib::Request& req) { return Draft(ParseBody(req.body)); }));
+  http_.Post("/api/run",
+             Api([this](const httplib::Request& req) { return Run(ParseBody(req.body)); }));
+  http_.Get("/api/events", Api([this](const httplib::Request& req) { return Events(req); }));
+  http_.Get(R"(/trace/(.*))", [this](const httplib::Request& req, httplib::Response& res) {
+    ServeTrace(req, res);
+  });
+}
+
+int Server::Bind() {
+  int port = options_.port == 0 ? http_.bind_to_any_port(options_.host)
+                                : (http_.bind_to_port(options_.host, options_.port)
+                                       ? options_.port
+                                       : -1);
+  if (port < 0) {
+    throw Error("cannot listen on " + options_.host + ":" + std::to_string(options_.port) +
+                " (in use, or not an address of this machine)");
+  }
+  return port;
+}
+
+void Server::Listen() { http_.listen_after_bind(); }
+
+void Server::Stop() { http_.stop(); }
+
+Json Server::Config() const {
+  Json tasks = Json::array();
+  for (const std::string& name : tasks::TaskNames()) {
+    Json levels = Json::array();
+    for (assets::Level level : tasks::FindTask(name).info().levels) {
+      levels.push_back(assets::LevelName(level));
+    }
+    tasks.push_back({{"name", name}, {"levels", levels}});
+  }
+  // the writer as the page may know it: never its key
+  const llm::WriterOptions& w = options_.episode.writer;
+  return {{"tasks", tasks},
+          {"modalities", {"multi", "text", "pointing"}},
+          {"writer", {{"name", options_.episode.planner}, {"model", w.model}}},
+          {"max_seed", kMaxSeed},
+          {"max_program_bytes", options_.limits.max_program_bytes},
+          {"max_body_bytes", options_.limits.max_body_bytes}};
+}
+
+Json Server::Preview(const Json& body) {
+  sessions_.Find(StringField(body, "session"));
+  return PreviewJson(
+      agent::PreviewEpisode(EpisodeRequest(body, options_.episode, options_.limits)));
+}
+
+Json Server::Draft(const Json& body) {
+  sessions_.Find(StringField(body, "session"));
+  agent::Draft d = agent::DraftProgram(EpisodeRequest(body, options_.episode, options_.limits));
+  return {{"program", d.program}, {"error", d.error ? Json(*d.error) : Json(nullptr)}};
+}
+
+Json Server::Run(const Json& body) {
+  std::shared_ptr<Session> session = sessions_.Find(StringField(body, "session"));
+  agent::EpisodeOptions o = EpisodeRequest(body, options_.episode, options_.limits);
+  // what cannot run is refused here, with its reason, not on the run's thread
+  agent::EpisodePreview preview = agent::PreviewEpisode(o);
+  if (o.modality == "pointing") {
+    agent::CheckClicks(o.clicks, static_cast<size_t>(preview.clicks), preview.top.size());
+  }
+  fs::path root = options_.trace_dir;
+  std::string id = session->id();
+  int run = session->Start([o, root, id](std::shared_ptr<RunLog> log, int number) mutable {
+    std::string folder = id + "/" + std::to_string(number);
+    o.observer = std::make_shared<RunObserver>(log, (root / folder).string(),
+                                               "/trace/" + folder + "/");
+    try {
+      agent::RunEpisode(o);
+    } catch (const std::exception& e) {
+      log->Finish({{"type", "finished"}, {"success", false}, {"failure", e.what()}});
+    }
+  });
+  return {{"run", run}};
+}
+
+Json Server::Events(const httplib::Request& req) {
+  std::shared_ptr<Session> session = sessions_.Find(req.get_param_value("session"));
+  std::string from = req.has_param("from") ? req.get_param_value("from") : "0";
+  bool digits = !from.empty() && from.size() <= 9 &&
+                std::all_of(from.begin(), from.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits) throw HttpError(400, "\"from\" must be a count of events, got '" + from + "'");
+  return session->Events(std::stoul(from));
+}
+
+void Server::ServeTrace(const httplib::Request& req, httplib::Response& res) const {
+  std::optional<fs::path> file = FileUnder(options_.trace_dir, req.matches[1].str());
+  if (!file) {
+    SendJson(res, 404, {{"error", "no trace file " + req.path}});
+    return;
+  }
+  std::ifstream in(*file, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  res.set_content(bytes.str(), ContentType(*file));
+}
+
+}  // namespace i2a::web

@@ -1,0 +1,90 @@
+// Drives the web UI (`i2a serve`) in headless Chromium as a person would: picks
+// visual_manipulation L1 seed 3, switches to pointing, clicks the dragged object and then the
+// base at their true pixels (CLICKS, JSON [{row, col}, ...] of the top view), writes the
+// program, runs it and sees success; then clicks them the other way round and sees a failure
+// with its reason. Nothing may be fetched from anywhere but the server. Writes a screenshot of
+// each outcome.
+//
+//   node check_web_ui.mjs http://127.0.0.1:PORT/ CLICKS SUCCESS.png FAILURE.png
+import { openPage } from './lib/browser.mjs';
+
+const [url, clicksJson, successShot, failureShot] = process.argv.slice(2);
+if (!url || !clicksJson || !successShot || !failureShot) {
+  console.error('usage: node check_web_ui.mjs URL CLICKS SUCCESS.png FAILURE.png');
+  process.exit(2);
+}
+const clicks = JSON.parse(clicksJson);
+
+const failures = [];
+const check = (ok, what) => {
+  console.log(`${ok ? 'ok' : 'FAILED'}: ${what}`);
+  if (!ok) failures.push(what);
+};
+
+// an episode may take a while on a busy machine
+const RUN_TIMEOUT = 300000;
+
+const { browser, page, offsite } = await openPage(url, {
+  allowedHost: new URL(url).host,
+  viewport: { width: 1500, height: 1000 },
+});
+try {
+  page.on('pageerror', (e) => check(false, `the page raised no error (${e.message})`));
+  await page.waitForSelector('body[data-ready="yes"]');
+  await page.selectOption('#task', 'visual_manipulation');
+  await page.selectOption('#level', 'L1');
+  await page.fill('#seed', '3');
+  // leaving the field is what makes a browser say it changed, as when a person tabs away
+  await page.locator('#seed').blur();
+  await page.selectOption('#modality', 'pointing');
+  await page.waitForFunction(() => document.getElementById('instruction').value === 'Put this object into that one.');
+  check(true, 'the pointing instruction is shown');
+  const zoom = await page.evaluate(() => document.getElementById('top').clientWidth /
+                                         document.getElementById('top').naturalWidth);
+
+  // clicks the objects in `order`, writes the program, runs it and gives the outcome's text
+  async function pointAndRun(order, shot) {
+    await page.click('#clear');
+    for (const c of order) {
+      await page.click('#top', { position: { x: (c.col + 0.5) * zoom, y: (c.row + 0.5) * zoom } });
+    }
+    const markers = await page.$$eval('#markers .marker', (ms) => ms.map((m) => m.textContent));
+    check(markers.join(',') === order.map((_, i) => String(i + 1)).join(','),
+          `the clicks are numbered in order (${markers.join(', ')})`);
+    await page.fill('#program', '');
+    await page.click('#write');
+    await page.waitForFunction(() => document.getElementById('program').value.includes('def main'));
+    check(true, 'the writer\'s program is shown');
+    await page.click('#run');
+    // the outcome, or the error that refused the run
+    await page.waitForFunction(() => /^(success|failure)/.test(document.getElementById('outcome').textContent) ||
+                                     document.getElementById('error').textContent !== '',
+                               null, { timeout: RUN_TIMEOUT });
+    const refused = await page.textContent('#error');
+    check(refused === '', `the run was accepted${refused ? ' (not: ' + refused + ')' : ''}`);
+    const outcome = await page.textContent('#outcome');
+    const actions = await page.$$eval('#actions li', (li) => li.length);
+    const segmentations = await page.$$eval('#segmentations img', (i) => i.length);
+    check(actions > 0, `the actions are listed (${actions})`);
+    check(segmentations > 0, `the segmentation overlays are shown (${segmentations})`);
+    const trace = await page.getAttribute('#trace-link', 'href');
+    const traceStatus = await page.evaluate(async (href) => (await fetch(href)).status, trace);
+    check(traceStatus === 200, `the trace page ${trace} is served (${traceStatus})`);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.screenshot({ path: shot, fullPage: true });
+    console.log(`wrote ${shot}`);
+    return outcome;
+  }
+
+  const right = await pointAndRun(clicks, successShot);
+  check(right === 'success', `pointing at the dragged object and then the base succeeds ("${right}")`);
+  const wrong = await pointAndRun([...clicks].reverse(), failureShot);
+  check(/^failure: \S/.test(wrong), `pointing the other way round fails with its reason ("${wrong}")`);
+  check(offsite.length === 0, `nothing was fetched from the network${offsite.length ? ' (' + offsite.join(', ') + ')' : ''}`);
+} finally {
+  await browser.close();
+}
+if (failures.length) {
+  console.error(`error: ${failures.length} check(s) failed`);
+  process.exit(1);
+}
