@@ -2,7 +2,8 @@
 // visual_manipulation L1 seed 3, switches to pointing, clicks the dragged object and then the
 // base at their true pixels (CLICKS, JSON [{row, col}, ...] of the top view), writes the
 // program, runs it and sees success; then clicks them the other way round and sees a failure
-// with its reason. Nothing may be fetched from anywhere but the server. Writes a screenshot of
+// with its reason; an edited program that fails shows the interpreter's error at its line.
+// Nothing may be fetched from anywhere but the server. Writes a screenshot of
 // each outcome.
 //
 //   node check_web_ui.mjs http://127.0.0.1:PORT/ CLICKS SUCCESS.png FAILURE.png
@@ -80,6 +81,15 @@ try {
   check(right === 'success', `pointing at the dragged object and then the base succeeds ("${right}")`);
   const wrong = await pointAndRun([...clicks].reverse(), failureShot);
   check(/^failure: \S/.test(wrong), `pointing the other way round fails with its reason ("${wrong}")`);
+
+  // an edited program that fails shows the interpreter's error at its line
+  await page.fill('#program', 'def main():\n    image = GetObsImage(obs)\n    return undefined_name\n');
+  await page.click('#run');
+  await page.waitForSelector('#program-listing tr.errline', { timeout: RUN_TIMEOUT });
+  const errLine = await page.textContent('#program-listing tr.errline td.ln');
+  const errText = await page.textContent('#program-error');
+  check(errLine === '3' && errText.includes('NameError'),
+        `the interpreter's error is shown at line ${errLine}: "${errText}"`);
   check(offsite.length === 0, `nothing was fetched from the network${offsite.length ? ' (' + offsite.join(', ') + ')' : ''}`);
 } finally {
   await browser.close();
