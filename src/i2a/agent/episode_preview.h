@@ -23,9 +23,9 @@ struct PromptPicture {
 
 struct EpisodePreview {
   std::string instruction;
-  Image top, front;                    // RGB, as the robot first sees the workspace
-  std::vector<PromptPicture> images;   // the instruction's placeholders that have images
-  int clicks = 0;                      // pointing: the clicks the instruction asks for
+  Image top, front;                   // RGB, as the robot first sees the workspace
+  std::vector<PromptPicture> images;  // the instruction's placeholders that have images
+  int clicks = 0;                     // pointing: the clicks the instruction asks for
 };
 
 // throws InputError for options that do not make an episode (as RunEpisode does)

@@ -51,9 +51,9 @@ struct EpisodeOptions {
   std::string retriever = "features";
   perception::SegmentOptions processing = {};
   perception::ModelFiles models = {};  // the sam and clip backends' files and device
-  std::string prompt_style = "full";  // full | api | examples
-  int attempts = 3;                   // answers the writer may give in one episode
-  llm::WriterOptions writer = {};     // its name is the planner's
+  std::string prompt_style = "full";   // full | api | examples
+  int attempts = 3;                    // answers the writer may give in one episode
+  llm::WriterOptions writer = {};      // its name is the planner's
   // a writer shared by many episodes (a bench); made from `writer` when null
   std::shared_ptr<llm::ProgramWriter> shared_writer = {};
   // bounds the episodes doing CPU work at once; null for no bound
@@ -83,8 +83,8 @@ EpisodeRecord RunEpisode(const EpisodeOptions& options);
 
 // the program writer's first answer for an episode, not run
 struct Draft {
-  std::string program;                // empty when the writer gave none
-  std::optional<std::string> error;   // why not: the writer failed or declined
+  std::string program;               // empty when the writer gave none
+  std::optional<std::string> error;  // why not: the writer failed or declined
 };
 // asks the options' writer (a planner of IsWriter) for its first program, as RunEpisode's loop
 // asks it; throws InputError for options it cannot ask with

@@ -253,7 +253,8 @@ TEST(Pointing, APersonsClicksAreTheProgramsAndBadOnesAreNamed) {
   EpisodeOptions o{.task = "visual_manipulation", .seed = 3, .modality = "pointing"};
   tasks::EpisodeSpec spec = tasks::FindTask(o.task).Sample(assets::Level::kL1, o.seed);
   tasks::Episode episode(spec);
-  std::vector<perception::Point> simulated = SimulatedClicks(spec, episode.world().Observe().top, 3);
+  std::vector<perception::Point> simulated =
+      SimulatedClicks(spec, episode.world().Observe().top, 3);
   // a person who clicks where the simulated user does gets the same episode
   EpisodeOptions person = o;
   person.clicks = simulated;

@@ -21,8 +21,8 @@ uint64_t Seed(const Json& body) {
                   (v.is_number_integer() && v.get<int64_t>() >= 0 &&
                    static_cast<uint64_t>(v.get<int64_t>()) <= kMaxSeed);
   if (!in_range) {
-    throw BadField("seed", "must be an integer from 0 to " + std::to_string(kMaxSeed) +
-                               ", got " + v.dump());
+    throw BadField(
+        "seed", "must be an integer from 0 to " + std::to_string(kMaxSeed) + ", got " + v.dump());
   }
   return v.get<uint64_t>();
 }

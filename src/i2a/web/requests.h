@@ -30,7 +30,7 @@ struct Limits {
   size_t max_body_bytes = 256 * 1024;    // a request body
   size_t max_program_bytes = 64 * 1024;  // a program sent to run
   int max_sessions = 8;                  // sessions at once
-  double idle_seconds = 30 * 60;         // a session not heard from this long ends (not while it runs)
+  double idle_seconds = 30 * 60;  // a session not heard from this long ends (not while it runs)
 };
 
 // the largest seed a request may ask for

@@ -51,8 +51,7 @@ Json RunLog::Since(size_t from) const {
   return {{"events", events}, {"next", std::max(from, events_.size())}, {"done", done_}};
 }
 
-RunObserver::RunObserver(std::shared_ptr<RunLog> log, std::string trace_dir,
-                         std::string trace_url)
+RunObserver::RunObserver(std::shared_ptr<RunLog> log, std::string trace_dir, std::string trace_url)
     : log_(std::move(log)),
       recorder_({{std::move(trace_dir), trace::Keep::kAlways}}),
       trace_url_(std::move(trace_url)) {}
@@ -96,8 +95,8 @@ void RunObserver::Segmented(int call, const api::Segmentation& segmentation) {
   log_->Add({{"type", "segmentation"},
              {"masks", segmentation.masks.size()},
              {"points", PointsJson(segmentation.points)},
-             {"overlay", PngDataUrl(perception::PaintMasks(segmentation.image,
-                                                           segmentation.masks, kMaskZoom))}});
+             {"overlay", PngDataUrl(perception::PaintMasks(segmentation.image, segmentation.masks,
+                                                           kMaskZoom))}});
 }
 
 void RunObserver::Retrieved(int call, const api::Retrieval& retrieval) {

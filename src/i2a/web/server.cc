@@ -98,8 +98,9 @@ bool IsLoopback(const std::string& host) {
 
 Server::Server(ServeOptions options) : options_(std::move(options)), sessions_(options_.limits) {
   if (!agent::IsWriter(options_.episode.planner)) {
-    throw InputError("i2a serve needs a program writer (--planner offline, openai or replay), got '" +
-                     options_.episode.planner + "'");
+    throw InputError(
+        "i2a serve needs a program writer (--planner offline, openai or replay), got '" +
+        options_.episode.planner + "'");
   }
   Routes();
 }
@@ -108,7 +109,8 @@ void Server::Routes() {
   http_.set_payload_max_length(options_.limits.max_body_bytes);
   size_t max_body = options_.limits.max_body_bytes;
   http_.set_error_handler([max_body](const httplib::Request& req, httplib::Response& res) {
-    if (res.body.empty()) SendJson(res, res.status, {{"error", StatusMessage(req, res.status, max_body)}});
+    if (res.body.empty())
+      SendJson(res, res.status, {{"error", StatusMessage(req, res.status, max_body)}});
   });
   http_.set_exception_handler(
       [](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
@@ -129,16 +131,14 @@ void Server::Routes() {
   http_.Post("/api/run",
              Api([this](const httplib::Request& req) { return Run(ParseBody(req.body)); }));
   http_.Get("/api/events", Api([this](const httplib::Request& req) { return Events(req); }));
-  http_.Get(R"(/trace/(.*))", [this](const httplib::Request& req, httplib::Response& res) {
-    ServeTrace(req, res);
-  });
+  http_.Get(R"(/trace/(.*))",
+            [this](const httplib::Request& req, httplib::Response& res) { ServeTrace(req, res); });
 }
 
 int Server::Bind() {
-  int port = options_.port == 0 ? http_.bind_to_any_port(options_.host)
-                                : (http_.bind_to_port(options_.host, options_.port)
-                                       ? options_.port
-                                       : -1);
+  int port = options_.port == 0
+                 ? http_.bind_to_any_port(options_.host)
+                 : (http_.bind_to_port(options_.host, options_.port) ? options_.port : -1);
   if (port < 0) {
     throw Error("cannot listen on " + options_.host + ":" + std::to_string(options_.port) +
                 " (in use, or not an address of this machine)");
@@ -193,8 +193,8 @@ Json Server::Run(const Json& body) {
   std::string id = session->id();
   int run = session->Start([o, root, id](std::shared_ptr<RunLog> log, int number) mutable {
     std::string folder = id + "/" + std::to_string(number);
-    o.observer = std::make_shared<RunObserver>(log, (root / folder).string(),
-                                               "/trace/" + folder + "/");
+    o.observer =
+        std::make_shared<RunObserver>(log, (root / folder).string(), "/trace/" + folder + "/");
     try {
       agent::RunEpisode(o);
     } catch (const std::exception& e) {

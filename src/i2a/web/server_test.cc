@@ -2,6 +2,8 @@
 // 4xx with a message that names the problem, sessions are limited, expire and never mix (two
 // running at once), a run while another runs is refused, the trace folder is served without
 // any path out of it, and the writer's API key never reaches the page.
+#include "i2a/web/server.h"
+
 #include <gtest/gtest.h>
 
 #include <condition_variable>
@@ -14,7 +16,6 @@
 #include "i2a/llm/fake_chat_server.h"
 #include "i2a/tasks/episode.h"
 #include "i2a/tasks/task.h"
-#include "i2a/web/server.h"
 
 namespace i2a::web {
 namespace {
@@ -91,13 +92,11 @@ void ExpectError(const Reply& r, int status, const std::string& words) {
   ASSERT_TRUE(r.body.is_object()) << "not JSON: " << r.text;
   ASSERT_TRUE(r.body.contains("error")) << r.text;
   EXPECT_NE(r.body["error"].get<std::string>().find(words), std::string::npos)
-      << "error \"" << r.body["error"].get<std::string>() << "\" does not say \"" << words
-      << "\"";
+      << "error \"" << r.body["error"].get<std::string>() << "\" does not say \"" << words << "\"";
 }
 
 Json Episode(const std::string& session, uint64_t seed = 3) {
-  return {{"session", session}, {"task", "visual_manipulation"}, {"level", "L1"},
-          {"seed", seed}};
+  return {{"session", session}, {"task", "visual_manipulation"}, {"level", "L1"}, {"seed", seed}};
 }
 
 // the events of the session's run until it finished (polling, as the page does)
@@ -326,8 +325,8 @@ TEST(WebServer, ShowsTheInterpretersErrorAtItsLine) {
   body["program"] = "def main():\n    image = GetObsImage(obs)\n    return undefined_name\n";
   ASSERT_EQ(Post(c, "/api/run", body).status, 200);
   std::vector<Json> events = RunEvents(c, id);
-  auto ran = std::find_if(events.begin(), events.end(),
-                          [](const Json& e) { return e["type"] == "ran"; });
+  auto ran =
+      std::find_if(events.begin(), events.end(), [](const Json& e) { return e["type"] == "ran"; });
   ASSERT_NE(ran, events.end());
   EXPECT_FALSE((*ran)["ok"].get<bool>());
   EXPECT_EQ((*ran)["line"], 3);
@@ -337,7 +336,8 @@ TEST(WebServer, ShowsTheInterpretersErrorAtItsLine) {
 
 TEST(WebServer, ServesTracesWithNoPathOut) {
   Served s(Small(), "paths");
-  std::ofstream(fs::path(s.trace_dir()).parent_path() / "web_paths_secret.txt") << "the secret's contents";
+  std::ofstream(fs::path(s.trace_dir()).parent_path() / "web_paths_secret.txt")
+      << "the secret's contents";
   fs::create_directories(s.trace_dir() + "/abc");
   std::ofstream(s.trace_dir() + "/abc/index.html") << "<p>trace</p>";
   fs::create_symlink(fs::path(s.trace_dir()).parent_path() / "web_paths_secret.txt",
