@@ -17,15 +17,15 @@
 namespace i2a::agent {
 
 struct PromptPicture {
-  std::string name;  // the placeholder
-  Image top;         // the top view of its asset (RGB)
+  std::string name = {};  // the placeholder
+  Image top = {};         // the top view of its asset (RGB)
 };
 
 struct EpisodePreview {
-  std::string instruction;
-  Image top, front;                   // RGB, as the robot first sees the workspace
-  std::vector<PromptPicture> images;  // the instruction's placeholders that have images
-  int clicks = 0;                     // pointing: the clicks the instruction asks for
+  std::string instruction = {};
+  Image top = {}, front = {};              // RGB, as the robot first sees the workspace
+  std::vector<PromptPicture> images = {};  // the instruction's placeholders that have images
+  int clicks = 0;                          // pointing: the clicks the instruction asks for
 };
 
 // throws InputError for options that do not make an episode (as RunEpisode does)

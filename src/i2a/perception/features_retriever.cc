@@ -28,6 +28,13 @@ double ImageSimilarity(const Descriptor& a, const Descriptor& b) {
   return s < kImageFloor ? 0 : s;
 }
 
+// how alike two crops' shapes are, for a query that shows a shape only (no texture to compare)
+double ShapeOnlySimilarity(const Descriptor& query, const Descriptor& d) {
+  if (d.empty) return 0;
+  double s = ShapeSimilarity(query.shape, d.shape, true);
+  return s < kImageFloor ? 0 : s;
+}
+
 // the look of a texture nearest in size to an object of `area` pixels (scale 1)
 const TextureLook& NearestLook(const TextureWord& t, double area) {
   // a footprint's side is about the square root of the area a solid shape covers
@@ -39,6 +46,13 @@ const TextureLook& NearestLook(const TextureWord& t, double area) {
     }
   }
   return *best;
+}
+
+// how strongly a crop's colours and pattern say it wears texture `t` (a softmax logit)
+double TextureLogit(const Descriptor& d, const TextureWord& t) {
+  const TextureLook& look = NearestLook(t, d.shape.area);
+  return kColourSharpness * ColourSimilarity(d.colour, look.colour) +
+         std::log(PatternSimilarity(d.pattern, look.pattern));
 }
 
 // the softmax share of the chosen entries among all logits
@@ -67,7 +81,10 @@ class FeaturesRetriever : public Retriever {
       for (const Descriptor& d : described) scores.push_back(TextScore(d, q));
     } else {
       Descriptor q = Describe(*query.image);
-      for (const Descriptor& d : described) scores.push_back(ImageSimilarity(q, d));
+      bool shape_only = ShowsShapeOnly(q);
+      for (const Descriptor& d : described) {
+        scores.push_back(shape_only ? ShapeOnlySimilarity(q, d) : ImageSimilarity(q, d));
+      }
     }
     return scores;
   }
@@ -95,11 +112,7 @@ class FeaturesRetriever : public Retriever {
     double score = 1;
     if (!q.textures.empty()) {
       std::vector<double> logits;
-      for (const TextureWord& t : vocabulary_.textures) {
-        const TextureLook& look = NearestLook(t, d.shape.area);
-        logits.push_back(kColourSharpness * ColourSimilarity(d.colour, look.colour) +
-                         std::log(PatternSimilarity(d.pattern, look.pattern)));
-      }
+      for (const TextureWord& t : vocabulary_.textures) logits.push_back(TextureLogit(d, t));
       score *= Share(logits, q.textures);
     }
     if (!q.kinds.empty()) {
@@ -111,6 +124,17 @@ class FeaturesRetriever : public Retriever {
       score *= Share(logits, q.kinds);
     }
     return score < kTextFloor ? 0 : score;
+  }
+
+  // whether an image shows an object without its texture (VIMA's neutral grey): its colours and
+  // pattern are more like the untextured look than like any texture of the vocabulary
+  bool ShowsShapeOnly(const Descriptor& d) const {
+    if (d.empty || vocabulary_.untextured.looks.empty()) return false;
+    double untextured = TextureLogit(d, vocabulary_.untextured);
+    for (const TextureWord& t : vocabulary_.textures) {
+      if (TextureLogit(d, t) >= untextured) return false;
+    }
+    return true;
   }
 
   const Vocabulary& vocabulary_;

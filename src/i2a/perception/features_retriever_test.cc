@@ -107,6 +107,21 @@ TEST(FeaturesRetriever, ImageAndTextQueries) {
   EXPECT_EQ(Retrieve(*r, crops, Query::Text("blue bowl")), 3);
 }
 
+// a neutral-grey image shows a shape: the crop of that shape wins whatever it wears, while a
+// coloured query of the same shape still goes by its colours
+TEST(FeaturesRetriever, AnUntexturedImageQueryMeansItsShape) {
+  std::vector<Crop> crops = {Drawn("pentagon", "red", 0.9, 40, 40),
+                             Drawn("heart", "blue", 2.0, 40, 120),
+                             Drawn("cross", "red", 0.3, 90, 200)};
+  auto r = MakeFeaturesRetriever();
+  std::string grey(assets::kNeutralTexture);
+  EXPECT_EQ(Retrieve(*r, crops, Query::Image(Drawn("heart", grey, 0, 64, 64))), 1);
+  EXPECT_EQ(Retrieve(*r, crops, Query::Image(Drawn("cross", grey, 1.0, 64, 64))), 2);
+  EXPECT_EQ(Retrieve(*r, crops, Query::Image(Drawn("pentagon", grey, 0.4, 64, 64))), 0);
+  // a red heart is more like the red shapes than like the blue heart
+  EXPECT_NE(Retrieve(*r, crops, Query::Image(Drawn("heart", "red", 0, 64, 64))), 1);
+}
+
 TEST(FeaturesRetriever, NeverReturnsAnExcludedCropEvenWhenScoresAreClose) {
   // two copies of the query: equal scores
   std::vector<Crop> crops = {Drawn("cross", "yellow", 0.2, 40, 40),

@@ -49,6 +49,7 @@ TextureWord TextureEntry(const std::string& name) {
 Vocabulary BuildCatalogueVocabulary() {
   Vocabulary v;
   for (const std::string& name : assets::TextureNames()) v.textures.push_back(TextureEntry(name));
+  v.untextured = TextureEntry(std::string(assets::kNeutralTexture));
   for (const assets::ObjectKind& kind : assets::Kinds()) {
     v.kinds.push_back({kind.name, WordsOf(kind.name), ShapeOf(FootprintMask(kind), 1.0)});
   }

@@ -38,6 +38,10 @@ struct KindWord {
 
 struct Vocabulary {
   std::vector<TextureWord> textures;
+  // how an object shown without its texture looks (the neutral grey of prompt images that show
+  // a shape only, as in the novel-word tasks); not a word a query may use. Empty looks when the
+  // vocabulary has no such convention.
+  TextureWord untextured;
   std::vector<KindWord> kinds;
   std::vector<std::string> colours;   // colour words ("red", ...), for partial descriptions
   std::vector<std::string> patterns;  // pattern words ("stripe", "polka dot", "swirl", ...)
