@@ -6,6 +6,7 @@
 //   # task: rotate              the task it is written for
 //   # seeds: 0-4                the seeds it must succeed on (default 0-4)
 //   # modality: text            optional, default multi
+//   # level: L4                 optional, default L1 (for a task L1 lacks)
 //   # expect: line 7: NameError: name 'Foo' is not defined
 //                               a broken program: the episode's failure must be exactly
 //                               "script: " + this, on the first seed
@@ -28,7 +29,7 @@ namespace i2a {
 namespace {
 
 struct Program {
-  std::string name, path, text, task, modality = "multi", expect;
+  std::string name, path, text, task, modality = "multi", expect, level = "L1";
   std::vector<uint64_t> seeds = {0, 1, 2, 3, 4};
 };
 
@@ -55,6 +56,7 @@ std::vector<Program> LoadCorpus() {
     p.task = HeaderValue(p.text, "task");
     p.expect = HeaderValue(p.text, "expect");
     if (std::string m = HeaderValue(p.text, "modality"); !m.empty()) p.modality = m;
+    if (std::string l = HeaderValue(p.text, "level"); !l.empty()) p.level = l;
     if (std::string seeds = HeaderValue(p.text, "seeds"); !seeds.empty()) {
       p.seeds = bench::ParseSeeds(seeds);
     }
@@ -74,7 +76,7 @@ void ReplaceAll(std::string& text, const std::string& token, const std::string& 
 
 // the program as written for this seed's instruction
 std::string ForEpisode(const Program& p, uint64_t seed) {
-  tasks::EpisodeSpec spec = tasks::FindTask(p.task).Sample(assets::Level::kL1, seed);
+  tasks::EpisodeSpec spec = tasks::FindTask(p.task).Sample(assets::ParseLevel(p.level), seed);
   std::string text = p.text;
   for (const auto& [slot, word] : spec.words) ReplaceAll(text, "<<" + slot + ">>", word);
   for (const tasks::Placeholder& ph : spec.placeholders) {
@@ -89,6 +91,7 @@ agent::EpisodeRecord RunProgram(const Program& p, uint64_t seed) {
   agent::EpisodeOptions o;
   o.task = p.task;
   o.seed = seed;
+  o.level = p.level;
   o.modality = p.modality;
   o.program_file = file;
   return agent::RunEpisode(o);
@@ -129,7 +132,8 @@ TEST(CorpusShape, EnoughProgramsOfEveryKind) {
   }
   EXPECT_GE(corpus.size(), 40u);
   EXPECT_GE(broken, 15);
-  EXPECT_EQ(tasks.size(), 6u);
+  // the six tasks of the paper and 09, 10, 11, 14, 15, 16
+  EXPECT_GE(tasks.size(), 12u);
 }
 
 }  // namespace

@@ -188,11 +188,13 @@ std::string ForEpisode(const llm::Example& e, const tasks::EpisodeSpec& spec) {
   for (const auto& [slot, word] : spec.words) {
     if (slot == "angle") slots["angle"] = word;
     if (slot == "dragged_texture" || slot == "base_texture") slots[slot] = "'" + word + " object'";
+    if (slot == "direction") slots[slot] = "'" + word + "'";
+    if (slot == "twist_obj_texture") slots["dragged_texture"] = "'" + word + " objects'";
   }
-  if (e.naming == llm::Naming::kQuery && e.slots.count("dragged_obj") &&
-      e.slots.at("dragged_obj")[0] == '\'') {
-    for (const tasks::Placeholder& p : spec.placeholders)
-      slots[p.name] = "'the " + p.description + "'";
+  // a pure-language example names its objects in words: this episode's words
+  for (const tasks::Placeholder& p : spec.placeholders) {
+    auto it = e.slots.find(p.name);
+    if (it != e.slots.end() && it->second[0] == '\'') slots[p.name] = "'the " + p.description + "'";
   }
   slots["imports"] = "";
   slots["function"] = "main";
@@ -205,10 +207,15 @@ TEST(Loop, EveryInContextExampleSucceedsOnAnEpisodeOfItsTask) {
     for (const llm::Example& e : llm::PromptExamples(modality)) {
       SCOPED_TRACE(std::string(modality) + ": " + e.instruction);
       std::string task = llm::FamilyTask(e.family);
-      tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(assets::Level::kL1, 3);
+      // the task's first level (follow_motion is in L4 only)
+      assets::Level level = tasks::FindTask(task).info().levels.front();
+      tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(level, 3);
       auto writer = std::make_shared<ScriptedWriter>(
           std::vector<std::string>{"```python\n" + ForEpisode(e, spec) + "```"});
-      EpisodeRecord r = RunWith(writer, {.task = task, .seed = 3, .modality = modality});
+      EpisodeRecord r = RunWith(writer, {.task = task,
+                                         .level = assets::LevelName(level),
+                                         .seed = 3,
+                                         .modality = modality});
       EXPECT_TRUE(r.success) << r.failure.value_or("") << "\n" << r.program.value_or("");
     }
   }

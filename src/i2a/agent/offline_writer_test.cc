@@ -17,8 +17,8 @@ namespace {
 using Words = std::map<std::string, std::string>;
 
 // the episode's own words: its placeholders' descriptions ("red heart") and its word slots
-Words EpisodeWords(const std::string& task, uint64_t seed) {
-  tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(assets::Level::kL1, seed);
+Words EpisodeWords(const std::string& task, uint64_t seed, const std::string& level = "L1") {
+  tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(assets::ParseLevel(level), seed);
   Words w;
   for (const tasks::Placeholder& p : spec.placeholders) w[p.name] = p.description;
   for (const auto& [slot, word] : spec.words) w[slot] = word;
@@ -41,11 +41,12 @@ struct Case {
   std::string instruction;  // with <<slots>> for the episode's words
   std::string modality = "multi";
   uint64_t seed = 1;
+  std::string level = "L1";
 };
 
 EpisodeRecord Run(const Case& c) {
-  EpisodeOptions o{.task = c.task, .seed = c.seed, .modality = c.modality};
-  o.instruction = Fill(c.instruction, EpisodeWords(c.task, c.seed));
+  EpisodeOptions o{.task = c.task, .level = c.level, .seed = c.seed, .modality = c.modality};
+  o.instruction = Fill(c.instruction, EpisodeWords(c.task, c.seed, c.level));
   return RunEpisode(o);
 }
 
@@ -276,6 +277,117 @@ INSTANTIATE_TEST_SUITE_P(
                   "Rearrange objects to this setup {scene} and then restore."},
         std::pair{"rearrange_then_restore",
                   "Arrange everything like {scene}, then put them back where they were."}));
+
+// follow_motion is in L4 only
+class FollowMotionParaphrase : public testing::TestWithParam<const char*> {};
+TEST_P(FollowMotionParaphrase, Succeeds) {
+  for (uint64_t seed : {1, 2}) ExpectSuccess({"follow_motion", GetParam(), "multi", seed, "L4"});
+}
+INSTANTIATE_TEST_SUITE_P(
+    FollowMotion, FollowMotionParaphrase,
+    testing::Values("Follow this motion for {dragged_obj}: {frame_0} {frame_1} {frame_2}.",
+                    "Move {dragged_obj} along this path: {frame_0} {frame_1} {frame_2}",
+                    "follow the movement of {dragged_obj} shown in {frame_0}, {frame_1} and "
+                    "{frame_2}, please",
+                    "Folow this motoin for {dragged_obj}: {frame_0} {frame_1} {frame_2}."));
+
+class FollowOrderParaphrase : public testing::TestWithParam<const char*> {};
+TEST_P(FollowOrderParaphrase, Succeeds) {
+  for (uint64_t seed : {1, 2}) ExpectSuccess({"follow_order", GetParam(), "multi", seed});
+}
+INSTANTIATE_TEST_SUITE_P(
+    FollowOrder, FollowOrderParaphrase,
+    testing::Values("Stack objects in this order {frame_0} {frame_1} {frame_2}.",
+                    "Please stack the blocks in the order: {frame_0}, {frame_1}, {frame_2}!",
+                    "Arrange the objects following this sequence {frame_0} {frame_1} {frame_2}",
+                    "Stakc objects in this ordre {frame_0} {frame_1} {frame_2}."));
+
+class OldNeighbourParaphrase : public testing::TestWithParam<std::pair<const char*, const char*>> {
+};
+TEST_P(OldNeighbourParaphrase, Succeeds) {
+  for (uint64_t seed : {1, 2}) {
+    ExpectSuccess({"manipulate_old_neighbor", GetParam().first, GetParam().second, seed});
+  }
+}
+INSTANTIATE_TEST_SUITE_P(
+    ManipulateOldNeighbor, OldNeighbourParaphrase,
+    testing::Values(
+        std::pair{"First put {dragged_obj} into {base_obj} then put the object that was "
+                  "previously at its <<direction>> into the same {base_obj}.",
+                  "multi"},
+        std::pair{"Place the {dragged_obj} in the {base_obj}, then also put its former "
+                  "<<direction>> neighbour in there.",
+                  "multi"},
+        std::pair{"Frist put {dragged_obj} inot {base_obj} then put the object that was "
+                  "previosly at its <<direction>> into the same {base_obj}.",
+                  "multi"},
+        std::pair{"First put the <<dragged_obj>> into the <<base_obj>> then put the object that "
+                  "was previously at its <<direction>> into the same <<base_obj>>.",
+                  "text"},
+        std::pair{"move the <<dragged_obj>> onto the <<base_obj>>, and after that the object "
+                  "that stood <<direction>> of it",
+                  "text"}));
+
+const char* const kTwistExamples =
+    "\"Twist\" is defined as rotating object a specific angle. For examples: From "
+    "{before_twist_1} to {after_twist_1}. From {before_twist_2} to {after_twist_2}. From "
+    "{before_twist_3} to {after_twist_3}. ";
+
+class TwistParaphrase : public testing::TestWithParam<const char*> {};
+TEST_P(TwistParaphrase, Succeeds) {
+  for (uint64_t seed : {1, 2}) {
+    ExpectSuccess({"twist", std::string(kTwistExamples) + GetParam(), "multi", seed});
+  }
+}
+INSTANTIATE_TEST_SUITE_P(Twist, TwistParaphrase,
+                         testing::Values("Now twist all <<twist_obj_texture>> objects.",
+                                         "Now twist every <<twist_obj_texture>> object, please!",
+                                         "Now twsit all the <<twist_obj_texture>> ones."));
+
+TEST(OfflineWriterEpisode, TwistWithExamplesInOtherWords) {
+  ExpectSuccess({"twist",
+                 "Here is how to twist: from {before_twist_1} to {after_twist_1}, from "
+                 "{before_twist_2} to {after_twist_2} and from {before_twist_3} to "
+                 "{after_twist_3}. Twist each <<twist_obj_texture>> object the same way.",
+                 "multi", 3});
+}
+
+struct SameCase {
+  const char* task;
+  const char* instruction;
+  const char* modality;
+  const char* level;
+};
+
+class SameAttributeParaphrase : public testing::TestWithParam<SameCase> {};
+TEST_P(SameAttributeParaphrase, Succeeds) {
+  const SameCase& c = GetParam();
+  for (uint64_t seed : {1, 2}) ExpectSuccess({c.task, c.instruction, c.modality, seed, c.level});
+}
+INSTANTIATE_TEST_SUITE_P(
+    SameAttribute, SameAttributeParaphrase,
+    testing::Values(
+        SameCase{"same_texture", "Put all objects with the same texture as {base_obj} into it.",
+                 "multi", "L4"},
+        SameCase{"same_texture",
+                 "Move every object that has the same colour as the {base_obj} into it", "multi",
+                 "L4"},
+        SameCase{"same_texture", "Put all the objects with the same texture as <<base_obj>> into it.",
+                 "text", "L4"},
+        SameCase{"same_shape", "Put all objects with the same profile as {base_obj} into it.",
+                 "multi", "L1"},
+        SameCase{"same_shape", "place each object of the same outline as {base_obj} inside it.",
+                 "multi", "L1"},
+        SameCase{"same_shape", "Put all objects with the same profiel as {base_obj} into it.",
+                 "multi", "L1"},
+        SameCase{"same_shape", "Put all objects with the same profile as the <<base_obj>> into it.",
+                 "text", "L1"}));
+
+TEST(OfflineWriterEpisode, FramesMustBeImages) {
+  ExpectRefused({"follow_order", "Stack objects in this order {frame_0}."},
+                "planner: cannot read instruction: following a sequence needs at least two "
+                "frames");
+}
 
 TEST(OfflineWriterEpisode, PointingInVisualManipulation) {
   ExpectSuccess({"visual_manipulation", "Put this object into that one.", "pointing"});

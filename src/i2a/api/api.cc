@@ -6,8 +6,10 @@
 
 #include "i2a/api/mask_geometry.h"
 #include "i2a/api/objects.h"
+#include "i2a/assets/catalogue.h"
 #include "i2a/core/timer.h"
 #include "i2a/perception/hungarian.h"
+#include "i2a/perception/vocabulary.h"
 #include "i2a/script/error.h"
 #include "i2a/script/value.h"
 #include "i2a/world/workspace.h"
@@ -417,6 +419,83 @@ struct Api::Impl {
     return Value::NewTuple({Value::NewList(std::move(r)), Value::NewList(std::move(c))});
   }
 
+  // the vocabulary's name that scores highest for each crop, among `names`
+  std::vector<std::string> BestNames(const std::vector<perception::Crop>& crops,
+                                     const std::vector<std::string>& names) {
+    std::vector<double> best(crops.size(), -1);
+    std::vector<std::string> out(crops.size());
+    if (crops.empty()) return out;
+    Stopwatch t;
+    for (const std::string& name : names) {
+      std::vector<double> scores = retriever.Scores(crops, perception::Query::Text(name));
+      for (size_t i = 0; i < crops.size(); ++i) {
+        if (scores[i] > best[i]) {
+          best[i] = scores[i];
+          out[i] = name;
+        }
+      }
+    }
+    perception_ms += t.ElapsedMs();
+    return out;
+  }
+
+  // VIMA's profiles: the outline's family a shape belongs to
+  static std::string ProfileWord(const std::string& kind) {
+    switch (assets::FindKind(kind).profile) {
+      case assets::Profile::kSquareLike:
+        return "square";
+      case assets::Profile::kCircleLike:
+        return "round";
+      case assets::Profile::kNone:
+        break;
+    }
+    return "other";
+  }
+
+  Value CLIPClassify(const Args& args) {
+    std::vector<perception::Crop> crops;
+    for (const auto& o : ObjectList<CropObject>(args, "objs")) crops.push_back(o->crop());
+    std::string attribute = args.Str("attribute");
+    const perception::Vocabulary& v = perception::CatalogueVocabulary();
+    std::vector<std::string> names;
+    if (attribute == "texture") {
+      for (const perception::TextureWord& t : v.textures) names.push_back(t.name);
+    } else if (attribute == "shape" || attribute == "profile") {
+      for (const perception::KindWord& k : v.kinds) names.push_back(k.name);
+    } else {
+      throw HostError("ValueError", "CLIPClassify() attribute must be 'texture', 'shape' or "
+                                    "'profile', got '" + attribute + "'");
+    }
+    std::vector<Value> out;
+    for (const std::string& name : BestNames(crops, names)) {
+      out.push_back(Value::Str(attribute == "profile" ? ProfileWord(name) : name));
+    }
+    return Value::NewList(std::move(out));
+  }
+
+  // clockwise degrees seen from above for a turn counter-clockwise as an image shows it (rows
+  // down): the same sense unless the camera's image is a mirror of the table seen from above
+  double ClockwiseFromAbove(double image_degrees) const {
+    std::array<double, 2> o = ToTable({0, 0}), right = ToTable({0, 1}), down = ToTable({1, 0});
+    double cross = (right[0] - o[0]) * (down[1] - o[1]) - (right[1] - o[1]) * (down[0] - o[0]);
+    // image counter-clockwise turns +col towards -row; on the table that is counter-clockwise
+    // when (right, down) is a clockwise pair
+    return cross < 0 ? -image_degrees : image_degrees;
+  }
+
+  Value MaskRotation(const Args& args) {
+    auto before = args.Object<MaskObject>("mask_before");
+    auto after = args.Object<MaskObject>("mask_after");
+    if (before->mask().size() != after->mask().size()) {
+      throw HostError("ValueError", "MaskRotation() masks come from images of different sizes");
+    }
+    Stopwatch t;
+    double degrees = ClockwiseFromAbove(MaskTurnDegrees(before->mask(), after->mask()));
+    perception_ms += t.ElapsedMs();
+    if (degrees >= 180) degrees -= 360;
+    return Value::Float(degrees);
+  }
+
   std::shared_ptr<const MaskObject> MaskAt(const Args& args, const Value& obj,
                                            const std::vector<std::shared_ptr<MaskObject>>& masks) {
     if (auto m = obj.ObjectAs<MaskObject>()) return m;
@@ -572,6 +651,20 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "Matches two lists of crops one to one by similarity (Hungarian algorithm). Returns "
              "(row, col): objs_list1[row[k]] corresponds to objs_list2[col[k]].",
              &I::GetObjsMatch)},
+      {1, Fn(impl, "CLIPClassify", {P{"objs"}, P{"attribute"}},
+             "Names one attribute of every crop in `objs`, as a list of words in their order: "
+             "attribute='texture' gives its texture ('red', 'red and blue stripe', ...), "
+             "'shape' its shape ('heart', 'letter R', 'bowl', ...) and 'profile' its outline's "
+             "family ('square' for blocks, frames, squares, containers and pallets, 'round' for "
+             "rings, rounds, bowls and pans, 'other'). Crops with equal words share that "
+             "attribute.",
+             &I::CLIPClassify)},
+      {1, Fn(impl, "MaskRotation", {P{"mask_before"}, P{"mask_after"}},
+             "Returns the angle in degrees, clockwise seen from above as yaw_angle_degree "
+             "counts, by which the object of `mask_before` turned to lie as in `mask_after` "
+             "(masks of one object in two images by the same camera, such as a "
+             "demonstration's before and after scenes), in [-180, 180).",
+             &I::MaskRotation)},
       {2, Fn(impl, "Pixel2Loc", {P{"obj"}, P{"masks"}},
              "Returns the robot-frame location of the centre of mask `obj` (an index into "
              "`masks`, or a mask). The location remembers its mask.",

@@ -1,7 +1,8 @@
 // The Instruct2Act API bound into the sandboxed interpreter: `obs`, `templates`, `BOUNDS` and
 // the functions GetObsImage, SaveFailureImage, SAM, ImageCrop, CLIPRetrieval, get_objs_match,
 // Pixel2Loc, PickPlace, DistractorActions, RearrangeActions, RobotExecution, with the argument
-// names of the paper. The same registrations generate the documentation the prompt lists, so
+// names of the paper, and CLIPClassify and MaskRotation, which VIMA's same-attribute and twist
+// tasks need (an attribute shared across shapes, an angle shown only by pictures). The same registrations generate the documentation the prompt lists, so
 // the two cannot disagree.
 //
 //   api::Api bindings(robot, *segmenter, *retriever, {});

@@ -208,6 +208,48 @@ RobotExecution(PickPlace(loc, loc, BOUNDS, yaw_angle_degree=60))
   EXPECT_LT(std::hypot(s.pose.position.x - 0.5, s.pose.position.y), 0.02);
 }
 
+TEST(Api, MaskRotationMeasuresATurnClockwiseAsPickPlaceTurns) {
+  Harness h(Scene({Catalogue("L", "L-shaped block", "yellow", {0.5, 0.1, 0}, 0.4, false)}));
+  script::RunResult r = h.Run(R"(
+def main():
+    before = SAM(GetObsImage(obs))
+    loc = Pixel2Loc(0, before)
+    RobotExecution(PickPlace(loc, loc, BOUNDS, yaw_angle_degree=120))
+    after = SAM(GetObsImage(obs))
+    return [MaskRotation(before[0], after[0]), MaskRotation(after[0], before[0])]
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_TRUE(r.value.is_list());
+  EXPECT_NEAR(r.value.items()[0].AsFloat(), 120, 3);
+  EXPECT_NEAR(r.value.items()[1].AsFloat(), -120, 3);
+}
+
+TEST(Api, ClassifyNamesTexturesShapesAndProfiles) {
+  Harness h(Scene({Catalogue("a", "heart", "red", {0.4, -0.25, 0}, 0, false),
+                   Catalogue("b", "block", "red", {0.6, 0.0, 0}, 0, false),
+                   Catalogue("c", "ring", "blue", {0.4, 0.25, 0}, 0, false)}));
+  script::RunResult r = h.Run(R"(
+def main():
+    image = GetObsImage(obs)
+    objs, masks = ImageCrop(image, SAM(image))
+    order = [CLIPRetrieval(objs, q) for q in ['heart', 'block', 'ring']]
+    words = [CLIPClassify(objs, a) for a in ['texture', 'shape', 'profile']]
+    return [[w[i] for i in order] for w in words]
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  auto row = [&](int k) {
+    std::vector<std::string> out;
+    for (const script::Value& v : r.value.items()[k].items()) out.push_back(v.AsStr());
+    return out;
+  };
+  EXPECT_EQ(row(0), (std::vector<std::string>{"red", "red", "blue"}));
+  EXPECT_EQ(row(1), (std::vector<std::string>{"heart", "block", "ring"}));
+  EXPECT_EQ(row(2), (std::vector<std::string>{"other", "square", "round"}));
+  EXPECT_EQ(h.Run("CLIPClassify([], 'size')").error,
+            "line 1: ValueError: CLIPClassify() attribute must be 'texture', 'shape' or 'profile', "
+            "got 'size'");
+}
+
 TEST(Api, ExecutionReportsWhatTheRobotKnowsAndStopsWhenTheEpisodeIsOver) {
   Harness h(Scene({Catalogue("a", "block", "red", {0.4, -0.3, 0}, 0, false),
                    Catalogue("b", "cross", "green", {0.6, 0.3, 0}, 0, false)}));

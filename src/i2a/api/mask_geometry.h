@@ -1,6 +1,6 @@
 // Geometry of masks that actions need: an object's centre, a point on its material where a
 // suction cup holds (not in a ring's hole, not between a letter's strokes), its outline filled,
-// and free table space.
+// free table space, and how far an object turned between two views.
 #pragma once
 
 #include <optional>
@@ -25,6 +25,11 @@ Mask FilledMask(const Mask& mask);
 // the largest blob inside `region` where `before` and `after` (RGB, same size) differ by more
 // than `level` in some channel, opened by 3 x 3 to drop speckle; empty when nothing changed
 Mask ChangedBlob(const Image& before, const Image& after, const Mask& region, int level);
+// the turn, whole degrees counter-clockwise in the image's (col, row) plane, in [-180, 180),
+// that best lays mask `from` onto mask `to` about their centroids (the largest overlap over
+// union): how one object turned between two views by the same camera. An object with a
+// symmetry gives one of its equivalent turns. Throws HostError ValueError for an empty mask.
+double MaskTurnDegrees(const Mask& from, const Mask& to);
 // the pixel farthest from every obstacle pixel and from the image border, if it is at least
 // `clearance` pixels from them
 std::optional<PixelXY> FreestPixel(const Mask& obstacles, double clearance);

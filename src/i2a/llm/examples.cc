@@ -132,6 +132,104 @@ const std::string kPutInOrderPointing =
     loc2 = Pixel2Loc(obj=<<base_obj_2>>, masks=masks)
 )" + kVisits;
 
+// each frame is seen by the workspace camera, so where it shows the object is a table place;
+// the first frame shows the object where it stands, and only a change of place is a move
+const std::string kFollowMotion = kDef + kLook +
+                                  R"(    dragged_obj = CLIPRetrieval(objs=objs, query=<<dragged_obj>>)
+    here = Pixel2Loc(obj=dragged_obj, masks=masks)
+    actions = []
+    for frame in <<frames>>:
+        frame_masks = SAM(image=frame)
+        frame_objs, frame_masks = ImageCrop(image=frame, masks=frame_masks)
+        shown = CLIPRetrieval(objs=frame_objs, query=<<dragged_obj>>)
+        there = Pixel2Loc(obj=shown, masks=frame_masks)
+        if abs(there.x - here.x) + abs(there.y - here.y) > 0.05:
+            # picking at a frame's place takes the object standing there by then
+            actions.append(PickPlace(pick=here, place=there, bounds=BOUNDS))
+            here = there
+)" + Execute("actions");
+
+// between two frames one object moved: matched one to one with the frame before, it is the
+// one that stands farthest from where it stood (an object uncovered by the move has no match)
+const std::string kFollowOrder = kDef + R"(    frames = <<frames>>
+    before_masks = SAM(image=frames[0])
+    before_objs, before_masks = ImageCrop(image=frames[0], masks=before_masks)
+    actions = []
+    for frame in frames[1:]:
+        after_masks = SAM(image=frame)
+        after_objs, after_masks = ImageCrop(image=frame, masks=after_masks)
+        row, col = get_objs_match(objs_list1=before_objs, objs_list2=after_objs)
+        moved, farthest = None, 0.05
+        for i, j in zip(row, col):
+            was = Pixel2Loc(obj=i, masks=before_masks)
+            now = Pixel2Loc(obj=j, masks=after_masks)
+            if abs(now.x - was.x) + abs(now.y - was.y) > farthest:
+                moved, farthest = (was, now), abs(now.x - was.x) + abs(now.y - was.y)
+        if moved is None:
+            raise ValueError('no object moves between two frames')
+        # the frames are seen by the workspace camera: picking at a frame's place takes the
+        # object on top there, and placing on a stack puts it on top
+        actions.append(PickPlace(pick=moved[0], place=moved[1], bounds=BOUNDS))
+        before_objs, before_masks = after_objs, after_masks
+)" + Execute("actions");
+
+// the old neighbour is the nearest other object one step in the direction, from where the
+// dragged object stood before anything moved
+const std::string kOldNeighbour = kDef + kLook +
+                                  R"(    base_obj = CLIPRetrieval(objs=objs, query=<<base_obj>>)
+    dragged_obj = CLIPRetrieval(objs=objs, query=<<dragged_obj>>, pre_obj1=base_obj)
+    start = Pixel2Loc(obj=dragged_obj, masks=masks)
+    # directions on the table: north is towards smaller x, west towards smaller y
+    dx, dy = {'north': (-1, 0), 'south': (1, 0), 'west': (0, -1), 'east': (0, 1)}[<<direction>>]
+    neighbour, nearest = None, 1.0
+    for i in range(len(masks)):
+        if i == base_obj or i == dragged_obj:
+            continue
+        loc = Pixel2Loc(obj=i, masks=masks)
+        along = (loc.x - start.x) * dx + (loc.y - start.y) * dy
+        across = abs((loc.x - start.x) * dy - (loc.y - start.y) * dx)
+        if along > 0.05 and across < along and along < nearest:
+            neighbour, nearest = i, along
+    if neighbour is None:
+        raise ValueError('no object stands ' + <<direction>> + ' of the object')
+    base_loc = Pixel2Loc(obj=base_obj, masks=masks)
+    actions = [PickPlace(pick=start, place=base_loc, bounds=BOUNDS),
+               PickPlace(pick=Pixel2Loc(obj=neighbour, masks=masks), place=base_loc,
+                         bounds=BOUNDS)]
+)" + Execute("actions");
+
+// the angle is shown by examples, not said: each example's object turned by it
+const std::string kTwist =
+    kDef + R"(    # the angle is shown, not said: how far the object of each example turned
+    turns = []
+    for before, after in <<demos>>:
+        before_masks = SAM(image=before)
+        after_masks = SAM(image=after)
+        turns.append(MaskRotation(mask_before=before_masks[0], mask_after=after_masks[0]))
+    angle = sorted(turns)[len(turns) // 2]
+)" + kLook +
+    R"(    # every object of the texture named: the best match, and each one of its texture
+    first = CLIPRetrieval(objs=objs, query=<<dragged_texture>>)
+    textures = CLIPClassify(objs=objs, attribute='texture')
+    actions = []
+    for i in range(len(objs)):
+        if textures[i] == textures[first]:
+            loc = Pixel2Loc(obj=i, masks=masks)
+            actions.append(PickPlace(pick=loc, place=loc, bounds=BOUNDS, yaw_angle_degree=angle))
+)" + Execute("actions");
+
+// the objects that share one attribute with the base, whatever else they look like
+const std::string kSameAttribute = kDef + kLook +
+                                   R"(    base_obj = CLIPRetrieval(objs=objs, query=<<base_obj>>)
+    words = CLIPClassify(objs=objs, attribute=<<attribute>>)
+    place = Pixel2Loc(obj=base_obj, masks=masks)
+    actions = []
+    for i in range(len(objs)):
+        if i != base_obj and words[i] == words[base_obj]:
+            actions.append(PickPlace(pick=Pixel2Loc(obj=i, masks=masks), place=place,
+                                     bounds=BOUNDS))
+)" + Execute("actions");
+
 // the template of a family named that way; null when there is none
 const std::string* Template(Family family, Naming naming) {
   bool pointing = naming == Naming::kPointing;
@@ -148,6 +246,17 @@ const std::string* Template(Family family, Naming naming) {
       return pointing ? nullptr : &kRearrangeRestore;
     case Family::kPutInOrder:
       return pointing ? &kPutInOrderPointing : &kPutInOrder;
+    case Family::kFollowMotion:
+      return pointing ? nullptr : &kFollowMotion;
+    case Family::kFollowOrder:
+      return pointing ? nullptr : &kFollowOrder;
+    case Family::kOldNeighbour:
+      return pointing ? nullptr : &kOldNeighbour;
+    case Family::kTwist:
+      return pointing ? nullptr : &kTwist;
+    case Family::kSameTexture:
+    case Family::kSameProfile:
+      return pointing ? nullptr : &kSameAttribute;
   }
   return nullptr;
 }
@@ -216,6 +325,18 @@ const char* FamilyTask(Family family) {
       return "rearrange_then_restore";
     case Family::kPutInOrder:
       return "pick_in_order_then_restore";
+    case Family::kFollowMotion:
+      return "follow_motion";
+    case Family::kFollowOrder:
+      return "follow_order";
+    case Family::kOldNeighbour:
+      return "manipulate_old_neighbor";
+    case Family::kTwist:
+      return "twist";
+    case Family::kSameTexture:
+      return "same_texture";
+    case Family::kSameProfile:
+      return "same_shape";
   }
   return "";
 }
@@ -229,7 +350,35 @@ std::string ExampleProgram(const Example& example, const std::string& function) 
   return FillProgram(example.family, example.naming, slots);
 }
 
+std::string FramesSlot(const std::vector<std::string>& names) {
+  std::string out = "[";
+  for (size_t i = 0; i < names.size(); ++i) {
+    out += (i ? ", templates['" : "templates['") + names[i] + "']";
+  }
+  return out + "]";
+}
+
+std::string DemosSlot(const std::vector<std::pair<std::string, std::string>>& pairs) {
+  std::string out = "[";
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    out += std::string(i ? ",\n        " : "") + "(templates['" + pairs[i].first +
+           "'], templates['" + pairs[i].second + "'])";
+  }
+  return out + "]";
+}
+
+std::string AttributeSlot(Family family) {
+  if (family == Family::kSameTexture) return "'texture'";
+  if (family == Family::kSameProfile) return "'profile'";
+  return "";
+}
+
 std::vector<Example> PromptExamples(const std::string& modality) {
+  auto Frames = [](int n) {
+    std::vector<std::string> names;
+    for (int k = 0; k < n; ++k) names.push_back("frame_" + std::to_string(k));
+    return FramesSlot(names);
+  };
   auto t = [](const char* name) { return std::string("templates['") + name + "']"; };
   if (modality == "text") {
     return {
@@ -259,6 +408,19 @@ std::vector<Example> PromptExamples(const std::string& modality) {
           {"base_obj_1", "'the cyan container'"},
           {"base_obj_2", "'the wooden container'"},
           {"restore", RestoreSlot(true)}}},
+        {Family::kOldNeighbour,
+         Naming::kQuery,
+         "First put the red swirl block into the green bowl then put the object that was "
+         "previously at its west into the same green bowl.",
+         0,
+         {{"dragged_obj", "'the red swirl block'"},
+          {"base_obj", "'the green bowl'"},
+          {"direction", "'west'"}}},
+        {Family::kSameProfile,
+         Naming::kQuery,
+         "Put all objects with the same profile as the yellow pan into it.",
+         0,
+         {{"base_obj", "'the yellow pan'"}, {"attribute", AttributeSlot(Family::kSameProfile)}}},
     };
   }
   if (modality == "pointing") {
@@ -321,6 +483,42 @@ std::vector<Example> PromptExamples(const std::string& modality) {
         {"base_obj_1", t("base_obj_1")},
         {"base_obj_2", t("base_obj_2")},
         {"restore", RestoreSlot(true)}}},
+      {Family::kFollowMotion,
+       Naming::kQuery,
+       "Follow this motion for {dragged_obj}: {frame_0} {frame_1} {frame_2}.",
+       0,
+       {{"dragged_obj", t("dragged_obj")}, {"frames", Frames(3)}}},
+      {Family::kFollowOrder,
+       Naming::kQuery,
+       "Stack objects in this order {frame_0} {frame_1} {frame_2}.",
+       0,
+       {{"frames", Frames(3)}}},
+      {Family::kOldNeighbour,
+       Naming::kQuery,
+       "First put {dragged_obj} into {base_obj} then put the object that was previously at its "
+       "north into the same {base_obj}.",
+       0,
+       {{"dragged_obj", t("dragged_obj")}, {"base_obj", t("base_obj")}, {"direction", "'north'"}}},
+      {Family::kTwist,
+       Naming::kQuery,
+       "\"Twist\" is defined as rotating object a specific angle. For examples: From "
+       "{before_twist_1} to {after_twist_1}. From {before_twist_2} to {after_twist_2}. From "
+       "{before_twist_3} to {after_twist_3}. Now twist all red objects.",
+       0,
+       {{"demos", DemosSlot({{"before_twist_1", "after_twist_1"},
+                             {"before_twist_2", "after_twist_2"},
+                             {"before_twist_3", "after_twist_3"}})},
+        {"dragged_texture", "'red objects'"}}},
+      {Family::kSameTexture,
+       Naming::kQuery,
+       "Put all objects with the same texture as {base_obj} into it.",
+       0,
+       {{"base_obj", t("base_obj")}, {"attribute", AttributeSlot(Family::kSameTexture)}}},
+      {Family::kSameProfile,
+       Naming::kQuery,
+       "Put all objects with the same profile as {base_obj} into it.",
+       0,
+       {{"base_obj", t("base_obj")}, {"attribute", AttributeSlot(Family::kSameProfile)}}},
   };
 }
 

@@ -23,6 +23,12 @@ enum class Family {
   kRearrange,         // 04: rearrange to a goal scene
   kRearrangeRestore,  // 05: rearrange to a goal scene, then restore
   kPutInOrder,        // 17: put an object into one base then another, then (maybe) back
+  kFollowMotion,      // 10: move an object through the places a sequence of frames shows
+  kFollowOrder,       // 11: stack objects as a sequence of frames shows, one move a frame
+  kOldNeighbour,      // 16: put an object into a base, then the one that stood beside it
+  kTwist,             // 09: turn every object of a texture by the angle examples show
+  kSameTexture,       // 14: put every object of a base's texture into it
+  kSameProfile,       // 15: put every object of a base's profile (square, round) into it
 };
 
 // how the instruction names its objects
@@ -42,6 +48,13 @@ bool HasProgram(Family family, Naming naming);
 
 // the <<restore>> slot of kPutInOrder: the action back to the start, or nothing
 std::string RestoreSlot(bool restore);
+
+// the <<frames>> slot of kFollowMotion and kFollowOrder: the list of the frames' templates
+std::string FramesSlot(const std::vector<std::string>& names);
+// the <<demos>> slot of kTwist: the list of (before, after) template pairs
+std::string DemosSlot(const std::vector<std::pair<std::string, std::string>>& pairs);
+// the <<attribute>> slot of kSameTexture and kSameProfile ('texture' or 'profile'), or ""
+std::string AttributeSlot(Family family);
 
 // the VIMA task the family reads like ("visual_manipulation", ...)
 const char* FamilyTask(Family family);

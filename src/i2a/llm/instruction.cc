@@ -97,6 +97,16 @@ const char* const kPrepositions[] = {"into", "in",     "inside", "onto", "on",
 const char* const kThenWords[] = {"then", "next", "afterwards", "after", "later", "followed"};
 const char* const kPointingWords[] = {"this", "that", "these", "those", "here", "there"};
 const char* const kCancelWords[] = {"cancel", "abort", "stop", "halt", "nevermind"};
+// a sequence of frames shows a motion of one object, or an order of moves
+const char* const kMotionWords[] = {"motion", "movement", "path", "trajectory"};
+const char* const kOrderWords[] = {"order", "sequence"};
+const char* const kDirectionWords[] = {"north", "south", "east", "west"};
+// what objects share with a base: its texture, or its profile (VIMA's same_shape means the
+// outline's family, square or round)
+const char* const kTextureAttribute[] = {"texture", "colour", "color", "pattern", "look"};
+const char* const kProfileAttribute[] = {"profile", "outline", "silhouette", "shape"};
+const char* const kAllWords[] = {"all", "every", "each", "any"};
+
 const char* const kOtherWords[] = {"the",
                                    "a",
                                    "an",
@@ -204,7 +214,22 @@ const char* const kOtherWords[] = {"the",
                                    "ninety",
                                    "hundred",
                                    "forty",
-                                   "turn"};
+                                   "turn",
+                                   "follow",
+                                   "these",
+                                   "frames",
+                                   "shows",
+                                   "stood",
+                                   "previously",
+                                   "formerly",
+                                   "neighbour",
+                                   "neighbor",
+                                   "defined",
+                                   "rotating",
+                                   "specific",
+                                   "angle",
+                                   "examples",
+                                   "example"};
 
 template <size_t N>
 bool OneOf(const std::string& w, const char* const (&list)[N]) {
@@ -250,6 +275,12 @@ const std::set<std::string>& KnownWords() {
     add(kThenWords);
     add(kPointingWords);
     add(kCancelWords);
+    add(kMotionWords);
+    add(kOrderWords);
+    add(kDirectionWords);
+    add(kTextureAttribute);
+    add(kProfileAttribute);
+    add(kAllWords);
     add(kOtherWords);
     return out;
   }();
@@ -714,6 +745,122 @@ Reading ReadRearrange(const Tokens& t) {
   return r;
 }
 
+// the placeholders among tokens [from, to), in order
+std::vector<std::string> Placeholders(const Tokens& t, size_t from, size_t to) {
+  std::vector<std::string> out;
+  for (size_t i = from; i < to && i < t.size(); ++i) {
+    if (t[i].kind == Token::Kind::kPlaceholder) out.push_back(t[i].text);
+  }
+  return out;
+}
+
+void CheckFrames(const std::vector<std::string>& frames) {
+  if (frames.size() < 2) {
+    CannotRead("following a sequence needs at least two frames as images ({frame_0} {frame_1})");
+  }
+}
+
+// "Follow this motion for {dragged_obj}: {frame_0} {frame_1} {frame_2}.": the object is the
+// placeholder after "for" (or the first one before the motion word), the frames the others
+// after the motion word
+Reading ReadFollowMotion(const Tokens& t, size_t motion) {
+  Reading r;
+  r.family = Family::kFollowMotion;
+  std::string object;
+  for (size_t i = 0; i + 1 < t.size() && object.empty(); ++i) {
+    if ((t[i].Is("for") || t[i].Is("of")) && t[i + 1].kind == Token::Kind::kPlaceholder) {
+      object = t[i + 1].text;
+    }
+  }
+  std::vector<std::string> before = Placeholders(t, 0, motion);
+  if (object.empty() && !before.empty()) object = before.front();
+  for (const std::string& p : Placeholders(t, motion + 1, t.size())) {
+    if (p != object) r.frames.push_back(p);
+  }
+  CheckFrames(r.frames);
+  if (object.empty()) CannotRead("it does not say which object follows the motion");
+  r.objects["dragged_obj"] = {ObjectRef::Kind::kPlaceholder, object};
+  return r;
+}
+
+// "Stack objects in this order {frame_0} {frame_1} {frame_2}.": every frame follows the word
+// "order"
+Reading ReadFollowOrder(const Tokens& t, size_t order) {
+  Reading r;
+  r.family = Family::kFollowOrder;
+  r.frames = Placeholders(t, order + 1, t.size());
+  CheckFrames(r.frames);
+  return r;
+}
+
+// "First put {dragged_obj} into {base_obj} then put the object that was previously at its
+// north into the same {base_obj}.": the first put names the object and the base, the direction
+// word where its old neighbour stood
+Reading ReadOldNeighbour(const Tokens& t, size_t verb, size_t direction, int clicks) {
+  if (clicks > 0) CannotRead("an old neighbour is found from the object, not by pointing");
+  size_t end = SentenceEnd(t, verb);
+  std::optional<size_t> prep = PutPreposition(t, verb + 1, end);
+  if (!prep) CannotRead("it does not say where to put the object (into, onto, in ...)");
+  std::vector<Span> places = PlacePhrases(t, *prep + 1, std::min(end, direction));
+  if (places.empty()) CannotRead("it does not say where to put the object");
+  Reading r;
+  r.family = Family::kOldNeighbour;
+  r.direction = t[direction].text;
+  ObjectReader objects(t, 0);
+  r.objects["dragged_obj"] = objects.Read(verb + 1, PhraseEnd(t, verb + 1, *prep), "dragged_obj");
+  r.objects["base_obj"] = objects.Read(places[0].from, places[0].to, "base_obj");
+  return r;
+}
+
+// '"Twist" is defined as rotating object a specific angle. For examples: From {before_twist_1}
+// to {after_twist_1}. ... Now twist all red objects.': the placeholders in pairs are the
+// examples, and the words after the last rotate verb name the objects' texture
+Reading ReadTwist(const Tokens& t) {
+  std::vector<std::string> shown = Placeholders(t, 0, t.size());
+  if (shown.size() % 2 != 0) CannotRead("its examples are not pairs of before and after images");
+  Reading r;
+  r.family = Family::kTwist;
+  for (size_t i = 0; i < shown.size(); i += 2) r.demos.push_back({shown[i], shown[i + 1]});
+  size_t verb = t.size();
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (IsWordOf(t[i], kRotateVerbs)) verb = i;
+  }
+  size_t from = verb + 1, end = SentenceEnd(t, verb);
+  while (from < end && IsWordOf(t[from], kAllWords)) ++from;
+  ObjectRef objects = ObjectReader(t, 0).Read(from, end, "dragged_obj");
+  if (objects.kind != ObjectRef::Kind::kText) {
+    CannotRead("the objects to twist must be named by their texture in words");
+  }
+  r.dragged_texture = objects.text.substr(4);  // without "the "
+  return r;
+}
+
+// "Put all objects with the same texture as {base_obj} into it.": the object after "as" is the
+// base the others go into
+Reading ReadSameAttribute(const Tokens& t, size_t verb, size_t same, Family family) {
+  size_t as = same;
+  while (as < t.size() && !t[as].Is("as")) ++as;
+  size_t end = SentenceEnd(t, verb);
+  if (as >= end) CannotRead("it does not say which object the others must match (as ...)");
+  std::optional<size_t> prep = PutPreposition(t, as + 1, end);
+  Reading r;
+  r.family = family;
+  r.objects["base_obj"] = ObjectReader(t, 0).Read(as + 1, prep.value_or(end), "base_obj");
+  return r;
+}
+
+// the attribute family of "same <attribute>" (within two words of "same"), where it is
+std::optional<std::pair<size_t, Family>> SameAttribute(const Tokens& t) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (!t[i].Is("same")) continue;
+    for (size_t k = i + 1; k < t.size() && k <= i + 2; ++k) {
+      if (IsWordOf(t[k], kTextureAttribute)) return std::pair{i, Family::kSameTexture};
+      if (IsWordOf(t[k], kProfileAttribute)) return std::pair{i, Family::kSameProfile};
+    }
+  }
+  return std::nullopt;
+}
+
 template <size_t N>
 std::vector<std::string> ListOf(const char* const (&list)[N]) {
   return {std::begin(list), std::end(list)};
@@ -741,7 +888,24 @@ Reading ReadInstruction(const std::string& text, int clicks) {
   size_t angle_at = 0;
   // "turn" with no angle beside a put verb is not a rotation ("put it in, then turn back")
   bool rotates = rotate && (!put || FindAngle(t, *rotate + 1, t.size(), &angle_at));
-  if (FindWord(t, kRearrangeVerbs)) {
+  std::optional<size_t> motion = FindWord(t, kMotionWords);
+  std::optional<size_t> order = FindWord(t, kOrderWords);
+  std::optional<size_t> direction = FindWord(t, kDirectionWords);
+  std::optional<std::pair<size_t, Family>> same = SameAttribute(t);
+  bool twists = rotate && Placeholders(t, 0, t.size()).size() >= 2 &&
+                !FindAngle(t, 0, t.size(), &angle_at);
+  if (twists) {
+    r = ReadTwist(t);
+  } else if (put && same && *put < same->first) {
+    r = ReadSameAttribute(t, *put, same->first, same->second);
+  } else if (motion) {
+    r = ReadFollowMotion(t, *motion);
+  } else if (order && Placeholders(t, 0, *order).empty() &&
+             !Placeholders(t, *order + 1, t.size()).empty()) {
+    r = ReadFollowOrder(t, *order);
+  } else if (put && direction && *put < *direction) {
+    r = ReadOldNeighbour(t, *put, *direction, clicks);
+  } else if (FindWord(t, kRearrangeVerbs)) {
     r = ReadRearrange(t);
   } else if (rotates) {
     r = ReadRotate(t, *rotate, clicks);

@@ -1,6 +1,8 @@
 // Reading an instruction the way the offline writer needs it: which task family it asks for,
 // which objects it names (by a {placeholder}, by words, or by the user's clicks), its angle and
-// whether it asks to restore. It reads only the text (and how many clicks came with it).
+// whether it asks to restore, which frames show a motion or an order of moves, and in which
+// direction an old neighbour stood, which examples show a twist and which attribute objects
+// share with a base. It reads only the text (and how many clicks came with it).
 //
 // It takes what people write besides VIMA's templates: synonyms (place/move/drop/set for put,
 // spin/turn/twist for rotate, put back/return for restore), extra words, punctuation and case,
@@ -37,12 +39,17 @@ struct Angle {
 
 struct Reading {
   Family family = Family::kPut;
-  // by role: "dragged_obj", "base_obj" (kPut), "base_obj_1", "base_obj_2" (kPutInOrder)
+  // by role: "dragged_obj", "base_obj" (kPut, kOldNeighbour), "base_obj_1", "base_obj_2"
+  // (kPutInOrder), "dragged_obj" (kFollowMotion)
   std::map<std::string, ObjectRef> objects;
   std::string scene;                          // the scene placeholder's name (02, 04, 05)
-  std::string dragged_texture, base_texture;  // kPutFromScene: "red swirl object"
+  std::string dragged_texture, base_texture;  // kPutFromScene: "red swirl object"; kTwist
   Angle angle;                                // kRotate
   bool restore = false;                       // kPutInOrder: back into the first base
+  std::vector<std::string> frames;  // kFollowMotion, kFollowOrder: the frames' placeholders
+  std::string direction;            // kOldNeighbour: "north", "south", "east" or "west"
+  // kTwist: the examples' (before, after) placeholders; the objects' texture is dragged_texture
+  std::vector<std::pair<std::string, std::string>> demos;
   bool pointing = false;                      // every object is named by a click
   // set instead of the rest when the instruction cancels the task
   std::string cancelled;

@@ -54,6 +54,64 @@ TEST(ReadInstruction, VimaTemplatesOfTheSixTasks) {
   EXPECT_TRUE(order.restore);
 }
 
+TEST(ReadInstruction, VimaTemplatesOfFramesAndNeighbours) {
+  Reading motion =
+      ReadInstruction("Follow this motion for {dragged_obj}: {frame_0} {frame_1} {frame_2}.", 0);
+  EXPECT_EQ(motion.family, Family::kFollowMotion);
+  EXPECT_EQ(Object(motion, "dragged_obj").text, "dragged_obj");
+  EXPECT_EQ(motion.frames, (std::vector<std::string>{"frame_0", "frame_1", "frame_2"}));
+
+  Reading order = ReadInstruction("Stack objects in this order {frame_0} {frame_1} {frame_2}.", 0);
+  EXPECT_EQ(order.family, Family::kFollowOrder);
+  EXPECT_TRUE(order.objects.empty());
+  EXPECT_EQ(order.frames, (std::vector<std::string>{"frame_0", "frame_1", "frame_2"}));
+
+  Reading neighbour = ReadInstruction(
+      "First put {dragged_obj} into {base_obj} then put the object that was previously at its "
+      "east into the same {base_obj}.",
+      0);
+  EXPECT_EQ(neighbour.family, Family::kOldNeighbour);
+  EXPECT_EQ(neighbour.direction, "east");
+  EXPECT_EQ(Object(neighbour, "dragged_obj").text, "dragged_obj");
+  EXPECT_EQ(Object(neighbour, "base_obj").text, "base_obj");
+
+  Reading words = ReadInstruction(
+      "First put the red heart into the green bowl then put the object that was previously at "
+      "its south into the same green bowl.",
+      0);
+  EXPECT_EQ(words.family, Family::kOldNeighbour);
+  EXPECT_EQ(words.direction, "south");
+  EXPECT_EQ(Object(words, "dragged_obj").text, "the red heart");
+  EXPECT_EQ(Object(words, "base_obj").text, "the green bowl");
+
+  Reading twist = ReadInstruction(
+      "\"Twist\" is defined as rotating object a specific angle. For examples: From "
+      "{before_twist_1} to {after_twist_1}. From {before_twist_2} to {after_twist_2}. From "
+      "{before_twist_3} to {after_twist_3}. Now twist all red and yellow polka dot objects.",
+      0);
+  EXPECT_EQ(twist.family, Family::kTwist);
+  ASSERT_EQ(twist.demos.size(), 3u);
+  EXPECT_EQ(twist.demos[1], (std::pair<std::string, std::string>{"before_twist_2", "after_twist_2"}));
+  EXPECT_EQ(twist.dragged_texture, "red and yellow polka dot objects");
+
+  Reading texture = ReadInstruction("Put all objects with the same texture as {base_obj} into it.", 0);
+  EXPECT_EQ(texture.family, Family::kSameTexture);
+  EXPECT_EQ(Object(texture, "base_obj").text, "base_obj");
+  Reading profile =
+      ReadInstruction("Put all objects with the same profile as the green pan into it.", 0);
+  EXPECT_EQ(profile.family, Family::kSameProfile);
+  EXPECT_EQ(Object(profile, "base_obj").text, "the green pan");
+
+  // "in that order" after the places of task 17 is no sequence of frames
+  EXPECT_EQ(ReadInstruction("Put {dragged_obj} into {base_obj_1} then {base_obj_2}, in that order.",
+                            0)
+                .family,
+            Family::kPutInOrder);
+  EXPECT_EQ(FailureOf("Follow this motion for the red heart: first left, then right."),
+            "planner: cannot read instruction: following a sequence needs at least two frames as "
+            "images ({frame_0} {frame_1})");
+}
+
 TEST(ReadInstruction, PureLanguageDescriptionsBecomeTextQueries) {
   Reading r = ReadInstruction("Put the red and blue stripe heart into the green bowl.", 0);
   EXPECT_EQ(Object(r, "dragged_obj").kind, ObjectRef::Kind::kText);

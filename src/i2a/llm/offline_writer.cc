@@ -75,6 +75,10 @@ std::string OfflineProgram(const Reading& reading, const std::string& instructio
   slots["base_texture"] = Quoted(reading.base_texture);
   AngleSlots(reading.angle, slots);
   slots["restore"] = RestoreSlot(reading.restore);
+  slots["frames"] = FramesSlot(reading.frames);
+  slots["direction"] = Quoted(reading.direction);
+  slots["demos"] = DemosSlot(reading.demos);
+  slots["attribute"] = AttributeSlot(reading.family);
   Naming naming = reading.pointing ? Naming::kPointing : Naming::kQuery;
   if (!HasProgram(reading.family, naming)) {
     throw WriteFailure(std::string("planner: cannot read instruction: ") +
