@@ -16,8 +16,9 @@ def main() -> dict:
         loc = Pixel2Loc(obj=i, masks=masks)
         ahead = (loc.x - start.x) * step[0] + (loc.y - start.y) * step[1]
         aside = abs((loc.x - start.x) * step[1] - (loc.y - start.y) * step[0])
-        if 0.05 < ahead < best and aside < ahead:
-            best, neighbour = ahead, i
+        # straight ahead beats a diagonal: the nearest within 45 degrees
+        if ahead > 0.05 and aside < ahead and ahead + aside < best:
+            best, neighbour = ahead + aside, i
     base_loc = Pixel2Loc(obj=base, masks=masks)
     actions = [PickPlace(pick=start, place=base_loc, bounds=BOUNDS)]
     actions.append(PickPlace(pick=Pixel2Loc(obj=neighbour, masks=masks), place=base_loc,

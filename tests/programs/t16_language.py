@@ -13,8 +13,9 @@ def neighbour_of(masks, start, skip, direction):
         loc = Pixel2Loc(i, masks)
         offset = np.array([loc.x - start.x, loc.y - start.y])
         along = float(np.sum(offset * unit))
-        if along > 0.05 and np.linalg.norm(offset - along * unit) < along and along < nearest:
-            found, nearest = i, along
+        distance = float(np.linalg.norm(offset))
+        if along > 0.05 and np.linalg.norm(offset - along * unit) < along and distance < nearest:
+            found, nearest = i, distance
     return found
 
 def main():

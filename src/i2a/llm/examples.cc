@@ -150,7 +150,8 @@ const std::string kFollowMotion = kDef + kLook +
 )" + Execute("actions");
 
 // between two frames one object moved: matched one to one with the frame before, it is the
-// one that stands farthest from where it stood (an object uncovered by the move has no match)
+// pair of the same texture that stands farthest apart (a pair of different textures is an
+// object the move covered and one it uncovered)
 const std::string kFollowOrder = kDef + R"(    frames = <<frames>>
     before_masks = SAM(image=frames[0])
     before_objs, before_masks = ImageCrop(image=frames[0], masks=before_masks)
@@ -159,12 +160,17 @@ const std::string kFollowOrder = kDef + R"(    frames = <<frames>>
         after_masks = SAM(image=frame)
         after_objs, after_masks = ImageCrop(image=frame, masks=after_masks)
         row, col = get_objs_match(objs_list1=before_objs, objs_list2=after_objs)
+        before_textures = CLIPClassify(objs=before_objs, attribute='texture')
+        after_textures = CLIPClassify(objs=after_objs, attribute='texture')
         moved, farthest = None, 0.05
         for i, j in zip(row, col):
+            if before_textures[i] != after_textures[j]:
+                continue
             was = Pixel2Loc(obj=i, masks=before_masks)
             now = Pixel2Loc(obj=j, masks=after_masks)
-            if abs(now.x - was.x) + abs(now.y - was.y) > farthest:
-                moved, farthest = (was, now), abs(now.x - was.x) + abs(now.y - was.y)
+            distance = abs(now.x - was.x) + abs(now.y - was.y)
+            if distance > farthest:
+                moved, farthest = (was, now), distance
         if moved is None:
             raise ValueError('no object moves between two frames')
         # the frames are seen by the workspace camera: picking at a frame's place takes the
@@ -173,8 +179,8 @@ const std::string kFollowOrder = kDef + R"(    frames = <<frames>>
         before_objs, before_masks = after_objs, after_masks
 )" + Execute("actions");
 
-// the old neighbour is the nearest other object one step in the direction, from where the
-// dragged object stood before anything moved
+// the old neighbour is the nearest other object ahead in the direction (within 45 degrees of
+// it), from where the dragged object stood before anything moved
 const std::string kOldNeighbour = kDef + kLook +
                                   R"(    base_obj = CLIPRetrieval(objs=objs, query=<<base_obj>>)
     dragged_obj = CLIPRetrieval(objs=objs, query=<<dragged_obj>>, pre_obj1=base_obj)
@@ -188,8 +194,10 @@ const std::string kOldNeighbour = kDef + kLook +
         loc = Pixel2Loc(obj=i, masks=masks)
         along = (loc.x - start.x) * dx + (loc.y - start.y) * dy
         across = abs((loc.x - start.x) * dy - (loc.y - start.y) * dx)
-        if along > 0.05 and across < along and along < nearest:
-            neighbour, nearest = i, along
+        # ahead within 45 degrees, and the nearest: a diagonal cell is farther
+        distance = (along ** 2 + across ** 2) ** 0.5
+        if along > 0.05 and across < along and distance < nearest:
+            neighbour, nearest = i, distance
     if neighbour is None:
         raise ValueError('no object stands ' + <<direction>> + ' of the object')
     base_loc = Pixel2Loc(obj=base_obj, masks=masks)
