@@ -209,8 +209,9 @@ const std::string kOldNeighbour = kDef + kLook +
 // the angle is shown by examples, not said: each example's object turned by it
 const std::string kTwist =
     kDef + R"(    # the angle is shown, not said: how far the object of each example turned
+    examples = <<demos>>
     turns = []
-    for before, after in <<demos>>:
+    for before, after in examples:
         before_masks = SAM(image=before)
         after_masks = SAM(image=after)
         turns.append(MaskRotation(mask_before=before_masks[0], mask_after=after_masks[0]))
@@ -369,7 +370,7 @@ std::string FramesSlot(const std::vector<std::string>& names) {
 std::string DemosSlot(const std::vector<std::pair<std::string, std::string>>& pairs) {
   std::string out = "[";
   for (size_t i = 0; i < pairs.size(); ++i) {
-    out += std::string(i ? ",\n        " : "") + "(templates['" + pairs[i].first +
+    out += std::string(i ? ",\n                " : "") + "(templates['" + pairs[i].first +
            "'], templates['" + pairs[i].second + "'])";
   }
   return out + "]";

@@ -892,8 +892,11 @@ Reading ReadInstruction(const std::string& text, int clicks) {
   std::optional<size_t> order = FindWord(t, kOrderWords);
   std::optional<size_t> direction = FindWord(t, kDirectionWords);
   std::optional<std::pair<size_t, Family>> same = SameAttribute(t);
-  bool twists = rotate && Placeholders(t, 0, t.size()).size() >= 2 &&
+  // a rotation shown by pairs of images and said by no angle; put beside it is task 17's "then
+  // turn back" (checked first: twist's examples say "from ... to")
+  bool twists = rotate && !put && Placeholders(t, 0, t.size()).size() >= 2 &&
                 !FindAngle(t, 0, t.size(), &angle_at);
+  // the families that name more than a put: their words decide before a put's reading does
   if (twists) {
     r = ReadTwist(t);
   } else if (put && same && *put < same->first) {
