@@ -206,7 +206,7 @@ TEST(Loop, EveryInContextExampleSucceedsOnAnEpisodeOfItsTask) {
   for (const char* modality : {"multi", "text", "pointing"}) {
     for (const llm::Example& e : llm::PromptExamples(modality)) {
       SCOPED_TRACE(std::string(modality) + ": " + e.instruction);
-      std::string task = llm::FamilyTask(e.family);
+      std::string task = llm::ExampleTask(e);
       // the task's first level (follow_motion is in L4 only)
       assets::Level level = tasks::FindTask(task).info().levels.front();
       tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(level, 3);

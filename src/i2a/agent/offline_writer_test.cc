@@ -385,6 +385,41 @@ INSTANTIATE_TEST_SUITE_P(
         SameCase{"same_shape", "Put all objects with the same profile as the <<base_obj>> into it.",
                  "text", "L1"}));
 
+// nouns defined by images (or by words) stand for those objects wherever they are used
+class NovelNounParaphrase : public testing::TestWithParam<std::pair<const char*, const char*>> {};
+TEST_P(NovelNounParaphrase, Succeeds) {
+  for (uint64_t seed : {1, 2, 3}) {
+    ExpectSuccess({"novel_noun", GetParam().first, GetParam().second, seed});
+  }
+}
+INSTANTIATE_TEST_SUITE_P(
+    NovelNoun, NovelNounParaphrase,
+    testing::Values(
+        std::pair{"This is a <<novel_name_dragged_obj>> {dragged_obj_1}. This is a "
+                  "<<novel_name_base_obj>> {base_obj}. Put a <<novel_name_dragged_obj>> into a "
+                  "<<novel_name_base_obj>>.",
+                  "multi"},
+        std::pair{"This is a <<novel_name_base_obj>> {base_obj}. This is a "
+                  "<<novel_name_dragged_obj>> {dragged_obj_1}. Please place the "
+                  "<<novel_name_dragged_obj>> inside the <<novel_name_base_obj>>!",
+                  "multi"},
+        std::pair{"This is a <<novel_name_dragged_obj>> <<dragged_obj_1>>. This is a "
+                  "<<novel_name_base_obj>> <<base_obj>>. Put a <<novel_name_dragged_obj>> into "
+                  "a <<novel_name_base_obj>>.",
+                  "text"}));
+
+// a comparison by a made-up adjective whose meaning only pictures show is refused, not guessed
+TEST(OfflineWriterEpisode, UnknownComparativesAreRefused) {
+  EpisodeOptions o{.task = "novel_adj", .seed = 1};
+  EpisodeRecord r = RunEpisode(o);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.steps, 0);
+  EXPECT_NE(r.failure.value_or("").find("planner: cannot read instruction: it compares objects "
+                                         "by '"),
+            std::string::npos)
+      << r.failure.value_or("");
+}
+
 TEST(OfflineWriterEpisode, FramesMustBeImages) {
   ExpectRefused({"follow_order", "Stack objects in this order {frame_0}."},
                 "planner: cannot read instruction: following a sequence needs at least two "

@@ -382,6 +382,10 @@ std::string AttributeSlot(Family family) {
   return "";
 }
 
+std::string ExampleTask(const Example& example) {
+  return example.task.empty() ? FamilyTask(example.family) : example.task;
+}
+
 std::vector<Example> PromptExamples(const std::string& modality) {
   auto Frames = [](int n) {
     std::vector<std::string> names;
@@ -461,6 +465,12 @@ std::vector<Example> PromptExamples(const std::string& modality) {
        "Put the {dragged_obj} into the {base_obj}.",
        0,
        {{"dragged_obj", t("dragged_obj")}, {"base_obj", t("base_obj")}}},
+      {Family::kPut,
+       Naming::kQuery,
+       "This is a dax {dragged_obj_1}. This is a wug {base_obj}. Put a dax into a wug.",
+       0,
+       {{"dragged_obj", t("dragged_obj_1")}, {"base_obj", t("base_obj")}},
+       "novel_noun"},
       {Family::kPutFromScene,
        Naming::kQuery,
        "Put the red swirl object in {scene} into the purple object.",

@@ -65,7 +65,12 @@ struct Example {
   std::string instruction;  // the instruction of the example, as the prompt shows it
   int clicks = 0;           // pointing: how many clicks it comes with
   Slots slots;              // what fills the template (without "function")
+  // the VIMA task it comes from when that is not the family's (FamilyTask), or ""
+  std::string task = {};
 };
+
+// the VIMA task an example comes from
+std::string ExampleTask(const Example& example);
 
 // the examples a prompt of that modality shows ("multi", "text" or "pointing"), in order
 std::vector<Example> PromptExamples(const std::string& modality);

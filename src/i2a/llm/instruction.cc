@@ -873,11 +873,61 @@ const ReaderWords& InstructionWords() {
   return words;
 }
 
+// ---- words the instruction defines ----
+
+// whether [from, to) is "This is a <word> <what it is>", the word being none the reader knows
+bool Defines(const Tokens& t, size_t from, size_t to) {
+  return to >= from + 5 && t[from].Is("this") && t[from + 1].Is("is") &&
+         (t[from + 2].Is("a") || t[from + 2].Is("an")) && t[from + 3].kind == Token::Kind::kWord &&
+         !KnownWords().count(t[from + 3].text);
+}
+
+// "This is a dax {dragged_obj_1}." defines "dax" as what follows it (an image, or words: "This
+// is a dax letter A."). The definitions are taken out and each later use of a defined word
+// becomes what it stands for, so "Put a dax into a wug." reads as a put of those two objects.
+Tokens ApplyDefinitions(const Tokens& t) {
+  std::map<std::string, Tokens> defined;
+  Tokens rest;
+  for (size_t from = 0; from < t.size();) {
+    size_t end = SentenceEnd(t, from), next = std::min(end + 1, t.size());
+    if (Defines(t, from, end)) {
+      defined[t[from + 3].text] = Tokens(t.begin() + from + 4, t.begin() + end);
+    } else {
+      rest.insert(rest.end(), t.begin() + from, t.begin() + next);
+    }
+    from = next;
+  }
+  Tokens out;
+  for (const Token& x : rest) {
+    auto it = x.kind == Token::Kind::kWord ? defined.find(x.text) : defined.end();
+    if (it == defined.end()) {
+      out.push_back(x);
+    } else {
+      out.insert(out.end(), it->second.begin(), it->second.end());
+    }
+  }
+  return out;
+}
+
+// "{a} is kobar than {b}": a comparison by a word the reader does not know, whose meaning only
+// the pictures show; a program that ignored it would pick either object
+void RefuseUnknownComparisons(const Tokens& t) {
+  for (size_t i = 1; i + 1 < t.size(); ++i) {
+    if (t[i - 1].Is("is") && t[i].kind == Token::Kind::kWord && t[i + 1].Is("than") &&
+        !KnownWords().count(t[i].text)) {
+      CannotRead("it compares objects by '" + t[i].text +
+                 "', a word whose meaning only its example images show");
+    }
+  }
+}
+
 Reading ReadInstruction(const std::string& text, int clicks) {
-  Tokens all = Tokenize(text);
+  // defined words are read before spelling is corrected: they are nobody's misspelling
+  Tokens all = ApplyDefinitions(Tokenize(text));
   CorrectSpelling(all);
   Tokens t = FollowCorrection(all);
   if (t.empty()) CannotRead("it is empty");
+  RefuseUnknownComparisons(t);
   Reading r;
   if (Cancels(t)) {
     r.cancelled = Join(t, 0, t.size());

@@ -9,7 +9,9 @@
 // dropped articles, small misspellings (corrected against the words it knows: its verbs and
 // the catalogue's colours, textures and shapes), angles in degrees, radians or multiples of pi,
 // clockwise or anticlockwise, a cancellation ("I cancel this task. Stop!") and a correction
-// ("That instruction is wrong, use this one: ..."), of which it follows the latter.
+// ("That instruction is wrong, use this one: ..."), of which it follows the latter. Words the
+// instruction defines ("This is a dax {dragged_obj_1}.") stand for what they were defined as;
+// a comparison by a word it does not know ("{a} is kobar than {b}") it refuses.
 //
 //   llm::Reading r = llm::ReadInstruction("Spin the red letter A 0.5 radians.", 0);
 //   r.family == llm::Family::kRotate; r.objects["dragged_obj"].text == "the red letter A"

@@ -196,6 +196,18 @@ double ColourSimilarity(const ColourHistogram& a, const ColourHistogram& b) {
   return std::min(1.0, static_cast<double>(bc));
 }
 
+double ChromaSimilarity(const ColourHistogram& a, const ColourHistogram& b) {
+  // the shares of each (a, b) bin over every lightness, then Bhattacharyya on their roots
+  std::array<double, kChromaBins * kChromaBins> sa{}, sb{};
+  for (int i = 0; i < kColourBins; ++i) {
+    sa[i % sa.size()] += a[i] * a[i];
+    sb[i % sb.size()] += b[i] * b[i];
+  }
+  double bc = 0;
+  for (size_t i = 0; i < sa.size(); ++i) bc += std::sqrt(sa[i] * sb[i]);
+  return std::min(1.0, bc);
+}
+
 double PatternSimilarity(const PatternStats& a, const PatternStats& b) {
   // too few pixels to tell (a thin strip): no evidence either way
   if (a.pixels < kMinPatternPixels || b.pixels < kMinPatternPixels) return 1;

@@ -60,6 +60,9 @@ ShapeStats ShapeOf(const Mask& mask, double scale);
 
 // similarities in [0, 1], 1 for the same
 double ColourSimilarity(const ColourHistogram& a, const ColourHistogram& b);
+// the same over hue and saturation alone (lightness summed out): one colour under light and
+// shade is still one colour
+double ChromaSimilarity(const ColourHistogram& a, const ColourHistogram& b);
 double PatternSimilarity(const PatternStats& a, const PatternStats& b);
 // `with_size` compares areas too (two images at the same scale)
 double ShapeSimilarity(const ShapeStats& a, const ShapeStats& b, bool with_size);

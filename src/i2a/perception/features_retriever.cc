@@ -126,13 +126,20 @@ class FeaturesRetriever : public Retriever {
     return score < kTextFloor ? 0 : score;
   }
 
-  // whether an image shows an object without its texture (VIMA's neutral grey): its colours and
-  // pattern are more like the untextured look than like any texture of the vocabulary
+  // whether an image shows an object without its texture (VIMA's neutral grey): its hues and
+  // pattern are more like the untextured look than like any texture of the vocabulary. Hues
+  // alone, because an untextured object is one colour in light and shade (a grey bowl's shaded
+  // inside spans the greys of granite, but not its speckle)
   bool ShowsShapeOnly(const Descriptor& d) const {
     if (d.empty || vocabulary_.untextured.looks.empty()) return false;
-    double untextured = TextureLogit(d, vocabulary_.untextured);
+    auto logit = [&d](const TextureWord& t) {
+      const TextureLook& look = NearestLook(t, d.shape.area);
+      return kColourSharpness * ChromaSimilarity(d.colour, look.colour) +
+             std::log(PatternSimilarity(d.pattern, look.pattern));
+    };
+    double untextured = logit(vocabulary_.untextured);
     for (const TextureWord& t : vocabulary_.textures) {
-      if (TextureLogit(d, t) >= untextured) return false;
+      if (logit(t) >= untextured) return false;
     }
     return true;
   }
