@@ -43,7 +43,8 @@ constexpr int kMaxStackedContacts = 600;
 
 int ContactRoom(const SceneSpec& scene) {
   bool movable = false;
-  int geoms = 2;  // the table and the cup
+  // the table, the cup and, when the robot holds it, the spatula's blade
+  int geoms = scene.end_effector == EndEffector::kSpatula ? 3 : 2;
   for (const ObjectSpec& o : scene.objects) {
     movable = movable || !o.fixed;
     geoms += static_cast<int>(o.shape.parts.size());
@@ -201,7 +202,18 @@ class Builder {
       << Num(kTravelHeight) << "\">\n"
       << "<geom type=\"sphere\" size=\"0.01\" group=\"" << kHiddenGroup
       << "\" contype=\"0\" conaffinity=\"0\" rgba=\"1 1 1 0\"/>\n</body>\n";
+    if (scene_.end_effector == EndEffector::kSpatula) e << Spatula();
     return e.str();
+  }
+
+  // the spatula's blade: moved kinematically, invisible like the arm, and colliding: it pushes
+  // the movable objects it meets
+  static std::string Spatula() {
+    Vec3 half{kBladeThickness / 2, kBladeWidth / 2, kBladeHeight / 2};
+    return "<body name=\"" + std::string(kSpatulaBody) + "\" mocap=\"true\" pos=\"0.5 0 " +
+           Num(kTravelHeight) + "\">\n<geom type=\"box\" size=\"" + Vec(half) +
+           "\" pos=\"0 0 " + Num(half.z) + "\" group=\"" + std::to_string(kHiddenGroup) +
+           "\" rgba=\"1 1 1 0\"/>\n</body>\n";
   }
 
   static std::string Camera(const CameraModel& c) {

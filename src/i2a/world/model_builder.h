@@ -26,11 +26,17 @@ struct ModelFiles {
 
 // names used inside the model, shared by the builder and the world that reads the model back
 inline constexpr const char* kSuctionBody = "suction";
+inline constexpr const char* kSpatulaBody = "spatula";
 inline constexpr const char* kTableGeom = "table";
 std::string ObjectBodyName(size_t index);
 
-// geom group that holds the invisible suction cup (never rendered, never ray-hit)
+// geom group that holds the invisible suction cup and spatula (never rendered, never ray-hit)
 inline constexpr int kHiddenGroup = 5;
+
+// The spatula's blade, VIMA's 0.05 x 0.005 x 0.11 collision box: 5 cm wide across the push,
+// 5 mm thick along it, 11 cm tall. Its body frame sits at the middle of the blade's bottom edge,
+// with x along the push.
+inline constexpr double kBladeWidth = 0.05, kBladeThickness = 0.005, kBladeHeight = 0.11;
 
 ModelFiles BuildModelFiles(const SceneSpec& scene, const WorldOptions& options);
 

@@ -30,8 +30,13 @@ struct ObjectSpec {
   bool collides = true;  // false for visual-only props (sweeping boundaries)
 };
 
+// the tool the robot holds, chosen by the task as VIMA's tasks choose it: every action of an
+// episode is a suction pick-and-place, or (the sweeping tasks) a push of the spatula's blade
+enum class EndEffector { kSuction, kSpatula };
+
 struct SceneSpec {
   std::vector<ObjectSpec> objects;
+  EndEffector end_effector = EndEffector::kSuction;
   bool table = true;  // false renders objects on black, for prompt assets
   // multi-part objects will be stacked on each other: room for more contacts (slower loads)
   bool stacked = false;

@@ -1,5 +1,5 @@
-// The tabletop's fixed numbers from VIMA-Bench: workspace bounds and the suction primitive's
-// heights and tolerances.
+// The tabletop's fixed numbers from VIMA-Bench: workspace bounds, the suction primitive's
+// heights and tolerances, and the spatula's push.
 #pragma once
 
 namespace i2a::world {
@@ -19,6 +19,13 @@ inline constexpr double kTravelHeight = 0.32;
 inline constexpr double kRestSpeed = 5e-3;
 // settling gives up after this many physics steps
 inline constexpr int kMaxSettleSteps = 1000;
+// the spatula's push (VIMA's, after Ravens): the blade goes down kPushLead behind pose0 and
+// stops kPushShort before pose1, along the push; it goes no lower than kBladeLow above the
+// table, and drives at kBladeSpeed (m/s)
+inline constexpr double kPushLead = 0.02;
+inline constexpr double kPushShort = 0.05;
+inline constexpr double kBladeLow = 0.005;
+inline constexpr double kBladeSpeed = 0.1;
 // table colour, linear RGB in [0, 1]
 inline constexpr double kTableGrey = 0.2;
 

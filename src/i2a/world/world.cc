@@ -147,6 +147,10 @@ void World::Compile() {
     }
   }
   suction_mocap_ = model_->body_mocapid[mj_name2id(model_, mjOBJ_BODY, kSuctionBody)];
+  if (int spatula = mj_name2id(model_, mjOBJ_BODY, kSpatulaBody); spatula >= 0) {
+    spatula_mocap_ = model_->body_mocapid[spatula];
+    blade_geom_ = model_->body_geomadr[spatula];
+  }
   top_camera_id_ = mj_name2id(model_, mjOBJ_CAMERA, "top");
   front_camera_id_ = mj_name2id(model_, mjOBJ_CAMERA, "front");
   Forward();
@@ -162,6 +166,7 @@ void World::Step() {
   ++physics_steps_;
   Invalidate();
   CheckWarnings();
+  if (watch_) watch_(*this);
 }
 
 void World::CheckWarnings() const {
@@ -373,6 +378,10 @@ void World::MoveCup(mjData* data, const Vec3& position, double yaw) const {
 
 ActionResult World::Execute(const Action& raw) {
   Action a = raw.Clamped();
+  return scene_.end_effector == EndEffector::kSpatula ? Push(a) : PickAndPlace(a);
+}
+
+ActionResult World::PickAndPlace(const Action& a) {
   double yaw0 = YawOf(a.pose0_rotation), yaw1 = YawOf(a.pose1_rotation);
   Vec3 pick{a.pose0_position[0], a.pose0_position[1], kTravelHeight};
   Vec3 place{a.pose1_position[0], a.pose1_position[1], kTravelHeight};
@@ -422,6 +431,95 @@ ActionResult World::Execute(const Action& raw) {
   int steps = Settle();
   result.settled = steps > 0;
   result.settle_steps = std::abs(steps);
+  return result;
+}
+
+void World::MoveBlade(const Vec3& position, double yaw) {
+  double* p = data_->mocap_pos + 3 * spatula_mocap_;
+  double* q = data_->mocap_quat + 4 * spatula_mocap_;
+  p[0] = position.x;
+  p[1] = position.y;
+  p[2] = position.z;
+  Quat r = Quat::FromYaw(yaw);
+  q[0] = r.w;
+  q[1] = r.x;
+  q[2] = r.y;
+  q[3] = r.z;
+}
+
+bool World::BladeTouches(bool movable_only) const {
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    if (c.dist >= 0 || (c.geom1 != blade_geom_ && c.geom2 != blade_geom_)) continue;
+    int object = geom_object_[c.geom1 == blade_geom_ ? c.geom2 : c.geom1];
+    if (!movable_only || (object > 0 && object_qpos_[object - 1] >= 0)) return true;
+  }
+  return false;
+}
+
+double World::LowerBladeUntilTouch(const Vec3& at, double yaw) {
+  auto touches_at = [&](double h) {
+    MoveBlade({at.x, at.y, h}, yaw);
+    mj_kinematics(model_, data_);
+    mj_collision(model_, data_);
+    CheckWarnings();
+    return BladeTouches(false);
+  };
+  double free_h = kTravelHeight;
+  if (touches_at(free_h)) return free_h;
+  double hit_h = free_h;
+  while (free_h > kBladeLow) {
+    hit_h = std::max(kBladeLow, free_h - kLowerStep);
+    if (touches_at(hit_h)) break;
+    free_h = hit_h;
+  }
+  if (free_h > kBladeLow) {
+    for (int i = 0; i < kBisections; ++i) {
+      double mid = (free_h + hit_h) / 2;
+      (touches_at(mid) ? hit_h : free_h) = mid;
+    }
+  }
+  touches_at(free_h);
+  return free_h;
+}
+
+ActionResult World::Push(const Action& a) {
+  ActionResult result;
+  result.tool = EndEffector::kSpatula;
+  Vec3 from{a.pose0_position[0], a.pose0_position[1], 0};
+  Vec3 to{a.pose1_position[0], a.pose1_position[1], 0};
+  double length = (to - from).Norm();
+  // no direction to push in: the blade stays up
+  if (length < 1e-9) return result;
+  Vec3 d = (to - from) * (1 / length);
+  double yaw = std::atan2(d.y, d.x);
+  Vec3 start = from - d * kPushLead, end = to - d * kPushShort;
+
+  // go down behind pose0 until the blade meets something (or nearly the table)
+  start.z = end.z = LowerBladeUntilTouch(start, yaw);
+  result.pick_point = start;
+  Forward();
+  if (motion_.frame) ShowMotion();
+
+  // drive straight, a physics step at a time: what the blade meets slides and collides
+  Vec3 path = end - start;
+  int steps = std::max(1, static_cast<int>(std::ceil(path.Norm() /
+                                                     (kBladeSpeed * model_->opt.timestep))));
+  int every = std::max(1, steps / std::max(1, motion_.carry_frames));
+  for (int i = 1; i <= steps; ++i) {
+    MoveBlade(start + path * (static_cast<double>(i) / steps), yaw);
+    Step();
+    result.pushed = result.pushed || BladeTouches(true);
+    if (motion_.frame && i % every == 0) ShowMotion();
+  }
+  result.place_point = end;
+
+  // rise, and let everything come to rest
+  MoveBlade({end.x, end.y, kTravelHeight}, yaw);
+  Forward();
+  int settle = Settle();
+  result.settled = settle > 0;
+  result.settle_steps = std::abs(settle);
   return result;
 }
 

@@ -29,7 +29,9 @@ struct mjData_;
 
 namespace i2a::world {
 
-// one VIMA action: suction at pose0, release at pose1 (positions world xy, quaternions xyzw)
+// one VIMA action (positions world xy, quaternions xyzw): with the suction cup, pick at pose0
+// and release at pose1; with the spatula, push from pose0 towards pose1 (the quaternions are
+// ignored, as VIMA ignores them)
 struct Action {
   std::array<double, 2> pose0_position{};
   std::array<double, 4> pose0_rotation{0, 0, 0, 1};
@@ -44,9 +46,11 @@ struct Action {
 };
 
 struct ActionResult {
+  EndEffector tool = EndEffector::kSuction;
   int picked = 0;        // object id that was attached, 0 if the cup touched nothing movable
-  Vec3 pick_point;       // where the cup touched down
-  Vec3 place_point;      // where the cup released
+  bool pushed = false;   // the blade met a movable object on its way (spatula)
+  Vec3 pick_point;       // where the cup touched down (the blade went down)
+  Vec3 place_point;      // where the cup released (the blade stopped)
   int settle_steps = 0;  // physics steps until everything rested
   bool settled = false;  // false when the step limit ran out first
 };
@@ -107,10 +111,17 @@ class World {
     return view == ViewName::kTop ? top_camera_ : front_camera_;
   }
 
-  // runs the suction pick-and-place primitive, then settles
+  // runs the primitive of the scene's end effector (the suction pick-and-place, or the
+  // spatula's push: the blade goes down behind pose0 until it meets something or nearly the
+  // table, drives straight towards pose1 stepped by physics so that what it meets slides and
+  // collides, and rises), then settles
   ActionResult Execute(const Action& action);
   // shows the actions that follow to `hook`; an empty `frame` (the default) for none
   void set_motion_hook(MotionHook hook) { motion_ = std::move(hook); }
+  // calls `watch` after every physics step of the actions that follow (their motion and their
+  // settling), so that a rule about what happens on the way is checked on the way; an empty
+  // function (the default) for none
+  void set_step_watch(std::function<void(const World&)> watch) { watch_ = std::move(watch); }
   // steps physics until every movable body is slower than kRestSpeed, at least 20 steps
   // and at most kMaxSettleSteps; returns the steps taken (negative when the limit ran out, 0
   // when nothing is movable)
@@ -148,6 +159,15 @@ class World {
   // lowers a held object from the cup height `cup_top` until it touches anything; `offset` is
   // its body position with the cup at height 0; returns the last cup height free of contact
   double LowerUntilTouch(int object, const Vec3& offset, const Quat& orientation, double cup_top);
+  ActionResult PickAndPlace(const Action& action);
+  ActionResult Push(const Action& action);
+  // whether the blade, where it is in data_, touches anything (movable objects only when
+  // `movable_only`) in the contacts of data_
+  bool BladeTouches(bool movable_only) const;
+  // lowers the blade at `at` (xy), turned to `yaw`, from the travel height until it touches
+  // anything, at most down to kBladeLow; returns the last height free of contact
+  double LowerBladeUntilTouch(const Vec3& at, double yaw);
+  void MoveBlade(const Vec3& position, double yaw);
   void MoveCup(const Vec3& position, double yaw) { MoveCup(data_, position, yaw); }
   void MoveCup(mjData_* data, const Vec3& position, double yaw) const;
   // the motion hook's frame of the state as it is now, with the cup moved to `cup` at `yaw` when
@@ -176,12 +196,14 @@ class World {
   std::vector<int> object_dof_;       // object index -> dof address, -1 when fixed
   std::vector<uint8_t> geom_object_;  // geom id -> object id (0 for table and cup)
   int suction_mocap_ = -1;
+  int spatula_mocap_ = -1, blade_geom_ = -1;  // -1 unless the robot holds the spatula
   int top_camera_id_ = -1, front_camera_id_ = -1;
   std::unique_ptr<class Renderer> renderer_;
   Observation observation_;
   bool top_valid_ = false, front_valid_ = false;  // observation_'s views show the current state
   long physics_steps_ = 0;
   MotionHook motion_;
+  std::function<void(const World&)> watch_;
   mjData_* motion_data_ = nullptr;  // the copy of the state the motion frames are drawn from
 };
 

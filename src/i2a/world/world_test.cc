@@ -31,6 +31,73 @@ SceneSpec Scene(std::vector<ObjectSpec> objects) {
 
 double DistXY(const Vec3& a, double x, double y) { return std::hypot(a.x - x, a.y - y); }
 
+SceneSpec SpatulaScene(std::vector<ObjectSpec> objects) {
+  SceneSpec s = Scene(std::move(objects));
+  s.end_effector = EndEffector::kSpatula;
+  return s;
+}
+
+// two 3 cm blocks in a row along -x and one off to the side; the push goes along -x
+SceneSpec BlocksInARow() {
+  return SpatulaScene({Box("pushed", 0.62, 0, 0, "red", 0.03), Box("ahead", 0.56, 0.005, 0,
+                                                                   "green", 0.03),
+                       Box("aside", 0.55, 0.2, 0, "blue", 0.03)});
+}
+
+TEST(Push, TheBladeDrivesObjectsByPhysics) {
+  World w(BlocksInARow());
+  ActionResult r = w.Execute(Action::Simple({0.62, 0}, 0, {0.42, 0}, 0));
+  EXPECT_EQ(r.tool, EndEffector::kSpatula);
+  EXPECT_TRUE(r.pushed);
+  EXPECT_TRUE(r.settled);
+  EXPECT_EQ(r.picked, 0);
+  // the blade went down 2 cm behind pose0, near the table, and stopped 5 cm short of pose1
+  EXPECT_NEAR(r.pick_point.x, 0.64, 1e-9);
+  EXPECT_NEAR(r.pick_point.z, kBladeLow, 1e-9);
+  EXPECT_NEAR(r.place_point.x, 0.47, 1e-9);
+  Vec3 pushed = w.Object(1).pose.position, ahead = w.Object(2).pose.position;
+  // the pushed block ends in front of where the blade stopped, far beyond where it started
+  EXPECT_LT(pushed.x, 0.47);
+  EXPECT_GT(pushed.x, 0.47 - 0.05);
+  // the block ahead was moved by the pushed one and stays ahead of it, on the table
+  EXPECT_LT(ahead.x, pushed.x - 0.025);
+  EXPECT_LT(ahead.x, 0.50);
+  EXPECT_NEAR(ahead.z, 0, 2e-3);
+  // the block aside did not move
+  EXPECT_LT(DistXY(w.Object(3).pose.position, 0.55, 0.2), 1e-4);
+}
+
+TEST(Push, AWatchSeesTheWayNotOnlyTheEnd) {
+  World w(BlocksInARow());
+  // a strip the pushed block crosses on its way and leaves behind
+  bool crossed = false;
+  w.set_step_watch([&](const World& world) {
+    double x = world.Object(1).pose.position.x;
+    crossed = crossed || (x > 0.53 && x < 0.55);
+  });
+  w.Execute(Action::Simple({0.62, 0}, 0, {0.42, 0}, 0));
+  w.set_step_watch({});
+  EXPECT_TRUE(crossed);
+  EXPECT_LT(w.Object(1).pose.position.x, 0.5);
+}
+
+TEST(Push, TheBladeStopsOnWhatItMeetsGoingDown) {
+  World w(BlocksInARow());
+  // pose0 2 cm in front of the block: the blade comes down onto it
+  ActionResult r = w.Execute(Action::Simple({0.60, 0}, 0, {0.40, 0}, 0));
+  EXPECT_GT(r.pick_point.z, 0.025);
+}
+
+TEST(Push, ANullPushMovesNothingAndSuctionScenesHaveNoBlade) {
+  World w(BlocksInARow());
+  ActionResult r = w.Execute(Action::Simple({0.62, 0}, 0, {0.62, 0}, 0));
+  EXPECT_FALSE(r.pushed);
+  EXPECT_LT(DistXY(w.Object(1).pose.position, 0.62, 0), 1e-4);
+  // the same action with the suction cup picks the block up instead
+  World cup(Scene({Box("a", 0.62, 0, 0, "red", 0.03)}));
+  EXPECT_EQ(cup.Execute(Action::Simple({0.62, 0}, 0, {0.42, 0}, 0)).picked, 1);
+}
+
 TEST(World, ObjectsRestOnTheTableAfterBuilding) {
   World w(Scene({Box("a", 0.4, -0.2), Box("b", 0.6, 0.3)}));
   for (int id : {1, 2}) {
