@@ -283,6 +283,16 @@ Shape KindShape(const ObjectKind& kind, double scale) {
   return scale == 1.0 ? kind.shape : Scaled(kind.shape, scale);
 }
 
+Shape KindShapeOfSize(const ObjectKind& kind, const Vec3& size) {
+  if (!(size.x > 0 && size.y > 0 && size.z > 0)) {
+    throw InputError("the size of a " + kind.name + " must be positive");
+  }
+  for (const Entry& e : Entries()) {
+    if (e.name == kind.name) return e.build(size);
+  }
+  throw InputError("unknown object kind '" + kind.name + "'");
+}
+
 std::vector<Polygon> KindOutline(const ObjectKind& kind, double scale) {
   CheckScale(scale);
   std::vector<Polygon> out;

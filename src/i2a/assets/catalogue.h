@@ -69,6 +69,9 @@ const ObjectKind& FindKind(std::string_view name);
 
 // the kind's shape scaled uniformly by `scale` (VIMA samples sizes within a range)
 Shape KindShape(const ObjectKind& kind, double scale = 1.0);
+// the kind built at another declared size (footprint x, y and height z): the sweeping props,
+// which each task sizes its own way
+Shape KindShapeOfSize(const ObjectKind& kind, const Vec3& size);
 // the kind's footprint outline at that scale (object frame)
 std::vector<Polygon> KindOutline(const ObjectKind& kind, double scale = 1.0);
 

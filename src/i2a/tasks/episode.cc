@@ -68,6 +68,10 @@ void Episode::Judge(size_t stage_before) {
     status_ = {true, false, "task: " + who + " left the workspace"};
     return;
   }
+  if (spec_.sweep) {
+    JudgeSweep();
+    return;
+  }
   while (stage_ < spec_.stages.size() && StageMet(stage_) && DistractorConflict(stage_).empty()) {
     ++stage_;
     BeginStage();
@@ -91,7 +95,39 @@ void Episode::Judge(size_t stage_before) {
   }
 }
 
+void Episode::JudgeSweep() {
+  const SweepRule& rule = *spec_.sweep;
+  if (line_reached_) {
+    status_ = {true, false, "task: " + rule.line_failure};
+    return;
+  }
+  for (int d : spec_.distractors) {
+    if (AnyCornerIn(*world_, d, rule.zone)) {
+      status_ = {true, false, "task: a distractor was swept into the zone"};
+      return;
+    }
+  }
+  int swept = CountSwept(spec_, *world_);
+  if (swept > rule.count) {
+    status_ = {true, false,
+               "task: too many swept (" + std::to_string(swept) + " where " +
+                   std::to_string(rule.count) + " were asked)"};
+  } else if (swept == rule.count) {
+    status_ = {true, true, ""};
+  } else if (steps_ >= action_budget()) {
+    status_ = {true, false,
+               "task: step budget of " + std::to_string(action_budget()) + " actions used up (" +
+                   SweepShortfall() + ")"};
+  }
+}
+
+std::string Episode::SweepShortfall() const {
+  return "too few swept (" + std::to_string(CountSwept(spec_, *world_)) + " of " +
+         std::to_string(spec_.sweep->count) + ")";
+}
+
 std::string Episode::UnmetReason() const {
+  if (spec_.sweep) return SweepShortfall();
   const GoalStage& stage = spec_.stages[stage_];
   if (StageMet(stage_)) {
     if (std::string conflict = DistractorConflict(stage_); !conflict.empty()) return conflict;
@@ -120,7 +156,16 @@ world::ActionResult Episode::Act(const world::Action& action) {
                      "): no more actions are accepted");
   }
   size_t stage_before = stage_;
+  if (spec_.sweep) {
+    // the line is checked on the way: a block pushed across it and beyond still reached it
+    world_->set_step_watch([this](const world::World& w) {
+      for (int id : spec_.dragged) {
+        line_reached_ = line_reached_ || AnyCornerIn(w, id, spec_.sweep->line);
+      }
+    });
+  }
   world::ActionResult result = world_->Execute(action);
+  world_->set_step_watch({});
   ++steps_;
   Judge(stage_before);
   return result;

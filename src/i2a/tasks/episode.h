@@ -1,6 +1,7 @@
 // A running task instance: the world built from an EpisodeSpec, the actions taken so far, and
 // the judgement after each one (VIMA's rules: goals met stage by stage, distractors off the
-// targets and away from the goal objects, goal objects inside the workspace, at most max_steps + 2 actions).
+// targets and away from the goal objects, goal objects inside the workspace, at most max_steps + 2 actions;
+// the sweeping tasks' count in a zone and the line no swept object may reach).
 //
 //   tasks::Episode ep(tasks::FindTask("rotate").Sample(assets::Level::kL1, 3));
 //   while (!ep.status().done) {
@@ -63,6 +64,9 @@ class Episode {
   bool ReachedLaterGoalOutOfOrder() const;
   std::string UnmetReason() const;
   void BeginStage();
+  // the sweeping tasks' rule in place of the stages
+  void JudgeSweep();
+  std::string SweepShortfall() const;
 
   EpisodeSpec spec_;
   const Task& task_;
@@ -70,6 +74,8 @@ class Episode {
   Status status_;
   int steps_ = 0;
   size_t stage_ = 0;
+  // a sweeping task: a dragged object's corner entered the line during an action
+  bool line_reached_ = false;
   std::vector<Vec3> stage_start_;  // object positions (by id - 1) when the current stage began
 };
 

@@ -43,6 +43,24 @@ struct GoalStage {
   std::vector<Goal> goals;
 };
 
+// an axis-aligned rectangle of the table, world xy in metres
+struct TableArea {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+  bool Contains(double x, double y) const {
+    return x >= x_min && x <= x_max && y >= y_min && y <= y_max;
+  }
+};
+
+// The rule of the sweeping tasks (VIMA's 12 and 13) instead of goal stages: a dragged object is
+// swept once every corner of its box lies in `zone`; exactly `count` of them must end swept, no
+// corner of a distractor may end in the zone, and no corner of a dragged object may enter `line`
+// at any moment of any action (checked at every physics step, not only at rest).
+struct SweepRule {
+  TableArea zone, line;
+  int count = 1;
+  std::string line_failure;  // the failure reason: "exceeded the line", "touched the line"
+};
+
 struct EpisodeSpec {
   std::string task;
   assets::Level level = assets::Level::kL1;
@@ -63,6 +81,8 @@ struct EpisodeSpec {
   // follow_motion, follow_order: an action that meets no new stage fails
   bool fail_without_progress = false;
   double yaw_eps = DegToRad(15);
+  // a sweeping task: judged by this rule, with no goal stages
+  std::optional<SweepRule> sweep;
 
   const Placeholder* FindPlaceholder(const std::string& name) const {
     for (const Placeholder& p : placeholders) {

@@ -43,6 +43,40 @@ world::Action MoveObjectAction(const world::World& world, int id, const Vec3& ta
                                turn);
 }
 
+std::vector<Vec3> BoxCorners(const world::World& world, int id) {
+  const world::ObjectSpec& spec = world.scene().objects[id - 1];
+  const assets::ObjectKind& kind = assets::FindKind(spec.kind);
+  double s = spec.scale;
+  Pose pose = world.Object(id).pose;
+  std::vector<Vec3> corners;
+  for (double x : {kind.footprint_min.x, kind.footprint_max.x}) {
+    for (double y : {kind.footprint_min.y, kind.footprint_max.y}) {
+      for (double z : {0.0, kind.size.z}) corners.push_back(assets::ToWorld(pose, Vec3{x, y, z} * s));
+    }
+  }
+  return corners;
+}
+
+bool AllCornersIn(const world::World& world, int id, const TableArea& area) {
+  for (const Vec3& c : BoxCorners(world, id)) {
+    if (!area.Contains(c.x, c.y)) return false;
+  }
+  return true;
+}
+
+bool AnyCornerIn(const world::World& world, int id, const TableArea& area) {
+  for (const Vec3& c : BoxCorners(world, id)) {
+    if (area.Contains(c.x, c.y)) return true;
+  }
+  return false;
+}
+
+int CountSwept(const EpisodeSpec& spec, const world::World& world) {
+  int swept = 0;
+  for (int id : spec.dragged) swept += AllCornersIn(world, id, spec.sweep->zone) ? 1 : 0;
+  return swept;
+}
+
 std::optional<Vec3> FreeSpotFor(const world::World& world, int id, const std::vector<Vec3>& avoid,
                                 double clear) {
   const world::ObjectSpec& me = world.scene().objects[id - 1];

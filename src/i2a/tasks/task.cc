@@ -30,6 +30,8 @@ struct Registry {
     tasks.push_back(internal::MakeTwist());
     tasks.push_back(internal::MakeFollowMotion());
     tasks.push_back(internal::MakeFollowOrder());
+    tasks.push_back(internal::MakeSweepWithoutExceeding());
+    tasks.push_back(internal::MakeSweepWithoutTouching());
     tasks.push_back(internal::MakeSameTexture());
     tasks.push_back(internal::MakeSameShape());
     tasks.push_back(internal::MakeManipulateOldNeighbor());

@@ -15,6 +15,8 @@ std::unique_ptr<Task> MakeRearrangeThenRestore();
 std::unique_ptr<Task> MakeTwist();
 std::unique_ptr<Task> MakeFollowMotion();
 std::unique_ptr<Task> MakeFollowOrder();
+std::unique_ptr<Task> MakeSweepWithoutExceeding();
+std::unique_ptr<Task> MakeSweepWithoutTouching();
 std::unique_ptr<Task> MakeSameTexture();
 std::unique_ptr<Task> MakeSameShape();
 std::unique_ptr<Task> MakeManipulateOldNeighbor();
