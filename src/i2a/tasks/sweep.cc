@@ -22,6 +22,8 @@ constexpr double kLineWidth = 0.04;
 constexpr double kTargetSpread = 0.18;
 // the swept block shown in the prompt, enlarged as VIMA shows it
 constexpr double kPromptBlockScale = 7;
+// a block's centre starts at least this far inside the workspace's far edge
+constexpr double kEdgeMargin = 0.025;
 
 // what differs between the two tasks
 struct SweepGeometry {
@@ -57,6 +59,8 @@ constexpr double kLaneYs[] = {0.17, 0.21, 0.26};
 constexpr double kLaneXs[] = {0.58, 0.64};
 // slots in the zone are this far apart, and this far inside its edges beyond the block's radius
 constexpr double kSlotSpacing = 0.06, kSlotInset = 0.012;
+// a clump with no clear way out is broken up by pushing a block this far
+constexpr double kBreakUp = 0.06;
 
 Vec3 Flat(Vec3 v) { return {v.x, v.y, 0}; }
 
@@ -198,14 +202,23 @@ class Sweep : public Task {
     });
   }
 
-  // Sweeps the blocks still needed one push at a time: of the unswept targets, the one whose
+  // Pushes a distractor that starts in the zone out, then sweeps the blocks still needed one push
+  // at a time: of the unswept targets, the one whose
   // path to a free slot of the zone is the fewest and shortest pushes, straight or around the
   // line by a side lane, with the block kept off the line. When every such path meets other
-  // blocks, the first block in the way is pushed aside to a free spot first.
+  // blocks, the first block in the way is pushed aside to a free spot first, or, with no clear
+  // way to one, straight away from the block it is in the way of.
   std::optional<world::Action> Oracle(const EpisodeSpec& spec, const world::World& world,
                                       const Progress&) const override {
     const SweepRule& rule = *spec.sweep;
     if (CountSwept(spec, world) >= rule.count) return std::nullopt;
+    // a distractor can start with a corner in the zone (VIMA's pile reaches into it): out first
+    for (int d : spec.distractors) {
+      if (!AnyCornerIn(world, d, rule.zone)) continue;
+      if (std::optional<Vec3> spot = AsideSpot(spec, world, d, Plan{})) {
+        return PushAction(world, d, *spot);
+      }
+    }
     std::vector<Plan> plans;
     for (int id : spec.dragged) {
       if (AllCornersIn(world, id, rule.zone)) continue;
@@ -236,18 +249,14 @@ class Sweep : public Task {
         return PushAction(world, in_the_way, *spot);
       }
     }
-    // nothing better: push the nearest unswept target straight to the zone's centre
-    Vec3 centre{(rule.zone.x_min + rule.zone.x_max) / 2, (rule.zone.y_min + rule.zone.y_max) / 2,
-                0};
-    int nearest = 0;
-    for (int id : spec.dragged) {
-      if (AllCornersIn(world, id, rule.zone)) continue;
-      if (!nearest || DistXY(world.Object(id).pose.position, centre) <
-                          DistXY(world.Object(nearest).pose.position, centre)) {
-        nearest = id;
-      }
-    }
-    return PushAction(world, nearest, centre);
+    if (plans.empty()) return std::nullopt;
+    // no block in the way has a clear way aside: push the first one straight away from the block
+    // it stands in the way of, to break up the clump
+    const Plan& plan = plans.front();
+    int in_the_way = plan.blocking.front();
+    Vec3 there = Flat(world.Object(in_the_way).pose.position);
+    Vec3 away = (there - plan.from) * (kBreakUp / std::max(1e-6, DistXY(there, plan.from)));
+    return PushAction(world, in_the_way, there + away);
   }
 
  private:
@@ -255,10 +264,11 @@ class Sweep : public Task {
                const Vec3& pile, double spread) const {
     world::ObjectSpec o = MakeObject(name, "small block", texture, {}, 0, false);
     double clear = 2 * FootprintRadius(o) + 0.002;
-    // blocks do not start overlapping, nor with their centre outside the workspace
+    // blocks do not start overlapping, nor so near the workspace's far edge that no push could
+    // start behind them (VIMA's piles reach 1 cm beyond it)
     for (int attempt = 0; attempt < 100; ++attempt) {
       Vec3 p{pile.x + rng.Uniform(0, spread), pile.y + rng.Uniform(0, spread), 0};
-      bool free = world::kBounds.ContainsXY(p.x, p.y);
+      bool free = p.x <= world::kBounds.x_max - kEdgeMargin;
       for (const world::ObjectSpec& other : spec.scene.objects) {
         free = free && DistXY(other.position, p) >= clear;
       }
@@ -340,16 +350,27 @@ class Sweep : public Task {
     PathCheck check;
     double r = FootprintRadius(world.scene().objects[id - 1]);
     double reach = std::max(world::kBladeWidth / 2, r);
+    bool first = true;
     for (const Vec3& to : path) {
       Vec3 d = (to - at) * (1 / DistXY(to, at));
-      // what the blade and the block sweep: from the blade behind the block to the block's front
-      Vec3 back = at - d * (r + world::kBladeThickness + kGapBehind), front = to + d * r;
+      // the band the blade and the block sweep, from the blade's back face to the block's front;
+      // behind the blade only what it would come down on counts
+      double e = first ? Extent(world, id, d) : r;
+      Vec3 back = at - d * (e + kGapBehind + world::kBladeThickness);
+      double length = DistXY(to, back) + e;
       for (int other = 1; other <= world.num_objects(); ++other) {
         if (other == id || world.scene().objects[other - 1].fixed) continue;
-        // the other block's corners keep clear of the swept band
         bool meets = false;
         for (const Vec3& corner : BoxCorners(world, other)) {
-          meets = meets || PointSegmentDistance(Flat(corner), back, front) < reach + kClearance;
+          Vec3 v = Flat(corner) - back;
+          double along = v.x * d.x + v.y * d.y;
+          double across = std::abs(v.x * d.y - v.y * d.x);
+          if (along < 0) {
+            meets = meets || (along > -kClearance && across < world::kBladeWidth / 2 + kClearance);
+          } else {
+            double beyond = std::max(0.0, along - length);
+            meets = meets || std::hypot(beyond, across) < reach + kClearance;
+          }
         }
         bool counted = std::find(check.blocking.begin(), check.blocking.end(), other) !=
                        check.blocking.end();
@@ -361,6 +382,7 @@ class Sweep : public Task {
                         PointAreaDistance(at + (to - at) * t, spec.sweep->line) < r + kLineClearance;
       }
       at = to;
+      first = false;
     }
     return check;
   }
@@ -378,7 +400,9 @@ class Sweep : public Task {
         if (DistXY(spot, here) < 0.01 || (best && DistXY(spot, here) >= DistXY(*best, here))) {
           continue;
         }
-        bool free = true;
+        // out of the zone, with room to spare
+        bool free = PointAreaDistance(spot, spec.sweep->zone) >= 2 * FootprintRadius(
+                                                                      world.scene().objects[id - 1]);
         for (int other = 1; free && other <= world.num_objects(); ++other) {
           if (other == id || world.scene().objects[other - 1].fixed) continue;
           free = DistXY(world.Object(other).pose.position, spot) >= kSlotSpacing;
