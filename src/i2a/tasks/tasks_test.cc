@@ -81,6 +81,10 @@ Pools PoolsOf(const std::string& name, const assets::LevelSets& sets) {
   if (name == "rotate" || name == "twist") p.kinds = sets.asymmetric_dragged_objects;
   if (name == "same_shape") p.kinds = WithShorterBlock(sets.dragged_objects);
   if (name == "follow_motion") p.kinds = DefaultDraggedObjects();
+  if (name == "sweep_without_exceeding" || name == "sweep_without_touching") {
+    p.kinds = {"small block"};
+    p.textures = sets.dragged_textures;
+  }
   if (name == "same_texture") {
     p.kinds = WithShorterBlock(DefaultDraggedObjects());
     p.textures = sets.base_textures;  // the targets share the base's texture
@@ -454,6 +458,171 @@ TEST(Checks, StepBudgetEndsTheEpisode) {
   EXPECT_EQ(ep.status().failure.rfind("task: step budget of 5 actions used up", 0), 0u)
       << ep.status().failure;
   EXPECT_THROW(ep.Act(idle), InputError);
+}
+
+// ---- the sweeping tasks ----
+
+TEST(Sweep, ScenesPromptsAndRules) {
+  for (std::string name : {"sweep_without_exceeding", "sweep_without_touching"}) {
+    for (Level level : FindTask(name).info().levels) {
+      const assets::LevelSets& sets = assets::LevelPartition(level);
+      for (uint64_t seed = 0; seed < 15; ++seed) {
+        EpisodeSpec spec = FindTask(name).Sample(level, seed);
+        std::string where = name + " " + assets::LevelName(level) + " seed " +
+                            std::to_string(seed);
+        EXPECT_EQ(spec.scene.end_effector, world::EndEffector::kSpatula);
+        ASSERT_TRUE(spec.sweep.has_value());
+        EXPECT_TRUE(spec.stages.empty());
+        // N targets of one texture and N distractors of another, N from 1 to 3
+        size_t n = spec.dragged.size();
+        EXPECT_GE(n, 1u);
+        EXPECT_LE(n, 3u);
+        EXPECT_EQ(spec.distractors.size(), n);
+        const std::string& t = spec.scene.objects[spec.dragged[0] - 1].texture;
+        for (int id : spec.dragged) EXPECT_EQ(spec.scene.objects[id - 1].texture, t);
+        for (int id : spec.distractors) {
+          EXPECT_NE(spec.scene.objects[id - 1].texture, t) << where;
+          EXPECT_TRUE(In(sets.dragged_textures, spec.scene.objects[id - 1].texture));
+        }
+        // the props: base textures, visual only, different from each other
+        const world::ObjectSpec& bounds = spec.scene.objects[spec.scene.objects.size() - 2];
+        const world::ObjectSpec& line = spec.scene.objects.back();
+        EXPECT_EQ(bounds.kind, "three-sided rectangle");
+        EXPECT_EQ(line.kind, "line");
+        EXPECT_FALSE(bounds.collides);
+        EXPECT_FALSE(line.collides);
+        EXPECT_NE(bounds.texture, line.texture);
+        EXPECT_TRUE(In(sets.base_textures, bounds.texture) && In(sets.base_textures, line.texture));
+        // det says how many: a word for a number up to N, or all of them
+        ASSERT_EQ(spec.words.size(), 1u);
+        const std::string& det = spec.words[0].second;
+        int count = spec.sweep->count;
+        if (det == "all") {
+          EXPECT_EQ(count, static_cast<int>(n));
+        } else {
+          EXPECT_EQ(count, det == "two" ? 2 : det == "three" ? 3 : 1) << det;
+        }
+        EXPECT_LE(count, static_cast<int>(n));
+        EXPECT_NE(spec.prompt.find("Sweep " + det + " {swept_obj} into {bounds} without "),
+                  std::string::npos);
+        EXPECT_EQ(spec.language.rfind("Sweep " + det + " " + t + " small block", 0), 0u)
+            << spec.language;
+        // the swept block is shown enlarged
+        EXPECT_EQ(spec.FindPlaceholder("swept_obj")->scene.objects[0].scale, 7);
+        // the zone and the line: 12's line crosses the rectangle in front of the zone, 13's lies
+        // across the rectangle's mouth
+        const SweepRule& rule = *spec.sweep;
+        if (name == "sweep_without_exceeding") {
+          EXPECT_NEAR(rule.zone.x_min, line.position.x + 0.035, 1e-12);
+          EXPECT_NEAR(rule.zone.x_max, 0.56, 1e-12);
+          EXPECT_NEAR(rule.line.y_max - rule.line.y_min, 0.3375, 1e-12);
+          EXPECT_EQ(rule.line_failure, "exceeded the line");
+        } else {
+          EXPECT_NEAR(rule.zone.x_min, 0.304, 1e-12);
+          EXPECT_NEAR(rule.zone.x_max, 0.476, 1e-12);
+          EXPECT_NEAR(rule.line.x_min, 0.476, 1e-12);
+          EXPECT_NEAR(rule.line.x_max, 0.516, 1e-12);
+          EXPECT_EQ(rule.line_failure, "touched the line");
+        }
+        // every block starts outside the zone and off the line
+        for (int id : spec.dragged) {
+          const Vec3& p = spec.scene.objects[id - 1].position;
+          EXPECT_FALSE(rule.zone.Contains(p.x, p.y)) << where;
+          EXPECT_FALSE(rule.line.Contains(p.x, p.y)) << where;
+        }
+      }
+    }
+  }
+  EXPECT_THROW(FindTask("sweep_without_exceeding").Sample(Level::kL3, 0), InputError);
+  EXPECT_THROW(FindTask("sweep_without_touching").Sample(Level::kL1, 0), InputError);
+}
+
+// two small blocks in a row along -x, the second a target or a distractor, with 12's zone and a
+// line beyond it; one push along -x carries both into the zone
+EpisodeSpec BlocksInARow(bool second_is_target, int count) {
+  EpisodeSpec spec;
+  spec.task = "sweep_without_exceeding";
+  spec.max_steps = 8;
+  spec.scene.end_effector = world::EndEffector::kSpatula;
+  spec.scene.objects = {MakeObject("swept_obj_0", "small block", "red", {0.64, 0, 0}, 0, false),
+                        MakeObject("second", "small block", second_is_target ? "red" : "blue",
+                                   {0.60, 0.005, 0}, 0, false)};
+  spec.dragged = {1};
+  (second_is_target ? spec.dragged : spec.distractors).push_back(2);
+  spec.sweep = SweepRule{.zone = {0.42, 0.56, -0.135, 0.135},
+                         .line = {0.36, 0.40, -0.17, 0.17},
+                         .count = count,
+                         .line_failure = "exceeded the line"};
+  return spec;
+}
+
+// the push along -x from just behind the first block whose blade stops at `blade_end`
+world::Action AlongMinusX(double blade_end) {
+  return world::Action::Simple({0.64 + 0.0205 - world::kPushLead, 0}, 0,
+                               {blade_end - world::kPushShort, 0}, 0);
+}
+
+TEST(Sweep, TooManySweptFails) {
+  Episode ep(BlocksInARow(true, 1));
+  ep.Act(AlongMinusX(0.55));
+  EXPECT_EQ(CountSwept(ep.spec(), ep.world()), 2);
+  EXPECT_EQ(ep.status().failure, "task: too many swept (2 where 1 were asked)");
+  // asked for two, the same push succeeds
+  Episode two(BlocksInARow(true, 2));
+  two.Act(AlongMinusX(0.55));
+  EXPECT_TRUE(two.status().success) << two.status().failure;
+}
+
+TEST(Sweep, TooFewSweptFails) {
+  Episode ep(BlocksInARow(true, 2));
+  // a short push: the second block reaches the zone, the first not
+  ep.Act(AlongMinusX(0.58));
+  EXPECT_FALSE(ep.status().done);
+  EXPECT_EQ(ep.Finish().failure, "task: too few swept (1 of 2)");
+}
+
+TEST(Sweep, ADistractorInTheZoneFails) {
+  Episode ep(BlocksInARow(false, 1));
+  ep.Act(AlongMinusX(0.55));
+  EXPECT_EQ(ep.status().failure, "task: a distractor was swept into the zone");
+}
+
+TEST(Sweep, TheLineIsCheckedOnTheWay) {
+  Episode ep(BlocksInARow(false, 1));
+  // far through the line: the blocks end beyond it, off the line and out of the zone
+  ep.Act(AlongMinusX(0.35));
+  EXPECT_FALSE(AnyCornerIn(ep.world(), 1, ep.spec().sweep->line));
+  EXPECT_LT(ep.world().Object(1).pose.position.x, 0.36);
+  EXPECT_EQ(ep.status().failure, "task: exceeded the line");
+}
+
+TEST(Sweep, TouchingTheLineFails) {
+  // 13: a target pushed straight at the rectangle's centre runs over the line in its mouth
+  Episode ep(FindTask("sweep_without_touching").Sample(Level::kL4, 1));
+  int id = ep.spec().dragged[0];
+  Vec3 p = ep.world().Object(id).pose.position;
+  Vec3 centre{0.39, 0, 0};
+  double len = DistXY(p, centre);
+  Vec3 d{(centre.x - p.x) / len, (centre.y - p.y) / len, 0};
+  // the blade comes down 2.6 cm behind the block's centre, clear of it
+  Vec3 pose0 = p - d * 0.006;
+  ep.Act(world::Action::Simple({pose0.x, pose0.y}, 0, {centre.x, centre.y}, 0));
+  EXPECT_EQ(ep.status().failure, "task: touched the line");
+}
+
+TEST(Sweep, TheOracleSweepsExactlyTheCount) {
+  for (std::string name : {"sweep_without_exceeding", "sweep_without_touching"}) {
+    Level level = FindTask(name).info().levels[0];
+    for (uint64_t seed = 0; seed < 6; ++seed) {
+      Episode ep(FindTask(name).Sample(level, seed));
+      Status s = RunOracle(ep);
+      EXPECT_TRUE(s.success) << name << " seed " << seed << ": " << s.failure;
+      EXPECT_EQ(CountSwept(ep.spec(), ep.world()), ep.spec().sweep->count);
+      for (int d : ep.spec().distractors) {
+        EXPECT_FALSE(AnyCornerIn(ep.world(), d, ep.spec().sweep->zone));
+      }
+    }
+  }
 }
 
 }  // namespace
