@@ -75,6 +75,21 @@ double Extent(const world::World& world, int id, const Vec3& d) {
   return e;
 }
 
+// points around the outline of the object's box seen from above, a few millimetres apart
+std::vector<Vec3> OutlinePoints(const world::World& world, int id) {
+  std::vector<Vec3> c = BoxCorners(world, id);
+  // the bottom corners (x0 y0, x0 y1, x1 y0, x1 y1) in order around the box
+  Vec3 ring[4] = {Flat(c[0]), Flat(c[2]), Flat(c[6]), Flat(c[4])};
+  constexpr int kPerEdge = 8;
+  std::vector<Vec3> out;
+  for (int k = 0; k < 4; ++k) {
+    for (int i = 0; i < kPerEdge; ++i) {
+      out.push_back(ring[k] + (ring[(k + 1) % 4] - ring[k]) * (static_cast<double>(i) / kPerEdge));
+    }
+  }
+  return out;
+}
+
 double PointSegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
   Vec3 ab = b - a;
   double len2 = ab.x * ab.x + ab.y * ab.y;
@@ -361,8 +376,8 @@ class Sweep : public Task {
       for (int other = 1; other <= world.num_objects(); ++other) {
         if (other == id || world.scene().objects[other - 1].fixed) continue;
         bool meets = false;
-        for (const Vec3& corner : BoxCorners(world, other)) {
-          Vec3 v = Flat(corner) - back;
+        for (const Vec3& point : OutlinePoints(world, other)) {
+          Vec3 v = point - back;
           double along = v.x * d.x + v.y * d.y;
           double across = std::abs(v.x * d.y - v.y * d.x);
           if (along < 0) {
