@@ -6,15 +6,21 @@
 #include "i2a/tasks/sampling.h"
 
 namespace i2a::agent {
-std::string DescribeAction(const world::Action& a, bool held) {
+std::string DescribeAction(const world::Action& a, const world::ActionResult& result) {
   char text[160];
+  if (result.tool == world::EndEffector::kSpatula) {
+    std::snprintf(text, sizeof text, "push from (%.3f, %.3f) towards (%.3f, %.3f): %s",
+                  a.pose0_position[0], a.pose0_position[1], a.pose1_position[0],
+                  a.pose1_position[1], result.pushed ? "moved an object" : "met nothing");
+    return text;
+  }
   // programs count turns clockwise; the world's yaw is counter-clockwise
   double clockwise = -RadToDeg(
       AngleDiff(Quat::FromXyzw(a.pose1_rotation).Yaw(), Quat::FromXyzw(a.pose0_rotation).Yaw()));
   std::snprintf(text, sizeof text,
                 "pick at (%.3f, %.3f), place at (%.3f, %.3f), turned %.0f degrees clockwise: %s",
                 a.pose0_position[0], a.pose0_position[1], a.pose1_position[0], a.pose1_position[1],
-                clockwise + 0.0, held ? "held an object" : "held nothing");
+                clockwise + 0.0, result.picked != 0 ? "held an object" : "held nothing");
   return text;
 }
 
@@ -83,6 +89,8 @@ const world::CameraModel& EpisodeRobot::top_camera() const {
   return episode_.world().camera(world::ViewName::kTop);
 }
 
+world::EndEffector EpisodeRobot::tool() const { return episode_.spec().scene.end_effector; }
+
 bool EpisodeRobot::accepting() const { return !episode_.status().done; }
 
 int EpisodeRobot::steps() const { return episode_.steps(); }
@@ -91,8 +99,8 @@ api::ExecutionReport EpisodeRobot::Execute(const world::Action& action) {
   Stopwatch t;
   world::ActionResult result = ActShown(episode_, action, observer_);
   world_ms_ += t.ElapsedMs();
-  executed_.push_back(DescribeAction(action, result.picked != 0));
-  return {result.picked != 0, episode_.steps()};
+  executed_.push_back(DescribeAction(action, result));
+  return {result.picked != 0 || result.pushed, episode_.steps()};
 }
 
 std::string EpisodeRobot::SaveFailureImage() {

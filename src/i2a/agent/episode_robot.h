@@ -22,6 +22,7 @@ class EpisodeRobot : public api::Robot {
   perception::Frame Observe() override;
   Image ObserveFront() override;
   const world::CameraModel& top_camera() const override;
+  world::EndEffector tool() const override;
   bool accepting() const override;
   api::ExecutionReport Execute(const world::Action& action) override;
   int steps() const override;
@@ -51,8 +52,9 @@ void ShowStart(tasks::Episode& episode, EpisodeObserver* observer,
                const std::vector<perception::Point>& clicks);
 
 // an executed action as the robot knows it: "pick at (0.512, -0.103), place at (0.600, 0.200),
-// turned 0 degrees clockwise: held an object"
-std::string DescribeAction(const world::Action& action, bool held);
+// turned 0 degrees clockwise: held an object", "push from (0.640, 0.100) towards (0.450, 0.000):
+// moved an object"
+std::string DescribeAction(const world::Action& action, const world::ActionResult& result);
 
 // the scene's object descriptions by id ("red heart" at [1]), for ground-truth frames
 std::vector<std::string> SceneLabels(const world::SceneSpec& scene);

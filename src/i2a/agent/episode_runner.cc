@@ -70,7 +70,7 @@ void RunOracle(tasks::Episode& episode, EpisodeObserver* observer, EpisodeRecord
     Stopwatch act;
     world::ActionResult result = ActShown(episode, *a, observer);
     r.timings.world += act.ElapsedMs();
-    r.actions.push_back(DescribeAction(*a, result.picked != 0));
+    r.actions.push_back(DescribeAction(*a, result));
   }
 }
 

@@ -32,6 +32,9 @@ constexpr double kSameObjectIoU = 0.5;
 // something put there; at least this many pixels (at 128 x 256) make an object
 constexpr int kChangeLevel = 30;
 constexpr int kMinObjectPixels = 60;
+// a push starts this far behind the object it pushes, and is at least this long
+constexpr double kBladeGap = 0.003;
+constexpr double kMinPush = 0.005;
 
 // the group headers of the paper's prompt, in order
 const char* const kGroups[] = {"First Level: File IO", "Perception Modules", "Action Modules",
@@ -272,7 +275,55 @@ struct Api::Impl {
     return ToTable(*spot);
   }
 
+  // the robot does what its end effector does: a program that asks the other fails clearly
+  void CheckActionFitsTool(const ActionObject& a) const {
+    bool spatula = robot.tool() == world::EndEffector::kSpatula;
+    if (spatula && !a.push()) {
+      throw HostError("ValueError",
+                      "the robot holds the spatula in this task: it pushes (Push), it cannot pick");
+    }
+    if (!spatula && a.push()) {
+      throw HostError("ValueError", "the robot holds the suction cup in this task: it picks and "
+                                    "places (PickPlace), it cannot push");
+    }
+  }
+
+  // A push that carries the object of the pick's mask, as it is now, so that its centre ends on
+  // the place: the blade comes down just behind the object's far side from the place and stops
+  // with the object's back against it (the world's blade goes down kPushLead behind pose0 and
+  // stops kPushShort before pose1).
+  world::Action ResolvePush(const ActionObject& a, const Mask& object) {
+    std::array<double, 2> centre = ToTable(MaskCentre(object));
+    double dx = a.place()->x() - centre[0], dy = a.place()->y() - centre[1];
+    double length = std::hypot(dx, dy);
+    if (length < kMinPush) {
+      throw HostError("ValueError", "Push() place is where the object already is: nothing to push");
+    }
+    dx /= length;
+    dy /= length;
+    // how far the object reaches from its centre along the push (half a pixel more)
+    std::vector<cv::Point> pts;
+    cv::findNonZero(object, pts);
+    double reach = 0;
+    for (const cv::Point& p : pts) {
+      std::array<double, 2> t = ToTable({p.y + 0.5, p.x + 0.5});
+      reach = std::max(reach, (t[0] - centre[0]) * dx + (t[1] - centre[1]) * dy);
+    }
+    reach += robot.top_camera().metres_per_pixel / 2;
+    double behind = reach + kBladeGap + world::kBladeThickness / 2 - world::kPushLead;
+    double ahead = world::kPushShort - world::kBladeThickness / 2 - reach;
+    const ActionObject::Bounds& b = a.bounds();
+    auto clamp = [&b](double x, double y) -> std::array<double, 2> {
+      return {std::clamp(x, b.x_min, b.x_max), std::clamp(y, b.y_min, b.y_max)};
+    };
+    world::Action action;
+    action.pose0_position = clamp(centre[0] - dx * behind, centre[1] - dy * behind);
+    action.pose1_position = clamp(a.place()->x() + dx * ahead, a.place()->y() + dy * ahead);
+    return action;
+  }
+
   world::Action Resolve(const ActionObject& a, const std::vector<std::array<double, 2>>& targets) {
+    CheckActionFitsTool(a);
     const MaskObject* pick_mask = a.pick().mask();
     if (!pick_mask) throw HostError("ValueError", "the pick location has no object mask");
     // a goal scene is seen by the workspace camera, so its masks mark workspace places too; an
@@ -284,6 +335,7 @@ struct Api::Impl {
     perception::Frame view = robot.Observe();
     std::vector<Mask> now = Segment(view, nullptr);
     Mask object = PickMaskNow(*pick_mask, now, view.rgb);
+    if (a.push()) return ResolvePush(a, object);
     std::array<double, 2> grasp = ToTable(GraspPixel(object));
     std::array<double, 2> centre = ToTable(MaskCentre(object));
     std::array<double, 2> target = a.place() ? std::array<double, 2>{a.place()->x(), a.place()->y()}
@@ -456,6 +508,13 @@ struct Api::Impl {
         std::make_shared<ActionObject>(pick, place, Turn(args), ParseBounds(args, "bounds")));
   }
 
+  Value Push(const Args& args) {
+    auto pick = args.Object<LocationObject>("pick");
+    auto place = args.Object<LocationObject>("place");
+    return Value::Object(
+        std::make_shared<ActionObject>(pick, place, 0.0, ParseBounds(args, "bounds"), true));
+  }
+
   Value DistractorActions(const Args& args) {
     CheckTool(args);
     auto masks = ObjectList<MaskObject>(args, "mask_obs");
@@ -585,6 +644,12 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "Locations are clamped to `bounds`; a rotation is a pick and place at the same "
              "location with an angle.",
              &I::PickPlace)},
+      {2, Fn(impl, "Push", {P{"pick"}, P{"place"}, P{"bounds"}},
+             "One push of the spatula, the robot's tool in the sweeping tasks: the blade comes "
+             "down near the table just behind the object at location `pick` and drives it "
+             "straight so that its centre ends on location `place`; whatever stands in the way "
+             "is pushed along. Locations are clamped to `bounds`.",
+             &I::Push)},
       {2, Fn(impl, "DistractorActions", {P{"mask_obs"}, P{"obj_list"}, P{"tool", suction}},
              "Returns actions that move every object of `mask_obs` whose index is not in "
              "`obj_list` out of the way (to free table space clear of every place target).",
@@ -597,7 +662,8 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              &I::RearrangeActions)},
       {3, Fn(impl, "RobotExecution", {P{"action"}},
              "Executes one action or a list of actions now, one after the other, and returns a "
-             "dict with 'success' (every action's pick held an object), 'executed' (actions "
+             "dict with 'success' (every action's pick held an object, or its push met one), "
+             "'executed' (actions "
              "run by this call) and 'steps' (actions run so far). Once the episode is over the "
              "robot stops and the program ends.",
              &I::RobotExecution)},

@@ -1,6 +1,6 @@
 // The Instruct2Act API bound into the sandboxed interpreter: `obs`, `templates`, `BOUNDS` and
 // the functions GetObsImage, SaveFailureImage, SAM, ImageCrop, CLIPRetrieval, get_objs_match,
-// Pixel2Loc, PickPlace, DistractorActions, RearrangeActions, RobotExecution, with the argument
+// Pixel2Loc, PickPlace, Push, DistractorActions, RearrangeActions, RobotExecution, with the argument
 // names of the paper. The same registrations generate the documentation the prompt lists, so
 // the two cannot disagree.
 //

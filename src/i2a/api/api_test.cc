@@ -39,11 +39,12 @@ class WorldRobot : public Robot {
   const world::CameraModel& top_camera() const override {
     return world_.camera(world::ViewName::kTop);
   }
+  world::EndEffector tool() const override { return world_.scene().end_effector; }
   bool accepting() const override { return steps_ < budget_; }
   ExecutionReport Execute(const world::Action& a) override {
     last_ = world_.Execute(a);
     ++steps_;
-    return {last_.picked != 0, steps_};
+    return {last_.picked != 0 || last_.pushed, steps_};
   }
   int steps() const override { return steps_; }
   void set_budget(int budget) { budget_ = budget; }
@@ -283,6 +284,56 @@ print(l, round(l.x, 2), round(l[1], 2), len(m), GetObsImage(obs).shape)
 )");
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.output, "Location(x=0.500, y=0.000) 0.5 0.0 1 (128, 256, 3)\n");
+}
+
+// a small red block and, where it should go, a visual-only blue line; the robot holds `tool`
+world::SceneSpec BlockAndLine(world::EndEffector tool) {
+  world::ObjectSpec line = Catalogue("line", "line", "blue", {0.45, -0.05, 0}, 0, true);
+  line.collides = false;
+  world::SceneSpec s = Scene({Catalogue("block", "small block", "red", {0.65, 0.1, 0}, 0, false),
+                              line});
+  s.end_effector = tool;
+  return s;
+}
+
+const char* kPushBlockToLine = R"(
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+block = CLIPRetrieval(objs, 'red small block')
+line = CLIPRetrieval(objs, 'blue line', pre_obj1=block)
+info = RobotExecution(ACTION(Pixel2Loc(block, masks), Pixel2Loc(line, masks), BOUNDS))
+print(info['success'], info['executed'])
+)";
+
+std::string PushBlockToLine(const std::string& action) {
+  std::string p = kPushBlockToLine;
+  p.replace(p.find("ACTION"), 6, action);
+  return p;
+}
+
+TEST(Api, PushCarriesTheObjectsCentreToThePlace) {
+  Harness h(BlockAndLine(world::EndEffector::kSpatula));
+  script::RunResult r = h.Run(PushBlockToLine("Push"));
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(h.robot.last().pushed);
+  EXPECT_EQ(h.robot.last().tool, world::EndEffector::kSpatula);
+  Vec3 p = h.robot.world().Object(1).pose.position;
+  EXPECT_LT(std::hypot(p.x - 0.45, p.y + 0.05), 0.015) << p.x << " " << p.y;
+  // the blade's sensor met the block
+  EXPECT_EQ(r.output, "True 1\n");
+}
+
+TEST(Api, TheActionMustFitTheToolTheRobotHolds) {
+  Harness spatula(BlockAndLine(world::EndEffector::kSpatula));
+  script::RunResult r = spatula.Run(PushBlockToLine("PickPlace"));
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("holds the spatula in this task: it pushes (Push)"), std::string::npos)
+      << r.error;
+  Harness cup(BlockAndLine(world::EndEffector::kSuction));
+  r = cup.Run(PushBlockToLine("Push"));
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("holds the suction cup in this task"), std::string::npos) << r.error;
+  EXPECT_EQ(cup.robot.steps(), 0);
 }
 
 TEST(ApiDocs, EveryFunctionIsDocumentedInDocsApiMd) {

@@ -68,6 +68,7 @@ std::optional<script::Value> LocationObject::GetItem(const script::Value& key) c
 }
 
 std::string ActionObject::Repr() const {
+  if (push_) return "<Action push " + pick_->Repr() + " -> " + place_->Repr() + ">";
   std::string place = place_ ? place_->Repr() : std::string("a free spot");
   std::string turn = turn_ == 0 ? "" : ", turn " + Fixed(turn_ * 180 / M_PI) + " deg";
   return "<Action pick " + pick_->Repr() + " -> place " + place + turn + ">";

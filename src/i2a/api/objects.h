@@ -85,7 +85,8 @@ class LocationObject : public script::HostObject {
   std::shared_ptr<const MaskObject> mask_;
 };
 
-// one pick-and-place, resolved against the scene when it is executed
+// one pick-and-place (or, with `push`, one push of the spatula), resolved against the scene
+// when it is executed
 class ActionObject : public script::HostObject {
  public:
   static constexpr const char* kTypeName = "Action";
@@ -93,8 +94,15 @@ class ActionObject : public script::HostObject {
     double x_min, x_max, y_min, y_max;
   };
   ActionObject(std::shared_ptr<const LocationObject> pick,
-               std::shared_ptr<const LocationObject> place, double turn, Bounds bounds)
-      : pick_(std::move(pick)), place_(std::move(place)), turn_(turn), bounds_(bounds) {}
+               std::shared_ptr<const LocationObject> place, double turn, Bounds bounds,
+               bool push = false)
+      : pick_(std::move(pick)),
+        place_(std::move(place)),
+        turn_(turn),
+        bounds_(bounds),
+        push_(push) {}
+  // a push: the object at pick() is pushed so that its centre ends on place()
+  bool push() const { return push_; }
   const LocationObject& pick() const { return *pick_; }
   // null: "out of the way", a free spot chosen when the action runs
   const LocationObject* place() const { return place_.get(); }
@@ -108,6 +116,7 @@ class ActionObject : public script::HostObject {
   std::shared_ptr<const LocationObject> pick_, place_;
   double turn_;
   Bounds bounds_;
+  bool push_;
 };
 
 }  // namespace i2a::api

@@ -11,10 +11,10 @@
 namespace i2a::api {
 
 // what the robot itself knows after an action: whether the suction cup held an object (its
-// vacuum sensor) and how many actions it has executed. Never the task's verdict: a program (and
+// vacuum sensor), or the spatula's blade met one (its force sensor), and how many actions it has executed. Never the task's verdict: a program (and
 // the writer that reads its errors) must not learn whether the task succeeded.
 struct ExecutionReport {
-  bool held = false;  // the cup held an object while it moved
+  bool held = false;  // the cup held an object while it moved (the blade pushed one)
   int steps = 0;      // actions executed in the episode so far
 };
 
@@ -26,6 +26,8 @@ class Robot {
   // the front view now (RGB only is enough)
   virtual Image ObserveFront() = 0;
   virtual const world::CameraModel& top_camera() const = 0;
+  // the end effector the robot holds (the task hands it over, as VIMA's tasks do)
+  virtual world::EndEffector tool() const = 0;
   // whether the robot still takes actions: false once the episode is over (the evaluation
   // stops the robot, as VIMA's loop stops at done); a program that acts then is halted
   virtual bool accepting() const = 0;

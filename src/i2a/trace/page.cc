@@ -356,7 +356,7 @@ std::string Actions(const Trace& t, Files& files) {
     const ActionTrace& a = t.actions[i];
     const agent::ExecutedAction& e = a.executed;
     std::string n = std::to_string(i + 1);
-    std::string what = agent::DescribeAction(e.action, e.result.picked != 0);
+    std::string what = agent::DescribeAction(e.action, e.result);
     html += "<h3 id=\"action" + n + "\">Action " + n +
             (a.attempt ? " (attempt " + std::to_string(a.attempt) + ")" : "") + ": " +
             EscapeHtml(what) + "</h3>\n";
