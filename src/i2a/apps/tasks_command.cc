@@ -27,7 +27,7 @@ void RunTasks(bool json) {
   for (const Json& t : all) {
     std::string levels;
     for (const Json& l : t["levels"]) levels += (levels.empty() ? "" : ",") + l.get<std::string>();
-    std::printf("%02d %-28s %-9s max steps %d  %s\n", t["number"].get<int>(),
+    std::printf("%02d %-28s %-9s max steps %-2d  %s\n", t["number"].get<int>(),
                 t["name"].get<std::string>().c_str(), levels.c_str(), t["max_steps"].get<int>(),
                 t["template"].get<std::string>().c_str());
   }

@@ -60,7 +60,7 @@ constexpr double kLaneXs[] = {0.58, 0.64};
 // slots in the zone are this far apart, and this far inside its edges beyond the block's radius
 constexpr double kSlotSpacing = 0.06, kSlotInset = 0.012;
 // a clump with no clear way out is broken up by pushing a block this far
-constexpr double kBreakUp = 0.06;
+constexpr double kBreakUp = 0.06, kNudgeClearance = 0.002, kNudgeFromZone = 0.03;
 
 Vec3 Flat(Vec3 v) { return {v.x, v.y, 0}; }
 
@@ -222,7 +222,7 @@ class Sweep : public Task {
   // path to a free slot of the zone is the fewest and shortest pushes, straight or around the
   // line by a side lane, with the block kept off the line. When every such path meets other
   // blocks, the first block in the way is pushed aside to a free spot first, or, with no clear
-  // way to one, straight away from the block it is in the way of.
+  // way to one, nudged a few centimetres where it meets nothing.
   std::optional<world::Action> Oracle(const EpisodeSpec& spec, const world::World& world,
                                       const Progress&) const override {
     const SweepRule& rule = *spec.sweep;
@@ -265,13 +265,26 @@ class Sweep : public Task {
       }
     }
     if (plans.empty()) return std::nullopt;
-    // no block in the way has a clear way aside: push the first one straight away from the block
-    // it stands in the way of, to break up the clump
+    // no block in the way has a clear way to a spot aside: nudge it (or else the block it stands
+    // in the way of) a few centimetres in the first of eight directions that meets nothing,
+    // keeping a target off the line and out of the zone; or else push it straight away
     const Plan& plan = plans.front();
     int in_the_way = plan.blocking.front();
     Vec3 there = Flat(world.Object(in_the_way).pose.position);
-    Vec3 away = (there - plan.from) * (kBreakUp / std::max(1e-6, DistXY(there, plan.from)));
-    return PushAction(world, in_the_way, there + away);
+    Vec3 away = (there - plan.from) * (1 / std::max(1e-6, DistXY(there, plan.from)));
+    for (int id : {in_the_way, plan.id}) {
+      Vec3 at = Flat(world.Object(id).pose.position);
+      for (int k = 0; k < 8; ++k) {
+        Vec3 to = at + Quat::FromYaw(k * M_PI / 4).Rotate(away) * kBreakUp;
+        PathCheck check = CheckPath(spec, world, id, at, {to}, kNudgeClearance);
+        if (check.blocking.empty() && !(IsDragged(spec, id) && check.on_line) &&
+            PointAreaDistance(to, rule.zone) > kNudgeFromZone &&
+            world::kBounds.ContainsXY(to.x, to.y)) {
+          return PushAction(world, id, to);
+        }
+      }
+    }
+    return PushAction(world, in_the_way, there + away * kBreakUp);
   }
 
  private:
@@ -361,7 +374,7 @@ class Sweep : public Task {
 
   // what pushing `id` along the path meets: other blocks, and the line
   static PathCheck CheckPath(const EpisodeSpec& spec, const world::World& world, int id, Vec3 at,
-                             const std::vector<Vec3>& path) {
+                             const std::vector<Vec3>& path, double clearance = kClearance) {
     PathCheck check;
     double r = FootprintRadius(world.scene().objects[id - 1]);
     double reach = std::max(world::kBladeWidth / 2, r);
@@ -381,10 +394,10 @@ class Sweep : public Task {
           double along = v.x * d.x + v.y * d.y;
           double across = std::abs(v.x * d.y - v.y * d.x);
           if (along < 0) {
-            meets = meets || (along > -kClearance && across < world::kBladeWidth / 2 + kClearance);
+            meets = meets || (along > -clearance && across < world::kBladeWidth / 2 + clearance);
           } else {
             double beyond = std::max(0.0, along - length);
-            meets = meets || std::hypot(beyond, across) < reach + kClearance;
+            meets = meets || std::hypot(beyond, across) < reach + clearance;
           }
         }
         bool counted = std::find(check.blocking.begin(), check.blocking.end(), other) !=
