@@ -48,14 +48,18 @@ TEST(Cli, TasksListsEveryTaskWithItsLevels) {
   Result r = RunI2a("tasks --json");
   ASSERT_EQ(r.status, 0) << r.err;
   i2a::Json tasks = i2a::ParseJson(r.out, "i2a tasks --json");
-  ASSERT_EQ(tasks.size(), 12u);
+  ASSERT_EQ(tasks.size(), 14u);
   EXPECT_EQ(tasks[0]["name"], "visual_manipulation");
   EXPECT_EQ(tasks[0]["max_steps"], 3);
   EXPECT_EQ(tasks[0]["levels"], i2a::Json::array({"L1", "L2", "L3"}));
   EXPECT_EQ(tasks.back()["name"], "pick_in_order_then_restore");
   for (const i2a::Json& t : tasks) {
-    if (t["name"] == "same_texture") {
+    if (t["name"] == "same_texture" || t["name"] == "sweep_without_touching") {
       EXPECT_EQ(t["levels"], i2a::Json::array({"L4"}));
+    }
+    // L3 lacks task 12
+    if (t["name"] == "sweep_without_exceeding") {
+      EXPECT_EQ(t["levels"], i2a::Json::array({"L1", "L2"}));
     }
   }
 }
@@ -210,7 +214,7 @@ TEST(Cli, BenchSkipsThePairsNoLevelDefines) {
   std::string d = Dir("bench_pairs");
   Result r = RunI2a("bench --tasks all --levels L4 --seeds 0 --planner oracle --out " + d);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("ran 2 episodes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ran 3 episodes"), std::string::npos) << r.out;
   EXPECT_EQ(r.err.find("note: skipping the pairs no level defines: visual_manipulation L4"), 0u)
       << r.err;
   ExpectUsageError("bench --tasks same_texture --levels L1 --seeds 0 --out " + d + "/x",
