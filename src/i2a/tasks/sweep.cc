@@ -221,8 +221,9 @@ class Sweep : public Task {
   // at a time: of the unswept targets, the one whose
   // path to a free slot of the zone is the fewest and shortest pushes, straight or around the
   // line by a side lane, with the block kept off the line. When every such path meets other
-  // blocks, the first block in the way is pushed aside to a free spot first, or, with no clear
-  // way to one, nudged a few centimetres where it meets nothing.
+  // blocks, a straight way that meets only targets still needed sweeps them along; else the
+  // first block in the way is pushed aside to a free spot first, or, with no clear way to one,
+  // nudged a few centimetres where it meets nothing.
   std::optional<world::Action> Oracle(const EpisodeSpec& spec, const world::World& world,
                                       const Progress&) const override {
     const SweepRule& rule = *spec.sweep;
@@ -257,6 +258,16 @@ class Sweep : public Task {
                      [](const Plan& a, const Plan& b) { return a.Better(b); });
     if (!plans.empty() && plans.front().blocking.empty()) {
       return PushAction(world, plans.front().id, plans.front().path.front());
+    }
+    // a way that meets only targets still needed sweeps them along
+    int need = rule.count - CountSwept(spec, world);
+    for (const Plan& plan : plans) {
+      bool all_needed = static_cast<int>(plan.blocking.size()) + 1 <= need &&
+                        std::all_of(plan.blocking.begin(), plan.blocking.end(),
+                                    [&](int b) { return IsDragged(spec, b); });
+      if (all_needed && plan.path.size() == 1) {
+        return PushAction(world, plan.id, plan.path.front());
+      }
     }
     for (const Plan& plan : plans) {
       int in_the_way = plan.blocking.front();
