@@ -14,6 +14,20 @@
 namespace i2a::world {
 namespace {
 
+// puts mocap body `mocap` (a tool: the cup or the blade) at `position`, turned `yaw` about z
+void SetMocapPose(mjData* data, int mocap, const Vec3& position, double yaw) {
+  double* p = data->mocap_pos + 3 * mocap;
+  double* q = data->mocap_quat + 4 * mocap;
+  p[0] = position.x;
+  p[1] = position.y;
+  p[2] = position.z;
+  Quat r = Quat::FromYaw(yaw);
+  q[0] = r.w;
+  q[1] = r.x;
+  q[2] = r.y;
+  q[3] = r.z;
+}
+
 // the held object is lowered in steps of this size, then the contact height is bisected
 constexpr double kLowerStep = 0.002;
 constexpr int kBisections = 7;
@@ -364,16 +378,7 @@ void World::ShowCarry(Carried from, const Vec3& to, double yaw1) {
 }
 
 void World::MoveCup(mjData* data, const Vec3& position, double yaw) const {
-  double* p = data->mocap_pos + 3 * suction_mocap_;
-  double* q = data->mocap_quat + 4 * suction_mocap_;
-  p[0] = position.x;
-  p[1] = position.y;
-  p[2] = position.z;
-  Quat r = Quat::FromYaw(yaw);
-  q[0] = r.w;
-  q[1] = r.x;
-  q[2] = r.y;
-  q[3] = r.z;
+  SetMocapPose(data, suction_mocap_, position, yaw);
 }
 
 ActionResult World::Execute(const Action& raw) {
@@ -435,16 +440,7 @@ ActionResult World::PickAndPlace(const Action& a) {
 }
 
 void World::MoveBlade(const Vec3& position, double yaw) {
-  double* p = data_->mocap_pos + 3 * spatula_mocap_;
-  double* q = data_->mocap_quat + 4 * spatula_mocap_;
-  p[0] = position.x;
-  p[1] = position.y;
-  p[2] = position.z;
-  Quat r = Quat::FromYaw(yaw);
-  q[0] = r.w;
-  q[1] = r.x;
-  q[2] = r.y;
-  q[3] = r.z;
+  SetMocapPose(data_, spatula_mocap_, position, yaw);
 }
 
 bool World::BladeTouches(bool movable_only) const {
