@@ -190,6 +190,10 @@ std::string ForEpisode(const llm::Example& e, const tasks::EpisodeSpec& spec) {
     if (slot == "dragged_texture" || slot == "base_texture") slots[slot] = "'" + word + " object'";
     if (slot == "direction") slots[slot] = "'" + word + "'";
     if (slot == "twist_obj_texture") slots["dragged_texture"] = "'" + word + " objects'";
+    if (slot == "det") {
+      std::map<std::string, int> counts = {{"all", 0}, {"two", 2}, {"three", 3}};
+      slots["count"] = llm::CountSlot(counts.count(word) ? counts[word] : 1);
+    }
   }
   // a pure-language example names its objects in words: this episode's words
   for (const tasks::Placeholder& p : spec.placeholders) {

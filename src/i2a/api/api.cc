@@ -576,10 +576,37 @@ struct Api::Impl {
     return -(degrees.AsBool() ? DegToRad(a) : a);
   }
 
+  // a mask's extent on the table, as [[x_min, x_max], [y_min, y_max]] like BOUNDS: where its
+  // pixels' corners fall in robot coordinates
+  Value MaskExtent(const Args& args) {
+    auto masks = ObjectList<MaskObject>(args, "masks");
+    const Mask& mask = MaskAt(args, args.Get("obj"), masks)->mask();
+    cv::Rect box = cv::boundingRect(mask);
+    if (box.empty()) throw HostError("ValueError", "MaskExtent() mask is empty");
+    std::array<double, 2> a = ToTable({static_cast<double>(box.y), static_cast<double>(box.x)});
+    std::array<double, 2> b = ToTable({static_cast<double>(box.y + box.height),
+                                       static_cast<double>(box.x + box.width)});
+    auto pair = [](double u, double v) {
+      return Value::NewList({Value::Float(std::min(u, v)), Value::Float(std::max(u, v))});
+    };
+    return Value::NewList({pair(a[0], b[0]), pair(a[1], b[1])});
+  }
+
+  // a place: a location, or an (x, y) pair of robot coordinates computed by the program
+  static std::shared_ptr<LocationObject> PlaceArg(const Args& args) {
+    const Value& v = args.Get("place");
+    if (auto loc = v.ObjectAs<LocationObject>()) return loc;
+    bool pair = (v.is_list() || v.is_tuple()) && v.items().size() == 2 &&
+                v.items()[0].is_number() && v.items()[1].is_number();
+    if (!pair) throw args.WrongType("place", "Location or an (x, y) pair of numbers", v);
+    return std::make_shared<LocationObject>(v.items()[0].AsFloat(), v.items()[1].AsFloat(),
+                                            nullptr);
+  }
+
   Value PickPlace(const Args& args) {
     CheckTool(args);
     auto pick = args.Object<LocationObject>("pick");
-    auto place = args.Object<LocationObject>("place");
+    auto place = PlaceArg(args);
     if (!args.IsNone("yaw_angle_degree") && !args.IsNone("yaw_angle")) {
       throw HostError("TypeError", "PickPlace() takes yaw_angle_degree or yaw_angle, not both");
     }
@@ -589,7 +616,7 @@ struct Api::Impl {
 
   Value Push(const Args& args) {
     auto pick = args.Object<LocationObject>("pick");
-    auto place = args.Object<LocationObject>("place");
+    auto place = PlaceArg(args);
     return Value::Object(
         std::make_shared<ActionObject>(pick, place, 0.0, ParseBounds(args, "bounds"), true));
   }
@@ -728,11 +755,17 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "Returns the robot-frame location of the centre of mask `obj` (an index into "
              "`masks`, or a mask). The location remembers its mask.",
              &I::Pixel2Loc)},
+      {2, Fn(impl, "MaskExtent", {P{"obj"}, P{"masks"}},
+             "Returns the robot-frame extent of mask `obj` (an index into `masks`, or a mask) "
+             "on the table as [[x_min, x_max], [y_min, y_max]], like BOUNDS: where a zone or a "
+             "line begins and ends, which its centre alone does not say.",
+             &I::MaskExtent)},
       {2, Fn(impl, "PickPlace",
              {P{"pick"}, P{"place"}, P{"bounds"}, P{"yaw_angle_degree", none}, P{"tool", suction},
               P{"yaw_angle", none}, P{"degrees", Value::Bool(true)}},
              "One pick-and-place action: picks the object at location `pick` (on its material) "
-             "and puts its centre on location `place`, turned clockwise by `yaw_angle_degree` "
+             "and puts its centre on location `place` (a location, or an (x, y) pair of robot "
+             "coordinates), turned clockwise by `yaw_angle_degree` "
              "degrees seen from above (or `yaw_angle`, in degrees unless degrees=False). "
              "Locations are clamped to `bounds`; a rotation is a pick and place at the same "
              "location with an angle.",
@@ -740,7 +773,8 @@ std::vector<Entry> Entries(Api::Impl* impl) {
       {2, Fn(impl, "Push", {P{"pick"}, P{"place"}, P{"bounds"}},
              "One push of the spatula, the robot's tool in the sweeping tasks: the blade comes "
              "down near the table just behind the object at location `pick` and drives it "
-             "straight so that its centre ends on location `place`; whatever stands in the way "
+             "straight so that its centre ends on location `place` (a location, or an (x, y) "
+             "pair); whatever stands in the way "
              "is pushed along. Locations are clamped to `bounds`.",
              &I::Push)},
       {2, Fn(impl, "DistractorActions", {P{"mask_obs"}, P{"obj_list"}, P{"tool", suction}},

@@ -29,6 +29,7 @@ enum class Family {
   kTwist,             // 09: turn every object of a texture by the angle examples show
   kSameTexture,       // 14: put every object of a base's texture into it
   kSameProfile,       // 15: put every object of a base's profile (square, round) into it
+  kSweep,             // 12, 13: push some objects of a texture into a zone, clear of a line
 };
 
 // how the instruction names its objects
@@ -53,6 +54,8 @@ std::string RestoreSlot(bool restore);
 std::string FramesSlot(const std::vector<std::string>& names);
 // the <<demos>> slot of kTwist: the list of (before, after) template pairs
 std::string DemosSlot(const std::vector<std::pair<std::string, std::string>>& pairs);
+// the <<count>> slot of kSweep: how many objects to sweep, every one that matches when 0
+std::string CountSlot(int count);
 // the <<attribute>> slot of kSameTexture and kSameProfile ('texture' or 'profile'), or ""
 std::string AttributeSlot(Family family);
 

@@ -106,6 +106,13 @@ const char* const kDirectionWords[] = {"north", "south", "east", "west"};
 const char* const kTextureAttribute[] = {"texture", "colour", "color", "pattern", "look"};
 const char* const kProfileAttribute[] = {"profile", "outline", "silhouette", "shape"};
 const char* const kAllWords[] = {"all", "every", "each", "any"};
+// a sweep: its verbs, how a line is to be kept clear ("without exceeding the line"), and how
+// many objects it asks for
+const char* const kSweepVerbs[] = {"sweep", "push", "brush", "shove"};
+const char* const kSweepLimits[] = {"exceeding", "touching", "crossing", "passing", "reaching",
+                                    "hitting",   "exceed",   "touch",    "cross",   "pass"};
+const char* const kSweepAll[] = {"all", "every", "each"};
+const char* const kSweepOne[] = {"any", "one", "a", "an", "single"};
 
 const char* const kOtherWords[] = {"the",
                                    "a",
@@ -229,7 +236,12 @@ const char* const kOtherWords[] = {"the",
                                    "specific",
                                    "angle",
                                    "examples",
-                                   "example"};
+                                   "example",
+                                   "without",
+                                   "blocks",
+                                   "objects",
+                                   "line",
+                                   "zone"};
 
 template <size_t N>
 bool OneOf(const std::string& w, const char* const (&list)[N]) {
@@ -281,6 +293,9 @@ const std::set<std::string>& KnownWords() {
     add(kTextureAttribute);
     add(kProfileAttribute);
     add(kAllWords);
+    add(kSweepVerbs);
+    add(kSweepLimits);
+    add(kSweepOne);
     add(kOtherWords);
     return out;
   }();
@@ -861,6 +876,63 @@ std::optional<std::pair<size_t, Family>> SameAttribute(const Tokens& t) {
   return std::nullopt;
 }
 
+// a plural object description names its singular: "the red small blocks" -> "the red small
+// block"
+std::string Singular(const std::string& text) {
+  size_t last = text.rfind(' ') + 1;
+  std::string word = text.substr(last);
+  bool plural = word.size() > 1 && word.back() == 's' &&
+                CatalogueWords().count(word.substr(0, word.size() - 1)) > 0;
+  return plural ? text.substr(0, text.size() - 1) : text;
+}
+
+// "Sweep {det} {swept_obj} into {bounds} without exceeding {constraint}.": how many (all, any,
+// one of, two ...) right after the verb, the objects up to the preposition, the zone up to
+// "without", and the line after the word for how it is kept clear
+Reading ReadSweep(const Tokens& t, size_t verb, int clicks) {
+  if (clicks > 0) CannotRead("a sweep names its objects, zone and line, not by pointing");
+  size_t end = SentenceEnd(t, verb);
+  Reading r;
+  r.family = Family::kSweep;
+  size_t from = verb + 1;
+  bool all = false;
+  int count = 0;
+  for (; from < end; ++from) {
+    size_t used = 0;
+    std::optional<double> n = t[from].kind == Token::Kind::kNumber
+                                  ? std::optional<double>(t[from].number)
+                                  : NumberInWords(t, from, &used);
+    if (IsWordOf(t[from], kSweepAll)) {
+      all = true;
+    } else if (n && *n >= 1 && *n == std::floor(*n)) {
+      count = static_cast<int>(*n);
+    } else if (IsWordOf(t[from], kSweepOne)) {
+      count = std::max(count, 1);
+    } else if (!t[from].Is("of") && !t[from].Is("the")) {
+      break;
+    }
+  }
+  r.count = all ? 0 : count;
+  std::optional<size_t> prep = FindWord(t, kPrepositions, from, end);
+  if (!prep) CannotRead("it does not say where to sweep the objects (into ...)");
+  std::optional<size_t> without = std::nullopt;
+  for (size_t i = *prep; i < end && !without; ++i) {
+    if (t[i].Is("without") || (t[i].Is("not") && i + 1 < end && IsWordOf(t[i + 1], kSweepLimits))) {
+      without = i;
+    }
+  }
+  if (!without) CannotRead("it does not say which line the objects must keep clear of (without ...)");
+  std::optional<size_t> limit = FindWord(t, kSweepLimits, *without, end);
+  if (!limit) CannotRead("it does not say how the objects keep clear of the line (exceeding ...)");
+  ObjectReader objects(t, 0);
+  ObjectRef swept = objects.Read(from, *prep, "dragged_obj");
+  if (swept.kind == ObjectRef::Kind::kText) swept.text = Singular(swept.text);
+  r.objects["swept_obj"] = swept;
+  r.objects["bounds"] = objects.Read(*prep + 1, *without, "base_obj");
+  r.objects["constraint"] = objects.Read(*limit + 1, end, "base_obj");
+  return r;
+}
+
 template <size_t N>
 std::vector<std::string> ListOf(const char* const (&list)[N]) {
   return {std::begin(list), std::end(list)};
@@ -946,9 +1018,12 @@ Reading ReadInstruction(const std::string& text, int clicks) {
   // turn back" (checked first: twist's examples say "from ... to")
   bool twists = rotate && !put && Placeholders(t, 0, t.size()).size() >= 2 &&
                 !FindAngle(t, 0, t.size(), &angle_at);
+  std::optional<size_t> sweep = FindWord(t, kSweepVerbs);
   // the families that name more than a put: their words decide before a put's reading does
   if (twists) {
     r = ReadTwist(t);
+  } else if (sweep && !put) {
+    r = ReadSweep(t, *sweep, clicks);
   } else if (put && same && *put < same->first) {
     r = ReadSameAttribute(t, *put, same->first, same->second);
   } else if (motion) {

@@ -2,7 +2,7 @@
 // which objects it names (by a {placeholder}, by words, or by the user's clicks), its angle and
 // whether it asks to restore, which frames show a motion or an order of moves, and in which
 // direction an old neighbour stood, which examples show a twist and which attribute objects
-// share with a base. It reads only the text (and how many clicks came with it).
+// share with a base, and how many objects a sweep asks for. It reads only the text (and how many clicks came with it).
 //
 // It takes what people write besides VIMA's templates: synonyms (place/move/drop/set for put,
 // spin/turn/twist for rotate, put back/return for restore), extra words, punctuation and case,
@@ -52,6 +52,7 @@ struct Reading {
   std::string direction;            // kOldNeighbour: "north", "south", "east" or "west"
   // kTwist: the examples' (before, after) placeholders; the objects' texture is dragged_texture
   std::vector<std::pair<std::string, std::string>> demos;
+  int count = 0;  // kSweep: how many objects to sweep ("swept_obj"), every match when 0
   bool pointing = false;                      // every object is named by a click
   // set instead of the rest when the instruction cancels the task
   std::string cancelled;

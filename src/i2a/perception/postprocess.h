@@ -21,13 +21,14 @@ struct PostprocessParams {
   int min_box_side = 5;
   // ... and at most this (the pan, the longest object, is ~75 px; the paper's 100 also works)
   int max_box_side = 120;
-  // ... and cover at least this many pixels before opening (the smallest object, a letter T,
-  // covers ~220 px; the paper's 100 is kept)
-  int min_area = 100;
+  // ... and cover at least this many pixels before opening (the smallest object, the sweeping
+  // tasks' small block, covers ~60 px; the paper's 100 would drop it)
+  int min_area = 40;
   // side of the square opening kernel (the paper's 3)
   int open_kernel = 3;
-  // what is left after opening must cover at least this many pixels (the paper's 50)
-  int min_area_after_open = 50;
+  // what is left after opening must cover at least this many pixels (the paper's 50; a small
+  // block keeps ~45)
+  int min_area_after_open = 30;
   // a mask overlapping a larger kept one by more than this IoU is dropped (the paper's 0.3)
   double nms_iou = 0.3;
 };
