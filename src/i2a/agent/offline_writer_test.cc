@@ -408,6 +408,41 @@ INSTANTIATE_TEST_SUITE_P(
                   "a <<novel_name_base_obj>>.",
                   "text"}));
 
+// sweeps with the spatula: paraphrases of 12's template, its pure-language form
+class SweepParaphrase : public testing::TestWithParam<std::pair<const char*, const char*>> {};
+TEST_P(SweepParaphrase, Succeeds) {
+  for (uint64_t seed : {1, 3}) {
+    ExpectSuccess({"sweep_without_exceeding", GetParam().first, GetParam().second, seed});
+  }
+}
+INSTANTIATE_TEST_SUITE_P(
+    SweepWithoutExceeding, SweepParaphrase,
+    testing::Values(
+        std::pair{"Sweep <<det>> {swept_obj} into {bounds} without exceeding {constraint}.",
+                  "multi"},
+        std::pair{"please push <<det>> of the {swept_obj} into the {bounds} without crossing "
+                  "the {constraint}",
+                  "multi"},
+        std::pair{"Sweep <<det>> <<swept_obj>>s into the <<bounds>> without exceeding the "
+                  "<<constraint>>.",
+                  "text"}));
+
+// 13 at L4: the program goes round the line by a lane and looks again after each push; it runs
+// to its end (whether the task succeeds is measured in docs/benchmark.md)
+TEST(OfflineWriterEpisode, SweepWithoutTouchingRunsItsPushes) {
+  for (const char* modality : {"multi", "text"}) {
+    EpisodeRecord r = RunEpisode(
+        {.task = "sweep_without_touching", .level = "L4", .seed = 1, .modality = modality});
+    SCOPED_TRACE(r.instruction);
+    EXPECT_EQ(r.planner, "offline");
+    ASSERT_TRUE(r.program.has_value()) << r.failure.value_or("");
+    EXPECT_NE(r.program->find("Push("), std::string::npos);
+    EXPECT_GE(r.steps, 3);
+    EXPECT_EQ(r.failure.value_or("").rfind("script:", 0), std::string::npos)
+        << r.failure.value_or("");
+  }
+}
+
 // a comparison by a made-up adjective whose meaning only pictures show is refused, not guessed
 TEST(OfflineWriterEpisode, UnknownComparativesAreRefused) {
   EpisodeOptions o{.task = "novel_adj", .seed = 1};

@@ -293,15 +293,20 @@ def nearest(masks, place, area):
     except ValueError:
         if isinstance(shown, str):
             raise
-        # a small object's texture blurs in the top view: the other object looking most like
-        # the image
+        # a small object's texture blurs in the top view: an object whose texture has the
+        # image's name, else the other object looking most like the image
         shown_objs, shown_masks = ImageCrop(image=shown, masks=SAM(image=shown))
+        shown_texture = CLIPClassify(objs=shown_objs[:1], attribute='texture')[0]
+        named = CLIPClassify(objs=objs, attribute='texture')
         others = []
         for i in range(len(objs)):
             if i != zone and i != line:
                 others.append(i)
         row, col = get_objs_match(objs_list1=shown_objs[:1], objs_list2=[objs[i] for i in others])
         first = others[col[0]]
+        for i in others:
+            if named[i] == shown_texture:
+                first = i
     # the objects to sweep: every one of the named object's texture
     textures = CLIPClassify(objs=objs, attribute='texture')
     swept = []
@@ -565,14 +570,13 @@ std::vector<Example> PromptExamples(const std::string& modality) {
          {{"base_obj", "'the yellow pan'"}, {"attribute", AttributeSlot(Family::kSameProfile)}}},
         {Family::kSweep,
          Naming::kQuery,
-         "Sweep all red small blocks into the blue three-sided rectangle without touching the "
-         "green line.",
+         "Sweep all red small blocks into the blue three-sided rectangle without exceeding "
+         "the green line.",
          0,
          {{"swept_obj", "'the red small block'"},
           {"bounds", "'the blue three-sided rectangle'"},
           {"constraint", "'the green line'"},
-          {"count", CountSlot(0)}},
-         "sweep_without_touching"},
+          {"count", CountSlot(0)}}},
     };
   }
   if (modality == "pointing") {

@@ -102,6 +102,30 @@ TEST(ReadInstruction, VimaTemplatesOfFramesAndNeighbours) {
   EXPECT_EQ(profile.family, Family::kSameProfile);
   EXPECT_EQ(Object(profile, "base_obj").text, "the green pan");
 
+  Reading sweep =
+      ReadInstruction("Sweep any {swept_obj} into {bounds} without exceeding {constraint}.", 0);
+  EXPECT_EQ(sweep.family, Family::kSweep);
+  EXPECT_EQ(sweep.count, 1);
+  EXPECT_EQ(Object(sweep, "swept_obj").text, "swept_obj");
+  EXPECT_EQ(Object(sweep, "bounds").text, "bounds");
+  EXPECT_EQ(Object(sweep, "constraint").text, "constraint");
+  Reading in_words = ReadInstruction(
+      "Sweep all red small blocks into the blue three-sided rectangle without touching the "
+      "green line.",
+      0);
+  EXPECT_EQ(in_words.family, Family::kSweep);
+  EXPECT_EQ(in_words.count, 0);
+  EXPECT_EQ(Object(in_words, "swept_obj").text, "the red small block");
+  EXPECT_EQ(Object(in_words, "bounds").text, "the blue three sided rectangle");
+  EXPECT_EQ(Object(in_words, "constraint").text, "the green line");
+  EXPECT_EQ(ReadInstruction("Push two of the {swept_obj} into {bounds}, not crossing {constraint}.",
+                            0)
+                .count,
+            2);
+  EXPECT_EQ(FailureOf("Sweep the {swept_obj} into {bounds}."),
+            "planner: cannot read instruction: it does not say which line the objects must keep "
+            "clear of (without ...)");
+
   // "in that order" after the places of task 17 is no sequence of frames
   EXPECT_EQ(ReadInstruction("Put {dragged_obj} into {base_obj_1} then {base_obj_2}, in that order.",
                             0)
