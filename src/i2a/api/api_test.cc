@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -363,6 +364,40 @@ TEST(Api, PushCarriesTheObjectsCentreToThePlace) {
   EXPECT_LT(std::hypot(p.x - 0.45, p.y + 0.05), 0.015) << p.x << " " << p.y;
   // the blade's sensor met the block
   EXPECT_EQ(r.output, "True 1\n");
+}
+
+TEST(Api, MaskExtentSaysWhereAMaskBeginsAndEndsAndPlacesMayBeNumbers) {
+  Harness h(BlockAndLine(world::EndEffector::kSpatula));
+  script::RunResult r = h.Run(R"(
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+block = CLIPRetrieval(objs, 'red small block')
+(x0, x1), (y0, y1) = MaskExtent(block, masks)
+print(round(x0, 2), round(x1, 2), round(y0, 2), round(y1, 2))
+RobotExecution(Push(Pixel2Loc(block, masks), ((x0 + x1) / 2 - 0.1, 0), BOUNDS))
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  // the 3 cm block stands at (0.65, 0.1): its extent is its sides, to a pixel (4 mm)
+  double x0, x1, y0, y1;
+  ASSERT_EQ(std::sscanf(r.output.c_str(), "%lf %lf %lf %lf", &x0, &x1, &y0, &y1), 4) << r.output;
+  EXPECT_NEAR(x0, 0.635, 0.006);
+  EXPECT_NEAR(x1, 0.665, 0.006);
+  EXPECT_NEAR(y0, 0.085, 0.006);
+  EXPECT_NEAR(y1, 0.115, 0.006);
+  Vec3 p = h.robot.world().Object(1).pose.position;
+  EXPECT_LT(std::hypot(p.x - 0.55, p.y), 0.015) << p.x << " " << p.y;
+
+  Harness bad(BlockAndLine(world::EndEffector::kSpatula));
+  r = bad.Run(R"(
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+RobotExecution(Push(Pixel2Loc(0, masks), (0.5, 'left'), BOUNDS))
+)");
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("Push() argument 'place' must be Location or an (x, y) pair of numbers, "
+                         "not tuple"),
+            std::string::npos)
+      << r.error;
 }
 
 TEST(Api, TheActionMustFitTheToolTheRobotHolds) {
