@@ -114,7 +114,7 @@ void RunObserver::Retrieved(int call, const api::Retrieval& retrieval) {
 void RunObserver::Executed(const agent::ExecutedAction& action) {
   recorder_.Executed(action);
   log_->Add({{"type", "action"},
-             {"action", agent::DescribeAction(action.action, action.result.picked != 0)},
+             {"action", agent::DescribeAction(action.action, action.result)},
              {"top", PngDataUrl(action.top)},
              {"front", PngDataUrl(action.front)}});
 }
