@@ -548,6 +548,20 @@ struct Api::Impl {
     return Value::Float(degrees);
   }
 
+  // the mean RGB of the pixels of the mask's own image under it: what a camera can say of an
+  // object's colour (and so of how light or dark it is) without naming it
+  Value MaskColor(const Args& args) {
+    auto m = args.Object<MaskObject>("mask");
+    const Mask& mask = m->mask();
+    const Image& rgb = m->image().frame().rgb;
+    if (mask.size() != rgb.size()) {
+      throw HostError("ValueError", "MaskColor() mask is not the size of its image");
+    }
+    if (cv::countNonZero(mask) == 0) throw HostError("ValueError", "MaskColor() mask is empty");
+    cv::Scalar mean = cv::mean(rgb, mask);
+    return Value::NewTuple({Value::Float(mean[0]), Value::Float(mean[1]), Value::Float(mean[2])});
+  }
+
   std::shared_ptr<const MaskObject> MaskAt(const Args& args, const Value& obj,
                                            const std::vector<std::shared_ptr<MaskObject>>& masks) {
     if (auto m = obj.ObjectAs<MaskObject>()) return m;
@@ -724,6 +738,11 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "(masks of one object in two images by the same camera, such as a "
              "demonstration's before and after scenes), in [-180, 180).",
              &I::MaskRotation)},
+      {1, Fn(impl, "MaskColor", {P{"mask"}},
+             "Returns the mean colour (r, g, b), each 0-255, of the pixels under `mask` in the "
+             "image it was segmented from (a workspace view or a template). Its lightness, "
+             "sum(MaskColor(mask=m)) / 3, tells a lighter object from a darker one.",
+             &I::MaskColor)},
       {2, Fn(impl, "Pixel2Loc", {P{"obj"}, P{"masks"}},
              "Returns the robot-frame location of the centre of mask `obj` (an index into "
              "`masks`, or a mask). The location remembers its mask.",

@@ -239,6 +239,32 @@ const std::string kSameAttribute = kDef + kLook +
                                      bounds=BOUNDS))
 )" + Execute("actions");
 
+// a made-up adjective is shown, not said: the first object of each example pair has it and the
+// second lacks it. A colour word (lighter, darker) shows as a difference in lightness, each
+// pair's as a share of its sum; a height word (taller, shorter) does not show in the example
+// images, which are top views, and then which of the two objects it fits is a guess.
+const std::string kNovelAdj =
+    kDef + R"(    # what the word means: the examples differ in lightness, or (in height) not from above
+    lighter = 0.0
+    for having, lacking in <<demos>>:
+        light_a = sum(MaskColor(mask=SAM(image=having)[0]))
+        light_b = sum(MaskColor(mask=SAM(image=lacking)[0]))
+        lighter += (light_a - light_b) / (light_a + light_b)
+)" + kLook +
+    R"(    # the base, then the two objects of the dragged object's shape: one has the word's
+    # attribute and the other the opposite
+    base_obj = CLIPRetrieval(objs=objs, query=<<base_obj>>)
+    first = CLIPRetrieval(objs=objs, query=<<dragged_obj>>, pre_obj1=base_obj)
+    second = CLIPRetrieval(objs=objs, query=<<dragged_obj>>, pre_obj1=base_obj, pre_obj2=first)
+    light_first = sum(MaskColor(mask=masks[first]))
+    light_second = sum(MaskColor(mask=masks[second]))
+    first_has_it = (light_first > light_second) == (lighter > 0)
+    # with 'less' the object to move is the one without it
+    less = <<less>>
+    dragged_obj = first if first_has_it != less else second
+)" + kPutMove +
+    Execute("action");
+
 // the template of a family named that way; null when there is none
 const std::string* Template(Family family, Naming naming) {
   bool pointing = naming == Naming::kPointing;
@@ -266,6 +292,8 @@ const std::string* Template(Family family, Naming naming) {
     case Family::kSameTexture:
     case Family::kSameProfile:
       return pointing ? nullptr : &kSameAttribute;
+    case Family::kNovelAdj:
+      return pointing ? nullptr : &kNovelAdj;
   }
   return nullptr;
 }
@@ -346,6 +374,8 @@ const char* FamilyTask(Family family) {
       return "same_texture";
     case Family::kSameProfile:
       return "same_shape";
+    case Family::kNovelAdj:
+      return "novel_adj";
   }
   return "";
 }
@@ -538,6 +568,20 @@ std::vector<Example> PromptExamples(const std::string& modality) {
        "Put all objects with the same profile as {base_obj} into it.",
        0,
        {{"base_obj", t("base_obj")}, {"attribute", AttributeSlot(Family::kSameProfile)}}},
+      {Family::kNovelAdj,
+       Naming::kQuery,
+       "This is a dax {dragged_obj}. This is a blicket {base_obj}. {demo_blicker_obj_1} is "
+       "kobar than {demo_less_blicker_obj_1}. {demo_blicker_obj_2} is kobar than "
+       "{demo_less_blicker_obj_2}. {demo_blicker_obj_3} is kobar than "
+       "{demo_less_blicker_obj_3}. Put the less kobar dax into the blicket.",
+       0,
+       {{"dragged_obj", t("dragged_obj")},
+        {"base_obj", t("base_obj")},
+        {"demos", DemosSlot({{"demo_blicker_obj_1", "demo_less_blicker_obj_1"},
+                             {"demo_blicker_obj_2", "demo_less_blicker_obj_2"},
+                             {"demo_blicker_obj_3", "demo_less_blicker_obj_3"}})},
+        {"less", "True"}},
+       "novel_adj_and_noun"},
   };
 }
 

@@ -29,6 +29,7 @@ enum class Family {
   kTwist,             // 09: turn every object of a texture by the angle examples show
   kSameTexture,       // 14: put every object of a base's texture into it
   kSameProfile,       // 15: put every object of a base's profile (square, round) into it
+  kNovelAdj,          // 06, 08: put the object a made-up adjective (shown by examples) fits
 };
 
 // how the instruction names its objects

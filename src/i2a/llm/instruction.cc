@@ -909,8 +909,64 @@ Tokens ApplyDefinitions(const Tokens& t) {
   return out;
 }
 
-// "{a} is kobar than {b}": a comparison by a word the reader does not know, whose meaning only
-// the pictures show; a program that ignored it would pick either object
+// ---- comparisons by made-up adjectives ----
+
+// what "{a} is kobar than {b}." sentences show: the word, and the pairs of images compared
+struct Comparisons {
+  std::string word;
+  std::vector<std::pair<std::string, std::string>> pairs;
+};
+
+const char* const kComparisonVerbs[] = {"is", "looks", "seems", "appears"};
+
+// the word of [from, to) when it is "{a} is [more] <word> than {b}", the word being none the
+// reader knows; "" otherwise
+std::string ComparisonWord(const Tokens& t, size_t from, size_t to) {
+  size_t w = from + 2;
+  if (w < to && t[w].Is("more")) ++w;
+  bool form = w + 3 == to && t[from].kind == Token::Kind::kPlaceholder &&
+              IsWordOf(t[from + 1], kComparisonVerbs) && t[w].kind == Token::Kind::kWord &&
+              t[w + 1].Is("than") && t[w + 2].kind == Token::Kind::kPlaceholder;
+  return form && !KnownWords().count(t[w].text) ? t[w].text : "";
+}
+
+// takes the comparison sentences out of `t` into `*out`, and the word (with a "less" or "more"
+// before it, "less" setting `*less`) out of the sentences that use it
+Tokens TakeComparisons(const Tokens& t, Comparisons* out, bool* less) {
+  Tokens rest;
+  for (size_t from = 0; from < t.size();) {
+    size_t end = SentenceEnd(t, from), next = std::min(end + 1, t.size());
+    std::string word = ComparisonWord(t, from, end);
+    if (word.empty()) {
+      rest.insert(rest.end(), t.begin() + from, t.begin() + next);
+    } else if (!out->word.empty() && word != out->word) {
+      CannotRead("its examples compare by two words, '" + out->word + "' and '" + word + "'");
+    } else {
+      out->word = word;
+      out->pairs.push_back({t[from].text, t[end - 1].text});
+    }
+    from = next;
+  }
+  if (out->word.empty()) return t;
+  Tokens used;
+  bool uses = false;
+  for (const Token& x : rest) {
+    if (!x.Is(out->word.c_str())) {
+      used.push_back(x);
+      continue;
+    }
+    uses = true;
+    if (!used.empty() && (used.back().Is("less") || used.back().Is("more"))) {
+      *less = used.back().Is("less");
+      used.pop_back();
+    }
+  }
+  if (!uses) CannotRead("its examples show what '" + out->word + "' means, but it does not use it");
+  return used;
+}
+
+// "{a} is kobar than {b}": a comparison by a word the reader does not know that is not between
+// two images, so nothing shows what it means; a program that ignored it would pick either object
 void RefuseUnknownComparisons(const Tokens& t) {
   for (size_t i = 1; i + 1 < t.size(); ++i) {
     if (t[i - 1].Is("is") && t[i].kind == Token::Kind::kWord && t[i + 1].Is("than") &&
@@ -921,9 +977,27 @@ void RefuseUnknownComparisons(const Tokens& t) {
   }
 }
 
+// a put of the object the compared word fits (or, with "less", does not): the examples' pairs
+// show what the word means, and the object to move is one of the dragged image's shape
+void ComparedPut(const Comparisons& compared, bool less, Reading& r) {
+  if (r.family != Family::kPut) {
+    CannotRead("it shows what '" + compared.word + "' means but does not ask to put the " +
+               compared.word + " object into a base");
+  }
+  if (r.objects["dragged_obj"].kind != ObjectRef::Kind::kPlaceholder) {
+    CannotRead("the object to compare by '" + compared.word + "' must be shown as an image");
+  }
+  r.family = Family::kNovelAdj;
+  r.demos = compared.pairs;
+  r.less = less;
+}
+
 Reading ReadInstruction(const std::string& text, int clicks) {
   // defined words are read before spelling is corrected: they are nobody's misspelling
-  Tokens all = ApplyDefinitions(Tokenize(text));
+  // and so are the made-up adjectives its examples compare by
+  Comparisons compared;
+  bool less = false;
+  Tokens all = TakeComparisons(ApplyDefinitions(Tokenize(text)), &compared, &less);
   CorrectSpelling(all);
   Tokens t = FollowCorrection(all);
   if (t.empty()) CannotRead("it is empty");
@@ -967,6 +1041,7 @@ Reading ReadInstruction(const std::string& text, int clicks) {
   } else {
     CannotRead("no action it knows (put, rotate, rearrange, ...) in '" + text + "'");
   }
+  if (!compared.word.empty()) ComparedPut(compared, less, r);
   r.pointing = clicks > 0;
   for (const auto& [role, ref] : r.objects) {
     if ((ref.kind == ObjectRef::Kind::kClick) != r.pointing) {

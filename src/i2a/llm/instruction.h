@@ -11,7 +11,10 @@
 // clockwise or anticlockwise, a cancellation ("I cancel this task. Stop!") and a correction
 // ("That instruction is wrong, use this one: ..."), of which it follows the latter. Words the
 // instruction defines ("This is a dax {dragged_obj_1}.") stand for what they were defined as;
-// a comparison by a word it does not know ("{a} is kobar than {b}") it refuses.
+// a comparison by a word it does not know between two images ("{a} is kobar than {b}.", 06 and
+// 08) shows what the word means, and the put that uses it ("Put the less kobar {dragged_obj}
+// into the {base_obj}.") asks for the object that has (or lacks) it; such a comparison of
+// objects named in words it refuses.
 //
 //   llm::Reading r = llm::ReadInstruction("Spin the red letter A 0.5 radians.", 0);
 //   r.family == llm::Family::kRotate; r.objects["dragged_obj"].text == "the red letter A"
@@ -50,8 +53,10 @@ struct Reading {
   bool restore = false;                       // kPutInOrder: back into the first base
   std::vector<std::string> frames;  // kFollowMotion, kFollowOrder: the frames' placeholders
   std::string direction;            // kOldNeighbour: "north", "south", "east" or "west"
-  // kTwist: the examples' (before, after) placeholders; the objects' texture is dragged_texture
+  // kTwist: the examples' (before, after) placeholders; the objects' texture is dragged_texture.
+  // kNovelAdj: the compared pairs' placeholders, the first of each having the adjective
   std::vector<std::pair<std::string, std::string>> demos;
+  bool less = false;  // kNovelAdj: "the less kobar ...": the object that lacks the adjective
   bool pointing = false;                      // every object is named by a click
   // set instead of the rest when the instruction cancels the task
   std::string cancelled;

@@ -79,6 +79,7 @@ std::string OfflineProgram(const Reading& reading, const std::string& instructio
   slots["direction"] = Quoted(reading.direction);
   slots["demos"] = DemosSlot(reading.demos);
   slots["attribute"] = AttributeSlot(reading.family);
+  slots["less"] = reading.less ? "True" : "False";
   Naming naming = reading.pointing ? Naming::kPointing : Naming::kQuery;
   if (!HasProgram(reading.family, naming)) {
     throw WriteFailure(std::string("planner: cannot read instruction: ") +
