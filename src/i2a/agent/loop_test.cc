@@ -190,6 +190,7 @@ std::string ForEpisode(const llm::Example& e, const tasks::EpisodeSpec& spec) {
     if (slot == "dragged_texture" || slot == "base_texture") slots[slot] = "'" + word + " object'";
     if (slot == "direction") slots[slot] = "'" + word + "'";
     if (slot == "twist_obj_texture") slots["dragged_texture"] = "'" + word + " objects'";
+    if (slot == "adv") slots["less"] = word.empty() ? "False" : "True";
   }
   // a pure-language example names its objects in words: this episode's words
   for (const tasks::Placeholder& p : spec.placeholders) {
@@ -202,6 +203,20 @@ std::string ForEpisode(const llm::Example& e, const tasks::EpisodeSpec& spec) {
   return llm::FillProgram(e.family, e.naming, slots);
 }
 
+// the first seed from 3 whose episode an example's program can succeed on for certain: a
+// made-up adjective meaning a height does not show in the top-view example images, so there
+// the program's pick is a guess; its episode is one of a colour word
+uint64_t SeedFor(const std::string& task, assets::Level level) {
+  for (uint64_t seed = 3; seed < 100; ++seed) {
+    tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(level, seed);
+    const tasks::Placeholder* demo = spec.FindPlaceholder("demo_blicker_obj_1");
+    const std::string& shown = demo ? demo->description : "";
+    if (shown.rfind("short ", 0) != 0 && shown.rfind("tall ", 0) != 0) return seed;
+  }
+  ADD_FAILURE() << task << " has no episode of a colour word in seeds 3-99";
+  return 3;
+}
+
 TEST(Loop, EveryInContextExampleSucceedsOnAnEpisodeOfItsTask) {
   for (const char* modality : {"multi", "text", "pointing"}) {
     for (const llm::Example& e : llm::PromptExamples(modality)) {
@@ -209,12 +224,13 @@ TEST(Loop, EveryInContextExampleSucceedsOnAnEpisodeOfItsTask) {
       std::string task = llm::ExampleTask(e);
       // the task's first level (follow_motion is in L4 only)
       assets::Level level = tasks::FindTask(task).info().levels.front();
-      tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(level, 3);
+      uint64_t seed = SeedFor(task, level);
+      tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(level, seed);
       auto writer = std::make_shared<ScriptedWriter>(
           std::vector<std::string>{"```python\n" + ForEpisode(e, spec) + "```"});
       EpisodeRecord r = RunWith(writer, {.task = task,
                                          .level = assets::LevelName(level),
-                                         .seed = 3,
+                                         .seed = seed,
                                          .modality = modality});
       EXPECT_TRUE(r.success) << r.failure.value_or("") << "\n" << r.program.value_or("");
     }

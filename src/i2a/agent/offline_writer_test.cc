@@ -408,16 +408,66 @@ INSTANTIATE_TEST_SUITE_P(
                   "a <<novel_name_base_obj>>.",
                   "text"}));
 
-// a comparison by a made-up adjective whose meaning only pictures show is refused, not guessed
-TEST(OfflineWriterEpisode, UnknownComparativesAreRefused) {
-  EpisodeOptions o{.task = "novel_adj", .seed = 1};
-  EpisodeRecord r = RunEpisode(o);
-  EXPECT_FALSE(r.success);
-  EXPECT_EQ(r.steps, 0);
-  EXPECT_NE(r.failure.value_or("").find("planner: cannot read instruction: it compares objects "
-                                         "by '"),
-            std::string::npos)
-      << r.failure.value_or("");
+// a made-up adjective is what its example pairs show; the put takes the object of the dragged
+// image's shape that has it, or with "less" the one that lacks it. The seeds are episodes of a
+// colour word (1: "less", 4: not); a height word does not show in the top-view example images.
+const char* const kComparisons =
+    "{demo_blicker_obj_1} is <<novel_adj>> than {demo_less_blicker_obj_1}. {demo_blicker_obj_2} "
+    "is <<novel_adj>> than {demo_less_blicker_obj_2}. {demo_blicker_obj_3} is <<novel_adj>> than "
+    "{demo_less_blicker_obj_3}. ";
+const char* const kComparisonsInOtherWords =
+    "{demo_blicker_obj_1} looks more <<novel_adj>> than {demo_less_blicker_obj_1}; "
+    "{demo_blicker_obj_2} seems more <<novel_adj>> than {demo_less_blicker_obj_2}; "
+    "{demo_blicker_obj_3} appears more <<novel_adj>> than {demo_less_blicker_obj_3}. ";
+
+struct AdjectiveCase {
+  const char* task;
+  std::string instruction;
+  const char* level;
+};
+
+class NovelAdjectiveParaphrase : public testing::TestWithParam<AdjectiveCase> {};
+TEST_P(NovelAdjectiveParaphrase, Succeeds) {
+  const AdjectiveCase& c = GetParam();
+  for (uint64_t seed : {1, 4}) ExpectSuccess({c.task, c.instruction, "multi", seed, c.level});
+}
+INSTANTIATE_TEST_SUITE_P(
+    NovelAdjective, NovelAdjectiveParaphrase,
+    testing::Values(
+        AdjectiveCase{"novel_adj",
+                      std::string(kComparisons) +
+                          "Put the <<adv>><<novel_adj>> {dragged_obj} into the {base_obj}.",
+                      "L1"},
+        AdjectiveCase{"novel_adj",
+                      std::string(kComparisonsInOtherWords) +
+                          "Please place the <<adv>><<novel_adj>> {dragged_obj} inside the "
+                          "{base_obj}!",
+                      "L1"},
+        AdjectiveCase{"novel_adj_and_noun",
+                      "This is a <<novel_name_base_obj>> {base_obj}. This is a "
+                      "<<novel_name_dragged_obj>> {dragged_obj}. " +
+                          std::string(kComparisons) +
+                          "Move the <<adv>><<novel_adj>> <<novel_name_dragged_obj>> onto the "
+                          "<<novel_name_base_obj>>.",
+                      "L4"}));
+
+TEST(OfflineWriterEpisode, NovelAdjectiveAndNounsAsVimaSaysThem) {
+  // 08's own instruction, which defines the nouns before the comparisons
+  for (uint64_t seed : {1, 4}) {
+    ExpectSuccess({"novel_adj_and_noun", "", "multi", seed, "L4"});
+  }
+}
+
+TEST(OfflineWriterEpisode, AComparisonOfObjectsNamedInWordsIsRefused) {
+  ExpectRefused({"novel_adj",
+                 "The red heart is kobar than the blue heart. Put the kobar {dragged_obj} into "
+                 "the {base_obj}."},
+                "planner: cannot read instruction: it compares objects by 'kobar'");
+  ExpectRefused({"novel_adj",
+                 "{demo_blicker_obj_1} is kobar than {demo_less_blicker_obj_1}. Put the "
+                 "{dragged_obj} into the {base_obj}."},
+                "planner: cannot read instruction: its examples show what 'kobar' means, but it "
+                "does not use it");
 }
 
 TEST(OfflineWriterEpisode, FramesMustBeImages) {

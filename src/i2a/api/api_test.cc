@@ -225,6 +225,32 @@ def main():
   EXPECT_NEAR(r.value.items()[1].AsFloat(), -120, 3);
 }
 
+TEST(Api, MaskColorTellsALighterObjectFromADarkerOne) {
+  Harness h(Scene({Catalogue("a", "heart", "red", {0.4, -0.2, 0}, 0, false),
+                   Catalogue("b", "heart", "dark red", {0.6, 0.2, 0}, 0, false)}));
+  script::RunResult r = h.Run(R"(
+def main():
+    image = GetObsImage(obs)
+    objs, masks = ImageCrop(image, SAM(image))
+    # the light heart stands at negative y, the dark one at positive y
+    west = 0 if Pixel2Loc(0, masks).y < Pixel2Loc(1, masks).y else 1
+    return [MaskColor(masks[west]), MaskColor(mask=masks[1 - west])]
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_TRUE(r.value.is_list());
+  ASSERT_EQ(r.value.items().size(), 2u);
+  auto lightness = [&](int k) {
+    double sum = 0;
+    for (const script::Value& c : r.value.items()[k].items()) sum += c.AsFloat();
+    return sum / 3;
+  };
+  EXPECT_GT(lightness(0), lightness(1) + 20);
+  // red: the first channel leads
+  const auto& light = r.value.items()[0].items();
+  EXPECT_GT(light[0].AsFloat(), light[1].AsFloat());
+  EXPECT_FALSE(h.Run("MaskColor(GetObsImage(obs))").ok);
+}
+
 TEST(Api, ClassifyNamesTexturesShapesAndProfiles) {
   Harness h(Scene({Catalogue("a", "heart", "red", {0.4, -0.25, 0}, 0, false),
                    Catalogue("b", "block", "red", {0.6, 0.0, 0}, 0, false),

@@ -239,6 +239,42 @@ TEST(ReadInstruction, PointingNamesObjectsByClicksInOrder) {
             "otherwise");
 }
 
+TEST(ReadInstruction, AMadeUpAdjectiveIsWhatItsComparisonsShow) {
+  const std::string shown =
+      "{demo_blicker_obj_1} is daxer than {demo_less_blicker_obj_1}. {demo_blicker_obj_2} is "
+      "daxer than {demo_less_blicker_obj_2}. ";
+  Reading r = ReadInstruction(shown + "Put the less daxer {dragged_obj} into the {base_obj}.", 0);
+  EXPECT_EQ(r.family, Family::kNovelAdj);
+  ASSERT_EQ(r.demos.size(), 2u);
+  EXPECT_EQ(r.demos[1].first, "demo_blicker_obj_2");
+  EXPECT_EQ(r.demos[1].second, "demo_less_blicker_obj_2");
+  EXPECT_TRUE(r.less);
+  EXPECT_EQ(Object(r, "dragged_obj").text, "dragged_obj");
+  EXPECT_EQ(Object(r, "base_obj").text, "base_obj");
+  // not taken for a misspelling of "dark", and "more" is the word itself
+  Reading more = ReadInstruction(
+      "{a} looks more daxer than {b}. Place the more daxer {dragged_obj} in the {base_obj}", 0);
+  EXPECT_EQ(more.family, Family::kNovelAdj);
+  EXPECT_FALSE(more.less);
+  // nouns defined first (08) stand for their images in the put
+  Reading nouns = ReadInstruction("This is a dax {dragged_obj}. This is a blicket {base_obj}. " +
+                                      shown + "Put the daxer dax into the blicket.",
+                                  0);
+  EXPECT_EQ(nouns.family, Family::kNovelAdj);
+  EXPECT_EQ(Object(nouns, "dragged_obj").text, "dragged_obj");
+  EXPECT_EQ(Object(nouns, "base_obj").text, "base_obj");
+  EXPECT_EQ(FailureOf(shown + "{c} is kobar than {d}. Put the daxer {dragged_obj} into the "
+                              "{base_obj}."),
+            "planner: cannot read instruction: its examples compare by two words, 'daxer' and "
+            "'kobar'");
+  EXPECT_EQ(FailureOf(shown + "Rotate the daxer {dragged_obj} 90 degrees."),
+            "planner: cannot read instruction: it shows what 'daxer' means but does not ask to "
+            "put the daxer object into a base");
+  EXPECT_EQ(FailureOf(shown + "Put the daxer red heart into the {base_obj}."),
+            "planner: cannot read instruction: the object to compare by 'daxer' must be shown as "
+            "an image");
+}
+
 TEST(ReadInstruction, WhatItCannotReadItSaysAndNeverGuesses) {
   EXPECT_EQ(FailureOf("Make me a sandwich."),
             "planner: cannot read instruction: no action it knows (put, rotate, rearrange, ...) "
