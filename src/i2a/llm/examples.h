@@ -30,6 +30,7 @@ enum class Family {
   kSameTexture,       // 14: put every object of a base's texture into it
   kSameProfile,       // 15: put every object of a base's profile (square, round) into it
   kSweep,             // 12, 13: push some objects of a texture into a zone, clear of a line
+  kNovelAdj,          // 06, 08: put the object a made-up adjective (shown by examples) fits
 };
 
 // how the instruction names its objects

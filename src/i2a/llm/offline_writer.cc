@@ -80,6 +80,7 @@ std::string OfflineProgram(const Reading& reading, const std::string& instructio
   slots["demos"] = DemosSlot(reading.demos);
   slots["attribute"] = AttributeSlot(reading.family);
   slots["count"] = CountSlot(reading.count);
+  slots["less"] = reading.less ? "True" : "False";
   Naming naming = reading.pointing ? Naming::kPointing : Naming::kQuery;
   if (!HasProgram(reading.family, naming)) {
     throw WriteFailure(std::string("planner: cannot read instruction: ") +
