@@ -357,6 +357,9 @@ def nearest(masks, place, area):
         taken.append(slot)
         area = 2 * masks[i].area
         for place in way_to((at.x, at.y), (target_x, slot), line_box):
+            # a block already standing there (on the lane) needs no push to it
+            if abs(at.x - place[0]) + abs(at.y - place[1]) < 0.01:
+                continue
             info = RobotExecution(action=Push(pick=at, place=place, bounds=BOUNDS))
             if not info['success']:
                 SaveFailureImage()
