@@ -11,14 +11,7 @@ i2a="$1"
 clicks_binary="$2"
 work="$3"
 
-if [ -z "${CHROMIUM:-}" ] && ! command -v chromium >/dev/null 2>&1; then
-  echo "skipped: chromium is not installed (scripts/install-deps.sh installs Debian's chromium)"
-  exit 77
-fi
-if [ ! -d "$here/node_modules/playwright-core" ]; then
-  echo "error: $here/node_modules has no playwright-core; run scripts/install-deps.sh (npm ci)" >&2
-  exit 1
-fi
+source "$here/require_browser.sh"
 
 rm -rf "$work"
 mkdir -p "$work"

@@ -1044,7 +1044,7 @@ void RefuseUnknownComparisons(const Tokens& t) {
     if (t[i - 1].Is("is") && t[i].kind == Token::Kind::kWord && t[i + 1].Is("than") &&
         !KnownWords().count(t[i].text)) {
       CannotRead("it compares objects by '" + t[i].text +
-                 "', a word whose meaning only its example images show");
+                 "', a word it does not know, and no example images show what it means");
     }
   }
 }

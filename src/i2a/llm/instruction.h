@@ -2,7 +2,8 @@
 // which objects it names (by a {placeholder}, by words, or by the user's clicks), its angle and
 // whether it asks to restore, which frames show a motion or an order of moves, and in which
 // direction an old neighbour stood, which examples show a twist and which attribute objects
-// share with a base, and how many objects a sweep asks for. It reads only the text (and how many clicks came with it).
+// share with a base, and how many objects a sweep asks for. It reads only the text (and how
+// many clicks came with it).
 //
 // It takes what people write besides VIMA's templates: synonyms (place/move/drop/set for put,
 // spin/turn/twist for rotate, put back/return for restore), extra words, punctuation and case,
