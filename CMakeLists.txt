@@ -119,6 +119,9 @@ if(I2A_FUZZ)
   set_target_properties(i2a_script_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
 
+# the instruct2act Python package (python/; `make python`)
+add_subdirectory(python)
+
 if(EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)
 endif()

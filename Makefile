@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 FUZZ_SECONDS ?= 60
 
-.PHONY: deps configure build demo test bench fuzz format clean
+.PHONY: deps configure build python demo test bench fuzz format clean
 
 deps:
 	@scripts/install-deps.sh
@@ -18,7 +18,11 @@ build: configure
 demo: build
 	$(BUILD)/i2a demo --out out/demo
 
-test: build
+# the Python package in $(BUILD)/python/instruct2act (PYTHONPATH=$(BUILD)/python)
+python: build
+	@cmake --build $(BUILD) -j $(JOBS) --target i2a_python
+
+test: python
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 bench: build

@@ -17,6 +17,8 @@ packages=(
   libicu-dev zlib1g-dev
   libtorch-dev python3-torch python3-pil
   libgif-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  python3-venv python3-pip python3-setuptools python3-wheel
 )
 
 missing=()

@@ -316,6 +316,12 @@ Draft DraftProgram(const EpisodeOptions& o) {
   return d;
 }
 
+std::string EpisodePrompt(const EpisodeOptions& o) {
+  ValidateOptions(o);
+  tasks::EpisodeSpec spec = tasks::FindTask(o.task).Sample(assets::ParseLevel(o.level), o.seed);
+  return llm::BuildPrompt(PromptFor(spec, o));
+}
+
 llm::PromptInput PromptFor(const tasks::EpisodeSpec& spec, const EpisodeOptions& o) {
   std::string instruction = Instruction(spec, o);
   int clicks = o.modality == "pointing" ? static_cast<int>(PointedPlaceholders(spec).size()) : 0;

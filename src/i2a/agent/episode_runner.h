@@ -90,6 +90,11 @@ struct Draft {
 // asks it; throws InputError for options it cannot ask with
 Draft DraftProgram(const EpisodeOptions& options);
 
+// the prompt a program writer is first sent for the options' episode (what `i2a prompt` prints
+// and the Python package's prompt() returns); throws InputError for options it cannot build
+// it with
+std::string EpisodePrompt(const EpisodeOptions& options);
+
 // the prompt input of an episode's instruction in the options' modality and style (the clicks
 // a pointing user makes are one per object placeholder)
 llm::PromptInput PromptFor(const tasks::EpisodeSpec& spec, const EpisodeOptions& options);

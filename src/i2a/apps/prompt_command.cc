@@ -22,9 +22,7 @@ void RunPromptCommand(const Options& o) {
                           .modality = o.modality,
                           .instruction = o.instruction};
   e.prompt_style = o.style;
-  agent::ValidateOptions(e);
-  tasks::EpisodeSpec spec = tasks::FindTask(o.task).Sample(assets::ParseLevel(o.level), o.seed);
-  std::cout << llm::BuildPrompt(agent::PromptFor(spec, e));
+  std::cout << agent::EpisodePrompt(e);
 }
 
 }  // namespace

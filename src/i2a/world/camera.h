@@ -43,6 +43,9 @@ struct CameraModel {
 
 // distance of both cameras from what they look at, metres
 inline constexpr double kCameraDistance = 1000.0;
+// the cameras' near and far planes, metres: what depth images span
+inline constexpr double kDepthNear = kCameraDistance - 2;
+inline constexpr double kDepthFar = kCameraDistance + 2;
 // the VIMA image size at scale 1
 inline constexpr int kImageHeight = 128;
 inline constexpr int kImageWidth = 256;

@@ -165,7 +165,7 @@ class Builder {
       << "<global offwidth=\"" << top.width << "\" offheight=\"" << top.height
       << "\"/>\n"
       << "<quality shadowsize=\"" << kShadowMapSize << "\" offsamples=\"0\"/>\n"
-      << "<map znear=\"" << Num(kCameraDistance - 2) << "\" zfar=\"" << Num(kCameraDistance + 2)
+      << "<map znear=\"" << Num(kDepthNear) << "\" zfar=\"" << Num(kDepthFar)
       << "\" shadowclip=\"" << Num(kShadowClip) << "\"/>\n"
       << "<headlight ambient=\"0.45 0.45 0.45\" diffuse=\"0.35 0.35 0.35\" "
          "specular=\"0 0 0\"/>\n"

@@ -315,4 +315,34 @@ void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* se
   }
 }
 
+void Renderer::RenderDepth(const mjData* data, int camera_id, cv::Mat* depth) {
+  UpdateScene(data, camera_id);
+  GlTurn turn(*gl_);
+  turn.Check();
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  scene_.flags[mjRND_SEGMENT] = 0;
+  scene_.flags[mjRND_IDCOLOR] = 0;
+  // shadows change no depth
+  scene_.flags[mjRND_SHADOW] = 0;
+  scene_.flags[mjRND_SKYBOX] = 0;
+  mjrRect viewport{0, 0, width_, height_};
+  mjr_render(viewport, &scene_, &context_);
+  std::vector<float> buffer(static_cast<size_t>(width_) * height_);
+  mjr_readPixels(nullptr, buffer.data(), viewport, &context_);
+  // the depth buffer holds OpenGL's perspective z in [0, 1]; the model's map sets znear and
+  // zfar in metres (its extent is 1)
+  const double n = model_->vis.map.znear * model_->stat.extent;
+  const double f = model_->vis.map.zfar * model_->stat.extent;
+  depth->create(height_, width_, CV_32FC1);
+  for (int r = 0; r < height_; ++r) {
+    // OpenGL rows run bottom-up
+    const float* src = buffer.data() + static_cast<size_t>(height_ - 1 - r) * width_;
+    float* dst = depth->ptr<float>(r);
+    for (int c = 0; c < width_; ++c) {
+      double ndc = 2.0 * src[c] - 1.0;
+      dst[c] = static_cast<float>(2.0 * n * f / (f + n - ndc * (f - n)));
+    }
+  }
+}
+
 }  // namespace i2a::world

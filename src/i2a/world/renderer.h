@@ -26,6 +26,9 @@ class Renderer {
 
   // RGB image and object-id image (CV_8UC1) of camera `camera_id` for the state in `data`
   void Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* segmentation);
+  // the distance (metres, CV_32FC1) from camera `camera_id` along its axis to what each pixel
+  // shows, for the state in `data`; the far plane where nothing is drawn
+  void RenderDepth(const mjData* data, int camera_id, cv::Mat* depth);
 
  private:
   // the scene of camera `camera_id` for the state in `data`

@@ -357,12 +357,16 @@ void World::ShowMotion(const Carried* carried) {
   motion_.frame(rgb);
 }
 
-void World::Draw(const mjData* data, int camera, Image* rgb, cv::Mat* segmentation) {
+Renderer& World::renderer() {
   if (!renderer_) {
     renderer_ =
         std::make_unique<Renderer>(model_, geom_object_, top_camera_.width, top_camera_.height);
   }
-  renderer_->Render(data, camera, rgb, segmentation);
+  return *renderer_;
+}
+
+void World::Draw(const mjData* data, int camera, Image* rgb, cv::Mat* segmentation) {
+  renderer().Render(data, camera, rgb, segmentation);
 }
 
 void World::ShowCarry(Carried from, const Vec3& to, double yaw1) {
@@ -541,6 +545,12 @@ View World::Render(ViewName view) {
   int camera = view == ViewName::kTop ? top_camera_id_ : front_camera_id_;
   Draw(data_, camera, &v.rgb, &v.segmentation);
   return v;
+}
+
+cv::Mat World::RenderDepth(ViewName view) {
+  cv::Mat depth;
+  renderer().RenderDepth(data_, view == ViewName::kTop ? top_camera_id_ : front_camera_id_, &depth);
+  return depth;
 }
 
 int World::num_contacts() const { return data_->ncon; }

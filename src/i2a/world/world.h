@@ -107,6 +107,9 @@ class World {
   const Observation& Observe();
   // one view, rendered now; for prompt assets and tests
   View Render(ViewName view);
+  // the depth image of one view, rendered now: metres (CV_32FC1) from the camera along its
+  // axis, between the cameras' near and far planes (kDepthNear, kDepthFar)
+  cv::Mat RenderDepth(ViewName view);
   const CameraModel& camera(ViewName view) const {
     return view == ViewName::kTop ? top_camera_ : front_camera_;
   }
@@ -184,6 +187,8 @@ class World {
   void ShowCarry(Carried from, const Vec3& to, double yaw1);
   // renders the state in `data` through camera `camera` (the renderer is made on first use)
   void Draw(const mjData_* data, int camera, Image* rgb, cv::Mat* segmentation);
+  // the renderer, made on first use
+  class Renderer& renderer();
   void Invalidate() { top_valid_ = front_valid_ = false; }
 
   SceneSpec scene_;
