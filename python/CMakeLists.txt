@@ -30,7 +30,9 @@ foreach(f ${package_files})
                      DEPENDS ${f})
   list(APPEND copied ${I2A_PYTHON_DIR}/${name})
 endforeach()
-add_custom_target(i2a_python DEPENDS i2a_python_core ${copied} i2a)
+add_custom_target(i2a_python DEPENDS ${copied})
+# the tests compare records with the command line's
+add_dependencies(i2a_python i2a_python_core i2a)
 
 # the pytest files, one CTest test each, so that ctest's summary counts them
 file(GLOB python_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/python/test_*.py)

@@ -119,7 +119,7 @@ def test_prompt_is_the_command_lines(i2a_binary):
 def test_read():
     r = i2a.read("Spin the red letter A 0.5 radians.")
     assert r["family"] == "rotate" and r["angle"]["radians"]
-    assert r["objects"]["dragged_obj"] == {"kind": "text", "text": "the red letter A",
+    assert r["objects"]["dragged_obj"] == {"kind": "text", "text": "the red letter a",
                                            "click": 0}
     with pytest.raises(i2a.InputError, match="cannot read"):
         i2a.read("")

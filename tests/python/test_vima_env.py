@@ -146,5 +146,5 @@ def test_bad_input_raises_clear_errors():
     obs, reward, done, info = env.step(action)
     assert done and info["success"] and info["failure"] is False
     assert info["failure_reason"] is None and info["prompt"] == env.prompt
-    with pytest.raises(InputError, match="done"):
+    with pytest.raises(InputError, match="episode is over"):
         env.step(action)
