@@ -10,6 +10,7 @@
    both views observed); time per step, episode set-up included.
 
     PYTHONPATH=build/python /usr/bin/python3 python/benchmarks/bench_python.py [--repeats 3]
+        [--part all|episodes|steps]
 """
 
 import argparse
@@ -75,6 +76,7 @@ def python_oracle_loop(task: str, level: str, seeds) -> tuple[int, float]:
 
 
 def steps(task: str, level: str, seeds) -> tuple[float, float]:
+    """ms per step in C++ and through instruct2act.vima, for the same episodes."""
     from instruct2act import _core
     cpp = _core.cpp_oracle_loop(task, level, list(seeds))
     n, seconds = python_oracle_loop(task, level, seeds)
@@ -83,12 +85,25 @@ def steps(task: str, level: str, seeds) -> tuple[float, float]:
     return 1e3 * cpp["seconds"] / n, 1e3 * seconds / n
 
 
+def median(values):
+    v = sorted(values)
+    return v[len(v) // 2]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--episodes", type=int, default=300)
     parser.add_argument("--binary", default=str(ROOT / "build" / "i2a"))
+    parser.add_argument("--part", choices=["all", "episodes", "steps"], default="all")
     args = parser.parse_args()
+    if args.part != "steps":
+        report_episodes(args)
+    if args.part != "episodes":
+        report_steps(args)
+
+
+def report_episodes(args):
     rates = [episodes(args.episodes, args.binary) for _ in range(args.repeats)]
     for name, i in (("i2a bench --jobs 1", 0), ("run_episode loop (process)", 1),
                     ("run_episode loop (warm)", 2)):
@@ -96,14 +111,18 @@ def main():
         print(f"{name:30s} episodes/s {values[0]:6.1f} - {values[-1]:6.1f}")
     ratios = sorted(r[1] / r[0] for r in rates)
     print(f"{'python / cli (process)':30s} {ratios[0]:.3f} - {ratios[-1]:.3f}")
+
+
+def report_steps(args):
+    # the machine is shared: C++ and Python take turns on chunks of seeds, and each chunk's
+    # ratio compares the two under the same load
     for task, level in (("visual_manipulation", "L1"), ("rearrange", "L1"),
                         ("sweep_without_exceeding", "L1")):
-        ms = [steps(task, level, range(40)) for _ in range(args.repeats)]
-        cpp = sorted(m[0] for m in ms)
-        py = sorted(m[1] for m in ms)
-        ratio = sorted(m[1] / m[0] for m in ms)
-        print(f"step {task:24s} C++ {cpp[0]:.2f}-{cpp[-1]:.2f} ms, env.step "
-              f"{py[0]:.2f}-{py[-1]:.2f} ms, python / C++ {ratio[0]:.3f}-{ratio[-1]:.3f}")
+        ms = [steps(task, level, range(10 * i, 10 * i + 10)) for i in range(4 * args.repeats)]
+        ratios = sorted(m[1] / m[0] for m in ms)
+        print(f"step {task:24s} C++ {median(m[0] for m in ms):.2f} ms, env.step "
+              f"{median(m[1] for m in ms):.2f} ms (medians); python / C++ median "
+              f"{median(ratios):.3f}, range {ratios[0]:.3f}-{ratios[-1]:.3f}")
 
 
 if __name__ == "__main__":

@@ -53,8 +53,8 @@ cv::Mat ImageFromArray(const py::array& array, const std::string& what) {
     for (py::ssize_t i = 0; i < array.ndim(); ++i) {
       shape += (i ? ", " : "") + std::to_string(array.shape(i));
     }
-    throw InputError(what + " must be an (H, W, 3) uint8 RGB array, got shape (" + shape +
-                     ") of " + py::str(array.dtype()).cast<std::string>());
+    throw InputError(what + " must be an (H, W, 3) uint8 RGB array, got shape (" + shape + ") of " +
+                     py::str(array.dtype()).cast<std::string>());
   }
   auto contiguous = py::array_t<uint8_t, py::array::c_style | py::array::forcecast>::ensure(array);
   cv::Mat view(static_cast<int>(array.shape(0)), static_cast<int>(array.shape(1)), CV_8UC3,

@@ -1,13 +1,13 @@
 #include "env_bindings.h"
 
+#include <pybind11/stl.h>
+
 #include <array>
 #include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <pybind11/stl.h>
 
 #include "arrays.h"
 #include "i2a/core/error.h"
@@ -124,10 +124,8 @@ class EnvCore {
 
   void Step(const Position& p0, const Rotation& q0, const Position& p1, const Rotation& q1) {
     tasks::Episode& e = Running();
-    world::Action a{.pose0_position = p0,
-                    .pose0_rotation = q0,
-                    .pose1_position = p1,
-                    .pose1_rotation = q1};
+    world::Action a{
+        .pose0_position = p0, .pose0_rotation = q0, .pose1_position = p1, .pose1_rotation = q1};
     py::gil_scoped_release free;
     e.Act(a);
   }

@@ -2,9 +2,9 @@
 // tables, each a thin layer over the C++ function the command line calls.
 #include "episode_bindings.h"
 
-#include <memory>
-
 #include <pybind11/stl.h>
+
+#include <memory>
 
 #include "arrays.h"
 #include "episode_options.h"
@@ -25,6 +25,9 @@ std::string RunEpisodeJson(const py::dict& kwargs, const py::object& writer) {
   agent::EpisodeOptions o = EpisodeOptionsFrom(kwargs);
   std::shared_ptr<PythonWriter> python_writer;
   if (!writer.is_none()) {
+    if (!o.program.empty() || !o.program_file.empty()) {
+      throw InputError("a writer writes the programs: give writer= or a program, not both");
+    }
     if (o.planner != "offline") {
       throw InputError("a writer replaces the planner: give writer= or planner='" + o.planner +
                        "', not both");
@@ -50,29 +53,46 @@ std::string Prompt(const py::dict& kwargs) {
 
 const char* FamilyName(llm::Family f) {
   switch (f) {
-    case llm::Family::kPut: return "put";
-    case llm::Family::kPutFromScene: return "put_from_scene";
-    case llm::Family::kRotate: return "rotate";
-    case llm::Family::kRearrange: return "rearrange";
-    case llm::Family::kRearrangeRestore: return "rearrange_restore";
-    case llm::Family::kPutInOrder: return "put_in_order";
-    case llm::Family::kFollowMotion: return "follow_motion";
-    case llm::Family::kFollowOrder: return "follow_order";
-    case llm::Family::kOldNeighbour: return "old_neighbour";
-    case llm::Family::kTwist: return "twist";
-    case llm::Family::kSameTexture: return "same_texture";
-    case llm::Family::kSameProfile: return "same_profile";
-    case llm::Family::kSweep: return "sweep";
-    case llm::Family::kNovelAdj: return "novel_adj";
+    case llm::Family::kPut:
+      return "put";
+    case llm::Family::kPutFromScene:
+      return "put_from_scene";
+    case llm::Family::kRotate:
+      return "rotate";
+    case llm::Family::kRearrange:
+      return "rearrange";
+    case llm::Family::kRearrangeRestore:
+      return "rearrange_restore";
+    case llm::Family::kPutInOrder:
+      return "put_in_order";
+    case llm::Family::kFollowMotion:
+      return "follow_motion";
+    case llm::Family::kFollowOrder:
+      return "follow_order";
+    case llm::Family::kOldNeighbour:
+      return "old_neighbour";
+    case llm::Family::kTwist:
+      return "twist";
+    case llm::Family::kSameTexture:
+      return "same_texture";
+    case llm::Family::kSameProfile:
+      return "same_profile";
+    case llm::Family::kSweep:
+      return "sweep";
+    case llm::Family::kNovelAdj:
+      return "novel_adj";
   }
   return "unknown";
 }
 
 const char* RefKind(llm::ObjectRef::Kind k) {
   switch (k) {
-    case llm::ObjectRef::Kind::kPlaceholder: return "placeholder";
-    case llm::ObjectRef::Kind::kText: return "text";
-    case llm::ObjectRef::Kind::kClick: return "click";
+    case llm::ObjectRef::Kind::kPlaceholder:
+      return "placeholder";
+    case llm::ObjectRef::Kind::kText:
+      return "text";
+    case llm::ObjectRef::Kind::kClick:
+      return "click";
   }
   return "unknown";
 }
@@ -87,9 +107,8 @@ py::dict Read(const std::string& text, int clicks) {
   }
   py::dict objects;
   for (const auto& [role, ref] : r.objects) {
-    objects[py::str(role)] =
-        py::dict(py::arg("kind") = RefKind(ref.kind), py::arg("text") = ref.text,
-                 py::arg("click") = ref.click);
+    objects[py::str(role)] = py::dict(py::arg("kind") = RefKind(ref.kind),
+                                      py::arg("text") = ref.text, py::arg("click") = ref.click);
   }
   py::list demos;
   for (const auto& [a, b] : r.demos) demos.append(py::make_tuple(a, b));
@@ -180,7 +199,8 @@ std::string Bench(const py::dict& kwargs, const std::vector<std::string>& tasks,
   b.levels = levels;
   for (const std::string& level : levels) assets::ParseLevel(level);
   b.seeds = seeds;
-  if (jobs < 1 || jobs > 256) throw InputError("jobs: " + std::to_string(jobs) + " is not in [1, 256]");
+  if (jobs < 1 || jobs > 256)
+    throw InputError("jobs: " + std::to_string(jobs) + " is not in [1, 256]");
   b.jobs = jobs;
   b.out = out;
   py::gil_scoped_release free;

@@ -74,8 +74,7 @@ const std::map<std::string, Setter>& Setters() {
       {"llm_url", [](auto& o, auto v) { o.writer.url = As<std::string>(v, "llm_url"); }},
       {"api_key", [](auto& o, auto v) { o.writer.api_key = As<std::string>(v, "api_key"); }},
       {"model", [](auto& o, auto v) { o.writer.model = As<std::string>(v, "model"); }},
-      {"temperature",
-       [](auto& o, auto v) { o.writer.temperature = As<double>(v, "temperature"); }},
+      {"temperature", [](auto& o, auto v) { o.writer.temperature = As<double>(v, "temperature"); }},
       {"max_tokens",
        [](auto& o, auto v) { o.writer.max_tokens = InRange<int>(v, "max_tokens", 16, 32768); }},
       {"llm_timeout",
@@ -116,7 +115,8 @@ agent::EpisodeOptions EpisodeOptionsFrom(const py::dict& kwargs,
     auto it = Setters().find(name);
     if (it == Setters().end()) {
       std::string accepted;
-      for (const std::string& n : EpisodeOptionNames()) accepted += (accepted.empty() ? "" : ", ") + n;
+      for (const std::string& n : EpisodeOptionNames())
+        accepted += (accepted.empty() ? "" : ", ") + n;
       throw InputError("unknown option '" + name + "'; accepted: " + accepted);
     }
     // None leaves the option at its default

@@ -74,6 +74,10 @@ def test_writer_faults_are_python_exceptions():
         i2a.run_episode("rotate", writer=raises)
     with pytest.raises(TypeError, match="return its answer as a str"):
         i2a.run_episode("rotate", writer=lambda m, e: 42)
+    with pytest.raises(i2a.InputError, match="not both"):
+        i2a.run_episode("rotate", writer=raises, program="def main():\n    pass\n")
+    with pytest.raises(i2a.InputError, match="not both"):
+        i2a.run_episode("rotate", writer=raises, planner="oracle")
     with pytest.raises(TypeError, match="callable"):
         i2a.run_episode("rotate", writer="not a function")
     # an answer without code is the model's fault: the episode records it, as for a chat model

@@ -549,7 +549,8 @@ View World::Render(ViewName view) {
 
 cv::Mat World::RenderDepth(ViewName view) {
   cv::Mat depth;
-  renderer().RenderDepth(data_, view == ViewName::kTop ? top_camera_id_ : front_camera_id_, &depth);
+  int camera = view == ViewName::kTop ? top_camera_id_ : front_camera_id_;
+  renderer().RenderDepth(data_, camera, &depth);
   return depth;
 }
 
