@@ -3,7 +3,9 @@
 #include <pybind11/stl.h>
 
 #include <array>
+#include <atomic>
 #include <chrono>
+#include <ctime>
 #include <memory>
 #include <optional>
 #include <string>
@@ -47,6 +49,24 @@ py::dict ActionDict(const world::Action& a) {
   return out;
 }
 
+// An environment is used from one thread at a time (its world is); a second thread that calls
+// it meanwhile gets an error rather than a race.
+class InUse {
+ public:
+  explicit InUse(std::atomic<bool>& busy) : busy_(busy) {
+    if (busy_.exchange(true)) {
+      throw InputError(
+          "the environment is in use by another thread: use one environment per thread");
+    }
+  }
+  ~InUse() { busy_ = false; }
+  InUse(const InUse&) = delete;
+  InUse& operator=(const InUse&) = delete;
+
+ private:
+  std::atomic<bool>& busy_;
+};
+
 class EnvCore {
  public:
   EnvCore(const std::string& task, const std::string& level, int scale)
@@ -59,6 +79,7 @@ class EnvCore {
   }
 
   void Reset(uint64_t seed) {
+    InUse use(busy_);
     py::gil_scoped_release free;
     episode_.reset();
     assets_.clear();
@@ -71,6 +92,7 @@ class EnvCore {
   // {"rgb": {view: (3, H, W)}, "segm": {view: (H, W)}, "depth": {view: (1, H, W)}} for the
   // modalities asked for
   py::dict Observe(bool rgb, bool segm, bool depth) {
+    InUse use(busy_);
     tasks::Episode& e = Running();
     world::Observation views;
     std::array<cv::Mat, 2> depths;
@@ -94,6 +116,7 @@ class EnvCore {
   // VIMA's prompt_assets: per placeholder {"rgb": {view}, "segm": {view, "obj_info"},
   // "placeholder_type"}
   py::dict PromptAssets() {
+    InUse use(busy_);
     const tasks::EpisodeSpec& spec = Running().spec();
     py::dict out;
     for (const tasks::PromptImage& image : assets_) {
@@ -113,6 +136,7 @@ class EnvCore {
 
   // the oracle's next action, None when it sees nothing left to do
   py::object OracleAction() {
+    InUse use(busy_);
     tasks::Episode& e = Running();
     std::optional<world::Action> a;
     {
@@ -123,6 +147,7 @@ class EnvCore {
   }
 
   void Step(const Position& p0, const Rotation& q0, const Position& p1, const Rotation& q1) {
+    InUse use(busy_);
     tasks::Episode& e = Running();
     world::Action a{
         .pose0_position = p0, .pose0_rotation = q0, .pose1_position = p1, .pose1_rotation = q1};
@@ -131,6 +156,7 @@ class EnvCore {
   }
 
   py::dict Status() {
+    InUse use(busy_);
     tasks::Episode& e = Running();
     const tasks::Status& s = e.status();
     py::dict out;
@@ -143,6 +169,7 @@ class EnvCore {
 
   // the episode's ground truth that VIMA's meta_info carries
   py::dict Meta() {
+    InUse use(busy_);
     tasks::Episode& e = Running();
     const tasks::EpisodeSpec& spec = e.spec();
     py::dict out;
@@ -160,6 +187,7 @@ class EnvCore {
   }
 
   void Close() {
+    InUse use(busy_);
     episode_.reset();
     assets_.clear();
   }
@@ -184,22 +212,42 @@ class EnvCore {
   world::WorldOptions world_;
   std::vector<tasks::PromptImage> assets_;
   std::unique_ptr<tasks::Episode> episode_;
+  std::atomic<bool> busy_ = false;
 };
+
+// the CPU time of the calling thread (which also draws: the renderer rasterizes on it)
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// the action as VIMA's float32 arrays carry it (what a step through instruct2act.vima gets)
+world::Action AsFloat32(world::Action a) {
+  for (auto* values : {a.pose0_position.data(), a.pose1_position.data()}) {
+    for (int i = 0; i < 2; ++i) values[i] = static_cast<float>(values[i]);
+  }
+  for (auto* values : {a.pose0_rotation.data(), a.pose1_rotation.data()}) {
+    for (int i = 0; i < 4; ++i) values[i] = static_cast<float>(values[i]);
+  }
+  return a;
+}
 
 // The C++ side of the step benchmark (python/benchmarks/bench_python.py): the oracle's episodes
 // as instruct2act.vima runs them (an episode with its prompt images per seed; per step the
 // oracle's action, the step, and both views observed), all in C++; {"episodes", "steps",
-// "seconds"}
+// "seconds", "cpu_seconds"} (wall and this thread's CPU time)
 py::dict CppOracleLoop(const std::string& task, const std::string& level,
                        const std::vector<uint64_t>& seeds) {
   const tasks::Task& t = tasks::FindTask(task);
   assets::Level l = assets::ParseLevel(level);
   tasks::CheckLevel(t.info(), l);
   int steps = 0;
-  double seconds = 0;
+  double seconds = 0, cpu_seconds = 0;
   {
     py::gil_scoped_release free;
     auto start = std::chrono::steady_clock::now();
+    double cpu_start = ThreadCpuSeconds();
     for (uint64_t seed : seeds) {
       tasks::EpisodeSpec spec = t.Sample(l, seed);
       std::vector<tasks::PromptImage> assets = tasks::RenderPlaceholders(spec, {});
@@ -208,15 +256,16 @@ py::dict CppOracleLoop(const std::string& task, const std::string& level,
       for (int i = 0; i < e.action_budget() && !e.status().done; ++i) {
         std::optional<world::Action> a = e.OracleAction();
         if (!a) break;
-        e.Act(a->Clamped());
+        e.Act(AsFloat32(a->Clamped()));
         e.world().Observe();
         ++steps;
       }
     }
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cpu_seconds = ThreadCpuSeconds() - cpu_start;
   }
   return py::dict(py::arg("episodes") = seeds.size(), py::arg("steps") = steps,
-                  py::arg("seconds") = seconds);
+                  py::arg("seconds") = seconds, py::arg("cpu_seconds") = cpu_seconds);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@ import threading
 
 import instruct2act as i2a
 import instruct2act.vima as vima
-from test_run_episode import without_timings
+from test_cli_equality import without_timings
 
 EPISODES = [dict(task="visual_manipulation", seed=s) for s in range(3)] + \
            [dict(task="rotate", seed=s, level="L2") for s in range(3)]
