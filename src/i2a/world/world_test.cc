@@ -247,6 +247,26 @@ TEST(Segmentation, OneViewIsTheSameAsInTheFullObservation) {
   EXPECT_GT(cv::norm(top.segmentation, w.Observe(ViewName::kTop).segmentation, cv::NORM_L1), 0);
 }
 
+TEST(Depth, TheTopViewMeasuresHeightsFromTheCamera) {
+  World w(Scene({Box("a", 0.5, 0.2)}));
+  cv::Mat depth = w.RenderDepth(ViewName::kTop);
+  ASSERT_EQ(depth.type(), CV_32FC1);
+  ASSERT_EQ(depth.size(), w.Observe(ViewName::kTop).rgb.size());
+  const CameraModel& top = w.camera(ViewName::kTop);
+  auto at = [&](double x, double y) {
+    PixelPoint p = top.WorldToPixel(x, y);
+    return depth.at<float>(static_cast<int>(p.row), static_cast<int>(p.col));
+  };
+  // the camera is 1 km above the table; the 7 cm box's top is 7 cm nearer
+  EXPECT_NEAR(at(0.5, -0.2), kCameraDistance, 1e-3);
+  EXPECT_NEAR(at(0.5, 0.2), kCameraDistance - 0.07, 2e-3);
+  cv::Mat front = w.RenderDepth(ViewName::kFront);
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(front, &lo, &hi);
+  EXPECT_GE(lo, kDepthNear - 1e-3);
+  EXPECT_LE(hi, kDepthFar + 1e-3);
+}
+
 SceneSpec TexturedScene() {
   return Scene({Box("a", 0.4, -0.2, 0.3, "red and yellow stripe"), Container(0.6, 0.2),
                 Box("b", 0.5, 0.3, 0, "tiger", 0.05)});
