@@ -34,13 +34,16 @@ add_custom_target(i2a_python DEPENDS ${copied})
 # the tests compare records with the command line's
 add_dependencies(i2a_python i2a_python_core i2a)
 
-# the pytest files, one CTest test each, so that ctest's summary counts them
+# the pytest files, one CTest test each, so that ctest's summary counts them; their environment:
+# the package from this build, the i2a binary the records are compared with, the build folder
+# that `pip install ./python` reuses, and scratch files under the build tree
+set(python_test_env PYTHONPATH=${PROJECT_BINARY_DIR}/python I2A_BINARY=${PROJECT_BINARY_DIR}/i2a
+    I2A_BUILD_DIR=${PROJECT_BINARY_DIR} TEST_TMPDIR=${I2A_TEST_TMPDIR})
 file(GLOB python_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/python/test_*.py)
 foreach(t ${python_tests})
   get_filename_component(name ${t} NAME_WE)
   add_test(NAME python_${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python_${name} PROPERTIES TIMEOUT 600
-                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;I2A_BINARY=${PROJECT_BINARY_DIR}/i2a;TEST_TMPDIR=${I2A_TEST_TMPDIR}")
+  set_tests_properties(python_${name} PROPERTIES TIMEOUT 600 ENVIRONMENT "${python_test_env}")
 endforeach()
