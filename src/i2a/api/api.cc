@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include "i2a/api/action_resolver.h"
 #include "i2a/api/mask_geometry.h"
 #include "i2a/api/objects.h"
 #include "i2a/assets/catalogue.h"
@@ -22,21 +23,6 @@ using script::HostFunction;
 using script::Value;
 
 namespace {
-
-// a distractor is moved at least this far from every place target of its batch
-constexpr double kTargetClearance = 0.12;
-// an object inside the pick mask: most of it lies in the filled mask, and it is clearly smaller
-constexpr double kInsideFraction = 0.7;
-constexpr double kSmallerFraction = 0.6;
-// a current mask overlapping the picked one at least this much is the picked object itself
-constexpr double kSameObjectIoU = 0.5;
-// what changed inside a base since its mask was seen, by more than this many grey levels, is
-// something put there; at least this many pixels (at 128 x 256) make an object
-constexpr int kChangeLevel = 30;
-constexpr int kMinObjectPixels = 60;
-// a push starts this far behind the object it pushes, and is at least this long
-constexpr double kBladeGap = 0.003;
-constexpr double kMinPush = 0.005;
 
 // the group headers of the paper's prompt, in order
 const char* const kGroups[] = {"First Level: File IO", "Perception Modules", "Action Modules",
@@ -148,10 +134,6 @@ struct Api::Impl {
     return masks;
   }
 
-  PixelXY ToPixel(double x, double y) const {
-    world::PixelPoint p = robot.top_camera().WorldToPixel(x, y);
-    return {p.row, p.col};
-  }
   std::array<double, 2> ToTable(PixelXY p) const {
     return robot.top_camera().TablePoint({p.row, p.col});
   }
@@ -178,59 +160,6 @@ struct Api::Impl {
 
   // ---- executing actions ----
 
-  // the mask of what a pick at `pick` takes now: an object lying inside the picked region (a
-  // container's content), else what changed inside it since the pick's image was taken, else
-  // the current mask that best overlaps the picked one
-  Mask PickMaskNow(const MaskObject& pick, const std::vector<Mask>& now, const Image& view) {
-    Mask region = FilledMask(pick.mask());
-    int region_area = cv::countNonZero(region);
-    const Mask* inner = nullptr;
-    const Mask* same = nullptr;
-    double best_iou = 0.3;
-    for (const Mask& m : now) {
-      int area = cv::countNonZero(m);
-      int overlap = cv::countNonZero(m & region);
-      double iou = MaskIoU(m, pick.mask());
-      // the picked object itself is not inside itself (a frame's thin outline covers a small
-      // part of its filled region)
-      bool itself = iou >= kSameObjectIoU;
-      if (!itself && area > 0 && overlap >= kInsideFraction * area &&
-          area < kSmallerFraction * region_area && (!inner || area > cv::countNonZero(*inner))) {
-        inner = &m;
-      }
-      if (iou > best_iou) {
-        best_iou = iou;
-        same = &m;
-      }
-    }
-    if (inner) return *inner;
-    if (same && best_iou >= kSameObjectIoU) {
-      if (std::optional<Mask> put = ContentPutSince(pick, region, view)) return *put;
-    }
-    return same ? *same : pick.mask();
-  }
-
-  // An object put into a base after the base's mask was seen, found by what changed inside it:
-  // the segmenter can miss an object inside a base that looks like the base (a yellow heart on
-  // yellow stripes), and then the pick would go to the fixed base and hold nothing. Only for a
-  // base still where it was (the caller checks), so that a moved object's old place is never
-  // taken for new content.
-  std::optional<Mask> ContentPutSince(const MaskObject& pick, const Mask& region,
-                                      const Image& view) {
-    const Image& before = pick.image().frame().rgb;
-    if (pick.image().source() != Source::kWorkspace || before.size() != view.size()) {
-      return std::nullopt;
-    }
-    Mask blob = ChangedBlob(before, view, region, kChangeLevel);
-    int area = cv::countNonZero(blob);
-    double scale = view.rows / 128.0;
-    if (area < kMinObjectPixels * scale * scale ||
-        area >= kSmallerFraction * cv::countNonZero(region)) {
-      return std::nullopt;
-    }
-    return blob;
-  }
-
   // where the objects of the prompt's scenes stand on the table (a scene is seen by the
   // workspace camera): a distractor moved there would block a goal of a program that moves
   // distractors in a batch of their own
@@ -246,37 +175,6 @@ struct Api::Impl {
     return *prompt_scene_places;
   }
 
-  // a free table spot for the object of `mask`, away from every other object, every place
-  // target of the batch and every object of the prompt's scenes
-  std::array<double, 2> FreeSpot(const Mask& mask, const std::vector<Mask>& now,
-                                 const std::vector<std::array<double, 2>>& targets) {
-    const world::CameraModel& cam = robot.top_camera();
-    Mask obstacles = Mask::zeros(mask.size(), CV_8UC1);
-    for (const Mask& m : now) {
-      if (MaskIoU(m, mask) < 0.5) obstacles |= FilledMask(m);
-    }
-    double clear_px = kTargetClearance / cam.metres_per_pixel;
-    std::vector<std::array<double, 2>> keep_clear = targets;
-    for (const auto& p : PromptScenePlaces()) keep_clear.push_back(p);
-    for (const auto& t : keep_clear) {
-      PixelXY p = ToPixel(t[0], t[1]);
-      cv::circle(obstacles, cv::Point(static_cast<int>(p.col), static_cast<int>(p.row)),
-                 static_cast<int>(clear_px), 255, -1);
-    }
-    // the object needs room for itself: its farthest pixel from its centre
-    PixelXY c = MaskCentre(mask);
-    double radius = 0;
-    std::vector<cv::Point> pts;
-    cv::findNonZero(mask, pts);
-    for (const cv::Point& p : pts) {
-      radius = std::max(radius, std::hypot(p.y + 0.5 - c.row, p.x + 0.5 - c.col));
-    }
-    std::optional<PixelXY> spot = FreestPixel(obstacles, radius + 2);
-    if (!spot)
-      throw HostError("RuntimeError", "no free table space to move an object out of the way");
-    return ToTable(*spot);
-  }
-
   // the robot does what its end effector does: a program that asks the other fails clearly
   void CheckActionFitsTool(const ActionObject& a) const {
     bool spatula = robot.tool() == world::EndEffector::kSpatula;
@@ -285,43 +183,10 @@ struct Api::Impl {
                       "the robot holds the spatula in this task: it pushes (Push), it cannot pick");
     }
     if (!spatula && a.push()) {
-      throw HostError("ValueError", "the robot holds the suction cup in this task: it picks and "
-                                    "places (PickPlace), it cannot push");
+      throw HostError("ValueError",
+                      "the robot holds the suction cup in this task: it picks and "
+                      "places (PickPlace), it cannot push");
     }
-  }
-
-  // A push that carries the object of the pick's mask, as it is now, so that its centre ends on
-  // the place: the blade comes down just behind the object's far side from the place and stops
-  // with the object's back against it (the world's blade goes down kPushLead behind pose0 and
-  // stops kPushShort before pose1).
-  world::Action ResolvePush(const ActionObject& a, const Mask& object) {
-    std::array<double, 2> centre = ToTable(MaskCentre(object));
-    double dx = a.place()->x() - centre[0], dy = a.place()->y() - centre[1];
-    double length = std::hypot(dx, dy);
-    if (length < kMinPush) {
-      throw HostError("ValueError", "Push() place is where the object already is: nothing to push");
-    }
-    dx /= length;
-    dy /= length;
-    // how far the object reaches from its centre along the push (half a pixel more)
-    std::vector<cv::Point> pts;
-    cv::findNonZero(object, pts);
-    double reach = 0;
-    for (const cv::Point& p : pts) {
-      std::array<double, 2> t = ToTable({p.y + 0.5, p.x + 0.5});
-      reach = std::max(reach, (t[0] - centre[0]) * dx + (t[1] - centre[1]) * dy);
-    }
-    reach += robot.top_camera().metres_per_pixel / 2;
-    double behind = reach + kBladeGap + world::kBladeThickness / 2 - world::kPushLead;
-    double ahead = world::kPushShort - world::kBladeThickness / 2 - reach;
-    const ActionObject::Bounds& b = a.bounds();
-    auto clamp = [&b](double x, double y) -> std::array<double, 2> {
-      return {std::clamp(x, b.x_min, b.x_max), std::clamp(y, b.y_min, b.y_max)};
-    };
-    world::Action action;
-    action.pose0_position = clamp(centre[0] - dx * behind, centre[1] - dy * behind);
-    action.pose1_position = clamp(a.place()->x() + dx * ahead, a.place()->y() + dy * ahead);
-    return action;
   }
 
   world::Action Resolve(const ActionObject& a, const std::vector<std::array<double, 2>>& targets) {
@@ -336,19 +201,23 @@ struct Api::Impl {
     }
     perception::Frame view = robot.Observe();
     std::vector<Mask> now = Segment(view, nullptr);
-    Mask object = PickMaskNow(*pick_mask, now, view.rgb);
-    if (a.push()) return ResolvePush(a, object);
-    std::array<double, 2> grasp = ToTable(GraspPixel(object));
-    std::array<double, 2> centre = ToTable(MaskCentre(object));
-    std::array<double, 2> target = a.place() ? std::array<double, 2>{a.place()->x(), a.place()->y()}
-                                             : FreeSpot(object, now, targets);
-    // the cup turns about the grasp point: place it so that the centre lands on the target
-    Vec3 offset = Quat::FromYaw(a.turn()).Rotate({grasp[0] - centre[0], grasp[1] - centre[1], 0});
-    const ActionObject::Bounds& b = a.bounds();
-    double px = std::clamp(target[0] + offset.x, b.x_min, b.x_max);
-    double py = std::clamp(target[1] + offset.y, b.y_min, b.y_max);
-    double gx = std::clamp(grasp[0], b.x_min, b.x_max), gy = std::clamp(grasp[1], b.y_min, b.y_max);
-    return world::Action::Simple({gx, gy}, 0, {px, py}, a.turn());
+    // what changed since the pick's mask was seen tells only of a mask of the workspace
+    const Image* seen = pick_mask->image().source() == Source::kWorkspace
+                            ? &pick_mask->image().frame().rgb
+                            : nullptr;
+    Mask object = PickMaskNow(pick_mask->mask(), seen, now, view.rgb);
+    const world::CameraModel& cam = robot.top_camera();
+    if (a.push()) return ResolvePush(object, {a.place()->x(), a.place()->y()}, a.bounds(), cam);
+    std::array<double, 2> target;
+    if (a.place()) {
+      target = {a.place()->x(), a.place()->y()};
+    } else {
+      // out of the way, clear of the batch's targets and of the prompt's scenes' objects
+      std::vector<std::array<double, 2>> keep_clear = targets;
+      for (const auto& p : PromptScenePlaces()) keep_clear.push_back(p);
+      target = FreeSpot(object, now, keep_clear, cam);
+    }
+    return ResolvePickPlace(object, target, a.turn(), a.bounds(), cam);
   }
 
   // the dict RobotExecution returns: what the robot knows, never the task's verdict
@@ -515,8 +384,10 @@ struct Api::Impl {
     } else if (attribute == "shape" || attribute == "profile") {
       for (const perception::KindWord& k : v.kinds) names.push_back(k.name);
     } else {
-      throw HostError("ValueError", "CLIPClassify() attribute must be 'texture', 'shape' or "
-                                    "'profile', got '" + attribute + "'");
+      throw HostError("ValueError",
+                      "CLIPClassify() attribute must be 'texture', 'shape' or "
+                      "'profile', got '" +
+                          attribute + "'");
     }
     std::vector<Value> out;
     for (const std::string& name : BestNames(crops, names)) {
@@ -598,8 +469,8 @@ struct Api::Impl {
     cv::Rect box = cv::boundingRect(mask);
     if (box.empty()) throw HostError("ValueError", "MaskExtent() mask is empty");
     std::array<double, 2> a = ToTable({static_cast<double>(box.y), static_cast<double>(box.x)});
-    std::array<double, 2> b = ToTable({static_cast<double>(box.y + box.height),
-                                       static_cast<double>(box.x + box.width)});
+    std::array<double, 2> b =
+        ToTable({static_cast<double>(box.y + box.height), static_cast<double>(box.x + box.width)});
     auto pair = [](double u, double v) {
       return Value::NewList({Value::Float(std::min(u, v)), Value::Float(std::max(u, v))});
     };

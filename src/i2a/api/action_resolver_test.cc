@@ -1,0 +1,290 @@
+#include "i2a/api/action_resolver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "i2a/api/mask_geometry.h"
+#include "i2a/core/pose.h"
+#include "i2a/script/error.h"
+#include "i2a/world/model_builder.h"
+#include "i2a/world/workspace.h"
+
+namespace i2a::api {
+namespace {
+
+const world::CameraModel& Camera() {
+  static const world::CameraModel cam = world::TopCamera(1);
+  return cam;
+}
+
+Mask Empty() { return Mask::zeros(world::kImageHeight, world::kImageWidth, CV_8UC1); }
+
+// a filled box of h x w pixels with its top left corner at (row, col)
+Mask Box(int row, int col, int h, int w) {
+  Mask m = Empty();
+  m(cv::Rect(col, row, w, h)).setTo(255);
+  return m;
+}
+
+// the outline of a box, `thickness` pixels wide: a frame, a container seen from above
+Mask Outline(int row, int col, int h, int w, int thickness) {
+  Mask m = Box(row, col, h, w);
+  m(cv::Rect(col + thickness, row + thickness, w - 2 * thickness, h - 2 * thickness)).setTo(0);
+  return m;
+}
+
+// a view of one colour, with the pixels of `paint` (if any) in another
+Image View(const Mask& paint = Mask()) {
+  Image v(world::kImageHeight, world::kImageWidth, CV_8UC3, cv::Scalar(200, 190, 60));
+  if (!paint.empty()) v.setTo(cv::Scalar(40, 60, 220), paint);
+  return v;
+}
+
+bool Same(const Mask& a, const Mask& b) { return cv::countNonZero(a != b) == 0; }
+
+std::array<double, 2> Table(PixelXY p) { return Camera().TablePoint({p.row, p.col}); }
+
+const ActionObject::Bounds kWide{-10, 10, -10, 10};
+
+// ---- PickMaskNow ----
+
+TEST(PickMaskNow, TakesTheLargestObjectLyingInsideThePickedBase) {
+  Mask base = Outline(30, 100, 40, 40, 3);
+  Mask small = Box(45, 110, 8, 8), large = Box(40, 120, 12, 12), outside = Box(90, 30, 12, 12);
+  Image view = View();
+  EXPECT_TRUE(Same(PickMaskNow(base, &view, {base, small, large, outside}, view), large));
+  EXPECT_TRUE(Same(PickMaskNow(base, &view, {outside, small, base}, view), small));
+}
+
+TEST(PickMaskNow, TheBaseItselfIsNotItsOwnContent) {
+  // the outline covers less than kSmallerFraction of its filled region and lies wholly in it,
+  // yet it is the picked object (IoU 1), so the pick stays on it
+  Mask base = Outline(30, 100, 40, 40, 3);
+  Image view = View();
+  EXPECT_TRUE(Same(PickMaskNow(base, &view, {base}, view), base));
+}
+
+TEST(PickMaskNow, WhatIsMostlyOutsideOrTooLargeIsNotContent) {
+  Mask base = Box(30, 100, 40, 40);
+  // a third of it inside the base: below kInsideFraction
+  Mask straddling = Box(40, 130, 10, 30);
+  // inside, but 70% of the base's area: not smaller than kSmallerFraction of it
+  Mask big = Box(32, 102, 34, 33);
+  Image view = View();
+  EXPECT_TRUE(Same(PickMaskNow(base, &view, {straddling, base}, view), base));
+  EXPECT_TRUE(Same(PickMaskNow(base, &view, {base, big}, view), base));
+}
+
+TEST(PickMaskNow, TakesWhatWasPutIntoTheBaseWhenSegmentationMissesIt) {
+  Mask base = Box(30, 100, 40, 40);
+  Mask heart = Box(40, 110, 12, 12);  // 144 pixels: more than kMinObjectPixels
+  Image before = View(), after = View(heart);
+  // the segmenter sees only the base, as before
+  EXPECT_TRUE(Same(PickMaskNow(base, &before, {base}, after), heart));
+  // a mask of a goal scene has no view of the workspace to compare with
+  EXPECT_TRUE(Same(PickMaskNow(base, nullptr, {base}, after), base));
+  // nothing changed: the base itself
+  EXPECT_TRUE(Same(PickMaskNow(base, &before, {base}, before), base));
+}
+
+TEST(PickMaskNow, AMovedObjectsOldPlaceIsNeverTakenForContent) {
+  Mask then = Box(30, 100, 20, 20);
+  // moved by 8 pixels: IoU 0.43, the same object yet no longer where it was
+  Mask moved = Box(30, 108, 20, 20);
+  ASSERT_LT(MaskIoU(then, moved), kSameObjectIoU);
+  ASSERT_GT(MaskIoU(then, moved), kCloseIoU);
+  Image before = View(), after = View(moved);
+  EXPECT_TRUE(Same(PickMaskNow(then, &before, {Box(90, 20, 10, 10), moved}, after), moved));
+}
+
+TEST(PickMaskNow, KeepsThePickedMaskWhenNothingNowOverlapsIt) {
+  Mask then = Box(30, 100, 20, 20);
+  Mask far = Box(80, 10, 20, 20), barely = Box(30, 114, 20, 20);  // IoU 0.18
+  Image view = View();
+  EXPECT_TRUE(Same(PickMaskNow(then, &view, {far, barely}, view), then));
+  EXPECT_TRUE(Same(PickMaskNow(then, &view, {}, view), then));
+}
+
+// ---- ContentPutSince ----
+
+TEST(ContentPutSince, IsTheChangedBlobOfAnObjectsSize) {
+  Mask region = Box(30, 100, 30, 30);
+  Mask put = Box(40, 110, 10, 10);
+  std::optional<Mask> found = ContentPutSince(region, View(), View(put));
+  ASSERT_TRUE(found);
+  EXPECT_TRUE(Same(*found, put));
+}
+
+TEST(ContentPutSince, IgnoresSpeckleChangesOfMostOfTheBaseAndOtherSizes) {
+  Mask region = Box(30, 100, 30, 30);  // 900 pixels
+  // 49 pixels: less than kMinObjectPixels
+  EXPECT_FALSE(ContentPutSince(region, View(), View(Box(40, 110, 7, 7))));
+  // 625 pixels: at least kSmallerFraction of the base, the base itself changed
+  EXPECT_FALSE(ContentPutSince(region, View(), View(Box(32, 102, 25, 25))));
+  // a change outside the region is not in the base
+  EXPECT_FALSE(ContentPutSince(region, View(), View(Box(80, 10, 12, 12))));
+  // views of another size cannot be compared
+  Image big(world::kImageHeight * 2, world::kImageWidth * 2, CV_8UC3, cv::Scalar(0, 0, 0));
+  EXPECT_FALSE(ContentPutSince(region, View(), big));
+}
+
+TEST(ContentPutSince, ScalesTheSmallestObjectWithTheImage) {
+  // 64 pixels make an object at 128 x 256, not at twice that size (its 240 pixels threshold)
+  Mask region = Box(30, 100, 30, 30);
+  Mask put = Box(40, 110, 8, 8);
+  EXPECT_TRUE(ContentPutSince(region, View(), View(put)));
+  cv::Mat r2, p2, before2, after2;
+  cv::resize(region, r2, {}, 2, 2, cv::INTER_NEAREST);
+  cv::resize(View(), before2, {}, 2, 2, cv::INTER_NEAREST);
+  cv::resize(View(Box(40, 110, 4, 16)), after2, {}, 2, 2, cv::INTER_NEAREST);  // 256 px: enough
+  EXPECT_TRUE(ContentPutSince(r2, before2, after2));
+  cv::resize(View(Box(40, 110, 4, 14)), after2, {}, 2, 2, cv::INTER_NEAREST);  // 224 px: not
+  EXPECT_FALSE(ContentPutSince(r2, before2, after2));
+}
+
+// ---- FreeSpot ----
+
+TEST(FreeSpot, StaysClearOfObjectsAndOfThePlacesToKeepClear) {
+  Mask object = Box(60, 120, 10, 10);
+  Mask left = Box(0, 0, 128, 100);  // an object over the left part of the table
+  std::array<double, 2> target = Table({64, 190});
+  std::array<double, 2> spot = FreeSpot(object, {object, left}, {target}, Camera());
+  world::PixelPoint p = Camera().WorldToPixel(spot[0], spot[1]);
+  double radius = 5 * std::sqrt(2.0);
+  EXPECT_GE(p.col, 100 + radius);
+  EXPECT_GE(std::hypot(spot[0] - target[0], spot[1] - target[1]), kTargetClearance);
+}
+
+TEST(FreeSpot, TheObjectItselfIsNoObstacle) {
+  // the table is full but for a window of 48 x 56 pixels, where the object stands in the middle
+  std::vector<Mask> now = {Box(0, 0, 128, 100), Box(0, 156, 128, 100), Box(0, 100, 40, 56),
+                           Box(88, 100, 40, 56)};
+  Mask object = Box(60, 124, 8, 8);
+  now.push_back(object);
+  std::array<double, 2> spot = FreeSpot(object, now, {}, Camera());
+  world::PixelPoint p = Camera().WorldToPixel(spot[0], spot[1]);
+  // where the object stands, which would be the last place if it were in its own way
+  EXPECT_EQ(object.at<uint8_t>(static_cast<int>(p.row), static_cast<int>(p.col)), 255)
+      << p.row << ", " << p.col;
+}
+
+TEST(FreeSpot, AFullTableIsARuntimeError) {
+  Mask object = Box(60, 120, 10, 10);
+  Mask full = Empty();
+  full.setTo(255);
+  try {
+    FreeSpot(object, {object, full}, {}, Camera());
+    FAIL() << "no error";
+  } catch (const script::HostError& e) {
+    EXPECT_EQ(e.type(), "RuntimeError");
+    EXPECT_NE(std::string(e.what()).find("no free table space"), std::string::npos);
+  }
+}
+
+// ---- ResolvePickPlace ----
+
+TEST(ResolvePickPlace, HoldsARingOnItsBandAndPutsItsCentreOnTheTarget) {
+  Mask ring = Empty();
+  cv::circle(ring, {128, 64}, 12, 255, 4);
+  std::array<double, 2> target = {0.45, -0.1};
+  world::Action a = ResolvePickPlace(ring, target, 0, kWide, Camera());
+  PixelXY grasp = GraspPixel(ring);
+  EXPECT_NE(ring.at<uint8_t>(static_cast<int>(grasp.row), static_cast<int>(grasp.col)), 0);
+  std::array<double, 2> g = Table(grasp), c = Table(MaskCentre(ring));
+  EXPECT_DOUBLE_EQ(a.pose0_position[0], g[0]);
+  EXPECT_DOUBLE_EQ(a.pose0_position[1], g[1]);
+  // the cup lets go where the grasp point lies when the centre is on the target
+  EXPECT_NEAR(a.pose1_position[0] - target[0], g[0] - c[0], 1e-12);
+  EXPECT_NEAR(a.pose1_position[1] - target[1], g[1] - c[1], 1e-12);
+}
+
+TEST(ResolvePickPlace, TurnsTheGraspOffsetWithTheObject) {
+  Mask ring = Empty();
+  cv::circle(ring, {128, 64}, 12, 255, 4);
+  std::array<double, 2> target = {0.45, -0.1};
+  double turn = M_PI / 2;
+  world::Action a = ResolvePickPlace(ring, target, turn, kWide, Camera());
+  std::array<double, 2> g = Table(GraspPixel(ring)), c = Table(MaskCentre(ring));
+  // a quarter turn counter-clockwise takes (dx, dy) to (-dy, dx)
+  EXPECT_NEAR(a.pose1_position[0] - target[0], -(g[1] - c[1]), 1e-9);
+  EXPECT_NEAR(a.pose1_position[1] - target[1], g[0] - c[0], 1e-9);
+  EXPECT_EQ(a.pose1_rotation, world::Action::Simple({0, 0}, 0, {0, 0}, turn).pose1_rotation);
+}
+
+TEST(ResolvePickPlace, ClampsBothPosesToTheBounds) {
+  Mask object = Box(60, 120, 10, 10);
+  std::array<double, 2> c = Table(MaskCentre(object));
+  ActionObject::Bounds tight{c[0] + 0.01, c[0] + 0.2, c[1] - 0.2, c[1] + 0.2};
+  world::Action a = ResolvePickPlace(object, {5, -5}, 0, tight, Camera());
+  EXPECT_DOUBLE_EQ(a.pose0_position[0], tight.x_min);
+  EXPECT_DOUBLE_EQ(a.pose1_position[0], tight.x_max);
+  EXPECT_DOUBLE_EQ(a.pose1_position[1], tight.y_min);
+}
+
+// ---- ResolvePush ----
+
+// where the blade comes down and where it stops, along the push (the world's rule)
+struct Blade {
+  std::array<double, 2> down, stop;
+};
+Blade BladeOf(const world::Action& a, std::array<double, 2> dir) {
+  return {{a.pose0_position[0] - dir[0] * world::kPushLead,
+           a.pose0_position[1] - dir[1] * world::kPushLead},
+          {a.pose1_position[0] - dir[0] * world::kPushShort,
+           a.pose1_position[1] - dir[1] * world::kPushShort}};
+}
+
+TEST(ResolvePush, ComesDownBehindTheObjectAndStopsWithItsCentreOnThePlace) {
+  Mask block = Box(60, 100, 10, 10);
+  std::array<double, 2> c = Table(MaskCentre(block));
+  std::array<double, 2> place = {c[0], c[1] + 0.15};
+  world::Action a = ResolvePush(block, place, kWide, Camera());
+  // the push runs along +y; the block reaches half its width from its centre
+  double reach = 5 * Camera().metres_per_pixel;
+  double dy = world::kBladeThickness / 2 + reach;
+  Blade blade = BladeOf(a, {0, 1});
+  EXPECT_NEAR(blade.down[0], c[0], 1e-9);
+  EXPECT_NEAR(blade.down[1], c[1] - dy - kBladeGap, 1e-6);
+  EXPECT_NEAR(blade.stop[0], place[0], 1e-9);
+  EXPECT_NEAR(blade.stop[1] + dy, place[1], 1e-6);
+}
+
+TEST(ResolvePush, ReachesAsFarAsTheObjectAlongAnyDirection) {
+  // a long bar pushed along its length reaches farther behind than across it
+  Mask bar = Box(60, 100, 4, 30);
+  std::array<double, 2> c = Table(MaskCentre(bar));
+  world::Action along = ResolvePush(bar, {c[0], c[1] + 0.1}, kWide, Camera());
+  world::Action across = ResolvePush(bar, {c[0] + 0.1, c[1]}, kWide, Camera());
+  double behind_along = c[1] - BladeOf(along, {0, 1}).down[1];
+  double behind_across = c[0] - BladeOf(across, {1, 0}).down[0];
+  double gap = world::kBladeThickness / 2 + kBladeGap;
+  EXPECT_NEAR(behind_along, 15 * Camera().metres_per_pixel + gap, 1e-6);
+  EXPECT_NEAR(behind_across, 2 * Camera().metres_per_pixel + gap, 1e-6);
+}
+
+TEST(ResolvePush, APushOfNoLengthIsAValueError) {
+  Mask block = Box(60, 100, 10, 10);
+  std::array<double, 2> c = Table(MaskCentre(block));
+  try {
+    ResolvePush(block, {c[0] + kMinPush / 2, c[1]}, kWide, Camera());
+    FAIL() << "no error";
+  } catch (const script::HostError& e) {
+    EXPECT_EQ(e.type(), "ValueError");
+    EXPECT_NE(std::string(e.what()).find("nothing to push"), std::string::npos);
+  }
+  EXPECT_NO_THROW(ResolvePush(block, {c[0] + kMinPush * 2, c[1]}, kWide, Camera()));
+}
+
+TEST(ResolvePush, ClampsBothPosesToTheBounds) {
+  Mask block = Box(60, 100, 10, 10);
+  std::array<double, 2> c = Table(MaskCentre(block));
+  ActionObject::Bounds b{c[0] - 0.3, c[0] + 0.3, c[1] - 0.001, c[1] + 0.1};
+  world::Action a = ResolvePush(block, {c[0], c[1] + 0.5}, b, Camera());
+  EXPECT_DOUBLE_EQ(a.pose0_position[1], b.y_min);
+  EXPECT_DOUBLE_EQ(a.pose1_position[1], b.y_max);
+}
+
+}  // namespace
+}  // namespace i2a::api
