@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <set>
 #include <string_view>
 #include <system_error>
 #include <unordered_map>
@@ -21,7 +22,8 @@ using Answers = std::unordered_map<std::string, Answer>;
 
 // what a file of records holds
 struct RecordFile {
-  Answers answers;  // by key; the first record of a key wins
+  Answers answers;               // by key; the first record of a key wins
+  std::set<std::string> models;  // the models the answers were recorded with
   // the bytes before a torn last line (all of them when there is none), and whether they end
   // inside a line (a last line that parses but has no newline)
   std::uintmax_t intact_bytes = 0;
@@ -88,6 +90,9 @@ RecordFile ReadRecords(const std::string& path, const std::string& label) {
         Json record = ParseJson(line, where);
         Answer answer = AnswerOf(record, where);
         file.answers.emplace(record["key"].get<std::string>(), std::move(answer));
+        if (record.contains("model") && record["model"].is_string()) {
+          file.models.insert(record["model"].get<std::string>());
+        }
       } catch (const InputError&) {
         // a last line without its newline was cut by a killed run; anywhere else it is an error
         if (!last) throw;
@@ -117,20 +122,52 @@ std::string RecordLine(const Request& request, const std::string& key, const Ans
   return record.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
+// the models of a file as an error names them: 'a', 'b'
+std::string ModelList(const std::set<std::string>& models) {
+  std::string list;
+  for (const std::string& m : models) list += (list.empty() ? "'" : ", '") + m + "'";
+  return list;
+}
+
+// The model requests are answered for: the one asked for (`--model`), which the file must hold,
+// or, when none is asked for, the one the file was recorded with. Empty: the requests' own.
+std::string ReplayModel(const std::string& path, const std::string& asked,
+                        const std::set<std::string>& models) {
+  if (models.empty() || models.count(asked)) return "";
+  if (!asked.empty()) {
+    throw InputError("replay file '" + path + "' was recorded with model " + ModelList(models) +
+                     ", not '" + asked + "': give that --model, or leave --model out");
+  }
+  if (models.size() > 1) {
+    throw InputError("replay file '" + path + "' holds answers of the models " + ModelList(models) +
+                     ": give --model to choose one");
+  }
+  return *models.begin();
+}
+
 class ReplayWriter : public ProgramWriter {
  public:
-  ReplayWriter(std::string path, Answers answers)
-      : path_(std::move(path)), answers_(std::move(answers)) {}
+  ReplayWriter(std::string path, RecordFile file, std::string model)
+      : path_(std::move(path)),
+        answers_(std::move(file.answers)),
+        models_(std::move(file.models)),
+        model_(std::move(model)) {}
 
   std::string name() const override { return "replay"; }
 
   // reads only what the constructor loaded, so threads need no lock
   Answer Write(const Request& request) override {
-    const std::string key = RequestKey(request);
+    Request asked = request;
+    if (asked.model.empty()) asked.model = model_;
+    const std::string key = RequestKey(asked);
     auto found = answers_.find(key);
     if (found == answers_.end()) {
+      std::string recorded = models_.empty() || models_.count(asked.model)
+                                 ? ""
+                                 : ": it was recorded with model " + ModelList(models_) +
+                                       ", not '" + asked.model + "'";
       throw WriteFailure("llm: replay file " + path_ + " has no answer for this request (key " +
-                         key.substr(0, 12) + "...)");
+                         key.substr(0, 12) + "...)" + recorded);
     }
     return found->second;
   }
@@ -138,6 +175,8 @@ class ReplayWriter : public ProgramWriter {
  private:
   const std::string path_;
   const Answers answers_;
+  const std::set<std::string> models_;
+  const std::string model_;  // for requests that name none
 };
 
 // A file that lines are appended to, each with write(2) on a descriptor opened O_APPEND: the
@@ -229,7 +268,8 @@ std::unique_ptr<ProgramWriter> MakeReplayWriter(const WriterOptions& options) {
     throw InputError("the replay planner needs a file of recorded answers: give --replay FILE");
   }
   RecordFile file = ReadRecords(options.replay_file, "replay file");
-  return std::make_unique<ReplayWriter>(options.replay_file, std::move(file.answers));
+  std::string model = ReplayModel(options.replay_file, options.model, file.models);
+  return std::make_unique<ReplayWriter>(options.replay_file, std::move(file), std::move(model));
 }
 
 std::unique_ptr<ProgramWriter> MakeCachingWriter(std::unique_ptr<ProgramWriter> inner,

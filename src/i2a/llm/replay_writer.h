@@ -14,6 +14,7 @@
 //   auto live = llm::MakeCachingWriter(llm::MakeOpenAiWriter(o), "runs/answers.jsonl");
 //   llm::Answer a = live->Write(request);  // asks the server once, then answers from the file
 //   auto again = llm::MakeReplayWriter({.name = "replay", .replay_file = "runs/answers.jsonl"});
+//   again->Write(request);  // a request of model "" is answered as one of the recorded model
 #pragma once
 
 #include <memory>
@@ -24,8 +25,11 @@
 namespace i2a::llm {
 
 // the writer answering from `options.replay_file`, loaded once; throws InputError for a missing
-// or unreadable file and for a malformed line (naming the file and the line). A request the file
-// has no answer for is a WriteFailure.
+// or unreadable file and for a malformed line (naming the file and the line). The file knows the
+// model its answers came from: a request that names no model (no --model) is answered as one
+// for that model, and `options.model`, when given, must be one the file holds (InputError naming
+// the recorded model otherwise; and when a file of several models is given no --model). A
+// request the file has no answer for is a WriteFailure.
 std::unique_ptr<ProgramWriter> MakeReplayWriter(const WriterOptions& options);
 
 // `inner` behind a cache in `cache_file` (made with its folders when missing): a request whose
