@@ -46,6 +46,7 @@ Json EpisodeRecord::ToJson() const {
          {"ms", t.ms}});
   }
   j["actions"] = actions;
+  j["printed"] = printed;
   return j;
 }
 

@@ -1,9 +1,11 @@
 // The record of one episode, in the JSON layout of the command-line contract:
 // {"task","level","seed","modality","planner","instruction","program","attempts","success",
 //  "failure","steps","timings_ms":{"world","render","perception","planning","interpreter","total"},
-//  "tries":[{"program","error","usage":{"prompt_tokens","completion_tokens"},"ms"}],"actions"}
+//  "tries":[{"program","error","usage":{"prompt_tokens","completion_tokens"},"ms"}],"actions",
+//  "printed"}
 // with one try per answer of the program writer (`attempts` is their count) and the actions
-// the robot executed, as it knows them. A spoken episode's record also has, after
+// the robot executed, as it knows them, then "printed": the lines its programs printed, in
+// order. A spoken episode's record also has, after
 // "instruction" (the transcript's text, which the writer got), "audio" (the recording),
 // "transcript": {"text","confidence","asr","ms"} (null when the recogniser failed) and
 // "task_instruction" (the task's own pure-language instruction).
@@ -53,6 +55,7 @@ struct EpisodeRecord {
   Timings timings;
   std::vector<Try> tries;
   std::vector<std::string> actions;
+  std::vector<std::string> printed;
 
   Json ToJson() const;
   // the fields that identify an episode in a results file: task, level, seed, modality, planner

@@ -78,7 +78,14 @@ void RunOracle(tasks::Episode& episode, EpisodeObserver* observer, EpisodeRecord
 struct RunOutcome {
   std::optional<std::string> error;   // the check's or the interpreter's; none when it ran
   std::vector<std::string> executed;  // the actions it ran, as the robot knows them
+  std::string printed;                // what its print() calls wrote
 };
+
+// appends what a program printed to the record, line by line
+void AddPrinted(const std::string& printed, EpisodeRecord& r) {
+  std::stringstream in(printed);
+  for (std::string line; std::getline(in, line);) r.printed.push_back(line);
+}
 
 // Runs programs against one episode: each in a fresh interpreter with the API bound, against
 // the world as earlier programs left it.
@@ -113,8 +120,8 @@ class ProgramRunner {
 
   int clicks() const { return static_cast<int>(clicks_.size()); }
 
-  // runs `program`, the writer's answer `attempt`; checks it first when `images` is given
-  // (writer programs)
+  // runs `program`, the writer's answer `attempt`; checks it first, fully when `images` is
+  // given (writer programs), else only that it acts (a program given to run)
   RunOutcome Run(const std::string& program, const std::vector<std::string>* images, int attempt) {
     EpisodeObserver* observer = o_.observer.get();
     if (observer) observer->ProgramStarted(attempt);
@@ -123,11 +130,9 @@ class ProgramRunner {
                       {.segment = o_.processing, .clicks = clicks_, .observer = observer});
     script::Interpreter interp;
     bindings.Bind(interp, templates_);
-    if (images) {
-      if (std::optional<std::string> why = CheckProgram(program, interp, *images)) {
-        return {why, {}};
-      }
-    }
+    std::optional<std::string> why =
+        images ? CheckProgram(program, interp, *images) : CheckActs(program);
+    if (why) return {why, {}, {}};
     Stopwatch run;
     script::RunResult result = interp.RunMain(program, "<program>");
     double run_ms = run.ElapsedMs();
@@ -137,7 +142,7 @@ class ProgramRunner {
     timings_.perception += bindings.perception_ms();
     timings_.interpreter +=
         std::max(0.0, run_ms - robot.world_ms() - robot.render_ms() - bindings.perception_ms());
-    RunOutcome out{std::nullopt, robot.executed()};
+    RunOutcome out{std::nullopt, robot.executed(), result.output};
     // a halt is the robot stopped at the end of the episode, not a fault of the program
     if (!result.ok && result.error_type != "Halt") out.error = "script: " + result.error;
     return out;
@@ -225,6 +230,7 @@ std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner&
     }
     RunOutcome run = runner.Run(answer->program, &prompt.images, request.attempt);
     r.actions.insert(r.actions.end(), run.executed.begin(), run.executed.end());
+    AddPrinted(run.printed, r);
     t.error = error = run.error;
     if (!error || episode.status().done) return error;
     request.messages.push_back({"assistant", answer->text});
@@ -248,6 +254,7 @@ std::optional<std::string> Act(tasks::Episode& episode, const EpisodeOptions& o,
   r.program = program;
   RunOutcome run = runner.Run(program, nullptr, 1);
   r.actions = run.executed;
+  AddPrinted(run.printed, r);
   r.tries.push_back({program, run.error, 0, 0, 0});
   return run.error;
 }

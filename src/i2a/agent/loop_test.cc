@@ -162,6 +162,36 @@ print(len(objs), math.pi, sorted([3, 1]))
   EpisodeRecord r = RunWith(writer, {.task = "visual_manipulation", .seed = 2});
   EXPECT_TRUE(r.success) << r.failure.value_or("");
   EXPECT_EQ(r.attempts, 1);
+  // what it printed is in the record
+  ASSERT_EQ(r.printed.size(), 1u);
+  EXPECT_NE(r.printed[0].find(" 3.14159"), std::string::npos) << r.printed[0];
+  EXPECT_NE(r.printed[0].find("[1, 3]"), std::string::npos) << r.printed[0];
+}
+
+// A program given to run as it is: a --program file, or the program a person edited in the web
+// UI (its text, EpisodeOptions::program, which the web's /api/run sets)
+TEST(Loop, AProgramGivenToRunMustActAndWhatItPrintsIsRecorded) {
+  EpisodeRecord r = RunEpisode(
+      {.task = "visual_manipulation", .seed = 2, .program = "def mian_5():\n    print('no')\n"});
+  EXPECT_EQ(r.planner, "program");
+  EXPECT_EQ(r.steps, 0);
+  EXPECT_EQ(r.failure.value_or(""),
+            "check: the program defines no main() and does nothing at its top level; it defines "
+            "mian_5(): name the one to run main()");
+  EXPECT_TRUE(r.printed.empty());
+  r = RunEpisode({.task = "visual_manipulation", .seed = 2, .program = "x = 1\n"});
+  EXPECT_EQ(r.failure.value_or(""),
+            "check: the program defines no main() and does nothing at its top level");
+  // a program that does not parse is left to the interpreter, which names the line
+  r = RunEpisode({.task = "visual_manipulation", .seed = 2, .program = "def main(:\n    pass\n"});
+  EXPECT_EQ(r.failure.value_or(""), "script: line 1: SyntaxError: '(' was never closed");
+  // top-level prints and main's, in order, also when the program then fails
+  r = RunEpisode({.task = "visual_manipulation",
+                  .seed = 2,
+                  .program = "print('top', 1)\ndef main():\n    print('in main')\n    1 / 0\n"});
+  EXPECT_EQ(r.printed, (std::vector<std::string>{"top 1", "in main"}));
+  EXPECT_EQ(r.failure.value_or("").rfind("script: line 4: ZeroDivisionError", 0), 0u)
+      << r.failure.value_or("");
 }
 
 TEST(Loop, TheEpisodeEndsTheProgramWithoutBlame) {
@@ -232,10 +262,9 @@ TEST(Loop, EveryInContextExampleSucceedsOnAnEpisodeOfItsTask) {
       tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(level, seed);
       auto writer = std::make_shared<ScriptedWriter>(
           std::vector<std::string>{"```python\n" + ForEpisode(e, spec) + "```"});
-      EpisodeRecord r = RunWith(writer, {.task = task,
-                                         .level = assets::LevelName(level),
-                                         .seed = seed,
-                                         .modality = modality});
+      EpisodeRecord r = RunWith(
+          writer,
+          {.task = task, .level = assets::LevelName(level), .seed = seed, .modality = modality});
       EXPECT_TRUE(r.success) << r.failure.value_or("") << "\n" << r.program.value_or("");
     }
   }

@@ -9,6 +9,9 @@
 namespace i2a::agent {
 namespace {
 
+const char kNoMain[] = "check: the program defines no main() and does nothing at its top level";
+
+bool Acts(const script::Outline& o) { return o.defines("main") || o.top_level_calls; }
 
 // CPython's hint for a misspelt name: the closest API function, when it is close
 std::string Suggestion(const std::string& name, const script::Interpreter& interp) {
@@ -48,9 +51,7 @@ std::optional<std::string> CheckProgram(const std::string& program,
   } catch (const script::ScriptError& e) {
     return "script: " + std::string(e.what());
   }
-  if (!o.defines("main") && !o.top_level_calls) {
-    return std::string("check: the program defines no main() and does nothing at its top level");
-  }
+  if (!Acts(o)) return std::string(kNoMain);
   if (std::optional<std::string> unknown = UnknownCall(o, interp)) return unknown;
   if (!images.empty() && !o.reads("templates")) {
     std::string names;
@@ -59,6 +60,20 @@ std::optional<std::string> CheckProgram(const std::string& program,
            ") but the program never reads templates, where they are";
   }
   return std::nullopt;
+}
+
+std::optional<std::string> CheckActs(const std::string& program) {
+  script::Outline o;
+  try {
+    o = script::OutlineProgram(program);
+  } catch (const script::ScriptError&) {
+    return std::nullopt;
+  }
+  if (Acts(o)) return std::nullopt;
+  std::string defined;
+  for (const std::string& f : o.functions) defined += (defined.empty() ? "" : ", ") + f + "()";
+  if (defined.empty()) return std::string(kNoMain);
+  return std::string(kNoMain) + "; it defines " + defined + ": name the one to run main()";
 }
 
 }  // namespace i2a::agent

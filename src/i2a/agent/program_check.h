@@ -6,7 +6,11 @@
 // mean: 'CLIPRetrieval'?", "check: the program defines no main() and does nothing at its top
 // level".
 //
+// A program given to run as it is (a file, a program edited in the web UI) gets only the check
+// that it acts: CheckActs.
+//
 //   std::optional<std::string> why = agent::CheckProgram(program, interp, {"dragged_obj"});
+//   why = agent::CheckActs("def mian_5():\n    pass\n");   // "check: ... defines no main() ..."
 #pragma once
 
 #include <optional>
@@ -21,5 +25,10 @@ namespace i2a::agent {
 std::optional<std::string> CheckProgram(const std::string& program,
                                         const script::Interpreter& interp,
                                         const std::vector<std::string>& images);
+
+// whether a program given to run acts: it defines main() or calls something at its top level;
+// the message names the functions it defines instead. A program that does not parse passes
+// (running it reports the syntax error and its line).
+std::optional<std::string> CheckActs(const std::string& program);
 
 }  // namespace i2a::agent

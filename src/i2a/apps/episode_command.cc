@@ -1,4 +1,5 @@
-// `i2a episode`: one episode, its outcome on stdout and optionally its record as JSON.
+// `i2a episode`: one episode, its outcome on stdout and optionally its record as JSON; what its
+// programs printed goes to stderr, each line after "program: ".
 #include <cstdio>
 #include <fstream>
 
@@ -22,6 +23,11 @@ void PrintTranscript(const speech::Transcript& t) {
               t.text.c_str());
 }
 
+// on stderr, so that stdout stays the outcome line
+void PrintPrinted(const std::vector<std::string>& lines) {
+  for (const std::string& line : lines) std::fprintf(stderr, "program: %s\n", line.c_str());
+}
+
 void RunEpisodeCommand(Options& o) {
   std::ofstream out;
   if (!o.json.empty()) out = OpenOutput(o.json);
@@ -33,6 +39,7 @@ void RunEpisodeCommand(Options& o) {
   }
   agent::EpisodeRecord r = agent::RunEpisode(o.episode);
   if (r.transcript) PrintTranscript(*r.transcript);
+  PrintPrinted(r.printed);
   std::printf("%s %s seed %llu: %s in %d steps (%.0f ms)\n", r.task.c_str(), r.level.c_str(),
               static_cast<unsigned long long>(r.seed),
               r.success ? "success" : ("failure: " + r.failure.value_or("")).c_str(), r.steps,

@@ -1,5 +1,6 @@
 #include "i2a/apps/episode_options.h"
 
+#include <charconv>
 #include <cstdlib>
 #include <sstream>
 
@@ -50,10 +51,25 @@ void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
       ->capture_default_str();
 }
 
+CLI::Option* AddSeedOption(CLI::App* cmd, uint64_t& seed) {
+  CLI::Validator whole_number(
+      [](std::string& text) -> std::string {
+        uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        if (digits && std::from_chars(text.data(), end, value).ptr == end) return "";
+        return "a seed is a whole number from 0 to 18446744073709551615, got '" + text + "'";
+      },
+      "SEED");
+  return cmd->add_option("--seed", seed, "episode seed")
+      ->check(whole_number)
+      ->capture_default_str();
+}
+
 void AddSingleEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
   cmd->add_option("--task", o.task, "task name (see i2a tasks)")->required();
   cmd->add_option("--level", o.level, "L1, L2, L3 or L4")->capture_default_str();
-  cmd->add_option("--seed", o.seed, "episode seed")->capture_default_str();
+  AddSeedOption(cmd, o.seed);
   cmd->add_option("--audio", o.audio_file,
                   "a spoken instruction (WAV) to hear and follow instead of the task's words");
 }

@@ -35,6 +35,10 @@ void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o);
 void AddWriterOptions(CLI::App* cmd, agent::EpisodeOptions& o);
 // OPENAI_BASE_URL (when --llm-url is not given) and OPENAI_API_KEY from the environment
 void ReadWriterEnvironment(llm::WriterOptions& w);
+// --seed: an episode seed, a whole number from 0 to 2^64 - 1 written in decimal; anything else
+// (a negative number, which CLI11 would wrap around, a fraction, hex, a number past 2^64 - 1) is
+// refused as a usage error
+CLI::Option* AddSeedOption(CLI::App* cmd, uint64_t& seed);
 // --task, --level, --seed and --audio for one episode
 void AddSingleEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o);
 // --asr, --asr-dictation, --asr-url, --asr-model, --asr-timeout: how a spoken instruction is

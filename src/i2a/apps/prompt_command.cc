@@ -4,6 +4,7 @@
 #include "i2a/agent/episode_runner.h"
 #include "i2a/agent/pointing.h"
 #include "i2a/apps/commands.h"
+#include "i2a/apps/episode_options.h"
 #include "i2a/llm/prompt.h"
 #include "i2a/tasks/task.h"
 
@@ -34,7 +35,7 @@ Run AddPromptCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("prompt", "print the prompt a program writer is sent");
   cmd->add_option("--task", o->task, "task name (see i2a tasks)")->required();
   cmd->add_option("--level", o->level, "L1, L2 or L3")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "episode seed")->capture_default_str();
+  AddSeedOption(cmd, o->seed);
   cmd->add_option("--modality", o->modality, "multi, text or pointing")->capture_default_str();
   cmd->add_option("--prompt-style", o->style, "full, api or examples")->capture_default_str();
   cmd->add_option("--instruction", o->instruction, "replaces the task's instruction");

@@ -7,6 +7,7 @@
 
 #include "i2a/apps/catalogue_sheets.h"
 #include "i2a/apps/commands.h"
+#include "i2a/apps/episode_options.h"
 #include "i2a/apps/output_file.h"
 #include "i2a/core/error.h"
 #include "i2a/core/image.h"
@@ -123,7 +124,7 @@ Run AddRenderCommand(CLI::App& app) {
   CLI::Option* task = cmd->add_option("--task", o->task, "task name");
   CLI::Option* level = cmd->add_option("--level", o->level, "L1, L2, L3 or L4");
   level->capture_default_str();
-  CLI::Option* seed = cmd->add_option("--seed", o->seed, "episode seed")->capture_default_str();
+  CLI::Option* seed = AddSeedOption(cmd, o->seed);
   cmd->add_option("--out", o->out, "output folder")->required();
   CLI::Option* scale = cmd->add_option("--scale", o->scale, "image scale");
   scale->check(CLI::Range(1, 8))->capture_default_str();
