@@ -26,15 +26,24 @@ std::string Slurp(const std::string& path) {
   return s.str();
 }
 
-// runs `i2a ARGS` under `env ENV` (variables to set or -u NAME to unset)
-Result RunI2a(const std::string& args, const std::string& env = "") {
+// runs a shell command line, its stdout and stderr caught
+Result RunShell(const std::string& command) {
   std::string dir = testing::TempDir();
   std::string out = dir + "/cli_out_" + std::to_string(getpid()),
               err = dir + "/cli_err_" + std::to_string(getpid());
-  std::string cmd =
-      "env " + env + " " + std::string(I2A_BINARY) + " " + args + " >" + out + " 2>" + err;
-  int raw = std::system(cmd.c_str());
+  int raw = std::system(("(" + command + ") >" + out + " 2>" + err).c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
+}
+
+// runs `i2a ARGS` under `env ENV` (variables to set or -u NAME to unset)
+Result RunI2a(const std::string& args, const std::string& env = "") {
+  return RunShell("env " + env + " " + std::string(I2A_BINARY) + " " + args);
+}
+
+std::string ReplaceFirst(std::string text, const std::string& what, const std::string& with) {
+  size_t at = text.find(what);
+  if (at != std::string::npos) text.replace(at, what.size(), with);
+  return text;
 }
 
 std::string Dir(const std::string& name) {
@@ -73,9 +82,10 @@ TEST(Cli, EpisodeJsonHasTheContractFields) {
   i2a::Json e = i2a::ParseJson(Slurp(d + "/e.json"), "e.json");
   std::vector<std::string> keys;
   for (const auto& [k, v] : e.items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"task", "level", "seed", "modality", "planner",
-                                            "instruction", "program", "attempts", "success",
-                                            "failure", "steps", "timings_ms", "tries", "actions"}));
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"task", "level", "seed", "modality", "planner", "instruction",
+                                      "program", "attempts", "success", "failure", "steps",
+                                      "timings_ms", "tries", "actions", "printed"}));
   EXPECT_EQ(e["planner"], "offline");
   EXPECT_EQ(e["attempts"], 1);
   ASSERT_EQ(e["tries"].size(), 1u);
@@ -226,6 +236,192 @@ TEST(Cli, BenchSkipsThePairsNoLevelDefines) {
 void Speak(const std::string& text, const std::string& path) {
   std::string cmd = "espeak-ng -v en-us -s 150 -w " + path + " '" + text + "'";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+// a file of `text` in the test's folder `dir`
+std::string WriteFile(const std::string& dir, const std::string& name, const std::string& text) {
+  std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Cli, AProgramFileThatDefinesNoMainFailsTheCheckNamingItsFunctions) {
+  std::string d = Dir("no_main");
+  // the paper's own typo: main_5 spelt mian_5, so nothing would run
+  std::string program = WriteFile(d, "p.py",
+                                  "def mian_5():\n"
+                                  "    image = GetObsImage(obs)\n"
+                                  "    return RobotExecution(DistractorActions(SAM(image), []))\n");
+  Result r = RunI2a("episode --task visual_manipulation --program " + program + " --json " + d +
+                    "/e.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string why =
+      "check: the program defines no main() and does nothing at its top level; it defines "
+      "mian_5(): name the one to run main()";
+  EXPECT_NE(r.out.find("failure: " + why + " in 0 steps"), std::string::npos) << r.out;
+  i2a::Json e = i2a::ParseJson(Slurp(d + "/e.json"), "e.json");
+  EXPECT_EQ(e["failure"], why);
+  EXPECT_EQ(e["tries"][0]["error"], why);
+}
+
+TEST(Cli, WhatAProgramPrintsGoesToStderrAndTheRecord) {
+  std::string d = Dir("printed");
+  std::string program = WriteFile(d, "p.py",
+                                  "print('top level', 1)\n"
+                                  "def main():\n"
+                                  "    print('masks:', len(SAM(GetObsImage(obs))))\n"
+                                  "    print('two\\nlines')\n");
+  Result r = RunI2a("episode --task visual_manipulation --program " + program + " --json " + d +
+                    "/e.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // stdout stays the outcome line
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_EQ(r.out.rfind("visual_manipulation L1 seed 0: failure: ", 0), 0u) << r.out;
+  i2a::Json e = i2a::ParseJson(Slurp(d + "/e.json"), "e.json");
+  ASSERT_EQ(e["printed"].size(), 4u) << e["printed"];
+  EXPECT_EQ(e["printed"][0], "top level 1");
+  EXPECT_EQ(e["printed"][1].get<std::string>().rfind("masks: ", 0), 0u);
+  EXPECT_EQ(e["printed"][2], "two");
+  EXPECT_EQ(e["printed"][3], "lines");
+  std::string expected;
+  for (const i2a::Json& line : e["printed"])
+    expected += "program: " + line.get<std::string>() + "\n";
+  EXPECT_EQ(r.err, expected);
+}
+
+TEST(Cli, SeedsThatAreNotWholeNumbersInRangeAreRefused) {
+  std::string d = Dir("seeds");
+  // CLI11 alone would wrap -1 around to 2^64 - 1
+  ExpectUsageError("episode --task rotate --seed -1",
+                   "--seed: a seed is a whole number from 0 to 18446744073709551615, got '-1'");
+  ExpectUsageError("episode --task rotate --seed 18446744073709551616", "--seed");
+  ExpectUsageError("episode --task rotate --seed 0x10", "--seed");
+  // every command that takes a seed
+  ExpectUsageError("prompt --task rotate --seed -1", "--seed");
+  ExpectUsageError("render --task rotate --seed -1 --out " + d, "--seed");
+  ExpectUsageError("bench --tasks rotate --seeds 3--1 --out " + d + "/b", "--seeds");
+  ExpectUsageError("perceive --tasks rotate --seeds -1 --json " + d + "/p.json", "--seeds");
+  // the largest seed is a seed
+  Result largest = RunI2a("prompt --task rotate --seed 18446744073709551615");
+  EXPECT_EQ(largest.status, 0) << largest.err;
+}
+
+// the offline writer's program for an episode: the answer a fake chat model gives
+std::string OfflineProgram(const std::string& episode_args) {
+  std::string json = Dir("offline_program") + "/e.json";
+  Result r = RunI2a("episode " + episode_args + " --json " + json);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return i2a::ParseJson(Slurp(json), json)["program"].get<std::string>();
+}
+
+std::string Fenced(const std::string& program) { return "```python\n" + program + "```\n"; }
+
+TEST(Cli, AReplayAnswersAsTheModelItsFileWasRecordedWith) {
+  std::string d = Dir("replay_model");
+  std::string answers = d + "/answers.jsonl";
+  i2a::llm::FakeChatServer server;
+  server.Push({.body = i2a::llm::ChatReply(Fenced(OfflineProgram("--task rotate")))});
+  Result live = RunI2a("episode --task rotate --planner openai --model mock --llm-url " +
+                           server.url() + " --llm-cache " + answers,
+                       "OPENAI_API_KEY=sk-test");
+  ASSERT_EQ(live.status, 0) << live.err;
+  ASSERT_NE(live.out.find(": success in"), std::string::npos) << live.out;
+  // without --model the file's model is asked for, and the recorded answer replays
+  Result replay = RunI2a("episode --task rotate --planner replay --replay " + answers);
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  EXPECT_NE(replay.out.find(": success in"), std::string::npos) << replay.out;
+  EXPECT_EQ(server.received().size(), 1u);
+  // another model is refused before any episode, naming the recorded one
+  const std::string other = "was recorded with model 'mock', not 'gpt-4o'";
+  ExpectUsageError("episode --task rotate --planner replay --model gpt-4o --replay " + answers,
+                   other);
+  ExpectUsageError("bench --tasks rotate --episodes 2 --planner replay --model gpt-4o --replay " +
+                       answers + " --out " + d + "/bench",
+                   other);
+}
+
+// the commands of README's "First run" block, their continuation lines joined and the
+// comments after them dropped
+std::vector<std::string> FirstRunCommands() {
+  std::string readme = Slurp(std::string(I2A_SOURCE_DIR) + "/README.md");
+  size_t section = readme.find("\n## First run\n");
+  size_t open = readme.find("```\n", section);
+  size_t close = readme.find("\n```", open + 4);
+  EXPECT_NE(section, std::string::npos);
+  EXPECT_NE(close, std::string::npos);
+  std::istringstream block(readme.substr(open + 4, close - open - 4));
+  std::vector<std::string> commands;
+  std::string command;
+  bool continued = false;
+  for (std::string line; std::getline(block, line);) {
+    if (!continued) {
+      if (line.rfind("$ ", 0) != 0) continue;  // what a command printed
+      command.clear();
+      line = line.substr(2);
+    }
+    line = line.substr(0, line.find("  #"));
+    line.erase(line.find_last_not_of(' ') + 1);
+    continued = !line.empty() && line.back() == '\\';
+    if (continued) line.pop_back();
+    command += line.substr(command.empty() ? 0 : line.find_first_not_of(' '));
+    if (!continued) commands.push_back(command);
+  }
+  return commands;
+}
+
+// the command a Makefile target runs (its one recipe line) once the target's build is done, as
+// `make` runs it with the default BUILD (make itself would configure and build first)
+std::string MakeRecipe(const std::string& target) {
+  std::string makefile = Slurp(std::string(I2A_SOURCE_DIR) + "/Makefile");
+  size_t rule = makefile.find("\n" + target + ":");
+  size_t tab = makefile.find("\n\t", rule);
+  std::string recipe = makefile.substr(tab + 2, makefile.find('\n', tab + 2) - tab - 2);
+  return ReplaceFirst(recipe, "$(BUILD)", "build");
+}
+
+// the value of `--option` in a command line, empty when it has none
+std::string OptionValue(const std::string& command, const std::string& option) {
+  size_t at = command.find(" " + option + " ");
+  if (at == std::string::npos) return "";
+  size_t start = at + option.size() + 2;
+  return command.substr(start, command.find(' ', start) - start);
+}
+
+// Every command of README's first run, run from a fresh folder as from the repository's root
+// (its tests/ linked there), does what the text beside it says: an episode succeeds (the
+// openai one against a fake chat server answering as a model would, with the offline writer's
+// program), the demo's episode too, and every file or folder a command names is written.
+TEST(Cli, EveryCommandOfTheReadmesFirstRunDoesWhatItSays) {
+  std::string root = Dir("first_run");
+  std::filesystem::create_directory_symlink(std::string(I2A_SOURCE_DIR) + "/tests",
+                                            root + "/tests");
+  i2a::llm::FakeChatServer server;
+  server.Push({.body = i2a::llm::ChatReply(Fenced(OfflineProgram("--task rotate")))});
+  std::vector<std::string> commands = FirstRunCommands();
+  ASSERT_GE(commands.size(), 12u);
+  for (const std::string& command : commands) {
+    SCOPED_TRACE(command);
+    std::string shell = command == "make demo" ? MakeRecipe("demo") : command;
+    shell = ReplaceFirst(shell, "OPENAI_API_KEY=...", "OPENAI_API_KEY=sk-first-run");
+    shell = ReplaceFirst(shell, "build/i2a", I2A_BINARY);
+    if (std::string url = OptionValue(shell, "--llm-url"); !url.empty()) {
+      shell = ReplaceFirst(shell, url, server.url());
+    }
+    Result r = RunShell("cd " + root + " && " + shell);
+    ASSERT_EQ(r.status, 0) << r.err;
+    if (command == "make demo") {
+      EXPECT_NE(r.out.find("\noutcome: success in"), std::string::npos) << r.out;
+    }
+    if (command.rfind("build/i2a episode", 0) == 0 ||
+        command.find(" build/i2a episode") != std::string::npos) {
+      EXPECT_NE(r.out.find(": success in"), std::string::npos) << r.out;
+    }
+    for (const char* option : {"--json", "--out", "--pictures", "--llm-cache"}) {
+      std::string path = OptionValue(shell, option);
+      if (!path.empty()) EXPECT_TRUE(std::filesystem::exists(root + "/" + path)) << path;
+    }
+  }
+  EXPECT_EQ(server.received().size(), 1u);
 }
 
 TEST(Cli, ASpokenEpisodeFollowsWhatItHeard) {
