@@ -165,9 +165,9 @@ TEST(FreeSpot, TheObjectItselfIsNoObstacle) {
   now.push_back(object);
   std::array<double, 2> spot = FreeSpot(object, now, {}, Camera());
   world::PixelPoint p = Camera().WorldToPixel(spot[0], spot[1]);
-  // where the object stands, which would be the last place if it were in its own way
-  EXPECT_EQ(object.at<uint8_t>(static_cast<int>(p.row), static_cast<int>(p.col)), 255)
-      << p.row << ", " << p.col;
+  // the middle of the window, where the object stands: were it in its own way, the spot would
+  // be at least its room (a radius of 7.7 pixels) beyond its box, 11.7 pixels from its centre
+  EXPECT_LT(std::hypot(p.row - 64, p.col - 128), 8) << p.row << ", " << p.col;
 }
 
 TEST(FreeSpot, AFullTableIsARuntimeError) {
