@@ -262,9 +262,10 @@ TEST(Loop, EveryInContextExampleSucceedsOnAnEpisodeOfItsTask) {
       tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(level, seed);
       auto writer = std::make_shared<ScriptedWriter>(
           std::vector<std::string>{"```python\n" + ForEpisode(e, spec) + "```"});
-      EpisodeRecord r = RunWith(
-          writer,
-          {.task = task, .level = assets::LevelName(level), .seed = seed, .modality = modality});
+      EpisodeRecord r = RunWith(writer, {.task = task,
+                                         .level = assets::LevelName(level),
+                                         .seed = seed,
+                                         .modality = modality});
       EXPECT_TRUE(r.success) << r.failure.value_or("") << "\n" << r.program.value_or("");
     }
   }

@@ -183,9 +183,8 @@ struct Api::Impl {
                       "the robot holds the spatula in this task: it pushes (Push), it cannot pick");
     }
     if (!spatula && a.push()) {
-      throw HostError("ValueError",
-                      "the robot holds the suction cup in this task: it picks and "
-                      "places (PickPlace), it cannot push");
+      throw HostError("ValueError", "the robot holds the suction cup in this task: it picks and "
+                                    "places (PickPlace), it cannot push");
     }
   }
 
@@ -384,10 +383,8 @@ struct Api::Impl {
     } else if (attribute == "shape" || attribute == "profile") {
       for (const perception::KindWord& k : v.kinds) names.push_back(k.name);
     } else {
-      throw HostError("ValueError",
-                      "CLIPClassify() attribute must be 'texture', 'shape' or "
-                      "'profile', got '" +
-                          attribute + "'");
+      throw HostError("ValueError", "CLIPClassify() attribute must be 'texture', 'shape' or "
+                                    "'profile', got '" + attribute + "'");
     }
     std::vector<Value> out;
     for (const std::string& name : BestNames(crops, names)) {
@@ -469,8 +466,8 @@ struct Api::Impl {
     cv::Rect box = cv::boundingRect(mask);
     if (box.empty()) throw HostError("ValueError", "MaskExtent() mask is empty");
     std::array<double, 2> a = ToTable({static_cast<double>(box.y), static_cast<double>(box.x)});
-    std::array<double, 2> b =
-        ToTable({static_cast<double>(box.y + box.height), static_cast<double>(box.x + box.width)});
+    std::array<double, 2> b = ToTable({static_cast<double>(box.y + box.height),
+                                       static_cast<double>(box.x + box.width)});
     auto pair = [](double u, double v) {
       return Value::NewList({Value::Float(std::min(u, v)), Value::Float(std::max(u, v))});
     };

@@ -57,7 +57,9 @@ CLI::Option* AddSeedOption(CLI::App* cmd, uint64_t& seed) {
         uint64_t value = 0;
         const char* end = text.data() + text.size();
         bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
-        if (digits && std::from_chars(text.data(), end, value).ptr == end) return "";
+        // from_chars reads every digit of a number past the range, and says so in `ec`
+        std::from_chars_result read = std::from_chars(text.data(), end, value);
+        if (digits && read.ec == std::errc() && read.ptr == end) return "";
         return "a seed is a whole number from 0 to 18446744073709551615, got '" + text + "'";
       },
       "SEED");

@@ -130,6 +130,46 @@ TEST(ReplayWriter, AMissIsAFailureNamingTheFileAndTheKey) {
   }
 }
 
+TEST(ReplayWriter, ARequestOfNoModelIsAnsweredAsOneOfTheRecordedModel) {
+  std::string path = TempPath("answers.jsonl");
+  WriteText(path, RecordLine(ARequest(), ProgramText("bowl"), 3, 4));
+  Request unnamed = ARequest();
+  unnamed.model = "";
+  EXPECT_EQ(Replay(path)->Write(unnamed).text, ProgramText("bowl"));
+  // the recorded model named as --model answers too
+  auto named = MakeReplayWriter({.name = "replay", .model = "test-model", .replay_file = path});
+  EXPECT_EQ(named->Write(ARequest()).text, ProgramText("bowl"));
+}
+
+TEST(ReplayWriter, AnotherModelIsAnInputErrorNamingTheRecordedOne) {
+  std::string path = TempPath("answers.jsonl");
+  WriteText(path, RecordLine(ARequest(), ProgramText("bowl"), 0, 0));
+  EXPECT_EQ(InputErrorOf([&] {
+              MakeReplayWriter({.name = "replay", .model = "gpt-4o", .replay_file = path});
+            }),
+            "replay file '" + path +
+                "' was recorded with model 'test-model', not 'gpt-4o': give that --model, or "
+                "leave --model out");
+  // a file of two models: --model chooses, and none is refused
+  Request other = ARequest("other");
+  other.model = "other-model";
+  WriteText(path, RecordLine(ARequest(), "a", 0, 0) + RecordLine(other, ProgramText("b"), 0, 0));
+  EXPECT_THAT(InputErrorOf([&] { Replay(path); }),
+              HasSubstr("holds answers of the models 'other-model', 'test-model': give --model"));
+  auto chosen = MakeReplayWriter({.name = "replay", .model = "other-model", .replay_file = path});
+  EXPECT_EQ(chosen->Write(other).text, ProgramText("b"));
+  // a request for a model the file lacks says so when it misses
+  Request third = ARequest();
+  third.model = "third-model";
+  try {
+    chosen->Write(third);
+    FAIL() << "a request of another model was replayed";
+  } catch (const WriteFailure& e) {
+    EXPECT_THAT(e.what(), HasSubstr("it was recorded with model 'other-model', 'test-model', not "
+                                    "'third-model'"));
+  }
+}
+
 TEST(ReplayWriter, AMalformedLineIsAnInputErrorNamingTheFileAndTheLine) {
   std::string path = TempPath("answers.jsonl");
   WriteText(path, RecordLine(ARequest(), "a", 0, 0) + "{not json\n" +
