@@ -70,11 +70,16 @@ TEST(PickMaskNow, WhatIsMostlyOutsideOrTooLargeIsNotContent) {
   Mask base = Box(30, 100, 40, 40);
   // a third of it inside the base: below kInsideFraction
   Mask straddling = Box(40, 130, 10, 30);
-  // inside, but 70% of the base's area: not smaller than kSmallerFraction of it
-  Mask big = Box(32, 102, 34, 33);
   Image view = View();
   EXPECT_TRUE(Same(PickMaskNow(base, &view, {straddling, base}, view), base));
-  EXPECT_TRUE(Same(PickMaskNow(base, &view, {base, big}, view), base));
+  // inside a container's outline, but 70% of its filled area: not smaller than
+  // kSmallerFraction of it (the container's floor seen apart from its rim, not content)
+  Mask container = Outline(30, 100, 40, 40, 3);
+  Mask floor = Box(32, 102, 34, 33);
+  ASSERT_LT(MaskIoU(floor, container), kSameObjectIoU);
+  EXPECT_TRUE(Same(PickMaskNow(container, &view, {container, floor}, view), container));
+  EXPECT_TRUE(Same(PickMaskNow(container, &view, {container, Box(40, 110, 20, 20)}, view),
+                   Box(40, 110, 20, 20)));
 }
 
 TEST(PickMaskNow, TakesWhatWasPutIntoTheBaseWhenSegmentationMissesIt) {
