@@ -308,7 +308,8 @@ TEST(Cli, SeedsThatAreNotWholeNumbersInRangeAreRefused) {
 
 // the offline writer's program for an episode: the answer a fake chat model gives
 std::string OfflineProgram(const std::string& episode_args) {
-  std::string json = Dir("offline_program") + "/e.json";
+  // a folder of this process: tests run in parallel share the temporary folder
+  std::string json = Dir("offline_program_" + std::to_string(getpid())) + "/e.json";
   Result r = RunI2a("episode " + episode_args + " --json " + json);
   EXPECT_EQ(r.status, 0) << r.err;
   return i2a::ParseJson(Slurp(json), json)["program"].get<std::string>();
