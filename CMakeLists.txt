@@ -117,6 +117,12 @@ if(I2A_FUZZ)
   target_link_options(i2a_script_fuzz PRIVATE ${I2A_SANITIZERS} -fsanitize=fuzzer)
   target_link_libraries(i2a_script_fuzz PRIVATE i2a_script)
   set_target_properties(i2a_script_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  # the web server's request parsing, alone: it needs only i2a_core
+  add_executable(i2a_web_fuzz src/i2a/web/requests_fuzz.cc src/i2a/web/requests.cc)
+  target_compile_options(i2a_web_fuzz PRIVATE ${I2A_SANITIZERS} -fsanitize=fuzzer)
+  target_link_options(i2a_web_fuzz PRIVATE ${I2A_SANITIZERS} -fsanitize=fuzzer)
+  target_link_libraries(i2a_web_fuzz PRIVATE i2a_core)
+  set_target_properties(i2a_web_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)

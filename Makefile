@@ -31,6 +31,11 @@ fuzz: deps
 	build-fuzz/i2a_script_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
 	  -dict=src/i2a/script/script_fuzz.dict -artifact_prefix=build-fuzz/artifacts/ \
 	  build-fuzz/corpus tests/programs/fuzz_seeds
+	@cmake --build build-fuzz -j $(JOBS) --target i2a_web_fuzz
+	mkdir -p build-fuzz/web_corpus
+	build-fuzz/i2a_web_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
+	  -dict=src/i2a/web/requests_fuzz.dict -artifact_prefix=build-fuzz/artifacts/web- \
+	  build-fuzz/web_corpus tests/web_fuzz_seeds
 
 format:
 	clang-format -i $$(git ls-files 'src/*.cc' 'src/*.h' 'tests/*.cc')

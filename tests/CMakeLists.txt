@@ -1,6 +1,6 @@
 # End-to-end tests: the i2a binary run as a user runs it.
 add_executable(i2a_cli_tests cli_test.cc)
-target_link_libraries(i2a_cli_tests PRIVATE i2a_core PkgConfig::HTTPLIB GTest::gtest GTest::gtest_main)
+target_link_libraries(i2a_cli_tests PRIVATE i2a_llm PkgConfig::HTTPLIB GTest::gtest GTest::gtest_main)
 target_compile_definitions(i2a_cli_tests PRIVATE I2A_BINARY="$<TARGET_FILE:i2a>"
                            I2A_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(i2a_cli_tests i2a)
@@ -41,3 +41,16 @@ add_test(NAME web_ui_in_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/web_ui_test.sh $<TARGET_FILE:i2a>
                  $<TARGET_FILE:i2a_pointing_clicks> ${CMAKE_CURRENT_BINARY_DIR}/browser_web)
 set_tests_properties(web_ui_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# `i2a serve` under a bounded load on loopback: 8 sessions x 50 runs with hostile requests between
+# (see serve_load_test.cc; scripts/serve_rss.py measures its memory over longer runs).
+add_executable(i2a_serve_load_tests serve_load_test.cc)
+target_link_libraries(i2a_serve_load_tests PRIVATE i2a_core PkgConfig::HTTPLIB GTest::gtest GTest::gtest_main)
+target_compile_definitions(i2a_serve_load_tests PRIVATE I2A_BINARY="$<TARGET_FILE:i2a>")
+add_dependencies(i2a_serve_load_tests i2a)
+gtest_discover_tests(i2a_serve_load_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${I2A_TEST_PROPERTIES})
+
+# Every #include "i2a/MODULE/..." against the module dependencies the CMakeLists declare.
+add_test(NAME module_includes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/module_includes_test.py
+                 ${PROJECT_SOURCE_DIR})

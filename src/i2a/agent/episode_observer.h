@@ -36,21 +36,26 @@ struct ExecutedAction {
   Image top, front;
 };
 
+// Every hook does nothing unless overridden, so that an observer implements only the ones it
+// needs; several observers watch one episode through an ObserverList (agent/observer_list.h).
 class EpisodeObserver : public api::ApiObserver {
  public:
-  // what is taken while an action runs: the hook's frames go to the observer
-  virtual world::MotionHook Motion() = 0;
-  virtual void Started(const EpisodeStart& start) = 0;
+  // what is taken while an action runs: the hook's frames go to the observer (none by default)
+  virtual world::MotionHook Motion() { return {}; }
+  virtual void Started(const EpisodeStart& start) {}
   // a program of writer answer `attempt` (1-based) is about to be checked and run; the API's
   // events that follow belong to it
-  virtual void ProgramStarted(int attempt) = 0;
+  virtual void ProgramStarted(int attempt) {}
   // it ran (not called when the check refused it)
-  virtual void ProgramRan(const script::RunResult& result) = 0;
-  virtual void Executed(const ExecutedAction& action) = 0;
-  // the program's SaveFailureImage(): keeps the views; returns what the program is told
-  virtual std::string FailureImage(const Image& top, const Image& front) = 0;
+  virtual void ProgramRan(const script::RunResult& result) {}
+  void Segmented(int call, const api::Segmentation& segmentation) override {}
+  void Retrieved(int call, const api::Retrieval& retrieval) override {}
+  virtual void Executed(const ExecutedAction& action) {}
+  // the program's SaveFailureImage(): keeps the views; returns what the program is told, or
+  // nothing when this observer keeps no images
+  virtual std::string FailureImage(const Image& top, const Image& front) { return ""; }
   // the episode's record, its last event
-  virtual void Finished(const EpisodeRecord& record) = 0;
+  virtual void Finished(const EpisodeRecord& record) {}
 };
 
 }  // namespace i2a::agent

@@ -51,6 +51,15 @@ Run AddServeCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--trace-dir", o->trace_dir, "where the runs' trace pages are written")
       ->capture_default_str();
+  cmd->add_option("--jobs", o->jobs,
+                  "episodes doing CPU work at once, across sessions (0: one per core)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  cmd->add_option("--max-traces", o->max_traces,
+                  "the newest run trace folders kept under --trace-dir (about 0.6 MB each); "
+                  "older ones are removed after each run")
+      ->check(CLI::Range(size_t{1}, size_t{10000000}))
+      ->capture_default_str();
   cmd->add_option("--max-sessions", o->limits.max_sessions, "browser sessions at once")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();

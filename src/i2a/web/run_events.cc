@@ -3,7 +3,9 @@
 #include <openssl/evp.h>
 
 #include "i2a/agent/episode_robot.h"
+#include "i2a/agent/observer_list.h"
 #include "i2a/perception/overlay.h"
+#include "i2a/trace/recorder.h"
 
 namespace i2a::web {
 namespace {
@@ -28,14 +30,15 @@ std::string PngDataUrl(const Image& rgb) {
   return "data:image/png;base64," + text;
 }
 
-void RunLog::Add(Json event) {
+void RunLog::Add(const Json& event) {
+  std::string text = event.dump(-1, ' ', false, Json::error_handler_t::replace);
   std::lock_guard lock(mutex_);
-  events_.push_back(std::move(event));
+  events_.push_back(std::move(text));
 }
 
-void RunLog::Finish(Json event) {
+void RunLog::Finish(const Json& event) {
+  Add(event);
   std::lock_guard lock(mutex_);
-  events_.push_back(std::move(event));
   done_ = true;
 }
 
@@ -44,31 +47,33 @@ bool RunLog::done() const {
   return done_;
 }
 
-Json RunLog::Since(size_t from) const {
+std::string RunLog::Since(size_t from, int run) const {
   std::lock_guard lock(mutex_);
-  Json events = Json::array();
-  for (size_t i = from; i < events_.size(); ++i) events.push_back(events_[i]);
-  return {{"events", events}, {"next", std::max(from, events_.size())}, {"done", done_}};
+  size_t bytes = 64;
+  for (size_t i = from; i < events_.size(); ++i) bytes += events_[i].size() + 1;
+  std::string out;
+  out.reserve(bytes);
+  out += "{\"events\":[";
+  for (size_t i = from; i < events_.size(); ++i) {
+    if (i > from) out += ',';
+    out += events_[i];
+  }
+  out += "],\"next\":" + std::to_string(std::max(from, events_.size())) +
+         ",\"done\":" + (done_ ? "true" : "false") + ",\"run\":" + std::to_string(run) + "}";
+  return out;
 }
 
-RunObserver::RunObserver(std::shared_ptr<RunLog> log, std::string trace_dir, std::string trace_url)
-    : log_(std::move(log)),
-      recorder_({{std::move(trace_dir), trace::Keep::kAlways}}),
-      trace_url_(std::move(trace_url)) {}
+RunObserver::RunObserver(std::shared_ptr<RunLog> log, std::string trace_url)
+    : log_(std::move(log)), trace_url_(std::move(trace_url)) {}
 
 world::MotionHook RunObserver::Motion() {
-  world::MotionHook hook = recorder_.Motion();
-  auto keep = hook.frame;
-  hook.frame = [this, keep](const Image& frame) {
-    keep(frame);
+  return {.frame = [this](const Image& frame) {
     // as many frames as the trace's animation keeps
     if (frames_++ < trace::kMaxFrames) log_->Add({{"type", "frame"}, {"image", PngDataUrl(frame)}});
-  };
-  return hook;
+  }};
 }
 
 void RunObserver::Started(const agent::EpisodeStart& start) {
-  recorder_.Started(start);
   log_->Add({{"type", "start"},
              {"top", PngDataUrl(start.top)},
              {"front", PngDataUrl(start.front)},
@@ -76,12 +81,10 @@ void RunObserver::Started(const agent::EpisodeStart& start) {
 }
 
 void RunObserver::ProgramStarted(int attempt) {
-  recorder_.ProgramStarted(attempt);
   log_->Add({{"type", "program"}, {"attempt", attempt}});
 }
 
 void RunObserver::ProgramRan(const script::RunResult& result) {
-  recorder_.ProgramRan(result);
   Json event = {{"type", "ran"}, {"ok", result.ok}};
   if (!result.ok) {
     event["error"] = result.error;
@@ -91,7 +94,6 @@ void RunObserver::ProgramRan(const script::RunResult& result) {
 }
 
 void RunObserver::Segmented(int call, const api::Segmentation& segmentation) {
-  recorder_.Segmented(call, segmentation);
   log_->Add({{"type", "segmentation"},
              {"masks", segmentation.masks.size()},
              {"points", PointsJson(segmentation.points)},
@@ -100,7 +102,6 @@ void RunObserver::Segmented(int call, const api::Segmentation& segmentation) {
 }
 
 void RunObserver::Retrieved(int call, const api::Retrieval& retrieval) {
-  recorder_.Retrieved(call, retrieval);
   Json event = {{"type", "retrieval"},
                 {"query", retrieval.text_query.empty() ? "an image" : retrieval.text_query},
                 {"chosen", nullptr}};
@@ -112,19 +113,13 @@ void RunObserver::Retrieved(int call, const api::Retrieval& retrieval) {
 }
 
 void RunObserver::Executed(const agent::ExecutedAction& action) {
-  recorder_.Executed(action);
   log_->Add({{"type", "action"},
              {"action", agent::DescribeAction(action.action, action.result)},
              {"top", PngDataUrl(action.top)},
              {"front", PngDataUrl(action.front)}});
 }
 
-std::string RunObserver::FailureImage(const Image& top, const Image& front) {
-  return recorder_.FailureImage(top, front);
-}
-
 void RunObserver::Finished(const agent::EpisodeRecord& record) {
-  recorder_.Finished(record);
   log_->Finish({{"type", "finished"},
                 {"task", record.task},
                 {"level", record.level},
@@ -135,6 +130,15 @@ void RunObserver::Finished(const agent::EpisodeRecord& record) {
                 {"steps", record.steps},
                 {"actions", record.actions},
                 {"trace", trace_url_ + "index.html"}});
+}
+
+std::shared_ptr<agent::EpisodeObserver> WatchRun(std::shared_ptr<RunLog> log,
+                                                 const std::string& trace_dir,
+                                                 const std::string& trace_url) {
+  auto list = std::make_shared<agent::ObserverList>();
+  list->Add(std::make_shared<trace::Recorder>(trace_dir, trace::Keep::kAlways));
+  list->Add(std::make_shared<RunObserver>(std::move(log), trace_url));
+  return list;
 }
 
 }  // namespace i2a::web

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "i2a/agent/episode_preview.h"
 #include "i2a/agent/pointing.h"
@@ -14,18 +15,32 @@ namespace i2a::web {
 namespace fs = std::filesystem;
 namespace {
 
-using ApiHandler = std::function<Json(const httplib::Request&)>;
+// an answer already in JSON text
+struct JsonText {
+  std::string text;
+};
 
+// what the client sent may come back in a message (a path, an id): bytes that are not UTF-8
+// are replaced, never a reason to fail
 void SendJson(httplib::Response& res, int status, const Json& body) {
   res.status = status;
-  res.set_content(body.dump(), "application/json");
+  res.set_content(body.dump(-1, ' ', false, Json::error_handler_t::replace), "application/json");
 }
 
-// an API route: its JSON answer, or {"error"} with the status the failure calls for
-httplib::Server::Handler Api(ApiHandler handler) {
+void SendOk(httplib::Response& res, const Json& body) { SendJson(res, 200, body); }
+
+void SendOk(httplib::Response& res, const JsonText& body) {
+  res.status = 200;
+  res.set_content(body.text, "application/json");
+}
+
+// an API route: its JSON answer (Json or JsonText), or {"error"} with the status the failure
+// calls for
+template <typename Handler>
+httplib::Server::Handler Api(Handler handler) {
   return [handler](const httplib::Request& req, httplib::Response& res) {
     try {
-      SendJson(res, 200, handler(req));
+      SendOk(res, handler(req));
     } catch (const HttpError& e) {
       SendJson(res, e.status(), {{"error", e.what()}});
     } catch (const InputError& e) {
@@ -90,18 +105,40 @@ Json PreviewJson(const agent::EpisodePreview& p) {
           {"clicks", p.clicks}};
 }
 
+// the server's episode with what `body` asks for
+agent::EpisodeOptions EpisodeRequest(const Json& body, const ServeOptions& serve) {
+  EpisodeFields e = ReadEpisode(body, serve.limits);
+  agent::EpisodeOptions o = serve.episode;
+  o.task = std::move(e.task);
+  o.level = std::move(e.level);
+  o.seed = e.seed;
+  o.modality = std::move(e.modality);
+  o.instruction = std::move(e.instruction);
+  o.clicks = std::move(e.clicks);
+  o.program = std::move(e.program);
+  return o;
+}
+
 }  // namespace
 
 bool IsLoopback(const std::string& host) {
   return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
 }
 
-Server::Server(ServeOptions options) : options_(std::move(options)), sessions_(options_.limits) {
+Server::Server(ServeOptions options)
+    : options_(std::move(options)),
+      traces_(options_.trace_dir, options_.max_traces),
+      sessions_(options_.limits) {
   if (!agent::IsWriter(options_.episode.planner)) {
     throw InputError(
         "i2a serve needs a program writer (--planner offline, openai or replay), got '" +
         options_.episode.planner + "'");
   }
+  int jobs = options_.jobs > 0 ? options_.jobs
+                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  options_.episode.cpu_gate = std::make_shared<agent::CpuGate>(jobs);
+  // a heap for each episode at work and one for the requests' threads
+  BoundHeaps(jobs + 1);
   Routes();
 }
 
@@ -130,7 +167,8 @@ void Server::Routes() {
              Api([this](const httplib::Request& req) { return Draft(ParseBody(req.body)); }));
   http_.Post("/api/run",
              Api([this](const httplib::Request& req) { return Run(ParseBody(req.body)); }));
-  http_.Get("/api/events", Api([this](const httplib::Request& req) { return Events(req); }));
+  http_.Get("/api/events",
+            Api([this](const httplib::Request& req) { return JsonText{Events(req)}; }));
   http_.Get(R"(/trace/(.*))",
             [this](const httplib::Request& req, httplib::Response& res) { ServeTrace(req, res); });
 }
@@ -171,19 +209,18 @@ Json Server::Config() const {
 
 Json Server::Preview(const Json& body) {
   sessions_.Find(StringField(body, "session"));
-  return PreviewJson(
-      agent::PreviewEpisode(EpisodeRequest(body, options_.episode, options_.limits)));
+  return PreviewJson(agent::PreviewEpisode(EpisodeRequest(body, options_)));
 }
 
 Json Server::Draft(const Json& body) {
   sessions_.Find(StringField(body, "session"));
-  agent::Draft d = agent::DraftProgram(EpisodeRequest(body, options_.episode, options_.limits));
+  agent::Draft d = agent::DraftProgram(EpisodeRequest(body, options_));
   return {{"program", d.program}, {"error", d.error ? Json(*d.error) : Json(nullptr)}};
 }
 
 Json Server::Run(const Json& body) {
   std::shared_ptr<Session> session = sessions_.Find(StringField(body, "session"));
-  agent::EpisodeOptions o = EpisodeRequest(body, options_.episode, options_.limits);
+  agent::EpisodeOptions o = EpisodeRequest(body, options_);
   // what cannot run is refused here, with its reason, not on the run's thread
   agent::EpisodePreview preview = agent::PreviewEpisode(o);
   if (o.modality == "pointing") {
@@ -191,20 +228,23 @@ Json Server::Run(const Json& body) {
   }
   fs::path root = options_.trace_dir;
   std::string id = session->id();
-  int run = session->Start([o, root, id](std::shared_ptr<RunLog> log, int number) mutable {
+  TraceFolders* traces = &traces_;  // outlives the sessions and their threads
+  int run = session->Start([o, root, id, traces](std::shared_ptr<RunLog> log, int number) mutable {
     std::string folder = id + "/" + std::to_string(number);
-    o.observer =
-        std::make_shared<RunObserver>(log, (root / folder).string(), "/trace/" + folder + "/");
+    o.observer = WatchRun(log, (root / folder).string(), "/trace/" + folder + "/");
     try {
       agent::RunEpisode(o);
     } catch (const std::exception& e) {
       log->Finish({{"type", "finished"}, {"success", false}, {"failure", e.what()}});
     }
+    o.observer.reset();
+    traces->Prune();
+    ReturnFreedMemory();
   });
   return {{"run", run}};
 }
 
-Json Server::Events(const httplib::Request& req) {
+std::string Server::Events(const httplib::Request& req) {
   std::shared_ptr<Session> session = sessions_.Find(req.get_param_value("session"));
   std::string from = req.has_param("from") ? req.get_param_value("from") : "0";
   bool digits = !from.empty() && from.size() <= 9 &&

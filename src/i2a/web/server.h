@@ -18,6 +18,7 @@
 #include "i2a/agent/episode_runner.h"
 #include "i2a/web/requests.h"
 #include "i2a/web/sessions.h"
+#include "i2a/web/trace_folders.h"
 
 namespace i2a::web {
 
@@ -26,6 +27,10 @@ struct ServeOptions {
   int port = 8080;
   Limits limits = {};
   std::string trace_dir = "out/serve";  // the runs' trace pages: DIR/SESSION/RUN/index.html
+  // episodes doing CPU work at once, across sessions (0: one per core); the others wait their
+  // turn, so that memory holds that many episodes' working sets, not one per session
+  int jobs = 0;
+  size_t max_traces = 1000;  // the newest run folders kept under trace_dir (about 0.6 MB each)
   // what every episode runs with: planner (a program writer), writer, perception, world
   agent::EpisodeOptions episode = {};
 };
@@ -50,10 +55,11 @@ class Server {
   Json Preview(const Json& body);
   Json Draft(const Json& body);
   Json Run(const Json& body);
-  Json Events(const httplib::Request& req);
+  std::string Events(const httplib::Request& req);
   void ServeTrace(const httplib::Request& req, httplib::Response& res) const;
 
   ServeOptions options_;
+  TraceFolders traces_;  // before sessions_: their runs prune it until they end
   Sessions sessions_;
   httplib::Server http_;
 };

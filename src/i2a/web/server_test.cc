@@ -168,6 +168,75 @@ TEST(WebServer, RefusesBadJson) {
               "\"task\" must be a string");
 }
 
+// what a hostile client sends: each refused with a 400 that says what is wrong, and the server
+// answers the next request
+TEST(WebServer, RefusesHostileBodies) {
+  Served s(Small(), "hostile");
+  httplib::Client c = s.Client();
+  std::string id = NewSession(c);
+  std::string episode = "{\"session\": \"" + id + "\", \"task\": \"visual_manipulation\"";
+  ExpectError(Post(c, "/api/sessions", std::string("\xff\xfe\x00", 3)), 400,
+              "invalid JSON at byte 1 (0xff; a body is UTF-8 text)");
+  ExpectError(Post(c, "/api/run", episode + ", \"level\": \"L\xc3\"}"), 400, "UTF-8");
+  ExpectError(Post(c, "/api/preview", std::string(4000, '[') + std::string(4000, ']')), 400,
+              "nested deeper than 16 levels");
+  ExpectError(Post(c, "/api/run",
+                   episode + ", \"clicks\": " + std::string(20, '[') + std::string(20, ']') + "}"),
+              400, "nested deeper than 16 levels");
+  ExpectError(Post(c, "/api/preview", episode + ", \"seed\": 1e400}"), 400, "a number too large");
+  ExpectError(Post(c, "/api/preview", episode + ", \"seed\": 184467440737095516160}"), 400,
+              "\"seed\" must be an integer from 0 to 2147483647, got 1.8446744073709552e+20");
+  ExpectError(Post(c, "/api/run",
+                   episode + ", \"modality\": \"pointing\", \"clicks\": "
+                             "[{\"row\": 18446744073709551615, \"col\": 0}]}"),
+              400, "\"clicks\" item 1 must be {\"row\": integer, \"col\": integer}");
+  ExpectError(Post(c, "/api/run", episode + ", \"task\": \"rotate\"}"), 400,
+              "has the key \"task\" twice in one object");
+  ExpectError(Post(c, "/api/run", episode + ", \"program\": \"\\u0000\\u0000\"}"), 400,
+              "\"program\" holds the control character U+0000 at byte 1");
+  ExpectError(Post(c, "/api/preview", episode + ", \"instruction\": \"a\\u001bb\"}"), 400,
+              "\"instruction\" holds the control character U+001B at byte 2");
+  ExpectError(Post(c, "/api/run", std::string("{\"session\": 5, \"task\": \"rotate\"}")), 400,
+              "\"session\" must be a string, got 5");
+  ExpectError(Post(c, "/api/run", episode + ", \"level\": [\"L1\"]}"), 400,
+              "\"level\" must be a string, got [\"L1\"]");
+  // what the client sent comes back in a message only as valid UTF-8
+  Reply unknown = Get(c, "/api/events?session=%FF%FE");
+  ExpectError(unknown, 404, "no session '");
+  EXPECT_EQ(Post(c, "/api/preview", Episode(id)).status, 200);
+}
+
+// the trace folders: the newest kept, the oldest gone with their empty session folders, what
+// the server did not make left alone
+TEST(WebServer, KeepsTheNewestTraceFolders) {
+  fs::path root = ::testing::TempDir() + "/web_trace_folders";
+  fs::remove_all(root);
+  auto page = [&](const std::string& run, int age_seconds) {
+    fs::create_directories(root / run);
+    fs::path index = root / run / "index.html";
+    std::ofstream(index) << run;
+    fs::last_write_time(index,
+                        fs::file_time_type::clock::now() - std::chrono::seconds(age_seconds));
+  };
+  page("00000000000000aa/1", 50);
+  page("00000000000000aa/2", 40);
+  page("00000000000000bb/1", 30);
+  page("00000000000000cc/1", 10);
+  page("00000000000000cc/2", 20);
+  fs::create_directories(root / "00000000000000cc/3");  // still running: no page yet
+  fs::create_directories(root / "notes/1");             // not the server's
+  TraceFolders traces(root, 3);
+  EXPECT_EQ(traces.Prune(), 3u);
+  std::vector<std::string> kept;
+  for (const fs::path& p : traces.Runs()) kept.push_back(fs::relative(p, root).string());
+  EXPECT_EQ(kept, (std::vector<std::string>{"00000000000000cc/2", "00000000000000cc/1",
+                                            "00000000000000cc/3"}));
+  EXPECT_FALSE(fs::exists(root / "00000000000000aa"));
+  EXPECT_FALSE(fs::exists(root / "00000000000000bb"));
+  EXPECT_TRUE(fs::exists(root / "notes/1"));
+  EXPECT_EQ(traces.Prune(), 0u);
+}
+
 TEST(WebServer, RefusesUnknownTaskAndLevel) {
   Served s(Small(), "unknown");
   httplib::Client c = s.Client();

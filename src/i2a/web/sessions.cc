@@ -1,8 +1,14 @@
 #include "i2a/web/sessions.h"
 
+#include <malloc.h>
+
 #include <random>
 
 namespace i2a::web {
+
+void ReturnFreedMemory() { malloc_trim(0); }
+
+void BoundHeaps(int heaps) { mallopt(M_ARENA_MAX, heaps); }
 
 Session::~Session() {
   if (worker_.joinable()) worker_.join();
@@ -27,12 +33,10 @@ int Session::Start(std::function<void(std::shared_ptr<RunLog>, int)> work) {
   return run;
 }
 
-Json Session::Events(size_t from) const {
+std::string Session::Events(size_t from) const {
   std::lock_guard lock(mutex_);
   if (!log_) throw HttpError(404, "this session has not run anything yet");
-  Json out = log_->Since(from);
-  out["run"] = runs_;
-  return out;
+  return log_->Since(from, runs_);
 }
 
 std::string Sessions::Create() {
@@ -75,10 +79,13 @@ size_t Sessions::size() const {
 
 void Sessions::EndIdle(Clock::time_point now) {
   std::chrono::duration<double> idle(limits_.idle_seconds);
+  size_t before = entries_.size();
   for (auto it = entries_.begin(); it != entries_.end();) {
     bool idle_now = now - it->second.seen >= idle && !it->second.session->running();
     it = idle_now ? entries_.erase(it) : std::next(it);
   }
+  // their last runs' events are gone (unless a request still holds the session)
+  if (entries_.size() < before) ReturnFreedMemory();
 }
 
 }  // namespace i2a::web

@@ -7,7 +7,7 @@
 //   std::string id = sessions.Create();              // HttpError 429 when there are too many
 //   std::shared_ptr<web::Session> s = sessions.Find(id);   // 404 unknown or ended
 //   int run = s->Start([](web::RunLog& log) { ... });       // 409 while one runs
-//   Json page = s->Events(0);
+//   std::string page = s->Events(0);           // JSON text
 #pragma once
 
 #include <chrono>
@@ -23,6 +23,16 @@
 
 namespace i2a::web {
 
+// hands the heaps' free pages back to the kernel (glibc's malloc_trim): worlds keep what they
+// free for the next one (world.cc). Called when a run ends and when sessions end; costs the
+// next world its page faults again, a few milliseconds.
+void ReturnFreedMemory();
+// at most `heaps` glibc heaps (arenas) for the process, instead of one per thread that
+// allocates at once (up to 8 per core): a heap keeps up to 256 MB free at its top (world.cc's
+// trim threshold), which malloc_trim does not return, so a server whose every session ran an
+// episode on a thread of its own kept one such heap per session. Call before any thread starts.
+void BoundHeaps(int heaps);
+
 class Session {
  public:
   explicit Session(std::string id) : id_(std::move(id)) {}
@@ -36,9 +46,9 @@ class Session {
   // the previous run is still going. `work` must end its log (RunLog::Finish).
   int Start(std::function<void(std::shared_ptr<RunLog>, int)> work);
   bool running() const;
-  // the current run's events from index `from` on, with "run": its number; HttpError 404
-  // before the first run
-  Json Events(size_t from) const;
+  // the JSON text of the current run's events from index `from` on, with "run": its number
+  // (RunLog::Since); HttpError 404 before the first run
+  std::string Events(size_t from) const;
 
  private:
   std::string id_;
