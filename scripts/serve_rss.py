@@ -86,10 +86,10 @@ class Load:
             run, start = body["run"], 0
             while True:
                 status, page = api.call("GET", f"/api/events?session={sid}&from={start}")
-                finished = [e for e in page["events"] if e["type"] == "finished"]
                 if status != 200 or page["run"] != run:
                     self.errors.append(f"lost run {run}: {page}")
                     return
+                finished = [e for e in page["events"] if e["type"] == "finished"]
                 if finished:
                     self.done_one(finished[0]["success"])
                     break
@@ -113,7 +113,7 @@ def main():
     p.add_argument("--runs", type=int, default=1000)
     p.add_argument("--every", type=int, default=100)
     p.add_argument("--sessions", type=int, default=8)
-    p.add_argument("--idle-seconds", type=float, default=5)
+    p.add_argument("--idle-seconds", type=float, default=30)
     a = p.parse_args()
     with tempfile.TemporaryDirectory() as traces:
         proc, port = serve(a.binary, traces, a.idle_seconds)

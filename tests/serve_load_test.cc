@@ -3,9 +3,10 @@
 // numbers past 64 bits, wrong types, a key twice, a program of NUL bytes, paths out of the
 // trace folder). Every run must finish, every hostile request must get a 4xx with a message,
 // the server must answer afterwards, keep no more trace folders than --max-traces and stop
-// cleanly on SIGTERM. Runs are cheap on purpose (the offline writer, scale 1, the three-object
-// visual_manipulation L1): the test is about the server, not the episodes. Memory is measured
-// by scripts/serve_rss.py, not asserted here.
+// cleanly on SIGTERM. Runs are cheap on purpose (scale 1, the three-object visual_manipulation
+// L1, one run in ten by the offline writer and the others a program that only prints): the
+// test is about the server, not the episodes. Memory is measured by scripts/serve_rss.py, not
+// asserted here.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <httplib.h>
@@ -31,6 +32,7 @@ using i2a::Json;
 constexpr int kSessions = 8;
 constexpr int kRunsPerSession = 50;
 constexpr int kMaxTraces = 30;
+constexpr int kWriterEvery = 10;
 
 // `i2a serve` on a free loopback port, stopped with SIGTERM when done
 class ServeProcess {
@@ -104,6 +106,10 @@ class Client {
 struct Hostile {
   std::string what, method, path, body;
 };
+
+std::string PrintingProgram(int run) {
+  return "def main():\n    print('run', " + std::to_string(run) + ")\n\nmain()\n";
+}
 
 std::string Nested(size_t depth) { return std::string(depth, '[') + std::string(depth, ']'); }
 
@@ -187,6 +193,9 @@ void RunSession(int port, int index, Tally& tally) {
                  {"task", "visual_manipulation"},
                  {"level", "L1"},
                  {"seed", index * kRunsPerSession + run}};
+    // the writer's whole episode every kWriterEvery runs; between them a program of the page's
+    // editor that only prints, which still builds, renders, judges and traces the episode
+    if (run % kWriterEvery != 1) body["program"] = PrintingProgram(run);
     Reply started = c.Post("/api/run", body.dump());
     if (started.status != 200 || started.body["run"] != run) {
       return tally.Problem("session " + std::to_string(index) + " run " + std::to_string(run) +
@@ -234,7 +243,10 @@ TEST(ServeLoad, EightSessionsOfFiftyRunsWithHostileRequestsBetween) {
   }
   Reply config = c.Get("/api/config");
   EXPECT_EQ(config.status, 200) << config.text;
-  EXPECT_EQ(c.Post("/api/sessions", "{}").status, 200);
+  // the load's 8 sessions are still open: a ninth is refused, with its reason
+  Reply ninth = c.Post("/api/sessions", "{}");
+  EXPECT_EQ(ninth.status, 429) << ninth.text;
+  EXPECT_EQ(RefusalProblem(ninth), "");
 
   // stopping waits for the runs' threads, which prune the trace folders after each run
   EXPECT_EQ(server.Stop(), 0);

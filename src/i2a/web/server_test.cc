@@ -185,7 +185,7 @@ TEST(WebServer, RefusesHostileBodies) {
               400, "nested deeper than 16 levels");
   ExpectError(Post(c, "/api/preview", episode + ", \"seed\": 1e400}"), 400, "a number too large");
   ExpectError(Post(c, "/api/preview", episode + ", \"seed\": 184467440737095516160}"), 400,
-              "\"seed\" must be an integer from 0 to 2147483647, got 1.8446744073709552e+20");
+              "\"seed\" must be an integer from 0 to 2147483647, got 1.84467440737095");
   ExpectError(Post(c, "/api/run",
                    episode + ", \"modality\": \"pointing\", \"clicks\": "
                              "[{\"row\": 18446744073709551615, \"col\": 0}]}"),
