@@ -119,6 +119,13 @@ agent::EpisodeOptions EpisodeRequest(const Json& body, const ServeOptions& serve
   return o;
 }
 
+// a preview builds and renders a world like a run: it takes its turn among them, so that the
+// worlds alive at once are bounded by the gate, not by the requests
+agent::EpisodePreview GatedPreview(const agent::EpisodeOptions& o) {
+  agent::CpuGate::Slot turn(o.cpu_gate.get());
+  return agent::PreviewEpisode(o);
+}
+
 }  // namespace
 
 bool IsLoopback(const std::string& host) {
@@ -209,7 +216,7 @@ Json Server::Config() const {
 
 Json Server::Preview(const Json& body) {
   sessions_.Find(StringField(body, "session"));
-  return PreviewJson(agent::PreviewEpisode(EpisodeRequest(body, options_)));
+  return PreviewJson(GatedPreview(EpisodeRequest(body, options_)));
 }
 
 Json Server::Draft(const Json& body) {
@@ -222,7 +229,7 @@ Json Server::Run(const Json& body) {
   std::shared_ptr<Session> session = sessions_.Find(StringField(body, "session"));
   agent::EpisodeOptions o = EpisodeRequest(body, options_);
   // what cannot run is refused here, with its reason, not on the run's thread
-  agent::EpisodePreview preview = agent::PreviewEpisode(o);
+  agent::EpisodePreview preview = GatedPreview(o);
   if (o.modality == "pointing") {
     agent::CheckClicks(o.clicks, static_cast<size_t>(preview.clicks), preview.top.size());
   }
