@@ -1,6 +1,7 @@
 // Kill and resume: `i2a bench` killed with SIGKILL twice while it runs, and resumed each time
 // with the same command, ends with every episode exactly once and the summary an uninterrupted
-// run gives.
+// run gives. And a worker process of a bench killed while it runs: the bench runs its episode
+// again, says so, and ends as an uninterrupted run.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -31,16 +32,36 @@ std::string Slurp(const std::string& path) {
   return s.str();
 }
 
-std::vector<std::string> BenchArgs(const std::string& out) {
-  return {I2A_BINARY, "bench",     "--tasks", "six",    "--levels", "L1",    "--episodes",
-          "8",        "--planner", "oracle",  "--jobs", "1",        "--out", out};
+std::vector<std::string> BenchArgs(const std::string& out, int jobs) {
+  return {I2A_BINARY, "bench",     "--tasks", "six",    "--levels",           "L1",    "--episodes",
+          "8",        "--planner", "oracle",  "--jobs", std::to_string(jobs), "--out", out};
+}
+
+// the processes whose parent is `parent`
+std::vector<pid_t> Children(pid_t parent) {
+  std::vector<pid_t> children;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    std::string name = entry.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string stat = Slurp(entry.path() / "stat");
+    // pid (comm) state ppid ...: the command's name may hold spaces, so read after its ')'
+    size_t close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(stat.substr(close + 1));
+    std::string state;
+    pid_t ppid = 0;
+    rest >> state >> ppid;
+    if (ppid == parent) children.push_back(std::stoi(name));
+  }
+  return children;
 }
 
 // `args` started as a child process, its stdout and stderr going to files beside `out`
 class Bench {
  public:
-  explicit Bench(const std::string& out, int run) : err_(out + ".err" + std::to_string(run)) {
-    std::vector<std::string> args = BenchArgs(out);
+  explicit Bench(const std::string& out, int run, int jobs = 1)
+      : err_(out + ".err" + std::to_string(run)) {
+    std::vector<std::string> args = BenchArgs(out, jobs);
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -73,6 +94,20 @@ class Bench {
     int status = 0;
     waitpid(pid_, &status, 0);
     return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+  }
+
+  // SIGKILL to one of the bench's worker processes once `path` holds at least `lines` complete
+  // lines; true when the bench was still running then
+  bool KillAWorkerAfter(const std::string& path, int lines) {
+    while (true) {
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) return false;  // it ended first
+      if (CompleteLines(path) >= lines) {
+        std::vector<pid_t> workers = Children(pid_);
+        if (!workers.empty()) return kill(workers.front(), SIGKILL) == 0;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
   }
 
   std::string err() const { return Slurp(err_); }
@@ -137,6 +172,30 @@ TEST(Resume, ABenchKilledTwiceEndsAsAnUninterruptedRun) {
   std::string whole = root + "/whole";
   ASSERT_TRUE(Bench(whole, 1).Succeeded());
   EXPECT_EQ(Bench::CompleteLines(results), kEpisodes);
+  EXPECT_EQ(Records(dir).size(), static_cast<size_t>(kEpisodes));
+  EXPECT_EQ(Records(dir), Records(whole));
+  EXPECT_EQ(RatesAndCounts(dir), RatesAndCounts(whole));
+}
+
+TEST(Resume, AKilledWorkersEpisodeRunsAgainAndTheBenchGoesOn) {
+  std::string root = testing::TempDir() + "/resume_worker_test";
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root);
+  std::string dir = root + "/worker_killed", results = dir + "/results.jsonl";
+
+  Bench bench(dir, 1, /*jobs=*/2);
+  ASSERT_TRUE(bench.KillAWorkerAfter(results, 10)) << "the bench ended before a worker was killed";
+  ASSERT_TRUE(bench.Succeeded()) << bench.err();
+  // (its episode "runs again", unless it was killed in the microseconds between two)
+  EXPECT_NE(bench.err().find("a bench worker killed by signal 9"), std::string::npos)
+      << bench.err();
+  EXPECT_NE(Slurp(dir + ".out").find("ran " + std::to_string(kEpisodes) + " episodes, skipped 0"),
+            std::string::npos)
+      << Slurp(dir + ".out");
+
+  // the same records as one worker running them all, uninterrupted
+  std::string whole = root + "/whole";
+  ASSERT_TRUE(Bench(whole, 1, /*jobs=*/1).Succeeded());
   EXPECT_EQ(Records(dir).size(), static_cast<size_t>(kEpisodes));
   EXPECT_EQ(Records(dir), Records(whole));
   EXPECT_EQ(RatesAndCounts(dir), RatesAndCounts(whole));

@@ -1,20 +1,19 @@
 #include "i2a/bench/bench_runner.h"
 
-#include <atomic>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "i2a/agent/spoken_instruction.h"
 #include "i2a/bench/results_file.h"
 #include "i2a/bench/run_config.h"
 #include "i2a/bench/summary.h"
 #include "i2a/bench/summary_report.h"
+#include "i2a/bench/workers.h"
 #include "i2a/core/error.h"
 #include "i2a/tasks/task.h"
 
@@ -25,6 +24,10 @@ struct Job {
   std::string task, level;
   uint64_t seed;
 };
+
+std::string EpisodeName(const Job& job) {
+  return job.task + " " + job.level + " seed " + std::to_string(job.seed);
+}
 
 uint64_t ParseUnsigned(const std::string& text, const std::string& what) {
   if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
@@ -110,8 +113,7 @@ std::vector<Job> PlanJobs(const BenchOptions& o, const std::set<std::string>& do
   return jobs;
 }
 
-// one episode; an episode that cannot run is still recorded, with the reason as its failure
-Json RunOne(const BenchOptions& o, const Job& job) {
+agent::EpisodeOptions EpisodeOf(const BenchOptions& o, const Job& job) {
   agent::EpisodeOptions e = o.episode;
   e.task = job.task;
   e.level = job.level;
@@ -119,35 +121,84 @@ Json RunOne(const BenchOptions& o, const Job& job) {
   if (!o.audio_dir.empty()) {
     e.audio_file = agent::RecordingPath(o.audio_dir, e.task, e.level, e.seed);
   }
+  return e;
+}
+
+// the record of an episode that did not run to its end, `failure` saying why
+Json FailedRecord(const agent::EpisodeOptions& e, const std::string& failure) {
+  agent::EpisodeRecord r;
+  r.task = e.task;
+  r.level = e.level;
+  r.seed = e.seed;
+  r.modality = e.modality;
+  r.planner = e.planner;
+  r.failure = failure;
+  return r.ToJson();
+}
+
+// one episode; an episode that cannot run is still recorded, with the reason as its failure
+Json RunOne(const BenchOptions& o, const Job& job) {
+  agent::EpisodeOptions e = EpisodeOf(o, job);
   try {
     if (o.observer_for) e.observer = o.observer_for(e);
     return agent::RunEpisode(e).ToJson();
   } catch (const std::exception& ex) {
-    agent::EpisodeRecord r;
-    r.task = e.task;
-    r.level = e.level;
-    r.seed = e.seed;
-    r.modality = e.modality;
-    r.planner = e.planner;
-    r.failure =
-        std::string(dynamic_cast<const InputError*>(&ex) ? "input: " : "internal: ") + ex.what();
-    return r.ToJson();
+    return FailedRecord(
+        e,
+        std::string(dynamic_cast<const InputError*>(&ex) ? "input: " : "internal: ") + ex.what());
   }
 }
 
-// One writer serves every worker (its cache file and its bound on requests in flight are
-// shared). A remote writer keeps most episodes waiting for answers, so more episodes run than
-// --jobs, each holding one of --jobs CPU slots except while it waits. Returns the thread count.
-int ShareWriter(BenchOptions& o) {
-  agent::EpisodeOptions& e = o.episode;
-  if (!agent::IsWriter(e.planner) || !e.program_file.empty()) return o.jobs;
-  llm::WriterOptions w = e.writer;
-  w.name = e.planner;
-  e.shared_writer = llm::MakeWriter(w);
-  if (e.planner != "openai") return o.jobs;
-  e.cpu_gate = std::make_shared<agent::CpuGate>(o.jobs);
-  return o.jobs + e.writer.concurrency;
-}
+// How the episodes share the CPU and the program writer. One writer serves every episode of a
+// worker (its cache file and its bound on requests in flight). A remote writer keeps most
+// episodes waiting for answers, so a worker runs more episodes than its CPU slots, each holding
+// a slot except while it waits: worker w gets its share of --llm-concurrency as extra threads
+// and as its writer's bound. Worker processes have one CPU slot each; a bench of threads in
+// this process has one worker with --jobs slots.
+class Sharing {
+ public:
+  explicit Sharing(const BenchOptions& o)
+      : workers_(WorkersAreProcesses() ? o.jobs : 1),
+        cpu_(WorkersAreProcesses() ? 1 : o.jobs),
+        writes_(agent::IsWriter(o.episode.planner) && o.episode.program_file.empty()),
+        remote_(writes_ && o.episode.planner == "openai"),
+        concurrency_(o.episode.writer.concurrency) {}
+
+  int workers() const { return workers_; }
+
+  int Threads(int worker) const { return cpu_ + (remote_ ? ConcurrencyOf(worker) : 0); }
+
+  // the writer every worker starts from, made here so that a bad option (a cache file that
+  // cannot be opened, say) is refused before any worker starts, and the workers share its memory
+  void Prepare(agent::EpisodeOptions& e) const {
+    if (writes_) e.shared_writer = MakeWriter(e, concurrency_);
+  }
+
+  // in worker `worker`: its own bound on requests in flight and its CPU gate
+  void Start(int worker, agent::EpisodeOptions& e) const {
+    if (!remote_) return;
+    if (workers_ > 1) e.shared_writer = MakeWriter(e, ConcurrencyOf(worker));
+    e.cpu_gate = std::make_shared<agent::CpuGate>(cpu_);
+  }
+
+ private:
+  static std::shared_ptr<llm::ProgramWriter> MakeWriter(const agent::EpisodeOptions& e,
+                                                        int concurrency) {
+    llm::WriterOptions w = e.writer;
+    w.name = e.planner;
+    w.concurrency = concurrency;
+    return llm::MakeWriter(w);
+  }
+
+  // worker w's share of the requests in flight (at least one)
+  int ConcurrencyOf(int worker) const {
+    return std::max(1, concurrency_ / workers_ + (worker < concurrency_ % workers_));
+  }
+
+  int workers_, cpu_;
+  bool writes_, remote_;
+  int concurrency_;
+};
 
 // one recogniser hears every recording (the offline one builds its grammar and dictionary once)
 void ShareRecogniser(BenchOptions& o) {
@@ -227,7 +278,6 @@ BenchReport RunBench(const BenchOptions& options) {
   AddSpeechConfig(o, config);
   std::vector<Json> records = OpenFolder(o.out, config);
   std::string results_path = ResultsPath(o.out);
-  int threads = ShareWriter(o);
   ShareRecogniser(o);
   std::unique_ptr<FILE, int (*)(FILE*)> out(std::fopen(results_path.c_str(), "ab"), std::fclose);
   if (!out) throw InputError("cannot write '" + results_path + "'");
@@ -240,25 +290,32 @@ BenchReport RunBench(const BenchOptions& options) {
   CheckRecordings(o, jobs);
   ProgressCounts progress{.total = static_cast<int>(jobs.size())};
   if (o.on_progress) o.on_progress(progress);
-  std::mutex mu;
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t i = next++; i < jobs.size(); i = next++) {
-      Json record = RunOne(o, jobs[i]);
-      std::string line = record.dump() + "\n";
-      std::lock_guard<std::mutex> lock(mu);
-      std::fwrite(line.data(), 1, line.size(), out.get());
-      std::fflush(out.get());
-      ++progress.done;
-      progress.succeeded += record.at("success").get<bool>();
-      if (o.on_progress) o.on_progress(progress);
-      records.push_back(std::move(record));
-      ++report.ran;
-    }
+  Sharing sharing(o);
+  sharing.Prepare(o.episode);
+  WorkerPlan plan{
+      .workers = sharing.workers(),
+      .threads = [&](int worker) { return sharing.Threads(worker); },
+      .start = [&](int worker) { sharing.Start(worker, o.episode); },
+      .run = [&](size_t i) { return RunOne(o, jobs[i]).dump(); },
+      .name = [&](size_t i) { return EpisodeName(jobs[i]); },
+      .abandoned =
+          [&](size_t i, const std::string& why) {
+            return FailedRecord(EpisodeOf(o, jobs[i]), "internal: " + why).dump();
+          },
+      .done =
+          [&](size_t i, const std::string& line) {
+            Json record = ParseJson(line, "the record of " + EpisodeName(jobs[i]));
+            std::string text = line + "\n";
+            std::fwrite(text.data(), 1, text.size(), out.get());
+            std::fflush(out.get());
+            ++progress.done;
+            progress.succeeded += record.at("success").get<bool>();
+            if (o.on_progress) o.on_progress(progress);
+            records.push_back(std::move(record));
+            ++report.ran;
+          },
   };
-  std::vector<std::thread> workers;
-  for (int j = 0; j < threads; ++j) workers.emplace_back(worker);
-  for (std::thread& t : workers) t.join();
+  RunInWorkers(jobs.size(), plan);
   out.reset();
 
   report.summary = Summarize(records);

@@ -1,6 +1,7 @@
-// Many episodes: the (task, level, seed) grid run by parallel workers, each record appended to
-// DIR/results.jsonl and flushed the moment it finishes, so a killed run loses nothing and a
-// rerun with the same DIR skips what is already there. DIR/config.json keeps the options the
+// Many episodes: the (task, level, seed) grid run by --jobs worker processes that draw at the
+// same time (bench/workers.h), each record appended to DIR/results.jsonl by this process and
+// flushed the moment it arrives, so a killed run (or worker) loses nothing and a rerun with the
+// same DIR skips what is already there. DIR/config.json keeps the options the
 // folder was made with (bench/run_config.h): a rerun with other options is refused before any
 // episode runs. Then DIR/summary.json, summary.md and summary.png (bench/summary_report.h).
 //
@@ -31,7 +32,8 @@ struct BenchOptions {
   int shard_index = 0, shard_count = 1;  // run every shard_count-th episode, from shard_index
   std::string out = {};
   agent::EpisodeOptions episode = {};  // task, level and seed are filled per episode
-  // called once before the first episode and after each, one call at a time
+  // called once before the first episode and after each, one call at a time, in this process
+  // (as are the other functions here, except observer_for, which runs in the workers)
   std::function<void(const ProgressCounts&)> on_progress = {};
   // spoken instructions: each episode's recording is AUDIO_DIR/TASK_LEVEL_SEED.wav
   // (agent::RecordingPath); empty for written ones

@@ -3,6 +3,7 @@
 #include <GL/osmesa.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -195,10 +196,13 @@ namespace {
 // context is made.
 void RasterizeOnTheCallingThread() { setenv("LP_NUM_THREADS", "0", /*overwrite=*/0); }
 
+std::atomic<bool> gl_made{false};
+
 // never destroyed: the process's end frees it, after no thread draws any more
 Renderer::Gl& ProcessGl() {
   static Renderer::Gl* gl = [] {
     RasterizeOnTheCallingThread();
+    gl_made = true;
     return new Renderer::Gl;
   }();
   if (!gl->context) throw Error("cannot create an OSMesa rendering context");
@@ -229,6 +233,8 @@ class GlTurn {
 };
 
 }  // namespace
+
+bool ProcessHasDrawn() { return gl_made; }
 
 Renderer::Renderer(const mjModel* model, std::vector<uint8_t> geom_object, int width, int height)
     : model_(model),

@@ -2,13 +2,17 @@
 // images of a named camera. Used by world::World; one renderer per model. Every renderer draws
 // in the process's one GL context, one thread at a time, sharing its offscreen framebuffer,
 // shadow map and textures (each uploads only its model's meshes); renderers may be used from
-// any thread.
+// any thread. Processes draw at the same time: the bench's workers are processes, forked before
+// the context exists (ProcessHasDrawn() says whether it does).
+//
+//   world::Renderer r(model, geom_object, 256, 128);
+//   r.Render(data, camera_id, &rgb, &segmentation);
 #pragma once
+
+#include <mujoco/mujoco.h>
 
 #include <memory>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "i2a/core/image.h"
 
@@ -43,5 +47,9 @@ class Renderer {
   mjrContext context_;  // the shared objects plus this model's textures and meshes
   std::vector<uint8_t> pixels_;
 };
+
+// true once this process has made its GL context (a fork made after it copies a context that
+// the child cannot use)
+bool ProcessHasDrawn();
 
 }  // namespace i2a::world
