@@ -38,7 +38,7 @@ fi
 
 rm -rf "$work"
 mkdir -p "$work"/{munge,state,spool,logs,run}
-chmod 700 "$work" "$work/munge"
+chmod 711 "$work" "$work/munge"
 work=$(realpath "$work")
 pids=()
 stop_daemons() {
@@ -64,7 +64,7 @@ chmod 400 "$work/munge/munge.key"
 munge_socket=$work/munge/munge.socket.2
 munged --foreground --force --key-file="$work/munge/munge.key" --socket="$munge_socket" \
   --pid-file="$work/munge/munged.pid" --log-file="$work/logs/munged.log" \
-  --seed-file="$work/munge/munged.seed" &
+  --seed-file="$work/munge/munged.seed" 2>>"$work/logs/munged.log" &
 pids+=($!)
 
 node=$(hostname -s)
