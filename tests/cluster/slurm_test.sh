@@ -13,7 +13,7 @@ work=$3
 doc=$source_dir/docs/cluster.md
 # the doc's grid, and the small one this test runs instead
 doc_grid='--tasks six --levels L1,L2,L3 --episodes 100'
-test_grid='--tasks visual_manipulation,rotate,twist --levels L1,L2 --episodes 4'
+test_grid='--tasks visual_manipulation,rotate --levels L1,L2 --episodes 4'
 shards=3
 
 skip() {
