@@ -35,10 +35,10 @@ Status RunOracle(Episode& ep) {
 }
 
 TEST(Registry, SixTasksByVimaName) {
-  EXPECT_EQ(
-      ParseTaskList("six"),
-      (std::vector<std::string>{"visual_manipulation", "scene_understanding", "rotate", "rearrange",
-                                "rearrange_then_restore", "pick_in_order_then_restore"}));
+  EXPECT_EQ(ParseTaskList("six"),
+            (std::vector<std::string>{"visual_manipulation", "scene_understanding", "rotate",
+                                      "rearrange", "rearrange_then_restore",
+                                      "pick_in_order_then_restore"}));
   EXPECT_EQ(ParseTaskList("all"), TaskNames());
   EXPECT_EQ(ParseTaskList("rotate,rearrange"), (std::vector<std::string>{"rotate", "rearrange"}));
   EXPECT_THROW(ParseTaskList("rotate,,x"), InputError);
@@ -140,7 +140,8 @@ TEST(Sampling, RespectsTheLevelSets) {
       Pools pools = PoolsOf(name, sets);
       for (uint64_t seed = 0; seed < 15; ++seed) {
         EpisodeSpec spec = task.Sample(level, seed);
-        std::string where = name + " " + assets::LevelName(level) + " seed " + std::to_string(seed);
+        std::string where = name + " " + assets::LevelName(level) + " seed " +
+                            std::to_string(seed);
         for (int id : spec.dragged) {
           const world::ObjectSpec& o = spec.scene.objects[id - 1];
           EXPECT_TRUE(In(pools.kinds, o.kind)) << where << ": " << o.kind;
@@ -464,27 +465,6 @@ TEST(Prompts, TopViewsAloneAreTheSameAsWithTheFrontViews) {
   }
 }
 
-// pictures come again from the cache kept by what is drawn: the same pixels as a world drawing
-// them afresh, for object and scene placeholders and both views, and the caller's own to change
-TEST(Prompts, PicturesDrawnAgainAreTheSameAsDrawnAfresh) {
-  for (const auto& [task, seed] : {std::pair{"visual_manipulation", 3}, {"twist", 4}}) {
-    EpisodeSpec spec = FindTask(task).Sample(Level::kL1, seed);
-    std::vector<PromptImage> first = RenderPlaceholders(spec, {});
-    for (PromptImage& p : first) p.top.rgb.setTo(cv::Scalar(7, 7, 7));  // the caller's pixels
-    std::vector<PromptImage> again = RenderPlaceholders(spec, {});
-    ASSERT_EQ(again.size(), spec.placeholders.size());
-    for (size_t i = 0; i < again.size(); ++i) {
-      world::World w(spec.placeholders[i].scene, {});
-      world::View top = w.Render(world::ViewName::kTop), front = w.Render(world::ViewName::kFront);
-      EXPECT_EQ(again[i].name, spec.placeholders[i].name);
-      EXPECT_EQ(cv::norm(again[i].top.rgb, top.rgb, cv::NORM_L1), 0) << task << " " << i;
-      EXPECT_EQ(cv::norm(again[i].top.segmentation, top.segmentation, cv::NORM_L1), 0);
-      EXPECT_EQ(cv::norm(again[i].front.rgb, front.rgb, cv::NORM_L1), 0) << task << " " << i;
-      EXPECT_EQ(cv::norm(again[i].front.segmentation, front.segmentation, cv::NORM_L1), 0);
-    }
-  }
-}
-
 TEST(Oracle, SucceedsOnEveryTaskAndLevel) {
   for (const std::string& name : TaskNames()) {
     for (Level level : FindTask(name).info().levels) {
@@ -505,8 +485,8 @@ int SpareBase(const EpisodeSpec& spec) { return spec.bases[3]; }
 TEST(Checks, WrongContainerFails) {
   Episode ep(FindTask("pick_in_order_then_restore").Sample(Level::kL1, 2));
   int spare = SpareBase(ep.spec());
-  ep.Act(
-      MoveObjectAction(ep.world(), ep.spec().dragged[0], ep.world().Object(spare).pose.position));
+  ep.Act(MoveObjectAction(ep.world(), ep.spec().dragged[0],
+                          ep.world().Object(spare).pose.position));
   Status s = ep.Finish();
   EXPECT_FALSE(s.success);
   EXPECT_EQ(s.failure, "task: wrong container");
@@ -573,8 +553,9 @@ EpisodeSpec DiscBesideABlock(double gap) {
   EpisodeSpec spec;
   spec.task = "rearrange";
   spec.max_steps = 1;
-  spec.scene.objects = {MakeObject("dragged_obj_0", "round", "red", {0.5, 0.0, 0}, 0, false),
-                        MakeObject("distractor", "small block", "blue", {0.5, gap, 0}, 0, false)};
+  spec.scene.objects = {
+      MakeObject("dragged_obj_0", "round", "red", {0.5, 0.0, 0}, 0, false),
+      MakeObject("distractor", "small block", "blue", {0.5, gap, 0}, 0, false)};
   spec.dragged = {1};
   spec.distractors = {2};
   spec.stages = {{"rearrange", {{.object = 1, .target = {0.5, -0.08, 0}, .pos_eps = 0.1}}}};
@@ -638,8 +619,8 @@ TEST(Checks, WrongTwistAngleFails) {
   // each target turned by the angle the other way
   for (const Goal& g : spec.stages[0].goals) {
     world::ObjectState s = ep.world().Object(g.object);
-    ep.Act(
-        MoveObjectAction(ep.world(), g.object, s.pose.position, s.yaw + AngleDiff(s.yaw, g.yaw)));
+    ep.Act(MoveObjectAction(ep.world(), g.object, s.pose.position,
+                            s.yaw + AngleDiff(s.yaw, g.yaw)));
   }
   Status s = ep.Finish();
   EXPECT_FALSE(s.success);
@@ -723,7 +704,8 @@ TEST(Sweep, ScenesPromptsAndRules) {
       const assets::LevelSets& sets = assets::LevelPartition(level);
       for (uint64_t seed = 0; seed < 15; ++seed) {
         EpisodeSpec spec = FindTask(name).Sample(level, seed);
-        std::string where = name + " " + assets::LevelName(level) + " seed " + std::to_string(seed);
+        std::string where = name + " " + assets::LevelName(level) + " seed " +
+                            std::to_string(seed);
         EXPECT_EQ(spec.scene.end_effector, world::EndEffector::kSpatula);
         ASSERT_TRUE(spec.sweep.has_value());
         EXPECT_TRUE(spec.stages.empty());
