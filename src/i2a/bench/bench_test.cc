@@ -11,7 +11,9 @@
 #include "i2a/bench/merge.h"
 #include "i2a/bench/summary.h"
 #include "i2a/bench/summary_report.h"
+#include "i2a/bench/workers.h"
 #include "i2a/core/error.h"
+#include "i2a/world/world.h"
 
 namespace i2a::bench {
 namespace {
@@ -73,6 +75,26 @@ TEST(Bench, SameResultsWhateverTheJobs) {
             "| run | modality | level | 01 visual_manipulation | 03 rotate | "
             "05 rearrange_then_restore | average |");
   EXPECT_FALSE(ReadImage(one + "/summary.png").empty());
+}
+
+// a process that has drawn cannot fork workers that draw: its workers are threads instead, and
+// the records are the same as the processes'
+TEST(Bench, AProcessThatHasDrawnRunsItsWorkersAsThreadsWithTheSameRecords) {
+  std::string processes = FreshDir("processes"), threads = FreshDir("threads");
+  ASSERT_TRUE(WorkersAreProcesses());
+  RunBench(Oracle(processes, 2));
+  world::SceneSpec scene;
+  scene.objects.push_back({.name = "box",
+                           .kind = "block",
+                           .shape = assets::MakeBox({0.05, 0.05, 0.05}),
+                           .texture = "red",
+                           .position = {0.5, 0, 0}});
+  world::World(scene).Observe();
+  ASSERT_FALSE(WorkersAreProcesses());
+  BenchReport r = RunBench(Oracle(threads, 2));
+  EXPECT_EQ(r.ran, 18);
+  EXPECT_EQ(RecordsOf(ResultsPathOf(Oracle(threads, 2))),
+            RecordsOf(ResultsPathOf(Oracle(processes, 2))));
 }
 
 TEST(Bench, RerunSkipsWhatIsDoneAndResumesATornFile) {
