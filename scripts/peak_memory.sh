@@ -12,10 +12,15 @@
 # Usage: scripts/peak_memory.sh COMMAND [ARGS...]
 set -uo pipefail
 
+# the cgroup is made inside the one this script runs in, so that whatever accounts for that one
+# still counts the command
 group=""
-for root in /sys/fs/cgroup /sys/fs/cgroup/memory; do
-  if [ -w "$root" ] && { [ -e "$root/cgroup.controllers" ] || [ -e "$root/memory.usage_in_bytes" ]; }; then
-    group=$root/i2a-peak-$$
+v2=$(awk -F: '$1 == "0" { print $3 }' /proc/self/cgroup)
+v1=$(awk -F: '$2 ~ /(^|,)memory(,|$)/ { print $3 }' /proc/self/cgroup)
+for parent in "/sys/fs/cgroup/memory$v1" "/sys/fs/cgroup$v2"; do
+  if [ -w "$parent" ] && { [ -e "$parent/memory.max_usage_in_bytes" ] || [ -e "$parent/memory.peak" ] ||
+                            [ -e "$parent/memory.current" ]; }; then
+    group=$parent/i2a-peak-$$
     mkdir "$group" 2>/dev/null || group=""
     break
   fi

@@ -133,6 +133,9 @@ std::pair<size_t, std::string> SplitResult(const std::string& line) {
   }
 }
 
+// jobs a worker holds per thread: the one it runs and the next
+constexpr int kAhead = 2;
+
 // how a child process ended, in words
 std::string Describe(int status) {
   if (WIFSIGNALED(status)) {
@@ -205,10 +208,13 @@ class Pool {
                      Worker{index, pid, sockets[0], plan_.threads(index), LineReader(sockets[0])});
   }
 
-  // jobs handed out until the worker holds one per thread; when none is left, the worker is
-  // told so and ends after the ones it holds
+  // jobs handed out until the worker holds two per thread, so that a thread that finishes one
+  // finds the next waiting rather than idling until the bench is scheduled to hand it out (on a
+  // busy machine that wait was a real part of an episode); when none is left, the worker is told
+  // so and ends after the ones it holds
   void HandOut(Worker& w) {
-    while (!w.closed && !pending_.empty() && static_cast<int>(w.holding.size()) < w.threads) {
+    while (!w.closed && !pending_.empty() &&
+           static_cast<int>(w.holding.size()) < kAhead * w.threads) {
       size_t job = pending_.front();
       if (!SendAll(w.fd, std::to_string(job) + "\n")) return;  // it died: Read() will see
       pending_.pop_front();
