@@ -28,18 +28,18 @@ struct BenchOptions {
   // keyword lists ("six", "all"), which run the pairs that exist and skip the others
   bool tasks_named = true;
   std::vector<uint64_t> seeds = {};
-  int jobs = 1;
+  int jobs = 1;                          // worker processes (bench/workers.h)
   int shard_index = 0, shard_count = 1;  // run every shard_count-th episode, from shard_index
   std::string out = {};
   agent::EpisodeOptions episode = {};  // task, level and seed are filled per episode
   // called once before the first episode and after each, one call at a time, in this process
-  // (as are the other functions here, except observer_for, which runs in the workers)
   std::function<void(const ProgressCounts&)> on_progress = {};
   // spoken instructions: each episode's recording is AUDIO_DIR/TASK_LEVEL_SEED.wav
   // (agent::RecordingPath); empty for written ones
   std::string audio_dir = {};
-  // makes the observer of each episode (its trace, which writes itself when the episode ends);
-  // null for none. Trace pages kept under traces/ (bench::TracePage) are linked from summary.md.
+  // makes the observer of each episode (its trace, which writes itself when the episode ends),
+  // in the worker that runs it; null for none. Trace pages kept under traces/ (bench::TracePage)
+  // are linked from summary.md.
   std::function<std::shared_ptr<agent::EpisodeObserver>(const agent::EpisodeOptions&)>
       observer_for = {};
 };
