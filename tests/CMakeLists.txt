@@ -54,3 +54,10 @@ gtest_discover_tests(i2a_serve_load_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${I2A_
 add_test(NAME module_includes
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/module_includes_test.py
                  ${PROJECT_SOURCE_DIR})
+
+# docs/cluster.md's Slurm job array run under a one-node Slurm cluster started on this machine
+# (tests/cluster/; skipped only when slurm-wlm and munge cannot be installed)
+add_test(NAME slurm_job_array
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:i2a>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
