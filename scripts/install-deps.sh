@@ -17,6 +17,7 @@ packages=(
   libicu-dev zlib1g-dev
   libtorch-dev python3-torch python3-pil
   libgif-dev
+  wordnet-base wordnet-dev
 )
 
 missing=()

@@ -322,6 +322,7 @@ llm::PromptInput PromptFor(const tasks::EpisodeSpec& spec, const EpisodeOptions&
   return {.instruction = instruction,
           .modality = o.modality,
           .style = o.prompt_style,
+          .examples = o.prompt_examples,
           .images = InstructionImages(instruction, spec, o.modality),
           .clicks = clicks};
 }
@@ -358,7 +359,8 @@ void ValidateOptions(const EpisodeOptions& o) {
     throw InputError("--attempts must be from 1 to 10, got " + std::to_string(o.attempts));
   }
   if (!o.audio_file.empty()) ValidateSpoken(o);
-  llm::BuildPrompt({.modality = o.modality, .style = o.prompt_style});
+  llm::BuildPrompt(
+      {.modality = o.modality, .style = o.prompt_style, .examples = o.prompt_examples});
   // loads and checks the model files of sam and clip (once per process)
   perception::MakeSegmenter(o.segmenter, o.models);
   perception::MakeRetriever(o.retriever, o.models);

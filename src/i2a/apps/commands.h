@@ -17,6 +17,7 @@ Run AddEpisodeCommand(CLI::App& app);
 Run AddBenchCommand(CLI::App& app);
 Run AddPerceiveCommand(CLI::App& app);
 Run AddPromptCommand(CLI::App& app);
+Run AddReadCommand(CLI::App& app);
 Run AddServeCommand(CLI::App& app);
 
 }  // namespace i2a::apps

@@ -13,6 +13,9 @@ void AddWriterOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
   llm::WriterOptions& w = o.writer;
   cmd->add_option("--prompt-style", o.prompt_style, "full, api or examples (the paper's ablation)")
       ->capture_default_str();
+  cmd->add_option("--prompt-examples", o.prompt_examples,
+                  "retrieved (the examples of the instruction's families) or all")
+      ->capture_default_str();
   cmd->add_option("--attempts", o.attempts, "answers the writer may give (errors go back to it)")
       ->capture_default_str();
   cmd->add_option("--llm-url", w.url,

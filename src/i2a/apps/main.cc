@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   add(i2a::apps::AddEpisodeCommand(app));
   add(i2a::apps::AddBenchCommand(app));
   add(i2a::apps::AddPromptCommand(app));
+  add(i2a::apps::AddReadCommand(app));
   add(i2a::apps::AddPerceiveCommand(app));
   add(i2a::apps::AddRenderCommand(app));
   add(i2a::apps::AddDemoCommand(app));

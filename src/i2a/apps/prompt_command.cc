@@ -11,7 +11,8 @@ namespace i2a::apps {
 namespace {
 
 struct Options {
-  std::string task, level = "L1", modality = "multi", style = "full", instruction;
+  std::string task, level = "L1", modality = "multi", style = "full", examples = "retrieved";
+  std::string instruction;
   uint64_t seed = 0;
 };
 
@@ -22,6 +23,7 @@ void RunPromptCommand(const Options& o) {
                           .modality = o.modality,
                           .instruction = o.instruction};
   e.prompt_style = o.style;
+  e.prompt_examples = o.examples;
   agent::ValidateOptions(e);
   tasks::EpisodeSpec spec = tasks::FindTask(o.task).Sample(assets::ParseLevel(o.level), o.seed);
   std::cout << llm::BuildPrompt(agent::PromptFor(spec, e));
@@ -37,6 +39,7 @@ Run AddPromptCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "episode seed")->capture_default_str();
   cmd->add_option("--modality", o->modality, "multi, text or pointing")->capture_default_str();
   cmd->add_option("--prompt-style", o->style, "full, api or examples")->capture_default_str();
+  cmd->add_option("--prompt-examples", o->examples, "retrieved or all")->capture_default_str();
   cmd->add_option("--instruction", o->instruction, "replaces the task's instruction");
   return [o] { RunPromptCommand(*o); };
 }

@@ -11,76 +11,12 @@
 #include "i2a/assets/catalogue.h"
 #include "i2a/assets/texture.h"
 #include "i2a/core/edit_distance.h"
+#include "i2a/llm/frames.h"
+#include "i2a/llm/tokens.h"
 #include "i2a/llm/writer.h"
 
 namespace i2a::llm {
 namespace {
-
-// ---- tokens ----
-
-struct Token {
-  enum class Kind { kWord, kNumber, kPlaceholder, kPunct };
-  Kind kind;
-  std::string text;  // lower-case word, number text, placeholder name, or the punctuation
-  double number = 0;
-
-  bool Is(const char* word) const { return kind == Kind::kWord && text == word; }
-  bool IsPunct(char c) const { return kind == Kind::kPunct && text[0] == c; }
-  bool EndsSentence() const { return IsPunct('.') || IsPunct('!') || IsPunct('?') || IsPunct(';'); }
-};
-using Tokens = std::vector<Token>;
-
-[[noreturn]] void CannotRead(const std::string& why) {
-  throw WriteFailure("planner: cannot read instruction: " + why);
-}
-
-bool IsWordChar(unsigned char c) { return std::isalpha(c) || c == '\''; }
-
-// words (hyphens split them), numbers, {placeholders} and punctuation; "°" reads as "degrees"
-Tokens Tokenize(const std::string& text) {
-  Tokens out;
-  for (size_t i = 0; i < text.size();) {
-    unsigned char c = text[i];
-    if (c == '{') {
-      size_t close = text.find('}', i);
-      if (close == std::string::npos) CannotRead("a '{' without its '}'");
-      out.push_back({Token::Kind::kPlaceholder, text.substr(i + 1, close - i - 1)});
-      i = close + 1;
-    } else if (std::isdigit(c) || (c == '.' && i + 1 < text.size() && std::isdigit(text[i + 1]))) {
-      size_t end = i;
-      while (end < text.size() && (std::isdigit(static_cast<unsigned char>(text[end])) ||
-                                   (text[end] == '.' && end + 1 < text.size() &&
-                                    std::isdigit(static_cast<unsigned char>(text[end + 1]))))) {
-        ++end;
-      }
-      std::string n = text.substr(i, end - i);
-      out.push_back({Token::Kind::kNumber, n, std::stod(n)});
-      i = end;
-    } else if (IsWordChar(c)) {
-      size_t end = i;
-      while (end < text.size() && IsWordChar(static_cast<unsigned char>(text[end]))) ++end;
-      std::string w = text.substr(i, end - i);
-      std::transform(w.begin(), w.end(), w.begin(),
-                     [](unsigned char x) { return std::tolower(x); });
-      w.erase(std::remove(w.begin(), w.end(), '\''), w.end());
-      if (!w.empty()) out.push_back({Token::Kind::kWord, w});
-      i = end;
-    } else if (text.compare(i, 2, "\xc2\xb0") == 0) {  // the degree sign in UTF-8
-      out.push_back({Token::Kind::kWord, "degrees"});
-      i += 2;
-    } else if (c == '-' && i + 1 < text.size() && std::isdigit(text[i + 1]) &&
-               (out.empty() || out.back().kind != Token::Kind::kNumber)) {
-      out.push_back({Token::Kind::kPunct, "-"});
-      ++i;
-    } else {
-      if (std::string(".,;:!?/*").find(c) != std::string::npos) {
-        out.push_back({Token::Kind::kPunct, std::string(1, c)});
-      }
-      ++i;
-    }
-  }
-  return out;
-}
 
 // ---- the words it knows ----
 
@@ -243,18 +179,7 @@ const char* const kOtherWords[] = {"the",
                                    "line",
                                    "zone"};
 
-template <size_t N>
-bool OneOf(const std::string& w, const char* const (&list)[N]) {
-  for (const char* x : list) {
-    if (w == x) return true;
-  }
-  return false;
-}
-
-template <size_t N>
-bool IsWordOf(const Token& t, const char* const (&list)[N]) {
-  return t.kind == Token::Kind::kWord && OneOf(t.text, list);
-}
+}  // namespace
 
 // the catalogue's words: colours, texture words and shape words
 const std::set<std::string>& CatalogueWords() {
@@ -297,10 +222,13 @@ const std::set<std::string>& KnownWords() {
     add(kSweepLimits);
     add(kSweepOne);
     add(kOtherWords);
+    for (const std::string& w : FrameWords()) out.insert(w);
     return out;
   }();
   return words;
 }
+
+namespace {
 
 
 // whether `b` is `a` with two neighbouring letters swapped
@@ -321,7 +249,7 @@ bool IsSwap(const std::string& a, const std::string& b) {
 // of a short word is too often another word: "make", "take")
 std::string Corrected(const std::string& word) {
   const std::set<std::string>& known = KnownWords();
-  if (known.count(word) || word.size() < 4) return word;
+  if (known.count(word) || word.size() < 4 || !MayCorrect(word)) return word;
   // a word one letter off a short cancel word ("step", "salt") is too likely another word
   static const std::set<std::string> kNeverGuessed = {"stop", "halt"};
   int allowed = word.size() >= 8 ? 2 : 1;
@@ -351,21 +279,14 @@ void CorrectSpelling(Tokens& tokens) {
 
 // ---- corrections and cancellations ----
 
-bool MatchesAt(const Tokens& t, size_t i, const std::vector<std::string>& words) {
-  if (i + words.size() > t.size()) return false;
-  for (size_t k = 0; k < words.size(); ++k) {
-    if (!t[i + k].Is(words[k].c_str())) return false;
-  }
-  return true;
-}
-
 // the tokens after the last correction ("use this one:", "instead:", "I meant"), or all
 Tokens FollowCorrection(const Tokens& t) {
   static const std::vector<std::vector<std::string>> kMarkers = {
-      {"use", "this", "one"}, {"use", "this", "instead"},
-      {"use", "this"},        {"instead"},
-      {"i", "meant"},         {"correction"},
-      {"no", "wait"}};
+      {"use", "this", "one"}, {"use", "this", "instead"}, {"use", "this"},
+      {"instead"},            {"i", "meant"},             {"correction"},
+      {"no", "wait"},         {"scratch", "that"},        {"on", "second", "thought"},
+      {"actually"},           {"oops"},                   {"or", "rather"},
+      {"make", "that"}};
   size_t from = 0;
   for (size_t i = 0; i < t.size(); ++i) {
     for (const auto& m : kMarkers) {
@@ -386,22 +307,12 @@ bool Cancels(const Tokens& t) {
   for (size_t i = 0; i < t.size(); ++i) {
     if (IsWordOf(t[i], kCancelWords) || MatchesAt(t, i, {"never", "mind"}) ||
         MatchesAt(t, i, {"forget", "it"}) || MatchesAt(t, i, {"do", "nothing"}) ||
-        MatchesAt(t, i, {"dont", "do"}) || MatchesAt(t, i, {"do", "not", "do"})) {
+        MatchesAt(t, i, {"dont", "do"}) || MatchesAt(t, i, {"do", "not", "do"}) ||
+        MatchesAt(t, i, {"scratch", "that"}) || MatchesAt(t, i, {"dont", "bother"})) {
       return true;
     }
   }
   return false;
-}
-
-std::string Join(const Tokens& t, size_t from, size_t to) {
-  std::string out;
-  for (size_t i = from; i < to && i < t.size(); ++i) {
-    const Token& x = t[i];
-    bool glue = x.kind == Token::Kind::kPunct && x.text != "-";
-    if (!out.empty() && !glue) out += ' ';
-    out += x.kind == Token::Kind::kPlaceholder ? "{" + x.text + "}" : x.text;
-  }
-  return out;
 }
 
 // ---- angles ----
@@ -562,6 +473,7 @@ class ObjectReader {
   // the words of [from, to) that describe an object: articles, politeness and verbs dropped;
   // empty unless one of them is a catalogue word
   std::string Description(size_t from, size_t to) const {
+    RefuseUnknownThings(t_, from, to, /*phrase=*/true);
     static const std::set<std::string> kDrop = {"the", "a",      "an",        "please", "now",
                                                 "up",  "kindly", "carefully", "gently", "one"};
     std::string out;
@@ -583,11 +495,6 @@ class ObjectReader {
 };
 
 // ---- the families ----
-
-size_t SentenceEnd(const Tokens& t, size_t from) {
-  while (from < t.size() && !t[from].EndsSentence()) ++from;
-  return from;
-}
 
 template <size_t N>
 std::optional<size_t> FindWord(const Tokens& t, const char* const (&list)[N], size_t from = 0,
@@ -1064,21 +971,11 @@ void ComparedPut(const Comparisons& compared, bool less, Reading& r) {
   r.less = less;
 }
 
-Reading ReadInstruction(const std::string& text, int clicks) {
-  // defined words are read before spelling is corrected: they are nobody's misspelling
-  // and so are the made-up adjectives its examples compare by
-  Comparisons compared;
-  bool less = false;
-  Tokens all = TakeComparisons(ApplyDefinitions(Tokenize(text)), &compared, &less);
-  CorrectSpelling(all);
-  Tokens t = FollowCorrection(all);
-  if (t.empty()) CannotRead("it is empty");
-  RefuseUnknownComparisons(t);
+namespace {
+
+// the family `t` reads like, read by that family's reading; throws WriteFailure
+Reading ReadFamily(const Tokens& t, int clicks, const std::string& text) {
   Reading r;
-  if (Cancels(t)) {
-    r.cancelled = Join(t, 0, t.size());
-    return r;
-  }
   std::optional<size_t> rotate = FindWord(t, kRotateVerbs);
   std::optional<size_t> put = FindWord(t, kPutVerbs);
   size_t angle_at = 0;
@@ -1116,7 +1013,6 @@ Reading ReadInstruction(const std::string& text, int clicks) {
   } else {
     CannotRead("no action it knows (put, rotate, rearrange, ...) in '" + text + "'");
   }
-  if (!compared.word.empty()) ComparedPut(compared, less, r);
   r.pointing = clicks > 0;
   for (const auto& [role, ref] : r.objects) {
     if ((ref.kind == ObjectRef::Kind::kClick) != r.pointing) {
@@ -1125,6 +1021,168 @@ Reading ReadInstruction(const std::string& text, int clicks) {
     }
   }
   return r;
+}
+
+// why neither reading took the instruction: the family reading's reason, then what the frames
+// made of it, the words they could not place and what they would need
+[[noreturn]] void CannotReadEither(const WriteFailure& family, const Rephrasing& frames) {
+  std::string why = family.what();
+  if (!frames.reading.empty()) why += "; read as " + frames.reading;
+  if (!frames.unplaced.empty()) {
+    why += "; words it could not place:";
+    for (const std::string& w : frames.unplaced) why += " '" + w + "'";
+  }
+  if (!frames.question.empty()) why += "; " + frames.question;
+  throw WriteFailure(why);
+}
+
+// a person's phrasing, read by its frames and said again as its family's sentence
+Reading ReadByFrames(const Tokens& t, int clicks, const std::string& text,
+                     const WriteFailure& family) {
+  Rephrasing frames = Rephrase(t, clicks);
+  if (!frames.tokens) {
+    RefuseUnknownThings(t, 0, t.size(), /*phrase=*/false);
+    CannotReadEither(family, frames);
+  }
+  try {
+    Reading r = ReadFamily(*frames.tokens, clicks, text);
+    r.rephrased = Join(*frames.tokens, 0, frames.tokens->size());
+    return r;
+  } catch (const NotInCatalogue&) {
+    throw;
+  } catch (const WriteFailure& again) {
+    CannotReadEither(again, frames);
+  }
+}
+
+}  // namespace
+
+Reading ReadInstruction(const std::string& text, int clicks) {
+  // defined words are read before spelling is corrected: they are nobody's misspelling
+  // and so are the made-up adjectives its examples compare by
+  Comparisons compared;
+  bool less = false;
+  Tokens all = TakeComparisons(ApplyDefinitions(Tokenize(text)), &compared, &less);
+  PlaceWords(all);
+  CorrectSpelling(all);
+  Tokens t = FollowCorrection(all);
+  if (t.empty()) CannotRead("it is empty");
+  RefuseUnknownComparisons(t);
+  Reading r;
+  if (Cancels(t)) {
+    r.cancelled = Join(t, 0, t.size());
+    return r;
+  }
+  // VIMA's sentences and those near them are read by their family's reading; the rest by
+  // their frames
+  try {
+    r = ReadFamily(t, clicks, text);
+  } catch (const NotInCatalogue&) {
+    throw;
+  } catch (const WriteFailure& family) {
+    r = ReadByFrames(t, clicks, text, family);
+  }
+  if (!compared.word.empty()) ComparedPut(compared, less, r);
+  return r;
+}
+
+namespace {
+
+// the frame a family is read by, by the issue's names for them
+const char* FrameName(Family family) {
+  switch (family) {
+    case Family::kPut:
+      return "put";
+    case Family::kPutFromScene:
+      return "put from scene";
+    case Family::kRotate:
+      return "rotate";
+    case Family::kRearrange:
+      return "rearrange";
+    case Family::kRearrangeRestore:
+      return "rearrange then restore";
+    case Family::kPutInOrder:
+      return "put in order";
+    case Family::kFollowMotion:
+      return "follow motion";
+    case Family::kFollowOrder:
+      return "follow order";
+    case Family::kOldNeighbour:
+      return "old neighbour";
+    case Family::kTwist:
+      return "twist";
+    case Family::kSameTexture:
+      return "same texture";
+    case Family::kSameProfile:
+      return "same profile";
+    case Family::kSweep:
+      return "sweep";
+    case Family::kNovelAdj:
+      return "put by a defined adjective";
+  }
+  return "";
+}
+
+std::string RefText(const ObjectRef& ref) {
+  switch (ref.kind) {
+    case ObjectRef::Kind::kPlaceholder:
+      return "{" + ref.text + "}";
+    case ObjectRef::Kind::kClick:
+      return "click " + std::to_string(ref.click + 1);
+    case ObjectRef::Kind::kText:
+      return ref.text;
+  }
+  return "";
+}
+
+// the slot names of the object roles
+const char* SlotName(const std::string& role) {
+  static const std::map<std::string, const char*> names = {
+      {"dragged_obj", "object"}, {"base_obj", "target"}, {"base_obj_1", "target"},
+      {"base_obj_2", "then target"}, {"swept_obj", "objects"}, {"bounds", "zone"},
+      {"constraint", "line"}};
+  auto it = names.find(role);
+  return it == names.end() ? "object" : it->second;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> ReadingSlots(const Reading& r) {
+  if (!r.cancelled.empty()) return {{"frame", "cancel"}, {"cancelled", r.cancelled}};
+  std::vector<std::pair<std::string, std::string>> out = {{"frame", FrameName(r.family)}};
+  for (const char* role : {"dragged_obj", "swept_obj", "base_obj", "base_obj_1", "base_obj_2",
+                           "bounds", "constraint"}) {
+    if (auto it = r.objects.find(role); it != r.objects.end()) {
+      out.push_back({SlotName(role), RefText(it->second)});
+    }
+  }
+  if (r.family == Family::kSweep) out.push_back({"count", r.count ? std::to_string(r.count) : "all"});
+  if (!r.dragged_texture.empty()) out.push_back({"texture", r.dragged_texture});
+  if (!r.base_texture.empty()) out.push_back({"target texture", r.base_texture});
+  if (!r.scene.empty()) out.push_back({"scene", "{" + r.scene + "}"});
+  if (r.family == Family::kRotate) {
+    out.push_back({"angle", r.angle.written + (r.angle.radians ? " radians" : " degrees")});
+  }
+  if (r.restore || r.family == Family::kRearrangeRestore) out.push_back({"restore", "yes"});
+  if (!r.direction.empty()) out.push_back({"direction", r.direction});
+  std::string frames;
+  for (const std::string& f : r.frames) frames += (frames.empty() ? "{" : " {") + f + "}";
+  if (!frames.empty()) out.push_back({"frames", frames});
+  std::string demos;
+  for (const auto& [a, b] : r.demos) demos += (demos.empty() ? "" : ", ") + ("{" + a + "} {" + b + "}");
+  if (!demos.empty()) out.push_back({"examples", demos});
+  if (r.less) out.push_back({"less", "yes"});
+  if (!r.rephrased.empty()) out.push_back({"rephrased", r.rephrased});
+  return out;
+}
+
+std::string DescribeReading(const Reading& reading) {
+  std::vector<std::pair<std::string, std::string>> slots = ReadingSlots(reading);
+  std::string out = slots[0].second + ":";
+  for (size_t i = 1; i < slots.size(); ++i) {
+    out += (i > 1 ? ", " : " ") + slots[i].first + " " + slots[i].second;
+  }
+  return out;
 }
 
 }  // namespace i2a::llm

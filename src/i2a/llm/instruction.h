@@ -62,7 +62,17 @@ struct Reading {
   bool pointing = false;                      // every object is named by a click
   // set instead of the rest when the instruction cancels the task
   std::string cancelled;
+  // the frame's own sentence the instruction was said again as, when its family's reading did
+  // not take it as written ("put the {dragged_obj} into the {base_obj}." for "The
+  // {dragged_obj} should go in the {base_obj}."), or ""
+  std::string rephrased = {};
 };
+
+// the reading as its frame and slots, in the order they matter: {"frame", "put"}, {"object",
+// "{dragged_obj}"}, {"target", "the green bowl"}, ... ({"cancelled", ...} for a cancellation)
+std::vector<std::pair<std::string, std::string>> ReadingSlots(const Reading& reading);
+// the same on one line: "put: object {dragged_obj}, target the green bowl"
+std::string DescribeReading(const Reading& reading);
 
 // reads `text`; `clicks` is how many points the user clicked (0 outside pointing mode)
 Reading ReadInstruction(const std::string& text, int clicks);

@@ -12,13 +12,20 @@ namespace {
 
 const ObjectRef& Object(const Reading& r, const std::string& role) { return r.objects.at(role); }
 
-std::string FailureOf(const std::string& text, int clicks = 0) {
+// the whole message of the failure to read `text`
+std::string MessageOf(const std::string& text, int clicks = 0) {
   try {
     ReadInstruction(text, clicks);
   } catch (const WriteFailure& e) {
     return e.what();
   }
   return "";
+}
+
+// its reason, without what the frames made of the instruction (which follows a "; ")
+std::string FailureOf(const std::string& text, int clicks = 0) {
+  std::string message = MessageOf(text, clicks);
+  return message.substr(0, message.find("; "));
 }
 
 TEST(ReadInstruction, VimaTemplatesOfTheSixTasks) {

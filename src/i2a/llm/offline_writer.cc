@@ -7,6 +7,7 @@ namespace {
 
 const char* const kBanner =
     "# written by the offline writer: deterministic rules, not a language model\n";
+const char* const kReadAs = "# read as: ";
 
 // a Python string literal
 std::string Quoted(const std::string& text) {
@@ -16,6 +17,15 @@ std::string Quoted(const std::string& text) {
     out += c;
   }
   return out + "'";
+}
+
+// the reading as a comment line, for whoever reads the program (the trace page shows it)
+std::string ReadAsLine(const Reading& reading) {
+  std::string line = DescribeReading(reading);
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return std::string(kReadAs) + line + "\n";
 }
 
 // the query expression (or click index) naming an object
@@ -86,7 +96,7 @@ std::string OfflineProgram(const Reading& reading, const std::string& instructio
     throw WriteFailure(std::string("planner: cannot read instruction: ") +
                        FamilyTask(reading.family) + " does not work by pointing");
   }
-  return kBanner + FillProgram(reading.family, naming, slots);
+  return kBanner + ReadAsLine(reading) + FillProgram(reading.family, naming, slots);
 }
 
 std::unique_ptr<ProgramWriter> MakeOfflineWriter() { return std::make_unique<OfflineWriter>(); }

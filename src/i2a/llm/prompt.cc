@@ -1,10 +1,16 @@
 #include "i2a/llm/prompt.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <set>
 
 #include "i2a/api/api.h"
 #include "i2a/core/error.h"
 #include "i2a/llm/examples.h"
+#include "i2a/llm/instruction.h"
+#include "i2a/llm/writer.h"
 
 namespace i2a::llm {
 namespace {
@@ -28,10 +34,53 @@ std::string Points(int n) { return std::to_string(n) + (n == 1 ? " point" : " po
 
 std::string ApiSection() { return "The API, by level:\n\n" + api::ApiDocs(); }
 
-std::string ExamplesSection(const std::string& modality) {
+// how many examples the nearest by words are, where the reader cannot read the instruction
+constexpr size_t kNearest = 3;
+
+// an instruction's words (placeholders by their names), for the nearness of two instructions
+std::map<std::string, int> WordCounts(const std::string& text) {
+  std::map<std::string, int> out;
+  std::string word;
+  auto flush = [&] {
+    if (word.size() > 1) ++out[word];
+    word.clear();
+  };
+  for (char c : text) {
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') {
+      word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else {
+      flush();
+    }
+  }
+  flush();
+  return out;
+}
+
+// the cosine of two word counts
+double Nearness(const std::map<std::string, int>& a, const std::map<std::string, int>& b) {
+  double dot = 0, na = 0, nb = 0;
+  for (const auto& [w, n] : a) {
+    na += n * n;
+    if (auto it = b.find(w); it != b.end()) dot += n * it->second;
+  }
+  for (const auto& [w, n] : b) nb += n * n;
+  return na == 0 || nb == 0 ? 0 : dot / std::sqrt(na * nb);
+}
+
+// the families the reader reads the instruction as, or none where it cannot read it
+std::set<Family> ReadFamilies(const PromptInput& in) {
+  try {
+    Reading r = ReadInstruction(in.instruction, in.clicks);
+    if (r.cancelled.empty()) return {r.family};
+  } catch (const WriteFailure&) {
+  }
+  return {};
+}
+
+std::string ExamplesSection(const PromptInput& in) {
   std::string out = "Examples of complete programs:\n\n";
   int k = 0;
-  for (const Example& e : PromptExamples(modality)) {
+  for (const Example& e : ChosenExamples(in)) {
     out += "# Instruction: " + e.instruction + "\n";
     if (e.clicks > 0) {
       out += "# The user clicked " + Points(e.clicks) + " on the top view.\n";
@@ -75,13 +124,53 @@ const std::vector<std::string>& PromptStyles() {
   return styles;
 }
 
+const std::vector<std::string>& PromptExampleChoices() {
+  static const std::vector<std::string> choices = {"retrieved", "all"};
+  return choices;
+}
+
+std::vector<Example> ChosenExamples(const PromptInput& in) {
+  std::vector<Example> all = PromptExamples(in.modality);
+  if (in.examples == "all") return all;
+  std::set<Family> families = ReadFamilies(in);
+  std::set<size_t> chosen;  // indices into `all`, shown in its order
+  if (families.empty()) {
+    // RoboMP2's retrieval: the examples whose instructions are nearest to this one's words
+    std::map<std::string, int> words = WordCounts(in.instruction);
+    std::vector<std::pair<double, size_t>> nearest;
+    for (size_t i = 0; i < all.size(); ++i) {
+      nearest.push_back({-Nearness(words, WordCounts(all[i].instruction)), i});
+    }
+    std::sort(nearest.begin(), nearest.end());
+    for (size_t i = 0; i < nearest.size() && i < kNearest; ++i) {
+      chosen.insert(nearest[i].second);
+      families.insert(all[nearest[i].second].family);
+    }
+  } else {
+    for (size_t i = 0; i < all.size(); ++i) {
+      if (families.count(all[i].family)) chosen.insert(i);
+    }
+  }
+  // and one general example: the first of another family, in the prompt's order
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (!families.count(all[i].family)) {
+      chosen.insert(i);
+      break;
+    }
+  }
+  std::vector<Example> out;
+  for (size_t i : chosen) out.push_back(all[i]);
+  return out;
+}
+
 std::string BuildPrompt(const PromptInput& in) {
   Check(in.modality, {"multi", "text", "pointing"}, "modality");
   Check(in.style, PromptStyles(), "prompt style");
+  Check(in.examples, PromptExampleChoices(), "prompt examples");
   std::string out = kIntroduction;
   out += kLibraries;
   if (in.style != "examples") out += ApiSection();
-  if (in.style != "api") out += ExamplesSection(in.modality);
+  if (in.style != "api") out += ExamplesSection(in);
   out += kThink;
   out += "Instruction: " + in.instruction + "\n";
   out += Context(in);

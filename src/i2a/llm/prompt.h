@@ -1,6 +1,7 @@
 // The prompt a program writer is sent, built from the paper's sections: the libraries a program
 // may import, the API grouped by level with signatures and docstrings (generated from the api/
-// registrations, never a second copy), in-context examples (llm/examples.h), "Think step by
+// registrations, never a second copy), in-context examples (llm/examples.h: by default those
+// of the families the instruction reads as, see ChosenExamples), "Think step by
 // step to carry out the instruction", the instruction with what comes with it (its template
 // images, or the user's clicks), and the request to implement only main(). Styles for the
 // paper's ablation: `full` (API and examples), `api` (API only), `examples` (examples only).
@@ -14,12 +15,18 @@
 #include <string>
 #include <vector>
 
+#include "i2a/llm/examples.h"
+
 namespace i2a::llm {
 
 struct PromptInput {
   std::string instruction = {};
   std::string modality = "multi";  // multi | text | pointing
   std::string style = "full";      // full | api | examples
+  // which in-context examples: `retrieved` (those of the families the offline writer's reader
+  // reads the instruction as, or the nearest by their words where it cannot read it, and one
+  // general example) or `all` (one per family)
+  std::string examples = "retrieved";
   // the placeholders whose images are in `templates` (multi)
   std::vector<std::string> images = {};
   int clicks = 0;  // pointing: points the user clicked
@@ -35,5 +42,10 @@ std::string FollowUp(const std::string& error, const std::vector<std::string>& a
 
 // the prompt styles BuildPrompt accepts
 const std::vector<std::string>& PromptStyles();
+// the example choices BuildPrompt accepts (`retrieved`, `all`)
+const std::vector<std::string>& PromptExampleChoices();
+
+// the in-context examples a prompt for `input` carries, in the order it shows them
+std::vector<Example> ChosenExamples(const PromptInput& input);
 
 }  // namespace i2a::llm

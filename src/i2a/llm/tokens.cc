@@ -1,0 +1,89 @@
+#include "i2a/llm/tokens.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "i2a/llm/writer.h"
+
+namespace i2a::llm {
+namespace {
+
+bool IsWordChar(unsigned char c) { return std::isalpha(c) || c == '\''; }
+
+}  // namespace
+
+[[noreturn]] void CannotRead(const std::string& why) {
+  throw WriteFailure("planner: cannot read instruction: " + why);
+}
+
+// words (hyphens split them), numbers, {placeholders} and punctuation; "°" reads as "degrees"
+Tokens Tokenize(const std::string& text) {
+  Tokens out;
+  for (size_t i = 0; i < text.size();) {
+    unsigned char c = text[i];
+    if (c == '{') {
+      size_t close = text.find('}', i);
+      if (close == std::string::npos) CannotRead("a '{' without its '}'");
+      out.push_back({Token::Kind::kPlaceholder, text.substr(i + 1, close - i - 1)});
+      i = close + 1;
+    } else if (std::isdigit(c) || (c == '.' && i + 1 < text.size() && std::isdigit(text[i + 1]))) {
+      size_t end = i;
+      while (end < text.size() && (std::isdigit(static_cast<unsigned char>(text[end])) ||
+                                   (text[end] == '.' && end + 1 < text.size() &&
+                                    std::isdigit(static_cast<unsigned char>(text[end + 1]))))) {
+        ++end;
+      }
+      std::string n = text.substr(i, end - i);
+      out.push_back({Token::Kind::kNumber, n, std::stod(n)});
+      i = end;
+    } else if (IsWordChar(c)) {
+      size_t end = i;
+      while (end < text.size() && IsWordChar(static_cast<unsigned char>(text[end]))) ++end;
+      std::string w = text.substr(i, end - i);
+      std::transform(w.begin(), w.end(), w.begin(),
+                     [](unsigned char x) { return std::tolower(x); });
+      w.erase(std::remove(w.begin(), w.end(), '\''), w.end());
+      if (!w.empty()) out.push_back({Token::Kind::kWord, w});
+      i = end;
+    } else if (text.compare(i, 2, "\xc2\xb0") == 0) {  // the degree sign in UTF-8
+      out.push_back({Token::Kind::kWord, "degrees"});
+      i += 2;
+    } else if (c == '-' && i + 1 < text.size() && std::isdigit(text[i + 1]) &&
+               (out.empty() || out.back().kind != Token::Kind::kNumber)) {
+      out.push_back({Token::Kind::kPunct, "-"});
+      ++i;
+    } else {
+      if (std::string(".,;:!?/*").find(c) != std::string::npos) {
+        out.push_back({Token::Kind::kPunct, std::string(1, c)});
+      }
+      ++i;
+    }
+  }
+  return out;
+}
+
+bool MatchesAt(const Tokens& t, size_t i, const std::vector<std::string>& words) {
+  if (i + words.size() > t.size()) return false;
+  for (size_t k = 0; k < words.size(); ++k) {
+    if (!t[i + k].Is(words[k].c_str())) return false;
+  }
+  return true;
+}
+
+size_t SentenceEnd(const Tokens& t, size_t from) {
+  while (from < t.size() && !t[from].EndsSentence()) ++from;
+  return from;
+}
+
+std::string Join(const Tokens& t, size_t from, size_t to) {
+  std::string out;
+  for (size_t i = from; i < to && i < t.size(); ++i) {
+    const Token& x = t[i];
+    bool glue = x.kind == Token::Kind::kPunct && x.text != "-";
+    if (!out.empty() && !glue) out += ' ';
+    out += x.kind == Token::Kind::kPlaceholder ? "{" + x.text + "}" : x.text;
+  }
+  return out;
+}
+
+}  // namespace i2a::llm
