@@ -120,6 +120,13 @@ bool IsCatalogue(const Token& t) {
   return t.kind == Token::Kind::kWord && CatalogueWords().count(t.text) > 0;
 }
 
+// whether t[i] names something of the catalogue: "shaped" only in "L-shaped" (elsewhere it says
+// what objects share: "shaped like {base_obj}")
+bool NamesCatalogue(const Tokens& t, size_t i) {
+  if (t[i].Is("shaped")) return i > 0 && t[i - 1].Is("l");
+  return IsCatalogue(t[i]);
+}
+
 bool IsScene(const Token& t) {
   return t.IsPlaceholder() && t.text.find("scene") != std::string::npos;
 }
@@ -205,7 +212,7 @@ bool IsDescriptionWord(const Tokens& t, size_t i) {
   const Token& x = t[i];
   if (x.kind != Token::Kind::kWord) return false;
   if (i > 0 && t[i - 1].Is("letter")) return true;
-  return IsCatalogue(x) || IsWordOf(x, kArticles) || IsWordOf(x, kGenericHeads) || x.Is("and") ||
+  return NamesCatalogue(t, i) || IsWordOf(x, kArticles) || IsWordOf(x, kGenericHeads) || x.Is("and") ||
          x.Is("letter");
 }
 
@@ -230,7 +237,7 @@ Phrase FindPhrase(const Tokens& t, size_t from, size_t to) {
     if (!IsDescriptionWord(t, i)) continue;
     size_t end = i;
     bool named = false;
-    while (end < to && IsDescriptionWord(t, end)) named |= IsCatalogue(t[end++]);
+    for (; end < to && IsDescriptionWord(t, end); ++end) named |= NamesCatalogue(t, end);
     // a run of one article and a generic head names an object by pronoun ("the other one")
     while (end > i && (t[end - 1].Is("and") || IsWordOf(t[end - 1], kArticles))) --end;
     if (named && end > i) return {{i, end}, Phrase::Kind::kWords};
@@ -499,8 +506,11 @@ class Reader {
     if (texture == profile) return nullptr;
     return texture ? "texture" : "profile";
   }
+  // many objects: a quantifier, or a plural ("the objects of {base_obj}'s shape")
   bool Attribute() const {
-    return AttributeName() && FindWordAt(t_, kQuantifiers, 0, t_.size()) != std::string::npos;
+    static const char* const kPlurals[] = {"objects", "ones", "things", "items", "them"};
+    return AttributeName() && (FindWordAt(t_, kQuantifiers, 0, t_.size()) != std::string::npos ||
+                               FindWordAt(t_, kPlurals, 0, t_.size()) != std::string::npos);
   }
 
   std::string SameSentence(Rephrasing& out) {
@@ -577,7 +587,8 @@ class Reader {
     for (size_t k = from; k < end && object.empty();) {
       Phrase p = FindPhrase(t_, k, end);
       if (p.empty()) break;
-      if (p.kind != Phrase::Kind::kPronoun || clicks_ > 0) object = p;
+      bool pronoun = p.kind == Phrase::Kind::kPronoun || p.kind == Phrase::Kind::kPointing;
+      if (!pronoun || clicks_ > 0) object = p;
       k = p.span.to;
     }
     if (object.empty()) {
@@ -637,6 +648,13 @@ class Reader {
       if (m.object.empty() && !object.empty() && !pronoun) m.object = object;
       if (m.object.empty() && pronoun && mention.empty() && !c.target.empty()) {
         out.question = "which object goes into " + Text(t_, c.target) + "?";
+      }
+      // "into {a}, then {b}": a place said alone after the first is another place
+      if (c.verb == std::string::npos && c.target.empty() && !m.targets.empty() &&
+          !c.restore && (c.object.kind == Phrase::Kind::kImage ||
+                         c.object.kind == Phrase::Kind::kWords)) {
+        if (Text(t_, m.targets.back()) != Text(t_, c.object)) m.targets.push_back(c.object);
+        continue;
       }
       bool back = c.restore && (c.target.empty() || c.target.kind == Phrase::Kind::kWords ||
                                 c.target.kind == Phrase::Kind::kPronoun);
@@ -773,7 +791,9 @@ void PlaceWords(Tokens& t) {
 }
 
 bool MayCorrect(const std::string& word) {
-  return wordnet::BaseForm(word, Pos::kVerb).empty();
+  return wordnet::BaseForm(word, Pos::kVerb).empty() &&
+         wordnet::BaseForm(word, Pos::kAdjective).empty() &&
+         wordnet::BaseForm(word, Pos::kAdverb).empty();
 }
 
 void RefuseUnknownThings(const Tokens& t, size_t from, size_t to, bool phrase) {

@@ -49,8 +49,9 @@ const std::vector<std::string>& FrameWords();
 // "pivot" -> "rotate"); each keeps what was written
 void PlaceWords(Tokens& t);
 
-// whether spelling correction may change `word`: not when WordNet knows it as a verb (a real
-// verb, placed by its meaning or not at all, is nobody's misspelling)
+// whether spelling correction may change `word`: not when WordNet knows it as a verb, an
+// adjective or an adverb (a real word is nobody's misspelling: "about" is no "abort"); a noun
+// may still be a shape's misspelling ("hart")
 bool MayCorrect(const std::string& word);
 
 // throws NotInCatalogue for a word of [from, to) that names a thing (WordNet knows it as a

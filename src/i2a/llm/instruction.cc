@@ -26,8 +26,8 @@ const char* const kPutVerbs[] = {"put",      "place",   "move", "drop", "set",  
 const char* const kRotateVerbs[] = {"rotate", "spin", "turn", "twist", "revolve", "swivel"};
 const char* const kRearrangeVerbs[] = {"rearrange", "arrange", "reorganize", "reorganise",
                                        "reposition"};
-const char* const kRestoreWords[] = {"restore",    "back",    "return", "original",
-                                     "originally", "started", "initial"};
+const char* const kRestoreWords[] = {"restore", "back",    "return",  "original", "originally",
+                                     "started", "initial", "reset",   "undo",     "revert"};
 const char* const kPrepositions[] = {"into", "in",     "inside", "onto", "on",
                                      "to",   "within", "atop",   "over"};
 const char* const kThenWords[] = {"then", "next", "afterwards", "after", "later", "followed"};
@@ -42,6 +42,7 @@ const char* const kDirectionWords[] = {"north", "south", "east", "west"};
 const char* const kTextureAttribute[] = {"texture", "colour", "color", "pattern", "look"};
 const char* const kProfileAttribute[] = {"profile", "outline", "silhouette", "shape"};
 const char* const kAllWords[] = {"all", "every", "each", "any"};
+const char* const kEverything[] = {"everything", "everyone", "anything"};
 // a sweep: its verbs, how a line is to be kept clear ("without exceeding the line"), and how
 // many objects it asks for
 const char* const kSweepVerbs[] = {"sweep", "push", "brush", "shove"};
@@ -218,6 +219,7 @@ const std::set<std::string>& KnownWords() {
     add(kTextureAttribute);
     add(kProfileAttribute);
     add(kAllWords);
+    add(kEverything);
     add(kSweepVerbs);
     add(kSweepLimits);
     add(kSweepOne);
@@ -251,7 +253,7 @@ std::string Corrected(const std::string& word) {
   const std::set<std::string>& known = KnownWords();
   if (known.count(word) || word.size() < 4 || !MayCorrect(word)) return word;
   // a word one letter off a short cancel word ("step", "salt") is too likely another word
-  static const std::set<std::string> kNeverGuessed = {"stop", "halt"};
+  static const std::set<std::string> kNeverGuessed = {"stop", "halt", "abort", "cancel"};
   int allowed = word.size() >= 8 ? 2 : 1;
   std::string best;
   int best_distance = allowed + 1, ties = 0;
@@ -292,6 +294,7 @@ Tokens FollowCorrection(const Tokens& t) {
     for (const auto& m : kMarkers) {
       if (!MatchesAt(t, i, m)) continue;
       size_t after = i + m.size();
+      if (after < t.size() && t[after].Is("of")) continue;  // "instead of that"
       while (after < t.size() && t[after].kind == Token::Kind::kPunct) ++after;
       // "put it there instead." ends on the marker: nothing follows to replace the rest
       bool words_follow = false;
@@ -611,13 +614,24 @@ Reading ReadPut(const Tokens& t, size_t verb, int clicks) {
           ScenePlaceholder(Tokens(t.begin() + verb, t.begin() + *prep))) {
     return ReadPutFromScene(t, verb, *prep, places[0], *scene);
   }
+  // a scene named outside the object, or many objects, are for the frames to read
+  if (ScenePlaceholder(t)) CannotRead("it names a scene, but not as where the object is seen");
+  size_t object_end = PhraseEnd(t, verb + 1, *prep);
+  if (FindWord(t, kAllWords, verb + 1, object_end) || FindWord(t, kEverything, verb + 1, object_end)) {
+    CannotRead("it names many objects to put, not one");
+  }
   Reading r;
   ObjectReader objects(t, clicks);
-  r.objects["dragged_obj"] = objects.Read(verb + 1, PhraseEnd(t, verb + 1, *prep), "dragged_obj");
+  r.objects["dragged_obj"] = objects.Read(verb + 1, object_end, "dragged_obj");
   if (places.size() == 1) {
     if (restore) CannotRead("putting an object back after one base is not a task it knows");
     r.family = Family::kPut;
     r.objects["base_obj"] = objects.Read(places[0].from, places[0].to, "base_obj");
+    const ObjectRef &dragged = r.objects["dragged_obj"], &base = r.objects["base_obj"];
+    if (dragged.kind == base.kind && dragged.kind != ObjectRef::Kind::kClick &&
+        dragged.text == base.text) {
+      CannotRead("it puts " + dragged.text + " into itself");
+    }
   } else if (places.size() == 2) {
     r.family = Family::kPutInOrder;
     r.objects["base_obj_1"] = objects.Read(places[0].from, places[0].to, "base_obj_1");
