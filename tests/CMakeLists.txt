@@ -41,3 +41,8 @@ add_test(NAME web_ui_in_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/web_ui_test.sh $<TARGET_FILE:i2a>
                  $<TARGET_FILE:i2a_pointing_clicks> ${CMAKE_CURRENT_BINARY_DIR}/browser_web)
 set_tests_properties(web_ui_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The reader's held-out paraphrases, run by hand (a measurement, not a test: tests/reader/).
+add_executable(i2a_reader_heldout reader/heldout.cc)
+target_link_libraries(i2a_reader_heldout PRIVATE i2a_agent)
+set_target_properties(i2a_reader_heldout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -98,7 +98,7 @@ const char* const kSceneNouns[] = {
     "frame", "frames", "layout", "arrangement", "setup", "spatula", "robot", "arm",
     "way", "order", "sequence", "step", "steps", "side", "place", "position", "spot",
     "time", "example", "examples", "degree", "degrees", "radian", "radians", "clockwise",
-    "thanks", "thank", "please", "bit", "rest", "stuff", "configuration", "state"};
+    "thanks", "please", "bit", "rest", "stuff", "configuration", "state"};
 
 // function words the frames read past: "for", "with", "as", "like"
 const char* const kFunctionWords[] = {
@@ -109,7 +109,7 @@ const char* const kFunctionWords[] = {
     "id",   "im",    "me",   "my",    "you",   "your", "we",     "us",    "lets",  "let",
     "just", "also",  "too",  "well",  "very",  "now",  "first",  "done",  "if",    "were",
     "them", "all",   "both", "other", "same",  "way",  "shown",  "show",  "shows", "these",
-    "those", "up",   "down", "around", "over", "thanks", "thank", "d",    "ll",    "s",
+    "those", "up",   "down", "around", "over", "thanks", "than", "d",    "ll",    "s",
     "mind", "sure",  "make", "makes", "look",  "looks", "see",   "find",  "has",   "have",
     "had",  "using", "use",  "staying", "keep", "keeping", "together", "into", "out", "off",
     "no", "wait", "scratch", "thought", "oops", "rather", "bother", "mean", "or"};
@@ -275,7 +275,10 @@ size_t TargetStart(const Tokens& t, size_t from, size_t to) {
       }
       return i;
     }
-    if ((t[i].Is("there") || t[i].Is("here")) && i > from) return i - 1;
+    // "put it there", but not "there is a red object"
+    bool exists = i + 1 < to && (t[i + 1].Is("is") || t[i + 1].Is("are") || t[i + 1].Is("s") ||
+                                 t[i + 1].Is("was"));
+    if ((t[i].Is("there") || t[i].Is("here")) && i > from && !exists) return i - 1;
   }
   return std::string::npos;
 }
@@ -652,7 +655,8 @@ class Reader {
       // "into {a}, then {b}": a place said alone after the first is another place
       if (c.verb == std::string::npos && c.target.empty() && !m.targets.empty() &&
           !c.restore && (c.object.kind == Phrase::Kind::kImage ||
-                         c.object.kind == Phrase::Kind::kWords)) {
+                         c.object.kind == Phrase::Kind::kWords ||
+                         c.object.kind == Phrase::Kind::kPointing)) {
         if (Text(t_, m.targets.back()) != Text(t_, c.object)) m.targets.push_back(c.object);
         continue;
       }
@@ -807,7 +811,7 @@ void RefuseUnknownThings(const Tokens& t, size_t from, size_t to, bool phrase) {
     }
     // out of an object phrase, a word that is also a verb may be the action ("sandwich")
     if (!phrase && !wordnet::BaseForm(x.text, Pos::kVerb).empty()) continue;
-    throw NotInCatalogue("planner: cannot read instruction: '" + x.Written() +
+    throw Refusal("planner: cannot read instruction: '" + x.Written() +
                          "' names no shape, texture or colour of the catalogue; which object "
                          "is the " + x.Written() + "?");
   }

@@ -28,9 +28,10 @@
 
 namespace i2a::llm {
 
-// an object phrase whose word names nothing in the catalogue ("the unicorn"): refused before
-// any action, whatever else the reader could make of the instruction
-class NotInCatalogue : public WriteFailure {
+// a refusal no other reading lifts: an object phrase whose word names nothing in the catalogue
+// ("the unicorn"), or more objects pointed at than the user clicked; refused before any action,
+// whatever else the reader could make of the instruction
+class Refusal : public WriteFailure {
  public:
   using WriteFailure::WriteFailure;
 };
@@ -54,7 +55,7 @@ void PlaceWords(Tokens& t);
 // may still be a shape's misspelling ("hart")
 bool MayCorrect(const std::string& word);
 
-// throws NotInCatalogue for a word of [from, to) that names a thing (WordNet knows it as a
+// throws Refusal for a word of [from, to) that names a thing (WordNet knows it as a
 // noun) the reader does not know: no catalogue shape, texture or colour. In an object phrase
 // (`phrase`) any such noun; elsewhere only one that is no verb too
 void RefuseUnknownThings(const Tokens& t, size_t from, size_t to, bool phrase);
@@ -68,7 +69,7 @@ struct Rephrasing {
 };
 
 // reads `t` (its words placed, its spelling corrected, cancellations and corrections done) by
-// frame; throws NotInCatalogue
+// frame; throws Refusal
 Rephrasing Rephrase(const Tokens& t, int clicks);
 
 }  // namespace i2a::llm

@@ -18,6 +18,11 @@
 namespace i2a::llm {
 namespace {
 
+// a reason to refuse that no other reading lifts (the user's clicks do not fit the words)
+[[noreturn]] void Refuse(const std::string& why) {
+  throw Refusal("planner: cannot read instruction: " + why);
+}
+
 // ---- the words it knows ----
 
 const char* const kPutVerbs[] = {"put",      "place",   "move", "drop", "set",      "bring",
@@ -455,7 +460,7 @@ class ObjectReader {
     for (size_t i = from; i < to; ++i) {
       if (IsWordOf(t_[i], kPointingWords) || (t_[i].Is("it") && next_click_ == 0 && clicks_ > 0)) {
         if (next_click_ >= clicks_) {
-          CannotRead("it points at more objects than the user clicked (" + std::to_string(clicks_) +
+          Refuse("it points at more objects than the user clicked (" + std::to_string(clicks_) +
                      (clicks_ == 1 ? " click)" : " clicks)"));
         }
         return {ObjectRef::Kind::kClick, "", next_click_++};
@@ -641,7 +646,7 @@ Reading ReadPut(const Tokens& t, size_t verb, int clicks) {
     CannotRead("it names more than two places in turn");
   }
   if (objects.clicks_used() != clicks) {
-    CannotRead("it points at " + std::to_string(objects.clicks_used()) +
+    Refuse("it points at " + std::to_string(objects.clicks_used()) +
                " objects but the user clicked " + std::to_string(clicks) + " points");
   }
   return r;
@@ -666,7 +671,7 @@ Reading ReadRotate(const Tokens& t, size_t verb, int clicks) {
   ObjectReader objects(t, clicks);
   r.objects["dragged_obj"] = objects.Read(verb + 1, object_end, "dragged_obj");
   if (objects.clicks_used() != clicks) {
-    CannotRead("it points at " + std::to_string(objects.clicks_used()) +
+    Refuse("it points at " + std::to_string(objects.clicks_used()) +
                " objects but the user clicked " + std::to_string(clicks) + " points");
   }
   return r;
@@ -1030,7 +1035,7 @@ Reading ReadFamily(const Tokens& t, int clicks, const std::string& text) {
   r.pointing = clicks > 0;
   for (const auto& [role, ref] : r.objects) {
     if ((ref.kind == ObjectRef::Kind::kClick) != r.pointing) {
-      CannotRead(r.pointing ? "the user clicked, but the " + role + " is named otherwise"
+      Refuse(r.pointing ? "the user clicked, but the " + role + " is named otherwise"
                             : "'this' or 'that' needs the user's clicks (pointing mode)");
     }
   }
@@ -1062,7 +1067,7 @@ Reading ReadByFrames(const Tokens& t, int clicks, const std::string& text,
     Reading r = ReadFamily(*frames.tokens, clicks, text);
     r.rephrased = Join(*frames.tokens, 0, frames.tokens->size());
     return r;
-  } catch (const NotInCatalogue&) {
+  } catch (const Refusal&) {
     throw;
   } catch (const WriteFailure& again) {
     CannotReadEither(again, frames);
@@ -1091,7 +1096,7 @@ Reading ReadInstruction(const std::string& text, int clicks) {
   // their frames
   try {
     r = ReadFamily(t, clicks, text);
-  } catch (const NotInCatalogue&) {
+  } catch (const Refusal&) {
     throw;
   } catch (const WriteFailure& family) {
     r = ReadByFrames(t, clicks, text, family);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "i2a/llm/offline_writer.h"
+#include "i2a/llm/prompt.h"
 #include "i2a/llm/writer.h"
 
 namespace i2a::llm {
@@ -359,6 +360,91 @@ TEST(OfflineWriter, ReadsOnlyTheRequest) {
   Request other = q;
   other.messages = {{"user", "a different prompt"}};
   EXPECT_EQ(a->Write(q).program, b->Write(other).program);
+}
+
+TEST(ReadByMeaning, SubjectFirstPassiveDesireAndVerbPairsAreAPut) {
+  for (const char* text : {"The {dragged_obj} should go in the {base_obj}.",
+                           "I'd like the {dragged_obj} placed into the {base_obj}.",
+                           "Grab the {dragged_obj} and drop it into the {base_obj}.",
+                           "Lift the {dragged_obj}, then set it down on the {base_obj}.",
+                           "Into the {base_obj}, put the {dragged_obj}."}) {
+    SCOPED_TRACE(text);
+    Reading r = ReadInstruction(text, 0);
+    EXPECT_EQ(r.family, Family::kPut);
+    EXPECT_EQ(Object(r, "dragged_obj").text, "dragged_obj");
+    EXPECT_EQ(Object(r, "base_obj").text, "base_obj");
+  }
+}
+
+TEST(ReadByMeaning, WordNetPlacesVerbsTheFramesDoNotList) {
+  Reading stick = ReadInstruction("Lodge the red heart in the green bowl.", 0);
+  EXPECT_EQ(stick.family, Family::kPut);
+  EXPECT_EQ(Object(stick, "dragged_obj").text, "the red heart");
+  Reading pivot = ReadInstruction("Pivot the {dragged_obj} by 30 degrees.", 0);
+  EXPECT_EQ(pivot.family, Family::kRotate);
+  EXPECT_EQ(pivot.angle.value, 30);
+}
+
+TEST(ReadByMeaning, AnglesAsNounPhrasesScenesAndSplitReferences) {
+  Reading turn = ReadInstruction("Give the {dragged_obj} a 120 degree turn.", 0);
+  EXPECT_EQ(turn.family, Family::kRotate);
+  EXPECT_EQ(turn.angle.value, 120);
+  Reading scene = ReadInstruction(
+      "In {scene} there is a red swirl object; put it into the green one.", 0);
+  EXPECT_EQ(scene.family, Family::kPutFromScene);
+  EXPECT_EQ(scene.dragged_texture, "red swirl object");
+  EXPECT_EQ(scene.base_texture, "green object");
+  EXPECT_EQ(ReadInstruction("Make the table match {scene}.", 0).family, Family::kRearrange);
+  EXPECT_EQ(ReadInstruction("Move the objects to match {scene}, then put everything back where "
+                            "it was.", 0).family,
+            Family::kRearrangeRestore);
+  EXPECT_EQ(ReadInstruction("Put all objects shaped like {base_obj} into it.", 0).family,
+            Family::kSameProfile);
+  EXPECT_EQ(ReadInstruction("Put everything that shares {base_obj}'s texture into it.", 0).family,
+            Family::kSameTexture);
+  Reading stack = ReadInstruction("Stack the objects like this: {frame_0} {frame_1} {frame_2}.", 0);
+  EXPECT_EQ(stack.family, Family::kFollowOrder);
+  Reading sweep = ReadInstruction(
+      "Sweep all {swept_obj} into {bounds} but don't go past {constraint}.", 0);
+  EXPECT_EQ(sweep.family, Family::kSweep);
+  EXPECT_EQ(Object(sweep, "constraint").text, "constraint");
+}
+
+TEST(ReadByMeaning, SaysWhatItCouldNotPlaceAndWhatItWouldNeed) {
+  EXPECT_EQ(MessageOf("Put the unicorn into the green bowl."),
+            "planner: cannot read instruction: 'unicorn' names no shape, texture or colour of "
+            "the catalogue; which object is the unicorn?");
+  std::string message = MessageOf("Put it in the green bowl somehow.");
+  EXPECT_NE(message.find("read as put: target the green bowl"), std::string::npos) << message;
+  EXPECT_NE(message.find("words it could not place: 'somehow'"), std::string::npos) << message;
+  EXPECT_NE(message.find("which object goes into the green bowl?"), std::string::npos) << message;
+  // a real word is not a misspelt cancellation
+  EXPECT_EQ(ReadInstruction("How about turning the {dragged_obj} 90 degrees?", 0).family,
+            Family::kRotate);
+}
+
+TEST(ReadByMeaning, DescribesItsReadingByFrameAndSlots) {
+  Reading r = ReadInstruction("The {dragged_obj} should go in the {base_obj}.", 0);
+  EXPECT_EQ(DescribeReading(r),
+            "put: object {dragged_obj}, target {base_obj}, rephrased put the {dragged_obj} into "
+            "the {base_obj}.");
+}
+
+TEST(PromptExamples, RetrievedAreTheReadFamilysAndOneGeneral) {
+  PromptInput in{.instruction = "Put the {dragged_obj} into the {base_obj}.",
+                 .images = {"dragged_obj", "base_obj"}};
+  std::vector<Example> chosen = ChosenExamples(in);
+  ASSERT_EQ(chosen.size(), 2u);
+  EXPECT_EQ(chosen[0].family, Family::kPut);
+  EXPECT_NE(chosen[1].family, Family::kPut);
+  EXPECT_LT(BuildPrompt(in).size(), 8192u);
+  in.examples = "all";
+  EXPECT_EQ(ChosenExamples(in).size(), PromptExamples("multi").size());
+  EXPECT_GT(BuildPrompt(in).size(), 20000u);
+  // unread: the nearest by words, and a general one
+  in.examples = "retrieved";
+  in.instruction = "Shuffle the {dragged_obj} about near the {base_obj} somehow.";
+  EXPECT_EQ(ChosenExamples(in).size(), 4u);
 }
 
 }  // namespace

@@ -67,7 +67,7 @@ double Nearness(const std::map<std::string, int>& a, const std::map<std::string,
   return na == 0 || nb == 0 ? 0 : dot / std::sqrt(na * nb);
 }
 
-// the families the reader reads the instruction as, or none where it cannot read it
+// the family the reader reads the instruction as, or none where it cannot read it
 std::set<Family> ReadFamilies(const PromptInput& in) {
   try {
     Reading r = ReadInstruction(in.instruction, in.clicks);
@@ -134,21 +134,24 @@ std::vector<Example> ChosenExamples(const PromptInput& in) {
   if (in.examples == "all") return all;
   std::set<Family> families = ReadFamilies(in);
   std::set<size_t> chosen;  // indices into `all`, shown in its order
+  // RoboMP2's retrieval: the examples by how near their instructions are to this one's words
+  std::map<std::string, int> words = WordCounts(in.instruction);
+  std::vector<std::pair<double, size_t>> nearest;
+  for (size_t i = 0; i < all.size(); ++i) {
+    nearest.push_back({-Nearness(words, WordCounts(all[i].instruction)), i});
+  }
+  std::stable_sort(nearest.begin(), nearest.end());
   if (families.empty()) {
-    // RoboMP2's retrieval: the examples whose instructions are nearest to this one's words
-    std::map<std::string, int> words = WordCounts(in.instruction);
-    std::vector<std::pair<double, size_t>> nearest;
-    for (size_t i = 0; i < all.size(); ++i) {
-      nearest.push_back({-Nearness(words, WordCounts(all[i].instruction)), i});
-    }
-    std::sort(nearest.begin(), nearest.end());
     for (size_t i = 0; i < nearest.size() && i < kNearest; ++i) {
       chosen.insert(nearest[i].second);
       families.insert(all[nearest[i].second].family);
     }
   } else {
-    for (size_t i = 0; i < all.size(); ++i) {
-      if (families.count(all[i].family)) chosen.insert(i);
+    // the nearest example of each family read (put has one of its own task and one of nouns
+    // an instruction defines)
+    std::set<Family> shown;
+    for (const auto& [distance, i] : nearest) {
+      if (families.count(all[i].family) && shown.insert(all[i].family).second) chosen.insert(i);
     }
   }
   // and one general example: the first of another family, in the prompt's order

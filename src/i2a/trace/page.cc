@@ -303,6 +303,17 @@ std::string Retrievals(const AttemptTrace& a, Files& files) {
   return html;
 }
 
+// the offline writer's reading of the instruction, which its program's "# read as: " line
+// carries, shown above the program; "" for a program without one
+std::string Reading(const std::string& program) {
+  const std::string mark = "\n# read as: ";
+  size_t at = program.find(mark);
+  if (at == std::string::npos) return "";
+  size_t from = at + mark.size(), end = program.find('\n', from);
+  return "<p class=\"reading\">The offline writer read the instruction as <b>" +
+         EscapeHtml(program.substr(from, end - from)) + "</b></p>\n";
+}
+
 const AttemptTrace* FindAttempt(const Trace& t, int attempt) {
   for (const AttemptTrace& a : t.attempts) {
     if (a.attempt == attempt) return &a;
@@ -329,7 +340,7 @@ std::string Attempts(const Trace& t, Files& files) {
                               : "") +
             ")</h3>\n";
     if (tr.program) {
-      html += ProgramListing(*tr.program, run);
+      html += Reading(*tr.program) + ProgramListing(*tr.program, run);
     } else {
       html += "<p>The writer gave no program.</p>\n";
     }
