@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     std::cout << (ok ? "ok   " : "FAIL ") << f[0] << " " << f[1] << " | " << o.instruction
               << (ok ? "" : " | " + r.failure.value_or("(succeeded)")) << "\n";
   }
-  std::cout << "carried out: " << carried << " / " << run << "\nrefused before any action: "
-            << refused << " / " << refuse << "\n";
+  std::cout << "carried out: " << carried << " / " << run
+            << "\nrefused before any action: " << refused << " / " << refuse << "\n";
   return 0;
 }

@@ -50,11 +50,11 @@ struct EpisodeOptions {
   std::string segmenter = "classic";
   std::string retriever = "features";
   perception::SegmentOptions processing = {};
-  perception::ModelFiles models = {};  // the sam and clip backends' files and device
-  std::string prompt_style = "full";   // full | api | examples
+  perception::ModelFiles models = {};         // the sam and clip backends' files and device
+  std::string prompt_style = "full";          // full | api | examples
   std::string prompt_examples = "retrieved";  // retrieved | all (llm::PromptInput::examples)
-  int attempts = 3;                    // answers the writer may give in one episode
-  llm::WriterOptions writer = {};      // its name is the planner's
+  int attempts = 3;                           // answers the writer may give in one episode
+  llm::WriterOptions writer = {};             // its name is the planner's
   // a writer shared by many episodes (a bench); made from `writer` when null
   std::shared_ptr<llm::ProgramWriter> shared_writer = {};
   // bounds the episodes doing CPU work at once; null for no bound

@@ -16,37 +16,40 @@ enum class Frame { kNone, kPut, kLocate, kRotate, kRearrange, kRestore, kSweep }
 
 // verbs by frame, as base forms. kLocate: the object is the subject ("{x} goes in {y}")
 const char* const kPutVerbs[] = {
-    "put",   "place",   "move",    "drop",  "set",   "bring",    "stack",    "insert",
-    "pick",  "take",    "carry",   "lay",   "transfer", "deposit", "load",   "get",
-    "position", "relocate", "grab", "lift", "gather", "collect", "pile",  "stick",
-    "pop",   "slide",   "shift",   "toss",  "plop",  "stuff",    "fetch",    "grasp"};
-const char* const kLocateVerbs[] = {"go", "belong", "end", "sit", "land", "be", "stay", "fit",
-                                    "rest", "wind", "lie"};
-const char* const kRotateVerbs[] = {"rotate", "spin", "turn", "twist", "revolve", "swivel",
-                                    "pivot", "twirl"};
+    "put",      "place",    "move",  "drop", "set",      "bring",   "stack", "insert",
+    "pick",     "take",     "carry", "lay",  "transfer", "deposit", "load",  "get",
+    "position", "relocate", "grab",  "lift", "gather",   "collect", "pile",  "stick",
+    "pop",      "slide",    "shift", "toss", "plop",     "stuff",   "fetch", "grasp"};
+const char* const kLocateVerbs[] = {"go",   "belong", "end",  "sit",  "land", "be",
+                                    "stay", "fit",    "rest", "wind", "lie"};
+const char* const kRotateVerbs[] = {"rotate",  "spin",   "turn",  "twist",
+                                    "revolve", "swivel", "pivot", "twirl"};
 const char* const kRotateNouns[] = {"turn", "rotation", "spin", "twist", "revolution"};
 const char* const kSweepVerbs[] = {"sweep", "push", "brush", "shove", "nudge", "scoot"};
-const char* const kRearrangeVerbs[] = {"rearrange", "arrange", "reorganize", "reorganise",
-                                       "reposition", "reproduce", "recreate", "replicate",
-                                       "copy", "mirror", "match", "rebuild", "organize",
-                                       "organise"};
-const char* const kRestoreWords[] = {"restore", "return", "reset", "undo",     "revert",
-                                     "back",    "original", "originally", "initial", "initially",
-                                     "started", "start", "beginning", "reinstate"};
+const char* const kRearrangeVerbs[] = {
+    "rearrange", "arrange", "reorganize", "reorganise", "reposition", "reproduce", "recreate",
+    "replicate", "copy",    "mirror",     "match",      "rebuild",    "organize",  "organise"};
+const char* const kRestoreWords[] = {"restore", "return",   "reset",      "undo",     "revert",
+                                     "back",    "original", "originally", "initial",  "initially",
+                                     "started", "start",    "beginning",  "reinstate"};
 // WordNet words that place a verb it does not list in a frame, when its senses' synsets or
 // their hypernyms hold one
 const std::map<std::string, Frame>& FrameAnchors() {
   static const std::map<std::string, Frame> anchors = {
-      {"put", Frame::kPut},        {"place", Frame::kPut},       {"set", Frame::kPut},
-      {"lay", Frame::kPut},        {"position", Frame::kPut},    {"deposit", Frame::kPut},
-      {"insert", Frame::kPut},     {"move", Frame::kPut},        {"displace", Frame::kPut},
-      {"transfer", Frame::kPut},   {"take", Frame::kPut},        {"get hold of", Frame::kPut},
-      {"carry", Frame::kPut},      {"bring", Frame::kPut},       {"lodge", Frame::kPut},
-      {"rotate", Frame::kRotate},  {"revolve", Frame::kRotate},  {"turn", Frame::kRotate},
-      {"spin", Frame::kRotate},    {"swivel", Frame::kRotate},   {"sweep", Frame::kSweep},
-      {"push", Frame::kSweep},     {"brush", Frame::kSweep},     {"shove", Frame::kSweep},
+      {"put", Frame::kPut},           {"place", Frame::kPut},
+      {"set", Frame::kPut},           {"lay", Frame::kPut},
+      {"position", Frame::kPut},      {"deposit", Frame::kPut},
+      {"insert", Frame::kPut},        {"move", Frame::kPut},
+      {"displace", Frame::kPut},      {"transfer", Frame::kPut},
+      {"take", Frame::kPut},          {"get hold of", Frame::kPut},
+      {"carry", Frame::kPut},         {"bring", Frame::kPut},
+      {"lodge", Frame::kPut},         {"rotate", Frame::kRotate},
+      {"revolve", Frame::kRotate},    {"turn", Frame::kRotate},
+      {"spin", Frame::kRotate},       {"swivel", Frame::kRotate},
+      {"sweep", Frame::kSweep},       {"push", Frame::kSweep},
+      {"brush", Frame::kSweep},       {"shove", Frame::kSweep},
       {"arrange", Frame::kRearrange}, {"rearrange", Frame::kRearrange},
-      {"restore", Frame::kRestore}, {"reinstate", Frame::kRestore}};
+      {"restore", Frame::kRestore},   {"reinstate", Frame::kRestore}};
   return anchors;
 }
 
@@ -67,52 +70,55 @@ const char* FrameVerb(Frame f) {
   }
 }
 
-const char* const kPrepositions[] = {"into", "in",    "inside", "onto", "on",
-                                     "to",   "within", "atop",  "toward", "towards"};
-const char* const kThenWords[] = {"then", "next", "afterwards", "after", "later", "finally",
-                                  "once", "lastly", "subsequently"};
+const char* const kPrepositions[] = {"into", "in",     "inside", "onto",   "on",
+                                     "to",   "within", "atop",   "toward", "towards"};
+const char* const kThenWords[] = {"then",    "next", "afterwards", "after",       "later",
+                                  "finally", "once", "lastly",     "subsequently"};
 const char* const kPronouns[] = {"it", "them", "they", "one", "ones"};
 const char* const kPointingWords[] = {"this", "that", "these", "those", "here", "there"};
 const char* const kArticles[] = {"the", "a", "an", "some"};
 // heads of a description that name no shape: "the red object", "the green one"
-const char* const kGenericHeads[] = {"object", "objects", "one", "ones", "thing", "things",
-                                     "item", "items", "piece", "pieces", "block", "blocks",
-                                     "shape", "shapes"};
+const char* const kGenericHeads[] = {"object", "objects", "one",   "ones",  "thing",
+                                     "things", "item",    "items", "piece", "pieces",
+                                     "block",  "blocks",  "shape", "shapes"};
 const char* const kQuantifiers[] = {"all", "every", "each", "everything", "any", "both"};
-const char* const kTextureWords[] = {"texture", "textures", "textured", "colour", "colours",
-                                     "color", "colors", "coloured", "colored", "pattern",
-                                     "patterned", "patterns"};
+const char* const kTextureWords[] = {"texture", "textures", "textured",  "colour",
+                                     "colours", "color",    "colors",    "coloured",
+                                     "colored", "pattern",  "patterned", "patterns"};
 const char* const kProfileWords[] = {"profile", "outline", "silhouette", "shape",
                                      "shaped",  "form",    "shapes",     "outlines"};
 const char* const kDirectionWords[] = {"north", "south", "east", "west"};
 // how a sweep keeps a line clear: "without exceeding", "but don't go past", "staying clear of"
-const char* const kLimitCues[] = {"without", "not", "dont", "never", "avoid", "avoiding",
-                                  "clear",   "short", "past", "beyond", "exceed", "exceeding",
+const char* const kLimitCues[] = {"without", "not",      "dont",  "never",    "avoid",  "avoiding",
+                                  "clear",   "short",    "past",  "beyond",   "exceed", "exceeding",
                                   "cross",   "crossing", "touch", "touching", "behind", "before"};
-const char* const kSweepCounts[] = {"all", "any", "one", "two", "three", "four", "five", "of",
-                                    "every", "each", "single"};
+const char* const kSweepCounts[] = {"all",  "any", "one",   "two",  "three", "four",
+                                    "five", "of",  "every", "each", "single"};
 // things that are there besides the objects, which an instruction may name without naming an
 // object: "on the table", "in the workspace"
 const char* const kSceneNouns[] = {
-    "table", "tabletop", "workspace", "desk", "surface", "scene", "image", "picture",
-    "frame", "frames", "layout", "arrangement", "setup", "spatula", "robot", "arm",
-    "way", "order", "sequence", "step", "steps", "side", "place", "position", "spot",
-    "time", "example", "examples", "degree", "degrees", "radian", "radians", "clockwise",
-    "thanks", "please", "bit", "rest", "stuff", "configuration", "state"};
+    "table",   "tabletop", "workspace", "desk",          "surface",     "scene",   "image",
+    "picture", "frame",    "frames",    "layout",        "arrangement", "setup",   "spatula",
+    "robot",   "arm",      "way",       "order",         "sequence",    "step",    "steps",
+    "side",    "place",    "position",  "spot",          "time",        "example", "examples",
+    "degree",  "degrees",  "radian",    "radians",       "clockwise",   "thanks",  "please",
+    "bit",     "rest",     "stuff",     "configuration", "state"};
 
 // function words the frames read past: "for", "with", "as", "like"
 const char* const kFunctionWords[] = {
-    "for",  "with",  "as",   "like",  "of",    "at",   "by",     "its",   "their", "they",
-    "is",   "are",   "was",  "were",  "be",    "been", "will",   "can",   "could", "would",
-    "should", "must", "need", "needs", "want",  "wants", "like",  "love",  "please", "so",
-    "that", "which", "whose", "who",  "what",  "where", "how",   "there", "here",   "i",
-    "id",   "im",    "me",   "my",    "you",   "your", "we",     "us",    "lets",  "let",
-    "just", "also",  "too",  "well",  "very",  "now",  "first",  "done",  "if",    "were",
-    "them", "all",   "both", "other", "same",  "way",  "shown",  "show",  "shows", "these",
-    "those", "up",   "down", "around", "over", "thanks", "than", "d",    "ll",    "s",
-    "mind", "sure",  "make", "makes", "look",  "looks", "see",   "find",  "has",   "have",
-    "had",  "using", "use",  "staying", "keep", "keeping", "together", "into", "out", "off",
-    "no", "wait", "scratch", "thought", "oops", "rather", "bother", "mean", "or"};
+    "for",   "with",   "as",     "like",    "of",      "at",      "by",       "its",    "their",
+    "they",  "is",     "are",    "was",     "were",    "be",      "been",     "will",   "can",
+    "could", "would",  "should", "must",    "need",    "needs",   "want",     "wants",  "like",
+    "love",  "please", "so",     "that",    "which",   "whose",   "who",      "what",   "where",
+    "how",   "there",  "here",   "i",       "id",      "im",      "me",       "my",     "you",
+    "your",  "we",     "us",     "lets",    "let",     "just",    "also",     "too",    "well",
+    "very",  "now",    "first",  "done",    "if",      "were",    "them",     "all",    "both",
+    "other", "same",   "way",    "shown",   "show",    "shows",   "these",    "those",  "up",
+    "down",  "around", "over",   "thanks",  "than",    "d",       "ll",       "s",      "mind",
+    "sure",  "make",   "makes",  "look",    "looks",   "see",     "find",     "has",    "have",
+    "had",   "using",  "use",    "staying", "keep",    "keeping", "together", "into",   "out",
+    "off",   "no",     "wait",   "scratch", "thought", "oops",    "rather",   "bother", "mean",
+    "or"};
 
 bool Known(const std::string& w) { return KnownWords().count(w) > 0; }
 
@@ -135,11 +141,10 @@ bool IsFrameImage(const Token& t) { return t.IsPlaceholder() && t.text.rfind("fr
 bool IsObjectImage(const Token& t) { return t.IsPlaceholder() && !IsScene(t) && !IsFrameImage(t); }
 
 bool IsNumberWord(const Token& t) {
-  static const char* const kNumbers[] = {"zero",  "one",   "two",     "three",  "four",
-                                         "five",  "six",   "seven",   "eight",  "nine",
-                                         "ten",   "fifteen", "twenty", "thirty", "forty",
-                                         "fifty", "sixty", "seventy", "eighty", "ninety",
-                                         "hundred", "pi",  "quarter", "half"};
+  static const char* const kNumbers[] = {
+      "zero",  "one",     "two",    "three",   "four",    "five",   "six",     "seven",
+      "eight", "nine",    "ten",    "fifteen", "twenty",  "thirty", "forty",   "fifty",
+      "sixty", "seventy", "eighty", "ninety",  "hundred", "pi",     "quarter", "half"};
   return t.kind == Token::Kind::kNumber || IsWordOf(t, kNumbers);
 }
 
@@ -190,10 +195,10 @@ std::vector<Span> Clauses(const Tokens& t) {
   };
   for (size_t i = 0; i < t.size(); ++i) {
     const Token& x = t[i];
-    bool verb_after = i + 1 < t.size() &&
-                      (IsWordOf(t[i + 1], kPutVerbs) || IsWordOf(t[i + 1], kRotateVerbs) ||
-                       IsWordOf(t[i + 1], kSweepVerbs) || IsWordOf(t[i + 1], kThenWords) ||
-                       IsWordOf(t[i + 1], kRestoreWords));
+    bool verb_after =
+        i + 1 < t.size() && (IsWordOf(t[i + 1], kPutVerbs) || IsWordOf(t[i + 1], kRotateVerbs) ||
+                             IsWordOf(t[i + 1], kSweepVerbs) || IsWordOf(t[i + 1], kThenWords) ||
+                             IsWordOf(t[i + 1], kRestoreWords));
     if (x.EndsSentence() || x.IsPunct(',') || x.IsPunct(':')) {
       close(i);
       start = i + 1;
@@ -212,8 +217,8 @@ bool IsDescriptionWord(const Tokens& t, size_t i) {
   const Token& x = t[i];
   if (x.kind != Token::Kind::kWord) return false;
   if (i > 0 && t[i - 1].Is("letter")) return true;
-  return NamesCatalogue(t, i) || IsWordOf(x, kArticles) || IsWordOf(x, kGenericHeads) || x.Is("and") ||
-         x.Is("letter");
+  return NamesCatalogue(t, i) || IsWordOf(x, kArticles) || IsWordOf(x, kGenericHeads) ||
+         x.Is("and") || x.Is("letter");
 }
 
 // the first object phrase in [from, to): a placeholder of an object, pointing words ("this
@@ -318,10 +323,10 @@ ClauseReading ReadClause(const Tokens& t, Span c) {
   if (target != std::string::npos) {
     size_t k = target + 1;
     if (t[target].Is("to") && k < c.to && IsWordOf(t[k], kPrepositions)) ++k;  // "on to"
-    r.target = FindPhrase(t, t[target + 1].Is("there") || t[target + 1].Is("here") ? target + 1 : k,
-                          c.to);
-    if (t[target].kind == Token::Kind::kWord && (t[target + 1].Is("there") ||
-                                                 t[target + 1].Is("here"))) {
+    r.target =
+        FindPhrase(t, t[target + 1].Is("there") || t[target + 1].Is("here") ? target + 1 : k, c.to);
+    if (t[target].kind == Token::Kind::kWord &&
+        (t[target + 1].Is("there") || t[target + 1].Is("here"))) {
       r.target = {{target + 1, target + 2}, Phrase::Kind::kPointing};
     }
   }
@@ -342,8 +347,8 @@ std::string CatalogueText(const Tokens& t, const Phrase& p) {
   std::string out;
   for (size_t i = p.span.from; i < p.span.to; ++i) {
     // "red and yellow polka dot": an "and" between two colours is part of the texture's name
-    bool joins = t[i].Is("and") && i > p.span.from && i + 1 < p.span.to &&
-                 IsCatalogue(t[i - 1]) && IsCatalogue(t[i + 1]);
+    bool joins = t[i].Is("and") && i > p.span.from && i + 1 < p.span.to && IsCatalogue(t[i - 1]) &&
+                 IsCatalogue(t[i + 1]);
     if ((IsCatalogue(t[i]) && !IsWordOf(t[i], kGenericHeads)) || joins) {
       out += (out.empty() ? "" : " ") + t[i].text;
     }
@@ -475,8 +480,7 @@ class Reader {
     for (const ClauseReading& c : clauses_) {
       Phrase object = c.object;
       if (object.kind == Phrase::Kind::kPronoun && !mention.empty()) object = mention;
-      if ((c.frame == Frame::kPut || c.frame == Frame::kLocate ||
-           c.verb == std::string::npos) &&
+      if ((c.frame == Frame::kPut || c.frame == Frame::kLocate || c.verb == std::string::npos) &&
           !c.target.empty() && object.kind == Phrase::Kind::kWords &&
           c.target.kind == Phrase::Kind::kWords) {
         dragged = CatalogueText(t_, object);
@@ -486,8 +490,8 @@ class Reader {
       if (object.kind == Phrase::Kind::kWords) mention = object;
     }
     if (!dragged.empty() && !base.empty()) {
-      out.reading = "put from scene: object '" + dragged + "' seen in " + scene + ", target '" +
-                    base + "'";
+      out.reading =
+          "put from scene: object '" + dragged + "' seen in " + scene + ", target '" + base + "'";
       return "put the " + dragged + " object in " + scene + " into the " + base + " object.";
     }
     bool restore = false;
@@ -496,8 +500,8 @@ class Reader {
     restore &= !std::any_of(clauses_.begin(), clauses_.end(), [&](const ClauseReading& c) {
       return c.restore && c.clause.from <= ScenePos() && ScenePos() < c.clause.to;
     });
-    out.reading = std::string(restore ? "rearrange then restore" : "rearrange") + ": scene " +
-                  scene;
+    out.reading =
+        std::string(restore ? "rearrange then restore" : "rearrange") + ": scene " + scene;
     return "rearrange to this " + scene + (restore ? " and then restore." : ".");
   }
 
@@ -653,10 +657,9 @@ class Reader {
         out.question = "which object goes into " + Text(t_, c.target) + "?";
       }
       // "into {a}, then {b}": a place said alone after the first is another place
-      if (c.verb == std::string::npos && c.target.empty() && !m.targets.empty() &&
-          !c.restore && (c.object.kind == Phrase::Kind::kImage ||
-                         c.object.kind == Phrase::Kind::kWords ||
-                         c.object.kind == Phrase::Kind::kPointing)) {
+      if (c.verb == std::string::npos && c.target.empty() && !m.targets.empty() && !c.restore &&
+          (c.object.kind == Phrase::Kind::kImage || c.object.kind == Phrase::Kind::kWords ||
+           c.object.kind == Phrase::Kind::kPointing)) {
         if (Text(t_, m.targets.back()) != Text(t_, c.object)) m.targets.push_back(c.object);
         continue;
       }
@@ -672,9 +675,8 @@ class Reader {
       if (!object.empty() && object.kind != Phrase::Kind::kPronoun) mention = object;
     }
     if (m.object.empty() && out.question.empty()) {
-      out.question = m.targets.empty()
-                         ? "which object should be moved, and where to?"
-                         : "which object goes into " + Text(t_, m.targets[0]) + "?";
+      out.question = m.targets.empty() ? "which object should be moved, and where to?"
+                                       : "which object goes into " + Text(t_, m.targets[0]) + "?";
     }
     if (!m.object.empty() && m.targets.empty()) {
       out.question = "where should " + Text(t_, m.object) + " go?";
@@ -761,10 +763,11 @@ const std::vector<std::string>& FrameWords() {
 // "to", "please" or an adverb ("Please just stick it in ...", "{dragged_obj} should go ...")
 bool VerbPosition(const Tokens& t, size_t i) {
   static const char* const kBefore[] = {
-      "please", "and", "then", "to", "you", "i", "we", "can", "could", "would", "will",
-      "should", "must", "kindly", "just", "now", "id", "d", "ll", "lets", "also", "first",
-      "next", "finally", "later", "afterwards", "it", "them", "they", "be", "been", "is", "are",
-      "gently", "carefully", "quickly", "simply", "go", "and", "need", "needs", "want"};
+      "please", "and",  "then",   "to",    "you",    "i",       "we",     "can",        "could",
+      "would",  "will", "should", "must",  "kindly", "just",    "now",    "id",         "d",
+      "ll",     "lets", "also",   "first", "next",   "finally", "later",  "afterwards", "it",
+      "them",   "they", "be",     "been",  "is",     "are",     "gently", "carefully",  "quickly",
+      "simply", "go",   "and",    "need",  "needs",  "want"};
   if (i == 0) return true;
   const Token& p = t[i - 1];
   if (IsWordOf(p, kArticles)) return false;  // "a" is also the letter A's name
@@ -812,8 +815,9 @@ void RefuseUnknownThings(const Tokens& t, size_t from, size_t to, bool phrase) {
     // out of an object phrase, a word that is also a verb may be the action ("sandwich")
     if (!phrase && !wordnet::BaseForm(x.text, Pos::kVerb).empty()) continue;
     throw Refusal("planner: cannot read instruction: '" + x.Written() +
-                         "' names no shape, texture or colour of the catalogue; which object "
-                         "is the " + x.Written() + "?");
+                  "' names no shape, texture or colour of the catalogue; which object "
+                  "is the " +
+                  x.Written() + "?");
   }
 }
 

@@ -62,9 +62,9 @@ void RefuseUnknownThings(const Tokens& t, size_t from, size_t to, bool phrase);
 
 // what the frames made of an instruction
 struct Rephrasing {
-  std::optional<Tokens> tokens;  // the frame's own sentence, when every slot was filled
-  std::string reading;           // the frame and the slots it filled: "put: object ..., ..."
-  std::string question;          // what it would need: "which object goes into the bowl?"
+  std::optional<Tokens> tokens;       // the frame's own sentence, when every slot was filled
+  std::string reading;                // the frame and the slots it filled: "put: object ..., ..."
+  std::string question;               // what it would need: "which object goes into the bowl?"
   std::vector<std::string> unplaced;  // words it could not place, as written
 };
 

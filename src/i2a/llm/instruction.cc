@@ -31,8 +31,8 @@ const char* const kPutVerbs[] = {"put",      "place",   "move", "drop", "set",  
 const char* const kRotateVerbs[] = {"rotate", "spin", "turn", "twist", "revolve", "swivel"};
 const char* const kRearrangeVerbs[] = {"rearrange", "arrange", "reorganize", "reorganise",
                                        "reposition"};
-const char* const kRestoreWords[] = {"restore", "back",    "return",  "original", "originally",
-                                     "started", "initial", "reset",   "undo",     "revert"};
+const char* const kRestoreWords[] = {"restore", "back",    "return", "original", "originally",
+                                     "started", "initial", "reset",  "undo",     "revert"};
 const char* const kPrepositions[] = {"into", "in",     "inside", "onto", "on",
                                      "to",   "within", "atop",   "over"};
 const char* const kThenWords[] = {"then", "next", "afterwards", "after", "later", "followed"};
@@ -237,7 +237,6 @@ const std::set<std::string>& KnownWords() {
 
 namespace {
 
-
 // whether `b` is `a` with two neighbouring letters swapped
 bool IsSwap(const std::string& a, const std::string& b) {
   if (a.size() != b.size()) return false;
@@ -288,12 +287,19 @@ void CorrectSpelling(Tokens& tokens) {
 
 // the tokens after the last correction ("use this one:", "instead:", "I meant"), or all
 Tokens FollowCorrection(const Tokens& t) {
-  static const std::vector<std::vector<std::string>> kMarkers = {
-      {"use", "this", "one"}, {"use", "this", "instead"}, {"use", "this"},
-      {"instead"},            {"i", "meant"},             {"correction"},
-      {"no", "wait"},         {"scratch", "that"},        {"on", "second", "thought"},
-      {"actually"},           {"oops"},                   {"or", "rather"},
-      {"make", "that"}};
+  static const std::vector<std::vector<std::string>> kMarkers = {{"use", "this", "one"},
+                                                                 {"use", "this", "instead"},
+                                                                 {"use", "this"},
+                                                                 {"instead"},
+                                                                 {"i", "meant"},
+                                                                 {"correction"},
+                                                                 {"no", "wait"},
+                                                                 {"scratch", "that"},
+                                                                 {"on", "second", "thought"},
+                                                                 {"actually"},
+                                                                 {"oops"},
+                                                                 {"or", "rather"},
+                                                                 {"make", "that"}};
   size_t from = 0;
   for (size_t i = 0; i < t.size(); ++i) {
     for (const auto& m : kMarkers) {
@@ -461,7 +467,7 @@ class ObjectReader {
       if (IsWordOf(t_[i], kPointingWords) || (t_[i].Is("it") && next_click_ == 0 && clicks_ > 0)) {
         if (next_click_ >= clicks_) {
           Refuse("it points at more objects than the user clicked (" + std::to_string(clicks_) +
-                     (clicks_ == 1 ? " click)" : " clicks)"));
+                 (clicks_ == 1 ? " click)" : " clicks)"));
         }
         return {ObjectRef::Kind::kClick, "", next_click_++};
       }
@@ -622,7 +628,8 @@ Reading ReadPut(const Tokens& t, size_t verb, int clicks) {
   // a scene named outside the object, or many objects, are for the frames to read
   if (ScenePlaceholder(t)) CannotRead("it names a scene, but not as where the object is seen");
   size_t object_end = PhraseEnd(t, verb + 1, *prep);
-  if (FindWord(t, kAllWords, verb + 1, object_end) || FindWord(t, kEverything, verb + 1, object_end)) {
+  if (FindWord(t, kAllWords, verb + 1, object_end) ||
+      FindWord(t, kEverything, verb + 1, object_end)) {
     CannotRead("it names many objects to put, not one");
   }
   Reading r;
@@ -647,7 +654,7 @@ Reading ReadPut(const Tokens& t, size_t verb, int clicks) {
   }
   if (objects.clicks_used() != clicks) {
     Refuse("it points at " + std::to_string(objects.clicks_used()) +
-               " objects but the user clicked " + std::to_string(clicks) + " points");
+           " objects but the user clicked " + std::to_string(clicks) + " points");
   }
   return r;
 }
@@ -672,7 +679,7 @@ Reading ReadRotate(const Tokens& t, size_t verb, int clicks) {
   r.objects["dragged_obj"] = objects.Read(verb + 1, object_end, "dragged_obj");
   if (objects.clicks_used() != clicks) {
     Refuse("it points at " + std::to_string(objects.clicks_used()) +
-               " objects but the user clicked " + std::to_string(clicks) + " points");
+           " objects but the user clicked " + std::to_string(clicks) + " points");
   }
   return r;
 }
@@ -847,7 +854,8 @@ Reading ReadSweep(const Tokens& t, size_t verb, int clicks) {
       without = i;
     }
   }
-  if (!without) CannotRead("it does not say which line the objects must keep clear of (without ...)");
+  if (!without)
+    CannotRead("it does not say which line the objects must keep clear of (without ...)");
   std::optional<size_t> limit = FindWord(t, kSweepLimits, *without, end);
   if (!limit) CannotRead("it does not say how the objects keep clear of the line (exceeding ...)");
   ObjectReader objects(t, 0);
@@ -1036,7 +1044,7 @@ Reading ReadFamily(const Tokens& t, int clicks, const std::string& text) {
   for (const auto& [role, ref] : r.objects) {
     if ((ref.kind == ObjectRef::Kind::kClick) != r.pointing) {
       Refuse(r.pointing ? "the user clicked, but the " + role + " is named otherwise"
-                            : "'this' or 'that' needs the user's clicks (pointing mode)");
+                        : "'this' or 'that' needs the user's clicks (pointing mode)");
     }
   }
   return r;
@@ -1157,7 +1165,7 @@ std::string RefText(const ObjectRef& ref) {
 // the slot names of the object roles
 const char* SlotName(const std::string& role) {
   static const std::map<std::string, const char*> names = {
-      {"dragged_obj", "object"}, {"base_obj", "target"}, {"base_obj_1", "target"},
+      {"dragged_obj", "object"},     {"base_obj", "target"},   {"base_obj_1", "target"},
       {"base_obj_2", "then target"}, {"swept_obj", "objects"}, {"bounds", "zone"},
       {"constraint", "line"}};
   auto it = names.find(role);
@@ -1175,7 +1183,8 @@ std::vector<std::pair<std::string, std::string>> ReadingSlots(const Reading& r) 
       out.push_back({SlotName(role), RefText(it->second)});
     }
   }
-  if (r.family == Family::kSweep) out.push_back({"count", r.count ? std::to_string(r.count) : "all"});
+  if (r.family == Family::kSweep)
+    out.push_back({"count", r.count ? std::to_string(r.count) : "all"});
   if (!r.dragged_texture.empty()) out.push_back({"texture", r.dragged_texture});
   if (!r.base_texture.empty()) out.push_back({"target texture", r.base_texture});
   if (!r.scene.empty()) out.push_back({"scene", "{" + r.scene + "}"});
@@ -1188,7 +1197,8 @@ std::vector<std::pair<std::string, std::string>> ReadingSlots(const Reading& r) 
   for (const std::string& f : r.frames) frames += (frames.empty() ? "{" : " {") + f + "}";
   if (!frames.empty()) out.push_back({"frames", frames});
   std::string demos;
-  for (const auto& [a, b] : r.demos) demos += (demos.empty() ? "" : ", ") + ("{" + a + "} {" + b + "}");
+  for (const auto& [a, b] : r.demos)
+    demos += (demos.empty() ? "" : ", ") + ("{" + a + "} {" + b + "}");
   if (!demos.empty()) out.push_back({"examples", demos});
   if (r.less) out.push_back({"less", "yes"});
   if (!r.rephrased.empty()) out.push_back({"rephrased", r.rephrased});

@@ -57,9 +57,9 @@ struct Reading {
   // kTwist: the examples' (before, after) placeholders; the objects' texture is dragged_texture.
   // kNovelAdj: the compared pairs' placeholders, the first of each having the adjective
   std::vector<std::pair<std::string, std::string>> demos;
-  int count = 0;  // kSweep: how many objects to sweep ("swept_obj"), every match when 0
-  bool less = false;  // kNovelAdj: "the less kobar ...": the object that lacks the adjective
-  bool pointing = false;                      // every object is named by a click
+  int count = 0;          // kSweep: how many objects to sweep ("swept_obj"), every match when 0
+  bool less = false;      // kNovelAdj: "the less kobar ...": the object that lacks the adjective
+  bool pointing = false;  // every object is named by a click
   // set instead of the rest when the instruction cancels the task
   std::string cancelled;
   // the frame's own sentence the instruction was said again as, when its family's reading did

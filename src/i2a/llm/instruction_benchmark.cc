@@ -15,8 +15,10 @@ void Read(benchmark::State& state, const char* text, int clicks) {
 }
 
 void BM_ReadVimaSentence(benchmark::State& state) {
-  Read(state, "Put {dragged_obj} into {base_obj_1} then {base_obj_2}. Finally restore it into "
-              "its original container.", 0);
+  Read(state,
+       "Put {dragged_obj} into {base_obj_1} then {base_obj_2}. Finally restore it into "
+       "its original container.",
+       0);
 }
 BENCHMARK(BM_ReadVimaSentence);
 

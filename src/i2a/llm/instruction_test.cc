@@ -99,10 +99,12 @@ TEST(ReadInstruction, VimaTemplatesOfFramesAndNeighbours) {
       0);
   EXPECT_EQ(twist.family, Family::kTwist);
   ASSERT_EQ(twist.demos.size(), 3u);
-  EXPECT_EQ(twist.demos[1], (std::pair<std::string, std::string>{"before_twist_2", "after_twist_2"}));
+  EXPECT_EQ(twist.demos[1],
+            (std::pair<std::string, std::string>{"before_twist_2", "after_twist_2"}));
   EXPECT_EQ(twist.dragged_texture, "red and yellow polka dot objects");
 
-  Reading texture = ReadInstruction("Put all objects with the same texture as {base_obj} into it.", 0);
+  Reading texture =
+      ReadInstruction("Put all objects with the same texture as {base_obj} into it.", 0);
   EXPECT_EQ(texture.family, Family::kSameTexture);
   EXPECT_EQ(Object(texture, "base_obj").text, "base_obj");
   Reading profile =
@@ -126,19 +128,19 @@ TEST(ReadInstruction, VimaTemplatesOfFramesAndNeighbours) {
   EXPECT_EQ(Object(in_words, "swept_obj").text, "the red small block");
   EXPECT_EQ(Object(in_words, "bounds").text, "the blue three sided rectangle");
   EXPECT_EQ(Object(in_words, "constraint").text, "the green line");
-  EXPECT_EQ(ReadInstruction("Push two of the {swept_obj} into {bounds}, not crossing {constraint}.",
-                            0)
-                .count,
-            2);
+  EXPECT_EQ(
+      ReadInstruction("Push two of the {swept_obj} into {bounds}, not crossing {constraint}.", 0)
+          .count,
+      2);
   EXPECT_EQ(FailureOf("Sweep the {swept_obj} into {bounds}."),
             "planner: cannot read instruction: it does not say which line the objects must keep "
             "clear of (without ...)");
 
   // "in that order" after the places of task 17 is no sequence of frames
-  EXPECT_EQ(ReadInstruction("Put {dragged_obj} into {base_obj_1} then {base_obj_2}, in that order.",
-                            0)
-                .family,
-            Family::kPutInOrder);
+  EXPECT_EQ(
+      ReadInstruction("Put {dragged_obj} into {base_obj_1} then {base_obj_2}, in that order.", 0)
+          .family,
+      Family::kPutInOrder);
   EXPECT_EQ(FailureOf("Follow this motion for the red heart: first left, then right."),
             "planner: cannot read instruction: following a sequence needs at least two frames as "
             "images ({frame_0} {frame_1})");
@@ -389,14 +391,16 @@ TEST(ReadByMeaning, AnglesAsNounPhrasesScenesAndSplitReferences) {
   Reading turn = ReadInstruction("Give the {dragged_obj} a 120 degree turn.", 0);
   EXPECT_EQ(turn.family, Family::kRotate);
   EXPECT_EQ(turn.angle.value, 120);
-  Reading scene = ReadInstruction(
-      "In {scene} there is a red swirl object; put it into the green one.", 0);
+  Reading scene =
+      ReadInstruction("In {scene} there is a red swirl object; put it into the green one.", 0);
   EXPECT_EQ(scene.family, Family::kPutFromScene);
   EXPECT_EQ(scene.dragged_texture, "red swirl object");
   EXPECT_EQ(scene.base_texture, "green object");
   EXPECT_EQ(ReadInstruction("Make the table match {scene}.", 0).family, Family::kRearrange);
   EXPECT_EQ(ReadInstruction("Move the objects to match {scene}, then put everything back where "
-                            "it was.", 0).family,
+                            "it was.",
+                            0)
+                .family,
             Family::kRearrangeRestore);
   EXPECT_EQ(ReadInstruction("Put all objects shaped like {base_obj} into it.", 0).family,
             Family::kSameProfile);
@@ -404,8 +408,8 @@ TEST(ReadByMeaning, AnglesAsNounPhrasesScenesAndSplitReferences) {
             Family::kSameTexture);
   Reading stack = ReadInstruction("Stack the objects like this: {frame_0} {frame_1} {frame_2}.", 0);
   EXPECT_EQ(stack.family, Family::kFollowOrder);
-  Reading sweep = ReadInstruction(
-      "Sweep all {swept_obj} into {bounds} but don't go past {constraint}.", 0);
+  Reading sweep =
+      ReadInstruction("Sweep all {swept_obj} into {bounds} but don't go past {constraint}.", 0);
   EXPECT_EQ(sweep.family, Family::kSweep);
   EXPECT_EQ(Object(sweep, "constraint").text, "constraint");
 }
