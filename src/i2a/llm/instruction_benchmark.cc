@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "i2a/llm/instruction.h"
+#include "i2a/llm/writer.h"
 
 namespace i2a::llm {
 namespace {
