@@ -361,7 +361,14 @@ std::string CatalogueText(const Tokens& t, const Phrase& p) {
 class Reader {
  public:
   Reader(const Tokens& t, int clicks) : t_(t), clicks_(clicks) {
-    for (Span c : Clauses(t)) clauses_.push_back(ReadClause(t, c));
+    for (Span c : Clauses(t)) {
+      ClauseReading r = ReadClause(t, c);
+      // without clicks, "this" and "that" point at nothing: they stand for what was named
+      for (Phrase* p : {&r.object, &r.target}) {
+        if (clicks == 0 && p->kind == Phrase::Kind::kPointing) p->kind = Phrase::Kind::kPronoun;
+      }
+      clauses_.push_back(r);
+    }
   }
 
   Rephrasing Read() {

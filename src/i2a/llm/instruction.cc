@@ -466,8 +466,12 @@ class ObjectReader {
     for (size_t i = from; i < to; ++i) {
       if (IsWordOf(t_[i], kPointingWords) || (t_[i].Is("it") && next_click_ == 0 && clicks_ > 0)) {
         if (next_click_ >= clicks_) {
-          Refuse("it points at more objects than the user clicked (" + std::to_string(clicks_) +
-                 (clicks_ == 1 ? " click)" : " clicks)"));
+          // without clicks, "that" may be no pointing at all ("so that it ends up in ..."):
+          // the frames may read it
+          std::string why = "it points at more objects than the user clicked (" +
+                            std::to_string(clicks_) + (clicks_ == 1 ? " click)" : " clicks)");
+          if (clicks_ == 0) CannotRead(why);
+          Refuse(why);
         }
         return {ObjectRef::Kind::kClick, "", next_click_++};
       }
@@ -1043,8 +1047,8 @@ Reading ReadFamily(const Tokens& t, int clicks, const std::string& text) {
   r.pointing = clicks > 0;
   for (const auto& [role, ref] : r.objects) {
     if ((ref.kind == ObjectRef::Kind::kClick) != r.pointing) {
-      Refuse(r.pointing ? "the user clicked, but the " + role + " is named otherwise"
-                        : "'this' or 'that' needs the user's clicks (pointing mode)");
+      if (!r.pointing) CannotRead("'this' or 'that' needs the user's clicks (pointing mode)");
+      Refuse("the user clicked, but the " + role + " is named otherwise");
     }
   }
   return r;
