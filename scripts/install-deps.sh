@@ -20,6 +20,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-venv python3-pip python3-setuptools python3-wheel
   slurm-wlm munge
+  wordnet-base wordnet-dev
 )
 
 missing=()

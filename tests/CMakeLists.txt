@@ -61,3 +61,8 @@ add_test(NAME slurm_job_array
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:i2a>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm)
 set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# The reader's held-out paraphrases, run by hand (a measurement, not a test: tests/reader/).
+add_executable(i2a_reader_heldout reader/heldout.cc)
+target_link_libraries(i2a_reader_heldout PRIVATE i2a_agent)
+set_target_properties(i2a_reader_heldout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -11,75 +11,16 @@
 #include "i2a/assets/catalogue.h"
 #include "i2a/assets/texture.h"
 #include "i2a/core/edit_distance.h"
+#include "i2a/llm/frames.h"
+#include "i2a/llm/tokens.h"
 #include "i2a/llm/writer.h"
 
 namespace i2a::llm {
 namespace {
 
-// ---- tokens ----
-
-struct Token {
-  enum class Kind { kWord, kNumber, kPlaceholder, kPunct };
-  Kind kind;
-  std::string text;  // lower-case word, number text, placeholder name, or the punctuation
-  double number = 0;
-
-  bool Is(const char* word) const { return kind == Kind::kWord && text == word; }
-  bool IsPunct(char c) const { return kind == Kind::kPunct && text[0] == c; }
-  bool EndsSentence() const { return IsPunct('.') || IsPunct('!') || IsPunct('?') || IsPunct(';'); }
-};
-using Tokens = std::vector<Token>;
-
-[[noreturn]] void CannotRead(const std::string& why) {
-  throw WriteFailure("planner: cannot read instruction: " + why);
-}
-
-bool IsWordChar(unsigned char c) { return std::isalpha(c) || c == '\''; }
-
-// words (hyphens split them), numbers, {placeholders} and punctuation; "°" reads as "degrees"
-Tokens Tokenize(const std::string& text) {
-  Tokens out;
-  for (size_t i = 0; i < text.size();) {
-    unsigned char c = text[i];
-    if (c == '{') {
-      size_t close = text.find('}', i);
-      if (close == std::string::npos) CannotRead("a '{' without its '}'");
-      out.push_back({Token::Kind::kPlaceholder, text.substr(i + 1, close - i - 1)});
-      i = close + 1;
-    } else if (std::isdigit(c) || (c == '.' && i + 1 < text.size() && std::isdigit(text[i + 1]))) {
-      size_t end = i;
-      while (end < text.size() && (std::isdigit(static_cast<unsigned char>(text[end])) ||
-                                   (text[end] == '.' && end + 1 < text.size() &&
-                                    std::isdigit(static_cast<unsigned char>(text[end + 1]))))) {
-        ++end;
-      }
-      std::string n = text.substr(i, end - i);
-      out.push_back({Token::Kind::kNumber, n, std::stod(n)});
-      i = end;
-    } else if (IsWordChar(c)) {
-      size_t end = i;
-      while (end < text.size() && IsWordChar(static_cast<unsigned char>(text[end]))) ++end;
-      std::string w = text.substr(i, end - i);
-      std::transform(w.begin(), w.end(), w.begin(),
-                     [](unsigned char x) { return std::tolower(x); });
-      w.erase(std::remove(w.begin(), w.end(), '\''), w.end());
-      if (!w.empty()) out.push_back({Token::Kind::kWord, w});
-      i = end;
-    } else if (text.compare(i, 2, "\xc2\xb0") == 0) {  // the degree sign in UTF-8
-      out.push_back({Token::Kind::kWord, "degrees"});
-      i += 2;
-    } else if (c == '-' && i + 1 < text.size() && std::isdigit(text[i + 1]) &&
-               (out.empty() || out.back().kind != Token::Kind::kNumber)) {
-      out.push_back({Token::Kind::kPunct, "-"});
-      ++i;
-    } else {
-      if (std::string(".,;:!?/*").find(c) != std::string::npos) {
-        out.push_back({Token::Kind::kPunct, std::string(1, c)});
-      }
-      ++i;
-    }
-  }
-  return out;
+// a reason to refuse that no other reading lifts (the user's clicks do not fit the words)
+[[noreturn]] void Refuse(const std::string& why) {
+  throw Refusal("planner: cannot read instruction: " + why);
 }
 
 // ---- the words it knows ----
@@ -90,8 +31,8 @@ const char* const kPutVerbs[] = {"put",      "place",   "move", "drop", "set",  
 const char* const kRotateVerbs[] = {"rotate", "spin", "turn", "twist", "revolve", "swivel"};
 const char* const kRearrangeVerbs[] = {"rearrange", "arrange", "reorganize", "reorganise",
                                        "reposition"};
-const char* const kRestoreWords[] = {"restore",    "back",    "return", "original",
-                                     "originally", "started", "initial"};
+const char* const kRestoreWords[] = {"restore", "back",    "return", "original", "originally",
+                                     "started", "initial", "reset",  "undo",     "revert"};
 const char* const kPrepositions[] = {"into", "in",     "inside", "onto", "on",
                                      "to",   "within", "atop",   "over"};
 const char* const kThenWords[] = {"then", "next", "afterwards", "after", "later", "followed"};
@@ -106,6 +47,7 @@ const char* const kDirectionWords[] = {"north", "south", "east", "west"};
 const char* const kTextureAttribute[] = {"texture", "colour", "color", "pattern", "look"};
 const char* const kProfileAttribute[] = {"profile", "outline", "silhouette", "shape"};
 const char* const kAllWords[] = {"all", "every", "each", "any"};
+const char* const kEverything[] = {"everything", "everyone", "anything"};
 // a sweep: its verbs, how a line is to be kept clear ("without exceeding the line"), and how
 // many objects it asks for
 const char* const kSweepVerbs[] = {"sweep", "push", "brush", "shove"};
@@ -243,18 +185,7 @@ const char* const kOtherWords[] = {"the",
                                    "line",
                                    "zone"};
 
-template <size_t N>
-bool OneOf(const std::string& w, const char* const (&list)[N]) {
-  for (const char* x : list) {
-    if (w == x) return true;
-  }
-  return false;
-}
-
-template <size_t N>
-bool IsWordOf(const Token& t, const char* const (&list)[N]) {
-  return t.kind == Token::Kind::kWord && OneOf(t.text, list);
-}
+}  // namespace
 
 // the catalogue's words: colours, texture words and shape words
 const std::set<std::string>& CatalogueWords() {
@@ -293,15 +224,18 @@ const std::set<std::string>& KnownWords() {
     add(kTextureAttribute);
     add(kProfileAttribute);
     add(kAllWords);
+    add(kEverything);
     add(kSweepVerbs);
     add(kSweepLimits);
     add(kSweepOne);
     add(kOtherWords);
+    for (const std::string& w : FrameWords()) out.insert(w);
     return out;
   }();
   return words;
 }
 
+namespace {
 
 // whether `b` is `a` with two neighbouring letters swapped
 bool IsSwap(const std::string& a, const std::string& b) {
@@ -321,9 +255,9 @@ bool IsSwap(const std::string& a, const std::string& b) {
 // of a short word is too often another word: "make", "take")
 std::string Corrected(const std::string& word) {
   const std::set<std::string>& known = KnownWords();
-  if (known.count(word) || word.size() < 4) return word;
+  if (known.count(word) || word.size() < 4 || !MayCorrect(word)) return word;
   // a word one letter off a short cancel word ("step", "salt") is too likely another word
-  static const std::set<std::string> kNeverGuessed = {"stop", "halt"};
+  static const std::set<std::string> kNeverGuessed = {"stop", "halt", "abort", "cancel"};
   int allowed = word.size() >= 8 ? 2 : 1;
   std::string best;
   int best_distance = allowed + 1, ties = 0;
@@ -351,26 +285,27 @@ void CorrectSpelling(Tokens& tokens) {
 
 // ---- corrections and cancellations ----
 
-bool MatchesAt(const Tokens& t, size_t i, const std::vector<std::string>& words) {
-  if (i + words.size() > t.size()) return false;
-  for (size_t k = 0; k < words.size(); ++k) {
-    if (!t[i + k].Is(words[k].c_str())) return false;
-  }
-  return true;
-}
-
 // the tokens after the last correction ("use this one:", "instead:", "I meant"), or all
 Tokens FollowCorrection(const Tokens& t) {
-  static const std::vector<std::vector<std::string>> kMarkers = {
-      {"use", "this", "one"}, {"use", "this", "instead"},
-      {"use", "this"},        {"instead"},
-      {"i", "meant"},         {"correction"},
-      {"no", "wait"}};
+  static const std::vector<std::vector<std::string>> kMarkers = {{"use", "this", "one"},
+                                                                 {"use", "this", "instead"},
+                                                                 {"use", "this"},
+                                                                 {"instead"},
+                                                                 {"i", "meant"},
+                                                                 {"correction"},
+                                                                 {"no", "wait"},
+                                                                 {"scratch", "that"},
+                                                                 {"on", "second", "thought"},
+                                                                 {"actually"},
+                                                                 {"oops"},
+                                                                 {"or", "rather"},
+                                                                 {"make", "that"}};
   size_t from = 0;
   for (size_t i = 0; i < t.size(); ++i) {
     for (const auto& m : kMarkers) {
       if (!MatchesAt(t, i, m)) continue;
       size_t after = i + m.size();
+      if (after < t.size() && t[after].Is("of")) continue;  // "instead of that"
       while (after < t.size() && t[after].kind == Token::Kind::kPunct) ++after;
       // "put it there instead." ends on the marker: nothing follows to replace the rest
       bool words_follow = false;
@@ -386,22 +321,12 @@ bool Cancels(const Tokens& t) {
   for (size_t i = 0; i < t.size(); ++i) {
     if (IsWordOf(t[i], kCancelWords) || MatchesAt(t, i, {"never", "mind"}) ||
         MatchesAt(t, i, {"forget", "it"}) || MatchesAt(t, i, {"do", "nothing"}) ||
-        MatchesAt(t, i, {"dont", "do"}) || MatchesAt(t, i, {"do", "not", "do"})) {
+        MatchesAt(t, i, {"dont", "do"}) || MatchesAt(t, i, {"do", "not", "do"}) ||
+        MatchesAt(t, i, {"scratch", "that"}) || MatchesAt(t, i, {"dont", "bother"})) {
       return true;
     }
   }
   return false;
-}
-
-std::string Join(const Tokens& t, size_t from, size_t to) {
-  std::string out;
-  for (size_t i = from; i < to && i < t.size(); ++i) {
-    const Token& x = t[i];
-    bool glue = x.kind == Token::Kind::kPunct && x.text != "-";
-    if (!out.empty() && !glue) out += ' ';
-    out += x.kind == Token::Kind::kPlaceholder ? "{" + x.text + "}" : x.text;
-  }
-  return out;
 }
 
 // ---- angles ----
@@ -541,8 +466,12 @@ class ObjectReader {
     for (size_t i = from; i < to; ++i) {
       if (IsWordOf(t_[i], kPointingWords) || (t_[i].Is("it") && next_click_ == 0 && clicks_ > 0)) {
         if (next_click_ >= clicks_) {
-          CannotRead("it points at more objects than the user clicked (" + std::to_string(clicks_) +
-                     (clicks_ == 1 ? " click)" : " clicks)"));
+          // without clicks, "that" may be no pointing at all ("so that it ends up in ..."):
+          // the frames may read it
+          std::string why = "it points at more objects than the user clicked (" +
+                            std::to_string(clicks_) + (clicks_ == 1 ? " click)" : " clicks)");
+          if (clicks_ == 0) CannotRead(why);
+          Refuse(why);
         }
         return {ObjectRef::Kind::kClick, "", next_click_++};
       }
@@ -562,6 +491,7 @@ class ObjectReader {
   // the words of [from, to) that describe an object: articles, politeness and verbs dropped;
   // empty unless one of them is a catalogue word
   std::string Description(size_t from, size_t to) const {
+    RefuseUnknownThings(t_, from, to, /*phrase=*/true);
     static const std::set<std::string> kDrop = {"the", "a",      "an",        "please", "now",
                                                 "up",  "kindly", "carefully", "gently", "one"};
     std::string out;
@@ -583,11 +513,6 @@ class ObjectReader {
 };
 
 // ---- the families ----
-
-size_t SentenceEnd(const Tokens& t, size_t from) {
-  while (from < t.size() && !t[from].EndsSentence()) ++from;
-  return from;
-}
 
 template <size_t N>
 std::optional<size_t> FindWord(const Tokens& t, const char* const (&list)[N], size_t from = 0,
@@ -704,13 +629,25 @@ Reading ReadPut(const Tokens& t, size_t verb, int clicks) {
           ScenePlaceholder(Tokens(t.begin() + verb, t.begin() + *prep))) {
     return ReadPutFromScene(t, verb, *prep, places[0], *scene);
   }
+  // a scene named outside the object, or many objects, are for the frames to read
+  if (ScenePlaceholder(t)) CannotRead("it names a scene, but not as where the object is seen");
+  size_t object_end = PhraseEnd(t, verb + 1, *prep);
+  if (FindWord(t, kAllWords, verb + 1, object_end) ||
+      FindWord(t, kEverything, verb + 1, object_end)) {
+    CannotRead("it names many objects to put, not one");
+  }
   Reading r;
   ObjectReader objects(t, clicks);
-  r.objects["dragged_obj"] = objects.Read(verb + 1, PhraseEnd(t, verb + 1, *prep), "dragged_obj");
+  r.objects["dragged_obj"] = objects.Read(verb + 1, object_end, "dragged_obj");
   if (places.size() == 1) {
     if (restore) CannotRead("putting an object back after one base is not a task it knows");
     r.family = Family::kPut;
     r.objects["base_obj"] = objects.Read(places[0].from, places[0].to, "base_obj");
+    const ObjectRef &dragged = r.objects["dragged_obj"], &base = r.objects["base_obj"];
+    if (dragged.kind == base.kind && dragged.kind != ObjectRef::Kind::kClick &&
+        dragged.text == base.text) {
+      CannotRead("it puts " + dragged.text + " into itself");
+    }
   } else if (places.size() == 2) {
     r.family = Family::kPutInOrder;
     r.objects["base_obj_1"] = objects.Read(places[0].from, places[0].to, "base_obj_1");
@@ -720,8 +657,8 @@ Reading ReadPut(const Tokens& t, size_t verb, int clicks) {
     CannotRead("it names more than two places in turn");
   }
   if (objects.clicks_used() != clicks) {
-    CannotRead("it points at " + std::to_string(objects.clicks_used()) +
-               " objects but the user clicked " + std::to_string(clicks) + " points");
+    Refuse("it points at " + std::to_string(objects.clicks_used()) +
+           " objects but the user clicked " + std::to_string(clicks) + " points");
   }
   return r;
 }
@@ -745,8 +682,8 @@ Reading ReadRotate(const Tokens& t, size_t verb, int clicks) {
   ObjectReader objects(t, clicks);
   r.objects["dragged_obj"] = objects.Read(verb + 1, object_end, "dragged_obj");
   if (objects.clicks_used() != clicks) {
-    CannotRead("it points at " + std::to_string(objects.clicks_used()) +
-               " objects but the user clicked " + std::to_string(clicks) + " points");
+    Refuse("it points at " + std::to_string(objects.clicks_used()) +
+           " objects but the user clicked " + std::to_string(clicks) + " points");
   }
   return r;
 }
@@ -921,7 +858,8 @@ Reading ReadSweep(const Tokens& t, size_t verb, int clicks) {
       without = i;
     }
   }
-  if (!without) CannotRead("it does not say which line the objects must keep clear of (without ...)");
+  if (!without)
+    CannotRead("it does not say which line the objects must keep clear of (without ...)");
   std::optional<size_t> limit = FindWord(t, kSweepLimits, *without, end);
   if (!limit) CannotRead("it does not say how the objects keep clear of the line (exceeding ...)");
   ObjectReader objects(t, 0);
@@ -1064,21 +1002,11 @@ void ComparedPut(const Comparisons& compared, bool less, Reading& r) {
   r.less = less;
 }
 
-Reading ReadInstruction(const std::string& text, int clicks) {
-  // defined words are read before spelling is corrected: they are nobody's misspelling
-  // and so are the made-up adjectives its examples compare by
-  Comparisons compared;
-  bool less = false;
-  Tokens all = TakeComparisons(ApplyDefinitions(Tokenize(text)), &compared, &less);
-  CorrectSpelling(all);
-  Tokens t = FollowCorrection(all);
-  if (t.empty()) CannotRead("it is empty");
-  RefuseUnknownComparisons(t);
+namespace {
+
+// the family `t` reads like, read by that family's reading; throws WriteFailure
+Reading ReadFamily(const Tokens& t, int clicks, const std::string& text) {
   Reading r;
-  if (Cancels(t)) {
-    r.cancelled = Join(t, 0, t.size());
-    return r;
-  }
   std::optional<size_t> rotate = FindWord(t, kRotateVerbs);
   std::optional<size_t> put = FindWord(t, kPutVerbs);
   size_t angle_at = 0;
@@ -1116,15 +1044,178 @@ Reading ReadInstruction(const std::string& text, int clicks) {
   } else {
     CannotRead("no action it knows (put, rotate, rearrange, ...) in '" + text + "'");
   }
-  if (!compared.word.empty()) ComparedPut(compared, less, r);
   r.pointing = clicks > 0;
   for (const auto& [role, ref] : r.objects) {
     if ((ref.kind == ObjectRef::Kind::kClick) != r.pointing) {
-      CannotRead(r.pointing ? "the user clicked, but the " + role + " is named otherwise"
-                            : "'this' or 'that' needs the user's clicks (pointing mode)");
+      if (!r.pointing) CannotRead("'this' or 'that' needs the user's clicks (pointing mode)");
+      Refuse("the user clicked, but the " + role + " is named otherwise");
     }
   }
   return r;
+}
+
+// why neither reading took the instruction: the family reading's reason, then what the frames
+// made of it, the words they could not place and what they would need
+[[noreturn]] void CannotReadEither(const WriteFailure& family, const Rephrasing& frames) {
+  std::string why = family.what();
+  if (!frames.reading.empty()) why += "; read as " + frames.reading;
+  if (!frames.unplaced.empty()) {
+    why += "; words it could not place:";
+    for (const std::string& w : frames.unplaced) why += " '" + w + "'";
+  }
+  if (!frames.question.empty()) why += "; " + frames.question;
+  throw WriteFailure(why);
+}
+
+// a person's phrasing, read by its frames and said again as its family's sentence
+Reading ReadByFrames(const Tokens& t, int clicks, const std::string& text,
+                     const WriteFailure& family) {
+  Rephrasing frames = Rephrase(t, clicks);
+  if (!frames.tokens) {
+    RefuseUnknownThings(t, 0, t.size(), /*phrase=*/false);
+    CannotReadEither(family, frames);
+  }
+  try {
+    Reading r = ReadFamily(*frames.tokens, clicks, text);
+    r.rephrased = Join(*frames.tokens, 0, frames.tokens->size());
+    return r;
+  } catch (const Refusal&) {
+    throw;
+  } catch (const WriteFailure& again) {
+    CannotReadEither(again, frames);
+  }
+}
+
+}  // namespace
+
+Reading ReadInstruction(const std::string& text, int clicks) {
+  // defined words are read before spelling is corrected: they are nobody's misspelling
+  // and so are the made-up adjectives its examples compare by
+  Comparisons compared;
+  bool less = false;
+  Tokens all = TakeComparisons(ApplyDefinitions(Tokenize(text)), &compared, &less);
+  PlaceWords(all);
+  CorrectSpelling(all);
+  Tokens t = FollowCorrection(all);
+  if (t.empty()) CannotRead("it is empty");
+  RefuseUnknownComparisons(t);
+  Reading r;
+  if (Cancels(t)) {
+    r.cancelled = Join(t, 0, t.size());
+    return r;
+  }
+  // VIMA's sentences and those near them are read by their family's reading; the rest by
+  // their frames
+  try {
+    r = ReadFamily(t, clicks, text);
+  } catch (const Refusal&) {
+    throw;
+  } catch (const WriteFailure& family) {
+    r = ReadByFrames(t, clicks, text, family);
+  }
+  if (!compared.word.empty()) ComparedPut(compared, less, r);
+  return r;
+}
+
+namespace {
+
+// the frame a family is read by, by the issue's names for them
+const char* FrameName(Family family) {
+  switch (family) {
+    case Family::kPut:
+      return "put";
+    case Family::kPutFromScene:
+      return "put from scene";
+    case Family::kRotate:
+      return "rotate";
+    case Family::kRearrange:
+      return "rearrange";
+    case Family::kRearrangeRestore:
+      return "rearrange then restore";
+    case Family::kPutInOrder:
+      return "put in order";
+    case Family::kFollowMotion:
+      return "follow motion";
+    case Family::kFollowOrder:
+      return "follow order";
+    case Family::kOldNeighbour:
+      return "old neighbour";
+    case Family::kTwist:
+      return "twist";
+    case Family::kSameTexture:
+      return "same texture";
+    case Family::kSameProfile:
+      return "same profile";
+    case Family::kSweep:
+      return "sweep";
+    case Family::kNovelAdj:
+      return "put by a defined adjective";
+  }
+  return "";
+}
+
+std::string RefText(const ObjectRef& ref) {
+  switch (ref.kind) {
+    case ObjectRef::Kind::kPlaceholder:
+      return "{" + ref.text + "}";
+    case ObjectRef::Kind::kClick:
+      return "click " + std::to_string(ref.click + 1);
+    case ObjectRef::Kind::kText:
+      return ref.text;
+  }
+  return "";
+}
+
+// the slot names of the object roles
+const char* SlotName(const std::string& role) {
+  static const std::map<std::string, const char*> names = {
+      {"dragged_obj", "object"},     {"base_obj", "target"},   {"base_obj_1", "target"},
+      {"base_obj_2", "then target"}, {"swept_obj", "objects"}, {"bounds", "zone"},
+      {"constraint", "line"}};
+  auto it = names.find(role);
+  return it == names.end() ? "object" : it->second;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> ReadingSlots(const Reading& r) {
+  if (!r.cancelled.empty()) return {{"frame", "cancel"}, {"cancelled", r.cancelled}};
+  std::vector<std::pair<std::string, std::string>> out = {{"frame", FrameName(r.family)}};
+  for (const char* role : {"dragged_obj", "swept_obj", "base_obj", "base_obj_1", "base_obj_2",
+                           "bounds", "constraint"}) {
+    if (auto it = r.objects.find(role); it != r.objects.end()) {
+      out.push_back({SlotName(role), RefText(it->second)});
+    }
+  }
+  if (r.family == Family::kSweep)
+    out.push_back({"count", r.count ? std::to_string(r.count) : "all"});
+  if (!r.dragged_texture.empty()) out.push_back({"texture", r.dragged_texture});
+  if (!r.base_texture.empty()) out.push_back({"target texture", r.base_texture});
+  if (!r.scene.empty()) out.push_back({"scene", "{" + r.scene + "}"});
+  if (r.family == Family::kRotate) {
+    out.push_back({"angle", r.angle.written + (r.angle.radians ? " radians" : " degrees")});
+  }
+  if (r.restore || r.family == Family::kRearrangeRestore) out.push_back({"restore", "yes"});
+  if (!r.direction.empty()) out.push_back({"direction", r.direction});
+  std::string frames;
+  for (const std::string& f : r.frames) frames += (frames.empty() ? "{" : " {") + f + "}";
+  if (!frames.empty()) out.push_back({"frames", frames});
+  std::string demos;
+  for (const auto& [a, b] : r.demos)
+    demos += (demos.empty() ? "" : ", ") + ("{" + a + "} {" + b + "}");
+  if (!demos.empty()) out.push_back({"examples", demos});
+  if (r.less) out.push_back({"less", "yes"});
+  if (!r.rephrased.empty()) out.push_back({"rephrased", r.rephrased});
+  return out;
+}
+
+std::string DescribeReading(const Reading& reading) {
+  std::vector<std::pair<std::string, std::string>> slots = ReadingSlots(reading);
+  std::string out = slots[0].second + ":";
+  for (size_t i = 1; i < slots.size(); ++i) {
+    out += (i > 1 ? ", " : " ") + slots[i].first + " " + slots[i].second;
+  }
+  return out;
 }
 
 }  // namespace i2a::llm
