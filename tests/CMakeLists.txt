@@ -41,3 +41,10 @@ add_test(NAME web_ui_in_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/web_ui_test.sh $<TARGET_FILE:i2a>
                  $<TARGET_FILE:i2a_pointing_clicks> ${CMAKE_CURRENT_BINARY_DIR}/browser_web)
 set_tests_properties(web_ui_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The interpreter against Debian's CPython: generated programs and the fuzz corpus (see
+# differential_test.cc; skipped without /usr/bin/python3).
+add_executable(i2a_differential_tests differential_test.cc)
+target_link_libraries(i2a_differential_tests PRIVATE i2a_script GTest::gtest GTest::gtest_main)
+target_compile_definitions(i2a_differential_tests PRIVATE I2A_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(i2a_differential_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${I2A_TEST_PROPERTIES})

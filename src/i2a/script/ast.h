@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -17,6 +18,10 @@
 #include "i2a/script/value.h"
 
 namespace i2a::script::internal {
+
+// the one attribute starting with '_' a program may use, read-only: the name of a class,
+// function or module (`type(e).__name__`); every other such attribute is a SandboxError
+inline constexpr std::string_view kNameAttribute = "__name__";
 
 struct Expr;
 struct Stmt;
@@ -47,6 +52,7 @@ enum class ExprKind {
   kSlice,
   kList,
   kTuple,
+  kSet,
   kDict,
   kComprehension,
   kLambda,
@@ -161,11 +167,16 @@ struct SliceExpr : Expr {
   ExprPtr step;
 };
 
-// list or tuple display; elements may be StarredExpr
+// list, tuple or set display; elements may be StarredExpr
 struct SequenceExpr : Expr {
   SequenceExpr(ExprKind k, int l) : Expr(k, l) {}
   std::vector<ExprPtr> elements;
+  // a set display of constants a loop walks, which CPython builds as a frozenset constant
+  bool folded = false;
 };
+
+// what CPython's compiler folds into a constant: literals, their negation and tuples of them
+bool IsFoldedConstant(const Expr& e);
 
 // {k: v, **d}: a null key marks a ** spread of `value`
 struct DictExpr : Expr {
@@ -179,9 +190,10 @@ struct ComprehensionFor {
   std::vector<ExprPtr> conditions;
 };
 
-// [elt for ...], {key: value for ...}; generator expressions are evaluated as lists
+// [elt for ...], {elt for ...}, {key: value for ...}; generator expressions are evaluated as
+// lists
 struct ComprehensionExpr : Expr {
-  enum class Type { kList, kDict };
+  enum class Type { kList, kSet, kDict };
   ComprehensionExpr(int l, Type t) : Expr(ExprKind::kComprehension, l), type(t) {}
   Type type;
   ExprPtr element;  // the key for a dict

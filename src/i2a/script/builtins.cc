@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
+#include <tuple>
 #include <unordered_map>
 
 #include "i2a/script/format.h"
@@ -281,9 +282,27 @@ Value Pow(const Args& a) {
   return Value::Int(r);
 }
 
+// hex(), oct(), bin(): "-0xff", with the magnitude of INT64_MIN too
+Value IntInBase(const Args& a, int radix, const char* prefix) {
+  if (!a[0].is_integer()) {
+    throw TypeError(Quoted(a[0]) + " object cannot be interpreted as an integer");
+  }
+  int64_t i = a[0].AsInt();
+  uint64_t magnitude = i < 0 ? 0 - static_cast<uint64_t>(i) : static_cast<uint64_t>(i);
+  char digits[72];
+  auto end = std::to_chars(digits, digits + sizeof digits, magnitude, radix).ptr;
+  return Value::Str((i < 0 ? "-" : "") + std::string(prefix) + std::string(digits, end));
+}
+
 // ---- sequences
 
 Value Len(const Args& a) { return Value::Int(Length(a[0])); }
+
+Value SetOf(const Args& a) {
+  Value s = Value::NewSet();
+  if (const Value* source = OptionalArgument(a)) s.AsSet().Update(*source);
+  return s;
+}
 
 Value RangeOf(const Args& a) {
   const std::vector<Value>& r = a.rest();
@@ -540,6 +559,7 @@ class TypeTag : public HostObject {
   explicit TypeTag(std::string name) : name_(std::move(name)) {}
   std::string TypeName() const override { return "type"; }
   std::string Repr() const override { return "<class '" + name_ + "'>"; }
+  const std::string& name() const { return name_; }
   bool Equals(const HostObject& other) const override {
     const auto* tag = dynamic_cast<const TypeTag*>(&other);
     return tag && tag->name_ == name_;
@@ -551,7 +571,7 @@ class TypeTag : public HostObject {
 
 // type(x): the built-in class for built-in types, so that `type(x) == list` works
 Value TypeOf(const Args& a) {
-  for (const char* name : {"bool", "int", "float", "str", "list", "tuple", "dict"}) {
+  for (const char* name : {"bool", "int", "float", "str", "list", "tuple", "dict", "set"}) {
     const Value* cls = FindBuiltin(name);
     if (IsInstanceOfClass(a[0], *cls)) return *cls;
   }
@@ -687,7 +707,7 @@ Table MakeTable() {
   b.Add({.name = "hash",
          .params = {{"obj"}},
          .doc = "The hash of a hashable value.",
-         .callback = [](const Args& a) { return Value::Int(static_cast<int64_t>(Hash(a[0]))); },
+         .callback = [](const Args& a) { return Value::Int(PyHash(a[0])); },
          .positional_only = 1});
   b.Add({.name = "repr",
          .params = {{"obj"}},
@@ -713,6 +733,15 @@ Table MakeTable() {
          .doc = "The code point of a character.",
          .callback = Ord,
          .positional_only = 1});
+  for (auto [name, radix, prefix] : {std::tuple{"hex", 16, "0x"}, std::tuple{"oct", 8, "0o"},
+                                     std::tuple{"bin", 2, "0b"}}) {
+    b.Add({.name = name,
+           .params = {{"number"}},
+           .doc = std::string("The integer in base ") + std::to_string(radix) + ", prefixed " +
+                  prefix + ".",
+           .callback = [radix, prefix](const Args& a) { return IntInBase(a, radix, prefix); },
+           .positional_only = 1});
+  }
   b.Add({.name = "format",
          .params = {{"value"}, {"format_spec", Value::Str("")}},
          .doc = "format(value, spec) as in f-strings.",
@@ -766,6 +795,11 @@ Table MakeTable() {
              .var_positional = "args",
              .var_keyword = "kwargs"},
             [](const Value& v) { return v.is_dict(); });
+  b.AddType({.name = "set",
+             .doc = "A new set of the items of an iterable.",
+             .callback = SetOf,
+             .var_positional = "args"},
+            [](const Value& v) { return v.is_set(); });
   b.Add({.name = "isinstance",
          .params = {{"obj"}, {"class_or_tuple"}},
          .doc = "Whether obj is of the type (or one of the types).",
@@ -809,6 +843,12 @@ std::optional<std::string> BuiltinClassName(const HostFunction& f) {
   if (Builtins().types.count(&f)) return f.name;
   auto it = Builtins().exception_classes.find(&f);
   if (it != Builtins().exception_classes.end()) return it->second;
+  return std::nullopt;
+}
+
+std::optional<std::string> ClassNameOf(const Value& v) {
+  if (v.kind() == Value::Kind::kHostFunction) return BuiltinClassName(v.AsHost());
+  if (auto tag = v.ObjectAs<TypeTag>()) return tag->name();
   return std::nullopt;
 }
 

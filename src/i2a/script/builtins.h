@@ -45,6 +45,9 @@ class ExceptionObject : public HostObject {
 // the name of the built-in class (int, list, ValueError, ...) `f` constructs, or nullopt for a
 // function that is not a class
 std::optional<std::string> BuiltinClassName(const HostFunction& f);
+// the name of the class `v` is: a built-in class (int, list, ValueError) or what type() gives
+// for other types (NoneType, function); nullopt when `v` is not a class
+std::optional<std::string> ClassNameOf(const Value& v);
 // the exception value for an error that was raised
 Value MakeExceptionValue(const ScriptError& error);
 // the name of the exception class `v` is (the built-in ValueError, ...), or nullopt

@@ -1,5 +1,7 @@
 #include "i2a/script/evaluator.h"
 
+#include <algorithm>
+
 #include "i2a/core/timer.h"
 #include "i2a/script/binding.h"
 #include "i2a/script/builtins.h"
@@ -23,6 +25,13 @@ std::string CalleeName(const Value& callee) {
     default:
       return TypeName(callee);
   }
+}
+
+// a str CPython interns as a constant: two or more letters, digits or underscores
+bool IsNameLike(const Value& v) {
+  if (!v.is_str() || v.AsStr().size() < 2) return false;
+  return std::all_of(v.AsStr().begin(), v.AsStr().end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
 // sets the line of an error that does not have one yet
@@ -468,9 +477,39 @@ void Evaluator::Unpack(const SequenceExpr& targets, const Value& value, Frame& f
     Assign(*elements[star + 1 + i], items[items.size() - after + i], f);
 }
 
+namespace {
+
+// `v.__name__`, the one dunder a program may read: the name of a class, function or module
+Value NameAttribute(const Value& v) {
+  if (std::optional<std::string> cls = ClassNameOf(v)) return Value::Str(*cls);
+  auto after_dot = [](const std::string& name) { return name.substr(name.rfind('.') + 1); };
+  switch (v.kind()) {
+    case Value::Kind::kFunction:
+      return Value::Str(v.AsFunction().info->name);
+    case Value::Kind::kHostFunction:
+      return Value::Str(after_dot(v.AsHost().name));
+    case Value::Kind::kMethod:
+      return Value::Str(after_dot(v.AsMethod().method->name));
+    default:
+      if (auto module = v.ObjectAs<Module>()) return Value::Str(module->name());
+      throw ScriptError("AttributeError",
+                        "'" + TypeName(v) + "' object has no attribute '__name__'");
+  }
+}
+
+}  // namespace
+
 Value Evaluator::GetAttribute(const Value& object, const std::string& name) const {
+  if (name == kNameAttribute) return NameAttribute(object);
   if (name.empty() || name[0] == '_') {
     throw ScriptError("SandboxError", "access to '" + name + "' is not allowed");
+  }
+  if (object.kind() == Value::Kind::kHostFunction) {
+    if (std::optional<std::string> cls = BuiltinClassName(object.AsHost())) {
+      if (std::optional<Value> method = UnboundMethod(object, *cls, name)) return *method;
+      throw ScriptError("AttributeError",
+                        "type object '" + *cls + "' has no attribute '" + name + "'");
+    }
   }
   if (object.is_object()) {
     if (std::optional<Value> v = object.AsObject()->GetAttr(name)) return *v;
@@ -548,6 +587,8 @@ Value Evaluator::EvalExpression(const Expr& e, Frame& f) {
       return Value::NewList(EvalElements(static_cast<const SequenceExpr&>(e).elements, f));
     case ExprKind::kTuple:
       return Value::NewTuple(EvalElements(static_cast<const SequenceExpr&>(e).elements, f));
+    case ExprKind::kSet:
+      return EvalSet(static_cast<const SequenceExpr&>(e), f);
     case ExprKind::kDict:
       return EvalDict(static_cast<const DictExpr&>(e), f);
     case ExprKind::kComprehension:
@@ -615,6 +656,48 @@ std::vector<Value> Evaluator::EvalElements(const std::vector<ExprPtr>& elements,
   return values;
 }
 
+// A set display of constants that CPython's compiler makes a frozenset constant: built from
+// the elements, rebuilt from its own order when the compiler merges constants, and rebuilt once
+// more when it interns a name-like string of it (what CPython's code does, measured on 3.11).
+Value Evaluator::ConstantSet(const SequenceExpr& e, Frame& f) {
+  Value set = Value::NewSet();
+  bool interned = false;
+  for (const ExprPtr& element : e.elements) {
+    Value v = Eval(*element, f);
+    interned = interned || IsNameLike(v);
+    set.AsSet().Add(v);
+  }
+  for (int rebuild = 0; rebuild < (interned ? 2 : 1); ++rebuild) {
+    Value again = Value::NewSet();
+    for (const Value& x : set.AsSet().Elements()) again.AsSet().Add(x);
+    set = std::move(again);
+  }
+  return set;
+}
+
+// element by element as CPython's BUILD_SET and SET_UPDATE, so that the table grows the same
+// way; a display of more than two constants updates an empty set from a frozenset constant
+Value Evaluator::EvalSet(const SequenceExpr& e, Frame& f) {
+  if (e.folded) return ConstantSet(e, f);
+  if (e.elements.size() > 2 && std::all_of(e.elements.begin(), e.elements.end(),
+                                           [](const ExprPtr& x) { return IsFoldedConstant(*x); })) {
+    Value set = Value::NewSet();
+    set.AsSet().Update(ConstantSet(e, f));
+    return set;
+  }
+  Value set = Value::NewSet();
+  for (const ExprPtr& element : e.elements) {
+    if (element->kind == ExprKind::kStarred) {
+      Value source = Eval(*static_cast<const StarredExpr&>(*element).value, f);
+      WithLine(element->line, [&] { set.AsSet().Update(source); });
+    } else {
+      Value v = Eval(*element, f);
+      WithLine(element->line, [&] { set.AsSet().Add(v); });
+    }
+  }
+  return set;
+}
+
 Value Evaluator::EvalDict(const DictExpr& e, Frame& f) {
   Value dict = Value::NewDict();
   for (const auto& [key, value] : e.items) {
@@ -639,7 +722,9 @@ Value Evaluator::EvalComprehension(const ComprehensionExpr& e, Frame& f) {
   inner.env = NewEnv(f.env);
   inner.scope = &e.scope;
   inner.owner = f.owner;
-  Value result = e.type == ComprehensionExpr::Type::kList ? Value::NewList() : Value::NewDict();
+  Value result = e.type == ComprehensionExpr::Type::kList  ? Value::NewList()
+                 : e.type == ComprehensionExpr::Type::kSet ? Value::NewSet()
+                                                           : Value::NewDict();
   ComprehensionLoop(e, 0, first, inner, result);
   return result;
 }
@@ -667,6 +752,9 @@ void Evaluator::ComprehensionLoop(const ComprehensionExpr& e, size_t level, cons
       CheckContainerSize("list", items.size() + 1);
       ChargeMemory(sizeof(Value));
       items.push_back(std::move(v));
+    } else if (e.type == ComprehensionExpr::Type::kSet) {
+      Value v = Eval(*e.element, f);
+      WithLine(e.element->line, [&] { result.AsSet().Add(v); });
     } else {
       Value k = Eval(*e.element, f);
       Value v = Eval(*e.value, f);
@@ -744,7 +832,20 @@ Value Evaluator::Call(const Value& callee, std::vector<Value> positional, Keywor
       return CallHost(callee.AsHost(), Value(), std::move(positional), std::move(keywords), line);
     case Value::Kind::kMethod: {
       const BoundMethod& m = callee.AsMethod();
-      return CallHost(*m.method, m.self, std::move(positional), std::move(keywords), line);
+      if (!m.unbound) {
+        return CallHost(*m.method, m.self, std::move(positional), std::move(keywords), line);
+      }
+      // str.lower(s): the first argument is the value the method acts on
+      const std::string& full = m.method->name;
+      std::string type = full.substr(0, full.find('.'));
+      if (positional.empty()) throw TypeError("unbound method " + full + "() needs an argument");
+      Value self = std::move(positional.front());
+      positional.erase(positional.begin());
+      if (TypeName(self) != type) {
+        throw TypeError("descriptor '" + full.substr(type.size() + 1) + "' for '" + type +
+                        "' objects doesn't apply to a '" + TypeName(self) + "' object");
+      }
+      return CallHost(*m.method, self, std::move(positional), std::move(keywords), line);
     }
     default:
       throw TypeError("'" + TypeName(callee) + "' object is not callable");

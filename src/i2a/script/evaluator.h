@@ -67,6 +67,8 @@ class Evaluator : public Caller {
   };
   SliceBounds EvalSlice(const SliceExpr& slice, Frame& f);
   std::vector<Value> EvalElements(const std::vector<ExprPtr>& elements, Frame& f);
+  Value EvalSet(const SequenceExpr& e, Frame& f);
+  Value ConstantSet(const SequenceExpr& e, Frame& f);
   Value EvalDict(const DictExpr& e, Frame& f);
   Value EvalComprehension(const ComprehensionExpr& e, Frame& f);
   void ComprehensionLoop(const ComprehensionExpr& e, size_t level, const Value& iterable, Frame& f,

@@ -47,16 +47,19 @@ class Function : public GcObject {
   std::shared_ptr<internal::Env> closure;
 };
 
+// A built-in method bound to its value (`[].append`), or, when `unbound`, taken from its class
+// (`str.lower`, with `self` the class): then the first argument of a call is the value.
 class BoundMethod : public GcObject {
  public:
-  BoundMethod(Value s, std::shared_ptr<const HostFunction> m)
-      : self(std::move(s)), method(std::move(m)) {}
+  BoundMethod(Value s, std::shared_ptr<const HostFunction> m, bool from_class = false)
+      : self(std::move(s)), method(std::move(m)), unbound(from_class) {}
   ~BoundMethod() override;
   void AppendReferences(std::vector<GcObject*>& out) const override;
   void ClearReferences() override { self = Value(); }
 
   Value self;
   std::shared_ptr<const HostFunction> method;
+  bool unbound;
 };
 
 }  // namespace i2a::script

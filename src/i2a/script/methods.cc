@@ -601,6 +601,104 @@ Value DictCopy(const Args& a) {
   return copy;
 }
 
+// ---- set
+
+Set& SelfSet(const Args& a) { return a.self().AsSet(); }
+
+// s.intersection(*others): the set itself, narrowed by each
+Value SetIntersectionOfAll(const Args& a) {
+  if (a.rest().empty()) return SetCopy(a.self());
+  Value result = a.self();
+  for (const Value& other : a.rest()) result = SetIntersection(result, other);
+  return result;
+}
+
+Value SetDifferenceOfAll(const Args& a) {
+  if (a.rest().empty()) return SetCopy(a.self());
+  Value result = SetDifference(a.self(), a.rest()[0]);
+  for (size_t i = 1; i < a.rest().size(); ++i) SetDifferenceUpdate(result, a.rest()[i]);
+  return result;
+}
+
+Value SetUnionOfAll(const Args& a) {
+  Value result = SetCopy(a.self());
+  for (const Value& other : a.rest()) result.AsSet().Update(other);
+  return result;
+}
+
+// a method of one argument, positional only
+HostFunction OneArgument(std::string name, std::function<Value(const Args&)> callback) {
+  return {.name = std::move(name),
+          .params = {{"other"}},
+          .callback = std::move(callback),
+          .positional_only = 1};
+}
+
+// a method of any number of positional arguments
+HostFunction AnyArguments(std::string name, std::function<Value(const Args&)> callback) {
+  return {.name = std::move(name), .callback = std::move(callback), .var_positional = "others"};
+}
+
+std::vector<HostFunction> SetMethods() {
+  return {
+      OneArgument("add",
+                  [](const Args& a) {
+                    SelfSet(a).Add(a[0]);
+                    return Value();
+                  }),
+      OneArgument("remove",
+                  [](const Args& a) {
+                    if (!SelfSet(a).Discard(a[0])) throw ScriptError("KeyError", Repr(a[0]));
+                    return Value();
+                  }),
+      OneArgument("discard",
+                  [](const Args& a) {
+                    SelfSet(a).Discard(a[0]);
+                    return Value();
+                  }),
+      {.name = "pop", .callback = [](const Args& a) { return SelfSet(a).Pop(); }},
+      {.name = "clear",
+       .callback =
+           [](const Args& a) {
+             SelfSet(a).Clear();
+             return Value();
+           }},
+      {.name = "copy", .callback = [](const Args& a) { return SetCopy(a.self()); }},
+      AnyArguments("union", SetUnionOfAll),
+      AnyArguments("intersection", SetIntersectionOfAll),
+      AnyArguments("difference", SetDifferenceOfAll),
+      OneArgument("symmetric_difference",
+                  [](const Args& a) { return SetSymmetricDifference(a.self(), a[0]); }),
+      AnyArguments("update",
+                   [](const Args& a) {
+                     for (const Value& other : a.rest()) SelfSet(a).Update(other);
+                     return Value();
+                   }),
+      AnyArguments("intersection_update",
+                   [](const Args& a) {
+                     Value common = SetIntersectionOfAll(a);
+                     SelfSet(a).Swap(common.AsSet());
+                     return Value();
+                   }),
+      AnyArguments("difference_update",
+                   [](const Args& a) {
+                     for (const Value& other : a.rest()) SetDifferenceUpdate(a.self(), other);
+                     return Value();
+                   }),
+      OneArgument("symmetric_difference_update",
+                  [](const Args& a) {
+                    SetSymmetricDifferenceUpdate(a.self(), a[0]);
+                    return Value();
+                  }),
+      OneArgument("issubset",
+                  [](const Args& a) { return Value::Bool(SetIsSubset(a.self(), a[0])); }),
+      OneArgument("issuperset",
+                  [](const Args& a) { return Value::Bool(SetIsSuperset(a.self(), a[0])); }),
+      OneArgument("isdisjoint",
+                  [](const Args& a) { return Value::Bool(SetIsDisjoint(a.self(), a[0])); }),
+  };
+}
+
 // ---- tables
 
 MethodTable MakeTable(const std::string& type, std::vector<HostFunction> functions) {
@@ -817,37 +915,50 @@ std::vector<HostFunction> TupleMethods() {
   };
 }
 
-const MethodTable* TableFor(const Value& v) {
+const MethodTable* TableNamed(const std::string& type) {
   static const auto tables = [] {
     ActiveRuntime no_run(nullptr);  // shared by every run, so owned by none
-    return std::vector<MethodTable>{
-        MakeTable("str", StrMethods()), MakeTable("list", ListMethods()),
-        MakeTable("dict", DictMethods()), MakeTable("tuple", TupleMethods())};
+    return std::unordered_map<std::string, MethodTable>{
+        {"str", MakeTable("str", StrMethods())},     {"list", MakeTable("list", ListMethods())},
+        {"dict", MakeTable("dict", DictMethods())},  {"tuple", MakeTable("tuple", TupleMethods())},
+        {"set", MakeTable("set", SetMethods())}};
   }();
+  auto it = tables.find(type);
+  return it != tables.end() ? &it->second : nullptr;
+}
+
+const MethodTable* TableFor(const Value& v) {
   switch (v.kind()) {
     case Value::Kind::kStr:
-      return &tables[0];
     case Value::Kind::kList:
-      return &tables[1];
     case Value::Kind::kDict:
-      return &tables[2];
     case Value::Kind::kTuple:
-      return &tables[3];
+    case Value::Kind::kSet:
+      return TableNamed(TypeName(v));
     default:
       return nullptr;
   }
 }
 
-}  // namespace
-
-std::optional<Value> BuiltinMethod(const Value& self, const std::string& name) {
-  const MethodTable* table = TableFor(self);
+std::optional<Value> MethodOf(const MethodTable* table, const Value& self,
+                              const std::string& name, bool unbound) {
   if (!table) return std::nullopt;
   auto it = table->find(name);
   if (it == table->end()) return std::nullopt;
-  auto method = std::make_shared<BoundMethod>(self, it->second);
+  auto method = std::make_shared<BoundMethod>(self, it->second, unbound);
   Track(method);
   return Value::FromMethod(std::move(method));
+}
+
+}  // namespace
+
+std::optional<Value> BuiltinMethod(const Value& self, const std::string& name) {
+  return MethodOf(TableFor(self), self, name, false);
+}
+
+std::optional<Value> UnboundMethod(const Value& cls, const std::string& type,
+                                   const std::string& name) {
+  return MethodOf(TableNamed(type), cls, name, true);
 }
 
 }  // namespace i2a::script::internal

@@ -234,6 +234,59 @@ std::optional<Value> ObjectArithmetic(BinaryOp op, const Value& a, const Value& 
   return std::nullopt;
 }
 
+// a | b, a & b, a - b, a ^ b of two sets
+Value SetOperation(BinaryOp op, const Value& a, const Value& b) {
+  switch (op) {
+    case BinaryOp::kBitOr:
+      return SetUnion(a, b);
+    case BinaryOp::kBitAnd:
+      return SetIntersection(a, b);
+    case BinaryOp::kSub:
+      return SetDifference(a, b);
+    default:
+      return SetSymmetricDifference(a, b);
+  }
+}
+
+// a |= b, a &= b, a -= b, a ^= b of two sets: `a` changes in place
+void SetInPlace(BinaryOp op, const Value& a, const Value& b) {
+  switch (op) {
+    case BinaryOp::kBitOr:
+      a.AsSet().Update(b);
+      return;
+    case BinaryOp::kBitAnd: {
+      Value common = SetIntersection(a, b);
+      a.AsSet().Swap(common.AsSet());
+      return;
+    }
+    case BinaryOp::kSub:
+      SetDifferenceUpdate(a, b);
+      return;
+    default:
+      SetSymmetricDifferenceUpdate(a, b);
+  }
+}
+
+bool IsSetOperator(BinaryOp op) {
+  return op == BinaryOp::kBitOr || op == BinaryOp::kBitAnd || op == BinaryOp::kSub ||
+         op == BinaryOp::kBitXor;
+}
+
+// <, <=, >, >= of sets: proper subset, subset, proper superset, superset
+bool SetOrder(CompareOp op, const Value& a, const Value& b) {
+  size_t x = a.AsSet().size(), y = b.AsSet().size();
+  switch (op) {
+    case CompareOp::kLt:
+      return x < y && SetIsSubset(a, b);
+    case CompareOp::kLe:
+      return SetIsSubset(a, b);
+    case CompareOp::kGt:
+      return x > y && SetIsSuperset(a, b);
+    default:
+      return SetIsSuperset(a, b);
+  }
+}
+
 // Python orders an int and a float exactly; long double holds every int64 exactly
 long double AsLongDouble(const Value& v) {
   return v.is_float() ? static_cast<long double>(v.AsFloat()) : static_cast<long double>(v.AsInt());
@@ -274,6 +327,7 @@ bool OrderedCompare(CompareOp op, const Value& a, const Value& b) {
     return Ordered(op, AsLongDouble(a), AsLongDouble(b));
   }
   if (a.is_str() && b.is_str()) return Ordered(op, a.AsStr(), b.AsStr());
+  if (a.is_set() && b.is_set()) return SetOrder(op, a, b);
   if ((a.is_list() && b.is_list()) || (a.is_tuple() && b.is_tuple())) {
     // the first unequal items decide; a prefix orders first
     const std::vector<Value>& x = a.items();
@@ -417,7 +471,13 @@ Value BinaryOperation(BinaryOp op, const Value& a, const Value& b, bool augmente
     case BinaryOp::kMod:
       if (a.is_str()) return Value::Str(PercentFormat(a.AsStr(), b));
       break;
+    case BinaryOp::kSub:
+    case BinaryOp::kBitAnd:
+    case BinaryOp::kBitXor:
+      if (a.is_set() && b.is_set()) return SetOperation(op, a, b);
+      break;
     case BinaryOp::kBitOr:
+      if (a.is_set() && b.is_set()) return SetOperation(op, a, b);
       if (a.is_dict() && b.is_dict()) {
         Value merged = Value::NewDict();
         for (const Value* d : {&a, &b}) {
@@ -439,6 +499,10 @@ Value InPlaceOperation(BinaryOp op, const Value& a, const Value& b) {
     CheckContainerSize("list", items.size() + extra.size());
     ChargeMemory(extra.size() * sizeof(Value));
     items.insert(items.end(), extra.begin(), extra.end());
+    return a;
+  }
+  if (a.is_set() && b.is_set() && IsSetOperator(op)) {
+    SetInPlace(op, a, b);
     return a;
   }
   if (a.is_list() && op == BinaryOp::kMul && b.is_integer()) {
@@ -503,6 +567,8 @@ bool Contains(const Value& container, const Value& item) {
       return container.AsStr().find(item.AsStr()) != std::string::npos;
     case Value::Kind::kDict:
       return container.AsDict().Find(item) != nullptr;
+    case Value::Kind::kSet:
+      return container.AsSet().Contains(item);
     case Value::Kind::kObject:
       if (auto range = container.ObjectAs<Range>()) {
         if (item.is_integer()) return range->Has(item.AsInt());
@@ -555,6 +621,8 @@ int64_t Length(const Value& v) {
       return static_cast<int64_t>(v.items().size());
     case Value::Kind::kDict:
       return static_cast<int64_t>(v.AsDict().size());
+    case Value::Kind::kSet:
+      return static_cast<int64_t>(v.AsSet().size());
     case Value::Kind::kObject:
       if (std::optional<int64_t> n = v.AsObject()->Len()) return *n;
       break;
@@ -751,6 +819,10 @@ Iterator::Iterator(Value iterable) : iterable_(std::move(iterable)) {
       source_ = Source::kDict;
       dict_version_ = iterable_.AsDict().version();
       return;
+    case Value::Kind::kSet:
+      source_ = Source::kSet;
+      length_ = static_cast<int64_t>(iterable_.AsSet().size());
+      return;
     case Value::Kind::kObject: {
       const std::shared_ptr<HostObject>& object = iterable_.AsObject();
       if ((range_ = dynamic_cast<const Range*>(object.get()))) {
@@ -797,6 +869,16 @@ std::optional<Value> Iterator::Next() {
       if (index_ >= d.slot_count()) return std::nullopt;
       return d.slot(index_++)->key;
     }
+    case Source::kSet: {
+      const Set& set = iterable_.AsSet();
+      if (static_cast<int64_t>(set.size()) != length_) {
+        length_ = -1;  // and stays raised, as in CPython
+        throw ScriptError("RuntimeError", "Set changed size during iteration");
+      }
+      while (index_ < set.slot_count() && !set.slot(index_)) ++index_;
+      if (index_ >= set.slot_count()) return std::nullopt;
+      return *set.slot(index_++);
+    }
     case Source::kRange:
       if (static_cast<int64_t>(index_) >= length_) return std::nullopt;
       return Value::Int(range_->At(static_cast<int64_t>(index_++)));
@@ -822,6 +904,8 @@ std::optional<size_t> Iterator::SizeHint() const {
       return iterable_.AsStrObject().length();
     case Source::kDict:
       return iterable_.AsDict().size();
+    case Source::kSet:
+      return iterable_.AsSet().size();
     default:
       return std::nullopt;
   }
@@ -848,7 +932,7 @@ void UpdateDict(Dict& d, const Value& source) {
 }
 
 bool IsIterable(const Value& v) {
-  if (v.is_list() || v.is_tuple() || v.is_str() || v.is_dict()) return true;
+  if (v.is_list() || v.is_tuple() || v.is_str() || v.is_dict() || v.is_set()) return true;
   return v.is_object() &&
          (v.ObjectAs<Range>() || (v.AsObject()->Iterable() && v.AsObject()->Len()));
 }

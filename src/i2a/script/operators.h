@@ -84,7 +84,7 @@ class Iterator {
   std::optional<size_t> SizeHint() const;
 
  private:
-  enum class Source { kList, kTuple, kStr, kDict, kRange, kObject };
+  enum class Source { kList, kTuple, kStr, kDict, kSet, kRange, kObject };
   Value iterable_;
   Source source_;
   size_t index_ = 0;
@@ -92,6 +92,19 @@ class Iterator {
   const Range* range_ = nullptr;
   int64_t length_ = 0;
 };
+
+// CPython's set algorithms, whose order of visiting decides the order of the result. `s` is a
+// set; `other` any iterable (the operators check that both are sets first).
+Value SetCopy(const Value& s);
+Value SetUnion(const Value& s, const Value& other);
+Value SetIntersection(const Value& s, const Value& other);
+Value SetDifference(const Value& s, const Value& other);
+Value SetSymmetricDifference(const Value& s, const Value& other);
+void SetDifferenceUpdate(const Value& s, const Value& other);
+void SetSymmetricDifferenceUpdate(const Value& s, const Value& other);
+bool SetIsSubset(const Value& s, const Value& other);
+bool SetIsSuperset(const Value& s, const Value& other);
+bool SetIsDisjoint(const Value& s, const Value& other);
 
 // whether `for x in v` works
 bool IsIterable(const Value& v);

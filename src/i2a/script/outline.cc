@@ -225,6 +225,7 @@ class Walker {
       }
       case ExprKind::kList:
       case ExprKind::kTuple:
+      case ExprKind::kSet:
         for (const ExprPtr& x : static_cast<const SequenceExpr&>(e).elements) Expression(*x);
         return;
       case ExprKind::kDict:

@@ -52,10 +52,17 @@ std::string TargetDescription(const Expr& e) {
       return "lambda";
     case ExprKind::kDict:
       return "dict literal";
+    case ExprKind::kSet:
+      return "set display";
     case ExprKind::kComprehension:
-      return static_cast<const ComprehensionExpr&>(e).type == ComprehensionExpr::Type::kList
-                 ? "list comprehension"
-                 : "dict comprehension";
+      switch (static_cast<const ComprehensionExpr&>(e).type) {
+        case ComprehensionExpr::Type::kList:
+          return "list comprehension";
+        case ComprehensionExpr::Type::kSet:
+          return "set comprehension";
+        default:
+          return "dict comprehension";
+      }
     case ExprKind::kTuple:
       return "tuple";
     case ExprKind::kList:
@@ -361,6 +368,7 @@ class Parser {
       case ExprKind::kFString:
       case ExprKind::kBinary:
       case ExprKind::kDict:
+      case ExprKind::kSet:
       case ExprKind::kComprehension:
         return true;
       case ExprKind::kUnary:
@@ -613,6 +621,7 @@ class Parser {
     stmt->target = ParseTargetList();
     if (!AcceptKeyword("in")) throw InvalidSyntax();
     stmt->iter = ParseStarExpressions();
+    FoldIterable(*stmt->iter);
     ExpectColon();
     stmt->body = ParseLoopBody("'for' statement on line " + std::to_string(line));
     stmt->orelse = ParseElse();
@@ -1010,7 +1019,7 @@ class Parser {
         Next();
         const Token& t = Peek();
         if (t.kind != TokenKind::kName) throw InvalidSyntax();
-        if (t.text[0] == '_') throw AttributeRefused(t.text, t.line);
+        if (t.text[0] == '_' && t.text != kNameAttribute) throw AttributeRefused(t.text, t.line);
         if (Keywords().count(t.text)) throw InvalidSyntax();
         int depth = e->depth;
         e = std::make_unique<AttributeExpr>(e->line, std::move(e), Next().text);
@@ -1223,6 +1232,35 @@ class Parser {
     return list;
   }
 
+  // CPython turns a set display of constants that a loop walks into a frozenset constant,
+  // built element by element: its order differs from that of the same display elsewhere
+  static void FoldIterable(Expr& iter) {
+    if (iter.kind != ExprKind::kSet) return;
+    auto& set = static_cast<SequenceExpr&>(iter);
+    set.folded = std::all_of(set.elements.begin(), set.elements.end(),
+                             [](const ExprPtr& e) { return IsFoldedConstant(*e); });
+  }
+
+  // {1, 2, *rest} or {x for ...}, after its first element
+  ExprPtr ParseSetDisplay(int line, ExprPtr first) {
+    if (IsKeyword("for") && first->kind != ExprKind::kStarred) {
+      ExprPtr comp = ParseComprehension(std::move(first), nullptr, ComprehensionExpr::Type::kSet);
+      ExpectClosing("}");
+      return comp;
+    }
+    auto set = std::make_unique<SequenceExpr>(ExprKind::kSet, line);
+    int depth = first->depth;
+    set->elements.push_back(std::move(first));
+    while (AcceptOp(",")) {
+      if (IsOp("}")) break;
+      set->elements.push_back(ParseStarOrTest());
+      depth = std::max(depth, set->elements.back()->depth);
+    }
+    ExpectClosing("}");
+    Deepen(*set, depth);
+    return set;
+  }
+
   ExprPtr ParseDictDisplay() {
     int line = Next().line;
     auto dict = std::make_unique<DictExpr>(line);
@@ -1231,11 +1269,12 @@ class Parser {
       if (AcceptOp("**")) {
         dict->items.emplace_back(nullptr, ParseBitOr());
       } else {
+        if (dict->items.empty() && IsOp("*")) return ParseSetDisplay(line, ParseStarOrTest());
         ExprPtr key = ParseTest();
         if (!IsOp(":")) {
           if (!dict->items.empty())
             throw SyntaxError("':' expected after dictionary key", key->line);
-          throw SyntaxError("set literals are not supported (use a list)", key->line);
+          return ParseSetDisplay(line, std::move(key));
         }
         Next();
         ExprPtr value = ParseTest();
@@ -1268,6 +1307,7 @@ class Parser {
       clause.target = ParseTargetList();
       if (!AcceptKeyword("in")) throw InvalidSyntax();
       clause.iter = ParseOr();
+      FoldIterable(*clause.iter);
       depth = std::max({depth, clause.target->depth, clause.iter->depth});
       while (AcceptKeyword("if")) {
         clause.conditions.push_back(ParseOr());
@@ -1443,6 +1483,25 @@ class Parser {
 };
 
 }  // namespace
+
+bool IsFoldedConstant(const Expr& e) {
+  switch (e.kind) {
+    case ExprKind::kConstant:
+      return true;
+    case ExprKind::kUnary: {
+      const auto& u = static_cast<const UnaryExpr&>(e);
+      if (u.op == UnaryOp::kNot || u.operand->kind != ExprKind::kConstant) return false;
+      return static_cast<const ConstantExpr&>(*u.operand).value.is_number();
+    }
+    case ExprKind::kTuple: {
+      const auto& t = static_cast<const SequenceExpr&>(e);
+      return std::all_of(t.elements.begin(), t.elements.end(),
+                         [](const ExprPtr& x) { return IsFoldedConstant(*x); });
+    }
+    default:
+      return false;
+  }
+}
 
 std::shared_ptr<const Program> Parse(std::string_view source, std::string name) {
   auto program = std::make_shared<Program>();

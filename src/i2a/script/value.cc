@@ -53,6 +53,9 @@ class ReprWriter {
       case Value::Kind::kDict:
         AppendDict(v);
         return;
+      case Value::Kind::kSet:
+        AppendSet(v);
+        return;
       default:
         out_ += Repr(v);
     }
@@ -102,6 +105,23 @@ class ReprWriter {
     active_.pop_back();
   }
 
+  // a set cannot hold itself (sets are unhashable), but its tuples nest
+  void AppendSet(const Value& v) {
+    std::vector<Value> elements = v.AsSet().Elements();
+    if (elements.empty()) {
+      out_ += "set()";
+      return;
+    }
+    if (!Enter(v, "{...}")) return;
+    out_ += "{";
+    for (size_t i = 0; i < elements.size(); ++i) {
+      if (i > 0) out_ += ", ";
+      Append(elements[i]);
+    }
+    out_ += "}";
+    active_.pop_back();
+  }
+
   std::string out_;
   std::vector<const void*> active_;
 };
@@ -124,6 +144,16 @@ bool DictsEqual(const Dict& a, const Dict& b, int depth) {
     const Value* other = b.Find(e->key);
     if (other == nullptr) return false;
     if (!Identical(e->value, *other) && !EqualsAt(e->value, *other, depth + 1)) return false;
+  }
+  return true;
+}
+
+// same size and every element of one in the other
+bool SetsEqual(const Set& a, const Set& b) {
+  if (a.size() != b.size()) return false;
+  for (const Value& x : a.Elements()) {
+    internal::Tick();
+    if (!b.Contains(x)) return false;
   }
   return true;
 }
@@ -151,6 +181,8 @@ bool EqualsAt(const Value& a, const Value& b, int depth) {
       return SequencesEqual(a.items(), b.items(), depth);
     case K::kDict:
       return DictsEqual(a.AsDict(), b.AsDict(), depth);
+    case K::kSet:
+      return SetsEqual(a.AsSet(), b.AsSet());
     case K::kObject:
       return a.AsObject()->Equals(*b.AsObject());
     case K::kMethod:
@@ -196,6 +228,7 @@ size_t HashAt(const Value& v, int depth) {
     }
     case K::kList:
     case K::kDict:
+    case K::kSet:
       throw ScriptError("TypeError", "unhashable type: '" + TypeName(v) + "'");
     default:
       return std::hash<const void*>()(v.identity());
@@ -218,13 +251,17 @@ std::string SummarizeAt(const Value& v, size_t max_chars, int depth) {
     }
     case Value::Kind::kObject:
       return Truncate(v.AsObject()->Summary(), max_chars);
+    case Value::Kind::kSet:
+      if (v.AsSet().size() == 0) return "set()";
+      [[fallthrough]];
     case Value::Kind::kList:
     case Value::Kind::kTuple:
     case Value::Kind::kDict: {
       bool is_dict = v.is_dict();
-      const char* open = v.is_list() ? "[" : is_dict ? "{" : "(";
-      const char* close = v.is_list() ? "]" : is_dict ? "}" : ")";
-      bool empty = is_dict ? v.AsDict().size() == 0 : v.items().empty();
+      bool braces = is_dict || v.is_set();
+      const char* open = v.is_list() ? "[" : braces ? "{" : "(";
+      const char* close = v.is_list() ? "]" : braces ? "}" : ")";
+      bool empty = is_dict ? v.AsDict().size() == 0 : v.is_set() ? false : v.items().empty();
       // two levels down is enough for a trace, and stops at containers inside themselves
       if (depth >= 2 && !empty) return std::string(open) + "..." + close;
       std::vector<std::string> parts;
@@ -234,7 +271,8 @@ std::string SummarizeAt(const Value& v, size_t max_chars, int depth) {
                           SummarizeAt(e->value, 40, depth + 1));
         }
       } else {
-        for (const Value& item : v.items()) parts.push_back(SummarizeAt(item, 40, depth + 1));
+        for (const Value& item : v.is_set() ? v.AsSet().Elements() : v.items())
+          parts.push_back(SummarizeAt(item, 40, depth + 1));
       }
       std::string text = open;
       std::string cut = "... (" + std::to_string(parts.size()) + " items)" + close;
@@ -314,6 +352,14 @@ Value Value::NewDict() {
   return v;
 }
 
+Value Value::NewSet() {
+  auto set = std::make_shared<Set>();
+  internal::Track(set);
+  Value v;
+  v.data_ = std::move(set);
+  return v;
+}
+
 Value Value::Object(std::shared_ptr<HostObject> object) {
   Value v;
   v.data_ = std::move(object);
@@ -360,6 +406,8 @@ GcObject* Value::gc_object() const {
       return std::get<std::shared_ptr<Tuple>>(data_).get();
     case Kind::kDict:
       return std::get<std::shared_ptr<Dict>>(data_).get();
+    case Kind::kSet:
+      return std::get<std::shared_ptr<Set>>(data_).get();
     case Kind::kFunction:
       return std::get<std::shared_ptr<Function>>(data_).get();
     case Kind::kMethod:
@@ -543,12 +591,14 @@ std::string TypeName(const Value& v) {
       return "tuple";
     case Value::Kind::kDict:
       return "dict";
+    case Value::Kind::kSet:
+      return "set";
     case Value::Kind::kFunction:
       return "function";
     case Value::Kind::kHostFunction:
       return internal::BuiltinClassName(v.AsHost()) ? "type" : "builtin_function_or_method";
     case Value::Kind::kMethod:
-      return "builtin_function_or_method";
+      return v.AsMethod().unbound ? "method_descriptor" : "builtin_function_or_method";
     case Value::Kind::kObject:
       return v.AsObject()->TypeName();
   }
@@ -572,6 +622,8 @@ bool Truthy(const Value& v) {
       return !v.items().empty();
     case Value::Kind::kDict:
       return v.AsDict().size() > 0;
+    case Value::Kind::kSet:
+      return v.AsSet().size() > 0;
     case Value::Kind::kObject:
       return v.AsObject()->Truthy();
     default:
@@ -594,6 +646,7 @@ std::string Repr(const Value& v) {
     case Value::Kind::kList:
     case Value::Kind::kTuple:
     case Value::Kind::kDict:
+    case Value::Kind::kSet:
       return ReprWriter().Write(v);
     case Value::Kind::kFunction:
       return "<function " + v.AsFunction().info->name + ">";
@@ -604,7 +657,11 @@ std::string Repr(const Value& v) {
       return "<built-in function " + v.AsHost().name + ">";
     case Value::Kind::kMethod: {
       const BoundMethod& m = v.AsMethod();
-      std::string name = m.method->name.substr(m.method->name.find('.') + 1);
+      size_t dot = m.method->name.find('.');
+      std::string name = m.method->name.substr(dot + 1);
+      if (m.unbound) {
+        return "<method '" + name + "' of '" + m.method->name.substr(0, dot) + "' objects>";
+      }
       return "<built-in method " + name + " of " + TypeName(m.self) + " object>";
     }
     case Value::Kind::kObject:

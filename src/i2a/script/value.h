@@ -1,7 +1,7 @@
 // Values of the script language: what programs compute with, and what host functions receive
 // and return.
 //
-// A `Value` is None, a bool, a 64-bit int, a float, a str, a list, a tuple, a dict, a function
+// A `Value` is None, a bool, a 64-bit int, a float, a str, a list, a tuple, a dict, a set, a function
 // (defined by the program, a host function, or a bound method of a built-in type) or an opaque
 // host object. Lists and dicts are shared like Python's: copying a Value copies a reference, so
 // `a = b; a.append(1)` changes b. Dicts keep insertion order.
@@ -41,6 +41,7 @@ namespace i2a::script {
 class List;
 class Tuple;
 class Dict;
+class Set;
 class Function;
 struct HostFunction;
 class BoundMethod;
@@ -73,6 +74,7 @@ class Value {
     kList,
     kTuple,
     kDict,
+    kSet,
     kFunction,      // defined by the program with def or lambda
     kHostFunction,  // registered by the host, or built in
     kMethod,        // a built-in method bound to its list, dict, str or tuple
@@ -88,6 +90,7 @@ class Value {
   static Value NewList(std::vector<Value> items = {});
   static Value NewTuple(std::vector<Value> items = {});
   static Value NewDict();
+  static Value NewSet();
   static Value Object(std::shared_ptr<HostObject> object);
   static Value Host(std::shared_ptr<const HostFunction> function);
   static Value FromFunction(std::shared_ptr<Function> function);
@@ -102,6 +105,7 @@ class Value {
   bool is_list() const { return kind() == Kind::kList; }
   bool is_tuple() const { return kind() == Kind::kTuple; }
   bool is_dict() const { return kind() == Kind::kDict; }
+  bool is_set() const { return kind() == Kind::kSet; }
   bool is_object() const { return kind() == Kind::kObject; }
   // bool or int: what Python accepts as an integer
   bool is_integer() const { return is_bool() || is_int(); }
@@ -121,6 +125,7 @@ class Value {
   List& AsList() const { return *std::get<std::shared_ptr<List>>(data_); }
   const Tuple& AsTuple() const { return *std::get<std::shared_ptr<Tuple>>(data_); }
   Dict& AsDict() const { return *std::get<std::shared_ptr<Dict>>(data_); }
+  Set& AsSet() const { return *std::get<std::shared_ptr<Set>>(data_); }
   Function& AsFunction() const { return *std::get<std::shared_ptr<Function>>(data_); }
   const HostFunction& AsHost() const {
     return *std::get<std::shared_ptr<const HostFunction>>(data_);
@@ -140,7 +145,7 @@ class Value {
   // the items of a list or a tuple
   const std::vector<Value>& items() const;
 
-  // the container behind a list, tuple, dict, function or method, for the cycle collector
+  // the container behind a list, tuple, dict, set, function or method, for the cycle collector
   GcObject* gc_object() const;
   std::shared_ptr<GcObject> gc_shared() const;
   // address of the shared part (containers, functions, objects), null for scalars
@@ -149,7 +154,7 @@ class Value {
  private:
   std::variant<std::monostate, bool, int64_t, double, std::shared_ptr<const StrObject>,
                std::shared_ptr<List>, std::shared_ptr<Tuple>, std::shared_ptr<Dict>,
-               std::shared_ptr<Function>, std::shared_ptr<const HostFunction>,
+               std::shared_ptr<Set>, std::shared_ptr<Function>, std::shared_ptr<const HostFunction>,
                std::shared_ptr<BoundMethod>, std::shared_ptr<HostObject>>
       data_;
 };
@@ -241,6 +246,66 @@ class Dict : public GcObject {
   size_t size_ = 0;
   uint64_t version_ = 0;
 };
+
+// A set laid out as CPython lays its sets out (open addressing with CPython's probe sequence,
+// growth and hashes: `PyHash`), so that a set iterates, and prints, in the order CPython's does:
+// `{3, 1, 2}` prints as {1, 2, 3}, `{'b', 'a'}` as CPython prints it with PYTHONHASHSEED=0.
+// Elements are hashable values (Hash's rules); 1, 1.0 and True are the same element.
+class Set : public GcObject {
+ public:
+  ~Set() override;
+  void AppendReferences(std::vector<GcObject*>& out) const override;
+  void ClearReferences() override { Clear(); }
+
+  size_t size() const { return used_; }
+  // these throw TypeError for an unhashable element
+  bool Contains(const Value& key) const;
+  // false when it was there already (the element kept is the first one added)
+  bool Add(const Value& key);
+  // false when absent
+  bool Discard(const Value& key);
+  // removes and returns an element, as set.pop() does; KeyError when empty
+  Value Pop();
+  void Clear();
+  // adds every element of `source`: another set (CPython's merge), a dict's keys or any iterable
+  void Update(const Value& source);
+  // the elements in iteration order
+  std::vector<Value> Elements() const;
+  // slots for iteration: a slot may be empty
+  size_t slot_count() const { return slots_.size(); }
+  const Value* slot(size_t i) const {
+    return slots_[i].state == SlotState::kActive ? &slots_[i].key : nullptr;
+  }
+  // swaps the contents (what CPython does for `a &= b`)
+  void Swap(Set& other);
+  // rebuilds the table when more than a quarter of it is removed elements, as CPython does
+  // after difference_update
+  void CompactAfterRemovals();
+
+ private:
+  enum class SlotState : uint8_t { kEmpty, kActive, kDummy };
+  struct Slot {
+    Value key;
+    int64_t hash = 0;
+    SlotState state = SlotState::kEmpty;
+  };
+  // the slot holding `key`, or the empty slot that ends its probe sequence
+  size_t Lookup(const Value& key, int64_t hash) const;
+  bool AddEntry(const Value& key, int64_t hash);
+  void Resize(size_t min_used);
+  void Merge(const Set& other);
+  static void InsertClean(std::vector<Slot>& table, const Value& key, int64_t hash);
+
+  std::vector<Slot> slots_ = std::vector<Slot>(8);
+  size_t fill_ = 0;  // active and dummy slots
+  size_t used_ = 0;  // active slots
+  size_t finger_ = 0;  // where pop() looks first
+};
+
+// CPython 3.11's hash(v) for None (a constant here), bool, int, float, str (SipHash-1-3 with
+// the key PYTHONHASHSEED=0 gives), tuples of those, and functions and objects by identity;
+// TypeError for list, dict and set
+int64_t PyHash(const Value& v);
 
 // A program's object of a type defined by the host (images, masks, locations, modules, ...).
 // The interpreter never looks inside; it uses only these hooks. Attribute names starting with
