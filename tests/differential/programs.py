@@ -122,11 +122,12 @@ class Generator:
             lambda: f"{s}.ljust({r.randint(0, 10)})", lambda: f"{s}.rjust({r.randint(0, 10)}, '.')",
             lambda: f"{s}.zfill({r.randint(0, 8)})", lambda: f"hex({i})", lambda: f"bin({i})",
             lambda: f"oct({i})", lambda: f"chr(65 + abs({i}) % 50)",
-            # f-strings hold only leaves: 3.11 cannot nest quotes of the same kind
+            # f-strings hold only leaves without backslashes: 3.11 allows neither nested quotes
+            # of the same kind nor backslashes there (the interpreter allows both)
             lambda: (f'f"{{{self.int_expr(0)}:{spec}}}"' if self.int_spec(spec)
                      else f'f"{{{self.float_expr(0)}:{spec}}}"'),
-            lambda: f'f"[{{{self.str_expr(0)}!r:>12}}] {{{self.int_expr(0)}}}"',
-            lambda: f'f"{{{self.str_expr(0)}=}} {{S}} {{{self.float_expr(0)}=:.3f}}"',
+            lambda: f'f"[{{{self.fstring_str()}!r:>12}}] {{{self.int_expr(0)}}}"',
+            lambda: f'f"{{{self.fstring_str()}=}} {{S}} {{{self.float_expr(0)}=:.3f}}"',
             lambda: f"'%s-%d' % ({s}, {i})", lambda: f"'%5.2f|%-4s|%x' % ({self.float_expr(d - 1)}, {s}, abs({i}))",
             lambda: f"'{{}} and {{!r}}'.format({s}, {i})", lambda: f"'{{0:>{r.randint(1, 9)}}}'.format({s})",
             lambda: f"{s}.removeprefix({self.str_literal()})", lambda: f"{s}.partition({self.sep()})[{r.randint(0, 2)}]",
@@ -138,6 +139,9 @@ class Generator:
             lambda: f"{r.choice(['len', 'sorted', 'str.lower', 'abs', 'f', 'g'])}.__name__",
         ]
         return r.choice(choices)()
+
+    def fstring_str(self):
+        return self.r.choice(["s", "t", repr(self.r.choice(WORDS))])
 
     @staticmethod
     def int_spec(spec):

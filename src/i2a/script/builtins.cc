@@ -3,7 +3,6 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
-#include <tuple>
 #include <unordered_map>
 
 #include "i2a/script/format.h"
@@ -733,13 +732,17 @@ Table MakeTable() {
          .doc = "The code point of a character.",
          .callback = Ord,
          .positional_only = 1});
-  for (auto [name, radix, prefix] : {std::tuple{"hex", 16, "0x"}, std::tuple{"oct", 8, "0o"},
-                                     std::tuple{"bin", 2, "0b"}}) {
-    b.Add({.name = name,
+  struct Base {
+    const char* name;
+    int radix;
+    const char* prefix;
+  };
+  for (Base base : {Base{"hex", 16, "0x"}, Base{"oct", 8, "0o"}, Base{"bin", 2, "0b"}}) {
+    b.Add({.name = base.name,
            .params = {{"number"}},
-           .doc = std::string("The integer in base ") + std::to_string(radix) + ", prefixed " +
-                  prefix + ".",
-           .callback = [radix, prefix](const Args& a) { return IntInBase(a, radix, prefix); },
+           .doc = std::string("The integer in base ") + std::to_string(base.radix) +
+                  ", prefixed " + base.prefix + ".",
+           .callback = [base](const Args& a) { return IntInBase(a, base.radix, base.prefix); },
            .positional_only = 1});
   }
   b.Add({.name = "format",

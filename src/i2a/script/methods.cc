@@ -158,10 +158,30 @@ uint32_t ToLower(uint32_t c) {
   return c;
 }
 
+constexpr uint32_t kSharpS = 0xDF;  // ß, lowercase, whose upper case is "SS"
+
+bool IsCased(uint32_t c) { return ToUpper(c) != c || ToLower(c) != c || c == kSharpS; }
+
+// c in upper case (`title`: title case, where ß is "Ss")
+void AppendUpper(std::string& out, uint32_t c, bool title = false) {
+  if (c == kSharpS) {
+    out += title ? "Ss" : "SS";
+  } else {
+    utf8::Append(out, ToUpper(c));
+  }
+}
+
 std::string MapCase(const std::string& s, uint32_t (*f)(uint32_t)) {
   std::string out;
   out.reserve(s.size());
   for (size_t pos = 0; pos < s.size();) utf8::Append(out, f(utf8::Decode(s, pos)));
+  return out;
+}
+
+std::string Upper(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (size_t pos = 0; pos < s.size();) AppendUpper(out, utf8::Decode(s, pos));
   return out;
 }
 
@@ -181,19 +201,24 @@ Value Title(const Args& a) {
   std::string out;
   bool previous_cased = false;
   for (uint32_t c : CodePoints(Self(a))) {
-    bool cased = ToUpper(c) != c || ToLower(c) != c;
-    utf8::Append(out, cased ? (previous_cased ? ToLower(c) : ToUpper(c)) : c);
+    bool cased = IsCased(c);
+    if (cased && !previous_cased) {
+      AppendUpper(out, c, true);
+    } else {
+      utf8::Append(out, cased ? ToLower(c) : c);
+    }
     previous_cased = cased;
   }
   return NewStr(std::move(out));
 }
 
+// the first character in title case, the rest in lower case
 Value Capitalize(const Args& a) {
-  std::string out = MapCase(Self(a), ToLower);
-  if (!out.empty() && static_cast<unsigned char>(out[0]) < 0x80) {
-    out[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(out[0])));
-  }
-  return NewStr(std::move(out));
+  const std::string& s = Self(a);
+  std::string out;
+  size_t pos = 0;
+  if (!s.empty()) AppendUpper(out, utf8::Decode(s, pos), true);
+  return NewStr(out + MapCase(s.substr(pos), ToLower));
 }
 
 // whether every code point passes `test` (false for the empty string)
@@ -727,7 +752,7 @@ std::vector<HostFunction> StrMethods() {
       {.name = "lower",
        .callback = [](const Args& a) { return NewStr(MapCase(Self(a), ToLower)); }},
       {.name = "upper",
-       .callback = [](const Args& a) { return NewStr(MapCase(Self(a), ToUpper)); }},
+       .callback = [](const Args& a) { return NewStr(Upper(Self(a))); }},
       unary("title", Title),
       unary("capitalize", Capitalize),
       {.name = "strip",

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "i2a/script/function.h"
 #include "i2a/script/operators.h"
@@ -215,17 +216,39 @@ bool Set::Contains(const Value& key) const {
 
 bool Set::Add(const Value& key) { return AddEntry(key, PyHash(key)); }
 
+// set_add_entry: the first removed slot on the probe sequence is reused, else the empty slot
+// that ends it is filled (and the table may grow)
 bool Set::AddEntry(const Value& key, int64_t hash) {
-  size_t at = Lookup(key, hash);
-  if (slots_[at].state == SlotState::kActive) return false;
-  internal::CheckContainerSize("set", used_ + 1);
-  internal::ChargeMemory(sizeof(Slot));
-  slots_[at] = Slot{key, hash, SlotState::kActive};
-  ++fill_;
-  ++used_;
   size_t mask = slots_.size() - 1;
-  if (fill_ * 5 >= mask * 3) Resize(used_ > 50000 ? used_ * 2 : used_ * 4);
-  return true;
+  size_t perturb = static_cast<size_t>(hash);
+  size_t i = perturb & mask;
+  std::optional<size_t> free_slot;
+  while (true) {
+    size_t probes = i + kLinearProbes <= mask ? kLinearProbes : 0;
+    for (size_t j = i; j <= i + probes; ++j) {
+      Slot& slot = slots_[j];
+      if (slot.state == SlotState::kEmpty) {
+        internal::CheckContainerSize("set", used_ + 1);
+        internal::ChargeMemory(sizeof(Slot));
+        ++used_;
+        if (free_slot) {
+          slots_[*free_slot] = Slot{key, hash, SlotState::kActive};
+          return true;
+        }
+        slot = Slot{key, hash, SlotState::kActive};
+        ++fill_;
+        if (fill_ * 5 >= mask * 3) Resize(used_ > 50000 ? used_ * 2 : used_ * 4);
+        return true;
+      }
+      if (slot.state == SlotState::kActive) {
+        if (slot.hash == hash && SameKey(slot.key, key)) return false;
+      } else if (!free_slot) {
+        free_slot = j;
+      }
+    }
+    perturb >>= kPerturbShift;
+    i = (i * 5 + 1 + perturb) & mask;
+  }
 }
 
 void Set::InsertClean(std::vector<Slot>& table, const Value& key, int64_t hash) {
@@ -378,11 +401,12 @@ Value SetCopy(const Value& s) {
 
 Value SetUnion(const Value& s, const Value& other) {
   Value result = SetCopy(s);
-  result.AsSet().Update(other);
+  if (!Identical(s, other)) result.AsSet().Update(other);
   return result;
 }
 
 Value SetIntersection(const Value& s, const Value& other) {
+  if (Identical(s, other)) return SetCopy(s);
   Value result = Value::NewSet();
   if (other.is_set()) {
     // walks the smaller set, looking each element up in the larger one
