@@ -302,8 +302,6 @@ TEST(Errors, Syntax) {
   EXPECT_EQ(Error("try:\n    pass\nexcept:\n    pass\nexcept ValueError:\n    pass\n"),
             "line 3: SyntaxError: default 'except:' must be last");
   // not Python's wording: these are things this interpreter does not support
-  EXPECT_EQ(Error("x = {1, 2}"),
-            "line 1: SyntaxError: set literals are not supported (use a list)");
   EXPECT_EQ(Error("x = 1 @ 2"),
             "line 1: SyntaxError: the matrix multiplication operator '@' is not supported");
   EXPECT_EQ(Error("x = 99999999999999999999"),

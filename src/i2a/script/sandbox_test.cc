@@ -45,6 +45,38 @@ TEST(Sandbox, NoReflection) {
             "line 1: SandboxError: attribute access in format fields is not allowed");
 }
 
+// __name__ reads a str and nothing else: what lies behind it, and every other dunder of the
+// values that have one, stay refused
+TEST(Sandbox, NameIsTheOnlyDunder) {
+  for (const char* attribute : {"__qualname__", "__module__", "__class__", "__self__",
+                                "__objclass__", "__globals__", "__code__", "__closure__",
+                                "__dict__", "__mro__", "__bases__", "__subclasses__",
+                                "__builtins__", "__func__", "__wrapped__", "__call__"}) {
+    for (const char* object : {"len", "str", "str.lower", "[].append", "f", "ValueError",
+                               "type(None)", "math", "f.__name__"}) {
+      EXPECT_EQ(RefusedThenUsable(std::string("import math\ndef f():\n    pass\nx = ") + object +
+                                  "." + attribute),
+                std::string("line 4: SandboxError: access to '") + attribute +
+                    "' is not allowed");
+    }
+  }
+  EXPECT_EQ(RefusedThenUsable("def f():\n    pass\nf.__name__ = 'g'"),
+            "line 3: AttributeError: 'function' object attribute '__name__' is read-only");
+  EXPECT_EQ(RefusedThenUsable("def f():\n    pass\ndel f.__name__"),
+            "line 3: AttributeError: 'function' object attribute '__name__' is read-only");
+  EXPECT_EQ(RefusedThenUsable("from math import __name__"),
+            "line 1: SandboxError: access to '__name__' is not allowed");
+  EXPECT_EQ(RefusedThenUsable("def f():\n    pass\n'{0.__name__}'.format(f)"),
+            "line 3: SandboxError: attribute access in format fields is not allowed");
+  // an unbound method is as closed as a bound one: it runs the method on its argument only
+  EXPECT_EQ(RefusedThenUsable("str.lower.__self__"),
+            "line 1: SandboxError: access to '__self__' is not allowed");
+  EXPECT_EQ(RefusedThenUsable("x = str.mro()"),
+            "line 1: AttributeError: type object 'str' has no attribute 'mro'");
+  EXPECT_EQ(RefusedThenUsable("x = type.__subclasses__"),
+            "line 1: SandboxError: access to '__subclasses__' is not allowed");
+}
+
 TEST(Sandbox, DangerousNamesDoNotExist) {
   for (const char* name :
        {"eval",       "exec",         "compile",    "open",     "input",   "getattr",
