@@ -3,6 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 FUZZ_SECONDS ?= 60
+DIFF_PROGRAMS ?= 50000
 
 .PHONY: deps configure build demo test bench fuzz format clean
 
@@ -31,6 +32,12 @@ fuzz: deps
 	build-fuzz/i2a_script_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
 	  -dict=src/i2a/script/script_fuzz.dict -artifact_prefix=build-fuzz/artifacts/ \
 	  build-fuzz/corpus tests/programs/fuzz_seeds
+	@# the interpreter against CPython: DIFF_PROGRAMS generated programs (a new seed each run,
+	@# printed) and the whole corpus just grown
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > /dev/null
+	@cmake --build $(BUILD) -j $(JOBS) --target i2a_differential_tests
+	I2A_DIFF_SEED=$$(date +%s) I2A_DIFF_COUNT=$(DIFF_PROGRAMS) I2A_DIFF_CORPUS_LIMIT=-1 \
+	  $(BUILD)/tests/i2a_differential_tests
 
 format:
 	clang-format -i $$(git ls-files 'src/*.cc' 'src/*.h' 'tests/*.cc')

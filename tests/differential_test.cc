@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -162,11 +163,17 @@ TEST(Differential, GeneratedProgramsPrintWhatCPythonPrints) {
   if (!HavePython()) GTEST_SKIP() << kPython << " is not installed";
   int64_t seed = EnvInt("I2A_DIFF_SEED", 1);
   int64_t count = EnvInt("I2A_DIFF_COUNT", 3000);
-  std::vector<i2a::Json> records = CPythonRecords(
-      "generate --seed " + std::to_string(seed) + " --count " + std::to_string(count));
-  ASSERT_GE(records.size(), static_cast<size_t>(count * 9 / 10)) << "programs.py failed";
   Tally tally;
-  for (const i2a::Json& record : records) Compare(record, {}, Excuse::kIntsOnly, tally);
+  // in batches, so that a long run does not hold every program at once
+  constexpr int64_t kBatch = 5000;
+  for (int64_t start = 0; start < count; start += kBatch) {
+    int64_t n = std::min(kBatch, count - start);
+    std::vector<i2a::Json> records =
+        CPythonRecords("generate --seed " + std::to_string(seed) + " --start " +
+                       std::to_string(start) + " --count " + std::to_string(n));
+    ASSERT_GE(records.size(), static_cast<size_t>(n * 9 / 10)) << "programs.py failed";
+    for (const i2a::Json& record : records) Compare(record, {}, Excuse::kIntsOnly, tally);
+  }
   Report(tally, "seed " + std::to_string(seed));
 }
 

@@ -492,6 +492,7 @@ def main():
     sub = parser.add_subparsers(dest="command", required=True)
     gen = sub.add_parser("generate")
     gen.add_argument("--seed", type=int, default=1)
+    gen.add_argument("--start", type=int, default=0, help="the first program's number")
     gen.add_argument("--count", type=int, default=1000)
     gen.add_argument("--only", type=int, default=None, help="just program SEED-ONLY")
     gen.add_argument("--show", action="store_true", help="print the program text only")
@@ -506,7 +507,7 @@ def main():
     if args.command == "replay":
         replay(args.paths, args.limit)
         return
-    numbers = [args.only] if args.only is not None else range(args.count)
+    numbers = [args.only] if args.only is not None else range(args.start, args.start + args.count)
     import builtins
     for n in numbers:
         source = Generator(f"{args.seed}-{n}").program()
