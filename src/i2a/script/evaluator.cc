@@ -27,9 +27,9 @@ std::string CalleeName(const Value& callee) {
   }
 }
 
-// a str CPython interns as a constant: two or more letters, digits or underscores
+// a str CPython interns as a constant: ASCII letters, digits and underscores, not empty
 bool IsNameLike(const Value& v) {
-  if (!v.is_str() || v.AsStr().size() < 2) return false;
+  if (!v.is_str() || v.AsStr().empty()) return false;
   return std::all_of(v.AsStr().begin(), v.AsStr().end(),
                      [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
@@ -841,7 +841,8 @@ Value Evaluator::Call(const Value& callee, std::vector<Value> positional, Keywor
       if (positional.empty()) throw TypeError("unbound method " + full + "() needs an argument");
       Value self = std::move(positional.front());
       positional.erase(positional.begin());
-      if (TypeName(self) != type) {
+      // a host object may call its type anything, so only a built-in value passes
+      if (self.is_object() || TypeName(self) != type) {
         throw TypeError("descriptor '" + full.substr(type.size() + 1) + "' for '" + type +
                         "' objects doesn't apply to a '" + TypeName(self) + "' object");
       }

@@ -19,6 +19,8 @@ TEST(Sets, PrintAndComputeAsInCPython) {
   EXPECT_EQ(Eval(R"py({9, 17, 1, 33, 8})py"), R"py({33, 1, 17, 8, 9})py");
   EXPECT_EQ(Eval(R"py([v for v in {9, 17, 1, 33, 8}])py"), R"py([33, 1, 8, 9, 17])py");
   EXPECT_EQ(Eval(R"py({'kiwi', 'b', 'cherry'})py"), R"py({'kiwi', 'cherry', 'b'})py");
+  EXPECT_EQ(Eval(R"py({'', 'z', 'b', 'a b'})py"), R"py({'', 'z', 'b', 'a b'})py");
+  EXPECT_EQ(Eval(R"py({'', 'x y', 'a b', 'q r s'})py"), R"py({'', 'a b', 'x y', 'q r s'})py");
   EXPECT_EQ(Eval(R"py(set())py"), R"py(set())py");
   EXPECT_EQ(Eval(R"py(set([5, 1, 5, 3]))py"), R"py({1, 3, 5})py");
   EXPECT_EQ(Eval(R"py(set('hello') == {'h', 'e', 'l', 'o'})py"), R"py(True)py");
