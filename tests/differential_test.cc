@@ -82,8 +82,13 @@ constexpr const char* kIntsAre64Bit = "ints are 64-bit";
 
 // Why a difference is no bug: a documented difference of the subset (README's list), or a limit
 // the interpreter has and CPython does not. Empty when it is a bug.
-std::string KnownDifference(const Outcome& here, const std::string& cpython_output) {
+std::string KnownDifference(const Outcome& here, const std::string& cpython_output,
+                            const std::string& cpython_error) {
   if (here.error == "SandboxError") return "refused by the sandbox";
+  if (here.error == "SyntaxError" && cpython_error != "SyntaxError" &&
+      here.message.find("invalid character") != std::string::npos) {
+    return "identifiers are ASCII";
+  }
   if (here.error == "ResourceError") return "a limit of the interpreter";
   if (here.error == "OverflowError" && here.message.find("64-bit") != std::string::npos)
     return kIntsAre64Bit;
@@ -133,7 +138,7 @@ void Compare(const i2a::Json& record, const i2a::script::Limits& limits, Excuse 
     ++tally.compared;
     return;
   }
-  std::string reason = KnownDifference(here, expected_output);
+  std::string reason = KnownDifference(here, expected_output, expected_error);
   if (!reason.empty() && (excuse == Excuse::kAll || reason == kIntsAre64Bit)) {
     ++tally.excluded[reason];
     return;

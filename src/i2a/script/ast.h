@@ -264,11 +264,12 @@ struct ExprStmt : Stmt {
   ExprPtr expr;
 };
 
-// a = b = value (an annotated assignment without value is a kPass)
+// a = b = value (an annotated assignment without value is a kPass, or evaluates its annotation)
 struct AssignStmt : Stmt {
   explicit AssignStmt(int l) : Stmt(StmtKind::kAssign, l) {}
   std::vector<ExprPtr> targets;
   ExprPtr value;
+  ExprPtr annotation;  // x: T = v at module level: T is evaluated after the assignment
 };
 
 struct AugAssignStmt : Stmt {

@@ -99,6 +99,7 @@ Evaluator::Flow Evaluator::ExecStatement(const Stmt& s, Frame& f) {
       const auto& a = static_cast<const AssignStmt&>(s);
       Value value = Eval(*a.value, f);
       for (const ExprPtr& target : a.targets) Assign(*target, value, f);
+      if (a.annotation) Eval(*a.annotation, f);
       return Flow::kNormal;
     }
     case StmtKind::kAugAssign:

@@ -357,8 +357,21 @@ class StringFormatter {
                          : "Single '{' encountered in format string");
   }
 
+  // where a field's name ends: at ':' or '!' outside [...]; a '{' in it is CPython's ValueError
+  static size_t NameEnd(std::string_view field) {
+    for (size_t i = 0; i < field.size(); ++i) {
+      if (field[i] == '{') throw ValueError("unexpected '{' in field name");
+      if (field[i] == ':' || field[i] == '!') return i;
+      if (field[i] == '[') {
+        i = field.find(']', i);
+        if (i == std::string_view::npos) return i;
+      }
+    }
+    return std::string_view::npos;
+  }
+
   std::string Field(std::string_view field, int nesting) {
-    size_t name_end = field.find_first_of("!:");
+    size_t name_end = NameEnd(field);
     std::string_view name = field.substr(0, name_end);
     char conversion = 0;
     std::string_view spec;
@@ -414,12 +427,14 @@ class StringFormatter {
       if (name[i] == '.') {
         throw ScriptError("SandboxError", "attribute access in format fields is not allowed");
       }
+      if (name[i] != '[') throw ValueError("Only '.' or '[' may follow ']' in format field specifier");
       size_t close = name.find(']', i);
       if (close == std::string_view::npos) throw ValueError("Missing ']' in format string");
       std::string key(name.substr(i + 1, close - i - 1));
       bool numeric = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
         return std::isdigit(static_cast<unsigned char>(c));
       });
+      if (numeric && key.size() > 18) throw ValueError("Too many decimal digits in format string");
       value = GetItem(value, numeric ? Value::Int(std::stoll(key)) : Value::Str(key));
       i = close + 1;
     }

@@ -9,6 +9,7 @@
 namespace i2a::script {
 namespace {
 
+using testing::Error;
 using testing::Eval;
 using testing::Output;
 
@@ -389,6 +390,33 @@ TEST(Language, CommentsSemicolonsAndLineJoining) {
 
 TEST(Language, EllipsisAndPassBodies) {
   EXPECT_EQ(Output("def todo():\n    ...\nclass_ = 1\nprint(todo(), class_)\n"), "None 1\n");
+}
+
+
+// differences the differential test found against CPython 3.11, now as CPython does them
+TEST(Language, AsCPythonWhereTheDifferentialTestDisagreed) {
+  // module-level annotations are evaluated, after the value; those inside functions are not
+  EXPECT_EQ(Error("x: int = 1\ny: undefined_name\n"),
+            "line 2: NameError: name 'undefined_name' is not defined");
+  EXPECT_EQ(Output("def f():\n    w: undefined_name = 4\n    return w\nprint(f())\n"), "4\n");
+  EXPECT_EQ(Output("from __future__ import annotations\nz: undefined_name = 3\nprint(z)\n"),
+            "3\n");
+  EXPECT_EQ(Error("d = {}\nd[k]: int\n"), "line 2: NameError: name 'k' is not defined");
+  // range slices keep the bounds CPython computes, empty or not
+  EXPECT_EQ(Output("print(range(10)[5:2], range(10)[1:8:3], range(10)[::-1], range(5)[10:])\n"),
+            "range(5, 2) range(1, 8, 3) range(9, -1, -1) range(5, 5)\n");
+  // a nested format field may have a spec of its own; a backslash in a field's string may not
+  EXPECT_EQ(Output("print(f'{5:{4:>3}x}|' if False else f'{5:{3}}|')\n"), "  5|\n");
+  EXPECT_EQ(Error("x = f'{5:{4:{3}}}'"),
+            "line 1: SyntaxError: f-string: expressions nested too deeply");
+  EXPECT_EQ(Error("x = f\"{'a\\tb'}\""),
+            "line 1: SyntaxError: f-string expression part cannot include a backslash");
+  // str.format's field names
+  EXPECT_EQ(Error("'{a[0]b{} [k]}'.format(a=[1])"),
+            "line 1: ValueError: unexpected '{' in field name");
+  EXPECT_EQ(Output("print('{0[a:b]}'.format({'a:b': 5}))\n"), "5\n");
+  EXPECT_EQ(Error("'{0[0]x}'.format([1])"),
+            "line 1: ValueError: Only '.' or '[' may follow ']' in format field specifier");
 }
 
 }  // namespace

@@ -345,6 +345,7 @@ bool OrderedCompare(CompareOp op, const Value& a, const Value& b) {
 // Python's slice.indices(): clamped start, stop and step, and the number of items
 struct SliceRange {
   int64_t start, step, length;
+  int64_t stop;  // the clamped stop index (range slices keep it)
   // the k-th index of the slice, k < length (computed from k, so that stepping past the end
   // cannot overflow)
   int64_t At(int64_t k) const { return start + k * step; }
@@ -381,7 +382,7 @@ SliceRange ComputeSlice(const Value& lower, const Value& upper, const Value& ste
   int64_t count = 0;
   if (step > 0 && stop > start) count = (stop - start - 1) / step + 1;
   if (step < 0 && stop < start) count = (start - stop - 1) / (-step) + 1;
-  return {start, step, count};
+  return {start, step, count, stop};
 }
 
 // the index into a sequence of `length`, or -1 when out of range
@@ -678,12 +679,13 @@ Value GetSlice(const Value& object, const Value& lower, const Value& upper, cons
     }
     case Value::Kind::kObject:
       if (auto range = object.ObjectAs<Range>()) {
+        // CPython's bounds: the clamped slice indices mapped through the range, empty or not
         SliceRange r = ComputeSlice(lower, upper, step, range->size());
-        int64_t new_step = CheckedMul(range->step(), r.step);
-        if (r.length == 0) return Value::Object(std::make_shared<Range>(0, 0, new_step));
-        int64_t start = range->At(r.start);
-        return Value::Object(std::make_shared<Range>(
-            start, CheckedAdd(start, CheckedMul(new_step, r.length)), new_step));
+        auto item = [&](int64_t i) {
+          return CheckedAdd(range->start(), CheckedMul(i, range->step()));
+        };
+        return Value::Object(std::make_shared<Range>(item(r.start), item(r.stop),
+                                                     CheckedMul(range->step(), r.step)));
       }
       throw TypeError(Quoted(object) + " object does not support slicing");
     case Value::Kind::kDict:

@@ -414,7 +414,8 @@ class Parser {
     return stmt;
   }
 
-  // x: int = 5 assigns; x: int alone does nothing (the annotation is never evaluated)
+  // x: int = 5 assigns. As in CPython, the annotation is evaluated (last) only at module level
+  // and without `from __future__ import annotations`; `a[i]: int` alone then evaluates a and i.
   StmtPtr ParseAnnotated(ExprPtr target) {
     int line = target->line;
     Next();
@@ -422,12 +423,27 @@ class Parser {
       throw SyntaxError("only single target (not tuple) can be annotated", line);
     }
     CheckTarget(*target, "assign to");
-    ParseTest();
-    if (!AcceptOp("=")) return std::make_unique<SimpleStmt>(StmtKind::kPass, line);
-    auto assign = std::make_unique<AssignStmt>(line);
-    assign->targets.push_back(std::move(target));
-    assign->value = ParseStarExpressions();
-    return assign;
+    ExprPtr annotation = ParseTest();
+    if (function_depth_ > 0 || postponed_annotations_) annotation.reset();
+    if (AcceptOp("=")) {
+      auto assign = std::make_unique<AssignStmt>(line);
+      assign->targets.push_back(std::move(target));
+      assign->value = ParseStarExpressions();
+      assign->annotation = std::move(annotation);
+      return assign;
+    }
+    if (!annotation) return std::make_unique<SimpleStmt>(StmtKind::kPass, line);
+    // what is evaluated, in order, as the elements of a tuple nobody keeps
+    auto evaluated = std::make_unique<SequenceExpr>(ExprKind::kTuple, line);
+    if (target->kind == ExprKind::kAttribute) {
+      evaluated->elements.push_back(std::move(static_cast<AttributeExpr&>(*target).object));
+    } else if (target->kind == ExprKind::kSubscript) {
+      auto& sub = static_cast<SubscriptExpr&>(*target);
+      evaluated->elements.push_back(std::move(sub.object));
+      if (sub.index->kind != ExprKind::kSlice) evaluated->elements.push_back(std::move(sub.index));
+    }
+    evaluated->elements.push_back(std::move(annotation));
+    return std::make_unique<ExprStmt>(line, std::move(evaluated));
   }
 
   // refuses what cannot be assigned to (or deleted, `verb` "delete")
@@ -526,6 +542,7 @@ class Parser {
       std::string name = ExpectName();
       if (name[0] == '_' && stmt->module != "__future__") throw AttributeRefused(name, Line());
       std::string alias = AcceptKeyword("as") ? ExpectName() : name;
+      if (stmt->module == "__future__" && name == "annotations") postponed_annotations_ = true;
       stmt->names.emplace_back(std::move(name), std::move(alias));
     } while (AcceptOp(","));
     if (parenthesized) ExpectOp(")");
@@ -1354,8 +1371,8 @@ class Parser {
   }
 
   // splits an f-string's text into literal parts and {expr!conversion:spec} fields
+  // (a format spec is parsed at nesting 1, one inside it at 2, which may hold text only)
   std::vector<FStringPart> ParseFString(std::string_view text, bool raw, int line, int nesting) {
-    if (nesting > 1) throw SyntaxError("f-string: expressions nested too deeply", line);
     std::vector<FStringPart> parts;
     std::string literal;
     auto flush = [&] {
@@ -1377,6 +1394,7 @@ class Parser {
       } else if (c == '}') {
         throw SyntaxError("f-string: single '}' is not allowed", line);
       } else if (c == '{') {
+        if (nesting > 1) throw SyntaxError("f-string: expressions nested too deeply", line);
         flush();
         parts.push_back(ParseFStringField(text, i, raw, line, nesting));
       } else {
@@ -1396,6 +1414,10 @@ class Parser {
     char quote = 0;
     for (; i < text.size(); ++i) {
       char c = text[i];
+      // 3.11 refuses a backslash anywhere in the expression, in its strings too
+      if (c == '\\') {
+        throw SyntaxError("f-string expression part cannot include a backslash", field_line);
+      }
       if (quote) {
         if (c == quote) quote = 0;
         continue;
@@ -1409,8 +1431,6 @@ class Parser {
       } else if (brackets == 0 && (c == '}' || c == ':' ||
                                    (c == '!' && (i + 1 >= text.size() || text[i + 1] != '=')))) {
         break;
-      } else if (c == '\\') {
-        throw SyntaxError("f-string expression part cannot include a backslash", field_line);
       } else if (c == '#') {
         throw SyntaxError("f-string expression part cannot include '#'", field_line);
       }
@@ -1479,6 +1499,8 @@ class Parser {
   size_t pos_ = 0;
   int depth_;
   int function_depth_ = 0;
+  // `from __future__ import annotations`: annotations are never evaluated
+  bool postponed_annotations_ = false;
   int loop_depth_ = 0;
 };
 
