@@ -99,19 +99,20 @@ std::string KnownDifference(const Outcome& here, const std::string& cpython_outp
   }
   if (here.error == "RecursionError") return "recursion depth 100";
   if (here.error == "NameError") {
-    for (const char* name : {"eval", "exec", "compile", "open", "input", "getattr", "setattr",
-                             "delattr", "globals", "locals", "vars", "dir", "frozenset", "iter",
-                             "next", "object", "slice", "callable", "id", "bytes", "super"}) {
+    for (const char* name :
+         {"eval",    "exec",    "compile", "open",     "input", "getattr",   "setattr",
+          "delattr", "globals", "locals",  "vars",     "dir",   "frozenset", "iter",
+          "next",    "object",  "slice",   "callable", "id",    "bytes",     "super"}) {
       if (here.message.find("name '" + std::string(name) + "' is not defined") !=
           std::string::npos) {
         return "built-in left out";
       }
     }
   }
-  for (const char* text : {" at 0x", "dict_keys(", "dict_values(", "dict_items(", "<map object",
-                           "<zip object", "<filter object", "<enumerate object", "<generator",
-                           "reverseiterator", "<function ", "<built-in", "<class 'function'>",
-                           "<class 'range'>", "<class 'module'>", "<module "}) {
+  for (const char* text :
+       {" at 0x", "dict_keys(", "dict_values(", "dict_items(", "<map object", "<zip object",
+        "<filter object", "<enumerate object", "<generator", "reverseiterator", "<function ",
+        "<built-in", "<class 'function'>", "<class 'range'>", "<class 'module'>", "<module "}) {
     if (cpython_output.find(text) != std::string::npos) return "iterators, views and functions";
   }
   return "";
@@ -156,7 +157,8 @@ void Compare(const i2a::Json& record, const i2a::script::Limits& limits, Excuse 
 
 void Report(const Tally& tally, const std::string& what) {
   std::string excluded;
-  for (const auto& [reason, n] : tally.excluded) excluded += " " + reason + ": " + std::to_string(n);
+  for (const auto& [reason, n] : tally.excluded)
+    excluded += " " + reason + ": " + std::to_string(n);
   std::printf("%s: %d compared, %d differ, excluded:%s\n", what.c_str(), tally.compared,
               tally.mismatched, excluded.empty() ? " none" : excluded.c_str());
   for (const std::string& m : tally.mismatches) ADD_FAILURE() << m;

@@ -740,8 +740,8 @@ Table MakeTable() {
   for (Base base : {Base{"hex", 16, "0x"}, Base{"oct", 8, "0o"}, Base{"bin", 2, "0b"}}) {
     b.Add({.name = base.name,
            .params = {{"number"}},
-           .doc = std::string("The integer in base ") + std::to_string(base.radix) +
-                  ", prefixed " + base.prefix + ".",
+           .doc = std::string("The integer in base ") + std::to_string(base.radix) + ", prefixed " +
+                  base.prefix + ".",
            .callback = [base](const Args& a) { return IntInBase(a, base.radix, base.prefix); },
            .positional_only = 1});
   }

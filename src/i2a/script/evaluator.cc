@@ -30,8 +30,9 @@ std::string CalleeName(const Value& callee) {
 // a str CPython interns as a constant: ASCII letters, digits and underscores, not empty
 bool IsNameLike(const Value& v) {
   if (!v.is_str() || v.AsStr().empty()) return false;
-  return std::all_of(v.AsStr().begin(), v.AsStr().end(),
-                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  return std::all_of(v.AsStr().begin(), v.AsStr().end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
 }
 
 // sets the line of an error that does not have one yet

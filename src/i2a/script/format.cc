@@ -427,7 +427,8 @@ class StringFormatter {
       if (name[i] == '.') {
         throw ScriptError("SandboxError", "attribute access in format fields is not allowed");
       }
-      if (name[i] != '[') throw ValueError("Only '.' or '[' may follow ']' in format field specifier");
+      if (name[i] != '[')
+        throw ValueError("Only '.' or '[' may follow ']' in format field specifier");
       size_t close = name.find(']', i);
       if (close == std::string_view::npos) throw ValueError("Missing ']' in format string");
       std::string key(name.substr(i + 1, close - i - 1));

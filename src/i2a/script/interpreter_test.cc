@@ -392,15 +392,13 @@ TEST(Language, EllipsisAndPassBodies) {
   EXPECT_EQ(Output("def todo():\n    ...\nclass_ = 1\nprint(todo(), class_)\n"), "None 1\n");
 }
 
-
 // differences the differential test found against CPython 3.11, now as CPython does them
 TEST(Language, AsCPythonWhereTheDifferentialTestDisagreed) {
   // module-level annotations are evaluated, after the value; those inside functions are not
   EXPECT_EQ(Error("x: int = 1\ny: undefined_name\n"),
             "line 2: NameError: name 'undefined_name' is not defined");
   EXPECT_EQ(Output("def f():\n    w: undefined_name = 4\n    return w\nprint(f())\n"), "4\n");
-  EXPECT_EQ(Output("from __future__ import annotations\nz: undefined_name = 3\nprint(z)\n"),
-            "3\n");
+  EXPECT_EQ(Output("from __future__ import annotations\nz: undefined_name = 3\nprint(z)\n"), "3\n");
   EXPECT_EQ(Error("d = {}\nd[k]: int\n"), "line 2: NameError: name 'k' is not defined");
   // range slices keep the bounds CPython computes, empty or not
   EXPECT_EQ(Output("print(range(10)[5:2], range(10)[1:8:3], range(10)[::-1], range(5)[10:])\n"),

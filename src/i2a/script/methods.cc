@@ -751,8 +751,7 @@ std::vector<HostFunction> StrMethods() {
   return {
       {.name = "lower",
        .callback = [](const Args& a) { return NewStr(MapCase(Self(a), ToLower)); }},
-      {.name = "upper",
-       .callback = [](const Args& a) { return NewStr(Upper(Self(a))); }},
+      {.name = "upper", .callback = [](const Args& a) { return NewStr(Upper(Self(a))); }},
       unary("title", Title),
       unary("capitalize", Capitalize),
       {.name = "strip",
@@ -944,8 +943,10 @@ const MethodTable* TableNamed(const std::string& type) {
   static const auto tables = [] {
     ActiveRuntime no_run(nullptr);  // shared by every run, so owned by none
     return std::unordered_map<std::string, MethodTable>{
-        {"str", MakeTable("str", StrMethods())},     {"list", MakeTable("list", ListMethods())},
-        {"dict", MakeTable("dict", DictMethods())},  {"tuple", MakeTable("tuple", TupleMethods())},
+        {"str", MakeTable("str", StrMethods())},
+        {"list", MakeTable("list", ListMethods())},
+        {"dict", MakeTable("dict", DictMethods())},
+        {"tuple", MakeTable("tuple", TupleMethods())},
         {"set", MakeTable("set", SetMethods())}};
   }();
   auto it = tables.find(type);
@@ -965,8 +966,8 @@ const MethodTable* TableFor(const Value& v) {
   }
 }
 
-std::optional<Value> MethodOf(const MethodTable* table, const Value& self,
-                              const std::string& name, bool unbound) {
+std::optional<Value> MethodOf(const MethodTable* table, const Value& self, const std::string& name,
+                              bool unbound) {
   if (!table) return std::nullopt;
   auto it = table->find(name);
   if (it == table->end()) return std::nullopt;

@@ -48,16 +48,15 @@ TEST(Sandbox, NoReflection) {
 // __name__ reads a str and nothing else: what lies behind it, and every other dunder of the
 // values that have one, stay refused
 TEST(Sandbox, NameIsTheOnlyDunder) {
-  for (const char* attribute : {"__qualname__", "__module__", "__class__", "__self__",
-                                "__objclass__", "__globals__", "__code__", "__closure__",
-                                "__dict__", "__mro__", "__bases__", "__subclasses__",
-                                "__builtins__", "__func__", "__wrapped__", "__call__"}) {
+  for (const char* attribute :
+       {"__qualname__", "__module__", "__class__", "__self__", "__objclass__", "__globals__",
+        "__code__", "__closure__", "__dict__", "__mro__", "__bases__", "__subclasses__",
+        "__builtins__", "__func__", "__wrapped__", "__call__"}) {
     for (const char* object : {"len", "str", "str.lower", "[].append", "f", "ValueError",
                                "type(None)", "math", "f.__name__"}) {
       EXPECT_EQ(RefusedThenUsable(std::string("import math\ndef f():\n    pass\nx = ") + object +
                                   "." + attribute),
-                std::string("line 4: SandboxError: access to '") + attribute +
-                    "' is not allowed");
+                std::string("line 4: SandboxError: access to '") + attribute + "' is not allowed");
     }
   }
   EXPECT_EQ(RefusedThenUsable("def f():\n    pass\nf.__name__ = 'g'"),

@@ -391,6 +391,39 @@ Value AsSetValue(const Value& other) {
   return s;
 }
 
+// calls `f` on each element of a set, or each item of another iterable, until it returns false;
+// false when it did
+template <typename F>
+bool EachElement(const Value& iterable, F f) {
+  if (iterable.is_set()) {
+    for (const Value& x : iterable.AsSet().Elements()) {
+      Tick();
+      if (!f(x)) return false;
+    }
+    return true;
+  }
+  Iterator it(iterable);
+  while (std::optional<Value> x = it.Next()) {
+    if (!f(*x)) return false;
+  }
+  return true;
+}
+
+// what CPython walks, and the set it looks each element up in, for `s & other` and
+// `s.isdisjoint(other)`: the smaller of two sets walked against the larger, or any other
+// iterable walked against s
+std::pair<const Value*, const Set*> WalkAndProbe(const Value& s, const Value& other) {
+  if (other.is_set() && other.AsSet().size() > s.AsSet().size()) return {&s, &other.AsSet()};
+  return {&other, &s.AsSet()};
+}
+
+// `s -= s` and `s ^= s` empty s
+bool ClearedAsItself(const Value& s, const Value& other) {
+  if (!Identical(s, other)) return false;
+  s.AsSet().Clear();
+  return true;
+}
+
 }  // namespace
 
 Value SetCopy(const Value& s) {
@@ -408,43 +441,26 @@ Value SetUnion(const Value& s, const Value& other) {
 Value SetIntersection(const Value& s, const Value& other) {
   if (Identical(s, other)) return SetCopy(s);
   Value result = Value::NewSet();
-  if (other.is_set()) {
-    // walks the smaller set, looking each element up in the larger one
-    const Set* larger = &s.AsSet();
-    const Set* smaller = &other.AsSet();
-    if (smaller->size() > larger->size()) std::swap(larger, smaller);
-    for (const Value& x : smaller->Elements()) {
-      Tick();
-      if (larger->Contains(x)) result.AsSet().Add(x);
-    }
-    return result;
-  }
-  Iterator it(other);
-  while (std::optional<Value> x = it.Next()) {
-    if (s.AsSet().Contains(*x)) result.AsSet().Add(*x);
-  }
+  auto [walked, probed] = WalkAndProbe(s, other);
+  EachElement(*walked, [&](const Value& x) {
+    if (probed->Contains(x)) result.AsSet().Add(x);
+    return true;
+  });
   return result;
 }
 
 void SetDifferenceUpdate(const Value& s, const Value& other) {
-  Set& set = s.AsSet();
-  if (Identical(s, other)) {
-    set.Clear();
-    return;
+  if (ClearedAsItself(s, other)) return;
+  Value removed = other;
+  // a much larger other: only the common elements matter
+  if (other.is_set() && (other.AsSet().size() >> 3) > s.AsSet().size()) {
+    removed = SetIntersection(s, other);
   }
-  if (other.is_set()) {
-    Value removed = other;
-    // a much larger other: only the common elements matter
-    if ((other.AsSet().size() >> 3) > set.size()) removed = SetIntersection(s, other);
-    for (const Value& x : removed.AsSet().Elements()) {
-      Tick();
-      set.Discard(x);
-    }
-  } else {
-    Iterator it(other);
-    while (std::optional<Value> x = it.Next()) set.Discard(*x);
-  }
-  set.CompactAfterRemovals();
+  EachElement(removed, [&](const Value& x) {
+    s.AsSet().Discard(x);
+    return true;
+  });
+  s.AsSet().CompactAfterRemovals();
 }
 
 Value SetDifference(const Value& s, const Value& other) {
@@ -466,11 +482,8 @@ Value SetDifference(const Value& s, const Value& other) {
 }
 
 void SetSymmetricDifferenceUpdate(const Value& s, const Value& other) {
+  if (ClearedAsItself(s, other)) return;
   Set& set = s.AsSet();
-  if (Identical(s, other)) {
-    set.Clear();
-    return;
-  }
   std::vector<Value> elements;
   if (other.is_dict()) {
     for (const Dict::Entry* e : other.AsDict().Entries()) elements.push_back(e->key);
@@ -493,38 +506,17 @@ Value SetSymmetricDifference(const Value& s, const Value& other) {
 bool SetIsSubset(const Value& s, const Value& other) {
   Value o = AsSetValue(other);
   if (s.AsSet().size() > o.AsSet().size()) return false;
-  for (const Value& x : s.AsSet().Elements()) {
-    Tick();
-    if (!o.AsSet().Contains(x)) return false;
-  }
-  return true;
+  return EachElement(s, [&](const Value& x) { return o.AsSet().Contains(x); });
 }
 
 bool SetIsSuperset(const Value& s, const Value& other) {
   if (other.is_set()) return SetIsSubset(other, s);
-  Iterator it(other);
-  while (std::optional<Value> x = it.Next()) {
-    if (!s.AsSet().Contains(*x)) return false;
-  }
-  return true;
+  return EachElement(other, [&](const Value& x) { return s.AsSet().Contains(x); });
 }
 
 bool SetIsDisjoint(const Value& s, const Value& other) {
-  if (other.is_set()) {
-    const Set* larger = &s.AsSet();
-    const Set* smaller = &other.AsSet();
-    if (smaller->size() > larger->size()) std::swap(larger, smaller);
-    for (const Value& x : smaller->Elements()) {
-      Tick();
-      if (larger->Contains(x)) return false;
-    }
-    return true;
-  }
-  Iterator it(other);
-  while (std::optional<Value> x = it.Next()) {
-    if (s.AsSet().Contains(*x)) return false;
-  }
-  return true;
+  auto [walked, probed] = WalkAndProbe(s, other);
+  return EachElement(*walked, [&](const Value& x) { return !probed->Contains(x); });
 }
 
 }  // namespace internal

@@ -47,8 +47,10 @@ TEST(Sets, PrintAndComputeAsInCPython) {
   EXPECT_EQ(Eval(R"py(sorted({3, -1, 2}))py"), R"py([-1, 2, 3])py");
   EXPECT_EQ(Eval(R"py({(1, 2), (2, 1)})py"), R"py({(1, 2), (2, 1)})py");
   EXPECT_EQ(Eval(R"py({-1, -2, 0})py"), R"py({0, -1, -2})py");
-  EXPECT_EQ(Eval(R"py({100, 36, 4}.symmetric_difference(list(range(6))))py"), R"py({0, 1, 2, 3, 36, 5, 100})py");
-  EXPECT_EQ(Eval(R"py(hex(255), hex(-255), hex(0), bin(5), bin(-5), oct(8), oct(-8))py"), R"py(('0xff', '-0xff', '0x0', '0b101', '-0b101', '0o10', '-0o10'))py");
+  EXPECT_EQ(Eval(R"py({100, 36, 4}.symmetric_difference(list(range(6))))py"),
+            R"py({0, 1, 2, 3, 36, 5, 100})py");
+  EXPECT_EQ(Eval(R"py(hex(255), hex(-255), hex(0), bin(5), bin(-5), oct(8), oct(-8))py"),
+            R"py(('0xff', '-0xff', '0x0', '0b101', '-0b101', '0o10', '-0o10'))py");
   EXPECT_EQ(Eval(R"py(hex(-9223372036854775807 - 1))py"), R"py('-0x8000000000000000')py");
   EXPECT_EQ(Eval(R"py(hex(True))py"), R"py('0x1')py");
   EXPECT_EQ(Eval(R"py(sorted(['b', 'A', 'c'], key=str.lower))py"), R"py(['A', 'b', 'c'])py");
@@ -59,12 +61,16 @@ TEST(Sets, PrintAndComputeAsInCPython) {
   EXPECT_EQ(Eval(R"py(type(str.lower))py"), R"py(<class 'method_descriptor'>)py");
   EXPECT_EQ(Eval(R"py(dict.get({'a': 1}, 'a'))py"), R"py(1)py");
   EXPECT_EQ(Eval(R"py(set.union({1}, [2]))py"), R"py({1, 2})py");
-  EXPECT_EQ(Eval(R"py(len.__name__, str.__name__, ValueError.__name__, type(None).__name__)py"), R"py(('len', 'str', 'ValueError', 'NoneType'))py");
+  EXPECT_EQ(Eval(R"py(len.__name__, str.__name__, ValueError.__name__, type(None).__name__)py"),
+            R"py(('len', 'str', 'ValueError', 'NoneType'))py");
   EXPECT_EQ(Eval(R"py((lambda: 0).__name__)py"), R"py('<lambda>')py");
   EXPECT_EQ(Eval(R"py(str.lower.__name__, [].append.__name__)py"), R"py(('lower', 'append'))py");
-  EXPECT_EQ(Eval(R"py(type({1}), type({1}) == set, isinstance({1}, set))py"), R"py((<class 'set'>, True, True))py");
-  EXPECT_EQ(Eval(R"py(hash(-1), hash(1.5), hash((1, 2)), hash('a'), hash(2 ** 61))py"), R"py((-2, 1152921504606846977, -3550055125485641917, 4644417185603328019, 1))py");
-  EXPECT_EQ(Eval(R"py('straße'.upper(), 'ßa'.title(), 'ärger'.capitalize(), 'ß'.capitalize())py"), R"py(('STRASSE', 'Ssa', 'Ärger', 'Ss'))py");
+  EXPECT_EQ(Eval(R"py(type({1}), type({1}) == set, isinstance({1}, set))py"),
+            R"py((<class 'set'>, True, True))py");
+  EXPECT_EQ(Eval(R"py(hash(-1), hash(1.5), hash((1, 2)), hash('a'), hash(2 ** 61))py"),
+            R"py((-2, 1152921504606846977, -3550055125485641917, 4644417185603328019, 1))py");
+  EXPECT_EQ(Eval(R"py('straße'.upper(), 'ßa'.title(), 'ärger'.capitalize(), 'ß'.capitalize())py"),
+            R"py(('STRASSE', 'Ssa', 'Ärger', 'Ss'))py");
   EXPECT_EQ(Eval(R"py(f'{ {1, 2} }')py"), R"py('{1, 2}')py");
   EXPECT_EQ(Eval(R"py(str({1}), repr(set()), '%s' % ({1},))py"), R"py(('{1}', 'set()', '{1}'))py");
 }
@@ -121,9 +127,11 @@ TEST(UnboundMethods, CheckTheirFirstArgument) {
   EXPECT_EQ(Error("str.lower(5)"),
             "line 1: TypeError: descriptor 'lower' for 'str' objects doesn't apply to a 'int' "
             "object");
-  EXPECT_EQ(Error("str.lower()"), "line 1: TypeError: unbound method str.lower() needs an argument");
-  EXPECT_EQ(Error("str.nothing"), "line 1: AttributeError: type object 'str' has no attribute "
-                                  "'nothing'");
+  EXPECT_EQ(Error("str.lower()"),
+            "line 1: TypeError: unbound method str.lower() needs an argument");
+  EXPECT_EQ(Error("str.nothing"),
+            "line 1: AttributeError: type object 'str' has no attribute "
+            "'nothing'");
   EXPECT_EQ(Output("xs = [3, 1]\nlist.sort(xs, key=lambda v: v)\nlist.append(xs, 5)\nprint(xs)\n"),
             "[1, 3, 5]\n");
 }
@@ -135,8 +143,9 @@ TEST(Name, ReadsTheNameOfClassesFunctionsAndModules) {
                    "import math\nprint(math.__name__, math.sqrt.__name__, type(f).__name__)\n"
                    "print(f'{type(1.5).__name__}')\n"),
             "ValueError f print int\nmath sqrt function\nfloat\n");
-  EXPECT_EQ(Error("(1).__name__"), "line 1: AttributeError: 'int' object has no attribute "
-                                   "'__name__'");
+  EXPECT_EQ(Error("(1).__name__"),
+            "line 1: AttributeError: 'int' object has no attribute "
+            "'__name__'");
   EXPECT_EQ(Error("try:\n    1 / 0\nexcept Exception as e:\n    e.__name__\n"),
             "line 4: AttributeError: 'ZeroDivisionError' object has no attribute '__name__'");
 }

@@ -1,10 +1,10 @@
 // Values of the script language: what programs compute with, and what host functions receive
 // and return.
 //
-// A `Value` is None, a bool, a 64-bit int, a float, a str, a list, a tuple, a dict, a set, a function
-// (defined by the program, a host function, or a bound method of a built-in type) or an opaque
-// host object. Lists and dicts are shared like Python's: copying a Value copies a reference, so
-// `a = b; a.append(1)` changes b. Dicts keep insertion order.
+// A `Value` is None, a bool, a 64-bit int, a float, a str, a list, a tuple, a dict, a set, a
+// function (defined by the program, a host function, or a bound method of a built-in type) or an
+// opaque host object. Lists and dicts are shared like Python's: copying a Value copies a reference,
+// so `a = b; a.append(1)` changes b. Dicts keep insertion order.
 //
 //   Value list = Value::NewList({Value::Int(1), Value::Str("a")});
 //   list.AsList().items.push_back(Value::None());
@@ -297,8 +297,8 @@ class Set : public GcObject {
   static void InsertClean(std::vector<Slot>& table, const Value& key, int64_t hash);
 
   std::vector<Slot> slots_ = std::vector<Slot>(8);
-  size_t fill_ = 0;  // active and dummy slots
-  size_t used_ = 0;  // active slots
+  size_t fill_ = 0;    // active and dummy slots
+  size_t used_ = 0;    // active slots
   size_t finger_ = 0;  // where pop() looks first
 };
 
