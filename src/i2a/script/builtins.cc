@@ -200,7 +200,14 @@ Value Abs(const Args& a) {
 // round(x, n) for an int and n < 0: to a multiple of 10**-n, ties to even
 int64_t RoundInt(int64_t x, int64_t ndigits) {
   if (ndigits >= 0) return x;
-  if (ndigits < -18) return 0;
+  if (ndigits < -18) {
+    // to a multiple of 10**19: 0, or +-10**19, past 64 bits, for |x| above half of it
+    __int128 magnitude = x < 0 ? -static_cast<__int128>(x) : x;
+    if (ndigits == -19 && magnitude > static_cast<__int128>(5'000'000'000'000'000'000ull)) {
+      throw ScriptError("OverflowError", "integer result too large (ints are 64-bit)");
+    }
+    return 0;
+  }
   int64_t p = 1;
   for (int64_t i = 0; i < -ndigits; ++i) p *= 10;
   int64_t q = x / p;

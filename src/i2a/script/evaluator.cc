@@ -597,8 +597,11 @@ Value Evaluator::EvalExpression(const Expr& e, Frame& f) {
       return EvalComprehension(static_cast<const ComprehensionExpr&>(e), f);
     case ExprKind::kLambda:
       return MakeFunction(*static_cast<const LambdaExpr&>(e).function, f);
-    case ExprKind::kSlice:
+    case ExprKind::kSlice: {
+      // its bounds first, as CPython builds the slice before it finds no use for it
+      EvalSlice(static_cast<const SliceExpr&>(e), f);
       throw TypeError("slices are only supported as the only index (a[i:j], not a[i:j, k])");
+    }
     case ExprKind::kStarred:
       throw ScriptError("SyntaxError", "can't use starred expression here");
   }

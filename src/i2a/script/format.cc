@@ -571,6 +571,7 @@ std::string PercentFormat(std::string_view format, const Value& args) {
     }
     ++i;
     if (i >= format.size()) throw ValueError("incomplete format");
+    size_t directive_start = i;
     Directive d;
     std::optional<Value> keyed;
     if (format[i] == '(') {
@@ -609,7 +610,9 @@ std::string PercentFormat(std::string_view format, const Value& args) {
     while (i < format.size() && (format[i] == 'h' || format[i] == 'l' || format[i] == 'L')) ++i;
     if (i >= format.size()) throw ValueError("incomplete format");
     char c = format[i];
-    if (c == '%') {
+    // "%%" is a '%'; with a key, flags, width or precision between, CPython takes an argument
+    // and then refuses the '%' as a conversion
+    if (c == '%' && i == directive_start) {
       out += '%';
       continue;
     }

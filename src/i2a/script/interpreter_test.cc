@@ -415,6 +415,18 @@ TEST(Language, AsCPythonWhereTheDifferentialTestDisagreed) {
   EXPECT_EQ(Output("print('{0[a:b]}'.format({'a:b': 5}))\n"), "5\n");
   EXPECT_EQ(Error("'{0[0]x}'.format([1])"),
             "line 1: ValueError: Only '.' or '[' may follow ']' in format field specifier");
+  // '%' after a width or precision takes an argument and is then refused as a conversion
+  EXPECT_EQ(Output("print('%5%' % () if False else '%%|%s' % 1)\n"), "%|1\n");
+  EXPECT_EQ(Error("'%5%' % ()"), "line 1: TypeError: not enough arguments for format string");
+  EXPECT_EQ(Error("'%5%' % (1,)"),
+            "line 1: ValueError: unsupported format character '%' (0x25) at index 2");
+  // a slice inside a tuple index has its bounds evaluated before it is refused
+  EXPECT_EQ(Error("x = [][:undefined_name, 1]"),
+            "line 1: NameError: name 'undefined_name' is not defined");
+  // rounding past 64 bits overflows instead of giving 0
+  EXPECT_EQ(Error("round(-9223372036854775807, -19)"),
+            "line 1: OverflowError: integer result too large (ints are 64-bit)");
+  EXPECT_EQ(Output("print(round(4999999999999999999, -19), round(123, -20))\n"), "0 0\n");
 }
 
 }  // namespace

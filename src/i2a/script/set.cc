@@ -180,6 +180,23 @@ int64_t HashTuple(const std::vector<Value>& items, int depth) {
 
 bool SameKey(const Value& a, const Value& b) { return Identical(a, b) || Equals(a, b); }
 
+// CPython's probe sequence for `hash` in a table of mask + 1 slots: each start slot and the nine
+// after it while they fit, then a jump perturbed by the hash's higher bits; the first slot
+// `stop` accepts (the table always has an empty one)
+template <typename Stop>
+size_t Probe(size_t mask, int64_t hash, Stop stop) {
+  size_t perturb = static_cast<size_t>(hash);
+  size_t i = perturb & mask;
+  while (true) {
+    size_t probes = i + kLinearProbes <= mask ? kLinearProbes : 0;
+    for (size_t j = i; j <= i + probes; ++j) {
+      if (stop(j)) return j;
+    }
+    perturb >>= kPerturbShift;
+    i = (i * 5 + 1 + perturb) & mask;
+  }
+}
+
 }  // namespace
 
 int64_t PyHash(const Value& v) { return HashAt(v, 0); }
@@ -193,21 +210,11 @@ void Set::AppendReferences(std::vector<GcObject*>& out) const {
 }
 
 size_t Set::Lookup(const Value& key, int64_t hash) const {
-  size_t mask = slots_.size() - 1;
-  size_t perturb = static_cast<size_t>(hash);
-  size_t i = perturb & mask;
-  while (true) {
-    size_t probes = i + kLinearProbes <= mask ? kLinearProbes : 0;
-    for (size_t j = i; j <= i + probes; ++j) {
-      const Slot& slot = slots_[j];
-      if (slot.state == SlotState::kEmpty) return j;
-      if (slot.state == SlotState::kActive && slot.hash == hash && SameKey(slot.key, key)) {
-        return j;
-      }
-    }
-    perturb >>= kPerturbShift;
-    i = (i * 5 + 1 + perturb) & mask;
-  }
+  return Probe(slots_.size() - 1, hash, [&](size_t j) {
+    const Slot& slot = slots_[j];
+    return slot.state == SlotState::kEmpty ||
+           (slot.state == SlotState::kActive && slot.hash == hash && SameKey(slot.key, key));
+  });
 }
 
 bool Set::Contains(const Value& key) const {
@@ -220,52 +227,28 @@ bool Set::Add(const Value& key) { return AddEntry(key, PyHash(key)); }
 // that ends it is filled (and the table may grow)
 bool Set::AddEntry(const Value& key, int64_t hash) {
   size_t mask = slots_.size() - 1;
-  size_t perturb = static_cast<size_t>(hash);
-  size_t i = perturb & mask;
   std::optional<size_t> free_slot;
-  while (true) {
-    size_t probes = i + kLinearProbes <= mask ? kLinearProbes : 0;
-    for (size_t j = i; j <= i + probes; ++j) {
-      Slot& slot = slots_[j];
-      if (slot.state == SlotState::kEmpty) {
-        internal::CheckContainerSize("set", used_ + 1);
-        internal::ChargeMemory(sizeof(Slot));
-        ++used_;
-        if (free_slot) {
-          slots_[*free_slot] = Slot{key, hash, SlotState::kActive};
-          return true;
-        }
-        slot = Slot{key, hash, SlotState::kActive};
-        ++fill_;
-        if (fill_ * 5 >= mask * 3) Resize(used_ > 50000 ? used_ * 2 : used_ * 4);
-        return true;
-      }
-      if (slot.state == SlotState::kActive) {
-        if (slot.hash == hash && SameKey(slot.key, key)) return false;
-      } else if (!free_slot) {
-        free_slot = j;
-      }
-    }
-    perturb >>= kPerturbShift;
-    i = (i * 5 + 1 + perturb) & mask;
-  }
+  size_t at = Probe(mask, hash, [&](size_t j) {
+    const Slot& slot = slots_[j];
+    if (slot.state == SlotState::kDummy && !free_slot) free_slot = j;
+    return slot.state == SlotState::kEmpty ||
+           (slot.state == SlotState::kActive && slot.hash == hash && SameKey(slot.key, key));
+  });
+  if (slots_[at].state == SlotState::kActive) return false;
+  internal::CheckContainerSize("set", used_ + 1);
+  internal::ChargeMemory(sizeof(Slot));
+  ++used_;
+  slots_[free_slot.value_or(at)] = Slot{key, hash, SlotState::kActive};
+  if (free_slot) return true;
+  ++fill_;
+  if (fill_ * 5 >= mask * 3) Resize(used_ > 50000 ? used_ * 2 : used_ * 4);
+  return true;
 }
 
 void Set::InsertClean(std::vector<Slot>& table, const Value& key, int64_t hash) {
-  size_t mask = table.size() - 1;
-  size_t perturb = static_cast<size_t>(hash);
-  size_t i = perturb & mask;
-  while (true) {
-    size_t probes = i + kLinearProbes <= mask ? kLinearProbes : 0;
-    for (size_t j = i; j <= i + probes; ++j) {
-      if (table[j].state == SlotState::kEmpty) {
-        table[j] = Slot{key, hash, SlotState::kActive};
-        return;
-      }
-    }
-    perturb >>= kPerturbShift;
-    i = (i * 5 + 1 + perturb) & mask;
-  }
+  size_t at =
+      Probe(table.size() - 1, hash, [&](size_t j) { return table[j].state == SlotState::kEmpty; });
+  table[at] = Slot{key, hash, SlotState::kActive};
 }
 
 void Set::Resize(size_t min_used) {
