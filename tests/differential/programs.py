@@ -31,6 +31,7 @@ WORDS = ["apple", "Banana", "cherry", "kiwi", "Mango", "fig", "b", "", "a b", "z
 TEXTS = ["hello world", "  padded  ", "a,b,,c", "Mississippi", "CamelCaseText", "x-y-z",
          "123", "3.5", "Tab\there", "line1\nline2", "ÄÖü straße", "", "ab", "The Quick Fox"]
 SEPARATORS = [",", " ", "-", "ss", "", "x"]
+SHORT_NUMERALS = ["'ff'", "'101'", "'zz'", "'Q'", "'-7f'", "'0x1f'", "'12'", "' 7 '", "s[:4]"]
 
 
 class Generator:
@@ -77,7 +78,8 @@ class Generator:
             lambda: f"{self.list_expr(d - 1)}.index({a})", lambda: f"divmod({a}, {b})[{r.randint(0, 1)}]",
             lambda: f"pow({a}, {r.randint(0, 3)}, {r.choice(['7', '10', '-3', '1'])})",
             lambda: f"({a} if {self.bool_expr(d - 1)} else {b})", lambda: f"hash({a})",
-            lambda: f"int({self.str_expr(d - 1)}, {r.choice(['16', '2', '36', '0'])})",
+            # short texts: a long one in base 36 passes 64 bits
+            lambda: f"int({r.choice(SHORT_NUMERALS)}, {r.choice(['16', '2', '36', '0'])})",
             lambda: f"{self.list_expr(d - 1)}[{a}]", lambda: f"D.get({self.str_expr(d - 1)}, {b})",
             lambda: f"sorted({self.set_expr(d - 1)})[{r.randint(-2, 2)}]",
             lambda: f"int({r.choice(['True', 'False'])}) + {a}",

@@ -223,14 +223,14 @@ bool Set::Contains(const Value& key) const {
 
 bool Set::Add(const Value& key) { return AddEntry(key, PyHash(key)); }
 
-// set_add_entry: the first removed slot on the probe sequence is reused, else the empty slot
-// that ends it is filled (and the table may grow)
+// set_add_entry: the last removed slot on the probe sequence before its empty slot is reused
+// (as CPython 3.11 does, measured), else the empty slot is filled (and the table may grow)
 bool Set::AddEntry(const Value& key, int64_t hash) {
   size_t mask = slots_.size() - 1;
   std::optional<size_t> free_slot;
   size_t at = Probe(mask, hash, [&](size_t j) {
     const Slot& slot = slots_[j];
-    if (slot.state == SlotState::kDummy && !free_slot) free_slot = j;
+    if (slot.state == SlotState::kDummy) free_slot = j;
     return slot.state == SlotState::kEmpty ||
            (slot.state == SlotState::kActive && slot.hash == hash && SameKey(slot.key, key));
   });

@@ -85,9 +85,12 @@ TEST(Sets, OrderFollowsHowTheSetWasBuilt) {
                    "    s.add(v)\n"
                    "print(s)\n"),
             "{11, 43, 3, 38}\n[11, 43, 3, 38]\n{3, 43, 11, 38}\n");
-  // removed elements leave slots that later ones reuse
+  // removed elements leave slots that later ones reuse, the last on the way
   EXPECT_EQ(Output("s = set(range(6))\ns.discard(4)\ns.add(36)\nprint(s)\n"),
             "{0, 1, 2, 3, 36, 5}\n");
+  EXPECT_EQ(Output("s = set(range(8)) | {40, 73}\nfor x in [0, 2, 5]:\n    s.discard(x)\n"
+                   "s.add(32)\nprint(s)\n"),
+            "{1, 3, 4, 32, 6, 7, 40, 73}\n");
   EXPECT_EQ(Output("s = {1, 2, 3}\nprint(s.pop(), s.pop(), s)\n"), "1 2 {3}\n");
 }
 
