@@ -258,9 +258,11 @@ void Evaluator::ExecAugAssign(const AugAssignStmt& s, Frame& f) {
     return;
   }
   if (target.kind == ExprKind::kAttribute) {
+    // as CPython: read, evaluate, operate, and only then fail to store
     const auto& a = static_cast<const AttributeExpr&>(target);
     Value object = Eval(*a.object, f);
-    GetAttribute(object, a.name);
+    Value current = WithLine(target.line, [&] { return GetAttribute(object, a.name); });
+    InPlaceOperation(s.op, current, Eval(*s.value, f));
     throw ScriptError("AttributeError",
                       "'" + TypeName(object) + "' object attribute '" + a.name + "' is read-only");
   }

@@ -343,18 +343,31 @@ class StringFormatter {
   }
 
  private:
+  // the '}' closing the field opened at `open`; braces nest, but not inside the [...] of the
+  // field's name, which CPython skips whole
   static size_t FieldEnd(std::string_view text, size_t open) {
     int depth = 0;
+    bool nested = false;  // a field inside this one's spec
+    bool in_name = true;
     for (size_t i = open + 1; i < text.size(); ++i) {
-      if (text[i] == '{') ++depth;
+      if (in_name && depth == 0 && (text[i] == ':' || text[i] == '!')) in_name = false;
+      if (in_name && text[i] == '[') {
+        size_t close = text.find(']', i);
+        if (close == std::string_view::npos) break;
+        i = close;
+        continue;
+      }
+      if (text[i] == '{') {
+        ++depth;
+        nested = true;
+      }
       if (text[i] == '}') {
         if (depth == 0) return i;
         --depth;
       }
     }
-    throw ValueError(depth > 0 || open + 1 >= text.size()
-                         ? "expected '}' before end of string"
-                         : "Single '{' encountered in format string");
+    if (open + 1 >= text.size()) throw ValueError("Single '{' encountered in format string");
+    throw ValueError(nested ? "unmatched '{' in format spec" : "expected '}' before end of string");
   }
 
   // where a field's name ends: at ':' or '!' outside [...]; a '{' in it is CPython's ValueError

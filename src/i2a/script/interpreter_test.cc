@@ -415,6 +415,15 @@ TEST(Language, AsCPythonWhereTheDifferentialTestDisagreed) {
   EXPECT_EQ(Output("print('{0[a:b]}'.format({'a:b': 5}))\n"), "5\n");
   EXPECT_EQ(Error("'{0[0]x}'.format([1])"),
             "line 1: ValueError: Only '.' or '[' may follow ']' in format field specifier");
+  EXPECT_EQ(Error("'{a[0 {b[k]}'.format(a=[1])"),
+            "line 1: TypeError: list indices must be integers or slices, not str");
+  EXPECT_EQ(Error("'x{'.format(1)"), "line 1: ValueError: Single '{' encountered in format string");
+  EXPECT_EQ(Error("'{a'.format(1)"), "line 1: ValueError: expected '}' before end of string");
+  EXPECT_EQ(Error("'{0:{}'.format(1)"), "line 1: ValueError: unmatched '{' in format spec");
+  // `a.f op= v` reads, evaluates and operates before it fails to store
+  EXPECT_EQ(Error("a = [1]\na.sort &= ()"),
+            "line 2: TypeError: unsupported operand type(s) for &=: 'builtin_function_or_method' "
+            "and 'tuple'");
   // '%' after a width or precision takes an argument and is then refused as a conversion
   EXPECT_EQ(Output("print('%5%' % () if False else '%%|%s' % 1)\n"), "%|1\n");
   EXPECT_EQ(Error("'%5%' % ()"), "line 1: TypeError: not enough arguments for format string");
