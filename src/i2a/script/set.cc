@@ -424,8 +424,10 @@ Value SetUnion(const Value& s, const Value& other) {
 Value SetIntersection(const Value& s, const Value& other) {
   if (Identical(s, other)) return SetCopy(s);
   Value result = Value::NewSet();
-  auto [walked, probed] = WalkAndProbe(s, other);
-  EachElement(*walked, [&](const Value& x) {
+  // (not a structured binding: clang 14 cannot capture one)
+  std::pair<const Value*, const Set*> walk = WalkAndProbe(s, other);
+  const Set* probed = walk.second;
+  EachElement(*walk.first, [&](const Value& x) {
     if (probed->Contains(x)) result.AsSet().Add(x);
     return true;
   });
@@ -498,8 +500,9 @@ bool SetIsSuperset(const Value& s, const Value& other) {
 }
 
 bool SetIsDisjoint(const Value& s, const Value& other) {
-  auto [walked, probed] = WalkAndProbe(s, other);
-  return EachElement(*walked, [&](const Value& x) { return !probed->Contains(x); });
+  std::pair<const Value*, const Set*> walk = WalkAndProbe(s, other);
+  const Set* probed = walk.second;
+  return EachElement(*walk.first, [&](const Value& x) { return !probed->Contains(x); });
 }
 
 }  // namespace internal
