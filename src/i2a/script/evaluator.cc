@@ -692,14 +692,25 @@ Value Evaluator::EvalSet(const SequenceExpr& e, Frame& f) {
     set.AsSet().Update(ConstantSet(e, f));
     return set;
   }
+  // the elements before the first starred one are all evaluated before any is added
   Value set = Value::NewSet();
-  for (const ExprPtr& element : e.elements) {
-    if (element->kind == ExprKind::kStarred) {
-      Value source = Eval(*static_cast<const StarredExpr&>(*element).value, f);
-      WithLine(element->line, [&] { set.AsSet().Update(source); });
+  size_t first_star = 0;
+  while (first_star < e.elements.size() && e.elements[first_star]->kind != ExprKind::kStarred) {
+    ++first_star;
+  }
+  std::vector<Value> leading;
+  for (size_t i = 0; i < first_star; ++i) leading.push_back(Eval(*e.elements[i], f));
+  for (size_t i = 0; i < first_star; ++i) {
+    WithLine(e.elements[i]->line, [&] { set.AsSet().Add(leading[i]); });
+  }
+  for (size_t i = first_star; i < e.elements.size(); ++i) {
+    const Expr& element = *e.elements[i];
+    if (element.kind == ExprKind::kStarred) {
+      Value source = Eval(*static_cast<const StarredExpr&>(element).value, f);
+      WithLine(element.line, [&] { set.AsSet().Update(source); });
     } else {
-      Value v = Eval(*element, f);
-      WithLine(element->line, [&] { set.AsSet().Add(v); });
+      Value v = Eval(element, f);
+      WithLine(element.line, [&] { set.AsSet().Add(v); });
     }
   }
   return set;

@@ -420,6 +420,10 @@ TEST(Language, AsCPythonWhereTheDifferentialTestDisagreed) {
   EXPECT_EQ(Error("'x{'.format(1)"), "line 1: ValueError: Single '{' encountered in format string");
   EXPECT_EQ(Error("'{a'.format(1)"), "line 1: ValueError: expected '}' before end of string");
   EXPECT_EQ(Error("'{0:{}'.format(1)"), "line 1: ValueError: unmatched '{' in format spec");
+  // a set display evaluates its elements (up to a starred one) before it hashes any
+  EXPECT_EQ(Error("t = {1}\ns = {1, t, undefined_name}"),
+            "line 2: NameError: name 'undefined_name' is not defined");
+  EXPECT_EQ(Error("t = {1}\ns = {1, t, *[2]}"), "line 2: TypeError: unhashable type: 'set'");
   // `a.f op= v` reads, evaluates and operates before it fails to store
   EXPECT_EQ(Error("a = [1]\na.sort &= ()"),
             "line 2: TypeError: unsupported operand type(s) for &=: 'builtin_function_or_method' "
