@@ -126,16 +126,17 @@ Spec NumberSpec(Spec spec) {
 }
 
 // digits[0, end) padded with zeros so that head + grouped digits reach the width, the way
-// CPython fills zero padding with group separators too ("0,000,042")
+// CPython fills zero padding with group separators too ("0,000,042"); the number of zeros is
+// found first, so a wide field costs its width, not its square
 std::string ZeroPadGrouped(std::string digits, size_t end, const Spec& spec, size_t head,
                            int group) {
-  std::string grouped = Group(digits, end, spec.grouping, group);
-  while (head + utf8::Length(grouped) < static_cast<size_t>(std::max<int64_t>(spec.width, 0))) {
-    digits.insert(digits.begin(), '0');
-    ++end;
-    grouped = Group(digits, end, spec.grouping, group);
-  }
-  return grouped;
+  size_t width = static_cast<size_t>(std::max<int64_t>(spec.width, 0));
+  size_t tail = digits.size() - end;  // what follows the integer digits (ASCII)
+  auto length = [&](size_t n) { return head + n + (n > 0 ? (n - 1) / group : 0) + tail; };
+  size_t n = end;
+  while (length(n) < width) ++n;
+  digits.insert(0, n - end, '0');
+  return Group(digits, n, spec.grouping, group);
 }
 
 std::string SignOf(bool negative, const Spec& spec) {

@@ -100,5 +100,16 @@ TEST(Format, FStringConversionsAndDebug) {
   EXPECT_EQ(testing::Output("w, p = 8, 2\nprint(f'{3.14159:{w}.{p}f}|')\n"), "    3.14|\n");
 }
 
+// zero padding with group separators, as CPython lays it out; a field 900,000 wide takes its
+// width (the fuzzer found one that took the square of it: over 10 s for 10,000)
+TEST(Format, ZeroPaddingWithGrouping) {
+  EXPECT_EQ(Eval("format(1234, '08,'), format(1.5, '010,.2f'), format(-42, '09_'), "
+                 "format(12345678, '012,'), format(0, '05,'), format(1.5, '+013,.3f'), "
+                 "format(255, '011_x')"),
+            "('0,001,234', '000,001.50', '-0_000_042', '0,012,345,678', '0,000', "
+            "'+0,000,001.500', '0_0000_00ff')");
+  EXPECT_EQ(Eval("len(f'{1.5:0900000,.2f}')"), "900000");
+}
+
 }  // namespace
 }  // namespace i2a::script
