@@ -446,6 +446,7 @@ class StringFormatter {
       size_t close = name.find(']', i);
       if (close == std::string_view::npos) throw ValueError("Missing ']' in format string");
       std::string key(name.substr(i + 1, close - i - 1));
+      if (key.empty()) throw ValueError("Empty attribute in format string");
       bool numeric = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
         return std::isdigit(static_cast<unsigned char>(c));
       });
@@ -589,9 +590,9 @@ std::string PercentFormat(std::string_view format, const Value& args) {
     Directive d;
     std::optional<Value> keyed;
     if (format[i] == '(') {
+      if (!mapping) throw TypeError("format requires a mapping");
       size_t close = format.find(')', i);
       if (close == std::string_view::npos) throw ValueError("incomplete format key");
-      if (!mapping) throw TypeError("format requires a mapping");
       Value key = Value::Str(std::string(format.substr(i + 1, close - i - 1)));
       const Value* found = mapping->Find(key);
       if (!found) throw ScriptError("KeyError", Repr(key));

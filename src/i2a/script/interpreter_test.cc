@@ -417,6 +417,8 @@ TEST(Language, AsCPythonWhereTheDifferentialTestDisagreed) {
             "line 1: ValueError: Only '.' or '[' may follow ']' in format field specifier");
   EXPECT_EQ(Error("'{a[0 {b[k]}'.format(a=[1])"),
             "line 1: TypeError: list indices must be integers or slices, not str");
+  EXPECT_EQ(Error("'{a[]}'.format(a=[1])"), "line 1: ValueError: Empty attribute in format string");
+  EXPECT_EQ(Error("'%(a' % (1,)"), "line 1: TypeError: format requires a mapping");
   EXPECT_EQ(Error("'x{'.format(1)"), "line 1: ValueError: Single '{' encountered in format string");
   EXPECT_EQ(Error("'{a'.format(1)"), "line 1: ValueError: expected '}' before end of string");
   EXPECT_EQ(Error("'{0:{}'.format(1)"), "line 1: ValueError: unmatched '{' in format spec");
