@@ -66,3 +66,10 @@ set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 add_executable(i2a_reader_heldout reader/heldout.cc)
 target_link_libraries(i2a_reader_heldout PRIVATE i2a_agent)
 set_target_properties(i2a_reader_heldout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The interpreter against Debian's CPython: generated programs and the fuzz corpus (see
+# differential_test.cc; skipped without /usr/bin/python3).
+add_executable(i2a_differential_tests differential_test.cc)
+target_link_libraries(i2a_differential_tests PRIVATE i2a_script GTest::gtest GTest::gtest_main)
+target_compile_definitions(i2a_differential_tests PRIVATE I2A_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(i2a_differential_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${I2A_TEST_PROPERTIES})

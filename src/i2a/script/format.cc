@@ -126,16 +126,17 @@ Spec NumberSpec(Spec spec) {
 }
 
 // digits[0, end) padded with zeros so that head + grouped digits reach the width, the way
-// CPython fills zero padding with group separators too ("0,000,042")
+// CPython fills zero padding with group separators too ("0,000,042"); the number of zeros is
+// found first, so a wide field costs its width, not its square
 std::string ZeroPadGrouped(std::string digits, size_t end, const Spec& spec, size_t head,
                            int group) {
-  std::string grouped = Group(digits, end, spec.grouping, group);
-  while (head + utf8::Length(grouped) < static_cast<size_t>(std::max<int64_t>(spec.width, 0))) {
-    digits.insert(digits.begin(), '0');
-    ++end;
-    grouped = Group(digits, end, spec.grouping, group);
-  }
-  return grouped;
+  size_t width = static_cast<size_t>(std::max<int64_t>(spec.width, 0));
+  size_t tail = digits.size() - end;  // what follows the integer digits (ASCII)
+  auto length = [&](size_t n) { return head + n + (n > 0 ? (n - 1) / group : 0) + tail; };
+  size_t n = end;
+  while (length(n) < width) ++n;
+  digits.insert(0, n - end, '0');
+  return Group(digits, n, spec.grouping, group);
 }
 
 std::string SignOf(bool negative, const Spec& spec) {
@@ -343,22 +344,48 @@ class StringFormatter {
   }
 
  private:
+  // the '}' closing the field opened at `open`; braces nest, but not inside the [...] of the
+  // field's name, which CPython skips whole
   static size_t FieldEnd(std::string_view text, size_t open) {
     int depth = 0;
+    bool nested = false;  // a field inside this one's spec
+    bool in_name = true;
     for (size_t i = open + 1; i < text.size(); ++i) {
-      if (text[i] == '{') ++depth;
+      if (in_name && depth == 0 && (text[i] == ':' || text[i] == '!')) in_name = false;
+      if (in_name && text[i] == '[') {
+        size_t close = text.find(']', i);
+        if (close == std::string_view::npos) break;
+        i = close;
+        continue;
+      }
+      if (text[i] == '{') {
+        ++depth;
+        nested = true;
+      }
       if (text[i] == '}') {
         if (depth == 0) return i;
         --depth;
       }
     }
-    throw ValueError(depth > 0 || open + 1 >= text.size()
-                         ? "expected '}' before end of string"
-                         : "Single '{' encountered in format string");
+    if (open + 1 >= text.size()) throw ValueError("Single '{' encountered in format string");
+    throw ValueError(nested ? "unmatched '{' in format spec" : "expected '}' before end of string");
+  }
+
+  // where a field's name ends: at ':' or '!' outside [...]; a '{' in it is CPython's ValueError
+  static size_t NameEnd(std::string_view field) {
+    for (size_t i = 0; i < field.size(); ++i) {
+      if (field[i] == '{') throw ValueError("unexpected '{' in field name");
+      if (field[i] == ':' || field[i] == '!') return i;
+      if (field[i] == '[') {
+        i = field.find(']', i);
+        if (i == std::string_view::npos) return i;
+      }
+    }
+    return std::string_view::npos;
   }
 
   std::string Field(std::string_view field, int nesting) {
-    size_t name_end = field.find_first_of("!:");
+    size_t name_end = NameEnd(field);
     std::string_view name = field.substr(0, name_end);
     char conversion = 0;
     std::string_view spec;
@@ -414,12 +441,16 @@ class StringFormatter {
       if (name[i] == '.') {
         throw ScriptError("SandboxError", "attribute access in format fields is not allowed");
       }
+      if (name[i] != '[')
+        throw ValueError("Only '.' or '[' may follow ']' in format field specifier");
       size_t close = name.find(']', i);
       if (close == std::string_view::npos) throw ValueError("Missing ']' in format string");
       std::string key(name.substr(i + 1, close - i - 1));
+      if (key.empty()) throw ValueError("Empty attribute in format string");
       bool numeric = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
         return std::isdigit(static_cast<unsigned char>(c));
       });
+      if (numeric && key.size() > 18) throw ValueError("Too many decimal digits in format string");
       value = GetItem(value, numeric ? Value::Int(std::stoll(key)) : Value::Str(key));
       i = close + 1;
     }
@@ -555,12 +586,13 @@ std::string PercentFormat(std::string_view format, const Value& args) {
     }
     ++i;
     if (i >= format.size()) throw ValueError("incomplete format");
+    size_t directive_start = i;
     Directive d;
     std::optional<Value> keyed;
     if (format[i] == '(') {
+      if (!mapping) throw TypeError("format requires a mapping");
       size_t close = format.find(')', i);
       if (close == std::string_view::npos) throw ValueError("incomplete format key");
-      if (!mapping) throw TypeError("format requires a mapping");
       Value key = Value::Str(std::string(format.substr(i + 1, close - i - 1)));
       const Value* found = mapping->Find(key);
       if (!found) throw ScriptError("KeyError", Repr(key));
@@ -593,7 +625,9 @@ std::string PercentFormat(std::string_view format, const Value& args) {
     while (i < format.size() && (format[i] == 'h' || format[i] == 'l' || format[i] == 'L')) ++i;
     if (i >= format.size()) throw ValueError("incomplete format");
     char c = format[i];
-    if (c == '%') {
+    // "%%" is a '%'; with a key, flags, width or precision between, CPython takes an argument
+    // and then refuses the '%' as a conversion
+    if (c == '%' && i == directive_start) {
       out += '%';
       continue;
     }

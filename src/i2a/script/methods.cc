@@ -158,10 +158,30 @@ uint32_t ToLower(uint32_t c) {
   return c;
 }
 
+constexpr uint32_t kSharpS = 0xDF;  // ß, lowercase, whose upper case is "SS"
+
+bool IsCased(uint32_t c) { return ToUpper(c) != c || ToLower(c) != c || c == kSharpS; }
+
+// c in upper case (`title`: title case, where ß is "Ss")
+void AppendUpper(std::string& out, uint32_t c, bool title = false) {
+  if (c == kSharpS) {
+    out += title ? "Ss" : "SS";
+  } else {
+    utf8::Append(out, ToUpper(c));
+  }
+}
+
 std::string MapCase(const std::string& s, uint32_t (*f)(uint32_t)) {
   std::string out;
   out.reserve(s.size());
   for (size_t pos = 0; pos < s.size();) utf8::Append(out, f(utf8::Decode(s, pos)));
+  return out;
+}
+
+std::string Upper(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (size_t pos = 0; pos < s.size();) AppendUpper(out, utf8::Decode(s, pos));
   return out;
 }
 
@@ -181,19 +201,24 @@ Value Title(const Args& a) {
   std::string out;
   bool previous_cased = false;
   for (uint32_t c : CodePoints(Self(a))) {
-    bool cased = ToUpper(c) != c || ToLower(c) != c;
-    utf8::Append(out, cased ? (previous_cased ? ToLower(c) : ToUpper(c)) : c);
+    bool cased = IsCased(c);
+    if (cased && !previous_cased) {
+      AppendUpper(out, c, true);
+    } else {
+      utf8::Append(out, cased ? ToLower(c) : c);
+    }
     previous_cased = cased;
   }
   return NewStr(std::move(out));
 }
 
+// the first character in title case, the rest in lower case
 Value Capitalize(const Args& a) {
-  std::string out = MapCase(Self(a), ToLower);
-  if (!out.empty() && static_cast<unsigned char>(out[0]) < 0x80) {
-    out[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(out[0])));
-  }
-  return NewStr(std::move(out));
+  const std::string& s = Self(a);
+  std::string out;
+  size_t pos = 0;
+  if (!s.empty()) AppendUpper(out, utf8::Decode(s, pos), true);
+  return NewStr(out + MapCase(s.substr(pos), ToLower));
 }
 
 // whether every code point passes `test` (false for the empty string)
@@ -601,6 +626,104 @@ Value DictCopy(const Args& a) {
   return copy;
 }
 
+// ---- set
+
+Set& SelfSet(const Args& a) { return a.self().AsSet(); }
+
+// s.intersection(*others): the set itself, narrowed by each
+Value SetIntersectionOfAll(const Args& a) {
+  if (a.rest().empty()) return SetCopy(a.self());
+  Value result = a.self();
+  for (const Value& other : a.rest()) result = SetIntersection(result, other);
+  return result;
+}
+
+Value SetDifferenceOfAll(const Args& a) {
+  if (a.rest().empty()) return SetCopy(a.self());
+  Value result = SetDifference(a.self(), a.rest()[0]);
+  for (size_t i = 1; i < a.rest().size(); ++i) SetDifferenceUpdate(result, a.rest()[i]);
+  return result;
+}
+
+Value SetUnionOfAll(const Args& a) {
+  Value result = SetCopy(a.self());
+  for (const Value& other : a.rest()) result.AsSet().Update(other);
+  return result;
+}
+
+// a method of one argument, positional only
+HostFunction OneArgument(std::string name, std::function<Value(const Args&)> callback) {
+  return {.name = std::move(name),
+          .params = {{"other"}},
+          .callback = std::move(callback),
+          .positional_only = 1};
+}
+
+// a method of any number of positional arguments
+HostFunction AnyArguments(std::string name, std::function<Value(const Args&)> callback) {
+  return {.name = std::move(name), .callback = std::move(callback), .var_positional = "others"};
+}
+
+std::vector<HostFunction> SetMethods() {
+  return {
+      OneArgument("add",
+                  [](const Args& a) {
+                    SelfSet(a).Add(a[0]);
+                    return Value();
+                  }),
+      OneArgument("remove",
+                  [](const Args& a) {
+                    if (!SelfSet(a).Discard(a[0])) throw ScriptError("KeyError", Repr(a[0]));
+                    return Value();
+                  }),
+      OneArgument("discard",
+                  [](const Args& a) {
+                    SelfSet(a).Discard(a[0]);
+                    return Value();
+                  }),
+      {.name = "pop", .callback = [](const Args& a) { return SelfSet(a).Pop(); }},
+      {.name = "clear",
+       .callback =
+           [](const Args& a) {
+             SelfSet(a).Clear();
+             return Value();
+           }},
+      {.name = "copy", .callback = [](const Args& a) { return SetCopy(a.self()); }},
+      AnyArguments("union", SetUnionOfAll),
+      AnyArguments("intersection", SetIntersectionOfAll),
+      AnyArguments("difference", SetDifferenceOfAll),
+      OneArgument("symmetric_difference",
+                  [](const Args& a) { return SetSymmetricDifference(a.self(), a[0]); }),
+      AnyArguments("update",
+                   [](const Args& a) {
+                     for (const Value& other : a.rest()) SelfSet(a).Update(other);
+                     return Value();
+                   }),
+      AnyArguments("intersection_update",
+                   [](const Args& a) {
+                     Value common = SetIntersectionOfAll(a);
+                     SelfSet(a).Swap(common.AsSet());
+                     return Value();
+                   }),
+      AnyArguments("difference_update",
+                   [](const Args& a) {
+                     for (const Value& other : a.rest()) SetDifferenceUpdate(a.self(), other);
+                     return Value();
+                   }),
+      OneArgument("symmetric_difference_update",
+                  [](const Args& a) {
+                    SetSymmetricDifferenceUpdate(a.self(), a[0]);
+                    return Value();
+                  }),
+      OneArgument("issubset",
+                  [](const Args& a) { return Value::Bool(SetIsSubset(a.self(), a[0])); }),
+      OneArgument("issuperset",
+                  [](const Args& a) { return Value::Bool(SetIsSuperset(a.self(), a[0])); }),
+      OneArgument("isdisjoint",
+                  [](const Args& a) { return Value::Bool(SetIsDisjoint(a.self(), a[0])); }),
+  };
+}
+
 // ---- tables
 
 MethodTable MakeTable(const std::string& type, std::vector<HostFunction> functions) {
@@ -628,8 +751,7 @@ std::vector<HostFunction> StrMethods() {
   return {
       {.name = "lower",
        .callback = [](const Args& a) { return NewStr(MapCase(Self(a), ToLower)); }},
-      {.name = "upper",
-       .callback = [](const Args& a) { return NewStr(MapCase(Self(a), ToUpper)); }},
+      {.name = "upper", .callback = [](const Args& a) { return NewStr(Upper(Self(a))); }},
       unary("title", Title),
       unary("capitalize", Capitalize),
       {.name = "strip",
@@ -817,37 +939,52 @@ std::vector<HostFunction> TupleMethods() {
   };
 }
 
-const MethodTable* TableFor(const Value& v) {
+const MethodTable* TableNamed(const std::string& type) {
   static const auto tables = [] {
     ActiveRuntime no_run(nullptr);  // shared by every run, so owned by none
-    return std::vector<MethodTable>{
-        MakeTable("str", StrMethods()), MakeTable("list", ListMethods()),
-        MakeTable("dict", DictMethods()), MakeTable("tuple", TupleMethods())};
+    return std::unordered_map<std::string, MethodTable>{
+        {"str", MakeTable("str", StrMethods())},
+        {"list", MakeTable("list", ListMethods())},
+        {"dict", MakeTable("dict", DictMethods())},
+        {"tuple", MakeTable("tuple", TupleMethods())},
+        {"set", MakeTable("set", SetMethods())}};
   }();
+  auto it = tables.find(type);
+  return it != tables.end() ? &it->second : nullptr;
+}
+
+const MethodTable* TableFor(const Value& v) {
   switch (v.kind()) {
     case Value::Kind::kStr:
-      return &tables[0];
     case Value::Kind::kList:
-      return &tables[1];
     case Value::Kind::kDict:
-      return &tables[2];
     case Value::Kind::kTuple:
-      return &tables[3];
+    case Value::Kind::kSet:
+      return TableNamed(TypeName(v));
     default:
       return nullptr;
   }
 }
 
-}  // namespace
-
-std::optional<Value> BuiltinMethod(const Value& self, const std::string& name) {
-  const MethodTable* table = TableFor(self);
+std::optional<Value> MethodOf(const MethodTable* table, const Value& self, const std::string& name,
+                              bool unbound) {
   if (!table) return std::nullopt;
   auto it = table->find(name);
   if (it == table->end()) return std::nullopt;
-  auto method = std::make_shared<BoundMethod>(self, it->second);
+  auto method = std::make_shared<BoundMethod>(self, it->second, unbound);
   Track(method);
   return Value::FromMethod(std::move(method));
+}
+
+}  // namespace
+
+std::optional<Value> BuiltinMethod(const Value& self, const std::string& name) {
+  return MethodOf(TableFor(self), self, name, false);
+}
+
+std::optional<Value> UnboundMethod(const Value& cls, const std::string& type,
+                                   const std::string& name) {
+  return MethodOf(TableNamed(type), cls, name, true);
 }
 
 }  // namespace i2a::script::internal

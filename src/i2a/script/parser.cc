@@ -52,10 +52,17 @@ std::string TargetDescription(const Expr& e) {
       return "lambda";
     case ExprKind::kDict:
       return "dict literal";
+    case ExprKind::kSet:
+      return "set display";
     case ExprKind::kComprehension:
-      return static_cast<const ComprehensionExpr&>(e).type == ComprehensionExpr::Type::kList
-                 ? "list comprehension"
-                 : "dict comprehension";
+      switch (static_cast<const ComprehensionExpr&>(e).type) {
+        case ComprehensionExpr::Type::kList:
+          return "list comprehension";
+        case ComprehensionExpr::Type::kSet:
+          return "set comprehension";
+        default:
+          return "dict comprehension";
+      }
     case ExprKind::kTuple:
       return "tuple";
     case ExprKind::kList:
@@ -361,6 +368,7 @@ class Parser {
       case ExprKind::kFString:
       case ExprKind::kBinary:
       case ExprKind::kDict:
+      case ExprKind::kSet:
       case ExprKind::kComprehension:
         return true;
       case ExprKind::kUnary:
@@ -406,7 +414,8 @@ class Parser {
     return stmt;
   }
 
-  // x: int = 5 assigns; x: int alone does nothing (the annotation is never evaluated)
+  // x: int = 5 assigns. As in CPython, the annotation is evaluated (last) only at module level
+  // and without `from __future__ import annotations`; `a[i]: int` alone then evaluates a and i.
   StmtPtr ParseAnnotated(ExprPtr target) {
     int line = target->line;
     Next();
@@ -414,12 +423,27 @@ class Parser {
       throw SyntaxError("only single target (not tuple) can be annotated", line);
     }
     CheckTarget(*target, "assign to");
-    ParseTest();
-    if (!AcceptOp("=")) return std::make_unique<SimpleStmt>(StmtKind::kPass, line);
-    auto assign = std::make_unique<AssignStmt>(line);
-    assign->targets.push_back(std::move(target));
-    assign->value = ParseStarExpressions();
-    return assign;
+    ExprPtr annotation = ParseTest();
+    if (function_depth_ > 0 || postponed_annotations_) annotation.reset();
+    if (AcceptOp("=")) {
+      auto assign = std::make_unique<AssignStmt>(line);
+      assign->targets.push_back(std::move(target));
+      assign->value = ParseStarExpressions();
+      assign->annotation = std::move(annotation);
+      return assign;
+    }
+    if (!annotation) return std::make_unique<SimpleStmt>(StmtKind::kPass, line);
+    // what is evaluated, in order, as the elements of a tuple nobody keeps
+    auto evaluated = std::make_unique<SequenceExpr>(ExprKind::kTuple, line);
+    if (target->kind == ExprKind::kAttribute) {
+      evaluated->elements.push_back(std::move(static_cast<AttributeExpr&>(*target).object));
+    } else if (target->kind == ExprKind::kSubscript) {
+      auto& sub = static_cast<SubscriptExpr&>(*target);
+      evaluated->elements.push_back(std::move(sub.object));
+      if (sub.index->kind != ExprKind::kSlice) evaluated->elements.push_back(std::move(sub.index));
+    }
+    evaluated->elements.push_back(std::move(annotation));
+    return std::make_unique<ExprStmt>(line, std::move(evaluated));
   }
 
   // refuses what cannot be assigned to (or deleted, `verb` "delete")
@@ -518,6 +542,7 @@ class Parser {
       std::string name = ExpectName();
       if (name[0] == '_' && stmt->module != "__future__") throw AttributeRefused(name, Line());
       std::string alias = AcceptKeyword("as") ? ExpectName() : name;
+      if (stmt->module == "__future__" && name == "annotations") postponed_annotations_ = true;
       stmt->names.emplace_back(std::move(name), std::move(alias));
     } while (AcceptOp(","));
     if (parenthesized) ExpectOp(")");
@@ -613,6 +638,7 @@ class Parser {
     stmt->target = ParseTargetList();
     if (!AcceptKeyword("in")) throw InvalidSyntax();
     stmt->iter = ParseStarExpressions();
+    FoldIterable(*stmt->iter);
     ExpectColon();
     stmt->body = ParseLoopBody("'for' statement on line " + std::to_string(line));
     stmt->orelse = ParseElse();
@@ -1010,7 +1036,7 @@ class Parser {
         Next();
         const Token& t = Peek();
         if (t.kind != TokenKind::kName) throw InvalidSyntax();
-        if (t.text[0] == '_') throw AttributeRefused(t.text, t.line);
+        if (t.text[0] == '_' && t.text != kNameAttribute) throw AttributeRefused(t.text, t.line);
         if (Keywords().count(t.text)) throw InvalidSyntax();
         int depth = e->depth;
         e = std::make_unique<AttributeExpr>(e->line, std::move(e), Next().text);
@@ -1223,6 +1249,35 @@ class Parser {
     return list;
   }
 
+  // CPython turns a set display of constants that a loop walks into a frozenset constant,
+  // built element by element: its order differs from that of the same display elsewhere
+  static void FoldIterable(Expr& iter) {
+    if (iter.kind != ExprKind::kSet) return;
+    auto& set = static_cast<SequenceExpr&>(iter);
+    set.folded = std::all_of(set.elements.begin(), set.elements.end(),
+                             [](const ExprPtr& e) { return IsFoldedConstant(*e); });
+  }
+
+  // {1, 2, *rest} or {x for ...}, after its first element
+  ExprPtr ParseSetDisplay(int line, ExprPtr first) {
+    if (IsKeyword("for") && first->kind != ExprKind::kStarred) {
+      ExprPtr comp = ParseComprehension(std::move(first), nullptr, ComprehensionExpr::Type::kSet);
+      ExpectClosing("}");
+      return comp;
+    }
+    auto set = std::make_unique<SequenceExpr>(ExprKind::kSet, line);
+    int depth = first->depth;
+    set->elements.push_back(std::move(first));
+    while (AcceptOp(",")) {
+      if (IsOp("}")) break;
+      set->elements.push_back(ParseStarOrTest());
+      depth = std::max(depth, set->elements.back()->depth);
+    }
+    ExpectClosing("}");
+    Deepen(*set, depth);
+    return set;
+  }
+
   ExprPtr ParseDictDisplay() {
     int line = Next().line;
     auto dict = std::make_unique<DictExpr>(line);
@@ -1231,11 +1286,12 @@ class Parser {
       if (AcceptOp("**")) {
         dict->items.emplace_back(nullptr, ParseBitOr());
       } else {
+        if (dict->items.empty() && IsOp("*")) return ParseSetDisplay(line, ParseStarOrTest());
         ExprPtr key = ParseTest();
         if (!IsOp(":")) {
           if (!dict->items.empty())
             throw SyntaxError("':' expected after dictionary key", key->line);
-          throw SyntaxError("set literals are not supported (use a list)", key->line);
+          return ParseSetDisplay(line, std::move(key));
         }
         Next();
         ExprPtr value = ParseTest();
@@ -1268,6 +1324,7 @@ class Parser {
       clause.target = ParseTargetList();
       if (!AcceptKeyword("in")) throw InvalidSyntax();
       clause.iter = ParseOr();
+      FoldIterable(*clause.iter);
       depth = std::max({depth, clause.target->depth, clause.iter->depth});
       while (AcceptKeyword("if")) {
         clause.conditions.push_back(ParseOr());
@@ -1314,8 +1371,8 @@ class Parser {
   }
 
   // splits an f-string's text into literal parts and {expr!conversion:spec} fields
+  // (a format spec is parsed at nesting 1, one inside it at 2, which may hold text only)
   std::vector<FStringPart> ParseFString(std::string_view text, bool raw, int line, int nesting) {
-    if (nesting > 1) throw SyntaxError("f-string: expressions nested too deeply", line);
     std::vector<FStringPart> parts;
     std::string literal;
     auto flush = [&] {
@@ -1337,6 +1394,7 @@ class Parser {
       } else if (c == '}') {
         throw SyntaxError("f-string: single '}' is not allowed", line);
       } else if (c == '{') {
+        if (nesting > 1) throw SyntaxError("f-string: expressions nested too deeply", line);
         flush();
         parts.push_back(ParseFStringField(text, i, raw, line, nesting));
       } else {
@@ -1356,6 +1414,10 @@ class Parser {
     char quote = 0;
     for (; i < text.size(); ++i) {
       char c = text[i];
+      // 3.11 refuses a backslash anywhere in the expression, in its strings too
+      if (c == '\\') {
+        throw SyntaxError("f-string expression part cannot include a backslash", field_line);
+      }
       if (quote) {
         if (c == quote) quote = 0;
         continue;
@@ -1369,8 +1431,6 @@ class Parser {
       } else if (brackets == 0 && (c == '}' || c == ':' ||
                                    (c == '!' && (i + 1 >= text.size() || text[i + 1] != '=')))) {
         break;
-      } else if (c == '\\') {
-        throw SyntaxError("f-string expression part cannot include a backslash", field_line);
       } else if (c == '#') {
         throw SyntaxError("f-string expression part cannot include '#'", field_line);
       }
@@ -1439,10 +1499,31 @@ class Parser {
   size_t pos_ = 0;
   int depth_;
   int function_depth_ = 0;
+  // `from __future__ import annotations`: annotations are never evaluated
+  bool postponed_annotations_ = false;
   int loop_depth_ = 0;
 };
 
 }  // namespace
+
+bool IsFoldedConstant(const Expr& e) {
+  switch (e.kind) {
+    case ExprKind::kConstant:
+      return true;
+    case ExprKind::kUnary: {
+      const auto& u = static_cast<const UnaryExpr&>(e);
+      if (u.op == UnaryOp::kNot || u.operand->kind != ExprKind::kConstant) return false;
+      return static_cast<const ConstantExpr&>(*u.operand).value.is_number();
+    }
+    case ExprKind::kTuple: {
+      const auto& t = static_cast<const SequenceExpr&>(e);
+      return std::all_of(t.elements.begin(), t.elements.end(),
+                         [](const ExprPtr& x) { return IsFoldedConstant(*x); });
+    }
+    default:
+      return false;
+  }
+}
 
 std::shared_ptr<const Program> Parse(std::string_view source, std::string name) {
   auto program = std::make_shared<Program>();
