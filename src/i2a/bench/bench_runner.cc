@@ -288,10 +288,11 @@ BenchReport RunBench(const BenchOptions& options) {
   BenchReport report;
   std::vector<Job> jobs = PlanJobs(o, done, &report.skipped);
   CheckRecordings(o, jobs);
-  ProgressCounts progress{.total = static_cast<int>(jobs.size())};
-  if (o.on_progress) o.on_progress(progress);
+  // the writer is made before the first progress line, so a refused option is the only output
   Sharing sharing(o);
   sharing.Prepare(o.episode);
+  ProgressCounts progress{.total = static_cast<int>(jobs.size())};
+  if (o.on_progress) o.on_progress(progress);
   WorkerPlan plan{
       .workers = sharing.workers(),
       .threads = [&](int worker) { return sharing.Threads(worker); },

@@ -50,6 +50,7 @@ Json RunConfig(const agent::EpisodeOptions& e) {
           {"no-preprocess", !e.processing.preprocess},
           {"no-postprocess", !e.processing.postprocess},
           {"prompt-style", e.prompt_style},
+          {"prompt-examples", e.prompt_examples},
           {"attempts", e.attempts},
           {"model", e.writer.model},
           {"temperature", e.writer.temperature},
