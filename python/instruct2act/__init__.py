@@ -63,9 +63,10 @@ def prompt(task: str, level: str = "L1", seed: int = 0, modality: str = "multi",
 
 
 def read(instruction: str, clicks: int = 0) -> dict:
-    """The offline writer's reading of an instruction: its task family, the objects it names
-    (by placeholder, words or click), angle, restore, frames, direction, count, ..."""
-    return _core.read(instruction, clicks)
+    """The offline writer's reading of an instruction, as ``i2a read --json`` prints it: its frame
+    and slots, its task family, the objects it names (by placeholder, words or click), angle,
+    restore, frames, direction, count, ..."""
+    return json.loads(_core.read_json(instruction, clicks))
 
 
 def perceive(image, queries=(), segmenter: str = "classic", retriever: str = "features",

@@ -51,84 +51,13 @@ std::string Prompt(const py::dict& kwargs) {
   return agent::EpisodePrompt(o);
 }
 
-const char* FamilyName(llm::Family f) {
-  switch (f) {
-    case llm::Family::kPut:
-      return "put";
-    case llm::Family::kPutFromScene:
-      return "put_from_scene";
-    case llm::Family::kRotate:
-      return "rotate";
-    case llm::Family::kRearrange:
-      return "rearrange";
-    case llm::Family::kRearrangeRestore:
-      return "rearrange_restore";
-    case llm::Family::kPutInOrder:
-      return "put_in_order";
-    case llm::Family::kFollowMotion:
-      return "follow_motion";
-    case llm::Family::kFollowOrder:
-      return "follow_order";
-    case llm::Family::kOldNeighbour:
-      return "old_neighbour";
-    case llm::Family::kTwist:
-      return "twist";
-    case llm::Family::kSameTexture:
-      return "same_texture";
-    case llm::Family::kSameProfile:
-      return "same_profile";
-    case llm::Family::kSweep:
-      return "sweep";
-    case llm::Family::kNovelAdj:
-      return "novel_adj";
-  }
-  return "unknown";
-}
-
-const char* RefKind(llm::ObjectRef::Kind k) {
-  switch (k) {
-    case llm::ObjectRef::Kind::kPlaceholder:
-      return "placeholder";
-    case llm::ObjectRef::Kind::kText:
-      return "text";
-    case llm::ObjectRef::Kind::kClick:
-      return "click";
-  }
-  return "unknown";
-}
-
-// the offline writer's reading of an instruction
-py::dict Read(const std::string& text, int clicks) {
-  llm::Reading r;
+// the offline writer's reading of an instruction (llm::ReadingJson), as JSON text
+std::string ReadJson(const std::string& text, int clicks) {
   try {
-    r = llm::ReadInstruction(text, clicks);
+    return llm::ReadingJson(llm::ReadInstruction(text, clicks)).dump();
   } catch (const llm::WriteFailure& e) {
     throw InputError(e.what());
   }
-  py::dict objects;
-  for (const auto& [role, ref] : r.objects) {
-    objects[py::str(role)] = py::dict(py::arg("kind") = RefKind(ref.kind),
-                                      py::arg("text") = ref.text, py::arg("click") = ref.click);
-  }
-  py::list demos;
-  for (const auto& [a, b] : r.demos) demos.append(py::make_tuple(a, b));
-  py::dict out;
-  out["family"] = FamilyName(r.family);
-  out["objects"] = objects;
-  out["scene"] = r.scene;
-  out["dragged_texture"] = r.dragged_texture;
-  out["base_texture"] = r.base_texture;
-  out["angle"] = py::dict(py::arg("value") = r.angle.value, py::arg("radians") = r.angle.radians,
-                          py::arg("written") = r.angle.written);
-  out["restore"] = r.restore;
-  out["frames"] = r.frames;
-  out["direction"] = r.direction;
-  out["demos"] = demos;
-  out["count"] = r.count;
-  out["less"] = r.less;
-  out["pointing"] = r.pointing;
-  out["cancelled"] = r.cancelled;
-  return out;
 }
 
 // an image's objects: masks, crops, and each query's score per crop
@@ -241,7 +170,7 @@ py::dict LevelSets(const std::string& level) {
 void BindEpisodes(py::module_& m) {
   m.def("run_episode_json", &RunEpisodeJson, py::arg("options"), py::arg("writer"));
   m.def("prompt", &Prompt, py::arg("options"));
-  m.def("read", &Read, py::arg("text"), py::arg("clicks") = 0);
+  m.def("read_json", &ReadJson, py::arg("text"), py::arg("clicks") = 0);
   m.def("perceive", &Perceive, py::arg("image"), py::arg("queries"), py::arg("segmenter"),
         py::arg("retriever"), py::arg("preprocess"), py::arg("postprocess"));
   m.def("bench_json", &Bench, py::arg("options"), py::arg("tasks"), py::arg("named"),

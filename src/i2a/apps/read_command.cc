@@ -2,7 +2,6 @@
 // frame and slots, without running anything; an instruction it cannot read is an error that
 // says why, which words it could not place and what it would need.
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "i2a/apps/commands.h"
 #include "i2a/core/error.h"
@@ -26,14 +25,13 @@ void RunReadCommand(const Options& o) {
   } catch (const llm::WriteFailure& e) {
     throw InputError(e.what());
   }
-  std::vector<std::pair<std::string, std::string>> slots = llm::ReadingSlots(reading);
-  if (!o.json) {
-    for (const auto& [slot, value] : slots) std::cout << slot << ": " << value << "\n";
+  if (o.json) {
+    std::cout << llm::ReadingJson(reading).dump(2) << "\n";
     return;
   }
-  nlohmann::ordered_json out;
-  for (const auto& [slot, value] : slots) out[slot] = value;
-  std::cout << out.dump(2) << "\n";
+  for (const auto& [slot, value] : llm::ReadingSlots(reading)) {
+    std::cout << slot << ": " << value << "\n";
+  }
 }
 
 }  // namespace

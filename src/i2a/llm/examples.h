@@ -1,7 +1,9 @@
 // The in-context examples of the prompt and the programs the offline writer writes come from
 // the same templates: one Python program per task family and way of naming objects, with
 // `<<slot>>` marks for what an instruction fills in (its queries, its angle, its docstring).
-// A test runs every example against a real episode of its task.
+// The templates are the files llm/families/*.py, embedded at build time; each family's file
+// there (llm/families/put.cc, ...) holds its examples, and llm/families/families.h lists them
+// all. A test runs every example against a real episode of its task.
 //
 //   llm::Slots s = {{"function", "main"}, {"instruction", "Put the {dragged_obj} into ..."},
 //                   {"dragged_obj", "templates['dragged_obj']"}, {"base_obj", "..."}};

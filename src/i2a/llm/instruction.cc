@@ -11,6 +11,7 @@
 #include "i2a/assets/catalogue.h"
 #include "i2a/assets/texture.h"
 #include "i2a/core/edit_distance.h"
+#include "i2a/llm/families/families.h"
 #include "i2a/llm/frames.h"
 #include "i2a/llm/tokens.h"
 #include "i2a/llm/writer.h"
@@ -1215,6 +1216,51 @@ std::string DescribeReading(const Reading& reading) {
   for (size_t i = 1; i < slots.size(); ++i) {
     out += (i > 1 ? ", " : " ") + slots[i].first + " " + slots[i].second;
   }
+  return out;
+}
+
+namespace {
+
+const char* RefKind(ObjectRef::Kind kind) {
+  switch (kind) {
+    case ObjectRef::Kind::kPlaceholder:
+      return "placeholder";
+    case ObjectRef::Kind::kText:
+      return "text";
+    case ObjectRef::Kind::kClick:
+      return "click";
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+Json ReadingJson(const Reading& r) {
+  std::vector<std::pair<std::string, std::string>> slots = ReadingSlots(r);
+  Json out;
+  out["frame"] = slots[0].second;
+  out["slots"] = Json::object();
+  for (size_t i = 1; i < slots.size(); ++i) out["slots"][slots[i].first] = slots[i].second;
+  out["family"] = FamilyOf(r.family).name;
+  out["objects"] = Json::object();
+  for (const auto& [role, ref] : r.objects) {
+    out["objects"][role] = {{"kind", RefKind(ref.kind)}, {"text", ref.text}, {"click", ref.click}};
+  }
+  out["scene"] = r.scene;
+  out["dragged_texture"] = r.dragged_texture;
+  out["base_texture"] = r.base_texture;
+  out["angle"] = {
+      {"value", r.angle.value}, {"radians", r.angle.radians}, {"written", r.angle.written}};
+  out["restore"] = r.restore;
+  out["frames"] = r.frames;
+  out["direction"] = r.direction;
+  out["demos"] = Json::array();
+  for (const auto& [a, b] : r.demos) out["demos"].push_back({a, b});
+  out["count"] = r.count;
+  out["less"] = r.less;
+  out["pointing"] = r.pointing;
+  out["cancelled"] = r.cancelled;
+  out["rephrased"] = r.rephrased;
   return out;
 }
 

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "i2a/core/json.h"
 #include "i2a/llm/examples.h"
 
 namespace i2a::llm {
@@ -73,6 +74,10 @@ struct Reading {
 std::vector<std::pair<std::string, std::string>> ReadingSlots(const Reading& reading);
 // the same on one line: "put: object {dragged_obj}, target the green bowl"
 std::string DescribeReading(const Reading& reading);
+// the reading as JSON (what `i2a read --json` prints and Python's i2a.read returns): "frame" and
+// "slots" as ReadingSlots says them, then every field of the Reading ("family" by its name in
+// FamilyTable, "objects" by role with their kind, text and click, "angle", "demos" as pairs ...)
+Json ReadingJson(const Reading& reading);
 
 // reads `text`; `clicks` is how many points the user clicked (0 outside pointing mode)
 Reading ReadInstruction(const std::string& text, int clicks);

@@ -1,0 +1,60 @@
+// put_in_order (17): an object into one base then another, then (maybe) back into the one it
+// started in; picking at a base's location takes the object lying in it.
+#include "i2a/llm/families/family_specs.h"
+
+namespace i2a::llm {
+
+std::string RestoreSlot(bool restore) {
+  return restore ? "    # finally back into the base it started in\n"
+                   "    actions.append(PickPlace(pick=loc2, place=start, bounds=BOUNDS))"
+                 : "";
+}
+
+namespace internal {
+namespace {
+
+std::vector<Example> Examples(const std::string& modality) {
+  if (modality == "text") {
+    return {{Family::kPutInOrder,
+             Naming::kQuery,
+             "Put the polka dot block into the cyan container then the wooden container. "
+             "Finally restore it into its original container.",
+             0,
+             {{"dragged_obj", "'the polka dot block'"},
+              {"base_obj_1", "'the cyan container'"},
+              {"base_obj_2", "'the wooden container'"},
+              {"restore", RestoreSlot(true)}}}};
+  }
+  if (modality == "pointing") {
+    return {{Family::kPutInOrder,
+             Naming::kPointing,
+             "Put this object into this one then that one. Finally restore it into its original "
+             "container.",
+             3,
+             {{"dragged_obj", "0"},
+              {"base_obj_1", "1"},
+              {"base_obj_2", "2"},
+              {"restore", RestoreSlot(true)}}}};
+  }
+  return {{Family::kPutInOrder,
+           Naming::kQuery,
+           "Put {dragged_obj} into {base_obj_1} then {base_obj_2}. Finally restore it into its "
+           "original container.",
+           0,
+           {{"dragged_obj", TemplateRef("dragged_obj")},
+            {"base_obj_1", TemplateRef("base_obj_1")},
+            {"base_obj_2", TemplateRef("base_obj_2")},
+            {"restore", RestoreSlot(true)}}}};
+}
+
+}  // namespace
+
+const FamilySpec& PutInOrderFamily() {
+  static const FamilySpec spec = {Family::kPutInOrder,     "put_in_order",
+                                  "pick_in_order_then_restore", "put_in_order.py",
+                                  "put_in_order_pointing.py", &Examples};
+  return spec;
+}
+
+}  // namespace internal
+}  // namespace i2a::llm

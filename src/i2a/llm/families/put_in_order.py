@@ -1,0 +1,19 @@
+def <<function>>() -> dict:
+    """<<instruction>>"""
+    image = GetObsImage(obs)
+    masks = SAM(image=image)
+    objs, masks = ImageCrop(image=image, masks=masks)
+    dragged_obj = CLIPRetrieval(objs=objs, query=<<dragged_obj>>)
+    first = CLIPRetrieval(objs=objs, query=<<base_obj_1>>, pre_obj1=dragged_obj)
+    second = CLIPRetrieval(objs=objs, query=<<base_obj_2>>, pre_obj1=dragged_obj, pre_obj2=first)
+    start = Pixel2Loc(obj=dragged_obj, masks=masks)
+    loc1 = Pixel2Loc(obj=first, masks=masks)
+    loc2 = Pixel2Loc(obj=second, masks=masks)
+    # picking at a base's location takes the object lying in it
+    actions = [PickPlace(pick=start, place=loc1, bounds=BOUNDS),
+               PickPlace(pick=loc1, place=loc2, bounds=BOUNDS)]
+<<restore>>
+    info = RobotExecution(action=actions)
+    if not info['success']:
+        SaveFailureImage()
+    return info
