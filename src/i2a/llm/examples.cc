@@ -39,7 +39,8 @@ std::string DocstringText(const std::string& text) {
 std::string Fill(std::string_view templ, const Slots& slots) {
   std::string out;
   size_t at = 0;
-  for (size_t open = templ.find("<<"); open != std::string_view::npos; open = templ.find("<<", at)) {
+  for (size_t open = templ.find("<<"); open != std::string_view::npos;
+       open = templ.find("<<", at)) {
     size_t close = templ.find(">>", open);
     if (close == std::string_view::npos) throw Error("program template slot << is not closed");
     std::string name(templ.substr(open + 2, close - open - 2));

@@ -1,13 +1,14 @@
 // The family table and its program templates: every Family is in the table, in enum order, with
 // templates that exist, and every template file parses by the interpreter's own parser once its
 // <<slots>> are filled with values of the kinds the offline writer fills them with.
+#include "i2a/llm/families/families.h"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "i2a/core/error.h"
 #include "i2a/llm/examples.h"
-#include "i2a/llm/families/families.h"
 #include "i2a/script/error.h"
 #include "i2a/script/outline.h"
 
@@ -38,8 +39,7 @@ std::string SampleValue(const std::string& slot) {
 std::string Filled(std::string_view text) {
   std::string out;
   size_t at = 0;
-  for (size_t open = text.find("<<"); open != std::string_view::npos;
-       open = text.find("<<", at)) {
+  for (size_t open = text.find("<<"); open != std::string_view::npos; open = text.find("<<", at)) {
     size_t close = text.find(">>", open);
     if (close == std::string_view::npos) return out + std::string(text.substr(at));
     std::string slot(text.substr(open + 2, close - open - 2));

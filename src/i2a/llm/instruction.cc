@@ -11,6 +11,7 @@
 #include "i2a/assets/catalogue.h"
 #include "i2a/assets/texture.h"
 #include "i2a/core/edit_distance.h"
+#include "i2a/llm/angles.h"
 #include "i2a/llm/families/families.h"
 #include "i2a/llm/frames.h"
 #include "i2a/llm/tokens.h"
@@ -328,128 +329,6 @@ bool Cancels(const Tokens& t) {
     }
   }
   return false;
-}
-
-// ---- angles ----
-
-const std::map<std::string, int>& NumberWords() {
-  static const std::map<std::string, int> words = {
-      {"zero", 0},     {"one", 1},      {"two", 2},        {"three", 3},     {"four", 4},
-      {"five", 5},     {"six", 6},      {"seven", 7},      {"eight", 8},     {"nine", 9},
-      {"ten", 10},     {"eleven", 11},  {"twelve", 12},    {"thirteen", 13}, {"fourteen", 14},
-      {"fifteen", 15}, {"sixteen", 16}, {"seventeen", 17}, {"eighteen", 18}, {"nineteen", 19},
-      {"twenty", 20},  {"thirty", 30},  {"forty", 40},     {"fifty", 50},    {"sixty", 60},
-      {"seventy", 70}, {"eighty", 80},  {"ninety", 90}};
-  return words;
-}
-
-// "one hundred and twenty", "forty five", "ninety" at `i`; the tokens it took in `*used`
-std::optional<double> NumberInWords(const Tokens& t, size_t i, size_t* used) {
-  double value = 0;
-  bool any = false;
-  size_t k = i;
-  for (; k < t.size(); ++k) {
-    if (t[k].kind != Token::Kind::kWord) break;
-    auto it = NumberWords().find(t[k].text);
-    if (it != NumberWords().end()) {
-      value += it->second;
-    } else if (t[k].text == "hundred") {
-      value = (any ? value : 1) * 100;
-    } else if (t[k].text == "a" && !any && k + 1 < t.size() && t[k + 1].Is("hundred")) {
-      continue;  // "a hundred"
-    } else if (t[k].text == "and" && any) {
-      continue;
-    } else {
-      break;
-    }
-    any = true;
-  }
-  if (!any) return std::nullopt;
-  *used = k - i;
-  return value;
-}
-
-bool IsUnit(const Token& t, bool* radians) {
-  if (t.Is("degrees") || t.Is("degree") || t.Is("deg")) {
-    *radians = false;
-    return true;
-  }
-  if (t.Is("radians") || t.Is("radian") || t.Is("rad")) {
-    *radians = true;
-    return true;
-  }
-  return false;
-}
-
-std::string Number(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
-
-// the angle among tokens [from, to): a number or number words with an optional unit, a
-// multiple of pi ("pi/3", "2 pi / 3", "0.5 pi"), "a quarter turn"; clockwise unless
-// anticlockwise is said. Where the angle starts is stored in `*at`.
-std::optional<Angle> FindAngle(const Tokens& t, size_t from, size_t to, size_t* at) {
-  std::optional<Angle> angle;
-  for (size_t i = from; i < to && !angle; ++i) {
-    size_t used = 0;
-    std::optional<double> n;
-    if (t[i].kind == Token::Kind::kNumber) {
-      n = t[i].number;
-      used = 1;
-    } else {
-      n = NumberInWords(t, i, &used);
-    }
-    size_t next = i + used;
-    bool negative = i > 0 && t[i - 1].IsPunct('-');
-    if (t[i].Is("pi") || (n && next < to && t[next].Is("pi")) ||
-        (n && next + 1 < to && t[next].IsPunct('*') && t[next + 1].Is("pi"))) {
-      // a multiple of pi, maybe divided: "2 pi / 3", "pi/2"
-      double factor = n.value_or(1);
-      size_t k = t[i].Is("pi") ? i + 1 : (t[next].Is("pi") ? next + 1 : next + 2);
-      double divisor = 1;
-      if (k + 1 < to && (t[k].IsPunct('/') || t[k].Is("over")) &&
-          t[k + 1].kind == Token::Kind::kNumber) {
-        divisor = t[k + 1].number;
-        k += 2;
-      }
-      if (divisor == 0) CannotRead("an angle divided by zero");
-      std::string written = factor == 1 ? "math.pi" : Number(factor) + " * math.pi";
-      if (divisor != 1) written += " / " + Number(divisor);
-      angle = Angle{factor * M_PI / divisor, true, written};
-      *at = i;
-    } else if (n) {
-      bool radians = false;
-      if (next < to && IsUnit(t[next], &radians)) {
-        angle = Angle{*n, radians, Number(*n)};
-      } else if (t[i].kind == Token::Kind::kNumber) {
-        angle = Angle{*n, false, Number(*n)};  // VIMA's angles are degrees
-      } else {
-        continue;
-      }
-      if (negative) {
-        angle->value = -angle->value;
-        angle->written = "-" + angle->written;
-      }
-      *at = negative ? i - 1 : i;
-    } else if ((t[i].Is("quarter") || t[i].Is("half")) && i + 1 < to && t[i + 1].Is("turn")) {
-      angle = Angle{t[i].Is("quarter") ? 90.0 : 180.0, false, t[i].Is("quarter") ? "90" : "180"};
-      *at = i;
-    }
-  }
-  if (!angle) return std::nullopt;
-  for (size_t i = from; i < to; ++i) {
-    bool anti = t[i].Is("anticlockwise") || t[i].Is("counterclockwise") ||
-                ((t[i].Is("counter") || t[i].Is("anti")) && i + 1 < to && t[i + 1].Is("clockwise"));
-    if (anti) {
-      angle->value = -angle->value;
-      angle->written = angle->written[0] == '-' ? angle->written.substr(1) : "-" + angle->written;
-      break;
-    }
-  }
-  return angle;
 }
 
 // ---- objects ----

@@ -13,9 +13,10 @@ const std::map<std::string_view, std::string_view>& EmbeddedTemplates();
 const std::vector<FamilySpec>& FamilyTable() {
   using namespace internal;
   static const std::vector<FamilySpec> table = {
-      PutFamily(),          PutFromSceneFamily(), RotateFamily(),       RearrangeFamily(),
-      RearrangeRestoreFamily(), PutInOrderFamily(), FollowMotionFamily(), FollowOrderFamily(),
-      OldNeighbourFamily(), TwistFamily(),        SameTextureFamily(),  SameProfileFamily(),
+      PutFamily(),          PutFromSceneFamily(),     RotateFamily(),
+      RearrangeFamily(),    RearrangeRestoreFamily(), PutInOrderFamily(),
+      FollowMotionFamily(), FollowOrderFamily(),      OldNeighbourFamily(),
+      TwistFamily(),        SameTextureFamily(),      SameProfileFamily(),
       SweepFamily(),        NovelAdjFamily(),
   };
   return table;

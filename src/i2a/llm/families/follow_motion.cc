@@ -19,7 +19,7 @@ std::vector<Example> Examples(const std::string& modality) {
 
 const FamilySpec& FollowMotionFamily() {
   static const FamilySpec spec = {Family::kFollowMotion, "follow_motion", "follow_motion",
-                                  "follow_motion.py", nullptr, &Examples};
+                                  "follow_motion.py",    nullptr,         &Examples};
   return spec;
 }
 

@@ -20,7 +20,7 @@ std::vector<Example> Examples(const std::string& modality) {
 
 const FamilySpec& FollowOrderFamily() {
   static const FamilySpec spec = {Family::kFollowOrder, "follow_order", "follow_order",
-                                  "follow_order.py", nullptr, &Examples};
+                                  "follow_order.py",    nullptr,        &Examples};
   return spec;
 }
 

@@ -29,8 +29,8 @@ std::vector<Example> Examples(const std::string& modality) {
 }  // namespace
 
 const FamilySpec& NovelAdjFamily() {
-  static const FamilySpec spec = {Family::kNovelAdj, "novel_adj", "novel_adj", "novel_adj.py",
-                                  nullptr, &Examples};
+  static const FamilySpec spec = {Family::kNovelAdj, "novel_adj", "novel_adj",
+                                  "novel_adj.py",    nullptr,     &Examples};
   return spec;
 }
 

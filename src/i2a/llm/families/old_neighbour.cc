@@ -31,9 +31,8 @@ std::vector<Example> Examples(const std::string& modality) {
 }  // namespace
 
 const FamilySpec& OldNeighbourFamily() {
-  static const FamilySpec spec = {Family::kOldNeighbour, "old_neighbour",
-                                  "manipulate_old_neighbor", "old_neighbour.py", nullptr,
-                                  &Examples};
+  static const FamilySpec spec = {Family::kOldNeighbour, "old_neighbour", "manipulate_old_neighbor",
+                                  "old_neighbour.py",    nullptr,         &Examples};
   return spec;
 }
 

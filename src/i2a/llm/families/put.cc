@@ -7,12 +7,12 @@ namespace {
 
 std::vector<Example> Examples(const std::string& modality) {
   if (modality == "text") {
-    return {{Family::kPut,
-             Naming::kQuery,
-             "Put the red and yellow stripe heart into the blue bowl.",
-             0,
-             {{"dragged_obj", "'the red and yellow stripe heart'"},
-              {"base_obj", "'the blue bowl'"}}}};
+    return {
+        {Family::kPut,
+         Naming::kQuery,
+         "Put the red and yellow stripe heart into the blue bowl.",
+         0,
+         {{"dragged_obj", "'the red and yellow stripe heart'"}, {"base_obj", "'the blue bowl'"}}}};
   }
   if (modality == "pointing") {
     return {{Family::kPut,
@@ -39,7 +39,7 @@ std::vector<Example> Examples(const std::string& modality) {
 }  // namespace
 
 const FamilySpec& PutFamily() {
-  static const FamilySpec spec = {Family::kPut, "put", "visual_manipulation", "put.py",
+  static const FamilySpec spec = {Family::kPut,      "put",    "visual_manipulation", "put.py",
                                   "put_pointing.py", &Examples};
   return spec;
 }

@@ -20,7 +20,7 @@ std::vector<Example> Examples(const std::string& modality) {
 
 const FamilySpec& PutFromSceneFamily() {
   static const FamilySpec spec = {Family::kPutFromScene, "put_from_scene", "scene_understanding",
-                                  "put_from_scene.py", nullptr, &Examples};
+                                  "put_from_scene.py",   nullptr,          &Examples};
   return spec;
 }
 

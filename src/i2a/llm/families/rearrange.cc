@@ -17,8 +17,8 @@ std::vector<Example> Examples(const std::string& modality) {
 }  // namespace
 
 const FamilySpec& RearrangeFamily() {
-  static const FamilySpec spec = {Family::kRearrange, "rearrange", "rearrange", "rearrange.py",
-                                  nullptr, &Examples};
+  static const FamilySpec spec = {Family::kRearrange, "rearrange", "rearrange",
+                                  "rearrange.py",     nullptr,     &Examples};
   return spec;
 }
 

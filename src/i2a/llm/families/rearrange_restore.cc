@@ -17,8 +17,11 @@ std::vector<Example> Examples(const std::string& modality) {
 }  // namespace
 
 const FamilySpec& RearrangeRestoreFamily() {
-  static const FamilySpec spec = {Family::kRearrangeRestore, "rearrange_restore",
-                                  "rearrange_then_restore", "rearrange_restore.py", nullptr,
+  static const FamilySpec spec = {Family::kRearrangeRestore,
+                                  "rearrange_restore",
+                                  "rearrange_then_restore",
+                                  "rearrange_restore.py",
+                                  nullptr,
                                   &Examples};
   return spec;
 }

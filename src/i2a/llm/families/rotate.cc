@@ -39,7 +39,7 @@ std::vector<Example> Examples(const std::string& modality) {
 }  // namespace
 
 const FamilySpec& RotateFamily() {
-  static const FamilySpec spec = {Family::kRotate, "rotate", "rotate", "rotate.py",
+  static const FamilySpec spec = {Family::kRotate,      "rotate", "rotate", "rotate.py",
                                   "rotate_pointing.py", &Examples};
   return spec;
 }

@@ -40,13 +40,13 @@ std::vector<Example> ProfileExamples(const std::string& modality) {
 
 const FamilySpec& SameTextureFamily() {
   static const FamilySpec spec = {Family::kSameTexture, "same_texture", "same_texture",
-                                  "same_attribute.py", nullptr, &TextureExamples};
+                                  "same_attribute.py",  nullptr,        &TextureExamples};
   return spec;
 }
 
 const FamilySpec& SameProfileFamily() {
   static const FamilySpec spec = {Family::kSameProfile, "same_profile", "same_shape",
-                                  "same_attribute.py", nullptr, &ProfileExamples};
+                                  "same_attribute.py",  nullptr,        &ProfileExamples};
   return spec;
 }
 

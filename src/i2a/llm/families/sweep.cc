@@ -39,8 +39,8 @@ std::vector<Example> Examples(const std::string& modality) {
 }  // namespace
 
 const FamilySpec& SweepFamily() {
-  static const FamilySpec spec = {Family::kSweep, "sweep", "sweep_without_exceeding", "sweep.py",
-                                  nullptr, &Examples};
+  static const FamilySpec spec = {Family::kSweep, "sweep", "sweep_without_exceeding",
+                                  "sweep.py",     nullptr, &Examples};
   return spec;
 }
 

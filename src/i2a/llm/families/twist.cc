@@ -22,8 +22,7 @@ std::vector<Example> Examples(const std::string& modality) {
 }  // namespace
 
 const FamilySpec& TwistFamily() {
-  static const FamilySpec spec = {Family::kTwist, "twist", "twist", "twist.py", nullptr,
-                                  &Examples};
+  static const FamilySpec spec = {Family::kTwist, "twist", "twist", "twist.py", nullptr, &Examples};
   return spec;
 }
 
