@@ -15,7 +15,10 @@ option(I2A_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # library and headers are found directly
 find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+# only core and imgproc: Debian's imgcodecs and videoio link GDAL, Qt, GStreamer and FFmpeg, and
+# PNG, the one image format the project reads and writes, goes through libpng (core/image.cc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(PNG REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)

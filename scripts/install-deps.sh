@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libmujoco-dev libosmesa6-dev
-  libopencv-dev
+  libopencv-dev libpng-dev
   nlohmann-json3-dev libcli11-dev
   libcpp-httplib-dev libssl-dev
   libspdlog-dev libfmt-dev

@@ -2,7 +2,7 @@
 //
 // An `Image` is CV_8UC3 in RGB order (not OpenCV's usual BGR), row 0 at the top. A `Mask` is
 // CV_8UC1 with 0 outside and 255 inside. A segmentation image is CV_8UC1 of object ids
-// (0 = no object). Converting to BGR happens only when writing files.
+// (0 = no object). PNG files are read and written with libpng.
 //
 //   i2a::WritePng("top.png", image);
 //   std::vector<uint8_t> bytes = i2a::EncodePng(image);
@@ -21,7 +21,7 @@ using Mask = cv::Mat;   // CV_8UC1, 0 or 255
 
 // writes an RGB (or single-channel) image as PNG; throws Error naming the path on failure
 void WritePng(const std::string& path, const cv::Mat& image);
-// reads a PNG or JPEG as RGB; throws InputError naming the path when it cannot
+// reads a PNG (any colour type or depth) as 8-bit RGB; throws InputError naming the path when it cannot
 Image ReadImage(const std::string& path);
 // PNG bytes of an RGB (or single-channel) image
 std::vector<uint8_t> EncodePng(const cv::Mat& image);

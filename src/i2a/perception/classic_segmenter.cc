@@ -1,8 +1,12 @@
 #include "i2a/perception/classic_segmenter.h"
 
 #include <algorithm>
+#include <cstring>
+#include <deque>
 #include <map>
+#include <mutex>
 #include <numeric>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/perception/postprocess.h"
@@ -103,31 +107,92 @@ std::vector<Mask> Components(const Mask& fg, double scale) {
   return pieces;
 }
 
+// deep copies, so that a caller changing its masks in place leaves the remembered ones alone
+std::vector<Mask> Cloned(const std::vector<Mask>& masks) {
+  std::vector<Mask> out;
+  out.reserve(masks.size());
+  for (const Mask& m : masks) out.push_back(m.clone());
+  return out;
+}
+
+bool SamePixels(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size() != b.size() || a.type() != b.type()) return false;
+  for (int r = 0; r < a.rows; ++r) {
+    if (std::memcmp(a.ptr(r), b.ptr(r), a.cols * a.elemSize()) != 0) return false;
+  }
+  return true;
+}
+
+// The last few segmentations a segmenter made, by image and options. An episode segments the
+// same pictures again and again (a template for each query about it, the workspace for the
+// program's SAM call and again for each pick before anything moved), and a segmentation is a
+// function of the pixels and the options alone, so a remembered one is the same answer. Kept
+// small (one segmenter lives for one episode), compared pixel for pixel.
+class RecentSegmentations {
+ public:
+  static constexpr size_t kCapacity = 6;
+
+  std::optional<std::vector<Mask>> Find(const Image& rgb, const SegmentOptions& o) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const Entry& e : entries_) {
+      if (e.preprocess == o.preprocess && e.postprocess == o.postprocess && SamePixels(e.rgb, rgb)) {
+        return Cloned(e.masks);
+      }
+    }
+    return std::nullopt;
+  }
+
+  void Add(const Image& rgb, const SegmentOptions& o, const std::vector<Mask>& masks) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (entries_.size() == kCapacity) entries_.pop_front();
+    entries_.push_back({rgb.clone(), o.preprocess, o.postprocess, Cloned(masks)});
+  }
+
+ private:
+  struct Entry {
+    Image rgb;
+    bool preprocess, postprocess;
+    std::vector<Mask> masks;
+  };
+  mutable std::mutex mutex_;
+  std::deque<Entry> entries_;
+};
+
+std::vector<Mask> SegmentClassic(const Frame& frame, const SegmentOptions& options) {
+  double scale = frame.rgb.rows / kBaseRows;
+  Background bg = EstimateBackground(frame.rgb);
+  Mask shadows;
+  Image image = frame.rgb;
+  if (options.preprocess) {
+    shadows = ShadowMask(frame.rgb, bg);
+    image = PaintShadows(frame.rgb, bg, shadows);
+  }
+  Mask fg = ForegroundMask(image, bg);
+  FillSpeckles(fg, scale);
+  std::vector<Mask> masks;
+  for (const Mask& piece : Components(fg, scale)) {
+    for (Mask& object : SplitComponent(image, piece, shadows)) masks.push_back(std::move(object));
+  }
+  if (options.postprocess) return Postprocess(std::move(masks));
+  std::stable_sort(masks.begin(), masks.end(), [](const Mask& a, const Mask& b) {
+    return cv::countNonZero(a) > cv::countNonZero(b);
+  });
+  return masks;
+}
+
 class ClassicSegmenter : public Segmenter {
  public:
   std::string name() const override { return "classic"; }
 
   std::vector<Mask> Segment(const Frame& frame, const SegmentOptions& options) const override {
-    double scale = frame.rgb.rows / kBaseRows;
-    Background bg = EstimateBackground(frame.rgb);
-    Mask shadows;
-    Image image = frame.rgb;
-    if (options.preprocess) {
-      shadows = ShadowMask(frame.rgb, bg);
-      image = PaintShadows(frame.rgb, bg, shadows);
-    }
-    Mask fg = ForegroundMask(image, bg);
-    FillSpeckles(fg, scale);
-    std::vector<Mask> masks;
-    for (const Mask& piece : Components(fg, scale)) {
-      for (Mask& object : SplitComponent(image, piece, shadows)) masks.push_back(std::move(object));
-    }
-    if (options.postprocess) return Postprocess(std::move(masks));
-    std::stable_sort(masks.begin(), masks.end(), [](const Mask& a, const Mask& b) {
-      return cv::countNonZero(a) > cv::countNonZero(b);
-    });
+    if (auto seen = recent_.Find(frame.rgb, options)) return std::move(*seen);
+    std::vector<Mask> masks = SegmentClassic(frame, options);
+    recent_.Add(frame.rgb, options, masks);
     return masks;
   }
+
+ private:
+  mutable RecentSegmentations recent_;
 };
 
 }  // namespace

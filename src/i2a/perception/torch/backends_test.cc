@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <numeric>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/core/error.h"
+#include "i2a/core/image.h"
 #include "i2a/core/json.h"
 #include "i2a/perception/clip_retriever.h"
 #include "i2a/perception/clip_tokenizer.h"
@@ -73,11 +73,7 @@ class TorchBackends : public ::testing::Test {
     }
     return out;
   }
-  static Image Rgb(const std::string& name) {
-    Image bgr = cv::imread(Path(name), cv::IMREAD_COLOR), rgb;
-    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-    return rgb;
-  }
+  static Image Rgb(const std::string& name) { return ReadImage(Path(name)); }
   static ModelFiles Files() {
     return {.clip_model = Path("clip.pt"),
             .clip_vocab = Path("vocab.txt.gz"),

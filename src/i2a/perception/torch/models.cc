@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "i2a/core/error.h"
+#include "i2a/perception/torch/module.h"
 
 namespace i2a::perception::torchscript {
 namespace {
@@ -17,8 +18,10 @@ namespace {
 // the dtype codes TorchScript graphs carry for half and single precision
 constexpr int64_t kHalfCode = 5, kFloatCode = 6;
 
+void CheckDeviceHere(const std::string& device);
+
 torch::Device DeviceOf(const std::string& name) {
-  CheckDevice(name);
+  CheckDeviceHere(name);
   return name == "cuda" ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU);
 }
 
@@ -352,35 +355,39 @@ class TorchSam : public SamModel {
   Info info_;
 };
 
-}  // namespace
+bool CudaAvailableHere() { return torch::cuda::is_available(); }
 
-bool CudaAvailable() { return torch::cuda::is_available(); }
-
-void CheckDevice(const std::string& device) {
+void CheckDeviceHere(const std::string& device) {
   if (device == "cpu") return;
   if (device != "cuda") throw InputError("unknown device '" + device + "'; accepted: cpu, cuda");
-  if (!CudaAvailable()) {
+  if (!CudaAvailableHere()) {
     throw InputError(
         "--device cuda: this libtorch has no CUDA support or sees no GPU (Debian's libtorch-dev "
         "is CPU-only); use --device cpu");
   }
 }
 
-std::shared_ptr<const ClipModel> ClipModel::Load(const std::string& path,
-                                                 const std::string& device) {
+std::shared_ptr<const ClipModel> LoadClip(const std::string& path, const std::string& device) {
   static Cache<ClipModel> cache;
   torch::Device d = DeviceOf(device);
   return cache.Get(device + "\n" + path,
                    [&] { return std::make_shared<const TorchClip>(path, d); });
 }
 
-std::shared_ptr<const SamModel> SamModel::Load(const std::string& encoder,
-                                               const std::string& decoder,
-                                               const std::string& device) {
+std::shared_ptr<const SamModel> LoadSam(const std::string& encoder, const std::string& decoder,
+                                        const std::string& device) {
   static Cache<SamModel> cache;
   torch::Device d = DeviceOf(device);
   return cache.Get(device + "\n" + encoder + "\n" + decoder,
                    [&] { return std::make_shared<const TorchSam>(encoder, decoder, d); });
 }
 
+}  // namespace
 }  // namespace i2a::perception::torchscript
+
+extern "C" const i2a::perception::torchscript::ModuleTable* i2a_torch_models_v1() {
+  namespace t = i2a::perception::torchscript;
+  static const t::ModuleTable table{t::CheckDeviceHere, t::CudaAvailableHere, t::LoadClip,
+                                    t::LoadSam};
+  return &table;
+}
