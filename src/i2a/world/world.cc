@@ -35,16 +35,39 @@ constexpr int kBisections = 7;
 constexpr int kMinSettleSteps = 20;
 
 // MuJoCo's VFS is a 2 MB struct: keep it on the heap, freed on every path
-struct Vfs {
-  Vfs() { mj_defaultVFS(&vfs); }
-  ~Vfs() { mj_deleteVFS(&vfs); }
+// MuJoCo 2.2's virtual file system is a fixed table of 2000 names of 1000 bytes each: making one
+// clears 2 MB, which was a tenth of building a world. So each thread keeps one, and a model's
+// files are taken out of it again (last first, so nothing shifts) once the model is loaded.
+class VfsFiles {
+ public:
+  VfsFiles() : vfs_(ThreadVfs()) {}
+  ~VfsFiles() {
+    for (auto it = names_.rbegin(); it != names_.rend(); ++it) mj_deleteFileVFS(&vfs_, it->c_str());
+  }
+  VfsFiles(const VfsFiles&) = delete;
+  VfsFiles& operator=(const VfsFiles&) = delete;
+
   void Add(const std::string& name, const void* bytes, size_t size) {
-    if (mj_makeEmptyFileVFS(&vfs, name.c_str(), static_cast<int>(size)) != 0) {
+    if (mj_makeEmptyFileVFS(&vfs_, name.c_str(), static_cast<int>(size)) != 0) {
       throw Error("cannot add '" + name + "' to the model's virtual file system");
     }
-    std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, name.c_str())], bytes, size);
+    names_.push_back(name);
+    std::memcpy(vfs_.filedata[mj_findFileVFS(&vfs_, name.c_str())], bytes, size);
   }
-  mjVFS vfs;
+  const mjVFS* vfs() const { return &vfs_; }
+
+ private:
+  struct Table {
+    Table() { mj_defaultVFS(&vfs); }
+    ~Table() { mj_deleteVFS(&vfs); }
+    mjVFS vfs;
+  };
+  static mjVFS& ThreadVfs() {
+    thread_local std::unique_ptr<Table> table = std::make_unique<Table>();
+    return table->vfs;
+  }
+  mjVFS& vfs_;
+  std::vector<std::string> names_;
 };
 
 // MuJoCo reports trouble through a global callback that by default writes MUJOCO_LOG.TXT into
@@ -141,11 +164,11 @@ World::~World() {
 
 void World::Compile() {
   ModelFiles files = BuildModelFiles(scene_, options_);
-  auto vfs = std::make_unique<Vfs>();
-  vfs->Add("scene.xml", files.xml.data(), files.xml.size());
-  for (const auto& [name, bytes] : files.files) vfs->Add(name, bytes.data(), bytes.size());
+  VfsFiles vfs;
+  vfs.Add("scene.xml", files.xml.data(), files.xml.size());
+  for (const auto& [name, bytes] : files.files) vfs.Add(name, bytes.data(), bytes.size());
   char error[1024] = "";
-  model_ = mj_loadXML("scene.xml", &vfs->vfs, error, sizeof error);
+  model_ = mj_loadXML("scene.xml", vfs.vfs(), error, sizeof error);
   if (!model_) throw Error(std::string("cannot build the MuJoCo model: ") + error);
   data_ = mj_makeData(model_);
 
