@@ -69,7 +69,8 @@ void WritePng(const std::string& path, const cv::Mat& image) {
   std::string error;
   if (!Encode(image, bytes, error)) throw Error("cannot write image '" + path + "': " + error);
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   out.close();
   if (!out) throw Error("cannot write image '" + path + "'");
 }

@@ -21,7 +21,7 @@ using Mask = cv::Mat;   // CV_8UC1, 0 or 255
 
 // writes an RGB (or single-channel) image as PNG; throws Error naming the path on failure
 void WritePng(const std::string& path, const cv::Mat& image);
-// reads a PNG (any colour type or depth) as 8-bit RGB; throws InputError naming the path when it cannot
+// reads a PNG (any colour type or depth) as 8-bit RGB; throws InputError naming the path if not
 Image ReadImage(const std::string& path);
 // PNG bytes of an RGB (or single-channel) image
 std::vector<uint8_t> EncodePng(const cv::Mat& image);

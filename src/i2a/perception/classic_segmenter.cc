@@ -6,8 +6,8 @@
 #include <map>
 #include <mutex>
 #include <numeric>
-#include <optional>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "i2a/perception/postprocess.h"
 #include "i2a/perception/preprocess.h"
@@ -135,7 +135,8 @@ class RecentSegmentations {
   std::optional<std::vector<Mask>> Find(const Image& rgb, const SegmentOptions& o) const {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const Entry& e : entries_) {
-      if (e.preprocess == o.preprocess && e.postprocess == o.postprocess && SamePixels(e.rgb, rgb)) {
+      if (e.preprocess == o.preprocess && e.postprocess == o.postprocess &&
+          SamePixels(e.rgb, rgb)) {
         return Cloned(e.masks);
       }
     }

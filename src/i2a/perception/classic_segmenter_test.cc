@@ -112,6 +112,25 @@ TEST(ClassicSegmenter, NeverReadsTheGroundTruth) {
   EXPECT_EQ(cv::countNonZero(plain[0] != with_truth[0]), 0);
 }
 
+// a segmenter remembers its last segmentations; what it hands out again must be the same answer,
+// whatever a caller did to the masks it got before, and a changed image must not hit
+TEST(ClassicSegmenter, SegmentingAgainGivesTheSameMasksWhateverTheCallerDidToThem) {
+  Frame f{.rgb = Table()};
+  Block(f.rgb, {20, 20, 20, 20}, {255, 87, 89});
+  Block(f.rgb, {100, 60, 30, 30}, {78, 121, 167});
+  std::unique_ptr<Segmenter> seg = MakeSegmenter("classic");
+  std::vector<Mask> first = seg->Segment(f, {});
+  std::vector<Mask> fresh = MakeSegmenter("classic")->Segment(f, {});
+  for (Mask& m : first) m.setTo(0);
+  std::vector<Mask> again = seg->Segment(f, {});
+  ASSERT_EQ(again.size(), fresh.size());
+  for (size_t i = 0; i < again.size(); ++i) EXPECT_EQ(cv::countNonZero(again[i] != fresh[i]), 0);
+  // other options, then one more object in an image of the same size
+  EXPECT_GT(cv::countNonZero(seg->Segment(f, {.preprocess = false})[0]), 900);
+  Block(f.rgb, {180, 30, 24, 24}, {237, 201, 72});
+  EXPECT_EQ(seg->Segment(f, {}).size(), 3u);
+}
+
 TEST(ClassicSegmenter, PointPromptsInClickOrder) {
   Frame f{.rgb = Table()};
   Block(f.rgb, {20, 20, 20, 20}, {255, 87, 89});

@@ -19,6 +19,7 @@
 #include "i2a/perception/sam_segmenter.h"
 #include "i2a/perception/segmenter.h"
 #include "i2a/perception/torch/models.h"
+#include "i2a/perception/torch/module.h"
 
 namespace i2a::perception {
 namespace {
@@ -317,6 +318,37 @@ TEST_F(TorchBackends, BadFilesAndDevicesAreClearErrors) {
     EXPECT_NE(ExpectInputError([&] { MakeRetriever("clip", f); }).find("--device cuda"),
               std::string::npos);
   }
+}
+
+// whether the process has libtorch mapped (/proc/self/maps lists every mapped file)
+bool LibtorchMapped() {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    if (line.find("libtorch_cpu") != std::string::npos) return true;
+  }
+  return false;
+}
+
+// the classic backends leave libtorch unmapped; the first model loaded opens the module
+TEST_F(TorchBackends, LibtorchIsMappedOnlyOnceAModelIsLoaded) {
+  if (!LibtorchMapped()) {
+    MakeSegmenter("classic");
+    MakeRetriever("features");
+    EXPECT_FALSE(LibtorchMapped());
+  }
+  MakeRetriever("clip", Files());
+  EXPECT_TRUE(LibtorchMapped());
+}
+
+TEST_F(TorchBackends, AMissingModuleIsAClearError) {
+  std::string missing = Path("no_such_module.so");
+  std::string what = ExpectInputError([&] { torchscript::LoadModule(missing); });
+  EXPECT_NE(what.find("the sam and clip backends need the libtorch module '" + missing + "'"),
+            std::string::npos);
+  std::string not_module = ExpectInputError([&] { torchscript::LoadModule("libz.so.1"); });
+  EXPECT_NE(not_module.find("is not the libtorch module"), std::string::npos);
+  EXPECT_NE(torchscript::ModulePath().find("libi2a_torch_models.so"), std::string::npos);
 }
 
 }  // namespace

@@ -31,8 +31,8 @@ const ModuleTable& LoadModule(const std::string& path) {
                      "', which cannot be loaded (" + dlerror() +
                      "); build it with `cmake --build build --target i2a_torch_models`");
   }
-  auto entry = reinterpret_cast<decltype(&i2a_torch_models_v1)>(
-      dlsym(handle, I2A_TORCH_MODULE_ENTRY));
+  auto entry =
+      reinterpret_cast<decltype(&i2a_torch_models_v1)>(dlsym(handle, I2A_TORCH_MODULE_ENTRY));
   if (entry == nullptr) {
     throw InputError("'" + path + "' is not the libtorch module of this build (it has no " +
                      I2A_TORCH_MODULE_ENTRY + ")");

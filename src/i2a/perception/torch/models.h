@@ -1,9 +1,9 @@
 // TorchScript models for the weight-backed perception backends (CLIP and SAM), behind a plain
 // header: the only code of the project that includes libtorch is models.cc, so that every other
 // file compiles without its headers, and models.cc is a module opened on first use (module.h), so
-// that only a process that loads a model maps libtorch. A model is loaded once per process for each (files, device)
-// and shared by every worker thread; loading checks what the backends need from the files
-// (methods, attributes, the shapes a probe run gives) and throws InputError saying what was
+// that only a process that loads a model maps libtorch. A model is loaded once per process for each
+// (files, device) and shared by every worker thread; loading checks what the backends need from the
+// files (methods, attributes, the shapes a probe run gives) and throws InputError saying what was
 // expected.
 //
 //   auto clip = torchscript::ClipModel::Load("ViT-B-32.pt", "cpu");

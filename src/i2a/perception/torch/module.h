@@ -18,8 +18,7 @@ namespace i2a::perception::torchscript {
 struct ModuleTable {
   void (*check_device)(const std::string& device);
   bool (*cuda_available)();
-  std::shared_ptr<const ClipModel> (*load_clip)(const std::string& path,
-                                                const std::string& device);
+  std::shared_ptr<const ClipModel> (*load_clip)(const std::string& path, const std::string& device);
   std::shared_ptr<const SamModel> (*load_sam)(const std::string& encoder,
                                               const std::string& decoder,
                                               const std::string& device);
