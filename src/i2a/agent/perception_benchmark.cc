@@ -45,9 +45,9 @@ const Observation& Rendered(int task) {
 
 void BM_PerceptionSegment(benchmark::State& state) {
   const Observation& o = Rendered(static_cast<int>(state.range(0)));
-  auto segmenter = MakeSegmenter("classic");
   size_t masks = 0;
-  for (auto _ : state) masks = segmenter->Segment(o.top, {}).size();
+  // a segmenter of its own each time: one remembers the views it segmented
+  for (auto _ : state) masks = MakeSegmenter("classic")->Segment(o.top, {}).size();
   state.SetLabel(kTasks[state.range(0)]);
   state.counters["masks"] = static_cast<double>(masks);
 }
@@ -61,7 +61,7 @@ void BM_PerceptionSegmentAndRetrieve(benchmark::State& state) {
   Crop query = MakeCrops(o.dragged, segmenter->Segment(o.dragged, {}))[0];
   Retrieve(*retriever, {query}, Query::Text(o.description));  // builds the vocabulary
   for (auto _ : state) {
-    std::vector<Crop> crops = MakeCrops(o.top, segmenter->Segment(o.top, {}));
+    std::vector<Crop> crops = MakeCrops(o.top, MakeSegmenter("classic")->Segment(o.top, {}));
     benchmark::DoNotOptimize(Retrieve(*retriever, crops, Query::Image(query)));
     benchmark::DoNotOptimize(Retrieve(*retriever, crops, Query::Text(o.description)));
   }
