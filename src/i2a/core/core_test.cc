@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/core/edit_distance.h"
@@ -100,6 +101,37 @@ TEST(Image, IoUAndPngRoundTrip) {
   Image back = ReadImage(path);
   EXPECT_EQ(back.at<cv::Vec3b>(0, 0), cv::Vec3b(10, 20, 30));
   EXPECT_THROW(ReadImage(path + ".missing"), InputError);
+}
+
+// PNG through libpng: a mask's bytes read back as grey RGB, RGB order kept, and what is not a
+// PNG (or not an image PNG can hold) is an error naming the file
+TEST(Image, PngOfMasksAndBadFiles) {
+  Mask m = cv::Mat::zeros(3, 5, CV_8U);
+  m.at<uint8_t>(1, 2) = 255;
+  std::vector<uint8_t> bytes = EncodePng(m);
+  ASSERT_GT(bytes.size(), 8u);
+  EXPECT_EQ(std::string(bytes.begin() + 1, bytes.begin() + 4), "PNG");
+  std::string path = testing::TempDir() + "/core_test_mask.png";
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
+  Image back = ReadImage(path);
+  ASSERT_EQ(back.size(), m.size());
+  EXPECT_EQ(back.at<cv::Vec3b>(1, 2), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(back.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 0));
+  Image rgb(2, 2, CV_8UC3, cv::Scalar(200, 10, 0));
+  WritePng(path, rgb);
+  EXPECT_EQ(ReadImage(path).at<cv::Vec3b>(1, 1), cv::Vec3b(200, 10, 0));
+
+  std::ofstream(path, std::ios::binary) << "not a picture";
+  try {
+    ReadImage(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+  }
+  EXPECT_THROW(EncodePng(cv::Mat::zeros(2, 2, CV_32F)), Error);
+  EXPECT_THROW(WritePng(testing::TempDir() + "/no/such/folder/x.png", rgb), Error);
 }
 
 TEST(Json, BadTextNamesItsSource) {
