@@ -51,18 +51,23 @@ constexpr int kSlitWidth = 1;
 // table grey (objects the tasks place apart are at least 2.5 px apart)
 constexpr int kSlitLength = 4;
 
-// how many background pixels of each row (or column) lie in a slit between two labels
+// how many background pixels of each row (or column) lie in a slit between two labels; both
+// passes walk the labels in memory order (a column's neighbours are a row's stride away)
 void CountSlits(const cv::Mat1i& labels, int width, bool along_rows,
                 std::map<std::pair<int, int>, int>& slits) {
-  int lines = along_rows ? labels.rows : labels.cols;
-  int length = along_rows ? labels.cols : labels.rows;
-  auto at = [&](int line, int i) { return along_rows ? labels(line, i) : labels(i, line); };
-  for (int line = 0; line < lines; ++line) {
-    for (int i = 1; i + 1 < length; ++i) {
-      if (at(line, i) != 0) continue;
+  const ptrdiff_t step = along_rows ? 1 : static_cast<ptrdiff_t>(labels.step1());
+  const int length = along_rows ? labels.cols : labels.rows;
+  const int first_row = along_rows ? 0 : 1, end_row = along_rows ? labels.rows : labels.rows - 1;
+  const int first_col = along_rows ? 1 : 0, end_col = along_rows ? labels.cols - 1 : labels.cols;
+  for (int r = first_row; r < end_row; ++r) {
+    const int* row = labels[r];
+    for (int c = first_col; c < end_col; ++c) {
+      const int* p = row + c;
+      if (*p != 0) continue;
+      int i = along_rows ? c : r;  // where the pixel is along its line
       int before = 0, after = 0;
-      for (int k = 1; k <= width && !before && i - k >= 0; ++k) before = at(line, i - k);
-      for (int k = 1; k <= width && !after && i + k < length; ++k) after = at(line, i + k);
+      for (int k = 1; k <= width && !before && i - k >= 0; ++k) before = p[-k * step];
+      for (int k = 1; k <= width && !after && i + k < length; ++k) after = p[k * step];
       if (before && after && before != after) {
         slits[{std::min(before, after), std::max(before, after)}]++;
       }
