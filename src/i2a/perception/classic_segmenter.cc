@@ -1,9 +1,13 @@
 #include "i2a/perception/classic_segmenter.h"
 
 #include <algorithm>
+#include <cstring>
+#include <deque>
 #include <map>
+#include <mutex>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "i2a/perception/postprocess.h"
 #include "i2a/perception/preprocess.h"
@@ -47,18 +51,23 @@ constexpr int kSlitWidth = 1;
 // table grey (objects the tasks place apart are at least 2.5 px apart)
 constexpr int kSlitLength = 4;
 
-// how many background pixels of each row (or column) lie in a slit between two labels
+// how many background pixels of each row (or column) lie in a slit between two labels; both
+// passes walk the labels in memory order (a column's neighbours are a row's stride away)
 void CountSlits(const cv::Mat1i& labels, int width, bool along_rows,
                 std::map<std::pair<int, int>, int>& slits) {
-  int lines = along_rows ? labels.rows : labels.cols;
-  int length = along_rows ? labels.cols : labels.rows;
-  auto at = [&](int line, int i) { return along_rows ? labels(line, i) : labels(i, line); };
-  for (int line = 0; line < lines; ++line) {
-    for (int i = 1; i + 1 < length; ++i) {
-      if (at(line, i) != 0) continue;
+  const ptrdiff_t step = along_rows ? 1 : static_cast<ptrdiff_t>(labels.step1());
+  const int length = along_rows ? labels.cols : labels.rows;
+  const int first_row = along_rows ? 0 : 1, end_row = along_rows ? labels.rows : labels.rows - 1;
+  const int first_col = along_rows ? 1 : 0, end_col = along_rows ? labels.cols - 1 : labels.cols;
+  for (int r = first_row; r < end_row; ++r) {
+    const int* row = labels[r];
+    for (int c = first_col; c < end_col; ++c) {
+      const int* p = row + c;
+      if (*p != 0) continue;
+      int i = along_rows ? c : r;  // where the pixel is along its line
       int before = 0, after = 0;
-      for (int k = 1; k <= width && !before && i - k >= 0; ++k) before = at(line, i - k);
-      for (int k = 1; k <= width && !after && i + k < length; ++k) after = at(line, i + k);
+      for (int k = 1; k <= width && !before && i - k >= 0; ++k) before = p[-k * step];
+      for (int k = 1; k <= width && !after && i + k < length; ++k) after = p[k * step];
       if (before && after && before != after) {
         slits[{std::min(before, after), std::max(before, after)}]++;
       }
@@ -103,31 +112,93 @@ std::vector<Mask> Components(const Mask& fg, double scale) {
   return pieces;
 }
 
+// deep copies, so that a caller changing its masks in place leaves the remembered ones alone
+std::vector<Mask> Cloned(const std::vector<Mask>& masks) {
+  std::vector<Mask> out;
+  out.reserve(masks.size());
+  for (const Mask& m : masks) out.push_back(m.clone());
+  return out;
+}
+
+bool SamePixels(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size() != b.size() || a.type() != b.type()) return false;
+  for (int r = 0; r < a.rows; ++r) {
+    if (std::memcmp(a.ptr(r), b.ptr(r), a.cols * a.elemSize()) != 0) return false;
+  }
+  return true;
+}
+
+// The last few segmentations a segmenter made, by image and options. An episode segments the
+// same pictures again and again (a template for each query about it, the workspace for the
+// program's SAM call and again for each pick before anything moved), and a segmentation is a
+// function of the pixels and the options alone, so a remembered one is the same answer. Kept
+// small (one segmenter lives for one episode), compared pixel for pixel.
+class RecentSegmentations {
+ public:
+  static constexpr size_t kCapacity = 6;
+
+  std::optional<std::vector<Mask>> Find(const Image& rgb, const SegmentOptions& o) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const Entry& e : entries_) {
+      if (e.preprocess == o.preprocess && e.postprocess == o.postprocess &&
+          SamePixels(e.rgb, rgb)) {
+        return Cloned(e.masks);
+      }
+    }
+    return std::nullopt;
+  }
+
+  void Add(const Image& rgb, const SegmentOptions& o, const std::vector<Mask>& masks) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (entries_.size() == kCapacity) entries_.pop_front();
+    entries_.push_back({rgb.clone(), o.preprocess, o.postprocess, Cloned(masks)});
+  }
+
+ private:
+  struct Entry {
+    Image rgb;
+    bool preprocess, postprocess;
+    std::vector<Mask> masks;
+  };
+  mutable std::mutex mutex_;
+  std::deque<Entry> entries_;
+};
+
+std::vector<Mask> SegmentClassic(const Frame& frame, const SegmentOptions& options) {
+  double scale = frame.rgb.rows / kBaseRows;
+  Background bg = EstimateBackground(frame.rgb);
+  Mask shadows;
+  Image image = frame.rgb;
+  if (options.preprocess) {
+    shadows = ShadowMask(frame.rgb, bg);
+    image = PaintShadows(frame.rgb, bg, shadows);
+  }
+  Mask fg = ForegroundMask(image, bg);
+  FillSpeckles(fg, scale);
+  std::vector<Mask> masks;
+  for (const Mask& piece : Components(fg, scale)) {
+    for (Mask& object : SplitComponent(image, piece, shadows)) masks.push_back(std::move(object));
+  }
+  if (options.postprocess) return Postprocess(std::move(masks));
+  std::stable_sort(masks.begin(), masks.end(), [](const Mask& a, const Mask& b) {
+    return cv::countNonZero(a) > cv::countNonZero(b);
+  });
+  return masks;
+}
+
 class ClassicSegmenter : public Segmenter {
  public:
   std::string name() const override { return "classic"; }
 
   std::vector<Mask> Segment(const Frame& frame, const SegmentOptions& options) const override {
-    double scale = frame.rgb.rows / kBaseRows;
-    Background bg = EstimateBackground(frame.rgb);
-    Mask shadows;
-    Image image = frame.rgb;
-    if (options.preprocess) {
-      shadows = ShadowMask(frame.rgb, bg);
-      image = PaintShadows(frame.rgb, bg, shadows);
-    }
-    Mask fg = ForegroundMask(image, bg);
-    FillSpeckles(fg, scale);
-    std::vector<Mask> masks;
-    for (const Mask& piece : Components(fg, scale)) {
-      for (Mask& object : SplitComponent(image, piece, shadows)) masks.push_back(std::move(object));
-    }
-    if (options.postprocess) return Postprocess(std::move(masks));
-    std::stable_sort(masks.begin(), masks.end(), [](const Mask& a, const Mask& b) {
-      return cv::countNonZero(a) > cv::countNonZero(b);
-    });
+    if (auto seen = recent_.Find(frame.rgb, options)) return std::move(*seen);
+    std::vector<Mask> masks = SegmentClassic(frame, options);
+    recent_.Add(frame.rgb, options, masks);
     return masks;
   }
+
+ private:
+  mutable RecentSegmentations recent_;
 };
 
 }  // namespace
