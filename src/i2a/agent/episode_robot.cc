@@ -31,12 +31,21 @@ std::vector<std::string> SceneLabels(const world::SceneSpec& scene) {
 }
 
 std::vector<api::Template> MakeTemplates(const tasks::EpisodeSpec& spec,
-                                         const std::vector<tasks::PromptImage>& images) {
+                                         const std::vector<tasks::PromptImage>& images,
+                                         const world::WorldOptions& options,
+                                         std::shared_ptr<double> render_ms) {
   std::vector<api::Template> out;
   for (const tasks::PromptImage& p : images) {
     const tasks::Placeholder* ph = spec.FindPlaceholder(p.name);
-    perception::Frame f{p.top.rgb, p.top.segmentation, SceneLabels(ph->scene)};
-    out.push_back({p.name, std::move(f), p.type == tasks::Placeholder::Type::kScene});
+    std::vector<std::string> labels = SceneLabels(ph->scene);
+    perception::Frame f{p.top.rgb, p.top.segmentation, labels};
+    auto front = [placeholder = *ph, options, labels, render_ms] {
+      Stopwatch t;
+      world::View v = tasks::RenderPlaceholder(placeholder, options, world::ViewName::kFront);
+      *render_ms += t.ElapsedMs();
+      return perception::Frame{v.rgb, v.segmentation, labels};
+    };
+    out.push_back({p.name, std::move(f), p.type == tasks::Placeholder::Type::kScene, front});
   }
   return out;
 }
@@ -78,11 +87,11 @@ perception::Frame EpisodeRobot::Observe() {
   return {top.rgb, top.segmentation, labels_};
 }
 
-Image EpisodeRobot::ObserveFront() {
+perception::Frame EpisodeRobot::ObserveFront() {
   Stopwatch t;
-  Image front = episode_.world().Observe(world::ViewName::kFront).rgb;
+  const world::View& front = episode_.world().Observe(world::ViewName::kFront);
   render_ms_ += t.ElapsedMs();
-  return front;
+  return {front.rgb, front.segmentation, labels_};
 }
 
 const world::CameraModel& EpisodeRobot::top_camera() const {

@@ -20,7 +20,7 @@ class EpisodeRobot : public api::Robot {
   EpisodeRobot(tasks::Episode& episode, EpisodeObserver* observer);
 
   perception::Frame Observe() override;
-  Image ObserveFront() override;
+  perception::Frame ObserveFront() override;
   const world::CameraModel& top_camera() const override;
   world::EndEffector tool() const override;
   bool accepting() const override;
@@ -58,8 +58,11 @@ std::string DescribeAction(const world::Action& action, const world::ActionResul
 
 // the scene's object descriptions by id ("red heart" at [1]), for ground-truth frames
 std::vector<std::string> SceneLabels(const world::SceneSpec& scene);
-// the prompt images as API templates (top views with their ground truth)
+// the prompt images as API templates (top views with their ground truth); each renders its front
+// view with `options` when a program asks for it, adding the time to `*render_ms`
 std::vector<api::Template> MakeTemplates(const tasks::EpisodeSpec& spec,
-                                         const std::vector<tasks::PromptImage>& images);
+                                         const std::vector<tasks::PromptImage>& images,
+                                         const world::WorldOptions& options,
+                                         std::shared_ptr<double> render_ms);
 
 }  // namespace i2a::agent

@@ -109,10 +109,11 @@ class ProgramRunner {
         clicks_ = o.clicks;
       }
     } else if (o.modality == "multi") {
-      // a program reads only the prompt images' top views
+      // a program reads the prompt images' top views; a front view is drawn when it asks
       templates_ = MakeTemplates(
           episode.spec(),
-          tasks::RenderPlaceholders(episode.spec(), o.world, tasks::PromptViews::kTop));
+          tasks::RenderPlaceholders(episode.spec(), o.world, tasks::PromptViews::kTop), o.world,
+          template_render_ms_);
     }
     timings_.render += render.ElapsedMs();
     ShowStart(episode, o.observer.get(), templates_, clicks_);
@@ -134,14 +135,16 @@ class ProgramRunner {
         images ? CheckProgram(program, interp, *images) : CheckActs(program);
     if (why) return {why, {}, {}};
     Stopwatch run;
+    double templates_before = *template_render_ms_;
     script::RunResult result = interp.RunMain(program, "<program>");
     double run_ms = run.ElapsedMs();
     if (observer) observer->ProgramRan(result);
+    double render_ms = robot.render_ms() + *template_render_ms_ - templates_before;
     timings_.world += robot.world_ms();
-    timings_.render += robot.render_ms();
+    timings_.render += render_ms;
     timings_.perception += bindings.perception_ms();
     timings_.interpreter +=
-        std::max(0.0, run_ms - robot.world_ms() - robot.render_ms() - bindings.perception_ms());
+        std::max(0.0, run_ms - robot.world_ms() - render_ms - bindings.perception_ms());
     RunOutcome out{std::nullopt, robot.executed(), result.output};
     // a halt is the robot stopped at the end of the episode, not a fault of the program
     if (!result.ok && result.error_type != "Halt") out.error = "script: " + result.error;
@@ -155,6 +158,8 @@ class ProgramRunner {
   std::unique_ptr<perception::Segmenter> segmenter_;
   std::unique_ptr<perception::Retriever> retriever_;
   std::vector<api::Template> templates_;
+  // time spent drawing the templates' front views a program asked for
+  std::shared_ptr<double> template_render_ms_ = std::make_shared<double>(0);
   std::vector<perception::Point> clicks_;
 };
 

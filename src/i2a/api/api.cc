@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "i2a/api/action_resolver.h"
+#include "i2a/api/front_view.h"
 #include "i2a/api/mask_geometry.h"
 #include "i2a/api/objects.h"
 #include "i2a/assets/catalogue.h"
@@ -117,12 +118,34 @@ struct Api::Impl {
   // the prompt's scene images, and where their objects stand on the table once segmented
   std::vector<std::shared_ptr<const perception::Frame>> prompt_scenes = {};
   std::optional<std::vector<std::array<double, 2>>> prompt_scene_places = {};
+  // the last front view MaskHeight segmented, and its masks
+  std::pair<std::shared_ptr<const perception::Frame>, std::vector<Mask>> front_masks = {};
 
   // ---- images and masks ----
 
   std::shared_ptr<ImageObject> CurrentImage() {
     return std::make_shared<ImageObject>(std::make_shared<const perception::Frame>(robot.Observe()),
-                                         Source::kWorkspace, "top view");
+                                         Source::kWorkspace, "top view", WorkspaceFront());
+  }
+
+  // the front view of the workspace as a top view taken now shows it: observed when first
+  // asked for, which is the same moment as long as the robot has not acted since
+  FrontSource WorkspaceFront() {
+    int steps = robot.steps();
+    return [this, steps] {
+      if (robot.steps() != steps) {
+        throw HostError("ValueError",
+                        "the robot has acted since this top view was taken, so its front view is "
+                        "gone; take a new one with GetObsImage(obs)");
+      }
+      return std::make_shared<const perception::Frame>(robot.ObserveFront());
+    };
+  }
+
+  std::shared_ptr<ImageObject> CurrentFront() {
+    return std::make_shared<ImageObject>(
+        std::make_shared<const perception::Frame>(robot.ObserveFront()), Source::kFront,
+        "front view");
   }
 
   std::vector<Mask> Segment(const perception::Frame& frame,
@@ -197,6 +220,11 @@ struct Api::Impl {
     if (pick_mask->image().source() == Source::kTemplateObject) {
       throw HostError("ValueError",
                       "the pick location is in an object template, not in the workspace");
+    }
+    if (pick_mask->image().source() == Source::kFront) {
+      throw HostError("ValueError",
+                      "the pick location is in a front view, which shows heights, "
+                      "not table places; pick at a top view's mask");
     }
     perception::Frame view = robot.Observe();
     std::vector<Mask> now = Segment(view, nullptr);
@@ -430,6 +458,69 @@ struct Api::Impl {
     return Value::NewTuple({Value::Float(mean[0]), Value::Float(mean[1]), Value::Float(mean[2])});
   }
 
+  // ---- heights, from the front camera ----
+
+  // the front view of what `image` shows, or a precise refusal
+  std::shared_ptr<const perception::Frame> FrontOf(const ImageObject& image,
+                                                   const std::string& fn) {
+    if (image.source() == Source::kFront) {
+      throw HostError("ValueError", fn + "() image is a front view already; give the top view "
+                                         "or template it belongs to");
+    }
+    std::shared_ptr<const perception::Frame> front = image.Front();
+    if (!front) throw HostError("ValueError", fn + "() has no front view of the " + image.name());
+    return front;
+  }
+
+  Value FrontView(const Args& args) {
+    auto image = args.Object<ImageObject>("image");
+    return Value::Object(std::make_shared<ImageObject>(FrontOf(*image, "FrontView"), Source::kFront,
+                                                       "front view of the " + image->name()));
+  }
+
+  // the front view's masks, segmented once per front view
+  const std::vector<Mask>& FrontMasks(const std::shared_ptr<const perception::Frame>& front) {
+    if (front_masks.first != front) front_masks = {front, Segment(*front, nullptr)};
+    if (options.observer)
+      options.observer->Segmented(calls - 1, {front->rgb, front_masks.second, {}});
+    return front_masks.second;
+  }
+
+  Value MaskHeight(const Args& args) {
+    auto masks = ObjectList<MaskObject>(args, "masks");
+    std::shared_ptr<const MaskObject> target = MaskAt(args, args.Get("obj"), masks);
+    const std::shared_ptr<const ImageObject>& image = target->image_ptr();
+    std::vector<Mask> top;
+    int index = -1;
+    for (const auto& m : masks) {
+      if (m->image_ptr() != image) {
+        throw HostError("ValueError",
+                        "MaskHeight() masks must all come from one image (the "
+                        "image of `obj`)");
+      }
+      if (m == target) index = static_cast<int>(top.size());
+      top.push_back(m->mask());
+    }
+    if (index < 0) {
+      index = static_cast<int>(top.size());
+      top.push_back(target->mask());
+    }
+    std::shared_ptr<const perception::Frame> front = FrontOf(*image, "MaskHeight");
+    const std::vector<Mask>& seen = FrontMasks(front);
+    const world::CameraModel& top_camera = robot.top_camera();
+    world::CameraModel front_camera =
+        world::FrontCamera(std::max(1, top_camera.height / world::kImageHeight));
+    Stopwatch t;
+    int match = MatchFrontToTop(top, seen, top_camera, front_camera)[index];
+    if (match < 0) {
+      throw HostError("ValueError", "MaskHeight() finds no object in the front view of the " +
+                                        image->name() + " over the columns of the mask");
+    }
+    double height = HeightAboveTable(top[index], seen[match], top_camera, front_camera);
+    perception_ms += t.ElapsedMs();
+    return Value::Float(height);
+  }
+
   std::shared_ptr<const MaskObject> MaskAt(const Args& args, const Value& obj,
                                            const std::vector<std::shared_ptr<MaskObject>>& masks) {
     if (auto m = obj.ObjectAs<MaskObject>()) return m;
@@ -638,6 +729,21 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "image it was segmented from (a workspace view or a template). Its lightness, "
              "sum(MaskColor(mask=m)) / 3, tells a lighter object from a darker one.",
              &I::MaskColor)},
+      {1, Fn(impl, "FrontView", {P{"image"}},
+             "Returns the front camera's view of what `image` shows: of a template, the same "
+             "prompt image seen from the front; of a top view from GetObsImage, the workspace at "
+             "that moment. The front camera looks from the robot's side, 45 degrees down: "
+             "heights show there, which a top view cannot show. It is for looking (SAM, "
+             "MaskColor), not for places: its masks are no pick or place.",
+             &I::FrontView)},
+      {1, Fn(impl, "MaskHeight", {P{"obj"}, P{"masks"}},
+             "Returns the height in metres above the table of the object of top-view mask "
+             "`obj` (an index into `masks`, or a mask; `masks` are the masks of one top view or "
+             "template), measured in that image's front view: its objects are matched to "
+             "`masks` by the columns they cover (both cameras' columns run across the table), "
+             "and the height is how far the matched object rises above the table line of its "
+             "footprint's far edge. A taller object gives a larger number.",
+             &I::MaskHeight)},
       {2, Fn(impl, "Pixel2Loc", {P{"obj"}, P{"masks"}},
              "Returns the robot-frame location of the centre of mask `obj` (an index into "
              "`masks`, or a mask). The location remembers its mask.",
@@ -697,10 +803,7 @@ class ObservationObject : public script::HostObject {
     }
     Value views = Value::NewDict();
     views.AsDict().Set(Value::Str("top"), Value::Object(impl_->CurrentImage()));
-    auto front = std::make_shared<perception::Frame>();
-    front->rgb = impl_->robot.ObserveFront();
-    views.AsDict().Set(Value::Str("front"), Value::Object(std::make_shared<ImageObject>(
-                                                front, Source::kWorkspace, "front view")));
+    views.AsDict().Set(Value::Str("front"), Value::Object(impl_->CurrentFront()));
     return views;
   }
 
@@ -728,9 +831,13 @@ void Api::Bind(script::Interpreter& interp, const std::vector<Template>& templat
   for (const Template& t : templates) {
     auto frame = std::make_shared<const perception::Frame>(t.frame);
     if (t.scene) impl_->prompt_scenes.push_back(frame);
+    FrontSource front;
+    if (t.front) {
+      front = [render = t.front] { return std::make_shared<const perception::Frame>(render()); };
+    }
     auto image = std::make_shared<ImageObject>(
         frame, t.scene ? Source::kTemplateScene : Source::kTemplateObject,
-        "template '" + t.name + "'");
+        "template '" + t.name + "'", std::move(front));
     cache.AsDict().Set(Value::Str(t.name), Value::Object(image));
   }
   interp.SetGlobal("templates", cache);

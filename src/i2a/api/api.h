@@ -13,6 +13,7 @@
 //   std::string docs = api::ApiDocs();   // grouped by level, with signatures and docstrings
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ struct Template {
   std::string name;
   perception::Frame frame;  // top view of the asset, with its ground truth
   bool scene = false;       // a whole scene rather than one object
+  // renders the asset's front view, with its ground truth, when a program first asks for it
+  // (few do); empty when the asset has none
+  std::function<perception::Frame()> front = {};
 };
 
 struct ApiOptions {

@@ -8,6 +8,7 @@
 
 #include "i2a/api/mask_geometry.h"
 #include "i2a/assets/catalogue.h"
+#include "i2a/core/rng.h"
 #include "i2a/world/world.h"
 
 namespace i2a::api {
@@ -36,7 +37,10 @@ class WorldRobot : public Robot {
     const world::View& top = world_.Observe().top;
     return {top.rgb, top.segmentation, labels_};
   }
-  Image ObserveFront() override { return world_.Observe().front.rgb; }
+  perception::Frame ObserveFront() override {
+    const world::View& front = world_.Observe().front;
+    return {front.rgb, front.segmentation, labels_};
+  }
   const world::CameraModel& top_camera() const override {
     return world_.camera(world::ViewName::kTop);
   }
@@ -252,6 +256,109 @@ def main():
   EXPECT_FALSE(h.Run("MaskColor(GetObsImage(obs))").ok);
 }
 
+// generated scenes: three dragged objects of random kinds, yaws and places, at VIMA's short,
+// normal and tall heights in a random order, across the table; the heights the front view gives
+// are the true ones (which the test reads from the scene, the API never) within 6 mm, so they
+// order the objects as their sizes do
+TEST(Api, MaskHeightMeasuresObjectsInTheFrontView) {
+  std::vector<std::string> kinds;
+  for (const assets::ObjectKind& k : assets::Kinds()) {
+    if (k.role == assets::Role::kDragged) kinds.push_back(k.name);
+  }
+  for (uint64_t seed = 0; seed < 12; ++seed) {
+    Rng rng(seed);
+    std::vector<double> scales = {rng.Uniform(0.3, 0.4), 1, rng.Uniform(2.3, 2.4)};
+    rng.Shuffle(scales);
+    std::vector<world::ObjectSpec> objects;
+    for (int i = 0; i < 3; ++i) {
+      world::ObjectSpec o =
+          Catalogue("o" + std::to_string(i), rng.Choice(kinds), "red",
+                    {rng.Uniform(0.35, 0.65), -0.3 + 0.3 * i, 0}, rng.Uniform(-M_PI, M_PI), false);
+      o.shape = assets::ScaledHeight(o.shape, scales[i]);
+      objects.push_back(o);
+    }
+    Harness h(Scene(objects), perception::MakeSegmenter("classic"));
+    script::RunResult r = h.Run(R"(
+def main():
+    masks = SAM(image=GetObsImage(obs))
+    # west to east, as the objects stand
+    order = sorted(range(len(masks)), key=lambda i: Pixel2Loc(obj=i, masks=masks).y)
+    return [MaskHeight(obj=i, masks=masks) for i in order]
+)");
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_EQ(r.value.items().size(), 3u) << "seed " << seed;
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(r.value.items()[i].AsFloat(), objects[i].shape.size.z, 0.006)
+          << "seed " << seed << " object " << i << " (" << objects[i].kind << ")";
+    }
+  }
+}
+
+// a template's front view is drawn when a program asks for it; the front view is for looking,
+// not for places, and has no front view of its own
+TEST(Api, TemplatesHaveFrontViewsOnRequest) {
+  auto render = [](double scale) {
+    world::ObjectSpec o = Catalogue("o", "pentagon", "red", {0.5, 0, 0}, M_PI / 2, true);
+    o.shape = assets::ScaledHeight(o.shape, scale);
+    world::World w(Scene({o}));
+    world::View top = w.Observe(world::ViewName::kTop);
+    Template t{"demo", {top.rgb, top.segmentation, {"", "red pentagon"}}};
+    t.front = [o] {
+      world::World again(Scene({o}));
+      world::View front = again.Observe(world::ViewName::kFront);
+      return perception::Frame{front.rgb, front.segmentation, {"", "red pentagon"}};
+    };
+    return std::pair{t, o.shape.size.z};
+  };
+  auto [tall, tall_z] = render(2.35);
+  auto [short_one, short_z] = render(0.35);
+  tall.name = "tall";
+  short_one.name = "short";
+  WorldRobot robot(Scene({Catalogue("a", "block", "red", {0.4, -0.3, 0}, 0, false)}));
+  auto segmenter = perception::MakeSegmenter("classic");
+  auto retriever = perception::MakeRetriever("oracle");
+  Api api(robot, *segmenter, *retriever, {});
+  script::Interpreter interp;
+  api.Bind(interp, {tall, short_one});
+  script::RunResult r = interp.RunMain(R"(
+def main():
+    heights = []
+    for name in ['tall', 'short']:
+        heights.append(MaskHeight(obj=0, masks=SAM(image=templates[name])))
+    front = FrontView(image=templates['tall'])
+    return heights + [len(SAM(image=front)), repr(front)]
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_NEAR(r.value.items()[0].AsFloat(), tall_z, 0.006);
+  EXPECT_NEAR(r.value.items()[1].AsFloat(), short_z, 0.006);
+  EXPECT_EQ(r.value.items()[2].AsInt(), 1);
+  EXPECT_EQ(r.value.items()[3].AsStr(), "<Image front view of the template 'tall' 128x256>");
+  struct Case {
+    const char* program;
+    const char* error;
+  };
+  Case cases[] = {
+      {"FrontView(FrontView(templates['tall']))",
+       "line 1: ValueError: FrontView() image is a front view already; give the top view or "
+       "template it belongs to"},
+      {"m = SAM(obs['rgb']['front'])\nRobotExecution(PickPlace(Pixel2Loc(0, m), Pixel2Loc(0, m), "
+       "BOUNDS))",
+       "line 2: ValueError: the pick location is in a front view, which shows heights, not table "
+       "places; pick at a top view's mask"},
+      {"i = GetObsImage(obs)\nm = SAM(i)\nRobotExecution(PickPlace(Pixel2Loc(0, m), (0.6, 0.2), "
+       "BOUNDS))\nMaskHeight(0, m)",
+       "line 4: ValueError: the robot has acted since this top view was taken, so its front view "
+       "is gone; take a new one with GetObsImage(obs)"},
+      {"MaskHeight(0, SAM(templates['tall']) + SAM(templates['short']))",
+       "line 1: ValueError: MaskHeight() masks must all come from one image (the image of `obj`)"},
+  };
+  for (const Case& c : cases) {
+    script::RunResult bad = interp.RunMain(c.program);
+    EXPECT_FALSE(bad.ok) << c.program;
+    EXPECT_EQ(bad.error, c.error) << c.program;
+  }
+}
+
 TEST(Api, ClassifyNamesTexturesShapesAndProfiles) {
   Harness h(Scene({Catalogue("a", "heart", "red", {0.4, -0.25, 0}, 0, false),
                    Catalogue("b", "block", "red", {0.6, 0.0, 0}, 0, false),
@@ -359,8 +466,8 @@ print(l, round(l.x, 2), round(l[1], 2), len(m), GetObsImage(obs).shape)
 world::SceneSpec BlockAndLine(world::EndEffector tool) {
   world::ObjectSpec line = Catalogue("line", "line", "blue", {0.45, -0.05, 0}, 0, true);
   line.collides = false;
-  world::SceneSpec s = Scene({Catalogue("block", "small block", "red", {0.65, 0.1, 0}, 0, false),
-                              line});
+  world::SceneSpec s =
+      Scene({Catalogue("block", "small block", "red", {0.65, 0.1, 0}, 0, false), line});
   s.end_effector = tool;
   return s;
 }

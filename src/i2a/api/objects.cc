@@ -29,6 +29,11 @@ std::optional<script::Value> ImageObject::GetAttr(std::string_view name) const {
   return std::nullopt;
 }
 
+std::shared_ptr<const perception::Frame> ImageObject::Front() const {
+  if (!front_ && front_source_) front_ = front_source_();
+  return front_;
+}
+
 std::string MaskObject::Repr() const {
   cv::Rect box = cv::boundingRect(mask_);
   return "<Mask " + std::to_string(cv::countNonZero(mask_)) + " px at rows " +

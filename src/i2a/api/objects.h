@@ -3,6 +3,7 @@
 // to it); the API's functions can.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,17 +13,30 @@
 
 namespace i2a::api {
 
-// where an image comes from: the workspace camera, or a prompt asset
-enum class Source { kWorkspace, kTemplateObject, kTemplateScene };
+// where an image comes from: the workspace camera, a prompt asset, or the front camera (of the
+// workspace or of an asset), which shows heights but no table places
+enum class Source { kWorkspace, kTemplateObject, kTemplateScene, kFront };
+
+// gives the front view of what an image shows (observed or rendered when first asked for), or
+// throws HostError when it can no longer be had
+using FrontSource = std::function<std::shared_ptr<const perception::Frame>()>;
 
 class ImageObject : public script::HostObject {
  public:
   static constexpr const char* kTypeName = "Image";
-  ImageObject(std::shared_ptr<const perception::Frame> frame, Source source, std::string name)
-      : frame_(std::move(frame)), source_(source), name_(std::move(name)) {}
+  ImageObject(std::shared_ptr<const perception::Frame> frame, Source source, std::string name,
+              FrontSource front = {})
+      : frame_(std::move(frame)),
+        source_(source),
+        name_(std::move(name)),
+        front_source_(std::move(front)) {}
   const perception::Frame& frame() const { return *frame_; }
   const std::shared_ptr<const perception::Frame>& frame_ptr() const { return frame_; }
   Source source() const { return source_; }
+  const std::string& name() const { return name_; }
+  // the front view of what this image shows, made once on first use; null when this image has
+  // none (it is a front view itself)
+  std::shared_ptr<const perception::Frame> Front() const;
   std::string TypeName() const override { return kTypeName; }
   std::string Repr() const override;
   std::optional<script::Value> GetAttr(std::string_view name) const override;
@@ -31,6 +45,8 @@ class ImageObject : public script::HostObject {
   std::shared_ptr<const perception::Frame> frame_;
   Source source_;
   std::string name_;  // "top view", "template 'dragged_obj'"
+  FrontSource front_source_;
+  mutable std::shared_ptr<const perception::Frame> front_;
 };
 
 class MaskObject : public script::HostObject {

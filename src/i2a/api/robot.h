@@ -23,8 +23,8 @@ class Robot {
   virtual ~Robot() = default;
   // the top view now, with ground truth for oracle backends (labels per object id)
   virtual perception::Frame Observe() = 0;
-  // the front view now (RGB only is enough)
-  virtual Image ObserveFront() = 0;
+  // the front view now, with ground truth for oracle backends like Observe's
+  virtual perception::Frame ObserveFront() = 0;
   virtual const world::CameraModel& top_camera() const = 0;
   // the end effector the robot holds (the task hands it over, as VIMA's tasks do)
   virtual world::EndEffector tool() const = 0;

@@ -14,4 +14,10 @@ std::vector<PromptImage> RenderPlaceholders(const EpisodeSpec& spec,
   return images;
 }
 
+world::View RenderPlaceholder(const Placeholder& placeholder, const world::WorldOptions& options,
+                              world::ViewName view) {
+  world::World w(placeholder.scene, options);
+  return w.Observe(view);
+}
+
 }  // namespace i2a::tasks

@@ -5,6 +5,9 @@
 //   std::vector<tasks::PromptImage> images = tasks::RenderPlaceholders(spec, {.scale = 1});
 //   // a program reads only the top views: the front ones need not be drawn
 //   images = tasks::RenderPlaceholders(spec, {}, tasks::PromptViews::kTop);
+//   // and a front view only when one is asked for
+//   world::View front = tasks::RenderPlaceholder(spec.placeholders[0], {},
+//   world::ViewName::kFront);
 #pragma once
 
 #include <string>
@@ -26,5 +29,9 @@ enum class PromptViews { kTopAndFront, kTop };
 std::vector<PromptImage> RenderPlaceholders(const EpisodeSpec& spec,
                                             const world::WorldOptions& options,
                                             PromptViews views = PromptViews::kTopAndFront);
+// one view of one placeholder, for a view asked for later (a program's look at an asset's
+// front view)
+world::View RenderPlaceholder(const Placeholder& placeholder, const world::WorldOptions& options,
+                              world::ViewName view);
 
 }  // namespace i2a::tasks

@@ -31,6 +31,13 @@ std::array<double, 2> CameraModel::TablePoint(PixelPoint p) const {
   return {kBounds.x_min + p.row * metres_per_pixel, kBounds.y_min + p.col * metres_per_pixel};
 }
 
+PixelPoint CameraModel::Project(const Vec3& p) const {
+  Vec3 d = p - position;
+  auto dot = [](const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
+  return {height / 2.0 - dot(d, up) / metres_per_pixel,
+          width / 2.0 + dot(d, right) / metres_per_pixel};
+}
+
 CameraModel TopCamera(int scale) {
   CameraModel c;
   c.name = "top";

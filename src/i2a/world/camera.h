@@ -8,6 +8,7 @@
 //
 //   world::CameraModel top = world::TopCamera(1);
 //   auto [row, col] = top.WorldToPixel(0.5, 0.0);   // (64, 128) pixel corner at the centre
+//   world::PixelPoint p = world::FrontCamera(1).Project({0.41, 0.0, 0.0});   // (64, 128) too
 #pragma once
 
 #include <array>
@@ -27,8 +28,8 @@ struct PixelPoint {
 struct CameraModel {
   std::string name;
   Vec3 position;
-  Vec3 right;   // image +col direction in the world
-  Vec3 up;      // image -row direction in the world
+  Vec3 right;  // image +col direction in the world
+  Vec3 up;     // image -row direction in the world
   double fovy_deg = 0;
   int width = 0, height = 0;
   double metres_per_pixel = 0;  // at the point the principal ray hits the table
@@ -39,6 +40,9 @@ struct CameraModel {
   std::array<double, 2> PixelToWorld(int row, int col) const;
   // top view only: the table point at continuous pixel coordinates (the inverse of WorldToPixel)
   std::array<double, 2> TablePoint(PixelPoint p) const;
+  // either view: where world point `p` appears, in continuous pixel coordinates (orthographic:
+  // the camera's position is on its principal ray, which hits the image's centre)
+  PixelPoint Project(const Vec3& p) const;
 };
 
 // distance of both cameras from what they look at, metres

@@ -193,6 +193,30 @@ TEST(Camera, KnownWorldPointsLandOnTheMappedPixel) {
   }
 }
 
+// the front camera sees a block's top far edge and its bottom near edge where Project puts them:
+// the extremes of its mask's rows
+TEST(Camera, TheFrontViewShowsABlocksEdgesWhereProjectPutsThem) {
+  for (int scale : {1, 2}) {
+    for (double side : {0.03, 0.07}) {
+      World w(Scene({Box("a", 0.5, 0.1, 0, "red", side)}), {.scale = scale});
+      cv::Rect box = cv::boundingRect(w.Observe().front.segmentation == 1);
+      const CameraModel& front = w.camera(ViewName::kFront);
+      double h = w.scene().objects[0].shape.size.z;
+      PixelPoint top = front.Project({0.5 - side / 2, 0.1, h});
+      PixelPoint bottom = front.Project({0.5 + side / 2, 0.1, 0});
+      PixelPoint left = front.Project({0.5, 0.1 - side / 2, 0});
+      EXPECT_NEAR(box.y, top.row, 1.0) << "side " << side << " scale " << scale;
+      EXPECT_NEAR(box.y + box.height, bottom.row, 1.0) << "side " << side << " scale " << scale;
+      EXPECT_NEAR(box.x, left.col, 1.0) << "side " << side << " scale " << scale;
+      // the top view's projection is its WorldToPixel
+      PixelPoint p = w.camera(ViewName::kTop).Project({0.42, 0.17, 0});
+      PixelPoint q = w.camera(ViewName::kTop).WorldToPixel(0.42, 0.17);
+      EXPECT_NEAR(p.row, q.row, 1e-6);
+      EXPECT_NEAR(p.col, q.col, 1e-6);
+    }
+  }
+}
+
 TEST(Camera, ImagesHaveTheVimaSizeTimesScale) {
   World w(Scene({Box("a", 0.5, 0.0)}), {.scale = 2});
   const Observation& obs = w.Observe();
