@@ -118,8 +118,8 @@ struct Api::Impl {
   // the prompt's scene images, and where their objects stand on the table once segmented
   std::vector<std::shared_ptr<const perception::Frame>> prompt_scenes = {};
   std::optional<std::vector<std::array<double, 2>>> prompt_scene_places = {};
-  // the last front view MaskHeight segmented, and its masks
-  std::pair<std::shared_ptr<const perception::Frame>, std::vector<Mask>> front_masks = {};
+  // the last front view MaskHeight segmented, and the union of its masks
+  std::pair<std::shared_ptr<const perception::Frame>, Mask> front_objects = {};
 
   // ---- images and masks ----
 
@@ -478,47 +478,39 @@ struct Api::Impl {
                                                        "front view of the " + image->name()));
   }
 
-  // the front view's masks, segmented once per front view
-  const std::vector<Mask>& FrontMasks(const std::shared_ptr<const perception::Frame>& front) {
-    if (front_masks.first != front) front_masks = {front, Segment(*front, nullptr)};
-    if (options.observer)
-      options.observer->Segmented(calls - 1, {front->rgb, front_masks.second, {}});
-    return front_masks.second;
+  // what the segmenter finds in a front view (the union of its masks), once per front view
+  const Mask& FrontObjects(const std::shared_ptr<const perception::Frame>& front) {
+    if (front_objects.first != front) {
+      std::vector<Mask> masks = Segment(*front, nullptr);
+      if (options.observer) options.observer->Segmented(calls - 1, {front->rgb, masks, {}});
+      Mask all = Mask::zeros(front->rgb.size(), CV_8UC1);
+      for (const Mask& m : masks) all |= m;
+      front_objects = {front, all};
+    }
+    return front_objects.second;
   }
 
   Value MaskHeight(const Args& args) {
     auto masks = ObjectList<MaskObject>(args, "masks");
     std::shared_ptr<const MaskObject> target = MaskAt(args, args.Get("obj"), masks);
-    const std::shared_ptr<const ImageObject>& image = target->image_ptr();
-    std::vector<Mask> top;
-    int index = -1;
-    for (const auto& m : masks) {
-      if (m->image_ptr() != image) {
-        throw HostError("ValueError",
-                        "MaskHeight() masks must all come from one image (the "
-                        "image of `obj`)");
-      }
-      if (m == target) index = static_cast<int>(top.size());
-      top.push_back(m->mask());
+    const ImageObject& image = target->image();
+    if (cv::countNonZero(target->mask()) == 0) {
+      throw HostError("ValueError", "MaskHeight() mask is empty");
     }
-    if (index < 0) {
-      index = static_cast<int>(top.size());
-      top.push_back(target->mask());
-    }
-    std::shared_ptr<const perception::Frame> front = FrontOf(*image, "MaskHeight");
-    const std::vector<Mask>& seen = FrontMasks(front);
+    std::shared_ptr<const perception::Frame> front = FrontOf(image, "MaskHeight");
+    const Mask& objects = FrontObjects(front);
     const world::CameraModel& top_camera = robot.top_camera();
     world::CameraModel front_camera =
         world::FrontCamera(std::max(1, top_camera.height / world::kImageHeight));
     Stopwatch t;
-    int match = MatchFrontToTop(top, seen, top_camera, front_camera)[index];
-    if (match < 0) {
-      throw HostError("ValueError", "MaskHeight() finds no object in the front view of the " +
-                                        image->name() + " over the columns of the mask");
-    }
-    double height = HeightAboveTable(top[index], seen[match], top_camera, front_camera);
+    std::optional<double> height = HeightAboveTable({image.frame().rgb, target->mask()},
+                                                    {front->rgb, objects}, top_camera, front_camera);
     perception_ms += t.ElapsedMs();
-    return Value::Float(height);
+    if (!height) {
+      throw HostError("ValueError", "MaskHeight() does not see the object in the front view of the " +
+                                        image.name() + ": something nearer hides it");
+    }
+    return Value::Float(*height);
   }
 
   std::shared_ptr<const MaskObject> MaskAt(const Args& args, const Value& obj,
@@ -739,10 +731,11 @@ std::vector<Entry> Entries(Api::Impl* impl) {
       {1, Fn(impl, "MaskHeight", {P{"obj"}, P{"masks"}},
              "Returns the height in metres above the table of the object of top-view mask "
              "`obj` (an index into `masks`, or a mask; `masks` are the masks of one top view or "
-             "template), measured in that image's front view: its objects are matched to "
-             "`masks` by the columns they cover (both cameras' columns run across the table), "
-             "and the height is how far the matched object rises above the table line of its "
-             "footprint's far edge. A taller object gives a larger number.",
+             "template), measured in that image's front view: the columns the mask covers are "
+             "the same columns there (both cameras' columns run across the table), where the "
+             "object rises in its own colours from its footprint to its top; the height is how "
+             "far that top stands above the table line of the footprint's far edge. A taller "
+             "object gives a larger number.",
              &I::MaskHeight)},
       {2, Fn(impl, "Pixel2Loc", {P{"obj"}, P{"masks"}},
              "Returns the robot-frame location of the centre of mask `obj` (an index into "

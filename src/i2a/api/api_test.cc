@@ -349,8 +349,6 @@ def main():
        "BOUNDS))\nMaskHeight(0, m)",
        "line 4: ValueError: the robot has acted since this top view was taken, so its front view "
        "is gone; take a new one with GetObsImage(obs)"},
-      {"MaskHeight(0, SAM(templates['tall']) + SAM(templates['short']))",
-       "line 1: ValueError: MaskHeight() masks must all come from one image (the image of `obj`)"},
   };
   for (const Case& c : cases) {
     script::RunResult bad = interp.RunMain(c.program);

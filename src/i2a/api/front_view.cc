@@ -1,107 +1,122 @@
 #include "i2a/api/front_view.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <optional>
-
-#include "i2a/perception/hungarian.h"
-#include "i2a/script/error.h"
+#include <set>
+#include <vector>
 
 namespace i2a::api {
 namespace {
 
-// a stretch of front-view columns, [lo, hi)
-struct Columns {
-  double lo = 0, hi = 0;
-};
+// how much a colour's brightness may change between the views (a side face is darker, a top
+// face seen at 45 degrees a little darker) and its hue may differ, in chromaticity (r, g, b over
+// their sum), for two pixels to show one material
+constexpr double kDarkest = 0.4, kLightest = 1.25, kHueTolerance = 0.08;
+// below this sum of channels hue is noise: dark pixels match dark colours by brightness alone
+constexpr int kDarkSum = 90;
+// rows of other colours the walk up an object's column may cross (an edge's blend)
+constexpr int kGapRows = 1;
 
-cv::Rect BoxOf(const Mask& mask) {
-  cv::Rect box = cv::boundingRect(mask);
-  if (box.empty()) throw script::HostError("ValueError", "the mask is empty");
-  return box;
-}
+using Colour = cv::Vec3b;
 
-// the table point under continuous top-view pixel (row, col)
-std::array<double, 2> Table(const world::CameraModel& top, double row, double col) {
-  return top.TablePoint({row, col});
-}
-
-// the front-view columns the footprint of top-view mask `box` covers
-Columns FrontColumnsOf(const cv::Rect& box, const world::CameraModel& top,
-                       const world::CameraModel& front) {
-  double mid_row = box.y + box.height / 2.0;
-  std::array<double, 2> a = Table(top, mid_row, box.x);
-  std::array<double, 2> b = Table(top, mid_row, box.x + box.width);
-  double ca = front.Project({a[0], a[1], 0}).col, cb = front.Project({b[0], b[1], 0}).col;
-  return {std::min(ca, cb), std::max(ca, cb)};
-}
-
-double OverlapOverUnion(const Columns& a, const Columns& b) {
-  double overlap = std::min(a.hi, b.hi) - std::max(a.lo, b.lo);
-  double with = std::max(a.hi, b.hi) - std::min(a.lo, b.lo);
-  return overlap > 0 && with > 0 ? overlap / with : 0;
-}
-
-// the highest row (smallest index) of `mask` within columns [lo, hi), or nothing
-std::optional<int> TopRowWithin(const Mask& mask, int lo, int hi) {
-  lo = std::max(lo, 0);
-  hi = std::min(hi, mask.cols);
-  for (int r = 0; r < mask.rows; ++r) {
-    const uchar* row = mask.ptr<uchar>(r);
-    for (int c = lo; c < hi; ++c) {
-      if (row[c]) return r;
+// the colours of the pixels under `mask`, one per 8 levels of each channel
+std::vector<Colour> Palette(const Image& rgb, const Mask& mask) {
+  std::set<std::array<int, 3>> seen;
+  std::vector<Colour> out;
+  for (int r = 0; r < rgb.rows; ++r) {
+    for (int c = 0; c < rgb.cols; ++c) {
+      if (!mask.at<uchar>(r, c)) continue;
+      const Colour& p = rgb.at<Colour>(r, c);
+      if (seen.insert({p[0] / 8, p[1] / 8, p[2] / 8}).second) out.push_back(p);
     }
-  }
-  return std::nullopt;
-}
-
-}  // namespace
-
-std::vector<int> MatchFrontToTop(const std::vector<Mask>& top, const std::vector<Mask>& front,
-                                 const world::CameraModel& top_camera,
-                                 const world::CameraModel& front_camera) {
-  std::vector<int> out(top.size(), -1);
-  if (top.empty() || front.empty()) return out;
-  std::vector<std::vector<double>> score(top.size(), std::vector<double>(front.size(), 0));
-  for (size_t i = 0; i < top.size(); ++i) {
-    Columns t = FrontColumnsOf(BoxOf(top[i]), top_camera, front_camera);
-    for (size_t j = 0; j < front.size(); ++j) {
-      cv::Rect f = BoxOf(front[j]);
-      score[i][j] =
-          OverlapOverUnion(t, {static_cast<double>(f.x), static_cast<double>(f.x + f.width)});
-    }
-  }
-  auto [rows, cols] = perception::MatchMaxScore(score);
-  for (size_t k = 0; k < rows.size(); ++k) {
-    if (score[rows[k]][cols[k]] > 0) out[rows[k]] = cols[k];
   }
   return out;
 }
 
-double HeightAboveTable(const Mask& top, const Mask& front, const world::CameraModel& top_camera,
-                        const world::CameraModel& front_camera) {
-  cv::Rect box = BoxOf(top);
-  BoxOf(front);
-  Columns columns = FrontColumnsOf(box, top_camera, front_camera);
-  std::optional<int> top_row = TopRowWithin(front, static_cast<int>(std::floor(columns.lo)),
-                                            static_cast<int>(std::ceil(columns.hi)));
-  if (!top_row) {
-    throw script::HostError("ValueError", "the front-view mask shares no column with the object");
+bool SameMaterial(const Colour& seen, const Colour& known) {
+  int sum_seen = seen[0] + seen[1] + seen[2], sum_known = known[0] + known[1] + known[2];
+  if (sum_known == 0) return sum_seen == 0;
+  double ratio = static_cast<double>(sum_seen) / sum_known;
+  if (ratio < kDarkest || ratio > kLightest) return false;
+  if (sum_seen < kDarkSum && sum_known < kDarkSum) return true;
+  if (sum_seen == 0) return false;
+  double hue = 0;
+  for (int i = 0; i < 3; ++i) {
+    hue += std::abs(static_cast<double>(seen[i]) / sum_seen -
+                    static_cast<double>(known[i]) / sum_known);
   }
-  // the footprint's edge that the front camera sees highest: its far side
-  double mid_col = box.x + box.width / 2.0;
-  std::array<double, 2> edge_a = Table(top_camera, box.y, mid_col);
-  std::array<double, 2> edge_b = Table(top_camera, box.y + box.height, mid_col);
-  Vec3 a{edge_a[0], edge_a[1], 0}, b{edge_b[0], edge_b[1], 0};
-  Vec3 far = front_camera.Project(a).row < front_camera.Project(b).row ? a : b;
-  // rows fall linearly with height; a camera looking straight down sees no height at all
-  double row_at_0 = front_camera.Project(far).row;
-  double rows_per_metre = front_camera.Project(far + Vec3{0, 0, 1}).row - row_at_0;
-  if (std::abs(rows_per_metre) < 1e-9) {
-    throw script::HostError("ValueError", "this camera looks straight down: it sees no heights");
+  return hue < kHueTolerance;
+}
+
+// a front-view pixel that a segmenter took for an object and that shows one of `palette`
+bool OfTheObject(MaskedImage front, int row, int col, const std::vector<Colour>& palette) {
+  if (row < 0 || row >= front.rgb.rows || col < 0 || col >= front.rgb.cols) return false;
+  if (!front.mask.at<uchar>(row, col)) return false;
+  const Colour& p = front.rgb.at<Colour>(row, col);
+  return std::any_of(palette.begin(), palette.end(),
+                     [&](const Colour& q) { return SameMaterial(p, q); });
+}
+
+// the table points of the footprint's two edges in top-view column `col`, rows `first` to
+// `last`, the one the front camera sees higher first
+std::pair<Vec3, Vec3> FarAndNear(const world::CameraModel& top, const world::CameraModel& front,
+                                 int col, int first, int last) {
+  std::array<double, 2> a = top.TablePoint({static_cast<double>(first), col + 0.5});
+  std::array<double, 2> b = top.TablePoint({static_cast<double>(last + 1), col + 0.5});
+  Vec3 pa{a[0], a[1], 0}, pb{b[0], b[1], 0};
+  if (front.Project(pa).row < front.Project(pb).row) return {pa, pb};
+  return {pb, pa};
+}
+
+// the object's highest front-view row in one column: up from its footprint's near edge through
+// its own colours; between the footprint's edges the table may show between parts (a letter's
+// strokes), above them only an edge's blend. Nothing when the column does not show it.
+std::optional<int> TopRow(MaskedImage front, int col, double near_row, double far_row,
+                          const std::vector<Colour>& palette) {
+  std::optional<int> top;
+  int gap = 0;
+  for (int r = static_cast<int>(std::floor(near_row - 0.5)); r >= 0; --r) {
+    if (OfTheObject(front, r, col, palette)) {
+      top = r;
+      gap = 0;
+    } else if (r < far_row && (!top || ++gap > kGapRows)) {
+      break;
+    }
   }
-  return (*top_row - row_at_0) / rows_per_metre;
+  return top;
+}
+
+}  // namespace
+
+std::optional<double> HeightAboveTable(MaskedImage top, MaskedImage front,
+                                       const world::CameraModel& top_camera,
+                                       const world::CameraModel& front_camera) {
+  std::vector<Colour> palette = Palette(top.rgb, top.mask);
+  cv::Rect box = cv::boundingRect(top.mask);
+  std::vector<double> heights;
+  for (int c = box.x; c < box.x + box.width; ++c) {
+    int first = -1, last = -1;
+    for (int r = box.y; r < box.y + box.height; ++r) {
+      if (!top.mask.at<uchar>(r, c)) continue;
+      if (first < 0) first = r;
+      last = r;
+    }
+    if (first < 0) continue;
+    auto [far, near] = FarAndNear(top_camera, front_camera, c, first, last);
+    world::PixelPoint far_px = front_camera.Project(far);
+    double rows_per_metre = front_camera.Project(far + Vec3{0, 0, 1}).row - far_px.row;
+    // a camera looking straight down sees no height
+    if (std::abs(rows_per_metre) < 1e-9) return std::nullopt;
+    int col = static_cast<int>(std::floor(far_px.col));
+    std::optional<int> row =
+        TopRow(front, col, front_camera.Project(near).row, far_px.row, palette);
+    if (row) heights.push_back((*row - far_px.row) / rows_per_metre);
+  }
+  if (heights.empty()) return std::nullopt;
+  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+  return heights[heights.size() / 2];
 }
 
 }  // namespace i2a::api
