@@ -445,8 +445,8 @@ TEST(OfflineWriterEpisode, SweepWithoutTouchingRunsItsPushes) {
 }
 
 // a made-up adjective is what its example pairs show; the put takes the object of the dragged
-// image's shape that has it, or with "less" the one that lacks it. The seeds are episodes of a
-// colour word (1: "less", 4: not); a height word does not show in the top-view example images.
+// image's shape that has it, or with "less" the one that lacks it. A colour word shows from above,
+// a height word in the front views. Seeds 0-9 hold both kinds of word, with and without "less".
 const char* const kComparisons =
     "{demo_blicker_obj_1} is <<novel_adj>> than {demo_less_blicker_obj_1}. {demo_blicker_obj_2} "
     "is <<novel_adj>> than {demo_less_blicker_obj_2}. {demo_blicker_obj_3} is <<novel_adj>> than "
@@ -462,10 +462,41 @@ struct AdjectiveCase {
   const char* level;
 };
 
+constexpr uint64_t kAdjectiveSeeds = 10;
+
+// how many of seeds 0-9 are episodes of a height word (the task's descriptions of its example
+// images say "tall" or "short": ground truth, which only the test reads)
+int HeightWordSeeds(const std::string& task, const std::string& level) {
+  int n = 0;
+  for (uint64_t seed = 0; seed < kAdjectiveSeeds; ++seed) {
+    tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(assets::ParseLevel(level), seed);
+    const tasks::Placeholder* demo = spec.FindPlaceholder("demo_blicker_obj_1");
+    const std::string& d = demo->description;
+    n += d.find("tall ") != std::string::npos || d.find("short ") != std::string::npos;
+  }
+  return n;
+}
+
+// how many of seeds 0-9 the instruction carries out (each success with the writer's first program)
+int AdjectiveSuccesses(const std::string& task, const std::string& instruction,
+                       const std::string& level) {
+  int n = 0;
+  for (uint64_t seed = 0; seed < kAdjectiveSeeds; ++seed) {
+    EpisodeRecord r = Run({task, instruction, "multi", seed, level});
+    if (r.success) EXPECT_EQ(r.attempts, 1) << "seed " << seed;
+    n += r.success;
+  }
+  return n;
+}
+
+// the floors are the rates measured on these seeds (docs/benchmark.md has 100-episode rates):
+// novel_adj carries out all ten; novel_adj_and_noun nine (seed 7's base is not retrieved)
 class NovelAdjectiveParaphrase : public testing::TestWithParam<AdjectiveCase> {};
 TEST_P(NovelAdjectiveParaphrase, Succeeds) {
   const AdjectiveCase& c = GetParam();
-  for (uint64_t seed : {1, 4}) ExpectSuccess({c.task, c.instruction, "multi", seed, c.level});
+  EXPECT_GE(HeightWordSeeds(c.task, c.level), 2);
+  int floor = std::string(c.task) == "novel_adj" ? 10 : 9;
+  EXPECT_GE(AdjectiveSuccesses(c.task, c.instruction, c.level), floor);
 }
 INSTANTIATE_TEST_SUITE_P(
     NovelAdjective, NovelAdjectiveParaphrase,
@@ -489,9 +520,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(OfflineWriterEpisode, NovelAdjectiveAndNounsAsVimaSaysThem) {
   // 08's own instruction, which defines the nouns before the comparisons
-  for (uint64_t seed : {1, 4}) {
-    ExpectSuccess({"novel_adj_and_noun", "", "multi", seed, "L4"});
-  }
+  EXPECT_GE(AdjectiveSuccesses("novel_adj_and_noun", "", "L4"), 9);
 }
 
 TEST(OfflineWriterEpisode, AComparisonOfObjectsNamedInWordsIsRefused) {

@@ -1,8 +1,8 @@
 // novel_adj (06, 08): put the object a made-up adjective, shown by examples, fits. The first
-// object of each example pair has it and the second lacks it. A colour word (lighter, darker)
-// shows as a difference in lightness, each pair's as a share of its sum; a height word (taller,
-// shorter) does not show in the example images, which are top views, and then which of the two
-// objects it fits is a guess.
+// object of each example pair has it and the second lacks it. A height word (taller, shorter)
+// shows in the front views as a difference in height (MaskHeight), a colour word (lighter,
+// darker) from above as a difference in lightness (MaskColor), each pair's as a share of its
+// sum; the larger of the two says which the word is, and its sign which end of it.
 #include "i2a/llm/families/family_specs.h"
 
 namespace i2a::llm::internal {

@@ -1,11 +1,19 @@
 def <<function>>() -> dict:
     """<<instruction>>"""
-    # what the word means: the examples differ in lightness, or (in height) not from above
+    # what the word means: each example pair differs in height (seen by the front camera) or
+    # in lightness (seen from above); each pair's difference counts as a share of its sum
+    taller = 0.0
     lighter = 0.0
     for having, lacking in <<demos>>:
-        light_a = sum(MaskColor(mask=SAM(image=having)[0]))
-        light_b = sum(MaskColor(mask=SAM(image=lacking)[0]))
+        masks_a = SAM(image=having)
+        masks_b = SAM(image=lacking)
+        height_a = MaskHeight(obj=0, masks=masks_a)
+        height_b = MaskHeight(obj=0, masks=masks_b)
+        taller += (height_a - height_b) / (height_a + height_b)
+        light_a = sum(MaskColor(mask=masks_a[0]))
+        light_b = sum(MaskColor(mask=masks_b[0]))
         lighter += (light_a - light_b) / (light_a + light_b)
+    by_height = abs(taller) > abs(lighter)
     image = GetObsImage(obs)
     masks = SAM(image=image)
     objs, masks = ImageCrop(image=image, masks=masks)
@@ -14,9 +22,13 @@ def <<function>>() -> dict:
     base_obj = CLIPRetrieval(objs=objs, query=<<base_obj>>)
     first = CLIPRetrieval(objs=objs, query=<<dragged_obj>>, pre_obj1=base_obj)
     second = CLIPRetrieval(objs=objs, query=<<dragged_obj>>, pre_obj1=base_obj, pre_obj2=first)
-    light_first = sum(MaskColor(mask=masks[first]))
-    light_second = sum(MaskColor(mask=masks[second]))
-    first_has_it = (light_first > light_second) == (lighter > 0)
+    if by_height:
+        first_more = MaskHeight(obj=first, masks=masks) > MaskHeight(obj=second, masks=masks)
+        more_has_it = taller > 0
+    else:
+        first_more = sum(MaskColor(mask=masks[first])) > sum(MaskColor(mask=masks[second]))
+        more_has_it = lighter > 0
+    first_has_it = first_more == more_has_it
     # with 'less' the object to move is the one without it
     less = <<less>>
     dragged_obj = first if first_has_it != less else second
