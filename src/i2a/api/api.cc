@@ -722,20 +722,13 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "sum(MaskColor(mask=m)) / 3, tells a lighter object from a darker one.",
              &I::MaskColor)},
       {1, Fn(impl, "FrontView", {P{"image"}},
-             "Returns the front camera's view of what `image` shows: of a template, the same "
-             "prompt image seen from the front; of a top view from GetObsImage, the workspace at "
-             "that moment. The front camera looks from the robot's side, 45 degrees down: "
-             "heights show there, which a top view cannot show. It is for looking (SAM, "
-             "MaskColor), not for places: its masks are no pick or place.",
+             "Returns the front camera's view (from the robot's side, 45 degrees down) of what "
+             "`image` shows: a template's, or the workspace's when the top view was taken. For "
+             "looking, not for places.",
              &I::FrontView)},
       {1, Fn(impl, "MaskHeight", {P{"obj"}, P{"masks"}},
-             "Returns the height in metres above the table of the object of top-view mask "
-             "`obj` (an index into `masks`, or a mask; `masks` are the masks of one top view or "
-             "template), measured in that image's front view: the columns the mask covers are "
-             "the same columns there (both cameras' columns run across the table), where the "
-             "object rises in its own colours from its footprint to its top; the height is how "
-             "far that top stands above the table line of the footprint's far edge. A taller "
-             "object gives a larger number.",
+             "Returns the height in metres above the table of the object of top-view mask `obj` "
+             "(an index into `masks`, or a mask), measured in the front view of its image.",
              &I::MaskHeight)},
       {2, Fn(impl, "Pixel2Loc", {P{"obj"}, P{"masks"}},
              "Returns the robot-frame location of the centre of mask `obj` (an index into "
