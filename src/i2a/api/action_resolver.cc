@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
+#include <queue>
 
 #include "i2a/api/mask_geometry.h"
 #include "i2a/core/pose.h"
@@ -32,6 +34,173 @@ double MaskRadius(const Mask& mask, PixelXY centre) {
     radius = std::max(radius, std::hypot(p.y + 0.5 - centre.row, p.x + 0.5 - centre.col));
   }
   return radius;
+}
+
+
+// ---- planned pushes ----
+
+using Point = std::array<double, 2>;
+
+// the way on the grid keeps this much more than the clearances, so that the straight pushes cut
+// from it have room to spare
+constexpr double kGridSlack = 0.004;
+// this near its start and its place (beyond the object's reach) the way may pass objects to avoid
+// closer than the blade's half-width: there the blade comes down behind the object, not beside it
+constexpr double kNearEnds = 0.04;
+
+double Dist(Point a, Point b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+
+std::string Centimetres(double metres) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f cm", metres * 100);
+  return buf;
+}
+
+std::string At(Point p) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "(%.3f, %.3f)", p[0], p[1]);
+  return buf;
+}
+
+// metres from each pixel to the nearest pixel of `mask`, a pixel less for where in their pixels
+// the two points lie; far everywhere for an empty mask
+cv::Mat ClearanceMap(const Mask& mask, cv::Size size, double metres_per_pixel) {
+  if (mask.empty() || cv::countNonZero(mask) == 0) return cv::Mat(size, CV_32F, cv::Scalar(1e3));
+  if (mask.size() != size) {
+    throw HostError("ValueError", "PlanPush() masks come from images of different sizes");
+  }
+  cv::Mat dist;
+  cv::distanceTransform(mask == 0, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  return (dist - 1) * metres_per_pixel;
+}
+
+// what a planned push must keep clear of, as the camera sees it
+struct WayMap {
+  const world::CameraModel& cam;
+  ActionObject::Bounds bounds;
+  double reach;         // how far the object reaches from its centre
+  cv::Mat line, avoid;  // ClearanceMap of the line's mask, of the objects to avoid
+
+  // metres from table point `p` to the mask of `dist` (beyond the image, as from its nearest
+  // pixel: the blade may come down beyond what the camera sees)
+  double Clear(const cv::Mat& dist, Point p) const {
+    world::PixelPoint px = cam.WorldToPixel(p[0], p[1]);
+    int r = std::clamp(static_cast<int>(std::floor(px.row)), 0, dist.rows - 1);
+    int c = std::clamp(static_cast<int>(std::floor(px.col)), 0, dist.cols - 1);
+    return dist.at<float>(r, c);
+  }
+  bool Inside(Point p, double inset) const {
+    return p[0] >= bounds.x_min + inset && p[0] <= bounds.x_max - inset &&
+           p[1] >= bounds.y_min + inset && p[1] <= bounds.y_max - inset;
+  }
+  // the object centred at `p` keeps `margin` more than the clearances
+  bool ObjectClear(Point p, double margin) const {
+    return Inside(p, reach) && Clear(line, p) >= reach + kLineClearance + margin &&
+           Clear(avoid, p) >= reach + kAvoidClearance + margin;
+  }
+};
+
+// Whether one straight push from `a` to `b` keeps the object and the blade clear by `margin` more
+// than the clearances: the object's way, the band the blade drives through from where it comes
+// down behind the object, and both of the push's poses inside the bounds (so that none is
+// clamped).
+bool StrokeClear(const WayMap& m, Point a, Point b, double margin) {
+  double length = Dist(a, b);
+  if (length < kMinPush) return false;
+  Point d = {(b[0] - a[0]) / length, (b[1] - a[1]) / length}, n = {-d[1], d[0]};
+  auto along = [&](Point p, double t, double s) {
+    return Point{p[0] + d[0] * t + n[0] * s, p[1] + d[1] * t + n[1] * s};
+  };
+  double lead = m.reach + kPlannedBladeGap + world::kBladeThickness / 2 - world::kPushLead;
+  double short_of = world::kPushShort - world::kBladeThickness / 2 - m.reach;
+  if (!m.Inside(along(a, -lead, 0), 0) || !m.Inside(along(b, short_of, 0), 0)) return false;
+  int steps = static_cast<int>(std::ceil(length / (m.cam.metres_per_pixel / 2)));
+  for (int k = 0; k <= steps; ++k) {
+    if (!m.ObjectClear(along(a, length * k / steps, 0), margin)) return false;
+  }
+  Point down = along(a, -(m.reach + kPlannedBladeGap + world::kBladeThickness), 0);
+  constexpr int kAcross = 3;
+  for (int k = 0; k <= steps; ++k) {
+    for (int s = -kAcross; s <= kAcross; ++s) {
+      Point q = along(down, length * k / steps, world::kBladeWidth / 2 * s / kAcross);
+      if (m.Clear(m.avoid, q) < kAvoidClearance + margin) return false;
+    }
+  }
+  return true;
+}
+
+// The shortest way from `start` to `goal` over the pixel grid, 8-connected, through the pixels
+// where the object keeps kGridSlack more than the clearances (and, away from both ends, the
+// blade's half-width from objects to avoid); empty when there is none.
+std::vector<Point> GridWay(const WayMap& m, Point start, Point goal) {
+  int rows = m.line.rows, cols = m.line.cols;
+  double blade_reach = std::max(m.reach, world::kBladeWidth / 2);
+  auto centre = [&](int i) { return m.cam.TablePoint({i / cols + 0.5, i % cols + 0.5}); };
+  auto free = [&](int i) {
+    Point p = centre(i);
+    bool near_ends = std::min(Dist(p, start), Dist(p, goal)) < m.reach + kNearEnds;
+    return m.Inside(p, m.reach) &&
+           m.Clear(m.line, p) >= m.reach + kLineClearance + kGridSlack &&
+           m.Clear(m.avoid, p) >=
+               (near_ends ? m.reach : blade_reach) + kAvoidClearance + kGridSlack;
+  };
+  auto cell = [&](Point p) {
+    world::PixelPoint px = m.cam.WorldToPixel(p[0], p[1]);
+    int r = std::clamp(static_cast<int>(std::floor(px.row)), 0, rows - 1);
+    int c = std::clamp(static_cast<int>(std::floor(px.col)), 0, cols - 1);
+    return r * cols + c;
+  };
+  int from = cell(start), to = cell(goal);
+  std::vector<double> cost(rows * cols, INFINITY);
+  std::vector<int> previous(rows * cols, -1);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  cost[from] = 0;
+  open.push({0, from});
+  while (!open.empty()) {
+    auto [c, i] = open.top();
+    open.pop();
+    if (i == to) break;
+    if (c > cost[i]) continue;
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        int r = i / cols + dr, k = i % cols + dc;
+        if ((dr == 0 && dc == 0) || r < 0 || k < 0 || r >= rows || k >= cols) continue;
+        int j = r * cols + k;
+        double next = c + std::hypot(dr, dc);
+        if (next >= cost[j] || (j != to && !free(j))) continue;
+        cost[j] = next;
+        previous[j] = i;
+        open.push({next, j});
+      }
+    }
+  }
+  if (previous[to] < 0 && to != from) return {};
+  std::vector<Point> way = {goal};
+  for (int i = previous[to]; i >= 0 && i != from; i = previous[i]) way.push_back(centre(i));
+  way.push_back(start);
+  std::reverse(way.begin(), way.end());
+  return way;
+}
+
+// the way cut into straight pushes: from each point, the farthest point of the way that one push
+// reaches with room to spare (or else, the next one, with none); empty when a push is not clear
+std::vector<Point> CutIntoStrokes(const WayMap& m, const std::vector<Point>& way) {
+  std::vector<Point> strokes;
+  size_t i = 0;
+  while (i + 1 < way.size()) {
+    size_t next = 0;
+    for (size_t j = way.size() - 1; j > i && next == 0; --j) {
+      if (StrokeClear(m, way[i], way[j], kGridSlack / 2)) next = j;
+    }
+    for (size_t j = i + 1; j < way.size() && next == 0; ++j) {
+      if (StrokeClear(m, way[i], way[j], 0)) next = j;
+    }
+    if (next == 0) return {};
+    strokes.push_back(way[next]);
+    i = next;
+  }
+  return strokes;
 }
 
 }  // namespace
@@ -110,7 +279,8 @@ world::Action ResolvePickPlace(const Mask& object, std::array<double, 2> target,
 }
 
 world::Action ResolvePush(const Mask& object, std::array<double, 2> place,
-                          const ActionObject::Bounds& bounds, const world::CameraModel& cam) {
+                          const ActionObject::Bounds& bounds, const world::CameraModel& cam,
+                          double gap) {
   std::array<double, 2> centre = ToTable(cam, MaskCentre(object));
   double dx = place[0] - centre[0], dy = place[1] - centre[1];
   double length = std::hypot(dx, dy);
@@ -128,12 +298,70 @@ world::Action ResolvePush(const Mask& object, std::array<double, 2> place,
     reach = std::max(reach, (t[0] - centre[0]) * dx + (t[1] - centre[1]) * dy);
   }
   reach += cam.metres_per_pixel / 2;
-  double behind = reach + kBladeGap + world::kBladeThickness / 2 - world::kPushLead;
+  double behind = reach + gap + world::kBladeThickness / 2 - world::kPushLead;
   double ahead = world::kPushShort - world::kBladeThickness / 2 - reach;
   world::Action action;
   action.pose0_position = Clamp(bounds, centre[0] - dx * behind, centre[1] - dy * behind);
   action.pose1_position = Clamp(bounds, place[0] + dx * ahead, place[1] + dy * ahead);
   return action;
+}
+
+Mask MaskMovedTo(const Mask& mask, std::array<double, 2> to, const world::CameraModel& cam) {
+  PixelXY from = MaskCentre(mask);
+  world::PixelPoint there = cam.WorldToPixel(to[0], to[1]);
+  cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, std::round(there.col - from.col), 0, 1,
+                   std::round(there.row - from.row));
+  Mask moved;
+  cv::warpAffine(mask, moved, shift, mask.size(), cv::INTER_NEAREST);
+  return moved;
+}
+
+std::vector<std::array<double, 2>> PlanPushWay(const Mask& object, std::array<double, 2> place,
+                                               const Mask& line, const Mask& avoid,
+                                               const ActionObject::Bounds& bounds,
+                                               const world::CameraModel& cam) {
+  PixelXY middle = MaskCentre(object);
+  Point start = ToTable(cam, middle);
+  double reach = (MaskRadius(object, middle) + 0.5) * cam.metres_per_pixel;
+  WayMap m{cam, bounds, reach, ClearanceMap(line, object.size(), cam.metres_per_pixel),
+           ClearanceMap(avoid, object.size(), cam.metres_per_pixel)};
+  if (Dist(start, place) < kMinPush) {
+    throw HostError("ValueError", "PlanPush() place is where the object already is: nothing to push");
+  }
+  // what the ends must keep: the object reaches `reach` from its centre
+  std::string keeps = "; the object reaches " + Centimetres(reach) + " from its centre and keeps ";
+  auto check_end = [&](Point p, const std::string& what) {
+    if (!m.Inside(p, reach)) {
+      throw HostError("ValueError", "PlanPush() " + what + " " + At(p) +
+                                        " leaves the object outside the bounds");
+    }
+    if (double c = m.Clear(m.line, p) + reach; c < reach + kLineClearance) {
+      throw HostError("ValueError", "PlanPush() " + what + " " + At(p) + " is " + Centimetres(c) +
+                                        " from the line's mask" + keeps +
+                                        Centimetres(kLineClearance) + " from it");
+    }
+    if (double c = m.Clear(m.avoid, p) + reach; c < reach + kAvoidClearance) {
+      throw HostError("ValueError", "PlanPush() " + what + " " + At(p) + " is " + Centimetres(c) +
+                                        " from an object to avoid" + keeps +
+                                        Centimetres(kAvoidClearance) + " from them");
+    }
+  };
+  check_end(start, "object at");
+  check_end(place, "place");
+  std::vector<Point> strokes = CutIntoStrokes(m, GridWay(m, start, place));
+  if (strokes.empty()) {
+    throw HostError("RuntimeError",
+                    "PlanPush() found no way from " + At(start) + " to " + At(place) +
+                        " that keeps the object " + Centimetres(kLineClearance) +
+                        " from the line's mask and the object and the blade " +
+                        Centimetres(kAvoidClearance) + " from the objects to avoid");
+  }
+  if (strokes.size() > static_cast<size_t>(kMaxStrokes)) {
+    throw HostError("RuntimeError", "PlanPush() way from " + At(start) + " to " + At(place) +
+                                        " takes " + std::to_string(strokes.size()) +
+                                        " pushes, more than " + std::to_string(kMaxStrokes));
+  }
+  return strokes;
 }
 
 }  // namespace i2a::api

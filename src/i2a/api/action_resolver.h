@@ -11,6 +11,9 @@
 //   world::Action a = api::ResolvePickPlace(object, {0.5, 0.1}, 0.0, bounds, cam);
 //   std::array<double, 2> spot = api::FreeSpot(object, now, {{0.5, 0.1}}, cam);
 //   world::Action p = api::ResolvePush(object, {0.5, 0.1}, bounds, cam);
+//   // the centres a block passes on its way round a line's mask, past the objects to avoid
+//   std::vector<std::array<double, 2>> way = api::PlanPushWay(object, {0.39, 0.0}, line, others,
+//                                                            bounds, cam);
 #pragma once
 
 #include <array>
@@ -43,6 +46,15 @@ inline constexpr double kTargetClearance = 0.12;
 // kMinPush long
 inline constexpr double kBladeGap = 0.003;
 inline constexpr double kMinPush = 0.005;
+// after the first push of a planned push the object is where the push before left it, a few
+// millimetres off the plan, and may be seen as one mask with what it stands on: the blade comes
+// down this far behind it, so that it never lands on the object's edge
+inline constexpr double kPlannedBladeGap = 0.012;
+// a planned push keeps the pushed object this far (metres) from a line's mask, and the object and
+// the blade this far from every object to avoid; its way takes at most kMaxStrokes pushes
+inline constexpr double kLineClearance = 0.012;
+inline constexpr double kAvoidClearance = 0.004;
+inline constexpr int kMaxStrokes = 6;
 
 // The mask of what a pick of `picked` takes now, given the current view `view` and its masks
 // `now`: the largest current object lying inside the picked region (a container's content),
@@ -76,11 +88,31 @@ world::Action ResolvePickPlace(const Mask& object, std::array<double, 2> target,
                                const ActionObject::Bounds& bounds, const world::CameraModel& cam);
 
 // The push that carries the object of `object` so that its centre ends on `place`: the blade
-// comes down kBladeGap behind the object's far side from the place and stops with the object's
+// comes down `gap` behind the object's far side from the place and stops with the object's
 // back against it (the world's blade goes down kPushLead behind pose0 and stops kPushShort
 // before pose1). Both poses are clamped to `bounds`. Throws HostError ValueError for a push
 // shorter than kMinPush.
 world::Action ResolvePush(const Mask& object, std::array<double, 2> place,
-                          const ActionObject::Bounds& bounds, const world::CameraModel& cam);
+                          const ActionObject::Bounds& bounds, const world::CameraModel& cam,
+                          double gap = kBladeGap);
+
+// The way of a planned push, as a robot's motion planner finds it from what its camera sees: the
+// centres (robot coordinates) where each push of the spatula leaves the object of `object`, the
+// last one `place`. The object's way keeps kLineClearance from the pixels of `line` (a mask of
+// what the object must not touch, such as a painted line; empty or all zero for none), and the
+// object's and the blade's ways keep kAvoidClearance from the pixels of `avoid` (the objects that
+// must not move, as one mask); every centre keeps the object inside `bounds`, and every push
+// starts with the blade inside them. The way is the shortest on the pixel grid, cut into as few
+// straight pushes as stay clear. Throws HostError ValueError when the object or the place is too
+// near the line or an object to avoid, RuntimeError when no way of at most kMaxStrokes pushes
+// exists; each message says how near and how far it had to be.
+std::vector<std::array<double, 2>> PlanPushWay(const Mask& object, std::array<double, 2> place,
+                                               const Mask& line, const Mask& avoid,
+                                               const ActionObject::Bounds& bounds,
+                                               const world::CameraModel& cam);
+
+// the mask moved (whole pixels) so that its centre lies on table point `to`: where a planned
+// push expects the object after a push, for the next push to find it by
+Mask MaskMovedTo(const Mask& mask, std::array<double, 2> to, const world::CameraModel& cam);
 
 }  // namespace i2a::api

@@ -206,7 +206,11 @@ struct Api::Impl {
                             : nullptr;
     Mask object = PickMaskNow(pick_mask->mask(), seen, now, view.rgb);
     const world::CameraModel& cam = robot.top_camera();
-    if (a.push()) return ResolvePush(object, {a.place()->x(), a.place()->y()}, a.bounds(), cam);
+    if (a.push()) {
+      // a planned push's later pushes find the object where the push before left it
+      double gap = pick_mask->image().source() == Source::kPlanned ? kPlannedBladeGap : kBladeGap;
+      return ResolvePush(object, {a.place()->x(), a.place()->y()}, a.bounds(), cam, gap);
+    }
     std::array<double, 2> target;
     if (a.place()) {
       target = {a.place()->x(), a.place()->y()};
@@ -503,6 +507,38 @@ struct Api::Impl {
         std::make_shared<ActionObject>(pick, place, 0.0, ParseBounds(args, "bounds"), true));
   }
 
+  // a planned push: one Push per push of the way PlanPushWay finds from the masks given, each
+  // picking the object by its mask moved to where the push before is to leave it
+  Value PlanPush(const Args& args) {
+    auto pick = args.Object<LocationObject>("pick");
+    auto place = PlaceArg(args);
+    ActionObject::Bounds bounds = ParseBounds(args, "bounds");
+    if (!pick->mask()) throw HostError("ValueError", "PlanPush() pick has no object mask");
+    const Mask& object = pick->mask()->mask();
+    Mask line = args.IsNone("line") ? Mask() : args.Object<MaskObject>("line")->mask();
+    Mask avoid = Mask::zeros(object.size(), CV_8UC1);
+    if (!args.IsNone("avoid")) {
+      for (const auto& m : ObjectList<MaskObject>(args, "avoid")) {
+        if (m->mask().size() != object.size()) {
+          throw HostError("ValueError", "PlanPush() masks come from images of different sizes");
+        }
+        avoid |= FilledMask(m->mask());
+      }
+    }
+    const world::CameraModel& cam = robot.top_camera();
+    auto planned = std::make_shared<ImageObject>(pick->mask()->image().frame_ptr(),
+                                                 Source::kPlanned, "planned push");
+    std::vector<Value> pushes;
+    std::shared_ptr<const LocationObject> at = pick;
+    for (const auto& p : PlanPushWay(object, {place->x(), place->y()}, line, avoid, bounds, cam)) {
+      auto there = std::make_shared<MaskObject>(MaskMovedTo(object, p, cam), planned);
+      auto next = std::make_shared<LocationObject>(p[0], p[1], there);
+      pushes.push_back(Value::Object(std::make_shared<ActionObject>(at, next, 0.0, bounds, true)));
+      at = next;
+    }
+    return Value::NewList(std::move(pushes));
+  }
+
   Value DistractorActions(const Args& args) {
     CheckTool(args);
     auto masks = ObjectList<MaskObject>(args, "mask_obs");
@@ -664,6 +700,17 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "pair); whatever stands in the way "
              "is pushed along. Locations are clamped to `bounds`.",
              &I::Push)},
+      {2, Fn(impl, "PlanPush",
+             {P{"pick"}, P{"place"}, P{"bounds"}, P{"line", none}, P{"avoid", none}},
+             "Plans the pushes of the spatula that carry the object at location `pick` so that "
+             "its centre ends on `place` (a location or an (x, y) pair) with the object never "
+             "touching mask `line` (a line it must keep off) and neither the object nor the "
+             "blade touching the masks in list `avoid` (objects that must not move): the "
+             "shortest way round them, in as few straight pushes as stay clear. Returns the "
+             "list of Push actions, for RobotExecution. Raises ValueError when the object or "
+             "the place is too near the line or an object to avoid, RuntimeError when no way "
+             "exists.",
+             &I::PlanPush)},
       {2, Fn(impl, "DistractorActions", {P{"mask_obs"}, P{"obj_list"}, P{"tool", suction}},
              "Returns actions that move every object of `mask_obs` whose index is not in "
              "`obj_list` out of the way (to free table space clear of every place target).",

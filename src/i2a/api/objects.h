@@ -12,8 +12,9 @@
 
 namespace i2a::api {
 
-// where an image comes from: the workspace camera, or a prompt asset
-enum class Source { kWorkspace, kTemplateObject, kTemplateScene };
+// where an image comes from: the workspace camera, or a prompt asset; kPlanned marks a mask a
+// planned push moved to where one of its pushes is to leave the object (on a workspace view)
+enum class Source { kWorkspace, kTemplateObject, kTemplateScene, kPlanned };
 
 class ImageObject : public script::HostObject {
  public:
