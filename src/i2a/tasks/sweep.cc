@@ -57,8 +57,10 @@ constexpr double kGapBehind = 0.003;
 // side lanes that lead around the line (their |y|), and where they start (their x)
 constexpr double kLaneYs[] = {0.17, 0.21, 0.26};
 constexpr double kLaneXs[] = {0.58, 0.64};
-// slots in the zone are this far apart, and this far inside its edges beyond the block's radius
-constexpr double kSlotSpacing = 0.06, kSlotInset = 0.012;
+// slots in the zone are this far apart, and this far inside its edges beyond the block's radius;
+// a slot is free when no other block's centre is within kSlotFree of it (a block swept into a
+// slot ends a few millimetres off it, so its neighbours stay free)
+constexpr double kSlotSpacing = 0.06, kSlotInset = 0.012, kSlotFree = 0.045;
 // a clump with no clear way out is broken up by pushing a block this far
 constexpr double kBreakUp = 0.06, kNudgeClearance = 0.002, kNudgeFromZone = 0.03;
 
@@ -259,12 +261,18 @@ class Sweep : public Task {
     if (!plans.empty() && plans.front().blocking.empty()) {
       return PushAction(world, plans.front().id, plans.front().path.front());
     }
-    // a way that meets only targets still needed sweeps them along
+    // a way that meets only targets still needed, all ahead of the block (not where the blade
+    // comes down behind it), sweeps them along
     int need = rule.count - CountSwept(spec, world);
     for (const Plan& plan : plans) {
+      Vec3 d = plan.path.front() - plan.from;
+      auto ahead = [&](int b) {
+        Vec3 v = Flat(world.Object(b).pose.position) - plan.from;
+        return v.x * d.x + v.y * d.y > 0;
+      };
       bool all_needed = static_cast<int>(plan.blocking.size()) + 1 <= need &&
                         std::all_of(plan.blocking.begin(), plan.blocking.end(),
-                                    [&](int b) { return IsDragged(spec, b); });
+                                    [&](int b) { return IsDragged(spec, b) && ahead(b); });
       if (all_needed && plan.path.size() == 1) {
         return PushAction(world, plan.id, plan.path.front());
       }
@@ -332,7 +340,7 @@ class Sweep : public Task {
         bool free = true;
         for (int other = 1; other <= world.num_objects(); ++other) {
           if (other == id || world.scene().objects[other - 1].fixed) continue;
-          free = free && DistXY(world.Object(other).pose.position, s) >= kSlotSpacing;
+          free = free && DistXY(world.Object(other).pose.position, s) >= kSlotFree;
         }
         if (free) slots.push_back(s);
       }
