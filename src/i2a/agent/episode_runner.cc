@@ -395,6 +395,7 @@ EpisodeRecord RunEpisode(const EpisodeOptions& options) {
 
   Stopwatch build;
   tasks::EpisodeSpec spec = tasks::FindTask(o.task).Sample(assets::ParseLevel(o.level), o.seed);
+  if (o.turn_sweep_layout) tasks::TurnSweepLayout(spec);
   r.timings.world = build.ElapsedMs();
   std::optional<std::string> error;
   if (!o.audio_file.empty()) error = HearInstruction(spec, o, r);

@@ -62,6 +62,8 @@ struct EpisodeOptions {
   // shown the episode as it runs (a trace, trace/); null for none
   std::shared_ptr<EpisodeObserver> observer = {};
   world::WorldOptions world = {};
+  // a sweeping task's layout turned half a turn (tasks::TurnSweepLayout), for tests
+  bool turn_sweep_layout = false;
   // a spoken instruction: its recording (WAV) replaces the instruction, heard by the recogniser
   // of `asr` (offline by default); the episode is then pure language (modality text)
   std::string audio_file = {};

@@ -59,6 +59,9 @@ struct SweepRule {
   TableArea zone, line;
   int count = 1;
   std::string line_failure;  // the failure reason: "exceeded the line", "touched the line"
+  // the layout turned half a turn about the workspace centre (TurnSweepLayout): the zone opens
+  // towards -x; for the oracle, whose ways are laid out for the generator's layout
+  bool turned = false;
 };
 
 struct EpisodeSpec {

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "i2a/assets/catalogue.h"
+#include "i2a/core/error.h"
 #include "i2a/tasks/goals.h"
 #include "i2a/tasks/sampling.h"
 #include "i2a/tasks/task_factories.h"
@@ -131,6 +132,12 @@ struct Plan {
   }
 };
 
+// x of the layout's point at canonical x (the generator's layout), in the episode's layout
+double LayoutX(const SweepRule& rule, double x) {
+  const world::Bounds& b = world::kBounds;
+  return rule.turned ? b.x_min + b.x_max - x : x;
+}
+
 bool IsDragged(const EpisodeSpec& spec, int id) {
   return std::find(spec.dragged.begin(), spec.dragged.end(), id) != spec.dragged.end();
 }
@@ -242,7 +249,7 @@ class Sweep : public Task {
       if (AllCornersIn(world, id, rule.zone)) continue;
       Vec3 from = Flat(world.Object(id).pose.position);
       for (const Vec3& slot : FreeSlots(spec, world, id)) {
-        for (std::vector<Vec3> path : Paths(from, slot)) {
+        for (std::vector<Vec3> path : Paths(rule, from, slot)) {
           PathCheck check = CheckPath(spec, world, id, from, path);
           // a block already swept stays where it is
           bool meets_swept = std::any_of(check.blocking.begin(), check.blocking.end(), [&](int b) {
@@ -359,12 +366,15 @@ class Sweep : public Task {
   }
 
   // ways to the slot: straight, or by a side lane (down the lane, then across into the slot)
-  static std::vector<std::vector<Vec3>> Paths(const Vec3& from, const Vec3& slot) {
+  static std::vector<std::vector<Vec3>> Paths(const SweepRule& rule, const Vec3& from,
+                                              const Vec3& slot) {
     std::vector<std::vector<Vec3>> out = {{slot}};
     for (double lane_y : kLaneYs) {
       for (double lane : {lane_y, -lane_y}) {
         for (double lane_x : kLaneXs) {
-          Vec3 enter{std::max(from.x, lane_x), lane, 0};
+          // the lane starts at lane_x, or where the block is when that is farther out
+          double x = LayoutX(rule, lane_x);
+          Vec3 enter{rule.turned ? std::min(from.x, x) : std::max(from.x, x), lane, 0};
           Vec3 across{slot.x, lane, 0};
           out.push_back(Pruned(from, {enter, slot}));
           out.push_back(Pruned(from, {enter, across, slot}));
@@ -443,7 +453,7 @@ class Sweep : public Task {
     for (double x = kAsideXMin; x <= kAsideXMax; x += kAsideStep) {
       for (double y = world::kBounds.y_min + 0.05; y <= world::kBounds.y_max - 0.05;
            y += kAsideStep) {
-        Vec3 spot{x, y, 0};
+        Vec3 spot{LayoutX(*spec.sweep, x), y, 0};
         if (DistXY(spot, here) < 0.01 || (best && DistXY(spot, here) >= DistXY(*best, here))) {
           continue;
         }
@@ -479,3 +489,30 @@ std::unique_ptr<Task> MakeSweepWithoutExceeding() { return std::make_unique<Swee
 std::unique_ptr<Task> MakeSweepWithoutTouching() { return std::make_unique<Sweep>(false); }
 
 }  // namespace i2a::tasks::internal
+
+namespace i2a::tasks {
+
+void TurnSweepLayout(EpisodeSpec& spec) {
+  if (!spec.sweep) throw InputError("only a sweeping task's layout turns, not " + spec.task + "'s");
+  if (spec.sweep->turned) throw InputError("the sweep layout is turned already");
+  const world::Bounds& b = world::kBounds;
+  auto turn = [&](world::ObjectSpec& o) {
+    o.position = {b.x_min + b.x_max - o.position.x, -o.position.y, o.position.z};
+    o.yaw += M_PI;
+  };
+  for (world::ObjectSpec& o : spec.scene.objects) turn(o);
+  // the prompt's pictures of the zone and the line show them as they lie
+  for (Placeholder& p : spec.placeholders) {
+    if (p.name != "swept_obj") {
+      for (world::ObjectSpec& o : p.scene.objects) o.yaw += M_PI;
+    }
+  }
+  auto turn_area = [&](TableArea& a) {
+    a = {b.x_min + b.x_max - a.x_max, b.x_min + b.x_max - a.x_min, -a.y_max, -a.y_min};
+  };
+  turn_area(spec.sweep->zone);
+  turn_area(spec.sweep->line);
+  spec.sweep->turned = true;
+}
+
+}  // namespace i2a::tasks

@@ -40,6 +40,13 @@ class Task {
                                               const Progress& progress) const;
 };
 
+// Turns a sweeping task's episode (sweep_without_exceeding, sweep_without_touching) half a turn
+// about the workspace centre: every object, the zone and the line, so that the zone opens towards
+// -x and the piles lie at small x. No default episode is turned; it is for tests that prove a
+// program reads the layout from what it sees. Throws InputError for an episode of another task
+// and for one already turned.
+void TurnSweepLayout(EpisodeSpec& spec);
+
 // whether the task runs at that level
 bool HasLevel(const TaskInfo& info, assets::Level level);
 // throws InputError naming the task's levels unless it runs at `level`

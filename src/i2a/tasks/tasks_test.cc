@@ -861,5 +861,27 @@ TEST(Sweep, TheOracleSweepsExactlyTheCount) {
   }
 }
 
+// the layout turned half a turn: the zone opens towards -x, the blocks start at small x, and the
+// oracle still sweeps every episode (seeds 0-5 of each task)
+TEST(Sweep, TheTurnedLayoutOpensTheOtherWayAndTheOracleStillSucceeds) {
+  for (std::string name : {"sweep_without_exceeding", "sweep_without_touching"}) {
+    Level level = FindTask(name).info().levels[0];
+    for (uint64_t seed = 0; seed < 6; ++seed) {
+      EpisodeSpec spec = FindTask(name).Sample(level, seed);
+      EpisodeSpec turned = spec;
+      TurnSweepLayout(turned);
+      EXPECT_NEAR(turned.sweep->zone.x_min, 1.0 - spec.sweep->zone.x_max, 1e-12);
+      EXPECT_NEAR(turned.sweep->line.y_max, -spec.sweep->line.y_min, 1e-12);
+      for (int id : turned.dragged) EXPECT_LT(turned.scene.objects[id - 1].position.x, 0.45);
+      EXPECT_THROW(TurnSweepLayout(turned), InputError);
+      Episode ep(turned);
+      Status s = RunOracle(ep);
+      EXPECT_TRUE(s.success) << name << " seed " << seed << ": " << s.failure;
+    }
+  }
+  EpisodeSpec other = FindTask("rotate").Sample(Level::kL1, 0);
+  EXPECT_THROW(TurnSweepLayout(other), InputError);
+}
+
 }  // namespace
 }  // namespace i2a::tasks
