@@ -335,12 +335,12 @@ std::vector<std::array<double, 2>> PlanPushWay(const Mask& object, std::array<do
       throw HostError("ValueError", "PlanPush() " + what + " " + At(p) +
                                         " leaves the object outside the bounds");
     }
-    if (double c = m.Clear(m.line, p) + reach; c < reach + kLineClearance) {
+    if (double c = std::max(0.0, m.Clear(m.line, p)); c < reach + kLineClearance) {
       throw HostError("ValueError", "PlanPush() " + what + " " + At(p) + " is " + Centimetres(c) +
                                         " from the line's mask" + keeps +
                                         Centimetres(kLineClearance) + " from it");
     }
-    if (double c = m.Clear(m.avoid, p) + reach; c < reach + kAvoidClearance) {
+    if (double c = std::max(0.0, m.Clear(m.avoid, p)); c < reach + kAvoidClearance) {
       throw HostError("ValueError", "PlanPush() " + what + " " + At(p) + " is " + Centimetres(c) +
                                         " from an object to avoid" + keeps +
                                         Centimetres(kAvoidClearance) + " from them");

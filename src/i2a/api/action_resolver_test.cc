@@ -291,5 +291,130 @@ TEST(ResolvePush, ClampsBothPosesToTheBounds) {
   EXPECT_DOUBLE_EQ(a.pose1_position[1], b.y_max);
 }
 
+// ---- PlanPushWay ----
+
+const ActionObject::Bounds kWorkspace{0.25, 0.75, -0.5, 0.5};
+
+// the table area a box of pixels covers (its pixels' corners), [[x0, x1], [y0, y1]]
+std::array<std::array<double, 2>, 2> Area(int row, int col, int h, int w) {
+  std::array<double, 2> a = Camera().TablePoint({static_cast<double>(row),
+                                                 static_cast<double>(col)});
+  std::array<double, 2> b = Camera().TablePoint({static_cast<double>(row + h),
+                                                 static_cast<double>(col + w)});
+  return {{{a[0], b[0]}, {a[1], b[1]}}};
+}
+
+double AreaDistance(std::array<double, 2> p, const std::array<std::array<double, 2>, 2>& area) {
+  double dx = std::max({area[0][0] - p[0], 0.0, p[0] - area[0][1]});
+  double dy = std::max({area[1][0] - p[1], 0.0, p[1] - area[1][1]});
+  return std::hypot(dx, dy);
+}
+
+// the nearest the centre comes to `area` along the pushes from `start` through `way`
+double NearestOnTheWay(std::array<double, 2> start, const std::vector<std::array<double, 2>>& way,
+                       const std::array<std::array<double, 2>, 2>& area) {
+  double nearest = 1e9;
+  for (const auto& to : way) {
+    for (int k = 0; k <= 200; ++k) {
+      std::array<double, 2> p = {start[0] + (to[0] - start[0]) * k / 200,
+                                 start[1] + (to[1] - start[1]) * k / 200};
+      nearest = std::min(nearest, AreaDistance(p, area));
+    }
+    start = to;
+  }
+  return nearest;
+}
+
+// a block of 8 x 8 pixels below a line 10 pixels wide and 60 long, and a place beyond the line:
+// the straight push would cross it
+const Mask kBlock = Box(100, 124, 8, 8);
+const Mask kLine = Box(60, 98, 10, 60);
+const std::array<double, 2> kBeyond = Table({30, 128});
+// the block reaches its half-diagonal from its centre
+const double kReach = 4 * std::sqrt(2.0) * Camera().metres_per_pixel;
+
+TEST(PlanPushWay, GoesRoundALinesMaskWithTheClearanceAndEndsOnThePlace) {
+  std::array<double, 2> start = Table(MaskCentre(kBlock));
+  std::vector<std::array<double, 2>> way =
+      PlanPushWay(kBlock, kBeyond, kLine, Empty(), kWorkspace, Camera());
+  ASSERT_GE(way.size(), 2u);
+  ASSERT_LE(way.size(), static_cast<size_t>(kMaxStrokes));
+  EXPECT_DOUBLE_EQ(way.back()[0], kBeyond[0]);
+  EXPECT_DOUBLE_EQ(way.back()[1], kBeyond[1]);
+  // the object's centre keeps its reach and the clearance from the line (less a pixel for where
+  // in its pixels the mask's edge lies)
+  EXPECT_GE(NearestOnTheWay(start, way, Area(60, 98, 10, 60)),
+            kReach + kLineClearance - Camera().metres_per_pixel);
+  // with nothing in the way, one straight push
+  EXPECT_EQ(PlanPushWay(kBlock, kBeyond, Empty(), Empty(), kWorkspace, Camera()).size(), 1u);
+}
+
+TEST(PlanPushWay, KeepsTheObjectAndTheBladeOffAnObjectToAvoid) {
+  // an object to avoid stands on the straight way to the place
+  Mask other = Box(70, 124, 8, 8);
+  std::array<double, 2> start = Table(MaskCentre(kBlock));
+  std::vector<std::array<double, 2>> way =
+      PlanPushWay(kBlock, kBeyond, Empty(), other, kWorkspace, Camera());
+  ASSERT_GE(way.size(), 2u);
+  // the blade, wider than the block, passes it by at least half its width and the clearance
+  EXPECT_GE(NearestOnTheWay(start, way, Area(70, 124, 8, 8)),
+            world::kBladeWidth / 2 + kAvoidClearance - Camera().metres_per_pixel);
+  // round the line and past the object together
+  way = PlanPushWay(kBlock, kBeyond, kLine, other, kWorkspace, Camera());
+  EXPECT_GE(NearestOnTheWay(start, way, Area(60, 98, 10, 60)),
+            kReach + kLineClearance - Camera().metres_per_pixel);
+  EXPECT_GE(NearestOnTheWay(start, way, Area(70, 124, 8, 8)),
+            world::kBladeWidth / 2 + kAvoidClearance - Camera().metres_per_pixel);
+}
+
+// the error a plan throws, "Type: message"
+std::string PlanError(const Mask& line, const Mask& avoid, std::array<double, 2> place) {
+  try {
+    PlanPushWay(kBlock, place, line, avoid, kWorkspace, Camera());
+  } catch (const script::HostError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(PlanPushWay, RefusesAPlaceTooNearTheLineOrAnObjectToAvoid) {
+  // the place is on the line
+  std::string e = PlanError(kLine, Empty(), Table({65, 128}));
+  EXPECT_EQ(e.rfind("ValueError: PlanPush() place (", 0), 0u) << e;
+  EXPECT_NE(e.find("is 0.0 cm from the line's mask; the object reaches 2.1 cm from its centre and "
+                   "keeps 1.2 cm from it"),
+            std::string::npos)
+      << e;
+  e = PlanError(Empty(), Box(28, 124, 8, 8), kBeyond);
+  EXPECT_NE(e.find("ValueError: PlanPush() place (0.367, 0.000) is 0.0 cm from an object to avoid; "
+                   "the object reaches 2.1 cm from its centre and keeps 0.4 cm from them"),
+            std::string::npos)
+      << e;
+}
+
+TEST(PlanPushWay, SaysSoWhenNoWayExists) {
+  // a line right across the table between the block and the place
+  std::string e = PlanError(Box(60, 0, 10, 256), Empty(), kBeyond);
+  EXPECT_EQ(e.rfind("RuntimeError: PlanPush() found no way from (0.656, 0.000) to (0.367, 0.000) "
+                    "that keeps the object 1.2 cm from the line's mask",
+                    0),
+            0u)
+      << e;
+  // a place where the object already is
+  e = PlanError(Empty(), Empty(), Table(MaskCentre(kBlock)));
+  EXPECT_NE(e.find("ValueError: PlanPush() place is where the object already is"),
+            std::string::npos)
+      << e;
+}
+
+TEST(MaskMovedTo, PutsTheMasksCentreOnThePoint) {
+  std::array<double, 2> to = Table({40.5, 60.5});
+  Mask moved = MaskMovedTo(kBlock, to, Camera());
+  EXPECT_EQ(cv::countNonZero(moved), cv::countNonZero(kBlock));
+  std::array<double, 2> c = Table(MaskCentre(moved));
+  EXPECT_NEAR(c[0], to[0], Camera().metres_per_pixel);
+  EXPECT_NEAR(c[1], to[1], Camera().metres_per_pixel);
+}
+
 }  // namespace
 }  // namespace i2a::api

@@ -439,6 +439,43 @@ TEST(Api, TheActionMustFitTheToolTheRobotHolds) {
   EXPECT_EQ(cup.robot.steps(), 0);
 }
 
+// a block beyond a line it must not touch, and another block beside the line that must not move
+TEST(Api, PlanPushGoesRoundTheLineAndPastTheObjectToAvoid) {
+  world::ObjectSpec line = Catalogue("line", "line", "blue", {0.5, 0.0, 0}, M_PI / 2, true);
+  line.collides = false;
+  world::SceneSpec s = Scene({Catalogue("block", "small block", "red", {0.65, 0.0, 0}, 0, false),
+                              line,
+                              Catalogue("other", "small block", "green", {0.5, -0.16, 0}, 0,
+                                        false)});
+  s.end_effector = world::EndEffector::kSpatula;
+  Harness h(std::move(s));
+  std::vector<Vec3> block_way;
+  h.robot.world().set_step_watch(
+      [&](const world::World& w) { block_way.push_back(w.Object(1).pose.position); });
+  script::RunResult r = h.Run(R"(
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+block = CLIPRetrieval(objs, 'red small block')
+line = CLIPRetrieval(objs, 'blue line', pre_obj1=block)
+other = CLIPRetrieval(objs, 'green small block', pre_obj1=block, pre_obj2=line)
+pushes = PlanPush(Pixel2Loc(block, masks), (0.36, 0.0), BOUNDS, line=masks[line],
+                  avoid=[masks[other]])
+print(len(pushes) >= 2, RobotExecution(pushes)['executed'] == len(pushes))
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.output, "True True\n");
+  Vec3 p = h.robot.world().Object(1).pose.position;
+  EXPECT_LT(std::hypot(p.x - 0.36, p.y), 0.02) << p.x << " " << p.y;
+  // the block never came over the line (0.25 m along y, 4 cm across x, at x = 0.5)
+  ASSERT_FALSE(block_way.empty());
+  for (const Vec3& q : block_way) {
+    bool over = std::abs(q.x - 0.5) < 0.02 + 0.015 && std::abs(q.y) < 0.125 + 0.015;
+    ASSERT_FALSE(over) << q.x << " " << q.y;
+  }
+  Vec3 o = h.robot.world().Object(3).pose.position;
+  EXPECT_LT(std::hypot(o.x - 0.5, o.y + 0.16), 0.002) << "the object to avoid moved";
+}
+
 TEST(ApiDocs, EveryFunctionIsDocumentedInDocsApiMd) {
   std::ifstream in(std::string(I2A_SOURCE_DIR) + "/docs/api.md");
   std::stringstream s;
