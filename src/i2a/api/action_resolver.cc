@@ -289,7 +289,7 @@ world::Action ResolvePush(const Mask& object, std::array<double, 2> place,
   }
   dx /= length;
   dy /= length;
-  // how far the object reaches from its centre along the push (half a pixel more)
+  // how far the object reaches from its centre along the push
   std::vector<cv::Point> pts;
   cv::findNonZero(object, pts);
   double reach = 0;
@@ -297,7 +297,8 @@ world::Action ResolvePush(const Mask& object, std::array<double, 2> place,
     std::array<double, 2> t = ToTable(cam, {p.y + 0.5, p.x + 0.5});
     reach = std::max(reach, (t[0] - centre[0]) * dx + (t[1] - centre[1]) * dy);
   }
-  reach += cam.metres_per_pixel / 2;
+  // the pixel's far corner along the push, not its centre
+  reach += cam.metres_per_pixel / 2 * (std::abs(dx) + std::abs(dy));
   double behind = reach + gap + world::kBladeThickness / 2 - world::kPushLead;
   double ahead = world::kPushShort - world::kBladeThickness / 2 - reach;
   world::Action action;

@@ -46,9 +46,10 @@ inline constexpr double kTargetClearance = 0.12;
 // kMinPush long
 inline constexpr double kBladeGap = 0.003;
 inline constexpr double kMinPush = 0.005;
-// after the first push of a planned push the object is where the push before left it, a few
-// millimetres off the plan, and may be seen as one mask with what it stands on: the blade comes
-// down this far behind it, so that it never lands on the object's edge
+// a planned push's blade comes down this far behind the object: after its first push the object
+// is where the push before left it, a few millimetres off the plan, and may be seen as one mask
+// with what it stands on, and a diagonal push of a mask a pixel off leaves 3 mm no room; so that
+// it never lands on the object's edge
 inline constexpr double kPlannedBladeGap = 0.012;
 // a planned push keeps the pushed object this far (metres) from a line's mask, and the object and
 // the blade this far from every object to avoid; its way takes at most kMaxStrokes pushes

@@ -529,7 +529,9 @@ struct Api::Impl {
     auto planned = std::make_shared<ImageObject>(pick->mask()->image().frame_ptr(),
                                                  Source::kPlanned, "planned push");
     std::vector<Value> pushes;
-    std::shared_ptr<const LocationObject> at = pick;
+    // every push of the way comes down kPlannedBladeGap behind the object, the first too
+    std::shared_ptr<const LocationObject> at = std::make_shared<LocationObject>(
+        pick->x(), pick->y(), std::make_shared<MaskObject>(object, planned));
     for (const auto& p : PlanPushWay(object, {place->x(), place->y()}, line, avoid, bounds, cam)) {
       auto there = std::make_shared<MaskObject>(MaskMovedTo(object, p, cam), planned);
       auto next = std::make_shared<LocationObject>(p[0], p[1], there);
