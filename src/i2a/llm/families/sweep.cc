@@ -1,9 +1,11 @@
-// sweep (12, 13): push some objects of a texture into the three-sided rectangle (open towards
-// the objects) without the pushed ones reaching the line: just inside the open side when the
-// line crosses the rectangle (or, drawn over it, is one mask with it), else into its middle. A
-// straight push that would carry an object over the line goes round the line's nearer end by a
-// lane beside it. Objects whose ways meet fewer others go first; after each push the robot
-// looks again, since a push moves the object away from the mask it was found by.
+// sweep (12, 13): push some objects of one look into a zone without the pushed ones touching a
+// line. The program reads everything from the masks: the objects of the swept object's mean
+// colour (a small object's texture blurs in the top view), the zone's open side (from the mask's
+// centroid towards its box's centre), and whether the line lies across the zone (or, drawn over
+// it, is one mask with it: the places are then just inside the open side) or outside it (the
+// places are then in its middle). Each object goes to a free place by PlanPush, the API's motion
+// planning round the line's mask and past the other objects; after each object the robot looks
+// again.
 #include "i2a/llm/families/family_specs.h"
 
 namespace i2a::llm {

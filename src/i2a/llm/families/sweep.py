@@ -1,127 +1,78 @@
-# whether the way from a to b, widened by `margin`, meets the box [[x0, x1], [y0, y1]]
-def way_meets(a, b, box, margin):
-    for k in range(21):
-        x = a[0] + (b[0] - a[0]) * k / 20
-        y = a[1] + (b[1] - a[1]) * k / 20
-        if box[0][0] - margin < x and x < box[0][1] + margin:
-            if box[1][0] - margin < y and y < box[1][1] + margin:
-                return True
-    return False
+# the scene now: the zone, the line (None when it is one mask with the zone: a line is at least
+# 10 cm long), the other objects, and those of the swept object's mean colour (its texture
+# blurs in the top view; its colour stays)
+def look():
+    image = GetObsImage(obs)
+    objs, masks = ImageCrop(image=image, masks=SAM(image=image))
+    zone = CLIPRetrieval(objs=objs, query=<<bounds>>)
+    line, scrap = None, None
+    try:
+        line = CLIPRetrieval(objs=objs, query=<<constraint>>, pre_obj1=zone)
+        (x0, x1), (y0, y1) = MaskExtent(obj=line, masks=masks)
+        if max(x1 - x0, y1 - y0) < 0.1:
+            line, scrap = None, line
+    except ValueError:
+        pass
+    others = [i for i in range(len(masks)) if i not in [zone, line, scrap]]
+    shown = <<swept_obj>>
+    if isinstance(shown, str):
+        shown = masks[CLIPRetrieval(objs=objs, query=shown, pre_obj1=zone, pre_obj2=line)]
+    else:
+        shown = SAM(image=shown)[0]
+    colour = MaskColor(mask=shown)
+    apart = [sum([(a - b) ** 2 for a, b in zip(MaskColor(mask=masks[i]), colour)]) for i in others]
+    swept = [others[k] for k in range(len(others)) if apart[k] <= 4 * min(apart) + 300]
+    return masks, zone, line, others, swept
 
 
-# the pushes from `at` to `place`: straight, or round the line's nearer end (straight when
-# the line has no mask of its own)
-def way_to(at, place, line_box):
-    if line_box is None or not way_meets(at, place, line_box, 0.03):
-        return [place]
-    lane = line_box[1][1] + 0.05
-    if at[1] < (line_box[1][0] + line_box[1][1]) / 2:
-        lane = line_box[1][0] - 0.05
-    return [(at[0], lane), (place[0], lane), place]
-
-
-# the object of a mask no larger than `area` whose centre is nearest `place`
-def nearest(masks, place, area):
-    best, best_distance = None, 1.0
-    for j in range(len(masks)):
-        loc = Pixel2Loc(obj=j, masks=masks)
-        distance = abs(loc.x - place[0]) + abs(loc.y - place[1])
-        if masks[j].area <= area and distance < best_distance:
-            best, best_distance = loc, distance
-    return best
+# places 6 cm apart across the zone: its open side faces from the mask's centroid towards its
+# box's centre; past a line across it (or one mask with it) they are 4 cm inside the open side,
+# else in its middle
+def places_in(masks, zone, line):
+    box = MaskExtent(obj=zone, masks=masks)
+    mid = Pixel2Loc(obj=zone, masks=masks)
+    centre = [(box[0][0] + box[0][1]) / 2, (box[1][0] + box[1][1]) / 2]
+    axis = 0 if abs(centre[0] - mid.x) > abs(centre[1] - mid.y) else 1
+    sign = 1 if centre[axis] > [mid.x, mid.y][axis] else -1
+    depth = box[axis][1 if sign > 0 else 0] - sign * 0.04
+    if line is not None:
+        ends = MaskExtent(obj=line, masks=masks)[axis]
+        if not box[axis][0] < (ends[0] + ends[1]) / 2 < box[axis][1]:
+            depth = centre[axis]
+    places = []
+    for offset in [0, -0.06, 0.06]:
+        p = [depth, depth]
+        p[1 - axis] = centre[1 - axis] + offset
+        places.append(p)
+    return places
 
 
 def <<function>>() -> dict:
     """<<instruction>>"""
-    image = GetObsImage(obs)
-    masks = SAM(image=image)
-    objs, masks = ImageCrop(image=image, masks=masks)
-    zone = CLIPRetrieval(objs=objs, query=<<bounds>>)
-    # a line drawn across the rectangle can be one mask with it, and no mask of its own
-    line, line_box = zone, None
-    try:
-        line = CLIPRetrieval(objs=objs, query=<<constraint>>, pre_obj1=zone)
-        line_box = MaskExtent(obj=line, masks=masks)
-    except ValueError:
-        pass
-    shown = <<swept_obj>>
-    try:
-        first = CLIPRetrieval(objs=objs, query=shown, pre_obj1=zone, pre_obj2=line)
-    except ValueError:
-        if isinstance(shown, str):
-            raise
-        # a small object's texture blurs in the top view: an object whose texture has the
-        # image's name, else the other object looking most like the image
-        shown_objs, shown_masks = ImageCrop(image=shown, masks=SAM(image=shown))
-        shown_texture = CLIPClassify(objs=shown_objs[:1], attribute='texture')[0]
-        named = CLIPClassify(objs=objs, attribute='texture')
-        others = []
-        for i in range(len(objs)):
-            if i != zone and i != line:
-                others.append(i)
-        row, col = get_objs_match(objs_list1=shown_objs[:1], objs_list2=[objs[i] for i in others])
-        first = others[col[0]]
-        for i in others:
-            if named[i] == shown_texture:
-                first = i
-    # the objects to sweep: every one of the named object's texture
-    textures = CLIPClassify(objs=objs, attribute='texture')
-    swept = []
-    for i in range(len(objs)):
-        if i != zone and i != line and textures[i] == textures[first]:
-            swept.append(i)
-    count = <<count>>
-    if count == 0 or count > len(swept):
-        count = len(swept)
-    zx, zy = MaskExtent(obj=zone, masks=masks)
-    middle = Pixel2Loc(obj=zone, masks=masks)
-    # a line across the rectangle leaves its open side free: the objects go 4 cm inside it;
-    # a line outside it leaves all of it free: they go to its middle, round the line
-    target_x = zx[1] - 0.04
-    if line_box is not None:
-        line_x = (line_box[0][0] + line_box[0][1]) / 2
-        if line_x < zx[0] or zx[1] < line_x:
-            target_x = (zx[0] + zx[1]) / 2
-    # places across the middle of the zone, 6 cm apart
-    slots = [middle.y - 0.06, middle.y, middle.y + 0.06]
-    # objects whose first push meets fewer others go first, then those with fewer pushes
-    plans = []
-    for i in swept:
-        at = Pixel2Loc(obj=i, masks=masks)
-        slot = slots[0]
-        for s in slots:
-            if abs(s - at.y) < abs(slot - at.y):
-                slot = s
-        way = way_to((at.x, at.y), (target_x, slot), line_box)
-        others = 0
-        for j in range(len(objs)):
-            there = Pixel2Loc(obj=j, masks=masks)
-            spot = [[there.x, there.x], [there.y, there.y]]
-            if j != i and j != zone and j != line and way_meets((at.x, at.y), way[0], spot, 0.04):
-                others += 1
-        plans.append((others, len(way), abs(at.x - target_x), i))
-    plans.sort()
-    taken = []
     info = {'success': True}
-    for others, pushes, distance, i in plans[:count]:
-        at = Pixel2Loc(obj=i, masks=masks)
-        slot = None
-        for s in slots:
-            if s not in taken and (slot is None or abs(s - at.y) < abs(slot - at.y)):
-                slot = s
-        if slot is None:
-            break
-        taken.append(slot)
-        area = 2 * masks[i].area
-        for place in way_to((at.x, at.y), (target_x, slot), line_box):
-            # a block already standing there (on the lane) needs no push to it
-            if abs(at.x - place[0]) + abs(at.y - place[1]) < 0.01:
-                continue
-            info = RobotExecution(action=Push(pick=at, place=place, bounds=BOUNDS))
-            if not info['success']:
-                SaveFailureImage()
-                return info
-            # look again: the object is near where the push took it
-            now = SAM(image=GetObsImage(obs))
-            at = nearest(now, place, area)
+    count = <<count>>
+    for look_again in range(8):
+        masks, zone, line, others, swept = look()
+        places = places_in(masks, zone, line)
+        at = [Pixel2Loc(obj=j, masks=masks) for j in range(len(masks))]
+        def near(j, p, d):
+            return abs(at[j].x - p[0]) + abs(at[j].y - p[1]) < d
+        todo = [i for i in swept if not any([near(i, p, 0.03) for p in places])]
+        if len(swept) - len(todo) >= (count if 0 < count <= len(swept) else len(swept)):
+            return info
+        # the way of an object still to sweep to a free place past every other object, else
+        # past those of another look only (one of its own may be swept along)
+        free = [p for p in places if not any([near(j, p, 0.05) for j in others])]
+        pushes, why = None, 'no free place in the zone'
+        for avoid in [others, [j for j in others if j not in swept]]:
+            for i in todo:
+                for p in sorted(free, key=lambda p: abs(p[0] - at[i].x) + abs(p[1] - at[i].y)):
+                    try:
+                        if pushes is None:
+                            pushes = PlanPush(pick=at[i], place=p, bounds=BOUNDS, line=None if line is None else masks[line], avoid=[masks[j] for j in avoid if j != i])
+                    except (ValueError, RuntimeError) as e:
+                        why = str(e)
+        if pushes is None:
+            raise RuntimeError(why)
+        info = RobotExecution(action=pushes)
     return info
