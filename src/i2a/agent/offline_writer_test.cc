@@ -428,19 +428,41 @@ INSTANTIATE_TEST_SUITE_P(
                   "<<constraint>>.",
                   "text"}));
 
-// 13 at L4: the program goes round the line by a lane and looks again after each push; it runs
-// to its end (whether the task succeeds is measured in docs/benchmark.md)
-TEST(OfflineWriterEpisode, SweepWithoutTouchingRunsItsPushes) {
-  for (const char* modality : {"multi", "text"}) {
-    EpisodeRecord r = RunEpisode(
-        {.task = "sweep_without_touching", .level = "L4", .seed = 1, .modality = modality});
-    SCOPED_TRACE(r.instruction);
+// how many of the episodes (task, level, seeds first..last, modality) the offline writer's
+// program gets right, and the failures, one a line
+int Successes(EpisodeOptions o, uint64_t first, uint64_t last, std::string& failures) {
+  int n = 0;
+  for (o.seed = first; o.seed <= last; ++o.seed) {
+    EpisodeRecord r = RunEpisode(o);
     EXPECT_EQ(r.planner, "offline");
-    ASSERT_TRUE(r.program.has_value()) << r.failure.value_or("");
-    EXPECT_NE(r.program->find("Push("), std::string::npos);
-    EXPECT_GE(r.steps, 3);
-    EXPECT_EQ(r.failure.value_or("").rfind("script:", 0), std::string::npos)
-        << r.failure.value_or("");
+    if (r.success) {
+      ++n;
+    } else {
+      failures += "seed " + std::to_string(o.seed) + ": " + r.failure.value_or("") + "\n";
+    }
+  }
+  return n;
+}
+
+// 13 at L4: the pushes planned round the line's mask and past the other blocks (PlanPush) get
+// every one of seeds 0-5 right in both modalities (measured: 30 of 30 on seeds 0-29, multimodal)
+TEST(OfflineWriterEpisode, SweepWithoutTouchingSucceedsOnTheSeedRange) {
+  for (const char* modality : {"multi", "text"}) {
+    std::string failures;
+    EpisodeOptions o{.task = "sweep_without_touching", .level = "L4", .modality = modality};
+    EXPECT_EQ(Successes(o, 0, 5, failures), 6) << modality << "\n" << failures;
+  }
+}
+
+// the layout turned half a turn (the zone opens towards -x): the program reads the zone's open
+// side and where the line lies from the masks, so both sweeps still succeed (the generator's
+// layout written into the program, as `target_x = zx[1] - 0.04` was, failed all of these)
+TEST(OfflineWriterEpisode, SweepsReadTheTurnedLayoutFromTheMasks) {
+  for (auto [task, level] : {std::pair{"sweep_without_exceeding", "L1"},
+                             std::pair{"sweep_without_touching", "L4"}}) {
+    std::string failures;
+    EpisodeOptions o{.task = task, .level = level, .turn_sweep_layout = true};
+    EXPECT_EQ(Successes(o, 0, 4, failures), 5) << task << "\n" << failures;
   }
 }
 
