@@ -458,8 +458,8 @@ TEST(OfflineWriterEpisode, SweepWithoutTouchingSucceedsOnTheSeedRange) {
 // side and where the line lies from the masks, so both sweeps still succeed (the generator's
 // layout written into the program, as `target_x = zx[1] - 0.04` was, failed all of these)
 TEST(OfflineWriterEpisode, SweepsReadTheTurnedLayoutFromTheMasks) {
-  for (auto [task, level] : {std::pair{"sweep_without_exceeding", "L1"},
-                             std::pair{"sweep_without_touching", "L4"}}) {
+  for (auto [task, level] :
+       {std::pair{"sweep_without_exceeding", "L1"}, std::pair{"sweep_without_touching", "L4"}}) {
     std::string failures;
     EpisodeOptions o{.task = task, .level = level, .turn_sweep_layout = true};
     EXPECT_EQ(Successes(o, 0, 4, failures), 5) << task << "\n" << failures;

@@ -36,7 +36,6 @@ double MaskRadius(const Mask& mask, PixelXY centre) {
   return radius;
 }
 
-
 // ---- planned pushes ----
 
 using Point = std::array<double, 2>;
@@ -139,8 +138,7 @@ std::vector<Point> GridWay(const WayMap& m, Point start, Point goal) {
   auto free = [&](int i) {
     Point p = centre(i);
     bool near_ends = std::min(Dist(p, start), Dist(p, goal)) < m.reach + kNearEnds;
-    return m.Inside(p, m.reach) &&
-           m.Clear(m.line, p) >= m.reach + kLineClearance + kGridSlack &&
+    return m.Inside(p, m.reach) && m.Clear(m.line, p) >= m.reach + kLineClearance + kGridSlack &&
            m.Clear(m.avoid, p) >=
                (near_ends ? m.reach : blade_reach) + kAvoidClearance + kGridSlack;
   };
@@ -327,14 +325,15 @@ std::vector<std::array<double, 2>> PlanPushWay(const Mask& object, std::array<do
   WayMap m{cam, bounds, reach, ClearanceMap(line, object.size(), cam.metres_per_pixel),
            ClearanceMap(avoid, object.size(), cam.metres_per_pixel)};
   if (Dist(start, place) < kMinPush) {
-    throw HostError("ValueError", "PlanPush() place is where the object already is: nothing to push");
+    throw HostError("ValueError",
+                    "PlanPush() place is where the object already is: nothing to push");
   }
   // what the ends must keep: the object reaches `reach` from its centre
   std::string keeps = "; the object reaches " + Centimetres(reach) + " from its centre and keeps ";
   auto check_end = [&](Point p, const std::string& what) {
     if (!m.Inside(p, reach)) {
-      throw HostError("ValueError", "PlanPush() " + what + " " + At(p) +
-                                        " leaves the object outside the bounds");
+      throw HostError("ValueError",
+                      "PlanPush() " + what + " " + At(p) + " leaves the object outside the bounds");
     }
     if (double c = std::max(0.0, m.Clear(m.line, p)); c < reach + kLineClearance) {
       throw HostError("ValueError", "PlanPush() " + what + " " + At(p) + " is " + Centimetres(c) +

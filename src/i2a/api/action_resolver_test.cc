@@ -297,10 +297,10 @@ const ActionObject::Bounds kWorkspace{0.25, 0.75, -0.5, 0.5};
 
 // the table area a box of pixels covers (its pixels' corners), [[x0, x1], [y0, y1]]
 std::array<std::array<double, 2>, 2> Area(int row, int col, int h, int w) {
-  std::array<double, 2> a = Camera().TablePoint({static_cast<double>(row),
-                                                 static_cast<double>(col)});
-  std::array<double, 2> b = Camera().TablePoint({static_cast<double>(row + h),
-                                                 static_cast<double>(col + w)});
+  std::array<double, 2> a =
+      Camera().TablePoint({static_cast<double>(row), static_cast<double>(col)});
+  std::array<double, 2> b =
+      Camera().TablePoint({static_cast<double>(row + h), static_cast<double>(col + w)});
   return {{{a[0], b[0]}, {a[1], b[1]}}};
 }
 

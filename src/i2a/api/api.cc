@@ -702,15 +702,15 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "pair); whatever stands in the way "
              "is pushed along. Locations are clamped to `bounds`.",
              &I::Push)},
-      {2, Fn(impl, "PlanPush",
-             {P{"pick"}, P{"place"}, P{"bounds"}, P{"line", none}, P{"avoid", none}},
-             "Plans the spatula's pushes that carry the object at location `pick` to `place` "
-             "(a location or an (x, y) pair) with the object never touching mask `line` and "
-             "neither it nor the blade touching the masks in list `avoid` (objects that must "
-             "not move): the shortest way, in as few straight pushes as stay clear. Returns the "
-             "list of Push actions, for RobotExecution; raises ValueError when the object or "
-             "the place is too near them, RuntimeError when no way exists.",
-             &I::PlanPush)},
+      {2,
+       Fn(impl, "PlanPush", {P{"pick"}, P{"place"}, P{"bounds"}, P{"line", none}, P{"avoid", none}},
+          "Plans the spatula's pushes that carry the object at location `pick` to `place` "
+          "(a location or an (x, y) pair) with the object never touching mask `line` and "
+          "neither it nor the blade touching the masks in list `avoid` (objects that must "
+          "not move): the shortest way, in as few straight pushes as stay clear. Returns the "
+          "list of Push actions, for RobotExecution; raises ValueError when the object or "
+          "the place is too near them, RuntimeError when no way exists.",
+          &I::PlanPush)},
       {2, Fn(impl, "DistractorActions", {P{"mask_obs"}, P{"obj_list"}, P{"tool", suction}},
              "Returns actions that move every object of `mask_obs` whose index is not in "
              "`obj_list` out of the way (to free table space clear of every place target).",

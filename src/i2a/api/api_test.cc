@@ -443,10 +443,9 @@ TEST(Api, TheActionMustFitTheToolTheRobotHolds) {
 TEST(Api, PlanPushGoesRoundTheLineAndPastTheObjectToAvoid) {
   world::ObjectSpec line = Catalogue("line", "line", "blue", {0.5, 0.0, 0}, M_PI / 2, true);
   line.collides = false;
-  world::SceneSpec s = Scene({Catalogue("block", "small block", "red", {0.65, 0.0, 0}, 0, false),
-                              line,
-                              Catalogue("other", "small block", "green", {0.5, -0.16, 0}, 0,
-                                        false)});
+  world::SceneSpec s =
+      Scene({Catalogue("block", "small block", "red", {0.65, 0.0, 0}, 0, false), line,
+             Catalogue("other", "small block", "green", {0.5, -0.16, 0}, 0, false)});
   s.end_effector = world::EndEffector::kSpatula;
   Harness h(std::move(s));
   std::vector<Vec3> block_way;
