@@ -14,8 +14,9 @@
 namespace i2a::api {
 
 // where an image comes from: the workspace camera, a prompt asset, or the front camera (of the
-// workspace or of an asset), which shows heights but no table places
-enum class Source { kWorkspace, kTemplateObject, kTemplateScene, kFront };
+// workspace or of an asset), which shows heights but no table places; kPlanned marks a mask a
+// planned push moved to where one of its pushes is to leave the object (on a workspace view)
+enum class Source { kWorkspace, kTemplateObject, kTemplateScene, kFront, kPlanned };
 
 // gives the front view of what an image shows (observed or rendered when first asked for), or
 // throws HostError when it can no longer be had

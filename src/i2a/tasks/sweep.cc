@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "i2a/assets/catalogue.h"
+#include "i2a/core/error.h"
 #include "i2a/tasks/goals.h"
 #include "i2a/tasks/sampling.h"
 #include "i2a/tasks/task_factories.h"
@@ -57,8 +58,10 @@ constexpr double kGapBehind = 0.003;
 // side lanes that lead around the line (their |y|), and where they start (their x)
 constexpr double kLaneYs[] = {0.17, 0.21, 0.26};
 constexpr double kLaneXs[] = {0.58, 0.64};
-// slots in the zone are this far apart, and this far inside its edges beyond the block's radius
-constexpr double kSlotSpacing = 0.06, kSlotInset = 0.012;
+// slots in the zone are this far apart, and this far inside its edges beyond the block's radius;
+// a slot is free when no other block's centre is within kSlotFree of it (a block swept into a
+// slot ends a few millimetres off it, so its neighbours stay free)
+constexpr double kSlotSpacing = 0.06, kSlotInset = 0.012, kSlotFree = 0.045;
 // a clump with no clear way out is broken up by pushing a block this far
 constexpr double kBreakUp = 0.06, kNudgeClearance = 0.002, kNudgeFromZone = 0.03;
 
@@ -128,6 +131,12 @@ struct Plan {
     return length < o.length;
   }
 };
+
+// x of the layout's point at canonical x (the generator's layout), in the episode's layout
+double LayoutX(const SweepRule& rule, double x) {
+  const world::Bounds& b = world::kBounds;
+  return rule.turned ? b.x_min + b.x_max - x : x;
+}
 
 bool IsDragged(const EpisodeSpec& spec, int id) {
   return std::find(spec.dragged.begin(), spec.dragged.end(), id) != spec.dragged.end();
@@ -240,7 +249,7 @@ class Sweep : public Task {
       if (AllCornersIn(world, id, rule.zone)) continue;
       Vec3 from = Flat(world.Object(id).pose.position);
       for (const Vec3& slot : FreeSlots(spec, world, id)) {
-        for (std::vector<Vec3> path : Paths(from, slot)) {
+        for (std::vector<Vec3> path : Paths(rule, from, slot)) {
           PathCheck check = CheckPath(spec, world, id, from, path);
           // a block already swept stays where it is
           bool meets_swept = std::any_of(check.blocking.begin(), check.blocking.end(), [&](int b) {
@@ -259,12 +268,18 @@ class Sweep : public Task {
     if (!plans.empty() && plans.front().blocking.empty()) {
       return PushAction(world, plans.front().id, plans.front().path.front());
     }
-    // a way that meets only targets still needed sweeps them along
+    // a way that meets only targets still needed, all ahead of the block (not where the blade
+    // comes down behind it), sweeps them along
     int need = rule.count - CountSwept(spec, world);
     for (const Plan& plan : plans) {
+      Vec3 d = plan.path.front() - plan.from;
+      auto ahead = [&](int b) {
+        Vec3 v = Flat(world.Object(b).pose.position) - plan.from;
+        return v.x * d.x + v.y * d.y > 0;
+      };
       bool all_needed = static_cast<int>(plan.blocking.size()) + 1 <= need &&
                         std::all_of(plan.blocking.begin(), plan.blocking.end(),
-                                    [&](int b) { return IsDragged(spec, b); });
+                                    [&](int b) { return IsDragged(spec, b) && ahead(b); });
       if (all_needed && plan.path.size() == 1) {
         return PushAction(world, plan.id, plan.path.front());
       }
@@ -332,7 +347,7 @@ class Sweep : public Task {
         bool free = true;
         for (int other = 1; other <= world.num_objects(); ++other) {
           if (other == id || world.scene().objects[other - 1].fixed) continue;
-          free = free && DistXY(world.Object(other).pose.position, s) >= kSlotSpacing;
+          free = free && DistXY(world.Object(other).pose.position, s) >= kSlotFree;
         }
         if (free) slots.push_back(s);
       }
@@ -351,12 +366,15 @@ class Sweep : public Task {
   }
 
   // ways to the slot: straight, or by a side lane (down the lane, then across into the slot)
-  static std::vector<std::vector<Vec3>> Paths(const Vec3& from, const Vec3& slot) {
+  static std::vector<std::vector<Vec3>> Paths(const SweepRule& rule, const Vec3& from,
+                                              const Vec3& slot) {
     std::vector<std::vector<Vec3>> out = {{slot}};
     for (double lane_y : kLaneYs) {
       for (double lane : {lane_y, -lane_y}) {
         for (double lane_x : kLaneXs) {
-          Vec3 enter{std::max(from.x, lane_x), lane, 0};
+          // the lane starts at lane_x, or where the block is when that is farther out
+          double x = LayoutX(rule, lane_x);
+          Vec3 enter{rule.turned ? std::min(from.x, x) : std::max(from.x, x), lane, 0};
           Vec3 across{slot.x, lane, 0};
           out.push_back(Pruned(from, {enter, slot}));
           out.push_back(Pruned(from, {enter, across, slot}));
@@ -435,7 +453,7 @@ class Sweep : public Task {
     for (double x = kAsideXMin; x <= kAsideXMax; x += kAsideStep) {
       for (double y = world::kBounds.y_min + 0.05; y <= world::kBounds.y_max - 0.05;
            y += kAsideStep) {
-        Vec3 spot{x, y, 0};
+        Vec3 spot{LayoutX(*spec.sweep, x), y, 0};
         if (DistXY(spot, here) < 0.01 || (best && DistXY(spot, here) >= DistXY(*best, here))) {
           continue;
         }
@@ -471,3 +489,30 @@ std::unique_ptr<Task> MakeSweepWithoutExceeding() { return std::make_unique<Swee
 std::unique_ptr<Task> MakeSweepWithoutTouching() { return std::make_unique<Sweep>(false); }
 
 }  // namespace i2a::tasks::internal
+
+namespace i2a::tasks {
+
+void TurnSweepLayout(EpisodeSpec& spec) {
+  if (!spec.sweep) throw InputError("only a sweeping task's layout turns, not " + spec.task + "'s");
+  if (spec.sweep->turned) throw InputError("the sweep layout is turned already");
+  const world::Bounds& b = world::kBounds;
+  auto turn = [&](world::ObjectSpec& o) {
+    o.position = {b.x_min + b.x_max - o.position.x, -o.position.y, o.position.z};
+    o.yaw += M_PI;
+  };
+  for (world::ObjectSpec& o : spec.scene.objects) turn(o);
+  // the prompt's pictures of the zone and the line show them as they lie
+  for (Placeholder& p : spec.placeholders) {
+    if (p.name != "swept_obj") {
+      for (world::ObjectSpec& o : p.scene.objects) o.yaw += M_PI;
+    }
+  }
+  auto turn_area = [&](TableArea& a) {
+    a = {b.x_min + b.x_max - a.x_max, b.x_min + b.x_max - a.x_min, -a.y_max, -a.y_min};
+  };
+  turn_area(spec.sweep->zone);
+  turn_area(spec.sweep->line);
+  spec.sweep->turned = true;
+}
+
+}  // namespace i2a::tasks
