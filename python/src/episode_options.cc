@@ -71,6 +71,7 @@ const std::map<std::string, Setter>& Setters() {
       {"prompt_style",
        [](auto& o, auto v) { o.prompt_style = As<std::string>(v, "prompt_style"); }},
       {"attempts", [](auto& o, auto v) { o.attempts = As<int>(v, "attempts"); }},
+      {"verify", [](auto& o, auto v) { o.verify = As<bool>(v, "verify"); }},
       {"llm_url", [](auto& o, auto v) { o.writer.url = As<std::string>(v, "llm_url"); }},
       {"api_key", [](auto& o, auto v) { o.writer.api_key = As<std::string>(v, "api_key"); }},
       {"model", [](auto& o, auto v) { o.writer.model = As<std::string>(v, "model"); }},

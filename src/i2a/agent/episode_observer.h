@@ -1,6 +1,7 @@
 // What an episode shows an observer (its trace, trace/) beyond its record: the scene before
 // anything moved with the prompt's images, each program run with its host calls, the API's
-// segmentations and retrievals (api::ApiObserver), each action with the views after it, frames
+// segmentations, retrievals and checks (api::ApiObserver), each program's verify() with its
+// verdict, the follow-up the writer gets, each action with the views after it, frames
 // while it runs (through the world's motion hook), the images a program saves, and the record
 // at the end. Without an observer
 // (EpisodeOptions::observer null) nothing is rendered beyond what the episode needs; with one,
@@ -36,6 +37,12 @@ struct ExecutedAction {
   Image top, front;
 };
 
+// a program's verify() ran on the scene its main() left
+struct VerifyEvent {
+  Verification verification;  // its verdict, checks and what the robot saw
+  script::RunResult run;      // the call (its host calls, what it printed)
+};
+
 // Every hook does nothing unless overridden, so that an observer implements only the ones it
 // needs; several observers watch one episode through an ObserverList (agent/observer_list.h).
 class EpisodeObserver : public api::ApiObserver {
@@ -50,6 +57,13 @@ class EpisodeObserver : public api::ApiObserver {
   virtual void ProgramRan(const script::RunResult& result) {}
   void Segmented(int call, const api::Segmentation& segmentation) override {}
   void Retrieved(int call, const api::Retrieval& retrieval) override {}
+  void Checked(int call, const api::Check& check) override {}
+  // the program's verify() ran after its main() returned (not called with --no-verify, nor
+  // for a program without verify())
+  virtual void Verified(const VerifyEvent& event) {}
+  // the writer is asked again after answer `attempt`, with this message (the error, or the
+  // unmet verdict with what the robot sees)
+  virtual void Replanned(int attempt, const std::string& follow_up) {}
   virtual void Executed(const ExecutedAction& action) {}
   // the program's SaveFailureImage(): keeps the views; returns what the program is told, or
   // nothing when this observer keeps no images

@@ -10,6 +10,19 @@ Json TranscriptJson(const speech::Transcript& t) {
           {"ms", t.ms}};
 }
 
+Json VerificationJson(const Verification& v) {
+  Json checks = Json::array();
+  for (const api::CheckNote& c : v.checks) {
+    checks.push_back({{"function", c.function}, {"looked", c.looked}, {"decided", c.decided}});
+  }
+  return {{"attempt", v.attempt},
+          {"done", v.done ? Json(*v.done) : Json(nullptr)},
+          {"why", v.why},
+          {"error", v.error ? Json(*v.error) : Json(nullptr)},
+          {"checks", checks},
+          {"seen", v.seen}};
+}
+
 }  // namespace
 
 Json EpisodeRecord::ToJson() const {
@@ -47,6 +60,8 @@ Json EpisodeRecord::ToJson() const {
   }
   j["actions"] = actions;
   j["printed"] = printed;
+  j["verifications"] = Json::array();
+  for (const Verification& v : verifications) j["verifications"].push_back(VerificationJson(v));
   return j;
 }
 

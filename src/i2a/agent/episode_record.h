@@ -5,7 +5,11 @@
 //  "printed"}
 // with one try per answer of the program writer (`attempts` is their count) and the actions
 // the robot executed, as it knows them, then "printed": the lines its programs printed, in
-// order. A spoken episode's record also has, after
+// order, then "verifications": one per run of a program's verify() after its main() returned,
+// [{"attempt","done","why","error","checks":[{"function","looked","decided"}],"seen"}]: the
+// answer whose program it checked, its verdict (done null when it raised or returned something
+// else, and error then says what), the checks it made, and what the robot saw when it said not
+// done (the follow-up's list). A spoken episode's record also has, after
 // "instruction" (the transcript's text, which the writer got), "audio" (the recording),
 // "transcript": {"text","confidence","asr","ms"} (null when the recogniser failed) and
 // "task_instruction" (the task's own pure-language instruction).
@@ -19,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "i2a/api/api.h"
 #include "i2a/core/json.h"
 #include "i2a/speech/recogniser.h"
 
@@ -34,6 +39,16 @@ struct Try {
   std::optional<std::string> error;    // why it was sent back or ended the episode; null if ran
   int prompt_tokens = 0, completion_tokens = 0;
   double ms = 0;  // the writer's time
+};
+
+// one run of a program's verify() on the scene its main() left
+struct Verification {
+  int attempt = 0;                 // the writer's answer whose program it belongs to
+  std::optional<bool> done;        // null when it raised or returned something else
+  std::string why;                 // the program's reason
+  std::optional<std::string> error;  // why there is no verdict
+  std::vector<api::CheckNote> checks;  // the checks it made, in order
+  std::vector<std::string> seen;       // what the robot saw when it said not done
 };
 
 struct EpisodeRecord {
@@ -56,6 +71,7 @@ struct EpisodeRecord {
   std::vector<Try> tries;
   std::vector<std::string> actions;
   std::vector<std::string> printed;
+  std::vector<Verification> verifications;
 
   Json ToJson() const;
   // the fields that identify an episode in a results file: task, level, seed, modality, planner

@@ -7,6 +7,7 @@
 #include "i2a/agent/pointing.h"
 #include "i2a/agent/program_check.h"
 #include "i2a/agent/spoken_instruction.h"
+#include "i2a/agent/verify.h"
 #include "i2a/core/error.h"
 #include "i2a/core/rng.h"
 #include "i2a/core/timer.h"
@@ -79,6 +80,10 @@ struct RunOutcome {
   std::optional<std::string> error;   // the check's or the interpreter's; none when it ran
   std::vector<std::string> executed;  // the actions it ran, as the robot knows them
   std::string printed;                // what its print() calls wrote
+  // its verify()'s run, when it had one; `unmet` when it said not done (then `error` is
+  // "verify: not done: WHY")
+  std::optional<Verification> verification = {};
+  bool unmet = false;
 };
 
 // appends what a program printed to the record, line by line
@@ -135,20 +140,38 @@ class ProgramRunner {
     if (why) return {why, {}, {}};
     Stopwatch run;
     script::RunResult result = interp.RunMain(program, "<program>");
-    double run_ms = run.ElapsedMs();
     if (observer) observer->ProgramRan(result);
+    RunOutcome out{std::nullopt, {}, result.output};
+    // a halt is the robot stopped at the end of the episode, not a fault of the program
+    if (!result.ok && result.error_type != "Halt") out.error = "script: " + result.error;
+    if (result.ok && o_.verify) Verify(interp, bindings, attempt, out);
+    double run_ms = run.ElapsedMs();
     timings_.world += robot.world_ms();
     timings_.render += robot.render_ms();
     timings_.perception += bindings.perception_ms();
     timings_.interpreter +=
         std::max(0.0, run_ms - robot.world_ms() - robot.render_ms() - bindings.perception_ms());
-    RunOutcome out{std::nullopt, robot.executed(), result.output};
-    // a halt is the robot stopped at the end of the episode, not a fault of the program
-    if (!result.ok && result.error_type != "Halt") out.error = "script: " + result.error;
+    out.executed = robot.executed();
     return out;
   }
 
  private:
+  // runs the program's verify() after its main() returned, into `out`
+  void Verify(script::Interpreter& interp, api::Api& bindings, int attempt, RunOutcome& out) {
+    VerifyRun v = RunVerify(interp, bindings, attempt);
+    if (!v.ran) return;
+    out.printed += v.run.output;
+    const Verification& verdict = v.verification;
+    if (verdict.error) {
+      out.error = verdict.error;
+    } else if (!*verdict.done) {
+      out.unmet = true;
+      out.error = "verify: not done: " + verdict.why;
+    }
+    out.verification = verdict;
+    if (o_.observer) o_.observer->Verified({verdict, std::move(v.run)});
+  }
+
   tasks::Episode& episode_;
   const EpisodeOptions& o_;
   Timings& timings_;
@@ -215,6 +238,9 @@ std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner&
   llm::Request request = FirstRequest(prompt, o);
   std::shared_ptr<llm::ProgramWriter> writer = Writer(o);
   std::optional<std::string> error;
+  // the world moved on since the last answer, whose verify() said not done: the same program
+  // may do what is left, so a repeat is run again
+  bool may_repeat = false;
   for (request.attempt = 1; request.attempt <= o.attempts; ++request.attempt) {
     Try& t = r.tries.emplace_back();
     std::optional<llm::Answer> answer = Ask(*writer, request, slot, t, r.timings);
@@ -223,7 +249,7 @@ std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner&
     bool repeated = false;
     for (const Try& earlier : r.tries) repeated |= earlier.program == answer->program;
     t.program = r.program = answer->program;
-    if (repeated) {
+    if (repeated && !may_repeat) {
       // a writer that answers the same program to its error would fail the same way again
       t.error = "agent: the writer wrote the same program again after: " + *error;
       return error;
@@ -231,11 +257,18 @@ std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner&
     RunOutcome run = runner.Run(answer->program, &prompt.images, request.attempt);
     r.actions.insert(r.actions.end(), run.executed.begin(), run.executed.end());
     AddPrinted(run.printed, r);
+    if (run.verification) r.verifications.push_back(*run.verification);
     t.error = error = run.error;
-    if (!error || episode.status().done) return error;
+    if (!error || episode.status().done || request.attempt == o.attempts) return error;
+    int left = episode.action_budget() - episode.steps();
+    std::string follow_up =
+        run.unmet ? llm::UnmetFollowUp(run.verification->why, run.verification->seen, r.actions,
+                                       left)
+                  : llm::FollowUp(*error, r.actions, left);
+    may_repeat = run.unmet && !run.executed.empty();
+    if (o.observer) o.observer->Replanned(request.attempt, follow_up);
     request.messages.push_back({"assistant", answer->text});
-    request.messages.push_back(
-        {"user", llm::FollowUp(*error, r.actions, episode.action_budget() - episode.steps())});
+    request.messages.push_back({"user", follow_up});
     request.last_error = *error;
   }
   return error;
@@ -255,6 +288,7 @@ std::optional<std::string> Act(tasks::Episode& episode, const EpisodeOptions& o,
   RunOutcome run = runner.Run(program, nullptr, 1);
   r.actions = run.executed;
   AddPrinted(run.printed, r);
+  if (run.verification) r.verifications.push_back(*run.verification);
   r.tries.push_back({program, run.error, 0, 0, 0});
   return run.error;
 }

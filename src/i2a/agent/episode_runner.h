@@ -4,7 +4,11 @@
 //   program writer (llm/writer.h); its program is checked (agent/program_check.h) and run by
 //   the sandboxed interpreter against the Instruct2Act API; a check failure or an interpreter
 //   error (exact message and line) goes back to the writer, which tries again from the world as
-//   it now is, up to `attempts` answers in all. The task's verdict is never shown to it.
+//   it now is, up to `attempts` answers in all. When a program's main() returns, its verify()
+//   (agent/verify.h), if it defines one, looks at the scene as it now is; when it says not
+//   done, the writer gets its reason and what the robot sees, and writes again from the current
+//   world within the same step and attempt budgets (`verify` false turns this off). The task's
+//   verdict is never shown to it.
 // - `program`: a program run once: a file (--program FILE) or its text (`program`, what a
 //   person edited in the web UI).
 // - `oracle`: the task's privileged oracle, which reads the true state.
@@ -54,6 +58,7 @@ struct EpisodeOptions {
   std::string prompt_style = "full";          // full | api | examples
   std::string prompt_examples = "retrieved";  // retrieved | all (llm::PromptInput::examples)
   int attempts = 3;                           // answers the writer may give in one episode
+  bool verify = true;  // run a program's verify() after its main() (false: --no-verify)
   llm::WriterOptions writer = {};             // its name is the planner's
   // a writer shared by many episodes (a bench); made from `writer` when null
   std::shared_ptr<llm::ProgramWriter> shared_writer = {};

@@ -42,6 +42,18 @@ void ObserverList::Retrieved(int call, const api::Retrieval& retrieval) {
   for (const auto& o : observers_) o->Retrieved(call, retrieval);
 }
 
+void ObserverList::Checked(int call, const api::Check& check) {
+  for (const auto& o : observers_) o->Checked(call, check);
+}
+
+void ObserverList::Verified(const VerifyEvent& event) {
+  for (const auto& o : observers_) o->Verified(event);
+}
+
+void ObserverList::Replanned(int attempt, const std::string& follow_up) {
+  for (const auto& o : observers_) o->Replanned(attempt, follow_up);
+}
+
 void ObserverList::Executed(const ExecutedAction& action) {
   for (const auto& o : observers_) o->Executed(action);
 }

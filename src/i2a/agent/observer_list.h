@@ -28,6 +28,9 @@ class ObserverList : public EpisodeObserver {
   void ProgramRan(const script::RunResult& result) override;
   void Segmented(int call, const api::Segmentation& segmentation) override;
   void Retrieved(int call, const api::Retrieval& retrieval) override;
+  void Checked(int call, const api::Check& check) override;
+  void Verified(const VerifyEvent& event) override;
+  void Replanned(int attempt, const std::string& follow_up) override;
   void Executed(const ExecutedAction& action) override;
   // the first answer of an observer that kept the images
   std::string FailureImage(const Image& top, const Image& front) override;

@@ -1,10 +1,13 @@
 #include "i2a/api/api.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
 #include "i2a/api/action_resolver.h"
+#include "i2a/api/checks.h"
 #include "i2a/api/mask_geometry.h"
 #include "i2a/api/objects.h"
 #include "i2a/assets/catalogue.h"
@@ -26,7 +29,9 @@ namespace {
 
 // the group headers of the paper's prompt, in order
 const char* const kGroups[] = {"First Level: File IO", "Perception Modules", "Action Modules",
+                               "Check Modules (look again after acting)",
                                "Third Level: Connect to Robotic Hardware"};
+constexpr int kGroupCount = sizeof(kGroups) / sizeof(kGroups[0]);
 
 struct Entry {
   int group;
@@ -117,6 +122,9 @@ struct Api::Impl {
   // the prompt's scene images, and where their objects stand on the table once segmented
   std::vector<std::shared_ptr<const perception::Frame>> prompt_scenes = {};
   std::optional<std::vector<std::array<double, 2>>> prompt_scene_places = {};
+  // verify(): the program only looks
+  bool looking_only = false;
+  std::vector<CheckNote> check_log = {};
 
   // ---- images and masks ----
 
@@ -431,9 +439,10 @@ struct Api::Impl {
   }
 
   std::shared_ptr<const MaskObject> MaskAt(const Args& args, const Value& obj,
-                                           const std::vector<std::shared_ptr<MaskObject>>& masks) {
+                                           const std::vector<std::shared_ptr<MaskObject>>& masks,
+                                           std::string_view name = "obj") {
     if (auto m = obj.ObjectAs<MaskObject>()) return m;
-    if (!obj.is_integer()) throw args.WrongType("obj", "int or Mask", obj);
+    if (!obj.is_integer()) throw args.WrongType(name, "int or Mask", obj);
     int64_t i = obj.AsInt();
     int64_t n = static_cast<int64_t>(masks.size());
     if (i < -n || i >= n) {
@@ -462,16 +471,21 @@ struct Api::Impl {
   // pixels' corners fall in robot coordinates
   Value MaskExtent(const Args& args) {
     auto masks = ObjectList<MaskObject>(args, "masks");
-    const Mask& mask = MaskAt(args, args.Get("obj"), masks)->mask();
+    ActionObject::Bounds e = ExtentOf(MaskAt(args, args.Get("obj"), masks)->mask(), "MaskExtent");
+    auto pair = [](double u, double v) {
+      return Value::NewList({Value::Float(u), Value::Float(v)});
+    };
+    return Value::NewList({pair(e.x_min, e.x_max), pair(e.y_min, e.y_max)});
+  }
+
+  ActionObject::Bounds ExtentOf(const Mask& mask, const std::string& fn) const {
     cv::Rect box = cv::boundingRect(mask);
-    if (box.empty()) throw HostError("ValueError", "MaskExtent() mask is empty");
+    if (box.empty()) throw HostError("ValueError", fn + "() mask is empty");
     std::array<double, 2> a = ToTable({static_cast<double>(box.y), static_cast<double>(box.x)});
     std::array<double, 2> b = ToTable({static_cast<double>(box.y + box.height),
                                        static_cast<double>(box.x + box.width)});
-    auto pair = [](double u, double v) {
-      return Value::NewList({Value::Float(std::min(u, v)), Value::Float(std::max(u, v))});
-    };
-    return Value::NewList({pair(a[0], b[0]), pair(a[1], b[1])});
+    return {std::min(a[0], b[0]), std::max(a[0], b[0]), std::min(a[1], b[1]),
+            std::max(a[1], b[1])};
   }
 
   // a place: a location, or an (x, y) pair of robot coordinates computed by the program
@@ -540,6 +554,11 @@ struct Api::Impl {
   }
 
   Value RobotExecution(const Args& args) {
+    if (looking_only) {
+      throw HostError("RuntimeError",
+                      "verify() only looks: RobotExecution() is refused while it runs; act in "
+                      "main(), which runs again when verify() says the instruction is not done");
+    }
     const Value& v = args.Get("action");
     std::vector<std::shared_ptr<ActionObject>> batch;
     if (auto one = v.ObjectAs<ActionObject>()) {
@@ -565,6 +584,238 @@ struct Api::Impl {
       ++executed;
     }
     return Report(all_held, executed, robot.steps());
+  }
+
+  // ---- the checks a program makes on a fresh view ----
+
+  // the masks of the optional list argument `name` (None: no list)
+  std::vector<std::shared_ptr<MaskObject>> OptionalMasks(const Args& args, std::string_view name) {
+    if (args.IsNone(name)) return {};
+    return ObjectList<MaskObject>(args, name);
+  }
+
+  // a check compares places on the table: a mask of an object template is not one
+  static void RequireTableView(const Args& args, const MaskObject& m, std::string_view name) {
+    if (m.image().source() == Source::kTemplateObject) {
+      throw HostError("ValueError", args.function().name + "() argument '" + std::string(name) +
+                                        "' is a mask of an object template, not of the "
+                                        "workspace or a scene it shows");
+    }
+  }
+
+  std::vector<int> IndicesOf(const std::vector<std::shared_ptr<MaskObject>>& masks,
+                             const MaskObject& m) const {
+    std::vector<int> out;
+    for (size_t i = 0; i < masks.size(); ++i) {
+      if (masks[i].get() == &m) out.push_back(static_cast<int>(i));
+    }
+    return out;
+  }
+
+  // what a check looked at and decided goes to the record and the observer; the view drawn is
+  // the image of the first mask it names
+  void NoteCheck(const std::string& function, const std::vector<const MaskObject*>& looked_at,
+                 std::string looked, std::string decided) {
+    check_log.push_back({function, looked, decided});
+    if (!options.observer) return;
+    Check c{.function = function, .looked = std::move(looked), .decided = std::move(decided)};
+    if (!looked_at.empty()) c.image = looked_at[0]->image().frame().rgb;
+    for (const MaskObject* m : looked_at) c.masks.push_back(m->mask());
+    options.observer->Checked(calls - 1, c);
+  }
+
+  static std::string Format(const char* format, double a, double b = 0, double c = 0,
+                            double d = 0) {
+    char text[160];
+    std::snprintf(text, sizeof text, format, a, b, c, d);
+    return text;
+  }
+
+  static std::string IndexWords(const std::vector<int>& indices) {
+    std::string out = "[";
+    for (size_t i = 0; i < indices.size(); ++i) {
+      out += (i ? ", " : "") + std::to_string(indices[i]);
+    }
+    return out + "]";
+  }
+
+  static Value IndexValue(const std::vector<int>& indices) {
+    std::vector<Value> out;
+    for (int i : indices) out.push_back(Value::Int(i));
+    return Value::NewList(std::move(out));
+  }
+
+  std::string PlaceWords(const MaskObject& m) const {
+    std::array<double, 2> xy = ToTable(MaskCentre(m.mask()));
+    return Format("(%.3f, %.3f)", xy[0], xy[1]);
+  }
+
+  Value IsInside(const Args& args) {
+    auto masks = OptionalMasks(args, "masks");
+    auto obj = MaskAt(args, args.Get("obj"), masks, "obj");
+    auto base = MaskAt(args, args.Get("base"), masks, "base");
+    RequireTableView(args, *obj, "obj");
+    RequireTableView(args, *base, "base");
+    Inside in = InsideOf(obj->mask(), base->mask());
+    NoteCheck("IsInside", {obj.get(), base.get()},
+              "the object at " + PlaceWords(*obj) + " against the base at " + PlaceWords(*base),
+              Format("%.0f%% of the object lies in the base's outline: ", 100 * in.fraction) +
+                  (in.inside ? "inside" : "not inside"));
+    return Value::Bool(in.inside);
+  }
+
+  Value IsRotated(const Args& args) {
+    auto before = args.Object<MaskObject>("mask_before");
+    auto after = args.Object<MaskObject>("mask_after");
+    double asked = args.Float("yaw_angle_degree");
+    double tolerance = args.Float("tolerance");
+    if (!(tolerance >= 0 && tolerance <= 180)) {
+      throw HostError("ValueError", "IsRotated() tolerance must be from 0 to 180 degrees");
+    }
+    if (before->mask().size() != after->mask().size()) {
+      throw HostError("ValueError", "IsRotated() masks come from images of different sizes");
+    }
+    Stopwatch t;
+    // the image's sense and the program's are the same or mirrored: the map is its own inverse
+    api::Turn turn = TurnAgainst(before->mask(), after->mask(), ClockwiseFromAbove(asked), tolerance);
+    perception_ms += t.ElapsedMs();
+    NoteCheck("IsRotated", {after.get(), before.get()},
+              Format("the object's mask now against its mask before, turned %.0f degrees "
+                     "clockwise (within %.0f)",
+                     asked, tolerance),
+              Format("overlap %.2f at the asked turn, %.2f at the best: ", turn.asked_overlap,
+                     turn.best_overlap) +
+                  (turn.matches ? "turned as asked" : "not turned as asked"));
+    return Value::Bool(turn.matches);
+  }
+
+  Value OutOfPlace(const Args& args) {
+    auto objs = ObjectList<CropObject>(args, "objs");
+    auto masks = ObjectList<MaskObject>(args, "masks");
+    auto goal_objs = ObjectList<CropObject>(args, "goal_objs");
+    auto goal_masks = ObjectList<MaskObject>(args, "goal_masks");
+    double tolerance = args.Float("tolerance");
+    if (objs.size() != masks.size() || goal_objs.size() != goal_masks.size()) {
+      throw HostError("ValueError", "OutOfPlace() needs one mask per crop: objs and masks (" +
+                                        std::to_string(objs.size()) + ", " +
+                                        std::to_string(masks.size()) + "), goal_objs and "
+                                        "goal_masks (" + std::to_string(goal_objs.size()) + ", " +
+                                        std::to_string(goal_masks.size()) + ")");
+    }
+    if (!(tolerance > 0)) throw HostError("ValueError", "OutOfPlace() tolerance must be positive");
+    for (const auto& m : masks) RequireTableView(args, *m, "masks");
+    for (const auto& m : goal_masks) RequireTableView(args, *m, "goal_masks");
+    std::vector<perception::Crop> now, goal;
+    for (const auto& o : objs) now.push_back(o->crop());
+    for (const auto& o : goal_objs) goal.push_back(o->crop());
+    Stopwatch t;
+    auto [rows, cols] = perception::MatchMaxScore(retriever.Similarity(now, goal));
+    perception_ms += t.ElapsedMs();
+    std::vector<int> out;
+    std::vector<const MaskObject*> looked_at;
+    for (size_t k = 0; k < rows.size(); ++k) {
+      std::array<double, 2> a = ToTable(MaskCentre(masks[rows[k]]->mask()));
+      std::array<double, 2> b = ToTable(MaskCentre(goal_masks[cols[k]]->mask()));
+      if (std::hypot(a[0] - b[0], a[1] - b[1]) > tolerance) {
+        out.push_back(rows[k]);
+        looked_at.push_back(masks[rows[k]].get());
+      }
+    }
+    std::sort(out.begin(), out.end());
+    NoteCheck("OutOfPlace", looked_at,
+              std::to_string(rows.size()) + " objects matched to the goal's " +
+                  std::to_string(goal.size()) + Format(", each within %.3f m of its goal place",
+                                                       tolerance),
+              out.empty() ? "every matched object is in its goal place"
+                          : "out of place: " + IndexWords(out));
+    return IndexValue(out);
+  }
+
+  // the zone argument as a box on the table: a mask's extent, or [[x_min, x_max], [y_min, y_max]]
+  ActionObject::Bounds ZoneBox(const Args& args,
+                               const std::vector<std::shared_ptr<MaskObject>>& masks,
+                               std::shared_ptr<const MaskObject>& zone_mask) {
+    const Value& v = args.Get("zone");
+    if (v.is_list() || v.is_tuple()) return ParseBounds(args, "zone");
+    zone_mask = MaskAt(args, v, masks, "zone");
+    RequireTableView(args, *zone_mask, "zone");
+    return ExtentOf(zone_mask->mask(), "InZone");
+  }
+
+  Value InZone(const Args& args) {
+    auto masks = ObjectList<MaskObject>(args, "masks");
+    std::shared_ptr<const MaskObject> zone_mask;
+    ActionObject::Bounds z = ZoneBox(args, masks, zone_mask);
+    std::vector<int> skip = zone_mask ? IndicesOf(masks, *zone_mask) : std::vector<int>{};
+    if (args.Get("zone").is_integer()) skip.push_back(static_cast<int>(args.Get("zone").AsInt()));
+    std::vector<int> out;
+    std::vector<const MaskObject*> looked_at;
+    if (zone_mask) looked_at.push_back(zone_mask.get());
+    for (size_t i = 0; i < masks.size(); ++i) {
+      if (std::find(skip.begin(), skip.end(), static_cast<int>(i)) != skip.end()) continue;
+      RequireTableView(args, *masks[i], "masks");
+      // the zone seen again in this view is not in itself
+      if (zone_mask && masks[i]->mask().size() == zone_mask->mask().size() &&
+          MaskIou(masks[i]->mask(), zone_mask->mask()) >= kSameMaskIoU) {
+        continue;
+      }
+      std::array<double, 2> centre = ToTable(MaskCentre(masks[i]->mask()));
+      if (InBox(centre, {{{z.x_min, z.x_max}, {z.y_min, z.y_max}}})) {
+        out.push_back(static_cast<int>(i));
+        looked_at.push_back(masks[i].get());
+      }
+    }
+    NoteCheck("InZone", looked_at,
+              std::to_string(masks.size()) +
+                  Format(" masks' centres against the zone x %.3f to %.3f, y %.3f to %.3f",
+                         z.x_min, z.x_max, z.y_min, z.y_max),
+              "in the zone: " + IndexWords(out));
+    return IndexValue(out);
+  }
+
+  Value TouchesLine(const Args& args) {
+    auto masks = ObjectList<MaskObject>(args, "masks");
+    auto line = MaskAt(args, args.Get("line"), masks, "line");
+    RequireTableView(args, *line, "line");
+    std::vector<int> ignore =
+        args.IsNone("ignore") ? std::vector<int>{} : IndexList(args, "ignore");
+    if (args.Get("line").is_integer()) ignore.push_back(static_cast<int>(args.Get("line").AsInt()));
+    std::vector<Mask> raw;
+    for (const auto& m : masks) {
+      RequireTableView(args, *m, "masks");
+      if (m->mask().size() != line->mask().size()) {
+        throw HostError("ValueError", "TouchesLine() masks come from images of different sizes");
+      }
+      raw.push_back(m->mask());
+    }
+    std::vector<int> out = TouchingLine(raw, line->mask(), ignore);
+    std::vector<const MaskObject*> looked_at = {line.get()};
+    for (int i : out) looked_at.push_back(masks[i].get());
+    NoteCheck("TouchesLine", looked_at,
+              std::to_string(masks.size()) + " masks against the line at " + PlaceWords(*line),
+              out.empty() ? "nothing touches the line" : "touching the line: " + IndexWords(out));
+    return IndexValue(out);
+  }
+
+  // ---- what the robot sees, for the writer's follow-up ----
+
+  std::vector<SeenObject> DescribeScene() {
+    std::shared_ptr<ImageObject> view = CurrentImage();
+    std::vector<Mask> masks = Segment(view->frame(), nullptr);
+    Stopwatch t;
+    std::vector<perception::Crop> crops = perception::MakeCrops(view->frame(), masks);
+    perception_ms += t.ElapsedMs();
+    const perception::Vocabulary& v = perception::CatalogueVocabulary();
+    std::vector<std::string> textures, kinds;
+    for (const perception::TextureWord& w : v.textures) textures.push_back(w.name);
+    for (const perception::KindWord& k : v.kinds) kinds.push_back(k.name);
+    std::vector<std::string> texture = BestNames(crops, textures), shape = BestNames(crops, kinds);
+    std::vector<SeenObject> out;
+    for (size_t i = 0; i < masks.size(); ++i) {
+      std::array<double, 2> xy = ToTable(MaskCentre(masks[i]));
+      out.push_back({xy[0], xy[1], texture[i], shape[i]});
+    }
+    return out;
   }
 };
 
@@ -674,7 +925,41 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "Returns one pick-and-place per matched pair: the object of "
              "pick_masks[pick_ind[k]] goes to the place of place_masks[place_ind[k]].",
              &I::RearrangeActions)},
-      {3, Fn(impl, "RobotExecution", {P{"action"}},
+      {3, Fn(impl, "IsInside", {P{"obj"}, P{"base"}, P{"masks", none}},
+             "Returns whether the object of mask `obj` lies inside the base of mask `base` "
+             "(each an index into `masks`, or a mask): at least half of the object's mask within "
+             "the base's outline. Segment a fresh view after acting for `obj`; `base` may come "
+             "from an earlier view of the workspace camera.",
+             &I::IsInside)},
+      {3, Fn(impl, "IsRotated",
+             {P{"mask_before"}, P{"mask_after"}, P{"yaw_angle_degree"},
+              P{"tolerance", Value::Float(10)}},
+             "Returns whether the object of `mask_before` turned clockwise by `yaw_angle_degree` "
+             "degrees (within `tolerance` either way) lies as in `mask_after`, its mask in a "
+             "fresh view. An object with a symmetry passes at each of its equivalent turns.",
+             &I::IsRotated)},
+      {3, Fn(impl, "OutOfPlace",
+             {P{"objs"}, P{"masks"}, P{"goal_objs"}, P{"goal_masks"},
+              P{"tolerance", Value::Float(0.05)}},
+             "Matches the workspace's crops `objs` (with their `masks`, from a fresh view) to the "
+             "goal scene's crops `goal_objs` (with `goal_masks`) one to one by similarity, and "
+             "returns the sorted list of indices into `masks` of the matched objects whose centre "
+             "is more than `tolerance` metres from their goal object's: the ones out of place "
+             "([] when the scene matches the goal).",
+             &I::OutOfPlace)},
+      {3, Fn(impl, "InZone", {P{"masks"}, P{"zone"}},
+             "Returns the list of indices into `masks` of the objects whose centre lies in the "
+             "zone: `zone` is a mask (or an index into `masks`), taken as its extent on the "
+             "table, or an extent [[x_min, x_max], [y_min, y_max]]. The zone's own mask, in "
+             "`masks` or seen again there, is left out.",
+             &I::InZone)},
+      {3, Fn(impl, "TouchesLine", {P{"masks"}, P{"line"}, P{"ignore", none}},
+             "Returns the list of indices into `masks` of the objects touching the line of mask "
+             "`line` (an index into `masks`, then left out, or a mask, such as the line's in the "
+             "first view): any of their pixels on the line's extent. Masks that are the line "
+             "itself and the indices in `ignore` (such as the zone's) are left out.",
+             &I::TouchesLine)},
+      {4, Fn(impl, "RobotExecution", {P{"action"}},
              "Executes one action or a list of actions now, one after the other, and returns a "
              "dict with 'success' (every action's pick held an object, or its push met one), "
              "'executed' (actions "
@@ -718,6 +1003,12 @@ Api::~Api() = default;
 
 double Api::perception_ms() const { return impl_->perception_ms; }
 
+void Api::set_looking_only(bool looking_only) { impl_->looking_only = looking_only; }
+
+const std::vector<CheckNote>& Api::checks() const { return impl_->check_log; }
+
+std::vector<SeenObject> Api::DescribeScene() { return impl_->DescribeScene(); }
+
 void Api::Bind(script::Interpreter& interp, const std::vector<Template>& templates) {
   for (Entry& e : Entries(impl_.get())) interp.RegisterFunction(std::move(e.function));
   interp.SetGlobal("obs", Value::Object(std::make_shared<ObservationObject>(impl_.get())));
@@ -739,7 +1030,7 @@ void Api::Bind(script::Interpreter& interp, const std::vector<Template>& templat
 std::string ApiDocs() {
   std::string out;
   std::vector<Entry> entries = Entries(nullptr);
-  for (int g = 0; g < 4; ++g) {
+  for (int g = 0; g < kGroupCount; ++g) {
     if (g == 1) out += "Second Level: Core Modules\n\n";
     out += std::string(kGroups[g]) + "\n\n";
     if (g == 0) {

@@ -2,7 +2,9 @@
 // the functions GetObsImage, SaveFailureImage, SAM, ImageCrop, CLIPRetrieval, get_objs_match,
 // Pixel2Loc, PickPlace, Push, DistractorActions, RearrangeActions, RobotExecution, with the
 // argument names of the paper, and CLIPClassify and MaskRotation, which VIMA's same-attribute
-// and twist tasks need (an attribute shared across shapes, an angle shown only by pictures).
+// and twist tasks need (an attribute shared across shapes, an angle shown only by pictures),
+// and the checks a program makes on a fresh view after acting (IsInside, IsRotated, OutOfPlace,
+// InZone, TouchesLine), which a program's verify() calls.
 // The same registrations generate the documentation the prompt lists, so
 // the two cannot disagree.
 //
@@ -10,6 +12,8 @@
 //   script::Interpreter interp;
 //   bindings.Bind(interp, templates);
 //   script::RunResult r = interp.RunMain(program);
+//   bindings.set_looking_only(true);     // verify(): the checks run, RobotExecution is refused
+//   std::vector<api::SeenObject> seen = bindings.DescribeScene();   // what the robot sees now
 //   std::string docs = api::ApiDocs();   // grouped by level, with signatures and docstrings
 #pragma once
 
@@ -40,6 +44,20 @@ struct ApiOptions {
   ApiObserver* observer = nullptr;
 };
 
+// a check's verdict, as the record keeps it
+struct CheckNote {
+  std::string function;  // "IsInside"
+  std::string looked;    // what it looked at, in words
+  std::string decided;   // its verdict, in words
+};
+
+// an object the robot sees now: where its mask's centre is on the table and what the retriever
+// calls it (its best texture and shape words)
+struct SeenObject {
+  double x = 0, y = 0;
+  std::string texture, shape;
+};
+
 class Api {
  public:
   Api(Robot& robot, const perception::Segmenter& segmenter, const perception::Retriever& retriever,
@@ -50,6 +68,13 @@ class Api {
   void Bind(script::Interpreter& interp, const std::vector<Template>& templates);
   // time spent in segmentation and retrieval so far
   double perception_ms() const;
+  // while set, the program only looks: RobotExecution raises (a program's verify())
+  void set_looking_only(bool looking_only);
+  // the checks made so far, in order
+  const std::vector<CheckNote>& checks() const;
+  // the objects the segmenter finds in the current top view, largest first, each with its place
+  // and the retriever's words for it: perception only, never the scene's ground truth
+  std::vector<SeenObject> DescribeScene();
 
   struct Impl;
 

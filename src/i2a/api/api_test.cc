@@ -84,22 +84,48 @@ class MissingSegmenter : public perception::Segmenter {
   std::unique_ptr<perception::Segmenter> oracle_ = perception::MakeSegmenter("oracle");
 };
 
-struct Harness {
-  explicit Harness(world::SceneSpec scene,
-                   std::unique_ptr<perception::Segmenter> seg = perception::MakeSegmenter("oracle"))
+// a robot whose frames carry scrambled ground truth: segmentation ids permuted and every label
+// another object's, so that anything reading them would decide otherwise
+class ScrambledRobot : public WorldRobot {
+ public:
+  using WorldRobot::WorldRobot;
+  perception::Frame Observe() override {
+    perception::Frame f = WorldRobot::Observe();
+    int n = static_cast<int>(f.labels.size());
+    cv::Mat ids = f.truth.clone();
+    for (int r = 0; r < ids.rows; ++r) {
+      for (int c = 0; c < ids.cols; ++c) {
+        int id = f.truth.at<uint8_t>(r, c);
+        if (id > 0 && id < n) ids.at<uint8_t>(r, c) = static_cast<uint8_t>(id % (n - 1) + 1);
+      }
+    }
+    f.truth = ids;
+    std::rotate(f.labels.begin() + 1, f.labels.begin() + 2, f.labels.end());
+    return f;
+  }
+};
+
+template <typename R = WorldRobot>
+struct RobotHarness {
+  explicit RobotHarness(world::SceneSpec scene,
+                        std::unique_ptr<perception::Segmenter> seg =
+                            perception::MakeSegmenter("oracle"),
+                        std::unique_ptr<perception::Retriever> ret =
+                            perception::MakeRetriever("oracle"))
       : robot(std::move(scene)),
         segmenter(std::move(seg)),
-        retriever(perception::MakeRetriever("oracle")),
+        retriever(std::move(ret)),
         api(robot, *segmenter, *retriever, {}) {
     api.Bind(interp, {});
   }
   script::RunResult Run(const std::string& program) { return interp.RunMain(program); }
-  WorldRobot robot;
+  R robot;
   std::unique_ptr<perception::Segmenter> segmenter;
   std::unique_ptr<perception::Retriever> retriever;
   Api api;
   script::Interpreter interp;
 };
+using Harness = RobotHarness<>;
 
 world::SceneSpec Scene(std::vector<world::ObjectSpec> objects) {
   world::SceneSpec s;
@@ -437,6 +463,150 @@ TEST(Api, TheActionMustFitTheToolTheRobotHolds) {
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find("holds the suction cup in this task"), std::string::npos) << r.error;
   EXPECT_EQ(cup.robot.steps(), 0);
+}
+
+// a scene to check: a pallet to put a heart on, a line, an L-shaped block to turn and a yellow
+// block to put against the line
+world::SceneSpec CheckScene() {
+  return Scene({Catalogue("pallet", "pallet", "blue", {0.42, -0.25, 0}, 0, true),
+                Catalogue("line", "line", "purple", {0.62, 0.05, 0}, 0, true),
+                Catalogue("heart", "heart", "red", {0.40, 0.22, 0}, 0, false),
+                Catalogue("L", "L-shaped block", "green", {0.62, -0.25, 0}, 0.3, false),
+                Catalogue("block", "block", "yellow", {0.35, 0.05, 0}, 0, false)});
+}
+
+// acts, then prints each check's verdict on a fresh view: all from masks, crops and the camera
+const char* kCheckProgram = R"(
+def find(objs, words):
+    return CLIPRetrieval(objs, words)
+
+def main():
+    image = GetObsImage(obs)
+    objs, masks = ImageCrop(image, SAM(image))
+    pallet = find(objs, 'blue pallet')
+    line = find(objs, 'purple line')
+    heart = find(objs, 'red heart')
+    turned = find(objs, 'green L-shaped block')
+    block = find(objs, 'yellow block')
+    print('heart inside before', IsInside(obj=heart, base=pallet, masks=masks))
+    print('on the line before', TouchesLine(masks=masks, line=line))
+    # the block goes against the line's side, its edge over the line's
+    line_at = Pixel2Loc(line, masks)
+    line_side = MaskExtent(line, masks)[1][1]
+    RobotExecution([PickPlace(Pixel2Loc(heart, masks), Pixel2Loc(pallet, masks), BOUNDS),
+                    PickPlace(Pixel2Loc(turned, masks), Pixel2Loc(turned, masks), BOUNDS,
+                              yaw_angle_degree=90),
+                    PickPlace(Pixel2Loc(block, masks), (line_at.x, line_side + 0.025), BOUNDS)])
+    now = GetObsImage(obs)
+    objs2, masks2 = ImageCrop(now, SAM(now))
+    heart2 = find(objs2, 'red heart')
+    turned2 = find(objs2, 'green L-shaped block')
+    print('heart inside after', IsInside(obj=masks2[heart2], base=masks[pallet]))
+    print('turned 90', IsRotated(masks[turned], masks2[turned2], 90))
+    print('turned 0', IsRotated(mask_before=masks[turned], mask_after=masks2[turned2],
+                                yaw_angle_degree=0, tolerance=20))
+    moved = OutOfPlace(objs2, masks2, objs, masks)
+    print('out of place', heart2 in moved, turned2 in moved)
+    print('in the pallet', InZone(masks2, masks[pallet]) == [heart2])
+    # the block against the line: seen apart from it, or as one mask with it
+    touching = TouchesLine(masks2, masks[line])
+    print('touching', len(touching), heart2 in touching)
+)";
+
+TEST(ApiChecks, LookAgainAfterActingFromPerceptionAlone) {
+  // classic segmentation and features retrieval, which read only the images: the same verdicts
+  // on a world whose ground-truth ids and labels are scrambled
+  std::string expected =
+      "heart inside before False\non the line before []\nheart inside after True\n"
+      "turned 90 True\nturned 0 False\nout of place True False\nin the pallet True\n"
+      "touching 1 False\n";
+  RobotHarness<> plain(CheckScene(), perception::MakeSegmenter("classic"),
+                       perception::MakeRetriever("features"));
+  script::RunResult a = plain.Run(kCheckProgram);
+  ASSERT_TRUE(a.ok) << a.error;
+  EXPECT_EQ(a.output, expected);
+  RobotHarness<ScrambledRobot> scrambled(CheckScene(), perception::MakeSegmenter("classic"),
+                                         perception::MakeRetriever("features"));
+  script::RunResult b = scrambled.Run(kCheckProgram);
+  ASSERT_TRUE(b.ok) << b.error;
+  EXPECT_EQ(b.output, a.output);
+  // every check is noted with what it looked at and what it decided
+  ASSERT_EQ(plain.api.checks().size(), 8u);
+  EXPECT_EQ(plain.api.checks()[2].function, "IsInside");
+  EXPECT_NE(plain.api.checks()[2].decided.find(": inside"), std::string::npos)
+      << plain.api.checks()[2].decided;
+}
+
+TEST(ApiChecks, ZonesMayBeWrittenAsExtentsAndIndicesLeaveThemselvesOut) {
+  Harness h(CheckScene());
+  script::RunResult r = h.Run(R"(
+image = GetObsImage(obs)
+objs, masks = ImageCrop(image, SAM(image))
+pallet = CLIPRetrieval(objs, 'blue pallet')
+heart = CLIPRetrieval(objs, 'red heart')
+e = MaskExtent(heart, masks)
+print(InZone(masks, e) == [heart], InZone(masks, pallet), InZone(masks, [[0.0, 0.01], [0, 0.01]]))
+print(TouchesLine(masks, pallet), IsInside(heart, heart, masks))
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  // an index leaves its own mask out; an object is inside its own outline
+  EXPECT_EQ(r.output, "True [] []\n[] True\n");
+}
+
+TEST(ApiChecks, MisusesRaisePreciseErrors) {
+  Harness h(CheckScene());
+  struct Case {
+    const char* program;
+    const char* error;
+  };
+  Case cases[] = {
+      {"m = SAM(GetObsImage(obs))\nIsInside(0, 9, m)",
+       "line 2: IndexError: mask index 9 out of range (5 masks)"},
+      {"IsInside(0, 1)", "line 1: IndexError: mask index 0 out of range (0 masks)"},
+      {"m = SAM(GetObsImage(obs))\nIsInside('a', 1, m)",
+       "line 2: TypeError: IsInside() argument 'obj' must be int or Mask, not str"},
+      {"m = SAM(GetObsImage(obs))\nIsRotated(m[0], m[1], 90, tolerance=-1)",
+       "line 2: ValueError: IsRotated() tolerance must be from 0 to 180 degrees"},
+      {"i = GetObsImage(obs)\no, m = ImageCrop(i, SAM(i))\nOutOfPlace(o, m[:2], o, m)",
+       "line 3: ValueError: OutOfPlace() needs one mask per crop: objs and masks (5, 2), "
+       "goal_objs and goal_masks (5, 5)"},
+      {"m = SAM(GetObsImage(obs))\nInZone(m, [[1, 0], [0, 1]])",
+       "line 2: ValueError: InZone() argument 'zone' must be [[x_min, x_max], [y_min, y_max], "
+       "...]"},
+      {"m = SAM(GetObsImage(obs))\nTouchesLine(m, 0, ignore=['a'])",
+       "line 2: TypeError: TouchesLine() argument 'ignore' must hold ints, not str"},
+  };
+  for (const Case& c : cases) {
+    script::RunResult r = h.Run(c.program);
+    EXPECT_FALSE(r.ok) << c.program;
+    EXPECT_EQ(r.error, c.error) << c.program;
+  }
+  // while a program only looks (its verify()), the robot does not act
+  h.api.set_looking_only(true);
+  script::RunResult r = h.Run("m = SAM(GetObsImage(obs))\nl = Pixel2Loc(0, m)\n"
+                              "RobotExecution(PickPlace(l, l, BOUNDS))");
+  EXPECT_EQ(r.error.rfind("line 3: RuntimeError: verify() only looks: RobotExecution() is "
+                          "refused while it runs",
+                          0),
+            0u)
+      << r.error;
+  EXPECT_EQ(h.robot.steps(), 0);
+}
+
+TEST(ApiChecks, DescribeSceneSaysWhereTheObjectsAreAndWhatTheyLookLike) {
+  RobotHarness<> h(CheckScene(), perception::MakeSegmenter("classic"),
+                   perception::MakeRetriever("features"));
+  std::vector<SeenObject> seen = h.api.DescribeScene();
+  ASSERT_EQ(seen.size(), 5u);
+  bool heart = false;
+  for (const SeenObject& s : seen) {
+    if (s.shape == "heart" && s.texture == "red") {
+      heart = true;
+      EXPECT_NEAR(s.x, 0.40, 0.02);
+      EXPECT_NEAR(s.y, 0.22, 0.02);
+    }
+  }
+  EXPECT_TRUE(heart);
 }
 
 TEST(ApiDocs, EveryFunctionIsDocumentedInDocsApiMd) {

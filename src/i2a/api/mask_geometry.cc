@@ -91,22 +91,25 @@ Mask ChangedBlob(const Image& before, const Image& after, const Mask& region, in
   return blob;
 }
 
-double MaskTurnDegrees(const Mask& from, const Mask& to) {
+double TurnOverlap(const Mask& from, const Mask& to, double degrees) {
   PixelXY a = MaskCentre(from), b = MaskCentre(to);
-  int to_area = cv::countNonZero(to);
+  // OpenCV's positive angle turns counter-clockwise as the image is shown (rows down)
+  cv::Mat m = cv::getRotationMatrix2D(
+      cv::Point2f(static_cast<float>(a.col - 0.5), static_cast<float>(a.row - 0.5)), degrees, 1.0);
+  m.at<double>(0, 2) += b.col - a.col;
+  m.at<double>(1, 2) += b.row - a.row;
+  Mask turned;
+  cv::warpAffine(from, turned, m, to.size(), cv::INTER_NEAREST);
+  int overlap = cv::countNonZero(turned & to);
+  int total = cv::countNonZero(turned) + cv::countNonZero(to) - overlap;
+  return total > 0 ? static_cast<double>(overlap) / total : 0.0;
+}
+
+double MaskTurnDegrees(const Mask& from, const Mask& to) {
   double best_iou = -1;
   int best = 0;
   for (int degrees = -180; degrees < 180; ++degrees) {
-    // OpenCV's positive angle turns counter-clockwise as the image is shown (rows down)
-    cv::Mat m = cv::getRotationMatrix2D(cv::Point2f(static_cast<float>(a.col - 0.5),
-                                                    static_cast<float>(a.row - 0.5)),
-                                        degrees, 1.0);
-    m.at<double>(0, 2) += b.col - a.col;
-    m.at<double>(1, 2) += b.row - a.row;
-    Mask turned;
-    cv::warpAffine(from, turned, m, to.size(), cv::INTER_NEAREST);
-    int overlap = cv::countNonZero(turned & to);
-    double iou = static_cast<double>(overlap) / (cv::countNonZero(turned) + to_area - overlap);
+    double iou = TurnOverlap(from, to, degrees);
     if (iou > best_iou) {
       best_iou = iou;
       best = degrees;

@@ -30,6 +30,9 @@ Mask ChangedBlob(const Image& before, const Image& after, const Mask& region, in
 // union): how one object turned between two views by the same camera. An object with a
 // symmetry gives one of its equivalent turns. Throws HostError ValueError for an empty mask.
 double MaskTurnDegrees(const Mask& from, const Mask& to);
+// the overlap over union of mask `from` turned by `degrees` (counter-clockwise in the image)
+// about its centroid and moved onto `to`'s centroid, with `to`
+double TurnOverlap(const Mask& from, const Mask& to, double degrees);
 // the pixel farthest from every obstacle pixel and from the image border, if it is at least
 // `clearance` pixels from them
 std::optional<PixelXY> FreestPixel(const Mask& obstacles, double clearance);

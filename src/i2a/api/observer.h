@@ -2,7 +2,8 @@
 // program gets back: the masks each segmentation found on which image, and each retrieval's
 // crops with their scores and the one it chose. Each event names the API call it happened in:
 // 0 for the program's first API call, in call order, which is the order of the interpreter's
-// trace of host calls (script::RunResult::trace).
+// trace of host calls (script::RunResult::trace). The checks a program makes after acting
+// (IsInside, ...) show what they looked at and what they decided.
 //
 //   struct Log : api::ApiObserver {
 //     void Segmented(int call, const api::Segmentation& s) override { ... }
@@ -35,11 +36,22 @@ struct Retrieval {
   std::optional<int> chosen = {};   // none when nothing matched (the call raised)
 };
 
+// a check a program made on a view (IsInside, IsRotated, OutOfPlace, InZone, TouchesLine)
+struct Check {
+  std::string function = {};     // "IsInside"
+  Image image = {};              // the view the masks it looked at are drawn on (the newest)
+  std::vector<Mask> masks = {};  // the masks it compared, in the order `looked` names them
+  std::string looked = {};       // what it looked at, in words
+  std::string decided = {};      // its verdict, in words
+};
+
 class ApiObserver {
  public:
   virtual ~ApiObserver() = default;
   virtual void Segmented(int call, const Segmentation& segmentation) = 0;
   virtual void Retrieved(int call, const Retrieval& retrieval) = 0;
+  // a check's verdict (an observer that shows no checks ignores them)
+  virtual void Checked(int call, const Check& check) {}
 };
 
 }  // namespace i2a::api

@@ -46,6 +46,8 @@ void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
   cmd->add_option("--instruction", o.instruction,
                   "replaces the task's instruction; its {placeholders} name the task's assets");
   cmd->add_option("--program", o.program_file, "run this program file (planner 'program')");
+  cmd->add_flag("!--no-verify", o.verify,
+                "do not run a program's verify() after its main() (the ablation)");
   AddWriterOptions(cmd, o);
   AddPerceptionOptions(cmd, o.segmenter, o.retriever, o.processing, o.models);
   AddSpeechOptions(cmd, o.asr);

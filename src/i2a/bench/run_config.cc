@@ -52,6 +52,7 @@ Json RunConfig(const agent::EpisodeOptions& e) {
           {"prompt-style", e.prompt_style},
           {"prompt-examples", e.prompt_examples},
           {"attempts", e.attempts},
+          {"no-verify", !e.verify},
           {"model", e.writer.model},
           {"temperature", e.writer.temperature},
           {"max-tokens", e.writer.max_tokens},

@@ -183,13 +183,16 @@ std::string BuildPrompt(const PromptInput& in) {
   return out;
 }
 
-std::string FollowUp(const std::string& error, const std::vector<std::string>& actions_run,
-                     int actions_left) {
-  std::string out = "Your program failed: " + error + "\n\n";
+namespace {
+
+// what the robot executed, what it may still do, and the request to write again
+std::string AgainFrom(const std::vector<std::string>& actions_run, int actions_left,
+                      const char* before) {
+  std::string out;
   if (actions_run.empty()) {
     out += "The robot executed no action.";
   } else {
-    out += "Before that the robot executed:\n";
+    out += std::string(before) + ":\n";
     for (const std::string& a : actions_run) out += "- " + a + "\n";
     out += "The workspace stays as those actions left it.";
   }
@@ -197,6 +200,25 @@ std::string FollowUp(const std::string& error, const std::vector<std::string>& a
          " more actions. Write main() again, in one ```python code block, to carry out the "
          "instruction from the workspace as it is now.\n";
   return out;
+}
+
+}  // namespace
+
+std::string FollowUp(const std::string& error, const std::vector<std::string>& actions_run,
+                     int actions_left) {
+  return "Your program failed: " + error + "\n\n" +
+         AgainFrom(actions_run, actions_left, "Before that the robot executed");
+}
+
+std::string UnmetFollowUp(const std::string& why, const std::vector<std::string>& seen,
+                          const std::vector<std::string>& actions_run, int actions_left) {
+  std::string out = "Your program ran, and its verify() says the instruction is not done: " +
+                    why + "\n\nThe robot sees now:\n";
+  for (const std::string& s : seen) out += "- " + s + "\n";
+  if (seen.empty()) out += "- no object\n";
+  out += "(x, y) are the centres of the objects' masks in robot coordinates.\n";
+  return out + AgainFrom(actions_run, actions_left, "So far the robot executed") +
+         "Define verify() again too, to look at the result.\n";
 }
 
 }  // namespace i2a::llm

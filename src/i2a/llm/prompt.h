@@ -10,6 +10,7 @@
 //                       .modality = "multi", .images = {"dragged_obj", "base_obj"}};
 //   std::string prompt = llm::BuildPrompt(in);
 //   std::string again = llm::FollowUp(error, actions_run, actions_left);
+//   again = llm::UnmetFollowUp(why, seen, actions_run, actions_left);   // verify() said not done
 #pragma once
 
 #include <string>
@@ -39,6 +40,11 @@ std::string BuildPrompt(const PromptInput& input);
 // the robot already ran (the world stays as they left it) and how many it may still take
 std::string FollowUp(const std::string& error, const std::vector<std::string>& actions_run,
                      int actions_left);
+// the message after a program whose verify() said the instruction is not done: its `why`, what
+// the robot sees now (a line per object: its words and place), the actions run so far and how
+// many it may still take
+std::string UnmetFollowUp(const std::string& why, const std::vector<std::string>& seen,
+                          const std::vector<std::string>& actions_run, int actions_left);
 
 // the prompt styles BuildPrompt accepts
 const std::vector<std::string>& PromptStyles();

@@ -227,10 +227,18 @@ std::map<int, std::vector<std::string>> CallsByLine(const script::RunResult& run
   return out;
 }
 
-std::string ProgramListing(const std::string& program, const script::RunResult* run) {
+std::string ProgramListing(const std::string& program, const script::RunResult* run,
+                           const script::RunResult* verify) {
   std::map<int, std::vector<std::string>> calls;
-  if (run) calls = CallsByLine(*run);
   int error_line = run && !run->ok ? run->error_line : 0;
+  if (run) {
+    script::RunResult both = *run;
+    if (verify) {
+      both.trace.insert(both.trace.end(), verify->trace.begin(), verify->trace.end());
+      if (!verify->ok) error_line = verify->error_line;
+    }
+    calls = CallsByLine(both);
+  }
   std::string html = "<table class=\"program\">\n";
   std::istringstream in(program);
   int n = 0;
@@ -249,11 +257,19 @@ std::string ProgramListing(const std::string& program, const script::RunResult* 
   return html + "</table>\n";
 }
 
+// the host calls of an attempt: its program's, then its verify()'s, numbered as the API counts
+// them
+std::vector<script::TraceEntry> AllCalls(const AttemptTrace& a) {
+  std::vector<script::TraceEntry> calls;
+  if (a.run) calls = a.run->trace;
+  if (a.verify) calls.insert(calls.end(), a.verify->run.trace.begin(), a.verify->run.trace.end());
+  return calls;
+}
+
 std::string CallName(const AttemptTrace& a, int call) {
-  if (!a.run || call < 0 || call >= static_cast<int>(a.run->trace.size())) {
-    return "call #" + std::to_string(call);
-  }
-  const script::TraceEntry& e = a.run->trace[call];
+  std::vector<script::TraceEntry> calls = AllCalls(a);
+  if (call < 0 || call >= static_cast<int>(calls.size())) return "call #" + std::to_string(call);
+  const script::TraceEntry& e = calls[call];
   return "call #" + std::to_string(call) + ", line " + std::to_string(e.line) + ": " + e.function;
 }
 
@@ -303,6 +319,49 @@ std::string Retrievals(const AttemptTrace& a, Files& files) {
   return html;
 }
 
+// each check with the masks it looked at drawn on the view they are from, and its verdict
+std::string Checks(const AttemptTrace& a, Files& files) {
+  std::string html;
+  for (const auto& [call, c] : a.checks) {
+    html += "<h4 class=\"check\">Check (" + EscapeHtml(CallName(a, call)) + "): " +
+            EscapeHtml(c.looked) + " &rarr; <b>" + EscapeHtml(c.decided) + "</b></h4>\n";
+    if (c.image.empty() || c.masks.empty()) continue;
+    std::string name = "a" + std::to_string(a.attempt) + "_c" + std::to_string(call) + "_check";
+    html += Img(files.Png(name, DrawMasks({c.image, c.masks, {}})),
+                "masks " + c.function + " looked at") +
+            "\n";
+  }
+  return html;
+}
+
+// verify()'s verdict on the scene the program left, what the robot saw, and the replan
+std::string Verification(const AttemptTrace& a) {
+  if (!a.verify) return "";
+  const agent::Verification& v = a.verify->verification;
+  std::string html = "<h4 class=\"verify\" id=\"verify" + std::to_string(a.attempt) +
+                     "\">verify() on the scene main() left: ";
+  if (v.error) {
+    html += "<span class=\"raised\">" + EscapeHtml(*v.error) + "</span>";
+  } else {
+    html += *v.done ? "done" : "<span class=\"raised\">not done</span>";
+    if (!v.why.empty()) html += ": " + EscapeHtml(v.why);
+  }
+  html += " (" + std::to_string(v.checks.size()) + " checks)</h4>\n";
+  if (!a.verify->run.output.empty()) {
+    html += "<p>verify() printed:</p><pre>" + EscapeHtml(a.verify->run.output) + "</pre>\n";
+  }
+  if (!v.seen.empty()) {
+    html += "<p>What the robot saw then:</p><ul>";
+    for (const std::string& s : v.seen) html += "<li>" + EscapeHtml(s) + "</li>";
+    html += "</ul>\n";
+  }
+  if (!a.follow_up.empty()) {
+    html += "<p>Replanned: the writer was sent</p><pre class=\"replan\">" +
+            EscapeHtml(a.follow_up) + "</pre>\n";
+  }
+  return html;
+}
+
 // the offline writer's reading of the instruction, which its program's "# read as: " line
 // carries, shown above the program; "" for a program without one
 std::string Reading(const std::string& program) {
@@ -340,7 +399,8 @@ std::string Attempts(const Trace& t, Files& files) {
                               : "") +
             ")</h3>\n";
     if (tr.program) {
-      html += Reading(*tr.program) + ProgramListing(*tr.program, run);
+      html += Reading(*tr.program) +
+              ProgramListing(*tr.program, run, a && a->verify ? &a->verify->run : nullptr);
     } else {
       html += "<p>The writer gave no program.</p>\n";
     }
@@ -354,7 +414,8 @@ std::string Attempts(const Trace& t, Files& files) {
               (last ? "error: " : "error, sent back to the writer: ") + EscapeHtml(*tr.error) +
               "</p>\n";
     }
-    if (a) html += Segmentations(*a, files) + Retrievals(*a, files);
+    if (a) html += Segmentations(*a, files) + Retrievals(*a, files) + Checks(*a, files);
+    if (a) html += Verification(*a);
   }
   return html;
 }

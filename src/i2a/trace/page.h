@@ -3,7 +3,9 @@
 // the outcome and failure reason, the instruction with its prompt images inline, the first top
 // and front views, each attempt's program with the result of every API call beside its line and
 // the error that sent it back, each segmentation's masks numbered as the program got them, each
-// retrieval's crops with their scores and the one chosen, each action's pick and place drawn on
+// retrieval's crops with their scores and the one chosen, each check with the masks it looked at
+// and its verdict, the program's verify() verdict with what the robot saw and the follow-up the
+// writer got (the replan), each action's pick and place drawn on
 // the top view it was planned from with the top and front views after it, the animation, the
 // program's failure images and the timings. docs/trace.md says how to read it.
 //

@@ -37,6 +37,18 @@ void Recorder::Retrieved(int call, const api::Retrieval& retrieval) {
   current().retrievals.emplace_back(call, retrieval);
 }
 
+void Recorder::Checked(int call, const api::Check& check) {
+  current().checks.emplace_back(call, check);
+}
+
+void Recorder::Verified(const agent::VerifyEvent& event) { current().verify = event; }
+
+void Recorder::Replanned(int attempt, const std::string& follow_up) {
+  for (AttemptTrace& a : trace_.attempts) {
+    if (a.attempt == attempt) a.follow_up = follow_up;
+  }
+}
+
 void Recorder::Executed(const agent::ExecutedAction& action) {
   int attempt = trace_.attempts.empty() ? 0 : trace_.attempts.back().attempt;
   trace_.actions.push_back({attempt, action, action_first_frame_, trace_.frames.size()});

@@ -1,6 +1,7 @@
 // An episode's trace as it runs: a Recorder is the episode's observer (agent::EpisodeObserver)
 // and keeps what the trace page shows: the first views and the prompt's images, each program
-// run with its host calls, segmentations and retrievals, each action with the views after it,
+// run with its host calls, segmentations, retrievals and checks, its verify()'s verdict and
+// the follow-up the writer got (the replan), each action with the views after it,
 // the frames of the animation, the program's failure images and the record. When the episode
 // is over it writes the page (trace/page.h) into its folder, for every episode or only for
 // failed ones.
@@ -25,6 +26,9 @@ struct AttemptTrace {
   std::optional<script::RunResult> run = {};  // none when the program check refused it
   std::vector<std::pair<int, api::Segmentation>> segmentations = {};
   std::vector<std::pair<int, api::Retrieval>> retrievals = {};
+  std::vector<std::pair<int, api::Check>> checks = {};
+  std::optional<agent::VerifyEvent> verify = {};  // its verify() after main() returned
+  std::string follow_up = {};  // what the writer was sent after it, when it was asked again
 };
 
 struct ActionTrace {
@@ -66,6 +70,9 @@ class Recorder : public agent::EpisodeObserver {
   void ProgramRan(const script::RunResult& result) override;
   void Segmented(int call, const api::Segmentation& segmentation) override;
   void Retrieved(int call, const api::Retrieval& retrieval) override;
+  void Checked(int call, const api::Check& check) override;
+  void Verified(const agent::VerifyEvent& event) override;
+  void Replanned(int attempt, const std::string& follow_up) override;
   void Executed(const agent::ExecutedAction& action) override;
   std::string FailureImage(const Image& top, const Image& front) override;
   void Finished(const agent::EpisodeRecord& record) override;
