@@ -82,10 +82,10 @@ TEST(Cli, EpisodeJsonHasTheContractFields) {
   i2a::Json e = i2a::ParseJson(Slurp(d + "/e.json"), "e.json");
   std::vector<std::string> keys;
   for (const auto& [k, v] : e.items()) keys.push_back(k);
-  EXPECT_EQ(keys,
-            (std::vector<std::string>{"task", "level", "seed", "modality", "planner", "instruction",
-                                      "program", "attempts", "success", "failure", "steps",
-                                      "timings_ms", "tries", "actions", "printed"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"task", "level", "seed", "modality", "planner",
+                                            "instruction", "program", "attempts", "success",
+                                            "failure", "steps", "timings_ms", "tries", "actions",
+                                            "printed", "verifications"}));
   EXPECT_EQ(e["planner"], "offline");
   EXPECT_EQ(e["attempts"], 1);
   ASSERT_EQ(e["tries"].size(), 1u);

@@ -15,12 +15,9 @@ Json VerificationJson(const Verification& v) {
   for (const api::CheckNote& c : v.checks) {
     checks.push_back({{"function", c.function}, {"looked", c.looked}, {"decided", c.decided}});
   }
-  return {{"attempt", v.attempt},
-          {"done", v.done ? Json(*v.done) : Json(nullptr)},
-          {"why", v.why},
-          {"error", v.error ? Json(*v.error) : Json(nullptr)},
-          {"checks", checks},
-          {"seen", v.seen}};
+  return {{"attempt", v.attempt}, {"done", v.done ? Json(*v.done) : Json(nullptr)},
+          {"why", v.why},         {"error", v.error ? Json(*v.error) : Json(nullptr)},
+          {"checks", checks},     {"seen", v.seen}};
 }
 
 }  // namespace

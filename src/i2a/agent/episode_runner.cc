@@ -261,10 +261,9 @@ std::optional<std::string> RunWriterLoop(tasks::Episode& episode, ProgramRunner&
     t.error = error = run.error;
     if (!error || episode.status().done || request.attempt == o.attempts) return error;
     int left = episode.action_budget() - episode.steps();
-    std::string follow_up =
-        run.unmet ? llm::UnmetFollowUp(run.verification->why, run.verification->seen, r.actions,
-                                       left)
-                  : llm::FollowUp(*error, r.actions, left);
+    std::string follow_up = run.unmet ? llm::UnmetFollowUp(run.verification->why,
+                                                           run.verification->seen, r.actions, left)
+                                      : llm::FollowUp(*error, r.actions, left);
     may_repeat = run.unmet && !run.executed.empty();
     if (o.observer) o.observer->Replanned(request.attempt, follow_up);
     request.messages.push_back({"assistant", answer->text});

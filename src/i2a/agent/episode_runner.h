@@ -58,8 +58,8 @@ struct EpisodeOptions {
   std::string prompt_style = "full";          // full | api | examples
   std::string prompt_examples = "retrieved";  // retrieved | all (llm::PromptInput::examples)
   int attempts = 3;                           // answers the writer may give in one episode
-  bool verify = true;  // run a program's verify() after its main() (false: --no-verify)
-  llm::WriterOptions writer = {};             // its name is the planner's
+  bool verify = true;              // run a program's verify() after its main() (false: --no-verify)
+  llm::WriterOptions writer = {};  // its name is the planner's
   // a writer shared by many episodes (a bench); made from `writer` when null
   std::shared_ptr<llm::ProgramWriter> shared_writer = {};
   // bounds the episodes doing CPU work at once; null for no bound

@@ -8,6 +8,7 @@
 #include "i2a/agent/episode_runner.h"
 #include "i2a/agent/pointing.h"
 #include "i2a/agent/test_programs.h"
+#include "i2a/agent/verify.h"
 #include "i2a/llm/examples.h"
 #include "i2a/tasks/episode.h"
 #include "i2a/tasks/task.h"
@@ -144,6 +145,169 @@ TEST(Loop, ProgramsThatCannotRunFailBeforeTheyRun) {
               0u);
     EXPECT_EQ(r.failure.value_or(""), c.error);
   }
+}
+
+// a main() that lifts the dragged object and sets it down where it was (the task stays unmet),
+// then `verify`, the program's verify() (its def on line 8)
+std::string StaysPut(const std::string& verify) {
+  return "```python\n"
+         "def main():\n"
+         "    image = GetObsImage(obs)\n"
+         "    objs, masks = ImageCrop(image, SAM(image))\n"
+         "    loc = Pixel2Loc(CLIPRetrieval(objs, templates['dragged_obj']), masks)\n"
+         "    RobotExecution(PickPlace(loc, loc, BOUNDS))\n"
+         "    return {}\n"
+         "\n" +
+         verify + "```\n";
+}
+
+// looks again: is the dragged object inside the base?
+const char kVerifyInside[] =
+    "def verify() -> dict:\n"
+    "    image = GetObsImage(obs)\n"
+    "    objs, masks = ImageCrop(image, SAM(image))\n"
+    "    base = CLIPRetrieval(objs, templates['base_obj'])\n"
+    "    dragged = CLIPRetrieval(objs, templates['dragged_obj'], pre_obj1=base)\n"
+    "    if IsInside(obj=dragged, base=base, masks=masks):\n"
+    "        return {'done': True, 'why': 'it lies in the base'}\n"
+    "    return {'done': False, 'why': 'the dragged object is not in the base'}\n";
+
+TEST(Verify, AnUnmetVerdictIsSentBackWithWhatTheRobotSeesAndTheReplanSucceeds) {
+  std::string second = Fenced(PutProgram() + "\n" + kVerifyInside);
+  auto writer =
+      std::make_shared<ScriptedWriter>(std::vector<std::string>{StaysPut(kVerifyInside), second});
+  EpisodeRecord r = RunWith(writer, {.task = "visual_manipulation", .seed = 2});
+  EXPECT_TRUE(r.success) << r.failure.value_or("");
+  ASSERT_EQ(r.attempts, 2);
+  EXPECT_EQ(r.tries[0].error.value_or(""),
+            "verify: not done: the dragged object is not in the base");
+  EXPECT_FALSE(r.tries[1].error.has_value());
+  // both verdicts are in the record, with the check each made and what the robot saw
+  ASSERT_EQ(r.verifications.size(), 2u);
+  EXPECT_EQ(r.verifications[0].attempt, 1);
+  EXPECT_EQ(r.verifications[0].done, std::optional<bool>(false));
+  EXPECT_EQ(r.verifications[1].done, std::optional<bool>(true));
+  ASSERT_EQ(r.verifications[0].checks.size(), 1u);
+  EXPECT_EQ(r.verifications[0].checks[0].function, "IsInside");
+  EXPECT_NE(r.verifications[0].checks[0].decided.find("not inside"), std::string::npos);
+  ASSERT_FALSE(r.verifications[0].seen.empty());
+  EXPECT_TRUE(r.verifications[1].seen.empty());
+  // the follow-up: the reason, the robot's view now, what ran, and the budget left
+  ASSERT_EQ(writer->requests.size(), 2u);
+  const std::string& follow_up = writer->requests[1].messages[2].content;
+  EXPECT_NE(follow_up.find("its verify() says the instruction is not done: the dragged object "
+                           "is not in the base\n\nThe robot sees now:\n- " +
+                           r.verifications[0].seen[0] + "\n"),
+            std::string::npos)
+      << follow_up;
+  EXPECT_NE(follow_up.find("So far the robot executed:\n- " + r.actions[0] + "\n"),
+            std::string::npos);
+  EXPECT_NE(follow_up.find("may take 4 more actions"), std::string::npos);
+  EXPECT_EQ(writer->requests[1].last_error, *r.tries[0].error);
+  // the robot's view names objects by what perception calls them, at their places
+  EXPECT_NE(follow_up.find(" at (0."), std::string::npos);
+  // in the JSON record
+  Json j = r.ToJson();
+  ASSERT_EQ(j["verifications"].size(), 2u);
+  EXPECT_EQ(j["verifications"][0]["done"], false);
+  EXPECT_EQ(j["verifications"][0]["checks"][0]["function"], "IsInside");
+  EXPECT_TRUE(j["verifications"][1]["error"].is_null());
+}
+
+TEST(Verify, AnExceptionInVerifyIsReportedAsOneInMain) {
+  std::string raises =
+      "def verify():\n"
+      "    seen = SAM(GetObsImage(obs))\n"
+      "    return {'done': len(seen) / 0 > 1, 'why': ''}\n";
+  auto writer = std::make_shared<ScriptedWriter>(
+      std::vector<std::string>{StaysPut(raises), Fenced(PutProgram())});
+  EpisodeRecord r = RunWith(writer, {.task = "visual_manipulation", .seed = 2});
+  EXPECT_TRUE(r.success) << r.failure.value_or("");
+  ASSERT_EQ(r.attempts, 2);
+  EXPECT_EQ(r.tries[0].error.value_or(""), "script: line 10: ZeroDivisionError: division by zero");
+  ASSERT_EQ(r.verifications.size(), 1u);  // the second program defines no verify()
+  EXPECT_FALSE(r.verifications[0].done.has_value());
+  EXPECT_EQ(r.verifications[0].error, r.tries[0].error);
+  EXPECT_NE(writer->requests[1].messages[2].content.find(
+                "Your program failed: script: line 10: ZeroDivisionError: division by zero"),
+            std::string::npos);
+}
+
+TEST(Verify, AVerdictThatIsNotDoneAndWhyIsAPreciseError) {
+  struct Case {
+    const char* returns;
+    const char* error;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"3", "check: verify() must return a dict {'done': bool, 'why': str}, not int"},
+           {"None", "check: verify() must return a dict {'done': bool, 'why': str}, not NoneType"},
+           {"{'why': 'x'}",
+            "check: verify() returned a dict without 'done': it returns {'done': bool, 'why': "
+            "str}"},
+           {"{'done': 1, 'why': 'x'}",
+            "check: verify() returned 'done' as int; it must be True or False"},
+           {"{'done': False, 'why': 2}", "check: verify() returned 'why' as int; it must be a str"},
+           {"{'done': False}",
+            "check: verify() said not done without saying why: return {'done': False, 'why': "
+            "'...'}"},
+           {"{'done': True, 'seen': 2}",
+            "check: verify() returned the key 'seen'; it returns {'done': bool, 'why': str} and "
+            "nothing else"},
+       }) {
+    SCOPED_TRACE(c.returns);
+    script::Interpreter interp;
+    ASSERT_TRUE(interp.Run(std::string("def verify():\n    return ") + c.returns + "\n").ok);
+    Verification v;
+    EXPECT_EQ(ReadVerdict(interp.Call("verify").value, v).value_or(""), c.error);
+    EXPECT_FALSE(v.done.has_value());
+  }
+  script::Interpreter interp;
+  ASSERT_TRUE(interp.Run("def verify():\n    return {'done': True}\n").ok);
+  Verification v;
+  EXPECT_FALSE(ReadVerdict(interp.Call("verify").value, v).has_value());
+  EXPECT_EQ(v.done, std::optional<bool>(true));
+  // in an episode the error goes back to the writer like any other
+  auto writer = std::make_shared<ScriptedWriter>(std::vector<std::string>{
+      StaysPut("def verify():\n    return [True]\n"), Fenced(PutProgram())});
+  EpisodeRecord r = RunWith(writer, {.task = "visual_manipulation", .seed = 2});
+  EXPECT_EQ(r.tries[0].error.value_or(""),
+            "check: verify() must return a dict {'done': bool, 'why': str}, not list");
+  EXPECT_TRUE(r.success) << r.failure.value_or("");
+}
+
+TEST(Verify, VerifyOnlyLooks) {
+  std::string acts =
+      "def verify():\n"
+      "    masks = SAM(GetObsImage(obs))\n"
+      "    RobotExecution(PickPlace(Pixel2Loc(0, masks), Pixel2Loc(1, masks), BOUNDS))\n"
+      "    return {'done': True}\n";
+  auto writer = std::make_shared<ScriptedWriter>(std::vector<std::string>{StaysPut(acts)});
+  EpisodeRecord r = RunWith(writer, {.task = "visual_manipulation", .seed = 2, .attempts = 1});
+  EXPECT_EQ(r.steps, 1);  // main's action only
+  EXPECT_EQ(
+      r.tries[0].error.value_or("").rfind(
+          "script: line 10: RuntimeError: verify() only looks: RobotExecution() is refused", 0),
+      0u)
+      << r.tries[0].error.value_or("");
+}
+
+TEST(Verify, TheSameProgramRunsAgainAfterAnUnmetVerdictAndNoVerifyTurnsItOff) {
+  // the world moved on since the program ran: its repeat is run, not refused
+  std::string program = StaysPut(kVerifyInside);
+  auto writer = std::make_shared<ScriptedWriter>(std::vector<std::string>{program});
+  EpisodeRecord r = RunWith(writer, {.task = "visual_manipulation", .seed = 2, .attempts = 2});
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.steps, 2);
+  ASSERT_EQ(r.verifications.size(), 2u);
+  EXPECT_EQ(r.tries[1].error.value_or(""),
+            "verify: not done: the dragged object is not in the base");
+  EXPECT_EQ(r.failure, r.tries[1].error);
+  // --no-verify: main() alone, and the task's judge has the last word
+  writer = std::make_shared<ScriptedWriter>(std::vector<std::string>{program});
+  r = RunWith(writer, {.task = "visual_manipulation", .seed = 2, .attempts = 2, .verify = false});
+  EXPECT_EQ(r.attempts, 1);
+  EXPECT_TRUE(r.verifications.empty());
+  EXPECT_EQ(r.failure.value_or("").rfind("task: ", 0), 0u) << r.failure.value_or("");
 }
 
 TEST(Loop, TopLevelProgramsAndKnownFunctionsPassTheCheck) {

@@ -484,8 +484,7 @@ struct Api::Impl {
     std::array<double, 2> a = ToTable({static_cast<double>(box.y), static_cast<double>(box.x)});
     std::array<double, 2> b = ToTable({static_cast<double>(box.y + box.height),
                                        static_cast<double>(box.x + box.width)});
-    return {std::min(a[0], b[0]), std::max(a[0], b[0]), std::min(a[1], b[1]),
-            std::max(a[1], b[1])};
+    return {std::min(a[0], b[0]), std::max(a[0], b[0]), std::min(a[1], b[1]), std::max(a[1], b[1])};
   }
 
   // a place: a location, or an (x, y) pair of robot coordinates computed by the program
@@ -677,7 +676,8 @@ struct Api::Impl {
     }
     Stopwatch t;
     // the image's sense and the program's are the same or mirrored: the map is its own inverse
-    api::Turn turn = TurnAgainst(before->mask(), after->mask(), ClockwiseFromAbove(asked), tolerance);
+    api::Turn turn =
+        TurnAgainst(before->mask(), after->mask(), ClockwiseFromAbove(asked), tolerance);
     perception_ms += t.ElapsedMs();
     NoteCheck("IsRotated", {after.get(), before.get()},
               Format("the object's mask now against its mask before, turned %.0f degrees "
@@ -698,8 +698,10 @@ struct Api::Impl {
     if (objs.size() != masks.size() || goal_objs.size() != goal_masks.size()) {
       throw HostError("ValueError", "OutOfPlace() needs one mask per crop: objs and masks (" +
                                         std::to_string(objs.size()) + ", " +
-                                        std::to_string(masks.size()) + "), goal_objs and "
-                                        "goal_masks (" + std::to_string(goal_objs.size()) + ", " +
+                                        std::to_string(masks.size()) +
+                                        "), goal_objs and "
+                                        "goal_masks (" +
+                                        std::to_string(goal_objs.size()) + ", " +
                                         std::to_string(goal_masks.size()) + ")");
     }
     if (!(tolerance > 0)) throw HostError("ValueError", "OutOfPlace() tolerance must be positive");
@@ -724,8 +726,8 @@ struct Api::Impl {
     std::sort(out.begin(), out.end());
     NoteCheck("OutOfPlace", looked_at,
               std::to_string(rows.size()) + " objects matched to the goal's " +
-                  std::to_string(goal.size()) + Format(", each within %.3f m of its goal place",
-                                                       tolerance),
+                  std::to_string(goal.size()) +
+                  Format(", each within %.3f m of its goal place", tolerance),
               out.empty() ? "every matched object is in its goal place"
                           : "out of place: " + IndexWords(out));
     return IndexValue(out);
@@ -767,8 +769,8 @@ struct Api::Impl {
     }
     NoteCheck("InZone", looked_at,
               std::to_string(masks.size()) +
-                  Format(" masks' centres against the zone x %.3f to %.3f, y %.3f to %.3f",
-                         z.x_min, z.x_max, z.y_min, z.y_max),
+                  Format(" masks' centres against the zone x %.3f to %.3f, y %.3f to %.3f", z.x_min,
+                         z.x_max, z.y_min, z.y_max),
               "in the zone: " + IndexWords(out));
     return IndexValue(out);
   }

@@ -107,11 +107,10 @@ class ScrambledRobot : public WorldRobot {
 
 template <typename R = WorldRobot>
 struct RobotHarness {
-  explicit RobotHarness(world::SceneSpec scene,
-                        std::unique_ptr<perception::Segmenter> seg =
-                            perception::MakeSegmenter("oracle"),
-                        std::unique_ptr<perception::Retriever> ret =
-                            perception::MakeRetriever("oracle"))
+  explicit RobotHarness(
+      world::SceneSpec scene,
+      std::unique_ptr<perception::Segmenter> seg = perception::MakeSegmenter("oracle"),
+      std::unique_ptr<perception::Retriever> ret = perception::MakeRetriever("oracle"))
       : robot(std::move(scene)),
         segmenter(std::move(seg)),
         retriever(std::move(ret)),
@@ -583,8 +582,9 @@ TEST(ApiChecks, MisusesRaisePreciseErrors) {
   }
   // while a program only looks (its verify()), the robot does not act
   h.api.set_looking_only(true);
-  script::RunResult r = h.Run("m = SAM(GetObsImage(obs))\nl = Pixel2Loc(0, m)\n"
-                              "RobotExecution(PickPlace(l, l, BOUNDS))");
+  script::RunResult r = h.Run(
+      "m = SAM(GetObsImage(obs))\nl = Pixel2Loc(0, m)\n"
+      "RobotExecution(PickPlace(l, l, BOUNDS))");
   EXPECT_EQ(r.error.rfind("line 3: RuntimeError: verify() only looks: RobotExecution() is "
                           "refused while it runs",
                           0),

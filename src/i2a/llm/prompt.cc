@@ -212,8 +212,8 @@ std::string FollowUp(const std::string& error, const std::vector<std::string>& a
 
 std::string UnmetFollowUp(const std::string& why, const std::vector<std::string>& seen,
                           const std::vector<std::string>& actions_run, int actions_left) {
-  std::string out = "Your program ran, and its verify() says the instruction is not done: " +
-                    why + "\n\nThe robot sees now:\n";
+  std::string out = "Your program ran, and its verify() says the instruction is not done: " + why +
+                    "\n\nThe robot sees now:\n";
   for (const std::string& s : seen) out += "- " + s + "\n";
   if (seen.empty()) out += "- no object\n";
   out += "(x, y) are the centres of the objects' masks in robot coordinates.\n";

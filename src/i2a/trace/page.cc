@@ -323,8 +323,8 @@ std::string Retrievals(const AttemptTrace& a, Files& files) {
 std::string Checks(const AttemptTrace& a, Files& files) {
   std::string html;
   for (const auto& [call, c] : a.checks) {
-    html += "<h4 class=\"check\">Check (" + EscapeHtml(CallName(a, call)) + "): " +
-            EscapeHtml(c.looked) + " &rarr; <b>" + EscapeHtml(c.decided) + "</b></h4>\n";
+    html += "<h4 class=\"check\">Check (" + EscapeHtml(CallName(a, call)) +
+            "): " + EscapeHtml(c.looked) + " &rarr; <b>" + EscapeHtml(c.decided) + "</b></h4>\n";
     if (c.image.empty() || c.masks.empty()) continue;
     std::string name = "a" + std::to_string(a.attempt) + "_c" + std::to_string(call) + "_check";
     html += Img(files.Png(name, DrawMasks({c.image, c.masks, {}})),

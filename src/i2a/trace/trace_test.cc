@@ -118,6 +118,56 @@ TEST(Page, EscapesInstructionAndProgramText) {
   ExpectImagesMatchFiles(dir);
 }
 
+TEST(Recorder, ShowsEveryCheckVerifyAndTheReplan) {
+  // a program whose verify() looks again and finds the task unmet
+  std::string program =
+      "def main():\n"
+      "    image = GetObsImage(obs)\n"
+      "    objs, masks = ImageCrop(image, SAM(image))\n"
+      "    loc = Pixel2Loc(CLIPRetrieval(objs, templates['dragged_obj']), masks)\n"
+      "    RobotExecution(PickPlace(loc, loc, BOUNDS))\n"
+      "def verify():\n"
+      "    image = GetObsImage(obs)\n"
+      "    objs, masks = ImageCrop(image, SAM(image))\n"
+      "    base = CLIPRetrieval(objs, templates['base_obj'])\n"
+      "    dragged = CLIPRetrieval(objs, templates['dragged_obj'], pre_obj1=base)\n"
+      "    return {'done': IsInside(dragged, base, masks), 'why': 'not in the <base>'}\n";
+  std::string dir = FreshDir("verify");
+  auto recorder = std::make_shared<Recorder>(dir, Keep::kAlways);
+  agent::EpisodeRecord r = agent::RunEpisode(
+      {.task = "visual_manipulation", .seed = 2, .program = program, .observer = recorder});
+  ASSERT_EQ(r.verifications.size(), 1u);
+  ASSERT_EQ(recorder->trace().attempts.size(), 1u);
+  const AttemptTrace& a = recorder->trace().attempts[0];
+  ASSERT_EQ(a.checks.size(), 1u);
+  EXPECT_EQ(a.checks[0].second.function, "IsInside");
+  EXPECT_EQ(a.checks[0].second.masks.size(), 2u);
+  ASSERT_TRUE(a.verify.has_value());
+  std::string html = Slurp(dir + "/index.html");
+  // the check's call is numbered after main's calls, on verify()'s line
+  EXPECT_NE(html.find("Check (call #" + std::to_string(a.checks[0].first) + ", line 11: IsInside)"),
+            std::string::npos);
+  EXPECT_NE(html.find("not inside</b>"), std::string::npos);
+  EXPECT_NE(html.find("verify() on the scene main() left: <span class=\"raised\">not done</span>: "
+                      "not in the &lt;base&gt;"),
+            std::string::npos);
+  EXPECT_NE(html.find("What the robot saw then:"), std::string::npos);
+  ExpectImagesMatchFiles(dir);
+
+  // the follow-up the writer got after an attempt is shown as its replan
+  std::string replan_dir = FreshDir("replan");
+  Recorder replanned(replan_dir, Keep::kAlways);
+  replanned.ProgramStarted(1);
+  replanned.Verified({r.verifications[0], {}});
+  replanned.Replanned(1, "Your program ran, and its verify() says ...");
+  agent::EpisodeRecord two = r;
+  two.tries.push_back(two.tries[0]);
+  replanned.Finished(two);
+  html = Slurp(replan_dir + "/index.html");
+  EXPECT_NE(html.find("Replanned: the writer was sent</p><pre class=\"replan\">Your program ran"),
+            std::string::npos);
+}
+
 TEST(Recorder, TracesAFailedEpisodeWithoutChangingIt) {
   std::string dir = FreshDir("episode");
   agent::EpisodeOptions o = WrongEpisode();
