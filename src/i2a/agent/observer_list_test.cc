@@ -29,6 +29,15 @@ class Logging : public EpisodeObserver {
   void Retrieved(int call, const api::Retrieval&) override {
     Note("retrieved " + std::to_string(call));
   }
+  void Checked(int call, const api::Check& c) override {
+    Note("checked " + std::to_string(call) + " " + c.function);
+  }
+  void Verified(const VerifyEvent& e) override {
+    Note("verified " + std::to_string(e.verification.attempt));
+  }
+  void Replanned(int attempt, const std::string& follow_up) override {
+    Note("replanned " + std::to_string(attempt) + " " + follow_up);
+  }
   void Executed(const ExecutedAction&) override { Note("executed"); }
   std::string FailureImage(const Image&, const Image&) override {
     Note("failure image");
@@ -60,11 +69,30 @@ TEST(ObserverList, EveryHookReachesEveryObserverInOrder) {
   list.Retrieved(2, {});
   list.ProgramRan({});
   list.Executed({});
+  list.Checked(3, {.function = "IsInside"});
+  list.Verified({.verification = {.attempt = 2}});
+  list.Replanned(2, "again");
   list.Finished({});
-  EXPECT_EQ(log, (std::vector<std::string>{
-                     "a: started", "b: started", "a: program 2", "b: program 2", "a: segmented 1",
-                     "b: segmented 1", "a: retrieved 2", "b: retrieved 2", "a: ran", "b: ran",
-                     "a: executed", "b: executed", "a: finished", "b: finished"}));
+  EXPECT_EQ(log, (std::vector<std::string>{"a: started",
+                                           "b: started",
+                                           "a: program 2",
+                                           "b: program 2",
+                                           "a: segmented 1",
+                                           "b: segmented 1",
+                                           "a: retrieved 2",
+                                           "b: retrieved 2",
+                                           "a: ran",
+                                           "b: ran",
+                                           "a: executed",
+                                           "b: executed",
+                                           "a: checked 3 IsInside",
+                                           "b: checked 3 IsInside",
+                                           "a: verified 2",
+                                           "b: verified 2",
+                                           "a: replanned 2 again",
+                                           "b: replanned 2 again",
+                                           "a: finished",
+                                           "b: finished"}));
 }
 
 TEST(ObserverList, FramesGoToEachObserverThatTakesThem) {
