@@ -855,7 +855,8 @@ std::vector<Entry> Entries(Api::Impl* impl) {
       {1, Fn(impl, "SAM", {P{"image"}, P{"points", none}},
              "Segments every object in `image` and returns a list of masks, largest first. With "
              "`points` (a list of (row, col) clicks) it returns the mask under each click, in "
-             "click order.",
+             "click order; in pointing mode `points` is the user's clicks unless given, and "
+             "points=[] segments every object.",
              &I::SAM)},
       {1, Fn(impl, "ImageCrop", {P{"image"}, P{"masks"}},
              "Cuts one crop per mask out of `image` (the masked pixels on black, cut to the "

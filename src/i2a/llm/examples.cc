@@ -68,10 +68,20 @@ std::string WithoutEmptyLines(const std::string& text) {
 
 bool HasProgram(Family family, Naming naming) { return Template(family, naming) != nullptr; }
 
-std::string FillProgram(Family family, Naming naming, const Slots& slots) {
+std::string FillProgram(Family family, Naming naming, const Slots& given) {
   const std::string_view* templ = Template(family, naming);
   if (!templ) throw Error(std::string("no pointing program for task family ") + FamilyTask(family));
+  Slots slots = given;
+  auto function = slots.find("function");
+  if (function != slots.end() && !slots.count("verify"))
+    slots["verify"] = VerifyName(function->second);
   return WithoutEmptyLines(Fill(*templ, slots));
+}
+
+std::string VerifyName(const std::string& function) {
+  // main_2's is verify_2, so that the examples of one prompt keep their pairs apart
+  if (function.rfind("main", 0) == 0) return "verify" + function.substr(4);
+  return "verify_" + function;
 }
 
 const char* FamilyTask(Family family) { return FamilyOf(family).task; }

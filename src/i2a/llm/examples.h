@@ -45,8 +45,13 @@ enum class Naming {
 using Slots = std::map<std::string, std::string>;
 
 // the program of `family` named that way, its slots filled; throws Error for a slot left
-// unfilled (a template the family does not have, such as kRearrange with kPointing)
+// unfilled (a template the family does not have, such as kRearrange with kPointing). The
+// <<verify>> slot, a template's verify() that looks again after acting, is named after
+// <<function>> (VerifyName) unless given.
 std::string FillProgram(Family family, Naming naming, const Slots& slots);
+// the name of the verify() paired with main function `function`: verify for main, verify_2 for
+// main_2
+std::string VerifyName(const std::string& function);
 // whether a family can be named that way (pointing needs objects, not scenes)
 bool HasProgram(Family family, Naming naming);
 

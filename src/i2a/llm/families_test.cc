@@ -19,6 +19,7 @@ namespace {
 std::string SampleValue(const std::string& slot) {
   static const Slots samples = {
       {"function", "main"},
+      {"verify", "verify"},
       {"instruction", "Put the \"red\" heart into the {base_obj}."},
       {"imports", "import math\n"},
       {"angle", "-math.degrees(0.5)"},

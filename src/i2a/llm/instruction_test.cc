@@ -441,7 +441,7 @@ TEST(PromptExamples, RetrievedAreTheReadFamilysAndOneGeneral) {
   ASSERT_EQ(chosen.size(), 2u);
   EXPECT_EQ(chosen[0].family, Family::kPut);
   EXPECT_NE(chosen[1].family, Family::kPut);
-  EXPECT_LT(BuildPrompt(in).size(), 8192u);
+  EXPECT_LT(BuildPrompt(in).size(), 11264u);
   in.examples = "all";
   EXPECT_EQ(ChosenExamples(in).size(), PromptExamples("multi").size());
   EXPECT_GT(BuildPrompt(in).size(), 20000u);

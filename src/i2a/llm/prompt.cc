@@ -178,8 +178,9 @@ std::string BuildPrompt(const PromptInput& in) {
   out += "Instruction: " + in.instruction + "\n";
   out += Context(in);
   out +=
-      "\nImplement only main() -> dict, in one ```python code block, calling only the "
-      "functions above.\n";
+      "\nImplement only main() -> dict, and verify() -> dict, which looks again after main() "
+      "has acted and returns {'done': bool, 'why': str}, in one ```python code block, calling "
+      "only the functions above.\n";
   return out;
 }
 

@@ -14,3 +14,17 @@ def <<function>>() -> dict:
     if not info['success']:
         SaveFailureImage()
     return info
+
+def <<verify>>() -> dict:
+    """Looks again after acting: is the object inside the base now?"""
+    image = GetObsImage(obs)
+    masks = SAM(image=image)
+    objs, masks = ImageCrop(image=image, masks=masks)
+    try:
+        base_obj = CLIPRetrieval(objs=objs, query=<<base_obj>>)
+        dragged_obj = CLIPRetrieval(objs=objs, query=<<dragged_obj>>, pre_obj1=base_obj)
+    except ValueError:
+        return {'done': False, 'why': 'the object or the base is out of sight'}
+    if IsInside(obj=dragged_obj, base=base_obj, masks=masks):
+        return {'done': True, 'why': 'the object lies inside the base'}
+    return {'done': False, 'why': 'the object is not inside the base'}

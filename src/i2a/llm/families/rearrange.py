@@ -16,3 +16,16 @@ def <<function>>() -> dict:
     if not info['success']:
         SaveFailureImage()
     return info
+
+def <<verify>>() -> dict:
+    """Looks again after acting: does every object stand where the goal scene shows it?"""
+    image = GetObsImage(obs)
+    masks = SAM(image=image)
+    objs, masks = ImageCrop(image=image, masks=masks)
+    scene = <<scene>>
+    scene_masks = SAM(image=scene)
+    scene_objs, scene_masks = ImageCrop(image=scene, masks=scene_masks)
+    misplaced = OutOfPlace(objs=objs, masks=masks, goal_objs=scene_objs, goal_masks=scene_masks)
+    if not misplaced:
+        return {'done': True, 'why': 'every object stands where the goal scene shows it'}
+    return {'done': False, 'why': str(len(misplaced)) + ' objects are not where the goal scene shows them'}
