@@ -45,10 +45,10 @@ struct Try {
 struct Verification {
   int attempt = 0;                     // the writer's answer whose program it belongs to
   std::optional<bool> done;            // null when it raised or returned something else
-  std::string why;                     // the program's reason
-  std::optional<std::string> error;    // why there is no verdict
-  std::vector<api::CheckNote> checks;  // the checks it made, in order
-  std::vector<std::string> seen;       // what the robot saw when it said not done
+  std::string why = {};                // the program's reason
+  std::optional<std::string> error = {};  // why there is no verdict
+  std::vector<api::CheckNote> checks = {};  // the checks it made, in order
+  std::vector<std::string> seen = {};  // what the robot saw when it said not done
 };
 
 struct EpisodeRecord {

@@ -1170,7 +1170,10 @@ void Api::Bind(script::Interpreter& interp, const std::vector<Template>& templat
   interp.SetGlobal("templates", cache);
 }
 
-std::string ApiDocs() {
+namespace {
+
+// every function's docs, or only those `detailed` names (the others by their signature alone)
+std::string ApiDocs(const std::set<std::string>* detailed) {
   std::string out;
   std::vector<Entry> entries = Entries(nullptr);
   for (int g = 0; g < kGroupCount; ++g) {
@@ -1183,11 +1186,24 @@ std::string ApiDocs() {
           "placeholder name ('dragged_obj', 'base_obj', 'scene', ...).\n"
           "BOUNDS: the action-space bounds [[x_min, x_max], [y_min, y_max], [z_min, z_max]].\n\n";
     }
+    std::string signatures;  // the functions shown by their signature alone
     for (const Entry& e : entries) {
-      if (e.group == g) out += e.function.Signature() + "\n    " + e.function.doc + "\n\n";
+      if (e.group != g) continue;
+      if (!detailed || detailed->count(e.function.name)) {
+        out += e.function.Signature() + "\n    " + e.function.doc + "\n\n";
+      } else {
+        signatures += e.function.Signature() + "\n";
+      }
     }
+    if (!signatures.empty()) out += "Also available (signatures only):\n" + signatures + "\n";
   }
   return out;
 }
+
+}  // namespace
+
+std::string ApiDocs() { return ApiDocs(nullptr); }
+
+std::string ApiDocs(const std::set<std::string>& detailed) { return ApiDocs(&detailed); }
 
 }  // namespace i2a::api

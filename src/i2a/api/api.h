@@ -19,6 +19,7 @@
 
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -88,5 +89,8 @@ class Api {
 
 // the documentation of every API function, grouped by the paper's levels
 std::string ApiDocs();
+// the same, with docstrings only for the functions named in `detailed` and the others' signatures
+// alone, for a prompt whose examples use a few of them (`llm::PromptInput::examples`)
+std::string ApiDocs(const std::set<std::string>& detailed);
 
 }  // namespace i2a::api

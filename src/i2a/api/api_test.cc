@@ -603,6 +603,8 @@ print(len(pushes) >= 2, RobotExecution(pushes)['executed'] == len(pushes))
   }
   Vec3 o = h.robot.world().Object(3).pose.position;
   EXPECT_LT(std::hypot(o.x - 0.5, o.y + 0.16), 0.002) << "the object to avoid moved";
+}
+
 // a scene to check: a pallet to put a heart on, a line, an L-shaped block to turn and a yellow
 // block to put against the line
 world::SceneSpec CheckScene() {

@@ -2,6 +2,8 @@
 // and the program written for it. (End-to-end episodes are in agent/offline_writer_test.cc.)
 #include "i2a/llm/instruction.h"
 
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include "i2a/llm/offline_writer.h"
@@ -441,7 +443,7 @@ TEST(PromptExamples, RetrievedAreTheReadFamilysAndOneGeneral) {
   ASSERT_EQ(chosen.size(), 2u);
   EXPECT_EQ(chosen[0].family, Family::kPut);
   EXPECT_NE(chosen[1].family, Family::kPut);
-  EXPECT_LT(BuildPrompt(in).size(), 11264u);
+  EXPECT_LT(BuildPrompt(in).size(), 8192u);
   in.examples = "all";
   EXPECT_EQ(ChosenExamples(in).size(), PromptExamples("multi").size());
   EXPECT_GT(BuildPrompt(in).size(), 20000u);
@@ -449,6 +451,48 @@ TEST(PromptExamples, RetrievedAreTheReadFamilysAndOneGeneral) {
   in.examples = "retrieved";
   in.instruction = "Shuffle the {dragged_obj} about near the {base_obj} somehow.";
   EXPECT_EQ(ChosenExamples(in).size(), 4u);
+}
+
+// one-step tasks (01, 02, 03, 07, 17) in every modality they have: under 8 KB, with the
+// docstring of every function their examples call and the others by signature
+TEST(PromptExamples, OneStepPromptsFitASmallModelAndDocumentWhatTheirExamplesCall) {
+  std::vector<PromptInput> inputs = {
+      {.instruction = "Put the {dragged_obj} into the {base_obj}.",
+       .images = {"dragged_obj", "base_obj"}},
+      {.instruction = "Put the red swirl object in {scene} into the purple object.",
+       .images = {"scene"}},
+      {.instruction = "Rotate the {dragged_obj} 120 degrees.", .images = {"dragged_obj"}},
+      {.instruction = "This is a dax {dragged_obj_1}. This is a blicket {base_obj_1}. Put a "
+                      "dax into a blicket.",
+       .images = {"dragged_obj_1", "base_obj_1"}},
+      {.instruction = "Put {dragged_obj} into {base_obj_1} then {base_obj_2}. Finally restore it "
+                      "into its original container.",
+       .images = {"dragged_obj", "base_obj_1", "base_obj_2"}},
+      {.instruction = "Put the red heart into the green bowl.", .modality = "text"},
+      {.instruction = "Rotate this object 45 degrees.", .modality = "pointing", .clicks = 1},
+      {.instruction = "Put this into that.", .modality = "pointing", .clicks = 2},
+  };
+  for (const PromptInput& in : inputs) {
+    std::string prompt = BuildPrompt(in);
+    EXPECT_LT(prompt.size(), 8192u) << in.instruction;
+    EXPECT_NE(prompt.find("Also available (signatures only):\nget_objs_match("), std::string::npos)
+        << in.instruction;
+    size_t examples = prompt.find("Examples of complete programs:");
+    ASSERT_NE(examples, std::string::npos);
+    std::istringstream api(prompt.substr(0, examples));
+    std::string line, next;
+    int documented = 0;
+    for (std::getline(api, line); std::getline(api, next); line = next) {
+      size_t paren = line.find('(');
+      bool signature = paren != std::string::npos && line[0] != ' ' && line.back() == ')';
+      if (!signature) continue;
+      std::string called = line.substr(0, paren + 1);
+      if (prompt.find(called, examples) == std::string::npos) continue;
+      EXPECT_EQ(next.substr(0, 4), "    ") << called << " is called but not documented";
+      ++documented;
+    }
+    EXPECT_GE(documented, 5) << in.instruction;
+  }
 }
 
 }  // namespace

@@ -32,7 +32,35 @@ const char* const kThink = "Think step by step to carry out the instruction.\n\n
 
 std::string Points(int n) { return std::to_string(n) + (n == 1 ? " point" : " points"); }
 
-std::string ApiSection() { return "The API, by level:\n\n" + api::ApiDocs(); }
+// the names called in `program` (every identifier before a parenthesis)
+std::set<std::string> CalledNames(const std::string& program) {
+  std::set<std::string> out;
+  std::string word;
+  for (char c : program) {
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') {
+      word += c;
+      continue;
+    }
+    if (c == '(' && !word.empty()) out.insert(word);
+    word.clear();
+  }
+  return out;
+}
+
+// the API's reference: in full with every example, else (retrieved examples, so that the prompt
+// fits a small model's context) the docstrings of the functions the examples call, and the
+// others' signatures
+std::string ApiSection(const PromptInput& in) {
+  std::string docs;
+  if (in.examples == "all" || in.style == "api") {
+    docs = api::ApiDocs();
+  } else {
+    std::set<std::string> called;
+    for (const Example& e : ChosenExamples(in)) called.merge(CalledNames(ExampleProgram(e, "f")));
+    docs = api::ApiDocs(called);
+  }
+  return "The API, by level:\n\n" + docs;
+}
 
 // how many examples the nearest by words are, where the reader cannot read the instruction
 constexpr size_t kNearest = 3;
@@ -172,7 +200,7 @@ std::string BuildPrompt(const PromptInput& in) {
   Check(in.examples, PromptExampleChoices(), "prompt examples");
   std::string out = kIntroduction;
   out += kLibraries;
-  if (in.style != "examples") out += ApiSection();
+  if (in.style != "examples") out += ApiSection(in);
   if (in.style != "api") out += ExamplesSection(in);
   out += kThink;
   out += "Instruction: " + in.instruction + "\n";
