@@ -804,12 +804,6 @@ void PlaceWords(Tokens& t) {
   }
 }
 
-bool MayCorrect(const std::string& word) {
-  return wordnet::BaseForm(word, Pos::kVerb).empty() &&
-         wordnet::BaseForm(word, Pos::kAdjective).empty() &&
-         wordnet::BaseForm(word, Pos::kAdverb).empty();
-}
-
 void RefuseUnknownThings(const Tokens& t, size_t from, size_t to, bool phrase) {
   for (size_t i = from; i < to && i < t.size(); ++i) {
     const Token& x = t[i];

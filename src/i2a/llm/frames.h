@@ -23,23 +23,11 @@
 #include <string>
 #include <vector>
 
+#include "i2a/llm/lexicon.h"
 #include "i2a/llm/tokens.h"
-#include "i2a/llm/writer.h"
 
 namespace i2a::llm {
 
-// a refusal no other reading lifts: an object phrase whose word names nothing in the catalogue
-// ("the unicorn"), or more objects pointed at than the user clicked; refused before any action,
-// whatever else the reader could make of the instruction
-class Refusal : public WriteFailure {
- public:
-  using WriteFailure::WriteFailure;
-};
-
-// the words the reader knows (instruction.cc): the catalogue's colours, textures and shapes,
-// and those with every word of its frames and its function words
-const std::set<std::string>& CatalogueWords();
-const std::set<std::string>& KnownWords();
 // the words of the frames' lexicon (verbs, particles, attribute and limit words), which the
 // reader knows besides those of its families' readings
 const std::vector<std::string>& FrameWords();
@@ -49,11 +37,6 @@ const std::vector<std::string>& FrameWords();
 // frame's verb when WordNet's senses of it lead to exactly one frame ("stick" -> "put",
 // "pivot" -> "rotate"); each keeps what was written
 void PlaceWords(Tokens& t);
-
-// whether spelling correction may change `word`: not when WordNet knows it as a verb, an
-// adjective or an adverb (a real word is nobody's misspelling: "about" is no "abort"); a noun
-// may still be a shape's misspelling ("hart")
-bool MayCorrect(const std::string& word);
 
 // throws Refusal for a word of [from, to) that names a thing (WordNet knows it as a
 // noun) the reader does not know: no catalogue shape, texture or colour. In an object phrase

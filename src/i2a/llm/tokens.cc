@@ -16,6 +16,10 @@ bool IsWordChar(unsigned char c) { return std::isalpha(c) || c == '\''; }
   throw WriteFailure("planner: cannot read instruction: " + why);
 }
 
+[[noreturn]] void Refuse(const std::string& why) {
+  throw Refusal("planner: cannot read instruction: " + why);
+}
+
 // words (hyphens split them), numbers, {placeholders} and punctuation; "°" reads as "degrees"
 Tokens Tokenize(const std::string& text) {
   Tokens out;
@@ -68,6 +72,23 @@ bool MatchesAt(const Tokens& t, size_t i, const std::vector<std::string>& words)
     if (!t[i + k].Is(words[k].c_str())) return false;
   }
   return true;
+}
+
+std::vector<std::string> Placeholders(const Tokens& t, size_t from, size_t to) {
+  std::vector<std::string> out;
+  for (size_t i = from; i < to && i < t.size(); ++i) {
+    if (t[i].kind == Token::Kind::kPlaceholder) out.push_back(t[i].text);
+  }
+  return out;
+}
+
+std::optional<std::string> ScenePlaceholder(const Tokens& t) {
+  for (const Token& x : t) {
+    if (x.kind == Token::Kind::kPlaceholder && x.text.find("scene") != std::string::npos) {
+      return x.text;
+    }
+  }
+  return std::nullopt;
 }
 
 size_t SentenceEnd(const Tokens& t, size_t from) {

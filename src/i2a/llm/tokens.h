@@ -1,6 +1,7 @@
 // The instruction reader's tokens: words (lower case, hyphens split them), numbers,
 // {placeholders} and punctuation, with the small helpers every part of the reader shares.
-// Internal to llm/ (the reader's parts: instruction.cc, frames.cc).
+// Internal to llm/ (the reader's parts: instruction.cc, frames.cc, spelling.cc,
+// object_phrases.cc and the families' readings in families/).
 //
 //   llm::Tokens t = llm::Tokenize("Turn the {dragged_obj} 90°.");
 //   // t[0].Is("turn"), t[2].kind == Token::Kind::kPlaceholder, t[4].text == "degrees"
@@ -8,8 +9,11 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "i2a/llm/writer.h"
 
 namespace i2a::llm {
 
@@ -32,6 +36,17 @@ using Tokens = std::vector<Token>;
 
 // throws WriteFailure("planner: cannot read instruction: " + why)
 [[noreturn]] void CannotRead(const std::string& why);
+
+// a refusal no other reading lifts: an object phrase whose word names nothing in the catalogue
+// ("the unicorn"), or more objects pointed at than the user clicked; refused before any action,
+// whatever else the reader could make of the instruction
+class Refusal : public WriteFailure {
+ public:
+  using WriteFailure::WriteFailure;
+};
+
+// throws Refusal("planner: cannot read instruction: " + why)
+[[noreturn]] void Refuse(const std::string& why);
 
 // "°" reads as "degrees"; throws WriteFailure for a '{' without its '}'
 Tokens Tokenize(const std::string& text);
@@ -57,6 +72,20 @@ size_t FindWordAt(const Tokens& t, const char* const (&list)[N], size_t from, si
   }
   return std::string::npos;
 }
+
+// the first token of `list` in [from, to), if any
+template <size_t N>
+std::optional<size_t> FindWord(const Tokens& t, const char* const (&list)[N], size_t from = 0,
+                               size_t to = std::string::npos) {
+  size_t at = FindWordAt(t, list, from, to);
+  return at == std::string::npos ? std::nullopt : std::optional<size_t>(at);
+}
+
+// the placeholders among tokens [from, to), in order
+std::vector<std::string> Placeholders(const Tokens& t, size_t from, size_t to);
+
+// the name of the first placeholder that shows a scene ("scene", "goal_scene"), if any
+std::optional<std::string> ScenePlaceholder(const Tokens& t);
 
 // whether `words` stand at t[i], t[i + 1], ...
 bool MatchesAt(const Tokens& t, size_t i, const std::vector<std::string>& words);

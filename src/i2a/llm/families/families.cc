@@ -1,9 +1,11 @@
 #include "i2a/llm/families/families.h"
 
+#include <algorithm>
 #include <map>
 
 #include "i2a/core/error.h"
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/readings.h"
 
 namespace i2a::llm {
 
@@ -27,6 +29,20 @@ const FamilySpec& FamilyOf(Family family) {
     if (spec.family == family) return spec;
   }
   throw Error("task family " + std::to_string(static_cast<int>(family)) + " is not in the table");
+}
+
+const std::vector<const FamilySpec*>& FamilyReaders() {
+  static const std::vector<const FamilySpec*> readers = [] {
+    std::vector<const FamilySpec*> out;
+    for (const FamilySpec& spec : FamilyTable()) {
+      if (spec.read) out.push_back(&spec);
+    }
+    std::stable_sort(out.begin(), out.end(), [](const FamilySpec* a, const FamilySpec* b) {
+      return a->claim_order < b->claim_order;
+    });
+    return out;
+  }();
+  return readers;
 }
 
 std::string_view ProgramTemplate(std::string_view file) {
@@ -53,6 +69,12 @@ std::string FramesOf(int n) {
   std::vector<std::string> names;
   for (int k = 0; k < n; ++k) names.push_back("frame_" + std::to_string(k));
   return FramesSlot(names);
+}
+
+void CheckFrames(const std::vector<std::string>& frames) {
+  if (frames.size() < 2) {
+    CannotRead("following a sequence needs at least two frames as images ({frame_0} {frame_1})");
+  }
 }
 
 }  // namespace internal

@@ -1,7 +1,11 @@
 // old_neighbour (16): an object into a base, then the one that stood beside it. The old
 // neighbour is the nearest other object ahead in the direction (within 45 degrees of it), from
 // where the dragged object stood before anything moved.
+#include <algorithm>
+
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/readings.h"
+#include "i2a/llm/object_phrases.h"
 
 namespace i2a::llm::internal {
 namespace {
@@ -28,11 +32,42 @@ std::vector<Example> Examples(const std::string& modality) {
             {"direction", "'north'"}}}};
 }
 
+// "First put {dragged_obj} into {base_obj} then put the object that was previously at its
+// north into the same {base_obj}.": the first put names the object and the base, the direction
+// word where its old neighbour stood
+Reading ReadOldNeighbour(const Tokens& t, size_t verb, size_t direction, int clicks) {
+  if (clicks > 0) CannotRead("an old neighbour is found from the object, not by pointing");
+  size_t end = SentenceEnd(t, verb);
+  std::optional<size_t> prep = PutPreposition(t, verb + 1, end);
+  if (!prep) CannotRead("it does not say where to put the object (into, onto, in ...)");
+  std::vector<TokenSpan> places = PlacePhrases(t, *prep + 1, std::min(end, direction));
+  if (places.empty()) CannotRead("it does not say where to put the object");
+  Reading r;
+  r.family = Family::kOldNeighbour;
+  r.direction = t[direction].text;
+  ObjectReader objects(t, 0);
+  r.objects["dragged_obj"] = objects.Read(verb + 1, PhraseEnd(t, verb + 1, *prep), "dragged_obj");
+  r.objects["base_obj"] = objects.Read(places[0].from, places[0].to, "base_obj");
+  return r;
+}
+
+bool Claims(const Cues& c) { return c.put && c.direction && *c.put < *c.direction; }
+
+Reading Read(const Cues& c) { return ReadOldNeighbour(c.t, *c.put, *c.direction, c.clicks); }
+
 }  // namespace
 
 const FamilySpec& OldNeighbourFamily() {
-  static const FamilySpec spec = {Family::kOldNeighbour, "old_neighbour", "manipulate_old_neighbor",
-                                  "old_neighbour.py",    nullptr,         &Examples};
+  static const FamilySpec spec = {Family::kOldNeighbour,
+                                  "old_neighbour",
+                                  "manipulate_old_neighbor",
+                                  "old_neighbour.py",
+                                  nullptr,
+                                  &Examples,
+                                  "old neighbour",
+                                  6,
+                                  &Claims,
+                                  &Read};
   return spec;
 }
 

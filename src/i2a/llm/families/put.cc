@@ -1,6 +1,12 @@
 // put (01, and 07's made-up nouns): an object into a base. put.py finds both by queries, the base
 // first so that the object to move is another one; put_pointing.py takes them from the clicks.
+#include <map>
+#include <optional>
+
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/readings.h"
+#include "i2a/llm/lexicon.h"
+#include "i2a/llm/object_phrases.h"
 
 namespace i2a::llm::internal {
 namespace {
@@ -36,11 +42,125 @@ std::vector<Example> Examples(const std::string& modality) {
   };
 }
 
+Reading ReadPutFromScene(const Tokens& t, size_t verb, size_t prep, const TokenSpan& base,
+                         const std::string& scene) {
+  Reading r;
+  r.family = Family::kPutFromScene;
+  r.scene = scene;
+  size_t in_scene = verb + 1;
+  while (in_scene < prep && !(IsWordOf(t[in_scene], lexicon::kPrepositions) ||
+                              t[in_scene].Is("from") || t[in_scene].Is("of"))) {
+    ++in_scene;
+  }
+  ObjectReader objects(t, 0);
+  ObjectRef dragged = objects.Read(verb + 1, in_scene, "dragged_obj");
+  ObjectRef target = objects.Read(base.from, base.to, "base_obj");
+  if (dragged.kind != ObjectRef::Kind::kText || target.kind != ObjectRef::Kind::kText) {
+    CannotRead("an object seen in a scene image must be named by its texture");
+  }
+  r.dragged_texture = dragged.text.substr(4);  // without "the "
+  r.base_texture = target.text.substr(4);
+  return r;
+}
+
+Reading ReadPut(const Tokens& t, size_t verb, int clicks) {
+  size_t end = SentenceEnd(t, verb);
+  std::optional<size_t> prep = PutPreposition(t, verb + 1, end);
+  if (!prep) CannotRead("it does not say where to put the object (into, onto, in ...)");
+  // the places, in order, and whether anything after them asks to put the object back
+  std::vector<TokenSpan> places;
+  bool restore = HasRestore(t, end, t.size());
+  for (const TokenSpan& p : PlacePhrases(t, *prep + 1, end)) {
+    if (HasRestore(t, p.from, p.to)) {
+      restore = true;
+    } else {
+      places.push_back({places.empty() ? p.from : SkipJoiners(t, p.from, p.to), p.to});
+    }
+  }
+  if (places.empty()) CannotRead("it does not say where to put the object");
+  if (std::optional<std::string> scene =
+          ScenePlaceholder(Tokens(t.begin() + verb, t.begin() + *prep))) {
+    return ReadPutFromScene(t, verb, *prep, places[0], *scene);
+  }
+  // a scene named outside the object, or many objects, are for the frames to read
+  if (ScenePlaceholder(t)) CannotRead("it names a scene, but not as where the object is seen");
+  size_t object_end = PhraseEnd(t, verb + 1, *prep);
+  if (FindWord(t, lexicon::kAllWords, verb + 1, object_end) ||
+      FindWord(t, lexicon::kEverything, verb + 1, object_end)) {
+    CannotRead("it names many objects to put, not one");
+  }
+  Reading r;
+  ObjectReader objects(t, clicks);
+  r.objects["dragged_obj"] = objects.Read(verb + 1, object_end, "dragged_obj");
+  if (places.size() == 1) {
+    if (restore) CannotRead("putting an object back after one base is not a task it knows");
+    r.family = Family::kPut;
+    r.objects["base_obj"] = objects.Read(places[0].from, places[0].to, "base_obj");
+    const ObjectRef &dragged = r.objects["dragged_obj"], &base = r.objects["base_obj"];
+    if (dragged.kind == base.kind && dragged.kind != ObjectRef::Kind::kClick &&
+        dragged.text == base.text) {
+      CannotRead("it puts " + dragged.text + " into itself");
+    }
+  } else if (places.size() == 2) {
+    r.family = Family::kPutInOrder;
+    r.objects["base_obj_1"] = objects.Read(places[0].from, places[0].to, "base_obj_1");
+    r.objects["base_obj_2"] = objects.Read(places[1].from, places[1].to, "base_obj_2");
+    r.restore = restore;
+  } else {
+    CannotRead("it names more than two places in turn");
+  }
+  objects.CheckEveryClickUsed();
+  return r;
+}
+
+bool Claims(const Cues& c) { return c.put.has_value(); }
+
+Reading Read(const Cues& c) { return ReadPut(c.t, *c.put, c.clicks); }
+
 }  // namespace
 
+namespace {
+
+// whether [from, to) is "This is a <word> <what it is>", the word being none the reader knows
+bool Defines(const Tokens& t, size_t from, size_t to) {
+  return to >= from + 5 && t[from].Is("this") && t[from + 1].Is("is") &&
+         (t[from + 2].Is("a") || t[from + 2].Is("an")) && t[from + 3].kind == Token::Kind::kWord &&
+         !KnownWords().count(t[from + 3].text);
+}
+
+}  // namespace
+
+// "This is a dax {dragged_obj_1}." defines "dax" as what follows it (an image, or words: "This
+// is a dax letter A."). The definitions are taken out and each later use of a defined word
+// becomes what it stands for, so "Put a dax into a wug." reads as a put of those two objects.
+Tokens ApplyDefinitions(const Tokens& t) {
+  std::map<std::string, Tokens> defined;
+  Tokens rest;
+  for (size_t from = 0; from < t.size();) {
+    size_t end = SentenceEnd(t, from), next = std::min(end + 1, t.size());
+    if (Defines(t, from, end)) {
+      defined[t[from + 3].text] = Tokens(t.begin() + from + 4, t.begin() + end);
+    } else {
+      rest.insert(rest.end(), t.begin() + from, t.begin() + next);
+    }
+    from = next;
+  }
+  Tokens out;
+  for (const Token& x : rest) {
+    auto it = x.kind == Token::Kind::kWord ? defined.find(x.text) : defined.end();
+    if (it == defined.end()) {
+      out.push_back(x);
+    } else {
+      out.insert(out.end(), it->second.begin(), it->second.end());
+    }
+  }
+  return out;
+}
+
 const FamilySpec& PutFamily() {
-  static const FamilySpec spec = {Family::kPut,      "put",    "visual_manipulation", "put.py",
-                                  "put_pointing.py", &Examples};
+  static const FamilySpec spec = {
+      Family::kPut, "put", "visual_manipulation", "put.py", "put_pointing.py", &Examples, "put", 9,
+      &Claims,      &Read};
   return spec;
 }
 

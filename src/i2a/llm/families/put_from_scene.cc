@@ -19,8 +19,16 @@ std::vector<Example> Examples(const std::string& modality) {
 }  // namespace
 
 const FamilySpec& PutFromSceneFamily() {
-  static const FamilySpec spec = {Family::kPutFromScene, "put_from_scene", "scene_understanding",
-                                  "put_from_scene.py",   nullptr,          &Examples};
+  static const FamilySpec spec = {Family::kPutFromScene,
+                                  "put_from_scene",
+                                  "scene_understanding",
+                                  "put_from_scene.py",
+                                  nullptr,
+                                  &Examples,
+                                  "put from scene",
+                                  0,
+                                  nullptr,
+                                  nullptr};
   return spec;
 }
 

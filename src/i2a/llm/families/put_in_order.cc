@@ -50,9 +50,16 @@ std::vector<Example> Examples(const std::string& modality) {
 }  // namespace
 
 const FamilySpec& PutInOrderFamily() {
-  static const FamilySpec spec = {Family::kPutInOrder,          "put_in_order",
-                                  "pick_in_order_then_restore", "put_in_order.py",
-                                  "put_in_order_pointing.py",   &Examples};
+  static const FamilySpec spec = {Family::kPutInOrder,
+                                  "put_in_order",
+                                  "pick_in_order_then_restore",
+                                  "put_in_order.py",
+                                  "put_in_order_pointing.py",
+                                  &Examples,
+                                  "put in order",
+                                  0,
+                                  nullptr,
+                                  nullptr};
   return spec;
 }
 

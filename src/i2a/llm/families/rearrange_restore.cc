@@ -22,7 +22,11 @@ const FamilySpec& RearrangeRestoreFamily() {
                                   "rearrange_then_restore",
                                   "rearrange_restore.py",
                                   nullptr,
-                                  &Examples};
+                                  &Examples,
+                                  "rearrange then restore",
+                                  0,
+                                  nullptr,
+                                  nullptr};
   return spec;
 }
 

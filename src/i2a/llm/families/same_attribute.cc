@@ -2,6 +2,9 @@
 // whatever else it looks like, into the base; one template, same_attribute.py, whose
 // <<attribute>> slot says which (VIMA's same_shape means the outline's family, square or round).
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/readings.h"
+#include "i2a/llm/lexicon.h"
+#include "i2a/llm/object_phrases.h"
 
 namespace i2a::llm {
 
@@ -36,17 +39,71 @@ std::vector<Example> ProfileExamples(const std::string& modality) {
             {"attribute", AttributeSlot(Family::kSameProfile)}}}};
 }
 
+// "Put all objects with the same texture as {base_obj} into it.": the object after "as" is the
+// base the others go into
+Reading ReadSameAttribute(const Tokens& t, size_t verb, size_t same, Family family) {
+  size_t as = same;
+  while (as < t.size() && !t[as].Is("as")) ++as;
+  size_t end = SentenceEnd(t, verb);
+  if (as >= end) CannotRead("it does not say which object the others must match (as ...)");
+  std::optional<size_t> prep = PutPreposition(t, as + 1, end);
+  Reading r;
+  r.family = family;
+  r.objects["base_obj"] = ObjectReader(t, 0).Read(as + 1, prep.value_or(end), "base_obj");
+  return r;
+}
+
+// "same texture" said after the put verb
+bool ClaimsTexture(const Cues& c) {
+  return c.put && c.same && *c.put < c.same->first && c.same->second == Family::kSameTexture;
+}
+
+bool ClaimsProfile(const Cues& c) {
+  return c.put && c.same && *c.put < c.same->first && c.same->second == Family::kSameProfile;
+}
+
+Reading Read(const Cues& c) {
+  return ReadSameAttribute(c.t, *c.put, c.same->first, c.same->second);
+}
+
 }  // namespace
 
+std::optional<std::pair<size_t, Family>> SameAttribute(const Tokens& t) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (!t[i].Is("same")) continue;
+    for (size_t k = i + 1; k < t.size() && k <= i + 2; ++k) {
+      if (IsWordOf(t[k], lexicon::kTextureAttribute)) return std::pair{i, Family::kSameTexture};
+      if (IsWordOf(t[k], lexicon::kProfileAttribute)) return std::pair{i, Family::kSameProfile};
+    }
+  }
+  return std::nullopt;
+}
+
 const FamilySpec& SameTextureFamily() {
-  static const FamilySpec spec = {Family::kSameTexture, "same_texture", "same_texture",
-                                  "same_attribute.py",  nullptr,        &TextureExamples};
+  static const FamilySpec spec = {Family::kSameTexture,
+                                  "same_texture",
+                                  "same_texture",
+                                  "same_attribute.py",
+                                  nullptr,
+                                  &TextureExamples,
+                                  "same texture",
+                                  3,
+                                  &ClaimsTexture,
+                                  &Read};
   return spec;
 }
 
 const FamilySpec& SameProfileFamily() {
-  static const FamilySpec spec = {Family::kSameProfile, "same_profile", "same_shape",
-                                  "same_attribute.py",  nullptr,        &ProfileExamples};
+  static const FamilySpec spec = {Family::kSameProfile,
+                                  "same_profile",
+                                  "same_shape",
+                                  "same_attribute.py",
+                                  nullptr,
+                                  &ProfileExamples,
+                                  "same profile",
+                                  3,
+                                  &ClaimsProfile,
+                                  &Read};
   return spec;
 }
 

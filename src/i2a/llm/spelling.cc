@@ -1,0 +1,69 @@
+#include "i2a/llm/spelling.h"
+
+#include <cstdlib>
+#include <set>
+
+#include "i2a/core/edit_distance.h"
+#include "i2a/llm/lexicon.h"
+#include "i2a/llm/wordnet.h"
+
+namespace i2a::llm {
+
+bool MayCorrect(const std::string& word) {
+  using wordnet::Pos;
+  return wordnet::BaseForm(word, Pos::kVerb).empty() &&
+         wordnet::BaseForm(word, Pos::kAdjective).empty() &&
+         wordnet::BaseForm(word, Pos::kAdverb).empty();
+}
+
+namespace {
+
+// whether `b` is `a` with two neighbouring letters swapped
+bool IsSwap(const std::string& a, const std::string& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i + 1 < a.size(); ++i) {
+    if (a[i] != b[i]) {
+      return a[i] == b[i + 1] && a[i + 1] == b[i] &&
+             a.compare(i + 2, std::string::npos, b, i + 2) == 0;
+    }
+  }
+  return false;
+}
+
+// a misspelt word becomes the one known word closest to it, when only one is that close: in a
+// word of 4 letters two neighbouring letters swapped ("inot") or one left out ("hart"), one
+// edit from 5 letters ("plcae"), two from 8; other words stay as written (a one-letter change
+// of a short word is too often another word: "make", "take")
+std::string Corrected(const std::string& word) {
+  const std::set<std::string>& known = KnownWords();
+  if (known.count(word) || word.size() < 4 || !MayCorrect(word)) return word;
+  // a word one letter off a short cancel word ("step", "salt") is too likely another word
+  static const std::set<std::string> kNeverGuessed = {"stop", "halt", "abort", "cancel"};
+  int allowed = word.size() >= 8 ? 2 : 1;
+  std::string best;
+  int best_distance = allowed + 1, ties = 0;
+  for (const std::string& k : known) {
+    if (kNeverGuessed.count(k)) continue;
+    if (std::abs(static_cast<int>(k.size()) - static_cast<int>(word.size())) > allowed) continue;
+    if (word.size() == 4 && !IsSwap(word, k) && k.size() != 5) continue;
+    int d = EditDistance(word, k, /*swaps=*/true);
+    if (d < best_distance) {
+      best_distance = d;
+      best = k;
+      ties = 1;
+    } else if (d == best_distance) {
+      ++ties;
+    }
+  }
+  return best_distance <= allowed && ties == 1 ? best : word;
+}
+
+}  // namespace
+
+void CorrectSpelling(Tokens& tokens) {
+  for (Token& t : tokens) {
+    if (t.kind == Token::Kind::kWord) t.text = Corrected(t.text);
+  }
+}
+
+}  // namespace i2a::llm
