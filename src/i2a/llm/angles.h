@@ -1,6 +1,6 @@
 // The instruction reader's numbers and angles: numbers written in words ("one hundred and
 // twenty") and angles in degrees, radians or multiples of pi, clockwise unless anticlockwise is
-// said. Internal to llm/ (the reader's parts: instruction.cc, frames.cc).
+// said. Internal to llm/ (the choice of family in instruction.cc, and the families' readings).
 //
 //   llm::Tokens t = llm::Tokenize("spin it pi/3 anticlockwise");
 //   size_t at = 0;

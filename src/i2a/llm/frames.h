@@ -1,7 +1,7 @@
 // The reader's action frames: what a person's phrasing means, read by frame (put, rotate,
 // rearrange, restore, follow order, follow motion, sweep, twist, same attribute, old
 // neighbour) and slot (object, target, angle, scene, constraint, frames, direction), and said
-// again as the frame's own sentence, which the family's reading (instruction.cc) takes. Internal
+// again as the frame's own sentence, which the family's reading (families/) takes. Internal
 // to llm/.
 //
 // A slot may be a noun phrase, a pronoun ("it", "them", "everything") standing for an object

@@ -30,10 +30,6 @@ std::vector<Example> Examples(const std::string& modality) {
            "novel_adj_and_noun"}};
 }
 
-}  // namespace
-
-namespace {
-
 const char* const kComparisonVerbs[] = {"is", "looks", "seems", "appears"};
 
 // the word of [from, to) when it is "{a} is [more] <word> than {b}", the word being none the

@@ -1,5 +1,6 @@
 // put (01, and 07's made-up nouns): an object into a base. put.py finds both by queries, the base
 // first so that the object to move is another one; put_pointing.py takes them from the clicks.
+#include <algorithm>
 #include <map>
 #include <optional>
 
@@ -116,10 +117,6 @@ Reading ReadPut(const Tokens& t, size_t verb, int clicks) {
 bool Claims(const Cues& c) { return c.put.has_value(); }
 
 Reading Read(const Cues& c) { return ReadPut(c.t, *c.put, c.clicks); }
-
-}  // namespace
-
-namespace {
 
 // whether [from, to) is "This is a <word> <what it is>", the word being none the reader knows
 bool Defines(const Tokens& t, size_t from, size_t to) {
