@@ -291,11 +291,16 @@ INSTANTIATE_TEST_SUITE_P(
                     "{frame_2}, please",
                     "Folow this motoin for {dragged_obj}: {frame_0} {frame_1} {frame_2}."));
 
-// seeds 2 and 3: seed 1 stacks a letter A on another, whose hole the segmenter fills
-// (docs/benchmark.md, the failures left)
+int Successes(EpisodeOptions o, uint64_t first, uint64_t last, std::string& failures);
+
+// a rate over seeds 0-9, not seeds picked around the failures: seeds 1 and 6 fail whatever the
+// wording (seed 1 stacks a letter A on another, whose hole the segmenter fills; docs/benchmark.md,
+// the failures left), 17 of 20 on seeds 0-19 and 94 of 100 on seeds 0-99 with VIMA's sentence
 class FollowOrderParaphrase : public testing::TestWithParam<const char*> {};
-TEST_P(FollowOrderParaphrase, Succeeds) {
-  for (uint64_t seed : {2, 3}) ExpectSuccess({"follow_order", GetParam(), "multi", seed});
+TEST_P(FollowOrderParaphrase, SucceedsOnTheSeedRange) {
+  std::string failures;
+  EpisodeOptions o{.task = "follow_order", .level = "L1", .instruction = GetParam()};
+  EXPECT_GE(Successes(o, 0, 9, failures), 8) << failures;
 }
 INSTANTIATE_TEST_SUITE_P(
     FollowOrder, FollowOrderParaphrase,
@@ -505,7 +510,9 @@ int AdjectiveSuccesses(const std::string& task, const std::string& instruction,
   int n = 0;
   for (uint64_t seed = 0; seed < kAdjectiveSeeds; ++seed) {
     EpisodeRecord r = Run({task, instruction, "multi", seed, level});
-    if (r.success) EXPECT_EQ(r.attempts, 1) << "seed " << seed;
+    if (r.success) {
+      EXPECT_EQ(r.attempts, 1) << "seed " << seed;
+    }
     n += r.success;
   }
   return n;
