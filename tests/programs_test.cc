@@ -4,7 +4,10 @@
 //
 // Each tests/programs/*.py opens with header comments:
 //   # task: rotate              the task it is written for
-//   # seeds: 0-4                the seeds it must succeed on (default 0-4)
+//   # seeds: 0-4                the seeds it runs on (default 0-4)
+//   # floor: 9                  optional: how many of them it must succeed on (default all), the
+//                               rate measured on a range taken whole rather than seeds picked
+//                               around its failures
 //   # modality: text            optional, default multi
 //   # level: L4                 optional, default L1 (for a task L1 lacks)
 //   # expect: line 7: NameError: name 'Foo' is not defined
@@ -31,6 +34,7 @@ namespace {
 struct Program {
   std::string name, path, text, task, modality = "multi", expect, level = "L1";
   std::vector<uint64_t> seeds = {0, 1, 2, 3, 4};
+  size_t floor = 0;  // successes it needs; every seed when 0
 };
 
 std::string HeaderValue(const std::string& text, const std::string& key) {
@@ -59,6 +63,9 @@ std::vector<Program> LoadCorpus() {
     if (std::string l = HeaderValue(p.text, "level"); !l.empty()) p.level = l;
     if (std::string seeds = HeaderValue(p.text, "seeds"); !seeds.empty()) {
       p.seeds = bench::ParseSeeds(seeds);
+    }
+    if (std::string floor = HeaderValue(p.text, "floor"); !floor.empty()) {
+      p.floor = std::stoul(floor);
     }
     corpus.push_back(p);
   }
@@ -111,10 +118,15 @@ TEST_P(Corpus, RunsAsExpected) {
     EXPECT_EQ(r.failure.value_or(""), "script: " + p.expect);
     return;
   }
+  size_t successes = 0;
+  std::string failures;
   for (uint64_t seed : p.seeds) {
     agent::EpisodeRecord r = RunProgram(p, seed);
-    EXPECT_TRUE(r.success) << p.name << " seed " << seed << ": " << r.failure.value_or("");
+    successes += r.success;
+    if (!r.success) failures += " seed " + std::to_string(seed) + ": " + r.failure.value_or("");
   }
+  size_t needed = p.floor > 0 ? p.floor : p.seeds.size();
+  EXPECT_GE(successes, needed) << p.name << " failed" << failures;
 }
 
 INSTANTIATE_TEST_SUITE_P(Programs, Corpus, testing::ValuesIn(LoadCorpus()),

@@ -1,6 +1,7 @@
 # task: novel_adj_and_noun
 # level: L4
-# seeds: 0-6,8,9
+# seeds: 0-9
+# floor: 9
 # 08's instruction: the nouns name the images, the examples show the adjective. The two objects
 # of the dax's shape are sorted by height when the examples differ in height (front views), else
 # by lightness, and the examples say which end is <<novel_adj>>. (Seed 7's base image retrieves

@@ -1,5 +1,6 @@
 # task: follow_order
-# seeds: 0,2-5
+# seeds: 0-5
+# floor: 5
 # (seed 1 stacks a letter A on another: the segmenter fills the top one's hole with the lower
 # one seen through it, and the grasp lands in the hole; docs/benchmark.md)
 def main() -> dict:

@@ -1,5 +1,6 @@
 # task: follow_order
-# seeds: 0,2-5
+# seeds: 0-5
+# floor: 5
 # (seed 1: see t11_loops.py)
 import math
 
