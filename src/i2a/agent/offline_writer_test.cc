@@ -504,7 +504,8 @@ int HeightWordSeeds(const std::string& task, const std::string& level) {
   return n;
 }
 
-// how many of seeds 0-9 the instruction carries out (each success with the writer's first program)
+// how many of seeds 0-9 the instruction carries out (each success with the writer's first
+// program, whose verify() looked again and saw an object of the dragged shape in the base)
 int AdjectiveSuccesses(const std::string& task, const std::string& instruction,
                        const std::string& level) {
   int n = 0;
@@ -512,20 +513,22 @@ int AdjectiveSuccesses(const std::string& task, const std::string& instruction,
     EpisodeRecord r = Run({task, instruction, "multi", seed, level});
     if (r.success) {
       EXPECT_EQ(r.attempts, 1) << "seed " << seed;
+      bool seen_done = !r.verifications.empty() && r.verifications.back().done == true;
+      EXPECT_TRUE(seen_done) << "seed " << seed;
     }
     n += r.success;
   }
   return n;
 }
 
-// the floors are the rates measured on these seeds (docs/benchmark.md has 100-episode rates):
-// novel_adj carries out all ten; novel_adj_and_noun nine (seed 7's base is not retrieved)
+// the floor is the rate measured on these seeds (docs/benchmark.md has 100-episode rates):
+// both tasks carry out all ten since neutral-grey images are matched by their outlines (before,
+// novel_adj_and_noun's seed 7 retrieved no base)
 class NovelAdjectiveParaphrase : public testing::TestWithParam<AdjectiveCase> {};
 TEST_P(NovelAdjectiveParaphrase, Succeeds) {
   const AdjectiveCase& c = GetParam();
   EXPECT_GE(HeightWordSeeds(c.task, c.level), 2);
-  int floor = std::string(c.task) == "novel_adj" ? 10 : 9;
-  EXPECT_GE(AdjectiveSuccesses(c.task, c.instruction, c.level), floor);
+  EXPECT_GE(AdjectiveSuccesses(c.task, c.instruction, c.level), 10);
 }
 INSTANTIATE_TEST_SUITE_P(
     NovelAdjective, NovelAdjectiveParaphrase,
@@ -549,7 +552,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(OfflineWriterEpisode, NovelAdjectiveAndNounsAsVimaSaysThem) {
   // 08's own instruction, which defines the nouns before the comparisons
-  EXPECT_GE(AdjectiveSuccesses("novel_adj_and_noun", "", "L4"), 9);
+  EXPECT_GE(AdjectiveSuccesses("novel_adj_and_noun", "", "L4"), 10);
 }
 
 TEST(OfflineWriterEpisode, AComparisonOfObjectsNamedInWordsIsRefused) {

@@ -194,7 +194,7 @@ TEST(ResolvePickPlace, HoldsARingOnItsBandAndPutsItsCentreOnTheTarget) {
   Mask ring = Empty();
   cv::circle(ring, {128, 64}, 12, 255, 4);
   std::array<double, 2> target = {0.45, -0.1};
-  world::Action a = ResolvePickPlace(ring, target, 0, kWide, Camera());
+  world::Action a = ResolvePickPlace(ring, ring, target, 0, kWide, Camera());
   PixelXY grasp = GraspPixel(ring);
   EXPECT_NE(ring.at<uint8_t>(static_cast<int>(grasp.row), static_cast<int>(grasp.col)), 0);
   std::array<double, 2> g = Table(grasp), c = Table(MaskCentre(ring));
@@ -210,7 +210,7 @@ TEST(ResolvePickPlace, TurnsTheGraspOffsetWithTheObject) {
   cv::circle(ring, {128, 64}, 12, 255, 4);
   std::array<double, 2> target = {0.45, -0.1};
   double turn = M_PI / 2;
-  world::Action a = ResolvePickPlace(ring, target, turn, kWide, Camera());
+  world::Action a = ResolvePickPlace(ring, ring, target, turn, kWide, Camera());
   std::array<double, 2> g = Table(GraspPixel(ring)), c = Table(MaskCentre(ring));
   // a quarter turn counter-clockwise takes (dx, dy) to (-dy, dx)
   EXPECT_NEAR(a.pose1_position[0] - target[0], -(g[1] - c[1]), 1e-9);
@@ -218,11 +218,35 @@ TEST(ResolvePickPlace, TurnsTheGraspOffsetWithTheObject) {
   EXPECT_EQ(a.pose1_rotation, world::Action::Simple({0, 0}, 0, {0, 0}, turn).pose1_rotation);
 }
 
+// a tall letter seen from above: its mask holds its bowl, where the table shows in the shade of
+// its walls (the shadow grey, 41, against the lit table's 50); the grasp goes to the strokes
+TEST(ResolvePickPlace, HoldsAnObjectOnItsMaterialNotWhereTheTableShowsThroughIt) {
+  Image view(world::kImageHeight, world::kImageWidth, CV_8UC3, cv::Scalar(50, 50, 50));
+  view(cv::Rect(0, 0, 40, 10)).setTo(cv::Scalar(41, 41, 41));  // a shadow on the table
+  Mask object = Box(50, 110, 30, 30);
+  Mask bowl = Box(54, 114, 18, 22);
+  view.setTo(cv::Scalar(200, 120, 170), object);
+  view.setTo(cv::Scalar(41, 41, 41), bowl);
+  Mask material = MaterialOf(object, view);
+  EXPECT_EQ(cv::countNonZero(material), cv::countNonZero(object) - cv::countNonZero(bowl));
+  world::Action a = ResolvePickPlace(object, material, {0.45, -0.1}, 0, kWide, Camera());
+  world::PixelPoint grasp = Camera().WorldToPixel(a.pose0_position[0], a.pose0_position[1]);
+  EXPECT_EQ(bowl.at<uint8_t>(static_cast<int>(grasp.row), static_cast<int>(grasp.col)), 0);
+  EXPECT_NE(object.at<uint8_t>(static_cast<int>(grasp.row), static_cast<int>(grasp.col)), 0);
+  // with the mask as its material the deepest point is in the bowl, where the cup holds nothing
+  world::Action blind = ResolvePickPlace(object, object, {0.45, -0.1}, 0, kWide, Camera());
+  grasp = Camera().WorldToPixel(blind.pose0_position[0], blind.pose0_position[1]);
+  EXPECT_NE(bowl.at<uint8_t>(static_cast<int>(grasp.row), static_cast<int>(grasp.col)), 0);
+  // an object mostly of the table's own grey keeps its whole mask
+  Image grey(world::kImageHeight, world::kImageWidth, CV_8UC3, cv::Scalar(50, 50, 50));
+  EXPECT_EQ(cv::countNonZero(MaterialOf(object, grey)), cv::countNonZero(object));
+}
+
 TEST(ResolvePickPlace, ClampsBothPosesToTheBounds) {
   Mask object = Box(60, 120, 10, 10);
   std::array<double, 2> c = Table(MaskCentre(object));
   ActionObject::Bounds tight{c[0] + 0.01, c[0] + 0.2, c[1] - 0.2, c[1] + 0.2};
-  world::Action a = ResolvePickPlace(object, {5, -5}, 0, tight, Camera());
+  world::Action a = ResolvePickPlace(object, object, {5, -5}, 0, tight, Camera());
   EXPECT_DOUBLE_EQ(a.pose0_position[0], tight.x_min);
   EXPECT_DOUBLE_EQ(a.pose1_position[0], tight.x_max);
   EXPECT_DOUBLE_EQ(a.pose1_position[1], tight.y_min);

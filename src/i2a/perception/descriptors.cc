@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 namespace i2a::perception {
@@ -26,6 +27,11 @@ constexpr double kMinHole = 3;
 constexpr double kHoleCost = 0.7, kSoliditySpread = 0.08, kElongationSpread = 0.15,
                  kCompactnessSpread = 0.08, kAngularSpread = 0.04, kAreaSpread = 0.2,
                  kShapeScale = 4;
+// outline distance: the mean gap between two aligned outlines (in units of the square root of
+// the hull's area) that costs a factor e, and the difference in how much of the hull the mask
+// covers that does (wide: a texture's holes or a piece cut out change it a little, a ring's hole
+// a lot); the size term is the shape distance's
+constexpr double kOutlineSpread = 0.05, kCoverSpread = 0.25;
 
 // the position of `v` among `bins` bins of width `step` from `low`, as the lower bin and the
 // weight of the upper one (linear interpolation between bin centres)
@@ -66,6 +72,39 @@ std::array<double, 5> AngularHarmonics(const Mask& mask, cv::Point2d centre) {
   std::array<double, 5> h{};
   for (int k = 0; k < 5; ++k) h[k] = total > 0 ? std::abs(sum[k]) / total : 0;
   return h;
+}
+
+// how far the mask reaches from `centre` in each of kOutlineRays directions, over `unit`; a
+// direction no pixel lies in (a thin shape, a centre off the mask) takes the mean of its nearest
+// filled neighbours
+std::array<float, kOutlineRays> Outline(const Mask& mask, cv::Point2d centre, double unit) {
+  std::array<float, kOutlineRays> reach{};
+  std::array<bool, kOutlineRays> seen{};
+  for (int r = 0; r < mask.rows; ++r) {
+    const uint8_t* m = mask.ptr<uint8_t>(r);
+    for (int c = 0; c < mask.cols; ++c) {
+      if (!m[c]) continue;
+      double dx = c - centre.x, dy = r - centre.y;
+      double turn = std::atan2(dy, dx) / (2 * M_PI) + 1;
+      int ray = static_cast<int>(std::lround(turn * kOutlineRays)) % kOutlineRays;
+      float radius = static_cast<float>(std::sqrt(dx * dx + dy * dy) + 0.5);
+      reach[ray] = std::max(reach[ray], radius);
+      seen[ray] = true;
+    }
+  }
+  std::array<float, kOutlineRays> filled = reach;
+  for (int i = 0; i < kOutlineRays; ++i) {
+    if (seen[i]) continue;
+    int before = 1, after = 1;
+    while (before < kOutlineRays && !seen[(i - before + kOutlineRays) % kOutlineRays]) ++before;
+    while (after < kOutlineRays && !seen[(i + after) % kOutlineRays]) ++after;
+    if (before == kOutlineRays) break;  // no pixel at all
+    float a = reach[(i - before + kOutlineRays) % kOutlineRays],
+          b = reach[(i + after) % kOutlineRays];
+    filled[i] = (a * after + b * before) / (before + after);
+  }
+  for (float& f : filled) f = static_cast<float>(f / unit);
+  return filled;
 }
 
 ColourHistogram ColourOfLab(const Image& lab, const Mask& mask) {
@@ -173,7 +212,16 @@ ShapeStats ShapeOf(const Mask& mask, double scale) {
   double hu[7];
   cv::HuMoments(m, hu);
   s.hu[0] = std::log10(std::max(hu[0], 1e-12));
-  s.angular = AngularHarmonics(mask, {m.m10 / m.m00, m.m01 / m.m00});
+  cv::Point2d centre(m.m10 / m.m00, m.m01 / m.m00);
+  s.angular = AngularHarmonics(mask, centre);
+  // the outline is read from the convex hull's centroid, in units of the square root of its
+  // area: a piece the segmenter cut out of the object (a pan's inner pattern) moves the mask's
+  // centroid and shrinks its area, but not its hull
+  cv::Moments hm = cv::moments(hull);
+  bool hull_ok = hm.m00 > 1;
+  cv::Point2d hull_centre = hull_ok ? cv::Point2d(hm.m10 / hm.m00, hm.m01 / hm.m00) : centre;
+  s.hull_area = (hull_ok ? hm.m00 : area) / (scale * scale);
+  s.outline = Outline(mask, hull_centre, std::sqrt(hull_ok ? hm.m00 : std::max(area, 1.0)));
   return s;
 }
 
@@ -231,6 +279,22 @@ double ShapeSimilarity(const ShapeStats& a, const ShapeStats& b, bool with_size)
   }
   if (with_size && a.area > 0 && b.area > 0) d += std::abs(std::log(a.area / b.area)) / kAreaSpread;
   return std::exp(-d / kShapeScale);
+}
+
+double OutlineSimilarity(const ShapeStats& a, const ShapeStats& b) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int turn = 0; turn < kOutlineRays; ++turn) {
+    double gap = 0;
+    for (int i = 0; i < kOutlineRays; ++i) {
+      gap += std::abs(a.outline[i] - b.outline[(i + turn) % kOutlineRays]);
+    }
+    best = std::min(best, gap / kOutlineRays);
+  }
+  double size = a.hull_area > 0 && b.hull_area > 0
+                    ? std::abs(std::log(a.hull_area / b.hull_area)) / kAreaSpread
+                    : 0;
+  double cover = std::abs(a.solidity - b.solidity) / kCoverSpread;
+  return std::exp(-best / kOutlineSpread - cover - size / kShapeScale);
 }
 
 }  // namespace i2a::perception

@@ -6,7 +6,11 @@
 // changes inside the object (edge density) and how the edge directions line up (stripes run one
 // way, a checkerboard two ways at right angles, dots and swirls every way), from the 2nd and
 // 4th circular harmonics of the gradient directions. Shape: area, holes, solidity, elongation,
-// the first Hu moment and how strongly the mask repeats every 360/k degrees (k = 2..6).
+// the first Hu moment, how strongly the mask repeats every 360/k degrees (k = 2..6), and its
+// outline: how far the mask reaches from its hull's centroid in each of 72 directions. It is
+// what an object without its texture is matched by (OutlineSimilarity): it needs no model of any
+// shape, so it serves shapes never seen before, and it ignores what a texture does to the mask
+// inside the outline (speckle holes, the gaps between a pallet's slats, a pan's inner piece).
 //
 //   perception::Descriptor a = perception::Describe(crop), b = perception::Describe(other);
 //   double s = perception::ColourSimilarity(a.colour, b.colour) * ShapeSimilarity(a.shape, ...);
@@ -34,6 +38,9 @@ struct PatternStats {
   double grid = 0;          // 4th harmonic: 1 for edges at right angles only (and stripes)
 };
 
+// directions the outline is read in
+inline constexpr int kOutlineRays = 72;
+
 struct ShapeStats {
   double area = 0;             // pixels, in a 128-row view (areas of larger views are scaled down)
   int holes = 0;               // holes larger than a few pixels
@@ -41,6 +48,10 @@ struct ShapeStats {
   double elongation = 1;       // sqrt of the ratio of the inertia axes, >= 1
   std::array<double, 4> hu{};  // log10 |Hu moment| 1..4, sign-free
   std::array<double, 5> angular{};  // k-fold symmetry around the centroid, k = 2..6 (0..1)
+  double hull_area = 0;             // pixels in a 128-row view, of the convex hull of the outline
+  // the farthest mask pixel from the convex hull's centroid in each direction (ray i at i * 5
+  // degrees), over the square root of the hull's area: unchanged by the object's size
+  std::array<float, kOutlineRays> outline{};
 };
 
 struct Descriptor {
@@ -66,5 +77,9 @@ double ChromaSimilarity(const ColourHistogram& a, const ColourHistogram& b);
 double PatternSimilarity(const PatternStats& a, const PatternStats& b);
 // `with_size` compares areas too (two images at the same scale)
 double ShapeSimilarity(const ShapeStats& a, const ShapeStats& b, bool with_size);
+// how alike two outlines are at the turn that aligns them best (objects lie at any yaw), times
+// how alike the shares of their hulls the masks cover are (a ring is no round) and the sizes of
+// their hulls (two images from the same cameras)
+double OutlineSimilarity(const ShapeStats& a, const ShapeStats& b);
 
 }  // namespace i2a::perception

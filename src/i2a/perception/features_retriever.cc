@@ -28,10 +28,12 @@ double ImageSimilarity(const Descriptor& a, const Descriptor& b) {
   return s < kImageFloor ? 0 : s;
 }
 
-// how alike two crops' shapes are, for a query that shows a shape only (no texture to compare)
+// how alike two crops' shapes are, for a query that shows a shape only (no texture to compare):
+// by their outlines, which a texture's speckle holes, a pallet's slats or a pan's inner piece
+// cut off by the segmenter leave alone, where a count of holes does not
 double ShapeOnlySimilarity(const Descriptor& query, const Descriptor& d) {
   if (d.empty) return 0;
-  double s = ShapeSimilarity(query.shape, d.shape, true);
+  double s = OutlineSimilarity(query.shape, d.shape);
   return s < kImageFloor ? 0 : s;
 }
 

@@ -122,6 +122,40 @@ TEST(FeaturesRetriever, AnUntexturedImageQueryMeansItsShape) {
   EXPECT_NE(Retrieve(*r, crops, Query::Image(Drawn("heart", "red", 0, 64, 64))), 1);
 }
 
+// `crop` with a hole of a pixel every `step` pixels inside its mask, as a texture's speckle or a
+// pallet's slats leave the segmenter's mask of an object seen from above
+Crop Speckled(Crop crop, int step) {
+  for (int r = step / 2; r < crop.mask.rows; r += step) {
+    for (int c = step / 2; c < crop.mask.cols; c += step) {
+      bool inside = crop.mask.at<uint8_t>(r - 1, c) && crop.mask.at<uint8_t>(r + 1, c) &&
+                    crop.mask.at<uint8_t>(r, c - 1) && crop.mask.at<uint8_t>(r, c + 1);
+      if (inside) crop.mask.at<uint8_t>(r, c) = 0;
+    }
+  }
+  return crop;
+}
+
+// every kind of the catalogue, L3's novel ones among them, is found by its neutral-grey image
+// among all the kinds turned and speckled with holes: the outline needs no model of the shape,
+// and the holes a texture punches in a mask do not count (the shorter block, a block's footprint
+// lower, looks the same from above; the line is a sweeping prop)
+TEST(FeaturesRetriever, AnUntexturedImageFindsEveryKindByItsOutlineWhateverItsHoles) {
+  std::vector<std::string> kinds;
+  for (const assets::ObjectKind& k : assets::Kinds()) {
+    if (k.name != "line" && k.name != "shorter block") kinds.push_back(k.name);
+  }
+  std::vector<Crop> crops;
+  for (size_t i = 0; i < kinds.size(); ++i) {
+    crops.push_back(Speckled(Drawn(kinds[i], "red", 0.3 + 0.7 * i, 64, 128), 4));
+  }
+  auto r = MakeFeaturesRetriever();
+  std::string grey(assets::kNeutralTexture);
+  for (size_t i = 0; i < kinds.size(); ++i) {
+    int found = Retrieve(*r, crops, Query::Image(Drawn(kinds[i], grey, 0, 64, 64)));
+    EXPECT_EQ(kinds[found], kinds[i]);
+  }
+}
+
 TEST(FeaturesRetriever, NeverReturnsAnExcludedCropEvenWhenScoresAreClose) {
   // two copies of the query: equal scores
   std::vector<Crop> crops = {Drawn("cross", "yellow", 0.2, 40, 40),

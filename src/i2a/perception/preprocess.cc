@@ -121,4 +121,17 @@ Mask ForegroundMask(const Image& rgb, const Background& bg) {
   return fg;
 }
 
+Mask TableShowing(const Image& rgb, const Background& bg) {
+  Mask table(rgb.size(), CV_8UC1);
+  for (int r = 0; r < rgb.rows; ++r) {
+    const cv::Vec3b* row = rgb.ptr<cv::Vec3b>(r);
+    uint8_t* t = table.ptr<uint8_t>(r);
+    for (int c = 0; c < rgb.cols; ++c) {
+      bool shade = bg.has_shadow && IsShadowGrey(row[c], bg);
+      t[c] = shade || IsBackground(row[c], bg) ? 255 : 0;
+    }
+  }
+  return table;
+}
+
 }  // namespace i2a::perception

@@ -40,4 +40,9 @@ Image PaintShadows(const Image& rgb, const Background& background, const Mask& s
 // pixels that are not background
 Mask ForegroundMask(const Image& rgb, const Background& background);
 
+// pixels that show the table, lit or in the shadow grey, wherever they lie: also where a mask
+// holds the table seen through a deep hole in the shade of the object's own walls (a tall
+// letter's bowl), which is no shadow touching the table
+Mask TableShowing(const Image& rgb, const Background& background);
+
 }  // namespace i2a::perception

@@ -32,6 +32,9 @@ def <<function>>() -> dict:
     # with 'less' the object to move is the one without it
     less = <<less>>
     dragged_obj = first if first_has_it != less else second
+    # verify() looks at this place again: the object must have left it
+    global picked_mask
+    picked_mask = masks[dragged_obj]
     pick_loc = Pixel2Loc(obj=dragged_obj, masks=masks)
     place_loc = Pixel2Loc(obj=base_obj, masks=masks)
     action = PickPlace(pick=pick_loc, place=place_loc, bounds=BOUNDS)
@@ -39,3 +42,12 @@ def <<function>>() -> dict:
     if not info['success']:
         SaveFailureImage()
     return info
+
+def <<verify>>() -> dict:
+    """Looks again after acting: has the object to move left its place?"""
+    image = GetObsImage(obs)
+    masks = SAM(image=image)
+    for obj in range(len(masks)):
+        if IsInside(obj=obj, base=picked_mask, masks=masks):
+            return {'done': False, 'why': 'an object still stands where the object to move stood'}
+    return {'done': True, 'why': 'the object to move has left its place'}
