@@ -52,9 +52,10 @@ Inside InsideOf(const Mask& object, const Mask& base) {
 Turn TurnAgainst(const Mask& from, const Mask& to, double image_degrees, double tolerance) {
   CheckSameSize(from, to);
   if (Area(from) == 0 || Area(to) == 0) throw script::HostError("ValueError", "the mask is empty");
+  TurnScorer scorer(from, to);
   Turn t;
   for (int degrees = -180; degrees < 180; ++degrees) {
-    double iou = TurnOverlap(from, to, degrees);
+    double iou = scorer.Overlap(degrees);
     t.best_overlap = std::max(t.best_overlap, iou);
     // the distance between the two angles, the short way round
     double apart = std::abs(std::remainder(degrees - image_degrees, 360.0));

@@ -1,11 +1,13 @@
 // The checks' geometry on masks drawn by hand: inside a base's outline, a turn against the one
-// asked (with symmetry), touching a line's box.
+// asked (with symmetry), touching a line's box; the turn's overlap against cv::warpAffine.
 #include "i2a/api/checks.h"
 
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
+#include <random>
 
+#include "i2a/api/mask_geometry.h"
 #include "i2a/script/error.h"
 
 namespace i2a::api {
@@ -54,6 +56,49 @@ TEST(Checks, ATurnMatchesTheOneAskedOrOneItsSymmetryMakesEqual) {
   // within the tolerance
   EXPECT_TRUE(TurnAgainst(bar, Box(64, 150, 8, 40, -80), 90, 12).matches);
   EXPECT_FALSE(TurnAgainst(bar, Box(64, 150, 8, 40, -60), 90, 12).matches);
+}
+
+// the overlap over union as it was first measured: cv::warpAffine turning the whole image
+double WarpedTurnOverlap(const Mask& from, const Mask& to, double degrees) {
+  PixelXY a = MaskCentre(from), b = MaskCentre(to);
+  cv::Mat m = cv::getRotationMatrix2D(
+      cv::Point2f(static_cast<float>(a.col - 0.5), static_cast<float>(a.row - 0.5)), degrees, 1.0);
+  m.at<double>(0, 2) += b.col - a.col;
+  m.at<double>(1, 2) += b.row - a.row;
+  Mask turned;
+  cv::warpAffine(from, turned, m, to.size(), cv::INTER_NEAREST);
+  int overlap = cv::countNonZero(turned & to);
+  int total = cv::countNonZero(turned) + cv::countNonZero(to) - overlap;
+  return total > 0 ? static_cast<double>(overlap) / total : 0.0;
+}
+
+// a blob of a few ellipses and boxes around (row, col), some of it maybe off the image
+Mask Blob(std::mt19937& rng, int row, int col) {
+  Mask m = Blank();
+  std::uniform_int_distribution<int> offset(-12, 12), size(2, 14), angle(0, 179);
+  for (int i = 0; i < 3; ++i) {
+    cv::Point at(col + offset(rng), row + offset(rng));
+    cv::ellipse(m, at, cv::Size(size(rng), size(rng)), angle(rng), 0, 360, 255, cv::FILLED);
+    m |= Box(row + offset(rng), col + offset(rng), size(rng), size(rng), angle(rng));
+  }
+  return m;
+}
+
+TEST(Checks, TurnOverlapCountsExactlyThePixelsWarpAffineTurns) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> row(0, 127), col(0, 255);
+  for (int pair = 0; pair < 12; ++pair) {
+    Mask from = Blob(rng, row(rng), col(rng));
+    // the second near the first and turned, or anywhere (a turn that lands off the image)
+    Mask to = pair % 3 ? Blob(rng, row(rng), col(rng)) : from.clone();
+    if (!cv::countNonZero(from) || !cv::countNonZero(to)) continue;
+    TurnScorer scorer(from, to);
+    for (double degrees = -180; degrees < 180; degrees += pair % 2 ? 1 : 7.25) {
+      ASSERT_EQ(scorer.Overlap(degrees), WarpedTurnOverlap(from, to, degrees))
+          << "pair " << pair << ", " << degrees << " degrees";
+    }
+  }
+  EXPECT_THROW(TurnScorer(Blank(), Box(64, 100, 8, 40)), script::HostError);
 }
 
 TEST(Checks, TouchingALineIsAnyPixelOnItsBoxButTheLinesOwn) {

@@ -1,5 +1,6 @@
 #include "i2a/api/mask_geometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -91,25 +92,90 @@ Mask ChangedBlob(const Image& before, const Image& after, const Mask& region, in
   return blob;
 }
 
-double TurnOverlap(const Mask& from, const Mask& to, double degrees) {
-  PixelXY a = MaskCentre(from), b = MaskCentre(to);
-  // OpenCV's positive angle turns counter-clockwise as the image is shown (rows down)
-  cv::Mat m = cv::getRotationMatrix2D(
+TurnScorer::TurnScorer(const Mask& from, const Mask& to)
+    : from_(from),
+      to_(to),
+      from_centre_(MaskCentre(from)),
+      to_centre_(MaskCentre(to)),
+      from_box_(cv::boundingRect(from)),
+      to_area_(cv::countNonZero(to)) {}
+
+double TurnScorer::Overlap(double degrees) const {
+  // the turn about from's centroid moved onto to's, as cv::warpAffine is given it
+  const PixelXY& a = from_centre_;
+  const PixelXY& b = to_centre_;
+  cv::Mat turn = cv::getRotationMatrix2D(
       cv::Point2f(static_cast<float>(a.col - 0.5), static_cast<float>(a.row - 0.5)), degrees, 1.0);
-  m.at<double>(0, 2) += b.col - a.col;
-  m.at<double>(1, 2) += b.row - a.row;
-  Mask turned;
-  cv::warpAffine(from, turned, m, to.size(), cv::INTER_NEAREST);
-  int overlap = cv::countNonZero(turned & to);
-  int total = cv::countNonZero(turned) + cv::countNonZero(to) - overlap;
+  turn.at<double>(0, 2) += b.col - a.col;
+  turn.at<double>(1, 2) += b.row - a.row;
+  const double* m = turn.ptr<double>();
+  // cv::warpAffine's own inverse, term for term, so that every pixel lands where it lands there
+  double d = m[0] * m[4] - m[1] * m[3];
+  d = d != 0 ? 1. / d : 0;
+  double inv[6] = {m[4] * d, m[1] * -d, 0, m[3] * -d, m[0] * d, 0};
+  inv[2] = -inv[0] * m[2] - inv[1] * m[5];
+  inv[5] = -inv[3] * m[2] - inv[4] * m[5];
+  // only pixels near where from's box lands can take its material
+  cv::Rect reach = LandingBox(m) & cv::Rect(0, 0, to_.cols, to_.rows);
+  // cv::warpAffine's nearest sampling: source coordinates in fixed point with 10 bits of
+  // fraction, the column term per column and the row term per row, rounded to nearest even
+  constexpr int kBits = 10;
+  constexpr double kScale = 1 << kBits;
+  std::vector<int> col_x(reach.width), col_y(reach.width);
+  for (int i = 0; i < reach.width; ++i) {
+    int x = reach.x + i;
+    col_x[i] = static_cast<int>(std::lrint(inv[0] * x * kScale));
+    col_y[i] = static_cast<int>(std::lrint(inv[3] * x * kScale));
+  }
+  constexpr int kHalf = 1 << (kBits - 1);
+  int turned = 0, overlap = 0;
+  for (int y = reach.y; y < reach.y + reach.height; ++y) {
+    int row_x = static_cast<int>(std::lrint((inv[1] * y + inv[2]) * kScale)) + kHalf;
+    int row_y = static_cast<int>(std::lrint((inv[4] * y + inv[5]) * kScale)) + kHalf;
+    const uchar* target = to_.ptr<uchar>(y) + reach.x;
+    for (int i = 0; i < reach.width; ++i) {
+      int sx = (row_x + col_x[i]) >> kBits;
+      int sy = (row_y + col_y[i]) >> kBits;
+      if (!from_box_.contains(cv::Point(sx, sy))) continue;
+      uchar material = from_.at<uchar>(sy, sx);
+      if (!material) continue;
+      ++turned;
+      if (material & target[i]) ++overlap;
+    }
+  }
+  int total = turned + to_area_ - overlap;
   return total > 0 ? static_cast<double>(overlap) / total : 0.0;
 }
 
+cv::Rect TurnScorer::LandingBox(const double* m) const {
+  // from's box a pixel wider each way, its corners turned, and two pixels of margin for rounding
+  double x0 = from_box_.x - 1, y0 = from_box_.y - 1;
+  double x1 = from_box_.x + from_box_.width + 1, y1 = from_box_.y + from_box_.height + 1;
+  double lo_x = 1e9, lo_y = 1e9, hi_x = -1e9, hi_y = -1e9;
+  for (double x : {x0, x1}) {
+    for (double y : {y0, y1}) {
+      double tx = m[0] * x + m[1] * y + m[2], ty = m[3] * x + m[4] * y + m[5];
+      lo_x = std::min(lo_x, tx);
+      hi_x = std::max(hi_x, tx);
+      lo_y = std::min(lo_y, ty);
+      hi_y = std::max(hi_y, ty);
+    }
+  }
+  int left = static_cast<int>(std::floor(lo_x)) - 2, top = static_cast<int>(std::floor(lo_y)) - 2;
+  int right = static_cast<int>(std::ceil(hi_x)) + 2, bottom = static_cast<int>(std::ceil(hi_y)) + 2;
+  return cv::Rect(left, top, right - left + 1, bottom - top + 1);
+}
+
+double TurnOverlap(const Mask& from, const Mask& to, double degrees) {
+  return TurnScorer(from, to).Overlap(degrees);
+}
+
 double MaskTurnDegrees(const Mask& from, const Mask& to) {
+  TurnScorer scorer(from, to);
   double best_iou = -1;
   int best = 0;
   for (int degrees = -180; degrees < 180; ++degrees) {
-    double iou = TurnOverlap(from, to, degrees);
+    double iou = scorer.Overlap(degrees);
     if (iou > best_iou) {
       best_iou = iou;
       best = degrees;

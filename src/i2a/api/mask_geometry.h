@@ -33,6 +33,30 @@ double MaskTurnDegrees(const Mask& from, const Mask& to);
 // the overlap over union of mask `from` turned by `degrees` (counter-clockwise in the image)
 // about its centroid and moved onto `to`'s centroid, with `to`
 double TurnOverlap(const Mask& from, const Mask& to, double degrees);
+
+// TurnOverlap for many turns of the same two masks: the centroids, from's box and to's area
+// once, and each turn visits only the pixels where from's box lands. Its pixels are exactly
+// those cv::warpAffine (INTER_NEAREST, OpenCV 4) turns the whole image into, at a few per cent of
+// the cost:
+//   TurnScorer scorer(before, after);
+//   for (int d = -180; d < 180; ++d) best = std::max(best, scorer.Overlap(d));
+// The masks are held by reference and must outlive the scorer. Throws HostError ValueError for
+// an empty mask.
+class TurnScorer {
+ public:
+  TurnScorer(const Mask& from, const Mask& to);
+  double Overlap(double degrees) const;
+
+ private:
+  // the destination pixels that can take material from from's box under the turn `m`
+  cv::Rect LandingBox(const double* m) const;
+
+  const Mask& from_;
+  const Mask& to_;
+  PixelXY from_centre_, to_centre_;
+  cv::Rect from_box_;
+  int to_area_;
+};
 // the pixel farthest from every obstacle pixel and from the image border, if it is at least
 // `clearance` pixels from them
 std::optional<PixelXY> FreestPixel(const Mask& obstacles, double clearance);
