@@ -386,12 +386,12 @@ struct Api::Impl {
     std::vector<std::string> out(crops.size());
     if (crops.empty()) return out;
     Stopwatch t;
-    for (const std::string& name : names) {
-      std::vector<double> scores = retriever.Scores(crops, perception::Query::Text(name));
+    std::vector<std::vector<double>> scores = retriever.TextScores(crops, names);
+    for (size_t n = 0; n < names.size(); ++n) {
       for (size_t i = 0; i < crops.size(); ++i) {
-        if (scores[i] > best[i]) {
-          best[i] = scores[i];
-          out[i] = name;
+        if (scores[n][i] > best[i]) {
+          best[i] = scores[n][i];
+          out[i] = names[n];
         }
       }
     }

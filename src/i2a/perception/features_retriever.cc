@@ -71,20 +71,30 @@ class FeaturesRetriever : public Retriever {
   std::string name() const override { return "features"; }
 
   std::vector<double> Scores(const std::vector<Crop>& crops, const Query& query) const override {
+    if (query.is_text()) return TextScores(crops, {query.text}).front();
     std::vector<Descriptor> described = DescribeAll(crops);
     std::vector<double> scores;
-    if (query.is_text()) {
-      TextQuery q = ParseTextQuery(query.text, vocabulary_);
+    Descriptor q = Describe(*query.image);
+    bool shape_only = ShowsShapeOnly(q);
+    for (const Descriptor& d : described) {
+      scores.push_back(shape_only ? ShapeOnlySimilarity(q, d) : ImageSimilarity(q, d));
+    }
+    return scores;
+  }
+
+  std::vector<std::vector<double>> TextScores(
+      const std::vector<Crop>& crops, const std::vector<std::string>& texts) const override {
+    std::vector<Described> described;
+    described.reserve(crops.size());
+    for (const Crop& c : crops) described.push_back({Describe(c), {}, {}});
+    std::vector<std::vector<double>> scores;
+    for (const std::string& text : texts) {
+      TextQuery q = ParseTextQuery(text, vocabulary_);
       if (q.Empty()) {
-        throw NoMatch("'" + query.text + "' names no colour, texture or shape the retriever knows");
+        throw NoMatch("'" + text + "' names no colour, texture or shape the retriever knows");
       }
-      for (const Descriptor& d : described) scores.push_back(TextScore(d, q));
-    } else {
-      Descriptor q = Describe(*query.image);
-      bool shape_only = ShowsShapeOnly(q);
-      for (const Descriptor& d : described) {
-        scores.push_back(shape_only ? ShapeOnlySimilarity(q, d) : ImageSimilarity(q, d));
-      }
+      std::vector<double>& row = scores.emplace_back();
+      for (Described& d : described) row.push_back(TextScore(d, q));
     }
     return scores;
   }
@@ -107,21 +117,33 @@ class FeaturesRetriever : public Retriever {
     return d;
   }
 
-  double TextScore(const Descriptor& d, const TextQuery& q) const {
+  // a crop's descriptor with its logits over the vocabulary's textures and kinds, each list
+  // computed when a query first needs it: they do not depend on the query
+  struct Described {
+    Descriptor d;
+    std::vector<double> texture_logits, kind_logits;
+  };
+
+  double TextScore(Described& c, const TextQuery& q) const {
+    const Descriptor& d = c.d;
     if (d.empty) return 0;
     double score = 1;
     if (!q.textures.empty()) {
-      std::vector<double> logits;
-      for (const TextureWord& t : vocabulary_.textures) logits.push_back(TextureLogit(d, t));
-      score *= Share(logits, q.textures);
+      if (c.texture_logits.empty()) {
+        for (const TextureWord& t : vocabulary_.textures) {
+          c.texture_logits.push_back(TextureLogit(d, t));
+        }
+      }
+      score *= Share(c.texture_logits, q.textures);
     }
     if (!q.kinds.empty()) {
-      std::vector<double> logits;
-      for (const KindWord& k : vocabulary_.kinds) {
-        double similarity = ShapeSimilarity(d.shape, k.shape, true);
-        logits.push_back(std::log(std::max(similarity, 1e-300)) / kShapeTemperature);
+      if (c.kind_logits.empty()) {
+        for (const KindWord& k : vocabulary_.kinds) {
+          double similarity = ShapeSimilarity(d.shape, k.shape, true);
+          c.kind_logits.push_back(std::log(std::max(similarity, 1e-300)) / kShapeTemperature);
+        }
       }
-      score *= Share(logits, q.kinds);
+      score *= Share(c.kind_logits, q.kinds);
     }
     return score < kTextFloor ? 0 : score;
   }

@@ -1,5 +1,6 @@
 // The features retriever: reading text queries, descriptors unchanged by turning an object,
-// image and text queries on drawn catalogue footprints, exclusions and NoMatch.
+// image and text queries on drawn catalogue footprints, many text queries at once, exclusions and
+// NoMatch.
 #include "i2a/perception/features_retriever.h"
 
 #include <gtest/gtest.h>
@@ -105,6 +106,21 @@ TEST(FeaturesRetriever, ImageAndTextQueries) {
   EXPECT_EQ(Retrieve(*r, crops, Query::Text("the red pentagon")), 2);
   EXPECT_EQ(Retrieve(*r, crops, Query::Text("the green object")), 0);
   EXPECT_EQ(Retrieve(*r, crops, Query::Text("blue bowl")), 3);
+}
+
+// many text queries at once score as each does alone, whatever they ask of the same crops
+TEST(FeaturesRetriever, TextQueriesTogetherScoreAsEachAlone) {
+  std::vector<Crop> crops = {Drawn("heart", "green", 0.4, 40, 40),
+                             Drawn("pentagon", "red", 0.9, 90, 200),
+                             Drawn("bowl", "blue", 0, 64, 128)};
+  auto r = MakeFeaturesRetriever();
+  Names texts = {"red", "the green heart", "bowl", "polka dot", "blue pentagon", "red"};
+  std::vector<std::vector<double>> together = r->TextScores(crops, texts);
+  ASSERT_EQ(together.size(), texts.size());
+  for (size_t i = 0; i < texts.size(); ++i) {
+    EXPECT_EQ(together[i], r->Scores(crops, Query::Text(texts[i]))) << texts[i];
+  }
+  EXPECT_THROW(r->TextScores(crops, {"red", "xyzzy"}), NoMatch);
 }
 
 // a neutral-grey image shows a shape: the crop of that shape wins whatever it wears, while a

@@ -32,6 +32,10 @@ class Retriever {
   virtual std::string name() const = 0;
   // a score per crop in [0, 1], higher is a better match; 0 means "cannot be this"
   virtual std::vector<double> Scores(const std::vector<Crop>& crops, const Query& query) const = 0;
+  // Scores for many text queries of the same crops (rows texts, columns crops), as Scores gives
+  // them one by one: a backend may describe the crops once for all of them
+  virtual std::vector<std::vector<double>> TextScores(const std::vector<Crop>& crops,
+                                                      const std::vector<std::string>& texts) const;
   // similarity of every crop of `a` to every crop of `b` (rows a, columns b), in [0, 1]
   virtual std::vector<std::vector<double>> Similarity(const std::vector<Crop>& a,
                                                       const std::vector<Crop>& b) const;
