@@ -36,8 +36,9 @@ double TurnOverlap(const Mask& from, const Mask& to, double degrees);
 
 // TurnOverlap for many turns of the same two masks: the centroids, from's box and to's area
 // once, and each turn visits only the pixels where from's box lands. Its pixels are exactly
-// those cv::warpAffine (INTER_NEAREST, OpenCV 4) turns the whole image into, at a few per cent of
-// the cost:
+// those cv::warpAffine (INTER_NEAREST) of OpenCV 4.6, Debian 12's, turns the whole image into
+// (its fixed-point sampling, which later versions' float kernels may not keep), at a few per
+// cent of the cost:
 //   TurnScorer scorer(before, after);
 //   for (int d = -180; d < 180; ++d) best = std::max(best, scorer.Overlap(d));
 // The masks are held by reference and must outlive the scorer. Throws HostError ValueError for
