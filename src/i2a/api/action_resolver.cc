@@ -8,6 +8,7 @@
 
 #include "i2a/api/mask_geometry.h"
 #include "i2a/core/pose.h"
+#include "i2a/perception/preprocess.h"
 #include "i2a/script/error.h"
 #include "i2a/world/model_builder.h"
 #include "i2a/world/workspace.h"
@@ -266,9 +267,16 @@ std::array<double, 2> FreeSpot(const Mask& mask, const std::vector<Mask>& now,
   return ToTable(cam, *spot);
 }
 
-world::Action ResolvePickPlace(const Mask& object, std::array<double, 2> target, double turn,
+Mask MaterialSeen(const Mask& object, const Image& view) {
+  perception::Background bg = perception::EstimateBackground(view);
+  Mask material = object & ~perception::TableGreyMask(view, bg);
+  return cv::countNonZero(material) > 0 ? material : object;
+}
+
+world::Action ResolvePickPlace(const Mask& object, const Mask& material,
+                               std::array<double, 2> target, double turn,
                                const ActionObject::Bounds& bounds, const world::CameraModel& cam) {
-  std::array<double, 2> grasp = ToTable(cam, GraspPixel(object));
+  std::array<double, 2> grasp = ToTable(cam, GraspPixel(material));
   std::array<double, 2> centre = ToTable(cam, MaskCentre(object));
   // the cup turns about the grasp point: place it so that the centre lands on the target
   Vec3 offset = Quat::FromYaw(turn).Rotate({grasp[0] - centre[0], grasp[1] - centre[1], 0});

@@ -8,7 +8,7 @@
 //   const world::CameraModel cam = world::TopCamera(1);
 //   // `bowl` was segmented in `then`; `now` holds the masks of the current view `view`
 //   Mask object = api::PickMaskNow(bowl, &then, now, view);   // the heart put in the bowl
-//   world::Action a = api::ResolvePickPlace(object, {0.5, 0.1}, 0.0, bounds, cam);
+//   world::Action a = api::ResolvePickPlace(object, api::MaterialSeen(object, view), {0.5, 0.1}, 0.0, bounds, cam);
 //   std::array<double, 2> spot = api::FreeSpot(object, now, {{0.5, 0.1}}, cam);
 //   world::Action p = api::ResolvePush(object, {0.5, 0.1}, bounds, cam);
 //   // the centres a block passes on its way round a line's mask, past the objects to avoid
@@ -82,10 +82,18 @@ std::array<double, 2> FreeSpot(const Mask& mask, const std::vector<Mask>& now,
                                const std::vector<std::array<double, 2>>& keep_clear,
                                const world::CameraModel& cam);
 
-// The pick-and-place that holds the object of `object` on its material (GraspPixel) and puts
-// its centre on `target`, turned by `turn` (radians counter-clockwise seen from above; the cup
-// turns about the grasp point). Both poses are clamped to `bounds`.
-world::Action ResolvePickPlace(const Mask& object, std::array<double, 2> target, double turn,
+// The pixels of `object` where `view` shows neither the table grey nor its shadow grey: a mask
+// holds the small background islands inside its outline (a granite speckle), but where two
+// letters are stacked their holes line up and the table shows through both, and a cup let down
+// there holds nothing. The whole mask when no pixel of it is seen as material.
+Mask MaterialSeen(const Mask& object, const Image& view);
+
+// The pick-and-place that holds the object of `object` on its material (GraspPixel, on the
+// pixels of `material`, a part of `object`) and puts its centre on `target`, turned by `turn`
+// (radians counter-clockwise seen from above; the cup turns about the grasp point). Both poses
+// are clamped to `bounds`.
+world::Action ResolvePickPlace(const Mask& object, const Mask& material,
+                               std::array<double, 2> target, double turn,
                                const ActionObject::Bounds& bounds, const world::CameraModel& cam);
 
 // The push that carries the object of `object` so that its centre ends on `place`: the blade

@@ -194,7 +194,7 @@ TEST(ResolvePickPlace, HoldsARingOnItsBandAndPutsItsCentreOnTheTarget) {
   Mask ring = Empty();
   cv::circle(ring, {128, 64}, 12, 255, 4);
   std::array<double, 2> target = {0.45, -0.1};
-  world::Action a = ResolvePickPlace(ring, target, 0, kWide, Camera());
+  world::Action a = ResolvePickPlace(ring, ring, target, 0, kWide, Camera());
   PixelXY grasp = GraspPixel(ring);
   EXPECT_NE(ring.at<uint8_t>(static_cast<int>(grasp.row), static_cast<int>(grasp.col)), 0);
   std::array<double, 2> g = Table(grasp), c = Table(MaskCentre(ring));
@@ -210,7 +210,7 @@ TEST(ResolvePickPlace, TurnsTheGraspOffsetWithTheObject) {
   cv::circle(ring, {128, 64}, 12, 255, 4);
   std::array<double, 2> target = {0.45, -0.1};
   double turn = M_PI / 2;
-  world::Action a = ResolvePickPlace(ring, target, turn, kWide, Camera());
+  world::Action a = ResolvePickPlace(ring, ring, target, turn, kWide, Camera());
   std::array<double, 2> g = Table(GraspPixel(ring)), c = Table(MaskCentre(ring));
   // a quarter turn counter-clockwise takes (dx, dy) to (-dy, dx)
   EXPECT_NEAR(a.pose1_position[0] - target[0], -(g[1] - c[1]), 1e-9);
@@ -222,7 +222,7 @@ TEST(ResolvePickPlace, ClampsBothPosesToTheBounds) {
   Mask object = Box(60, 120, 10, 10);
   std::array<double, 2> c = Table(MaskCentre(object));
   ActionObject::Bounds tight{c[0] + 0.01, c[0] + 0.2, c[1] - 0.2, c[1] + 0.2};
-  world::Action a = ResolvePickPlace(object, {5, -5}, 0, tight, Camera());
+  world::Action a = ResolvePickPlace(object, object, {5, -5}, 0, tight, Camera());
   EXPECT_DOUBLE_EQ(a.pose0_position[0], tight.x_min);
   EXPECT_DOUBLE_EQ(a.pose1_position[0], tight.x_max);
   EXPECT_DOUBLE_EQ(a.pose1_position[1], tight.y_min);

@@ -256,7 +256,8 @@ struct Api::Impl {
       for (const auto& p : PromptScenePlaces()) keep_clear.push_back(p);
       target = FreeSpot(object, now, keep_clear, cam);
     }
-    return ResolvePickPlace(object, target, a.turn(), a.bounds(), cam);
+    return ResolvePickPlace(object, MaterialSeen(object, view.rgb), target, a.turn(), a.bounds(),
+                            cam);
   }
 
   // the dict RobotExecution returns: what the robot knows, never the task's verdict

@@ -121,4 +121,17 @@ Mask ForegroundMask(const Image& rgb, const Background& bg) {
   return fg;
 }
 
+Mask TableGreyMask(const Image& rgb, const Background& bg) {
+  Mask grey(rgb.size(), CV_8UC1);
+  for (int r = 0; r < rgb.rows; ++r) {
+    const cv::Vec3b* row = rgb.ptr<cv::Vec3b>(r);
+    uint8_t* g = grey.ptr<uint8_t>(r);
+    for (int c = 0; c < rgb.cols; ++c) {
+      bool shadow = bg.has_shadow && IsShadowGrey(row[c], bg);
+      g[c] = IsBackground(row[c], bg) || shadow ? 255 : 0;
+    }
+  }
+  return grey;
+}
+
 }  // namespace i2a::perception

@@ -40,4 +40,8 @@ Image PaintShadows(const Image& rgb, const Background& background, const Mask& s
 // pixels that are not background
 Mask ForegroundMask(const Image& rgb, const Background& background);
 
+// pixels of the table's grey or of its shadows' grey wherever they lie, also inside an object's
+// outline (where the table shows through a hole, lit or in shadow)
+Mask TableGreyMask(const Image& rgb, const Background& background);
+
 }  // namespace i2a::perception
