@@ -25,16 +25,24 @@ def look():
     return masks, zone, line, others, swept
 
 
-# places 6 cm apart across the zone: its open side faces from the mask's centroid towards its
-# box's centre; past a line across it (or one mask with it) they are 4 cm inside the open side,
-# else in its middle
-def places_in(masks, zone, line):
+# the zone's extent, the axis its open side faces along and which way (1: towards larger
+# coordinates), and where that side lies: it faces from the mask's centroid towards its box's
+# centre
+def opening(masks, zone):
     box = MaskExtent(obj=zone, masks=masks)
     mid = Pixel2Loc(obj=zone, masks=masks)
     centre = [(box[0][0] + box[0][1]) / 2, (box[1][0] + box[1][1]) / 2]
     axis = 0 if abs(centre[0] - mid.x) > abs(centre[1] - mid.y) else 1
     sign = 1 if centre[axis] > [mid.x, mid.y][axis] else -1
-    depth = box[axis][1 if sign > 0 else 0] - sign * 0.04
+    return box, axis, sign, box[axis][1 if sign > 0 else 0]
+
+
+# places 6 cm apart across the zone; past a line across it (or one mask with it) they are 4 cm
+# inside the open side, else in its middle
+def places_in(masks, zone, line):
+    box, axis, sign, mouth = opening(masks, zone)
+    centre = [(box[0][0] + box[0][1]) / 2, (box[1][0] + box[1][1]) / 2]
+    depth = mouth - sign * 0.04
     if line is not None:
         ends = MaskExtent(obj=line, masks=masks)[axis]
         if not box[axis][0] < (ends[0] + ends[1]) / 2 < box[axis][1]:
@@ -45,6 +53,30 @@ def places_in(masks, zone, line):
         p[1 - axis] = centre[1 - axis] + offset
         places.append(p)
     return places
+
+
+# the objects not to sweep that lie in the zone or less than 3 cm past its open side, where a
+# corner of theirs may count as in it, and for each the places 8 or 12 cm past that side, level
+# with it or 6 cm either way across, it may be pushed to
+def strays(masks, zone, others, swept):
+    box, axis, sign, mouth = opening(masks, zone)
+    out = []
+    for j in others:
+        if j in swept:
+            continue
+        extent = MaskExtent(obj=j, masks=masks)
+        across = extent[1 - axis][1] > box[1 - axis][0] and extent[1 - axis][0] < box[1 - axis][1]
+        if across and sign * (extent[axis][0 if sign > 0 else 1] - mouth) < 0.03:
+            at = Pixel2Loc(obj=j, masks=masks)
+            places = []
+            for beyond in [0.08, 0.12]:
+                for across in [0, -0.06, 0.06]:
+                    place = [at.x, at.y]
+                    place[axis] = mouth + sign * beyond
+                    place[1 - axis] += across
+                    places.append(place)
+            out.append((j, places))
+    return out
 
 
 def <<function>>() -> dict:
@@ -58,6 +90,21 @@ def <<function>>() -> dict:
         def near(j, p, d):
             return abs(at[j].x - p[0]) + abs(at[j].y - p[1]) < d
         todo = [i for i in swept if not any([near(i, p, 0.03) for p in places])]
+        # an object not to sweep that may count as in the zone goes out first
+        out = strays(masks, zone, others, swept)
+        if out:
+            j, candidates = out[0]
+            pushes, why = None, ''
+            for p in candidates:
+                try:
+                    if pushes is None:
+                        pushes = PlanPush(pick=at[j], place=p, bounds=BOUNDS, line=None if line is None else masks[line], avoid=[masks[k] for k in others if k != j])
+                except (ValueError, RuntimeError) as e:
+                    why = str(e)
+            if pushes is None:
+                raise RuntimeError(why)
+            info = RobotExecution(action=pushes)
+            continue
         if len(swept) - len(todo) >= (count if 0 < count <= len(swept) else len(swept)):
             return info
         # the way of an object still to sweep to a free place past every other object, else
