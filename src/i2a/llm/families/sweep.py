@@ -55,8 +55,9 @@ def places_in(masks, zone, line):
     return places
 
 
-# the objects not to sweep that lie in the zone or less than 3 cm past its open side, where a
-# corner of theirs may count as in it, and for each the places 8 or 12 cm past that side, level
+# the objects not to sweep that reach across the zone's open side or lie less than 3 cm past it,
+# where a corner of theirs may count as in the zone (what lies wholly inside is swept already or
+# a piece of the zone and the line), and for each the places 8 or 12 cm past that side, level
 # with it or 6 cm either way across, it may be pushed to
 def strays(masks, zone, others, swept):
     box, axis, sign, mouth = opening(masks, zone)
@@ -66,7 +67,8 @@ def strays(masks, zone, others, swept):
             continue
         extent = MaskExtent(obj=j, masks=masks)
         across = extent[1 - axis][1] > box[1 - axis][0] and extent[1 - axis][0] < box[1 - axis][1]
-        if across and sign * (extent[axis][0 if sign > 0 else 1] - mouth) < 0.03:
+        near, far = extent[axis][0 if sign > 0 else 1], extent[axis][1 if sign > 0 else 0]
+        if across and sign * (near - mouth) < 0.03 and sign * (far - mouth) > 0:
             at = Pixel2Loc(obj=j, masks=masks)
             places = []
             for beyond in [0.08, 0.12]:
