@@ -55,7 +55,7 @@ def places_in(masks, zone, line):
     return places
 
 
-# the objects not to sweep that reach across the zone's open side or lie less than 3 cm past it,
+# the objects not to sweep that reach across the zone's open side or lie less than 1.5 cm past it,
 # where a corner of theirs may count as in the zone (what lies wholly inside is swept already or
 # a piece of the zone and the line), and for each the places 8 or 12 cm past that side, level
 # with it or 6 cm either way across, it may be pushed to
@@ -68,7 +68,7 @@ def strays(masks, zone, others, swept):
         extent = MaskExtent(obj=j, masks=masks)
         across = extent[1 - axis][1] > box[1 - axis][0] and extent[1 - axis][0] < box[1 - axis][1]
         near, far = extent[axis][0 if sign > 0 else 1], extent[axis][1 if sign > 0 else 0]
-        if across and sign * (near - mouth) < 0.03 and sign * (far - mouth) > 0:
+        if across and sign * (near - mouth) < 0.015 and sign * (far - mouth) > 0:
             at = Pixel2Loc(obj=j, masks=masks)
             places = []
             for beyond in [0.08, 0.12]:
@@ -92,19 +92,17 @@ def <<function>>() -> dict:
         def near(j, p, d):
             return abs(at[j].x - p[0]) + abs(at[j].y - p[1]) < d
         todo = [i for i in swept if not any([near(i, p, 0.03) for p in places])]
-        # an object not to sweep that may count as in the zone goes out first
-        out = strays(masks, zone, others, swept)
-        if out:
-            j, candidates = out[0]
-            pushes, why = None, ''
+        # an object not to sweep that may count as in the zone goes out first, where a way out
+        # is free
+        pushes = None
+        for j, candidates in strays(masks, zone, others, swept):
             for p in candidates:
                 try:
                     if pushes is None:
                         pushes = PlanPush(pick=at[j], place=p, bounds=BOUNDS, line=None if line is None else masks[line], avoid=[masks[k] for k in others if k != j])
-                except (ValueError, RuntimeError) as e:
-                    why = str(e)
-            if pushes is None:
-                raise RuntimeError(why)
+                except (ValueError, RuntimeError):
+                    pass
+        if pushes is not None:
             info = RobotExecution(action=pushes)
             continue
         if len(swept) - len(todo) >= (count if 0 < count <= len(swept) else len(swept)):
