@@ -1,8 +1,8 @@
 # task: follow_order
 # seeds: 0-5
-# floor: 5
-# (seed 1 stacks a letter A on another: the segmenter fills the top one's hole with the lower
-# one seen through it, and the grasp lands in the hole; docs/benchmark.md)
+# floor: 6
+# (seed 1 stacks a letter A on another: the pick holds it where its material shows, not in the
+# holes the table shows through; docs/benchmark.md)
 def main() -> dict:
     """Stack objects in this order {frame_0} {frame_1} {frame_2}."""
     frames = [templates['frame_0'], templates['frame_1'], templates['frame_2']]

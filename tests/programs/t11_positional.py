@@ -1,6 +1,6 @@
 # task: follow_order
 # seeds: 0-5
-# floor: 5
+# floor: 6
 # (seed 1: see t11_loops.py)
 import math
 

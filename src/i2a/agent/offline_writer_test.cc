@@ -293,14 +293,15 @@ INSTANTIATE_TEST_SUITE_P(
 
 int Successes(EpisodeOptions o, uint64_t first, uint64_t last, std::string& failures);
 
-// a rate over seeds 0-9, not seeds picked around the failures: seeds 1 and 6 fail whatever the
-// wording (seed 1 stacks a letter A on another, whose hole the segmenter fills; docs/benchmark.md,
-// the failures left), 17 of 20 on seeds 0-19 and 94 of 100 on seeds 0-99 with VIMA's sentence
+// a rate over seeds 0-9, not seeds picked around the failures: every seed and wording succeeds
+// since a pick holds a stacked letter A on its material, not in the holes the table shows
+// through, and a move is found whatever its texture is named in the next frame (before: 8 of
+// 10, seeds 1 and 6 failed; now 100 of 100 on seeds 0-99 with VIMA's sentence, 99 at L2)
 class FollowOrderParaphrase : public testing::TestWithParam<const char*> {};
 TEST_P(FollowOrderParaphrase, SucceedsOnTheSeedRange) {
   std::string failures;
   EpisodeOptions o{.task = "follow_order", .level = "L1", .instruction = GetParam()};
-  EXPECT_GE(Successes(o, 0, 9, failures), 8) << failures;
+  EXPECT_GE(Successes(o, 0, 9, failures), 10) << failures;
 }
 INSTANTIATE_TEST_SUITE_P(
     FollowOrder, FollowOrderParaphrase,
@@ -457,6 +458,15 @@ TEST(OfflineWriterEpisode, SweepWithoutTouchingSucceedsOnTheSeedRange) {
     EpisodeOptions o{.task = "sweep_without_touching", .level = "L4", .modality = modality};
     EXPECT_EQ(Successes(o, 0, 5, failures), 6) << modality << "\n" << failures;
   }
+}
+
+// 12 at L1, seeds 80-89: two of them (80, 84) start with a distractor at the zone's open side,
+// where a corner of it counts as in the zone; the program pushes it out before it sweeps (both
+// failed before it did; measured 9 of 10, seed 88's block pushed along by another crosses the line)
+TEST(OfflineWriterEpisode, SweepWithoutExceedingPushesADistractorAtTheMouthOutFirst) {
+  std::string failures;
+  EpisodeOptions o{.task = "sweep_without_exceeding", .level = "L1"};
+  EXPECT_GE(Successes(o, 80, 89, failures), 9) << failures;
 }
 
 // the layout turned half a turn (the zone opens towards -x): the program reads the zone's open

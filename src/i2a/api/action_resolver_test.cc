@@ -205,6 +205,29 @@ TEST(ResolvePickPlace, HoldsARingOnItsBandAndPutsItsCentreOnTheTarget) {
   EXPECT_NEAR(a.pose1_position[1] - target[1], g[1] - c[1], 1e-12);
 }
 
+// a block whose mask holds a hole where the view shows the table grey (stacked letters whose
+// holes line up): the grasp leaves the hole for the block's own pixels; a speckle-free block
+// keeps its whole mask
+TEST(ResolvePickPlace, HoldsTheObjectWhereTheTableDoesNotShowThrough) {
+  Mask block = Box(40, 100, 30, 30), hole = Box(49, 109, 12, 12);
+  Image view(world::kImageHeight, world::kImageWidth, CV_8UC3, cv::Scalar(47, 47, 47));
+  view.setTo(cv::Scalar(220, 60, 40), block & ~hole);
+  PixelXY in_hole = GraspPixel(block);
+  ASSERT_NE(hole.at<uint8_t>(static_cast<int>(in_hole.row), static_cast<int>(in_hole.col)), 0);
+  Mask material = MaterialSeen(block, view);
+  EXPECT_TRUE(Same(material, block & ~hole));
+  world::Action a = ResolvePickPlace(block, material, {0.45, -0.1}, 0, kWide, Camera());
+  PixelXY grasp = GraspPixel(material);
+  EXPECT_EQ(hole.at<uint8_t>(static_cast<int>(grasp.row), static_cast<int>(grasp.col)), 0);
+  EXPECT_NE(block.at<uint8_t>(static_cast<int>(grasp.row), static_cast<int>(grasp.col)), 0);
+  EXPECT_DOUBLE_EQ(a.pose0_position[0], Table(grasp)[0]);
+  EXPECT_DOUBLE_EQ(a.pose0_position[1], Table(grasp)[1]);
+  // the pick still puts the block's centre (of its whole mask) on the target
+  std::array<double, 2> c = Table(MaskCentre(block));
+  EXPECT_NEAR(a.pose1_position[0] - 0.45, Table(grasp)[0] - c[0], 1e-12);
+  EXPECT_TRUE(Same(MaterialSeen(block, View(block)), block));
+}
+
 TEST(ResolvePickPlace, TurnsTheGraspOffsetWithTheObject) {
   Mask ring = Empty();
   cv::circle(ring, {128, 64}, 12, 255, 4);
