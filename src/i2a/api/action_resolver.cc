@@ -269,7 +269,18 @@ std::array<double, 2> FreeSpot(const Mask& mask, const std::vector<Mask>& now,
 
 Mask MaterialSeen(const Mask& object, const Image& view) {
   perception::Background bg = perception::EstimateBackground(view);
-  Mask material = object & ~perception::TableGreyMask(view, bg);
+  Mask grey = object & perception::TableGreyMask(view, bg);
+  // a few grey pixels are the object's own texture (a checkerboard's dark squares blend into the
+  // shadow grey), a larger patch is a hole the table shows through
+  cv::Mat labels, stats, centroids;
+  int n = cv::connectedComponentsWithStats(grey, labels, stats, centroids, 8, CV_32S);
+  double scale = view.rows / 128.0;
+  Mask material = object.clone();
+  for (int i = 1; i < n; ++i) {
+    if (stats.at<int>(i, cv::CC_STAT_AREA) > kTexturePatchPixels * scale * scale) {
+      material.setTo(0, labels == i);
+    }
+  }
   return cv::countNonZero(material) > 0 ? material : object;
 }
 

@@ -39,6 +39,10 @@ inline constexpr double kCloseIoU = 0.3;
 // something put there; at least this many pixels (at 128 x 256, scaled by area) make an object
 inline constexpr int kChangeLevel = 30;
 inline constexpr int kMinObjectPixels = 60;
+// grey patches inside an object's mask larger than this many pixels (at 128 x 256, scaled by
+// area) are the table showing through it; smaller ones are its texture (the segmenter's speckles
+// are 4)
+inline constexpr int kTexturePatchPixels = 6;
 // an object moved out of the way stays at least this far (metres) from every place to keep
 // clear
 inline constexpr double kTargetClearance = 0.12;
@@ -82,10 +86,10 @@ std::array<double, 2> FreeSpot(const Mask& mask, const std::vector<Mask>& now,
                                const std::vector<std::array<double, 2>>& keep_clear,
                                const world::CameraModel& cam);
 
-// The pixels of `object` where `view` shows neither the table grey nor its shadow grey: a mask
-// holds the small background islands inside its outline (a granite speckle), but where two
-// letters are stacked their holes line up and the table shows through both, and a cup let down
-// there holds nothing. The whole mask when no pixel of it is seen as material.
+// The pixels of `object` but its patches of the table grey or its shadow grey larger than
+// kTexturePatchPixels: a mask holds the grey islands inside its outline, but where two letters
+// are stacked their holes line up and the table shows through both, and a cup let down there
+// holds nothing. The whole mask when no pixel of it is left.
 Mask MaterialSeen(const Mask& object, const Image& view);
 
 // The pick-and-place that holds the object of `object` on its material (GraspPixel, on the
