@@ -206,8 +206,8 @@ TEST(ResolvePickPlace, HoldsARingOnItsBandAndPutsItsCentreOnTheTarget) {
 }
 
 // a block whose mask holds a hole where the view shows the table grey (stacked letters whose
-// holes line up): the grasp leaves the hole for the block's own pixels; a speckle-free block
-// keeps its whole mask
+// holes line up): the grasp leaves the hole for the block's own pixels; a block without grey, or
+// with a grey speckle of its texture, keeps its whole mask
 TEST(ResolvePickPlace, HoldsTheObjectWhereTheTableDoesNotShowThrough) {
   Mask block = Box(40, 100, 30, 30), hole = Box(49, 109, 12, 12);
   Image view(world::kImageHeight, world::kImageWidth, CV_8UC3, cv::Scalar(47, 47, 47));
@@ -226,6 +226,11 @@ TEST(ResolvePickPlace, HoldsTheObjectWhereTheTableDoesNotShowThrough) {
   std::array<double, 2> c = Table(MaskCentre(block));
   EXPECT_NEAR(a.pose1_position[0] - 0.45, Table(grasp)[0] - c[0], 1e-12);
   EXPECT_TRUE(Same(MaterialSeen(block, View(block)), block));
+  // a dark pixel of the block's texture at its centre is no hole: the grasp stays where it was
+  Image textured(world::kImageHeight, world::kImageWidth, CV_8UC3, cv::Scalar(47, 47, 47));
+  textured.setTo(cv::Scalar(220, 60, 40), block);
+  textured(cv::Rect(114, 54, 2, 2)).setTo(cv::Scalar(47, 47, 47));
+  EXPECT_TRUE(Same(MaterialSeen(block, textured), block));
 }
 
 TEST(ResolvePickPlace, TurnsTheGraspOffsetWithTheObject) {
