@@ -8,7 +8,8 @@
 //   const world::CameraModel cam = world::TopCamera(1);
 //   // `bowl` was segmented in `then`; `now` holds the masks of the current view `view`
 //   Mask object = api::PickMaskNow(bowl, &then, now, view);   // the heart put in the bowl
-//   world::Action a = api::ResolvePickPlace(object, api::MaterialSeen(object, view), {0.5, 0.1}, 0.0, bounds, cam);
+//   Mask material = api::MaterialSeen(object, view);   // without the table seen through it
+//   world::Action a = api::ResolvePickPlace(object, material, {0.5, 0.1}, 0.0, bounds, cam);
 //   std::array<double, 2> spot = api::FreeSpot(object, now, {{0.5, 0.1}}, cam);
 //   world::Action p = api::ResolvePush(object, {0.5, 0.1}, bounds, cam);
 //   // the centres a block passes on its way round a line's mask, past the objects to avoid

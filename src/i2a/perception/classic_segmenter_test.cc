@@ -61,13 +61,13 @@ TEST(Preprocess, ShadowGreyInsideAnObjectIsNotAShadow) {
 TEST(Preprocess, TableGreyMaskFindsTheTableAndShadowGreyEvenInsideAnObject) {
   Image rgb = Table();
   Block(rgb, {100, 40, 30, 30}, {255, 87, 89});
-  cv::rectangle(rgb, {110, 50, 4, 4}, kShadow, cv::FILLED);  // the shadowed table in a hole
+  cv::rectangle(rgb, {110, 50, 4, 4}, kShadow, cv::FILLED);       // the shadowed table in a hole
   cv::rectangle(rgb, {120, 60, 3, 3}, {50, 50, 50}, cv::FILLED);  // the lit table in another
   Background bg = EstimateBackground(rgb);
   Mask grey = TableGreyMask(rgb, bg);
   EXPECT_EQ(grey.at<uint8_t>(51, 111), 255);
   EXPECT_EQ(grey.at<uint8_t>(61, 121), 255);
-  EXPECT_EQ(grey.at<uint8_t>(45, 105), 0);  // the block's own colour
+  EXPECT_EQ(grey.at<uint8_t>(45, 105), 0);    // the block's own colour
   EXPECT_EQ(grey.at<uint8_t>(71, 131), 255);  // its shadow on the table
   EXPECT_EQ(grey.at<uint8_t>(5, 5), 255);
   EXPECT_EQ(cv::countNonZero(grey), 128 * 256 - 900 + 16 + 9);
