@@ -267,11 +267,23 @@ std::array<double, 2> FreeSpot(const Mask& mask, const std::vector<Mask>& now,
   return ToTable(cam, *spot);
 }
 
-Mask MaterialOf(const Mask& mask, const Image& view) {
-  if (view.size() != mask.size()) return mask;
-  Mask material = mask & ~perception::TableShowing(view, perception::EstimateBackground(view));
-  bool enough = cv::countNonZero(material) >= kMaterialFraction * cv::countNonZero(mask);
-  return enough ? material : mask;
+Mask MaterialSeen(const Mask& object, const Image& view) {
+  perception::Background bg = perception::EstimateBackground(view);
+  Mask grey = object & perception::TableGreyMask(view, bg);
+  // a few grey pixels are the object's own texture (a checkerboard's dark squares blend into the
+  // shadow grey), a larger patch is a hole the table shows through
+  cv::Mat labels, stats, centroids;
+  int n = cv::connectedComponentsWithStats(grey, labels, stats, centroids, 8, CV_32S);
+  double scale = view.rows / 128.0;
+  Mask material = object.clone();
+  for (int i = 1; i < n; ++i) {
+    if (stats.at<int>(i, cv::CC_STAT_AREA) > kTexturePatchPixels * scale * scale) {
+      material.setTo(0, labels == i);
+    }
+  }
+  // an object mostly of the table's own grey is no hole: it keeps its whole mask
+  bool enough = cv::countNonZero(material) >= kMaterialFraction * cv::countNonZero(object);
+  return enough ? material : object;
 }
 
 world::Action ResolvePickPlace(const Mask& object, const Mask& material,

@@ -8,8 +8,8 @@
 //   const world::CameraModel cam = world::TopCamera(1);
 //   // `bowl` was segmented in `then`; `now` holds the masks of the current view `view`
 //   Mask object = api::PickMaskNow(bowl, &then, now, view);   // the heart put in the bowl
-//   world::Action a =
-//       api::ResolvePickPlace(object, api::MaterialOf(object, view), {0.5, 0.1}, 0.0, bounds, cam);
+//   Mask material = api::MaterialSeen(object, view);   // without the table seen through it
+//   world::Action a = api::ResolvePickPlace(object, material, {0.5, 0.1}, 0.0, bounds, cam);
 //   std::array<double, 2> spot = api::FreeSpot(object, now, {{0.5, 0.1}}, cam);
 //   world::Action p = api::ResolvePush(object, {0.5, 0.1}, bounds, cam);
 //   // the centres a block passes on its way round a line's mask, past the objects to avoid
@@ -40,6 +40,10 @@ inline constexpr double kCloseIoU = 0.3;
 // something put there; at least this many pixels (at 128 x 256, scaled by area) make an object
 inline constexpr int kChangeLevel = 30;
 inline constexpr int kMinObjectPixels = 60;
+// grey patches inside an object's mask larger than this many pixels (at 128 x 256, scaled by
+// area) are the table showing through it; smaller ones are its texture (the segmenter's speckles
+// are 4)
+inline constexpr int kTexturePatchPixels = 6;
 // an object moved out of the way stays at least this far (metres) from every place to keep
 // clear
 inline constexpr double kTargetClearance = 0.12;
@@ -83,17 +87,18 @@ std::array<double, 2> FreeSpot(const Mask& mask, const std::vector<Mask>& now,
                                const std::vector<std::array<double, 2>>& keep_clear,
                                const world::CameraModel& cam);
 
-// The pixels of `mask` that show the object's material in `view`: not those that show the table
-// (perception::TableShowing), which a mask holds where the table shows through a deep hole in
-// the shade of the object's walls (a tall letter R's bowl); the whole mask when that would
-// leave less than kMaterialFraction of it (an object the table's own grey).
+// The pixels of `object` but its patches of the table grey or its shadow grey larger than
+// kTexturePatchPixels: a mask holds the grey islands inside its outline, but where two letters
+// are stacked their holes line up and the table shows through both, and a tall letter's bowl
+// shows the table in the shade of its walls; a cup let down there holds nothing. The whole mask
+// when that would leave less than kMaterialFraction of it (an object of the table's own grey).
 inline constexpr double kMaterialFraction = 0.5;
-Mask MaterialOf(const Mask& mask, const Image& view);
+Mask MaterialSeen(const Mask& object, const Image& view);
 
-// The pick-and-place that holds the object of `object` on its material (GraspPixel of
-// `material`, the mask itself or MaterialOf it) and puts its centre on `target`, turned by
-// `turn` (radians counter-clockwise seen from above; the cup turns about the grasp point). Both
-// poses are clamped to `bounds`.
+// The pick-and-place that holds the object of `object` on its material (GraspPixel, on the
+// pixels of `material`, a part of `object`) and puts its centre on `target`, turned by `turn`
+// (radians counter-clockwise seen from above; the cup turns about the grasp point). Both poses
+// are clamped to `bounds`.
 world::Action ResolvePickPlace(const Mask& object, const Mask& material,
                                std::array<double, 2> target, double turn,
                                const ActionObject::Bounds& bounds, const world::CameraModel& cam);

@@ -256,7 +256,7 @@ struct Api::Impl {
       for (const auto& p : PromptScenePlaces()) keep_clear.push_back(p);
       target = FreeSpot(object, now, keep_clear, cam);
     }
-    return ResolvePickPlace(object, MaterialOf(object, view.rgb), target, a.turn(), a.bounds(),
+    return ResolvePickPlace(object, MaterialSeen(object, view.rgb), target, a.turn(), a.bounds(),
                             cam);
   }
 
