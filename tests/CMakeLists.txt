@@ -42,6 +42,13 @@ add_test(NAME web_ui_in_browser
                  $<TARGET_FILE:i2a_pointing_clicks> ${CMAKE_CURRENT_BINARY_DIR}/browser_web)
 set_tests_properties(web_ui_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
+# The web UI's looking again in headless Chromium (tests/browser/; skipped when there is no
+# chromium): a stand-in writer whose first program's verify() says not done, then a replan.
+add_test(NAME web_looking_again_in_browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/web_looking_again_test.sh $<TARGET_FILE:i2a>
+                 ${CMAKE_CURRENT_BINARY_DIR}/browser_looking_again)
+set_tests_properties(web_looking_again_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # `i2a serve` under a bounded load on loopback: 8 sessions x 50 runs with hostile requests between
 # (see serve_load_test.cc; scripts/serve_rss.py measures its memory over longer runs).
 add_executable(i2a_serve_load_tests serve_load_test.cc)

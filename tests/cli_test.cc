@@ -306,6 +306,22 @@ TEST(Cli, SeedsThatAreNotWholeNumbersInRangeAreRefused) {
   EXPECT_EQ(largest.status, 0) << largest.err;
 }
 
+TEST(Cli, ARetrieverVocabularyIsAllOrL1l2ForTheFeaturesRetriever) {
+  std::string d = Dir("vocabulary");
+  const std::string unknown = "error: unknown retriever vocabulary 'L3'; accepted: all, l1l2";
+  ExpectUsageError("episode --task rotate --retriever-vocabulary L3", unknown);
+  ExpectUsageError("bench --tasks rotate --seeds 0 --retriever-vocabulary L3 --out " + d + "/b",
+                   unknown);
+  ExpectUsageError("episode --task rotate --retriever oracle --retriever-vocabulary l1l2",
+                   "error: --retriever-vocabulary l1l2 is for --retriever features only");
+  EXPECT_FALSE(std::filesystem::exists(d + "/b/results.jsonl"));
+  Result r =
+      RunI2a("bench --tasks rotate --seeds 0 --retriever-vocabulary l1l2 --out " + d + "/ok");
+  ASSERT_EQ(r.status, 0) << r.err;
+  i2a::Json config = i2a::ParseJson(Slurp(d + "/ok/config.json"), "config.json");
+  EXPECT_EQ(config["retriever-vocabulary"], "l1l2");
+}
+
 // the offline writer's program for an episode: the answer a fake chat model gives
 std::string OfflineProgram(const std::string& episode_args) {
   // a folder of this process: tests run in parallel share the temporary folder

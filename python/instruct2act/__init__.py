@@ -47,8 +47,9 @@ def run_episode(task: str, level: str = "L1", seed: int = 0, modality: str = "mu
     program's text to run instead; ``writer``: a callable ``writer(messages, last_error) -> str``
     that writes the programs (the record's planner is then "python"). ``options`` are the
     command line's episode options with ``_`` for ``-`` (``attempts``, ``segmenter``,
-    ``retriever``, ``prompt_style``, ``instruction``, ``llm_url``, ``model``, ``replay``,
-    ``llm_cache``, ``trace``, ``scale``, ``preprocess=False`` for --no-preprocess, ...).
+    ``retriever``, ``retriever_vocabulary``, ``prompt_style``, ``instruction``, ``llm_url``,
+    ``model``, ``replay``, ``llm_cache``, ``trace``, ``scale``, ``preprocess=False`` for
+    --no-preprocess, ...).
     Raises InputError (a ValueError) with the command line's message for bad input.
     """
     o = _options(task, level, seed, modality, planner=planner, program=program, **options)

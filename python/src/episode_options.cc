@@ -56,6 +56,10 @@ const std::map<std::string, Setter>& Setters() {
       {"clicks", [](auto& o, auto v) { o.clicks = Clicks(v); }},
       {"segmenter", [](auto& o, auto v) { o.segmenter = As<std::string>(v, "segmenter"); }},
       {"retriever", [](auto& o, auto v) { o.retriever = As<std::string>(v, "retriever"); }},
+      {"retriever_vocabulary",
+       [](auto& o, auto v) {
+         o.retriever_vocabulary = As<std::string>(v, "retriever_vocabulary");
+       }},
       {"preprocess", [](auto& o, auto v) { o.processing.preprocess = As<bool>(v, "preprocess"); }},
       {"postprocess",
        [](auto& o, auto v) { o.processing.postprocess = As<bool>(v, "postprocess"); }},

@@ -56,6 +56,16 @@ def test_unknown_option_names_the_accepted_ones():
         i2a.run_episode("rotate", scale=9)
 
 
+def test_retriever_vocabulary_is_the_command_lines():
+    with pytest.raises(i2a.InputError,
+                       match="unknown retriever vocabulary 'L3'; accepted: all, l1l2"):
+        i2a.run_episode("rotate", retriever_vocabulary="L3")
+    all_words = i2a.run_episode("rotate", seed=1)
+    trained = i2a.run_episode("rotate", seed=1, retriever_vocabulary="l1l2")
+    assert trained["success"] == all_words["success"]
+    assert trained["actions"] == all_words["actions"]
+
+
 def test_read():
     r = i2a.read("Spin the red letter A 0.5 radians.")
     assert r["family"] == "rotate" and r["angle"]["radians"]

@@ -101,7 +101,7 @@ class ProgramRunner {
         o_(o),
         timings_(timings),
         segmenter_(perception::MakeSegmenter(o.segmenter, o.models)),
-        retriever_(perception::MakeRetriever(o.retriever, o.models)) {
+        retriever_(perception::MakeRetriever(o.retriever, o.models, o.retriever_vocabulary)) {
     Stopwatch render;
     if (o.modality == "pointing") {
       // the user clicks on the first top view, before anything moves: a person's clicks when
@@ -414,7 +414,7 @@ void ValidateOptions(const EpisodeOptions& o) {
       {.modality = o.modality, .style = o.prompt_style, .examples = o.prompt_examples});
   // loads and checks the model files of sam and clip (once per process)
   perception::MakeSegmenter(o.segmenter, o.models);
-  perception::MakeRetriever(o.retriever, o.models);
+  perception::MakeRetriever(o.retriever, o.models, o.retriever_vocabulary);
 }
 
 EpisodeRecord RunEpisode(const EpisodeOptions& options) {

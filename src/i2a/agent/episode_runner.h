@@ -53,6 +53,8 @@ struct EpisodeOptions {
   std::vector<perception::Point> clicks = {};
   std::string segmenter = "classic";
   std::string retriever = "features";
+  // the textures and shapes the features retriever knows: all | l1l2 (perception::VocabularyNames)
+  std::string retriever_vocabulary = "all";
   perception::SegmentOptions processing = {};
   perception::ModelFiles models = {};         // the sam and clip backends' files and device
   std::string prompt_style = "full";          // full | api | examples

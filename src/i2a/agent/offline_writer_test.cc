@@ -578,6 +578,31 @@ TEST(OfflineWriterEpisode, PointingInVisualManipulation) {
                 "clicked (2 clicks)");
 }
 
+// --retriever-vocabulary l1l2 knows every texture and shape an L1 episode shows: episodes that
+// query by words (visual_manipulation in text), by CLIPClassify (same_shape, twist) and by
+// neutral-grey images (novel_adj) write the same programs and run the same actions
+TEST(OfflineWriterEpisode, AnL1EpisodeIsTheSameWithTheTrainingVocabulary) {
+  const std::vector<std::pair<std::string, std::string>> episodes = {
+      {"visual_manipulation", "text"},
+      {"visual_manipulation", "multi"},
+      {"same_shape", "multi"},
+      {"twist", "multi"},
+      {"novel_adj", "multi"}};
+  for (const auto& [task, modality] : episodes) {
+    for (uint64_t seed = 0; seed < 2; ++seed) {
+      SCOPED_TRACE(task + " " + modality + " seed " + std::to_string(seed));
+      EpisodeOptions o{.task = task, .seed = seed, .modality = modality};
+      EpisodeRecord all = RunEpisode(o);
+      o.retriever_vocabulary = "l1l2";
+      EpisodeRecord trained = RunEpisode(o);
+      EXPECT_EQ(trained.success, all.success) << trained.failure.value_or("");
+      EXPECT_EQ(trained.program, all.program);
+      EXPECT_EQ(trained.actions, all.actions);
+      EXPECT_EQ(trained.failure, all.failure);
+    }
+  }
+}
+
 // ---- the reader on meaning ----
 // A table of instructions in a person's own words, at least ten for each task family (verbs
 // WordNet places, pronouns, passive, desire, modal, question and polite forms, verb pairs,

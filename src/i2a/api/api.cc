@@ -416,7 +416,7 @@ struct Api::Impl {
     std::vector<perception::Crop> crops;
     for (const auto& o : ObjectList<CropObject>(args, "objs")) crops.push_back(o->crop());
     std::string attribute = args.Str("attribute");
-    const perception::Vocabulary& v = perception::CatalogueVocabulary();
+    const perception::Vocabulary& v = retriever.vocabulary();
     std::vector<std::string> names;
     if (attribute == "texture") {
       for (const perception::TextureWord& t : v.textures) names.push_back(t.name);
@@ -928,7 +928,7 @@ struct Api::Impl {
     Stopwatch t;
     std::vector<perception::Crop> crops = perception::MakeCrops(view->frame(), masks);
     perception_ms += t.ElapsedMs();
-    const perception::Vocabulary& v = perception::CatalogueVocabulary();
+    const perception::Vocabulary& v = retriever.vocabulary();
     std::vector<std::string> textures, kinds;
     for (const perception::TextureWord& w : v.textures) textures.push_back(w.name);
     for (const perception::KindWord& k : v.kinds) kinds.push_back(k.name);

@@ -50,6 +50,10 @@ void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o) {
                 "do not run a program's verify() after its main() (the ablation)");
   AddWriterOptions(cmd, o);
   AddPerceptionOptions(cmd, o.segmenter, o.retriever, o.processing, o.models);
+  cmd->add_option("--retriever-vocabulary", o.retriever_vocabulary,
+                  "the textures and shapes the features retriever knows: all, or l1l2 (only "
+                  "L1 and L2's, the ablation of L3's novelty)")
+      ->capture_default_str();
   AddSpeechOptions(cmd, o.asr);
   cmd->add_option("--scale", o.world.scale, "image scale (128*scale x 256*scale)")
       ->check(CLI::Range(1, 8))

@@ -28,8 +28,8 @@ void AddGridOptions(CLI::App* cmd, GridOptions& o, const CLI::Option* instead = 
 void AddPerceptionOptions(CLI::App* cmd, std::string& segmenter, std::string& retriever,
                           perception::SegmentOptions& processing, perception::ModelFiles& models);
 
-// --modality, --planner, --program, --no-verify, the writer's and the perception options and the
-// world's --scale
+// --modality, --planner, --program, --no-verify, the writer's and the perception options,
+// --retriever-vocabulary and the world's --scale
 void AddEpisodeOptions(CLI::App* cmd, agent::EpisodeOptions& o);
 // --prompt-style, --attempts and the options of the openai and replay writers
 void AddWriterOptions(CLI::App* cmd, agent::EpisodeOptions& o);

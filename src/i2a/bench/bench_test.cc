@@ -304,6 +304,7 @@ TEST(Bench, ARerunWithOtherOptionsIsRefusedBeforeAnyEpisode) {
   ExpectRefused(with([](E& e) { e.prompt_examples = "all"; }), "prompt-examples");
   ExpectRefused(with([](E& e) { e.attempts = 2; }), "attempts");
   ExpectRefused(with([](E& e) { e.verify = false; }), "no-verify");
+  ExpectRefused(with([](E& e) { e.retriever_vocabulary = "l1l2"; }), "retriever-vocabulary");
   ExpectRefused(with([](E& e) { e.instruction = "Put the {dragged_obj} in the {base_obj}."; }),
                 "instruction");
 

@@ -43,6 +43,7 @@ Json RunConfig(const agent::EpisodeOptions& e) {
           {"program-text", program.empty() ? "" : Fingerprint(program)},
           {"segmenter", e.segmenter},
           {"retriever", e.retriever},
+          {"retriever-vocabulary", e.retriever_vocabulary},
           {"sam-encoder", models.sam_encoder},
           {"sam-decoder", models.sam_decoder},
           {"clip-model", models.clip_model},

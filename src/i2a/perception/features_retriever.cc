@@ -69,6 +69,7 @@ class FeaturesRetriever : public Retriever {
  public:
   explicit FeaturesRetriever(const Vocabulary& v) : vocabulary_(v) {}
   std::string name() const override { return "features"; }
+  const Vocabulary& vocabulary() const override { return vocabulary_; }
 
   std::vector<double> Scores(const std::vector<Crop>& crops, const Query& query) const override {
     std::vector<Descriptor> described = DescribeAll(crops);

@@ -1,13 +1,17 @@
 // The features retriever: reading text queries, descriptors unchanged by turning an object,
-// image and text queries on drawn catalogue footprints, exclusions and NoMatch.
+// image and text queries on drawn catalogue footprints, exclusions and NoMatch, and the training
+// vocabulary (L1 and L2's textures and shapes only).
 #include "i2a/perception/features_retriever.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/assets/catalogue.h"
+#include "i2a/assets/partitions.h"
 #include "i2a/assets/texture.h"
+#include "i2a/core/error.h"
 #include "i2a/perception/descriptors.h"
 #include "i2a/perception/text_query.h"
 
@@ -16,15 +20,15 @@ namespace {
 
 const Vocabulary& V() { return CatalogueVocabulary(); }
 
-std::vector<std::string> TextureNames(const TextQuery& q) {
+std::vector<std::string> TextureNames(const TextQuery& q, const Vocabulary& v = V()) {
   std::vector<std::string> names;
-  for (int i : q.textures) names.push_back(V().textures[i].name);
+  for (int i : q.textures) names.push_back(v.textures[i].name);
   return names;
 }
 
-std::vector<std::string> KindNames(const TextQuery& q) {
+std::vector<std::string> KindNames(const TextQuery& q, const Vocabulary& v = V()) {
   std::vector<std::string> names;
-  for (int i : q.kinds) names.push_back(V().kinds[i].name);
+  for (int i : q.kinds) names.push_back(v.kinds[i].name);
   return names;
 }
 
@@ -175,4 +179,112 @@ TEST(FeaturesRetriever, MatchesScenesByHungarianOnSimilarity) {
 }
 
 }  // namespace
+
+namespace {
+
+template <typename Entry>
+bool Knows(const std::vector<Entry>& entries, const std::string& name) {
+  return std::any_of(entries.begin(), entries.end(),
+                     [&](const Entry& e) { return e.name == name; });
+}
+
+// the kinds and textures a level's sets draw from
+std::vector<std::string> KindsOf(assets::Level level) {
+  const assets::LevelSets& s = assets::LevelPartition(level);
+  std::vector<std::string> out = s.dragged_objects;
+  out.insert(out.end(), s.base_objects.begin(), s.base_objects.end());
+  return out;
+}
+std::vector<std::string> TexturesOf(assets::Level level) {
+  const assets::LevelSets& s = assets::LevelPartition(level);
+  std::vector<std::string> out = s.dragged_textures;
+  out.insert(out.end(), s.base_textures.begin(), s.base_textures.end());
+  return out;
+}
+
+}  // namespace
+
+// --retriever-vocabulary l1l2: every texture and kind L1 and L2 draw, none that only L3 does
+TEST(Vocabulary, TheTrainingVocabularyKnowsNoTextureOrShapeOnlyL3Shows) {
+  const Vocabulary& t = TrainingVocabulary();
+  ASSERT_EQ(assets::NovelTextures().size(), 10u);
+  for (const std::string& novel : assets::NovelTextures()) {
+    EXPECT_TRUE(Knows(V().textures, novel)) << novel;
+    EXPECT_FALSE(Knows(t.textures, novel)) << novel;
+    EXPECT_FALSE(Knows(t.textures, "dark " + novel)) << novel;
+  }
+  // L3's objects are all novel ones
+  for (const std::string& kind : KindsOf(assets::Level::kL3)) {
+    EXPECT_FALSE(Knows(t.kinds, kind)) << kind;
+  }
+  for (assets::Level level : {assets::Level::kL1, assets::Level::kL2}) {
+    for (const std::string& texture : TexturesOf(level)) {
+      EXPECT_TRUE(Knows(t.textures, texture)) << texture;
+      // novel_adj's darker one, where the catalogue has it
+      std::string dark = "dark " + texture;
+      EXPECT_EQ(Knows(t.textures, dark), Knows(V().textures, dark)) << texture;
+    }
+    for (const std::string& kind : KindsOf(level)) EXPECT_TRUE(Knows(t.kinds, kind)) << kind;
+  }
+  // the kinds tasks bring themselves at L1 and L2 (sweeps, same_shape's shorter block)
+  for (const char* kind : {"small block", "shorter block", "three-sided rectangle", "line"}) {
+    EXPECT_TRUE(Knows(t.kinds, kind)) << kind;
+  }
+  // colour words that name no known texture any more are not read
+  EXPECT_EQ(std::count(t.colours.begin(), t.colours.end(), "orange"), 0);
+  EXPECT_EQ(std::count(t.colours.begin(), t.colours.end(), "pink"), 0);
+  EXPECT_EQ(std::count(t.colours.begin(), t.colours.end(), "red"), 1);
+}
+
+// words outside the vocabulary are passed over; a text of none the retriever knows is NoMatch
+TEST(FeaturesRetriever, TheTrainingVocabularyReadsOnlyTheWordsItKnows) {
+  const Vocabulary& t = TrainingVocabulary();
+  TextQuery q = ParseTextQuery("the red and green stripe heart", t);
+  EXPECT_EQ(TextureNames(q, t), Names{"red"});  // the first known name
+  EXPECT_EQ(KindNames(q, t), Names{"heart"});
+  q = ParseTextQuery("the magma heart", t);
+  EXPECT_TRUE(q.textures.empty());  // any texture
+  EXPECT_EQ(KindNames(q, t), Names{"heart"});
+  EXPECT_TRUE(ParseTextQuery("the letter R", t).Empty());  // L3's letter
+  EXPECT_FALSE(ParseTextQuery("the letter R", V()).Empty());
+
+  std::vector<Crop> crops = {Drawn("heart", "magma", 0.4, 40, 40),
+                             Drawn("heart", "red", 2.0, 40, 120),
+                             Drawn("cross", "red", 0.3, 90, 200)};
+  auto trained = MakeRetriever("features", {}, "l1l2");
+  EXPECT_EQ(&trained->vocabulary(), &t);
+  // what it knows it finds as before
+  EXPECT_EQ(Retrieve(*trained, crops, Query::Text("the red heart")), 1);
+  EXPECT_EQ(Retrieve(*trained, crops, Query::Text("the red cross")), 2);
+  // "magma" is a texture to the whole catalogue, a word passed over to L1 and L2's
+  EXPECT_FALSE(ParseTextQuery("the magma object", V()).textures.empty());
+  EXPECT_NE(Retrieve(*trained, crops, Query::Text("the magma heart")), 2);  // a heart
+  try {
+    Retrieve(*trained, crops, Query::Text("the magma star"));
+    FAIL() << "neither magma nor star is known";
+  } catch (const NoMatch& e) {
+    EXPECT_STREQ(e.what(),
+                 "'the magma star' names no colour, texture or shape the retriever knows");
+  }
+}
+
+TEST(FeaturesRetriever, AVocabularyIsAllOrL1l2AndForTheFeaturesRetrieverOnly) {
+  EXPECT_EQ(&MakeRetriever("features")->vocabulary(), &CatalogueVocabulary());
+  EXPECT_EQ(&MakeRetriever("oracle")->vocabulary(), &CatalogueVocabulary());
+  EXPECT_EQ(&MakeRetriever("features", {}, "all")->vocabulary(), &CatalogueVocabulary());
+  auto refused = [](const std::string& retriever, const std::string& vocabulary) {
+    try {
+      MakeRetriever(retriever, {}, vocabulary);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("not refused");
+  };
+  EXPECT_EQ(refused("features", "L1L2"),
+            "unknown retriever vocabulary 'L1L2'; accepted: all, l1l2");
+  EXPECT_EQ(refused("features", ""), "unknown retriever vocabulary ''; accepted: all, l1l2");
+  EXPECT_EQ(refused("oracle", "l1l2"),
+            "--retriever-vocabulary l1l2 is for --retriever features only");
+}
+
 }  // namespace i2a::perception

@@ -53,10 +53,16 @@ std::unique_ptr<Segmenter> MakeSegmenter(const std::string& name, const ModelFil
   throw InputError("unknown segmenter '" + name + "'; accepted: " + Joined(SegmenterNames()));
 }
 
-std::unique_ptr<Retriever> MakeRetriever(const std::string& name, const ModelFiles& files) {
+std::unique_ptr<Retriever> MakeRetriever(const std::string& name, const ModelFiles& files,
+                                         const std::string& vocabulary) {
   RefuseUnusedFiles(name == "clip", files.clip_model, files.clip_vocab,
                     "--clip-model and --clip-vocab", "--retriever clip");
-  if (name == "features") return MakeFeaturesRetriever();
+  const Vocabulary& known = NamedVocabulary(vocabulary);
+  if (name == "features") return MakeFeaturesRetriever(known);
+  // the other backends do not score against a vocabulary's looks: restricting one is refused
+  if (vocabulary != "all" && (name == "oracle" || name == "clip")) {
+    throw InputError("--retriever-vocabulary " + vocabulary + " is for --retriever features only");
+  }
   if (name == "oracle") return MakeOracleRetriever();
 #ifdef I2A_HAVE_TORCH
   if (name == "clip") return MakeClipRetriever(files);

@@ -5,8 +5,12 @@
 //   "oracle"    the ground-truth labels, for ablations
 //   "clip"      CLIP in TorchScript (clip_retriever.h), when built with libtorch
 //
+// The features retriever knows the textures and shapes of a vocabulary (vocabulary.h): every one
+// of the catalogue's ("all"), or only L1 and L2's ("l1l2", the ablation of L3's novelty).
+//
 //   auto r = perception::MakeRetriever("oracle");
 //   int i = perception::Retrieve(*r, crops, perception::Query::Text("red heart"), {taken});
+//   auto trained = perception::MakeRetriever("features", {}, "l1l2");
 #pragma once
 
 #include <memory>
@@ -15,6 +19,7 @@
 
 #include "i2a/perception/frame.h"
 #include "i2a/perception/model_files.h"
+#include "i2a/perception/vocabulary.h"
 
 namespace i2a::perception {
 
@@ -35,11 +40,17 @@ class Retriever {
   // similarity of every crop of `a` to every crop of `b` (rows a, columns b), in [0, 1]
   virtual std::vector<std::vector<double>> Similarity(const std::vector<Crop>& a,
                                                       const std::vector<Crop>& b) const;
+  // the texture and kind names it knows, among which CLIPClassify and the description of a
+  // scene choose; the catalogue's unless it was built with fewer
+  virtual const Vocabulary& vocabulary() const { return CatalogueVocabulary(); }
 };
 
-// "features", "oracle" or "clip" (which loads `files`); throws InputError listing the names
-// otherwise, or saying what is wrong with the files
-std::unique_ptr<Retriever> MakeRetriever(const std::string& name, const ModelFiles& files = {});
+// "features", "oracle" or "clip" (which loads `files`), the features retriever knowing the
+// vocabulary named `vocabulary` (NamedVocabulary: "all" or "l1l2"); throws InputError listing
+// the names otherwise, saying what is wrong with the files, or that a vocabulary other than
+// "all" is for the features retriever only
+std::unique_ptr<Retriever> MakeRetriever(const std::string& name, const ModelFiles& files = {},
+                                         const std::string& vocabulary = "all");
 std::vector<std::string> RetrieverNames();
 std::unique_ptr<Retriever> MakeOracleRetriever();
 

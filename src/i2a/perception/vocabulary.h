@@ -3,11 +3,16 @@
 // object's footprint), and for every object kind its footprint's shape as the top camera sees
 // it. Text retrieval scores a crop against these, as CLIP scores an image against prompts.
 //
-// The catalogue vocabulary is built once from the object and texture catalogues (assets/); a
-// vocabulary can also be built by hand (tests) from the same pieces.
+// The catalogue vocabulary is built once from the object and texture catalogues (assets/); the
+// training vocabulary is the same without what only L3 shows (its novel textures, their dark
+// variants and its novel kinds): what a retriever trained on L1 and L2, as VIMA's agents are,
+// has seen (`--retriever-vocabulary l1l2`, the ablation of L3's novelty). A vocabulary can also
+// be built by hand (tests) from the same pieces.
 //
 //   const perception::Vocabulary& v = perception::CatalogueVocabulary();
 //   for (const perception::TextureWord& t : v.textures) ...   // "red and blue stripe", ...
+//   perception::NamedVocabulary("l1l2").textures   // no "magma", "dark magma", ... ("star" not
+//                                                  // among its kinds)
 #pragma once
 
 #include <string>
@@ -58,5 +63,14 @@ std::vector<std::string> WordsOf(const std::string& text);
 
 // every texture and kind of the catalogues; built on first use, safe from many threads
 const Vocabulary& CatalogueVocabulary();
+// the catalogue's vocabulary without the textures and kinds L3 draws that neither L1 nor L2
+// does (nor the dark variants of those textures), and without colour words that then name no
+// texture ("orange", "pink"); built on first use, safe from many threads
+const Vocabulary& TrainingVocabulary();
+
+// "all" (CatalogueVocabulary) and "l1l2" (TrainingVocabulary)
+std::vector<std::string> VocabularyNames();
+// the vocabulary of that name; throws InputError naming the bad value and the accepted ones
+const Vocabulary& NamedVocabulary(const std::string& name);
 
 }  // namespace i2a::perception

@@ -40,6 +40,13 @@ tr.errline td{background:#fdd}
 #chosen figure{display:inline-block;margin:.2em .5em .2em 0;text-align:center}
 #chosen img{height:64px;background:#000}
 ol#actions{font-family:monospace;font-size:.85em}
+#looking h4{margin:.6em 0 .2em}
+#looking ol{margin:.2em 0;padding-left:1.4em;font-size:.9em}
+#looking li img{display:block;height:96px;border:1px solid #999;margin:.2em 0}
+.verdict{padding:.2em .5em;border-radius:4px;margin:.3em 0;display:inline-block}
+.verdict.done{background:#d8f5d8}.verdict.unmet{background:#fbd9d9}.verdict.error{background:#fde8c8}
+pre.replan{background:#f4f4f8;border-left:3px solid #36c;padding:.4em;white-space:pre-wrap;font-size:.85em}
+pre.answer-program{background:#f8f8f8;padding:.4em;font-size:.85em;white-space:pre-wrap}
 .hidden{display:none}
 </style>
 </head>
@@ -83,6 +90,10 @@ ol#actions{font-family:monospace;font-size:.85em}
 <textarea id="program" spellcheck="false" aria-label="program"></textarea>
 <div id="program-error"></div>
 <table class="listing" id="program-listing"></table>
+<h3>Looking again</h3>
+<p class="caption">the checks the program makes on fresh views, its verify() verdict after main(),
+and the follow-up the writer gets when the verdict is not done</p>
+<div id="looking"></div>
 </div>
 </div>
 <script>
@@ -194,6 +205,71 @@ function setOutcome(text, kind) {
   $('outcome').className = kind;
 }
 
+// the part of "Looking again" that belongs to writer answer `attempt`, made when first needed
+function answerBlock(attempt) {
+  let block = document.querySelector('#looking .answer[data-attempt="' + attempt + '"]');
+  if (!block) {
+    block = document.createElement('div');
+    block.className = 'answer'; block.dataset.attempt = attempt;
+    block.innerHTML = '<h4>answer ' + attempt + '</h4><ol class="checks"></ol>';
+    $('looking').appendChild(block);
+  }
+  return block;
+}
+
+function lastAnswerBlock() {
+  const blocks = document.querySelectorAll('#looking .answer');
+  return blocks.length ? blocks[blocks.length - 1] : answerBlock(1);
+}
+
+function showCheck(e) {
+  const li = document.createElement('li');
+  li.className = 'check';
+  li.innerHTML = '<b>' + escapeHtml(e.function) + '</b>: ' + escapeHtml(e.looked) + ' &rarr; ' +
+    '<span class="decided">' + escapeHtml(e.decided) + '</span>' +
+    (e.overlay ? '<img class="px" alt="the masks ' + escapeHtml(e.function) + ' compared" src="' + e.overlay + '">' : '');
+  lastAnswerBlock().querySelector('.checks').appendChild(li);
+}
+
+function showVerdict(e) {
+  const div = document.createElement('div');
+  const kind = e.done === true ? 'done' : e.done === false ? 'unmet' : 'error';
+  div.className = 'verdict ' + kind;
+  div.textContent = e.done === null ? 'verify() gave no verdict: ' + e.error :
+    'verify(): ' + (e.done ? 'done' : 'not done') + (e.why ? ': ' + e.why : '');
+  answerBlock(e.attempt).appendChild(div);
+  if (e.done === false && e.seen.length) {
+    const seen = document.createElement('ul');
+    seen.className = 'seen caption';
+    seen.innerHTML = e.seen.map((s) => '<li>' + escapeHtml(s) + '</li>').join('');
+    answerBlock(e.attempt).appendChild(seen);
+  }
+}
+
+function showReplan(e) {
+  const block = answerBlock(e.attempt);
+  const p = document.createElement('p');
+  p.textContent = 'replanned: the writer is asked again with';
+  const pre = document.createElement('pre');
+  pre.className = 'replan'; pre.textContent = e.message;
+  block.appendChild(p); block.appendChild(pre);
+}
+
+// each answer's program, when the writer answered more than once
+function showAnswers(answers) {
+  if (!answers || answers.length < 2) return;
+  answers.forEach((a, i) => {
+    const block = answerBlock(i + 1);
+    const pre = document.createElement('pre');
+    pre.className = 'answer-program';
+    pre.textContent = a.program === null ? '(no program)' : a.program;
+    const p = document.createElement('p');
+    p.className = 'caption';
+    p.textContent = 'answer ' + (i + 1) + "'s program" + (a.error ? ', sent back: ' + a.error : '');
+    block.appendChild(p); block.appendChild(pre);
+  });
+}
+
 function showEvent(e) {
   if (e.type === 'start' || e.type === 'frame') $('live').src = e.type === 'start' ? e.top : e.image;
   else if (e.type === 'action') {
@@ -210,7 +286,16 @@ function showEvent(e) {
     $('chosen').appendChild(f);
   } else if (e.type === 'ran' && !e.ok) {
     showListing($('program').value, e.line, e.error);
+  } else if (e.type === 'program') {
+    answerBlock(e.attempt);
+  } else if (e.type === 'check') {
+    showCheck(e);
+  } else if (e.type === 'verified') {
+    showVerdict(e);
+  } else if (e.type === 'replan') {
+    showReplan(e);
   } else if (e.type === 'finished') {
+    showAnswers(e.answers);
     setOutcome(e.success ? 'success' : 'failure: ' + e.failure, e.success ? 'success' : 'failure');
     if (e.trace) { $('trace-link').href = e.trace; $('trace-link').classList.remove('hidden'); }
   }
@@ -219,7 +304,7 @@ function showEvent(e) {
 async function run() {
   report(null);
   showListing('', 0, '');
-  for (const id of ['actions', 'segmentations', 'chosen']) $(id).innerHTML = '';
+  for (const id of ['actions', 'segmentations', 'chosen', 'looking']) $(id).innerHTML = '';
   $('trace-link').classList.add('hidden');
   setOutcome('', 'hidden');
   const r = request();

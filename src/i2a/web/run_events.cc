@@ -19,6 +19,17 @@ Json PointsJson(const std::vector<perception::Point>& points) {
   return out;
 }
 
+Json Optional(const std::optional<std::string>& text) { return text ? Json(*text) : Json(nullptr); }
+
+// each answer of the writer: its program and why it was sent back (null: it ran to the end)
+Json AnswersJson(const std::vector<agent::Try>& tries) {
+  Json out = Json::array();
+  for (const agent::Try& t : tries) {
+    out.push_back({{"program", Optional(t.program)}, {"error", Optional(t.error)}});
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string PngDataUrl(const Image& rgb) {
@@ -112,6 +123,31 @@ void RunObserver::Retrieved(int call, const api::Retrieval& retrieval) {
   log_->Add(event);
 }
 
+void RunObserver::Checked(int call, const api::Check& check) {
+  Json event = {{"type", "check"},
+                {"function", check.function},
+                {"looked", check.looked},
+                {"decided", check.decided}};
+  if (!check.image.empty()) {
+    event["overlay"] = PngDataUrl(perception::PaintMasks(check.image, check.masks, kMaskZoom));
+  }
+  log_->Add(event);
+}
+
+void RunObserver::Verified(const agent::VerifyEvent& event) {
+  const agent::Verification& v = event.verification;
+  log_->Add({{"type", "verified"},
+             {"attempt", v.attempt},
+             {"done", v.done ? Json(*v.done) : Json(nullptr)},
+             {"why", v.why},
+             {"error", Optional(v.error)},
+             {"seen", v.seen}});
+}
+
+void RunObserver::Replanned(int attempt, const std::string& follow_up) {
+  log_->Add({{"type", "replan"}, {"attempt", attempt}, {"message", follow_up}});
+}
+
 void RunObserver::Executed(const agent::ExecutedAction& action) {
   log_->Add({{"type", "action"},
              {"action", agent::DescribeAction(action.action, action.result)},
@@ -126,9 +162,10 @@ void RunObserver::Finished(const agent::EpisodeRecord& record) {
                 {"seed", record.seed},
                 {"modality", record.modality},
                 {"success", record.success},
-                {"failure", record.failure ? Json(*record.failure) : Json(nullptr)},
+                {"failure", Optional(record.failure)},
                 {"steps", record.steps},
                 {"actions", record.actions},
+                {"answers", AnswersJson(record.tries)},
                 {"trace", trace_url_ + "index.html"}});
 }
 

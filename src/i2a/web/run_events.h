@@ -1,8 +1,11 @@
 // One run of an episode as the web page watches it: the events the page polls for, in order,
-// as JSON ({"type": "start" | "program" | "segmentation" | "retrieval" | "frame" | "action" |
-// "ran" | "finished", ...}, docs/api.md), and the observer that makes them while the episode
-// runs, after the trace's recorder (trace::Recorder) in an agent::ObserverList, which has
-// written the trace page that the "finished" event links when it comes.
+// as JSON ({"type": "start" | "program" | "segmentation" | "retrieval" | "check" | "frame" |
+// "action" | "ran" | "verified" | "replan" | "finished", ...}, docs/web.md), and the observer
+// that makes them while the episode runs, after the trace's recorder (trace::Recorder) in an
+// agent::ObserverList, which has written the trace page that the "finished" event links when it
+// comes. A program's looking again shows as its checks ("check": what it looked at and decided),
+// its verify()'s verdict ("verified") and, when that says not done, the writer's follow-up
+// ("replan") before the next answer's "program".
 //
 //   auto log = std::make_shared<web::RunLog>();
 //   o.observer = web::WatchRun(log, "out/serve/ab12/1", "/trace/ab12/1/");
@@ -53,6 +56,9 @@ class RunObserver : public agent::EpisodeObserver {
   void ProgramRan(const script::RunResult& result) override;
   void Segmented(int call, const api::Segmentation& segmentation) override;
   void Retrieved(int call, const api::Retrieval& retrieval) override;
+  void Checked(int call, const api::Check& check) override;
+  void Verified(const agent::VerifyEvent& event) override;
+  void Replanned(int attempt, const std::string& follow_up) override;
   void Executed(const agent::ExecutedAction& action) override;
   void Finished(const agent::EpisodeRecord& record) override;
 

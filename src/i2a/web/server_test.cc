@@ -1,7 +1,8 @@
 // The web UI's server through its HTTP API, as a browser talks to it: every bad request gets a
 // 4xx with a message that names the problem, sessions are limited, expire and never mix (two
 // running at once), a run while another runs is refused, the trace folder is served without
-// any path out of it, and the writer's API key never reaches the page.
+// any path out of it, the writer's API key never reaches the page, and a program's looking
+// again (its checks, verify()'s verdict, the replan) is streamed.
 #include "i2a/web/server.h"
 
 #include <gtest/gtest.h>
@@ -472,8 +473,8 @@ class HeldWriter {
 };
 
 // the offline writer's program for visual_manipulation, multimodal
-std::string OfflineProgram() {
-  agent::EpisodeOptions o{.task = "visual_manipulation", .seed = 3};
+std::string OfflineProgram(uint64_t seed = 3) {
+  agent::EpisodeOptions o{.task = "visual_manipulation", .seed = seed};
   return agent::DraftProgram(o).program;
 }
 
@@ -537,6 +538,89 @@ TEST(WebServer, NeverSendsTheApiKey) {
   ASSERT_FALSE(writer.received().empty());
   EXPECT_EQ(writer.received()[0].headers.find("Authorization")->second,
             std::string("Bearer ") + kSecretKey);
+}
+
+// the events of `type`, in order
+std::vector<Json> OfType(const std::vector<Json>& events, const std::string& type) {
+  std::vector<Json> out;
+  for (const Json& e : events) {
+    if (e["type"] == type) out.push_back(e);
+  }
+  return out;
+}
+
+// a program that picks the dragged object up and puts it back where it was, then looks again
+const char kStaysPutThenLooks[] =
+    "def main():\n"
+    "    image = GetObsImage(obs)\n"
+    "    objs, masks = ImageCrop(image, SAM(image))\n"
+    "    loc = Pixel2Loc(CLIPRetrieval(objs, templates['dragged_obj']), masks)\n"
+    "    RobotExecution(PickPlace(loc, loc, BOUNDS))\n"
+    "    return {}\n"
+    "\n"
+    "def verify() -> dict:\n"
+    "    image = GetObsImage(obs)\n"
+    "    objs, masks = ImageCrop(image, SAM(image))\n"
+    "    base = CLIPRetrieval(objs, templates['base_obj'])\n"
+    "    dragged = CLIPRetrieval(objs, templates['dragged_obj'], pre_obj1=base)\n"
+    "    if IsInside(obj=dragged, base=base, masks=masks):\n"
+    "        return {'done': True, 'why': 'it lies in the base'}\n"
+    "    return {'done': False, 'why': 'the dragged object is not in the base'}\n";
+
+TEST(WebServer, StreamsTheChecksTheVerdictAndTheReplan) {
+  llm::FakeChatServer chat;
+  chat.Push({.body = llm::ChatReply(std::string("```python\n") + kStaysPutThenLooks + "```")});
+  // seed 2: the offline program's own verify() sees the object in the base afterwards (on seed
+  // 3 the segmenter merges the two, and it says not done after the task is done)
+  std::string second = OfflineProgram(2);
+  ASSERT_NE(second.find("def verify"), std::string::npos) << second;
+  chat.Push({.body = llm::ChatReply("```python\n" + second + "```")});
+  ServeOptions o = Small();
+  o.episode.planner = "openai";
+  o.episode.writer.url = chat.url();
+  o.episode.writer.model = "scripted";
+  Served s(o, "looking_again");
+  httplib::Client c = s.Client();
+  std::string id = NewSession(c);
+  ASSERT_EQ(Post(c, "/api/run", Episode(id, 2)).status, 200);
+  std::vector<Json> events = RunEvents(c, id);
+  ASSERT_TRUE(Last(events)["success"].get<bool>()) << Last(events).dump();
+
+  std::vector<Json> checks = OfType(events, "check"), verdicts = OfType(events, "verified");
+  std::vector<Json> replans = OfType(events, "replan");
+  std::string types;
+  for (const Json& e : events) types += e["type"].get<std::string>() + " ";
+  ASSERT_GE(checks.size(), 2u) << types;
+  EXPECT_EQ(checks[0]["function"], "IsInside");
+  EXPECT_FALSE(checks[0]["looked"].get<std::string>().empty());
+  EXPECT_FALSE(checks[0]["decided"].get<std::string>().empty());
+  EXPECT_EQ(checks[0]["overlay"].get<std::string>().rfind("data:image/png;base64,", 0), 0u);
+  ASSERT_EQ(verdicts.size(), 2u);
+  EXPECT_EQ(verdicts[0]["attempt"], 1);
+  EXPECT_EQ(verdicts[0]["done"], false);
+  EXPECT_EQ(verdicts[0]["why"], "the dragged object is not in the base");
+  EXPECT_TRUE(verdicts[0]["error"].is_null());
+  EXPECT_FALSE(verdicts[0]["seen"].empty());
+  EXPECT_EQ(verdicts[1]["attempt"], 2);
+  EXPECT_EQ(verdicts[1]["done"], true);
+  ASSERT_EQ(replans.size(), 1u);
+  EXPECT_EQ(replans[0]["attempt"], 1);
+  EXPECT_NE(replans[0]["message"].get<std::string>().find("the dragged object is not in the base"),
+            std::string::npos)
+      << replans[0]["message"];
+  // in order: answer 1's verdict, the replan, then answer 2
+  auto at = [&](const Json& e) { return std::find(events.begin(), events.end(), e); };
+  auto second_program = std::find_if(events.begin(), events.end(), [](const Json& e) {
+    return e["type"] == "program" && e["attempt"] == 2;
+  });
+  EXPECT_LT(at(verdicts[0]), at(replans[0]));
+  EXPECT_LT(at(replans[0]), second_program);
+  EXPECT_LT(second_program, at(verdicts[1]));
+  const Json& answers = Last(events)["answers"];
+  ASSERT_EQ(answers.size(), 2u);
+  EXPECT_NE(answers[0]["program"].get<std::string>().find("def verify"), std::string::npos);
+  EXPECT_EQ(answers[0]["error"], "verify: not done: the dragged object is not in the base");
+  EXPECT_TRUE(answers[1]["error"].is_null());
 }
 
 TEST(WebServer, OnlyServesWithAProgramWriter) {
