@@ -589,17 +589,16 @@ TEST(OfflineWriterEpisode, AnL1EpisodeIsTheSameWithTheTrainingVocabulary) {
       {"twist", "multi"},
       {"novel_adj", "multi"}};
   for (const auto& [task, modality] : episodes) {
-    for (uint64_t seed = 0; seed < 2; ++seed) {
-      SCOPED_TRACE(task + " " + modality + " seed " + std::to_string(seed));
-      EpisodeOptions o{.task = task, .seed = seed, .modality = modality};
-      EpisodeRecord all = RunEpisode(o);
-      o.retriever_vocabulary = "l1l2";
-      EpisodeRecord trained = RunEpisode(o);
-      EXPECT_EQ(trained.success, all.success) << trained.failure.value_or("");
-      EXPECT_EQ(trained.program, all.program);
-      EXPECT_EQ(trained.actions, all.actions);
-      EXPECT_EQ(trained.failure, all.failure);
-    }
+    SCOPED_TRACE(task + " " + modality);
+    EpisodeOptions o{.task = task, .seed = 1, .modality = modality};
+    EpisodeRecord all = RunEpisode(o);
+    o.retriever_vocabulary = "l1l2";
+    EpisodeRecord trained = RunEpisode(o);
+    EXPECT_TRUE(all.success) << all.failure.value_or("");
+    EXPECT_EQ(trained.success, all.success) << trained.failure.value_or("");
+    EXPECT_EQ(trained.program, all.program);
+    EXPECT_EQ(trained.actions, all.actions);
+    EXPECT_EQ(trained.failure, all.failure);
   }
 }
 

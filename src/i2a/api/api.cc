@@ -340,15 +340,23 @@ struct Api::Impl {
       throw args.WrongType("query", "str, Image or Crop", q);
     }
     Stopwatch t;
-    std::vector<double> scores =
-        crops.empty() ? std::vector<double>{} : retriever.Scores(crops, query);
-    perception_ms += t.ElapsedMs();
-    std::optional<int> chosen;
+    std::vector<double> scores;
     std::string why;
     try {
-      chosen = perception::BestMatch(scores, query, excluded);
+      if (!crops.empty()) scores = retriever.Scores(crops, query);
     } catch (const perception::NoMatch& e) {
+      // a text naming nothing the retriever knows: no crop can be it, the same ValueError
       why = e.what();
+      scores.assign(crops.size(), 0);
+    }
+    perception_ms += t.ElapsedMs();
+    std::optional<int> chosen;
+    if (why.empty()) {
+      try {
+        chosen = perception::BestMatch(scores, query, excluded);
+      } catch (const perception::NoMatch& e) {
+        why = e.what();
+      }
     }
     if (options.observer) ShowRetrieval(crops, query, scores, excluded, chosen);
     if (!chosen) throw HostError("ValueError", why);

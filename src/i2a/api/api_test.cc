@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -406,6 +407,47 @@ def main():
   EXPECT_EQ(h.Run("CLIPClassify([], 'size')").error,
             "line 1: ValueError: CLIPClassify() attribute must be 'texture', 'shape' or 'profile', "
             "got 'size'");
+}
+
+// --retriever-vocabulary l1l2: CLIPClassify names an object of L3's with what the retriever
+// knows, and a text of none of its words is the ValueError of no match, as any other
+TEST(Api, ClassifyAndRetrievalKeepToTheRetrieversVocabulary) {
+  auto classify = [](const std::string& vocabulary) {
+    Harness h(Scene({Catalogue("a", "star", "magma", {0.4, -0.25, 0}, 0, false),
+                     Catalogue("b", "heart", "red", {0.6, 0.1, 0}, 0, false)}),
+              perception::MakeSegmenter("oracle"),
+              perception::MakeRetriever("features", {}, vocabulary));
+    script::RunResult r = h.Run(R"(
+def main():
+    image = GetObsImage(obs)
+    objs, masks = ImageCrop(image, SAM(image))
+    heart = CLIPRetrieval(objs, 'the red heart')
+    star = 1 - heart
+    return [CLIPClassify(objs, a)[star] for a in ['texture', 'shape']]
+)");
+    EXPECT_TRUE(r.ok) << r.error;
+    std::vector<std::string> out;
+    for (const script::Value& v : r.value.items()) out.push_back(v.AsStr());
+    return out;
+  };
+  EXPECT_EQ(classify("all"), (std::vector<std::string>{"magma", "star"}));
+  std::vector<std::string> known = classify("l1l2");
+  ASSERT_EQ(known.size(), 2u);
+  EXPECT_NE(known[0], "magma");
+  EXPECT_NE(known[1], "star");
+  const perception::Vocabulary& t = perception::TrainingVocabulary();
+  EXPECT_TRUE(std::any_of(t.textures.begin(), t.textures.end(),
+                          [&](const perception::TextureWord& w) { return w.name == known[0]; }));
+  EXPECT_TRUE(std::any_of(t.kinds.begin(), t.kinds.end(),
+                          [&](const perception::KindWord& k) { return k.name == known[1]; }));
+
+  Harness h(Scene({Catalogue("a", "star", "magma", {0.4, -0.25, 0}, 0, false)}),
+            perception::MakeSegmenter("oracle"), perception::MakeRetriever("features", {}, "l1l2"));
+  EXPECT_EQ(h.Run("objs, masks = ImageCrop(GetObsImage(obs), SAM(GetObsImage(obs)))\n"
+                  "CLIPRetrieval(objs, 'the magma star')")
+                .error,
+            "line 2: ValueError: 'the magma star' names no colour, texture or shape the retriever "
+            "knows");
 }
 
 TEST(Api, ExecutionReportsWhatTheRobotKnowsAndStopsWhenTheEpisodeIsOver) {
