@@ -13,6 +13,7 @@ i2a="$1"
 work="$2"
 
 source "$here/require_browser.sh"
+source "$here/serve.sh"
 
 rm -rf "$work"
 mkdir -p "$work"
@@ -20,8 +21,6 @@ mkdir -p "$work"
 /usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["program"], end="")' \
   "$work/offline.json" >"$work/offline.py"
 
-pids=()
-trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null; wait "$p" 2>/dev/null || true; done' EXIT
 /usr/bin/python3 "$here/scripted_chat.py" "$work/chat.port" "$here/stays_put.py" \
   "$work/offline.py" &
 pids+=($!)
@@ -31,21 +30,6 @@ if [ ! -s "$work/chat.port" ]; then
   exit 1
 fi
 
-"$i2a" serve --port 0 --trace-dir "$work/traces" --planner openai --model scripted \
-  --llm-url "http://127.0.0.1:$(cat "$work/chat.port")/v1" >"$work/serve.log" 2>&1 &
-pids+=($!)
-url=""
-for _ in $(seq 1 600); do
-  url="$(grep -o 'http://127\.0\.0\.1:[0-9]*/' "$work/serve.log" || true)"
-  [ -n "$url" ] && break
-  if ! kill -0 "${pids[1]}" 2>/dev/null; then
-    echo "error: i2a serve ended: $(cat "$work/serve.log")" >&2
-    exit 1
-  fi
-  sleep 0.1
-done
-if [ -z "$url" ]; then
-  echo "error: i2a serve did not say where it listens: $(cat "$work/serve.log")" >&2
-  exit 1
-fi
+serve_ui "$work/serve.log" --trace-dir "$work/traces" --planner openai --model scripted \
+  --llm-url "http://127.0.0.1:$(cat "$work/chat.port")/v1"
 node "$here/check_looking_again.mjs" "$url" "$work/web_looking_again.png"

@@ -12,27 +12,12 @@ clicks_binary="$2"
 work="$3"
 
 source "$here/require_browser.sh"
+source "$here/serve.sh"
 
 rm -rf "$work"
 mkdir -p "$work"
 clicks="$("$clicks_binary" visual_manipulation L1 3)"
 
-"$i2a" serve --port 0 --trace-dir "$work/traces" >"$work/serve.log" 2>&1 &
-server=$!
-trap 'kill "$server" 2>/dev/null; wait "$server" 2>/dev/null || true' EXIT
-url=""
-for _ in $(seq 1 600); do
-  url="$(grep -o 'http://127\.0\.0\.1:[0-9]*/' "$work/serve.log" || true)"
-  [ -n "$url" ] && break
-  if ! kill -0 "$server" 2>/dev/null; then
-    echo "error: i2a serve ended: $(cat "$work/serve.log")" >&2
-    exit 1
-  fi
-  sleep 0.1
-done
-if [ -z "$url" ]; then
-  echo "error: i2a serve did not say where it listens: $(cat "$work/serve.log")" >&2
-  exit 1
-fi
+serve_ui "$work/serve.log" --trace-dir "$work/traces"
 node "$here/check_web_ui.mjs" "$url" "$clicks" "$work/web_pointing_success.png" \
   "$work/web_pointing_failure.png"

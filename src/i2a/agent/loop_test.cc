@@ -147,31 +147,6 @@ TEST(Loop, ProgramsThatCannotRunFailBeforeTheyRun) {
   }
 }
 
-// a main() that lifts the dragged object and sets it down where it was (the task stays unmet),
-// then `verify`, the program's verify() (its def on line 8)
-std::string StaysPut(const std::string& verify) {
-  return "```python\n"
-         "def main():\n"
-         "    image = GetObsImage(obs)\n"
-         "    objs, masks = ImageCrop(image, SAM(image))\n"
-         "    loc = Pixel2Loc(CLIPRetrieval(objs, templates['dragged_obj']), masks)\n"
-         "    RobotExecution(PickPlace(loc, loc, BOUNDS))\n"
-         "    return {}\n"
-         "\n" +
-         verify + "```\n";
-}
-
-// looks again: is the dragged object inside the base?
-const char kVerifyInside[] =
-    "def verify() -> dict:\n"
-    "    image = GetObsImage(obs)\n"
-    "    objs, masks = ImageCrop(image, SAM(image))\n"
-    "    base = CLIPRetrieval(objs, templates['base_obj'])\n"
-    "    dragged = CLIPRetrieval(objs, templates['dragged_obj'], pre_obj1=base)\n"
-    "    if IsInside(obj=dragged, base=base, masks=masks):\n"
-    "        return {'done': True, 'why': 'it lies in the base'}\n"
-    "    return {'done': False, 'why': 'the dragged object is not in the base'}\n";
-
 TEST(Verify, AnUnmetVerdictIsSentBackWithWhatTheRobotSeesAndTheReplanSucceeds) {
   std::string second = Fenced(PutProgram() + "\n" + kVerifyInside);
   auto writer =
@@ -426,10 +401,9 @@ TEST(Loop, EveryInContextExampleSucceedsOnAnEpisodeOfItsTask) {
       tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(level, seed);
       auto writer = std::make_shared<ScriptedWriter>(
           std::vector<std::string>{"```python\n" + ForEpisode(e, spec) + "```"});
-      EpisodeRecord r = RunWith(writer, {.task = task,
-                                         .level = assets::LevelName(level),
-                                         .seed = seed,
-                                         .modality = modality});
+      EpisodeRecord r = RunWith(
+          writer,
+          {.task = task, .level = assets::LevelName(level), .seed = seed, .modality = modality});
       EXPECT_TRUE(r.success) << r.failure.value_or("") << "\n" << r.program.value_or("");
     }
   }

@@ -1,6 +1,6 @@
 // One run of an episode as the web page watches it: the events the page polls for, in order,
 // as JSON ({"type": "start" | "program" | "segmentation" | "retrieval" | "check" | "frame" |
-// "action" | "ran" | "verified" | "replan" | "finished", ...}, docs/web.md), and the observer
+// "action" | "ran" | "verified" | "replan" | "finished", ...}, docs/api.md), and the observer
 // that makes them while the episode runs, after the trace's recorder (trace::Recorder) in an
 // agent::ObserverList, which has written the trace page that the "finished" event links when it
 // comes. A program's looking again shows as its checks ("check": what it looked at and decided),

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "i2a/agent/pointing.h"
+#include "i2a/agent/test_programs.h"
 #include "i2a/llm/fake_chat_server.h"
 #include "i2a/tasks/episode.h"
 #include "i2a/tasks/task.h"
@@ -549,27 +550,10 @@ std::vector<Json> OfType(const std::vector<Json>& events, const std::string& typ
   return out;
 }
 
-// a program that picks the dragged object up and puts it back where it was, then looks again
-const char kStaysPutThenLooks[] =
-    "def main():\n"
-    "    image = GetObsImage(obs)\n"
-    "    objs, masks = ImageCrop(image, SAM(image))\n"
-    "    loc = Pixel2Loc(CLIPRetrieval(objs, templates['dragged_obj']), masks)\n"
-    "    RobotExecution(PickPlace(loc, loc, BOUNDS))\n"
-    "    return {}\n"
-    "\n"
-    "def verify() -> dict:\n"
-    "    image = GetObsImage(obs)\n"
-    "    objs, masks = ImageCrop(image, SAM(image))\n"
-    "    base = CLIPRetrieval(objs, templates['base_obj'])\n"
-    "    dragged = CLIPRetrieval(objs, templates['dragged_obj'], pre_obj1=base)\n"
-    "    if IsInside(obj=dragged, base=base, masks=masks):\n"
-    "        return {'done': True, 'why': 'it lies in the base'}\n"
-    "    return {'done': False, 'why': 'the dragged object is not in the base'}\n";
-
 TEST(WebServer, StreamsTheChecksTheVerdictAndTheReplan) {
   llm::FakeChatServer chat;
-  chat.Push({.body = llm::ChatReply(std::string("```python\n") + kStaysPutThenLooks + "```")});
+  // answer 1 leaves the dragged object where it was and looks again
+  chat.Push({.body = llm::ChatReply(agent::StaysPut(agent::kVerifyInside))});
   // seed 2: the offline program's own verify() sees the object in the base afterwards (on seed
   // 3 the segmenter merges the two, and it says not done after the task is done)
   std::string second = OfflineProgram(2);
