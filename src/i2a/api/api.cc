@@ -341,15 +341,23 @@ struct Api::Impl {
       throw args.WrongType("query", "str, Image or Crop", q);
     }
     Stopwatch t;
-    std::vector<double> scores =
-        crops.empty() ? std::vector<double>{} : retriever.Scores(crops, query);
-    perception_ms += t.ElapsedMs();
-    std::optional<int> chosen;
+    std::vector<double> scores;
     std::string why;
     try {
-      chosen = perception::BestMatch(scores, query, excluded);
+      if (!crops.empty()) scores = retriever.Scores(crops, query);
     } catch (const perception::NoMatch& e) {
+      // a text naming nothing the retriever knows: no crop can be it, the same ValueError
       why = e.what();
+      scores.assign(crops.size(), 0);
+    }
+    perception_ms += t.ElapsedMs();
+    std::optional<int> chosen;
+    if (why.empty()) {
+      try {
+        chosen = perception::BestMatch(scores, query, excluded);
+      } catch (const perception::NoMatch& e) {
+        why = e.what();
+      }
     }
     if (options.observer) ShowRetrieval(crops, query, scores, excluded, chosen);
     if (!chosen) throw HostError("ValueError", why);
@@ -417,7 +425,7 @@ struct Api::Impl {
     std::vector<perception::Crop> crops;
     for (const auto& o : ObjectList<CropObject>(args, "objs")) crops.push_back(o->crop());
     std::string attribute = args.Str("attribute");
-    const perception::Vocabulary& v = perception::CatalogueVocabulary();
+    const perception::Vocabulary& v = retriever.vocabulary();
     std::vector<std::string> names;
     if (attribute == "texture") {
       for (const perception::TextureWord& t : v.textures) names.push_back(t.name);
@@ -929,7 +937,7 @@ struct Api::Impl {
     Stopwatch t;
     std::vector<perception::Crop> crops = perception::MakeCrops(view->frame(), masks);
     perception_ms += t.ElapsedMs();
-    const perception::Vocabulary& v = perception::CatalogueVocabulary();
+    const perception::Vocabulary& v = retriever.vocabulary();
     std::vector<std::string> textures, kinds;
     for (const perception::TextureWord& w : v.textures) textures.push_back(w.name);
     for (const perception::KindWord& k : v.kinds) kinds.push_back(k.name);
