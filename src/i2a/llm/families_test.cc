@@ -5,10 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
+#include <tuple>
 
 #include "i2a/core/error.h"
 #include "i2a/llm/examples.h"
+#include "i2a/llm/families/frame_parts.h"
+#include "i2a/llm/frames.h"
 #include "i2a/script/error.h"
 #include "i2a/script/outline.h"
 
@@ -118,6 +122,101 @@ TEST(FamilyTable, HasEveryFamilyInEnumOrderWithItsTemplates) {
   std::vector<std::string> files = TemplateFiles();
   EXPECT_EQ(std::set<std::string>(files.begin(), files.end()), used);
   EXPECT_THROW(ProgramTemplate("unicorn.py"), Error);
+}
+
+// every family's frame part is asked once, in its own order, and the lexicons say each verb
+// for one frame only (so the order of the parts does not decide a clause's frame)
+TEST(FrameParts, AreTheTablesOnceEachWithOneFramePerVerb) {
+  const std::vector<const frames::Part*>& parts = frames::Parts();
+  std::set<const frames::Part*> in_table;
+  for (const FamilySpec& spec : FamilyTable()) {
+    if (spec.frame_part) in_table.insert(spec.frame_part);
+  }
+  EXPECT_EQ(std::set<const frames::Part*>(parts.begin(), parts.end()), in_table);
+  EXPECT_EQ(parts.size(), in_table.size());
+  EXPECT_EQ(FamilyOf(Family::kSameTexture).frame_part, FamilyOf(Family::kSameProfile).frame_part);
+  std::map<std::string, frames::Frame> heads;
+  std::set<frames::Frame> lexicons;
+  std::set<int> orders;
+  for (const frames::Part* part : parts) {
+    EXPECT_TRUE(part->asks && part->says);
+    EXPECT_TRUE(orders.insert(part->order).second) << "two parts asked at " << part->order;
+    for (const frames::Lexicon& lexicon : part->lexicons) {
+      EXPECT_TRUE(lexicons.insert(lexicon.frame).second) << "a frame in two lexicons";
+      for (const char* verb : lexicon.heads) {
+        auto [it, fresh] = heads.emplace(verb, lexicon.frame);
+        EXPECT_TRUE(fresh || it->second == lexicon.frame) << "'" << verb << "' heads two frames";
+      }
+    }
+  }
+  EXPECT_EQ(lexicons, (std::set<frames::Frame>{frames::Frame::kPut, frames::Frame::kLocate,
+                                               frames::Frame::kRotate, frames::Frame::kRearrange,
+                                               frames::Frame::kRestore, frames::Frame::kSweep}));
+}
+
+// what the frames make of a phrasing that only `family`'s frame part reads, and whether that
+// part was the first to ask for it
+struct Said {
+  std::string reading;
+  bool by_its_part = false;
+};
+Said SaidBy(Family family, const std::string& text, int clicks = 0) {
+  Tokens t = Tokenize(text);
+  PlaceWords(t);
+  frames::Reader reader(t, clicks);
+  Said said;
+  for (const frames::Part* part : frames::Parts()) {
+    if (part->asks(reader)) {
+      said.by_its_part = part == FamilyOf(family).frame_part;
+      break;
+    }
+  }
+  said.reading = Rephrase(t, clicks).reading;
+  return said;
+}
+
+TEST(FrameParts, EachFamilysPartReadsItsFramesPhrasing) {
+  const std::vector<std::tuple<Family, std::string, std::string>> cases = {
+      {Family::kFollowMotion, "Move the {dragged_obj} as shown in {frame_0} {frame_1}.",
+       "follow motion: object {dragged_obj}, frames {frame_0} {frame_1}"},
+      {Family::kFollowOrder, "Stack the objects like this: {frame_0} {frame_1}.",
+       "follow order: frames {frame_0} {frame_1}"},
+      {Family::kTwist, "{before_twist_1} becomes {after_twist_1}. Turn the red objects like that.",
+       "twist: objects of texture 'red', examples from {before_twist_1} to {after_twist_1}."},
+      {Family::kPutFromScene, "In {scene} there is one purple object; put it into the green one.",
+       "put from scene: object 'purple' seen in {scene}, target 'green'"},
+      {Family::kRearrangeRestore, "Make the table match {scene}, then put everything back.",
+       "rearrange then restore: scene {scene}"},
+      {Family::kRearrange, "Reproduce the layout in {scene}.", "rearrange: scene {scene}"},
+      {Family::kSameTexture, "Gather all objects that share {base_obj}'s texture.",
+       "same texture: base {base_obj}"},
+      {Family::kSameProfile, "Put all objects shaped like {base_obj} into it.",
+       "same profile: base {base_obj}"},
+      {Family::kSweep, "Push two of the {swept_obj} into {bounds} but don't go past {constraint}.",
+       "sweep: objects two of the {swept_obj}, zone {bounds}, line {constraint}"},
+      {Family::kRotate, "Give the {dragged_obj} a 30 degree turn.",
+       "rotate: object the {dragged_obj}, angle from 'put a 30 degree turn'"},
+      {Family::kOldNeighbour,
+       "Grab {dragged_obj} and drop it into {base_obj}, then put the one at its north there too.",
+       "old neighbour: object {dragged_obj}, target {base_obj}, then its old north neighbour "
+       "into it"},
+      {Family::kPut, "I'd like the red heart placed into the blue bowl.",
+       "put: object the red heart, target the blue bowl"},
+  };
+  for (const auto& [family, text, reading] : cases) {
+    Said said = SaidBy(family, text);
+    EXPECT_TRUE(said.by_its_part) << text;
+    EXPECT_EQ(said.reading, reading) << text;
+  }
+}
+
+TEST(FrameParts, ARotationWithoutAnAngleAsksHowFar) {
+  Tokens t = Tokenize("Twirl the {dragged_obj} around.");
+  PlaceWords(t);
+  Rephrasing said = Rephrase(t, 0);
+  EXPECT_FALSE(said.tokens);
+  EXPECT_EQ(said.reading, "rotate");
+  EXPECT_EQ(said.question, "by how much should it be rotated (an angle in degrees or radians)?");
 }
 
 }  // namespace

@@ -2,7 +2,10 @@
 // rearrange, restore, follow order, follow motion, sweep, twist, same attribute, old
 // neighbour) and slot (object, target, angle, scene, constraint, frames, direction), and said
 // again as the frame's own sentence, which the family's reading (families/) takes. Internal
-// to llm/.
+// to llm/. This file and frames.cc hold what every frame shares (clauses, object phrases,
+// pronouns, WordNet placement, the dispatch); each frame's own part (its verbs and particles,
+// when an instruction is its own, its sentence) is in its family's file, registered in the
+// family table (families/frame_parts.h).
 //
 // A slot may be a noun phrase, a pronoun ("it", "them", "everything") standing for an object
 // named in an earlier clause ("In {scene} there is a red object; put it into the green one."),

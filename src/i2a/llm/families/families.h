@@ -1,6 +1,7 @@
 // The task families in one table: for each Family its name, the VIMA task it reads like, its
 // program templates (files of llm/families/, embedded at build time), its in-context examples,
-// and its reading: the frame it is said by, when an instruction asks for it and how it is read.
+// its reading (the frame it is said by, when an instruction asks for it and how it is read) and
+// its part of the frame layer (frames.cc), which reads what its reading does not.
 // Each family has one file here (put.cc with put.py and put_pointing.py, ...); the table lists
 // them in the order of the Family enum, which is the order the prompt shows them.
 //
@@ -21,6 +22,9 @@ namespace i2a::llm {
 
 struct Reading;
 struct Cues;  // where an instruction's words stand (families/readings.h, internal)
+namespace frames {
+struct Part;  // a family's part of the frame layer (families/frame_parts.h, internal)
+}
 
 struct FamilySpec {
   Family family;
@@ -38,6 +42,10 @@ struct FamilySpec {
   int claim_order;
   bool (*claims)(const Cues& cues);
   Reading (*read)(const Cues& cues);
+  // its part of the frames, which read the phrasings its reading does not: its frame's verbs
+  // and particles, when an instruction is its frame's and how it is said again as the family's
+  // own sentence (nullptr: novel_adj and put_in_order, which the put frame says)
+  const frames::Part* frame_part = nullptr;
 };
 
 // every family, in the order of the Family enum

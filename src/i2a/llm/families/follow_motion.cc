@@ -2,6 +2,7 @@
 // seen by the workspace camera, so where it shows the object is a table place; the first frame
 // shows the object where it stands, and only a change of place is a move.
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/frame_parts.h"
 #include "i2a/llm/families/readings.h"
 
 namespace i2a::llm::internal {
@@ -45,6 +46,34 @@ Reading Read(const Cues& c) { return ReadFollowMotion(c.t, *c.motion); }
 
 }  // namespace
 
+// ---- the follow-motion frame: frames with an object moving through them, said again as
+// follow_motion's sentence ----
+
+namespace {
+
+// the first placeholder of an object, or ""
+std::string ObjectImage(const Tokens& t) {
+  for (const Token& x : t) {
+    if (frames::IsObjectImage(x)) return "{" + x.text + "}";
+  }
+  return "";
+}
+
+bool FrameAsks(const frames::Reader& r) {
+  return r.FrameImages().size() >= 2 && !ObjectImage(r.tokens()).empty();
+}
+
+std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
+  std::string list, object = ObjectImage(r.tokens());
+  for (const std::string& f : r.FrameImages()) list += " " + f;
+  out.reading = "follow motion: object " + object + ", frames" + list;
+  return "follow this motion for " + object + ":" + list + ".";
+}
+
+constexpr frames::Part kFramePart = {{}, {}, 10, &FrameAsks, &FrameSays};
+
+}  // namespace
+
 const FamilySpec& FollowMotionFamily() {
   static const FamilySpec spec = {Family::kFollowMotion,
                                   "follow_motion",
@@ -55,7 +84,8 @@ const FamilySpec& FollowMotionFamily() {
                                   "follow motion",
                                   4,
                                   &Claims,
-                                  &Read};
+                                  &Read,
+                                  &kFramePart};
   return spec;
 }
 

@@ -3,6 +3,7 @@
 // texture that stands farthest apart (a pair of different textures is an object the move
 // covered and one it uncovered).
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/frame_parts.h"
 #include "i2a/llm/families/readings.h"
 
 namespace i2a::llm::internal {
@@ -36,6 +37,24 @@ Reading Read(const Cues& c) { return ReadFollowOrder(c.t, *c.order); }
 
 }  // namespace
 
+// ---- the follow-order frame: frames without an object said beside them (follow_motion's part
+// is asked first), said again as follow_order's sentence ----
+
+namespace {
+
+bool FrameAsks(const frames::Reader& r) { return r.FrameImages().size() >= 2; }
+
+std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
+  std::string list;
+  for (const std::string& f : r.FrameImages()) list += " " + f;
+  out.reading = "follow order: frames" + list;
+  return "stack objects in this order" + list + ".";
+}
+
+constexpr frames::Part kFramePart = {{}, {}, 11, &FrameAsks, &FrameSays};
+
+}  // namespace
+
 const FamilySpec& FollowOrderFamily() {
   static const FamilySpec spec = {Family::kFollowOrder,
                                   "follow_order",
@@ -46,7 +65,8 @@ const FamilySpec& FollowOrderFamily() {
                                   "follow order",
                                   5,
                                   &Claims,
-                                  &Read};
+                                  &Read,
+                                  &kFramePart};
   return spec;
 }
 

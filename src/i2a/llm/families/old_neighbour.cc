@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/frame_parts.h"
 #include "i2a/llm/families/readings.h"
 #include "i2a/llm/object_phrases.h"
 
@@ -57,6 +58,43 @@ Reading Read(const Cues& c) { return ReadOldNeighbour(c.t, *c.put, *c.direction,
 
 }  // namespace
 
+// ---- the old-neighbour frame: a put and a direction word, said again as old_neighbour's
+// sentence ----
+
+namespace {
+
+constexpr const char* kDirectionWords[] = {"north", "south", "east", "west"};
+
+// the direction word of a put, or npos
+size_t Direction(const frames::Reader& r) {
+  bool put = r.Has(frames::Frame::kPut) || r.Has(frames::Frame::kLocate);
+  return put ? FindWordAt(r.tokens(), kDirectionWords, 0, r.tokens().size()) : std::string::npos;
+}
+
+bool FrameAsks(const frames::Reader& r) { return Direction(r) != std::string::npos; }
+
+// the put's object and first place, then the direction its old neighbour stood in
+std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
+  const Tokens& t = r.tokens();
+  Rephrasing put;
+  Move move = Moves(r, put);
+  if (!put.question.empty() || move.targets.empty()) {
+    out.question = put.question.empty() ? "where should the object go?" : put.question;
+    return "";
+  }
+  std::string dragged = frames::Text(t, move.object), base = frames::Text(t, move.targets[0]);
+  std::string direction = t[Direction(r)].text;
+  out.reading = "old neighbour: object " + dragged + ", target " + base + ", then its old " +
+                direction + " neighbour into it";
+  return "first put " + dragged + " into " + base +
+         " then put the object that was previously at its " + direction + " into the same " + base +
+         ".";
+}
+
+constexpr frames::Part kFramePart = {{}, {}, 70, &FrameAsks, &FrameSays};
+
+}  // namespace
+
 const FamilySpec& OldNeighbourFamily() {
   static const FamilySpec spec = {Family::kOldNeighbour,
                                   "old_neighbour",
@@ -67,7 +105,8 @@ const FamilySpec& OldNeighbourFamily() {
                                   "old neighbour",
                                   6,
                                   &Claims,
-                                  &Read};
+                                  &Read,
+                                  &kFramePart};
   return spec;
 }
 

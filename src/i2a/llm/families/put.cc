@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/frame_parts.h"
 #include "i2a/llm/families/readings.h"
 #include "i2a/llm/lexicon.h"
 #include "i2a/llm/object_phrases.h"
@@ -154,10 +155,126 @@ Tokens ApplyDefinitions(const Tokens& t) {
   return out;
 }
 
+// ---- the put frame: its verbs, and a put said again as put's sentence (or, into two places
+// or back, put_in_order's) ----
+
+Move Moves(const frames::Reader& r, Rephrasing& out) {
+  using frames::Phrase;
+  const Tokens& t = r.tokens();
+  Move m;
+  Phrase mention;
+  for (const frames::Clause& c : r.clauses()) {
+    Phrase object = c.object;
+    bool pronoun = object.kind == Phrase::Kind::kPronoun;
+    if (pronoun && !mention.empty()) object = mention;
+    if (m.object.empty() && !object.empty() && !pronoun) m.object = object;
+    if (m.object.empty() && pronoun && mention.empty() && !c.target.empty()) {
+      out.question = "which object goes into " + frames::Text(t, c.target) + "?";
+    }
+    // "into {a}, then {b}": a place said alone after the first is another place
+    if (c.verb == std::string::npos && c.target.empty() && !m.targets.empty() && !c.restore &&
+        (c.object.kind == Phrase::Kind::kImage || c.object.kind == Phrase::Kind::kWords ||
+         c.object.kind == Phrase::Kind::kPointing)) {
+      if (frames::Text(t, m.targets.back()) != frames::Text(t, c.object)) {
+        m.targets.push_back(c.object);
+      }
+      continue;
+    }
+    bool back = c.restore && (c.target.empty() || c.target.kind == Phrase::Kind::kWords ||
+                              c.target.kind == Phrase::Kind::kPronoun);
+    if (back && c.span.from > 0) {
+      m.restore = true;
+    } else if (!c.target.empty() && c.target.kind != Phrase::Kind::kPronoun &&
+               (c.frame != frames::Frame::kNone || !m.targets.empty() ||
+                c.verb == std::string::npos)) {
+      bool same =
+          !m.targets.empty() && frames::Text(t, m.targets.back()) == frames::Text(t, c.target);
+      if (!same) m.targets.push_back(c.target);
+    }
+    if (!object.empty() && object.kind != Phrase::Kind::kPronoun) mention = object;
+  }
+  if (m.object.empty() && out.question.empty()) {
+    out.question = m.targets.empty()
+                       ? "which object should be moved, and where to?"
+                       : "which object goes into " + frames::Text(t, m.targets[0]) + "?";
+  }
+  if (!m.object.empty() && m.targets.empty()) {
+    out.question = "where should " + frames::Text(t, m.object) + " go?";
+  }
+  return m;
+}
+
+namespace {
+
+// the verbs of a put, as base forms; of a put said from the object ("{x} goes in {y}")
+constexpr const char* kPutVerbs[] = {
+    "put",      "place",    "move",  "drop", "set",      "bring",   "stack", "insert",
+    "pick",     "take",     "carry", "lay",  "transfer", "deposit", "load",  "get",
+    "position", "relocate", "grab",  "lift", "gather",   "collect", "pile",  "stick",
+    "pop",      "slide",    "shift", "toss", "plop",     "stuff",   "fetch", "grasp"};
+constexpr const char* kLocateVerbs[] = {"go",   "belong", "end",  "sit",  "land", "be",
+                                        "stay", "fit",    "rest", "wind", "lie"};
+constexpr const char* kPutAnchors[] = {"put",     "place",       "set",   "lay",      "position",
+                                       "deposit", "insert",      "move",  "displace", "transfer",
+                                       "take",    "get hold of", "carry", "bring",    "lodge"};
+constexpr frames::Lexicon kPutLexicons[] = {
+    {frames::Frame::kPut, "put", kPutVerbs, {}, kPutAnchors, /*opens_clause=*/true},
+    {frames::Frame::kLocate, nullptr, kLocateVerbs, {}, {}, /*opens_clause=*/false}};
+
+// a clause with a place and an object, and no verb of another frame ("{x} into {y}, please")
+bool HasTargetOnly(const frames::Reader& r) {
+  return std::any_of(r.clauses().begin(), r.clauses().end(), [](const frames::Clause& c) {
+    return !c.target.empty() && !c.object.empty();
+  });
+}
+
+bool FrameAsks(const frames::Reader& r) {
+  return r.Has(frames::Frame::kPut) || r.Has(frames::Frame::kLocate) || HasTargetOnly(r);
+}
+
+std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
+  const Tokens& t = r.tokens();
+  Move m = Moves(r, out);
+  if (!out.question.empty()) {
+    if (!m.targets.empty()) out.reading = "put: target " + frames::Text(t, m.targets[0]);
+    if (!m.object.empty()) out.reading = "put: object " + frames::Text(t, m.object);
+    return "";
+  }
+  if (m.targets.size() > 2) {
+    out.question = "which two places, in turn, should it go to?";
+    return "";
+  }
+  std::string object = frames::Text(t, m.object);
+  std::string sentence = "put " + object + " into " + frames::Text(t, m.targets[0]);
+  out.reading = "put: object " + object + ", target " + frames::Text(t, m.targets[0]);
+  if (m.targets.size() == 2) {
+    sentence += " then " + frames::Text(t, m.targets[1]);
+    out.reading += " then " + frames::Text(t, m.targets[1]);
+  }
+  sentence += ".";
+  if (m.restore) {
+    sentence += " finally restore it into its original container.";
+    out.reading += ", then back where it started";
+  }
+  return sentence;
+}
+
+constexpr frames::Part kFramePart = {kPutLexicons, {}, 80, &FrameAsks, &FrameSays};
+
+}  // namespace
+
 const FamilySpec& PutFamily() {
-  static const FamilySpec spec = {
-      Family::kPut, "put", "visual_manipulation", "put.py", "put_pointing.py", &Examples, "put", 9,
-      &Claims,      &Read};
+  static const FamilySpec spec = {Family::kPut,
+                                  "put",
+                                  "visual_manipulation",
+                                  "put.py",
+                                  "put_pointing.py",
+                                  &Examples,
+                                  "put",
+                                  9,
+                                  &Claims,
+                                  &Read,
+                                  &kFramePart};
   return spec;
 }
 

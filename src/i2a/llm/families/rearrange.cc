@@ -1,6 +1,7 @@
 // rearrange (04): the objects to a goal scene seen by the same camera, whose masks mark the
 // places; objects not in the scene go out of the way first.
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/frame_parts.h"
 #include "i2a/llm/families/readings.h"
 #include "i2a/llm/lexicon.h"
 
@@ -30,10 +31,39 @@ Reading Read(const Cues& c) {
 
 }  // namespace
 
+// ---- the rearrange frame: its verbs, and a scene with the objects at large ("the table",
+// "everything", "the objects") said again as rearrange's sentence ----
+
+namespace {
+
+// said by words that mark no clause's verb: the rearrangement is read from its scene
+constexpr const char* kRearrangeVerbs[] = {
+    "rearrange", "arrange", "reorganize", "reorganise", "reposition", "reproduce", "recreate",
+    "replicate", "copy",    "mirror",     "match",      "rebuild",    "organize",  "organise"};
+constexpr const char* kRearrangeAnchors[] = {"arrange", "rearrange"};
+constexpr frames::Lexicon kRearrangeLexicons[] = {{frames::Frame::kRearrange,
+                                                   "rearrange",
+                                                   {},
+                                                   kRearrangeVerbs,
+                                                   kRearrangeAnchors,
+                                                   /*opens_clause=*/false}};
+
+// a scene (put_from_scene's part and rearrange_restore's are asked first)
+bool FrameAsks(const frames::Reader& r) { return r.ScenePos() != std::string::npos; }
+
+std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
+  out.reading = "rearrange: scene " + r.SceneImage();
+  return "rearrange to this " + r.SceneImage() + ".";
+}
+
+constexpr frames::Part kFramePart = {kRearrangeLexicons, {}, 32, &FrameAsks, &FrameSays};
+
+}  // namespace
+
 const FamilySpec& RearrangeFamily() {
   static const FamilySpec spec = {
-      Family::kRearrange, "rearrange", "rearrange", "rearrange.py", nullptr,
-      &Examples,          "rearrange", 7,           &Claims,        &Read};
+      Family::kRearrange, "rearrange", "rearrange", "rearrange.py", nullptr,    &Examples,
+      "rearrange",        7,           &Claims,     &Read,          &kFramePart};
   return spec;
 }
 

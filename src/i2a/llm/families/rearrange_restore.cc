@@ -1,6 +1,9 @@
 // rearrange_restore (05): rearrange to a goal scene as rearrange.py does, then look again and
 // bring each moved object back to where it stood at the start.
+#include <algorithm>
+
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/frame_parts.h"
 
 namespace i2a::llm::internal {
 namespace {
@@ -16,6 +19,42 @@ std::vector<Example> Examples(const std::string& modality) {
 
 }  // namespace
 
+// ---- the restore frame: its verbs and particles ("put it back"), and a scene with the objects
+// at large, then undone, said again as rearrange_restore's sentence ----
+
+namespace {
+
+constexpr const char* kRestoreVerbs[] = {"restore", "return", "reset", "undo", "revert"};
+constexpr const char* kRestoreWords[] = {"back",    "original",  "originally",
+                                         "initial", "initially", "started",
+                                         "start",   "beginning", "reinstate"};
+constexpr const char* kRestoreAnchors[] = {"restore", "reinstate"};
+constexpr frames::Lexicon kRestoreLexicons[] = {{frames::Frame::kRestore, "restore", kRestoreVerbs,
+                                                 kRestoreWords, kRestoreAnchors,
+                                                 /*opens_clause=*/true}};
+
+// a scene, and a restore after it; "rearrange the objects back to how they were in {scene}"
+// names the scene as the goal
+bool FrameAsks(const frames::Reader& r) {
+  size_t scene = r.ScenePos();
+  if (scene == std::string::npos) return false;
+  const std::vector<frames::Clause>& clauses = r.clauses();
+  return std::any_of(clauses.begin(), clauses.end(),
+                     [&](const frames::Clause& c) { return c.restore && c.span.from > scene; }) &&
+         !std::any_of(clauses.begin(), clauses.end(), [&](const frames::Clause& c) {
+           return c.restore && c.span.from <= scene && scene < c.span.to;
+         });
+}
+
+std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
+  out.reading = "rearrange then restore: scene " + r.SceneImage();
+  return "rearrange to this " + r.SceneImage() + " and then restore.";
+}
+
+constexpr frames::Part kFramePart = {kRestoreLexicons, {}, 31, &FrameAsks, &FrameSays};
+
+}  // namespace
+
 const FamilySpec& RearrangeRestoreFamily() {
   static const FamilySpec spec = {Family::kRearrangeRestore,
                                   "rearrange_restore",
@@ -26,7 +65,8 @@ const FamilySpec& RearrangeRestoreFamily() {
                                   "rearrange then restore",
                                   0,
                                   nullptr,
-                                  nullptr};
+                                  nullptr,
+                                  &kFramePart};
   return spec;
 }
 

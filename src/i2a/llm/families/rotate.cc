@@ -2,6 +2,7 @@
 // when the angle is written in radians.
 #include "i2a/llm/angles.h"
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/frame_parts.h"
 #include "i2a/llm/families/readings.h"
 #include "i2a/llm/object_phrases.h"
 
@@ -67,10 +68,96 @@ Reading Read(const Cues& c) { return ReadRotate(c.t, *c.rotate, c.clicks); }
 
 }  // namespace
 
+// ---- the rotate frame: its verbs and nouns, and a rotation said again as rotate's sentence ----
+
+namespace {
+
+constexpr const char* kRotateVerbs[] = {"rotate",  "spin",   "turn",  "twist",
+                                        "revolve", "swivel", "pivot", "twirl"};
+// an angle said as a noun phrase: "give X a 30 degree turn"
+constexpr const char* kRotateNouns[] = {"turn", "rotation", "spin", "twist", "revolution"};
+constexpr const char* kRotateAnchors[] = {"rotate", "revolve", "turn", "spin", "swivel"};
+constexpr frames::Lexicon kRotateLexicons[] = {
+    {frames::Frame::kRotate, "rotate", kRotateVerbs, {}, kRotateAnchors, /*opens_clause=*/true}};
+
+bool IsNumberWord(const Token& t) {
+  static const char* const kNumbers[] = {
+      "zero",  "one",     "two",    "three",   "four",    "five",   "six",     "seven",
+      "eight", "nine",    "ten",    "fifteen", "twenty",  "thirty", "forty",   "fifty",
+      "sixty", "seventy", "eighty", "ninety",  "hundred", "pi",     "quarter", "half"};
+  return t.kind == Token::Kind::kNumber || IsWordOf(t, kNumbers);
+}
+
+// where the sentence that holds clause `c` starts
+size_t SentenceStart(const Tokens& t, const frames::Clause& c) {
+  size_t from = c.span.from;
+  while (from > 0 && !t[from - 1].EndsSentence()) --from;
+  return from;
+}
+
+// a rotate verb or noun ("a 30 degree turn") with an angle in its sentence
+const frames::Clause* RotateClause(const frames::Reader& r) {
+  const Tokens& t = r.tokens();
+  for (const frames::Clause& c : r.clauses()) {
+    size_t end = SentenceEnd(t, c.span.from);
+    bool angle = false, rotation = false;
+    for (size_t i = SentenceStart(t, c); i < end; ++i) {
+      angle |= IsNumberWord(t[i]);
+      rotation |= IsWordOf(t[i], kRotateVerbs) || IsWordOf(t[i], kRotateNouns);
+    }
+    if (angle && rotation) return &c;
+  }
+  return nullptr;
+}
+
+bool FrameAsks(const frames::Reader& r) { return RotateClause(r) || r.Has(frames::Frame::kRotate); }
+
+// the object (a pronoun only when the user clicked), then the angle and its sense from the
+// rest of the sentence
+std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
+  const frames::Clause* c = RotateClause(r);
+  if (!c) {
+    out.reading = "rotate";
+    out.question = "by how much should it be rotated (an angle in degrees or radians)?";
+    return "";
+  }
+  const Tokens& t = r.tokens();
+  size_t from = SentenceStart(t, *c), end = SentenceEnd(t, c->span.from);
+  frames::Phrase object;
+  for (size_t k = from; k < end && object.empty();) {
+    frames::Phrase p = frames::FindPhrase(t, k, end);
+    if (p.empty()) break;
+    bool pronoun =
+        p.kind == frames::Phrase::Kind::kPronoun || p.kind == frames::Phrase::Kind::kPointing;
+    if (!pronoun || r.clicks() > 0) object = p;
+    k = p.span.to;
+  }
+  if (object.empty()) {
+    out.question = "which object should be rotated?";
+    return "";
+  }
+  std::string rest;
+  for (size_t i = from; i < end; ++i) {
+    if (i >= object.span.from && i < object.span.to) continue;
+    if (IsNumberWord(t[i]) || t[i].IsPunct('-') || t[i].IsPunct('/') || t[i].IsPunct('*') ||
+        t[i].kind == Token::Kind::kWord) {
+      rest += " " + Join(t, i, i + 1);
+    }
+  }
+  std::string said = frames::Text(t, object);
+  out.reading = "rotate: object " + said + ", angle from '" + rest.substr(1) + "'";
+  return "rotate " + said + " by" + rest + ".";
+}
+
+constexpr frames::Words kRotateKnown[] = {kRotateNouns};
+constexpr frames::Part kFramePart = {kRotateLexicons, kRotateKnown, 60, &FrameAsks, &FrameSays};
+
+}  // namespace
+
 const FamilySpec& RotateFamily() {
   static const FamilySpec spec = {
-      Family::kRotate, "rotate", "rotate", "rotate.py", "rotate_pointing.py",
-      &Examples,       "rotate", 8,        &Claims,     &Read};
+      Family::kRotate, "rotate", "rotate", "rotate.py", "rotate_pointing.py", &Examples,
+      "rotate",        8,        &Claims,  &Read,       &kFramePart};
   return spec;
 }
 

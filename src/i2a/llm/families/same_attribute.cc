@@ -2,6 +2,7 @@
 // whatever else it looks like, into the base; one template, same_attribute.py, whose
 // <<attribute>> slot says which (VIMA's same_shape means the outline's family, square or round).
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/frame_parts.h"
 #include "i2a/llm/families/readings.h"
 #include "i2a/llm/lexicon.h"
 #include "i2a/llm/object_phrases.h"
@@ -79,6 +80,63 @@ std::optional<std::pair<size_t, Family>> SameAttribute(const Tokens& t) {
   return std::nullopt;
 }
 
+// ---- the same-attribute frame: "all objects shaped like {base_obj}", "everything that shares
+// {base_obj}'s texture" (a quantifier or a plural, an attribute, and the object the others
+// match), said again as same_texture's or same_profile's sentence ----
+
+namespace {
+
+constexpr const char* kQuantifiers[] = {"all", "every", "each", "everything", "any", "both"};
+constexpr const char* kTextureWords[] = {"texture", "textures", "textured",  "colour",
+                                         "colours", "color",    "colors",    "coloured",
+                                         "colored", "pattern",  "patterned", "patterns"};
+constexpr const char* kProfileWords[] = {"profile", "outline", "silhouette", "shape",
+                                         "shaped",  "form",    "shapes",     "outlines"};
+
+// "texture" or "profile" when the instruction names one of them, not both
+const char* AttributeName(const Tokens& t) {
+  bool texture = FindWordAt(t, kTextureWords, 0, t.size()) != std::string::npos;
+  bool profile = FindWordAt(t, kProfileWords, 0, t.size()) != std::string::npos;
+  if (texture == profile) return nullptr;
+  return texture ? "texture" : "profile";
+}
+
+// many objects: a quantifier, or a plural ("the objects of {base_obj}'s shape")
+bool FrameAsks(const frames::Reader& r) {
+  static const char* const kPlurals[] = {"objects", "ones", "things", "items", "them"};
+  const Tokens& t = r.tokens();
+  return AttributeName(t) && (FindWordAt(t, kQuantifiers, 0, t.size()) != std::string::npos ||
+                              FindWordAt(t, kPlurals, 0, t.size()) != std::string::npos);
+}
+
+// the base: the first object or target said by an image or by words
+std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
+  const char* attribute = AttributeName(r.tokens());
+  frames::Phrase base;
+  for (const frames::Clause& c : r.clauses()) {
+    for (const frames::Phrase& p : {c.object, c.target}) {
+      if (base.empty() &&
+          (p.kind == frames::Phrase::Kind::kImage || p.kind == frames::Phrase::Kind::kWords)) {
+        base = p;
+      }
+    }
+  }
+  if (base.empty()) {
+    out.question = std::string("which object's ") + attribute + " should the others match?";
+    return "";
+  }
+  std::string said = frames::Text(r.tokens(), base);
+  out.reading = std::string("same ") + attribute + ": base " + said;
+  return std::string("put all objects with the same ") + attribute + " as " + said + " into it.";
+}
+
+// the words it knows besides its families' readings
+constexpr frames::Words kAttributeWords[] = {kQuantifiers, kTextureWords, kProfileWords};
+// one part for both families
+constexpr frames::Part kFramePart = {{}, kAttributeWords, 40, &FrameAsks, &FrameSays};
+
+}  // namespace
+
 const FamilySpec& SameTextureFamily() {
   static const FamilySpec spec = {Family::kSameTexture,
                                   "same_texture",
@@ -89,7 +147,8 @@ const FamilySpec& SameTextureFamily() {
                                   "same texture",
                                   3,
                                   &ClaimsTexture,
-                                  &Read};
+                                  &Read,
+                                  &kFramePart};
   return spec;
 }
 
@@ -103,7 +162,8 @@ const FamilySpec& SameProfileFamily() {
                                   "same profile",
                                   3,
                                   &ClaimsProfile,
-                                  &Read};
+                                  &Read,
+                                  &kFramePart};
   return spec;
 }
 

@@ -11,6 +11,7 @@
 
 #include "i2a/llm/angles.h"
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/frame_parts.h"
 #include "i2a/llm/families/readings.h"
 #include "i2a/llm/lexicon.h"
 #include "i2a/llm/object_phrases.h"
@@ -112,11 +113,69 @@ Reading Read(const Cues& c) { return ReadSweep(c.t, *c.sweep, c.clicks); }
 
 }  // namespace
 
+// ---- the sweep frame: its verbs and the cues of a line kept clear, and a sweep said again as
+// sweep's sentence ----
+
+namespace {
+
+constexpr const char* kSweepVerbs[] = {"sweep", "push", "brush", "shove", "nudge", "scoot"};
+constexpr const char* kSweepAnchors[] = {"sweep", "push", "brush", "shove"};
+constexpr frames::Lexicon kSweepLexicons[] = {
+    {frames::Frame::kSweep, "sweep", kSweepVerbs, {}, kSweepAnchors, /*opens_clause=*/true}};
+// how a sweep keeps a line clear: "without exceeding", "but don't go past", "staying clear of"
+constexpr const char* kLimitCues[] = {"without",  "not",       "dont",  "never",    "avoid",
+                                      "avoiding", "clear",     "short", "past",     "beyond",
+                                      "exceed",   "exceeding", "cross", "crossing", "touch",
+                                      "touching", "behind",    "before"};
+constexpr frames::Words kSweepKnown[] = {kLimitCues};
+// how many objects: "all", "two of the"
+constexpr const char* kSweepCounts[] = {"all",  "any", "one",   "two",  "three", "four",
+                                        "five", "of",  "every", "each", "single"};
+
+bool FrameAsks(const frames::Reader& r) { return r.Has(frames::Frame::kSweep); }
+
+// the objects of the first sweep and how many, its zone, and the line: the last object named
+// after a cue of keeping clear of it
+std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
+  const Tokens& t = r.tokens();
+  const frames::Clause& sweep =
+      *std::find_if(r.clauses().begin(), r.clauses().end(),
+                    [](const frames::Clause& c) { return c.frame == frames::Frame::kSweep; });
+  frames::Phrase objects = sweep.object, bounds = sweep.target;
+  // the count words before the objects, wherever they stand
+  std::string count;
+  size_t i = objects.empty() ? sweep.verb + 1 : objects.span.from;
+  size_t first = i;
+  while (first > 0 && (IsWordOf(t[first - 1], kSweepCounts) || t[first - 1].Is("the"))) --first;
+  for (size_t k = first; k < i; ++k) count += t[k].text + " ";
+  size_t cue = FindWordAt(t, kLimitCues, bounds.empty() ? i : bounds.span.to, t.size());
+  frames::Phrase line;
+  for (size_t k = cue; k < t.size();) {
+    frames::Phrase p = frames::FindPhrase(t, k, t.size());
+    if (p.empty()) break;
+    line = p;
+    k = p.span.to;
+  }
+  auto said = [&t](const frames::Phrase& p) { return p.empty() ? "?" : frames::Text(t, p); };
+  out.reading = "sweep: objects " + (objects.empty() ? "?" : count + said(objects)) + ", zone " +
+                said(bounds) + ", line " + said(line);
+  if (objects.empty()) out.question = "which objects should be swept?";
+  if (bounds.empty()) out.question = "into which zone should they be swept?";
+  if (line.empty()) out.question = "which line must they keep clear of?";
+  if (!out.question.empty()) return "";
+  return "sweep " + count + said(objects) + " into " + said(bounds) + " without exceeding " +
+         said(line) + ".";
+}
+
+constexpr frames::Part kFramePart = {kSweepLexicons, kSweepKnown, 50, &FrameAsks, &FrameSays};
+
+}  // namespace
+
 const FamilySpec& SweepFamily() {
-  static const FamilySpec spec = {Family::kSweep, "sweep", "sweep_without_exceeding",
-                                  "sweep.py",     nullptr, &Examples,
-                                  "sweep",        2,       &Claims,
-                                  &Read};
+  static const FamilySpec spec = {Family::kSweep, "sweep",    "sweep_without_exceeding",
+                                  "sweep.py",     nullptr,    &Examples,
+                                  "sweep",        2,          &Claims,
+                                  &Read,          &kFramePart};
   return spec;
 }
 

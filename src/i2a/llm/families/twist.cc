@@ -1,6 +1,9 @@
 // twist (09): turn every object of a texture by the angle examples show, not say: how far the
 // object of each (before, after) example turned, the median of them.
+#include <algorithm>
+
 #include "i2a/llm/families/family_specs.h"
+#include "i2a/llm/families/frame_parts.h"
 #include "i2a/llm/families/readings.h"
 #include "i2a/llm/lexicon.h"
 #include "i2a/llm/object_phrases.h"
@@ -50,9 +53,52 @@ Reading Read(const Cues& c) {
 
 }  // namespace
 
+// ---- the twist frame: a rotation shown by pairs of before and after images, said again as
+// twist's sentence ----
+
+namespace {
+
+bool IsBefore(const Token& x) { return x.IsPlaceholder() && x.text.rfind("before", 0) == 0; }
+
+// pairs of before and after images, and a rotate verb (the angle is not said)
+bool FrameAsks(const frames::Reader& r) {
+  const Tokens& t = r.tokens();
+  return std::any_of(t.begin(), t.end(), &IsBefore) && r.Has(frames::Frame::kRotate);
+}
+
+// each before image and the image after it, and the texture of the last rotation's objects
+std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
+  const Tokens& t = r.tokens();
+  std::string examples, texture;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (!IsBefore(t[i])) continue;
+    size_t k = i + 1;
+    while (k < t.size() && !t[k].IsPlaceholder()) ++k;
+    if (k == t.size()) CannotRead("its twist example {" + t[i].text + "} has no after image");
+    examples += " from {" + t[i].text + "} to {" + t[k].text + "}.";
+  }
+  for (auto c = r.clauses().rbegin(); c != r.clauses().rend() && texture.empty(); ++c) {
+    if (c->frame == frames::Frame::kRotate && !c->object.empty()) {
+      texture = frames::CatalogueText(t, c->object);
+    }
+  }
+  if (texture.empty()) {
+    out.question = "which objects should be twisted (their colour or texture)?";
+    return "";
+  }
+  out.reading = "twist: objects of texture '" + texture + "', examples" + examples;
+  return "\"twist\" is defined as rotating object a specific angle. for examples:" + examples +
+         " now twist all " + texture + " objects.";
+}
+
+constexpr frames::Part kFramePart = {{}, {}, 20, &FrameAsks, &FrameSays};
+
+}  // namespace
+
 const FamilySpec& TwistFamily() {
-  static const FamilySpec spec = {Family::kTwist, "twist", "twist", "twist.py", nullptr,
-                                  &Examples,      "twist", 1,       &Claims,    &Read};
+  static const FamilySpec spec = {Family::kTwist, "twist",   "twist",    "twist.py",
+                                  nullptr,        &Examples, "twist",    1,
+                                  &Claims,        &Read,     &kFramePart};
   return spec;
 }
 
