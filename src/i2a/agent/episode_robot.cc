@@ -83,8 +83,9 @@ EpisodeRobot::EpisodeRobot(tasks::Episode& episode, EpisodeObserver* observer)
 perception::Frame EpisodeRobot::Observe() {
   Stopwatch t;
   const world::View& top = episode_.world().Observe(world::ViewName::kTop);
+  const cv::Mat& depth = episode_.world().ObserveTopDepth();
   render_ms_ += t.ElapsedMs();
-  return {top.rgb, top.segmentation, labels_};
+  return {top.rgb, top.segmentation, labels_, depth};
 }
 
 perception::Frame EpisodeRobot::ObserveFront() {

@@ -39,6 +39,13 @@ Frame MakeFrame(const world::View& view, const world::SceneSpec& scene) {
   return f;
 }
 
+// the workspace as the robot sees it: the top view with its depth image
+Frame WorkspaceFrame(world::World& world, const world::SceneSpec& scene) {
+  Frame f = MakeFrame(world.Observe(world::ViewName::kTop), scene);
+  f.depth = world.ObserveTopDepth();
+  return f;
+}
+
 // the id of the object called `name` in the scene, 0 when there is none
 int IdByName(const world::SceneSpec& scene, const std::string& name) {
   for (size_t i = 0; i < scene.objects.size(); ++i) {
@@ -64,7 +71,7 @@ class Evaluator {
     world::WorldOptions world_options;
     world_options.scale = o_.scale;
     tasks::Episode episode(spec, world_options);
-    Frame top = MakeFrame(episode.world().Observe().top, spec.scene);
+    Frame top = WorkspaceFrame(episode.world(), spec.scene);
     Stopwatch segment;
     std::vector<Mask> masks = segmenter_.Segment(top, o_.processing);
     e_.segmentation_ms = segment.ElapsedMs();
@@ -82,7 +89,7 @@ class Evaluator {
       std::optional<world::Action> a = episode.OracleAction();
       if (!a) break;
       episode.Act(*a);
-      Frame top = MakeFrame(episode.world().Observe().top, episode.spec().scene);
+      Frame top = WorkspaceFrame(episode.world(), episode.spec().scene);
       std::vector<Mask> masks = segmenter_.Segment(top, o_.processing);
       std::string when = "after action " + std::to_string(action);
       ScoreSegmentation(top, masks, when + ": ");

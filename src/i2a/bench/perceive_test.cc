@@ -28,18 +28,22 @@ struct Placed {
   std::string on = {};  // the kind of base it rests in, "" for the table
 };
 
-// the scene rendered from the top, with its ground truth
-Frame Render(const std::vector<Placed>& objects) {
+// the scene rendered from the top, with its ground truth (and the depth camera's image when
+// `with_depth`)
+Frame Render(const std::vector<Placed>& objects, bool with_depth = false) {
   world::SceneSpec scene;
   for (size_t i = 0; i < objects.size(); ++i) {
     const Placed& o = objects[i];
-    double z = o.on.empty() ? 0 : assets::TopSurfaceHeight(assets::FindKind(o.on), 1, 0, 0).value();
+    // on the table where the base has a hole (a frame)
+    double z =
+        o.on.empty() ? 0 : assets::TopSurfaceHeight(assets::FindKind(o.on), 1, 0, 0).value_or(0);
     scene.objects.push_back(tasks::MakeObject("object" + std::to_string(i), o.kind, o.texture,
                                               {o.x, o.y, z}, o.yaw, true));
   }
   world::World w(scene);
   Frame f{.rgb = w.Observe().top.rgb, .truth = w.Observe().top.segmentation, .labels = {""}};
   for (const world::ObjectSpec& o : scene.objects) f.labels.push_back(tasks::Describe(o));
+  if (with_depth) f.depth = w.ObserveTopDepth();
   return f;
 }
 
@@ -55,8 +59,9 @@ std::vector<double> BestIoUs(const Frame& f, const std::vector<Mask>& masks) {
 }
 
 // the classic segmenter finds exactly one mask per object, each close to the truth
-void ExpectObjects(const std::vector<Placed>& objects, double min_iou = 0.85) {
-  Frame f = Render(objects);
+void ExpectObjects(const std::vector<Placed>& objects, double min_iou = 0.85,
+                   bool with_depth = false) {
+  Frame f = Render(objects, with_depth);
   std::vector<Mask> masks = perception::MakeSegmenter("classic")->Segment(f, {});
   EXPECT_EQ(masks.size(), objects.size());
   std::vector<double> best = BestIoUs(f, masks);
@@ -96,6 +101,45 @@ TEST(ClassicSegmenter, EpisodesWithTheDraggedObjectInsideAContainer) {
     EXPECT_EQ(e.counts.matched, e.counts.objects) << level << " seed " << seed;
     EXPECT_GE(e.counts.iou_sum / e.counts.objects, 0.9) << level << " seed " << seed;
   }
+}
+
+TEST(ClassicSegmenter, HeightTellsAnObjectOfItsBasesOwnLookFromIt) {
+  // an object in or on each kind of base, of the base's own texture and of a look-alike one (the
+  // same colours, or dots on the same ground), where colours cannot tell them apart; the depth
+  // camera can. The ground truth is read here only, to score the masks.
+  struct Case {
+    std::string base, base_texture, object, object_texture;
+    double yaw, dx = 0;  // dx: off the base's centre (over a frame's edge)
+  };
+  const std::vector<Case> cases = {
+      {"bowl", "green and purple polka dot", "letter E", "green", 0.4},
+      {"bowl", "granite", "heart", "granite", 1.0},
+      {"container", "yellow and purple polka dot", "letter E", "yellow", 0.2},
+      {"container", "red swirl", "triangle", "red swirl", 0.0},
+      {"pan", "blue", "star", "blue", 0.3},
+      {"pan", "polka dot", "letter M", "polka dot", 0.6},
+      {"pallet", "wooden", "block", "wooden", 0.5},
+      {"pallet", "red", "letter V", "red and purple stripe", 0.1},
+      {"frame", "tiger", "heart", "tiger", 0.0, 0.06},
+      {"frame", "granite", "pentagon", "granite", 0.7, 0.06},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.object_texture + " " + c.object + " in a " + c.base_texture + " " + c.base);
+    ExpectObjects(
+        {{c.base, c.base_texture, 0.5, 0.0}, {c.object, c.object_texture, 0.5, 0.0, c.yaw, c.base}},
+        0.85, true);
+  }
+}
+
+TEST(ClassicSegmenter, HeightLeavesObjectsOnTheTableAndEmptyBasesWhole) {
+  // nothing stands on an empty bowl, container, pan or pallet: each base is one mask, and
+  // objects side by side on the table keep their own masks
+  ExpectObjects({{"bowl", "cyan", 0.4, -0.25},
+                 {"container", "purple", 0.4, 0.25},
+                 {"pallet", "wooden", 0.65, -0.25},
+                 {"pan", "red swirl", 0.62, 0.2}},
+                0.85, true);
+  ExpectObjects({{"block", "red", 0.5, -0.2}, {"block", "blue", 0.5, -0.13}}, 0.85, true);
 }
 
 TEST(ClassicSegmenter, ObjectInsideAPan) {

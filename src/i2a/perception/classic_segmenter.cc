@@ -131,32 +131,34 @@ bool SamePixels(const cv::Mat& a, const cv::Mat& b) {
 // The last few segmentations a segmenter made, by image and options. An episode segments the
 // same pictures again and again (a template for each query about it, the workspace for the
 // program's SAM call and again for each pick before anything moved), and a segmentation is a
-// function of the pixels and the options alone, so a remembered one is the same answer. Kept
-// small (one segmenter lives for one episode), compared pixel for pixel.
+// function of the pixels (colour and depth) and the options alone, so a remembered one is the same
+// answer. Kept small (one segmenter lives for one episode), compared pixel for pixel.
 class RecentSegmentations {
  public:
   static constexpr size_t kCapacity = 6;
 
-  std::optional<std::vector<Mask>> Find(const Image& rgb, const SegmentOptions& o) const {
+  std::optional<std::vector<Mask>> Find(const Frame& f, const SegmentOptions& o) const {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const Entry& e : entries_) {
       if (e.preprocess == o.preprocess && e.postprocess == o.postprocess &&
-          SamePixels(e.rgb, rgb)) {
+          SamePixels(e.rgb, f.rgb) && SamePixels(e.depth, f.depth)) {
         return Cloned(e.masks);
       }
     }
     return std::nullopt;
   }
 
-  void Add(const Image& rgb, const SegmentOptions& o, const std::vector<Mask>& masks) {
+  void Add(const Frame& f, const SegmentOptions& o, const std::vector<Mask>& masks) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (entries_.size() == kCapacity) entries_.pop_front();
-    entries_.push_back({rgb.clone(), o.preprocess, o.postprocess, Cloned(masks)});
+    entries_.push_back(
+        {f.rgb.clone(), f.depth.clone(), o.preprocess, o.postprocess, Cloned(masks)});
   }
 
  private:
   struct Entry {
     Image rgb;
+    cv::Mat depth;
     bool preprocess, postprocess;
     std::vector<Mask> masks;
   };
@@ -177,7 +179,9 @@ std::vector<Mask> SegmentClassic(const Frame& frame, const SegmentOptions& optio
   FillSpeckles(fg, scale);
   std::vector<Mask> masks;
   for (const Mask& piece : Components(fg, scale)) {
-    for (Mask& object : SplitComponent(image, piece, shadows)) masks.push_back(std::move(object));
+    for (Mask& object : SplitComponent(image, piece, shadows, frame.depth)) {
+      masks.push_back(std::move(object));
+    }
   }
   if (options.postprocess) return Postprocess(std::move(masks));
   std::stable_sort(masks.begin(), masks.end(), [](const Mask& a, const Mask& b) {
@@ -191,9 +195,9 @@ class ClassicSegmenter : public Segmenter {
   std::string name() const override { return "classic"; }
 
   std::vector<Mask> Segment(const Frame& frame, const SegmentOptions& options) const override {
-    if (auto seen = recent_.Find(frame.rgb, options)) return std::move(*seen);
+    if (auto seen = recent_.Find(frame, options)) return std::move(*seen);
     std::vector<Mask> masks = SegmentClassic(frame, options);
-    recent_.Add(frame.rgb, options, masks);
+    recent_.Add(frame, options, masks);
     return masks;
   }
 

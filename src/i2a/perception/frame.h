@@ -2,7 +2,9 @@
 // oracle backends and metrics may read), masks, and crops.
 //
 // A frame is either a workspace observation (objects on the dark grey table) or a prompt asset
-// (one object alone on black, or a scene with the table). The ground truth is the renderer's
+// (one object alone on black, or a scene with the table). A workspace observation may carry the
+// depth camera's image too (metres from the camera, nearer is higher), which the classic
+// segmenter reads to tell an object from the base it rests in. The ground truth is the renderer's
 // object-id image and a label per id ("red and blue stripe heart"); the classic backends never
 // look at it, so the same code runs on images from anywhere.
 //
@@ -21,6 +23,7 @@ struct Frame {
   Image rgb = {};                        // CV_8UC3 RGB
   cv::Mat truth = {};                    // CV_8UC1 object ids, 0 = none; may be empty
   std::vector<std::string> labels = {};  // labels[id] describes object id (labels[0] unused)
+  cv::Mat depth = {};                    // CV_32FC1, metres from the camera; may be empty
 };
 
 // a pixel the user clicked (pointing mode)

@@ -33,6 +33,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/perception/descriptors.h"
+#include "i2a/perception/height_split.h"
 
 namespace i2a::perception {
 namespace {
@@ -625,7 +626,24 @@ std::vector<Mask> BaseAndInnerObjects(Piece& p, double scale) {
 // pixels of the other: a pattern's colours) or shade one another belong to one object; when
 // the large classes fall into groups that do not mix, each group's pixels and the pixels nearest
 // to them are one object, provided the groups look unlike and each is one solid blob.
-std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale) {
+// whether one of the parts lies round most of another (filled, it covers kEnclosedShare of it)
+bool AnyEncloses(const std::vector<Mask>& parts) {
+  for (const Mask& outer : parts) {
+    Mask filled = Mask::zeros(outer.size(), CV_8UC1);
+    for (const Mask& b : Blobs(outer, std::numeric_limits<double>::infinity())) filled |= b;
+    for (const Mask& inner : parts) {
+      if (&inner == &outer) continue;
+      if (cv::countNonZero(filled & inner) >= kEnclosedShare * cv::countNonZero(inner)) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// `flat`: the depth camera saw nothing standing on the piece, so a part lying round another is a
+// base's rim round its inner wall (bands that meet along a hard edge), not two objects
+std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale, bool flat) {
   int n = static_cast<int>(p.classes.size());
   double area = cv::countNonZero(p.inside);
   std::vector<int> major;
@@ -738,6 +756,7 @@ std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale) {
       if (ColourSimilarity(looks[i], looks[j]) > kMaxPairLikeness) return {};
     }
   }
+  if (flat && AnyEncloses(objects)) return {};
   return objects;
 }
 
@@ -750,15 +769,21 @@ Mask Place(const Mask& part, const cv::Rect& box, cv::Size size) {
 
 }  // namespace
 
-std::vector<Mask> SplitComponent(const Image& rgb, const Mask& component,
-                                 const Mask& table_shadow) {
+std::vector<Mask> SplitComponent(const Image& rgb, const Mask& component, const Mask& table_shadow,
+                                 const cv::Mat& depth) {
   double scale = rgb.rows / kBaseRows;
   double area = cv::countNonZero(component);
   if (area < kMinPairArea * scale * scale) return {component};
   Piece p = Cut(rgb, component, table_shadow, scale);
   std::vector<Mask> objects;
-  if (area >= kMinHolderArea * scale * scale) objects = BaseAndInnerObjects(p, scale);
-  if (objects.empty()) objects = ObjectsSideBySide(p, scale);
+  bool holder = area >= kMinHolderArea * scale * scale;
+  if (holder && !depth.empty()) {
+    // height sees an object of its base's own colours; its masks are of the whole image
+    std::vector<Mask> by_height = SplitByHeight(component, depth);
+    if (!by_height.empty()) return by_height;
+  }
+  if (holder) objects = BaseAndInnerObjects(p, scale);
+  if (objects.empty()) objects = ObjectsSideBySide(p, scale, holder && !depth.empty());
   if (objects.empty()) return {component};
   for (Mask& o : objects) o = Place(o, p.box, rgb.size());
   return objects;

@@ -526,8 +526,8 @@ ActionResult World::Push(const Action& a) {
 
   // drive straight, a physics step at a time: what the blade meets slides and collides
   Vec3 path = end - start;
-  int steps = std::max(1, static_cast<int>(std::ceil(path.Norm() /
-                                                     (kBladeSpeed * model_->opt.timestep))));
+  int steps =
+      std::max(1, static_cast<int>(std::ceil(path.Norm() / (kBladeSpeed * model_->opt.timestep))));
   int every = std::max(1, steps / std::max(1, motion_.carry_frames));
   for (int i = 1; i <= steps; ++i) {
     MoveBlade(start + path * (static_cast<double>(i) / steps), yaw);
@@ -575,6 +575,14 @@ cv::Mat World::RenderDepth(ViewName view) {
   int camera = view == ViewName::kTop ? top_camera_id_ : front_camera_id_;
   renderer().RenderDepth(data_, camera, &depth);
   return depth;
+}
+
+const cv::Mat& World::ObserveTopDepth() {
+  if (!top_depth_valid_) {
+    top_depth_ = RenderDepth(ViewName::kTop);
+    top_depth_valid_ = true;
+  }
+  return top_depth_;
 }
 
 int World::num_contacts() const { return data_->ncon; }

@@ -110,6 +110,9 @@ class World {
   // the depth image of one view, rendered now: metres (CV_32FC1) from the camera along its
   // axis, between the cameras' near and far planes (kDepthNear, kDepthFar)
   cv::Mat RenderDepth(ViewName view);
+  // the top view's depth image (as RenderDepth), rendered unless the state is unchanged since it
+  // last was: what a depth camera beside the top camera measures
+  const cv::Mat& ObserveTopDepth();
   const CameraModel& camera(ViewName view) const {
     return view == ViewName::kTop ? top_camera_ : front_camera_;
   }
@@ -189,7 +192,7 @@ class World {
   void Draw(const mjData_* data, int camera, Image* rgb, cv::Mat* segmentation);
   // the renderer, made on first use
   class Renderer& renderer();
-  void Invalidate() { top_valid_ = front_valid_ = false; }
+  void Invalidate() { top_valid_ = front_valid_ = top_depth_valid_ = false; }
 
   SceneSpec scene_;
   WorldOptions options_;
@@ -206,6 +209,8 @@ class World {
   std::unique_ptr<class Renderer> renderer_;
   Observation observation_;
   bool top_valid_ = false, front_valid_ = false;  // observation_'s views show the current state
+  cv::Mat top_depth_;
+  bool top_depth_valid_ = false;  // top_depth_ shows the current state
   long physics_steps_ = 0;
   MotionHook motion_;
   std::function<void(const World&)> watch_;

@@ -1,0 +1,140 @@
+// How height tells an object from its base.
+//
+// The piece's pixels are grouped into surfaces: 4-neighbours whose heights differ by less than
+// kStep lie on one surface (a bowl's wall slopes gently from pixel to pixel; an object's top
+// stands a few centimetres above what it rests on, a sheer step). A surface is an object on the
+// base when it is object-sized, lies mostly within the piece (a pallet's boards, split by gaps
+// that show the table, lie along the piece's outline), stands above its neighbours in the piece
+// along most of its outline (a container's floor lies below its walls; a bowl's wall, cut into
+// rings where it is steep, rises on one side and falls on the other) and is not a ring round
+// most of its own area (a container's rim, above the floor it encloses). The base keeps the rest.
+#include "i2a/perception/height_split.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+namespace i2a::perception {
+namespace {
+
+// views are 128 rows at scale 1; areas below are at scale 1
+constexpr double kBaseRows = 128;
+// neighbours nearer in height than this (metres) lie on one surface: a bowl's wall rises a few
+// millimetres from one pixel to the next at scale 1, and the flattest object stands 10 mm tall
+constexpr float kStep = 0.006f;
+// an object covers at least kMinArea pixels and at most kMaxShare of the piece
+constexpr double kMinArea = 60, kMaxShare = 0.6;
+// at least kMinInside of its outline lies within the piece (the rest borders the table: an
+// object over a frame's hole), and along kMinRaised of that it stands above its neighbour
+constexpr double kMinInside = 0.3, kMinRaised = 0.6;
+// the holes it encloses cover at most kMaxHole of its outline's area (a letter's hole is a
+// quarter of it; a rim's hole, the floor, most)
+constexpr double kMaxHole = 0.45;
+
+const cv::Point kFour[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+
+bool Within(const cv::Mat& m, cv::Point q) {
+  return q.x >= 0 && q.y >= 0 && q.x < m.cols && q.y < m.rows;
+}
+
+// 4-connected surfaces of the piece, labelled from 1 (0 off the piece): neighbours nearer than
+// kStep in height; returns their count
+int LabelSurfaces(const cv::Mat1b& piece, const cv::Mat1f& depth, cv::Mat1i& label) {
+  label = cv::Mat1i::zeros(piece.size());
+  int count = 0;
+  std::vector<cv::Point> stack;
+  for (int r = 0; r < piece.rows; ++r) {
+    for (int c = 0; c < piece.cols; ++c) {
+      if (!piece(r, c) || label(r, c)) continue;
+      label(r, c) = ++count;
+      stack.push_back({c, r});
+      while (!stack.empty()) {
+        cv::Point p = stack.back();
+        stack.pop_back();
+        for (cv::Point d : kFour) {
+          cv::Point q = p + d;
+          if (!Within(piece, q) || !piece(q) || label(q)) continue;
+          if (std::abs(depth(q) - depth(p)) >= kStep) continue;
+          label(q) = count;
+          stack.push_back(q);
+        }
+      }
+    }
+  }
+  return count;
+}
+
+// what each surface's outline borders: pixels off the piece, pixels of the piece, and those of
+// them it stands above
+struct Outline {
+  int area = 0, outside = 0, inside = 0, raised = 0;
+};
+
+std::vector<Outline> MeasureOutlines(const cv::Mat1b& piece, const cv::Mat1f& depth,
+                                     const cv::Mat1i& label, int count) {
+  std::vector<Outline> out(count + 1);
+  for (int r = 0; r < piece.rows; ++r) {
+    for (int c = 0; c < piece.cols; ++c) {
+      int l = label(r, c);
+      if (!l) continue;
+      Outline& o = out[l];
+      o.area++;
+      for (cv::Point d : kFour) {
+        cv::Point q(c + d.x, r + d.y);
+        bool off = !Within(piece, q) || !piece(q);
+        if (off) {
+          o.outside++;
+        } else if (label(q) != l) {
+          o.inside++;
+          // nearer the camera is higher
+          o.raised += depth(q) - depth(r, c) >= kStep;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// whether the surface's holes cover more than kMaxHole of its outline's area
+bool IsRing(const Mask& surface, int area) {
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(surface.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  Mask filled = Mask::zeros(surface.size(), CV_8UC1);
+  cv::drawContours(filled, contours, -1, 255, cv::FILLED);
+  double whole = cv::countNonZero(filled);
+  return whole - area > kMaxHole * whole;
+}
+
+}  // namespace
+
+std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth) {
+  double scale = component.rows / kBaseRows;
+  cv::Rect box = cv::boundingRect(component);
+  cv::Mat1b piece = component(box);
+  cv::Mat1f d = depth(box);
+  cv::Mat1i label;
+  int count = LabelSurfaces(piece, d, label);
+  if (count < 2) return {};
+  std::vector<Outline> outlines = MeasureOutlines(piece, d, label, count);
+  double area = cv::countNonZero(piece);
+  Mask base = component.clone();
+  std::vector<Mask> parts;
+  for (int l = 1; l <= count; ++l) {
+    const Outline& o = outlines[l];
+    if (o.area < kMinArea * scale * scale || o.area > kMaxShare * area) continue;
+    if (o.inside < kMinInside * (o.inside + o.outside)) continue;
+    if (o.raised < kMinRaised * o.inside) continue;
+    Mask surface = label == l;
+    if (IsRing(surface, o.area)) continue;
+    Mask object = Mask::zeros(component.size(), CV_8UC1);
+    surface.copyTo(object(box));
+    base.setTo(0, object);
+    parts.push_back(object);
+  }
+  if (parts.empty()) return {};
+  parts.insert(parts.begin(), base);
+  return parts;
+}
+
+}  // namespace i2a::perception

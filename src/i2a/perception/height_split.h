@@ -1,0 +1,21 @@
+// Telling an object from the base it rests in by height: the depth camera beside the top camera
+// sees an object inside a bowl, a container or a pan, or lying on a pallet or a frame, as a patch
+// standing clear above what is round it, whatever its colours (an object of the base's own
+// colour, or dotted like it, is the case colours cannot settle). See height_split.cc for how.
+//
+//   std::vector<Mask> parts = perception::SplitByHeight(component, depth);
+//   // empty: nothing stands on the piece; else parts[0] is the base, then each object on it
+#pragma once
+
+#include <vector>
+
+#include "i2a/core/image.h"
+
+namespace i2a::perception {
+
+// the base and the objects standing in or on it within `component` (a CV_8UC1 mask), from
+// `depth` (CV_32FC1, metres from a camera looking straight down, the mask's size); empty when no
+// object stands on the piece
+std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth);
+
+}  // namespace i2a::perception
