@@ -310,6 +310,40 @@ TEST(Verify, TheSameProgramRunsAgainAfterAnUnmetVerdictAndNoVerifyTurnsItOff) {
   EXPECT_EQ(r.failure.value_or("").rfind("task: ", 0), 0u) << r.failure.value_or("");
 }
 
+// pick_in_order_then_restore's program, restoring (the whole instruction) or not (the object
+// left out of its original container), its verify() asking for the restore either way
+std::string PutInOrderProgram(bool restore) {
+  llm::Slots slots = {{"function", "main"},
+                      {"instruction", "Put the object into one base then another, then back."},
+                      {"restore", llm::RestoreSlot(restore)},
+                      {"last_base", llm::LastBaseSlot(true)}};
+  for (const char* role : {"dragged_obj", "base_obj_1", "base_obj_2"}) {
+    slots[role] = std::string("templates['") + role + "']";
+  }
+  return Fenced(llm::FillProgram(llm::Family::kPutInOrder, llm::Naming::kQuery, slots));
+}
+
+TEST(Verify, PutInOrderSaysNotDoneWhenTheObjectIsNotBackWhereItStarted) {
+  EpisodeOptions o = {.task = "pick_in_order_then_restore", .seed = 0, .attempts = 1};
+  auto writer =
+      std::make_shared<ScriptedWriter>(std::vector<std::string>{PutInOrderProgram(false)});
+  EpisodeRecord r = RunWith(writer, o);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.steps, 2);
+  ASSERT_EQ(r.verifications.size(), 1u);
+  EXPECT_EQ(r.verifications[0].done, std::optional<bool>(false));
+  EXPECT_EQ(r.tries[0].error.value_or(""),
+            "verify: not done: the object is not in its last base");
+  ASSERT_FALSE(r.verifications[0].checks.empty());
+  EXPECT_EQ(r.verifications[0].checks.back().function, "IsInside");
+  // the whole program: the object is back in its container, and verify() sees it there
+  writer = std::make_shared<ScriptedWriter>(std::vector<std::string>{PutInOrderProgram(true)});
+  r = RunWith(writer, o);
+  EXPECT_TRUE(r.success) << r.failure.value_or("");
+  ASSERT_EQ(r.verifications.size(), 1u);
+  EXPECT_EQ(r.verifications[0].done, std::optional<bool>(true));
+}
+
 TEST(Loop, TopLevelProgramsAndKnownFunctionsPassTheCheck) {
   const char* top_level = R"(```python
 import math
@@ -426,10 +460,9 @@ TEST(Loop, EveryInContextExampleSucceedsOnAnEpisodeOfItsTask) {
       tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(level, seed);
       auto writer = std::make_shared<ScriptedWriter>(
           std::vector<std::string>{"```python\n" + ForEpisode(e, spec) + "```"});
-      EpisodeRecord r = RunWith(writer, {.task = task,
-                                         .level = assets::LevelName(level),
-                                         .seed = seed,
-                                         .modality = modality});
+      EpisodeRecord r = RunWith(
+          writer,
+          {.task = task, .level = assets::LevelName(level), .seed = seed, .modality = modality});
       EXPECT_TRUE(r.success) << r.failure.value_or("") << "\n" << r.program.value_or("");
     }
   }

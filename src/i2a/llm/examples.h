@@ -57,6 +57,8 @@ bool HasProgram(Family family, Naming naming);
 
 // the <<restore>> slot of kPutInOrder: the action back to the start, or nothing
 std::string RestoreSlot(bool restore);
+// put_in_order's verify(): which base the object should end in (`last`)
+std::string LastBaseSlot(bool restore);
 
 // the <<frames>> slot of kFollowMotion and kFollowOrder: the list of the frames' templates
 std::string FramesSlot(const std::vector<std::string>& names);

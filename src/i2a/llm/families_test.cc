@@ -29,6 +29,7 @@ std::string SampleValue(const std::string& slot) {
       {"count", CountSlot(2)},
       {"less", "True"},
       {"restore", RestoreSlot(true)},
+      {"last_base", LastBaseSlot(true)},
       {"attribute", AttributeSlot(Family::kSameTexture)},
   };
   auto it = samples.find(slot);

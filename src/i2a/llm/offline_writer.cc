@@ -85,6 +85,7 @@ std::string OfflineProgram(const Reading& reading, const std::string& instructio
   slots["base_texture"] = Quoted(reading.base_texture);
   AngleSlots(reading.angle, slots);
   slots["restore"] = RestoreSlot(reading.restore);
+  slots["last_base"] = LastBaseSlot(reading.restore);
   slots["frames"] = FramesSlot(reading.frames);
   slots["direction"] = Quoted(reading.direction);
   slots["demos"] = DemosSlot(reading.demos);

@@ -1,5 +1,6 @@
 // put_in_order (17): an object into one base then another, then (maybe) back into the one it
-// started in; picking at a base's location takes the object lying in it.
+// started in; picking at a base's location takes the object lying in it. Its verify() looks
+// again for the object inside the base it should end in.
 #include "i2a/llm/families/family_specs.h"
 
 namespace i2a::llm {
@@ -8,6 +9,13 @@ std::string RestoreSlot(bool restore) {
   return restore ? "    # finally back into the base it started in\n"
                    "    actions.append(PickPlace(pick=loc2, place=start, bounds=BOUNDS))"
                  : "";
+}
+
+std::string LastBaseSlot(bool restore) {
+  return restore ? "    if 'start' not in seen:\n"
+                   "        return {'done': False, 'why': 'no start base seen'}\n"
+                   "    last = seen['start']"
+                 : "    last = seen['last']";
 }
 
 namespace internal {
@@ -23,7 +31,8 @@ std::vector<Example> Examples(const std::string& modality) {
              {{"dragged_obj", "'the polka dot block'"},
               {"base_obj_1", "'the cyan container'"},
               {"base_obj_2", "'the wooden container'"},
-              {"restore", RestoreSlot(true)}}}};
+              {"restore", RestoreSlot(true)},
+              {"last_base", LastBaseSlot(true)}}}};
   }
   if (modality == "pointing") {
     return {{Family::kPutInOrder,
@@ -34,7 +43,8 @@ std::vector<Example> Examples(const std::string& modality) {
              {{"dragged_obj", "0"},
               {"base_obj_1", "1"},
               {"base_obj_2", "2"},
-              {"restore", RestoreSlot(true)}}}};
+              {"restore", RestoreSlot(true)},
+              {"last_base", LastBaseSlot(true)}}}};
   }
   return {{Family::kPutInOrder,
            Naming::kQuery,
@@ -44,7 +54,8 @@ std::vector<Example> Examples(const std::string& modality) {
            {{"dragged_obj", TemplateRef("dragged_obj")},
             {"base_obj_1", TemplateRef("base_obj_1")},
             {"base_obj_2", TemplateRef("base_obj_2")},
-            {"restore", RestoreSlot(true)}}}};
+            {"restore", RestoreSlot(true)},
+            {"last_base", LastBaseSlot(true)}}}};
 }
 
 }  // namespace

@@ -1,3 +1,6 @@
+# what main() saw, for verify() to look again at
+seen = {}
+
 def <<function>>() -> dict:
     """<<instruction>>"""
     image = GetObsImage(obs)
@@ -6,6 +9,11 @@ def <<function>>() -> dict:
     dragged_obj = CLIPRetrieval(objs=objs, query=<<dragged_obj>>)
     first = CLIPRetrieval(objs=objs, query=<<base_obj_1>>, pre_obj1=dragged_obj)
     second = CLIPRetrieval(objs=objs, query=<<base_obj_2>>, pre_obj1=dragged_obj, pre_obj2=first)
+    seen['object'] = objs[dragged_obj]
+    seen['last'] = masks[second]
+    for i in range(len(masks)):
+        if i != dragged_obj and IsInside(obj=dragged_obj, base=i, masks=masks):
+            seen['start'] = masks[i]
     start = Pixel2Loc(obj=dragged_obj, masks=masks)
     loc1 = Pixel2Loc(obj=first, masks=masks)
     loc2 = Pixel2Loc(obj=second, masks=masks)
@@ -17,3 +25,17 @@ def <<function>>() -> dict:
     if not info['success']:
         SaveFailureImage()
     return info
+
+def <<verify>>() -> dict:
+    """Is the object in its last base?"""
+    image = GetObsImage(obs)
+    masks = SAM(image=image)
+    objs, masks = ImageCrop(image=image, masks=masks)
+    try:
+        dragged_obj = CLIPRetrieval(objs=objs, query=seen['object'])
+    except ValueError:
+        return {'done': False, 'why': 'the object is out of sight'}
+<<last_base>>
+    if IsInside(obj=dragged_obj, base=last, masks=masks):
+        return {'done': True, 'why': 'the object is in its last base'}
+    return {'done': False, 'why': 'the object is not in its last base'}
