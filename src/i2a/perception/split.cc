@@ -105,6 +105,9 @@ constexpr double kEdgeReach = 2, kMinFacing = 0.35;
 // (kMinBlobShare of its pixels) and look alike no more than kMaxPairLikeness (colour
 // similarity)
 constexpr double kMinHardEdge = 0.6, kMinBlobShare = 0.85, kMaxPairLikeness = 0.5;
+// an object's top is one face: its heights spread over at most this (metres) between its 10th
+// and 90th percentiles (a bowl's rim stands 7 cm above its floor, a container's 5 cm)
+constexpr double kMaxFaceSpread = 0.015;
 
 // disjoint sets over indices
 class UnionFind {
@@ -626,24 +629,58 @@ std::vector<Mask> BaseAndInnerObjects(Piece& p, double scale) {
 // pixels of the other: a pattern's colours) or shade one another belong to one object; when
 // the large classes fall into groups that do not mix, each group's pixels and the pixels nearest
 // to them are one object, provided the groups look unlike and each is one solid blob.
-// whether one of the parts lies round most of another (filled, it covers kEnclosedShare of it)
-bool AnyEncloses(const std::vector<Mask>& parts) {
-  for (const Mask& outer : parts) {
-    Mask filled = Mask::zeros(outer.size(), CV_8UC1);
-    for (const Mask& b : Blobs(outer, std::numeric_limits<double>::infinity())) filled |= b;
-    for (const Mask& inner : parts) {
-      if (&inner == &outer) continue;
-      if (cv::countNonZero(filled & inner) >= kEnclosedShare * cv::countNonZero(inner)) {
-        return true;
-      }
+// the spread of heights (metres) over a part: the 90th percentile less the 10th of the depth
+// image's pixels on it
+double HeightSpread(const cv::Mat& depth, const Mask& part) {
+  std::vector<float> h;
+  for (int r = 0; r < part.rows; ++r) {
+    const uint8_t* m = part.ptr<uint8_t>(r);
+    const float* d = depth.ptr<float>(r);
+    for (int c = 0; c < part.cols; ++c) {
+      if (m[c]) h.push_back(d[c]);
     }
   }
-  return false;
+  if (h.size() < 10) return 0;
+  auto at = [&](double q) {
+    auto it = h.begin() + static_cast<ptrdiff_t>(q * (h.size() - 1));
+    std::nth_element(h.begin(), it, h.end());
+    return *it;
+  };
+  return at(0.9) - at(0.1);
 }
 
-// `flat`: the depth camera saw nothing standing on the piece, so a part lying round another is a
-// base's rim round its inner wall (bands that meet along a hard edge), not two objects
-std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale, bool flat) {
+// whether a part reaches the piece's outer edge: some of its pixels border the background
+bool ReachesTheEdge(const Piece& p, const Mask& part) {
+  Mask grown;
+  cv::dilate(part, grown, cv::getStructuringElement(cv::MORPH_CROSS, {3, 3}));
+  return cv::countNonZero(grown & ~p.inside) > 0;
+}
+
+// whether the objects found inside a base by colour are objects: a band of a rainbow bowl, taken
+// for one, runs out to the bowl's rim and spans its wall and floor (an object leaning on a wall
+// may span as much, but lies within the rim)
+bool InnerObjectsHold(const Piece& p, const cv::Mat& depth,
+                      const std::vector<Mask>& base_and_inner) {
+  for (size_t i = 1; i < base_and_inner.size(); ++i) {
+    const Mask& o = base_and_inner[i];
+    if (ReachesTheEdge(p, o) && HeightSpread(depth, o) > kMaxFaceSpread) return false;
+  }
+  return true;
+}
+
+// whether every part spans a base's walls and floor (heights spread over more than
+// kMaxFaceSpread): cuts across one base's bands, where any object has a flat face on top
+bool EveryPartSpansWalls(const cv::Mat& depth, const std::vector<Mask>& parts) {
+  for (const Mask& part : parts) {
+    if (HeightSpread(depth, part) <= kMaxFaceSpread) return false;
+  }
+  return true;
+}
+
+// `depth`: the piece's box of the depth image, empty when unknown; when the depth camera saw
+// nothing standing on the piece, parts that all span walls and floor are one base's bands
+// (a rainbow bowl's rim and inner wall meet along a hard edge), not objects side by side
+std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale, const cv::Mat& depth) {
   int n = static_cast<int>(p.classes.size());
   double area = cv::countNonZero(p.inside);
   std::vector<int> major;
@@ -756,7 +793,7 @@ std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale, bool flat) {
       if (ColourSimilarity(looks[i], looks[j]) > kMaxPairLikeness) return {};
     }
   }
-  if (flat && AnyEncloses(objects)) return {};
+  if (!depth.empty() && EveryPartSpansWalls(depth, objects)) return {};
   return objects;
 }
 
@@ -783,7 +820,10 @@ std::vector<Mask> SplitComponent(const Image& rgb, const Mask& component, const 
     if (!by_height.empty()) return by_height;
   }
   if (holder) objects = BaseAndInnerObjects(p, scale);
-  if (objects.empty()) objects = ObjectsSideBySide(p, scale, holder && !depth.empty());
+  if (!depth.empty() && !InnerObjectsHold(p, depth(p.box), objects)) objects.clear();
+  if (objects.empty()) {
+    objects = ObjectsSideBySide(p, scale, holder && !depth.empty() ? depth(p.box) : cv::Mat());
+  }
   if (objects.empty()) return {component};
   for (Mask& o : objects) o = Place(o, p.box, rgb.size());
   return objects;
