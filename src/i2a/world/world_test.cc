@@ -1,10 +1,9 @@
 #include "i2a/world/world.h"
 
-#include <thread>
-
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
+#include <thread>
 
 #include "i2a/core/error.h"
 
@@ -13,14 +12,21 @@ namespace {
 
 ObjectSpec Box(const std::string& name, double x, double y, double yaw = 0,
                const std::string& texture = "red", double side = 0.07) {
-  return {.name = name, .kind = "block", .shape = assets::MakeBox({side, side, side}),
-          .texture = texture, .position = {x, y, 0}, .yaw = yaw};
+  return {.name = name,
+          .kind = "block",
+          .shape = assets::MakeBox({side, side, side}),
+          .texture = texture,
+          .position = {x, y, 0},
+          .yaw = yaw};
 }
 
 ObjectSpec Container(double x, double y) {
-  return {.name = "container", .kind = "container",
-          .shape = assets::MakeContainer({0.16, 0.16, 0.05}, 0.004), .texture = "blue",
-          .position = {x, y, 0}, .fixed = true};
+  return {.name = "container",
+          .kind = "container",
+          .shape = assets::MakeContainer({0.16, 0.16, 0.05}, 0.004),
+          .texture = "blue",
+          .position = {x, y, 0},
+          .fixed = true};
 }
 
 SceneSpec Scene(std::vector<ObjectSpec> objects) {
@@ -39,8 +45,8 @@ SceneSpec SpatulaScene(std::vector<ObjectSpec> objects) {
 
 // two 3 cm blocks in a row along -x and one off to the side; the push goes along -x
 SceneSpec BlocksInARow() {
-  return SpatulaScene({Box("pushed", 0.62, 0, 0, "red", 0.03), Box("ahead", 0.56, 0.005, 0,
-                                                                   "green", 0.03),
+  return SpatulaScene({Box("pushed", 0.62, 0, 0, "red", 0.03),
+                       Box("ahead", 0.56, 0.005, 0, "green", 0.03),
                        Box("aside", 0.55, 0.2, 0, "blue", 0.03)});
 }
 
@@ -185,8 +191,8 @@ TEST(Camera, KnownWorldPointsLandOnTheMappedPixel) {
       // the centroid of a pixel set sits at pixel centres, which are at +0.5
       EXPECT_NEAR(m.m01 / m.m00 + 0.5, p.row, 1.0) << x << "," << y << " scale " << scale;
       EXPECT_NEAR(m.m10 / m.m00 + 0.5, p.col, 1.0) << x << "," << y << " scale " << scale;
-      auto back = w.camera(ViewName::kTop).PixelToWorld(static_cast<int>(p.row),
-                                                        static_cast<int>(p.col));
+      auto back =
+          w.camera(ViewName::kTop).PixelToWorld(static_cast<int>(p.row), static_cast<int>(p.col));
       EXPECT_NEAR(back[0], x, w.camera(ViewName::kTop).metres_per_pixel);
       EXPECT_NEAR(back[1], y, w.camera(ViewName::kTop).metres_per_pixel);
     }
@@ -240,8 +246,7 @@ TEST(Segmentation, IdsMatchTheSceneObjects) {
   for (int id = 1; id <= 3; ++id) {
     Vec3 p = w.Object(id).pose.position;
     PixelPoint px = w.camera(ViewName::kTop).WorldToPixel(p.x, p.y);
-    EXPECT_EQ(top.segmentation.at<uint8_t>(static_cast<int>(px.row), static_cast<int>(px.col)),
-              id);
+    EXPECT_EQ(top.segmentation.at<uint8_t>(static_cast<int>(px.row), static_cast<int>(px.col)), id);
   }
   // the red box's pixels are red
   cv::Scalar mean = cv::mean(top.rgb, top.segmentation == 1);
@@ -289,6 +294,19 @@ TEST(Depth, TheTopViewMeasuresHeightsFromTheCamera) {
   cv::minMaxLoc(front, &lo, &hi);
   EXPECT_GE(lo, kDepthNear - 1e-3);
   EXPECT_LE(hi, kDepthFar + 1e-3);
+}
+
+TEST(Depth, TheObservedDepthFollowsTheState) {
+  World w(Scene({Box("a", 0.5, 0.2)}));
+  cv::Mat before = w.ObserveTopDepth().clone();
+  EXPECT_EQ(cv::norm(before, w.RenderDepth(ViewName::kTop), cv::NORM_INF), 0);
+  // the box moved: the depth seen now is the new state's, not the remembered one
+  w.Execute(Action::Simple({0.5, 0.2}, 0, {0.5, -0.2}, 0));
+  const CameraModel& top = w.camera(ViewName::kTop);
+  PixelPoint p = top.WorldToPixel(0.5, -0.2);
+  float now = w.ObserveTopDepth().at<float>(static_cast<int>(p.row), static_cast<int>(p.col));
+  float then = before.at<float>(static_cast<int>(p.row), static_cast<int>(p.col));
+  EXPECT_NEAR(then - now, 0.07, 2e-3);
 }
 
 SceneSpec TexturedScene() {
