@@ -1082,5 +1082,56 @@ TEST(Reader, RefusesWhatItCannotCarryOutBeforeAnyAction) {
   }
 }
 
+// ---- an object named in catalogue words that is not on the table ----
+// The words name real textures and shapes, so the reader reads them; perception finds no object
+// on the table that looks like them, and CLIPRetrieval refuses before any action instead of
+// acting on the nearest match. The same words on the seed that has the object are carried out.
+
+// whether the episode's scene (ground truth, for the test's own check) holds a `kind` in `texture`
+bool SceneHas(const std::string& task, uint64_t seed, const std::string& texture,
+              const std::string& kind) {
+  tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(assets::Level::kL1, seed);
+  for (const world::ObjectSpec& o : spec.scene.objects) {
+    if (o.texture == texture && o.kind == kind) return true;
+  }
+  return false;
+}
+
+void ExpectAbsentRefused(const Case& c, const std::string& words) {
+  EpisodeRecord r = Run(c);
+  SCOPED_TRACE(r.instruction);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.steps, 0) << "no action before the refusal";
+  EXPECT_NE(r.failure.value_or("").find("ValueError: no object on the table looks like '" +
+                                        words + "'"),
+            std::string::npos)
+      << r.failure.value_or("");
+}
+
+TEST(AbsentObject, NamedInWordsIsRefusedBeforeAnyActionAndCarriedOutWhereItIs) {
+  struct Pair {
+    uint64_t has, lacks;  // seeds of visual_manipulation L1
+    const char* texture;
+    const char* kind;
+  };
+  for (const Pair& p : {Pair{2, 1, "rainbow", "triangle"}, Pair{9, 1, "yellow", "cross"},
+                        Pair{10, 3, "green swirl", "heart"}}) {
+    std::string words = std::string(p.texture) + " " + p.kind;
+    SCOPED_TRACE(words);
+    ASSERT_TRUE(SceneHas("visual_manipulation", p.has, p.texture, p.kind));
+    ASSERT_FALSE(SceneHas("visual_manipulation", p.lacks, p.texture, p.kind));
+    std::string instruction = "Put the " + words + " into the <<base_obj>>.";
+    ExpectSuccess({"visual_manipulation", instruction, "text", p.has});
+    ExpectAbsentRefused({"visual_manipulation", instruction, "text", p.lacks}, words);
+  }
+}
+
+TEST(AbsentObject, ATargetNamedInWordsThatIsNotThereIsRefused) {
+  // seed 1: a red and blue polka dot pentagon goes into a blue container; there is no bowl
+  ExpectAbsentRefused({"visual_manipulation", "Put the <<dragged_obj>> into the purple bowl.",
+                       "text", 1},
+                      "purple bowl");
+}
+
 }  // namespace
 }  // namespace i2a::agent

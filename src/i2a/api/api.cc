@@ -1,5 +1,7 @@
 #include "i2a/api/api.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <optional>
@@ -11,6 +13,7 @@
 #include "i2a/assets/catalogue.h"
 #include "i2a/core/timer.h"
 #include "i2a/perception/hungarian.h"
+#include "i2a/perception/text_query.h"
 #include "i2a/perception/vocabulary.h"
 #include "i2a/script/error.h"
 #include "i2a/script/value.h"
@@ -332,14 +335,15 @@ struct Api::Impl {
         crops.empty() ? std::vector<double>{} : retriever.Scores(crops, query);
     perception_ms += t.ElapsedMs();
     std::optional<int> chosen;
-    std::string why;
+    std::optional<std::string> why;
+    if (query.is_text()) why = Absent(crops, query.text, excluded);
     try {
-      chosen = perception::BestMatch(scores, query, excluded);
+      if (!why) chosen = perception::BestMatch(scores, query, excluded);
     } catch (const perception::NoMatch& e) {
       why = e.what();
     }
     if (options.observer) ShowRetrieval(crops, query, scores, excluded, chosen);
-    if (!chosen) throw HostError("ValueError", why);
+    if (!chosen) throw HostError("ValueError", *why);
     return Value::Int(*chosen);
   }
 
@@ -367,19 +371,19 @@ struct Api::Impl {
     return Value::NewTuple({Value::NewList(std::move(r)), Value::NewList(std::move(c))});
   }
 
-  // the vocabulary's name that scores highest for each crop, among `names`
-  std::vector<std::string> BestNames(const std::vector<perception::Crop>& crops,
-                                     const std::vector<std::string>& names) {
+  // the index of the vocabulary's name that scores highest for each crop, among `names`
+  std::vector<int> BestNames(const std::vector<perception::Crop>& crops,
+                             const std::vector<std::string>& names) {
     std::vector<double> best(crops.size(), -1);
-    std::vector<std::string> out(crops.size());
+    std::vector<int> out(crops.size(), 0);
     if (crops.empty()) return out;
     Stopwatch t;
-    for (const std::string& name : names) {
-      std::vector<double> scores = retriever.Scores(crops, perception::Query::Text(name));
+    for (size_t n = 0; n < names.size(); ++n) {
+      std::vector<double> scores = retriever.Scores(crops, perception::Query::Text(names[n]));
       for (size_t i = 0; i < crops.size(); ++i) {
         if (scores[i] > best[i]) {
           best[i] = scores[i];
-          out[i] = name;
+          out[i] = static_cast<int>(n);
         }
       }
     }
@@ -387,6 +391,53 @@ struct Api::Impl {
     return out;
   }
 
+  static std::vector<std::string> TextureNames() {
+    std::vector<std::string> names;
+    for (const perception::TextureWord& t : perception::CatalogueVocabulary().textures) {
+      names.push_back(t.name);
+    }
+    return names;
+  }
+
+  static std::vector<std::string> KindNames() {
+    std::vector<std::string> names;
+    for (const perception::KindWord& k : perception::CatalogueVocabulary().kinds) {
+      names.push_back(k.name);
+    }
+    return names;
+  }
+
+  // Why a text query names an object that is not on the table, or nothing: no crop that is not
+  // taken is classified (as CLIPClassify does) with a texture and a kind that agree with every
+  // attribute the words name. Acting on the nearest match would act on a guess.
+  std::optional<std::string> Absent(const std::vector<perception::Crop>& crops,
+                                    const std::string& text, const std::vector<int>& excluded) {
+    const perception::Vocabulary& v = perception::CatalogueVocabulary();
+    perception::TextQuery q = perception::ParseTextQuery(text, v);
+    if (q.Empty()) return std::nullopt;  // the retriever says what it cannot read
+    std::vector<int> textures(crops.size(), 0), kinds(crops.size(), 0);
+    if (!q.textures.empty()) textures = BestNames(crops, TextureNames());
+    if (!q.kinds.empty()) kinds = BestNames(crops, KindNames());
+    for (size_t i = 0; i < crops.size(); ++i) {
+      bool taken = std::find(excluded.begin(), excluded.end(), static_cast<int>(i)) !=
+                   excluded.end();
+      if (!taken && perception::AgreesWith(q, v, textures[i], kinds[i])) return std::nullopt;
+    }
+    return "no object on the table looks like '" + WithoutArticle(text) + "'";
+  }
+
+  // "the purple star" as "purple star", for a message that quotes what the words describe
+  static std::string WithoutArticle(const std::string& text) {
+    std::string lower = text;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    for (std::string article : {"the ", "a ", "an "}) {
+      if (lower.size() > article.size() && lower.rfind(article, 0) == 0) {
+        return text.substr(article.size());
+      }
+    }
+    return text;
+  }
   // VIMA's profiles: the outline's family a shape belongs to
   static std::string ProfileWord(const std::string& kind) {
     switch (assets::FindKind(kind).profile) {
@@ -404,19 +455,18 @@ struct Api::Impl {
     std::vector<perception::Crop> crops;
     for (const auto& o : ObjectList<CropObject>(args, "objs")) crops.push_back(o->crop());
     std::string attribute = args.Str("attribute");
-    const perception::Vocabulary& v = perception::CatalogueVocabulary();
     std::vector<std::string> names;
     if (attribute == "texture") {
-      for (const perception::TextureWord& t : v.textures) names.push_back(t.name);
+      names = TextureNames();
     } else if (attribute == "shape" || attribute == "profile") {
-      for (const perception::KindWord& k : v.kinds) names.push_back(k.name);
+      names = KindNames();
     } else {
       throw HostError("ValueError", "CLIPClassify() attribute must be 'texture', 'shape' or "
                                     "'profile', got '" + attribute + "'");
     }
     std::vector<Value> out;
-    for (const std::string& name : BestNames(crops, names)) {
-      out.push_back(Value::Str(attribute == "profile" ? ProfileWord(name) : name));
+    for (int n : BestNames(crops, names)) {
+      out.push_back(Value::Str(attribute == "profile" ? ProfileWord(names[n]) : names[n]));
     }
     return Value::NewList(std::move(out));
   }

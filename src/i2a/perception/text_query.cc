@@ -69,32 +69,52 @@ bool Contains(const Words& words, const Words& part) {
   return false;
 }
 
-// a partial description: the textures with every colour and pattern word the text says
-std::vector<int> TexturesWithWords(const Words& text, const Vocabulary& v) {
+// the colour words, then the pattern words (each as its words), that the text says
+std::vector<Words> SaidTextureWords(const Words& text, const Vocabulary& v, size_t& colours) {
   std::vector<Words> said;
   for (const std::string& colour : v.colours) {
     if (Contains(text, {colour})) said.push_back({colour});
   }
-  size_t colours = said.size();
-  bool any_pattern = false;
+  colours = said.size();
   for (const std::string& pattern : v.patterns) {
     Words p = WordsOf(pattern);
-    if (Contains(text, p)) {
-      said.push_back(p);
-      any_pattern = true;
-    }
+    if (Contains(text, p)) said.push_back(p);
   }
+  return said;
+}
+
+bool HasAll(const Words& name, const std::vector<Words>& said) {
+  return std::all_of(said.begin(), said.end(), [&](const Words& w) { return Contains(name, w); });
+}
+
+// a partial description: the textures with every colour and pattern word the text says
+std::vector<int> TexturesWithWords(const Words& text, const Vocabulary& v) {
+  size_t colours = 0;
+  std::vector<Words> said = SaidTextureWords(text, v, colours);
+  bool any_pattern = said.size() > colours;
   if (said.empty()) return {};
   std::vector<int> found;
   for (size_t i = 0; i < v.textures.size(); ++i) {
     const Words& name = v.textures[i].words;
     if (!any_pattern && colours == 1 && name.size() > 1) continue;  // "red" alone: the colour
     if (name[0] == "dark" && !Contains(text, {"dark"})) continue;
-    bool all =
-        std::all_of(said.begin(), said.end(), [&](const Words& w) { return Contains(name, w); });
-    if (all) found.push_back(static_cast<int>(i));
+    if (HasAll(name, said)) found.push_back(static_cast<int>(i));
   }
   return found;
+}
+
+bool Has(const std::vector<int>& indices, int i) {
+  return std::find(indices.begin(), indices.end(), i) != indices.end();
+}
+
+// the family of a kind the classifier may confuse within: every letter is a letter, every block
+// (block, shorter block, small block, L-shaped block) a block; other kinds are their own
+std::string KindFamily(const Words& kind) {
+  if (kind.front() == "letter") return "letter";
+  if (kind.back() == "block") return "block";
+  std::string name;
+  for (const std::string& w : kind) name += w + " ";
+  return name;
 }
 
 }  // namespace
@@ -113,7 +133,25 @@ TextQuery ParseTextQuery(const std::string& text, const Vocabulary& v) {
   if (!described.empty() && std::none_of(q.textures.begin(), q.textures.end(), allowed)) {
     q.textures = described;
   }
+  size_t colours = 0;
+  for (const Words& w : SaidTextureWords(Normalised(text), v, colours)) {
+    q.texture_words.insert(q.texture_words.end(), w.begin(), w.end());
+  }
   return q;
+}
+
+bool AgreesWith(const TextQuery& q, const Vocabulary& v, int texture, int kind) {
+  bool texture_agrees =
+      q.textures.empty() || Has(q.textures, texture) ||
+      (!q.texture_words.empty() &&
+       std::all_of(q.texture_words.begin(), q.texture_words.end(), [&](const std::string& w) {
+         return Contains(v.textures[texture].words, {w});
+       }));
+  bool kind_agrees = q.kinds.empty() || Has(q.kinds, kind) ||
+                     std::any_of(q.kinds.begin(), q.kinds.end(), [&](int k) {
+                       return KindFamily(v.kinds[k].words) == KindFamily(v.kinds[kind].words);
+                     });
+  return texture_agrees && kind_agrees;
 }
 
 }  // namespace i2a::perception

@@ -8,6 +8,13 @@
 //
 //   perception::TextQuery q = perception::ParseTextQuery("the red heart", CatalogueVocabulary());
 //   q.textures  // {index of "red"}      q.kinds  // {index of "heart"}
+//
+// Whether an object the classifier names "red swirl" / "heart" could be what the words describe
+// is asked at the granularity the words name: "red" allows every texture with red in it (a red
+// swirl, dark red), "letter R" every letter (the classifier tells letters apart less well than
+// their family), "block" every block (a shorter block looks the same from above).
+//
+//   perception::AgreesWith(q, v, texture_index, kind_index)
 #pragma once
 
 #include <string>
@@ -20,9 +27,15 @@ namespace i2a::perception {
 struct TextQuery {
   std::vector<int> textures;  // indices into the vocabulary's textures; empty: any texture
   std::vector<int> kinds;     // indices into the vocabulary's kinds; empty: any kind
+  // the colour and pattern words the text says ("red", "stripe"), in the vocabulary's spelling
+  std::vector<std::string> texture_words;
   bool Empty() const { return textures.empty() && kinds.empty(); }
 };
 
 TextQuery ParseTextQuery(const std::string& text, const Vocabulary& vocabulary);
+
+// whether an object classified as the vocabulary's texture `texture` and kind `kind` (indices)
+// agrees with every attribute the query names, each at the granularity its words name it
+bool AgreesWith(const TextQuery& query, const Vocabulary& vocabulary, int texture, int kind);
 
 }  // namespace i2a::perception
