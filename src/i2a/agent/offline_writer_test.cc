@@ -1102,9 +1102,9 @@ void ExpectAbsentRefused(const Case& c, const std::string& words) {
   SCOPED_TRACE(r.instruction);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.steps, 0) << "no action before the refusal";
-  EXPECT_NE(r.failure.value_or("").find("ValueError: no object on the table looks like '" +
-                                        words + "'"),
-            std::string::npos)
+  EXPECT_NE(
+      r.failure.value_or("").find("ValueError: no object on the table looks like '" + words + "'"),
+      std::string::npos)
       << r.failure.value_or("");
 }
 
@@ -1127,10 +1127,11 @@ TEST(AbsentObject, NamedInWordsIsRefusedBeforeAnyActionAndCarriedOutWhereItIs) {
 }
 
 TEST(AbsentObject, ATargetNamedInWordsThatIsNotThereIsRefused) {
-  // seed 1: a red and blue polka dot pentagon goes into a blue container; there is no bowl
-  ExpectAbsentRefused({"visual_manipulation", "Put the <<dragged_obj>> into the purple bowl.",
-                       "text", 1},
-                      "purple bowl");
+  // seed 1: a red and blue polka dot pentagon goes into a blue container; there is no pan
+  ASSERT_FALSE(SceneHas("visual_manipulation", 1, "yellow", "pan"));
+  ExpectAbsentRefused(
+      {"visual_manipulation", "Put the <<dragged_obj>> into the yellow pan.", "text", 1},
+      "yellow pan");
 }
 
 }  // namespace

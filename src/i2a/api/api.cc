@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <numeric>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
@@ -110,6 +111,10 @@ void CheckTool(const Args& args) {
 
 }  // namespace
 
+// how many of a crop's best-scoring textures and kinds a text query may agree with before the
+// object it names is taken to be absent
+constexpr size_t kCandidateTextures = 5, kCandidateKinds = 3;
+
 struct Api::Impl {
   Robot& robot;
   const perception::Segmenter& segmenter;
@@ -209,8 +214,9 @@ struct Api::Impl {
                       "the robot holds the spatula in this task: it pushes (Push), it cannot pick");
     }
     if (!spatula && a.push()) {
-      throw HostError("ValueError", "the robot holds the suction cup in this task: it picks and "
-                                    "places (PickPlace), it cannot push");
+      throw HostError("ValueError",
+                      "the robot holds the suction cup in this task: it picks and "
+                      "places (PickPlace), it cannot push");
     }
   }
 
@@ -336,7 +342,7 @@ struct Api::Impl {
     perception_ms += t.ElapsedMs();
     std::optional<int> chosen;
     std::optional<std::string> why;
-    if (query.is_text()) why = Absent(crops, query.text, excluded);
+    if (query.is_text() && !crops.empty()) why = Absent(crops, query.text, excluded);
     try {
       if (!why) chosen = perception::BestMatch(scores, query, excluded);
     } catch (const perception::NoMatch& e) {
@@ -371,23 +377,27 @@ struct Api::Impl {
     return Value::NewTuple({Value::NewList(std::move(r)), Value::NewList(std::move(c))});
   }
 
-  // the index of the vocabulary's name that scores highest for each crop, among `names`
-  std::vector<int> BestNames(const std::vector<perception::Crop>& crops,
-                             const std::vector<std::string>& names) {
-    std::vector<double> best(crops.size(), -1);
-    std::vector<int> out(crops.size(), 0);
-    if (crops.empty()) return out;
+  // for each crop, the indices of the `k` names among `names` that score highest for it, best
+  // first (the vocabulary's names as text queries: zero-shot classification, on every backend)
+  std::vector<std::vector<int>> TopNames(const std::vector<perception::Crop>& crops,
+                                         const std::vector<std::string>& names, size_t k) {
+    std::vector<std::vector<double>> scores(crops.size());
+    if (crops.empty()) return {};
     Stopwatch t;
-    for (size_t n = 0; n < names.size(); ++n) {
-      std::vector<double> scores = retriever.Scores(crops, perception::Query::Text(names[n]));
-      for (size_t i = 0; i < crops.size(); ++i) {
-        if (scores[i] > best[i]) {
-          best[i] = scores[i];
-          out[i] = static_cast<int>(n);
-        }
-      }
+    for (const std::string& name : names) {
+      std::vector<double> s = retriever.Scores(crops, perception::Query::Text(name));
+      for (size_t i = 0; i < crops.size(); ++i) scores[i].push_back(s[i]);
     }
     perception_ms += t.ElapsedMs();
+    std::vector<std::vector<int>> out;
+    for (const std::vector<double>& s : scores) {
+      std::vector<int> order(s.size());
+      std::iota(order.begin(), order.end(), 0);
+      // ties keep the vocabulary's order, so the first best name wins as before
+      std::stable_sort(order.begin(), order.end(), [&s](int a, int b) { return s[a] > s[b]; });
+      order.resize(std::min(k, order.size()));
+      out.push_back(std::move(order));
+    }
     return out;
   }
 
@@ -408,20 +418,27 @@ struct Api::Impl {
   }
 
   // Why a text query names an object that is not on the table, or nothing: no crop that is not
-  // taken is classified (as CLIPClassify does) with a texture and a kind that agree with every
-  // attribute the words name. Acting on the nearest match would act on a guess.
+  // taken is classified (as CLIPClassify does, its few best names for each attribute, since a
+  // small or thin object's texture and shape are often second or third best) with a texture
+  // and a kind that agree with every attribute the words name. Acting on the nearest match
+  // would act on a guess.
   std::optional<std::string> Absent(const std::vector<perception::Crop>& crops,
                                     const std::string& text, const std::vector<int>& excluded) {
     const perception::Vocabulary& v = perception::CatalogueVocabulary();
     perception::TextQuery q = perception::ParseTextQuery(text, v);
     if (q.Empty()) return std::nullopt;  // the retriever says what it cannot read
-    std::vector<int> textures(crops.size(), 0), kinds(crops.size(), 0);
-    if (!q.textures.empty()) textures = BestNames(crops, TextureNames());
-    if (!q.kinds.empty()) kinds = BestNames(crops, KindNames());
+    std::vector<std::vector<int>> textures(crops.size(), {0}), kinds(crops.size(), {0});
+    if (!q.textures.empty()) textures = TopNames(crops, TextureNames(), kCandidateTextures);
+    if (!q.kinds.empty()) kinds = TopNames(crops, KindNames(), kCandidateKinds);
     for (size_t i = 0; i < crops.size(); ++i) {
-      bool taken = std::find(excluded.begin(), excluded.end(), static_cast<int>(i)) !=
-                   excluded.end();
-      if (!taken && perception::AgreesWith(q, v, textures[i], kinds[i])) return std::nullopt;
+      bool taken =
+          std::find(excluded.begin(), excluded.end(), static_cast<int>(i)) != excluded.end();
+      if (taken) continue;
+      for (int texture : textures[i]) {
+        for (int kind : kinds[i]) {
+          if (perception::AgreesWith(q, v, texture, kind)) return std::nullopt;
+        }
+      }
     }
     return "no object on the table looks like '" + WithoutArticle(text) + "'";
   }
@@ -461,12 +478,15 @@ struct Api::Impl {
     } else if (attribute == "shape" || attribute == "profile") {
       names = KindNames();
     } else {
-      throw HostError("ValueError", "CLIPClassify() attribute must be 'texture', 'shape' or "
-                                    "'profile', got '" + attribute + "'");
+      throw HostError("ValueError",
+                      "CLIPClassify() attribute must be 'texture', 'shape' or "
+                      "'profile', got '" +
+                          attribute + "'");
     }
     std::vector<Value> out;
-    for (int n : BestNames(crops, names)) {
-      out.push_back(Value::Str(attribute == "profile" ? ProfileWord(names[n]) : names[n]));
+    for (const std::vector<int>& best : TopNames(crops, names, 1)) {
+      const std::string& name = names[best[0]];
+      out.push_back(Value::Str(attribute == "profile" ? ProfileWord(name) : name));
     }
     return Value::NewList(std::move(out));
   }
@@ -553,12 +573,13 @@ struct Api::Impl {
     world::CameraModel front_camera =
         world::FrontCamera(std::max(1, top_camera.height / world::kImageHeight));
     Stopwatch t;
-    std::optional<double> height = HeightAboveTable({image.frame().rgb, target->mask()},
-                                                    {front->rgb, objects}, top_camera, front_camera);
+    std::optional<double> height = HeightAboveTable(
+        {image.frame().rgb, target->mask()}, {front->rgb, objects}, top_camera, front_camera);
     perception_ms += t.ElapsedMs();
     if (!height) {
-      throw HostError("ValueError", "MaskHeight() does not see the object in the front view of the " +
-                                        image.name() + ": something nearer hides it");
+      throw HostError("ValueError",
+                      "MaskHeight() does not see the object in the front view of the " +
+                          image.name() + ": something nearer hides it");
     }
     return Value::Float(*height);
   }
@@ -599,8 +620,8 @@ struct Api::Impl {
     cv::Rect box = cv::boundingRect(mask);
     if (box.empty()) throw HostError("ValueError", "MaskExtent() mask is empty");
     std::array<double, 2> a = ToTable({static_cast<double>(box.y), static_cast<double>(box.x)});
-    std::array<double, 2> b = ToTable({static_cast<double>(box.y + box.height),
-                                       static_cast<double>(box.x + box.width)});
+    std::array<double, 2> b =
+        ToTable({static_cast<double>(box.y + box.height), static_cast<double>(box.x + box.width)});
     auto pair = [](double u, double v) {
       return Value::NewList({Value::Float(std::min(u, v)), Value::Float(std::max(u, v))});
     };
@@ -746,7 +767,8 @@ std::vector<Entry> Entries(Api::Impl* impl) {
           "Returns the index of the crop in `objs` that best matches `query`: a text "
           "description such as 'the red heart', a template image such as "
           "templates['dragged_obj'], or a crop. Indices `pre_obj1` and `pre_obj2` are already "
-          "taken and never returned. Raises ValueError when nothing matches.",
+          "taken and never returned. Raises ValueError when nothing matches, or when no object "
+          "looks like every colour, texture and shape a text query names.",
           &I::CLIPRetrieval)},
       {1, Fn(impl, "get_objs_match", {P{"objs_list1"}, P{"objs_list2"}},
              "Matches two lists of crops one to one by similarity (Hungarian algorithm). Returns "

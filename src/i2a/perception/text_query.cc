@@ -144,9 +144,8 @@ bool AgreesWith(const TextQuery& q, const Vocabulary& v, int texture, int kind) 
   bool texture_agrees =
       q.textures.empty() || Has(q.textures, texture) ||
       (!q.texture_words.empty() &&
-       std::all_of(q.texture_words.begin(), q.texture_words.end(), [&](const std::string& w) {
-         return Contains(v.textures[texture].words, {w});
-       }));
+       std::all_of(q.texture_words.begin(), q.texture_words.end(),
+                   [&](const std::string& w) { return Contains(v.textures[texture].words, {w}); }));
   bool kind_agrees = q.kinds.empty() || Has(q.kinds, kind) ||
                      std::any_of(q.kinds.begin(), q.kinds.end(), [&](int k) {
                        return KindFamily(v.kinds[k].words) == KindFamily(v.kinds[kind].words);
