@@ -113,7 +113,7 @@ void CheckTool(const Args& args) {
 
 // how many of a crop's best-scoring textures and kinds a text query may agree with before the
 // object it names is taken to be absent
-constexpr size_t kCandidateTextures = 5, kCandidateKinds = 3;
+constexpr size_t kCandidateTextures = 10, kCandidateKinds = 4;
 
 struct Api::Impl {
   Robot& robot;
