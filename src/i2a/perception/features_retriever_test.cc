@@ -50,6 +50,44 @@ TEST(TextQuery, ReadsCatalogueNamesLongestFirst) {
             Names{"yellow and purple polka dot"});
 }
 
+int TextureIndex(const std::string& name) {
+  for (size_t i = 0; i < V().textures.size(); ++i) {
+    if (V().textures[i].name == name) return static_cast<int>(i);
+  }
+  ADD_FAILURE() << "no texture " << name;
+  return 0;
+}
+
+int KindIndex(const std::string& name) {
+  for (size_t i = 0; i < V().kinds.size(); ++i) {
+    if (V().kinds[i].name == name) return static_cast<int>(i);
+  }
+  ADD_FAILURE() << "no kind " << name;
+  return 0;
+}
+
+bool Agrees(const std::string& text, const std::string& texture, const std::string& kind) {
+  return AgreesWith(ParseTextQuery(text, V()), V(), TextureIndex(texture), KindIndex(kind));
+}
+
+TEST(TextQuery, AgreesAtTheGranularityTheWordsName) {
+  EXPECT_TRUE(Agrees("the red heart", "red", "heart"));
+  // a colour allows every texture with it, a pattern every texture of that pattern
+  EXPECT_TRUE(Agrees("the red heart", "red swirl", "heart"));
+  EXPECT_TRUE(Agrees("the red heart", "dark red", "heart"));
+  EXPECT_TRUE(Agrees("a blue stripe block", "red and blue stripe", "block"));
+  EXPECT_FALSE(Agrees("a red stripe block", "red and blue polka dot", "block"));
+  // letters are one family, blocks another
+  EXPECT_TRUE(Agrees("the letter R", "granite", "letter G"));
+  EXPECT_TRUE(Agrees("the green block", "green", "shorter block"));
+  EXPECT_FALSE(Agrees("the green block", "green", "letter T"));
+  // every attribute named must agree, on one object
+  EXPECT_FALSE(Agrees("the purple star", "purple", "pentagon"));
+  EXPECT_FALSE(Agrees("the purple star", "red", "star"));
+  EXPECT_TRUE(Agrees("the rainbow object", "rainbow", "bowl"));
+  EXPECT_FALSE(Agrees("the rainbow object", "tiger", "bowl"));
+}
+
 TEST(TextQuery, ReadsPartialDescriptions) {
   EXPECT_EQ(TextureNames(ParseTextQuery("blue and yellow stripes", V())),
             Names{"yellow and blue stripe"});
