@@ -32,7 +32,35 @@ const char* const kThink = "Think step by step to carry out the instruction.\n\n
 
 std::string Points(int n) { return std::to_string(n) + (n == 1 ? " point" : " points"); }
 
-std::string ApiSection() { return "The API, by level:\n\n" + api::ApiDocs(); }
+// the names called in `program` (every identifier before a parenthesis)
+std::set<std::string> CalledNames(const std::string& program) {
+  std::set<std::string> out;
+  std::string word;
+  for (char c : program) {
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') {
+      word += c;
+      continue;
+    }
+    if (c == '(' && !word.empty()) out.insert(word);
+    word.clear();
+  }
+  return out;
+}
+
+// the API's reference: in full with every example, else (retrieved examples, so that the prompt
+// fits a small model's context) the docstrings of the functions the examples call, and the
+// others' signatures
+std::string ApiSection(const PromptInput& in) {
+  std::string docs;
+  if (in.examples == "all" || in.style == "api") {
+    docs = api::ApiDocs();
+  } else {
+    std::set<std::string> called;
+    for (const Example& e : ChosenExamples(in)) called.merge(CalledNames(ExampleProgram(e, "f")));
+    docs = api::ApiDocs(called);
+  }
+  return "The API, by level:\n\n" + docs;
+}
 
 // how many examples the nearest by words are, where the reader cannot read the instruction
 constexpr size_t kNearest = 3;
@@ -172,24 +200,28 @@ std::string BuildPrompt(const PromptInput& in) {
   Check(in.examples, PromptExampleChoices(), "prompt examples");
   std::string out = kIntroduction;
   out += kLibraries;
-  if (in.style != "examples") out += ApiSection();
+  if (in.style != "examples") out += ApiSection(in);
   if (in.style != "api") out += ExamplesSection(in);
   out += kThink;
   out += "Instruction: " + in.instruction + "\n";
   out += Context(in);
   out +=
-      "\nImplement only main() -> dict, in one ```python code block, calling only the "
-      "functions above.\n";
+      "\nImplement only main() -> dict, and verify() -> dict, which looks again after main() "
+      "has acted and returns {'done': bool, 'why': str}, in one ```python code block, calling "
+      "only the functions above.\n";
   return out;
 }
 
-std::string FollowUp(const std::string& error, const std::vector<std::string>& actions_run,
-                     int actions_left) {
-  std::string out = "Your program failed: " + error + "\n\n";
+namespace {
+
+// what the robot executed, what it may still do, and the request to write again
+std::string AgainFrom(const std::vector<std::string>& actions_run, int actions_left,
+                      const char* before) {
+  std::string out;
   if (actions_run.empty()) {
     out += "The robot executed no action.";
   } else {
-    out += "Before that the robot executed:\n";
+    out += std::string(before) + ":\n";
     for (const std::string& a : actions_run) out += "- " + a + "\n";
     out += "The workspace stays as those actions left it.";
   }
@@ -197,6 +229,25 @@ std::string FollowUp(const std::string& error, const std::vector<std::string>& a
          " more actions. Write main() again, in one ```python code block, to carry out the "
          "instruction from the workspace as it is now.\n";
   return out;
+}
+
+}  // namespace
+
+std::string FollowUp(const std::string& error, const std::vector<std::string>& actions_run,
+                     int actions_left) {
+  return "Your program failed: " + error + "\n\n" +
+         AgainFrom(actions_run, actions_left, "Before that the robot executed");
+}
+
+std::string UnmetFollowUp(const std::string& why, const std::vector<std::string>& seen,
+                          const std::vector<std::string>& actions_run, int actions_left) {
+  std::string out = "Your program ran, and its verify() says the instruction is not done: " + why +
+                    "\n\nThe robot sees now:\n";
+  for (const std::string& s : seen) out += "- " + s + "\n";
+  if (seen.empty()) out += "- no object\n";
+  out += "(x, y) are the centres of the objects' masks in robot coordinates.\n";
+  return out + AgainFrom(actions_run, actions_left, "So far the robot executed") +
+         "Define verify() again too, to look at the result.\n";
 }
 
 }  // namespace i2a::llm
