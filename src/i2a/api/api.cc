@@ -412,6 +412,14 @@ struct Api::Impl {
     return out;
   }
 
+  // the name among `names` that scores highest for each crop
+  std::vector<std::string> BestNames(const std::vector<perception::Crop>& crops,
+                                     const std::vector<std::string>& names) {
+    std::vector<std::string> out;
+    for (const std::vector<int>& best : TopNames(crops, names, 1)) out.push_back(names[best[0]]);
+    return out;
+  }
+
   static std::vector<std::string> TextureNames() {
     std::vector<std::string> names;
     for (const perception::TextureWord& t : perception::CatalogueVocabulary().textures) {
@@ -495,8 +503,7 @@ struct Api::Impl {
                           attribute + "'");
     }
     std::vector<Value> out;
-    for (const std::vector<int>& best : TopNames(crops, names, 1)) {
-      const std::string& name = names[best[0]];
+    for (const std::string& name : BestNames(crops, names)) {
       out.push_back(Value::Str(attribute == "profile" ? ProfileWord(name) : name));
     }
     return Value::NewList(std::move(out));
@@ -998,11 +1005,8 @@ struct Api::Impl {
     Stopwatch t;
     std::vector<perception::Crop> crops = perception::MakeCrops(view->frame(), masks);
     perception_ms += t.ElapsedMs();
-    const perception::Vocabulary& v = perception::CatalogueVocabulary();
-    std::vector<std::string> textures, kinds;
-    for (const perception::TextureWord& w : v.textures) textures.push_back(w.name);
-    for (const perception::KindWord& k : v.kinds) kinds.push_back(k.name);
-    std::vector<std::string> texture = BestNames(crops, textures), shape = BestNames(crops, kinds);
+    std::vector<std::string> texture = BestNames(crops, TextureNames()),
+                             shape = BestNames(crops, KindNames());
     std::vector<SeenObject> out;
     for (size_t i = 0; i < masks.size(); ++i) {
       std::array<double, 2> xy = ToTable(MaskCentre(masks[i]));
