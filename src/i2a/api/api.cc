@@ -1,10 +1,8 @@
 #include "i2a/api/api.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <numeric>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
@@ -16,7 +14,7 @@
 #include "i2a/assets/catalogue.h"
 #include "i2a/core/timer.h"
 #include "i2a/perception/hungarian.h"
-#include "i2a/perception/text_query.h"
+#include "i2a/perception/presence.h"
 #include "i2a/perception/vocabulary.h"
 #include "i2a/script/error.h"
 #include "i2a/script/value.h"
@@ -114,10 +112,6 @@ void CheckTool(const Args& args) {
 }
 
 }  // namespace
-
-// how many of a crop's best-scoring textures and kinds a text query may agree with before the
-// object it names is taken to be absent
-constexpr size_t kCandidateTextures = 10, kCandidateKinds = 4;
 
 struct Api::Impl {
   Robot& robot;
@@ -388,92 +382,28 @@ struct Api::Impl {
     return Value::NewTuple({Value::NewList(std::move(r)), Value::NewList(std::move(c))});
   }
 
-  // for each crop, the indices of the `k` names among `names` that score highest for it, best
-  // first (the vocabulary's names as text queries: zero-shot classification, on every backend)
-  std::vector<std::vector<int>> TopNames(const std::vector<perception::Crop>& crops,
-                                         const std::vector<std::string>& names, size_t k) {
-    std::vector<std::vector<double>> scores(crops.size());
-    if (crops.empty()) return {};
-    Stopwatch t;
-    for (const std::string& name : names) {
-      std::vector<double> s = retriever.Scores(crops, perception::Query::Text(name));
-      for (size_t i = 0; i < crops.size(); ++i) scores[i].push_back(s[i]);
-    }
-    perception_ms += t.ElapsedMs();
-    std::vector<std::vector<int>> out;
-    for (const std::vector<double>& s : scores) {
-      std::vector<int> order(s.size());
-      std::iota(order.begin(), order.end(), 0);
-      // ties keep the vocabulary's order, so the first best name wins as before
-      std::stable_sort(order.begin(), order.end(), [&s](int a, int b) { return s[a] > s[b]; });
-      order.resize(std::min(k, order.size()));
-      out.push_back(std::move(order));
-    }
-    return out;
-  }
-
-  // the name among `names` that scores highest for each crop
+  // the name among `names` that scores highest for each crop (the vocabulary's names as text
+  // queries: zero-shot classification, on every backend)
   std::vector<std::string> BestNames(const std::vector<perception::Crop>& crops,
                                      const std::vector<std::string>& names) {
+    Stopwatch t;
     std::vector<std::string> out;
-    for (const std::vector<int>& best : TopNames(crops, names, 1)) out.push_back(names[best[0]]);
+    for (const std::vector<int>& best : perception::RankNames(retriever, crops, names, 1)) {
+      out.push_back(names[best[0]]);
+    }
+    perception_ms += t.ElapsedMs();
     return out;
   }
 
-  static std::vector<std::string> TextureNames() {
-    std::vector<std::string> names;
-    for (const perception::TextureWord& t : perception::CatalogueVocabulary().textures) {
-      names.push_back(t.name);
-    }
-    return names;
-  }
-
-  static std::vector<std::string> KindNames() {
-    std::vector<std::string> names;
-    for (const perception::KindWord& k : perception::CatalogueVocabulary().kinds) {
-      names.push_back(k.name);
-    }
-    return names;
-  }
-
-  // Why a text query names an object that is not on the table, or nothing: no crop that is not
-  // taken is classified (as CLIPClassify does, its few best names for each attribute, since a
-  // small or thin object's texture and shape are often second or third best) with a texture
-  // and a kind that agree with every attribute the words name. Acting on the nearest match
-  // would act on a guess.
+  // why words name an object that is not on the table (perception/presence.h), or nothing
   std::optional<std::string> Absent(const std::vector<perception::Crop>& crops,
                                     const std::string& text, const std::vector<int>& excluded) {
-    const perception::Vocabulary& v = perception::CatalogueVocabulary();
-    perception::TextQuery q = perception::ParseTextQuery(text, v);
-    if (q.Empty()) return std::nullopt;  // the retriever says what it cannot read
-    std::vector<std::vector<int>> textures(crops.size(), {0}), kinds(crops.size(), {0});
-    if (!q.textures.empty()) textures = TopNames(crops, TextureNames(), kCandidateTextures);
-    if (!q.kinds.empty()) kinds = TopNames(crops, KindNames(), kCandidateKinds);
-    for (size_t i = 0; i < crops.size(); ++i) {
-      bool taken =
-          std::find(excluded.begin(), excluded.end(), static_cast<int>(i)) != excluded.end();
-      if (taken) continue;
-      for (int texture : textures[i]) {
-        for (int kind : kinds[i]) {
-          if (perception::AgreesWith(q, v, texture, kind)) return std::nullopt;
-        }
-      }
-    }
-    return "no object on the table looks like '" + WithoutArticle(text) + "'";
+    Stopwatch t;
+    std::optional<std::string> why = perception::WhyAbsent(retriever, crops, text, excluded);
+    perception_ms += t.ElapsedMs();
+    return why;
   }
 
-  // "the purple star" as "purple star", for a message that quotes what the words describe
-  static std::string WithoutArticle(const std::string& text) {
-    std::string lower = text;
-    std::transform(lower.begin(), lower.end(), lower.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    for (std::string article : {"the ", "a ", "an "}) {
-      if (lower.size() > article.size() && lower.rfind(article, 0) == 0) {
-        return text.substr(article.size());
-      }
-    }
-    return text;
-  }
   // VIMA's profiles: the outline's family a shape belongs to
   static std::string ProfileWord(const std::string& kind) {
     switch (assets::FindKind(kind).profile) {
@@ -493,9 +423,9 @@ struct Api::Impl {
     std::string attribute = args.Str("attribute");
     std::vector<std::string> names;
     if (attribute == "texture") {
-      names = TextureNames();
+      names = perception::TextureNames();
     } else if (attribute == "shape" || attribute == "profile") {
-      names = KindNames();
+      names = perception::KindNames();
     } else {
       throw HostError("ValueError",
                       "CLIPClassify() attribute must be 'texture', 'shape' or "
@@ -1005,8 +935,8 @@ struct Api::Impl {
     Stopwatch t;
     std::vector<perception::Crop> crops = perception::MakeCrops(view->frame(), masks);
     perception_ms += t.ElapsedMs();
-    std::vector<std::string> texture = BestNames(crops, TextureNames()),
-                             shape = BestNames(crops, KindNames());
+    std::vector<std::string> texture = BestNames(crops, perception::TextureNames()),
+                             shape = BestNames(crops, perception::KindNames());
     std::vector<SeenObject> out;
     for (size_t i = 0; i < masks.size(); ++i) {
       std::array<double, 2> xy = ToTable(MaskCentre(masks[i]));

@@ -71,20 +71,27 @@ class FeaturesRetriever : public Retriever {
   std::string name() const override { return "features"; }
 
   std::vector<double> Scores(const std::vector<Crop>& crops, const Query& query) const override {
-    std::vector<Descriptor> described = DescribeAll(crops);
+    if (query.is_text()) return TextScores(crops, {query.text}).front();
+    Descriptor q = Describe(*query.image);
+    bool shape_only = ShowsShapeOnly(q);
     std::vector<double> scores;
-    if (query.is_text()) {
-      TextQuery q = ParseTextQuery(query.text, vocabulary_);
+    for (const Descriptor& d : DescribeAll(crops)) {
+      scores.push_back(shape_only ? ShapeOnlySimilarity(q, d) : ImageSimilarity(q, d));
+    }
+    return scores;
+  }
+
+  std::vector<std::vector<double>> TextScores(
+      const std::vector<Crop>& crops, const std::vector<std::string>& texts) const override {
+    std::vector<Descriptor> described = DescribeAll(crops);
+    std::vector<std::vector<double>> scores;
+    for (const std::string& text : texts) {
+      TextQuery q = ParseTextQuery(text, vocabulary_);
       if (q.Empty()) {
-        throw NoMatch("'" + query.text + "' names no colour, texture or shape the retriever knows");
+        throw NoMatch("'" + text + "' names no colour, texture or shape the retriever knows");
       }
-      for (const Descriptor& d : described) scores.push_back(TextScore(d, q));
-    } else {
-      Descriptor q = Describe(*query.image);
-      bool shape_only = ShowsShapeOnly(q);
-      for (const Descriptor& d : described) {
-        scores.push_back(shape_only ? ShapeOnlySimilarity(q, d) : ImageSimilarity(q, d));
-      }
+      scores.emplace_back();
+      for (const Descriptor& d : described) scores.back().push_back(TextScore(d, q));
     }
     return scores;
   }

@@ -88,6 +88,19 @@ TEST(TextQuery, AgreesAtTheGranularityTheWordsName) {
   EXPECT_FALSE(Agrees("the rainbow object", "tiger", "bowl"));
 }
 
+TEST(TextQuery, SharesAColourWithABlurredPatternAndKeepsKindsApart) {
+  TextQuery q = ParseTextQuery("the red and blue polka dot small block", V());
+  EXPECT_TRUE(SharesAColour(q, V(), TextureIndex("dark red swirl")));
+  EXPECT_TRUE(SharesAColour(q, V(), TextureIndex("blue")));
+  EXPECT_FALSE(SharesAColour(q, V(), TextureIndex("green and purple stripe")));
+  EXPECT_FALSE(SharesAColour(q, V(), TextureIndex("granite")));
+  EXPECT_FALSE(TextureAgrees(q, V(), TextureIndex("dark red swirl")));
+  EXPECT_TRUE(KindAgrees(q, V(), KindIndex("block")));
+  EXPECT_FALSE(KindAgrees(q, V(), KindIndex("heart")));
+  // a pattern alone names no colour to share
+  EXPECT_FALSE(SharesAColour(ParseTextQuery("the striped heart", V()), V(), TextureIndex("red")));
+}
+
 TEST(TextQuery, ReadsPartialDescriptions) {
   EXPECT_EQ(TextureNames(ParseTextQuery("blue and yellow stripes", V())),
             Names{"yellow and blue stripe"});

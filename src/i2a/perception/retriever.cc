@@ -11,6 +11,13 @@ std::vector<std::vector<double>> Retriever::Similarity(const std::vector<Crop>& 
   return s;
 }
 
+std::vector<std::vector<double>> Retriever::TextScores(
+    const std::vector<Crop>& crops, const std::vector<std::string>& texts) const {
+  std::vector<std::vector<double>> s;
+  for (const std::string& text : texts) s.push_back(Scores(crops, Query::Text(text)));
+  return s;
+}
+
 int Retrieve(const Retriever& retriever, const std::vector<Crop>& crops, const Query& query,
              const std::vector<int>& excluded) {
   if (crops.empty()) throw NoMatch("there are no objects to choose from");

@@ -19,7 +19,7 @@
 namespace i2a::perception {
 
 struct Query {
-  std::string text;  // a description, when the query is words
+  std::string text;             // a description, when the query is words
   const Crop* image = nullptr;  // a crop, when the query is an image (not owned)
   static Query Text(std::string t) { return {std::move(t), nullptr}; }
   static Query Image(const Crop& c) { return {"", &c}; }
@@ -32,6 +32,10 @@ class Retriever {
   virtual std::string name() const = 0;
   // a score per crop in [0, 1], higher is a better match; 0 means "cannot be this"
   virtual std::vector<double> Scores(const std::vector<Crop>& crops, const Query& query) const = 0;
+  // the scores of every crop for each of `texts` (rows texts, columns crops), as Scores gives
+  // them one text at a time; a backend may describe the crops once for all of them
+  virtual std::vector<std::vector<double>> TextScores(const std::vector<Crop>& crops,
+                                                      const std::vector<std::string>& texts) const;
   // similarity of every crop of `a` to every crop of `b` (rows a, columns b), in [0, 1]
   virtual std::vector<std::vector<double>> Similarity(const std::vector<Crop>& a,
                                                       const std::vector<Crop>& b) const;

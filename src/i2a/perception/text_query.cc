@@ -103,8 +103,9 @@ std::vector<int> TexturesWithWords(const Words& text, const Vocabulary& v) {
   return found;
 }
 
-bool Has(const std::vector<int>& indices, int i) {
-  return std::find(indices.begin(), indices.end(), i) != indices.end();
+template <typename T>
+bool Has(const std::vector<T>& items, const T& item) {
+  return std::find(items.begin(), items.end(), item) != items.end();
 }
 
 // the family of a kind the classifier may confuse within: every letter is a letter, every block
@@ -140,17 +141,29 @@ TextQuery ParseTextQuery(const std::string& text, const Vocabulary& v) {
   return q;
 }
 
+bool TextureAgrees(const TextQuery& q, const Vocabulary& v, int texture) {
+  return q.textures.empty() || Has(q.textures, texture) ||
+         (!q.texture_words.empty() &&
+          std::all_of(q.texture_words.begin(), q.texture_words.end(), [&](const std::string& w) {
+            return Contains(v.textures[texture].words, {w});
+          }));
+}
+
+bool SharesAColour(const TextQuery& q, const Vocabulary& v, int texture) {
+  return std::any_of(q.texture_words.begin(), q.texture_words.end(), [&](const std::string& w) {
+    return Has(v.colours, w) && Contains(v.textures[texture].words, {w});
+  });
+}
+
+bool KindAgrees(const TextQuery& q, const Vocabulary& v, int kind) {
+  return q.kinds.empty() || Has(q.kinds, kind) ||
+         std::any_of(q.kinds.begin(), q.kinds.end(), [&](int k) {
+           return KindFamily(v.kinds[k].words) == KindFamily(v.kinds[kind].words);
+         });
+}
+
 bool AgreesWith(const TextQuery& q, const Vocabulary& v, int texture, int kind) {
-  bool texture_agrees =
-      q.textures.empty() || Has(q.textures, texture) ||
-      (!q.texture_words.empty() &&
-       std::all_of(q.texture_words.begin(), q.texture_words.end(),
-                   [&](const std::string& w) { return Contains(v.textures[texture].words, {w}); }));
-  bool kind_agrees = q.kinds.empty() || Has(q.kinds, kind) ||
-                     std::any_of(q.kinds.begin(), q.kinds.end(), [&](int k) {
-                       return KindFamily(v.kinds[k].words) == KindFamily(v.kinds[kind].words);
-                     });
-  return texture_agrees && kind_agrees;
+  return TextureAgrees(q, v, texture) && KindAgrees(q, v, kind);
 }
 
 }  // namespace i2a::perception

@@ -37,5 +37,12 @@ TextQuery ParseTextQuery(const std::string& text, const Vocabulary& vocabulary);
 // whether an object classified as the vocabulary's texture `texture` and kind `kind` (indices)
 // agrees with every attribute the query names, each at the granularity its words name it
 bool AgreesWith(const TextQuery& query, const Vocabulary& vocabulary, int texture, int kind);
+// its two halves: the texture agrees with every colour and pattern word, the kind with the
+// shape named (or its family)
+bool TextureAgrees(const TextQuery& query, const Vocabulary& vocabulary, int texture);
+bool KindAgrees(const TextQuery& query, const Vocabulary& vocabulary, int kind);
+// whether the texture holds one of the colours the query names ("red and blue polka dot" and
+// "dark red swirl" share red): what a blurred pattern still shows
+bool SharesAColour(const TextQuery& query, const Vocabulary& vocabulary, int texture);
 
 }  // namespace i2a::perception

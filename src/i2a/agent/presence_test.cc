@@ -1,0 +1,158 @@
+// Present and absent objects named in words, over the scenes the tasks generate: every object a
+// task's prompt names (its placeholders' descriptions) is found on the table as the program's
+// CLIPRetrieval sees it (classic segmenter, features retriever, the top view before any action),
+// and words naming a texture and a shape no object on the table agrees with are refused.
+// I2A_PRESENCE_SEEDS=FIRST-LAST widens the seeds (seeds 0-2 by default, to keep the test short),
+// I2A_PRESENCE_TASKS=a,b narrows the tasks.
+#include "i2a/perception/presence.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "i2a/assets/catalogue.h"
+#include "i2a/perception/segmenter.h"
+#include "i2a/perception/text_query.h"
+#include "i2a/perception/vocabulary.h"
+#include "i2a/tasks/task.h"
+
+namespace i2a::perception {
+namespace {
+
+struct SeedRange {
+  uint64_t first = 0, last = 2;
+};
+
+SeedRange Seeds() {
+  SeedRange r;
+  if (const char* s = std::getenv("I2A_PRESENCE_SEEDS")) {
+    std::string text = s;
+    size_t dash = text.find('-');
+    r.first = std::stoull(text.substr(0, dash));
+    r.last = dash == std::string::npos ? r.first : std::stoull(text.substr(dash + 1));
+  }
+  return r;
+}
+
+bool Chosen(const std::string& task) {
+  const char* s = std::getenv("I2A_PRESENCE_TASKS");
+  return !s || ("," + std::string(s) + ",").find("," + task + ",") != std::string::npos;
+}
+
+// each crop's best names, for a failure's message
+std::string Classified(const Retriever& retriever, const std::vector<Crop>& crops) {
+  std::vector<std::string> textures = TextureNames(), kinds = KindNames();
+  std::vector<std::vector<int>> t = RankNames(retriever, crops, textures, 5),
+                                k = RankNames(retriever, crops, kinds, 4);
+  std::string out;
+  for (size_t i = 0; i < crops.size(); ++i) {
+    out += "\n  crop " + std::to_string(i) + ":";
+    for (int j : t[i]) out += " " + textures[j] + ",";
+    out += " /";
+    for (int j : k[i]) out += " " + kinds[j] + ",";
+  }
+  return out;
+}
+
+int IndexOf(const std::vector<std::string>& names, const std::string& name) {
+  auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+// the scene's objects as the vocabulary's (texture, kind) indices (ground truth, for the test)
+std::vector<std::pair<int, int>> SceneLooks(const tasks::EpisodeSpec& spec) {
+  std::vector<std::pair<int, int>> looks;
+  for (const world::ObjectSpec& o : spec.scene.objects) {
+    int t = IndexOf(TextureNames(), o.texture), k = IndexOf(KindNames(), o.kind);
+    if (t >= 0 && k >= 0) looks.push_back({t, k});
+  }
+  return looks;
+}
+
+// whether words describing (texture, kind) could be said of one of the scene's objects
+bool SceneAgrees(const std::vector<std::pair<int, int>>& looks, const std::string& words) {
+  TextQuery q = ParseTextQuery(words, CatalogueVocabulary());
+  return std::any_of(looks.begin(), looks.end(), [&](const std::pair<int, int>& l) {
+    return AgreesWith(q, CatalogueVocabulary(), l.first, l.second);
+  });
+}
+
+// whether words could be taken for one of the scene's objects by the leniency WhyAbsent allows
+// (presence.h): a shape of the family named, or a base, that shares a colour with the words
+bool SceneLooksLike(const std::vector<std::pair<int, int>>& looks, const std::string& words) {
+  const Vocabulary& v = CatalogueVocabulary();
+  TextQuery q = ParseTextQuery(words, v);
+  return std::any_of(looks.begin(), looks.end(), [&](const std::pair<int, int>& l) {
+    bool base = assets::FindKind(v.kinds[l.second].name).base_type != assets::BaseType::kNone;
+    return (KindAgrees(q, v, l.second) || base) &&
+           (TextureAgrees(q, v, l.first) || SharesAColour(q, v, l.first));
+  });
+}
+
+// a texture and a kind nothing on the table looks like, chosen by the seed
+std::string AbsentWords(const std::vector<std::pair<int, int>>& looks, uint64_t seed) {
+  std::vector<std::string> textures = TextureNames(), kinds = KindNames();
+  for (size_t n = 0; n < textures.size() * kinds.size(); ++n) {
+    size_t i = (seed * 7919 + n * 104729) % (textures.size() * kinds.size());
+    std::string words = "the " + textures[i % textures.size()] + " " + kinds[i / textures.size()];
+    if (!SceneLooksLike(looks, words)) return words;
+  }
+  return "";
+}
+
+struct Tally {
+  int present = 0, present_refused = 0, absent = 0, absent_found = 0;
+};
+
+void Check(const std::string& task, assets::Level level, uint64_t seed, Tally& tally) {
+  tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(level, seed);
+  world::World w(spec.scene);
+  Frame top{w.Observe().top.rgb.clone(), {}, {}};
+  std::vector<Crop> crops = MakeCrops(top, MakeSegmenter("classic")->Segment(top, {}));
+  auto retriever = MakeRetriever("features");
+  std::vector<std::pair<int, int>> looks = SceneLooks(spec);
+  std::string where = task + " L" + std::to_string(static_cast<int>(level)) + " seed " +
+                      std::to_string(seed) + ": ";
+  for (const tasks::Placeholder& p : spec.placeholders) {
+    if (p.type != tasks::Placeholder::Type::kObject || p.description.empty()) continue;
+    // a sweeping task's line is drawn on the table, not an object a program retrieves
+    if (assets::FindKind(p.scene.objects.at(0).kind).role == assets::Role::kProp) continue;
+    if (!SceneAgrees(looks, p.description)) continue;  // a neutral or novel-word image
+    ++tally.present;
+    std::optional<std::string> why = WhyAbsent(*retriever, crops, p.description);
+    if (why) {
+      ++tally.present_refused;
+      ADD_FAILURE() << where << *why << Classified(*retriever, crops);
+    }
+  }
+  std::string absent = AbsentWords(looks, seed);
+  if (absent.empty()) return;
+  ++tally.absent;
+  if (!WhyAbsent(*retriever, crops, absent)) {
+    ++tally.absent_found;
+    ADD_FAILURE() << where << "'" << absent << "' is not on the table and was not refused"
+                  << Classified(*retriever, crops);
+  }
+}
+
+TEST(Presence, NamedObjectsOnTheTableAreFoundAndAbsentOnesRefusedOnEveryTask) {
+  SeedRange seeds = Seeds();
+  Tally tally;
+  for (const std::string& task : tasks::TaskNames()) {
+    if (!Chosen(task)) continue;
+    const tasks::TaskInfo& info = tasks::FindTask(task).info();
+    for (assets::Level level : info.levels) {
+      for (uint64_t seed = seeds.first; seed <= seeds.last; ++seed) Check(task, level, seed, tally);
+    }
+  }
+  std::printf("present objects refused: %d of %d; absent objects not refused: %d of %d\n",
+              tally.present_refused, tally.present, tally.absent_found, tally.absent);
+  EXPECT_GT(tally.present, 0);
+  EXPECT_EQ(tally.present_refused, 0);
+  EXPECT_EQ(tally.absent_found, 0);
+  EXPECT_GT(tally.absent, 0);
+}
+
+}  // namespace
+}  // namespace i2a::perception

@@ -1,0 +1,34 @@
+// Whether words name an object that is on the table. Every crop is classified zero-shot, as
+// the API's CLIPClassify does (each of the vocabulary's texture and kind names as a text query
+// to the retriever, so it works with every backend), and the words are present when some crop's
+// few best names agree with every colour, texture and shape they name (text_query.h,
+// AgreesWith). When none does, acting on the nearest match would act on a guess.
+//
+//   std::optional<std::string> why = perception::WhyAbsent(*retriever, crops, "the purple star");
+//   // "no object on the table looks like 'purple star'", or nullopt when one does
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "i2a/perception/retriever.h"
+
+namespace i2a::perception {
+
+// the vocabulary's texture names and kind names, in its order
+std::vector<std::string> TextureNames();
+std::vector<std::string> KindNames();
+
+// for each crop, the indices of the `k` names among `names` that score highest for it, best
+// first; ties keep the names' order
+std::vector<std::vector<int>> RankNames(const Retriever& retriever, const std::vector<Crop>& crops,
+                                        const std::vector<std::string>& names, size_t k);
+
+// why no crop outside `excluded` looks like `text`, or nullopt when one may (also when the text
+// names nothing the vocabulary knows: the retriever says so itself)
+std::optional<std::string> WhyAbsent(const Retriever& retriever, const std::vector<Crop>& crops,
+                                     const std::string& text,
+                                     const std::vector<int>& excluded = {});
+
+}  // namespace i2a::perception
