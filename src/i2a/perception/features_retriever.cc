@@ -83,7 +83,9 @@ class FeaturesRetriever : public Retriever {
 
   std::vector<std::vector<double>> TextScores(
       const std::vector<Crop>& crops, const std::vector<std::string>& texts) const override {
-    std::vector<Descriptor> described = DescribeAll(crops);
+    // a crop's logits over the vocabulary are the same for every text: computed once
+    std::vector<Logits> logits;
+    for (const Descriptor& d : DescribeAll(crops)) logits.push_back(LogitsOf(d));
     std::vector<std::vector<double>> scores;
     for (const std::string& text : texts) {
       TextQuery q = ParseTextQuery(text, vocabulary_);
@@ -91,7 +93,7 @@ class FeaturesRetriever : public Retriever {
         throw NoMatch("'" + text + "' names no colour, texture or shape the retriever knows");
       }
       scores.emplace_back();
-      for (const Descriptor& d : described) scores.back().push_back(TextScore(d, q));
+      for (const Logits& l : logits) scores.back().push_back(TextScore(l, q));
     }
     return scores;
   }
@@ -114,22 +116,29 @@ class FeaturesRetriever : public Retriever {
     return d;
   }
 
-  double TextScore(const Descriptor& d, const TextQuery& q) const {
-    if (d.empty) return 0;
+  // how strongly a crop says it wears each texture and has each kind of the vocabulary
+  struct Logits {
+    bool empty = true;
+    std::vector<double> textures, kinds;
+  };
+
+  Logits LogitsOf(const Descriptor& d) const {
+    Logits l;
+    l.empty = d.empty;
+    if (d.empty) return l;
+    for (const TextureWord& t : vocabulary_.textures) l.textures.push_back(TextureLogit(d, t));
+    for (const KindWord& k : vocabulary_.kinds) {
+      double similarity = ShapeSimilarity(d.shape, k.shape, true);
+      l.kinds.push_back(std::log(std::max(similarity, 1e-300)) / kShapeTemperature);
+    }
+    return l;
+  }
+
+  static double TextScore(const Logits& l, const TextQuery& q) {
+    if (l.empty) return 0;
     double score = 1;
-    if (!q.textures.empty()) {
-      std::vector<double> logits;
-      for (const TextureWord& t : vocabulary_.textures) logits.push_back(TextureLogit(d, t));
-      score *= Share(logits, q.textures);
-    }
-    if (!q.kinds.empty()) {
-      std::vector<double> logits;
-      for (const KindWord& k : vocabulary_.kinds) {
-        double similarity = ShapeSimilarity(d.shape, k.shape, true);
-        logits.push_back(std::log(std::max(similarity, 1e-300)) / kShapeTemperature);
-      }
-      score *= Share(logits, q.kinds);
-    }
+    if (!q.textures.empty()) score *= Share(l.textures, q.textures);
+    if (!q.kinds.empty()) score *= Share(l.kinds, q.kinds);
     return score < kTextFloor ? 0 : score;
   }
 
