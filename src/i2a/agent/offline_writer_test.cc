@@ -1131,10 +1131,13 @@ void ExpectAbsentRefused(const Case& c, const std::string& words) {
   SCOPED_TRACE(r.instruction);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.steps, 0) << "no action before the refusal";
-  EXPECT_NE(
-      r.failure.value_or("").find("ValueError: no object on the table looks like '" + words + "'"),
-      std::string::npos)
-      << r.failure.value_or("");
+  // perception's refusal: nothing may be what the words say, or nothing scores above the floor
+  std::string failure = r.failure.value_or("");
+  bool refused =
+      failure.find("ValueError: no object on the table looks like '" + words + "'") !=
+          std::string::npos ||
+      failure.find("ValueError: no object matches 'the " + words + "'") != std::string::npos;
+  EXPECT_TRUE(refused) << failure;
 }
 
 TEST(AbsentObject, NamedInWordsIsRefusedBeforeAnyActionAndCarriedOutWhereItIs) {
