@@ -80,14 +80,15 @@ bool SceneAgrees(const std::vector<std::pair<int, int>>& looks, const std::strin
 }
 
 // whether words could be taken for one of the scene's objects by the leniency WhyAbsent allows
-// (presence.h): a shape of the family named, or a base, that shares a colour with the words
+// (presence.h): the texture named, or a shape of the family named (or a base) that shares a
+// colour with the words
 bool SceneLooksLike(const std::vector<std::pair<int, int>>& looks, const std::string& words) {
   const Vocabulary& v = CatalogueVocabulary();
   TextQuery q = ParseTextQuery(words, v);
   return std::any_of(looks.begin(), looks.end(), [&](const std::pair<int, int>& l) {
     bool base = assets::FindKind(v.kinds[l.second].name).base_type != assets::BaseType::kNone;
-    return (KindAgrees(q, v, l.second) || base) &&
-           (TextureAgrees(q, v, l.first) || SharesAColour(q, v, l.first));
+    if (TextureAgrees(q, v, l.first)) return true;  // of any shape
+    return (KindAgrees(q, v, l.second) || base) && SharesAColour(q, v, l.first);
   });
 }
 
@@ -166,7 +167,7 @@ TEST(Presence, NamedObjectsOnTheTableAreFoundAndAbsentOnesRefusedOnEveryTask) {
   EXPECT_GT(tally.present, 0);
   EXPECT_EQ(tally.present_refused, 0);
   // a rate: the leniency lets an absent object pass when the classifier's few best names for
-  // something on the table include its words (docs/llm.md, Refusals); 82 of 126 refused on the
+  // something on the table include its words (docs/llm.md, Refusals); 88 of 126 refused on the
   // default seeds
   EXPECT_GE(tally.absent - tally.absent_found, 0.6 * tally.absent);
   EXPECT_GT(tally.absent, 0);

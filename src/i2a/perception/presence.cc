@@ -16,8 +16,6 @@ namespace {
 // how many of a crop's best-scoring textures and kinds the words may agree with: a small or
 // thin object's texture and shape are often its second or third best names
 constexpr size_t kCandidateTextures = 10, kCandidateKinds = 4;
-// how many of its best kinds may agree when its best texture is what the words say
-constexpr size_t kCandidateKindsClearTexture = 10;
 // how many of its best textures may only share a colour with the words
 constexpr size_t kColourOnlyTextures = 3;
 // crops this close (pixels) touch
@@ -103,8 +101,7 @@ std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>&
     }
   }
   if (kinds) {
-    std::vector<std::vector<int>> best =
-        RankNames(retriever, crops, KindNames(), kCandidateKindsClearTexture);
+    std::vector<std::vector<int>> best = RankNames(retriever, crops, KindNames(), kCandidateKinds);
     for (size_t i = 0; i < crops.size(); ++i) looks[i].kinds = best[i];
   }
   return looks;
@@ -129,18 +126,14 @@ bool TextureMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   return false;
 }
 
-// whether a kind among the candidate's best agrees with the shape named; among more of them when
-// its best texture is what the words say (a ring half hidden looks like a letter); or any kind
-// when it looks most like a base, since an object inside a base that looks like it is segmented
-// with it
+// whether a kind among the candidate's best agrees with the shape named; or any kind when its best
+// texture is what the words say (a ring half hidden looks like a letter or a block) or its best
+// kind is a base, since an object inside a base that looks like it is segmented with it
 bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (q.kinds.empty()) return true;
-  bool texture_clear = TextureAgrees(q, v, l.textures[0]) || TextureAgrees(q, v, l.unshaded[0]);
-  size_t considered = texture_clear ? l.kinds.size() : std::min(l.kinds.size(), kCandidateKinds);
-  for (size_t i = 0; i < considered; ++i) {
-    if (KindAgrees(q, v, l.kinds[i])) return true;
-  }
-  return IsBase(v, l.kinds[0]);
+  if (TextureAgrees(q, v, l.textures[0]) || TextureAgrees(q, v, l.unshaded[0])) return true;
+  return IsBase(v, l.kinds[0]) ||
+         std::any_of(l.kinds.begin(), l.kinds.end(), [&](int k) { return KindAgrees(q, v, k); });
 }
 
 // whether the words may describe a candidate that looks so
