@@ -14,6 +14,7 @@
 #include "i2a/assets/catalogue.h"
 #include "i2a/core/timer.h"
 #include "i2a/perception/hungarian.h"
+#include "i2a/perception/presence.h"
 #include "i2a/perception/vocabulary.h"
 #include "i2a/script/error.h"
 #include "i2a/script/value.h"
@@ -214,8 +215,9 @@ struct Api::Impl {
                       "the robot holds the spatula in this task: it pushes (Push), it cannot pick");
     }
     if (!spatula && a.push()) {
-      throw HostError("ValueError", "the robot holds the suction cup in this task: it picks and "
-                                    "places (PickPlace), it cannot push");
+      throw HostError("ValueError",
+                      "the robot holds the suction cup in this task: it picks and "
+                      "places (PickPlace), it cannot push");
     }
   }
 
@@ -351,6 +353,10 @@ struct Api::Impl {
       scores.assign(crops.size(), 0);
     }
     perception_ms += t.ElapsedMs();
+    // words naming an object no crop looks like are refused, not read as the nearest guess
+    if (why.empty() && query.is_text() && !crops.empty()) {
+      why = Absent(crops, query.text, excluded).value_or("");
+    }
     std::optional<int> chosen;
     if (why.empty()) {
       try {
@@ -388,24 +394,26 @@ struct Api::Impl {
     return Value::NewTuple({Value::NewList(std::move(r)), Value::NewList(std::move(c))});
   }
 
-  // the vocabulary's name that scores highest for each crop, among `names`
+  // the name among `names` that scores highest for each crop (the vocabulary's names as text
+  // queries: zero-shot classification, on every backend)
   std::vector<std::string> BestNames(const std::vector<perception::Crop>& crops,
                                      const std::vector<std::string>& names) {
-    std::vector<double> best(crops.size(), -1);
-    std::vector<std::string> out(crops.size());
-    if (crops.empty()) return out;
     Stopwatch t;
-    std::vector<std::vector<double>> scores = retriever.TextScores(crops, names);
-    for (size_t n = 0; n < names.size(); ++n) {
-      for (size_t i = 0; i < crops.size(); ++i) {
-        if (scores[n][i] > best[i]) {
-          best[i] = scores[n][i];
-          out[i] = names[n];
-        }
-      }
+    std::vector<std::string> out;
+    for (const std::vector<int>& best : perception::RankNames(retriever, crops, names, 1)) {
+      out.push_back(names[best[0]]);
     }
     perception_ms += t.ElapsedMs();
     return out;
+  }
+
+  // why words name an object that is not on the table (perception/presence.h), or nothing
+  std::optional<std::string> Absent(const std::vector<perception::Crop>& crops,
+                                    const std::string& text, const std::vector<int>& excluded) {
+    Stopwatch t;
+    std::optional<std::string> why = perception::WhyAbsent(retriever, crops, text, excluded);
+    perception_ms += t.ElapsedMs();
+    return why;
   }
 
   // VIMA's profiles: the outline's family a shape belongs to
@@ -428,12 +436,14 @@ struct Api::Impl {
     const perception::Vocabulary& v = retriever.vocabulary();
     std::vector<std::string> names;
     if (attribute == "texture") {
-      for (const perception::TextureWord& t : v.textures) names.push_back(t.name);
+      names = perception::TextureNames(v);
     } else if (attribute == "shape" || attribute == "profile") {
-      for (const perception::KindWord& k : v.kinds) names.push_back(k.name);
+      names = perception::KindNames(v);
     } else {
-      throw HostError("ValueError", "CLIPClassify() attribute must be 'texture', 'shape' or "
-                                    "'profile', got '" + attribute + "'");
+      throw HostError("ValueError",
+                      "CLIPClassify() attribute must be 'texture', 'shape' or "
+                      "'profile', got '" +
+                          attribute + "'");
     }
     std::vector<Value> out;
     for (const std::string& name : BestNames(crops, names)) {
@@ -524,12 +534,13 @@ struct Api::Impl {
     world::CameraModel front_camera =
         world::FrontCamera(std::max(1, top_camera.height / world::kImageHeight));
     Stopwatch t;
-    std::optional<double> height = HeightAboveTable({image.frame().rgb, target->mask()},
-                                                    {front->rgb, objects}, top_camera, front_camera);
+    std::optional<double> height = HeightAboveTable(
+        {image.frame().rgb, target->mask()}, {front->rgb, objects}, top_camera, front_camera);
     perception_ms += t.ElapsedMs();
     if (!height) {
-      throw HostError("ValueError", "MaskHeight() does not see the object in the front view of the " +
-                                        image.name() + ": something nearer hides it");
+      throw HostError("ValueError",
+                      "MaskHeight() does not see the object in the front view of the " +
+                          image.name() + ": something nearer hides it");
     }
     return Value::Float(*height);
   }
@@ -938,10 +949,8 @@ struct Api::Impl {
     std::vector<perception::Crop> crops = perception::MakeCrops(view->frame(), masks);
     perception_ms += t.ElapsedMs();
     const perception::Vocabulary& v = retriever.vocabulary();
-    std::vector<std::string> textures, kinds;
-    for (const perception::TextureWord& w : v.textures) textures.push_back(w.name);
-    for (const perception::KindWord& k : v.kinds) kinds.push_back(k.name);
-    std::vector<std::string> texture = BestNames(crops, textures), shape = BestNames(crops, kinds);
+    std::vector<std::string> texture = BestNames(crops, perception::TextureNames(v)),
+                             shape = BestNames(crops, perception::KindNames(v));
     std::vector<SeenObject> out;
     for (size_t i = 0; i < masks.size(); ++i) {
       std::array<double, 2> xy = ToTable(MaskCentre(masks[i]));
@@ -997,7 +1006,8 @@ std::vector<Entry> Entries(Api::Impl* impl) {
           "Returns the index of the crop in `objs` that best matches `query`: a text "
           "description such as 'the red heart', a template image such as "
           "templates['dragged_obj'], or a crop. Indices `pre_obj1` and `pre_obj2` are already "
-          "taken and never returned. Raises ValueError when nothing matches.",
+          "taken and never returned. Raises ValueError when nothing matches, or when no object "
+          "looks like every colour, texture and shape a text query names.",
           &I::CLIPRetrieval)},
       {1, Fn(impl, "get_objs_match", {P{"objs_list1"}, P{"objs_list2"}},
              "Matches two lists of crops one to one by similarity (Hungarian algorithm). Returns "

@@ -24,7 +24,7 @@
 namespace i2a::perception {
 
 struct Query {
-  std::string text;  // a description, when the query is words
+  std::string text;             // a description, when the query is words
   const Crop* image = nullptr;  // a crop, when the query is an image (not owned)
   static Query Text(std::string t) { return {std::move(t), nullptr}; }
   static Query Image(const Crop& c) { return {"", &c}; }
