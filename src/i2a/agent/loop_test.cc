@@ -307,7 +307,7 @@ TEST(Verify, PutInOrderSaysNotDoneWhenTheObjectIsNotBackWhereItStarted) {
   EXPECT_EQ(r.steps, 2);
   ASSERT_EQ(r.verifications.size(), 1u);
   EXPECT_EQ(r.verifications[0].done, std::optional<bool>(false));
-  EXPECT_EQ(r.tries[0].error.value_or(""), "verify: not done: the object is not in its last base");
+  EXPECT_EQ(r.tries[0].error.value_or(""), "verify: not done: not in its last base");
   ASSERT_FALSE(r.verifications[0].checks.empty());
   EXPECT_EQ(r.verifications[0].checks.back().function, "IsInside");
   // the whole program: the object is back in its container, and verify() sees it there

@@ -43,7 +43,7 @@ bool Chosen(const std::string& task) {
 
 // each crop's best names, for a failure's message
 std::string Classified(const Retriever& retriever, const std::vector<Crop>& crops) {
-  std::vector<std::string> textures = TextureNames(), kinds = KindNames();
+  std::vector<std::string> textures = TextureNames(CatalogueVocabulary()), kinds = KindNames(CatalogueVocabulary());
   std::vector<std::vector<int>> t = RankNames(retriever, crops, textures, 5),
                                 k = RankNames(retriever, crops, kinds, 4);
   std::string out;
@@ -65,7 +65,7 @@ int IndexOf(const std::vector<std::string>& names, const std::string& name) {
 std::vector<std::pair<int, int>> SceneLooks(const tasks::EpisodeSpec& spec) {
   std::vector<std::pair<int, int>> looks;
   for (const world::ObjectSpec& o : spec.scene.objects) {
-    int t = IndexOf(TextureNames(), o.texture), k = IndexOf(KindNames(), o.kind);
+    int t = IndexOf(TextureNames(CatalogueVocabulary()), o.texture), k = IndexOf(KindNames(CatalogueVocabulary()), o.kind);
     if (t >= 0 && k >= 0) looks.push_back({t, k});
   }
   return looks;
@@ -108,7 +108,7 @@ std::vector<std::string> ColouredTextures() {
 
 // a coloured texture and a kind nothing on the table looks like, chosen by the seed
 std::string AbsentWords(const std::vector<std::pair<int, int>>& looks, uint64_t seed) {
-  std::vector<std::string> textures = ColouredTextures(), kinds = KindNames();
+  std::vector<std::string> textures = ColouredTextures(), kinds = KindNames(CatalogueVocabulary());
   for (size_t n = 0; n < textures.size() * kinds.size(); ++n) {
     size_t i = (seed * 7919 + n * 104729) % (textures.size() * kinds.size());
     std::string words = "the " + textures[i % textures.size()] + " " + kinds[i / textures.size()];

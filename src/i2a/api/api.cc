@@ -993,9 +993,9 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              &I::SaveFailureImage)},
       {1, Fn(impl, "SAM", {P{"image"}, P{"points", none}},
              "Segments every object in `image` and returns a list of masks, largest first. With "
-             "`points` (a list of (row, col) clicks) it returns the mask under each click, in "
-             "click order; in pointing mode `points` is the user's clicks unless given, and "
-             "points=[] segments every object.",
+             "`points` (a list of (row, col) clicks), the mask under each click, in click order; "
+             "in pointing mode `points` defaults to the user's clicks, and points=[] segments "
+             "every object.",
              &I::SAM)},
       {1, Fn(impl, "ImageCrop", {P{"image"}, P{"masks"}},
              "Cuts one crop per mask out of `image` (the masked pixels on black, cut to the "
@@ -1006,8 +1006,8 @@ std::vector<Entry> Entries(Api::Impl* impl) {
           "Returns the index of the crop in `objs` that best matches `query`: a text "
           "description such as 'the red heart', a template image such as "
           "templates['dragged_obj'], or a crop. Indices `pre_obj1` and `pre_obj2` are already "
-          "taken and never returned. Raises ValueError when nothing matches, or when no object "
-          "looks like every colour, texture and shape a text query names.",
+          "taken and never returned. Raises ValueError when nothing matches (for a text: when "
+          "no object looks like all it names).",
           &I::CLIPRetrieval)},
       {1, Fn(impl, "get_objs_match", {P{"objs_list1"}, P{"objs_list2"}},
              "Matches two lists of crops one to one by similarity (Hungarian algorithm). Returns "
@@ -1053,12 +1053,11 @@ std::vector<Entry> Entries(Api::Impl* impl) {
       {2, Fn(impl, "PickPlace",
              {P{"pick"}, P{"place"}, P{"bounds"}, P{"yaw_angle_degree", none}, P{"tool", suction},
               P{"yaw_angle", none}, P{"degrees", Value::Bool(true)}},
-             "One pick-and-place action: picks the object at location `pick` (on its material) "
-             "and puts its centre on location `place` (a location, or an (x, y) pair of robot "
-             "coordinates), turned clockwise by `yaw_angle_degree` "
+             "One pick-and-place action: picks the object at `pick` (on its material) and puts "
+             "its centre on `place` (a location, or an (x, y) pair of robot coordinates), turned clockwise by `yaw_angle_degree` "
              "degrees seen from above (or `yaw_angle`, in degrees unless degrees=False). "
-             "Locations are clamped to `bounds`; a rotation is a pick and place at the same "
-             "location with an angle.",
+             "Locations are clamped to `bounds`; a rotation picks and places at one location "
+             "with an angle.",
              &I::PickPlace)},
       {2, Fn(impl, "Push", {P{"pick"}, P{"place"}, P{"bounds"}},
              "One push of the spatula, the robot's tool in the sweeping tasks: the blade comes "
@@ -1089,8 +1088,7 @@ std::vector<Entry> Entries(Api::Impl* impl) {
       {3, Fn(impl, "IsInside", {P{"obj"}, P{"base"}, P{"masks", none}},
              "Returns whether the object of mask `obj` lies inside the base of mask `base` "
              "(each an index into `masks`, or a mask): at least half of the object's mask within "
-             "the base's outline. Segment a fresh view after acting for `obj`; `base` may come "
-             "from an earlier view of the workspace camera.",
+             "the base's outline. `base` may come from an earlier view than `obj`.",
              &I::IsInside)},
       {3, Fn(impl, "IsRotated",
              {P{"mask_before"}, P{"mask_after"}, P{"yaw_angle_degree"},
@@ -1121,7 +1119,7 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "itself and the indices in `ignore` (such as the zone's) are left out.",
              &I::TouchesLine)},
       {4, Fn(impl, "RobotExecution", {P{"action"}},
-             "Executes one action or a list of actions now, one after the other, and returns a "
+             "Executes one action or a list of actions now, in order, and returns a "
              "dict with 'success' (every action's pick held an object, or its push met one), "
              "'executed' (actions "
              "run by this call) and 'steps' (actions run so far). Once the episode is over the "

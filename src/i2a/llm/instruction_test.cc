@@ -471,6 +471,14 @@ TEST(PromptExamples, OneStepPromptsFitASmallModelAndDocumentWhatTheirExamplesCal
       {.instruction = "Put the red heart into the green bowl.", .modality = "text"},
       {.instruction = "Rotate this object 45 degrees.", .modality = "pointing", .clicks = 1},
       {.instruction = "Put this into that.", .modality = "pointing", .clicks = 2},
+      {.instruction = "Put the red paisley heart into the purple swirl container then the blue "
+                      "and purple polka dot container. Finally restore it into its original "
+                      "container.",
+       .modality = "text"},
+      {.instruction = "Put this object into this one then that one. Finally restore it into its "
+                      "original container.",
+       .modality = "pointing",
+       .clicks = 3},
   };
   for (const PromptInput& in : inputs) {
     std::string prompt = BuildPrompt(in);

@@ -1,4 +1,4 @@
-# what main() saw, for verify() to look again at
+# what main() saw, for verify()
 seen = {}
 
 def <<function>>() -> dict:
@@ -17,7 +17,7 @@ def <<function>>() -> dict:
     start = Pixel2Loc(obj=dragged_obj, masks=masks)
     loc1 = Pixel2Loc(obj=first, masks=masks)
     loc2 = Pixel2Loc(obj=second, masks=masks)
-    # picking at a base's location takes the object lying in it
+    # a pick at a base takes what lies in it
     actions = [PickPlace(pick=start, place=loc1, bounds=BOUNDS),
                PickPlace(pick=loc1, place=loc2, bounds=BOUNDS)]
 <<restore>>
@@ -37,5 +37,5 @@ def <<verify>>() -> dict:
         return {'done': False, 'why': 'the object is out of sight'}
 <<last_base>>
     if IsInside(obj=dragged_obj, base=last, masks=masks):
-        return {'done': True, 'why': 'the object is in its last base'}
-    return {'done': False, 'why': 'the object is not in its last base'}
+        return {'done': True, 'why': 'in its last base'}
+    return {'done': False, 'why': 'not in its last base'}

@@ -1,25 +1,25 @@
-# what main() saw, for verify() to look again at
+# what main() saw, for verify()
 seen = {}
 
 def <<function>>() -> dict:
     """<<instruction>>"""
-    # SAM returns the mask under each of the user's clicks, in click order
+    # SAM gives the mask under each of the user's clicks, in order
     image = GetObsImage(obs)
     masks = SAM(image=image)
     dragged_obj = <<dragged_obj>>
     seen['object'] = ImageCrop(image=image, masks=[masks[dragged_obj]])[0][0]
     seen['last'] = masks[<<base_obj_2>>]
-    # the base it starts in, among every object in view (points=[])
+    # the base it starts in, among all objects (points=[])
     every = SAM(image=image, points=[])
     for i in range(len(every)):
-        # the object's own mask lies inside it too, but not the other way round
+        # its own mask lies inside it too, but not the other way round
         holds = IsInside(obj=masks[dragged_obj], base=i, masks=every)
         if holds and not IsInside(obj=i, base=masks[dragged_obj], masks=every):
             seen['start'] = every[i]
     start = Pixel2Loc(obj=dragged_obj, masks=masks)
     loc1 = Pixel2Loc(obj=<<base_obj_1>>, masks=masks)
     loc2 = Pixel2Loc(obj=<<base_obj_2>>, masks=masks)
-    # picking at a base's location takes the object lying in it
+    # a pick at a base takes what lies in it
     actions = [PickPlace(pick=start, place=loc1, bounds=BOUNDS),
                PickPlace(pick=loc1, place=loc2, bounds=BOUNDS)]
 <<restore>>
@@ -31,7 +31,7 @@ def <<function>>() -> dict:
 def <<verify>>() -> dict:
     """Is the object in its last base?"""
     image = GetObsImage(obs)
-    # every object in view (points=[]), not only what the clicks fall on now
+    # every object in view (points=[]), not only what the clicks fall on
     masks = SAM(image=image, points=[])
     objs, masks = ImageCrop(image=image, masks=masks)
     try:
@@ -40,5 +40,5 @@ def <<verify>>() -> dict:
         return {'done': False, 'why': 'the object is out of sight'}
 <<last_base>>
     if IsInside(obj=dragged_obj, base=last, masks=masks):
-        return {'done': True, 'why': 'the object is in its last base'}
-    return {'done': False, 'why': 'the object is not in its last base'}
+        return {'done': True, 'why': 'in its last base'}
+    return {'done': False, 'why': 'not in its last base'}

@@ -29,5 +29,5 @@ def <<verify>>() -> dict:
     except ValueError:
         return {'done': False, 'why': 'the object is out of sight'}
     if IsInside(obj=dragged_obj, base=seen['base'], masks=masks):
-        return {'done': True, 'why': 'the object lies inside the base'}
-    return {'done': False, 'why': 'the object is not inside the base'}
+        return {'done': True, 'why': 'it lies inside the base'}
+    return {'done': False, 'why': 'it is not inside the base'}
