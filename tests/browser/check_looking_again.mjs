@@ -6,7 +6,7 @@
 // Nothing may be fetched from anywhere but the server. Writes a screenshot.
 //
 //   node check_looking_again.mjs http://127.0.0.1:PORT/ SHOT.png
-import { openPage } from './lib/browser.mjs';
+import { checker, openPage } from './lib/browser.mjs';
 
 const [url, shot] = process.argv.slice(2);
 if (!url || !shot) {
@@ -14,11 +14,7 @@ if (!url || !shot) {
   process.exit(2);
 }
 
-const failures = [];
-const check = (ok, what) => {
-  console.log(`${ok ? 'ok' : 'FAILED'}: ${what}`);
-  if (!ok) failures.push(what);
-};
+const { check, finish } = checker();
 
 // an episode may take a while on a busy machine
 const RUN_TIMEOUT = 300000;
@@ -75,7 +71,4 @@ try {
 } finally {
   await browser.close();
 }
-if (failures.length) {
-  console.error(`error: ${failures.length} check(s) failed`);
-  process.exit(1);
-}
+finish();

@@ -6,7 +6,7 @@
 //   node check_trace.mjs DIR/index.html SCREENSHOT.png
 import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
-import { openPage, imageStates } from './lib/browser.mjs';
+import { checker, openPage, imageStates } from './lib/browser.mjs';
 
 const [pagePath, screenshot] = process.argv.slice(2);
 if (!pagePath || !screenshot) {
@@ -14,11 +14,7 @@ if (!pagePath || !screenshot) {
   process.exit(2);
 }
 
-const failures = [];
-const check = (ok, what) => {
-  console.log(`${ok ? 'ok' : 'FAILED'}: ${what}`);
-  if (!ok) failures.push(what);
-};
+const { check, finish } = checker();
 
 const { browser, page, offsite } = await openPage(pathToFileURL(resolve(pagePath)).href);
 try {
@@ -58,7 +54,4 @@ try {
 } finally {
   await browser.close();
 }
-if (failures.length) {
-  console.error(`error: ${failures.length} check(s) failed`);
-  process.exit(1);
-}
+finish();

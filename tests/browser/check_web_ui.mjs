@@ -7,7 +7,7 @@
 // each outcome.
 //
 //   node check_web_ui.mjs http://127.0.0.1:PORT/ CLICKS SUCCESS.png FAILURE.png
-import { openPage } from './lib/browser.mjs';
+import { checker, openPage } from './lib/browser.mjs';
 
 const [url, clicksJson, successShot, failureShot] = process.argv.slice(2);
 if (!url || !clicksJson || !successShot || !failureShot) {
@@ -16,11 +16,7 @@ if (!url || !clicksJson || !successShot || !failureShot) {
 }
 const clicks = JSON.parse(clicksJson);
 
-const failures = [];
-const check = (ok, what) => {
-  console.log(`${ok ? 'ok' : 'FAILED'}: ${what}`);
-  if (!ok) failures.push(what);
-};
+const { check, finish } = checker();
 
 // an episode may take a while on a busy machine
 const RUN_TIMEOUT = 300000;
@@ -94,7 +90,4 @@ try {
 } finally {
   await browser.close();
 }
-if (failures.length) {
-  console.error(`error: ${failures.length} check(s) failed`);
-  process.exit(1);
-}
+finish();

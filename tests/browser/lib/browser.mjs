@@ -47,3 +47,20 @@ export async function imageStates(page) {
   return page.$$eval('img', (imgs) =>
     imgs.map((i) => ({ src: i.getAttribute('src'), loaded: i.complete && i.naturalWidth > 0 })));
 }
+
+// a test's checks: check(ok, what) prints each and remembers the failed ones; finish() ends the
+// process with status 1 when any failed
+export function checker() {
+  const failures = [];
+  const check = (ok, what) => {
+    console.log(`${ok ? 'ok' : 'FAILED'}: ${what}`);
+    if (!ok) failures.push(what);
+  };
+  const finish = () => {
+    if (failures.length) {
+      console.error(`error: ${failures.length} check(s) failed`);
+      process.exit(1);
+    }
+  };
+  return { check, finish };
+}
