@@ -277,17 +277,19 @@ void Renderer::UpdateScene(const mjData* data, int camera_id) {
   }
 }
 
-void Renderer::Draw(bool segment) {
+void Renderer::Draw(bool segment, std::vector<float>* depth) {
   scene_.flags[mjRND_SEGMENT] = segment;
   scene_.flags[mjRND_IDCOLOR] = segment;
   scene_.flags[mjRND_SHADOW] = !segment;
   scene_.flags[mjRND_SKYBOX] = 0;
   mjrRect viewport{0, 0, width_, height_};
   mjr_render(viewport, &scene_, &context_);
-  mjr_readPixels(pixels_.data(), nullptr, viewport, &context_);
+  if (depth) depth->resize(static_cast<size_t>(width_) * height_);
+  mjr_readPixels(pixels_.data(), depth ? depth->data() : nullptr, viewport, &context_);
 }
 
-void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* segmentation) {
+void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* segmentation,
+                      cv::Mat* depth) {
   // the scene is the same for both images, and needs no GL: made before this thread's GL turn
   UpdateScene(data, camera_id);
   GlTurn turn(*gl_);
@@ -295,7 +297,9 @@ void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* se
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   size_t row_bytes = static_cast<size_t>(width_) * 3;
   if (rgb) {
-    Draw(false);
+    std::vector<float> buffer;
+    Draw(false, depth ? &buffer : nullptr);
+    if (depth) ToMetres(buffer, depth);
     rgb->create(height_, width_, CV_8UC3);
     // OpenGL rows run bottom-up
     for (int r = 0; r < height_; ++r) {
@@ -335,6 +339,10 @@ void Renderer::RenderDepth(const mjData* data, int camera_id, cv::Mat* depth) {
   mjr_render(viewport, &scene_, &context_);
   std::vector<float> buffer(static_cast<size_t>(width_) * height_);
   mjr_readPixels(nullptr, buffer.data(), viewport, &context_);
+  ToMetres(buffer, depth);
+}
+
+void Renderer::ToMetres(const std::vector<float>& buffer, cv::Mat* depth) const {
   // the depth buffer holds OpenGL's perspective z in [0, 1]; the model's map sets znear and
   // zfar in metres (its extent is 1)
   const double n = model_->vis.map.znear * model_->stat.extent;

@@ -28,8 +28,11 @@ class Renderer {
 
   struct Gl;
 
-  // RGB image and object-id image (CV_8UC1) of camera `camera_id` for the state in `data`
-  void Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* segmentation);
+  // RGB image and object-id image (CV_8UC1) of camera `camera_id` for the state in `data`; with
+  // `depth` (and `rgb`) also its depth image as RenderDepth gives it, read from the RGB pass's
+  // depth buffer instead of a pass of its own
+  void Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* segmentation,
+              cv::Mat* depth = nullptr);
   // the distance (metres, CV_32FC1) from camera `camera_id` along its axis to what each pixel
   // shows, for the state in `data`; the far plane where nothing is drawn
   void RenderDepth(const mjData* data, int camera_id, cv::Mat* depth);
@@ -37,8 +40,11 @@ class Renderer {
  private:
   // the scene of camera `camera_id` for the state in `data`
   void UpdateScene(const mjData* data, int camera_id);
-  // the scene drawn as RGB or as object ids, into pixels_
-  void Draw(bool segment);
+  // the scene drawn as RGB or as object ids, into pixels_, and its depth buffer into `depth`
+  // when given
+  void Draw(bool segment, std::vector<float>* depth = nullptr);
+  // OpenGL's depth buffer (bottom-up rows, perspective z in [0, 1]) as metres along the axis
+  void ToMetres(const std::vector<float>& buffer, cv::Mat* depth) const;
 
   const mjModel* model_;
   std::vector<uint8_t> geom_object_;

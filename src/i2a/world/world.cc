@@ -388,8 +388,9 @@ Renderer& World::renderer() {
   return *renderer_;
 }
 
-void World::Draw(const mjData* data, int camera, Image* rgb, cv::Mat* segmentation) {
-  renderer().Render(data, camera, rgb, segmentation);
+void World::Draw(const mjData* data, int camera, Image* rgb, cv::Mat* segmentation,
+                 cv::Mat* depth) {
+  renderer().Render(data, camera, rgb, segmentation, depth);
 }
 
 void World::ShowCarry(Carried from, const Vec3& to, double yaw1) {
@@ -551,7 +552,18 @@ const View& World::Observe(ViewName view) {
   bool& valid = top ? top_valid_ : front_valid_;
   View& v = top ? observation_.top : observation_.front;
   if (!valid) {
-    v = Render(view);
+    if (top) {
+      // the depth image comes with the colour pass: a robot's look reads both. Fresh images,
+      // since earlier views may still be held and read
+      View fresh;
+      cv::Mat depth;
+      Draw(data_, top_camera_id_, &fresh.rgb, &fresh.segmentation, &depth);
+      v = fresh;
+      top_depth_ = depth;
+      top_depth_valid_ = true;
+    } else {
+      v = Render(view);
+    }
     valid = true;
   }
   return v;
@@ -579,8 +591,12 @@ cv::Mat World::RenderDepth(ViewName view) {
 
 const cv::Mat& World::ObserveTopDepth() {
   if (!top_depth_valid_) {
-    top_depth_ = RenderDepth(ViewName::kTop);
-    top_depth_valid_ = true;
+    if (top_valid_) {
+      top_depth_ = RenderDepth(ViewName::kTop);
+      top_depth_valid_ = true;
+    } else {
+      Observe(ViewName::kTop);
+    }
   }
   return top_depth_;
 }

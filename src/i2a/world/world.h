@@ -189,7 +189,8 @@ class World {
   // frames of the carry of a held object from above the pick to above the place
   void ShowCarry(Carried from, const Vec3& to, double yaw1);
   // renders the state in `data` through camera `camera` (the renderer is made on first use)
-  void Draw(const mjData_* data, int camera, Image* rgb, cv::Mat* segmentation);
+  void Draw(const mjData_* data, int camera, Image* rgb, cv::Mat* segmentation,
+            cv::Mat* depth = nullptr);
   // the renderer, made on first use
   class Renderer& renderer();
   void Invalidate() { top_valid_ = front_valid_ = top_depth_valid_ = false; }
