@@ -43,7 +43,8 @@ bool Chosen(const std::string& task) {
 
 // each crop's best names, for a failure's message
 std::string Classified(const Retriever& retriever, const std::vector<Crop>& crops) {
-  std::vector<std::string> textures = TextureNames(CatalogueVocabulary()), kinds = KindNames(CatalogueVocabulary());
+  std::vector<std::string> textures = TextureNames(CatalogueVocabulary()),
+                           kinds = KindNames(CatalogueVocabulary());
   std::vector<std::vector<int>> t = RankNames(retriever, crops, textures, 5),
                                 k = RankNames(retriever, crops, kinds, 4);
   std::string out;
@@ -65,7 +66,8 @@ int IndexOf(const std::vector<std::string>& names, const std::string& name) {
 std::vector<std::pair<int, int>> SceneLooks(const tasks::EpisodeSpec& spec) {
   std::vector<std::pair<int, int>> looks;
   for (const world::ObjectSpec& o : spec.scene.objects) {
-    int t = IndexOf(TextureNames(CatalogueVocabulary()), o.texture), k = IndexOf(KindNames(CatalogueVocabulary()), o.kind);
+    int t = IndexOf(TextureNames(CatalogueVocabulary()), o.texture),
+        k = IndexOf(KindNames(CatalogueVocabulary()), o.kind);
     if (t >= 0 && k >= 0) looks.push_back({t, k});
   }
   return looks;

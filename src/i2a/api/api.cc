@@ -1054,8 +1054,9 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              {P{"pick"}, P{"place"}, P{"bounds"}, P{"yaw_angle_degree", none}, P{"tool", suction},
               P{"yaw_angle", none}, P{"degrees", Value::Bool(true)}},
              "One pick-and-place action: picks the object at `pick` (on its material) and puts "
-             "its centre on `place` (a location, or an (x, y) pair of robot coordinates), turned clockwise by `yaw_angle_degree` "
-             "degrees seen from above (or `yaw_angle`, in degrees unless degrees=False). "
+             "its centre on `place` (a location, or an (x, y) pair of robot coordinates), turned "
+             "clockwise by `yaw_angle_degree` degrees seen from above (or `yaw_angle`, in "
+             "degrees unless degrees=False). "
              "Locations are clamped to `bounds`; a rotation picks and places at one location "
              "with an angle.",
              &I::PickPlace)},

@@ -91,9 +91,9 @@ std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>&
   if (textures) {
     std::vector<Crop> without_shade;
     for (const Crop& c : crops) without_shade.push_back(Unshaded(c));
-    std::vector<std::vector<int>> seen = RankNames(retriever, crops, TextureNames(retriever.vocabulary()),
-                                                   kCandidateTextures),
-                                  unshaded = RankNames(retriever, without_shade, TextureNames(retriever.vocabulary()),
+    std::vector<std::string> names = TextureNames(retriever.vocabulary());
+    std::vector<std::vector<int>> seen = RankNames(retriever, crops, names, kCandidateTextures),
+                                  unshaded = RankNames(retriever, without_shade, names,
                                                        kCandidateTextures);
     for (size_t i = 0; i < crops.size(); ++i) {
       looks[i].textures = seen[i];
@@ -101,7 +101,8 @@ std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>&
     }
   }
   if (kinds) {
-    std::vector<std::vector<int>> best = RankNames(retriever, crops, KindNames(retriever.vocabulary()), kCandidateKinds);
+    std::vector<std::vector<int>> best =
+        RankNames(retriever, crops, KindNames(retriever.vocabulary()), kCandidateKinds);
     for (size_t i = 0; i < crops.size(); ++i) looks[i].kinds = best[i];
   }
   return looks;

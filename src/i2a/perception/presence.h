@@ -1,8 +1,8 @@
 // Whether words name an object that is on the table. Every crop is classified zero-shot, as
-// the API's CLIPClassify does (each of the retriever's vocabulary's texture and kind names as a text query
-// to the retriever, so it works with every backend), and the words are present when some crop's
-// few best names agree with every colour, texture and shape they name (text_query.h,
-// AgreesWith). When none does, acting on the nearest match would act on a guess.
+// the API's CLIPClassify does (each texture and kind name of the retriever's vocabulary as a
+// text query to the retriever, so it works with every backend), and the words are present when
+// some crop's few best names agree with every colour, texture and shape they name
+// (text_query.h, AgreesWith). When none does, acting on the nearest match would act on a guess.
 //
 //   std::optional<std::string> why = perception::WhyAbsent(*retriever, crops, "the purple star");
 //   // "no object on the table looks like 'purple star'", or nullopt when one does
