@@ -554,8 +554,8 @@ TEST(WebServer, StreamsTheChecksTheVerdictAndTheReplan) {
   llm::FakeChatServer chat;
   // answer 1 leaves the dragged object where it was and looks again
   chat.Push({.body = llm::ChatReply(agent::StaysPut(agent::kVerifyInside))});
-  // seed 2: the offline program's own verify() sees the object in the base afterwards (on seed
-  // 3 the segmenter merges the two, and it says not done after the task is done)
+  // answer 2, the offline program, looks again with its own verify() and sees the object in the
+  // base
   std::string second = OfflineProgram(2);
   ASSERT_NE(second.find("def verify"), std::string::npos) << second;
   chat.Push({.body = llm::ChatReply("```python\n" + second + "```")});
