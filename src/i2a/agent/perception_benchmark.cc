@@ -2,13 +2,16 @@
 // segmenter alone, and segmentation plus retrieval as a program does it (crops, one image query
 // with the prompt template, one text query). Scenes are the seed-0 episodes of a task with
 // three objects (visual_manipulation) and of the busiest one, seven objects with one inside a
-// base (pick_in_order_then_restore).
+// base (pick_in_order_then_restore). The presence check a word query makes first
+// (perception/presence.h) is timed alone, for the dragged object's words and for words nothing
+// on the table looks like.
 //
 //   taskset -c 0 build/i2a_benchmarks --benchmark_filter=Perception --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core.hpp>
 
+#include "i2a/perception/presence.h"
 #include "i2a/perception/retriever.h"
 #include "i2a/perception/segmenter.h"
 #include "i2a/tasks/prompt_assets.h"
@@ -68,6 +71,23 @@ void BM_PerceptionSegmentAndRetrieve(benchmark::State& state) {
   state.SetLabel(kTasks[state.range(0)]);
 }
 BENCHMARK(BM_PerceptionSegmentAndRetrieve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_PerceptionPresence(benchmark::State& state) {
+  const Observation& o = Rendered(static_cast<int>(state.range(0)));
+  auto retriever = MakeRetriever("features");
+  std::vector<Crop> crops = MakeCrops(o.top, MakeSegmenter("classic")->Segment(o.top, {}));
+  std::string text = state.range(1) ? o.description : "the purple paisley star";
+  bool absent = false;
+  for (auto _ : state) absent = WhyAbsent(*retriever, crops, text).has_value();
+  state.SetLabel(std::string(kTasks[state.range(0)]) + ": '" + text + "'");
+  state.counters["refused"] = absent;
+}
+BENCHMARK(BM_PerceptionPresence)
+    ->Args({0, 1})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace i2a::perception

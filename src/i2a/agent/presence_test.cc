@@ -168,10 +168,10 @@ TEST(Presence, NamedObjectsOnTheTableAreFoundAndAbsentOnesRefusedOnEveryTask) {
               tally.present_refused, tally.present, tally.absent_found, tally.absent);
   EXPECT_GT(tally.present, 0);
   EXPECT_EQ(tally.present_refused, 0);
-  // a rate: the leniency lets an absent object pass when the classifier's few best names for
-  // something on the table include its words (docs/llm.md, Refusals); 88 of 126 refused on the
-  // default seeds
-  EXPECT_GE(tally.absent - tally.absent_found, 0.6 * tally.absent);
+  // a rate: the leniency lets an absent object pass when something on the table shows its
+  // colours and the classifier's best names for it agree with its words (docs/llm.md,
+  // Refusals); 119 of 126 refused on the default seeds, 398 of 420 on seeds 0-9
+  EXPECT_GE(tally.absent - tally.absent_found, 0.9 * tally.absent);
   EXPECT_GT(tally.absent, 0);
 }
 

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <numeric>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/assets/catalogue.h"
+#include "i2a/assets/texture.h"
 #include "i2a/perception/text_query.h"
 #include "i2a/perception/vocabulary.h"
 
@@ -25,6 +27,19 @@ constexpr int kTouchPixels = 2;
 constexpr double kLitQuantile = 0.95;
 // pixels darker than this (of 255) are black, not shaded colour, and are left alone
 constexpr int kBlack = 12;
+// Colour evidence. A pixel shows a colour when, its brightness taken out, it is nearer to that
+// colour (flat, or mixed with white as a swirl's light arms and a paisley's ground are) than to
+// any other colour of the vocabulary, and nearer than kColourReach (Lab units). A crop shows a
+// colour when at least kColourShare of its pixels do: on the scenes the tasks generate (seeds
+// 0-9 and 100-119), every named object's colours cover 5% or more of a crop that may be it.
+constexpr double kColourReach = 15, kColourShare = 0.03;
+constexpr double kTints[] = {0, 0.55, 0.72};
+// crops smaller than this (pixels in a 128-row view) blur a pattern's colours into one another
+// (a small red and green polka dot block looks olive): their colours are no evidence
+constexpr double kBlurredPixels = 100;
+// a kind agrees only when its score is at least this fraction of the crop's best kind's (the
+// agreeing kind is the best, or all but, for every present object of the calibration scenes)
+const double kKindMargin = std::exp(-0.5);
 
 bool Has(const std::vector<int>& indices, int i) {
   return std::find(indices.begin(), indices.end(), i) != indices.end();
@@ -44,6 +59,79 @@ int LitLevel(const Crop& crop) {
   auto at = levels.begin() + static_cast<std::ptrdiff_t>(kLitQuantile * (levels.size() - 1));
   std::nth_element(levels.begin(), at, levels.end());
   return *at;
+}
+
+// the colour with its brightness taken out (the brightest channel brought to 1), in Lab
+cv::Vec3f Chromatic(const cv::Vec3f& rgb) {
+  float top = std::max({rgb[0], rgb[1], rgb[2]});
+  cv::Mat pixel(1, 1, CV_32FC3, cv::Scalar(rgb[0] / top, rgb[1] / top, rgb[2] / top)), lab;
+  cv::cvtColor(pixel, lab, cv::COLOR_RGB2Lab);
+  return lab.at<cv::Vec3f>(0, 0);
+}
+
+// a colour word's looks: its flat colour and its tints
+struct ColourLook {
+  int colour;  // index into the vocabulary's colours
+  cv::Vec3f lab;
+};
+
+std::vector<ColourLook> ColourLooks(const Vocabulary& v) {
+  std::vector<ColourLook> looks;
+  for (size_t i = 0; i < v.colours.size(); ++i) {
+    const cv::Vec3b& rgb = assets::FindTexture(v.colours[i]).rgb;
+    for (double tint : kTints) {
+      cv::Vec3f mixed;
+      for (int k = 0; k < 3; ++k) mixed[k] = static_cast<float>(rgb[k] + (255 - rgb[k]) * tint);
+      looks.push_back({static_cast<int>(i), Chromatic(mixed)});
+    }
+  }
+  return looks;
+}
+
+// for each colour of the vocabulary, the share of the crop's pixels that show it
+std::vector<double> ColourShares(const Crop& crop, const Vocabulary& v) {
+  static const std::vector<ColourLook> kCatalogueLooks = ColourLooks(CatalogueVocabulary());
+  std::vector<ColourLook> own;
+  if (&v != &CatalogueVocabulary()) own = ColourLooks(v);
+  const std::vector<ColourLook>& looks = &v == &CatalogueVocabulary() ? kCatalogueLooks : own;
+  std::vector<double> shares(v.colours.size(), 0);
+  // every pixel with its brightest channel brought to 1, then in Lab (one conversion for all)
+  cv::Mat rgb, top(crop.image.size(), CV_32FC1), lab;
+  crop.image.convertTo(rgb, CV_32FC3);
+  for (int r = 0; r < rgb.rows; ++r) {
+    for (int c = 0; c < rgb.cols; ++c) {
+      cv::Vec3f& p = rgb.at<cv::Vec3f>(r, c);
+      float level = std::max({p[0], p[1], p[2]});
+      top.at<float>(r, c) = level;
+      if (level > 0) p /= level;
+    }
+  }
+  cv::cvtColor(rgb, lab, cv::COLOR_RGB2Lab);
+  int pixels = 0;
+  for (int r = 0; r < crop.mask.rows; ++r) {
+    for (int c = 0; c < crop.mask.cols; ++c) {
+      if (!crop.mask.at<uint8_t>(r, c)) continue;
+      ++pixels;
+      if (top.at<float>(r, c) < kBlack) continue;
+      const cv::Vec3f& p = lab.at<cv::Vec3f>(r, c);
+      const ColourLook* nearest = nullptr;
+      float reach = kColourReach * kColourReach;  // squared distances: no root per pixel
+      for (const ColourLook& look : looks) {
+        cv::Vec3f d = p - look.lab;
+        float squared = d.dot(d);
+        if (squared < reach) reach = squared, nearest = &look;
+      }
+      if (nearest) shares[nearest->colour] += 1;
+    }
+  }
+  for (double& s : shares) s /= std::max(pixels, 1);
+  return shares;
+}
+
+// the crop's mask pixels in a 128-row view
+double ViewPixels(const Crop& crop) {
+  double scale = crop.frame_size.height / 128.0;
+  return cv::countNonZero(crop.mask) / (scale * scale);
 }
 
 // the crop with its shading taken out: every pixel brightened to the lit pixels' level, hue and
@@ -79,31 +167,69 @@ std::string WithoutArticle(const std::string& text) {
 }
 
 // what a candidate object looks like to the classifier: its best textures as seen and with its
-// shading taken out, and its best kinds, each best first
+// shading taken out, and its best kinds, each best first, with every kind's score; and to the
+// eye: the share of its pixels that show each colour, and its size
 struct Looks {
   std::vector<int> textures, unshaded, kinds;
+  std::vector<double> kind_scores, colours;
+  double pixels = 0;
 };
 
+// each crop's scores for the names (rows crops)
+std::vector<std::vector<double>> ScoresByCrop(const Retriever& retriever,
+                                              const std::vector<Crop>& crops,
+                                              const std::vector<std::string>& names) {
+  std::vector<std::vector<double>> by_name = retriever.TextScores(crops, names);
+  std::vector<std::vector<double>> scores(crops.size());
+  for (const std::vector<double>& s : by_name) {
+    for (size_t i = 0; i < crops.size(); ++i) scores[i].push_back(s[i]);
+  }
+  return scores;
+}
+
+// the indices of the `k` highest scores, best first; ties keep the order
+std::vector<int> Best(const std::vector<double>& s, size_t k) {
+  std::vector<int> order(s.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&s](int a, int b) { return s[a] > s[b]; });
+  order.resize(std::min(k, order.size()));
+  return order;
+}
+
+bool NamesAColour(const TextQuery& q, const Vocabulary& v) {
+  return std::any_of(q.texture_words.begin(), q.texture_words.end(), [&](const std::string& w) {
+    return std::find(v.colours.begin(), v.colours.end(), w) != v.colours.end();
+  });
+}
+
+// the looks the query's words need: textures, colours, kinds
 std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>& crops,
-                            bool textures, bool kinds) {
+                            const TextQuery& q) {
+  const Vocabulary& v = retriever.vocabulary();
   std::vector<Looks> looks(crops.size(), {{0}, {0}, {0}});
   if (crops.empty()) return looks;
-  if (textures) {
+  if (!q.textures.empty()) {
     std::vector<Crop> without_shade;
     for (const Crop& c : crops) without_shade.push_back(Unshaded(c));
-    std::vector<std::string> names = TextureNames(retriever.vocabulary());
+    std::vector<std::string> names = TextureNames(v);
     std::vector<std::vector<int>> seen = RankNames(retriever, crops, names, kCandidateTextures),
                                   unshaded = RankNames(retriever, without_shade, names,
                                                        kCandidateTextures);
     for (size_t i = 0; i < crops.size(); ++i) {
       looks[i].textures = seen[i];
       looks[i].unshaded = unshaded[i];
+      looks[i].pixels = ViewPixels(crops[i]);
+      if (NamesAColour(q, v) && looks[i].pixels >= kBlurredPixels) {
+        looks[i].colours = ColourShares(without_shade[i], v);
+      }
     }
   }
-  if (kinds) {
-    std::vector<std::vector<int>> best =
-        RankNames(retriever, crops, KindNames(retriever.vocabulary()), kCandidateKinds);
-    for (size_t i = 0; i < crops.size(); ++i) looks[i].kinds = best[i];
+  if (!q.kinds.empty()) {
+    std::vector<std::vector<double>> scores = ScoresByCrop(retriever, crops, KindNames(v));
+    for (size_t i = 0; i < crops.size(); ++i) {
+      looks[i].kinds = Best(scores[i], kCandidateKinds);
+      looks[i].kind_scores = std::move(scores[i]);
+    }
   }
   return looks;
 }
@@ -127,19 +253,36 @@ bool TextureMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   return false;
 }
 
-// whether a kind among the candidate's best agrees with the shape named; or any kind when its best
-// texture is what the words say (a ring half hidden looks like a letter or a block) or its best
-// kind is a base, since an object inside a base that looks like it is segmented with it
+// whether its pixels show every colour the words name (a texture that is not on the table
+// leaves no pixels of its colours); any colours when the crop is too small to tell
+bool ColoursMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
+  if (l.colours.empty()) return true;  // no colour named, or too small to tell
+  for (const std::string& word : q.texture_words) {
+    auto colour = std::find(v.colours.begin(), v.colours.end(), word);
+    if (colour != v.colours.end() && l.colours[colour - v.colours.begin()] < kColourShare) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// whether a kind among the candidate's best, scoring within a margin of its best, agrees with the
+// shape named; or any kind when its best texture is what the words say (a ring half hidden looks
+// like a letter or a block) or its best kind is a base, since an object inside a base that looks
+// like it is segmented with it
 bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (q.kinds.empty()) return true;
   if (TextureAgrees(q, v, l.textures[0]) || TextureAgrees(q, v, l.unshaded[0])) return true;
-  return IsBase(v, l.kinds[0]) ||
-         std::any_of(l.kinds.begin(), l.kinds.end(), [&](int k) { return KindAgrees(q, v, k); });
+  if (IsBase(v, l.kinds[0])) return true;
+  double best = l.kind_scores[l.kinds[0]];
+  return std::any_of(l.kinds.begin(), l.kinds.end(), [&](int k) {
+    return KindAgrees(q, v, k) && l.kind_scores[k] >= kKindMargin * best;
+  });
 }
 
 // whether the words may describe a candidate that looks so
 bool MayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
-  return KindMayBe(q, v, l) && TextureMayBe(q, v, l);
+  return KindMayBe(q, v, l) && TextureMayBe(q, v, l) && ColoursMayBe(q, v, l);
 }
 
 // the crop's mask in frame coordinates
@@ -204,18 +347,9 @@ std::vector<std::string> KindNames(const Vocabulary& v) {
 std::vector<std::vector<int>> RankNames(const Retriever& retriever, const std::vector<Crop>& crops,
                                         const std::vector<std::string>& names, size_t k) {
   if (crops.empty()) return {};
-  std::vector<std::vector<double>> by_name = retriever.TextScores(crops, names);
-  std::vector<std::vector<double>> scores(crops.size());
-  for (const std::vector<double>& s : by_name) {
-    for (size_t i = 0; i < crops.size(); ++i) scores[i].push_back(s[i]);
-  }
   std::vector<std::vector<int>> out;
-  for (const std::vector<double>& s : scores) {
-    std::vector<int> order(s.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&s](int a, int b) { return s[a] > s[b]; });
-    order.resize(std::min(k, order.size()));
-    out.push_back(std::move(order));
+  for (const std::vector<double>& s : ScoresByCrop(retriever, crops, names)) {
+    out.push_back(Best(s, k));
   }
   return out;
 }
@@ -229,10 +363,9 @@ std::optional<std::string> WhyAbsent(const Retriever& retriever, const std::vect
   for (size_t i = 0; i < crops.size(); ++i) {
     if (!Has(excluded, static_cast<int>(i))) candidates.push_back(crops[i]);
   }
-  std::vector<Looks> looks = Classify(retriever, candidates, !q.textures.empty(), !q.kinds.empty());
+  std::vector<Looks> looks = Classify(retriever, candidates, q);
   std::vector<Crop> joined = JoinedPieces(candidates, looks);
-  std::vector<Looks> joined_looks =
-      Classify(retriever, joined, !q.textures.empty(), !q.kinds.empty());
+  std::vector<Looks> joined_looks = Classify(retriever, joined, q);
   looks.insert(looks.end(), joined_looks.begin(), joined_looks.end());
   for (const Looks& l : looks) {
     if (MayBe(q, v, l)) return std::nullopt;
