@@ -238,16 +238,15 @@ bool IsBase(const Vocabulary& v, int kind) {
   return assets::FindKind(v.kinds[kind].name).base_type != assets::BaseType::kNone;
 }
 
-// whether a texture among the candidate's best agrees with every colour and pattern word, or one
-// among its very best shares a colour with them (a small object's pattern is blurred: a red and
-// blue polka dot block looks red and purple); as seen, or with its shading taken out
-bool TextureMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
+// whether a texture among the candidate's best agrees with every colour and pattern word (only
+// `colour_only` of its very best may also just share a colour with them: a small object's pattern
+// is blurred, a red and blue polka dot block looks red and purple); as seen, or with its shading
+// taken out
+bool TextureMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l, size_t colour_only) {
   for (const std::vector<int>* seen : {&l.textures, &l.unshaded}) {
     for (size_t i = 0; i < seen->size(); ++i) {
       int t = (*seen)[i];
-      if (TextureAgrees(q, v, t) || (i < kColourOnlyTextures && SharesAColour(q, v, t))) {
-        return true;
-      }
+      if (TextureAgrees(q, v, t) || (i < colour_only && SharesAColour(q, v, t))) return true;
     }
   }
   return false;
@@ -268,21 +267,23 @@ bool ColoursMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
 
 // whether a kind among the candidate's best, scoring within a margin of its best, agrees with the
 // shape named; or any kind when its best texture is what the words say (a ring half hidden looks
-// like a letter or a block) or its best kind is a base, since an object inside a base that looks
-// like it is segmented with it
+// like a letter or a block)
 bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (q.kinds.empty()) return true;
   if (TextureAgrees(q, v, l.textures[0]) || TextureAgrees(q, v, l.unshaded[0])) return true;
-  if (IsBase(v, l.kinds[0])) return true;
   double best = l.kind_scores[l.kinds[0]];
   return std::any_of(l.kinds.begin(), l.kinds.end(), [&](int k) {
     return KindAgrees(q, v, k) && l.kind_scores[k] >= kKindMargin * best;
   });
 }
 
-// whether the words may describe a candidate that looks so
+// whether the words may describe a candidate that looks so. Any shape when its best kind is a
+// base, since an object inside a base that looks like it is segmented with it; but then one of
+// its best textures must be the one named, not merely share a colour with it (a rainbow or
+// granite base shares a colour with most words).
 bool MayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
-  return KindMayBe(q, v, l) && TextureMayBe(q, v, l) && ColoursMayBe(q, v, l);
+  if (!ColoursMayBe(q, v, l) || !TextureMayBe(q, v, l, kColourOnlyTextures)) return false;
+  return KindMayBe(q, v, l) || (IsBase(v, l.kinds[0]) && TextureMayBe(q, v, l, 0));
 }
 
 // the crop's mask in frame coordinates
