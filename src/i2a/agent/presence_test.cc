@@ -81,9 +81,9 @@ bool SceneAgrees(const std::vector<std::pair<int, int>>& looks, const std::strin
   });
 }
 
-// whether words could be taken for one of the scene's objects by the leniency WhyAbsent allows
-// (presence.h): the texture named, or a shape of the family named (or a base) that shares a
-// colour with the words
+// whether words could fairly be taken for one of the scene's objects (the leniency WhyAbsent
+// keeps where the evidence is ambiguous, presence.h): the texture named, or a shape of the family
+// named (or a base) that shares a colour with the words
 bool SceneLooksLike(const std::vector<std::pair<int, int>>& looks, const std::string& words) {
   const Vocabulary& v = CatalogueVocabulary();
   TextQuery q = ParseTextQuery(words, v);
