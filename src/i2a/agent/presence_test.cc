@@ -170,7 +170,7 @@ TEST(Presence, NamedObjectsOnTheTableAreFoundAndAbsentOnesRefusedOnEveryTask) {
   EXPECT_EQ(tally.present_refused, 0);
   // a rate: the leniency lets an absent object pass when something on the table shows its
   // colours and the classifier's best names for it agree with its words (docs/llm.md,
-  // Refusals); 119 of 126 refused on the default seeds, 398 of 420 on seeds 0-9
+  // Refusals); 119 of 126 refused on the default seeds, 405 of 420 on seeds 0-9
   EXPECT_GE(tally.absent - tally.absent_found, 0.9 * tally.absent);
   EXPECT_GT(tally.absent, 0);
 }
