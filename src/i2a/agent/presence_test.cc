@@ -81,9 +81,9 @@ bool SceneAgrees(const std::vector<std::pair<int, int>>& looks, const std::strin
   });
 }
 
-// whether words could be taken for one of the scene's objects by the leniency WhyAbsent allows
-// (presence.h): the texture named, or a shape of the family named (or a base) that shares a
-// colour with the words
+// whether words could fairly be taken for one of the scene's objects (the leniency WhyAbsent
+// keeps where the evidence is ambiguous, presence.h): the texture named, or a shape of the family
+// named (or a base) that shares a colour with the words
 bool SceneLooksLike(const std::vector<std::pair<int, int>>& looks, const std::string& words) {
   const Vocabulary& v = CatalogueVocabulary();
   TextQuery q = ParseTextQuery(words, v);
@@ -168,10 +168,10 @@ TEST(Presence, NamedObjectsOnTheTableAreFoundAndAbsentOnesRefusedOnEveryTask) {
               tally.present_refused, tally.present, tally.absent_found, tally.absent);
   EXPECT_GT(tally.present, 0);
   EXPECT_EQ(tally.present_refused, 0);
-  // a rate: the leniency lets an absent object pass when the classifier's few best names for
-  // something on the table include its words (docs/llm.md, Refusals); 88 of 126 refused on the
-  // default seeds
-  EXPECT_GE(tally.absent - tally.absent_found, 0.6 * tally.absent);
+  // a rate: the leniency lets an absent object pass when something on the table shows its
+  // colours and the classifier's best names for it agree with its words (docs/llm.md,
+  // Refusals); 119 of 126 refused on the default seeds, 405 of 420 on seeds 0-9
+  EXPECT_GE(tally.absent - tally.absent_found, 0.9 * tally.absent);
   EXPECT_GT(tally.absent, 0);
 }
 
