@@ -469,6 +469,16 @@ TEST(OfflineWriterEpisode, SweepWithoutExceedingPushesADistractorAtTheMouthOutFi
   EXPECT_GE(Successes(o, 80, 89, failures), 9) << failures;
 }
 
+// 12 at L1, seeds 3000-3069: two of them (3025, 3068) hold a distractor of the swept block's
+// mean colour, one plain where the other is textured (MaskTexture tells them apart), and one
+// (3056) a distractor with a corner past the zone's open side that only a short push gets out;
+// measured 69 of 70 (66 before; seed 3028's block crosses the line)
+TEST(OfflineWriterEpisode, SweepWithoutExceedingTellsTexturesApartOnTheSeedRange) {
+  std::string failures;
+  EpisodeOptions o{.task = "sweep_without_exceeding", .level = "L1"};
+  EXPECT_GE(Successes(o, 3000, 3069, failures), 69) << failures;
+}
+
 // the layout turned half a turn (the zone opens towards -x): the program reads the zone's open
 // side and where the line lies from the masks, so both sweeps still succeed (the generator's
 // layout written into the program, as `target_x = zx[1] - 0.04` was, failed all of these)

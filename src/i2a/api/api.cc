@@ -104,6 +104,35 @@ std::vector<int> IndexList(const Args& args, std::string_view name) {
   return out;
 }
 
+// a camera's pixel of an object seen smaller covers this many of its larger picture's pixels
+// (as the standard deviation of a Gaussian, times how many times smaller it is seen): what the
+// top camera's texture filtering mixes, measured on the sweeps' stripes
+constexpr double kPixelMix = 0.5;
+
+// `rgb` and `mask` (the object's picture) become the object seen at `size` (its bounding box's):
+// the picture blurred as a smaller pixel mixes it, within the mask only (so the table around it
+// mixes in nowhere), then resampled
+void ScaleObjectTo(cv::Size size, Image& rgb, Mask& mask) {
+  cv::Rect from = cv::boundingRect(mask);
+  double shrink = std::sqrt(static_cast<double>(from.area()) / (size.width * size.height));
+  cv::Mat colour, weight;
+  rgb.convertTo(colour, CV_32FC3);
+  mask.convertTo(weight, CV_32F, 1.0 / 255);
+  cv::Mat weights;
+  cv::merge(std::vector<cv::Mat>(3, weight), weights);
+  colour = colour.mul(weights);
+  if (shrink > 1) {
+    cv::GaussianBlur(colour, colour, cv::Size(), kPixelMix * shrink);
+    cv::GaussianBlur(weights, weights, cv::Size(), kPixelMix * shrink);
+  }
+  cv::divide(colour, cv::max(weights, 1e-3), colour);
+  cv::Mat small;
+  cv::resize(colour(from), small, size, 0, 0, cv::INTER_LINEAR);
+  small.convertTo(rgb, CV_8UC3);
+  cv::resize(mask(from), mask, size, 0, 0, cv::INTER_AREA);
+  mask = mask >= 128;
+}
+
 void CheckTool(const Args& args) {
   if (args.Str("tool") != "suction") {
     throw HostError("ValueError", "tool must be 'suction' (the only end effector), got '" +
@@ -487,6 +516,38 @@ struct Api::Impl {
     if (cv::countNonZero(mask) == 0) throw HostError("ValueError", "MaskColor() mask is empty");
     cv::Scalar mean = cv::mean(rgb, mask);
     return Value::NewTuple({Value::Float(mean[0]), Value::Float(mean[1]), Value::Float(mean[2])});
+  }
+
+  // How much the colours of an object's picture vary: the standard deviation of r, g and b over
+  // the mask's inside (its edge pixels mix with what lies around it). A plain object's is near 0,
+  // a textured one's grows with how far apart its colours lie, where two textures of one mean
+  // colour differ. With `seen_as` the picture is first scaled to that mask's size, as a camera
+  // that sees the object that large mixes its texture's colours in each pixel.
+  Value MaskTexture(const Args& args) {
+    auto m = args.Object<MaskObject>("mask");
+    Mask mask = m->mask();
+    Image rgb = m->image().frame().rgb;
+    if (mask.size() != rgb.size()) {
+      throw HostError("ValueError", "MaskTexture() mask is not the size of its image");
+    }
+    if (cv::countNonZero(mask) == 0) throw HostError("ValueError", "MaskTexture() mask is empty");
+    if (!args.IsNone("seen_as")) {
+      const Mask& other = args.Object<MaskObject>("seen_as")->mask();
+      if (cv::countNonZero(other) == 0) {
+        throw HostError("ValueError", "MaskTexture() seen_as is empty");
+      }
+      ScaleObjectTo(cv::boundingRect(other).size(), rgb, mask);
+    }
+    Mask inside;
+    cv::erode(mask, inside, cv::Mat());
+    if (cv::countNonZero(inside) == 0) inside = mask;
+    if (cv::countNonZero(inside) == 0) {
+      throw HostError("ValueError", "MaskTexture() mask is too small at the size of seen_as");
+    }
+    cv::Scalar mean, spread;
+    cv::meanStdDev(rgb, mean, spread, inside);
+    return Value::NewTuple(
+        {Value::Float(spread[0]), Value::Float(spread[1]), Value::Float(spread[2])});
   }
 
   // ---- heights, from the front camera ----
@@ -1032,6 +1093,14 @@ std::vector<Entry> Entries(Api::Impl* impl) {
              "image it was segmented from (a workspace view or a template). Its lightness, "
              "sum(MaskColor(mask=m)) / 3, tells a lighter object from a darker one.",
              &I::MaskColor)},
+      {1, Fn(impl, "MaskTexture", {P{"mask"}, P{"seen_as", none}},
+             "Returns how much the colour varies over the object of `mask`: the standard "
+             "deviation (r, g, b), each 0-255, of its image's pixels inside the mask (less its "
+             "edge). Near 0 for a plain object, larger for a texture of colours farther apart. "
+             "With `seen_as` (a mask of the object in another image, such as the top view) the "
+             "picture is scaled to that mask's size first, so a template's large picture is "
+             "compared at the size the camera sees the object.",
+             &I::MaskTexture)},
       {1, Fn(impl, "FrontView", {P{"image"}},
              "Returns the front camera's view (from the robot's side, 45 degrees down) of what "
              "`image` shows: a template's, or the workspace's when the top view was taken. For "

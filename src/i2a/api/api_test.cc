@@ -282,6 +282,34 @@ def main():
   EXPECT_FALSE(h.Run("MaskColor(GetObsImage(obs))").ok);
 }
 
+// a plain and a striped block of about one mean colour: their masks' colours vary by how far
+// apart their textures' colours lie, and a picture scaled to a smaller mask's size varies less
+// (its pixels mix the stripes) but stays textured
+TEST(Api, MaskTextureTellsAStripedBlockFromAPlainOne) {
+  Harness h(Scene({Catalogue("plain", "small block", "orange", {0.45, -0.2, 0}, 0.3, false),
+                   Catalogue("striped", "small block", "red and yellow stripe", {0.55, 0.2, 0},
+                             0.5, false),
+                   Catalogue("big", "block", "red and yellow stripe", {0.5, 0, 0}, 0, false)}));
+  script::RunResult r = h.Run(R"(
+def main():
+    image = GetObsImage(obs)
+    objs, masks = ImageCrop(image, SAM(image))
+    def at(y):
+        return [i for i in range(len(masks)) if abs(Pixel2Loc(i, masks).y - y) < 0.05][0]
+    plain, striped, big = masks[at(-0.2)], masks[at(0.2)], masks[at(0)]
+    return [sum(MaskTexture(plain)), sum(MaskTexture(mask=striped)), sum(MaskTexture(big)),
+            sum(MaskTexture(big, seen_as=striped))]
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_TRUE(r.value.is_list());
+  const auto& v = r.value.items();
+  EXPECT_LT(v[0].AsFloat(), 5);
+  EXPECT_GT(v[1].AsFloat(), 15);
+  EXPECT_GT(v[2].AsFloat(), v[3].AsFloat());
+  EXPECT_GT(v[3].AsFloat(), 10);
+  EXPECT_FALSE(h.Run("MaskTexture(GetObsImage(obs))").ok);
+}
+
 // generated scenes: three dragged objects of random kinds, yaws and places, at VIMA's short,
 // normal and tall heights in a random order, across the table; the heights the front view gives
 // are the true ones (which the test reads from the scene, the API never) within 6 mm, so they

@@ -1,6 +1,7 @@
 // sweep (12, 13): push some objects of one look into a zone without the pushed ones touching a
 // line. The program reads everything from the masks: the objects of the swept object's mean
-// colour (a small object's texture blurs in the top view), the zone's open side (from the mask's
+// colour (a small object's texture blurs in the top view), plain or textured as the swept object
+// looks at their size (MaskTexture), the likest first, the zone's open side (from the mask's
 // centroid towards its box's centre), and whether the line lies across the zone (or, drawn over
 // it, is one mask with it: the places are then just inside the open side) or outside it (the
 // places are then in its middle). Each object goes to a free place by PlanPush, the API's motion
