@@ -92,7 +92,7 @@ TEST(FamilyTemplates, ASyntaxErrorNamesTheFile) {
 TEST(FamilyTemplates, TheSweepTemplateKeepsItsBlankLinesOnlyInTheFile) {
   // the file is the program as a reader sees it; FillProgram drops the lines left empty
   std::string_view text = ProgramTemplate("sweep.py");
-  EXPECT_NE(text.find("\n\n\n# places 6 cm apart"), std::string_view::npos);
+  EXPECT_NE(text.find("\n\n\n# rows of places 6 cm apart"), std::string_view::npos);
   Slots slots;
   for (const char* s : {"function", "instruction", "bounds", "constraint", "swept_obj", "count"})
     slots[s] = SampleValue(s);
