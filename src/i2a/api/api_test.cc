@@ -286,10 +286,10 @@ def main():
 // apart their textures' colours lie, and a picture scaled to a smaller mask's size varies less
 // (its pixels mix the stripes) but stays textured
 TEST(Api, MaskTextureTellsAStripedBlockFromAPlainOne) {
-  Harness h(Scene({Catalogue("plain", "small block", "orange", {0.45, -0.2, 0}, 0.3, false),
-                   Catalogue("striped", "small block", "red and yellow stripe", {0.55, 0.2, 0},
-                             0.5, false),
-                   Catalogue("big", "block", "red and yellow stripe", {0.5, 0, 0}, 0, false)}));
+  Harness h(Scene(
+      {Catalogue("plain", "small block", "orange", {0.45, -0.2, 0}, 0.3, false),
+       Catalogue("striped", "small block", "red and yellow stripe", {0.55, 0.2, 0}, 0.5, false),
+       Catalogue("big", "block", "red and yellow stripe", {0.5, 0, 0}, 0, false)}));
   script::RunResult r = h.Run(R"(
 def main():
     image = GetObsImage(obs)
