@@ -479,6 +479,15 @@ TEST(OfflineWriterEpisode, SweepWithoutExceedingTellsTexturesApartOnTheSeedRange
   EXPECT_GE(Successes(o, 3020, 3069, failures), 49) << failures;
 }
 
+// 13 at L4, seeds 90-99: seed 98's first block lands on the rectangle's side after a way of two
+// pushes leaves it short, and the blocks swept then stand across the middle row of places; the
+// rows behind and before it leave its last block a way in (measured 10 of 10; 9 before)
+TEST(OfflineWriterEpisode, SweepWithoutTouchingFindsAnotherRowWhenTheMiddleOneIsWalledOff) {
+  std::string failures;
+  EpisodeOptions o{.task = "sweep_without_touching", .level = "L4"};
+  EXPECT_GE(Successes(o, 90, 99, failures), 10) << failures;
+}
+
 // the layout turned half a turn (the zone opens towards -x): the program reads the zone's open
 // side and where the line lies from the masks, so both sweeps still succeed (the generator's
 // layout written into the program, as `target_x = zx[1] - 0.04` was, failed all of these)
