@@ -469,6 +469,25 @@ TEST(OfflineWriterEpisode, SweepWithoutExceedingPushesADistractorAtTheMouthOutFi
   EXPECT_GE(Successes(o, 80, 89, failures), 9) << failures;
 }
 
+// 12 at L1, seeds 3020-3069: two of them (3025, 3068) hold a distractor of the swept block's
+// mean colour, one plain where the other is textured (MaskTexture tells them apart), and one
+// (3056) a distractor with a corner past the zone's open side that only a short push gets out;
+// measured 49 of 50 (46 before; seed 3028's block crosses the line)
+TEST(OfflineWriterEpisode, SweepWithoutExceedingTellsTexturesApartOnTheSeedRange) {
+  std::string failures;
+  EpisodeOptions o{.task = "sweep_without_exceeding", .level = "L1"};
+  EXPECT_GE(Successes(o, 3020, 3069, failures), 49) << failures;
+}
+
+// 13 at L4, seeds 90-99: seed 98's first block lands on the rectangle's side after a way of two
+// pushes leaves it short, and the blocks swept then stand across the middle row of places; the
+// rows behind and before it leave its last block a way in (measured 10 of 10; 9 before)
+TEST(OfflineWriterEpisode, SweepWithoutTouchingFindsAnotherRowWhenTheMiddleOneIsWalledOff) {
+  std::string failures;
+  EpisodeOptions o{.task = "sweep_without_touching", .level = "L4"};
+  EXPECT_GE(Successes(o, 90, 99, failures), 10) << failures;
+}
+
 // the layout turned half a turn (the zone opens towards -x): the program reads the zone's open
 // side and where the line lies from the masks, so both sweeps still succeed (the generator's
 // layout written into the program, as `target_x = zx[1] - 0.04` was, failed all of these)
