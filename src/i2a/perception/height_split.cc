@@ -3,11 +3,13 @@
 // The piece's pixels are grouped into surfaces: 4-neighbours whose heights differ by less than
 // kStep lie on one surface (a bowl's wall slopes gently from pixel to pixel; an object's top
 // stands a few centimetres above what it rests on, a sheer step). A surface is an object on the
-// base when it is object-sized, lies mostly within the piece (a pallet's boards, split by gaps
-// that show the table, lie along the piece's outline), stands above its neighbours in the piece
-// along most of its outline (a container's floor lies below its walls; a bowl's wall, cut into
-// rings where it is steep, rises on one side and falls on the other) and is not a ring round
-// most of its own area (a container's rim, above the floor it encloses). The base keeps the rest.
+// base when it is object-sized, lies mostly within the piece or over a wide hole of it (a
+// pallet's boards, split by gaps that show the table, lie along the piece's outline; an object
+// over a frame's hole borders the table the frame encloses, a hole wider than a pallet's gaps),
+// stands above its neighbours in the piece (or the table in that hole) along most of its outline (a
+// container's floor lies below its walls; a bowl's wall, cut into rings where it is steep, rises on
+// one side and falls on the other) and is not a ring round most of its own area (a container's rim,
+// above the floor it encloses). The base keeps the rest.
 #include "i2a/perception/height_split.h"
 
 #include <algorithm>
@@ -25,12 +27,15 @@ constexpr double kBaseRows = 128;
 constexpr float kStep = 0.006f;
 // an object covers at least kMinArea pixels and at most kMaxShare of the piece
 constexpr double kMinArea = 60, kMaxShare = 0.6;
-// at least kMinInside of its outline lies within the piece (the rest borders the table: an
-// object over a frame's hole), and along kMinRaised of that it stands above its neighbour
+// at least kMinInside of its outline lies within the piece or borders a wide hole of it (the
+// rest borders the table round the piece), and along kMinRaised of that it stands above its
+// neighbour
 constexpr double kMinInside = 0.3, kMinRaised = 0.6;
 // the holes it encloses cover at most kMaxHole of its outline's area (a letter's hole is a
 // quarter of it; a rim's hole, the floor, most)
 constexpr double kMaxHole = 0.45;
+// a hole of the piece this far (pixels at scale 1) from its edge somewhere is a frame's hole
+constexpr double kMinHoleInset = 2.5;
 
 const cv::Point kFour[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
 
@@ -65,14 +70,41 @@ int LabelSurfaces(const cv::Mat1b& piece, const cv::Mat1f& depth, cv::Mat1i& lab
   return count;
 }
 
-// what each surface's outline borders: pixels off the piece, pixels of the piece, and those of
-// them it stands above
+// The table the piece encloses where it is wide enough to be a frame's hole (a pallet's gaps,
+// closed at their ends by its blocks, are a slit too narrow): an object lying over a frame's
+// hole borders it along most of its outline, and stands above it as above the frame.
+cv::Mat1b WideHoles(const cv::Mat1b& piece, double scale) {
+  cv::Mat1i labels;
+  int n = cv::connectedComponents(piece == 0, labels, 4, CV_32S);
+  cv::Mat1f inset;
+  cv::distanceTransform(piece == 0, inset, cv::DIST_L2, 3);
+  // regions touching the box's border are the table round the piece; the rest are its holes
+  std::vector<bool> open(n, false), wide(n, false);
+  for (int r = 0; r < piece.rows; ++r) {
+    for (int c = 0; c < piece.cols; ++c) {
+      int l = labels(r, c);
+      if (r == 0 || c == 0 || r == piece.rows - 1 || c == piece.cols - 1) open[l] = true;
+      if (inset(r, c) >= kMinHoleInset * scale) wide[l] = true;
+    }
+  }
+  cv::Mat1b holes = cv::Mat1b::zeros(piece.size());
+  for (int r = 0; r < piece.rows; ++r) {
+    for (int c = 0; c < piece.cols; ++c) {
+      int l = labels(r, c);
+      if (!piece(r, c) && !open[l] && wide[l]) holes(r, c) = 255;
+    }
+  }
+  return holes;
+}
+
+// what each surface's outline borders: pixels off the piece, pixels of the piece (or of a wide
+// hole in it), and those of them it stands above
 struct Outline {
   int area = 0, outside = 0, inside = 0, raised = 0;
 };
 
-std::vector<Outline> MeasureOutlines(const cv::Mat1b& piece, const cv::Mat1f& depth,
-                                     const cv::Mat1i& label, int count) {
+std::vector<Outline> MeasureOutlines(const cv::Mat1b& piece, const cv::Mat1b& holes,
+                                     const cv::Mat1f& depth, const cv::Mat1i& label, int count) {
   std::vector<Outline> out(count + 1);
   for (int r = 0; r < piece.rows; ++r) {
     for (int c = 0; c < piece.cols; ++c) {
@@ -83,7 +115,10 @@ std::vector<Outline> MeasureOutlines(const cv::Mat1b& piece, const cv::Mat1f& de
       for (cv::Point d : kFour) {
         cv::Point q(c + d.x, r + d.y);
         bool off = !Within(piece, q) || !piece(q);
-        if (off) {
+        if (off && Within(piece, q) && holes(q)) {
+          o.inside++;
+          o.raised += depth(q) - depth(r, c) >= kStep;
+        } else if (off) {
           o.outside++;
         } else if (label(q) != l) {
           o.inside++;
@@ -116,7 +151,7 @@ std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth) {
   cv::Mat1i label;
   int count = LabelSurfaces(piece, d, label);
   if (count < 2) return {};
-  std::vector<Outline> outlines = MeasureOutlines(piece, d, label, count);
+  std::vector<Outline> outlines = MeasureOutlines(piece, WideHoles(piece, scale), d, label, count);
   double area = cv::countNonZero(piece);
   Mask base = component.clone();
   std::vector<Mask> parts;
