@@ -131,6 +131,28 @@ TEST(ClassicSegmenter, HeightTellsAnObjectOfItsBasesOwnLookFromIt) {
   }
 }
 
+TEST(ClassicSegmenter, HeightTellsAnObjectInASquaresHoleFromTheSquare) {
+  // a letter lying in a square's hole against its inner edge borders the table the square
+  // encloses along most of its outline and the square along a few pixels only; it stands above
+  // both. The ground truth is read here only, to score the masks.
+  struct Case {
+    std::string base_texture, object, object_texture;
+    double yaw, dx, dy;
+  };
+  const std::vector<Case> cases = {
+      {"yellow and purple stripe", "letter T", "red and blue stripe", 0.3, 0.02, 0.0},
+      {"green and purple polka dot", "letter M", "granite", 0.5, -0.02, 0.01},
+      {"red and blue stripe", "letter E", "red and blue stripe", 2.0, 0.0, 0.025},
+      {"tiger", "letter V", "tiger", 1.2, 0.025, -0.015},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.object_texture + " " + c.object + " in a " + c.base_texture + " square");
+    ExpectObjects({{"square", c.base_texture, 0.5, 0.0},
+                   {c.object, c.object_texture, 0.5 + c.dy, c.dx, c.yaw, "square"}},
+                  0.85, true);
+  }
+}
+
 TEST(ClassicSegmenter, HeightLeavesObjectsOnTheTableAndEmptyBasesWhole) {
   // nothing stands on an empty bowl, container, pan or pallet: each base is one mask, and
   // objects side by side on the table keep their own masks
