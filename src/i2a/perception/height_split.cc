@@ -3,13 +3,15 @@
 // The piece's pixels are grouped into surfaces: 4-neighbours whose heights differ by less than
 // kStep lie on one surface (a bowl's wall slopes gently from pixel to pixel; an object's top
 // stands a few centimetres above what it rests on, a sheer step). A surface is an object on the
-// base when it is object-sized, lies mostly within the piece or over a wide hole of it (a
+// base when it is object-sized; lies mostly within the piece or over a wide hole of it (a
 // pallet's boards, split by gaps that show the table, lie along the piece's outline; an object
-// over a frame's hole borders the table the frame encloses, a hole wider than a pallet's gaps),
-// stands above its neighbours in the piece (or the table in that hole) along most of its outline (a
-// container's floor lies below its walls; a bowl's wall, cut into rings where it is steep, rises on
-// one side and falls on the other) and is not a ring round most of its own area (a container's rim,
-// above the floor it encloses). The base keeps the rest.
+// over a frame's hole borders the table the frame encloses, a hole wider than a pallet's gaps);
+// stands above its neighbours in the piece (or the table in that hole) along most of its outline
+// (a container's floor lies below its walls; a bowl's wall, cut into rings where it is steep,
+// rises on one side and falls on the other); is not a ring round most of its own area (a
+// container's rim, above the floor it encloses); and does not draw most of the piece's outer
+// outline (a bowl's wall, cut from its floor where the two meet at a step). The base keeps the
+// rest.
 #include "i2a/perception/height_split.h"
 
 #include <algorithm>
@@ -34,6 +36,10 @@ constexpr double kMinInside = 0.3, kMinRaised = 0.6;
 // the holes it encloses cover at most kMaxHole of its outline's area (a letter's hole is a
 // quarter of it; a rim's hole, the floor, most)
 constexpr double kMaxHole = 0.45;
+// an object resting in or on a base draws at most kMaxRimShare of the piece's outer outline
+// (one leaning out over a bowl's rim a little); the base's own outermost surface draws most of
+// it (a bowl's wall, cut from its floor where the two meet at a step)
+constexpr double kMaxRimShare = 0.5;
 // a hole of the piece this far (pixels at scale 1) from its edge somewhere is a frame's hole
 constexpr double kMinHoleInset = 2.5;
 
@@ -153,11 +159,14 @@ std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth) {
   if (count < 2) return {};
   std::vector<Outline> outlines = MeasureOutlines(piece, WideHoles(piece, scale), d, label, count);
   double area = cv::countNonZero(piece);
+  int rim = 0;  // the piece's outer outline: every surface's border with the table round it
+  for (const Outline& o : outlines) rim += o.outside;
   Mask base = component.clone();
   std::vector<Mask> parts;
   for (int l = 1; l <= count; ++l) {
     const Outline& o = outlines[l];
     if (o.area < kMinArea * scale * scale || o.area > kMaxShare * area) continue;
+    if (o.outside > kMaxRimShare * rim) continue;
     if (o.inside < kMinInside * (o.inside + o.outside)) continue;
     if (o.raised < kMinRaised * o.inside) continue;
     Mask surface = label == l;
