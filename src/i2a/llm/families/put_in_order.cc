@@ -1,21 +1,23 @@
 // put_in_order (17): an object into one base then another, then (maybe) back into the one it
 // started in; picking at a base's location takes the object lying in it. Its verify() looks
-// again for the object inside the base it should end in.
+// again for the object inside the base it should end in (for a restore, the one it started in,
+// or the place it lay when main() saw no base holding it).
 #include "i2a/llm/families/family_specs.h"
 
 namespace i2a::llm {
 
+// back to the centre of the base it started in, not to where the object lay (one leaning on a
+// bowl's wall lay off the centre); to where it lay when no base was seen holding it
 std::string RestoreSlot(bool restore) {
-  return restore ? "    # finally back into the base it started in\n"
-                   "    actions.append(PickPlace(pick=loc2, place=start, bounds=BOUNDS))"
+  return restore ? "    # finally back into the base it started in (or where it lay)\n"
+                   "    home = Pixel2Loc(obj=seen.setdefault('start', masks[dragged_obj]), "
+                   "masks=masks)\n"
+                   "    actions.append(PickPlace(pick=loc2, place=home, bounds=BOUNDS))"
                  : "";
 }
 
 std::string LastBaseSlot(bool restore) {
-  return restore ? "    if 'start' not in seen:\n"
-                   "        return {'done': False, 'why': 'no start base seen'}\n"
-                   "    last = seen['start']"
-                 : "    last = seen['last']";
+  return restore ? "    last = seen['start']" : "    last = seen['last']";
 }
 
 namespace internal {
