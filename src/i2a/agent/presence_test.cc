@@ -1,8 +1,8 @@
 // Present and absent objects named in words, over the scenes the tasks generate: every object a
 // task's prompt names (its placeholders' descriptions) is found on the table as the program's
 // CLIPRetrieval sees it (classic segmenter, features retriever, the top view before any action),
-// and words naming a coloured texture and a shape nothing on the table looks like are refused (a
-// rate: see the test).
+// and words naming a coloured texture and a shape nothing on the table looks like, or a shape
+// alone that nothing on the table has, are refused (rates: see the test).
 // I2A_PRESENCE_SEEDS=FIRST-LAST widens the seeds (seeds 0-2 by default, to keep the test short),
 // I2A_PRESENCE_TASKS=a,b narrows the tasks.
 #include "i2a/perception/presence.h"
@@ -121,12 +121,54 @@ std::string AbsentWords(const std::vector<std::pair<int, int>>& looks, uint64_t 
 
 struct Tally {
   int present = 0, present_refused = 0, absent = 0, absent_found = 0;
+  // the same for words naming a shape alone ("the star")
+  int shapes = 0, shapes_refused = 0, absent_shapes = 0, absent_shapes_found = 0;
 };
+
+// a kind no object on the table has, nor one of its family ("the letter" is any letter), chosen
+// by the seed
+std::string AbsentShape(const std::vector<std::pair<int, int>>& looks, uint64_t seed) {
+  std::vector<std::string> kinds = KindNames(CatalogueVocabulary());
+  for (size_t n = 0; n < kinds.size(); ++n) {
+    std::string words = "the " + kinds[(seed * 7919 + n) % kinds.size()];
+    TextQuery q = ParseTextQuery(words, CatalogueVocabulary());
+    bool seen = std::any_of(looks.begin(), looks.end(), [&](const std::pair<int, int>& l) {
+      return KindAgrees(q, CatalogueVocabulary(), l.second);
+    });
+    if (!seen) return words;
+  }
+  return "";
+}
+
+// every object's shape named alone is found, and a shape nothing on the table has is refused
+void CheckShapes(const Retriever& retriever, const std::vector<Crop>& crops,
+                 const std::vector<std::pair<int, int>>& looks, uint64_t seed,
+                 const std::string& where, Tally& tally) {
+  std::vector<std::string> kinds = KindNames(CatalogueVocabulary());
+  for (const std::pair<int, int>& l : looks) {
+    if (assets::FindKind(kinds[l.second]).role == assets::Role::kProp) continue;
+    std::string words = "the " + kinds[l.second];
+    ++tally.shapes;
+    if (std::optional<std::string> why = WhyAbsent(retriever, crops, words)) {
+      ++tally.shapes_refused;
+      std::printf("%s%s%s\n", where.c_str(), why->c_str(), Classified(retriever, crops).c_str());
+    }
+  }
+  std::string absent = AbsentShape(looks, seed);
+  if (absent.empty()) return;
+  ++tally.absent_shapes;
+  if (!WhyAbsent(retriever, crops, absent)) {
+    ++tally.absent_shapes_found;
+    std::printf("%s'%s' is not on the table and was not refused%s\n", where.c_str(),
+                absent.c_str(), Classified(retriever, crops).c_str());
+  }
+}
 
 void Check(const std::string& task, assets::Level level, uint64_t seed, Tally& tally) {
   tasks::EpisodeSpec spec = tasks::FindTask(task).Sample(level, seed);
   world::World w(spec.scene);
-  Frame top{w.Observe().top.rgb.clone(), {}, {}};
+  // the robot's look: the top view with its depth image, no ground truth
+  Frame top{w.Observe().top.rgb.clone(), {}, {}, w.ObserveTopDepth().clone()};
   std::vector<Crop> crops = MakeCrops(top, MakeSegmenter("classic")->Segment(top, {}));
   auto retriever = MakeRetriever("features");
   std::vector<std::pair<int, int>> looks = SceneLooks(spec);
@@ -144,6 +186,7 @@ void Check(const std::string& task, assets::Level level, uint64_t seed, Tally& t
       ADD_FAILURE() << where << *why << Classified(*retriever, crops);
     }
   }
+  CheckShapes(*retriever, crops, looks, seed, where, tally);
   std::string absent = AbsentWords(looks, seed);
   if (absent.empty()) return;
   ++tally.absent;
@@ -166,6 +209,8 @@ TEST(Presence, NamedObjectsOnTheTableAreFoundAndAbsentOnesRefusedOnEveryTask) {
   }
   std::printf("present objects refused: %d of %d; absent objects not refused: %d of %d\n",
               tally.present_refused, tally.present, tally.absent_found, tally.absent);
+  std::printf("shapes named alone: present refused %d of %d; absent not refused %d of %d\n",
+              tally.shapes_refused, tally.shapes, tally.absent_shapes_found, tally.absent_shapes);
   EXPECT_GT(tally.present, 0);
   EXPECT_EQ(tally.present_refused, 0);
   // a rate: the leniency lets an absent object pass when something on the table shows its
@@ -173,6 +218,12 @@ TEST(Presence, NamedObjectsOnTheTableAreFoundAndAbsentOnesRefusedOnEveryTask) {
   // Refusals); 119 of 126 refused on the default seeds, 405 of 420 on seeds 0-9
   EXPECT_GE(tally.absent - tally.absent_found, 0.9 * tally.absent);
   EXPECT_GT(tally.absent, 0);
+  // a shape named alone: every object's is found; one nothing has is refused unless the
+  // classifier's best shapes for something include it within the margin (2 of 420 passed on
+  // seeds 0-9, 4 of 840 on seeds 100-119)
+  EXPECT_GT(tally.shapes, 0);
+  EXPECT_EQ(tally.shapes_refused, 0);
+  EXPECT_GE(tally.absent_shapes - tally.absent_shapes_found, 0.95 * tally.absent_shapes);
 }
 
 }  // namespace

@@ -69,11 +69,28 @@ cv::Vec3f Chromatic(const cv::Vec3f& rgb) {
   return lab.at<cv::Vec3f>(0, 0);
 }
 
-// a colour word's looks: its flat colour and its tints
+// a colour word's looks: its flat colour and its tints; or two words' blend
 struct ColourLook {
-  int colour;  // index into the vocabulary's colours
+  int colour;     // index into the vocabulary's colours
   cv::Vec3f lab;
+  int also = -1;  // the other colour of a blend, -1 for one colour's look
 };
+
+// the blends of every two colours the words name: a pattern of two colours fine against the
+// view's pixels (a thin line's polka dots, yellow and purple) shows their mean colour, and a pixel
+// of it shows both
+std::vector<ColourLook> BlendLooks(const Vocabulary& v, const std::vector<int>& named) {
+  std::vector<ColourLook> looks;
+  for (size_t i = 0; i < named.size(); ++i) {
+    for (size_t j = i + 1; j < named.size(); ++j) {
+      const cv::Vec3b& a = assets::FindTexture(v.colours[named[i]]).rgb;
+      const cv::Vec3b& b = assets::FindTexture(v.colours[named[j]]).rgb;
+      cv::Vec3f mean((a[0] + b[0]) / 2.0f, (a[1] + b[1]) / 2.0f, (a[2] + b[2]) / 2.0f);
+      looks.push_back({named[i], Chromatic(mean), named[j]});
+    }
+  }
+  return looks;
+}
 
 std::vector<ColourLook> ColourLooks(const Vocabulary& v) {
   std::vector<ColourLook> looks;
@@ -88,12 +105,14 @@ std::vector<ColourLook> ColourLooks(const Vocabulary& v) {
   return looks;
 }
 
-// for each colour of the vocabulary, the share of the crop's pixels that show it
-std::vector<double> ColourShares(const Crop& crop, const Vocabulary& v) {
+// for each colour of the vocabulary, the share of the crop's pixels that show it, the blends of
+// the `named` colours (indices) counted for both
+std::vector<double> ColourShares(const Crop& crop, const Vocabulary& v,
+                                 const std::vector<int>& named) {
   static const std::vector<ColourLook> kCatalogueLooks = ColourLooks(CatalogueVocabulary());
-  std::vector<ColourLook> own;
-  if (&v != &CatalogueVocabulary()) own = ColourLooks(v);
-  const std::vector<ColourLook>& looks = &v == &CatalogueVocabulary() ? kCatalogueLooks : own;
+  std::vector<ColourLook> looks = &v == &CatalogueVocabulary() ? kCatalogueLooks : ColourLooks(v);
+  std::vector<ColourLook> blends = BlendLooks(v, named);
+  looks.insert(looks.end(), blends.begin(), blends.end());
   std::vector<double> shares(v.colours.size(), 0);
   // every pixel with its brightest channel brought to 1, then in Lab (one conversion for all)
   cv::Mat rgb, top(crop.image.size(), CV_32FC1), lab;
@@ -121,7 +140,9 @@ std::vector<double> ColourShares(const Crop& crop, const Vocabulary& v) {
         float squared = d.dot(d);
         if (squared < reach) reach = squared, nearest = &look;
       }
-      if (nearest) shares[nearest->colour] += 1;
+      if (!nearest) continue;
+      shares[nearest->colour] += 1;
+      if (nearest->also >= 0) shares[nearest->also] += 1;
     }
   }
   for (double& s : shares) s /= std::max(pixels, 1);
@@ -196,22 +217,27 @@ std::vector<int> Best(const std::vector<double>& s, size_t k) {
   return order;
 }
 
-bool NamesAColour(const TextQuery& q, const Vocabulary& v) {
-  return std::any_of(q.texture_words.begin(), q.texture_words.end(), [&](const std::string& w) {
-    return std::find(v.colours.begin(), v.colours.end(), w) != v.colours.end();
-  });
+// the colours the words name, as indices into the vocabulary's colours
+std::vector<int> NamedColours(const TextQuery& q, const Vocabulary& v) {
+  std::vector<int> named;
+  for (const std::string& w : q.texture_words) {
+    auto colour = std::find(v.colours.begin(), v.colours.end(), w);
+    if (colour != v.colours.end()) named.push_back(static_cast<int>(colour - v.colours.begin()));
+  }
+  return named;
 }
 
 // the looks the query's words need: textures, colours, kinds
 std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>& crops,
                             const TextQuery& q) {
   const Vocabulary& v = retriever.vocabulary();
-  std::vector<Looks> looks(crops.size(), {{0}, {0}, {0}});
+  std::vector<Looks> looks(crops.size(), Looks{{0}, {0}, {0}, {}, {}, 0});
   if (crops.empty()) return looks;
   if (!q.textures.empty()) {
     std::vector<Crop> without_shade;
     for (const Crop& c : crops) without_shade.push_back(Unshaded(c));
     std::vector<std::string> names = TextureNames(v);
+    std::vector<int> named = NamedColours(q, v);
     std::vector<std::vector<int>> seen = RankNames(retriever, crops, names, kCandidateTextures),
                                   unshaded = RankNames(retriever, without_shade, names,
                                                        kCandidateTextures);
@@ -219,8 +245,8 @@ std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>&
       looks[i].textures = seen[i];
       looks[i].unshaded = unshaded[i];
       looks[i].pixels = ViewPixels(crops[i]);
-      if (NamesAColour(q, v) && looks[i].pixels >= kBlurredPixels) {
-        looks[i].colours = ColourShares(without_shade[i], v);
+      if (!named.empty() && looks[i].pixels >= kBlurredPixels) {
+        looks[i].colours = ColourShares(without_shade[i], v, named);
       }
     }
   }
@@ -265,12 +291,20 @@ bool ColoursMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   return true;
 }
 
+// Words that name no colour or pattern agree with every texture, so what a crop wears is no
+// evidence for them: the leniencies below that take the texture named for the object named hold
+// only when the words name one ("the star" is refused beside a heart and a bowl).
+bool NamesATexture(const TextQuery& q) { return !q.textures.empty() || !q.texture_words.empty(); }
+
 // whether a kind among the candidate's best, scoring within a margin of its best, agrees with the
 // shape named; or any kind when its best texture is what the words say (a ring half hidden looks
 // like a letter or a block)
 bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (q.kinds.empty()) return true;
-  if (TextureAgrees(q, v, l.textures[0]) || TextureAgrees(q, v, l.unshaded[0])) return true;
+  if (NamesATexture(q) &&
+      (TextureAgrees(q, v, l.textures[0]) || TextureAgrees(q, v, l.unshaded[0]))) {
+    return true;
+  }
   double best = l.kind_scores[l.kinds[0]];
   return std::any_of(l.kinds.begin(), l.kinds.end(), [&](int k) {
     return KindAgrees(q, v, k) && l.kind_scores[k] >= kKindMargin * best;
@@ -283,7 +317,8 @@ bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
 // granite base shares a colour with most words).
 bool MayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (!ColoursMayBe(q, v, l) || !TextureMayBe(q, v, l, kColourOnlyTextures)) return false;
-  return KindMayBe(q, v, l) || (IsBase(v, l.kinds[0]) && TextureMayBe(q, v, l, 0));
+  return KindMayBe(q, v, l) ||
+         (NamesATexture(q) && IsBase(v, l.kinds[0]) && TextureMayBe(q, v, l, 0));
 }
 
 // the crop's mask in frame coordinates
