@@ -146,12 +146,13 @@ class Builder {
         << "<option timestep=\"" << Num(options_.timestep)
         << "\" gravity=\"0 0 -9.8\" cone=\"elliptic\">\n"
         << "<flag multiccd=\"enable\"/>\n</option>\n"
-        << "<size nconmax=\"" << ContactRoom(scene_) << "\" njmax=\""
-        << ConstraintRows(ContactRoom(scene_)) << "\"/>\n"
+        << "<size nconmax=\"0\" njmax=\"0\"/>\n"
         << Header() << "<asset>\n"
         << assets_.str() << "</asset>\n<worldbody>\n"
         << Environment() << bodies_.str() << "</worldbody>\n</mujoco>\n";
     files_.xml = xml.str();
+    files_.contacts = ContactRoom(scene_);
+    files_.constraint_rows = ConstraintRows(files_.contacts);
     return std::move(files_);
   }
 

@@ -19,9 +19,15 @@ struct WorldOptions {
   bool shadows = true;       // the directional light casts shadows (what pre-processing removes)
 };
 
+// The MJCF gives the compiler no room for contacts: it makes an mjData of its own and steps it
+// once, and clearing room for hundreds of contacts there cost a third of loading a model. The
+// room the scene needs is here instead, for the world to set on the model before it makes the
+// mjData it simulates with (the sizes only bound what fits; they change no result).
 struct ModelFiles {
   std::string xml;
   std::map<std::string, std::vector<uint8_t>> files;
+  int contacts = 0;         // room for contacts (mjModel::nconmax)
+  int constraint_rows = 0;  // room for constraint rows (mjModel::njmax)
 };
 
 // names used inside the model, shared by the builder and the world that reads the model back

@@ -101,6 +101,51 @@ void InstallProcessSettings() {
   });
 }
 
+// Sets the room for contacts and constraint rows that the model was compiled without (see
+// ModelFiles), and the stack MuJoCo 2.2's compiler would have sized for that room (its heuristic
+// when <size nstack> is not given), so the mjData made from the model is the one a model compiled
+// with the room would have made.
+void GiveContactRoom(mjModel* m, int contacts, int rows) {
+  m->nconmax = contacts;
+  m->njmax = rows;
+  long square = static_cast<long>(m->njmax + m->neq + m->nv) * (m->njmax + m->neq + m->nv);
+  long counts = m->nq + m->nv + m->nu + m->na + m->nbody + m->njnt + m->ngeom + m->nsite +
+                m->neq + m->ntendon + m->nwrap;
+  m->nstack = static_cast<int>(std::max(1000L, 5 * square + 20 * counts));
+}
+
+// While a held object (or the blade) is lowered, each height is checked by running collision
+// detection, and only its own contacts are read: the pairs of everything else resting on the
+// table (most of the pairs, and with multiccd the dearest) were detected again at every height
+// for nothing. This keeps, while it lives, only the pairs of `body`'s geoms with the others' by
+// their collision masks. The builder gives every geom that collides contype = conaffinity = 1 and
+// every other 0, so a pair of `body` with another geom is kept exactly when it was before, and
+// its contacts are computed as before (each pair's contacts do not depend on the other pairs).
+class OnlyPairsWith {
+ public:
+  OnlyPairsWith(mjModel* m, int body)
+      : m_(m),
+        contype_(m->geom_contype, m->geom_contype + m->ngeom),
+        conaffinity_(m->geom_conaffinity, m->geom_conaffinity + m->ngeom) {
+    for (int g = 0; g < m->ngeom; ++g) {
+      int collides = (contype_[g] | conaffinity_[g]) != 0 ? 1 : 0;
+      bool mine = m->geom_bodyid[g] == body;
+      m->geom_contype[g] = mine ? collides : 0;
+      m->geom_conaffinity[g] = mine ? 0 : collides;
+    }
+  }
+  ~OnlyPairsWith() {
+    std::copy(contype_.begin(), contype_.end(), m_->geom_contype);
+    std::copy(conaffinity_.begin(), conaffinity_.end(), m_->geom_conaffinity);
+  }
+  OnlyPairsWith(const OnlyPairsWith&) = delete;
+  OnlyPairsWith& operator=(const OnlyPairsWith&) = delete;
+
+ private:
+  mjModel* m_;
+  std::vector<int> contype_, conaffinity_;
+};
+
 Quat Yawed(double yaw, const Quat& q) { return (Quat::FromYaw(yaw) * q).Normalized(); }
 
 std::array<double, 2> ClampXY(std::array<double, 2> p) {
@@ -170,6 +215,7 @@ void World::Compile() {
   char error[1024] = "";
   model_ = mj_loadXML("scene.xml", vfs.vfs(), error, sizeof error);
   if (!model_) throw Error(std::string("cannot build the MuJoCo model: ") + error);
+  GiveContactRoom(model_, files.contacts, files.constraint_rows);
   data_ = mj_makeData(model_);
 
   geom_object_.assign(model_->ngeom, 0);
@@ -337,6 +383,7 @@ double World::LowerUntilTouch(int object, const Vec3& offset, const Quat& orient
     SetBodyPose(object, {offset.x, offset.y, h + offset.z}, orientation);
     return HeldTouches(object);
   };
+  OnlyPairsWith only_held(model_, object_body_[object - 1]);
   double free_h = cup_top;
   if (touches_at(free_h)) return free_h;
   double floor_h = -kTravelHeight;  // far below anything: the table stops it first
@@ -489,6 +536,7 @@ double World::LowerBladeUntilTouch(const Vec3& at, double yaw) {
     CheckWarnings();
     return BladeTouches(false);
   };
+  OnlyPairsWith only_blade(model_, model_->geom_bodyid[blade_geom_]);
   double free_h = kTravelHeight;
   if (touches_at(free_h)) return free_h;
   double hit_h = free_h;
