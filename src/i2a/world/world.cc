@@ -109,8 +109,8 @@ void GiveContactRoom(mjModel* m, int contacts, int rows) {
   m->nconmax = contacts;
   m->njmax = rows;
   long square = static_cast<long>(m->njmax + m->neq + m->nv) * (m->njmax + m->neq + m->nv);
-  long counts = m->nq + m->nv + m->nu + m->na + m->nbody + m->njnt + m->ngeom + m->nsite +
-                m->neq + m->ntendon + m->nwrap;
+  long counts = m->nq + m->nv + m->nu + m->na + m->nbody + m->njnt + m->ngeom + m->nsite + m->neq +
+                m->ntendon + m->nwrap;
   m->nstack = static_cast<int>(std::max(1000L, 5 * square + 20 * counts));
 }
 

@@ -125,6 +125,18 @@ TEST(World, PickAtCentreAndPlaceLandsWithinOneCentimetre) {
   EXPECT_LT(DistXY(w.Object(2).pose.position, 0.6, 0.3), 1e-3);
 }
 
+// the lowering collides only the held object's pairs for a while: afterwards every pair collides
+// again, so a box set on another rests on it and both stay up through more settling
+TEST(World, AfterAPlaceEveryPairCollidesAgain) {
+  World w(Scene({Box("a", 0.4, -0.2), Box("b", 0.6, 0.3, 0, "green")}));
+  ActionResult r = w.Execute(Action::Simple({0.4, -0.2}, 0, {0.6, 0.3}, 0));
+  EXPECT_EQ(r.picked, 1);
+  for (int i = 0; i < 5; ++i) w.Settle();
+  EXPECT_NEAR(w.Object(1).pose.position.z, 0.07, 2e-3);
+  EXPECT_NEAR(w.Object(2).pose.position.z, 0, 2e-3);
+  EXPECT_LT(DistXY(w.Object(1).pose.position, 0.6, 0.3), 0.01);
+}
+
 TEST(World, PickWithYawNinetyTurnsTheObjectNinetyDegrees) {
   // an elongated box, so a turn is a real change of pose
   ObjectSpec bar = Box("bar", 0.5, 0.0, 0.2);
