@@ -1,14 +1,50 @@
 #include "i2a/tasks/prompt_assets.h"
 
+#include <optional>
+
+#include "i2a/tasks/picture_cache.h"
+
 namespace i2a::tasks {
+namespace {
+
+// the process's prompt pictures: the same catalogue object with the same texture recurs from
+// episode to episode, and each picture drawn anew builds and settles a world
+PictureCache& Pictures() {
+  static PictureCache* cache = new PictureCache;  // never destroyed: threads may still draw
+  return *cache;
+}
+
+// `views` of `placeholder`, from the cache where it has them; a world is built only for the
+// others, and draws each of them once
+std::vector<world::View> PlaceholderViews(const Placeholder& placeholder,
+                                          const world::WorldOptions& options,
+                                          const std::vector<world::ViewName>& views) {
+  std::vector<world::View> out;
+  std::optional<world::World> w;
+  for (world::ViewName view : views) {
+    std::string key = PictureKey(placeholder.scene, options, view);
+    std::optional<world::View> cached = Pictures().Find(key);
+    if (!cached) {
+      if (!w) w.emplace(placeholder.scene, options);
+      cached = w->Observe(view);
+      Pictures().Insert(key, *cached);
+    }
+    out.push_back(std::move(*cached));
+  }
+  return out;
+}
+
+}  // namespace
 
 std::vector<PromptImage> RenderPlaceholders(const EpisodeSpec& spec,
                                             const world::WorldOptions& options, PromptViews views) {
+  std::vector<world::ViewName> names = {world::ViewName::kTop};
+  if (views == PromptViews::kTopAndFront) names.push_back(world::ViewName::kFront);
   std::vector<PromptImage> images;
   for (const Placeholder& p : spec.placeholders) {
-    world::World w(p.scene, options);
-    PromptImage image{p.name, p.type, w.Observe(world::ViewName::kTop), {}};
-    if (views == PromptViews::kTopAndFront) image.front = w.Observe(world::ViewName::kFront);
+    std::vector<world::View> drawn = PlaceholderViews(p, options, names);
+    PromptImage image{p.name, p.type, std::move(drawn[0]), {}};
+    if (views == PromptViews::kTopAndFront) image.front = std::move(drawn[1]);
     images.push_back(std::move(image));
   }
   return images;
@@ -16,8 +52,7 @@ std::vector<PromptImage> RenderPlaceholders(const EpisodeSpec& spec,
 
 world::View RenderPlaceholder(const Placeholder& placeholder, const world::WorldOptions& options,
                               world::ViewName view) {
-  world::World w(placeholder.scene, options);
-  return w.Observe(view);
+  return std::move(PlaceholderViews(placeholder, options, {view})[0]);
 }
 
 }  // namespace i2a::tasks
