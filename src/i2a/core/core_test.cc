@@ -3,6 +3,7 @@
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 
+#include "i2a/core/boxed_image.h"
 #include "i2a/core/edit_distance.h"
 #include "i2a/core/error.h"
 #include "i2a/core/image.h"
@@ -145,4 +146,27 @@ TEST(Json, BadTextNamesItsSource) {
 }
 
 }  // namespace
+TEST(BoxedImage, GivesBackEveryPixelOfAnyType) {
+  cv::Mat rgb = cv::Mat::zeros(40, 60, CV_8UC3);
+  rgb.at<cv::Vec3b>(5, 7) = {0, 0, 9};  // only the last channel of the leftmost pixel
+  rgb.at<cv::Vec3b>(30, 41) = {3, 0, 0};
+  cv::Mat depth = cv::Mat::zeros(40, 60, CV_32FC1);
+  depth.at<float>(39, 59) = 0.25f;
+  for (const cv::Mat& image : {rgb, depth, cv::Mat(cv::Mat::zeros(8, 8, CV_8UC1))}) {
+    BoxedImage kept(image);
+    cv::Mat again = kept.Unboxed();
+    ASSERT_EQ(again.size(), image.size());
+    ASSERT_EQ(again.type(), image.type());
+    EXPECT_EQ(cv::norm(again, image, cv::NORM_INF), 0);
+    EXPECT_TRUE(kept == BoxedImage(image));
+  }
+  EXPECT_EQ(NonZeroBox(rgb), cv::Rect(7, 5, 35, 26));
+  EXPECT_EQ(BoxedImage(rgb).bytes(), 35u * 26 * 3);
+  cv::Mat other = rgb.clone();
+  other.at<cv::Vec3b>(20, 20) = {0, 1, 0};  // inside the box
+  EXPECT_FALSE(BoxedImage(other) == BoxedImage(rgb));
+  EXPECT_FALSE(BoxedImage(cv::Mat::zeros(40, 60, CV_8UC1)) ==
+               BoxedImage(cv::Mat::zeros(40, 61, CV_8UC1)));
+}
+
 }  // namespace i2a

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cstring>
 #include <deque>
+#include <list>
 #include <map>
 #include <mutex>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include "i2a/core/boxed_image.h"
 #include "i2a/perception/postprocess.h"
 #include "i2a/perception/preprocess.h"
 #include "i2a/perception/split.h"
@@ -166,6 +168,75 @@ class RecentSegmentations {
   std::deque<Entry> entries_;
 };
 
+// The process's segmentations of mostly black pictures: prompt assets (an object on black)
+// recur from episode to episode with the same object and texture, so the same pixels are
+// segmented again and again across episodes. Kept as boxes of their non-zero pixels
+// (core/boxed_image.h), compared pixel for pixel; a segmentation whose pictures and masks take
+// more than kEntryBytes (a workspace view: its table is not black) is not kept, and past kBytes
+// the least recently used goes first.
+class PictureSegmentations {
+ public:
+  static constexpr size_t kBytes = 4 << 20, kEntryBytes = 64 << 10;
+
+  struct Picture {
+    explicit Picture(const Frame& f, const SegmentOptions& o)
+        : rgb(f.rgb), depth(f.depth), preprocess(o.preprocess), postprocess(o.postprocess) {}
+    bool operator==(const Picture& p) const {
+      return preprocess == p.preprocess && postprocess == p.postprocess && rgb == p.rgb &&
+             depth == p.depth;
+    }
+    size_t bytes() const { return rgb.bytes() + depth.bytes(); }
+
+    BoxedImage rgb, depth;
+    bool preprocess, postprocess;
+  };
+
+  std::optional<std::vector<Mask>> Find(const Picture& picture) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->picture == picture) {
+        entries_.splice(entries_.begin(), entries_, it);
+        std::vector<Mask> masks;
+        for (const BoxedImage& m : entries_.front().masks) masks.push_back(m.Unboxed());
+        return masks;
+      }
+    }
+    return std::nullopt;
+  }
+
+  void Add(Picture picture, const std::vector<Mask>& masks) {
+    Entry e{std::move(picture), {}, 0};
+    e.bytes = e.picture.bytes();
+    for (const Mask& m : masks) {
+      e.masks.emplace_back(m);
+      e.bytes += e.masks.back().bytes();
+    }
+    if (e.bytes > kEntryBytes) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    while (bytes_ + e.bytes > kBytes) {
+      bytes_ -= entries_.back().bytes;
+      entries_.pop_back();
+    }
+    bytes_ += e.bytes;
+    entries_.push_front(std::move(e));
+  }
+
+ private:
+  struct Entry {
+    Picture picture;
+    std::vector<BoxedImage> masks;
+    size_t bytes;
+  };
+  std::mutex mutex_;
+  std::list<Entry> entries_;  // most recently used first
+  size_t bytes_ = 0;
+};
+
+PictureSegmentations& KeptPictureSegmentations() {
+  static auto* kept = new PictureSegmentations;  // never destroyed: threads may still segment
+  return *kept;
+}
+
 std::vector<Mask> SegmentClassic(const Frame& frame, const SegmentOptions& options) {
   double scale = frame.rgb.rows / kBaseRows;
   Background bg = EstimateBackground(frame.rgb);
@@ -196,9 +267,14 @@ class ClassicSegmenter : public Segmenter {
 
   std::vector<Mask> Segment(const Frame& frame, const SegmentOptions& options) const override {
     if (auto seen = recent_.Find(frame, options)) return std::move(*seen);
-    std::vector<Mask> masks = SegmentClassic(frame, options);
-    recent_.Add(frame, options, masks);
-    return masks;
+    PictureSegmentations::Picture picture(frame, options);
+    std::optional<std::vector<Mask>> masks = KeptPictureSegmentations().Find(picture);
+    if (!masks) {
+      masks = SegmentClassic(frame, options);
+      KeptPictureSegmentations().Add(std::move(picture), *masks);
+    }
+    recent_.Add(frame, options, *masks);
+    return std::move(*masks);
   }
 
  private:

@@ -146,6 +146,29 @@ TEST(ClassicSegmenter, SegmentingAgainGivesTheSameMasksWhateverTheCallerDidToThe
   EXPECT_EQ(seg->Segment(f, {}).size(), 3u);
 }
 
+// prompt assets (objects on black) are remembered for the whole process: a segmenter made later
+// gives the same masks, whatever a caller did to them, and a picture one pixel apart gets its own
+TEST(ClassicSegmenter, PicturesOnBlackAreRememberedAcrossSegmenters) {
+  Frame f{.rgb = Image::zeros(128, 256, CV_8UC3)};
+  cv::circle(f.rgb, {128, 64}, 23, {201, 37, 113}, cv::FILLED);
+  cv::rectangle(f.rgb, {120, 50, 9, 30}, {12, 190, 77}, cv::FILLED);
+  std::vector<Mask> first = MakeSegmenter("classic")->Segment(f, {});
+  ASSERT_FALSE(first.empty());
+  std::vector<Mask> kept;
+  for (Mask& m : first) kept.push_back(m.clone());
+  for (Mask& m : first) m.setTo(0);
+  std::vector<Mask> again = MakeSegmenter("classic")->Segment(f, {});
+  ASSERT_EQ(again.size(), kept.size());
+  for (size_t i = 0; i < again.size(); ++i) EXPECT_EQ(cv::countNonZero(again[i] != kept[i]), 0);
+  Frame moved{.rgb = Image::zeros(128, 256, CV_8UC3)};
+  f.rgb(cv::Rect(0, 0, 255, 128)).copyTo(moved.rgb(cv::Rect(1, 0, 255, 128)));
+  std::vector<Mask> shifted = MakeSegmenter("classic")->Segment(moved, {});
+  ASSERT_EQ(shifted.size(), kept.size());
+  cv::Mat expected = cv::Mat::zeros(128, 256, CV_8UC1);
+  kept[0](cv::Rect(0, 0, 255, 128)).copyTo(expected(cv::Rect(1, 0, 255, 128)));
+  EXPECT_EQ(cv::countNonZero(shifted[0] != expected), 0);
+}
+
 TEST(ClassicSegmenter, PointPromptsInClickOrder) {
   Frame f{.rgb = Table()};
   Block(f.rgb, {20, 20, 20, 20}, {255, 87, 89});

@@ -1,7 +1,5 @@
 #include "i2a/tasks/picture_cache.h"
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 #include <type_traits>
 
 namespace i2a::tasks {
@@ -61,15 +59,6 @@ class KeyWriter {
   std::string key_;
 };
 
-// the smallest box holding every pixel that is not zero in `view`'s images (empty when none is)
-cv::Rect NonZeroBox(const world::View& view) {
-  cv::Mat drawn = view.segmentation != 0;
-  std::vector<cv::Mat> channels;
-  cv::split(view.rgb, channels);
-  for (const cv::Mat& c : channels) drawn |= c != 0;
-  return cv::boundingRect(drawn);
-}
-
 }  // namespace
 
 std::string PictureKey(const world::SceneSpec& scene, const world::WorldOptions& options,
@@ -94,22 +83,15 @@ std::optional<world::View> PictureCache::Find(const std::string& key) {
   entries_.splice(entries_.begin(), entries_, it->second);
   const Entry& e = *it->second;
   ++hits_;
-  world::View view;
-  view.rgb = Image::zeros(e.size, CV_8UC3);
-  view.segmentation = cv::Mat::zeros(e.size, CV_8UC1);
-  e.rgb.copyTo(view.rgb(e.box));
-  e.segmentation.copyTo(view.segmentation(e.box));
-  return view;
+  return world::View{e.rgb.Unboxed(), e.segmentation.Unboxed()};
 }
 
 void PictureCache::Insert(const std::string& key, const world::View& view) {
   Entry e;
   e.key = key;
-  e.size = view.rgb.size();
-  e.box = NonZeroBox(view);
-  e.rgb = view.rgb(e.box).clone();
-  e.segmentation = view.segmentation(e.box).clone();
-  e.bytes = key.size() + e.rgb.total() * e.rgb.elemSize() + e.segmentation.total();
+  e.rgb = BoxedImage(view.rgb);
+  e.segmentation = BoxedImage(view.segmentation);
+  e.bytes = key.size() + e.rgb.bytes() + e.segmentation.bytes();
   if (e.bytes > capacity_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   if (index_.count(key)) return;

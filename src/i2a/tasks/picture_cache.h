@@ -3,7 +3,8 @@
 // Prompts show the same catalogue object with the same texture over and over, and drawing one
 // means building and settling a world of its own; a hit gives back the very pixels that drawing
 // it again would. A picture is kept as the box of its pixels that are not zero (an object on
-// black is a small part of the image), the least recently used going first past kBytes.
+// black is a small part of the image: core/boxed_image.h), the least recently used going first
+// past kBytes.
 //
 //   tasks::PictureCache cache;
 //   std::string key = tasks::PictureKey(placeholder.scene, options, world::ViewName::kTop);
@@ -20,6 +21,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "i2a/core/boxed_image.h"
 #include "i2a/world/world.h"
 
 namespace i2a::tasks {
@@ -45,10 +47,7 @@ class PictureCache {
  private:
   struct Entry {
     std::string key;
-    cv::Size size;      // of the whole picture
-    cv::Rect box;       // the pixels that are not zero in the RGB or the segmentation image
-    Image rgb;          // the box of each
-    cv::Mat segmentation;
+    BoxedImage rgb, segmentation;
     size_t bytes = 0;
   };
 
