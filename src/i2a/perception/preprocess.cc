@@ -27,6 +27,15 @@ int NeutralGrey(const cv::Vec3b& p) {
   return hi - lo <= kNeutralSpread ? hi : -1;
 }
 
+// IsBackground for the per-pixel loops, where a call per pixel cost more than the test
+inline bool NearBackground(const cv::Vec3b& p, const Background& bg) {
+  auto near = [](int v, int centre) {
+    return static_cast<unsigned>(v - centre + kBackgroundTolerance) <=
+           static_cast<unsigned>(2 * kBackgroundTolerance);
+  };
+  return near(p[0], bg.colour[0]) && near(p[1], bg.colour[1]) && near(p[2], bg.colour[2]);
+}
+
 bool IsShadowGrey(const cv::Vec3b& p, const Background& bg) {
   int g = NeutralGrey(p);
   return g >= 0 && std::abs(g - bg.shadow) <= kShadowTolerance;
@@ -60,11 +69,7 @@ Background EstimateBackground(const Image& rgb) {
   return bg;
 }
 
-bool IsBackground(const cv::Vec3b& p, const Background& bg) {
-  return std::abs(p[0] - bg.colour[0]) <= kBackgroundTolerance &&
-         std::abs(p[1] - bg.colour[1]) <= kBackgroundTolerance &&
-         std::abs(p[2] - bg.colour[2]) <= kBackgroundTolerance;
-}
+bool IsBackground(const cv::Vec3b& p, const Background& bg) { return NearBackground(p, bg); }
 
 Mask ShadowMask(const Image& rgb, const Background& bg) {
   Mask shadow = Mask::zeros(rgb.size(), CV_8UC1);
@@ -76,7 +81,7 @@ Mask ShadowMask(const Image& rgb, const Background& bg) {
     uint8_t* t = table.ptr<uint8_t>(r);
     for (int c = 0; c < rgb.cols; ++c) {
       s[c] = IsShadowGrey(row[c], bg) ? 255 : 0;
-      t[c] = IsBackground(row[c], bg) ? 255 : 0;
+      t[c] = NearBackground(row[c], bg) ? 255 : 0;
     }
   }
   // keep the shadow-grey regions that touch the table: a dark speckle inside an object is not
@@ -116,7 +121,7 @@ Mask ForegroundMask(const Image& rgb, const Background& bg) {
   for (int r = 0; r < rgb.rows; ++r) {
     const cv::Vec3b* row = rgb.ptr<cv::Vec3b>(r);
     uint8_t* f = fg.ptr<uint8_t>(r);
-    for (int c = 0; c < rgb.cols; ++c) f[c] = IsBackground(row[c], bg) ? 0 : 255;
+    for (int c = 0; c < rgb.cols; ++c) f[c] = NearBackground(row[c], bg) ? 0 : 255;
   }
   return fg;
 }
@@ -128,7 +133,7 @@ Mask TableGreyMask(const Image& rgb, const Background& bg) {
     uint8_t* g = grey.ptr<uint8_t>(r);
     for (int c = 0; c < rgb.cols; ++c) {
       bool shadow = bg.has_shadow && IsShadowGrey(row[c], bg);
-      g[c] = IsBackground(row[c], bg) || shadow ? 255 : 0;
+      g[c] = NearBackground(row[c], bg) || shadow ? 255 : 0;
     }
   }
   return grey;

@@ -26,7 +26,8 @@ std::vector<world::View> PlaceholderViews(const Placeholder& placeholder,
     std::optional<world::View> cached = Pictures().Find(key);
     if (!cached) {
       if (!w) w.emplace(placeholder.scene, options);
-      cached = w->Observe(view);
+      // drawn without the depth image Observe reads for a robot's look: pictures have none
+      cached = w->Render(view);
       Pictures().Insert(key, *cached);
     }
     out.push_back(std::move(*cached));
