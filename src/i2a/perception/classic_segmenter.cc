@@ -178,6 +178,13 @@ class PictureSegmentations {
  public:
   static constexpr size_t kBytes = 4 << 20, kEntryBytes = 64 << 10;
 
+  // whether `frame` may be kept: a picture without a depth image (a workspace view has one, and
+  // its grey table fills the box) whose non-zero box fits in an entry
+  static bool MayKeep(const Frame& frame) {
+    return frame.depth.empty() &&
+           NonZeroBox(frame.rgb).area() * frame.rgb.elemSize() <= kEntryBytes;
+  }
+
   struct Picture {
     explicit Picture(const Frame& f, const SegmentOptions& o)
         : rgb(f.rgb), depth(f.depth), preprocess(o.preprocess), postprocess(o.postprocess) {}
@@ -261,20 +268,25 @@ std::vector<Mask> SegmentClassic(const Frame& frame, const SegmentOptions& optio
   return masks;
 }
 
+// the process's segmentation of `frame` where it keeps one, else a new one (kept if it may be)
+std::vector<Mask> KeptOrSegmented(const Frame& frame, const SegmentOptions& options) {
+  if (!PictureSegmentations::MayKeep(frame)) return SegmentClassic(frame, options);
+  PictureSegmentations::Picture picture(frame, options);
+  if (auto kept = KeptPictureSegmentations().Find(picture)) return std::move(*kept);
+  std::vector<Mask> masks = SegmentClassic(frame, options);
+  KeptPictureSegmentations().Add(std::move(picture), masks);
+  return masks;
+}
+
 class ClassicSegmenter : public Segmenter {
  public:
   std::string name() const override { return "classic"; }
 
   std::vector<Mask> Segment(const Frame& frame, const SegmentOptions& options) const override {
     if (auto seen = recent_.Find(frame, options)) return std::move(*seen);
-    PictureSegmentations::Picture picture(frame, options);
-    std::optional<std::vector<Mask>> masks = KeptPictureSegmentations().Find(picture);
-    if (!masks) {
-      masks = SegmentClassic(frame, options);
-      KeptPictureSegmentations().Add(std::move(picture), *masks);
-    }
-    recent_.Add(frame, options, *masks);
-    return std::move(*masks);
+    std::vector<Mask> masks = KeptOrSegmented(frame, options);
+    recent_.Add(frame, options, masks);
+    return masks;
   }
 
  private:
