@@ -5,8 +5,9 @@
 namespace i2a::tasks {
 namespace {
 
-// appends the bytes of fields to a key; strings and lists carry their lengths, so that no two
-// different scenes give the same bytes
+// appends the bytes of fields to a key (a field added to the scene, its objects or shapes, or the
+// world options must be added here too, or two pictures could share a key); strings and lists
+// carry their lengths, so that no two different scenes give the same bytes
 class KeyWriter {
  public:
   template <typename T>
