@@ -1,5 +1,5 @@
 # task: visual_manipulation
-# expect: line 6: ValueError: no object matches 'the purple elephant'
+# expect: line 6: ValueError: no object on the table looks like 'purple elephant'
 def main():
     image = GetObsImage(obs)
     objs, masks = ImageCrop(image, SAM(image))

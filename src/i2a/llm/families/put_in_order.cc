@@ -9,7 +9,7 @@ namespace i2a::llm {
 // back to the centre of the base it started in, not to where the object lay (one leaning on a
 // bowl's wall lay off the centre); to where it lay when no base was seen holding it
 std::string RestoreSlot(bool restore) {
-  return restore ? "    # finally back into the base it started in (or where it lay)\n"
+  return restore ? "    # back into its start base (or where it lay)\n"
                    "    home = Pixel2Loc(obj=seen.setdefault('start', masks[dragged_obj]), "
                    "masks=masks)\n"
                    "    actions.append(PickPlace(pick=loc2, place=home, bounds=BOUNDS))"
