@@ -24,24 +24,64 @@ constexpr double kBaseRows = 128;
 // table-grey speckles of granite, not holes (the smallest real hole, in a letter A, is larger)
 constexpr int kSpeckleArea = 4;
 
-// fills the small background islands of `fg` that do not touch the image border
+// what FillSpeckles knows of a background pixel
+enum Island : uint8_t { kUnseen = 0, kKept, kSpeckle };
+
+// Floods the 4-connected background island of `fg` holding `seed` (an unseen pixel) in `state`:
+// kSpeckle when it has at most `limit` pixels and no border pixel, else kKept. The flood stops
+// as soon as the island is known to be kept (more than `limit` pixels, a border pixel, or a
+// pixel already kept, which lies in the same island), so the table is walked about once.
+void FloodIsland(const Mask& fg, cv::Mat1b& state, double limit, cv::Point seed,
+                 std::vector<cv::Point>& flooded) {
+  flooded.assign(1, seed);
+  state(seed) = kSpeckle;  // provisionally: marks the pixel as flooded
+  bool kept = limit < 1;
+  for (size_t next = 0; next < flooded.size() && !kept; ++next) {
+    cv::Point p = flooded[next];
+    if (p.x == 0 || p.y == 0 || p.x == fg.cols - 1 || p.y == fg.rows - 1) {
+      kept = true;
+      break;
+    }
+    for (cv::Point q : {p + cv::Point(-1, 0), p + cv::Point(1, 0), p + cv::Point(0, -1),
+                        p + cv::Point(0, 1)}) {
+      if (fg.at<uint8_t>(q) != 0 || state(q) == kSpeckle) continue;
+      if (state(q) == kKept || static_cast<double>(flooded.size()) + 1 > limit) {
+        kept = true;
+        break;
+      }
+      state(q) = kSpeckle;
+      flooded.push_back(q);
+    }
+  }
+  if (!kept) return;
+  for (cv::Point p : flooded) state(p) = kKept;
+}
+
+// fills the small background islands of `fg` that do not touch the image border: those of at
+// most kSpeckleArea (scaled) 4-connected pixels. A pixel next to a kept one, before it in
+// memory order, is kept without a flood: most of the table costs one look at two neighbours.
 void FillSpeckles(Mask& fg, double scale) {
-  Mask bg = fg == 0;
-  cv::Mat labels, stats, centroids;
-  int n = cv::connectedComponentsWithStats(bg, labels, stats, centroids, 4, CV_32S);
-  double limit = kSpeckleArea * scale * scale;
-  std::vector<uint8_t> fill(n, 0);
-  for (int i = 1; i < n; ++i) {
-    int x = stats.at<int>(i, cv::CC_STAT_LEFT), y = stats.at<int>(i, cv::CC_STAT_TOP);
-    int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
-    bool border = x == 0 || y == 0 || x + w == fg.cols || y + h == fg.rows;
-    fill[i] = !border && stats.at<int>(i, cv::CC_STAT_AREA) <= limit;
+  const double limit = kSpeckleArea * scale * scale;
+  cv::Mat1b state(fg.size(), kUnseen);
+  std::vector<cv::Point> flooded;
+  for (int r = 0; r < fg.rows; ++r) {
+    const uint8_t* f = fg.ptr<uint8_t>(r);
+    uint8_t* s = state[r];
+    const uint8_t* above = r > 0 ? state[r - 1] : nullptr;
+    for (int c = 0; c < fg.cols; ++c) {
+      if (f[c] != 0 || s[c] != kUnseen) continue;
+      if ((c > 0 && s[c - 1] == kKept) || (above && above[c] == kKept)) {
+        s[c] = kKept;
+      } else {
+        FloodIsland(fg, state, limit, {c, r}, flooded);
+      }
+    }
   }
   for (int r = 0; r < fg.rows; ++r) {
-    const int* l = labels.ptr<int>(r);
+    const uint8_t* s = state[r];
     uint8_t* f = fg.ptr<uint8_t>(r);
     for (int c = 0; c < fg.cols; ++c) {
-      if (fill[l[c]]) f[c] = 255;
+      if (s[c] == kSpeckle) f[c] = 255;
     }
   }
 }
