@@ -268,17 +268,21 @@ std::array<double, 2> FreeSpot(const Mask& mask, const std::vector<Mask>& now,
 }
 
 Mask MaterialSeen(const Mask& object, const Image& view) {
+  Mask material = object.clone();
+  // the grey of the object and its patches lie in the object's box: looked for there only
+  cv::Rect box = cv::boundingRect(object);
+  if (box.empty()) return material;
   perception::Background bg = perception::EstimateBackground(view);
-  Mask grey = object & perception::TableGreyMask(view, bg);
+  Mask grey = object(box) & perception::TableGreyMask(view(box), bg);
   // a few grey pixels are the object's own texture (a checkerboard's dark squares blend into the
   // shadow grey), a larger patch is a hole the table shows through
   cv::Mat labels, stats, centroids;
   int n = cv::connectedComponentsWithStats(grey, labels, stats, centroids, 8, CV_32S);
   double scale = view.rows / 128.0;
-  Mask material = object.clone();
+  Mask material_in_box = material(box);
   for (int i = 1; i < n; ++i) {
     if (stats.at<int>(i, cv::CC_STAT_AREA) > kTexturePatchPixels * scale * scale) {
-      material.setTo(0, labels == i);
+      material_in_box.setTo(0, labels == i);
     }
   }
   // an object mostly of the table's own grey is no hole: it keeps its whole mask

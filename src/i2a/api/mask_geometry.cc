@@ -23,18 +23,22 @@ PixelXY MaskCentre(const Mask& mask) {
 
 PixelXY GraspPixel(const Mask& mask) {
   PixelXY centre = MaskCentre(mask);
-  cv::Mat depth;
-  // a border of zeros so that material touching the image edge is not taken as deep
-  cv::Mat padded;
-  cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  // the depth is measured in the mask's box with a border of zeros round it: the pixel off the
+  // mask nearest to any of its pixels lies in the box or on that border (a pixel farther out is
+  // farther away), and the border keeps material touching the image edge from being taken as
+  // deep, so the depths are those of the whole image at a fraction of its pixels
+  cv::Rect box = cv::boundingRect(mask);
+  cv::Mat padded, depth;
+  cv::copyMakeBorder(mask(box), padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
   cv::distanceTransform(padded, depth, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   double best = -1e9;
   PixelXY at = centre;
-  for (int r = 0; r < mask.rows; ++r) {
-    const float* d = depth.ptr<float>(r + 1) + 1;
-    for (int c = 0; c < mask.cols; ++c) {
-      if (d[c] <= 0) continue;
-      double score = d[c] - kCentreWeight * std::hypot(r + 0.5 - centre.row, c + 0.5 - centre.col);
+  for (int r = box.y; r < box.y + box.height; ++r) {
+    const float* d = depth.ptr<float>(r - box.y + 1) + 1;
+    for (int c = box.x; c < box.x + box.width; ++c) {
+      float deep = d[c - box.x];
+      if (deep <= 0) continue;
+      double score = deep - kCentreWeight * std::hypot(r + 0.5 - centre.row, c + 0.5 - centre.col);
       if (score > best) {
         best = score;
         at = {r + 0.5, c + 0.5};
