@@ -205,6 +205,45 @@ TEST(ResolvePickPlace, HoldsARingOnItsBandAndPutsItsCentreOnTheTarget) {
   EXPECT_NEAR(a.pose1_position[1] - target[1], g[1] - c[1], 1e-12);
 }
 
+// the grasp scores each pixel by its distance to the nearest pixel off the mask (beyond the image
+// edge counting as off), less a pull to the centroid; checked against that score counted pixel by
+// pixel over the whole image, for an L-shape in the open and one cut by the image's corner
+PixelXY BruteForceGrasp(const Mask& mask) {
+  PixelXY centre = MaskCentre(mask);
+  auto off = [&](int r, int c) {
+    return r < 0 || c < 0 || r >= mask.rows || c >= mask.cols || mask.at<uint8_t>(r, c) == 0;
+  };
+  double best = -1e9;
+  PixelXY at = centre;
+  for (int r = 0; r < mask.rows; ++r) {
+    for (int c = 0; c < mask.cols; ++c) {
+      if (off(r, c)) continue;
+      double nearest = 1e9;
+      for (int rr = -1; rr <= mask.rows; ++rr) {
+        for (int cc = -1; cc <= mask.cols; ++cc) {
+          if (off(rr, cc)) nearest = std::min(nearest, std::hypot(rr - r, cc - c));
+        }
+      }
+      double score = nearest - 0.25 * std::hypot(r + 0.5 - centre.row, c + 0.5 - centre.col);
+      if (score > best + 1e-5) {
+        best = score;
+        at = {r + 0.5, c + 0.5};
+      }
+    }
+  }
+  return at;
+}
+
+TEST(GraspPixel, IsTheDeepestPixelNearTheCentreCountedOverTheWholeImage) {
+  Mask open = Box(30, 60, 24, 8) | Box(46, 60, 8, 30);
+  Mask cornered = Box(0, 0, 20, 9) | Box(0, 0, 6, 40);
+  for (const Mask& m : {open, cornered}) {
+    PixelXY fast = GraspPixel(m), slow = BruteForceGrasp(m);
+    EXPECT_DOUBLE_EQ(fast.row, slow.row);
+    EXPECT_DOUBLE_EQ(fast.col, slow.col);
+  }
+}
+
 // a block whose mask holds a hole where the view shows the table grey (stacked letters whose
 // holes line up): the grasp leaves the hole for the block's own pixels; a block without grey, or
 // with a grey speckle of its texture, keeps its whole mask
