@@ -42,8 +42,8 @@ void FloodIsland(const Mask& fg, cv::Mat1b& state, double limit, cv::Point seed,
       kept = true;
       break;
     }
-    for (cv::Point q : {p + cv::Point(-1, 0), p + cv::Point(1, 0), p + cv::Point(0, -1),
-                        p + cv::Point(0, 1)}) {
+    for (cv::Point q :
+         {p + cv::Point(-1, 0), p + cv::Point(1, 0), p + cv::Point(0, -1), p + cv::Point(0, 1)}) {
       if (fg.at<uint8_t>(q) != 0 || state(q) == kSpeckle) continue;
       if (state(q) == kKept || static_cast<double>(flooded.size()) + 1 > limit) {
         kept = true;
