@@ -6,7 +6,7 @@
 // Nothing may be fetched from anywhere but the server. Writes a screenshot.
 //
 //   node check_looking_again.mjs http://127.0.0.1:PORT/ SHOT.png
-import { checker, openPage } from './lib/browser.mjs';
+import { checker, chooseEpisode, openPage, saveScreenshot } from './lib/browser.mjs';
 
 const [url, shot] = process.argv.slice(2);
 if (!url || !shot) {
@@ -26,11 +26,7 @@ const { browser, page, offsite } = await openPage(url, {
 });
 try {
   page.on('pageerror', (e) => check(false, `the page raised no error (${e.message})`));
-  await page.waitForSelector('body[data-ready="yes"]');
-  await page.selectOption('#task', 'visual_manipulation');
-  await page.selectOption('#level', 'L1');
-  await page.fill('#seed', '2');
-  await page.locator('#seed').blur();
+  await chooseEpisode(page, { task: 'visual_manipulation', level: 'L1', seed: 2 });
   await page.waitForFunction(() => document.getElementById('instruction').value !== '');
   await page.fill('#program', '');
   await page.click('#run');
@@ -65,9 +61,7 @@ try {
     document.getElementById('looking').closest('.col') === document.getElementById('program').closest('.col'));
   check(beside, 'the looking again is shown beside the program');
   check(offsite.length === 0, `nothing was fetched from the network${offsite.length ? ' (' + offsite.join(', ') + ')' : ''}`);
-  await page.evaluate(() => window.scrollTo(0, 0));
-  await page.screenshot({ path: shot, fullPage: true });
-  console.log(`wrote ${shot}`);
+  await saveScreenshot(page, shot);
 } finally {
   await browser.close();
 }

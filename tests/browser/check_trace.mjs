@@ -6,7 +6,7 @@
 //   node check_trace.mjs DIR/index.html SCREENSHOT.png
 import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
-import { checker, openPage, imageStates } from './lib/browser.mjs';
+import { checker, openPage, imageStates, saveScreenshot } from './lib/browser.mjs';
 
 const [pagePath, screenshot] = process.argv.slice(2);
 if (!pagePath || !screenshot) {
@@ -48,9 +48,7 @@ try {
   const outcome = (await page.locator('#outcome').textContent()) ?? '';
   check(outcome.startsWith('failure: '), `the page gives the failure: "${outcome}"`);
 
-  await page.evaluate(() => window.scrollTo(0, 0));
-  await page.screenshot({ path: screenshot, fullPage: true });
-  console.log(`wrote ${screenshot}`);
+  await saveScreenshot(page, screenshot);
 } finally {
   await browser.close();
 }

@@ -7,7 +7,7 @@
 // each outcome.
 //
 //   node check_web_ui.mjs http://127.0.0.1:PORT/ CLICKS SUCCESS.png FAILURE.png
-import { checker, openPage } from './lib/browser.mjs';
+import { checker, chooseEpisode, openPage, saveScreenshot } from './lib/browser.mjs';
 
 const [url, clicksJson, successShot, failureShot] = process.argv.slice(2);
 if (!url || !clicksJson || !successShot || !failureShot) {
@@ -27,12 +27,7 @@ const { browser, page, offsite } = await openPage(url, {
 });
 try {
   page.on('pageerror', (e) => check(false, `the page raised no error (${e.message})`));
-  await page.waitForSelector('body[data-ready="yes"]');
-  await page.selectOption('#task', 'visual_manipulation');
-  await page.selectOption('#level', 'L1');
-  await page.fill('#seed', '3');
-  // leaving the field is what makes a browser say it changed, as when a person tabs away
-  await page.locator('#seed').blur();
+  await chooseEpisode(page, { task: 'visual_manipulation', level: 'L1', seed: 3 });
   await page.selectOption('#modality', 'pointing');
   await page.waitForFunction(() => document.getElementById('instruction').value === 'Put this object into that one.');
   check(true, 'the pointing instruction is shown');
@@ -67,9 +62,7 @@ try {
     const trace = await page.getAttribute('#trace-link', 'href');
     const traceStatus = await page.evaluate(async (href) => (await fetch(href)).status, trace);
     check(traceStatus === 200, `the trace page ${trace} is served (${traceStatus})`);
-    await page.evaluate(() => window.scrollTo(0, 0));
-    await page.screenshot({ path: shot, fullPage: true });
-    console.log(`wrote ${shot}`);
+    await saveScreenshot(page, shot);
     return outcome;
   }
 

@@ -42,6 +42,23 @@ export async function openPage(url, { allowedHost = null, viewport = { width: 12
   return { browser, page, offsite };
 }
 
+// waits for the web UI to be ready, then chooses an episode in its form; leaving the seed field
+// is what makes a browser say it changed, as when a person tabs away
+export async function chooseEpisode(page, { task, level, seed }) {
+  await page.waitForSelector('body[data-ready="yes"]');
+  await page.selectOption('#task', task);
+  await page.selectOption('#level', level);
+  await page.fill('#seed', String(seed));
+  await page.locator('#seed').blur();
+}
+
+// the whole page from its top, into `path`
+export async function saveScreenshot(page, path) {
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.screenshot({ path, fullPage: true });
+  console.log(`wrote ${path}`);
+}
+
 // every <img> of the page: its src and whether it loaded (complete, naturalWidth > 0)
 export async function imageStates(page) {
   return page.$$eval('img', (imgs) =>
