@@ -72,7 +72,6 @@ def places_in(masks, zone, line):
     return rows
 
 
-
 # the objects not to sweep that reach across the zone's open side or lie less than 1.5 cm past it,
 # where a corner of theirs may count as in the zone (what lies wholly inside is swept already or
 # a piece of the zone and the line), and for each the places 5, 8 or 12 cm past that side (the
