@@ -20,12 +20,13 @@ constexpr Vec3 kSunDirection{0.35, 0.25, -1};
 // The sun's shadow map covers a square of +-kShadowClip metres (across its rays) around the
 // workspace centre. Every table point either camera sees lies within 0.62 m of the centre across
 // the rays (the far corners of the front view); outside the map a point would take the edge's
-// depth and could come out shadowed. 1024 texels over 1.5 m are 1.46 mm each, under half a
-// scale-1 pixel (3.9 mm). Drawing the map is most of an RGB image's cost: the 2048 texels over
-// 3 m this replaces had the same texel size and grid, and made an observation of both views
-// 5.6 ms instead of 3.3.
+// depth and could come out shadowed. 512 texels over 1.5 m are 2.9 mm each, under a scale-1
+// pixel (3.9 mm), so a shadow's edge is no blockier than the image's own pixels. Drawing the map
+// is most of an RGB image's cost: 1024 texels (1.46 mm) made a t01 episode's drawing 2.45 ms
+// instead of 2.08 (medians of 300), and the 2048 texels over 3 m before that made an observation
+// of both views 5.6 ms instead of 3.3.
 constexpr double kShadowClip = 0.75;
-constexpr int kShadowMapSize = 1024;
+constexpr int kShadowMapSize = 512;
 
 // Room for contacts. Multi-part catalogue objects resting on the table or in a base make up to
 // 136 contacts, at most 3.7 per geom (measured over oracle episodes of the six tasks), and
