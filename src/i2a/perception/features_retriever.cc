@@ -1,5 +1,6 @@
 #include "i2a/perception/features_retriever.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "i2a/perception/descriptors.h"
@@ -35,6 +36,36 @@ double ShapeOnlySimilarity(const Descriptor& query, const Descriptor& d) {
   if (d.empty) return 0;
   double s = OutlineSimilarity(query.shape, d.shape);
   return s < kImageFloor ? 0 : s;
+}
+
+// A steeply tilted object seen from above is foreshortened, shows its sides, or is seen only in
+// part where it leans against a bowl's wall: its outline is unlike the upright image and no crop
+// scores. Its hues stay (lightness changes with the tilt's shading, hue and saturation do not):
+// when no crop scores, the crop whose hues alone are clearly the query's is taken, and only
+// when no other crop's hues come near (a look-alike is refused, not guessed between).
+constexpr double kTiltedHueFloor = 0.7, kTiltedHueMargin = 0.1;
+
+// the scores with the one crop whose hues clearly are the query's given the lowest score that
+// still matches; unchanged when any crop scores, or when no crop's hues stand out
+void MatchTiltedByHue(const Descriptor& query, const std::vector<Descriptor>& crops,
+                      std::vector<double>& scores) {
+  if (std::any_of(scores.begin(), scores.end(), [](double s) { return s > 0; })) return;
+  int best = -1;
+  double best_hue = 0, second_hue = 0;
+  for (int i = 0; i < static_cast<int>(crops.size()); ++i) {
+    if (crops[i].empty) continue;
+    double hue = ChromaSimilarity(query.colour, crops[i].colour);
+    if (hue > best_hue) {
+      second_hue = best_hue;
+      best_hue = hue;
+      best = i;
+    } else {
+      second_hue = std::max(second_hue, hue);
+    }
+  }
+  if (best >= 0 && best_hue >= kTiltedHueFloor && best_hue - second_hue >= kTiltedHueMargin) {
+    scores[best] = kImageFloor;
+  }
 }
 
 // the look of a texture nearest in size to an object of `area` pixels (scale 1)
@@ -82,6 +113,8 @@ class FeaturesRetriever : public Retriever {
     for (const Descriptor& d : described) {
       scores.push_back(shape_only ? ShapeOnlySimilarity(q, d) : ImageSimilarity(q, d));
     }
+    // a shape-only query has no hues to go by
+    if (!shape_only) MatchTiltedByHue(q, described, scores);
     return scores;
   }
 

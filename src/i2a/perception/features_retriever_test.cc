@@ -244,6 +244,32 @@ TEST(FeaturesRetriever, NeverReturnsAnExcludedCropEvenWhenScoresAreClose) {
   EXPECT_EQ(Retrieve(*r, crops, Query::Text("the orange cross"), {0, 1}), 2);
 }
 
+// `crop` squeezed across to `factor` of its width, as an object tilted steeply away from the
+// top camera is foreshortened
+Crop Foreshortened(Crop crop, double factor) {
+  cv::Size size(std::max(1, static_cast<int>(crop.mask.cols * factor)), crop.mask.rows);
+  cv::resize(crop.image, crop.image, size, 0, 0, cv::INTER_NEAREST);
+  cv::resize(crop.mask, crop.mask, size, 0, 0, cv::INTER_NEAREST);
+  crop.box.width = size.width;
+  return crop;
+}
+
+// a letter tilted so steeply that its outline is unlike its upright image is found by its hues
+// when no other object's hues come near, and refused when another object shares them
+TEST(FeaturesRetriever, FindsASteeplyTiltedObjectByItsHuesOnlyWhenTheyAreUnambiguous) {
+  Crop query = Drawn("letter A", "red", 0, 64, 64);
+  std::vector<Crop> crops = {Drawn("bowl", "blue", 0, 40, 40), Drawn("bowl", "green", 0, 40, 120),
+                             Drawn("block", "yellow", 0.5, 90, 200),
+                             Foreshortened(Drawn("letter A", "red", 1.2, 90, 60), 0.25)};
+  auto r = MakeFeaturesRetriever();
+  EXPECT_EQ(Retrieve(*r, crops, Query::Image(query)), 3);
+  // its outline alone matches no crop: the hues chose it
+  Descriptor q = Describe(query), tilted = Describe(crops[3]);
+  EXPECT_LT(ShapeSimilarity(q.shape, tilted.shape, true), 0.01);
+  crops.push_back(Drawn("bowl", "red", 0, 90, 140));
+  EXPECT_THROW(Retrieve(*r, crops, Query::Image(query)), NoMatch);
+}
+
 TEST(FeaturesRetriever, SaysWhenNothingMatches) {
   std::vector<Crop> crops = {Drawn("heart", "red", 0, 40, 40), Drawn("block", "red", 0, 64, 128)};
   auto r = MakeFeaturesRetriever();
