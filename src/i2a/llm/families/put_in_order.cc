@@ -1,7 +1,8 @@
 // put_in_order (17): an object into one base then another, then (maybe) back into the one it
 // started in; picking at a base's location takes the object lying in it. Its verify() looks
 // again for the object inside the base it should end in (for a restore, the one it started in,
-// or the place it lay when main() saw no base holding it).
+// or the place it lay when main() saw no base holding it), and says not done when a pick held
+// nothing (for a restore, an object that never moved lies in its last base).
 #include "i2a/llm/families/family_specs.h"
 
 namespace i2a::llm {
@@ -9,7 +10,7 @@ namespace i2a::llm {
 // back to the centre of the base it started in, not to where the object lay (one leaning on a
 // bowl's wall lay off the centre); to where it lay when no base was seen holding it
 std::string RestoreSlot(bool restore) {
-  return restore ? "    # back into its start base (or where it lay)\n"
+  return restore ? "    # back into its start base\n"
                    "    home = Pixel2Loc(obj=seen.setdefault('start', masks[dragged_obj]), "
                    "masks=masks)\n"
                    "    actions.append(PickPlace(pick=loc2, place=home, bounds=BOUNDS))"
@@ -27,12 +28,12 @@ std::vector<Example> Examples(const std::string& modality) {
   if (modality == "text") {
     return {{Family::kPutInOrder,
              Naming::kQuery,
-             "Put the polka dot block into the cyan container then the wooden container. "
-             "Finally restore it into its original container.",
+             "Put the polka dot block into the cyan bowl then the wooden bowl. Finally restore "
+             "it into its original container.",
              0,
              {{"dragged_obj", "'the polka dot block'"},
-              {"base_obj_1", "'the cyan container'"},
-              {"base_obj_2", "'the wooden container'"},
+              {"base_obj_1", "'the cyan bowl'"},
+              {"base_obj_2", "'the wooden bowl'"},
               {"restore", RestoreSlot(true)},
               {"last_base", LastBaseSlot(true)}}}};
   }

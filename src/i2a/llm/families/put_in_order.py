@@ -22,6 +22,7 @@ def <<function>>() -> dict:
                PickPlace(pick=loc1, place=loc2, bounds=BOUNDS)]
 <<restore>>
     info = RobotExecution(action=actions)
+    seen['held'] = info['success']
     if not info['success']:
         SaveFailureImage()
     return info
@@ -36,6 +37,6 @@ def <<verify>>() -> dict:
     except ValueError:
         return {'done': False, 'why': 'the object is out of sight'}
 <<last_base>>
-    if IsInside(obj=dragged_obj, base=last, masks=masks):
+    if seen['held'] and IsInside(obj=dragged_obj, base=last, masks=masks):
         return {'done': True, 'why': 'in its last base'}
     return {'done': False, 'why': 'not in its last base'}

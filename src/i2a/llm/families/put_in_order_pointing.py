@@ -24,6 +24,7 @@ def <<function>>() -> dict:
                PickPlace(pick=loc1, place=loc2, bounds=BOUNDS)]
 <<restore>>
     info = RobotExecution(action=actions)
+    seen['held'] = info['success']
     if not info['success']:
         SaveFailureImage()
     return info
@@ -31,7 +32,6 @@ def <<function>>() -> dict:
 def <<verify>>() -> dict:
     """Is the object in its last base?"""
     image = GetObsImage(obs)
-    # every object in view (points=[]), not only what the clicks fall on
     masks = SAM(image=image, points=[])
     objs, masks = ImageCrop(image=image, masks=masks)
     try:
@@ -39,6 +39,6 @@ def <<verify>>() -> dict:
     except ValueError:
         return {'done': False, 'why': 'the object is out of sight'}
 <<last_base>>
-    if IsInside(obj=dragged_obj, base=last, masks=masks):
+    if seen['held'] and IsInside(obj=dragged_obj, base=last, masks=masks):
         return {'done': True, 'why': 'in its last base'}
     return {'done': False, 'why': 'not in its last base'}
