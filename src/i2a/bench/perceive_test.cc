@@ -103,6 +103,21 @@ TEST(ClassicSegmenter, EpisodesWithTheDraggedObjectInsideAContainer) {
   }
 }
 
+TEST(ClassicSegmenter, EpisodesWithALetterLeaningOnItsBasesWallWithoutAStep) {
+  // task 17 scenes where the letter leans on a square's inner edge or a bowl's wall and meets
+  // it at the same height, so that no step parts the two: the base's regular profile (a flat
+  // top, a wall the same all round) tells the letter from it
+  auto segmenter = perception::MakeSegmenter("classic");
+  auto retriever = perception::MakeRetriever("oracle");
+  PerceiveOptions o;
+  for (int seed : {2929, 3262, 3358}) {
+    PerceiveEpisode e =
+        EvaluateEpisode(o, *segmenter, *retriever, "pick_in_order_then_restore", "L1", seed);
+    EXPECT_EQ(e.counts.matched, e.counts.objects) << "seed " << seed;
+    EXPECT_GE(e.counts.iou_sum / e.counts.objects, 0.85) << "seed " << seed;
+  }
+}
+
 TEST(ClassicSegmenter, HeightTellsAnObjectOfItsBasesOwnLookFromIt) {
   // an object in or on each kind of base, of the base's own texture and of a look-alike one (the
   // same colours, or dots on the same ground), where colours cannot tell them apart; the depth
@@ -154,12 +169,16 @@ TEST(ClassicSegmenter, HeightTellsAnObjectInASquaresHoleFromTheSquare) {
 }
 
 TEST(ClassicSegmenter, HeightLeavesObjectsOnTheTableAndEmptyBasesWhole) {
-  // nothing stands on an empty bowl, container, pan or pallet: each base is one mask, and
-  // objects side by side on the table keep their own masks
+  // nothing stands on an empty bowl, container, pan, pallet, square or frame: each base is one
+  // mask, and objects side by side on the table keep their own masks
   ExpectObjects({{"bowl", "cyan", 0.4, -0.25},
                  {"container", "purple", 0.4, 0.25},
                  {"pallet", "wooden", 0.65, -0.25},
                  {"pan", "red swirl", 0.62, 0.2}},
+                0.85, true);
+  ExpectObjects({{"square", "tiger", 0.4, -0.2},
+                 {"frame", "granite", 0.4, 0.2},
+                 {"bowl", "rainbow", 0.65, 0.0, 0.7}},
                 0.85, true);
   ExpectObjects({{"block", "red", 0.5, -0.2}, {"block", "blue", 0.5, -0.13}}, 0.85, true);
 }

@@ -147,6 +147,127 @@ bool IsRing(const Mask& surface, int area) {
   return whole - area > kMaxHole * whole;
 }
 
+// The base's regular profile: a frame's top is flat, the same everywhere, and a bowl's wall and
+// floor, seen from above, are the same at every turn round its centre; an object leaning on the
+// base where the two meet without a step is what breaks that regularity. Each pixel's height is
+// compared with the median height of the piece (flat) or of the piece's pixels at its distance
+// from the centre (round: most of every ring is the base); the largest patch kStep off it is the
+// object when it is object-sized, the rest of the piece follows the profile (a container's walls
+// and floor follow neither), and it is not the base's own rim (a ring, or most of the piece's
+// outer outline). Empty otherwise.
+constexpr double kMinRegular = 0.9;
+
+enum class Profile { kFlat, kRound };
+
+// the depth each pixel of the piece would have on the profile
+cv::Mat1f ProfileDepth(const cv::Mat1b& piece, const cv::Mat1f& depth, Profile profile) {
+  cv::Moments m = cv::moments(piece, true);
+  cv::Point2d centre(m.m10 / m.m00, m.m01 / m.m00);
+  cv::Mat1i ring = cv::Mat1i::zeros(piece.size());
+  std::vector<std::vector<float>> rings;
+  for (int r = 0; r < piece.rows; ++r) {
+    for (int c = 0; c < piece.cols; ++c) {
+      if (!piece(r, c)) continue;
+      int k =
+          profile == Profile::kFlat ? 0 : static_cast<int>(std::hypot(c - centre.x, r - centre.y));
+      ring(r, c) = k;
+      if (k >= static_cast<int>(rings.size())) rings.resize(k + 1);
+      rings[k].push_back(depth(r, c));
+    }
+  }
+  std::vector<float> median(rings.size(), 0);
+  for (size_t k = 0; k < rings.size(); ++k) {
+    if (rings[k].empty()) continue;
+    auto mid = rings[k].begin() + rings[k].size() / 2;
+    std::nth_element(rings[k].begin(), mid, rings[k].end());
+    median[k] = *mid;
+  }
+  cv::Mat1f expected = cv::Mat1f::zeros(piece.size());
+  for (int r = 0; r < piece.rows; ++r) {
+    for (int c = 0; c < piece.cols; ++c) {
+      if (piece(r, c)) expected(r, c) = median[ring(r, c)];
+    }
+  }
+  return expected;
+}
+
+// the table round a piece whose box has a border of table round it (not the piece's holes)
+cv::Mat1b OuterTable(const cv::Mat1b& padded) {
+  cv::Mat1b table = padded == 0;
+  cv::floodFill(table, cv::Point(0, 0), 128, nullptr, 0, 0, 4);
+  return table == 128;
+}
+
+// the largest patch of the piece kStep off `profile`, when it may be an object on a regular base
+Mask OffProfile(const cv::Mat1b& piece, const cv::Mat1f& depth, Profile profile, double scale) {
+  cv::Mat1f expected = ProfileDepth(piece, depth, profile);
+  cv::Mat1b off = cv::Mat1b::zeros(piece.size());
+  int area = 0, regular = 0;
+  for (int r = 0; r < piece.rows; ++r) {
+    for (int c = 0; c < piece.cols; ++c) {
+      if (!piece(r, c)) continue;
+      area++;
+      // nearer the camera is higher; a round base's own pixels lie below the profile where the
+      // centre is a pixel off, an object above it
+      float above = expected(r, c) - depth(r, c);
+      float away = profile == Profile::kFlat ? std::abs(above) : above;
+      if (away >= kStep) off(r, c) = 255;
+      regular += std::abs(above) < kStep;
+    }
+  }
+  cv::Mat1i labels;
+  cv::Mat stats, centroids;
+  int n = cv::connectedComponentsWithStats(off, labels, stats, centroids, 4, CV_32S);
+  int best = 0;
+  for (int l = 1; l < n; ++l) {
+    if (!best || stats.at<int>(l, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) {
+      best = l;
+    }
+  }
+  if (!best) return {};
+  int patch = stats.at<int>(best, cv::CC_STAT_AREA);
+  if (patch < kMinArea * scale * scale || patch > kMaxShare * area) return {};
+  if (regular < kMinRegular * (area - patch)) return {};
+  Mask object = labels == best;
+  // the base's rim: a ring, or a patch bordering the table round the piece along most of the
+  // piece's outer outline
+  if (IsRing(object, patch)) return {};
+  cv::Mat1b padded_piece, padded_object, grown, edge;
+  cv::copyMakeBorder(piece, padded_piece, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::copyMakeBorder(object, padded_object, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::Mat1b table = OuterTable(padded_piece);
+  cv::dilate(padded_object, grown, cv::Mat());
+  cv::dilate(padded_piece, edge, cv::Mat());
+  int rim = 0, touching = 0;
+  for (int r = 0; r < table.rows; ++r) {
+    for (int c = 0; c < table.cols; ++c) {
+      if (!table(r, c) || !edge(r, c)) continue;
+      rim++;
+      touching += grown(r, c) > 0;
+    }
+  }
+  if (touching > kMaxRimShare * rim) return {};
+  return object;
+}
+
+Mask RidgeOffRegularProfile(const cv::Mat1b& piece, const cv::Mat1f& depth, double scale) {
+  if (cv::countNonZero(piece) == 0) return {};
+  Mask flat = OffProfile(piece, depth, Profile::kFlat, scale);
+  return flat.empty() ? OffProfile(piece, depth, Profile::kRound, scale) : flat;
+}
+
+// the base and the patch breaking its regular profile, when no surface stood clear of it
+std::vector<Mask> SplitByRadialProfile(const Mask& component, cv::Rect box, const cv::Mat1b& piece,
+                                       const cv::Mat1f& depth, double scale) {
+  Mask ridge = RidgeOffRegularProfile(piece, depth, scale);
+  if (ridge.empty()) return {};
+  Mask object = Mask::zeros(component.size(), CV_8UC1);
+  ridge.copyTo(object(box));
+  Mask base = component.clone();
+  base.setTo(0, object);
+  return {base, object};
+}
+
 }  // namespace
 
 std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth) {
@@ -156,7 +277,7 @@ std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth) {
   cv::Mat1f d = depth(box);
   cv::Mat1i label;
   int count = LabelSurfaces(piece, d, label);
-  if (count < 2) return {};
+  if (count < 2) return SplitByRadialProfile(component, box, piece, d, scale);
   std::vector<Outline> outlines = MeasureOutlines(piece, WideHoles(piece, scale), d, label, count);
   double area = cv::countNonZero(piece);
   int rim = 0;  // the piece's outer outline: every surface's border with the table round it
@@ -176,7 +297,7 @@ std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth) {
     base.setTo(0, object);
     parts.push_back(object);
   }
-  if (parts.empty()) return {};
+  if (parts.empty()) return SplitByRadialProfile(component, box, piece, d, scale);
   parts.insert(parts.begin(), base);
   return parts;
 }
