@@ -156,6 +156,9 @@ bool IsRing(const Mask& surface, int area) {
 // and floor follow neither), and it is not the base's own rim (a ring, or most of the piece's
 // outer outline). Empty otherwise.
 constexpr double kMinRegular = 0.9;
+// an object leaning inside the base borders the table round the piece along at most this share
+// of its outer outline (a pan's rim, higher than its flat floor, along much more)
+constexpr double kMaxLeaningRimShare = 0.15;
 
 enum class Profile { kFlat, kRound };
 
@@ -229,8 +232,8 @@ Mask OffProfile(const cv::Mat1b& piece, const cv::Mat1f& depth, Profile profile,
   if (patch < kMinArea * scale * scale || patch > kMaxShare * area) return {};
   if (regular < kMinRegular * (area - patch)) return {};
   Mask object = labels == best;
-  // the base's rim: a ring, or a patch bordering the table round the piece along most of the
-  // piece's outer outline
+  // the base's rim: a ring, or a patch bordering the table round the piece along more than a
+  // leaning object does
   if (IsRing(object, patch)) return {};
   cv::Mat1b padded_piece, padded_object, grown, edge;
   cv::copyMakeBorder(piece, padded_piece, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
@@ -246,7 +249,7 @@ Mask OffProfile(const cv::Mat1b& piece, const cv::Mat1f& depth, Profile profile,
       touching += grown(r, c) > 0;
     }
   }
-  if (touching > kMaxRimShare * rim) return {};
+  if (touching > kMaxLeaningRimShare * rim) return {};
   return object;
 }
 
