@@ -42,8 +42,12 @@ double ShapeOnlySimilarity(const Descriptor& query, const Descriptor& d) {
 // part where it leans against a bowl's wall: its outline is unlike the upright image and no crop
 // scores. Its hues stay (lightness changes with the tilt's shading, hue and saturation do not):
 // when no crop scores, the crop whose hues alone are clearly the query's is taken, and only
-// when no other crop's hues come near (a look-alike is refused, not guessed between).
+// when no other crop's hues come near (a look-alike is refused, not guessed between). It shows
+// from a sixth of its upright area (its top foreshortened, or the part of it not merged with
+// the wall it leans on) to three times it (with its side faces): a crop of another size is another
+// object (a small block of a line's colours, when the line is out of sight).
 constexpr double kTiltedHueFloor = 0.7, kTiltedHueMargin = 0.1;
+constexpr double kTiltedMinArea = 0.15, kTiltedMaxArea = 3;
 
 // the scores with the one crop whose hues clearly are the query's given the lowest score that
 // still matches; unchanged when any crop scores, or when no crop's hues stand out
@@ -54,6 +58,8 @@ void MatchTiltedByHue(const Descriptor& query, const std::vector<Descriptor>& cr
   double best_hue = 0, second_hue = 0;
   for (int i = 0; i < static_cast<int>(crops.size()); ++i) {
     if (crops[i].empty) continue;
+    double area = crops[i].shape.area / query.shape.area;
+    if (area < kTiltedMinArea || area > kTiltedMaxArea) continue;
     double hue = ChromaSimilarity(query.colour, crops[i].colour);
     if (hue > best_hue) {
       second_hue = best_hue;

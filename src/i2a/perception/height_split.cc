@@ -259,18 +259,6 @@ Mask RidgeOffRegularProfile(const cv::Mat1b& piece, const cv::Mat1f& depth, doub
   return flat.empty() ? OffProfile(piece, depth, Profile::kRound, scale) : flat;
 }
 
-// the base and the patch breaking its regular profile, when no surface stood clear of it
-std::vector<Mask> SplitByRadialProfile(const Mask& component, cv::Rect box, const cv::Mat1b& piece,
-                                       const cv::Mat1f& depth, double scale) {
-  Mask ridge = RidgeOffRegularProfile(piece, depth, scale);
-  if (ridge.empty()) return {};
-  Mask object = Mask::zeros(component.size(), CV_8UC1);
-  ridge.copyTo(object(box));
-  Mask base = component.clone();
-  base.setTo(0, object);
-  return {base, object};
-}
-
 }  // namespace
 
 std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth) {
@@ -280,7 +268,7 @@ std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth) {
   cv::Mat1f d = depth(box);
   cv::Mat1i label;
   int count = LabelSurfaces(piece, d, label);
-  if (count < 2) return SplitByRadialProfile(component, box, piece, d, scale);
+  if (count < 2) return {};
   std::vector<Outline> outlines = MeasureOutlines(piece, WideHoles(piece, scale), d, label, count);
   double area = cv::countNonZero(piece);
   int rim = 0;  // the piece's outer outline: every surface's border with the table round it
@@ -300,9 +288,21 @@ std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth) {
     base.setTo(0, object);
     parts.push_back(object);
   }
-  if (parts.empty()) return SplitByRadialProfile(component, box, piece, d, scale);
+  if (parts.empty()) return {};
   parts.insert(parts.begin(), base);
   return parts;
+}
+
+std::vector<Mask> SplitByRegularProfile(const Mask& component, const cv::Mat& depth) {
+  cv::Rect box = cv::boundingRect(component);
+  cv::Mat1b piece = component(box);
+  Mask ridge = RidgeOffRegularProfile(piece, depth(box), component.rows / kBaseRows);
+  if (ridge.empty()) return {};
+  Mask object = Mask::zeros(component.size(), CV_8UC1);
+  ridge.copyTo(object(box));
+  Mask base = component.clone();
+  base.setTo(0, object);
+  return {base, object};
 }
 
 }  // namespace i2a::perception

@@ -5,6 +5,7 @@
 //
 //   std::vector<Mask> parts = perception::SplitByHeight(component, depth);
 //   // empty: nothing stands on the piece; else parts[0] is the base, then each object on it
+//   if (parts.empty()) parts = perception::SplitByRegularProfile(component, depth);
 #pragma once
 
 #include <vector>
@@ -17,5 +18,10 @@ namespace i2a::perception {
 // `depth` (CV_32FC1, metres from a camera looking straight down, the mask's size); empty when no
 // object stands on the piece
 std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth);
+
+// the base and an object leaning on it where the two meet with no step (so that SplitByHeight
+// and colours found nothing), from how the object breaks the base's regular profile: a flat
+// top, or heights the same at every turn round the piece's centre; empty when nothing does
+std::vector<Mask> SplitByRegularProfile(const Mask& component, const cv::Mat& depth);
 
 }  // namespace i2a::perception

@@ -824,6 +824,11 @@ std::vector<Mask> SplitComponent(const Image& rgb, const Mask& component, const 
   if (objects.empty()) {
     objects = ObjectsSideBySide(p, scale, holder && !depth.empty() ? depth(p.box) : cv::Mat());
   }
+  if (objects.empty() && holder && !depth.empty()) {
+    // an object leaning on its base with no step and none of its own colours' edges
+    std::vector<Mask> by_profile = SplitByRegularProfile(component, depth);
+    if (!by_profile.empty()) return by_profile;
+  }
   if (objects.empty()) return {component};
   for (Mask& o : objects) o = Place(o, p.box, rgb.size());
   return objects;
