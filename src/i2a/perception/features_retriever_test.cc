@@ -266,8 +266,12 @@ TEST(FeaturesRetriever, FindsASteeplyTiltedObjectByItsHuesOnlyWhenTheyAreUnambig
   // its outline alone matches no crop: the hues chose it
   Descriptor q = Describe(query), tilted = Describe(crops[3]);
   EXPECT_LT(ShapeSimilarity(q.shape, tilted.shape, true), 0.01);
-  crops.push_back(Drawn("bowl", "red", 0, 90, 140));
+  // another tilted object of the letter's hues: refused, not guessed between
+  crops.push_back(Foreshortened(Drawn("letter V", "red", 0.4, 40, 200), 0.3));
   EXPECT_THROW(Retrieve(*r, crops, Query::Image(query)), NoMatch);
+  // a red bowl, many times the letter's size, is another object: the tilted letter is taken
+  crops.back() = Drawn("bowl", "red", 0, 90, 140);
+  EXPECT_EQ(Retrieve(*r, crops, Query::Image(query)), 3);
 }
 
 TEST(FeaturesRetriever, SaysWhenNothingMatches) {
