@@ -63,8 +63,8 @@ world::ActionResult ActShown(tasks::Episode& episode, const world::Action& actio
     throw;
   }
   w.set_motion_hook({});
-  const world::Observation& after = w.Observe();
-  observer->Executed({action, result, after.top.rgb, after.front.rgb});
+  observer->Executed(
+      {action, result, w.ObserveRgb(world::ViewName::kTop), w.ObserveRgb(world::ViewName::kFront)});
   return result;
 }
 
@@ -72,28 +72,30 @@ void ShowStart(tasks::Episode& episode, EpisodeObserver* observer,
                const std::vector<api::Template>& prompt,
                const std::vector<perception::Point>& clicks) {
   if (!observer) return;
-  const world::Observation& now = episode.world().Observe();
-  observer->Started(
-      {now.top.rgb, now.front.rgb, &episode.world().camera(world::ViewName::kTop), prompt, clicks});
+  world::World& w = episode.world();
+  observer->Started({w.ObserveRgb(world::ViewName::kTop), w.ObserveRgb(world::ViewName::kFront),
+                     &w.camera(world::ViewName::kTop), prompt, clicks});
 }
 
-EpisodeRobot::EpisodeRobot(tasks::Episode& episode, EpisodeObserver* observer)
-    : episode_(episode), observer_(observer), labels_(SceneLabels(episode.spec().scene)) {}
+EpisodeRobot::EpisodeRobot(tasks::Episode& episode, EpisodeObserver* observer, bool truth)
+    : episode_(episode),
+      observer_(observer),
+      labels_(SceneLabels(episode.spec().scene)),
+      truth_(truth) {}
 
-perception::Frame EpisodeRobot::Observe() {
+perception::Frame EpisodeRobot::Look(world::ViewName view) {
   Stopwatch t;
-  const world::View& top = episode_.world().Observe(world::ViewName::kTop);
-  const cv::Mat& depth = episode_.world().ObserveTopDepth();
+  world::World& w = episode_.world();
+  perception::Frame f{w.ObserveRgb(view), {}, labels_};
+  if (view == world::ViewName::kTop) f.depth = w.ObserveTopDepth();
+  if (truth_) f.truth = w.Observe(view).segmentation;
   render_ms_ += t.ElapsedMs();
-  return {top.rgb, top.segmentation, labels_, depth};
+  return f;
 }
 
-perception::Frame EpisodeRobot::ObserveFront() {
-  Stopwatch t;
-  const world::View& front = episode_.world().Observe(world::ViewName::kFront);
-  render_ms_ += t.ElapsedMs();
-  return {front.rgb, front.segmentation, labels_};
-}
+perception::Frame EpisodeRobot::Observe() { return Look(world::ViewName::kTop); }
+
+perception::Frame EpisodeRobot::ObserveFront() { return Look(world::ViewName::kFront); }
 
 const world::CameraModel& EpisodeRobot::top_camera() const {
   return episode_.world().camera(world::ViewName::kTop);
@@ -115,8 +117,9 @@ api::ExecutionReport EpisodeRobot::Execute(const world::Action& action) {
 
 std::string EpisodeRobot::SaveFailureImage() {
   if (!observer_) return "no trace was asked for (--trace DIR): nothing saved";
-  const world::Observation& now = episode_.world().Observe();
-  return observer_->FailureImage(now.top.rgb, now.front.rgb);
+  world::World& w = episode_.world();
+  return observer_->FailureImage(w.ObserveRgb(world::ViewName::kTop),
+                                 w.ObserveRgb(world::ViewName::kFront));
 }
 
 }  // namespace i2a::agent

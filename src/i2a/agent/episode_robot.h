@@ -16,8 +16,10 @@ namespace i2a::agent {
 
 class EpisodeRobot : public api::Robot {
  public:
-  // `observer` may be null (SaveFailureImage then says nothing was saved)
-  EpisodeRobot(tasks::Episode& episode, EpisodeObserver* observer);
+  // `observer` may be null (SaveFailureImage then says nothing was saved); the frames carry the
+  // ground truth (the segmentation image, drawn for it) only with `truth`, for backends that
+  // read it (perception::Segmenter::reads_truth)
+  EpisodeRobot(tasks::Episode& episode, EpisodeObserver* observer, bool truth = true);
 
   perception::Frame Observe() override;
   perception::Frame ObserveFront() override;
@@ -35,9 +37,13 @@ class EpisodeRobot : public api::Robot {
   const std::vector<std::string>& executed() const { return executed_; }
 
  private:
+  // the current `view`, its ground truth only with truth_
+  perception::Frame Look(world::ViewName view);
+
   tasks::Episode& episode_;
   EpisodeObserver* observer_;
   std::vector<std::string> labels_;
+  bool truth_;
   double world_ms_ = 0, render_ms_ = 0;
   std::vector<std::string> executed_;
 };

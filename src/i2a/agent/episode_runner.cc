@@ -131,7 +131,7 @@ class ProgramRunner {
   RunOutcome Run(const std::string& program, const std::vector<std::string>* images, int attempt) {
     EpisodeObserver* observer = o_.observer.get();
     if (observer) observer->ProgramStarted(attempt);
-    EpisodeRobot robot(episode_, observer);
+    EpisodeRobot robot(episode_, observer, segmenter_->reads_truth() || retriever_->reads_truth());
     api::Api bindings(robot, *segmenter_, *retriever_,
                       {.segment = o_.processing, .clicks = clicks_, .observer = observer});
     script::Interpreter interp;

@@ -321,6 +321,7 @@ std::vector<Mask> KeptOrSegmented(const Frame& frame, const SegmentOptions& opti
 class ClassicSegmenter : public Segmenter {
  public:
   std::string name() const override { return "classic"; }
+  bool reads_truth() const override { return false; }
 
   std::vector<Mask> Segment(const Frame& frame, const SegmentOptions& options) const override {
     if (auto seen = recent_.Find(frame, options)) return std::move(*seen);

@@ -44,6 +44,7 @@ class ClipRetriever : public Retriever {
       : model_(std::move(model)), tokenizer_(std::move(tokenizer)) {}
 
   std::string name() const override { return "clip"; }
+  bool reads_truth() const override { return false; }
 
   std::vector<double> Scores(const std::vector<Crop>& crops, const Query& query) const override {
     // one query at a time: the cache's pointers stay valid while it runs

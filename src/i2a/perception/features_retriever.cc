@@ -71,6 +71,7 @@ class FeaturesRetriever : public Retriever {
  public:
   explicit FeaturesRetriever(const Vocabulary& v) : vocabulary_(v) {}
   std::string name() const override { return "features"; }
+  bool reads_truth() const override { return false; }
   const Vocabulary& vocabulary() const override { return vocabulary_; }
 
   std::vector<double> Scores(const std::vector<Crop>& crops, const Query& query) const override {

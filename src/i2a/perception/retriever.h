@@ -47,6 +47,9 @@ class Retriever {
   // the texture and kind names it knows, among which CLIPClassify and the description of a
   // scene choose; the catalogue's unless it was built with fewer
   virtual const Vocabulary& vocabulary() const { return CatalogueVocabulary(); }
+  // whether it reads the ground truth of a frame's crops (Crop::truth_label): an oracle does,
+  // and a caller may leave the frame's truth out for a backend that does not
+  virtual bool reads_truth() const { return true; }
 };
 
 // "features", "oracle" or "clip" (which loads `files`), the features retriever knowing the

@@ -32,6 +32,7 @@ class SamSegmenter : public Segmenter {
       : model_(std::move(model)), params_(params) {}
 
   std::string name() const override { return "sam"; }
+  bool reads_truth() const override { return false; }
 
   std::vector<Mask> Segment(const Frame& frame, const SegmentOptions& options) const override {
     Image image = Prepared(frame, options);
@@ -41,8 +42,8 @@ class SamSegmenter : public Segmenter {
     double sy = static_cast<double>(e.input_rows) / image.rows;
     std::vector<std::array<float, 2>> points;
     for (const auto& [x, y] : PointGrid(params_.points_per_side)) {
-      points.push_back({static_cast<float>(x * image.cols * sx),
-                        static_cast<float>(y * image.rows * sy)});
+      points.push_back(
+          {static_cast<float>(x * image.cols * sx), static_cast<float>(y * image.rows * sy)});
     }
     std::vector<MaskCandidate> candidates;
     for (size_t first = 0; first < points.size(); first += params_.points_per_batch) {
@@ -80,8 +81,9 @@ class SamSegmenter : public Segmenter {
     Embedded e = Embed(image);
     std::vector<std::array<float, 2>> prompts;
     for (const Point& p : points) {
-      prompts.push_back({static_cast<float>(p.col * static_cast<double>(e.input_cols) / image.cols),
-                         static_cast<float>(p.row * static_cast<double>(e.input_rows) / image.rows)});
+      prompts.push_back(
+          {static_cast<float>(p.col * static_cast<double>(e.input_cols) / image.cols),
+           static_cast<float>(p.row * static_cast<double>(e.input_rows) / image.rows)});
     }
     SamModel::Prediction p = model_->Decode(*e.embedding, prompts);
     // of SAM's masks for each click, the one with the highest predicted IoU
@@ -107,8 +109,7 @@ class SamSegmenter : public Segmenter {
 
  private:
   static Image Prepared(const Frame& frame, const SegmentOptions& options) {
-    return options.preprocess ? RemoveShadows(frame.rgb, EstimateBackground(frame.rgb))
-                              : frame.rgb;
+    return options.preprocess ? RemoveShadows(frame.rgb, EstimateBackground(frame.rgb)) : frame.rgb;
   }
 
   // the small-region area is for a 128-row view and grows with larger ones, as our
@@ -158,14 +159,17 @@ class SamSegmenter : public Segmenter {
 
 cv::Size SamInputSize(cv::Size image, int image_size) {
   double scale = static_cast<double>(image_size) / std::max(image.height, image.width);
-  return {static_cast<int>(image.width * scale + 0.5), static_cast<int>(image.height * scale + 0.5)};
+  return {static_cast<int>(image.width * scale + 0.5),
+          static_cast<int>(image.height * scale + 0.5)};
 }
 
 torchscript::ImageBatch SamPreprocess(const Image& rgb, const SamModel::Info& info) {
   Image resized =
       ResizeLikePillow(rgb, SamInputSize(rgb.size(), info.image_size), PillowFilter::kBilinear);
   int s = info.image_size;
-  torchscript::ImageBatch batch{.n = 1, .height = s, .width = s,
+  torchscript::ImageBatch batch{.n = 1,
+                                .height = s,
+                                .width = s,
                                 .data = std::vector<float>(3 * static_cast<size_t>(s) * s, 0.f)};
   for (int r = 0; r < resized.rows; ++r) {
     for (int c = 0; c < resized.cols; ++c) {

@@ -32,6 +32,9 @@ class Segmenter {
   // the mask of the object under each point, in point order; an empty mask where there is none
   virtual std::vector<Mask> SegmentAt(const Frame& frame, const std::vector<Point>& points,
                                       const SegmentOptions& options) const;
+  // whether it reads a frame's ground truth (Frame::truth): an oracle does, and a caller may
+  // leave the truth out (not draw it) for a backend that does not
+  virtual bool reads_truth() const { return true; }
 };
 
 // "classic", "oracle" or "sam" (which loads `files`); throws InputError listing the names

@@ -1,5 +1,7 @@
 #include "i2a/world/renderer.h"
 
+// glBindFramebuffer and the other entry points past OpenGL 1.3, which libOSMesa exports
+#define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
 
 #include <algorithm>
@@ -242,7 +244,7 @@ Renderer::Renderer(const mjModel* model, std::vector<uint8_t> geom_object, int w
       width_(width),
       height_(height),
       gl_(&ProcessGl()),
-      pixels_(static_cast<size_t>(width) * height * 3) {
+      pixels_(static_cast<size_t>(width) * height * kPixelBytes) {
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
   mjv_defaultCamera(&camera_);
@@ -285,7 +287,18 @@ void Renderer::Draw(bool segment, std::vector<float>* depth) {
   mjrRect viewport{0, 0, width_, height_};
   mjr_render(viewport, &scene_, &context_);
   if (depth) depth->resize(static_cast<size_t>(width_) * height_);
-  mjr_readPixels(pixels_.data(), depth ? depth->data() : nullptr, viewport, &context_);
+  ReadPixels(depth);
+}
+
+void Renderer::ReadPixels(std::vector<float>* depth) {
+  // RGBA, the offscreen buffer's own format: Mesa copies it as it is, where mjr_readPixels's RGB
+  // went through a conversion that cost more than drawing a segmentation image
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, context_.offFBO);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
+  if (depth) glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, depth->data());
+  mjr_restoreBuffer(&context_);
 }
 
 void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* segmentation,
@@ -295,26 +308,30 @@ void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* se
   GlTurn turn(*gl_);
   turn.Check();
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  size_t row_bytes = static_cast<size_t>(width_) * 3;
   if (rgb) {
     std::vector<float> buffer;
     Draw(false, depth ? &buffer : nullptr);
     if (depth) ToMetres(buffer, depth);
     rgb->create(height_, width_, CV_8UC3);
-    // OpenGL rows run bottom-up
     for (int r = 0; r < height_; ++r) {
-      std::memcpy(rgb->ptr(r), pixels_.data() + (height_ - 1 - r) * row_bytes, row_bytes);
+      const uint8_t* src = Row(r);
+      uint8_t* dst = rgb->ptr<uint8_t>(r);
+      for (int c = 0; c < width_; ++c, src += kPixelBytes, dst += 3) {
+        dst[0] = src[0];
+        dst[1] = src[1];
+        dst[2] = src[2];
+      }
     }
   }
   if (segmentation) {
     Draw(true);
     segmentation->create(height_, width_, CV_8UC1);
     for (int r = 0; r < height_; ++r) {
-      const uint8_t* src = pixels_.data() + (height_ - 1 - r) * row_bytes;
+      const uint8_t* src = Row(r);
       uint8_t* dst = segmentation->ptr<uint8_t>(r);
-      for (int c = 0; c < width_; ++c) {
+      for (int c = 0; c < width_; ++c, src += kPixelBytes) {
         // IDCOLOR paints each drawn geom with colour segid + 1 (0 is empty background)
-        int segid = src[3 * c] + (src[3 * c + 1] << 8) + (src[3 * c + 2] << 16) - 1;
+        int segid = src[0] + (src[1] << 8) + (src[2] << 16) - 1;
         uint8_t id = 0;
         if (segid >= 0 && segid < scene_.ngeom && scene_.geoms[segid].objtype == mjOBJ_GEOM) {
           id = geom_object_[scene_.geoms[segid].objid];
@@ -323,6 +340,11 @@ void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* se
       }
     }
   }
+}
+
+const uint8_t* Renderer::Row(int r) const {
+  // OpenGL rows run bottom-up
+  return pixels_.data() + static_cast<size_t>(height_ - 1 - r) * width_ * kPixelBytes;
 }
 
 void Renderer::RenderDepth(const mjData* data, int camera_id, cv::Mat* depth) {

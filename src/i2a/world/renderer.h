@@ -43,6 +43,10 @@ class Renderer {
   // the scene drawn as RGB or as object ids, into pixels_, and its depth buffer into `depth`
   // when given
   void Draw(bool segment, std::vector<float>* depth = nullptr);
+  // the offscreen buffer's colour into pixels_, and its depth buffer into `depth` when given
+  void ReadPixels(std::vector<float>* depth);
+  // row r (top-down) of pixels_
+  const uint8_t* Row(int r) const;
   // OpenGL's depth buffer (bottom-up rows, perspective z in [0, 1]) as metres along the axis
   void ToMetres(const std::vector<float>& buffer, cv::Mat* depth) const;
 
@@ -53,8 +57,9 @@ class Renderer {
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;
-  mjrContext context_;  // the shared objects plus this model's textures and meshes
-  std::vector<uint8_t> pixels_;
+  mjrContext context_;                   // the shared objects plus this model's textures and meshes
+  static constexpr int kPixelBytes = 4;  // RGBA
+  std::vector<uint8_t> pixels_;          // the last image read back, bottom-up rows
 };
 
 // true once this process has made its GL context (a fork made after it copies a context that

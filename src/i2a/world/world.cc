@@ -596,25 +596,38 @@ ActionResult World::Push(const Action& a) {
 }
 
 const View& World::Observe(ViewName view) {
+  ObserveRgb(view);
   bool top = view == ViewName::kTop;
-  bool& valid = top ? top_valid_ : front_valid_;
+  Fresh& fresh = top ? top_fresh_ : front_fresh_;
   View& v = top ? observation_.top : observation_.front;
-  if (!valid) {
-    if (top) {
-      // the depth image comes with the colour pass: a robot's look reads both. Fresh images,
-      // since earlier views may still be held and read
-      View fresh;
-      cv::Mat depth;
-      Draw(data_, top_camera_id_, &fresh.rgb, &fresh.segmentation, &depth);
-      v = fresh;
-      top_depth_ = depth;
-      top_depth_valid_ = true;
-    } else {
-      v = Render(view);
-    }
-    valid = true;
+  if (!fresh.segmentation) {
+    // a fresh image, since earlier views may still be held and read
+    cv::Mat segmentation;
+    Draw(data_, top ? top_camera_id_ : front_camera_id_, nullptr, &segmentation);
+    v.segmentation = segmentation;
+    fresh.segmentation = true;
   }
   return v;
+}
+
+const Image& World::ObserveRgb(ViewName view) {
+  bool top = view == ViewName::kTop;
+  Fresh& fresh = top ? top_fresh_ : front_fresh_;
+  View& v = top ? observation_.top : observation_.front;
+  if (!fresh.rgb) {
+    // the depth image comes with the top view's colour pass: a robot's look reads both. Fresh
+    // images, since earlier views may still be held and read
+    Image rgb;
+    cv::Mat depth;
+    Draw(data_, top ? top_camera_id_ : front_camera_id_, &rgb, nullptr, top ? &depth : nullptr);
+    v = View{rgb, cv::Mat()};
+    if (top) {
+      top_depth_ = depth;
+      top_depth_valid_ = true;
+    }
+    fresh = {.rgb = true, .segmentation = false};
+  }
+  return v.rgb;
 }
 
 const Observation& World::Observe() {
@@ -639,11 +652,11 @@ cv::Mat World::RenderDepth(ViewName view) {
 
 const cv::Mat& World::ObserveTopDepth() {
   if (!top_depth_valid_) {
-    if (top_valid_) {
+    if (top_fresh_.rgb) {
       top_depth_ = RenderDepth(ViewName::kTop);
       top_depth_valid_ = true;
     } else {
-      Observe(ViewName::kTop);
+      ObserveRgb(ViewName::kTop);
     }
   }
   return top_depth_;

@@ -5,6 +5,7 @@
 //   world::World w(scene);                       // builds the model, settles the objects
 //   const world::Observation& obs = w.Observe();  // top/front RGB + object ids, cached
 //   const world::View& top = w.Observe(world::ViewName::kTop);  // only the view needed
+//   const Image& rgb = w.ObserveRgb(world::ViewName::kTop);  // without the segmentation pass
 //   world::ActionResult r = w.Execute(world::Action::Simple({0.5, 0.1}, 0, {0.6, -0.2}, 0));
 //   world::Snapshot s = w.Save();  ...  w.Restore(s);
 //
@@ -103,6 +104,10 @@ class World {
 
   // one view (RGB + segmentation), rendered unless the state is unchanged since it last was
   const View& Observe(ViewName view);
+  // one view's RGB image, rendered unless the state is unchanged since it last was (the top
+  // view's depth image comes with it); its segmentation is drawn only when Observe asks for it,
+  // so a look that reads no ground truth costs one pass
+  const Image& ObserveRgb(ViewName view);
   // both views, each rendered unless the state is unchanged since it last was
   const Observation& Observe();
   // one view, rendered now; for prompt assets and tests
@@ -193,7 +198,10 @@ class World {
             cv::Mat* depth = nullptr);
   // the renderer, made on first use
   class Renderer& renderer();
-  void Invalidate() { top_valid_ = front_valid_ = top_depth_valid_ = false; }
+  void Invalidate() {
+    top_fresh_ = front_fresh_ = {};
+    top_depth_valid_ = false;
+  }
 
   SceneSpec scene_;
   WorldOptions options_;
@@ -209,7 +217,11 @@ class World {
   int top_camera_id_ = -1, front_camera_id_ = -1;
   std::unique_ptr<class Renderer> renderer_;
   Observation observation_;
-  bool top_valid_ = false, front_valid_ = false;  // observation_'s views show the current state
+  // which images of an observation_ view show the current state
+  struct Fresh {
+    bool rgb = false, segmentation = false;
+  };
+  Fresh top_fresh_, front_fresh_;
   cv::Mat top_depth_;
   bool top_depth_valid_ = false;  // top_depth_ shows the current state
   long physics_steps_ = 0;

@@ -288,6 +288,31 @@ TEST(Segmentation, OneViewIsTheSameAsInTheFullObservation) {
   EXPECT_GT(cv::norm(top.segmentation, w.Observe(ViewName::kTop).segmentation, cv::NORM_L1), 0);
 }
 
+TEST(Segmentation, AColourLookDrawsTheSamePixelsAndTheSegmentationComesWhenAskedFor) {
+  SceneSpec scene = Scene({Box("a", 0.4, -0.2), Container(0.6, 0.2)});
+  World w(scene);
+  World fresh(scene);
+  for (ViewName view : {ViewName::kTop, ViewName::kFront}) {
+    Image rgb = w.ObserveRgb(view);
+    View drawn = fresh.Render(view);
+    EXPECT_EQ(cv::norm(rgb, drawn.rgb, cv::NORM_L1), 0);
+    // the segmentation drawn afterwards, for the same state, is the one drawn with the colour
+    const View& observed = w.Observe(view);
+    EXPECT_EQ(cv::norm(observed.segmentation, drawn.segmentation, cv::NORM_L1), 0);
+    EXPECT_EQ(observed.rgb.data, rgb.data);  // the colour image was not drawn again
+  }
+  cv::Mat depth = w.ObserveTopDepth().clone();
+  EXPECT_EQ(cv::norm(depth, fresh.RenderDepth(ViewName::kTop), cv::NORM_L1), 0);
+  // after an action, a colour look shows the new state and a segmentation asked for matches it
+  w.Execute(Action::Simple({0.4, -0.2}, 0, {0.6, 0.2}, 0));
+  fresh.Execute(Action::Simple({0.4, -0.2}, 0, {0.6, 0.2}, 0));
+  Image after = w.ObserveRgb(ViewName::kTop);
+  EXPECT_EQ(cv::norm(after, fresh.Render(ViewName::kTop).rgb, cv::NORM_L1), 0);
+  EXPECT_EQ(cv::norm(w.Observe(ViewName::kTop).segmentation,
+                     fresh.Render(ViewName::kTop).segmentation, cv::NORM_L1),
+            0);
+}
+
 TEST(Depth, TheTopViewMeasuresHeightsFromTheCamera) {
   World w(Scene({Box("a", 0.5, 0.2)}));
   cv::Mat depth = w.RenderDepth(ViewName::kTop);
