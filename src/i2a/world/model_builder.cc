@@ -30,31 +30,43 @@ constexpr int kShadowMapSize = 512;
 
 // Room for contacts. Multi-part catalogue objects resting on the table or in a base make up to
 // 136 contacts, at most 3.7 per geom (measured over oracle episodes of the six tasks), and
-// running out is an error. MuJoCo 2.2 sizes its solver buffers by njmax, 3 rows (condim 3) per
-// contact: with njmax^2 of them (12 bytes each) cleared on every model load, room for 300
-// contacts costs 12 MB per mjData, twice per load (the compiler makes its own). So a scene gets
-// room for 10 contacts per geom, up to 300. Fixed bodies never collide with each other or the
-// table, so a scene with nothing movable (a prompt asset's picture) needs no room at all.
-// Multi-part objects stacked on each other (follow_order's letters, two objects in one base)
-// touch part to part and made more than 300: such scenes say so and get room for 600, which
-// makes their loads about three times slower.
+// running out of the most room is an error. MuJoCo 2.2 sizes its solver buffers by njmax, 3 rows
+// (condim 3) per contact: njmax^2 of them (12 bytes each) are cleared whenever an mjData is made,
+// and room for 300 contacts costs 12 MB. So a scene may have room for 10 contacts per geom, up
+// to 300, but starts with room for 4 per geom (a resting box or mesh part makes up to 4 with the
+// table) and grows it, twice as much at a time, when a step needs more: room for 200 contacts
+// was a sixth of a t01 episode's world building, and room for 80 clears a sixth of it. Fixed
+// bodies never collide with each other or the table, so a scene with nothing movable (a prompt
+// asset's picture) needs no room at all. Multi-part objects stacked on each other (follow_order's
+// letters, two objects in one base) touch part to part and made more than 300: such scenes say
+// so and may grow to 600. The spatula's lowering checks contacts outside the steps that grow the
+// room, so a scene with the spatula starts with all of it.
 constexpr int kContactsPerGeom = 10;
+constexpr int kFirstContactsPerGeom = 4;
 constexpr int kMaxContacts = 300;
 constexpr int kMaxStackedContacts = 600;
 
-int ContactRoom(const SceneSpec& scene) {
-  bool movable = false;
+int Geoms(const SceneSpec& scene) {
   // the table, the cup and, when the robot holds it, the spatula's blade
   int geoms = scene.end_effector == EndEffector::kSpatula ? 3 : 2;
-  for (const ObjectSpec& o : scene.objects) {
-    movable = movable || !o.fixed;
-    geoms += static_cast<int>(o.shape.parts.size());
-  }
-  int most = scene.stacked ? kMaxStackedContacts : kMaxContacts;
-  return movable ? std::min(most, kContactsPerGeom * geoms) : 0;
+  for (const ObjectSpec& o : scene.objects) geoms += static_cast<int>(o.shape.parts.size());
+  return geoms;
 }
 
-int ConstraintRows(int contacts) { return 3 * contacts + 100; }
+bool AnyMovable(const SceneSpec& scene) {
+  return std::any_of(scene.objects.begin(), scene.objects.end(),
+                     [](const ObjectSpec& o) { return !o.fixed; });
+}
+
+int ContactRoom(const SceneSpec& scene) {
+  int most = scene.stacked ? kMaxStackedContacts : kMaxContacts;
+  return AnyMovable(scene) ? std::min(most, kContactsPerGeom * Geoms(scene)) : 0;
+}
+
+int FirstContactRoom(const SceneSpec& scene, int most) {
+  if (scene.end_effector == EndEffector::kSpatula) return most;
+  return std::min(most, kFirstContactsPerGeom * Geoms(scene));
+}
 
 std::string Num(double v) {
   char buf[32];
@@ -153,7 +165,7 @@ class Builder {
         << Environment() << bodies_.str() << "</worldbody>\n</mujoco>\n";
     files_.xml = xml.str();
     files_.contacts = ContactRoom(scene_);
-    files_.constraint_rows = ConstraintRows(files_.contacts);
+    files_.first_contacts = FirstContactRoom(scene_, files_.contacts);
     return std::move(files_);
   }
 
@@ -286,6 +298,8 @@ class Builder {
 };
 
 }  // namespace
+
+int ConstraintRows(int contacts) { return 3 * contacts + 100; }
 
 std::string ObjectBodyName(size_t index) { return "obj" + std::to_string(index + 1); }
 

@@ -22,13 +22,18 @@ struct WorldOptions {
 // The MJCF gives the compiler no room for contacts: it makes an mjData of its own and steps it
 // once, and clearing room for hundreds of contacts there cost a third of loading a model. The
 // room the scene needs is here instead, for the world to set on the model before it makes the
-// mjData it simulates with (the sizes only bound what fits; they change no result).
+// mjData it simulates with (the sizes only bound what fits; they change no result). The world
+// starts with `first_contacts` and grows the room when a step needs more, up to `contacts`.
 struct ModelFiles {
   std::string xml;
   std::map<std::string, std::vector<uint8_t>> files;
-  int contacts = 0;         // room for contacts (mjModel::nconmax)
-  int constraint_rows = 0;  // room for constraint rows (mjModel::njmax)
+  int first_contacts = 0;  // room for contacts to start with (mjModel::nconmax)
+  int contacts = 0;        // the most room for contacts the scene may grow to
 };
+
+// room for constraint rows (mjModel::njmax) that `contacts` contacts need: 3 rows each (condim 3,
+// elliptic cones) and some to spare
+int ConstraintRows(int contacts);
 
 // names used inside the model, shared by the builder and the world that reads the model back
 inline constexpr const char* kSuctionBody = "suction";

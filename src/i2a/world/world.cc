@@ -33,6 +33,8 @@ constexpr double kLowerStep = 0.002;
 constexpr int kBisections = 7;
 // settling never stops before this many steps: a body just let go starts at rest
 constexpr int kMinSettleSteps = 20;
+// the boxes around geoms are this much larger on every side (a mesh's vertices are floats)
+constexpr double kBoxSlack = 1e-3;
 
 // MuJoCo's VFS is a 2 MB struct: keep it on the heap, freed on every path
 // MuJoCo 2.2's virtual file system is a fixed table of 2000 names of 1000 bytes each: making one
@@ -105,9 +107,9 @@ void InstallProcessSettings() {
 // ModelFiles), and the stack MuJoCo 2.2's compiler would have sized for that room (its heuristic
 // when <size nstack> is not given), so the mjData made from the model is the one a model compiled
 // with the room would have made.
-void GiveContactRoom(mjModel* m, int contacts, int rows) {
+void GiveContactRoom(mjModel* m, int contacts) {
   m->nconmax = contacts;
-  m->njmax = rows;
+  m->njmax = ConstraintRows(contacts);
   long square = static_cast<long>(m->njmax + m->neq + m->nv) * (m->njmax + m->neq + m->nv);
   long counts = m->nq + m->nv + m->nu + m->na + m->nbody + m->njnt + m->ngeom + m->nsite + m->neq +
                 m->ntendon + m->nwrap;
@@ -145,6 +147,12 @@ class OnlyPairsWith {
   mjModel* m_;
   std::vector<int> contype_, conaffinity_;
 };
+
+// the error of a scene with more contacts than its most room
+std::string RoomFull(int contacts, int objects) {
+  return "physics: more than " + std::to_string(contacts) + " contacts in a scene of " +
+         std::to_string(objects) + " objects";
+}
 
 Quat Yawed(double yaw, const Quat& q) { return (Quat::FromYaw(yaw) * q).Normalized(); }
 
@@ -197,7 +205,12 @@ World::World(SceneSpec scene, WorldOptions options)
   }
   InstallProcessSettings();
   Compile();
-  Settle();
+  // the first step computes all that a forward pass would; a world that cannot move needs one
+  if (model_->nv == 0) {
+    Forward();
+  } else {
+    Settle();
+  }
 }
 
 World::~World() {
@@ -215,10 +228,13 @@ void World::Compile() {
   char error[1024] = "";
   model_ = mj_loadXML("scene.xml", vfs.vfs(), error, sizeof error);
   if (!model_) throw Error(std::string("cannot build the MuJoCo model: ") + error);
-  GiveContactRoom(model_, files.contacts, files.constraint_rows);
+  most_contacts_ = files.contacts;
+  GiveContactRoom(model_, files.first_contacts);
   data_ = mj_makeData(model_);
 
   geom_object_.assign(model_->ngeom, 0);
+  geom_box_.clear();
+  for (int g = 0; g < model_->ngeom; ++g) geom_box_.push_back(LocalBox(model_, g));
   for (size_t i = 0; i < scene_.objects.size(); ++i) {
     int body = mj_name2id(model_, mjOBJ_BODY, ObjectBodyName(i).c_str());
     object_body_.push_back(body);
@@ -236,28 +252,58 @@ void World::Compile() {
   }
   top_camera_id_ = mj_name2id(model_, mjOBJ_CAMERA, "top");
   front_camera_id_ = mj_name2id(model_, mjOBJ_CAMERA, "front");
-  Forward();
 }
 
+// A call that ran out of contact room runs again from the same state with more: MuJoCo's results
+// do not depend on the room, only whether they fit, so a world computes what it would have with
+// the most room from the start.
 void World::Forward() {
   mj_forward(model_, data_);
+  while (RanOutOfRoom()) {
+    GrowContactRoom();
+    mj_forward(model_, data_);
+  }
   Invalidate();
 }
 
 void World::Step() {
+  SaveInto(&step_start_);
   mj_step(model_, data_);
+  while (RanOutOfRoom()) {
+    GrowContactRoom();
+    Paste(step_start_);
+    mj_step(model_, data_);
+  }
   ++physics_steps_;
   Invalidate();
   CheckWarnings();
   if (watch_) watch_(*this);
 }
 
+bool World::RanOutOfRoom() const {
+  return data_->warning[mjWARN_CONTACTFULL].number > 0 ||
+         data_->warning[mjWARN_CNSTRFULL].number > 0;
+}
+
+void World::GrowContactRoom() {
+  if (model_->nconmax >= most_contacts_) throw Error(RoomFull(model_->nconmax, num_objects()));
+  Snapshot state;
+  SaveInto(&state);
+  GiveContactRoom(model_, std::min(most_contacts_, 2 * model_->nconmax));
+  mjData* roomier = mj_makeData(model_);
+  mj_deleteData(data_);
+  data_ = roomier;
+  Paste(state);
+  // the frames' copy is made again with the new sizes when next needed
+  if (motion_data_) mj_deleteData(motion_data_);
+  motion_data_ = nullptr;
+}
+
 void World::CheckWarnings() const {
   // a full buffer silently drops contacts and objects fall through the table: never go on
   if (data_->warning[mjWARN_CONTACTFULL].number > 0 ||
       data_->warning[mjWARN_CNSTRFULL].number > 0) {
-    throw Error("physics: more than " + std::to_string(model_->nconmax) +
-                " contacts in a scene of " + std::to_string(num_objects()) + " objects");
+    throw Error(RoomFull(model_->nconmax, num_objects()));
   }
   if (data_->warning[mjWARN_BADQACC].number > 0) {
     throw Error("physics: the simulation became unstable");
@@ -333,10 +379,14 @@ void World::SetBodyPose(mjData* data, int object, const Vec3& position,
   mju_zero(data->qvel + object_dof_[object - 1], 6);
 }
 
-bool World::HeldTouches(int object) const {
+bool World::HeldTouches(int object) {
   mj_kinematics(model_, data_);
   mj_collision(model_, data_);
-  CheckWarnings();
+  while (RanOutOfRoom()) {
+    GrowContactRoom();
+    mj_kinematics(model_, data_);
+    mj_collision(model_, data_);
+  }
   int body = object_body_[object - 1];
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
@@ -346,6 +396,42 @@ bool World::HeldTouches(int object) const {
   return false;
 }
 
+// a box around geom `g` in its own frame: its vertices' for a mesh, its size for a box or a
+// cylinder, and its bounding sphere's for anything else
+World::Box World::LocalBox(const mjModel* m, int g) {
+  const double* size = m->geom_size + 3 * g;
+  World::Box box;
+  switch (m->geom_type[g]) {
+    case mjGEOM_BOX:
+      box.half = {size[0], size[1], size[2]};
+      return box;
+    case mjGEOM_CYLINDER:
+      box.half = {size[0], size[0], size[1]};
+      return box;
+    case mjGEOM_MESH: {
+      int mesh = m->geom_dataid[g];
+      const float* v = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
+      std::array<double, 3> lo, hi;
+      lo.fill(HUGE_VAL);
+      hi.fill(-HUGE_VAL);
+      for (int k = 0; k < m->mesh_vertnum[mesh]; ++k) {
+        for (int i = 0; i < 3; ++i) {
+          lo[i] = std::min(lo[i], static_cast<double>(v[3 * k + i]));
+          hi[i] = std::max(hi[i], static_cast<double>(v[3 * k + i]));
+        }
+      }
+      for (int i = 0; i < 3; ++i) {
+        box.centre[i] = (lo[i] + hi[i]) / 2;
+        box.half[i] = (hi[i] - lo[i]) / 2;
+      }
+      return box;
+    }
+    default:
+      box.half.fill(m->geom_rbound[g]);
+      return box;
+  }
+}
+
 int World::StepsClearOfEverything(int object) const {
   int body = object_body_[object - 1];
   const mjModel* m = model_;
@@ -353,27 +439,46 @@ int World::StepsClearOfEverything(int object) const {
     return (m->geom_contype[a] & m->geom_conaffinity[b]) ||
            (m->geom_contype[b] & m->geom_conaffinity[a]);
   };
-  // how far the object can drop with no bounding sphere of its geoms meeting another's (or the
-  // table plane)
+  // how far the object can drop straight down with no box around one of its geoms meeting a box
+  // around another geom (or the table plane): boxes apart in xy stay apart
   double clear = 2 * kTravelHeight;
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_bodyid[g] != body) continue;
-    const double* pg = data_->geom_xpos + 3 * g;
+    Box held = WorldBox(g);
     for (int o = 0; o < m->ngeom; ++o) {
       if (m->geom_bodyid[o] == body || !collide(g, o)) continue;
-      const double* po = data_->geom_xpos + 3 * o;
+      double bottom = held.centre[2] - held.half[2];
       if (m->geom_type[o] == mjGEOM_PLANE) {
-        clear = std::min(clear, pg[2] - m->geom_rbound[g] - po[2]);
+        clear = std::min(clear, bottom - data_->geom_xpos[3 * o + 2]);
         continue;
       }
-      double reach = m->geom_rbound[g] + m->geom_rbound[o];
-      double dxy2 = (pg[0] - po[0]) * (pg[0] - po[0]) + (pg[1] - po[1]) * (pg[1] - po[1]);
-      if (dxy2 >= reach * reach) continue;
-      clear = std::min(clear, pg[2] - po[2] - std::sqrt(reach * reach - dxy2));
+      Box other = WorldBox(o);
+      bool apart = false;
+      for (int axis = 0; axis < 2; ++axis) {
+        apart = apart || std::abs(held.centre[axis] - other.centre[axis]) >
+                             held.half[axis] + other.half[axis];
+      }
+      if (!apart) clear = std::min(clear, bottom - (other.centre[2] + other.half[2]));
     }
   }
   // one step of slack for rounding
   return std::max(0, static_cast<int>(std::floor(clear / kLowerStep)) - 1);
+}
+
+World::Box World::WorldBox(int geom) const {
+  const Box& local = geom_box_[geom];
+  const double* p = data_->geom_xpos + 3 * geom;
+  const double* r = data_->geom_xmat + 9 * geom;
+  Box box;
+  for (int i = 0; i < 3; ++i) {
+    box.centre[i] = p[i];
+    box.half[i] = kBoxSlack;
+    for (int j = 0; j < 3; ++j) {
+      box.centre[i] += r[3 * i + j] * local.centre[j];
+      box.half[i] += std::abs(r[3 * i + j]) * local.half[j];
+    }
+  }
+  return box;
 }
 
 double World::LowerUntilTouch(int object, const Vec3& offset, const Quat& orientation,
@@ -504,9 +609,10 @@ ActionResult World::PickAndPlace(const Action& a) {
   MoveCup({place.x, place.y, release_h}, yaw1);
   if (motion_.frame) ShowMotion();
 
-  // release, rise, and let everything come to rest
+  // release, rise, and let everything come to rest (the first step computes what a forward pass
+  // would, and the frame's copy computes its positions itself)
   MoveCup(place, yaw1);
-  Forward();
+  Invalidate();
   if (motion_.frame) ShowMotion();
   int steps = Settle();
   result.settled = steps > 0;
@@ -653,19 +759,28 @@ int World::num_contacts() const { return data_->ncon; }
 int World::contact_capacity() const { return model_->nconmax; }
 
 Snapshot World::Save() const {
-  auto copy = [](const double* p, int n) { return std::vector<double>(p, p + n); };
   Snapshot s;
-  s.time = data_->time;
-  s.qpos = copy(data_->qpos, model_->nq);
-  s.qvel = copy(data_->qvel, model_->nv);
-  s.act = copy(data_->act, model_->na);
-  s.qacc_warmstart = copy(data_->qacc_warmstart, model_->nv);
-  s.mocap_pos = copy(data_->mocap_pos, 3 * model_->nmocap);
-  s.mocap_quat = copy(data_->mocap_quat, 4 * model_->nmocap);
+  SaveInto(&s);
   return s;
 }
 
+void World::SaveInto(Snapshot* s) const {
+  auto copy = [](const double* p, int n, std::vector<double>* v) { v->assign(p, p + n); };
+  s->time = data_->time;
+  copy(data_->qpos, model_->nq, &s->qpos);
+  copy(data_->qvel, model_->nv, &s->qvel);
+  copy(data_->act, model_->na, &s->act);
+  copy(data_->qacc_warmstart, model_->nv, &s->qacc_warmstart);
+  copy(data_->mocap_pos, 3 * model_->nmocap, &s->mocap_pos);
+  copy(data_->mocap_quat, 4 * model_->nmocap, &s->mocap_quat);
+}
+
 void World::Restore(const Snapshot& s) {
+  Paste(s);
+  Forward();
+}
+
+void World::Paste(const Snapshot& s) {
   auto paste = [](const std::vector<double>& v, double* p, int n, const char* what) {
     if (static_cast<int>(v.size()) != n) {
       throw InputError(std::string("snapshot does not fit this world: ") + what + " has " +
@@ -680,7 +795,6 @@ void World::Restore(const Snapshot& s) {
   paste(s.mocap_pos, data_->mocap_pos, 3 * model_->nmocap, "mocap_pos");
   paste(s.mocap_quat, data_->mocap_quat, 4 * model_->nmocap, "mocap_quat");
   data_->time = s.time;
-  Forward();
 }
 
 }  // namespace i2a::world

@@ -141,7 +141,8 @@ class World {
 
   // the number of physics steps since the world was built (for timing reports)
   long physics_steps() const { return physics_steps_; }
-  // contacts in the current state, and the most the model has room for
+  // contacts in the current state, and the most the model has room for now (the room grows
+  // when a step needs more, up to the scene's most)
   int num_contacts() const;
   int contact_capacity() const;
 
@@ -150,6 +151,14 @@ class World {
   void Forward();
   void Step();
   void CheckWarnings() const;
+  // whether the last physics call on data_ found more contacts than there was room for
+  bool RanOutOfRoom() const;
+  // moves the state to an mjData with twice the contact room (at most the scene's most; past it
+  // the scene has more contacts than it may, an error)
+  void GrowContactRoom();
+  // the state of data_ into `s`, reusing its vectors; and back, without recomputing anything
+  void SaveInto(Snapshot* s) const;
+  void Paste(const Snapshot& s);
   double MaxMovableSpeed() const;
   // the world point where a ray straight down from the travel height first hits, and its geom
   int RayDown(double x, double y, double* hit_z) const;
@@ -157,11 +166,18 @@ class World {
     SetBodyPose(data_, object, position, orientation);
   }
   void SetBodyPose(mjData_* data, int object, const Vec3& position, const Quat& orientation) const;
-  bool HeldTouches(int object) const;
+  bool HeldTouches(int object);
   // how many kLowerStep steps a held object can be lowered from its pose in data_ before it
-  // could touch anything: its geoms' bounding spheres stay clear of every other geom's and of
-  // the table plane
+  // could touch anything: boxes around its geoms stay clear of the boxes around every other geom
+  // under them and of the table plane
   int StepsClearOfEverything(int object) const;
+  // an axis-aligned box: centre and half sizes
+  struct Box {
+    std::array<double, 3> centre{}, half{};
+  };
+  static Box LocalBox(const mjModel_* m, int geom);
+  // the box around geom `geom` as it is in data_, aligned with the world's axes
+  Box WorldBox(int geom) const;
   // lowers a held object from the cup height `cup_top` until it touches anything; `offset` is
   // its body position with the cup at height 0; returns the last cup height free of contact
   double LowerUntilTouch(int object, const Vec3& offset, const Quat& orientation, double cup_top);
@@ -204,6 +220,7 @@ class World {
   std::vector<int> object_qpos_;      // object index -> qpos address, -1 when fixed
   std::vector<int> object_dof_;       // object index -> dof address, -1 when fixed
   std::vector<uint8_t> geom_object_;  // geom id -> object id (0 for table and cup)
+  std::vector<Box> geom_box_;         // geom id -> a box around it in its own frame
   int suction_mocap_ = -1;
   int spatula_mocap_ = -1, blade_geom_ = -1;  // -1 unless the robot holds the spatula
   int top_camera_id_ = -1, front_camera_id_ = -1;
@@ -213,6 +230,8 @@ class World {
   cv::Mat top_depth_;
   bool top_depth_valid_ = false;  // top_depth_ shows the current state
   long physics_steps_ = 0;
+  int most_contacts_ = 0;  // the contact room may grow to this
+  Snapshot step_start_;    // the state before the step running now, to run it again with more room
   MotionHook motion_;
   std::function<void(const World&)> watch_;
   mjData_* motion_data_ = nullptr;  // the copy of the state the motion frames are drawn from

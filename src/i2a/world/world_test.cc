@@ -376,6 +376,26 @@ TEST(Physics, NothingMovableNeedsNoContactsAndNoSettling) {
   EXPECT_GE(movable.physics_steps(), 20);
 }
 
+// four blocks side by side, each pressed a little into its neighbours: each makes 4 contacts with
+// the table and more with each neighbour, past the room of 4 contacts per geom a scene starts
+// with; the room grows, nothing is dropped and the blocks rest on the table
+TEST(Physics, TheContactRoomGrowsWhenAStepNeedsMore) {
+  std::vector<ObjectSpec> blocks;
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      blocks.push_back(Box("b" + std::to_string(2 * i + j), 0.4 + 0.0698 * i, -0.07 + 0.0698 * j));
+    }
+  }
+  World w(Scene(blocks));
+  int first_room = 4 * (2 + 4);
+  int most = 0;
+  w.set_step_watch([&](const World& world) { most = std::max(most, world.num_contacts()); });
+  w.Execute(Action::Simple({0.4, -0.07}, 0, {0.6, 0.2}, 0));
+  EXPECT_GT(most, first_room);
+  EXPECT_GE(w.contact_capacity(), most);
+  for (int id = 1; id <= 4; ++id) EXPECT_NEAR(w.Object(id).pose.position.z, 0, 2e-3);
+}
+
 TEST(Snapshot, RestoreReproducesTheSameImages) {
   World w(Scene({Box("a", 0.4, -0.2), Box("b", 0.6, 0.3, 0, "green")}));
   Snapshot s = w.Save();
