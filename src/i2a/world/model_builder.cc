@@ -34,8 +34,8 @@ constexpr int kShadowMapSize = 512;
 // (condim 3) per contact: njmax^2 of them (12 bytes each) are cleared whenever an mjData is made,
 // and room for 300 contacts costs 12 MB. So a scene may have room for 10 contacts per geom, up
 // to 300, but starts with room for 4 per geom (a resting box or mesh part makes up to 4 with the
-// table) and grows it, twice as much at a time, when a step needs more: room for 200 contacts
-// was a sixth of a t01 episode's world building, and room for 80 clears a sixth of it. Fixed
+// table) and grows it, twice as much at a time, when a step needs more: clearing the whole room
+// made a t01 episode's mj_makeData 6.3 M instructions, the first room 2.2 M. Fixed
 // bodies never collide with each other or the table, so a scene with nothing movable (a prompt
 // asset's picture) needs no room at all. Multi-part objects stacked on each other (follow_order's
 // letters, two objects in one base) touch part to part and made more than 300: such scenes say

@@ -205,12 +205,7 @@ World::World(SceneSpec scene, WorldOptions options)
   }
   InstallProcessSettings();
   Compile();
-  // the first step computes all that a forward pass would; a world that cannot move needs one
-  if (model_->nv == 0) {
-    Forward();
-  } else {
-    Settle();
-  }
+  Settle();
 }
 
 World::~World() {
@@ -252,15 +247,20 @@ void World::Compile() {
   }
   top_camera_id_ = mj_name2id(model_, mjOBJ_CAMERA, "top");
   front_camera_id_ = mj_name2id(model_, mjOBJ_CAMERA, "front");
+  Forward();
 }
 
 // A call that ran out of contact room runs again from the same state with more: MuJoCo's results
 // do not depend on the room, only whether they fit, so a world computes what it would have with
-// the most room from the start.
+// the most room from the start. A forward pass changes the state too: MuJoCo 2.2 keeps its
+// solution as the next solve's warm start (which is why no forward pass before a step can be
+// left out without changing what the step computes).
 void World::Forward() {
+  SaveInto(&step_start_);
   mj_forward(model_, data_);
   while (RanOutOfRoom()) {
     GrowContactRoom();
+    Paste(step_start_);
     mj_forward(model_, data_);
   }
   Invalidate();
@@ -609,10 +609,9 @@ ActionResult World::PickAndPlace(const Action& a) {
   MoveCup({place.x, place.y, release_h}, yaw1);
   if (motion_.frame) ShowMotion();
 
-  // release, rise, and let everything come to rest (the first step computes what a forward pass
-  // would, and the frame's copy computes its positions itself)
+  // release, rise, and let everything come to rest
   MoveCup(place, yaw1);
-  Invalidate();
+  Forward();
   if (motion_.frame) ShowMotion();
   int steps = Settle();
   result.settled = steps > 0;
