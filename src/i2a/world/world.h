@@ -231,7 +231,7 @@ class World {
   bool top_depth_valid_ = false;  // top_depth_ shows the current state
   long physics_steps_ = 0;
   int most_contacts_ = 0;  // the contact room may grow to this
-  Snapshot step_start_;  // the state before the step or forward pass running now, to run it again
+  Snapshot step_start_;    // the state before the step or pass running now, to run it again
   MotionHook motion_;
   std::function<void(const World&)> watch_;
   mjData_* motion_data_ = nullptr;  // the copy of the state the motion frames are drawn from
