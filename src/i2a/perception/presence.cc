@@ -7,8 +7,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "i2a/assets/catalogue.h"
 #include "i2a/assets/texture.h"
+#include "i2a/perception/descriptors.h"
 #include "i2a/perception/text_query.h"
 #include "i2a/perception/vocabulary.h"
 
@@ -37,9 +37,16 @@ constexpr double kTints[] = {0, 0.55, 0.72};
 // crops smaller than this (pixels in a 128-row view) blur a pattern's colours into one another
 // (a small red and green polka dot block looks olive): their colours are no evidence
 constexpr double kBlurredPixels = 100;
+// a plain colour ("red", "dark red") must cover at least this share of a crop's pixels: a
+// plain-coloured object is mostly its colour (a rainbow's yellow band, a red swirl's pink arms
+// are not); chosen on seeds 200-299, where no named object is refused for it
+constexpr double kPlainShare = 0.4;
 // a kind agrees only when its score is at least this fraction of the crop's best kind's (the
 // agreeing kind is the best, or all but, for every present object of the calibration scenes)
 const double kKindMargin = std::exp(-0.5);
+// and, on such a close call, only when its outline is at least this fraction as like the crop's
+// as the best-matching outline of the catalogue's kinds
+constexpr double kOutlineMargin = 0.5;
 
 bool Has(const std::vector<int>& indices, int i) {
   return std::find(indices.begin(), indices.end(), i) != indices.end();
@@ -194,6 +201,8 @@ struct Looks {
   std::vector<int> textures, unshaded, kinds;
   std::vector<double> kind_scores, colours;
   double pixels = 0;
+  ShapeStats shape;  // its mask's shape, for the outline's word on a close call
+  bool cut = false;  // another object or the image's edge may hide part of it
 };
 
 // each crop's scores for the names (rows crops)
@@ -231,7 +240,7 @@ std::vector<int> NamedColours(const TextQuery& q, const Vocabulary& v) {
 std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>& crops,
                             const TextQuery& q) {
   const Vocabulary& v = retriever.vocabulary();
-  std::vector<Looks> looks(crops.size(), Looks{{0}, {0}, {0}, {}, {}, 0});
+  std::vector<Looks> looks(crops.size(), Looks{{0}, {0}, {0}, {}, {}, 0, {}, false});
   if (crops.empty()) return looks;
   if (!q.textures.empty()) {
     std::vector<Crop> without_shade;
@@ -255,13 +264,10 @@ std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>&
     for (size_t i = 0; i < crops.size(); ++i) {
       looks[i].kinds = Best(scores[i], kCandidateKinds);
       looks[i].kind_scores = std::move(scores[i]);
+      looks[i].shape = ShapeOf(crops[i].mask, crops[i].frame_size.height / 128.0);
     }
   }
   return looks;
-}
-
-bool IsBase(const Vocabulary& v, int kind) {
-  return assets::FindKind(v.kinds[kind].name).base_type != assets::BaseType::kNone;
 }
 
 // whether a texture among the candidate's best agrees with every colour and pattern word (only
@@ -291,34 +297,67 @@ bool ColoursMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   return true;
 }
 
+// the one colour the words name when every texture they allow is that colour alone, plain or dark
+// ("red", "dark red"), else -1
+int PlainColour(const TextQuery& q, const Vocabulary& v) {
+  std::vector<int> named = NamedColours(q, v);
+  if (named.size() != 1 || q.textures.empty()) return -1;
+  for (int t : q.textures) {
+    const std::vector<std::string>& w = v.textures[t].words;
+    if (!(w.size() == 1 || (w.size() == 2 && w[0] == "dark"))) return -1;
+  }
+  return named[0];
+}
+
+// A plain-coloured object is mostly its colour: a pattern that merely holds it (a rainbow's
+// yellow band, a red swirl's pink arms) is not it.
+bool PlainMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
+  int colour = PlainColour(q, v);
+  return colour < 0 || l.colours.empty() || l.colours[colour] >= kPlainShare;
+}
+
 // Words that name no colour or pattern agree with every texture, so what a crop wears is no
 // evidence for them: the leniencies below that take the texture named for the object named hold
 // only when the words name one ("the star" is refused beside a heart and a bowl).
 bool NamesATexture(const TextQuery& q) { return !q.textures.empty() || !q.texture_words.empty(); }
 
+// whether the crop's outline is about as like a shape named as like any shape of the catalogue
+// (the one named among the kinds its outline matches best): a second opinion on a close call
+// (a ring and a letter G, a round and a hexagon score alike by their shape statistics)
+bool OutlineMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
+  if (l.shape.area <= 0) return true;
+  double best = 0, named = 0;
+  for (size_t k = 0; k < v.kinds.size(); ++k) {
+    double s = OutlineSimilarity(l.shape, v.kinds[k].shape);
+    best = std::max(best, s);
+    if (KindAgrees(q, v, static_cast<int>(k))) named = std::max(named, s);
+  }
+  return named >= kOutlineMargin * best;
+}
+
 // whether a kind among the candidate's best, scoring within a margin of its best, agrees with the
-// shape named; or any kind when its best texture is what the words say (a ring half hidden looks
-// like a letter or a block)
+// shape named and whose outline is like the one named; or any kind when its best texture is what
+// the words say and another object or the image's edge may hide part of it (a ring half hidden
+// looks like a letter or a block; a whole letter wearing the texture named is a letter)
 bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (q.kinds.empty()) return true;
-  if (NamesATexture(q) &&
+  if (l.cut && NamesATexture(q) &&
       (TextureAgrees(q, v, l.textures[0]) || TextureAgrees(q, v, l.unshaded[0]))) {
     return true;
   }
   double best = l.kind_scores[l.kinds[0]];
-  return std::any_of(l.kinds.begin(), l.kinds.end(), [&](int k) {
+  bool close = std::any_of(l.kinds.begin(), l.kinds.end(), [&](int k) {
     return KindAgrees(q, v, k) && l.kind_scores[k] >= kKindMargin * best;
   });
+  return close && OutlineMayBe(q, v, l);
 }
 
-// whether the words may describe a candidate that looks so. Any shape when its best kind is a
-// base, since an object inside a base that looks like it is segmented with it; but then one of
-// its best textures must be the one named, not merely share a colour with it (a rainbow or
-// granite base shares a colour with most words).
+// whether the words may describe a candidate that looks so. A base is not let be any shape (an
+// object inside it taken for one with it): on the task scenes that let absent objects through
+// and found no present object.
 bool MayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
-  if (!ColoursMayBe(q, v, l) || !TextureMayBe(q, v, l, kColourOnlyTextures)) return false;
-  return KindMayBe(q, v, l) ||
-         (NamesATexture(q) && IsBase(v, l.kinds[0]) && TextureMayBe(q, v, l, 0));
+  return ColoursMayBe(q, v, l) && TextureMayBe(q, v, l, kColourOnlyTextures) &&
+         KindMayBe(q, v, l) && PlainMayBe(q, v, l);
 }
 
 // the crop's mask in frame coordinates
@@ -366,6 +405,19 @@ std::vector<Crop> JoinedPieces(const std::vector<Crop>& crops, const std::vector
   return out;
 }
 
+// whether another object or the frame's edge may hide part of crop `i`: it reaches the edge or
+// touches another crop
+bool CutOff(const std::vector<Crop>& crops, size_t i) {
+  const Crop& c = crops[i];
+  cv::Rect inner(kTouchPixels, kTouchPixels, c.frame_size.width - 2 * kTouchPixels,
+                 c.frame_size.height - 2 * kTouchPixels);
+  if ((c.box & inner) != c.box) return true;
+  for (size_t j = 0; j < crops.size(); ++j) {
+    if (j != i && !crops[j].mask.empty() && Touch(c, crops[j])) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<std::string> TextureNames(const Vocabulary& v) {
@@ -400,8 +452,12 @@ std::optional<std::string> WhyAbsent(const Retriever& retriever, const std::vect
     if (!Has(excluded, static_cast<int>(i))) candidates.push_back(crops[i]);
   }
   std::vector<Looks> looks = Classify(retriever, candidates, q);
+  for (size_t i = 0, c = 0; i < crops.size(); ++i) {
+    if (!Has(excluded, static_cast<int>(i))) looks[c++].cut = CutOff(crops, i);
+  }
   std::vector<Crop> joined = JoinedPieces(candidates, looks);
   std::vector<Looks> joined_looks = Classify(retriever, joined, q);
+  for (Looks& l : joined_looks) l.cut = true;  // pieces the segmenter cut apart
   looks.insert(looks.end(), joined_looks.begin(), joined_looks.end());
   for (const Looks& l : looks) {
     if (MayBe(q, v, l)) return std::nullopt;
