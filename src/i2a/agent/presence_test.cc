@@ -81,9 +81,9 @@ bool SceneAgrees(const std::vector<std::pair<int, int>>& looks, const std::strin
   });
 }
 
-// whether words could fairly be taken for one of the scene's objects (the leniency WhyAbsent
-// keeps where the evidence is ambiguous, presence.h): the texture named, or a shape of the family
-// named (or a base) that shares a colour with the words
+// whether words could fairly be taken for one of the scene's objects (where the evidence is
+// ambiguous, presence.h): the texture named (a half-hidden object's shape is no evidence), or a
+// shape of the family named (or a base) that shares a colour with the words
 bool SceneLooksLike(const std::vector<std::pair<int, int>>& looks, const std::string& words) {
   const Vocabulary& v = CatalogueVocabulary();
   TextQuery q = ParseTextQuery(words, v);
@@ -215,15 +215,16 @@ TEST(Presence, NamedObjectsOnTheTableAreFoundAndAbsentOnesRefusedOnEveryTask) {
   EXPECT_EQ(tally.present_refused, 0);
   // a rate: the leniency lets an absent object pass when something on the table shows its
   // colours and the classifier's best names for it agree with its words (docs/llm.md,
-  // Refusals); 119 of 126 refused on the default seeds, 405 of 420 on seeds 0-9
-  EXPECT_GE(tally.absent - tally.absent_found, 0.9 * tally.absent);
+  // Refusals); 126 of 126 refused on the default seeds, 419 of 420 on seeds 0-9, 832 of 840 on
+  // seeds 100-119
+  EXPECT_GE(tally.absent - tally.absent_found, 0.98 * tally.absent);
   EXPECT_GT(tally.absent, 0);
   // a shape named alone: every object's is found; one nothing has is refused unless the
-  // classifier's best shapes for something include it within the margin (2 of 420 passed on
-  // seeds 0-9, 4 of 840 on seeds 100-119)
+  // classifier's best shapes for something include it within the margins (2 of 126 passed on
+  // the default seeds, 2 of 420 on seeds 0-9, 4 of 840 on seeds 100-119)
   EXPECT_GT(tally.shapes, 0);
   EXPECT_EQ(tally.shapes_refused, 0);
-  EXPECT_GE(tally.absent_shapes - tally.absent_shapes_found, 0.95 * tally.absent_shapes);
+  EXPECT_GE(tally.absent_shapes - tally.absent_shapes_found, 0.98 * tally.absent_shapes);
 }
 
 }  // namespace

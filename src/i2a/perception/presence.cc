@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "i2a/assets/catalogue.h"
 #include "i2a/assets/texture.h"
 #include "i2a/perception/descriptors.h"
 #include "i2a/perception/text_query.h"
@@ -47,6 +48,10 @@ const double kKindMargin = std::exp(-0.5);
 // and, on such a close call, only when its outline is at least this fraction as like the crop's
 // as the best-matching outline of the catalogue's kinds
 constexpr double kOutlineMargin = 0.5;
+// a crop more than this many times the footprint of the largest shape named may be several
+// objects taken for one (two small blocks swept together: 119 pixels, against 56 for one and 81
+// for the catalogue footprint)
+constexpr double kMergedArea = 1.2;
 
 bool Has(const std::vector<int>& indices, int i) {
   return std::find(indices.begin(), indices.end(), i) != indices.end();
@@ -335,13 +340,22 @@ bool OutlineMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   return named >= kOutlineMargin * best;
 }
 
+// whether the crop is much larger than every shape named: several objects of the texture named
+// that the segmenter took for one (two small blocks swept side by side)
+bool Merged(const TextQuery& q, const Vocabulary& v, const Looks& l) {
+  double largest = 0;
+  for (int k : q.kinds) largest = std::max(largest, v.kinds[k].shape.area);
+  return l.shape.area > kMergedArea * largest;
+}
+
 // whether a kind among the candidate's best, scoring within a margin of its best, agrees with the
 // shape named and whose outline is like the one named; or any kind when its best texture is what
-// the words say and another object or the image's edge may hide part of it (a ring half hidden
-// looks like a letter or a block; a whole letter wearing the texture named is a letter)
+// the words say and another object or the image's edge may hide part of it, or it may be several
+// objects (a ring half hidden looks like a letter or a block; a whole letter wearing the texture
+// named is a letter)
 bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (q.kinds.empty()) return true;
-  if (l.cut && NamesATexture(q) &&
+  if ((l.cut || Merged(q, v, l)) && NamesATexture(q) &&
       (TextureAgrees(q, v, l.textures[0]) || TextureAgrees(q, v, l.unshaded[0]))) {
     return true;
   }
@@ -352,12 +366,21 @@ bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   return close && OutlineMayBe(q, v, l);
 }
 
-// whether the words may describe a candidate that looks so. A base is not let be any shape (an
-// object inside it taken for one with it): on the task scenes that let absent objects through
-// and found no present object.
+bool IsBase(const Vocabulary& v, int kind) {
+  return assets::FindKind(v.kinds[kind].name).base_type != assets::BaseType::kNone;
+}
+
+// whether the words may describe a candidate that looks so. Any shape when its best kind is a
+// base, since an object inside a base that looks like it is segmented with it (a swept block in
+// its three-sided rectangle); but then one of its best textures must be the one named, not merely
+// share a colour with it (a rainbow or granite base shares a colour with most words), and the
+// words must name no base themselves (no base starts inside another).
 bool MayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
-  return ColoursMayBe(q, v, l) && TextureMayBe(q, v, l, kColourOnlyTextures) &&
-         KindMayBe(q, v, l) && PlainMayBe(q, v, l);
+  if (!ColoursMayBe(q, v, l) || !TextureMayBe(q, v, l, kColourOnlyTextures)) return false;
+  if (KindMayBe(q, v, l) && PlainMayBe(q, v, l)) return true;
+  bool names_a_base =
+      std::any_of(q.kinds.begin(), q.kinds.end(), [&v](int k) { return IsBase(v, k); });
+  return NamesATexture(q) && !names_a_base && IsBase(v, l.kinds[0]) && TextureMayBe(q, v, l, 0);
 }
 
 // the crop's mask in frame coordinates
