@@ -340,6 +340,16 @@ bool OutlineMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   return named >= kOutlineMargin * best;
 }
 
+bool IsBase(const Vocabulary& v, int kind) {
+  return assets::FindKind(v.kinds[kind].name).base_type != assets::BaseType::kNone;
+}
+
+// whether the words name a base: a base's shape is read badly where the segmenter cuts it apart
+// (a pallet's slats, a rainbow bowl's bands), so its texture speaks for it
+bool NamesABase(const TextQuery& q, const Vocabulary& v) {
+  return std::any_of(q.kinds.begin(), q.kinds.end(), [&v](int k) { return IsBase(v, k); });
+}
+
 // whether the crop is much larger than every shape named: several objects of the texture named
 // that the segmenter took for one (two small blocks swept side by side)
 bool Merged(const TextQuery& q, const Vocabulary& v, const Looks& l) {
@@ -350,12 +360,12 @@ bool Merged(const TextQuery& q, const Vocabulary& v, const Looks& l) {
 
 // whether a kind among the candidate's best, scoring within a margin of its best, agrees with the
 // shape named and whose outline is like the one named; or any kind when its best texture is what
-// the words say and another object or the image's edge may hide part of it, or it may be several
-// objects (a ring half hidden looks like a letter or a block; a whole letter wearing the texture
+// the words say and another object or the image's edge may hide part of it, it may be several
+// objects, or the words name a base (a ring half hidden looks like a letter or a block; a whole letter wearing the texture
 // named is a letter)
 bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (q.kinds.empty()) return true;
-  if ((l.cut || Merged(q, v, l)) && NamesATexture(q) &&
+  if ((l.cut || Merged(q, v, l) || NamesABase(q, v)) && NamesATexture(q) &&
       (TextureAgrees(q, v, l.textures[0]) || TextureAgrees(q, v, l.unshaded[0]))) {
     return true;
   }
@@ -366,9 +376,6 @@ bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   return close && OutlineMayBe(q, v, l);
 }
 
-bool IsBase(const Vocabulary& v, int kind) {
-  return assets::FindKind(v.kinds[kind].name).base_type != assets::BaseType::kNone;
-}
 
 // whether the words may describe a candidate that looks so. Any shape when its best kind is a
 // base, since an object inside a base that looks like it is segmented with it (a swept block in
@@ -378,9 +385,8 @@ bool IsBase(const Vocabulary& v, int kind) {
 bool MayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (!ColoursMayBe(q, v, l) || !TextureMayBe(q, v, l, kColourOnlyTextures)) return false;
   if (KindMayBe(q, v, l) && PlainMayBe(q, v, l)) return true;
-  bool names_a_base =
-      std::any_of(q.kinds.begin(), q.kinds.end(), [&v](int k) { return IsBase(v, k); });
-  return NamesATexture(q) && !names_a_base && IsBase(v, l.kinds[0]) && TextureMayBe(q, v, l, 0);
+  return NamesATexture(q) && !NamesABase(q, v) && IsBase(v, l.kinds[0]) &&
+         TextureMayBe(q, v, l, 0);
 }
 
 // the crop's mask in frame coordinates
