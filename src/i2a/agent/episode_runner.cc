@@ -133,7 +133,10 @@ class ProgramRunner {
     if (observer) observer->ProgramStarted(attempt);
     EpisodeRobot robot(episode_, observer, segmenter_->reads_truth() || retriever_->reads_truth());
     api::Api bindings(robot, *segmenter_, *retriever_,
-                      {.segment = o_.processing, .clicks = clicks_, .observer = observer});
+                      {.segment = o_.processing,
+                       .clicks = clicks_,
+                       .observer = observer,
+                       .missed_picks = &missed_picks_});
     script::Interpreter interp;
     bindings.Bind(interp, templates_);
     std::optional<std::string> why =
@@ -184,6 +187,8 @@ class ProgramRunner {
   // time spent drawing the templates' front views a program asked for
   std::shared_ptr<double> template_render_ms_ = std::make_shared<double>(0);
   std::vector<perception::Point> clicks_;
+  // where this episode's picks held nothing, for every program that runs in it
+  std::vector<std::array<double, 2>> missed_picks_;
 };
 
 // the writer's sampling seed for this episode: from its task, level and seed, 31 bits (what

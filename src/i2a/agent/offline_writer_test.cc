@@ -4,11 +4,13 @@
 // perception, physics) and is judged by the task's own goals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 
 #include "i2a/agent/episode_runner.h"
+#include "i2a/api/action_resolver.h"
 #include "i2a/tasks/task.h"
 
 namespace i2a::agent {
@@ -448,6 +450,28 @@ int Successes(EpisodeOptions o, uint64_t first, uint64_t last, std::string& fail
     }
   }
   return n;
+}
+
+// 17 at L1, seed 1021: the letter lies tilted in a bowl and the first pick's cup comes down
+// between its strokes (the cup holds nothing); verify() sees the letter where it was, and the
+// replanned program's pick comes down elsewhere on it (at least kMissClearance from the miss),
+// holds it and the episode succeeds (before, every pick came down at the same point and held
+// nothing until the step budget ran out)
+TEST(OfflineWriterEpisode, APickThatHeldNothingIsTriedElsewhereOnTheObject) {
+  EpisodeOptions o{.task = "pick_in_order_then_restore", .level = "L1", .seed = 1021};
+  EpisodeRecord r = RunEpisode(o);
+  ASSERT_FALSE(r.actions.empty());
+  auto held = [](const std::string& action) { return action.ends_with("held an object"); };
+  ASSERT_FALSE(held(r.actions.front())) << r.actions.front();
+  auto again = std::find_if(r.actions.begin(), r.actions.end(), held);
+  ASSERT_NE(again, r.actions.end());
+  double x0, y0, x1, y1;
+  ASSERT_EQ(std::sscanf(r.actions.front().c_str(), "pick at (%lf, %lf)", &x0, &y0), 2);
+  ASSERT_EQ(std::sscanf(again->c_str(), "pick at (%lf, %lf)", &x1, &y1), 2);
+  // the record's points are rounded to millimetres
+  EXPECT_GE(std::hypot(x1 - x0, y1 - y0), api::kMissClearance - 0.001);
+  EXPECT_TRUE(r.success) << r.failure.value_or("");
+  EXPECT_EQ(r.attempts, 2);
 }
 
 // 13 at L4: the pushes planned round the line's mask and past the other blocks (PlanPush) get

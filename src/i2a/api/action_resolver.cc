@@ -292,8 +292,15 @@ Mask MaterialSeen(const Mask& object, const Image& view) {
 
 world::Action ResolvePickPlace(const Mask& object, const Mask& material,
                                std::array<double, 2> target, double turn,
-                               const ActionObject::Bounds& bounds, const world::CameraModel& cam) {
-  std::array<double, 2> grasp = ToTable(cam, GraspPixel(material));
+                               const ActionObject::Bounds& bounds, const world::CameraModel& cam,
+                               const std::vector<std::array<double, 2>>& missed) {
+  std::vector<PixelXY> avoid;
+  for (const auto& m : missed) {
+    world::PixelPoint p = cam.WorldToPixel(m[0], m[1]);
+    avoid.push_back({p.row, p.col});
+  }
+  PixelXY pixel = GraspPixel(material, avoid, kMissClearance / cam.metres_per_pixel);
+  std::array<double, 2> grasp = ToTable(cam, pixel);
   std::array<double, 2> centre = ToTable(cam, MaskCentre(object));
   // the cup turns about the grasp point: place it so that the centre lands on the target
   Vec3 offset = Quat::FromYaw(turn).Rotate({grasp[0] - centre[0], grasp[1] - centre[1], 0});

@@ -10,6 +10,9 @@
 //   Mask object = api::PickMaskNow(bowl, &then, now, view);   // the heart put in the bowl
 //   Mask material = api::MaterialSeen(object, view);   // without the table seen through it
 //   world::Action a = api::ResolvePickPlace(object, material, {0.5, 0.1}, 0.0, bounds, cam);
+//   // that pick held nothing: the next one comes down elsewhere on the object
+//   world::Action b = api::ResolvePickPlace(object, material, {0.5, 0.1}, 0.0, bounds, cam,
+//                                           {a.pose0_position});
 //   std::array<double, 2> spot = api::FreeSpot(object, now, {{0.5, 0.1}}, cam);
 //   world::Action p = api::ResolvePush(object, {0.5, 0.1}, bounds, cam);
 //   // the centres a block passes on its way round a line's mask, past the objects to avoid
@@ -95,13 +98,20 @@ std::array<double, 2> FreeSpot(const Mask& mask, const std::vector<Mask>& now,
 inline constexpr double kMaterialFraction = 0.5;
 Mask MaterialSeen(const Mask& object, const Image& view);
 
+// a pick comes down at least this far (metres) from every point where a pick of the episode held
+// nothing: the cup's sensor said the material was not there (the ray passed between a tilted
+// letter's strokes), so the next pick of that object tries elsewhere on it
+inline constexpr double kMissClearance = 0.012;
+
 // The pick-and-place that holds the object of `object` on its material (GraspPixel, on the
-// pixels of `material`, a part of `object`) and puts its centre on `target`, turned by `turn`
-// (radians counter-clockwise seen from above; the cup turns about the grasp point). Both poses
-// are clamped to `bounds`.
+// pixels of `material`, a part of `object`, kMissClearance from each table point of `missed`
+// where a pick held nothing) and puts its centre on `target`, turned by `turn` (radians
+// counter-clockwise seen from above; the cup turns about the grasp point). Both poses are
+// clamped to `bounds`.
 world::Action ResolvePickPlace(const Mask& object, const Mask& material,
                                std::array<double, 2> target, double turn,
-                               const ActionObject::Bounds& bounds, const world::CameraModel& cam);
+                               const ActionObject::Bounds& bounds, const world::CameraModel& cam,
+                               const std::vector<std::array<double, 2>>& missed = {});
 
 // The push that carries the object of `object` so that its centre ends on `place`: the blade
 // comes down `gap` behind the object's far side from the place and stops with the object's

@@ -244,6 +244,36 @@ TEST(GraspPixel, IsTheDeepestPixelNearTheCentreCountedOverTheWholeImage) {
   }
 }
 
+// a pick that held nothing: the next comes down on the mask more than the radius away from it;
+// a mask lying wholly in the disc gets its pixel farthest from the miss; a miss elsewhere changes
+// nothing
+TEST(GraspPixel, LeavesTheDiscRoundAMissForTheNextDeepestPixel) {
+  Mask ell = Box(30, 60, 24, 10) | Box(46, 60, 8, 40);
+  PixelXY first = GraspPixel(ell);
+  PixelXY again = GraspPixel(ell, {first}, 6);
+  EXPECT_GT(std::hypot(again.row - first.row, again.col - first.col), 6);
+  EXPECT_NE(ell.at<uint8_t>(static_cast<int>(again.row), static_cast<int>(again.col)), 0);
+  Mask small = Box(70, 100, 4, 4);
+  PixelXY far = GraspPixel(small, {{70.5, 100.5}}, 20);
+  EXPECT_DOUBLE_EQ(far.row, 73.5);
+  EXPECT_DOUBLE_EQ(far.col, 103.5);
+  PixelXY unmoved = GraspPixel(ell, {{110, 200}}, 6);
+  EXPECT_DOUBLE_EQ(unmoved.row, first.row);
+  EXPECT_DOUBLE_EQ(unmoved.col, first.col);
+}
+
+// ResolvePickPlace keeps kMissClearance from the table points where picks held nothing
+TEST(ResolvePickPlace, ComesDownElsewhereAfterAPickThatHeldNothing) {
+  Mask block = Box(40, 100, 30, 30);
+  world::Action first = ResolvePickPlace(block, block, {0.45, -0.1}, 0, kWide, Camera());
+  world::Action again =
+      ResolvePickPlace(block, block, {0.45, -0.1}, 0, kWide, Camera(), {first.pose0_position});
+  double moved = std::hypot(again.pose0_position[0] - first.pose0_position[0],
+                            again.pose0_position[1] - first.pose0_position[1]);
+  EXPECT_GE(moved, kMissClearance);
+  EXPECT_LT(moved, kMissClearance + 2 * Camera().metres_per_pixel);
+}
+
 // a block whose mask holds a hole where the view shows the table grey (stacked letters whose
 // holes line up): the grasp leaves the hole for the block's own pixels; a block without grey, or
 // with a grey speckle of its texture, keeps its whole mask

@@ -158,6 +158,12 @@ struct Api::Impl {
   // verify(): the program only looks
   bool looking_only = false;
   std::vector<CheckNote> check_log = {};
+  // where picks held nothing, when the options keep no list for the episode
+  std::vector<std::array<double, 2>> own_missed_picks = {};
+
+  std::vector<std::array<double, 2>>& MissedPicks() {
+    return options.missed_picks ? *options.missed_picks : own_missed_picks;
+  }
 
   // ---- images and masks ----
 
@@ -288,7 +294,7 @@ struct Api::Impl {
       target = FreeSpot(object, now, keep_clear, cam);
     }
     return ResolvePickPlace(object, MaterialSeen(object, view.rgb), target, a.turn(), a.bounds(),
-                            cam);
+                            cam, MissedPicks());
   }
 
   // the dict RobotExecution returns: what the robot knows, never the task's verdict
@@ -781,7 +787,11 @@ struct Api::Impl {
         throw script::Halt("the episode is over after " + std::to_string(robot.steps()) +
                            " actions; the robot takes no more");
       }
-      all_held = robot.Execute(Resolve(*a, targets)).held && all_held;
+      world::Action action = Resolve(*a, targets);
+      bool held = robot.Execute(action).held;
+      // the cup came down where the object's material was not: the next pick tries elsewhere
+      if (!held && !a->push()) MissedPicks().push_back(action.pose0_position);
+      all_held = held && all_held;
       ++executed;
     }
     return Report(all_held, executed, robot.steps());

@@ -17,6 +17,7 @@
 //   std::string docs = api::ApiDocs();   // grouped by level, with signatures and docstrings
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <set>
@@ -47,6 +48,11 @@ struct ApiOptions {
   std::vector<perception::Point> clicks;
   // shown what segmentations and retrievals found (a trace); null for none
   ApiObserver* observer = nullptr;
+  // where the episode's picks held nothing (table points, as the cup's sensor told): the Api adds
+  // each pick that holds nothing, and every pick comes down kMissClearance from them, so that a
+  // later program of the same episode (a replan) tries elsewhere on the object; null: the Api
+  // remembers its own picks only
+  std::vector<std::array<double, 2>>* missed_picks = nullptr;
 };
 
 // a check's verdict, as the record keeps it

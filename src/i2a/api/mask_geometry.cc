@@ -13,6 +13,13 @@ namespace {
 // the middle of the object unless the middle is off the material
 constexpr double kCentreWeight = 0.25;
 
+// how far (pixels) the pixel centre (r, c) lies from the nearest point of `points`; far for none
+double NearestDistance(const std::vector<PixelXY>& points, double r, double c) {
+  double nearest = 1e9;
+  for (const PixelXY& p : points) nearest = std::min(nearest, std::hypot(r - p.row, c - p.col));
+  return nearest;
+}
+
 }  // namespace
 
 PixelXY MaskCentre(const Mask& mask) {
@@ -21,7 +28,7 @@ PixelXY MaskCentre(const Mask& mask) {
   return {m.m01 / m.m00 + 0.5, m.m10 / m.m00 + 0.5};
 }
 
-PixelXY GraspPixel(const Mask& mask) {
+PixelXY GraspPixel(const Mask& mask, const std::vector<PixelXY>& avoid, double radius) {
   PixelXY centre = MaskCentre(mask);
   // the depth is measured in the mask's box with a border of zeros round it: the pixel off the
   // mask nearest to any of its pixels lies in the box or on that border (a pixel farther out is
@@ -31,21 +38,29 @@ PixelXY GraspPixel(const Mask& mask) {
   cv::Mat padded, depth;
   cv::copyMakeBorder(mask(box), padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
   cv::distanceTransform(padded, depth, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  double best = -1e9;
-  PixelXY at = centre;
+  double best = 0, farthest = -1;
+  std::optional<PixelXY> at;
+  PixelXY away = centre;
   for (int r = box.y; r < box.y + box.height; ++r) {
     const float* d = depth.ptr<float>(r - box.y + 1) + 1;
     for (int c = box.x; c < box.x + box.width; ++c) {
       float deep = d[c - box.x];
       if (deep <= 0) continue;
+      double off = NearestDistance(avoid, r + 0.5, c + 0.5);
+      if (off > farthest) {
+        farthest = off;
+        away = {r + 0.5, c + 0.5};
+      }
+      if (off <= radius) continue;
       double score = deep - kCentreWeight * std::hypot(r + 0.5 - centre.row, c + 0.5 - centre.col);
-      if (score > best) {
+      if (!at || score > best) {
         best = score;
-        at = {r + 0.5, c + 0.5};
+        at = PixelXY{r + 0.5, c + 0.5};
       }
     }
   }
-  return at;
+  // every pixel lies near a point to avoid: the one farthest from them
+  return at.value_or(away);
 }
 
 Mask FilledMask(const Mask& mask) {

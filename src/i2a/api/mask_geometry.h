@@ -18,8 +18,11 @@ struct PixelXY {
 // the mask's area centroid in continuous pixel coordinates (pixel centres at +0.5); throws
 // HostError ValueError for an empty mask
 PixelXY MaskCentre(const Mask& mask);
-// the pixel on the mask deepest inside its material, preferring ones near the centroid
-PixelXY GraspPixel(const Mask& mask);
+// the pixel on the mask deepest inside its material, preferring ones near the centroid; none
+// within `radius` pixels of a point of `avoid` (where picks held nothing) while the mask has
+// others, else the one farthest from those points:
+//   PixelXY again = GraspPixel(letter, {first}, 4);   // elsewhere on the letter than `first`
+PixelXY GraspPixel(const Mask& mask, const std::vector<PixelXY>& avoid = {}, double radius = 0);
 // the mask with its holes filled (a frame's inside, a ring's hole)
 Mask FilledMask(const Mask& mask);
 // the largest blob inside `region` where `before` and `after` (RGB, same size) differ by more
