@@ -159,8 +159,8 @@ void CheckShapes(const Retriever& retriever, const std::vector<Crop>& crops,
   ++tally.absent_shapes;
   if (!WhyAbsent(retriever, crops, absent)) {
     ++tally.absent_shapes_found;
-    std::printf("%s'%s' is not on the table and was not refused%s\n", where.c_str(),
-                absent.c_str(), Classified(retriever, crops).c_str());
+    std::printf("%s'%s' is not on the table and was not refused%s\n", where.c_str(), absent.c_str(),
+                Classified(retriever, crops).c_str());
   }
 }
 

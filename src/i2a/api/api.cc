@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "i2a/api/action_resolver.h"
-#include "i2a/api/front_view.h"
 #include "i2a/api/checks.h"
+#include "i2a/api/front_view.h"
 #include "i2a/api/mask_geometry.h"
 #include "i2a/api/objects.h"
 #include "i2a/assets/catalogue.h"
@@ -656,8 +656,8 @@ struct Api::Impl {
     cv::Rect box = cv::boundingRect(mask);
     if (box.empty()) throw HostError("ValueError", fn + "() mask is empty");
     std::array<double, 2> a = ToTable({static_cast<double>(box.y), static_cast<double>(box.x)});
-    std::array<double, 2> b = ToTable({static_cast<double>(box.y + box.height),
-                                       static_cast<double>(box.x + box.width)});
+    std::array<double, 2> b =
+        ToTable({static_cast<double>(box.y + box.height), static_cast<double>(box.x + box.width)});
     return {std::min(a[0], b[0]), std::max(a[0], b[0]), std::min(a[1], b[1]), std::max(a[1], b[1])};
   }
 

@@ -83,7 +83,7 @@ cv::Vec3f Chromatic(const cv::Vec3f& rgb) {
 
 // a colour word's looks: its flat colour and its tints; or two words' blend
 struct ColourLook {
-  int colour;     // index into the vocabulary's colours
+  int colour;  // index into the vocabulary's colours
   cv::Vec3f lab;
   int also = -1;  // the other colour of a blend, -1 for one colour's look
 };
@@ -361,8 +361,8 @@ bool Merged(const TextQuery& q, const Vocabulary& v, const Looks& l) {
 // whether a kind among the candidate's best, scoring within a margin of its best, agrees with the
 // shape named and whose outline is like the one named; or any kind when its best texture is what
 // the words say and another object or the image's edge may hide part of it, it may be several
-// objects, or the words name a base (a ring half hidden looks like a letter or a block; a whole letter wearing the texture
-// named is a letter)
+// objects, or the words name a base (a ring half hidden looks like a letter or a block; a whole
+// letter wearing the texture named is a letter)
 bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (q.kinds.empty()) return true;
   if ((l.cut || Merged(q, v, l) || NamesABase(q, v)) && NamesATexture(q) &&
@@ -376,7 +376,6 @@ bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   return close && OutlineMayBe(q, v, l);
 }
 
-
 // whether the words may describe a candidate that looks so. Any shape when its best kind is a
 // base, since an object inside a base that looks like it is segmented with it (a swept block in
 // its three-sided rectangle); but then one of its best textures must be the one named, not merely
@@ -385,8 +384,7 @@ bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
 bool MayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (!ColoursMayBe(q, v, l) || !TextureMayBe(q, v, l, kColourOnlyTextures)) return false;
   if (KindMayBe(q, v, l) && PlainMayBe(q, v, l)) return true;
-  return NamesATexture(q) && !NamesABase(q, v) && IsBase(v, l.kinds[0]) &&
-         TextureMayBe(q, v, l, 0);
+  return NamesATexture(q) && !NamesABase(q, v) && IsBase(v, l.kinds[0]) && TextureMayBe(q, v, l, 0);
 }
 
 // the crop's mask in frame coordinates

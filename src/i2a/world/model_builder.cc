@@ -139,8 +139,7 @@ void ValidateObject(const ObjectSpec& o, size_t index) {
 
 class Builder {
  public:
-  Builder(const SceneSpec& scene, const WorldOptions& options)
-      : scene_(scene), options_(options) {}
+  Builder(const SceneSpec& scene, const WorldOptions& options) : scene_(scene), options_(options) {}
 
   ModelFiles Build() {
     for (size_t i = 0; i < scene_.objects.size(); ++i) {
@@ -176,11 +175,10 @@ class Builder {
     // extent 1 makes znear/zfar absolute metres; the cameras are 1 km away
     h << "<statistic extent=\"1\" center=\"0.5 0 0\"/>\n"
       << "<visual>\n"
-      << "<global offwidth=\"" << top.width << "\" offheight=\"" << top.height
-      << "\"/>\n"
+      << "<global offwidth=\"" << top.width << "\" offheight=\"" << top.height << "\"/>\n"
       << "<quality shadowsize=\"" << kShadowMapSize << "\" offsamples=\"0\"/>\n"
-      << "<map znear=\"" << Num(kDepthNear) << "\" zfar=\"" << Num(kDepthFar)
-      << "\" shadowclip=\"" << Num(kShadowClip) << "\"/>\n"
+      << "<map znear=\"" << Num(kDepthNear) << "\" zfar=\"" << Num(kDepthFar) << "\" shadowclip=\""
+      << Num(kShadowClip) << "\"/>\n"
       << "<headlight ambient=\"0.45 0.45 0.45\" diffuse=\"0.35 0.35 0.35\" "
          "specular=\"0 0 0\"/>\n"
       << "</visual>\n"
@@ -198,8 +196,8 @@ class Builder {
     // from the table as the cameras do
     Vec3 dir = kSunDirection * (1 / kSunDirection.Norm());
     Vec3 sun = Vec3{0.5, 0, 0} - dir * kCameraDistance;
-    e << "<light name=\"sun\" directional=\"true\" pos=\"" << Vec(sun) << "\" dir=\""
-      << Vec(dir) << "\" diffuse=\"0.2 0.2 0.2\" specular=\"0 0 0\" castshadow=\""
+    e << "<light name=\"sun\" directional=\"true\" pos=\"" << Vec(sun) << "\" dir=\"" << Vec(dir)
+      << "\" diffuse=\"0.2 0.2 0.2\" specular=\"0 0 0\" castshadow=\""
       << (options_.shadows ? "true" : "false") << "\"/>\n";
     if (scene_.table) {
       std::string grey = Num(kTableGrey);
@@ -212,8 +210,8 @@ class Builder {
     }
     e << Camera(TopCamera(options_.scale)) << Camera(FrontCamera(options_.scale));
     // the floating suction cup: moved kinematically, invisible, never colliding
-    e << "<body name=\"" << kSuctionBody << "\" mocap=\"true\" pos=\"0.5 0 "
-      << Num(kTravelHeight) << "\">\n"
+    e << "<body name=\"" << kSuctionBody << "\" mocap=\"true\" pos=\"0.5 0 " << Num(kTravelHeight)
+      << "\">\n"
       << "<geom type=\"sphere\" size=\"0.01\" group=\"" << kHiddenGroup
       << "\" contype=\"0\" conaffinity=\"0\" rgba=\"1 1 1 0\"/>\n</body>\n";
     if (scene_.end_effector == EndEffector::kSpatula) e << Spatula();
@@ -225,8 +223,8 @@ class Builder {
   static std::string Spatula() {
     Vec3 half{kBladeThickness / 2, kBladeWidth / 2, kBladeHeight / 2};
     return "<body name=\"" + std::string(kSpatulaBody) + "\" mocap=\"true\" pos=\"0.5 0 " +
-           Num(kTravelHeight) + "\">\n<geom type=\"box\" size=\"" + Vec(half) +
-           "\" pos=\"0 0 " + Num(half.z) + "\" group=\"" + std::to_string(kHiddenGroup) +
+           Num(kTravelHeight) + "\">\n<geom type=\"box\" size=\"" + Vec(half) + "\" pos=\"0 0 " +
+           Num(half.z) + "\" group=\"" + std::to_string(kHiddenGroup) +
            "\" rgba=\"1 1 1 0\"/>\n</body>\n";
   }
 
@@ -256,8 +254,8 @@ class Builder {
     std::string contact = o.collides ? "" : " contype=\"0\" conaffinity=\"0\"";
     // start a hair above the stated height so resting contacts begin unpenetrated
     Vec3 pos = o.position + Vec3{0, 0, o.fixed ? 0.0 : 1e-4};
-    bodies_ << "<body name=\"" << body << "\" pos=\"" << Vec(pos) << "\" euler=\"0 0 "
-            << Num(o.yaw) << "\">\n";
+    bodies_ << "<body name=\"" << body << "\" pos=\"" << Vec(pos) << "\" euler=\"0 0 " << Num(o.yaw)
+            << "\">\n";
     if (!o.fixed) bodies_ << "<freejoint/>\n";
     for (size_t k = 0; k < o.shape.parts.size(); ++k) {
       bodies_ << PartGeom(o.shape.parts[k], body + "_part" + std::to_string(k), look + contact);

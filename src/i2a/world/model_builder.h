@@ -14,9 +14,9 @@
 namespace i2a::world {
 
 struct WorldOptions {
-  int scale = 1;             // image size is 128*scale x 256*scale
-  double timestep = 0.002;   // physics step, seconds
-  bool shadows = true;       // the directional light casts shadows (what pre-processing removes)
+  int scale = 1;            // image size is 128*scale x 256*scale
+  double timestep = 0.002;  // physics step, seconds
+  bool shadows = true;      // the directional light casts shadows (what pre-processing removes)
 };
 
 // The MJCF gives the compiler no room for contacts: it makes an mjData of its own and steps it
