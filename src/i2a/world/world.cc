@@ -726,10 +726,7 @@ const Image& World::ObserveRgb(ViewName view) {
     cv::Mat depth;
     Draw(data_, top ? top_camera_id_ : front_camera_id_, &rgb, nullptr, top ? &depth : nullptr);
     v = View{rgb, cv::Mat()};
-    if (top) {
-      top_depth_ = depth;
-      top_depth_valid_ = true;
-    }
+    if (top) top_depth_ = depth;
     fresh = {.rgb = true, .segmentation = false};
   }
   return v.rgb;
@@ -756,14 +753,8 @@ cv::Mat World::RenderDepth(ViewName view) {
 }
 
 const cv::Mat& World::ObserveTopDepth() {
-  if (!top_depth_valid_) {
-    if (top_fresh_.rgb) {
-      top_depth_ = RenderDepth(ViewName::kTop);
-      top_depth_valid_ = true;
-    } else {
-      ObserveRgb(ViewName::kTop);
-    }
-  }
+  // the top view's colour pass draws its depth too
+  ObserveRgb(ViewName::kTop);
   return top_depth_;
 }
 

@@ -214,10 +214,7 @@ class World {
             cv::Mat* depth = nullptr);
   // the renderer, made on first use
   class Renderer& renderer();
-  void Invalidate() {
-    top_fresh_ = front_fresh_ = {};
-    top_depth_valid_ = false;
-  }
+  void Invalidate() { top_fresh_ = front_fresh_ = {}; }
 
   SceneSpec scene_;
   WorldOptions options_;
@@ -239,8 +236,7 @@ class World {
     bool rgb = false, segmentation = false;
   };
   Fresh top_fresh_, front_fresh_;
-  cv::Mat top_depth_;
-  bool top_depth_valid_ = false;  // top_depth_ shows the current state
+  cv::Mat top_depth_;  // drawn with the top view's colour pass, fresh when it is
   long physics_steps_ = 0;
   int most_contacts_ = 0;  // the contact room may grow to this
   Snapshot step_start_;    // the state before the step or pass running now, to run it again
