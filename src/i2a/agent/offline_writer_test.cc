@@ -452,13 +452,13 @@ int Successes(EpisodeOptions o, uint64_t first, uint64_t last, std::string& fail
   return n;
 }
 
-// 17 at L1, seed 1021: the letter lies tilted in a bowl and the first pick's cup comes down
-// between its strokes (the cup holds nothing); verify() sees the letter where it was, and the
-// replanned program's pick comes down elsewhere on it (at least kMissClearance from the miss),
-// holds it and the episode succeeds (before, every pick came down at the same point and held
-// nothing until the step budget ran out)
+// 17 at L1, seed 3057 (a development seed of task 17's, 2500-3499): the first pick's cup comes
+// down where the letter's material does not hold it (the cup holds nothing), and neither do the
+// program's other picks; verify() sees the letters where they were, and the replanned program's
+// first pick comes down elsewhere on the letter (at least kMissClearance from the miss), holds
+// it and the episode succeeds (before, the replan's picks came down at the same points)
 TEST(OfflineWriterEpisode, APickThatHeldNothingIsTriedElsewhereOnTheObject) {
-  EpisodeOptions o{.task = "pick_in_order_then_restore", .level = "L1", .seed = 1021};
+  EpisodeOptions o{.task = "pick_in_order_then_restore", .level = "L1", .seed = 3057};
   EpisodeRecord r = RunEpisode(o);
   ASSERT_FALSE(r.actions.empty());
   auto held = [](const std::string& action) { return action.ends_with("held an object"); };
