@@ -270,7 +270,7 @@ std::array<double, 2> FreeSpot(const Mask& mask, const std::vector<Mask>& now,
 Mask MaterialSeen(const Mask& object, const Image& view) {
   Mask material = object.clone();
   // the grey of the object and its patches lie in the object's box: looked for there only
-  cv::Rect box = cv::boundingRect(object);
+  cv::Rect box = MaskBox(object);
   if (box.empty()) return material;
   perception::Background bg = perception::EstimateBackground(view);
   Mask grey = object(box) & perception::TableGreyMask(view(box), bg);

@@ -48,6 +48,87 @@ std::array<double, 2> Table(PixelXY p) { return Camera().TablePoint({p.row, p.co
 
 const ActionObject::Bounds kWide{-10, 10, -10, 10};
 
+// ---- mask geometry counted over the mask's box: the whole image's answers ----
+
+// masks of random blobs, rings and specks, some touching the image's edges, and an empty one
+std::vector<Mask> RandomMasks(int count) {
+  cv::RNG rng(7);
+  std::vector<Mask> masks = {Empty()};
+  for (int i = 0; i < count; ++i) {
+    Mask m = Empty();
+    int shapes = rng.uniform(1, 4);
+    for (int k = 0; k < shapes; ++k) {
+      cv::Point c(rng.uniform(-5, world::kImageWidth + 5),
+                  rng.uniform(-5, world::kImageHeight + 5));
+      int r = rng.uniform(1, 30);
+      cv::circle(m, c, r, 255, rng.uniform(0, 2) ? -1 : rng.uniform(1, 6));
+    }
+    if (rng.uniform(0, 3) == 0) m.at<uchar>(rng.uniform(0, m.rows), rng.uniform(0, m.cols)) = 255;
+    masks.push_back(m);
+  }
+  return masks;
+}
+
+// the whole image flooded from a border of zeros round it: what the holes of a mask are
+Mask WholeImageFilled(const Mask& mask) {
+  Mask padded;
+  cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  Mask outside = padded.clone();
+  cv::floodFill(outside, cv::Point(0, 0), 255);
+  Mask filled = padded | ~outside;
+  return filled(cv::Rect(1, 1, mask.cols, mask.rows)).clone();
+}
+
+TEST(MaskGeometry, BoxAndCentreAreOpenCvsToTheLastBit) {
+  for (const Mask& m : RandomMasks(300)) {
+    EXPECT_EQ(MaskBox(m), cv::boundingRect(m));
+    cv::Moments mo = cv::moments(m, true);
+    if (mo.m00 == 0) {
+      EXPECT_THROW(MaskCentre(m), script::HostError);
+      continue;
+    }
+    PixelXY c = MaskCentre(m);
+    EXPECT_EQ(c.row, mo.m01 / mo.m00 + 0.5);
+    EXPECT_EQ(c.col, mo.m10 / mo.m00 + 0.5);
+  }
+}
+
+TEST(MaskGeometry, FilledMaskFillsTheHolesOfTheWholeImage) {
+  for (const Mask& m : RandomMasks(300)) EXPECT_TRUE(Same(FilledMask(m), WholeImageFilled(m)));
+}
+
+TEST(MaskGeometry, ChangedBlobIsTheWholeImagesLargestOpenedChange) {
+  cv::RNG rng(11);
+  std::vector<Mask> masks = RandomMasks(200);
+  int found = 0;
+  for (size_t i = 1; i < masks.size(); ++i) {
+    const Mask& region = masks[i];
+    const Mask& painted = masks[i - 1];
+    Image before = View(), after = View(painted);
+    // speckle the opening must drop, and changes off the region
+    for (int k = 0; k < 20; ++k) {
+      after.at<cv::Vec3b>(rng.uniform(0, after.rows), rng.uniform(0, after.cols)) = {0, 0, 0};
+    }
+    cv::Mat diff;
+    cv::absdiff(before, after, diff);
+    std::vector<cv::Mat> ch;
+    cv::split(diff, ch);
+    Mask changed = (cv::max(cv::max(ch[0], ch[1]), ch[2]) > 30) & region;
+    cv::morphologyEx(changed, changed, cv::MORPH_OPEN, cv::Mat::ones(3, 3, CV_8UC1));
+    cv::Mat labels, stats, centroids;
+    int n = cv::connectedComponentsWithStats(changed, labels, stats, centroids, 8);
+    int largest = 0;
+    for (int l = 1; l < n; ++l) {
+      if (!largest || stats.at<int>(l, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA))
+        largest = l;
+    }
+    Mask expected = largest ? Mask(labels == largest) : Empty();
+    EXPECT_TRUE(Same(ChangedBlob(before, after, region, 30), expected)) << "mask " << i;
+    found += largest > 0;
+  }
+  EXPECT_GT(found, 20);  // blobs were found, not only empty answers compared
+}
+
 // ---- PickMaskNow ----
 
 TEST(PickMaskNow, TakesTheLargestObjectLyingInsideThePickedBase) {

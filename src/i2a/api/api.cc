@@ -113,7 +113,7 @@ constexpr double kPixelMix = 0.5;
 // the picture blurred as a smaller pixel mixes it, within the mask only (so the table around it
 // mixes in nowhere), then resampled
 void ScaleObjectTo(cv::Size size, Image& rgb, Mask& mask) {
-  cv::Rect from = cv::boundingRect(mask);
+  cv::Rect from = MaskBox(mask);
   double shrink = std::sqrt(static_cast<double>(from.area()) / (size.width * size.height));
   cv::Mat colour, weight;
   rgb.convertTo(colour, CV_32FC3);
@@ -542,7 +542,7 @@ struct Api::Impl {
       if (cv::countNonZero(other) == 0) {
         throw HostError("ValueError", "MaskTexture() seen_as is empty");
       }
-      ScaleObjectTo(cv::boundingRect(other).size(), rgb, mask);
+      ScaleObjectTo(MaskBox(other).size(), rgb, mask);
     }
     Mask inside;
     cv::erode(mask, inside, cv::Mat());
@@ -653,7 +653,7 @@ struct Api::Impl {
   }
 
   ActionObject::Bounds ExtentOf(const Mask& mask, const std::string& fn) const {
-    cv::Rect box = cv::boundingRect(mask);
+    cv::Rect box = MaskBox(mask);
     if (box.empty()) throw HostError("ValueError", fn + "() mask is empty");
     std::array<double, 2> a = ToTable({static_cast<double>(box.y), static_cast<double>(box.x)});
     std::array<double, 2> b =

@@ -67,7 +67,7 @@ Turn TurnAgainst(const Mask& from, const Mask& to, double image_degrees, double 
 
 std::vector<int> TouchingLine(const std::vector<Mask>& masks, const Mask& line,
                               const std::vector<int>& ignore) {
-  cv::Rect box = cv::boundingRect(line);
+  cv::Rect box = MaskBox(line);
   if (box.empty()) throw script::HostError("ValueError", "the line's mask is empty");
   // a pixel of margin: an object resting against the line's edge touches it
   box = cv::Rect(box.x - 1, box.y - 1, box.width + 2, box.height + 2) &

@@ -7,6 +7,8 @@
 #include <set>
 #include <vector>
 
+#include "i2a/api/mask_geometry.h"
+
 namespace i2a::api {
 namespace {
 
@@ -94,7 +96,7 @@ std::optional<double> HeightAboveTable(MaskedImage top, MaskedImage front,
                                        const world::CameraModel& top_camera,
                                        const world::CameraModel& front_camera) {
   std::vector<Colour> palette = Palette(top.rgb, top.mask);
-  cv::Rect box = cv::boundingRect(top.mask);
+  cv::Rect box = MaskBox(top.mask);
   std::vector<double> heights;
   for (int c = box.x; c < box.x + box.width; ++c) {
     int first = -1, last = -1;

@@ -1,7 +1,10 @@
 #include "i2a/api/mask_geometry.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/script/error.h"
@@ -20,12 +23,68 @@ double NearestDistance(const std::vector<PixelXY>& points, double r, double c) {
   return nearest;
 }
 
+// the first column of the row `p` of `width` pixels that is not zero; `width` when none is. Eight
+// pixels at a time: a mask's rows are mostly zeros
+int FirstSet(const uchar* p, int width) {
+  int c = 0;
+  for (; c + 8 <= width; c += 8) {
+    uint64_t word;
+    std::memcpy(&word, p + c, 8);
+    if (word) return c + std::countr_zero(word) / 8;
+  }
+  while (c < width && !p[c]) ++c;
+  return c;
+}
+
+// the last column of the row `p` of `width` pixels that is not zero; -1 when none is
+int LastSet(const uchar* p, int width) {
+  int c = width;
+  for (; c - 8 >= 0; c -= 8) {
+    uint64_t word;
+    std::memcpy(&word, p + c - 8, 8);
+    if (word) return c - 1 - std::countl_zero(word) / 8;
+  }
+  while (c > 0 && !p[c - 1]) --c;
+  return c - 1;
+}
+
 }  // namespace
 
+cv::Rect MaskBox(const Mask& mask) {
+  int top = -1, bottom = -1, left = mask.cols, right = -1;
+  for (int r = 0; r < mask.rows; ++r) {
+    const uchar* p = mask.ptr<uchar>(r);
+    int first = FirstSet(p, mask.cols);
+    if (first == mask.cols) continue;
+    if (top < 0) top = r;
+    bottom = r;
+    left = std::min(left, first);
+    right = std::max(right, LastSet(p, mask.cols));
+  }
+  if (top < 0) return {};
+  return {left, top, right - left + 1, bottom - top + 1};
+}
+
 PixelXY MaskCentre(const Mask& mask) {
-  cv::Moments m = cv::moments(mask, true);
-  if (m.m00 <= 0) throw script::HostError("ValueError", "the mask is empty");
-  return {m.m01 / m.m00 + 0.5, m.m10 / m.m00 + 0.5};
+  // the moments m00, m10 and m01 counted over the mask's box only, as integers: cv::moments
+  // sums the same integers (exactly, in doubles), so the centre is the same to the last bit at a
+  // fraction of the cost of its pass over the whole image
+  cv::Rect box = MaskBox(mask);
+  int64_t area = 0, col_sum = 0, row_sum = 0;
+  for (int r = box.y; r < box.y + box.height; ++r) {
+    const uchar* p = mask.ptr<uchar>(r);
+    int64_t in_row = 0;
+    for (int c = box.x; c < box.x + box.width; ++c) {
+      if (!p[c]) continue;
+      ++in_row;
+      col_sum += c;
+    }
+    area += in_row;
+    row_sum += in_row * r;
+  }
+  if (area == 0) throw script::HostError("ValueError", "the mask is empty");
+  double m00 = static_cast<double>(area);
+  return {static_cast<double>(row_sum) / m00 + 0.5, static_cast<double>(col_sum) / m00 + 0.5};
 }
 
 PixelXY GraspPixel(const Mask& mask, const std::vector<PixelXY>& avoid, double radius) {
@@ -34,7 +93,7 @@ PixelXY GraspPixel(const Mask& mask, const std::vector<PixelXY>& avoid, double r
   // mask nearest to any of its pixels lies in the box or on that border (a pixel farther out is
   // farther away), and the border keeps material touching the image edge from being taken as
   // deep, so the depths are those of the whole image at a fraction of its pixels
-  cv::Rect box = cv::boundingRect(mask);
+  cv::Rect box = MaskBox(mask);
   cv::Mat padded, depth;
   cv::copyMakeBorder(mask(box), padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
   cv::distanceTransform(padded, depth, cv::DIST_L2, cv::DIST_MASK_PRECISE);
@@ -64,14 +123,20 @@ PixelXY GraspPixel(const Mask& mask, const std::vector<PixelXY>& avoid, double r
 }
 
 Mask FilledMask(const Mask& mask) {
-  // flood the outside from a border of zeros; what it does not reach is the mask or its holes
+  // flood the outside from a border of zeros round the mask's box; what it does not reach is the
+  // mask or its holes. Every pixel beyond the box reaches the image's edge in a straight line of
+  // zeros, so a hole of the box is a hole of the whole image
+  Mask filled = Mask::zeros(mask.size(), CV_8UC1);
+  cv::Rect box = MaskBox(mask);
+  if (box.empty()) return filled;
   Mask padded;
-  cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::copyMakeBorder(mask(box), padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
   Mask outside = padded.clone();
   cv::floodFill(outside, cv::Point(0, 0), 255);
   Mask holes = ~outside;
-  Mask filled = padded | holes;
-  return filled(cv::Rect(1, 1, mask.cols, mask.rows)).clone();
+  Mask in_box = padded | holes;
+  in_box(cv::Rect(1, 1, box.width, box.height)).copyTo(filled(box));
+  return filled;
 }
 
 std::optional<PixelXY> FreestPixel(const Mask& obstacles, double clearance) {
@@ -91,13 +156,23 @@ std::optional<PixelXY> FreestPixel(const Mask& obstacles, double clearance) {
 }
 
 Mask ChangedBlob(const Image& before, const Image& after, const Mask& region, int level) {
-  cv::Mat diff;
-  cv::absdiff(before, after, diff);
-  std::vector<cv::Mat> channels;
-  cv::split(diff, channels);
-  cv::Mat most = cv::max(cv::max(channels[0], channels[1]), channels[2]);
-  Mask changed = (most > level) & region;
-  cv::morphologyEx(changed, changed, cv::MORPH_OPEN, cv::Mat::ones(3, 3, CV_8UC1));
+  // the change is looked for in the region's box and two pixels round it: the opening reads a
+  // pixel's neighbours, and beyond the box every pixel is off the region, so the opened pixels
+  // are those of the whole image
+  Mask changed = Mask::zeros(region.size(), CV_8UC1);
+  cv::Rect box = MaskBox(region);
+  if (!box.empty()) {
+    cv::Rect near = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) &
+                    cv::Rect(0, 0, region.cols, region.rows);
+    cv::Mat diff;
+    cv::absdiff(before(near), after(near), diff);
+    std::vector<cv::Mat> channels;
+    cv::split(diff, channels);
+    cv::Mat most = cv::max(cv::max(channels[0], channels[1]), channels[2]);
+    Mask near_changed = (most > level) & region(near);
+    cv::morphologyEx(near_changed, near_changed, cv::MORPH_OPEN, cv::Mat::ones(3, 3, CV_8UC1));
+    near_changed.copyTo(changed(near));
+  }
   cv::Mat labels, stats, centroids;
   int n = cv::connectedComponentsWithStats(changed, labels, stats, centroids, 8);
   int largest = 0;
@@ -116,7 +191,7 @@ TurnScorer::TurnScorer(const Mask& from, const Mask& to)
       to_(to),
       from_centre_(MaskCentre(from)),
       to_centre_(MaskCentre(to)),
-      from_box_(cv::boundingRect(from)),
+      from_box_(MaskBox(from)),
       to_area_(cv::countNonZero(to)) {}
 
 double TurnScorer::Overlap(double degrees) const {
