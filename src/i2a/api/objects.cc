@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "i2a/api/mask_geometry.h"
 #include "i2a/script/error.h"
 
 namespace i2a::api {
@@ -35,10 +36,11 @@ std::shared_ptr<const perception::Frame> ImageObject::Front() const {
 }
 
 std::string MaskObject::Repr() const {
-  cv::Rect box = cv::boundingRect(mask_);
-  return "<Mask " + std::to_string(cv::countNonZero(mask_)) + " px at rows " +
-         std::to_string(box.y) + "-" + std::to_string(box.y + box.height - 1) + ", cols " +
-         std::to_string(box.x) + "-" + std::to_string(box.x + box.width - 1) + ">";
+  if (!repr_.empty()) return repr_;
+  cv::Rect box = MaskBox(mask_);
+  return repr_ = "<Mask " + std::to_string(cv::countNonZero(mask_)) + " px at rows " +
+                 std::to_string(box.y) + "-" + std::to_string(box.y + box.height - 1) + ", cols " +
+                 std::to_string(box.x) + "-" + std::to_string(box.x + box.width - 1) + ">";
 }
 
 std::optional<script::Value> MaskObject::GetAttr(std::string_view name) const {

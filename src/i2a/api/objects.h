@@ -59,12 +59,15 @@ class MaskObject : public script::HostObject {
   const ImageObject& image() const { return *image_; }
   const std::shared_ptr<const ImageObject>& image_ptr() const { return image_; }
   std::string TypeName() const override { return kTypeName; }
+  // made once, when first asked for: a program's trace shows the mask at every call it is
+  // passed to
   std::string Repr() const override;
   std::optional<script::Value> GetAttr(std::string_view name) const override;
 
  private:
   Mask mask_;
   std::shared_ptr<const ImageObject> image_;
+  mutable std::string repr_;
 };
 
 class CropObject : public script::HostObject {
