@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <list>
+#include <mutex>
+#include <string>
+#include <unordered_map>
 
 #include "i2a/perception/descriptors.h"
 #include "i2a/perception/text_query.h"
@@ -104,6 +108,64 @@ double Share(const std::vector<double>& logits, const std::vector<int>& chosen) 
   return picked / all;
 }
 
+// The process's descriptors of the crops it has described, by crop content. A crop is described
+// for every query about its image (each CLIPRetrieval of a program scores every crop of the view
+// again), and a prompt's template crops recur from episode to episode with the same pixels; a
+// descriptor is a function of the crop's pixels, mask and scale alone, so a kept one is the same
+// answer. Keyed by those bytes in full (no hash to collide); past kBytes the least recently used
+// goes first.
+class KeptDescriptors {
+ public:
+  static constexpr size_t kBytes = 4 << 20;
+
+  Descriptor Find(const Crop& crop) {
+    std::string key = ContentKey(crop.image) + ContentKey(crop.mask) + "@" +
+                      std::to_string(crop.frame_size.height);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto it = index_.find(key);
+      if (it != index_.end()) {
+        entries_.splice(entries_.begin(), entries_, it->second);
+        return it->second->descriptor;
+      }
+    }
+    Descriptor d = Describe(crop);
+    Add(std::move(key), d);
+    return d;
+  }
+
+ private:
+  struct Entry {
+    std::string key;
+    Descriptor descriptor;
+    size_t bytes() const { return key.size() + sizeof(Entry); }
+  };
+
+  void Add(std::string key, const Descriptor& d) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (index_.count(key)) return;  // another thread described the same crop meanwhile
+    entries_.push_front({std::move(key), d});
+    index_[entries_.front().key] = entries_.begin();
+    bytes_ += entries_.front().bytes();
+    while (bytes_ > kBytes && entries_.size() > 1) {
+      bytes_ -= entries_.back().bytes();
+      index_.erase(entries_.back().key);
+      entries_.pop_back();
+    }
+  }
+
+  std::mutex mutex_;
+  std::list<Entry> entries_;  // most recently used first
+  std::unordered_map<std::string, std::list<Entry>::iterator> index_;
+  size_t bytes_ = 0;
+};
+
+// the crop's descriptor, from the process's kept ones or described now (and kept)
+Descriptor DescribeKept(const Crop& crop) {
+  static auto* kept = new KeptDescriptors;  // never destroyed: threads may still describe
+  return kept->Find(crop);
+}
+
 class FeaturesRetriever : public Retriever {
  public:
   explicit FeaturesRetriever(const Vocabulary& v) : vocabulary_(v) {}
@@ -115,7 +177,7 @@ class FeaturesRetriever : public Retriever {
     if (query.is_text()) return TextScores(crops, {query.text}).front();
     std::vector<Descriptor> described = DescribeAll(crops);
     std::vector<double> scores;
-    Descriptor q = Describe(*query.image);
+    Descriptor q = DescribeKept(*query.image);
     bool shape_only = ShowsShapeOnly(q);
     for (const Descriptor& d : described) {
       scores.push_back(shape_only ? ShapeOnlySimilarity(q, d) : ImageSimilarity(q, d));
@@ -129,10 +191,10 @@ class FeaturesRetriever : public Retriever {
       const std::vector<Crop>& crops, const std::vector<std::string>& texts) const override {
     std::vector<Described> described;
     described.reserve(crops.size());
-    for (const Crop& c : crops) described.push_back({Describe(c), {}, {}});
+    for (const Crop& c : crops) described.push_back({DescribeKept(c), {}, {}});
     std::vector<std::vector<double>> scores;
     for (const std::string& text : texts) {
-      TextQuery q = ParseTextQuery(text, vocabulary_);
+      TextQuery q = Parsed(text);
       if (q.Empty()) {
         throw NoMatch("'" + text + "' names no colour, texture or shape the retriever knows");
       }
@@ -156,8 +218,19 @@ class FeaturesRetriever : public Retriever {
   static std::vector<Descriptor> DescribeAll(const std::vector<Crop>& crops) {
     std::vector<Descriptor> d;
     d.reserve(crops.size());
-    for (const Crop& c : crops) d.push_back(Describe(c));
+    for (const Crop& c : crops) d.push_back(DescribeKept(c));
     return d;
+  }
+
+  // the text's reading, parsed once for the retriever's life (a classification asks every name
+  // of the vocabulary at each call); at most kParsed texts are kept
+  TextQuery Parsed(const std::string& text) const {
+    constexpr size_t kParsed = 1024;
+    std::lock_guard<std::mutex> lock(parsed_mutex_);
+    auto it = parsed_.find(text);
+    if (it != parsed_.end()) return it->second;
+    if (parsed_.size() >= kParsed) parsed_.clear();
+    return parsed_[text] = ParseTextQuery(text, vocabulary_);
   }
 
   // a crop's descriptor with its logits over the vocabulary's textures and kinds, each list
@@ -210,6 +283,8 @@ class FeaturesRetriever : public Retriever {
   }
 
   const Vocabulary& vocabulary_;
+  mutable std::mutex parsed_mutex_;
+  mutable std::unordered_map<std::string, TextQuery> parsed_;
 };
 
 }  // namespace

@@ -162,6 +162,28 @@ TEST(FeaturesRetriever, ImageAndTextQueries) {
   EXPECT_EQ(Retrieve(*r, crops, Query::Text("blue bowl")), 3);
 }
 
+// descriptors are kept by crop content: a crop described before scores as it did, and a crop
+// whose pixels changed in place (same buffer, same box) is described anew, never answered from
+// what it showed before
+TEST(FeaturesRetriever, KeptDescriptorsFollowTheCropsPixels) {
+  auto r = MakeFeaturesRetriever();
+  std::vector<Crop> crops = {Drawn("heart", "red", 0.7, 64, 64),
+                             Drawn("pentagon", "blue", 0.2, 64, 180)};
+  std::vector<double> first = r->Scores(crops, Query::Text("the red heart"));
+  EXPECT_EQ(r->Scores(crops, Query::Text("the red heart")), first);
+  EXPECT_GT(first[0], first[1]);
+  cv::Vec3b green = assets::FindTexture("green").rgb;
+  crops[0].image.setTo(cv::Scalar(green[0], green[1], green[2]), crops[0].mask);
+  EXPECT_LT(r->Scores(crops, Query::Text("the red heart"))[0], first[0]);
+  EXPECT_EQ(Retrieve(*r, crops, Query::Text("the green heart")), 0);
+  // it scores as a heart drawn green from the start does
+  Crop drawn_green = Drawn("heart", "green", 0.7, 64, 64);
+  EXPECT_EQ(r->Scores({crops[0]}, Query::Text("the green heart")),
+            r->Scores({drawn_green}, Query::Text("the green heart")));
+  EXPECT_EQ(r->Scores({crops[1]}, Query::Image(crops[0])),
+            r->Scores({crops[1]}, Query::Image(drawn_green)));
+}
+
 // many text queries at once score as each does alone, whatever they ask of the same crops
 TEST(FeaturesRetriever, TextQueriesTogetherScoreAsEachAlone) {
   std::vector<Crop> crops = {Drawn("heart", "green", 0.4, 40, 40),
