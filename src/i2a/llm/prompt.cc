@@ -50,13 +50,13 @@ std::set<std::string> CalledNames(const std::string& program) {
 // the API's reference: in full with every example, else (retrieved examples, so that the prompt
 // fits a small model's context) the docstrings of the functions the examples call, and the
 // others' signatures
-std::string ApiSection(const PromptInput& in) {
+std::string ApiSection(const PromptInput& in, const std::vector<Example>& chosen) {
   std::string docs;
   if (in.examples == "all" || in.style == "api") {
     docs = api::ApiDocs();
   } else {
     std::set<std::string> called;
-    for (const Example& e : ChosenExamples(in)) called.merge(CalledNames(ExampleProgram(e, "f")));
+    for (const Example& e : chosen) called.merge(CalledNames(ExampleProgram(e, "f")));
     docs = api::ApiDocs(called);
   }
   return "The API, by level:\n\n" + docs;
@@ -105,10 +105,10 @@ std::set<Family> ReadFamilies(const PromptInput& in) {
   return {};
 }
 
-std::string ExamplesSection(const PromptInput& in) {
+std::string ExamplesSection(const std::vector<Example>& chosen) {
   std::string out = "Examples of complete programs:\n\n";
   int k = 0;
-  for (const Example& e : ChosenExamples(in)) {
+  for (const Example& e : chosen) {
     out += "# Instruction: " + e.instruction + "\n";
     if (e.clicks > 0) {
       out += "# The user clicked " + Points(e.clicks) + " on the top view.\n";
@@ -200,8 +200,10 @@ std::string BuildPrompt(const PromptInput& in) {
   Check(in.examples, PromptExampleChoices(), "prompt examples");
   std::string out = kIntroduction;
   out += kLibraries;
-  if (in.style != "examples") out += ApiSection(in);
-  if (in.style != "api") out += ExamplesSection(in);
+  // chosen once for both sections: choosing reads the instruction
+  std::vector<Example> chosen = ChosenExamples(in);
+  if (in.style != "examples") out += ApiSection(in, chosen);
+  if (in.style != "api") out += ExamplesSection(chosen);
   out += kThink;
   out += "Instruction: " + in.instruction + "\n";
   out += Context(in);
