@@ -48,6 +48,33 @@ int LastSet(const uchar* p, int width) {
   return c - 1;
 }
 
+// the indices [begin, end) where a predicate holds
+struct Span {
+  int begin = 0, end = 0;
+
+  // for a predicate over [0, n) that holds on a prefix or on a suffix (or everywhere, or
+  // nowhere): its ends and one binary search for where it changes
+  template <typename Holds>
+  static Span Of(int n, Holds holds) {
+    if (n == 0) return {};
+    bool first = holds(0), last = holds(n - 1);
+    if (first == last) return first ? Span{0, n} : Span{};
+    // holds(lo) == first and holds(hi) == last
+    int lo = 0, hi = n - 1;
+    while (hi - lo > 1) {
+      int mid = lo + (hi - lo) / 2;
+      (holds(mid) == first ? lo : hi) = mid;
+    }
+    return first ? Span{0, hi} : Span{hi, n};
+  }
+
+  Span& operator&=(const Span& other) {
+    begin = std::max(begin, other.begin);
+    end = std::max(begin, std::min(end, other.end));
+    return *this;
+  }
+};
+
 }  // namespace
 
 cv::Rect MaskBox(const Mask& mask) {
@@ -223,15 +250,22 @@ double TurnScorer::Overlap(double degrees) const {
   }
   constexpr int kHalf = 1 << (kBits - 1);
   int turned = 0, overlap = 0;
+  const int x0 = from_box_.x, x1 = from_box_.x + from_box_.width;
+  const int y0 = from_box_.y, y1 = from_box_.y + from_box_.height;
   for (int y = reach.y; y < reach.y + reach.height; ++y) {
     int row_x = static_cast<int>(std::lrint((inv[1] * y + inv[2]) * kScale)) + kHalf;
     int row_y = static_cast<int>(std::lrint((inv[4] * y + inv[5]) * kScale)) + kHalf;
+    auto sx = [&](int i) { return (row_x + col_x[i]) >> kBits; };
+    auto sy = [&](int i) { return (row_y + col_y[i]) >> kBits; };
+    // the columns whose source lies in from's box: each bound holds on a prefix or a suffix of
+    // the row, as the source coordinates rise or fall monotonically along it
+    Span in = Span::Of(reach.width, [&](int i) { return sx(i) >= x0; });
+    in &= Span::Of(reach.width, [&](int i) { return sx(i) < x1; });
+    in &= Span::Of(reach.width, [&](int i) { return sy(i) >= y0; });
+    in &= Span::Of(reach.width, [&](int i) { return sy(i) < y1; });
     const uchar* target = to_.ptr<uchar>(y) + reach.x;
-    for (int i = 0; i < reach.width; ++i) {
-      int sx = (row_x + col_x[i]) >> kBits;
-      int sy = (row_y + col_y[i]) >> kBits;
-      if (!from_box_.contains(cv::Point(sx, sy))) continue;
-      uchar material = from_.at<uchar>(sy, sx);
+    for (int i = in.begin; i < in.end; ++i) {
+      uchar material = from_.at<uchar>(sy(i), sx(i));
       if (!material) continue;
       ++turned;
       if (material & target[i]) ++overlap;
