@@ -100,6 +100,10 @@ TEST(MaskGeometry, FilledMaskFillsTheHolesOfTheWholeImage) {
 TEST(MaskGeometry, ChangedBlobIsTheWholeImagesLargestOpenedChange) {
   cv::RNG rng(11);
   std::vector<Mask> masks = RandomMasks(200);
+  // blobs of one area, side by side and one above the other: the whole image's first is taken
+  Mask wide = Box(20, 20, 60, 200);
+  masks.insert(masks.begin(), {wide, Box(30, 150, 6, 6) | Box(50, 40, 6, 6), wide,
+                               Box(30, 40, 6, 6) | Box(31, 150, 6, 6), wide});
   int found = 0;
   for (size_t i = 1; i < masks.size(); ++i) {
     const Mask& region = masks[i];

@@ -75,6 +75,29 @@ struct Span {
   }
 };
 
+struct Largest {
+  int label = 0;      // 0: no blob
+  bool tied = false;  // another blob has its area
+};
+
+// the largest 8-connected blob of `mask` in `labels`: the first, in the labels' order, of those
+// of the largest area
+Largest LargestBlob(const Mask& mask, cv::Mat& labels, cv::Mat& stats) {
+  cv::Mat centroids;
+  int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8);
+  Largest largest;
+  for (int i = 1; i < n; ++i) {
+    int area = stats.at<int>(i, cv::CC_STAT_AREA);
+    int best = largest.label ? stats.at<int>(largest.label, cv::CC_STAT_AREA) : -1;
+    if (area > best) {
+      largest = {i, false};
+    } else if (area == best) {
+      largest.tied = true;
+    }
+  }
+  return largest;
+}
+
 }  // namespace
 
 cv::Rect MaskBox(const Mask& mask) {
@@ -184,33 +207,31 @@ std::optional<PixelXY> FreestPixel(const Mask& obstacles, double clearance) {
 
 Mask ChangedBlob(const Image& before, const Image& after, const Mask& region, int level) {
   // the change is looked for in the region's box and two pixels round it: the opening reads a
-  // pixel's neighbours, and beyond the box every pixel is off the region, so the opened pixels
-  // are those of the whole image
+  // pixel's neighbours, and beyond the box every pixel is off the region, so the opened pixels,
+  // and so the blobs, are those of the whole image
   Mask changed = Mask::zeros(region.size(), CV_8UC1);
   cv::Rect box = MaskBox(region);
-  if (!box.empty()) {
-    cv::Rect near = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) &
-                    cv::Rect(0, 0, region.cols, region.rows);
-    cv::Mat diff;
-    cv::absdiff(before(near), after(near), diff);
-    std::vector<cv::Mat> channels;
-    cv::split(diff, channels);
-    cv::Mat most = cv::max(cv::max(channels[0], channels[1]), channels[2]);
-    Mask near_changed = (most > level) & region(near);
-    cv::morphologyEx(near_changed, near_changed, cv::MORPH_OPEN, cv::Mat::ones(3, 3, CV_8UC1));
-    near_changed.copyTo(changed(near));
+  if (box.empty()) return changed;
+  cv::Rect near = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) &
+                  cv::Rect(0, 0, region.cols, region.rows);
+  cv::Mat diff;
+  cv::absdiff(before(near), after(near), diff);
+  std::vector<cv::Mat> channels;
+  cv::split(diff, channels);
+  cv::Mat most = cv::max(cv::max(channels[0], channels[1]), channels[2]);
+  Mask near_changed = (most > level) & region(near);
+  cv::morphologyEx(near_changed, near_changed, cv::MORPH_OPEN, cv::Mat::ones(3, 3, CV_8UC1));
+  cv::Mat labels, stats;
+  Largest largest = LargestBlob(near_changed, labels, stats);
+  if (!largest.label) return changed;
+  if (!largest.tied) {
+    Mask(labels == largest.label).copyTo(changed(near));
+    return changed;
   }
-  cv::Mat labels, stats, centroids;
-  int n = cv::connectedComponentsWithStats(changed, labels, stats, centroids, 8);
-  int largest = 0;
-  for (int i = 1; i < n; ++i) {
-    if (!largest || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) {
-      largest = i;
-    }
-  }
-  if (!largest) return Mask::zeros(region.size(), CV_8UC1);
-  Mask blob = labels == largest;
-  return blob;
+  // blobs of the same largest area: the one taken is the first in the whole image's labels,
+  // whose order a smaller image's labels need not keep
+  near_changed.copyTo(changed(near));
+  return labels == LargestBlob(changed, labels, stats).label;
 }
 
 TurnScorer::TurnScorer(const Mask& from, const Mask& to)
