@@ -415,7 +415,7 @@ void ValidateOptions(const EpisodeOptions& o) {
     throw InputError("--attempts must be from 1 to 10, got " + std::to_string(o.attempts));
   }
   if (!o.audio_file.empty()) ValidateSpoken(o);
-  llm::BuildPrompt(
+  llm::CheckPromptOptions(
       {.modality = o.modality, .style = o.prompt_style, .examples = o.prompt_examples});
   // loads and checks the model files of sam and clip (once per process)
   perception::MakeSegmenter(o.segmenter, o.models);

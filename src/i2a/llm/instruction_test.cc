@@ -453,6 +453,27 @@ TEST(PromptExamples, RetrievedAreTheReadFamilysAndOneGeneral) {
   EXPECT_EQ(ChosenExamples(in).size(), 4u);
 }
 
+// checking a prompt's options refuses what building the prompt refuses, with the same words
+TEST(PromptOptions, AreRefusedAsBuildingThePromptRefusesThem) {
+  std::vector<PromptInput> bad = {{.modality = "speech"}, {.style = "short"}, {.examples = "some"}};
+  for (const PromptInput& in : bad) {
+    std::string checked, built;
+    try {
+      CheckPromptOptions(in);
+    } catch (const InputError& e) {
+      checked = e.what();
+    }
+    try {
+      BuildPrompt(in);
+    } catch (const InputError& e) {
+      built = e.what();
+    }
+    EXPECT_FALSE(checked.empty());
+    EXPECT_EQ(checked, built);
+  }
+  EXPECT_NO_THROW(CheckPromptOptions({.modality = "pointing", .style = "api", .examples = "all"}));
+}
+
 // one-step tasks (01, 02, 03, 07, 17) in every modality they have: under 8 KB, with the
 // docstring of every function their examples call and the others by signature
 TEST(PromptExamples, OneStepPromptsFitASmallModelAndDocumentWhatTheirExamplesCall) {

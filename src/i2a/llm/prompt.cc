@@ -194,10 +194,14 @@ std::vector<Example> ChosenExamples(const PromptInput& in) {
   return out;
 }
 
-std::string BuildPrompt(const PromptInput& in) {
+void CheckPromptOptions(const PromptInput& in) {
   Check(in.modality, {"multi", "text", "pointing"}, "modality");
   Check(in.style, PromptStyles(), "prompt style");
   Check(in.examples, PromptExampleChoices(), "prompt examples");
+}
+
+std::string BuildPrompt(const PromptInput& in) {
+  CheckPromptOptions(in);
   std::string out = kIntroduction;
   out += kLibraries;
   // chosen once for both sections: choosing reads the instruction

@@ -35,6 +35,9 @@ struct PromptInput {
 
 // throws InputError for a modality or style it does not know
 std::string BuildPrompt(const PromptInput& input);
+// throws the InputError BuildPrompt would for the input's modality, style or examples, without
+// building the prompt (which reads the instruction and chooses examples)
+void CheckPromptOptions(const PromptInput& input);
 
 // the message that sends a failed program back: its error (exact, with its line), the actions
 // the robot already ran (the world stays as they left it) and how many it may still take
