@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <list>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <unordered_map>
@@ -166,6 +167,37 @@ Descriptor DescribeKept(const Crop& crop) {
   return kept->Find(crop);
 }
 
+// Texts read against one vocabulary, each parsed once: a classification asks every name of the
+// vocabulary at each call. At most kTexts are kept.
+class ParsedTexts {
+ public:
+  static constexpr size_t kTexts = 1024;
+
+  explicit ParsedTexts(const Vocabulary& v) : vocabulary_(v) {}
+
+  TextQuery Get(const std::string& text) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = parsed_.find(text);
+    if (it != parsed_.end()) return it->second;
+    if (parsed_.size() >= kTexts) parsed_.clear();
+    return parsed_[text] = ParseTextQuery(text, vocabulary_);
+  }
+
+ private:
+  const Vocabulary& vocabulary_;
+  std::mutex mutex_;
+  std::unordered_map<std::string, TextQuery> parsed_;
+};
+
+// the readings for `v`: the process's own for the catalogue's vocabulary, which lives as long as
+// the process (every episode's retriever reads with it), else the retriever's own
+std::shared_ptr<ParsedTexts> ParsedTextsFor(const Vocabulary& v) {
+  // never destroyed: threads may still read
+  static auto* catalogue =
+      new std::shared_ptr<ParsedTexts>(std::make_shared<ParsedTexts>(CatalogueVocabulary()));
+  return &v == &CatalogueVocabulary() ? *catalogue : std::make_shared<ParsedTexts>(v);
+}
+
 class FeaturesRetriever : public Retriever {
  public:
   explicit FeaturesRetriever(const Vocabulary& v) : vocabulary_(v) {}
@@ -194,7 +226,7 @@ class FeaturesRetriever : public Retriever {
     for (const Crop& c : crops) described.push_back({DescribeKept(c), {}, {}});
     std::vector<std::vector<double>> scores;
     for (const std::string& text : texts) {
-      TextQuery q = Parsed(text);
+      TextQuery q = parsed_->Get(text);
       if (q.Empty()) {
         throw NoMatch("'" + text + "' names no colour, texture or shape the retriever knows");
       }
@@ -220,17 +252,6 @@ class FeaturesRetriever : public Retriever {
     d.reserve(crops.size());
     for (const Crop& c : crops) d.push_back(DescribeKept(c));
     return d;
-  }
-
-  // the text's reading, parsed once for the retriever's life (a classification asks every name
-  // of the vocabulary at each call); at most kParsed texts are kept
-  TextQuery Parsed(const std::string& text) const {
-    constexpr size_t kParsed = 1024;
-    std::lock_guard<std::mutex> lock(parsed_mutex_);
-    auto it = parsed_.find(text);
-    if (it != parsed_.end()) return it->second;
-    if (parsed_.size() >= kParsed) parsed_.clear();
-    return parsed_[text] = ParseTextQuery(text, vocabulary_);
   }
 
   // a crop's descriptor with its logits over the vocabulary's textures and kinds, each list
@@ -283,8 +304,7 @@ class FeaturesRetriever : public Retriever {
   }
 
   const Vocabulary& vocabulary_;
-  mutable std::mutex parsed_mutex_;
-  mutable std::unordered_map<std::string, TextQuery> parsed_;
+  std::shared_ptr<ParsedTexts> parsed_ = ParsedTextsFor(vocabulary_);
 };
 
 }  // namespace
