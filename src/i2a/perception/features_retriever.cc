@@ -6,6 +6,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 
 #include "i2a/perception/descriptors.h"
@@ -124,7 +125,7 @@ class KeptDescriptors {
                       std::to_string(crop.frame_size.height);
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      auto it = index_.find(key);
+      auto it = index_.find(std::string_view(key));
       if (it != index_.end()) {
         entries_.splice(entries_.begin(), entries_, it->second);
         return it->second->descriptor;
@@ -139,25 +140,28 @@ class KeptDescriptors {
   struct Entry {
     std::string key;
     Descriptor descriptor;
-    size_t bytes() const { return key.size() + sizeof(Entry); }
+    // its key and descriptor, and about what the list's and the index's nodes take
+    size_t bytes() const { return key.size() + sizeof(Entry) + 64; }
   };
 
   void Add(std::string key, const Descriptor& d) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (index_.count(key)) return;  // another thread described the same crop meanwhile
+    // another thread may have described the same crop meanwhile
+    if (index_.count(std::string_view(key))) return;
     entries_.push_front({std::move(key), d});
-    index_[entries_.front().key] = entries_.begin();
+    index_[std::string_view(entries_.front().key)] = entries_.begin();
     bytes_ += entries_.front().bytes();
     while (bytes_ > kBytes && entries_.size() > 1) {
       bytes_ -= entries_.back().bytes();
-      index_.erase(entries_.back().key);
+      index_.erase(std::string_view(entries_.back().key));
       entries_.pop_back();
     }
   }
 
   std::mutex mutex_;
   std::list<Entry> entries_;  // most recently used first
-  std::unordered_map<std::string, std::list<Entry>::iterator> index_;
+  // by the entries' own keys, which a list's node keeps in place
+  std::unordered_map<std::string_view, std::list<Entry>::iterator> index_;
   size_t bytes_ = 0;
 };
 
