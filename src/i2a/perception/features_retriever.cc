@@ -2,6 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <unordered_map>
 
 #include "i2a/perception/descriptors.h"
 #include "i2a/perception/text_query.h"
@@ -104,6 +110,98 @@ double Share(const std::vector<double>& logits, const std::vector<int>& chosen) 
   return picked / all;
 }
 
+// The process's descriptors of the crops it has described, by crop content. A crop is described
+// for every query about its image (each CLIPRetrieval of a program scores every crop of the view
+// again), and a prompt's template crops recur from episode to episode with the same pixels; a
+// descriptor is a function of the crop's pixels, mask and scale alone, so a kept one is the same
+// answer. Keyed by those bytes in full (no hash to collide); past kBytes the least recently used
+// goes first.
+class KeptDescriptors {
+ public:
+  static constexpr size_t kBytes = 4 << 20;
+
+  Descriptor Find(const Crop& crop) {
+    std::string key = ContentKey(crop.image) + ContentKey(crop.mask) + "@" +
+                      std::to_string(crop.frame_size.height);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto it = index_.find(std::string_view(key));
+      if (it != index_.end()) {
+        entries_.splice(entries_.begin(), entries_, it->second);
+        return it->second->descriptor;
+      }
+    }
+    Descriptor d = Describe(crop);
+    Add(std::move(key), d);
+    return d;
+  }
+
+ private:
+  struct Entry {
+    std::string key;
+    Descriptor descriptor;
+    // its key and descriptor, and about what the list's and the index's nodes take
+    size_t bytes() const { return key.size() + sizeof(Entry) + 64; }
+  };
+
+  void Add(std::string key, const Descriptor& d) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // another thread may have described the same crop meanwhile
+    if (index_.count(std::string_view(key))) return;
+    entries_.push_front({std::move(key), d});
+    index_[std::string_view(entries_.front().key)] = entries_.begin();
+    bytes_ += entries_.front().bytes();
+    while (bytes_ > kBytes && entries_.size() > 1) {
+      bytes_ -= entries_.back().bytes();
+      index_.erase(std::string_view(entries_.back().key));
+      entries_.pop_back();
+    }
+  }
+
+  std::mutex mutex_;
+  std::list<Entry> entries_;  // most recently used first
+  // by the entries' own keys, which a list's node keeps in place
+  std::unordered_map<std::string_view, std::list<Entry>::iterator> index_;
+  size_t bytes_ = 0;
+};
+
+// the crop's descriptor, from the process's kept ones or described now (and kept)
+Descriptor DescribeKept(const Crop& crop) {
+  static auto* kept = new KeptDescriptors;  // never destroyed: threads may still describe
+  return kept->Find(crop);
+}
+
+// Texts read against one vocabulary, each parsed once: a classification asks every name of the
+// vocabulary at each call. At most kTexts are kept.
+class ParsedTexts {
+ public:
+  static constexpr size_t kTexts = 1024;
+
+  explicit ParsedTexts(const Vocabulary& v) : vocabulary_(v) {}
+
+  TextQuery Get(const std::string& text) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = parsed_.find(text);
+    if (it != parsed_.end()) return it->second;
+    if (parsed_.size() >= kTexts) parsed_.clear();
+    return parsed_[text] = ParseTextQuery(text, vocabulary_);
+  }
+
+ private:
+  const Vocabulary& vocabulary_;
+  std::mutex mutex_;
+  std::unordered_map<std::string, TextQuery> parsed_;
+};
+
+// the readings for `v`: the process's own for the catalogue's vocabulary, which lives as long as
+// the process (every episode's retriever reads with it), else the retriever's own
+std::shared_ptr<ParsedTexts> ParsedTextsFor(const Vocabulary& v) {
+  // never destroyed: threads may still read
+  static auto* catalogue =
+      new std::shared_ptr<ParsedTexts>(std::make_shared<ParsedTexts>(CatalogueVocabulary()));
+  return &v == &CatalogueVocabulary() ? *catalogue : std::make_shared<ParsedTexts>(v);
+}
+
 class FeaturesRetriever : public Retriever {
  public:
   explicit FeaturesRetriever(const Vocabulary& v) : vocabulary_(v) {}
@@ -115,7 +213,7 @@ class FeaturesRetriever : public Retriever {
     if (query.is_text()) return TextScores(crops, {query.text}).front();
     std::vector<Descriptor> described = DescribeAll(crops);
     std::vector<double> scores;
-    Descriptor q = Describe(*query.image);
+    Descriptor q = DescribeKept(*query.image);
     bool shape_only = ShowsShapeOnly(q);
     for (const Descriptor& d : described) {
       scores.push_back(shape_only ? ShapeOnlySimilarity(q, d) : ImageSimilarity(q, d));
@@ -129,10 +227,10 @@ class FeaturesRetriever : public Retriever {
       const std::vector<Crop>& crops, const std::vector<std::string>& texts) const override {
     std::vector<Described> described;
     described.reserve(crops.size());
-    for (const Crop& c : crops) described.push_back({Describe(c), {}, {}});
+    for (const Crop& c : crops) described.push_back({DescribeKept(c), {}, {}});
     std::vector<std::vector<double>> scores;
     for (const std::string& text : texts) {
-      TextQuery q = ParseTextQuery(text, vocabulary_);
+      TextQuery q = parsed_->Get(text);
       if (q.Empty()) {
         throw NoMatch("'" + text + "' names no colour, texture or shape the retriever knows");
       }
@@ -156,7 +254,7 @@ class FeaturesRetriever : public Retriever {
   static std::vector<Descriptor> DescribeAll(const std::vector<Crop>& crops) {
     std::vector<Descriptor> d;
     d.reserve(crops.size());
-    for (const Crop& c : crops) d.push_back(Describe(c));
+    for (const Crop& c : crops) d.push_back(DescribeKept(c));
     return d;
   }
 
@@ -210,6 +308,7 @@ class FeaturesRetriever : public Retriever {
   }
 
   const Vocabulary& vocabulary_;
+  std::shared_ptr<ParsedTexts> parsed_ = ParsedTextsFor(vocabulary_);
 };
 
 }  // namespace
