@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 
 namespace i2a::perception {
@@ -21,39 +23,102 @@ constexpr double kShadowShare = 0.001;
 // below this grey the background is black (a prompt asset): nothing casts a visible shadow
 constexpr int kBlackLevel = 20;
 
-// the grey level of a neutral pixel, or -1
-int NeutralGrey(const cv::Vec3b& p) {
-  int hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
-  return hi - lo <= kNeutralSpread ? hi : -1;
+// what NeutralGrey gives a pixel that is not neutral
+constexpr int kNotNeutral = 256;
+
+// the grey level of a neutral pixel, or kNotNeutral
+inline int NeutralGrey(const uint8_t* p) {
+  int hi = std::max<int>(p[0], std::max(p[1], p[2]));
+  int lo = std::min<int>(p[0], std::min(p[1], p[2]));
+  return hi - lo <= kNeutralSpread ? hi : kNotNeutral;
 }
 
 // IsBackground for the per-pixel loops, where a call per pixel cost more than the test
-inline bool NearBackground(const cv::Vec3b& p, const Background& bg) {
+inline bool NearBackground(const uint8_t* p, const Background& bg) {
   auto near = [](int v, int centre) {
     return static_cast<unsigned>(v - centre + kBackgroundTolerance) <=
            static_cast<unsigned>(2 * kBackgroundTolerance);
   };
-  return near(p[0], bg.colour[0]) && near(p[1], bg.colour[1]) && near(p[2], bg.colour[2]);
+  return near(p[0], bg.colour[0]) & near(p[1], bg.colour[1]) & near(p[2], bg.colour[2]);
 }
 
-bool IsShadowGrey(const cv::Vec3b& p, const Background& bg) {
+inline bool IsShadowGrey(const uint8_t* p, const Background& bg) {
   int g = NeutralGrey(p);
-  return g >= 0 && std::abs(g - bg.shadow) <= kShadowTolerance;
+  return g != kNotNeutral && std::abs(g - bg.shadow) <= kShadowTolerance;
+}
+
+// The per-pixel passes walk each row in blocks of kBlock pixels: a block whose bytes are those of
+// the block before it gives what that one gave (most of a view is runs of the table's grey, most
+// of a prompt asset black), at the cost of comparing three 8-byte words.
+constexpr int kBlock = 8;
+
+bool SameAsBlockBefore(const uint8_t* p) {
+  uint64_t now[3], before[3];
+  static_assert(sizeof now == 3 * kBlock);
+  std::memcpy(now, p, sizeof now);
+  std::memcpy(before, p - sizeof before, sizeof before);
+  return ((now[0] ^ before[0]) | (now[1] ^ before[1]) | (now[2] ^ before[2])) == 0;
+}
+
+// a mask of `test` (a pixel's 3 bytes -> a byte) over the image
+template <typename Test>
+Mask MapPixels(const Image& rgb, Test test) {
+  Mask out(rgb.size(), CV_8UC1);
+  for (int r = 0; r < rgb.rows; ++r) {
+    const uint8_t* p = rgb.ptr<uint8_t>(r);
+    uint8_t* o = out.ptr<uint8_t>(r);
+    int c = 0;
+    for (; c < std::min(kBlock, rgb.cols); ++c) o[c] = test(p + 3 * c);
+    for (; c + kBlock <= rgb.cols; c += kBlock) {
+      if (SameAsBlockBefore(p + 3 * c)) {
+        std::memcpy(o + c, o + c - kBlock, kBlock);
+      } else {
+        for (int k = c; k < c + kBlock; ++k) o[k] = test(p + 3 * k);
+      }
+    }
+    for (; c < rgb.cols; ++c) o[c] = test(p + 3 * c);
+  }
+  return out;
+}
+
+// what ShadowMask knows of a pixel: bits
+constexpr uint8_t kTable = 1, kShadowGrey = 2;
+
+// whether the pixel at (r, c) or a 4-neighbour of it is background
+bool TouchesTable(const Mask& kinds, int r, int c) {
+  const uint8_t* row = kinds.ptr<uint8_t>(r);
+  return (row[c] & kTable) || (c > 0 && (row[c - 1] & kTable)) ||
+         (c + 1 < kinds.cols && (row[c + 1] & kTable)) ||
+         (r > 0 && (kinds.at<uint8_t>(r - 1, c) & kTable)) ||
+         (r + 1 < kinds.rows && (kinds.at<uint8_t>(r + 1, c) & kTable));
 }
 
 }  // namespace
 
 Background EstimateBackground(const Image& rgb) {
-  std::array<int, 256> counts{};
+  std::array<int, kNotNeutral + 1> counts{};  // the last counts the pixels that are not neutral
   for (int r = 0; r < rgb.rows; ++r) {
-    const cv::Vec3b* row = rgb.ptr<cv::Vec3b>(r);
-    for (int c = 0; c < rgb.cols; ++c) {
-      int g = NeutralGrey(row[c]);
-      if (g >= 0) counts[g]++;
+    const uint8_t* p = rgb.ptr<uint8_t>(r);
+    // the grey all pixels of the block walked last share, or -1
+    int block_grey = -1;
+    for (int c = 0; c < rgb.cols; c += kBlock) {
+      int end = std::min(c + kBlock, rgb.cols);
+      if (block_grey >= 0 && end - c == kBlock && SameAsBlockBefore(p + 3 * c)) {
+        counts[block_grey] += kBlock;
+        continue;
+      }
+      int first = NeutralGrey(p + 3 * c);
+      bool shared = end - c == kBlock;
+      for (int k = c; k < end; ++k) {
+        int g = NeutralGrey(p + 3 * k);
+        counts[g]++;
+        shared = shared && g == first;
+      }
+      block_grey = shared ? first : -1;
     }
   }
   Background bg;
-  int level = static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
+  int level = static_cast<int>(std::max_element(counts.begin(), counts.end() - 1) - counts.begin());
   bg.colour = cv::Vec3b(level, level, level);
   if (level < kBlackLevel) return bg;
   // the shadow grey: the most common neutral grey a little darker than the table
@@ -69,38 +134,38 @@ Background EstimateBackground(const Image& rgb) {
   return bg;
 }
 
-bool IsBackground(const cv::Vec3b& p, const Background& bg) { return NearBackground(p, bg); }
+bool IsBackground(const cv::Vec3b& p, const Background& bg) { return NearBackground(&p[0], bg); }
 
 Mask ShadowMask(const Image& rgb, const Background& bg) {
   Mask shadow = Mask::zeros(rgb.size(), CV_8UC1);
   if (!bg.has_shadow) return shadow;
-  Mask table = Mask::zeros(rgb.size(), CV_8UC1);
+  Mask kinds = MapPixels(rgb, [&](const uint8_t* p) -> uint8_t {
+    return (NearBackground(p, bg) ? kTable : 0) | (IsShadowGrey(p, bg) ? kShadowGrey : 0);
+  });
+  // the 8-connected shadow-grey regions that touch the table (a pixel of theirs on it or beside
+  // it), flooded from the pixels that touch it: a dark speckle inside an object is not a shadow
+  std::vector<cv::Point> flood;
   for (int r = 0; r < rgb.rows; ++r) {
-    const cv::Vec3b* row = rgb.ptr<cv::Vec3b>(r);
-    uint8_t* s = shadow.ptr<uint8_t>(r);
-    uint8_t* t = table.ptr<uint8_t>(r);
+    const uint8_t* k = kinds.ptr<uint8_t>(r);
     for (int c = 0; c < rgb.cols; ++c) {
-      s[c] = IsShadowGrey(row[c], bg) ? 255 : 0;
-      t[c] = NearBackground(row[c], bg) ? 255 : 0;
+      if ((k[c] & kShadowGrey) && TouchesTable(kinds, r, c)) {
+        shadow.at<uint8_t>(r, c) = 255;
+        flood.push_back({c, r});
+      }
     }
   }
-  // keep the shadow-grey regions that touch the table: a dark speckle inside an object is not
-  // a shadow
-  cv::Mat labels;
-  int n = cv::connectedComponents(shadow, labels, 8, CV_32S);
-  cv::dilate(table, table, cv::getStructuringElement(cv::MORPH_CROSS, {3, 3}));
-  std::vector<uint8_t> touches(n, 0);
-  for (int r = 0; r < rgb.rows; ++r) {
-    const int* l = labels.ptr<int>(r);
-    const uint8_t* t = table.ptr<uint8_t>(r);
-    for (int c = 0; c < rgb.cols; ++c) {
-      if (l[c] && t[c]) touches[l[c]] = 1;
+  while (!flood.empty()) {
+    cv::Point p = flood.back();
+    flood.pop_back();
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        cv::Point q(p.x + dc, p.y + dr);
+        if (q.x < 0 || q.y < 0 || q.x >= rgb.cols || q.y >= rgb.rows) continue;
+        if (!(kinds.at<uint8_t>(q) & kShadowGrey) || shadow.at<uint8_t>(q)) continue;
+        shadow.at<uint8_t>(q) = 255;
+        flood.push_back(q);
+      }
     }
-  }
-  for (int r = 0; r < rgb.rows; ++r) {
-    const int* l = labels.ptr<int>(r);
-    uint8_t* s = shadow.ptr<uint8_t>(r);
-    for (int c = 0; c < rgb.cols; ++c) s[c] = touches[l[c]] ? 255 : 0;
   }
   return shadow;
 }
@@ -117,26 +182,15 @@ Image PaintShadows(const Image& rgb, const Background& bg, const Mask& shadows) 
 }
 
 Mask ForegroundMask(const Image& rgb, const Background& bg) {
-  Mask fg(rgb.size(), CV_8UC1);
-  for (int r = 0; r < rgb.rows; ++r) {
-    const cv::Vec3b* row = rgb.ptr<cv::Vec3b>(r);
-    uint8_t* f = fg.ptr<uint8_t>(r);
-    for (int c = 0; c < rgb.cols; ++c) f[c] = NearBackground(row[c], bg) ? 0 : 255;
-  }
-  return fg;
+  return MapPixels(rgb,
+                   [&](const uint8_t* p) -> uint8_t { return NearBackground(p, bg) ? 0 : 255; });
 }
 
 Mask TableGreyMask(const Image& rgb, const Background& bg) {
-  Mask grey(rgb.size(), CV_8UC1);
-  for (int r = 0; r < rgb.rows; ++r) {
-    const cv::Vec3b* row = rgb.ptr<cv::Vec3b>(r);
-    uint8_t* g = grey.ptr<uint8_t>(r);
-    for (int c = 0; c < rgb.cols; ++c) {
-      bool shadow = bg.has_shadow && IsShadowGrey(row[c], bg);
-      g[c] = NearBackground(row[c], bg) || shadow ? 255 : 0;
-    }
-  }
-  return grey;
+  return MapPixels(rgb, [&](const uint8_t* p) -> uint8_t {
+    bool shadow = bg.has_shadow && IsShadowGrey(p, bg);
+    return NearBackground(p, bg) || shadow ? 255 : 0;
+  });
 }
 
 }  // namespace i2a::perception
