@@ -1,6 +1,7 @@
 #include "i2a/perception/classic_segmenter.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <deque>
 #include <list>
@@ -28,11 +29,12 @@ constexpr int kSpeckleArea = 4;
 enum Island : uint8_t { kUnseen = 0, kKept, kSpeckle };
 
 // Floods the 4-connected background island of `fg` holding `seed` (an unseen pixel) in `state`:
-// kSpeckle when it has at most `limit` pixels and no border pixel, else kKept. The flood stops
-// as soon as the island is known to be kept (more than `limit` pixels, a border pixel, or a
-// pixel already kept, which lies in the same island), so the table is walked about once.
+// kSpeckle when it has at most `limit` pixels and no border pixel (then added to `speckles`),
+// else kKept. The flood stops as soon as the island is known to be kept (more than `limit`
+// pixels, a border pixel, or a pixel already kept, which lies in the same island), so the table
+// is walked about once.
 void FloodIsland(const Mask& fg, cv::Mat1b& state, double limit, cv::Point seed,
-                 std::vector<cv::Point>& flooded) {
+                 std::vector<cv::Point>& flooded, std::vector<cv::Point>& speckles) {
   flooded.assign(1, seed);
   state(seed) = kSpeckle;  // provisionally: marks the pixel as flooded
   bool kept = limit < 1;
@@ -53,37 +55,48 @@ void FloodIsland(const Mask& fg, cv::Mat1b& state, double limit, cv::Point seed,
       flooded.push_back(q);
     }
   }
-  if (!kept) return;
+  if (!kept) {
+    speckles.insert(speckles.end(), flooded.begin(), flooded.end());
+    return;
+  }
   for (cv::Point p : flooded) state(p) = kKept;
 }
 
+// the pixels walked at once where a row of the foreground has none (8, one word)
+constexpr int kRun = 8;
+
 // fills the small background islands of `fg` that do not touch the image border: those of at
 // most kSpeckleArea (scaled) 4-connected pixels. A pixel next to a kept one, before it in
-// memory order, is kept without a flood: most of the table costs one look at two neighbours.
+// memory order, is kept without a flood: most of the table costs one look at two neighbours,
+// and a run of kRun background pixels after a kept one is kept at once (none of it can be a
+// speckle: it lies in the kept pixel's island).
 void FillSpeckles(Mask& fg, double scale) {
   const double limit = kSpeckleArea * scale * scale;
   cv::Mat1b state(fg.size(), kUnseen);
-  std::vector<cv::Point> flooded;
+  std::vector<cv::Point> flooded, speckles;
   for (int r = 0; r < fg.rows; ++r) {
     const uint8_t* f = fg.ptr<uint8_t>(r);
     uint8_t* s = state[r];
     const uint8_t* above = r > 0 ? state[r - 1] : nullptr;
     for (int c = 0; c < fg.cols; ++c) {
+      if (c > 0 && s[c - 1] == kKept && c + kRun <= fg.cols) {
+        uint64_t run;
+        std::memcpy(&run, f + c, kRun);
+        if (run == 0) {
+          std::memset(s + c, kKept, kRun);
+          c += kRun - 1;
+          continue;
+        }
+      }
       if (f[c] != 0 || s[c] != kUnseen) continue;
       if ((c > 0 && s[c - 1] == kKept) || (above && above[c] == kKept)) {
         s[c] = kKept;
       } else {
-        FloodIsland(fg, state, limit, {c, r}, flooded);
+        FloodIsland(fg, state, limit, {c, r}, flooded, speckles);
       }
     }
   }
-  for (int r = 0; r < fg.rows; ++r) {
-    const uint8_t* s = state[r];
-    uint8_t* f = fg.ptr<uint8_t>(r);
-    for (int c = 0; c < fg.cols; ++c) {
-      if (s[c] == kSpeckle) f[c] = 255;
-    }
-  }
+  for (cv::Point p : speckles) fg.at<uint8_t>(p) = 255;
 }
 
 // pieces facing each other across a slit this narrow (at scale 1)...
@@ -93,62 +106,82 @@ constexpr int kSlitWidth = 1;
 // table grey (objects the tasks place apart are at least 2.5 px apart)
 constexpr int kSlitLength = 4;
 
-// how many background pixels of each row (or column) lie in a slit between two labels; both
-// passes walk the labels in memory order (a column's neighbours are a row's stride away)
-void CountSlits(const cv::Mat1i& labels, int width, bool along_rows,
-                std::map<std::pair<int, int>, int>& slits) {
-  const ptrdiff_t step = along_rows ? 1 : static_cast<ptrdiff_t>(labels.step1());
-  const int length = along_rows ? labels.cols : labels.rows;
-  const int first_row = along_rows ? 0 : 1, end_row = along_rows ? labels.rows : labels.rows - 1;
-  const int first_col = along_rows ? 1 : 0, end_col = along_rows ? labels.cols - 1 : labels.cols;
-  for (int r = first_row; r < end_row; ++r) {
-    const int* row = labels[r];
-    for (int c = first_col; c < end_col; ++c) {
-      const int* p = row + c;
-      if (*p != 0) continue;
-      int i = along_rows ? c : r;  // where the pixel is along its line
-      int before = 0, after = 0;
-      for (int k = 1; k <= width && !before && i - k >= 0; ++k) before = p[-k * step];
-      for (int k = 1; k <= width && !after && i + k < length; ++k) after = p[k * step];
-      if (before && after && before != after) {
-        slits[{std::min(before, after), std::max(before, after)}]++;
-      }
-    }
+// what one walk over the labels finds: each label's box, and how many background pixels of
+// each row and column lie in a slit between two labels
+struct LabelWalk {
+  std::vector<cv::Rect> box;  // by label
+  std::map<std::pair<int, int>, int> slits;
+};
+
+// the gap from the label `before` at `from` to the label `after` at `to` along a row or column
+// (all zero between): the pixels in it within `width` of both are in a slit between the two
+void CountGap(int before, int from, int after, int to, int width, LabelWalk& walk) {
+  if (to - from < 2 || before == after) return;
+  int first = std::max(from + 1, to - width), last = std::min(to - 1, from + width);
+  if (first <= last) {
+    walk.slits[{std::min(before, after), std::max(before, after)}] += last - first + 1;
   }
 }
 
-// one mask per 8-connected piece of the foreground, pieces across a slit joined
-std::vector<Mask> Components(const Mask& fg, double scale) {
+// one walk over the labels in memory order; a column's last label so far is remembered per
+// column, so the columns' gaps are found without walking down them
+LabelWalk WalkLabels(const cv::Mat1i& labels, int n, int width) {
+  LabelWalk walk;
+  walk.box.assign(n, cv::Rect());
+  std::vector<int> column_label(labels.cols, 0), column_row(labels.cols, -1);
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels[r];
+    int row_label = 0, row_col = -1;
+    for (int c = 0; c < labels.cols; ++c) {
+      int l = row[c];
+      if (!l) continue;
+      cv::Rect& box = walk.box[l];
+      box = box.empty() ? cv::Rect(c, r, 1, 1) : box | cv::Rect(c, r, 1, 1);
+      if (row_col >= 0) CountGap(row_label, row_col, l, c, width, walk);
+      if (column_row[c] >= 0) CountGap(column_label[c], column_row[c], l, r, width, walk);
+      row_label = column_label[c] = l;
+      row_col = c;
+      column_row[c] = r;
+    }
+  }
+  return walk;
+}
+
+// one mask per 8-connected piece of the foreground, pieces across a slit joined, with its box
+std::vector<Component> Components(const Mask& fg, double scale) {
   cv::Mat1i labels;
   int n = cv::connectedComponents(fg, labels, 8, CV_32S);
-  std::map<std::pair<int, int>, int> slits;
   int width = std::max(1, static_cast<int>(std::lround(kSlitWidth * scale)));
-  CountSlits(labels, width, true, slits);
-  CountSlits(labels, width, false, slits);
+  LabelWalk walk = WalkLabels(labels, n, width);
   std::vector<int> root(n);
   std::iota(root.begin(), root.end(), 0);
   auto find = [&](int x) {
     while (root[x] != x) x = root[x];
     return x;
   };
-  for (const auto& [pair, count] : slits) {
+  for (const auto& [pair, count] : walk.slits) {
     if (count >= kSlitLength * scale) root[find(pair.first)] = find(pair.second);
   }
-  // one mask per joined label, filled in one pass
+  // one mask per joined label, filled within its box
   std::vector<int> piece_of(n, -1);
-  std::vector<Mask> pieces;
+  std::vector<Component> pieces;
   for (int i = 1; i < n; ++i) {
     int r = find(i);
     if (piece_of[r] < 0) {
       piece_of[r] = static_cast<int>(pieces.size());
-      pieces.push_back(Mask::zeros(fg.size(), CV_8UC1));
+      pieces.push_back({Mask::zeros(fg.size(), CV_8UC1), walk.box[i]});
     }
     piece_of[i] = piece_of[r];
+    pieces[piece_of[i]].box |= walk.box[i];
   }
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* l = labels[r];
-    for (int c = 0; c < labels.cols; ++c) {
-      if (l[c]) pieces[piece_of[l[c]]].at<uint8_t>(r, c) = 255;
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const cv::Rect& box = pieces[k].box;
+    for (int r = box.y; r < box.br().y; ++r) {
+      const int* l = labels[r];
+      uint8_t* m = pieces[k].mask.ptr<uint8_t>(r);
+      for (int c = box.x; c < box.br().x; ++c) {
+        if (l[c] && piece_of[l[c]] == static_cast<int>(k)) m[c] = 255;
+      }
     }
   }
   return pieces;
@@ -296,7 +329,7 @@ std::vector<Mask> SegmentClassic(const Frame& frame, const SegmentOptions& optio
   Mask fg = ForegroundMask(image, bg);
   FillSpeckles(fg, scale);
   std::vector<Mask> masks;
-  for (const Mask& piece : Components(fg, scale)) {
+  for (const Component& piece : Components(fg, scale)) {
     for (Mask& object : SplitComponent(image, piece, shadows, frame.depth)) {
       masks.push_back(std::move(object));
     }

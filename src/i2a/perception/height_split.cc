@@ -22,8 +22,7 @@
 namespace i2a::perception {
 namespace {
 
-// views are 128 rows at scale 1; areas below are at scale 1
-constexpr double kBaseRows = 128;
+// areas below are at scale 1 (a view of 128 rows)
 // neighbours nearer in height than this (metres) lie on one surface: a bowl's wall rises a few
 // millimetres from one pixel to the next at scale 1, and the flattest object stands 10 mm tall
 constexpr float kStep = 0.006f;
@@ -261,19 +260,16 @@ Mask RidgeOffRegularProfile(const cv::Mat1b& piece, const cv::Mat1f& depth, doub
 
 }  // namespace
 
-std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth) {
-  double scale = component.rows / kBaseRows;
-  cv::Rect box = cv::boundingRect(component);
-  cv::Mat1b piece = component(box);
-  cv::Mat1f d = depth(box);
+std::vector<Mask> SplitByHeight(const Mask& piece, const cv::Mat& depth, double scale) {
   cv::Mat1i label;
-  int count = LabelSurfaces(piece, d, label);
+  int count = LabelSurfaces(piece, depth, label);
   if (count < 2) return {};
-  std::vector<Outline> outlines = MeasureOutlines(piece, WideHoles(piece, scale), d, label, count);
+  std::vector<Outline> outlines =
+      MeasureOutlines(piece, WideHoles(piece, scale), depth, label, count);
   double area = cv::countNonZero(piece);
   int rim = 0;  // the piece's outer outline: every surface's border with the table round it
   for (const Outline& o : outlines) rim += o.outside;
-  Mask base = component.clone();
+  Mask base = piece.clone();
   std::vector<Mask> parts;
   for (int l = 1; l <= count; ++l) {
     const Outline& o = outlines[l];
@@ -283,26 +279,20 @@ std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth) {
     if (o.raised < kMinRaised * o.inside) continue;
     Mask surface = label == l;
     if (IsRing(surface, o.area)) continue;
-    Mask object = Mask::zeros(component.size(), CV_8UC1);
-    surface.copyTo(object(box));
-    base.setTo(0, object);
-    parts.push_back(object);
+    base.setTo(0, surface);
+    parts.push_back(surface);
   }
   if (parts.empty()) return {};
   parts.insert(parts.begin(), base);
   return parts;
 }
 
-std::vector<Mask> SplitByRegularProfile(const Mask& component, const cv::Mat& depth) {
-  cv::Rect box = cv::boundingRect(component);
-  cv::Mat1b piece = component(box);
-  Mask ridge = RidgeOffRegularProfile(piece, depth(box), component.rows / kBaseRows);
+std::vector<Mask> SplitByRegularProfile(const Mask& piece, const cv::Mat& depth, double scale) {
+  Mask ridge = RidgeOffRegularProfile(piece, depth, scale);
   if (ridge.empty()) return {};
-  Mask object = Mask::zeros(component.size(), CV_8UC1);
-  ridge.copyTo(object(box));
-  Mask base = component.clone();
-  base.setTo(0, object);
-  return {base, object};
+  Mask base = piece.clone();
+  base.setTo(0, ridge);
+  return {base, ridge};
 }
 
 }  // namespace i2a::perception

@@ -3,9 +3,11 @@
 // standing clear above what is round it, whatever its colours (an object of the base's own
 // colour, or dotted like it, is the case colours cannot settle). See height_split.cc for how.
 //
-//   std::vector<Mask> parts = perception::SplitByHeight(component, depth);
+//   cv::Rect box = cv::boundingRect(component);
+//   std::vector<Mask> parts = perception::SplitByHeight(component(box), depth(box), scale);
 //   // empty: nothing stands on the piece; else parts[0] is the base, then each object on it
-//   if (parts.empty()) parts = perception::SplitByRegularProfile(component, depth);
+//   if (parts.empty()) parts = perception::SplitByRegularProfile(component(box), depth(box),
+//   scale);
 #pragma once
 
 #include <vector>
@@ -14,14 +16,16 @@
 
 namespace i2a::perception {
 
-// the base and the objects standing in or on it within `component` (a CV_8UC1 mask), from
-// `depth` (CV_32FC1, metres from a camera looking straight down, the mask's size); empty when no
-// object stands on the piece
-std::vector<Mask> SplitByHeight(const Mask& component, const cv::Mat& depth);
+// the base and the objects standing in or on it within `piece` (a CV_8UC1 mask cut to the
+// piece's bounding box), from `depth` (CV_32FC1, metres from a camera looking straight down, the
+// same box of the depth image), as masks of the box; `scale` is the image's rows over 128; empty
+// when no object stands on the piece
+std::vector<Mask> SplitByHeight(const Mask& piece, const cv::Mat& depth, double scale);
 
 // the base and an object leaning on it where the two meet with no step (so that SplitByHeight
 // and colours found nothing), from how the object breaks the base's regular profile: a flat
-// top, or heights the same at every turn round the piece's centre; empty when nothing does
-std::vector<Mask> SplitByRegularProfile(const Mask& component, const cv::Mat& depth);
+// top, or heights the same at every turn round the piece's centre; masks of the box as above,
+// empty when nothing does
+std::vector<Mask> SplitByRegularProfile(const Mask& piece, const cv::Mat& depth, double scale);
 
 }  // namespace i2a::perception

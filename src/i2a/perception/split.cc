@@ -27,7 +27,9 @@
 #include "i2a/perception/split.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
@@ -128,6 +130,140 @@ Mask Disc(double radius) {
   return cv::getStructuringElement(cv::MORPH_ELLIPSE, {d, d});
 }
 
+// A mask of the piece's box as bits, one run of 64-bit words per row. The split measures its
+// classes by dilating them with small discs and counting what they cover, over and over; as
+// bits a dilation is shifts and ORs of whole words, and a count a popcount. Dilated gives what
+// cv::dilate gives (pixels off the box count as unset).
+class Bits {
+ public:
+  Bits(int rows, int cols)
+      : rows_(rows), cols_(cols), words_((cols + 63) / 64), bits_(rows * words_, 0) {}
+
+  // one mask per class of the piece, in one walk over its labels
+  static std::vector<Bits> OfClasses(const cv::Mat1i& label, int n) {
+    std::vector<Bits> out(n, Bits(label.rows, label.cols));
+    for (int r = 0; r < label.rows; ++r) {
+      const int* l = label[r];
+      for (int c = 0; c < label.cols; ++c) {
+        if (l[c] >= 0) out[l[c]].Set(r, c);
+      }
+    }
+    return out;
+  }
+
+  static Bits Of(const Mask& mask) {
+    Bits out(mask.rows, mask.cols);
+    for (int r = 0; r < mask.rows; ++r) {
+      const uint8_t* m = mask.ptr<uint8_t>(r);
+      for (int c = 0; c < mask.cols; ++c) {
+        if (m[c]) out.Set(r, c);
+      }
+    }
+    return out;
+  }
+
+  void Set(int r, int c) { bits_[r * words_ + c / 64] |= uint64_t{1} << (c % 64); }
+
+  // the dilation by `kernel`: a structuring element of odd size, symmetric about its centre,
+  // each row a run of pixels centred on the middle column (a disc, a cross, a square)
+  Bits Dilated(const Mask& kernel) const {
+    const int reach = kernel.rows / 2;
+    std::vector<int> half(kernel.rows, -1);  // by kernel row: its run's half width, -1 if none
+    int widest = 0;
+    for (int k = 0; k < kernel.rows; ++k) {
+      const uint8_t* row = kernel.ptr<uint8_t>(k);
+      for (int c = 0; c <= kernel.cols / 2 && half[k] < 0; ++c) {
+        if (row[c]) half[k] = kernel.cols / 2 - c;
+      }
+      widest = std::max(widest, half[k]);
+    }
+    // each row dilated sideways by every half width up to the widest
+    std::vector<Bits> sideways(widest + 1, *this);
+    for (int w = 1; w <= widest; ++w) {
+      sideways[w] = sideways[w - 1];
+      sideways[w].OrShifted(*this, w);
+      sideways[w].OrShifted(*this, -w);
+    }
+    Bits out(rows_, cols_);
+    for (int r = 0; r < rows_; ++r) {
+      uint64_t* o = &out.bits_[r * words_];
+      for (int k = 0; k < kernel.rows; ++k) {
+        int from = r + k - reach;
+        if (half[k] < 0 || from < 0 || from >= rows_) continue;
+        const uint64_t* s = &sideways[half[k]].bits_[from * words_];
+        for (int w = 0; w < words_; ++w) o[w] |= s[w];
+      }
+    }
+    return out;
+  }
+
+  Bits& operator&=(const Bits& b) {
+    for (size_t i = 0; i < bits_.size(); ++i) bits_[i] &= b.bits_[i];
+    return *this;
+  }
+  Bits& operator|=(const Bits& b) {
+    for (size_t i = 0; i < bits_.size(); ++i) bits_[i] |= b.bits_[i];
+    return *this;
+  }
+  Bits operator&(const Bits& b) const { return Bits(*this) &= b; }
+  // the box's pixels that are not set
+  Bits operator~() const {
+    Bits out(*this);
+    for (uint64_t& w : out.bits_) w = ~w;
+    out.ClearPastTheEnd();
+    return out;
+  }
+
+  int Count() const {
+    int n = 0;
+    for (uint64_t w : bits_) n += std::popcount(w);
+    return n;
+  }
+  bool Any() const {
+    return std::any_of(bits_.begin(), bits_.end(), [](uint64_t w) { return w != 0; });
+  }
+
+  Mask ToMask() const {
+    Mask out(rows_, cols_, CV_8UC1);
+    for (int r = 0; r < rows_; ++r) {
+      uint8_t* m = out.ptr<uint8_t>(r);
+      const uint64_t* b = &bits_[r * words_];
+      for (int c = 0; c < cols_; ++c) m[c] = (b[c / 64] >> (c % 64)) & 1 ? 255 : 0;
+    }
+    return out;
+  }
+
+ private:
+  // ORs in `b` moved `by` columns (right when positive); what moves off the row is lost
+  void OrShifted(const Bits& b, int by) {
+    const int whole = std::abs(by) / 64, part = std::abs(by) % 64;
+    for (int r = 0; r < rows_; ++r) {
+      const uint64_t* s = &b.bits_[r * words_];
+      uint64_t* o = &bits_[r * words_];
+      for (int w = 0; w < words_; ++w) {
+        // the source words that land on word w
+        int lo = by > 0 ? w - whole - 1 : w + whole, hi = by > 0 ? w - whole : w + whole + 1;
+        uint64_t a = lo >= 0 && lo < words_ ? s[lo] : 0, c = hi >= 0 && hi < words_ ? s[hi] : 0;
+        if (by > 0) {
+          o[w] |= (c << part) | (part ? a >> (64 - part) : 0);
+        } else {
+          o[w] |= (a >> part) | (part ? c << (64 - part) : 0);
+        }
+      }
+    }
+    ClearPastTheEnd();
+  }
+
+  void ClearPastTheEnd() {
+    if (cols_ % 64 == 0) return;
+    const uint64_t used = (uint64_t{1} << (cols_ % 64)) - 1;
+    for (int r = 0; r < rows_; ++r) bits_[r * words_ + words_ - 1] &= used;
+  }
+
+  int rows_, cols_, words_;
+  std::vector<uint64_t> bits_;
+};
+
 // one colour class of a piece
 struct ColourClass {
   cv::Vec3d mean{0, 0, 0};
@@ -145,51 +281,43 @@ struct Piece {
   Mask rim;           // the band along the piece's outer edge
   cv::Mat1i label;    // class of each pixel inside, -1 outside
   std::vector<ColourClass> classes;
+  std::vector<Bits> pixels;  // each class's pixels
 };
-
-// the mean colour and count of each label
-std::vector<ColourClass> Measure(const Piece& p, int n) {
-  std::vector<ColourClass> s(n);
-  for (int r = 0; r < p.label.rows; ++r) {
-    const cv::Vec3b* row = p.rgb.ptr<cv::Vec3b>(r);
-    for (int c = 0; c < p.label.cols; ++c) {
-      int l = p.label(r, c);
-      if (l < 0) continue;
-      s[l].mean += cv::Vec3d(row[c][0], row[c][1], row[c][2]);
-      s[l].count++;
-    }
-  }
-  for (ColourClass& k : s) {
-    if (k.count) k.mean /= k.count;
-  }
-  return s;
-}
 
 // Colour classes: the piece's colours binned coarsely; the most common bins lead, each bin
 // farther than kClassDistance from every leader so far leading a class of its own; every bin
-// then joins its nearest leader. Returns the number of classes.
-int LabelClasses(Piece& p) {
+// then joins its nearest leader. Sets each pixel's class and each class's mean colour and count
+// (from its bins' sums, which are whole numbers: the same as summing its pixels).
+void LabelClasses(Piece& p) {
   constexpr int kShift = 4, kLevels = 256 >> kShift;
   auto bin_of = [](const cv::Vec3b& v) {
     return ((v[0] >> kShift) * kLevels + (v[1] >> kShift)) * kLevels + (v[2] >> kShift);
   };
-  std::vector<int> count(kLevels * kLevels * kLevels, 0);
-  std::vector<cv::Vec3d> sum(count.size(), cv::Vec3d(0, 0, 0));
+  // the bins in use, in the order first seen, each with its pixels' count and colour sum
+  std::vector<int> slot(kLevels * kLevels * kLevels, -1), bins, count;
+  std::vector<cv::Vec3d> sum;
   for (int r = 0; r < p.inside.rows; ++r) {
     const cv::Vec3b* row = p.rgb.ptr<cv::Vec3b>(r);
     const uint8_t* in = p.inside.ptr<uint8_t>(r);
     for (int c = 0; c < p.inside.cols; ++c) {
       if (!in[c]) continue;
       int b = bin_of(row[c]);
-      count[b]++;
-      sum[b] += cv::Vec3d(row[c][0], row[c][1], row[c][2]);
+      if (slot[b] < 0) {
+        slot[b] = static_cast<int>(bins.size());
+        bins.push_back(b);
+        count.push_back(0);
+        sum.emplace_back(0, 0, 0);
+      }
+      count[slot[b]]++;
+      sum[slot[b]] += cv::Vec3d(row[c][0], row[c][1], row[c][2]);
     }
   }
-  std::vector<int> used;
-  for (int b = 0; b < static_cast<int>(count.size()); ++b) {
-    if (count[b]) used.push_back(b);
-  }
-  std::stable_sort(used.begin(), used.end(), [&](int a, int b) { return count[a] > count[b]; });
+  // the commonest bins first, ties in bin order
+  std::vector<int> used(bins.size());
+  std::iota(used.begin(), used.end(), 0);
+  std::sort(used.begin(), used.end(), [&](int a, int b) {
+    return count[a] != count[b] ? count[a] > count[b] : bins[a] < bins[b];
+  });
   std::vector<cv::Vec3d> leaders;
   for (int b : used) {
     cv::Vec3d mean = sum[b] / count[b];
@@ -198,7 +326,8 @@ int LabelClasses(Piece& p) {
     });
     if (!near) leaders.push_back(mean);
   }
-  std::vector<int> class_of(count.size(), -1);
+  std::vector<int> class_of(bins.size(), -1);
+  p.classes.assign(leaders.size(), ColourClass());
   for (int b : used) {
     cv::Vec3d mean = sum[b] / count[b];
     double best = std::numeric_limits<double>::infinity();
@@ -206,25 +335,30 @@ int LabelClasses(Piece& p) {
       double d = cv::norm(mean - leaders[k]);
       if (d < best) best = d, class_of[b] = static_cast<int>(k);
     }
+    p.classes[class_of[b]].mean += sum[b];
+    p.classes[class_of[b]].count += count[b];
+  }
+  for (ColourClass& k : p.classes) {
+    if (k.count) k.mean /= k.count;
   }
   p.label.create(p.inside.size());
   for (int r = 0; r < p.inside.rows; ++r) {
     const cv::Vec3b* row = p.rgb.ptr<cv::Vec3b>(r);
     const uint8_t* in = p.inside.ptr<uint8_t>(r);
-    for (int c = 0; c < p.inside.cols; ++c) p.label(r, c) = in[c] ? class_of[bin_of(row[c])] : -1;
+    for (int c = 0; c < p.inside.cols; ++c) {
+      p.label(r, c) = in[c] ? class_of[slot[bin_of(row[c])]] : -1;
+    }
   }
-  return static_cast<int>(leaders.size());
 }
 
 // the share of the piece within `radius` of each class large enough to be a base's core
 void MeasureSpread(Piece& p, double radius) {
   double area = cv::countNonZero(p.inside);
-  Mask disc = Disc(radius), near;
+  Mask disc = Disc(radius);
+  Bits inside = Bits::Of(p.inside);
   for (size_t k = 0; k < p.classes.size(); ++k) {
     if (p.classes[k].count < kBaseShare * area) continue;
-    cv::dilate(p.label == static_cast<int>(k), near, disc);
-    near &= p.inside;
-    p.classes[k].spread = cv::countNonZero(near) / area;
+    p.classes[k].spread = (p.pixels[k].Dilated(disc) &= inside).Count() / area;
   }
 }
 
@@ -251,16 +385,17 @@ void MeasureRim(Piece& p, double scale) {
   p.rim = rim;
 }
 
-Piece Cut(const Image& rgb, const Mask& component, const Mask& table_shadow, double scale) {
+Piece Cut(const Image& rgb, const Component& component, const Mask& table_shadow, double scale) {
   Piece p;
   // the box leaves room for the shadow test's band around the piece
   int pad = static_cast<int>(std::ceil(kShadowReach * scale)) + 1;
-  p.box = (cv::boundingRect(component) + cv::Size(2 * pad, 2 * pad) - cv::Point(pad, pad)) &
+  p.box = (component.box + cv::Size(2 * pad, 2 * pad) - cv::Point(pad, pad)) &
           cv::Rect(0, 0, rgb.cols, rgb.rows);
   p.rgb = rgb(p.box);
-  p.inside = component(p.box);
+  p.inside = component.mask(p.box);
   if (!table_shadow.empty()) p.table_shadow = table_shadow(p.box);
-  p.classes = Measure(p, LabelClasses(p));
+  LabelClasses(p);
+  p.pixels = Bits::OfClasses(p.label, static_cast<int>(p.classes.size()));
   return p;
 }
 
@@ -285,18 +420,10 @@ double Residual(const cv::Vec3d& c, const cv::Vec3d& a, const cv::Vec3d& b, bool
   return best;
 }
 
-// each class's pixels
-std::vector<Mask> ClassMasks(const Piece& p) {
-  std::vector<Mask> masks;
-  for (size_t k = 0; k < p.classes.size(); ++k) masks.push_back(p.label == static_cast<int>(k));
-  return masks;
-}
-
 // whether most of class k's pixels lie within a couple of pixels of both classes a and b (a
 // filtered edge between them, not a face of its own)
-bool LiesBetween(const std::vector<Mask>& near, const Mask& k, int a, int b) {
-  Mask both = k & near[a] & near[b];
-  return cv::countNonZero(both) >= kBlendBetween * cv::countNonZero(k);
+bool LiesBetween(const std::vector<Bits>& near, const Bits& k, int a, int b) {
+  return (k & near[a] &= near[b]).Count() >= kBlendBetween * k.Count();
 }
 
 // which classes are the base's: the core ones (found everywhere, or along the rim), their shades
@@ -319,8 +446,9 @@ BaseColours FindBase(const Piece& p) {
   }
   std::vector<bool> base(n, false);
   for (int k : core) base[k] = true;
-  std::vector<Mask> masks = ClassMasks(p), near(n);
-  for (int k : core) cv::dilate(masks[k], near[k], cv::Mat());
+  std::vector<Bits> near(n, Bits(0, 0));
+  Mask square = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  for (int k : core) near[k] = p.pixels[k].Dilated(square);
   for (int k = 0; k < n; ++k) {
     const ColourClass& c = p.classes[k];
     for (size_t i = 0; i < core.size() && !base[k]; ++i) {
@@ -329,7 +457,7 @@ BaseColours FindBase(const Piece& p) {
       for (size_t j = i + 1; j < core.size() && !base[k]; ++j) {
         const cv::Vec3d& b = p.classes[core[j]].mean;
         base[k] = Residual(c.mean, a, b, true, kShadeMin, kShadeMax) <= kExplainResidual &&
-                  LiesBetween(near, masks[k], core[i], core[j]);
+                  LiesBetween(near, p.pixels[k], core[i], core[j]);
       }
     }
   }
@@ -690,20 +818,18 @@ std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale, const cv::Mat&
     }
   }
   if (major.size() < 2) return {};
-  std::vector<Mask> masks(n), near(n), touched(n), edge(n);
+  const std::vector<Bits>& masks = p.pixels;
+  std::vector<Bits> near(n, Bits(0, 0)), touched(n, Bits(0, 0)), edge(n, Bits(0, 0));
   Mask touch = Disc(kEdgeReach * scale), mix = Disc(kMixRadius * scale);
   for (int k : major) {
-    masks[k] = p.label == k;
-    cv::dilate(masks[k], near[k], mix);
-    cv::dilate(masks[k], touched[k], touch);
+    near[k] = masks[k].Dilated(mix);
+    touched[k] = masks[k].Dilated(touch);
     // the class's pixels near anything else: its edge zone
-    Mask others;
-    cv::dilate(~masks[k], others, touch);
-    edge[k] = masks[k] & others;
+    edge[k] = masks[k] & (~masks[k]).Dilated(touch);
   }
   // the share of a's edge zone that faces b
   auto facing = [&](int a, int b) {
-    return cv::countNonZero(edge[a] & touched[b]) / std::max(1.0, 1.0 * cv::countNonZero(edge[a]));
+    return (edge[a] & touched[b]).Count() / std::max(1.0, 1.0 * edge[a].Count());
   };
   UnionFind groups(n);
   for (size_t i = 0; i < major.size(); ++i) {
@@ -712,14 +838,13 @@ std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale, const cv::Mat&
       int small = p.classes[a].count < p.classes[b].count ? a : b, large = a + b - small;
       // the pixels of the smaller one lie near the other (dots on a ground), or their edges
       // face each other along much of their length (stripes, bands)
-      bool mix =
-          cv::countNonZero(masks[small] & near[large]) >= kMixShare * p.classes[small].count ||
-          std::max(facing(a, b), facing(b, a)) >= kMinFacing;
+      bool mix = (masks[small] & near[large]).Count() >= kMixShare * p.classes[small].count ||
+                 std::max(facing(a, b), facing(b, a)) >= kMinFacing;
       const cv::Vec3d& ca = p.classes[a].mean;
       const cv::Vec3d& cb = p.classes[b].mean;
       bool shade = Residual(ca, cb, cb, false, kShadeMin, kShadeMax) <= kExplainResidual ||
                    Residual(cb, ca, ca, false, kShadeMin, kShadeMax) <= kExplainResidual;
-      if (mix || (shade && cv::countNonZero(masks[a] & near[b]) > 0)) groups.Unite(a, b);
+      if (mix || (shade && (masks[a] & near[b]).Any())) groups.Unite(a, b);
     }
   }
   // each group's seed pixels, then every pixel of the piece to the nearest seed
@@ -732,11 +857,11 @@ std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale, const cv::Mat&
   if (roots.size() < 2) return {};
   std::vector<cv::Mat1f> distance(roots.size());
   for (size_t g = 0; g < roots.size(); ++g) {
-    Mask seed = Mask::zeros(p.inside.size(), CV_8UC1);
+    Bits seed(p.inside.rows, p.inside.cols);
     for (int k : major) {
       if (groups.Find(k) == roots[g]) seed |= masks[k];
     }
-    cv::distanceTransform(~seed, distance[g], cv::DIST_L2, 3);
+    cv::distanceTransform((~seed).ToMask(), distance[g], cv::DIST_L2, 3);
   }
   std::vector<Mask> objects(roots.size());
   for (Mask& o : objects) o = Mask::zeros(p.inside.size(), CV_8UC1);
@@ -806,19 +931,25 @@ Mask Place(const Mask& part, const cv::Rect& box, cv::Size size) {
 
 }  // namespace
 
-std::vector<Mask> SplitComponent(const Image& rgb, const Mask& component, const Mask& table_shadow,
-                                 const cv::Mat& depth) {
+std::vector<Mask> SplitComponent(const Image& rgb, const Component& component,
+                                 const Mask& table_shadow, const cv::Mat& depth) {
   double scale = rgb.rows / kBaseRows;
-  double area = cv::countNonZero(component);
-  if (area < kMinPairArea * scale * scale) return {component};
+  Mask piece = component.mask(component.box);
+  double area = cv::countNonZero(piece);
+  if (area < kMinPairArea * scale * scale) return {component.mask};
+  bool holder = area >= kMinHolderArea * scale * scale;
+  cv::Mat piece_depth = depth.empty() ? cv::Mat() : depth(component.box);
+  auto placed = [&](std::vector<Mask> parts, const cv::Rect& box) {
+    for (Mask& part : parts) part = Place(part, box, rgb.size());
+    return parts;
+  };
+  if (holder && !depth.empty()) {
+    // height sees an object of its base's own colours
+    std::vector<Mask> by_height = SplitByHeight(piece, piece_depth, scale);
+    if (!by_height.empty()) return placed(std::move(by_height), component.box);
+  }
   Piece p = Cut(rgb, component, table_shadow, scale);
   std::vector<Mask> objects;
-  bool holder = area >= kMinHolderArea * scale * scale;
-  if (holder && !depth.empty()) {
-    // height sees an object of its base's own colours; its masks are of the whole image
-    std::vector<Mask> by_height = SplitByHeight(component, depth);
-    if (!by_height.empty()) return by_height;
-  }
   if (holder) objects = BaseAndInnerObjects(p, scale);
   if (!depth.empty() && !InnerObjectsHold(p, depth(p.box), objects)) objects.clear();
   if (objects.empty()) {
@@ -826,12 +957,11 @@ std::vector<Mask> SplitComponent(const Image& rgb, const Mask& component, const 
   }
   if (objects.empty() && holder && !depth.empty()) {
     // an object leaning on its base with no step and none of its own colours' edges
-    std::vector<Mask> by_profile = SplitByRegularProfile(component, depth);
-    if (!by_profile.empty()) return by_profile;
+    std::vector<Mask> by_profile = SplitByRegularProfile(piece, piece_depth, scale);
+    if (!by_profile.empty()) return placed(std::move(by_profile), component.box);
   }
-  if (objects.empty()) return {component};
-  for (Mask& o : objects) o = Place(o, p.box, rgb.size());
-  return objects;
+  if (objects.empty()) return {component.mask};
+  return placed(std::move(objects), p.box);
 }
 
 }  // namespace i2a::perception
