@@ -1,6 +1,8 @@
 #include "i2a/perception/postprocess.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 
 namespace i2a::perception {
@@ -15,11 +17,50 @@ struct Sized {
   int area = 0;
 };
 
-Sized Measure(Mask mask) {
+// the box of the mask's set pixels (what cv::boundingRect gives), found a row of 8-byte words
+// at a time: the rows are OR-ed together (the columns in use) and each row's words (whether the
+// row is in use), loops the compiler vectorises over masks that are mostly zero
+cv::Rect MaskBox(const Mask& mask) {
+  const int words = mask.cols / 8, tail = words * 8;
+  std::vector<uint64_t> used(words, 0);
+  std::vector<uint8_t> column(mask.cols, 0);
+  int top = -1, bottom = -1;
+  for (int r = 0; r < mask.rows; ++r) {
+    const uint8_t* row = mask.ptr<uint8_t>(r);
+    uint64_t any = 0;
+    for (int w = 0; w < words; ++w) {
+      uint64_t v;
+      std::memcpy(&v, row + 8 * w, 8);
+      used[w] |= v;
+      any |= v;
+    }
+    for (int c = tail; c < mask.cols; ++c) {
+      column[c] |= row[c];
+      any |= row[c];
+    }
+    if (!any) continue;
+    if (top < 0) top = r;
+    bottom = r;
+  }
+  if (top < 0) return {};
+  if (tail) std::memcpy(column.data(), used.data(), tail);
+  int left = 0, right = mask.cols - 1;
+  while (!column[left]) ++left;
+  while (!column[right]) --right;
+  return {left, top, right - left + 1, bottom - top + 1};
+}
+
+// the mask with its box and area; its pixels lie within `within`
+Sized Measure(Mask mask, const cv::Rect& within) {
   Sized s{std::move(mask), {}, 0};
-  s.box = cv::boundingRect(s.mask);
+  s.box = MaskBox(s.mask(within)) + within.tl();
   s.area = s.box.area() > 0 ? cv::countNonZero(s.mask(s.box)) : 0;
   return s;
+}
+
+Sized Measure(Mask mask) {
+  cv::Rect whole(0, 0, mask.cols, mask.rows);
+  return Measure(std::move(mask), whole);
 }
 
 // IoU of two masks, counted inside the union of their boxes only
@@ -76,7 +117,7 @@ std::vector<Mask> Postprocess(std::vector<Mask> masks, const PostprocessParams& 
     // an object's corners stay
     cv::dilate(opened, opened, kernel);
     part &= opened;
-    s = Measure(std::move(s.mask));
+    s = Measure(std::move(s.mask), s.box);  // the opening only took pixels away
     if (s.area < p.min_area_after_open * scale * scale) continue;
     kept.push_back(std::move(s));
   }
