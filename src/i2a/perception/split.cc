@@ -27,13 +27,13 @@
 #include "i2a/perception/split.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
+#include "i2a/perception/bit_mask.h"
 #include "i2a/perception/descriptors.h"
 #include "i2a/perception/height_split.h"
 
@@ -130,140 +130,6 @@ Mask Disc(double radius) {
   return cv::getStructuringElement(cv::MORPH_ELLIPSE, {d, d});
 }
 
-// A mask of the piece's box as bits, one run of 64-bit words per row. The split measures its
-// classes by dilating them with small discs and counting what they cover, over and over; as
-// bits a dilation is shifts and ORs of whole words, and a count a popcount. Dilated gives what
-// cv::dilate gives (pixels off the box count as unset).
-class Bits {
- public:
-  Bits(int rows, int cols)
-      : rows_(rows), cols_(cols), words_((cols + 63) / 64), bits_(rows * words_, 0) {}
-
-  // one mask per class of the piece, in one walk over its labels
-  static std::vector<Bits> OfClasses(const cv::Mat1i& label, int n) {
-    std::vector<Bits> out(n, Bits(label.rows, label.cols));
-    for (int r = 0; r < label.rows; ++r) {
-      const int* l = label[r];
-      for (int c = 0; c < label.cols; ++c) {
-        if (l[c] >= 0) out[l[c]].Set(r, c);
-      }
-    }
-    return out;
-  }
-
-  static Bits Of(const Mask& mask) {
-    Bits out(mask.rows, mask.cols);
-    for (int r = 0; r < mask.rows; ++r) {
-      const uint8_t* m = mask.ptr<uint8_t>(r);
-      for (int c = 0; c < mask.cols; ++c) {
-        if (m[c]) out.Set(r, c);
-      }
-    }
-    return out;
-  }
-
-  void Set(int r, int c) { bits_[r * words_ + c / 64] |= uint64_t{1} << (c % 64); }
-
-  // the dilation by `kernel`: a structuring element of odd size, symmetric about its centre,
-  // each row a run of pixels centred on the middle column (a disc, a cross, a square)
-  Bits Dilated(const Mask& kernel) const {
-    const int reach = kernel.rows / 2;
-    std::vector<int> half(kernel.rows, -1);  // by kernel row: its run's half width, -1 if none
-    int widest = 0;
-    for (int k = 0; k < kernel.rows; ++k) {
-      const uint8_t* row = kernel.ptr<uint8_t>(k);
-      for (int c = 0; c <= kernel.cols / 2 && half[k] < 0; ++c) {
-        if (row[c]) half[k] = kernel.cols / 2 - c;
-      }
-      widest = std::max(widest, half[k]);
-    }
-    // each row dilated sideways by every half width up to the widest
-    std::vector<Bits> sideways(widest + 1, *this);
-    for (int w = 1; w <= widest; ++w) {
-      sideways[w] = sideways[w - 1];
-      sideways[w].OrShifted(*this, w);
-      sideways[w].OrShifted(*this, -w);
-    }
-    Bits out(rows_, cols_);
-    for (int r = 0; r < rows_; ++r) {
-      uint64_t* o = &out.bits_[r * words_];
-      for (int k = 0; k < kernel.rows; ++k) {
-        int from = r + k - reach;
-        if (half[k] < 0 || from < 0 || from >= rows_) continue;
-        const uint64_t* s = &sideways[half[k]].bits_[from * words_];
-        for (int w = 0; w < words_; ++w) o[w] |= s[w];
-      }
-    }
-    return out;
-  }
-
-  Bits& operator&=(const Bits& b) {
-    for (size_t i = 0; i < bits_.size(); ++i) bits_[i] &= b.bits_[i];
-    return *this;
-  }
-  Bits& operator|=(const Bits& b) {
-    for (size_t i = 0; i < bits_.size(); ++i) bits_[i] |= b.bits_[i];
-    return *this;
-  }
-  Bits operator&(const Bits& b) const { return Bits(*this) &= b; }
-  // the box's pixels that are not set
-  Bits operator~() const {
-    Bits out(*this);
-    for (uint64_t& w : out.bits_) w = ~w;
-    out.ClearPastTheEnd();
-    return out;
-  }
-
-  int Count() const {
-    int n = 0;
-    for (uint64_t w : bits_) n += std::popcount(w);
-    return n;
-  }
-  bool Any() const {
-    return std::any_of(bits_.begin(), bits_.end(), [](uint64_t w) { return w != 0; });
-  }
-
-  Mask ToMask() const {
-    Mask out(rows_, cols_, CV_8UC1);
-    for (int r = 0; r < rows_; ++r) {
-      uint8_t* m = out.ptr<uint8_t>(r);
-      const uint64_t* b = &bits_[r * words_];
-      for (int c = 0; c < cols_; ++c) m[c] = (b[c / 64] >> (c % 64)) & 1 ? 255 : 0;
-    }
-    return out;
-  }
-
- private:
-  // ORs in `b` moved `by` columns (right when positive); what moves off the row is lost
-  void OrShifted(const Bits& b, int by) {
-    const int whole = std::abs(by) / 64, part = std::abs(by) % 64;
-    for (int r = 0; r < rows_; ++r) {
-      const uint64_t* s = &b.bits_[r * words_];
-      uint64_t* o = &bits_[r * words_];
-      for (int w = 0; w < words_; ++w) {
-        // the source words that land on word w
-        int lo = by > 0 ? w - whole - 1 : w + whole, hi = by > 0 ? w - whole : w + whole + 1;
-        uint64_t a = lo >= 0 && lo < words_ ? s[lo] : 0, c = hi >= 0 && hi < words_ ? s[hi] : 0;
-        if (by > 0) {
-          o[w] |= (c << part) | (part ? a >> (64 - part) : 0);
-        } else {
-          o[w] |= (a >> part) | (part ? c << (64 - part) : 0);
-        }
-      }
-    }
-    ClearPastTheEnd();
-  }
-
-  void ClearPastTheEnd() {
-    if (cols_ % 64 == 0) return;
-    const uint64_t used = (uint64_t{1} << (cols_ % 64)) - 1;
-    for (int r = 0; r < rows_; ++r) bits_[r * words_ + words_ - 1] &= used;
-  }
-
-  int rows_, cols_, words_;
-  std::vector<uint64_t> bits_;
-};
-
 // one colour class of a piece
 struct ColourClass {
   cv::Vec3d mean{0, 0, 0};
@@ -281,7 +147,7 @@ struct Piece {
   Mask rim;           // the band along the piece's outer edge
   cv::Mat1i label;    // class of each pixel inside, -1 outside
   std::vector<ColourClass> classes;
-  std::vector<Bits> pixels;  // each class's pixels
+  std::vector<BitMask> pixels;  // each class's pixels
 };
 
 // Colour classes: the piece's colours binned coarsely; the most common bins lead, each bin
@@ -355,7 +221,7 @@ void LabelClasses(Piece& p) {
 void MeasureSpread(Piece& p, double radius) {
   double area = cv::countNonZero(p.inside);
   Mask disc = Disc(radius);
-  Bits inside = Bits::Of(p.inside);
+  BitMask inside = BitMask::Of(p.inside);
   for (size_t k = 0; k < p.classes.size(); ++k) {
     if (p.classes[k].count < kBaseShare * area) continue;
     p.classes[k].spread = (p.pixels[k].Dilated(disc) &= inside).Count() / area;
@@ -395,7 +261,7 @@ Piece Cut(const Image& rgb, const Component& component, const Mask& table_shadow
   p.inside = component.mask(p.box);
   if (!table_shadow.empty()) p.table_shadow = table_shadow(p.box);
   LabelClasses(p);
-  p.pixels = Bits::OfClasses(p.label, static_cast<int>(p.classes.size()));
+  p.pixels = BitMask::OfClasses(p.label, static_cast<int>(p.classes.size()));
   return p;
 }
 
@@ -422,7 +288,7 @@ double Residual(const cv::Vec3d& c, const cv::Vec3d& a, const cv::Vec3d& b, bool
 
 // whether most of class k's pixels lie within a couple of pixels of both classes a and b (a
 // filtered edge between them, not a face of its own)
-bool LiesBetween(const std::vector<Bits>& near, const Bits& k, int a, int b) {
+bool LiesBetween(const std::vector<BitMask>& near, const BitMask& k, int a, int b) {
   return (k & near[a] &= near[b]).Count() >= kBlendBetween * k.Count();
 }
 
@@ -446,7 +312,7 @@ BaseColours FindBase(const Piece& p) {
   }
   std::vector<bool> base(n, false);
   for (int k : core) base[k] = true;
-  std::vector<Bits> near(n, Bits(0, 0));
+  std::vector<BitMask> near(n, BitMask(0, 0));
   Mask square = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
   for (int k : core) near[k] = p.pixels[k].Dilated(square);
   for (int k = 0; k < n; ++k) {
@@ -818,8 +684,8 @@ std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale, const cv::Mat&
     }
   }
   if (major.size() < 2) return {};
-  const std::vector<Bits>& masks = p.pixels;
-  std::vector<Bits> near(n, Bits(0, 0)), touched(n, Bits(0, 0)), edge(n, Bits(0, 0));
+  const std::vector<BitMask>& masks = p.pixels;
+  std::vector<BitMask> near(n, BitMask(0, 0)), touched(n, BitMask(0, 0)), edge(n, BitMask(0, 0));
   Mask touch = Disc(kEdgeReach * scale), mix = Disc(kMixRadius * scale);
   for (int k : major) {
     near[k] = masks[k].Dilated(mix);
@@ -857,7 +723,7 @@ std::vector<Mask> ObjectsSideBySide(const Piece& p, double scale, const cv::Mat&
   if (roots.size() < 2) return {};
   std::vector<cv::Mat1f> distance(roots.size());
   for (size_t g = 0; g < roots.size(); ++g) {
-    Bits seed(p.inside.rows, p.inside.cols);
+    BitMask seed(p.inside.rows, p.inside.cols);
     for (int k : major) {
       if (groups.Find(k) == roots[g]) seed |= masks[k];
     }
