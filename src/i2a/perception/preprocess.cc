@@ -145,9 +145,18 @@ Mask ShadowMask(const Image& rgb, const Background& bg) {
   // the 8-connected shadow-grey regions that touch the table (a pixel of theirs on it or beside
   // it), flooded from the pixels that touch it: a dark speckle inside an object is not a shadow
   std::vector<cv::Point> flood;
+  constexpr uint64_t kShadowGreyInAWord = 0x0101010101010101ull * kShadowGrey;
   for (int r = 0; r < rgb.rows; ++r) {
     const uint8_t* k = kinds.ptr<uint8_t>(r);
     for (int c = 0; c < rgb.cols; ++c) {
+      if (c + 8 <= rgb.cols) {
+        uint64_t eight;  // the next 8 pixels, skipped at once when none is shadow grey
+        std::memcpy(&eight, k + c, 8);
+        if (!(eight & kShadowGreyInAWord)) {
+          c += 7;
+          continue;
+        }
+      }
       if ((k[c] & kShadowGrey) && TouchesTable(kinds, r, c)) {
         shadow.at<uint8_t>(r, c) = 255;
         flood.push_back({c, r});
