@@ -163,8 +163,11 @@ enum class Profile { kFlat, kRound };
 
 // the depth each pixel of the piece would have on the profile
 cv::Mat1f ProfileDepth(const cv::Mat1b& piece, const cv::Mat1f& depth, Profile profile) {
-  cv::Moments m = cv::moments(piece, true);
-  cv::Point2d centre(m.m10 / m.m00, m.m01 / m.m00);
+  cv::Point2d centre;  // a flat profile has none
+  if (profile == Profile::kRound) {
+    cv::Moments m = cv::moments(piece, true);
+    centre = {m.m10 / m.m00, m.m01 / m.m00};
+  }
   cv::Mat1i ring = cv::Mat1i::zeros(piece.size());
   std::vector<std::vector<float>> rings;
   for (int r = 0; r < piece.rows; ++r) {
