@@ -1,10 +1,8 @@
 #include "i2a/api/mask_geometry.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <opencv2/imgproc.hpp>
 
 #include "i2a/script/error.h"
@@ -21,31 +19,6 @@ double NearestDistance(const std::vector<PixelXY>& points, double r, double c) {
   double nearest = 1e9;
   for (const PixelXY& p : points) nearest = std::min(nearest, std::hypot(r - p.row, c - p.col));
   return nearest;
-}
-
-// the first column of the row `p` of `width` pixels that is not zero; `width` when none is. Eight
-// pixels at a time: a mask's rows are mostly zeros
-int FirstSet(const uchar* p, int width) {
-  int c = 0;
-  for (; c + 8 <= width; c += 8) {
-    uint64_t word;
-    std::memcpy(&word, p + c, 8);
-    if (word) return c + std::countr_zero(word) / 8;
-  }
-  while (c < width && !p[c]) ++c;
-  return c;
-}
-
-// the last column of the row `p` of `width` pixels that is not zero; -1 when none is
-int LastSet(const uchar* p, int width) {
-  int c = width;
-  for (; c - 8 >= 0; c -= 8) {
-    uint64_t word;
-    std::memcpy(&word, p + c - 8, 8);
-    if (word) return c - 1 - std::countl_zero(word) / 8;
-  }
-  while (c > 0 && !p[c - 1]) --c;
-  return c - 1;
 }
 
 // the indices [begin, end) where a predicate holds
@@ -99,21 +72,6 @@ Largest LargestBlob(const Mask& mask, cv::Mat& labels, cv::Mat& stats) {
 }
 
 }  // namespace
-
-cv::Rect MaskBox(const Mask& mask) {
-  int top = -1, bottom = -1, left = mask.cols, right = -1;
-  for (int r = 0; r < mask.rows; ++r) {
-    const uchar* p = mask.ptr<uchar>(r);
-    int first = FirstSet(p, mask.cols);
-    if (first == mask.cols) continue;
-    if (top < 0) top = r;
-    bottom = r;
-    left = std::min(left, first);
-    right = std::max(right, LastSet(p, mask.cols));
-  }
-  if (top < 0) return {};
-  return {left, top, right - left + 1, bottom - top + 1};
-}
 
 PixelXY MaskCentre(const Mask& mask) {
   // the moments m00, m10 and m01 counted over the mask's box only, as integers: cv::moments

@@ -15,9 +15,6 @@ struct PixelXY {
   double row = 0, col = 0;
 };
 
-// the smallest box holding every pixel of the mask that is not zero (empty for an empty mask):
-// cv::boundingRect's box, found eight pixels at a time
-cv::Rect MaskBox(const Mask& mask);
 // the mask's area centroid in continuous pixel coordinates (pixel centres at +0.5); throws
 // HostError ValueError for an empty mask
 PixelXY MaskCentre(const Mask& mask);

@@ -3,6 +3,7 @@
 #include <png.h>
 
 #include <csetjmp>
+#include <cstring>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 
@@ -97,6 +98,38 @@ std::vector<uint8_t> EncodePng(const cv::Mat& image) {
   std::string error;
   if (!Encode(image, bytes, error)) throw Error("cannot encode PNG: " + error);
   return bytes;
+}
+
+// eight pixels at a time: the rows are OR-ed together (the columns in use) and each row's
+// words (whether the row is in use), loops the compiler vectorises over masks mostly zero
+cv::Rect MaskBox(const Mask& mask) {
+  const int words = mask.cols / 8, tail = words * 8;
+  std::vector<uint64_t> used(words, 0);
+  std::vector<uint8_t> column(mask.cols, 0);
+  int top = -1, bottom = -1;
+  for (int r = 0; r < mask.rows; ++r) {
+    const uint8_t* row = mask.ptr<uint8_t>(r);
+    uint64_t any = 0;
+    for (int w = 0; w < words; ++w) {
+      uint64_t v;
+      std::memcpy(&v, row + 8 * w, 8);
+      used[w] |= v;
+      any |= v;
+    }
+    for (int c = tail; c < mask.cols; ++c) {
+      column[c] |= row[c];
+      any |= row[c];
+    }
+    if (!any) continue;
+    if (top < 0) top = r;
+    bottom = r;
+  }
+  if (top < 0) return {};
+  if (tail) std::memcpy(column.data(), used.data(), tail);
+  int left = 0, right = mask.cols - 1;
+  while (!column[left]) ++left;
+  while (!column[right]) --right;
+  return {left, top, right - left + 1, bottom - top + 1};
 }
 
 double MaskIoU(const Mask& a, const Mask& b) {

@@ -9,10 +9,9 @@
 #pragma once
 
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace i2a {
 
@@ -25,6 +24,10 @@ void WritePng(const std::string& path, const cv::Mat& image);
 Image ReadImage(const std::string& path);
 // PNG bytes of an RGB (or single-channel) image
 std::vector<uint8_t> EncodePng(const cv::Mat& image);
+
+// the smallest box holding every pixel of the mask that is not zero (empty for an empty mask):
+// cv::boundingRect's box, found eight pixels at a time
+cv::Rect MaskBox(const Mask& mask);
 
 // how many pixels two masks share over how many either covers (0 when both are empty)
 double MaskIoU(const Mask& a, const Mask& b);

@@ -13,7 +13,8 @@ namespace {
 Mask RandomMask(std::mt19937& rng, int rows, int cols, int density_percent) {
   Mask m(rows, cols, CV_8UC1);
   for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) m.at<uint8_t>(r, c) = rng() % 100 < density_percent ? 255 : 0;
+    for (int c = 0; c < cols; ++c)
+      m.at<uint8_t>(r, c) = static_cast<int>(rng() % 100) < density_percent ? 255 : 0;
   }
   return m;
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 #include <opencv2/imgproc.hpp>
 
 namespace i2a::perception {
@@ -16,39 +15,6 @@ struct Sized {
   cv::Rect box;
   int area = 0;
 };
-
-// the box of the mask's set pixels (what cv::boundingRect gives), found a row of 8-byte words
-// at a time: the rows are OR-ed together (the columns in use) and each row's words (whether the
-// row is in use), loops the compiler vectorises over masks that are mostly zero
-cv::Rect MaskBox(const Mask& mask) {
-  const int words = mask.cols / 8, tail = words * 8;
-  std::vector<uint64_t> used(words, 0);
-  std::vector<uint8_t> column(mask.cols, 0);
-  int top = -1, bottom = -1;
-  for (int r = 0; r < mask.rows; ++r) {
-    const uint8_t* row = mask.ptr<uint8_t>(r);
-    uint64_t any = 0;
-    for (int w = 0; w < words; ++w) {
-      uint64_t v;
-      std::memcpy(&v, row + 8 * w, 8);
-      used[w] |= v;
-      any |= v;
-    }
-    for (int c = tail; c < mask.cols; ++c) {
-      column[c] |= row[c];
-      any |= row[c];
-    }
-    if (!any) continue;
-    if (top < 0) top = r;
-    bottom = r;
-  }
-  if (top < 0) return {};
-  if (tail) std::memcpy(column.data(), used.data(), tail);
-  int left = 0, right = mask.cols - 1;
-  while (!column[left]) ++left;
-  while (!column[right]) --right;
-  return {left, top, right - left + 1, bottom - top + 1};
-}
 
 // the mask with its box and area; its pixels lie within `within`
 Sized Measure(Mask mask, const cv::Rect& within) {
