@@ -12,6 +12,7 @@
 #include <mutex>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 
 #include "i2a/core/error.h"
@@ -31,18 +32,99 @@ std::vector<mjtNum> PlaneSizes(const mjModel* m) {
   return sizes;
 }
 
-// the model's meshes, uploaded into display lists of `context`: two per mesh, the mesh and its
-// convex hull
-void UploadMeshes(const mjModel* m, mjrContext* context) {
-  context->rangeMesh = 2 * m->nmesh;
-  context->baseMesh = m->nmesh > 0 ? glGenLists(context->rangeMesh) : 0;
-  for (int k = 0; k < m->nmesh; ++k) mjr_uploadMesh(m, context, k);
-}
-
 void FreeMeshes(mjrContext* context) {
   if (context->rangeMesh > 0) glDeleteLists(context->baseMesh, context->rangeMesh);
   context->rangeMesh = 0;
 }
+
+// The process's mesh display lists by content. Worlds are built from the same catalogue parts
+// over and over (an object's parts, the same object in the next episode, its prompt picture),
+// and compiling a mesh's list was most of making a renderer; a list is compiled once, by MuJoCo's
+// own mjr_uploadMesh, and called by every renderer whose model has a mesh of the same triangles.
+// Up to kIdle lists no renderer uses are kept (a few kilobytes each), the least recently used
+// going first.
+class MeshCache {
+ public:
+  static constexpr size_t kIdle = 1024;
+
+  // the display list of mesh k of m, compiled unless the cache holds one of the same triangles
+  unsigned int Acquire(const mjModel* m, int k) {
+    if (m->mesh_graphadr[k] >= 0) {
+      throw Error("renderer: a mesh has a convex hull graph, which the tabletop never compiles");
+    }
+    std::string key = Triangles(m, k);
+    auto it = entries_.find(key);
+    if (it == entries_.end()) {
+      unsigned int list = glGenLists(2);
+      // mjr_uploadMesh compiles mesh k into list baseMesh + 2k, after deleting that list and the
+      // next (a hull's, here the pair's second, which stays free): a base that puts it on `list`
+      upload_.baseMesh = list - 2 * static_cast<unsigned int>(k);
+      mjr_uploadMesh(m, &upload_, k);
+      it = entries_.emplace(std::move(key), Entry{list, 0, 0}).first;
+      by_list_[list] = it;
+    } else if (it->second.users == 0) {
+      --idle_;
+    }
+    ++it->second.users;
+    return it->second.list;
+  }
+
+  void Release(unsigned int list) {
+    Entry& e = by_list_.at(list)->second;
+    e.last_use = ++clock_;
+    if (--e.users == 0) ++idle_;
+    EvictIdle();
+  }
+
+ private:
+  struct Entry {
+    unsigned int list;
+    int users;
+    uint64_t last_use;
+  };
+  using Entries = std::unordered_map<std::string, Entry>;
+
+  // every byte mjr_uploadMesh reads for mesh k: its vertices, normals, texture coordinates (when
+  // it has them) and faces, with their counts
+  static std::string Triangles(const mjModel* m, int k) {
+    int vertices = m->mesh_vertnum[k], faces = m->mesh_facenum[k];
+    bool uv = m->mesh_texcoordadr[k] >= 0;
+    std::string key;
+    auto put = [&key](const void* bytes, size_t size) {
+      key.append(static_cast<const char*>(bytes), size);
+    };
+    int counts[3] = {vertices, faces, uv ? 1 : 0};
+    put(counts, sizeof counts);
+    put(m->mesh_vert + 3 * m->mesh_vertadr[k], 3 * sizeof(float) * vertices);
+    put(m->mesh_normal + 3 * m->mesh_vertadr[k], 3 * sizeof(float) * vertices);
+    if (uv) put(m->mesh_texcoord + 2 * m->mesh_texcoordadr[k], 2 * sizeof(float) * vertices);
+    put(m->mesh_face + 3 * m->mesh_faceadr[k], 3 * sizeof(int) * faces);
+    return key;
+  }
+
+  void EvictIdle() {
+    while (idle_ > kIdle) {
+      auto oldest = entries_.end();
+      for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+        if (it->second.users == 0 &&
+            (oldest == entries_.end() || it->second.last_use < oldest->second.last_use)) {
+          oldest = it;
+        }
+      }
+      // the pair's second list (a hull's) was never made
+      glDeleteLists(oldest->second.list, 1);
+      by_list_.erase(oldest->second.list);
+      entries_.erase(oldest);
+      --idle_;
+    }
+  }
+
+  mjrContext upload_{};  // only its baseMesh is read
+  Entries entries_;
+  std::unordered_map<unsigned int, Entries::iterator> by_list_;
+  size_t idle_ = 0;
+  uint64_t clock_ = 0;
+};
 
 // The thread's GL textures by content. Worlds use the same catalogue textures over and over,
 // and uploading one (with llvmpipe building its mipmaps) cost more than drawing it; a texture
@@ -123,8 +205,8 @@ class TextureCache {
 //
 // What mjr_makeContext makes that does not depend on the model's objects (the offscreen
 // framebuffer, the shadow map, fonts, the built-in shapes, the table plane) is made once per
-// image size and shared by every renderer of that size; textures are shared by content; each
-// renderer uploads only its model's meshes. A shadow map per world cost a 16 MB allocation
+// image size and shared by every renderer of that size; textures and meshes' display lists are
+// shared by content. A shadow map per world cost a 16 MB allocation
 // cleared page by page, most of the time to a world's first image.
 struct Renderer::Gl {
   std::mutex mutex;
@@ -137,6 +219,7 @@ struct Renderer::Gl {
   };
   std::map<std::pair<int, int>, Shared> shared;  // by offscreen width and height
   TextureCache textures;
+  MeshCache meshes;
 
   // the shared objects for `m`'s image size, made from `m` (without its textures and meshes) the
   // first time
@@ -167,8 +250,9 @@ struct Renderer::Gl {
     return s.context;
   }
 
-  // `m`'s textures and meshes in `context` (a copy of the shared objects)
-  void UploadModel(const mjModel* m, mjrContext* context) {
+  // `m`'s textures in `context` (a copy of the shared objects), and the display lists of its
+  // meshes in `mesh_lists` (by mesh id; the context holds none of its own)
+  void UploadModel(const mjModel* m, mjrContext* context, std::vector<unsigned int>* mesh_lists) {
     if (m->ntex > static_cast<int>(std::size(context->texture))) {
       throw Error("a model has " + std::to_string(m->ntex) + " textures; the renderer holds " +
                   std::to_string(std::size(context->texture)));
@@ -178,13 +262,16 @@ struct Renderer::Gl {
       context->textureType[t] = m->tex_type[t];
       textures.Acquire(m, t, context);
     }
-    UploadMeshes(m, context);
+    context->baseMesh = context->rangeMesh = 0;
+    mesh_lists->clear();
+    for (int k = 0; k < m->nmesh; ++k) mesh_lists->push_back(meshes.Acquire(m, k));
   }
 
-  void FreeModel(mjrContext* context) {
+  void FreeModel(mjrContext* context, std::vector<unsigned int>* mesh_lists) {
     for (int t = 0; t < context->ntexture; ++t) textures.Release(context->texture[t]);
     context->ntexture = 0;
-    FreeMeshes(context);
+    for (unsigned int list : *mesh_lists) meshes.Release(list);
+    mesh_lists->clear();
   }
 };
 
@@ -254,7 +341,7 @@ Renderer::Renderer(const mjModel* model, std::vector<uint8_t> geom_object, int w
   GlTurn turn(*gl_);
   turn.Check();
   context_ = gl_->SharedFor(model_);
-  gl_->UploadModel(model_, &context_);
+  gl_->UploadModel(model_, &context_, &mesh_lists_);
   if (context_.offWidth < width_ || context_.offHeight < height_) {
     throw Error("offscreen buffer smaller than the requested image");
   }
@@ -263,7 +350,7 @@ Renderer::Renderer(const mjModel* model, std::vector<uint8_t> geom_object, int w
 Renderer::~Renderer() {
   {
     GlTurn turn(*gl_);
-    if (turn.current()) gl_->FreeModel(&context_);
+    if (turn.current()) gl_->FreeModel(&context_, &mesh_lists_);
   }
   mjv_freeScene(&scene_);
 }
@@ -276,6 +363,13 @@ void Renderer::UpdateScene(const mjData* data, int camera_id) {
   mjv_updateScene(model_, d, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   if (d->warning[mjWARN_VGEOMFULL].number > full) {
     throw Error("renderer: more geoms to draw than the model has");
+  }
+  // a mesh geom's dataid is twice its mesh id (plus one for the hull, never shown), and MuJoCo
+  // draws list baseMesh + dataid: with a base of 0, the shared list itself
+  for (int i = 0; i < scene_.ngeom; ++i) {
+    mjvGeom& g = scene_.geoms[i];
+    if (g.type == mjGEOM_MESH && g.dataid >= 0)
+      g.dataid = static_cast<int>(mesh_lists_[g.dataid / 2]);
   }
 }
 

@@ -1,9 +1,9 @@
 // Offscreen rendering of a MuJoCo model on the CPU (OSMesa): RGB and object-id segmentation
 // images of a named camera. Used by world::World; one renderer per model. Every renderer draws
 // in the process's one GL context, one thread at a time, sharing its offscreen framebuffer,
-// shadow map and textures (each uploads only its model's meshes); renderers may be used from
-// any thread. Processes draw at the same time: the bench's workers are processes, forked before
-// the context exists (ProcessHasDrawn() says whether it does).
+// shadow map, textures and the display lists of meshes of the same triangles; renderers may be used
+// from any thread. Processes draw at the same time: the bench's workers are processes, forked
+// before the context exists (ProcessHasDrawn() says whether it does).
 //
 //   world::Renderer r(model, geom_object, 256, 128);
 //   r.Render(data, camera_id, &rgb, &segmentation);
@@ -57,9 +57,10 @@ class Renderer {
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;
-  mjrContext context_;                   // the shared objects plus this model's textures and meshes
-  static constexpr int kPixelBytes = 4;  // RGBA
-  std::vector<uint8_t> pixels_;          // the last image read back, bottom-up rows
+  mjrContext context_;                    // the shared objects plus this model's textures
+  std::vector<unsigned int> mesh_lists_;  // the shared display list of each of the model's meshes
+  static constexpr int kPixelBytes = 4;   // RGBA
+  std::vector<uint8_t> pixels_;           // the last image read back, bottom-up rows
 };
 
 // true once this process has made its GL context (a fork made after it copies a context that
