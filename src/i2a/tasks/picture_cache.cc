@@ -6,8 +6,8 @@ namespace i2a::tasks {
 namespace {
 
 // appends the bytes of fields to a key (a field added to the scene, its objects or shapes, or the
-// world options must be added here too, or two pictures could share a key); strings and lists
-// carry their lengths, so that no two different scenes give the same bytes
+// world options that reaches the model must be added here too, or two pictures could share a key);
+// strings and lists carry their lengths, so that no two different scenes give the same bytes
 class KeyWriter {
  public:
   template <typename T>
@@ -40,13 +40,13 @@ class KeyWriter {
     PutAll(part.mesh.uv);
     PutAll(part.mesh.triangles);
   }
+  // the object's name, kind and catalogue scale are left out: the model is built from its shape,
+  // texture and pose alone (bodies are named by index), so the same object drawn for another
+  // role or task is the same picture
   void Put(const world::ObjectSpec& o) {
-    Put(o.name);
-    Put(o.kind);
     Put(o.shape.parts.size());
     for (const assets::Part& part : o.shape.parts) Put(part);
     Put(o.shape.size);
-    Put(o.scale);
     Put(o.texture);
     Put(o.position);
     Put(o.yaw);

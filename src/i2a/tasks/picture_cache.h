@@ -1,5 +1,6 @@
 // A bounded cache of prompt pictures: the view of a placeholder's scene, keyed by everything
-// that determines its pixels (every field of the scene and of the world options, and the view).
+// that determines its pixels (every field of the scene and of the world options that the model
+// is built from, and the view: not an object's name, kind or catalogue scale).
 // Prompts show the same catalogue object with the same texture over and over, and drawing one
 // means building and settling a world of its own; a hit gives back the very pixels that drawing
 // it again would. A picture is kept as the box of its pixels that are not zero (an object on
@@ -26,7 +27,7 @@
 
 namespace i2a::tasks {
 
-// the bytes of every field of `scene` and `options`, and of `view`
+// the bytes of every field of `scene` and `options` that the model is built from, and of `view`
 std::string PictureKey(const world::SceneSpec& scene, const world::WorldOptions& options,
                        world::ViewName view);
 

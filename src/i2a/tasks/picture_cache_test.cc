@@ -87,6 +87,22 @@ TEST(PictureCache, EveryFieldThatChangesPixelsChangesTheKey) {
   EXPECT_NE(PictureKey(on_table, {}, world::ViewName::kTop), key);
 }
 
+// the same object shown for another role (its name), under another catalogue name or scale: the
+// model is built from the shape, texture and pose alone, so the pixels and the key are the same
+TEST(PictureCache, FieldsTheModelNeverReadsShareTheKey) {
+  world::SceneSpec scene = SomePlaceholders()[0].scene;
+  world::SceneSpec renamed = scene;
+  renamed.objects[0].name = "base_obj";
+  renamed.objects[0].kind = "another kind";
+  renamed.objects[0].scale *= 2;
+  for (world::ViewName view : {world::ViewName::kTop, world::ViewName::kFront}) {
+    EXPECT_EQ(PictureKey(renamed, {}, view), PictureKey(scene, {}, view));
+    world::View a = Drawn(scene, view), b = Drawn(renamed, view);
+    EXPECT_TRUE(SamePixels(a.rgb, b.rgb));
+    EXPECT_TRUE(SamePixels(a.segmentation, b.segmentation));
+  }
+}
+
 TEST(PictureCache, KeepsWithinItsBytesDroppingTheLeastRecentlyUsed) {
   world::View a = Drawn(SomePlaceholders()[0].scene, world::ViewName::kTop);
   PictureCache probe;

@@ -15,20 +15,24 @@ PictureCache& Pictures() {
 }
 
 // `views` of `placeholder`, from the cache where it has them; a world is built only for the
-// others, and draws each of them once
+// others, and draws each of them once. Only an object's pictures are kept: an object placeholder
+// is a catalogue object at the asset pose, which recurs, but a scene placeholder is a sampled
+// layout, which recurs only by chance (none of the protocol's 4050 scene pictures was a hit),
+// and keeping its larger pictures pushed the objects' out of the cache.
 std::vector<world::View> PlaceholderViews(const Placeholder& placeholder,
                                           const world::WorldOptions& options,
                                           const std::vector<world::ViewName>& views) {
+  bool keep = placeholder.type == Placeholder::Type::kObject;
   std::vector<world::View> out;
   std::optional<world::World> w;
   for (world::ViewName view : views) {
-    std::string key = PictureKey(placeholder.scene, options, view);
-    std::optional<world::View> cached = Pictures().Find(key);
+    std::string key = keep ? PictureKey(placeholder.scene, options, view) : "";
+    std::optional<world::View> cached = keep ? Pictures().Find(key) : std::nullopt;
     if (!cached) {
       if (!w) w.emplace(placeholder.scene, options);
       // drawn without the depth image Observe reads for a robot's look: pictures have none
       cached = w->Render(view);
-      Pictures().Insert(key, *cached);
+      if (keep) Pictures().Insert(key, *cached);
     }
     out.push_back(std::move(*cached));
   }
