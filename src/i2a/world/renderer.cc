@@ -373,7 +373,23 @@ void Renderer::UpdateScene(const mjData* data, int camera_id) {
   }
 }
 
-void Renderer::Draw(bool segment, std::vector<float>* depth) {
+namespace {
+
+// The depth buffer (MuJoCo's offscreen GL_DEPTH24_STENCIL8) read as GL_UNSIGNED_INT_24_8, its own
+// layout, which Mesa copies as it is, and turned here into the floats a GL_FLOAT read gives:
+// Mesa converts each 24-bit value v to (float)(v * (1.0 / 0xffffff)), row by row, and that read
+// cost more than the conversion of the values to metres after it. The test
+// Depth.TheObservedDepthIsGlsOwnFloatDepth compares the two reads.
+std::vector<float> UnitDepths(const std::vector<uint32_t>& depth_stencil) {
+  constexpr double kScale = 1.0 / 0xffffff;
+  std::vector<float> z(depth_stencil.size());
+  for (size_t i = 0; i < z.size(); ++i) z[i] = static_cast<float>((depth_stencil[i] >> 8) * kScale);
+  return z;
+}
+
+}  // namespace
+
+void Renderer::Draw(bool segment, std::vector<uint32_t>* depth) {
   scene_.flags[mjRND_SEGMENT] = segment;
   scene_.flags[mjRND_IDCOLOR] = segment;
   scene_.flags[mjRND_SHADOW] = !segment;
@@ -384,14 +400,16 @@ void Renderer::Draw(bool segment, std::vector<float>* depth) {
   ReadPixels(depth);
 }
 
-void Renderer::ReadPixels(std::vector<float>* depth) {
+void Renderer::ReadPixels(std::vector<uint32_t>* depth) {
   // RGBA, the offscreen buffer's own format: Mesa copies it as it is, where mjr_readPixels's RGB
   // went through a conversion that cost more than drawing a segmentation image
   glBindFramebuffer(GL_READ_FRAMEBUFFER, context_.offFBO);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
-  if (depth) glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, depth->data());
+  if (depth) {
+    glReadPixels(0, 0, width_, height_, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, depth->data());
+  }
   mjr_restoreBuffer(&context_);
 }
 
@@ -403,9 +421,9 @@ void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* se
   turn.Check();
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (rgb) {
-    std::vector<float> buffer;
+    std::vector<uint32_t> buffer;
     Draw(false, depth ? &buffer : nullptr);
-    if (depth) ToMetres(buffer, depth);
+    if (depth) ToMetres(UnitDepths(buffer), depth);
     rgb->create(height_, width_, CV_8UC3);
     for (int r = 0; r < height_; ++r) {
       const uint8_t* src = Row(r);

@@ -40,11 +40,11 @@ class Renderer {
  private:
   // the scene of camera `camera_id` for the state in `data`
   void UpdateScene(const mjData* data, int camera_id);
-  // the scene drawn as RGB or as object ids, into pixels_, and its depth buffer into `depth`
-  // when given
-  void Draw(bool segment, std::vector<float>* depth = nullptr);
+  // the scene drawn as RGB or as object ids, into pixels_, and its depth buffer (24-bit depth and
+  // 8-bit stencil a value) into `depth` when given
+  void Draw(bool segment, std::vector<uint32_t>* depth = nullptr);
   // the offscreen buffer's colour into pixels_, and its depth buffer into `depth` when given
-  void ReadPixels(std::vector<float>* depth);
+  void ReadPixels(std::vector<uint32_t>* depth);
   // row r (top-down) of pixels_
   const uint8_t* Row(int r) const;
   // OpenGL's depth buffer (bottom-up rows, perspective z in [0, 1]) as metres along the axis

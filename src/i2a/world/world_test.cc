@@ -346,6 +346,22 @@ TEST(Depth, TheObservedDepthFollowsTheState) {
   EXPECT_NEAR(then - now, 0.07, 2e-3);
 }
 
+SceneSpec TexturedScene();
+
+// a colour look reads the depth buffer's own bits and converts them as GL would: every pixel
+// equals the depth pass read back as GL's floats (RenderDepth), boxes, a container's walls and
+// floor, and the table alike
+TEST(Depth, TheObservedDepthIsGlsOwnFloatDepth) {
+  World w(TexturedScene());
+  const cv::Mat& seen = w.ObserveTopDepth();
+  cv::Mat drawn = w.RenderDepth(ViewName::kTop);
+  ASSERT_EQ(seen.size(), drawn.size());
+  EXPECT_EQ(cv::norm(seen, drawn, cv::NORM_INF), 0);
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(seen, &lo, &hi);
+  EXPECT_GT(hi - lo, 0.04);  // the scene has heights to tell apart
+}
+
 SceneSpec TexturedScene() {
   return Scene({Box("a", 0.4, -0.2, 0.3, "red and yellow stripe"), Container(0.6, 0.2),
                 Box("b", 0.5, 0.3, 0, "tiger", 0.05)});
