@@ -10,6 +10,8 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -424,16 +426,11 @@ void Renderer::Render(const mjData* data, int camera_id, Image* rgb, cv::Mat* se
     std::vector<uint32_t> buffer;
     Draw(false, depth ? &buffer : nullptr);
     if (depth) ToMetres(UnitDepths(buffer), depth);
-    rgb->create(height_, width_, CV_8UC3);
-    for (int r = 0; r < height_; ++r) {
-      const uint8_t* src = Row(r);
-      uint8_t* dst = rgb->ptr<uint8_t>(r);
-      for (int c = 0; c < width_; ++c, src += kPixelBytes, dst += 3) {
-        dst[0] = src[0];
-        dst[1] = src[1];
-        dst[2] = src[2];
-      }
-    }
+    // RGBA to RGB, then the rows top-down (OpenGL's run bottom-up), by OpenCV's vector code: a
+    // loop over the pixels here was 0.8% of the protocol's instructions
+    cv::Mat rgba(height_, width_, CV_8UC4, pixels_.data());
+    cv::cvtColor(rgba, *rgb, cv::COLOR_RGBA2RGB);
+    cv::flip(*rgb, *rgb, 0);
   }
   if (segmentation) {
     Draw(true);
