@@ -31,8 +31,19 @@ void SetMocapPose(mjData* data, int mocap, const Vec3& position, double yaw) {
 // the held object is lowered in steps of this size, then the contact height is bisected
 constexpr double kLowerStep = 0.002;
 constexpr int kBisections = 7;
-// settling never stops before this many steps: a body just let go starts at rest
-constexpr int kMinSettleSteps = 20;
+// Settling stops once every movable body has been slower than kRestSpeed for this many steps in
+// a row. A body let go in free air is faster than that after one 2 ms step (g dt = 20 mm/s), so
+// a quiet run means everything is held up and has stopped bouncing on what holds it: over the
+// protocol's 24487 settles, speeds 10 steps after a place were still 2.3 mm/s at the median and
+// 5.2 at the 90th percentile, and a run of 5 quiet steps came at 8 steps at the median. A fixed
+// 20 steps before the first check was 84% more steps.
+constexpr int kQuietSteps = 5;
+// A scene with the spatula keeps the rule before that: settling at least this many steps, then
+// until one step is quiet. Its pushes leave a chaotic state, where the shorter settles changed
+// 126 of the grid's 300 sweeping records (seeds 0-99) and lost an episode (sweep_without_touching
+// L4 seed 78) while gaining none, and a sweeping episode's cost is the blade's drive, not its
+// settling.
+constexpr int kMinSettleStepsAfterPush = 20;
 // the boxes around geoms are this much larger on every side (a mesh's vertices are floats)
 constexpr double kBoxSlack = 1e-3;
 
@@ -339,10 +350,14 @@ double World::MaxMovableSpeed() const {
 int World::Settle() {
   // nothing can move (a prompt asset's picture): there is nothing to settle
   if (model_->nv == 0) return 0;
+  bool spatula = scene_.end_effector == EndEffector::kSpatula;
+  int first = spatula ? kMinSettleStepsAfterPush : 1, quiet_needed = spatula ? 1 : kQuietSteps;
+  int quiet = 0;
   for (int step = 1; step <= kMaxSettleSteps; ++step) {
     Step();
     if (motion_.frame && step % motion_.settle_every == 0) ShowMotion();
-    if (step >= kMinSettleSteps && MaxMovableSpeed() < kRestSpeed) return step;
+    quiet = MaxMovableSpeed() < kRestSpeed ? quiet + 1 : 0;
+    if (step >= first && quiet >= quiet_needed) return step;
   }
   return -kMaxSettleSteps;
 }

@@ -133,9 +133,9 @@ class World {
   // settling), so that a rule about what happens on the way is checked on the way; an empty
   // function (the default) for none
   void set_step_watch(std::function<void(const World&)> watch) { watch_ = std::move(watch); }
-  // steps physics until every movable body is slower than kRestSpeed, at least 20 steps
-  // and at most kMaxSettleSteps; returns the steps taken (negative when the limit ran out, 0
-  // when nothing is movable)
+  // steps physics until every movable body has been slower than kRestSpeed for 5 steps in a
+  // row (with the spatula: at least 20 steps, then until one step is), at most kMaxSettleSteps;
+  // returns the steps taken (negative when the limit ran out, 0 when nothing is movable)
   int Settle();
 
   // the object whose material is hit by a ray straight down at (x, y), 0 for none/table

@@ -414,7 +414,31 @@ TEST(Physics, NothingMovableNeedsNoContactsAndNoSettling) {
   EXPECT_EQ(fixed.physics_steps(), 0);
   World movable(Scene({Box("a", 0.4, -0.2), Container(0.5, 0.0)}));
   EXPECT_GT(movable.contact_capacity(), 0);
-  EXPECT_GE(movable.physics_steps(), 20);
+  // it starts a hair above the table: it falls, lands, and is then quiet for 5 steps
+  EXPECT_GT(movable.physics_steps(), 5);
+}
+
+// settling stops on a run of quiet steps, never while a body falls: a box let go 3 cm above the
+// table falls for 78 ms (39 steps) and is at rest on the table when the world is built
+TEST(Physics, SettlingWaitsForAFallingBodyToLand) {
+  ObjectSpec high = Box("a", 0.5, 0.1);
+  high.position.z = 0.03;
+  World w(Scene({high}));
+  EXPECT_GT(w.physics_steps(), 39 + 5);
+  ObjectState s = w.Object(1);
+  EXPECT_NEAR(s.pose.position.z, 0, 2e-3);
+  EXPECT_LT(s.speed, kRestSpeed);
+}
+
+// a scene with the spatula keeps the older rule (at least 20 steps): the same blocks on the table
+// settle sooner in a suction scene
+TEST(Physics, SpatulaScenesSettleAtLeastTwentySteps) {
+  World pushed(BlocksInARow());
+  EXPECT_GE(pushed.physics_steps(), 20);
+  SceneSpec suction = BlocksInARow();
+  suction.end_effector = EndEffector::kSuction;
+  World picked(suction);
+  EXPECT_LT(picked.physics_steps(), 20);
 }
 
 // four blocks side by side, each pressed a little into its neighbours: each makes 4 contacts with
