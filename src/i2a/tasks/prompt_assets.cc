@@ -7,32 +7,36 @@
 namespace i2a::tasks {
 namespace {
 
-// the process's prompt pictures: the same catalogue object with the same texture recurs from
-// episode to episode, and each picture drawn anew builds and settles a world
-PictureCache& Pictures() {
-  static PictureCache* cache = new PictureCache;  // never destroyed: threads may still draw
-  return *cache;
+// The process's prompt pictures: the same catalogue object with the same texture recurs from
+// episode to episode, and each picture drawn anew builds a world. Scene placeholders' pictures
+// are kept apart, in a smaller cache of their own: a scene is a sampled layout, which recurs only
+// when another task samples the same one from the same seed (rearrange_then_restore's goal scene
+// is rearrange's), and in one cache their larger pictures pushed the objects' out (over the
+// protocol, six tasks x L1-L3 x 450 with --jobs 2, none of 4050 scene pictures was a hit, and
+// object pictures hit 4813 of 8100 times in one cache, 5621 with the scenes apart).
+PictureCache& Pictures(Placeholder::Type type) {
+  // never destroyed: threads may still draw
+  static PictureCache* objects = new PictureCache;
+  static PictureCache* scenes = new PictureCache(PictureCache::kBytes / 4);
+  return *(type == Placeholder::Type::kObject ? objects : scenes);
 }
 
 // `views` of `placeholder`, from the cache where it has them; a world is built only for the
-// others, and draws each of them once. Only an object's pictures are kept: an object placeholder
-// is a catalogue object at the asset pose, which recurs, but a scene placeholder is a sampled
-// layout, which recurs only by chance (none of the protocol's 4050 scene pictures was a hit),
-// and keeping its larger pictures pushed the objects' out of the cache.
+// others, and draws each of them once
 std::vector<world::View> PlaceholderViews(const Placeholder& placeholder,
                                           const world::WorldOptions& options,
                                           const std::vector<world::ViewName>& views) {
-  bool keep = placeholder.type == Placeholder::Type::kObject;
+  PictureCache& pictures = Pictures(placeholder.type);
   std::vector<world::View> out;
   std::optional<world::World> w;
   for (world::ViewName view : views) {
-    std::string key = keep ? PictureKey(placeholder.scene, options, view) : "";
-    std::optional<world::View> cached = keep ? Pictures().Find(key) : std::nullopt;
+    std::string key = PictureKey(placeholder.scene, options, view);
+    std::optional<world::View> cached = pictures.Find(key);
     if (!cached) {
       if (!w) w.emplace(placeholder.scene, options);
       // drawn without the depth image Observe reads for a robot's look: pictures have none
       cached = w->Render(view);
-      if (keep) Pictures().Insert(key, *cached);
+      pictures.Insert(key, *cached);
     }
     out.push_back(std::move(*cached));
   }
