@@ -1,9 +1,9 @@
 // Offscreen rendering of a MuJoCo model on the CPU (OSMesa): RGB and object-id segmentation
 // images of a named camera. Used by world::World; one renderer per model. Every renderer draws
 // in the process's one GL context, one thread at a time, sharing its offscreen framebuffer,
-// shadow map and textures (each uploads only its model's meshes); renderers may be used from
-// any thread. Processes draw at the same time: the bench's workers are processes, forked before
-// the context exists (ProcessHasDrawn() says whether it does).
+// shadow map, textures and the display lists of meshes of the same triangles; renderers may be used
+// from any thread. Processes draw at the same time: the bench's workers are processes, forked
+// before the context exists (ProcessHasDrawn() says whether it does).
 //
 //   world::Renderer r(model, geom_object, 256, 128);
 //   r.Render(data, camera_id, &rgb, &segmentation);
@@ -40,11 +40,11 @@ class Renderer {
  private:
   // the scene of camera `camera_id` for the state in `data`
   void UpdateScene(const mjData* data, int camera_id);
-  // the scene drawn as RGB or as object ids, into pixels_, and its depth buffer into `depth`
-  // when given
-  void Draw(bool segment, std::vector<float>* depth = nullptr);
+  // the scene drawn as RGB or as object ids, into pixels_, and its depth buffer (24-bit depth and
+  // 8-bit stencil a value) into `depth` when given
+  void Draw(bool segment, std::vector<uint32_t>* depth = nullptr);
   // the offscreen buffer's colour into pixels_, and its depth buffer into `depth` when given
-  void ReadPixels(std::vector<float>* depth);
+  void ReadPixels(std::vector<uint32_t>* depth);
   // row r (top-down) of pixels_
   const uint8_t* Row(int r) const;
   // OpenGL's depth buffer (bottom-up rows, perspective z in [0, 1]) as metres along the axis
@@ -57,9 +57,10 @@ class Renderer {
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;
-  mjrContext context_;                   // the shared objects plus this model's textures and meshes
-  static constexpr int kPixelBytes = 4;  // RGBA
-  std::vector<uint8_t> pixels_;          // the last image read back, bottom-up rows
+  mjrContext context_;                    // the shared objects plus this model's textures
+  std::vector<unsigned int> mesh_lists_;  // the shared display list of each of the model's meshes
+  static constexpr int kPixelBytes = 4;   // RGBA
+  std::vector<uint8_t> pixels_;           // the last image read back, bottom-up rows
 };
 
 // true once this process has made its GL context (a fork made after it copies a context that

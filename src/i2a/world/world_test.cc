@@ -346,6 +346,22 @@ TEST(Depth, TheObservedDepthFollowsTheState) {
   EXPECT_NEAR(then - now, 0.07, 2e-3);
 }
 
+SceneSpec TexturedScene();
+
+// a colour look reads the depth buffer's own bits and converts them as GL would: every pixel
+// equals the depth pass read back as GL's floats (RenderDepth), boxes, a container's walls and
+// floor, and the table alike
+TEST(Depth, TheObservedDepthIsGlsOwnFloatDepth) {
+  World w(TexturedScene());
+  const cv::Mat& seen = w.ObserveTopDepth();
+  cv::Mat drawn = w.RenderDepth(ViewName::kTop);
+  ASSERT_EQ(seen.size(), drawn.size());
+  EXPECT_EQ(cv::norm(seen, drawn, cv::NORM_INF), 0);
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(seen, &lo, &hi);
+  EXPECT_GT(hi - lo, 0.04);  // the scene has heights to tell apart
+}
+
 SceneSpec TexturedScene() {
   return Scene({Box("a", 0.4, -0.2, 0.3, "red and yellow stripe"), Container(0.6, 0.2),
                 Box("b", 0.5, 0.3, 0, "tiger", 0.05)});
@@ -398,7 +414,31 @@ TEST(Physics, NothingMovableNeedsNoContactsAndNoSettling) {
   EXPECT_EQ(fixed.physics_steps(), 0);
   World movable(Scene({Box("a", 0.4, -0.2), Container(0.5, 0.0)}));
   EXPECT_GT(movable.contact_capacity(), 0);
-  EXPECT_GE(movable.physics_steps(), 20);
+  // it starts a hair above the table: it falls, lands, and is then quiet for 5 steps
+  EXPECT_GT(movable.physics_steps(), 5);
+}
+
+// settling stops on a run of quiet steps, never while a body falls: a box let go 3 cm above the
+// table falls for 78 ms (39 steps) and is at rest on the table when the world is built
+TEST(Physics, SettlingWaitsForAFallingBodyToLand) {
+  ObjectSpec high = Box("a", 0.5, 0.1);
+  high.position.z = 0.03;
+  World w(Scene({high}));
+  EXPECT_GT(w.physics_steps(), 39 + 5);
+  ObjectState s = w.Object(1);
+  EXPECT_NEAR(s.pose.position.z, 0, 2e-3);
+  EXPECT_LT(s.speed, kRestSpeed);
+}
+
+// a scene with the spatula keeps the older rule (at least 20 steps): the same blocks on the table
+// settle sooner in a suction scene
+TEST(Physics, SpatulaScenesSettleAtLeastTwentySteps) {
+  World pushed(BlocksInARow());
+  EXPECT_GE(pushed.physics_steps(), 20);
+  SceneSpec suction = BlocksInARow();
+  suction.end_effector = EndEffector::kSuction;
+  World picked(suction);
+  EXPECT_LT(picked.physics_steps(), 20);
 }
 
 // four blocks side by side, each pressed a little into its neighbours: each makes 4 contacts with
