@@ -32,6 +32,7 @@ std::vector<Crop> MakeCrops(const Frame& frame, const std::vector<Mask>& masks) 
       c.mask = m(c.box).clone();
       c.image = Image::zeros(c.box.size(), CV_8UC3);
       frame.rgb(c.box).copyTo(c.image, c.mask);
+      if (!frame.depth.empty()) c.depth = frame.depth(c.box).clone();
     }
     c.truth_id = MajorityTruth(frame, m);
     if (c.truth_id > 0 && c.truth_id < static_cast<int>(frame.labels.size())) {

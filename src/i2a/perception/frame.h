@@ -35,6 +35,7 @@ struct Point {
 struct Crop {
   Image image;              // CV_8UC3, black outside the mask
   Mask mask;                // CV_8UC1, the mask inside the box
+  cv::Mat depth;            // CV_32FC1, the frame's depth in the whole box; empty when it has none
   cv::Rect box;             // where the box sits in the frame
   cv::Size frame_size;      // the size of the frame it was cut from (its scale: 128 rows is 1)
   int truth_id = 0;         // the ground-truth object most of the mask covers (0: none or unknown)

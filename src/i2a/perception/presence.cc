@@ -52,6 +52,15 @@ constexpr double kOutlineMargin = 0.5;
 // objects taken for one (two small blocks swept together: 119 pixels, against 56 for one and 81
 // for the catalogue footprint)
 constexpr double kMergedArea = 1.2;
+// objects show 60% to all of their catalogue footprint from above: a crop under this share of the
+// footprint of every shape named is none of them, unless part of it may be hidden
+constexpr double kMinFootprintShare = 0.4;
+// Depth evidence for a base taken for an object inside it: an object stands at least this much
+// (metres) above the base's profile where it lies (the flattest object stands 10 mm tall); and
+// a patch off the profile is the base's own wall, not an object, when the holes it encloses
+// cover more than kMaxHoleShare of its outline's area (a container's walls round its floor)
+constexpr float kStandsAbove = 0.006f;
+constexpr double kMaxHoleShare = 0.45;
 
 bool Has(const std::vector<int>& indices, int i) {
   return std::find(indices.begin(), indices.end(), i) != indices.end();
@@ -208,6 +217,9 @@ struct Looks {
   double pixels = 0;
   ShapeStats shape;  // its mask's shape, for the outline's word on a close call
   bool cut = false;  // another object or the image's edge may hide part of it
+  // for a crop whose best kind is a base: whether something may lie in or on it (its depth
+  // shows something standing off the base's profile, or it has no depth to tell)
+  bool holds = true;
 };
 
 // each crop's scores for the names (rows crops)
@@ -241,11 +253,103 @@ std::vector<int> NamedColours(const TextQuery& q, const Vocabulary& v) {
   return named;
 }
 
+bool IsBase(const Vocabulary& v, int kind) {
+  return assets::FindKind(v.kinds[kind].name).base_type != assets::BaseType::kNone;
+}
+
+// the footprints of the objects the robot moves (pixels in a 128-row view), smallest first
+std::vector<double> ObjectFootprints(const Vocabulary& v) {
+  std::vector<double> areas;
+  for (const KindWord& k : v.kinds) {
+    if (assets::FindKind(k.name).role == assets::Role::kDragged) areas.push_back(k.shape.area);
+  }
+  std::sort(areas.begin(), areas.end());
+  return areas;
+}
+
+double SmallestObject(const Vocabulary& v) {
+  std::vector<double> areas = ObjectFootprints(v);
+  return areas.empty() ? 0 : areas.front();
+}
+
+double LargestObject(const Vocabulary& v) {
+  std::vector<double> areas = ObjectFootprints(v);
+  return areas.empty() ? 0 : areas.back();
+}
+
+// How far each pixel of the crop stands above the base's profile (metres, nearer the camera is
+// higher; 0 off the mask): a flat profile is the crop's median depth (a zone, a frame, a pallet,
+// a container's floor); a round one, the median depth at the pixel's distance from the mask's
+// centre (a bowl, a pan: the same at every turn round it).
+cv::Mat1f AboveProfile(const Crop& crop, bool round) {
+  cv::Moments m = cv::moments(crop.mask, true);
+  auto distance = [&](int r, int c) {
+    return round ? static_cast<int>(std::hypot(c - m.m10 / m.m00, r - m.m01 / m.m00)) : 0;
+  };
+  std::vector<std::vector<float>> by_distance;
+  for (int r = 0; r < crop.mask.rows; ++r) {
+    for (int c = 0; c < crop.mask.cols; ++c) {
+      if (!crop.mask.at<uint8_t>(r, c)) continue;
+      size_t d = distance(r, c);
+      if (d >= by_distance.size()) by_distance.resize(d + 1);
+      by_distance[d].push_back(crop.depth.at<float>(r, c));
+    }
+  }
+  std::vector<float> median;
+  for (std::vector<float>& depths : by_distance) {
+    auto mid = depths.begin() + depths.size() / 2;
+    if (!depths.empty()) std::nth_element(depths.begin(), mid, depths.end());
+    median.push_back(depths.empty() ? 0 : *mid);
+  }
+  cv::Mat1f above = cv::Mat1f::zeros(crop.mask.size());
+  for (int r = 0; r < crop.mask.rows; ++r) {
+    for (int c = 0; c < crop.mask.cols; ++c) {
+      if (!crop.mask.at<uint8_t>(r, c)) continue;
+      above(r, c) = median[distance(r, c)] - crop.depth.at<float>(r, c);
+    }
+  }
+  return above;
+}
+
+// how many of the crop's pixels lie on the profile
+int OnProfile(const Crop& crop, const cv::Mat1f& above) {
+  return cv::countNonZero((cv::abs(above) < kStandsAbove) & crop.mask);
+}
+
+// whether a patch encloses holes over kMaxHoleShare of its outline's area
+bool EnclosesHoles(const Mask& patch) {
+  std::vector<std::vector<cv::Point>> outline;
+  cv::findContours(patch.clone(), outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  Mask filled = Mask::zeros(patch.size(), CV_8UC1);
+  cv::drawContours(filled, outline, -1, 255, cv::FILLED);
+  double whole = cv::countNonZero(filled);
+  return whole - cv::countNonZero(patch) > kMaxHoleShare * whole;
+}
+
+// Whether the crop's depth shows something lying in or on the base it looks like: a patch of at
+// least `footprint` pixels (a 128-row view) standing above the profile the crop follows best,
+// that is not the base's own wall. An empty bowl or zone shows none. A crop without depth may.
+bool HoldsSomething(const Crop& crop, double footprint) {
+  if (crop.depth.empty() || cv::countNonZero(crop.mask) == 0) return true;
+  cv::Mat1f flat = AboveProfile(crop, false), round = AboveProfile(crop, true);
+  const cv::Mat1f& above = OnProfile(crop, flat) >= OnProfile(crop, round) ? flat : round;
+  Mask raised = (above >= kStandsAbove) & crop.mask;
+  cv::Mat1i labels;
+  cv::Mat stats, centroids;
+  int n = cv::connectedComponentsWithStats(raised, labels, stats, centroids, 4, CV_32S);
+  double scale = crop.frame_size.height / 128.0;
+  for (int l = 1; l < n; ++l) {
+    if (stats.at<int>(l, cv::CC_STAT_AREA) < footprint * scale * scale) continue;
+    if (!EnclosesHoles(labels == l)) return true;
+  }
+  return false;
+}
+
 // the looks the query's words need: textures, colours, kinds
 std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>& crops,
                             const TextQuery& q) {
   const Vocabulary& v = retriever.vocabulary();
-  std::vector<Looks> looks(crops.size(), Looks{{0}, {0}, {0}, {}, {}, 0, {}, false});
+  std::vector<Looks> looks(crops.size(), Looks{{0}, {0}, {0}, {}, {}, 0, {}, false, true});
   if (crops.empty()) return looks;
   if (!q.textures.empty()) {
     std::vector<Crop> without_shade;
@@ -266,10 +370,12 @@ std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>&
   }
   if (!q.kinds.empty()) {
     std::vector<std::vector<double>> scores = ScoresByCrop(retriever, crops, KindNames(v));
+    double smallest = SmallestObject(v);
     for (size_t i = 0; i < crops.size(); ++i) {
       looks[i].kinds = Best(scores[i], kCandidateKinds);
       looks[i].kind_scores = std::move(scores[i]);
       looks[i].shape = ShapeOf(crops[i].mask, crops[i].frame_size.height / 128.0);
+      if (IsBase(v, looks[i].kinds[0])) looks[i].holds = HoldsSomething(crops[i], smallest);
     }
   }
   return looks;
@@ -340,10 +446,6 @@ bool OutlineMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   return named >= kOutlineMargin * best;
 }
 
-bool IsBase(const Vocabulary& v, int kind) {
-  return assets::FindKind(v.kinds[kind].name).base_type != assets::BaseType::kNone;
-}
-
 // whether the words name a base: a base's shape is read badly where the segmenter cuts it apart
 // (a pallet's slats, a rainbow bowl's bands), so its texture speaks for it
 bool NamesABase(const TextQuery& q, const Vocabulary& v) {
@@ -358,14 +460,32 @@ bool Merged(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   return l.shape.area > kMergedArea * largest;
 }
 
+// whether the crop's shape may not be what the words name although its best texture is: another
+// object or the image's edge may hide part of it (a ring half hidden looks like a letter or a
+// block); it may be several objects (but not when it is a base its depth shows empty); or the
+// words name a base and it is larger than any object the robot moves (a pallet's slats are read
+// as a line, a rainbow bowl's bands cut apart; a whole letter wearing the texture named is a
+// letter)
+bool ShapeMayMislead(const TextQuery& q, const Vocabulary& v, const Looks& l) {
+  return l.cut || (Merged(q, v, l) && l.holds) ||
+         (NamesABase(q, v) && l.shape.area > LargestObject(v));
+}
+
+// whether the crop is large enough for a shape named, or part of it may be hidden (a small block
+// is not an L-shaped block, though their shapes score alike at 60 pixels)
+bool SizeMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
+  if (l.cut) return true;
+  return std::any_of(q.kinds.begin(), q.kinds.end(), [&](int k) {
+    return l.shape.area >= kMinFootprintShare * v.kinds[k].shape.area;
+  });
+}
+
 // whether a kind among the candidate's best, scoring within a margin of its best, agrees with the
-// shape named and whose outline is like the one named; or any kind when its best texture is what
-// the words say and another object or the image's edge may hide part of it, it may be several
-// objects, or the words name a base (a ring half hidden looks like a letter or a block; a whole
-// letter wearing the texture named is a letter)
+// shape named, its outline is like the one named and it is large enough; or any kind when its
+// best texture is what the words say and its shape may mislead
 bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (q.kinds.empty()) return true;
-  if ((l.cut || Merged(q, v, l) || NamesABase(q, v)) && NamesATexture(q) &&
+  if (ShapeMayMislead(q, v, l) && NamesATexture(q) &&
       (TextureAgrees(q, v, l.textures[0]) || TextureAgrees(q, v, l.unshaded[0]))) {
     return true;
   }
@@ -373,18 +493,20 @@ bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   bool close = std::any_of(l.kinds.begin(), l.kinds.end(), [&](int k) {
     return KindAgrees(q, v, k) && l.kind_scores[k] >= kKindMargin * best;
   });
-  return close && OutlineMayBe(q, v, l);
+  return close && OutlineMayBe(q, v, l) && SizeMayBe(q, v, l);
 }
 
 // whether the words may describe a candidate that looks so. Any shape when its best kind is a
 // base, since an object inside a base that looks like it is segmented with it (a swept block in
-// its three-sided rectangle); but then one of its best textures must be the one named, not merely
+// its three-sided rectangle); but then its depth must show something standing in or on it (an
+// empty bowl or zone shows none), one of its best textures must be the one named, not merely
 // share a colour with it (a rainbow or granite base shares a colour with most words), and the
 // words must name no base themselves (no base starts inside another).
 bool MayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (!ColoursMayBe(q, v, l) || !TextureMayBe(q, v, l, kColourOnlyTextures)) return false;
   if (KindMayBe(q, v, l) && PlainMayBe(q, v, l)) return true;
-  return NamesATexture(q) && !NamesABase(q, v) && IsBase(v, l.kinds[0]) && TextureMayBe(q, v, l, 0);
+  return NamesATexture(q) && !NamesABase(q, v) && IsBase(v, l.kinds[0]) && l.holds &&
+         TextureMayBe(q, v, l, 0);
 }
 
 // the crop's mask in frame coordinates
@@ -410,10 +532,12 @@ Crop Joined(const Crop& a, const Crop& b) {
   out.box = a.box | b.box;
   out.image = Image::zeros(out.box.size(), CV_8UC3);
   out.mask = Mask::zeros(out.box.size(), CV_8UC1);
+  if (!a.depth.empty() && !b.depth.empty()) out.depth = cv::Mat1f::zeros(out.box.size());
   for (const Crop* c : {&a, &b}) {
     cv::Rect at = c->box - out.box.tl();
     c->image.copyTo(out.image(at), c->mask);
     c->mask.copyTo(out.mask(at), c->mask);
+    if (!out.depth.empty()) c->depth.copyTo(out.depth(at));
   }
   return out;
 }
