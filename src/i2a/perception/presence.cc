@@ -60,6 +60,8 @@ constexpr double kMinFootprintShare = 0.4;
 // a patch off the profile is the base's own wall, not an object, when the holes it encloses
 // cover more than kMaxHoleShare of its outline's area (a container's walls round its floor)
 constexpr float kStandsAbove = 0.006f;
+// an object another lies on shows round it in pieces of at least this share of a footprint
+constexpr double kPieceShare = 0.25;
 constexpr double kMaxHoleShare = 0.45;
 
 bool Has(const std::vector<int>& indices, int i) {
@@ -217,9 +219,10 @@ struct Looks {
   double pixels = 0;
   ShapeStats shape;  // its mask's shape, for the outline's word on a close call
   bool cut = false;  // another object or the image's edge may hide part of it
-  // for a crop whose best kind is a base: whether something may lie in or on it (its depth
-  // shows something standing off the base's profile, or it has no depth to tell)
-  bool holds = true;
+  // whether its depth shows something lying in or on what the rest of it shows (an object in
+  // the base it is read as, or on another object: several objects in one crop); unknown without
+  // depth
+  std::optional<bool> layered;
 };
 
 // each crop's scores for the names (rows crops)
@@ -326,30 +329,50 @@ bool EnclosesHoles(const Mask& patch) {
   return whole - cv::countNonZero(patch) > kMaxHoleShare * whole;
 }
 
-// Whether the crop's depth shows something lying in or on the base it looks like: a patch of at
-// least `footprint` pixels (a 128-row view) standing above the profile the crop follows best,
-// that is not the base's own wall. An empty bowl or zone shows none. A crop without depth may.
-bool HoldsSomething(const Crop& crop, double footprint) {
-  if (crop.depth.empty() || cv::countNonZero(crop.mask) == 0) return true;
-  cv::Mat1f flat = AboveProfile(crop, false), round = AboveProfile(crop, true);
-  const cv::Mat1f& above = OnProfile(crop, flat) >= OnProfile(crop, round) ? flat : round;
-  Mask raised = (above >= kStandsAbove) & crop.mask;
+// the pixels of the patches of `off` (a mask) of at least `piece` pixels each that enclose no
+// holes (a container's walls round its floor are its own)
+int PatchPixels(const Mask& off, double piece) {
   cv::Mat1i labels;
   cv::Mat stats, centroids;
-  int n = cv::connectedComponentsWithStats(raised, labels, stats, centroids, 4, CV_32S);
-  double scale = crop.frame_size.height / 128.0;
+  int n = cv::connectedComponentsWithStats(off, labels, stats, centroids, 4, CV_32S);
+  int pixels = 0;
   for (int l = 1; l < n; ++l) {
-    if (stats.at<int>(l, cv::CC_STAT_AREA) < footprint * scale * scale) continue;
-    if (!EnclosesHoles(labels == l)) return true;
+    int area = stats.at<int>(l, cv::CC_STAT_AREA);
+    if (area >= piece && !EnclosesHoles(labels == l)) pixels += area;
   }
-  return false;
+  return pixels;
+}
+
+// Whether the depth of a crop read as a base shows something lying in or on it: a patch of at
+// least `footprint` pixels (a 128-row view) standing above the profile the crop follows best that
+// is not the base's own wall (an empty bowl or zone shows none); unknown without depth.
+std::optional<bool> HoldsSomething(const Crop& crop, double footprint) {
+  if (crop.depth.empty()) return std::nullopt;
+  if (cv::countNonZero(crop.mask) == 0) return false;
+  double scale = crop.frame_size.height / 128.0, pixels = footprint * scale * scale;
+  cv::Mat1f flat = AboveProfile(crop, false), round = AboveProfile(crop, true);
+  const cv::Mat1f& above = OnProfile(crop, flat) >= OnProfile(crop, round) ? flat : round;
+  return PatchPixels((above >= kStandsAbove) & crop.mask, pixels) >= pixels;
+}
+
+// Whether the depth of a crop read as an object shows it is two, one lying on the other: a patch
+// of at least `footprint` pixels standing above the rest, or pieces below it that cover a
+// footprint (one lying over most of the crop leaves the other showing round it, in pieces);
+// unknown without depth.
+std::optional<bool> OnAnother(const Crop& crop, double footprint) {
+  if (crop.depth.empty()) return std::nullopt;
+  if (cv::countNonZero(crop.mask) == 0) return false;
+  double scale = crop.frame_size.height / 128.0, pixels = footprint * scale * scale;
+  cv::Mat1f flat = AboveProfile(crop, false);
+  return PatchPixels((flat >= kStandsAbove) & crop.mask, pixels) >= pixels ||
+         PatchPixels((flat <= -kStandsAbove) & crop.mask, kPieceShare * pixels) >= pixels;
 }
 
 // the looks the query's words need: textures, colours, kinds
 std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>& crops,
                             const TextQuery& q) {
   const Vocabulary& v = retriever.vocabulary();
-  std::vector<Looks> looks(crops.size(), Looks{{0}, {0}, {0}, {}, {}, 0, {}, false, true});
+  std::vector<Looks> looks(crops.size(), Looks{{0}, {0}, {0}, {}, {}, 0, {}, false, {}});
   if (crops.empty()) return looks;
   if (!q.textures.empty()) {
     std::vector<Crop> without_shade;
@@ -375,7 +398,8 @@ std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>&
       looks[i].kinds = Best(scores[i], kCandidateKinds);
       looks[i].kind_scores = std::move(scores[i]);
       looks[i].shape = ShapeOf(crops[i].mask, crops[i].frame_size.height / 128.0);
-      if (IsBase(v, looks[i].kinds[0])) looks[i].holds = HoldsSomething(crops[i], smallest);
+      looks[i].layered = IsBase(v, looks[i].kinds[0]) ? HoldsSomething(crops[i], smallest)
+                                                      : OnAnother(crops[i], smallest);
     }
   }
   return looks;
@@ -462,12 +486,14 @@ bool Merged(const TextQuery& q, const Vocabulary& v, const Looks& l) {
 
 // whether the crop's shape may not be what the words name although its best texture is: another
 // object or the image's edge may hide part of it (a ring half hidden looks like a letter or a
-// block); it may be several objects (but not when it is a base its depth shows empty); or the
-// words name a base and it is larger than any object the robot moves (a pallet's slats are read
-// as a line, a rainbow bowl's bands cut apart; a whole letter wearing the texture named is a
-// letter)
+// block); it is several objects, as its depth shows one lying in or on another, or it may be, as
+// it is much larger than the shape named (but not when it is a base its depth shows empty); or
+// the words name a base and it is larger than any object the robot moves (a pallet's slats are
+// read as a line, a rainbow bowl's bands cut apart; a whole letter wearing the texture named is
+// a letter)
 bool ShapeMayMislead(const TextQuery& q, const Vocabulary& v, const Looks& l) {
-  return l.cut || (Merged(q, v, l) && l.holds) ||
+  bool empty_base = IsBase(v, l.kinds[0]) && !l.layered.value_or(true);
+  return l.cut || l.layered.value_or(false) || (Merged(q, v, l) && !empty_base) ||
          (NamesABase(q, v) && l.shape.area > LargestObject(v));
 }
 
@@ -505,8 +531,8 @@ bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
 bool MayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (!ColoursMayBe(q, v, l) || !TextureMayBe(q, v, l, kColourOnlyTextures)) return false;
   if (KindMayBe(q, v, l) && PlainMayBe(q, v, l)) return true;
-  return NamesATexture(q) && !NamesABase(q, v) && IsBase(v, l.kinds[0]) && l.holds &&
-         TextureMayBe(q, v, l, 0);
+  return NamesATexture(q) && !NamesABase(q, v) && IsBase(v, l.kinds[0]) &&
+         l.layered.value_or(true) && TextureMayBe(q, v, l, 0);
 }
 
 // the crop's mask in frame coordinates
