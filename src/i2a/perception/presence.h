@@ -5,8 +5,9 @@
 // (text_query.h, AgreesWith), the shape named scores within a margin of the crop's best and its
 // outline within a margin of the best-matching outline of the catalogue's shapes, and the crop's
 // own pixels show every colour named (a texture that is not on the table leaves no pixels of its
-// colours; a plain colour covers most of the object). When none does, acting on the nearest
-// match would act on a guess.
+// colours; a plain colour covers most of the object). Where crops carry the depth image
+// (Crop::depth), a base is taken for an object inside it only when its depth shows something
+// there. When none does, acting on the nearest match would act on a guess.
 //
 //   std::optional<std::string> why = perception::WhyAbsent(*retriever, crops, "the purple star");
 //   // "no object on the table looks like 'purple star'", or nullopt when one does
