@@ -4,7 +4,7 @@
 // A frame is either a workspace observation (objects on the dark grey table) or a prompt asset
 // (one object alone on black, or a scene with the table). A workspace observation may carry the
 // depth camera's image too (metres from the camera, nearer is higher), which the classic
-// segmenter reads to tell an object from the base it rests in. The ground truth is the renderer's
+// segmenter reads to tell an object from the base it rests in; crops carry it in their box. The ground truth is the renderer's
 // object-id image and a label per id ("red and blue stripe heart"); the classic backends never
 // look at it, so the same code runs on images from anywhere.
 //

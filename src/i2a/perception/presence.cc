@@ -60,9 +60,9 @@ constexpr double kMinFootprintShare = 0.4;
 // a patch off the profile is the base's own wall, not an object, when the holes it encloses
 // cover more than kMaxHoleShare of its outline's area (a container's walls round its floor)
 constexpr float kStandsAbove = 0.006f;
+constexpr double kMaxHoleShare = 0.45;
 // an object another lies on shows round it in pieces of at least this share of a footprint
 constexpr double kPieceShare = 0.25;
-constexpr double kMaxHoleShare = 0.45;
 
 bool Has(const std::vector<int>& indices, int i) {
   return std::find(indices.begin(), indices.end(), i) != indices.end();
