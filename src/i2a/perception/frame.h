@@ -4,7 +4,7 @@
 // A frame is either a workspace observation (objects on the dark grey table) or a prompt asset
 // (one object alone on black, or a scene with the table). A workspace observation may carry the
 // depth camera's image too (metres from the camera, nearer is higher), which the classic
-// segmenter reads to tell an object from the base it rests in. The ground truth is the renderer's
+// segmenter reads to tell an object from the base it rests in; crops carry it in their box. The ground truth is the renderer's
 // object-id image and a label per id ("red and blue stripe heart"); the classic backends never
 // look at it, so the same code runs on images from anywhere.
 //
@@ -35,6 +35,7 @@ struct Point {
 struct Crop {
   Image image;              // CV_8UC3, black outside the mask
   Mask mask;                // CV_8UC1, the mask inside the box
+  cv::Mat depth;            // CV_32FC1, the frame's depth in the whole box; empty when it has none
   cv::Rect box;             // where the box sits in the frame
   cv::Size frame_size;      // the size of the frame it was cut from (its scale: 128 rows is 1)
   int truth_id = 0;         // the ground-truth object most of the mask covers (0: none or unknown)
