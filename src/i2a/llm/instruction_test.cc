@@ -2,9 +2,9 @@
 // and the program written for it. (End-to-end episodes are in agent/offline_writer_test.cc.)
 #include "i2a/llm/instruction.h"
 
-#include <sstream>
-
 #include <gtest/gtest.h>
+
+#include <sstream>
 
 #include "i2a/llm/offline_writer.h"
 #include "i2a/llm/prompt.h"

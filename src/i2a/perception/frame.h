@@ -4,9 +4,9 @@
 // A frame is either a workspace observation (objects on the dark grey table) or a prompt asset
 // (one object alone on black, or a scene with the table). A workspace observation may carry the
 // depth camera's image too (metres from the camera, nearer is higher), which the classic
-// segmenter reads to tell an object from the base it rests in; crops carry it in their box. The ground truth is the renderer's
-// object-id image and a label per id ("red and blue stripe heart"); the classic backends never
-// look at it, so the same code runs on images from anywhere.
+// segmenter reads to tell an object from the base it rests in; crops carry it in their box. The
+// ground truth is the renderer's object-id image and a label per id ("red and blue stripe heart");
+// the classic backends never look at it, so the same code runs on images from anywhere.
 //
 //   perception::Frame f{.rgb = obs.top.rgb, .truth = obs.top.segmentation, .labels = labels};
 //   std::vector<perception::Crop> crops = perception::MakeCrops(f, masks);
