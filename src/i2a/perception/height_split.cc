@@ -136,7 +136,8 @@ std::vector<Outline> MeasureOutlines(const cv::Mat1b& piece, const cv::Mat1b& ho
   return out;
 }
 
-// whether the surface's holes cover more than kMaxHole of its outline's area
+}  // namespace
+
 bool IsRing(const Mask& surface, int area) {
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(surface.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
@@ -145,6 +146,8 @@ bool IsRing(const Mask& surface, int area) {
   double whole = cv::countNonZero(filled);
   return whole - area > kMaxHole * whole;
 }
+
+namespace {
 
 // The base's regular profile: a frame's top is flat, the same everywhere, and a bowl's wall and
 // floor, seen from above, are the same at every turn round its centre; an object leaning on the
@@ -159,9 +162,8 @@ constexpr double kMinRegular = 0.9;
 // of its outer outline (a pan's rim, higher than its flat floor, along much more)
 constexpr double kMaxLeaningRimShare = 0.15;
 
-enum class Profile { kFlat, kRound };
+}  // namespace
 
-// the depth each pixel of the piece would have on the profile
 cv::Mat1f ProfileDepth(const cv::Mat1b& piece, const cv::Mat1f& depth, Profile profile) {
   cv::Point2d centre;  // a flat profile has none
   if (profile == Profile::kRound) {
@@ -195,6 +197,8 @@ cv::Mat1f ProfileDepth(const cv::Mat1b& piece, const cv::Mat1f& depth, Profile p
   }
   return expected;
 }
+
+namespace {
 
 // the table round a piece whose box has a border of table round it (not the piece's holes)
 cv::Mat1b OuterTable(const cv::Mat1b& padded) {

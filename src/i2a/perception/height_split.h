@@ -28,4 +28,16 @@ std::vector<Mask> SplitByHeight(const Mask& piece, const cv::Mat& depth, double 
 // empty when nothing does
 std::vector<Mask> SplitByRegularProfile(const Mask& piece, const cv::Mat& depth, double scale);
 
+// a base's regular profile: flat (a zone, a frame, a pallet, a container's floor: the same
+// height everywhere) or round (a bowl, a pan: the same at every turn round the piece's centre)
+enum class Profile { kFlat, kRound };
+
+// the depth each pixel of `piece` would have on `profile`: the median depth of the piece (flat)
+// or of its pixels at the same distance from its centre (round); 0 off the piece
+cv::Mat1f ProfileDepth(const cv::Mat1b& piece, const cv::Mat1f& depth, Profile profile);
+
+// whether the holes `surface` (of `area` pixels) encloses cover more than 0.45 of its outline's
+// area: a container's rim or walls round its floor, not a letter with its hole
+bool IsRing(const Mask& surface, int area);
+
 }  // namespace i2a::perception

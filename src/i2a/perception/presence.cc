@@ -10,6 +10,7 @@
 #include "i2a/assets/catalogue.h"
 #include "i2a/assets/texture.h"
 #include "i2a/perception/descriptors.h"
+#include "i2a/perception/height_split.h"
 #include "i2a/perception/text_query.h"
 #include "i2a/perception/vocabulary.h"
 
@@ -56,11 +57,9 @@ constexpr double kMergedArea = 1.2;
 // footprint of every shape named is none of them, unless part of it may be hidden
 constexpr double kMinFootprintShare = 0.4;
 // Depth evidence for a base taken for an object inside it: an object stands at least this much
-// (metres) above the base's profile where it lies (the flattest object stands 10 mm tall); and
-// a patch off the profile is the base's own wall, not an object, when the holes it encloses
-// cover more than kMaxHoleShare of its outline's area (a container's walls round its floor)
+// (metres) above the base's profile where it lies (the flattest object stands 10 mm tall); a
+// patch off the profile that is a ring (IsRing) is the base's own wall round its floor
 constexpr float kStandsAbove = 0.006f;
-constexpr double kMaxHoleShare = 0.45;
 // an object another lies on shows round it in pieces of at least this share of a footprint
 constexpr double kPieceShare = 0.25;
 
@@ -280,53 +279,17 @@ double LargestObject(const Vocabulary& v) {
   return areas.empty() ? 0 : areas.back();
 }
 
-// How far each pixel of the crop stands above the base's profile (metres, nearer the camera is
-// higher; 0 off the mask): a flat profile is the crop's median depth (a zone, a frame, a pallet,
-// a container's floor); a round one, the median depth at the pixel's distance from the mask's
-// centre (a bowl, a pan: the same at every turn round it).
-cv::Mat1f AboveProfile(const Crop& crop, bool round) {
-  cv::Moments m = cv::moments(crop.mask, true);
-  auto distance = [&](int r, int c) {
-    return round ? static_cast<int>(std::hypot(c - m.m10 / m.m00, r - m.m01 / m.m00)) : 0;
-  };
-  std::vector<std::vector<float>> by_distance;
-  for (int r = 0; r < crop.mask.rows; ++r) {
-    for (int c = 0; c < crop.mask.cols; ++c) {
-      if (!crop.mask.at<uint8_t>(r, c)) continue;
-      size_t d = distance(r, c);
-      if (d >= by_distance.size()) by_distance.resize(d + 1);
-      by_distance[d].push_back(crop.depth.at<float>(r, c));
-    }
-  }
-  std::vector<float> median;
-  for (std::vector<float>& depths : by_distance) {
-    auto mid = depths.begin() + depths.size() / 2;
-    if (!depths.empty()) std::nth_element(depths.begin(), mid, depths.end());
-    median.push_back(depths.empty() ? 0 : *mid);
-  }
-  cv::Mat1f above = cv::Mat1f::zeros(crop.mask.size());
-  for (int r = 0; r < crop.mask.rows; ++r) {
-    for (int c = 0; c < crop.mask.cols; ++c) {
-      if (!crop.mask.at<uint8_t>(r, c)) continue;
-      above(r, c) = median[distance(r, c)] - crop.depth.at<float>(r, c);
-    }
-  }
+// how far each pixel of the crop stands above the base's profile (metres, nearer the camera is
+// higher; 0 off the mask): flat or round, as the classic segmenter's height split reads a base
+cv::Mat1f AboveProfile(const Crop& crop, Profile profile) {
+  cv::Mat1f above = ProfileDepth(crop.mask, crop.depth, profile) - crop.depth;
+  above.setTo(0, crop.mask == 0);
   return above;
 }
 
 // how many of the crop's pixels lie on the profile
 int OnProfile(const Crop& crop, const cv::Mat1f& above) {
   return cv::countNonZero((cv::abs(above) < kStandsAbove) & crop.mask);
-}
-
-// whether a patch encloses holes over kMaxHoleShare of its outline's area
-bool EnclosesHoles(const Mask& patch) {
-  std::vector<std::vector<cv::Point>> outline;
-  cv::findContours(patch.clone(), outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-  Mask filled = Mask::zeros(patch.size(), CV_8UC1);
-  cv::drawContours(filled, outline, -1, 255, cv::FILLED);
-  double whole = cv::countNonZero(filled);
-  return whole - cv::countNonZero(patch) > kMaxHoleShare * whole;
 }
 
 // the pixels of the patches of `off` (a mask) of at least `piece` pixels each that enclose no
@@ -338,7 +301,7 @@ int PatchPixels(const Mask& off, double piece) {
   int pixels = 0;
   for (int l = 1; l < n; ++l) {
     int area = stats.at<int>(l, cv::CC_STAT_AREA);
-    if (area >= piece && !EnclosesHoles(labels == l)) pixels += area;
+    if (area >= piece && !IsRing(labels == l, area)) pixels += area;
   }
   return pixels;
 }
@@ -350,7 +313,8 @@ std::optional<bool> HoldsSomething(const Crop& crop, double footprint) {
   if (crop.depth.empty()) return std::nullopt;
   if (cv::countNonZero(crop.mask) == 0) return false;
   double scale = crop.frame_size.height / 128.0, pixels = footprint * scale * scale;
-  cv::Mat1f flat = AboveProfile(crop, false), round = AboveProfile(crop, true);
+  cv::Mat1f flat = AboveProfile(crop, Profile::kFlat);
+  cv::Mat1f round = AboveProfile(crop, Profile::kRound);
   const cv::Mat1f& above = OnProfile(crop, flat) >= OnProfile(crop, round) ? flat : round;
   return PatchPixels((above >= kStandsAbove) & crop.mask, pixels) >= pixels;
 }
@@ -363,7 +327,7 @@ std::optional<bool> OnAnother(const Crop& crop, double footprint) {
   if (crop.depth.empty()) return std::nullopt;
   if (cv::countNonZero(crop.mask) == 0) return false;
   double scale = crop.frame_size.height / 128.0, pixels = footprint * scale * scale;
-  cv::Mat1f flat = AboveProfile(crop, false);
+  cv::Mat1f flat = AboveProfile(crop, Profile::kFlat);
   return PatchPixels((flat >= kStandsAbove) & crop.mask, pixels) >= pixels ||
          PatchPixels((flat <= -kStandsAbove) & crop.mask, kPieceShare * pixels) >= pixels;
 }
