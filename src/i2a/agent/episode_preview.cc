@@ -14,7 +14,8 @@ EpisodePreview PreviewEpisode(const EpisodeOptions& o) {
   // only a multimodal instruction shows images; the others need none drawn
   std::vector<tasks::PromptImage> rendered;
   if (!prompt.images.empty()) {
-    rendered = tasks::RenderPlaceholders(spec, o.world, tasks::PromptViews::kTop);
+    rendered = tasks::RenderPlaceholders(spec, o.world, tasks::PromptViews::kTop,
+                                         tasks::PromptTruth::kPicturesOnly);
   }
   for (const tasks::PromptImage& image : rendered) {
     for (const std::string& name : prompt.images) {
@@ -22,8 +23,8 @@ EpisodePreview PreviewEpisode(const EpisodeOptions& o) {
     }
   }
   tasks::Episode episode(std::move(spec), o.world);
-  p.top = episode.world().Observe(world::ViewName::kTop).rgb;
-  p.front = episode.world().Observe(world::ViewName::kFront).rgb;
+  p.top = episode.world().ObserveRgb(world::ViewName::kTop);
+  p.front = episode.world().ObserveRgb(world::ViewName::kFront);
   return p;
 }
 

@@ -33,15 +33,17 @@ std::vector<std::string> SceneLabels(const world::SceneSpec& scene) {
 std::vector<api::Template> MakeTemplates(const tasks::EpisodeSpec& spec,
                                          const std::vector<tasks::PromptImage>& images,
                                          const world::WorldOptions& options,
+                                         tasks::PromptTruth truth,
                                          std::shared_ptr<double> render_ms) {
   std::vector<api::Template> out;
   for (const tasks::PromptImage& p : images) {
     const tasks::Placeholder* ph = spec.FindPlaceholder(p.name);
     std::vector<std::string> labels = SceneLabels(ph->scene);
     perception::Frame f{p.top.rgb, p.top.segmentation, labels};
-    auto front = [placeholder = *ph, options, labels, render_ms] {
+    auto front = [placeholder = *ph, options, truth, labels, render_ms] {
       Stopwatch t;
-      world::View v = tasks::RenderPlaceholder(placeholder, options, world::ViewName::kFront);
+      world::View v =
+          tasks::RenderPlaceholder(placeholder, options, world::ViewName::kFront, truth);
       *render_ms += t.ElapsedMs();
       return perception::Frame{v.rgb, v.segmentation, labels};
     };

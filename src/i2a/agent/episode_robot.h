@@ -64,11 +64,13 @@ std::string DescribeAction(const world::Action& action, const world::ActionResul
 
 // the scene's object descriptions by id ("red heart" at [1]), for ground-truth frames
 std::vector<std::string> SceneLabels(const world::SceneSpec& scene);
-// the prompt images as API templates (top views with their ground truth); each renders its front
-// view with `options` when a program asks for it, adding the time to `*render_ms`
+// the prompt images as API templates (top views, with their ground truth where `truth` draws it);
+// each renders its front view with `options` when a program asks for it, adding the time to
+// `*render_ms`
 std::vector<api::Template> MakeTemplates(const tasks::EpisodeSpec& spec,
                                          const std::vector<tasks::PromptImage>& images,
                                          const world::WorldOptions& options,
+                                         tasks::PromptTruth truth,
                                          std::shared_ptr<double> render_ms);
 
 }  // namespace i2a::agent

@@ -115,10 +115,13 @@ class ProgramRunner {
       }
     } else if (o.modality == "multi") {
       // a program reads the prompt images' top views; a front view is drawn when it asks
+      // their segmentation is drawn only for a backend that reads ground truth
+      tasks::PromptTruth truth =
+          ReadsTruth() ? tasks::PromptTruth::kSegmented : tasks::PromptTruth::kPicturesOnly;
       templates_ = MakeTemplates(
           episode.spec(),
-          tasks::RenderPlaceholders(episode.spec(), o.world, tasks::PromptViews::kTop), o.world,
-          template_render_ms_);
+          tasks::RenderPlaceholders(episode.spec(), o.world, tasks::PromptViews::kTop, truth),
+          o.world, truth, template_render_ms_);
     }
     timings_.render += render.ElapsedMs();
     ShowStart(episode, o.observer.get(), templates_, clicks_);
@@ -131,7 +134,7 @@ class ProgramRunner {
   RunOutcome Run(const std::string& program, const std::vector<std::string>* images, int attempt) {
     EpisodeObserver* observer = o_.observer.get();
     if (observer) observer->ProgramStarted(attempt);
-    EpisodeRobot robot(episode_, observer, segmenter_->reads_truth() || retriever_->reads_truth());
+    EpisodeRobot robot(episode_, observer, ReadsTruth());
     api::Api bindings(robot, *segmenter_, *retriever_,
                       {.segment = o_.processing,
                        .clicks = clicks_,
@@ -162,6 +165,9 @@ class ProgramRunner {
   }
 
  private:
+  // whether a perception backend reads the frames' ground truth (an oracle's)
+  bool ReadsTruth() const { return segmenter_->reads_truth() || retriever_->reads_truth(); }
+
   // runs the program's verify() after its main() returned, into `out`
   void Verify(script::Interpreter& interp, api::Api& bindings, int attempt, RunOutcome& out) {
     VerifyRun v = RunVerify(interp, bindings, attempt);

@@ -63,7 +63,7 @@ class KeyWriter {
 }  // namespace
 
 std::string PictureKey(const world::SceneSpec& scene, const world::WorldOptions& options,
-                       world::ViewName view) {
+                       world::ViewName view, bool segmented) {
   KeyWriter key;
   key.Put(scene.objects.size());
   for (const world::ObjectSpec& o : scene.objects) key.Put(o);
@@ -74,6 +74,7 @@ std::string PictureKey(const world::SceneSpec& scene, const world::WorldOptions&
   key.Put(options.timestep);
   key.Put(options.shadows);
   key.Put(view);
+  key.Put(segmented);
   return key.Take();
 }
 

@@ -27,9 +27,10 @@
 
 namespace i2a::tasks {
 
-// the bytes of every field of `scene` and `options` that the model is built from, and of `view`
+// the bytes of every field of `scene` and `options` that the model is built from, of `view`, and
+// whether the picture has its segmentation (a picture drawn without one is another entry)
 std::string PictureKey(const world::SceneSpec& scene, const world::WorldOptions& options,
-                       world::ViewName view);
+                       world::ViewName view, bool segmented = true);
 
 class PictureCache {
  public:

@@ -72,6 +72,7 @@ TEST(PictureCache, EveryFieldThatChangesPixelsChangesTheKey) {
   EXPECT_NE(PictureKey(scene, {}, world::ViewName::kFront), key);
   EXPECT_NE(PictureKey(scene, {.shadows = false}, world::ViewName::kTop), key);
   EXPECT_NE(PictureKey(scene, {.scale = 2}, world::ViewName::kTop), key);
+  EXPECT_NE(PictureKey(scene, {}, world::ViewName::kTop, /*segmented=*/false), key);
   auto changed = [&](auto change) {
     world::SceneSpec s = scene;
     change(s.objects[0]);

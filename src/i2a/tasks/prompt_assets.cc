@@ -25,17 +25,19 @@ PictureCache& Pictures(Placeholder::Type type) {
 // others, and draws each of them once
 std::vector<world::View> PlaceholderViews(const Placeholder& placeholder,
                                           const world::WorldOptions& options,
-                                          const std::vector<world::ViewName>& views) {
+                                          const std::vector<world::ViewName>& views,
+                                          PromptTruth truth) {
   PictureCache& pictures = Pictures(placeholder.type);
+  bool segmented = truth == PromptTruth::kSegmented;
   std::vector<world::View> out;
   std::optional<world::World> w;
   for (world::ViewName view : views) {
-    std::string key = PictureKey(placeholder.scene, options, view);
+    std::string key = PictureKey(placeholder.scene, options, view, segmented);
     std::optional<world::View> cached = pictures.Find(key);
     if (!cached) {
       if (!w) w.emplace(placeholder.scene, options);
       // drawn without the depth image Observe reads for a robot's look: pictures have none
-      cached = w->Render(view);
+      cached = w->Render(view, segmented);
       pictures.Insert(key, *cached);
     }
     out.push_back(std::move(*cached));
@@ -46,12 +48,13 @@ std::vector<world::View> PlaceholderViews(const Placeholder& placeholder,
 }  // namespace
 
 std::vector<PromptImage> RenderPlaceholders(const EpisodeSpec& spec,
-                                            const world::WorldOptions& options, PromptViews views) {
+                                            const world::WorldOptions& options, PromptViews views,
+                                            PromptTruth truth) {
   std::vector<world::ViewName> names = {world::ViewName::kTop};
   if (views == PromptViews::kTopAndFront) names.push_back(world::ViewName::kFront);
   std::vector<PromptImage> images;
   for (const Placeholder& p : spec.placeholders) {
-    std::vector<world::View> drawn = PlaceholderViews(p, options, names);
+    std::vector<world::View> drawn = PlaceholderViews(p, options, names, truth);
     PromptImage image{p.name, p.type, std::move(drawn[0]), {}};
     if (views == PromptViews::kTopAndFront) image.front = std::move(drawn[1]);
     images.push_back(std::move(image));
@@ -60,8 +63,8 @@ std::vector<PromptImage> RenderPlaceholders(const EpisodeSpec& spec,
 }
 
 world::View RenderPlaceholder(const Placeholder& placeholder, const world::WorldOptions& options,
-                              world::ViewName view) {
-  return std::move(PlaceholderViews(placeholder, options, {view})[0]);
+                              world::ViewName view, PromptTruth truth) {
+  return std::move(PlaceholderViews(placeholder, options, {view}, truth)[0]);
 }
 
 }  // namespace i2a::tasks

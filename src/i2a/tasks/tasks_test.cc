@@ -465,6 +465,24 @@ TEST(Prompts, TopViewsAloneAreTheSameAsWithTheFrontViews) {
   }
 }
 
+// a robot that reads no ground truth gets the same pictures, without the segmentation pass; a
+// picture cached without its segmentation is never handed to one that reads it
+TEST(Prompts, PicturesWithoutTruthAreTheSamePictures) {
+  EpisodeSpec spec = FindTask("rearrange").Sample(Level::kL1, 11);
+  std::vector<PromptImage> bare =
+      RenderPlaceholders(spec, {}, PromptViews::kTopAndFront, PromptTruth::kPicturesOnly);
+  std::vector<PromptImage> segmented = RenderPlaceholders(spec, {});
+  ASSERT_EQ(bare.size(), segmented.size());
+  for (size_t i = 0; i < bare.size(); ++i) {
+    for (auto [b, s] : {std::pair{&bare[i].top, &segmented[i].top},
+                        std::pair{&bare[i].front, &segmented[i].front}}) {
+      EXPECT_EQ(cv::norm(b->rgb, s->rgb, cv::NORM_L1), 0) << bare[i].name;
+      EXPECT_TRUE(b->segmentation.empty()) << bare[i].name;
+      EXPECT_GT(cv::countNonZero(s->segmentation), 50) << segmented[i].name;
+    }
+  }
+}
+
 TEST(Oracle, SucceedsOnEveryTaskAndLevel) {
   for (const std::string& name : TaskNames()) {
     for (Level level : FindTask(name).info().levels) {

@@ -753,10 +753,10 @@ const Observation& World::Observe() {
   return observation_;
 }
 
-View World::Render(ViewName view) {
+View World::Render(ViewName view, bool segmentation) {
   View v;
   int camera = view == ViewName::kTop ? top_camera_id_ : front_camera_id_;
-  Draw(data_, camera, &v.rgb, &v.segmentation);
+  Draw(data_, camera, &v.rgb, segmentation ? &v.segmentation : nullptr);
   return v;
 }
 

@@ -110,8 +110,9 @@ class World {
   const Image& ObserveRgb(ViewName view);
   // both views, each rendered unless the state is unchanged since it last was
   const Observation& Observe();
-  // one view, rendered now; for prompt assets and tests
-  View Render(ViewName view);
+  // one view, rendered now, with its segmentation unless `segmentation` is false (a picture whose
+  // ground truth nobody reads: the segmentation is a second drawing); for prompt assets and tests
+  View Render(ViewName view, bool segmentation = true);
   // the depth image of one view, rendered now: metres (CV_32FC1) from the camera along its
   // axis, between the cameras' near and far planes (kDepthNear, kDepthFar)
   cv::Mat RenderDepth(ViewName view);
