@@ -28,6 +28,15 @@ constexpr Vec3 kSunDirection{0.35, 0.25, -1};
 constexpr double kShadowClip = 0.75;
 constexpr int kShadowMapSize = 512;
 
+// The table plane, +-3 m, and the spacing of the grid of quads MuJoCo draws it as (a plane's
+// third size). A grid is there for per-vertex lighting, but both lights here are directional
+// and have no specular part, so a flat plane is lit the same at every vertex, and a spacing as
+// wide as the plane draws the fewest quads. The 0.1 m grid drew 3,600, in each of an RGB image's
+// three passes: 5.5% of the protocol's instructions. The images and depth are the same but for
+// a rare pixel on a shadow's edge, where the plane's depth in the shadow map comes from other
+// triangles (one pixel in 2 of 51 episodes' first views at each task's top level, seeds 0-2).
+constexpr const char* kTablePlaneSize = "3 3 3";
+
 // Room for contacts. Multi-part catalogue objects resting on the table or in a base make up to
 // 136 contacts, at most 3.7 per geom (measured over oracle episodes of the six tasks), and
 // running out of the most room is an error. MuJoCo 2.2 sizes its solver buffers by njmax, 3 rows
@@ -201,12 +210,12 @@ class Builder {
       << (options_.shadows ? "true" : "false") << "\"/>\n";
     if (scene_.table) {
       std::string grey = Num(kTableGrey);
-      e << "<geom name=\"" << kTableGeom << "\" type=\"plane\" size=\"3 3 0.1\" rgba=\"" << grey
-        << " " << grey << " " << grey << " 1\"/>\n";
+      e << "<geom name=\"" << kTableGeom << "\" type=\"plane\" size=\"" << kTablePlaneSize
+        << "\" rgba=\"" << grey << " " << grey << " " << grey << " 1\"/>\n";
     } else {
       // prompt assets are objects on black: an invisible floor still holds them up
-      e << "<geom name=\"" << kTableGeom << "\" type=\"plane\" size=\"3 3 0.1\" "
-        << "rgba=\"0 0 0 0\"/>\n";
+      e << "<geom name=\"" << kTableGeom << "\" type=\"plane\" size=\"" << kTablePlaneSize
+        << "\" rgba=\"0 0 0 0\"/>\n";
     }
     e << Camera(TopCamera(options_.scale)) << Camera(FrontCamera(options_.scale));
     // the floating suction cup: moved kinematically, invisible, never colliding
