@@ -21,6 +21,7 @@ packages=(
   python3-venv python3-pip python3-setuptools python3-wheel
   slurm-wlm munge
   wordnet-base wordnet-dev
+  libgoogle-perftools-dev
 )
 
 missing=()

@@ -4,9 +4,20 @@
 
 #include <random>
 
+// gperftools' tcmalloc's own call to hand its free pages back, where tcmalloc is the process's
+// allocator (the i2a command links it): malloc_trim reaches only glibc's heaps. Weak, so that a
+// process with glibc's allocator alone (the tests, the Python module) finds it null.
+extern "C" void MallocExtension_ReleaseFreeMemory() __attribute__((weak));
+
 namespace i2a::web {
 
-void ReturnFreedMemory() { malloc_trim(0); }
+void ReturnFreedMemory() {
+  if (MallocExtension_ReleaseFreeMemory) {
+    MallocExtension_ReleaseFreeMemory();
+  } else {
+    malloc_trim(0);
+  }
+}
 
 void BoundHeaps(int heaps) { mallopt(M_ARENA_MAX, heaps); }
 

@@ -23,14 +23,16 @@
 
 namespace i2a::web {
 
-// hands the heaps' free pages back to the kernel (glibc's malloc_trim): worlds keep what they
-// free for the next one (world.cc). Called when a run ends and when sessions end; costs the
-// next world its page faults again, a few milliseconds.
+// hands the heaps' free pages back to the kernel (tcmalloc's ReleaseFreeMemory where it is the
+// allocator, else glibc's malloc_trim): worlds keep what they free for the next one (world.cc).
+// Called when a run ends and when sessions end; costs the next world its page faults again, a
+// few milliseconds.
 void ReturnFreedMemory();
 // at most `heaps` glibc heaps (arenas) for the process, instead of one per thread that
 // allocates at once (up to 8 per core): a heap keeps up to 256 MB free at its top (world.cc's
 // trim threshold), which malloc_trim does not return, so a server whose every session ran an
 // episode on a thread of its own kept one such heap per session. Call before any thread starts.
+// (tcmalloc, the i2a command's allocator, has one heap with small caches per thread instead.)
 void BoundHeaps(int heaps);
 
 class Session {
