@@ -175,8 +175,10 @@ cv::Mat1f ProfileDepth(const cv::Mat1b& piece, const cv::Mat1f& depth, Profile p
   for (int r = 0; r < piece.rows; ++r) {
     for (int c = 0; c < piece.cols; ++c) {
       if (!piece(r, c)) continue;
-      int k =
-          profile == Profile::kFlat ? 0 : static_cast<int>(std::hypot(c - centre.x, r - centre.y));
+      // the root of the squares: std::hypot's overflow-safe, correctly rounded arithmetic, per
+      // pixel, was about 1% of a bench's samples, for distances of a few hundred pixels
+      double dx = c - centre.x, dy = r - centre.y;
+      int k = profile == Profile::kFlat ? 0 : static_cast<int>(std::sqrt(dx * dx + dy * dy));
       ring(r, c) = k;
       if (k >= static_cast<int>(rings.size())) rings.resize(k + 1);
       rings[k].push_back(depth(r, c));
