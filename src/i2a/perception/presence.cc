@@ -22,12 +22,20 @@ namespace {
 constexpr size_t kCandidateTextures = 10, kCandidateKinds = 4;
 // how many of its best textures may only share a colour with the words
 constexpr size_t kColourOnlyTextures = 3;
+// A crop this large (pixels in a 128-row view) shows its texture well: it is no small block
+// (49-64 pixels; two swept together 119) whose pattern blurs into other colours. Its texture
+// named must score at least kTextureMargin of its best texture's score, and sharing a colour is
+// not enough. On seeds 200-299 every named object of this size has a texture named within e^-0.7
+// of its best, and the look-alikes that got through were at e^-4.9 or below (a red and blue
+// stripe letter A for "the purple swirl letter A" shows purple where its colours meet).
+constexpr double kWellSeenPixels = 200;
+const double kTextureMargin = std::exp(-3.0);
+// a texture nearly as likely as a crop's best may be its best (a blue and purple stripe letter
+// scores 0.41 beside blue and purple polka dots' 0.56)
+const double kNearBest = std::exp(-0.5);
 // crops this close (pixels) touch
 constexpr int kTouchPixels = 2;
-// the brightness (of the brightest channel) a crop's lit pixels have: the share of its pixels
-// at or below it
-constexpr double kLitQuantile = 0.95;
-// pixels darker than this (of 255) are black, not shaded colour, and are left alone
+// pixels darker than this (of 255) are black, not shaded colour: they show no colour
 constexpr int kBlack = 12;
 // Colour evidence. A pixel shows a colour when, its brightness taken out, it is nearer to that
 // colour (flat, or mixed with white as a swirl's light arms and a paisley's ground are) than to
@@ -65,22 +73,6 @@ constexpr double kPieceShare = 0.25;
 
 bool Has(const std::vector<int>& indices, int i) {
   return std::find(indices.begin(), indices.end(), i) != indices.end();
-}
-
-// the brightness most lit pixels of the crop reach (of the brightest channel)
-int LitLevel(const Crop& crop) {
-  std::vector<int> levels;
-  for (int r = 0; r < crop.mask.rows; ++r) {
-    for (int c = 0; c < crop.mask.cols; ++c) {
-      if (!crop.mask.at<uint8_t>(r, c)) continue;
-      const cv::Vec3b& p = crop.image.at<cv::Vec3b>(r, c);
-      levels.push_back(std::max({p[0], p[1], p[2]}));
-    }
-  }
-  if (levels.empty()) return 0;
-  auto at = levels.begin() + static_cast<std::ptrdiff_t>(kLitQuantile * (levels.size() - 1));
-  std::nth_element(levels.begin(), at, levels.end());
-  return *at;
 }
 
 // the colour with its brightness taken out (the brightest channel brought to 1), in Lab
@@ -177,25 +169,6 @@ double ViewPixels(const Crop& crop) {
   return cv::countNonZero(crop.mask) / (scale * scale);
 }
 
-// the crop with its shading taken out: every pixel brightened to the lit pixels' level, hue and
-// saturation kept. A bowl's inside faces away from the light; its texture's colours are there,
-// darker, and a classifier of lit textures does not know them.
-Crop Unshaded(const Crop& crop) {
-  Crop out = crop;
-  out.image = crop.image.clone();
-  int lit = LitLevel(crop);
-  for (int r = 0; r < out.mask.rows; ++r) {
-    for (int c = 0; c < out.mask.cols; ++c) {
-      if (!out.mask.at<uint8_t>(r, c)) continue;
-      cv::Vec3b& p = out.image.at<cv::Vec3b>(r, c);
-      int level = std::max({p[0], p[1], p[2]});
-      if (level < kBlack || level >= lit) continue;
-      for (int k = 0; k < 3; ++k) p[k] = cv::saturate_cast<uint8_t>(p[k] * lit / level);
-    }
-  }
-  return out;
-}
-
 // "the purple star" as "purple star", for a message that quotes what the words describe
 std::string WithoutArticle(const std::string& text) {
   std::string lower = text;
@@ -209,11 +182,18 @@ std::string WithoutArticle(const std::string& text) {
   return text;
 }
 
-// what a candidate object looks like to the classifier: its best textures as seen and with its
-// shading taken out, and its best kinds, each best first, with every kind's score; and to the
-// eye: the share of its pixels that show each colour, and its size
+// a crop's textures as the classifier ranks them: its best few, best first, and every score
+struct TextureRanking {
+  std::vector<int> best = {0};
+  std::vector<double> scores;
+};
+
+// what a candidate object looks like to the classifier: its best textures and kinds, best first,
+// with every texture's and kind's score; and to the eye: the share of its pixels that show each
+// colour, and its size
 struct Looks {
-  std::vector<int> textures, unshaded, kinds;
+  TextureRanking textures;
+  std::vector<int> kinds = {0};
   std::vector<double> kind_scores, colours;
   double pixels = 0;
   ShapeStats shape;  // its mask's shape, for the outline's word on a close call
@@ -332,26 +312,22 @@ std::optional<bool> OnAnother(const Crop& crop, double footprint) {
          PatchPixels((flat <= -kStandsAbove) & crop.mask, kPieceShare * pixels) >= pixels;
 }
 
+bool WellSeen(const Looks& l) { return l.pixels >= kWellSeenPixels; }
+
 // the looks the query's words need: textures, colours, kinds
 std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>& crops,
                             const TextQuery& q) {
   const Vocabulary& v = retriever.vocabulary();
-  std::vector<Looks> looks(crops.size(), Looks{{0}, {0}, {0}, {}, {}, 0, {}, false, {}});
+  std::vector<Looks> looks(crops.size());
   if (crops.empty()) return looks;
   if (!q.textures.empty()) {
-    std::vector<Crop> without_shade;
-    for (const Crop& c : crops) without_shade.push_back(Unshaded(c));
-    std::vector<std::string> names = TextureNames(v);
     std::vector<int> named = NamedColours(q, v);
-    std::vector<std::vector<int>> seen = RankNames(retriever, crops, names, kCandidateTextures),
-                                  unshaded = RankNames(retriever, without_shade, names,
-                                                       kCandidateTextures);
+    std::vector<std::vector<double>> scores = ScoresByCrop(retriever, crops, TextureNames(v));
     for (size_t i = 0; i < crops.size(); ++i) {
-      looks[i].textures = seen[i];
-      looks[i].unshaded = unshaded[i];
+      looks[i].textures = {Best(scores[i], kCandidateTextures), std::move(scores[i])};
       looks[i].pixels = ViewPixels(crops[i]);
       if (!named.empty() && looks[i].pixels >= kBlurredPixels) {
-        looks[i].colours = ColourShares(without_shade[i], v, named);
+        looks[i].colours = ColourShares(crops[i], v, named);
       }
     }
   }
@@ -369,18 +345,37 @@ std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>&
   return looks;
 }
 
-// whether a texture among the candidate's best agrees with every colour and pattern word (only
-// `colour_only` of its very best may also just share a colour with them: a small object's pattern
-// is blurred, a red and blue polka dot block looks red and purple); as seen, or with its shading
-// taken out
+// whether texture `t`, among the crop's best, may be what it wears: when the crop shows its
+// texture well, it scores not far below the crop's best texture
+bool CloseEnough(const Looks& l, int t) {
+  if (!WellSeen(l)) return true;
+  const TextureRanking& r = l.textures;
+  return r.scores[t] > 0 && r.scores[t] >= kTextureMargin * r.scores[r.best[0]];
+}
+
+// whether a texture among the candidate's best agrees with every colour and pattern word (on a
+// crop too small to show its texture well, only `colour_only` of its very best may also just
+// share a colour with them: a small object's pattern is blurred, a red and blue polka dot block
+// looks red and purple)
 bool TextureMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l, size_t colour_only) {
-  for (const std::vector<int>* seen : {&l.textures, &l.unshaded}) {
-    for (size_t i = 0; i < seen->size(); ++i) {
-      int t = (*seen)[i];
-      if (TextureAgrees(q, v, t) || (i < colour_only && SharesAColour(q, v, t))) return true;
+  if (WellSeen(l)) colour_only = 0;
+  const std::vector<int>& best = l.textures.best;
+  for (size_t i = 0; i < best.size(); ++i) {
+    if ((TextureAgrees(q, v, best[i]) && CloseEnough(l, best[i])) ||
+        (i < colour_only && SharesAColour(q, v, best[i]))) {
+      return true;
     }
   }
   return false;
+}
+
+// whether the candidate's best texture, or one that scores nearly as well, is what the words say
+bool BestTextureAgrees(const TextQuery& q, const Vocabulary& v, const Looks& l) {
+  const TextureRanking& r = l.textures;
+  return std::any_of(r.best.begin(), r.best.end(), [&](int t) {
+    bool near_best = t == r.best[0] || r.scores[t] >= kNearBest * r.scores[r.best[0]];
+    return near_best && TextureAgrees(q, v, t);
+  });
 }
 
 // whether its pixels show every colour the words name (a texture that is not on the table
@@ -475,10 +470,7 @@ bool SizeMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
 // best texture is what the words say and its shape may mislead
 bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (q.kinds.empty()) return true;
-  if (ShapeMayMislead(q, v, l) && NamesATexture(q) &&
-      (TextureAgrees(q, v, l.textures[0]) || TextureAgrees(q, v, l.unshaded[0]))) {
-    return true;
-  }
+  if (ShapeMayMislead(q, v, l) && NamesATexture(q) && BestTextureAgrees(q, v, l)) return true;
   double best = l.kind_scores[l.kinds[0]];
   bool close = std::any_of(l.kinds.begin(), l.kinds.end(), [&](int k) {
     return KindAgrees(q, v, k) && l.kind_scores[k] >= kKindMargin * best;
@@ -539,7 +531,7 @@ std::vector<Crop> JoinedPieces(const std::vector<Crop>& crops, const std::vector
   for (size_t i = 0; i < crops.size(); ++i) {
     for (size_t j = i + 1; j < crops.size(); ++j) {
       if (crops[i].mask.empty() || crops[j].mask.empty()) continue;
-      if (looks[i].textures[0] != looks[j].textures[0]) continue;
+      if (looks[i].textures.best[0] != looks[j].textures.best[0]) continue;
       if (Touch(crops[i], crops[j])) out.push_back(Joined(crops[i], crops[j]));
     }
   }
