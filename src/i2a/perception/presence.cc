@@ -25,9 +25,10 @@ constexpr size_t kColourOnlyTextures = 3;
 // A crop this large (pixels in a 128-row view) shows its texture well: it is no small block
 // (49-64 pixels; two swept together 119) whose pattern blurs into other colours. Its texture
 // named must score at least kTextureMargin of its best texture's score, and sharing a colour is
-// not enough. On seeds 200-299 every named object of this size has a texture named within e^-0.7
-// of its best, and the look-alikes that got through were at e^-4.9 or below (a red and blue
-// stripe letter A for "the purple swirl letter A" shows purple where its colours meet).
+// not enough. On seeds 0-119 and 200-299 every named object of this size has a texture named
+// within e^-2 of its best (a plastic bowl read as blue paisley: e^-1.9), and the look-alikes
+// that got through were at e^-4.9 or below (a red and blue stripe letter A, taken for "the
+// purple swirl letter A" as it shows purple where its colours meet, scores purple swirl ~0).
 constexpr double kWellSeenPixels = 200;
 const double kTextureMargin = std::exp(-3.0);
 // a texture nearly as likely as a crop's best may be its best (a blue and purple stripe letter

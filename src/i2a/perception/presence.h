@@ -2,12 +2,14 @@
 // the API's CLIPClassify does (each texture and kind name of the retriever's vocabulary as a
 // text query to the retriever, so it works with every backend), and the words are present when
 // some crop's few best names agree with every colour, texture and shape they name
-// (text_query.h, AgreesWith), the shape named scores within a margin of the crop's best and its
-// outline within a margin of the best-matching outline of the catalogue's shapes, and the crop's
-// own pixels show every colour named (a texture that is not on the table leaves no pixels of its
-// colours; a plain colour covers most of the object). Where crops carry the depth image
-// (Crop::depth), a base is taken for an object inside it only when its depth shows something
-// there. When none does, acting on the nearest match would act on a guess.
+// (text_query.h, AgreesWith), the texture named scores within a margin of the crop's best where
+// the crop is large enough to show its texture well, the shape named scores within a margin of
+// the crop's best and its outline within a margin of the best-matching outline of the
+// catalogue's shapes, and the crop's own pixels show every colour named (a texture that is not
+// on the table leaves no pixels of its colours; a plain colour covers most of the object). Where
+// crops carry the depth image (Crop::depth), a base is taken for an object inside it only when
+// its depth shows something there. When none does, acting on the nearest match would act on a
+// guess.
 //
 //   std::optional<std::string> why = perception::WhyAbsent(*retriever, crops, "the purple star");
 //   // "no object on the table looks like 'purple star'", or nullopt when one does
