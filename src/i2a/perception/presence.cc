@@ -22,14 +22,16 @@ namespace {
 constexpr size_t kCandidateTextures = 10, kCandidateKinds = 4;
 // how many of its best textures may only share a colour with the words
 constexpr size_t kColourOnlyTextures = 3;
-// A crop this large (pixels in a 128-row view) shows its texture well: it is no small block
-// (49-64 pixels; two swept together 119) whose pattern blurs into other colours. Its texture
+// A crop this large (pixels in a 128-row view), this wide across its narrowest side, shows its
+// texture well: it is no small block (49-64 pixels, 8 across; two swept together 119) whose
+// pattern blurs into other colours, nor a line (7-10 pixels across, its texture stretched along
+// it; every other crop of 200 pixels or more on seeds 0-119 is 17 or more across). Its texture
 // named must score at least kTextureMargin of its best texture's score, and sharing a colour is
 // not enough. On seeds 0-119 and 200-299 every named object of this size has a texture named
 // within e^-2 of its best (a plastic bowl read as blue paisley: e^-1.9), and the look-alikes
 // that got through were at e^-4.9 or below (a red and blue stripe letter A, taken for "the
 // purple swirl letter A" as it shows purple where its colours meet, scores purple swirl ~0).
-constexpr double kWellSeenPixels = 200;
+constexpr double kWellSeenPixels = 200, kWellSeenAcross = 12;
 const double kTextureMargin = std::exp(-3.0);
 // a texture nearly as likely as a crop's best may be its best (a blue and purple stripe letter
 // scores 0.41 beside blue and purple polka dots' 0.56)
@@ -170,6 +172,16 @@ double ViewPixels(const Crop& crop) {
   return cv::countNonZero(crop.mask) / (scale * scale);
 }
 
+// the width of the crop's mask across its narrowest side (the shorter side of the smallest
+// rectangle round it, at any turn), in a 128-row view
+double ViewAcross(const Crop& crop) {
+  std::vector<cv::Point> points;
+  cv::findNonZero(crop.mask, points);
+  if (points.empty()) return 0;
+  cv::RotatedRect box = cv::minAreaRect(points);
+  return std::min(box.size.width, box.size.height) / (crop.frame_size.height / 128.0);
+}
+
 // "the purple star" as "purple star", for a message that quotes what the words describe
 std::string WithoutArticle(const std::string& text) {
   std::string lower = text;
@@ -196,7 +208,8 @@ struct Looks {
   TextureRanking textures;
   std::vector<int> kinds = {0};
   std::vector<double> kind_scores, colours;
-  double pixels = 0;
+  // its size and its width across its narrowest side (in a 128-row view)
+  double pixels = 0, across = 0;
   ShapeStats shape;  // its mask's shape, for the outline's word on a close call
   bool cut = false;  // another object or the image's edge may hide part of it
   // whether its depth shows something lying in or on what the rest of it shows (an object in
@@ -313,7 +326,11 @@ std::optional<bool> OnAnother(const Crop& crop, double footprint) {
          PatchPixels((flat <= -kStandsAbove) & crop.mask, kPieceShare * pixels) >= pixels;
 }
 
-bool WellSeen(const Looks& l) { return l.pixels >= kWellSeenPixels; }
+// whether the crop shows one texture well: it is large and wide enough, and its depth does not
+// show one object lying in or on another (a bowl with a letter in it shows both their textures)
+bool TextureSeenWell(const Looks& l) {
+  return l.pixels >= kWellSeenPixels && l.across >= kWellSeenAcross && !l.layered.value_or(false);
+}
 
 // the looks the query's words need: textures, colours, kinds
 std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>& crops,
@@ -327,12 +344,15 @@ std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>&
     for (size_t i = 0; i < crops.size(); ++i) {
       looks[i].textures = {Best(scores[i], kCandidateTextures), std::move(scores[i])};
       looks[i].pixels = ViewPixels(crops[i]);
+      looks[i].across = ViewAcross(crops[i]);
       if (!named.empty() && looks[i].pixels >= kBlurredPixels) {
         looks[i].colours = ColourShares(crops[i], v, named);
       }
     }
   }
-  if (!q.kinds.empty()) {
+  // the kinds also for a texture named alone: a base its depth shows holding something shows the
+  // textures of both
+  if (!q.kinds.empty() || !q.textures.empty()) {
     std::vector<std::vector<double>> scores = ScoresByCrop(retriever, crops, KindNames(v));
     double smallest = SmallestObject(v);
     for (size_t i = 0; i < crops.size(); ++i) {
@@ -349,7 +369,7 @@ std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>&
 // whether texture `t`, among the crop's best, may be what it wears: when the crop shows its
 // texture well, it scores not far below the crop's best texture
 bool CloseEnough(const Looks& l, int t) {
-  if (!WellSeen(l)) return true;
+  if (!TextureSeenWell(l)) return true;
   const TextureRanking& r = l.textures;
   return r.scores[t] > 0 && r.scores[t] >= kTextureMargin * r.scores[r.best[0]];
 }
@@ -359,7 +379,7 @@ bool CloseEnough(const Looks& l, int t) {
 // share a colour with them: a small object's pattern is blurred, a red and blue polka dot block
 // looks red and purple)
 bool TextureMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l, size_t colour_only) {
-  if (WellSeen(l)) colour_only = 0;
+  if (TextureSeenWell(l)) colour_only = 0;
   const std::vector<int>& best = l.textures.best;
   for (size_t i = 0; i < best.size(); ++i) {
     if ((TextureAgrees(q, v, best[i]) && CloseEnough(l, best[i])) ||
