@@ -210,8 +210,9 @@ struct Looks {
   std::vector<double> kind_scores, colours;
   // its size and its width across its narrowest side (in a 128-row view)
   double pixels = 0, across = 0;
-  ShapeStats shape;  // its mask's shape, for the outline's word on a close call
-  bool cut = false;  // another object or the image's edge may hide part of it
+  ShapeStats shape;    // its mask's shape, for the outline's word on a close call
+  bool cut = false;    // another object or the image's edge may hide part of it
+  bool holds = false;  // another crop lies within its box (an object in a bowl, segmented apart)
   // whether its depth shows something lying in or on what the rest of it shows (an object in
   // the base it is read as, or on another object: several objects in one crop); unknown without
   // depth
@@ -326,10 +327,13 @@ std::optional<bool> OnAnother(const Crop& crop, double footprint) {
          PatchPixels((flat <= -kStandsAbove) & crop.mask, kPieceShare * pixels) >= pixels;
 }
 
-// whether the crop shows one texture well: it is large and wide enough, and its depth does not
-// show one object lying in or on another (a bowl with a letter in it shows both their textures)
+// whether the crop shows one texture well: it is large and wide enough, and it is not several
+// objects, nor round another: its depth shows no object lying in or on another (a bowl with a
+// letter in it shows both their textures), and no other crop lies within its box (a letter put
+// into a bowl and segmented apart leaves a hole and a shadow in the bowl's look)
 bool TextureSeenWell(const Looks& l) {
-  return l.pixels >= kWellSeenPixels && l.across >= kWellSeenAcross && !l.layered.value_or(false);
+  return l.pixels >= kWellSeenPixels && l.across >= kWellSeenAcross && !l.layered.value_or(false) &&
+         !l.holds;
 }
 
 // the looks the query's words need: textures, colours, kinds
@@ -572,6 +576,15 @@ bool CutOff(const std::vector<Crop>& crops, size_t i) {
   return false;
 }
 
+// whether another crop lies within crop `i`'s box
+bool HoldsAnother(const std::vector<Crop>& crops, size_t i) {
+  for (size_t j = 0; j < crops.size(); ++j) {
+    if (j == i || crops[j].mask.empty()) continue;
+    if ((crops[j].box & crops[i].box) == crops[j].box) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<std::string> TextureNames(const Vocabulary& v) {
@@ -607,7 +620,9 @@ std::optional<std::string> WhyAbsent(const Retriever& retriever, const std::vect
   }
   std::vector<Looks> looks = Classify(retriever, candidates, q);
   for (size_t i = 0, c = 0; i < crops.size(); ++i) {
-    if (!Has(excluded, static_cast<int>(i))) looks[c++].cut = CutOff(crops, i);
+    if (Has(excluded, static_cast<int>(i))) continue;
+    looks[c].cut = CutOff(crops, i);
+    looks[c++].holds = HoldsAnother(crops, i);
   }
   std::vector<Crop> joined = JoinedPieces(candidates, looks);
   std::vector<Looks> joined_looks = Classify(retriever, joined, q);
