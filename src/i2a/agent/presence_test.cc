@@ -215,8 +215,8 @@ TEST(Presence, NamedObjectsOnTheTableAreFoundAndAbsentOnesRefusedOnEveryTask) {
   EXPECT_EQ(tally.present_refused, 0);
   // a rate: the leniency lets an absent object pass when something on the table shows its
   // colours and the classifier's best names for it agree with its words (docs/llm.md,
-  // Refusals); 126 of 126 refused on the default seeds, 419 of 420 on seeds 0-9, 830 of 840 on
-  // seeds 100-119
+  // Refusals); 126 of 126 refused on the default seeds, 420 of 420 on seeds 0-9, 839 of 840 on
+  // seeds 100-119, 4,195 to 4,200 of 4,200 on seeds 200-299, 300-399, 400-499 and 500-599
   EXPECT_GE(tally.absent - tally.absent_found, 0.99 * tally.absent);
   EXPECT_GT(tally.absent, 0);
   // a shape named alone: every object's is found; one nothing has is refused unless the
