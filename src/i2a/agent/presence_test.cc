@@ -221,7 +221,7 @@ TEST(Presence, NamedObjectsOnTheTableAreFoundAndAbsentOnesRefusedOnEveryTask) {
   EXPECT_GT(tally.absent, 0);
   // a shape named alone: every object's is found; one nothing has is refused unless the
   // classifier's best shapes for something include it within the margins (2 of 126 passed on
-  // the default seeds, 2 of 420 on seeds 0-9, 4 of 840 on seeds 100-119, 27 of 4,200 on seeds
+  // the default seeds, 2 of 420 on seeds 0-9, 4 of 840 on seeds 100-119, 26 of 4,200 on seeds
   // 300-399)
   EXPECT_GT(tally.shapes, 0);
   EXPECT_EQ(tally.shapes_refused, 0);
