@@ -30,6 +30,15 @@ bool IsUnit(const Token& t, bool* radians) {
   return false;
 }
 
+// units of what is no angle: "rotate it 30 meters" names no rotation
+bool IsOtherUnit(const Token& t) {
+  static const char* const kUnits[] = {
+      "meter",  "meters", "metre",      "metres",      "cm",     "centimeter", "centimeters",
+      "mm",     "inch",   "inches",     "foot",        "feet",   "ft",         "millimeters",
+      "second", "seconds", "minute",    "minutes",     "percent", "centimetre", "centimetres"};
+  return IsWordOf(t, kUnits);
+}
+
 std::string Number(double v) {
   std::ostringstream s;
   s.precision(12);
@@ -76,7 +85,8 @@ std::optional<Angle> FindAngle(const Tokens& t, size_t from, size_t to, size_t* 
       n = NumberInWords(t, i, &used);
     }
     size_t next = i + used;
-    bool negative = i > 0 && t[i - 1].IsPunct('-');
+    bool negative =
+        i > 0 && (t[i - 1].IsPunct('-') || t[i - 1].Is("negative") || t[i - 1].Is("minus"));
     if (t[i].Is("pi") || (n && next < to && t[next].Is("pi")) ||
         (n && next + 1 < to && t[next].IsPunct('*') && t[next + 1].Is("pi"))) {
       // a multiple of pi, maybe divided: "2 pi / 3", "pi/2"
@@ -95,6 +105,9 @@ std::optional<Angle> FindAngle(const Tokens& t, size_t from, size_t to, size_t* 
       *at = i;
     } else if (n) {
       bool radians = false;
+      if (next < to && IsOtherUnit(t[next])) {
+        CannotRead("'" + Join(t, i, next + 1) + "' is no angle (degrees or radians)");
+      }
       if (next < to && IsUnit(t[next], &radians)) {
         angle = Angle{*n, radians, Number(*n)};
       } else if (t[i].kind == Token::Kind::kNumber) {

@@ -124,9 +124,6 @@ bool NamesCatalogue(const Tokens& t, size_t i) {
   return IsCatalogue(t[i]);
 }
 
-bool IsScene(const Token& t) {
-  return t.IsPlaceholder() && t.text.find("scene") != std::string::npos;
-}
 bool IsFrameImage(const Token& t) { return t.IsPlaceholder() && t.text.rfind("frame", 0) == 0; }
 
 // ---- words to frames, through WordNet ----
@@ -136,15 +133,25 @@ struct Placed {
   bool ambiguous = false;
 };
 
+// a put, a rotation and a sweep move things: a sense places a verb in them only when it is a
+// motion or a contact ("eat" takes in, and its hypernym "take" is no put)
+bool Fits(Frame frame, const wordnet::Sense& sense) {
+  bool moves = frame == Frame::kPut || frame == Frame::kRotate || frame == Frame::kSweep;
+  return !moves || sense.kind == "verb.motion" || sense.kind == "verb.contact";
+}
+
 // the frame WordNet's senses of `base` lead to: the first sense (most frequent first) whose
-// synset or hypernyms hold an anchor, at its nearest level; two frames there is ambiguous
+// synset or hypernyms hold an anchor of a frame it fits, at its nearest level; two frames there
+// is ambiguous
 Placed FrameThroughWordNet(const std::string& base) {
   for (const wordnet::Sense& sense : wordnet::VerbSenses(base)) {
-    for (const std::vector<std::string>& level : sense) {
+    for (const std::vector<std::string>& level : sense.levels) {
       std::set<Frame> frames;
       for (const std::string& w : level) {
         auto it = Lexicons().anchors.find(w);
-        if (it != Lexicons().anchors.end() && w != base) frames.insert(it->second);
+        if (it != Lexicons().anchors.end() && w != base && Fits(it->second, sense)) {
+          frames.insert(it->second);
+        }
       }
       if (frames.size() == 1) return {*frames.begin(), false};
       if (frames.size() > 1) {
@@ -200,6 +207,10 @@ bool IsDescriptionWord(const Tokens& t, size_t i) {
 }
 
 }  // namespace
+
+bool IsScene(const Token& t) {
+  return t.IsPlaceholder() && t.text.find("scene") != std::string::npos;
+}
 
 bool IsObjectImage(const Token& x) { return x.IsPlaceholder() && !IsScene(x) && !IsFrameImage(x); }
 
@@ -259,7 +270,9 @@ size_t TargetStart(const Tokens& t, size_t from, size_t to) {
     // "put it there", but not "there is a red object"
     bool exists = i + 1 < to && (t[i + 1].Is("is") || t[i + 1].Is("are") || t[i + 1].Is("s") ||
                                  t[i + 1].Is("was"));
-    if ((t[i].Is("there") || t[i].Is("here")) && i > from && !exists) return i - 1;
+    // "put it there", "this one goes there": "there" after the clause's verb or its object
+    bool after_word = i > from || (i > 0 && t[i - 1].kind == Token::Kind::kWord);
+    if ((t[i].Is("there") || t[i].Is("here")) && after_word && !exists) return i - 1;
   }
   return std::string::npos;
 }
@@ -372,6 +385,8 @@ void AddAll(std::vector<std::string>& out, const char* const (&list)[N]) {
   out.insert(out.end(), std::begin(list), std::end(list));
 }
 
+}  // namespace
+
 // where a verb may stand: a clause's start, after its subject (an object, a pronoun), a modal,
 // "to", "please" or an adverb ("Please just stick it in ...", "{dragged_obj} should go ...")
 bool VerbPosition(const Tokens& t, size_t i) {
@@ -388,7 +403,6 @@ bool VerbPosition(const Tokens& t, size_t i) {
          IsCatalogue(p) || IsWordOf(p, kGenericHeads) || IsWordOf(p, kPointingWords);
 }
 
-}  // namespace
 }  // namespace frames
 
 const std::vector<std::string>& FrameWords() {

@@ -9,6 +9,7 @@
 #include "i2a/llm/families/readings.h"
 #include "i2a/llm/frames.h"
 #include "i2a/llm/lexicon.h"
+#include "i2a/llm/limits.h"
 #include "i2a/llm/spelling.h"
 #include "i2a/llm/tokens.h"
 #include "i2a/llm/writer.h"
@@ -183,6 +184,7 @@ Reading ReadInstruction(const std::string& text, int clicks) {
   } catch (const WriteFailure& family) {
     r = ReadByFrames(t, clicks, text, family);
   }
+  RefuseWhatItCannotDo(t, r);
   if (!compared.word.empty()) internal::ComparedPut(compared, less, r);
   return r;
 }

@@ -52,6 +52,11 @@ Tokens Tokenize(const std::string& text) {
     } else if (text.compare(i, 2, "\xc2\xb0") == 0) {  // the degree sign in UTF-8
       out.push_back({Token::Kind::kWord, "degrees"});
       i += 2;
+    } else if (text.compare(i, 2, "->") == 0 || text.compare(i, 2, "=>") == 0 ||
+               text.compare(i, 3, "\xe2\x86\x92") == 0) {  // an arrow, "{x} -> {y}", says "to"
+      size_t size = text[i] == '\xe2' ? 3 : 2;
+      out.push_back({Token::Kind::kWord, "to", 0, text.substr(i, size)});
+      i += size;
     } else if (c == '-' && i + 1 < text.size() && std::isdigit(text[i + 1]) &&
                (out.empty() || out.back().kind != Token::Kind::kNumber)) {
       out.push_back({Token::Kind::kPunct, "-"});

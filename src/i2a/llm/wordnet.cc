@@ -50,11 +50,19 @@ std::vector<std::string> SynsetWords(SynsetPtr s) {
   return out;
 }
 
+// WordNet's words join their parts with '_'
+std::string Underscored(std::string words) {
+  for (char& c : words) {
+    if (c == ' ') c = '_';
+  }
+  return words;
+}
+
 // the hypernym chain under `s` (findtheinfo_ds's ptrlist, one level each), nearest first
 void AddHypernyms(SynsetPtr s, int depth, int max_depth, Sense& sense) {
   for (SynsetPtr h = s; h && depth <= max_depth; h = h->nextss) {
-    if (static_cast<int>(sense.size()) <= depth) sense.resize(depth + 1);
-    for (const std::string& w : SynsetWords(h)) sense[depth].push_back(w);
+    if (static_cast<int>(sense.levels.size()) <= depth) sense.levels.resize(depth + 1);
+    for (const std::string& w : SynsetWords(h)) sense.levels[depth].push_back(w);
     AddHypernyms(h->ptrlist, depth + 1, max_depth, sense);
   }
 }
@@ -90,19 +98,21 @@ std::vector<Sense> VerbSenses(const std::string& base, int max_senses, int max_d
   if (auto it = known.find(key); it != known.end()) return it->second;
   std::vector<Sense> out;
   if (Open() && !base.empty()) {
-    std::string buffer = base;
-    for (char& c : buffer) {
-      if (c == ' ') c = '_';
-    }
+    std::string buffer = Underscored(base);
     SynsetPtr found = findtheinfo_ds(buffer.data(), VERB, -HYPERPTR, ALLSENSES);
     for (SynsetPtr s = found; s && static_cast<int>(out.size()) < max_senses; s = s->nextss) {
-      Sense sense = {SynsetWords(s)};
+      Sense sense = {lexfiles[s->fnum], {SynsetWords(s)}};
       AddHypernyms(s->ptrlist, 1, max_depth, sense);
       out.push_back(sense);
     }
     if (found) free_syns(found);
   }
   return known[key] = out;
+}
+
+std::string VerbKind(const std::string& base) {
+  std::vector<Sense> first = VerbSenses(base, 1, 0);
+  return first.empty() ? "" : first[0].kind;
 }
 
 }  // namespace i2a::llm::wordnet

@@ -6,8 +6,8 @@
 // its answers are remembered.
 //
 //   llm::wordnet::BaseForm("placed", llm::wordnet::Pos::kVerb) == "place"
-//   for (const auto& sense : llm::wordnet::VerbSenses("pivot"))   // {{"pivot", "swivel"},
-//     ...                                                          //  {"turn"}, {"move"}}
+//   for (const auto& sense : llm::wordnet::VerbSenses("pivot"))   // levels {{"pivot",
+//     ...                                                          //  "swivel"}, {"turn"}, ...}
 #pragma once
 
 #include <string>
@@ -24,10 +24,19 @@ bool Available();
 // word itself when it is already one WordNet knows, or "" when WordNet knows no such word
 std::string BaseForm(const std::string& word, Pos pos);
 
-// a verb's senses, WordNet's most frequent first (at most `max_senses`): for each, the words
-// of its synset and then of its hypernyms, nearest first (at most `max_depth` levels up);
-// empty for a word WordNet does not know as a verb
-using Sense = std::vector<std::vector<std::string>>;
+// a verb's sense: what kind of doing it is (its lexicographer file: "verb.motion" for
+// "slide", "verb.consumption" for "eat", "verb.cognition" for "remember"), and the words of its
+// synset and then of its hypernyms, nearest first
+struct Sense {
+  std::string kind;
+  std::vector<std::vector<std::string>> levels;
+};
+// a verb's senses, WordNet's most frequent first (at most `max_senses`), each with its
+// hypernyms at most `max_depth` levels up; empty for a word WordNet does not know as a verb
 std::vector<Sense> VerbSenses(const std::string& base, int max_senses = 4, int max_depth = 3);
+
+// the kind of doing of a verb's most frequent sense, or "" for a word WordNet does not know as
+// a verb
+std::string VerbKind(const std::string& base);
 
 }  // namespace i2a::llm::wordnet

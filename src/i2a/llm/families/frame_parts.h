@@ -55,6 +55,12 @@ struct Phrase {
   bool empty() const { return kind == Kind::kNone; }
 };
 
+// whether t[i] stands where a verb may: a clause's start, after its subject (an object, a
+// pronoun), a modal, "to", "please" or an adverb
+bool VerbPosition(const Tokens& t, size_t i);
+
+// a placeholder that shows a scene ({scene}, {goal_scene})
+bool IsScene(const Token& t);
 // a placeholder that shows an object (not a scene or a frame)
 bool IsObjectImage(const Token& x);
 

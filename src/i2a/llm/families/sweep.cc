@@ -157,6 +157,10 @@ std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
     line = p;
     k = p.span.to;
   }
+  // "Without touching {constraint}, sweep ...": the line said before the sweep
+  if (size_t before = FindWordAt(t, kLimitCues, 0, sweep.span.from); line.empty()) {
+    if (before != std::string::npos) line = frames::FindPhrase(t, before, sweep.span.from);
+  }
   auto said = [&t](const frames::Phrase& p) { return p.empty() ? "?" : frames::Text(t, p); };
   out.reading = "sweep: objects " + (objects.empty() ? "?" : count + said(objects)) + ", zone " +
                 said(bounds) + ", line " + said(line);

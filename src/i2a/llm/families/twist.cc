@@ -70,16 +70,27 @@ bool FrameAsks(const frames::Reader& r) {
 std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
   const Tokens& t = r.tokens();
   std::string examples, texture;
+  size_t last_example = 0;
   for (size_t i = 0; i < t.size(); ++i) {
     if (!IsBefore(t[i])) continue;
     size_t k = i + 1;
     while (k < t.size() && !t[k].IsPlaceholder()) ++k;
     if (k == t.size()) CannotRead("its twist example {" + t[i].text + "} has no after image");
     examples += " from {" + t[i].text + "} to {" + t[k].text + "}.";
+    last_example = k;
   }
   for (auto c = r.clauses().rbegin(); c != r.clauses().rend() && texture.empty(); ++c) {
     if (c->frame == frames::Frame::kRotate && !c->object.empty()) {
       texture = frames::CatalogueText(t, c->object);
+    }
+  }
+  // "... do the same to all red objects": the objects named in words after the examples
+  for (auto c = r.clauses().rbegin(); c != r.clauses().rend() && texture.empty(); ++c) {
+    if (c->span.from < last_example) break;
+    for (const frames::Phrase* p : {&c->target, &c->object}) {
+      if (texture.empty() && p->kind == frames::Phrase::Kind::kWords) {
+        texture = frames::CatalogueText(t, *p);
+      }
     }
   }
   if (texture.empty()) {

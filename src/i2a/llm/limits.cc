@@ -1,0 +1,235 @@
+#include "i2a/llm/limits.h"
+
+#include <string>
+
+#include "i2a/llm/angles.h"
+#include "i2a/llm/families/frame_parts.h"
+#include "i2a/llm/lexicon.h"
+#include "i2a/llm/wordnet.h"
+
+namespace i2a::llm {
+namespace {
+
+using wordnet::Pos;
+
+bool IsWord(const Token& x) { return x.kind == Token::Kind::kWord; }
+
+std::string VerbOf(const Token& x) {
+  return IsWord(x) ? wordnet::BaseForm(x.text, Pos::kVerb) : std::string();
+}
+
+bool IsCatalogue(const Token& x) { return IsWord(x) && CatalogueWords().count(x.text) > 0; }
+
+// the word after t[i], past the words that may stand between a negation or a governing verb and
+// the verb it bears on ("do not ever put", "hurry up and put"), or t.size()
+template <size_t N>
+size_t NextPast(const Tokens& t, size_t i, const char* const (&between)[N]) {
+  size_t k = i + 1;
+  while (k < t.size() && (IsWordOf(t[k], between) || t[k].IsPunct(','))) ++k;
+  return k;
+}
+
+[[noreturn]] void RefuseReading(const std::string& why, const Reading& reading) {
+  Refuse(why + "; read as " + DescribeReading(reading));
+}
+
+// ---- what it is told not to do ----
+
+const char* const kNegations[] = {"dont",     "never",  "not",    "doesnt",
+                                  "shouldnt", "mustnt", "without"};
+const char* const kAfterNegation[] = {"you", "please", "ever", "even", "just", "to", "be"};
+// verbs whose negation asks for the action: "don't forget to put it back"
+const char* const kNegatedAsks[] = {"forget", "fail", "hesitate", "neglect", "miss"};
+
+// whether a sweep's negation is its limit ("without touching the line", "don't cross it"):
+// every verb but the sweep's own and the other frames' actions
+bool IsSweepLimit(const Token& verb) {
+  return !IsWordOf(verb, lexicon::kSweepVerbs) && !IsWordOf(verb, lexicon::kPutVerbs) &&
+         !IsWordOf(verb, lexicon::kRotateVerbs);
+}
+
+// a negation of an action ("don't put", "never rotate", "without moving it"), of a description
+// ("the object that is not red") or of nothing said ("Don't!")
+void RefuseNegated(const Tokens& t, const Reading& reading) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (!IsWordOf(t[i], kNegations)) continue;
+    size_t k = NextPast(t, i, kAfterNegation);
+    std::string said = "'" + Join(t, i, std::min(k + 1, t.size())) + "'";
+    if (k == t.size() || t[k].EndsSentence()) {
+      RefuseReading("it is told not to (" + said + ") and does nothing it is told not to do",
+                    reading);
+    }
+    bool verb = !VerbOf(t[k]).empty();
+    // "make sure they don't cross the line": "cross" is also a shape
+    if (verb && reading.family == Family::kSweep && IsSweepLimit(t[k])) continue;
+    if (IsCatalogue(t[k])) {
+      RefuseReading("it cannot find an object by what it is not (" + said + ")", reading);
+    }
+    if (!verb || IsWordOf(t[k], kNegatedAsks)) continue;
+    RefuseReading("it is told not to " + t[k].text + " (" + said +
+                      ") and does nothing it is told not to do",
+                  reading);
+  }
+}
+
+// ---- actions no family does ----
+
+// the kinds of doing (WordNet's lexicographer files) that act on the world, as a robot's action would
+bool ActsOnTheWorld(const std::string& kind) {
+  static const char* const kActing[] = {
+      "verb.body",    "verb.change",      "verb.consumption", "verb.contact", "verb.creation",
+      "verb.motion",  "verb.competition", "verb.possession",  "verb.weather"};
+  return OneOf(kind, kActing);
+}
+
+const char* const kGoverned[] = {"up", "on", "ahead", "and", "to", "by", "over"};
+
+// a verb that governs a verb the reader knows: "hurry up and put", "go put", "start by putting"
+bool Governs(const Tokens& t, size_t i) {
+  size_t k = NextPast(t, i, kGoverned);
+  return k < t.size() && KnownWords().count(t[k].text) > 0 && !VerbOf(t[k]).empty();
+}
+
+// an action verb the reader reads: put, rotate, sweep, rearrange and theirs
+bool IsAction(const Token& x) {
+  return IsWordOf(x, lexicon::kPutVerbs) || IsWordOf(x, lexicon::kRotateVerbs) ||
+         IsWordOf(x, lexicon::kSweepVerbs) || IsWordOf(x, lexicon::kRearrangeVerbs);
+}
+
+// where the first action verb stands, or t.size()
+size_t FirstAction(const Tokens& t) {
+  size_t i = 0;
+  while (i < t.size() && !IsAction(t[i])) ++i;
+  return i;
+}
+
+// a verb in a verb's place that none of the frames placed, after an action it reads ("put it
+// in the bowl, then paint it", "and smash it"). The first verb is the action the reading took
+// ("build the stack like this"), when it took one
+void RefuseUnknownActions(const Tokens& t, const Reading& reading) {
+  for (size_t i = FirstAction(t) + 1; i < t.size(); ++i) {
+    const Token& x = t[i];
+    if (!IsWord(x) || KnownWords().count(x.text) || !frames::VerbPosition(t, i)) continue;
+    std::string verb = VerbOf(x);
+    if (verb.empty() || !wordnet::BaseForm(x.text, Pos::kAdverb).empty()) continue;
+    if (!ActsOnTheWorld(wordnet::VerbKind(verb)) || Governs(t, i)) continue;
+    RefuseReading("it cannot " + x.Written() +
+                      ": no action it has (put, rotate, rearrange, sweep ...) does that",
+                  reading);
+  }
+}
+
+// ---- actions after the one it reads ----
+
+// the families whose reading is one action: a put, a rotation
+bool OneAction(Family f) {
+  return f == Family::kPut || f == Family::kPutFromScene || f == Family::kNovelAdj ||
+         f == Family::kRotate;
+}
+
+const char* const kPlaces[] = {"into", "in", "inside", "onto", "on", "to", "within", "atop"};
+
+// where a single move is said: after the rotation's verb, or after the first place a put names
+// ("put the {dragged_obj} into ..."), or npos
+size_t MoveSaid(const Tokens& t, const Reading& reading) {
+  size_t verb = FirstAction(t);
+  if (verb == t.size()) return std::string::npos;
+  if (reading.family == Family::kRotate) {
+    for (size_t i = verb; i < t.size(); ++i) {
+      if (IsWordOf(t[i], lexicon::kRotateVerbs)) return i;
+    }
+    return std::string::npos;
+  }
+  for (size_t i = verb + 1; i < t.size(); ++i) {
+    size_t k = i + 1 < t.size() && t[i + 1].Is("the") ? i + 2 : i + 1;
+    // "the red object in {scene}" says where the object is seen, not where it goes
+    if (IsWordOf(t[i], kPlaces) && !(k < t.size() && frames::IsScene(t[k]))) return i;
+  }
+  return std::string::npos;
+}
+
+
+// a rotation's object is put down where it was: "rotate it, then set it back down" says no
+// other place
+bool NamesPlace(const Tokens& t, size_t verb) {
+  for (size_t i = verb + 1; i < t.size() && !t[i].EndsSentence(); ++i) {
+    if (IsWordOf(t[i], kPlaces) || t[i].Is("away")) return true;
+  }
+  return false;
+}
+
+// an action said after the one a one-action reading carries out ("put it into the bowl and
+// smash it", "rotate it, then throw it away"): the reading would leave it undone
+void RefuseLaterActions(const Tokens& t, const Reading& reading) {
+  if (!OneAction(reading.family)) return;
+  size_t said = MoveSaid(t, reading);
+  for (size_t i = said == std::string::npos ? t.size() : said + 1; i < t.size(); ++i) {
+    if (!IsAction(t[i]) || !frames::VerbPosition(t, i)) continue;
+    if (reading.family == Family::kRotate && !IsWordOf(t[i], lexicon::kRotateVerbs) &&
+        !NamesPlace(t, i)) {
+      continue;
+    }
+    RefuseReading("it does one action here, and '" + t[i].Written() +
+                      "' asks for another after it",
+                  reading);
+  }
+}
+
+// ---- places it cannot put at ----
+
+// a place beside an object, not in or on it: "next to", "behind", "to the left of"
+const char* const kBeside[] = {"beside",  "near",   "nearby", "behind",     "under",
+                               "beneath", "below",  "above",  "underneath", "between",
+                               "outside", "across", "against", "away",      "along"};
+
+// the families that put an object into or onto another, whose target a relation would change
+bool PutsInto(Family f) {
+  return f == Family::kPut || f == Family::kPutFromScene || f == Family::kPutInOrder ||
+         f == Family::kNovelAdj || f == Family::kSameTexture || f == Family::kSameProfile;
+}
+
+void RefuseRelations(const Tokens& t, const Reading& reading) {
+  if (!PutsInto(reading.family)) return;
+  for (size_t i = 0; i < t.size(); ++i) {
+    bool beside = IsWordOf(t[i], kBeside);
+    bool next_to = t[i].Is("next") && i + 1 < t.size() && t[i + 1].Is("to");
+    bool side_of = (t[i].Is("left") || t[i].Is("right") || t[i].Is("front")) &&
+                   i + 1 < t.size() && t[i + 1].Is("of");
+    if (!beside && !next_to && !side_of) continue;
+    RefuseReading("it puts an object into or onto another, not " + t[i].Written() +
+                      (next_to || side_of ? " " + t[i + 1].Written() : "") + " it",
+                  reading);
+  }
+}
+
+// ---- repetitions ----
+
+// "twice", "three times": each of its actions is done once
+bool Repeats(const Tokens& t, size_t i) {
+  if (t[i].Is("twice") || t[i].Is("thrice") || t[i].Is("repeatedly")) return true;
+  if (!t[i].Is("times") || i == 0) return false;
+  size_t used = 0;
+  return t[i - 1].kind == Token::Kind::kNumber || NumberInWords(t, i - 1, &used) ||
+         t[i - 1].Is("many") || t[i - 1].Is("several") || t[i - 1].Is("multiple");
+}
+
+void RefuseRepetitions(const Tokens& t, const Reading& reading) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (!Repeats(t, i)) continue;
+    size_t from = t[i].Is("times") ? i - 1 : i;
+    RefuseReading("it does each thing it is asked once, not '" + Join(t, from, i + 1) + "'",
+                  reading);
+  }
+}
+
+}  // namespace
+
+void RefuseWhatItCannotDo(const Tokens& t, const Reading& reading) {
+  RefuseNegated(t, reading);
+  RefuseUnknownActions(t, reading);
+  RefuseLaterActions(t, reading);
+  RefuseRelations(t, reading);
+  RefuseRepetitions(t, reading);
+}
+
+}  // namespace i2a::llm
