@@ -64,7 +64,9 @@ int main(int argc, char** argv) {
       ++run;
       carried += ok;
     } else {
-      ok = !r.program.has_value() && r.steps == 0;
+      // refused before any action: by the reader (no program), or by the program's first look
+      // at the table ("no object on the table looks like ..."), with nothing moved
+      ok = !r.success && r.steps == 0;
       ++refuse;
       refused += ok;
     }

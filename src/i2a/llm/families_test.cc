@@ -196,7 +196,7 @@ TEST(FrameParts, EachFamilysPartReadsItsFramesPhrasing) {
       {Family::kSweep, "Push two of the {swept_obj} into {bounds} but don't go past {constraint}.",
        "sweep: objects two of the {swept_obj}, zone {bounds}, line {constraint}"},
       {Family::kRotate, "Give the {dragged_obj} a 30 degree turn.",
-       "rotate: object the {dragged_obj}, angle from 'put a 30 degree turn'"},
+       "rotate: object the {dragged_obj}, angle from 'give a 30 degree turn'"},
       {Family::kOldNeighbour,
        "Grab {dragged_obj} and drop it into {base_obj}, then put the one at its north there too.",
        "old neighbour: object {dragged_obj}, target {base_obj}, then its old north neighbour "

@@ -124,7 +124,6 @@ bool NamesCatalogue(const Tokens& t, size_t i) {
   return IsCatalogue(t[i]);
 }
 
-bool IsFrameImage(const Token& t) { return t.IsPlaceholder() && t.text.rfind("frame", 0) == 0; }
 
 // ---- words to frames, through WordNet ----
 
@@ -211,6 +210,8 @@ bool IsDescriptionWord(const Tokens& t, size_t i) {
 bool IsScene(const Token& t) {
   return t.IsPlaceholder() && t.text.find("scene") != std::string::npos;
 }
+
+bool IsFrameImage(const Token& t) { return t.IsPlaceholder() && t.text.rfind("frame", 0) == 0; }
 
 bool IsObjectImage(const Token& x) { return x.IsPlaceholder() && !IsScene(x) && !IsFrameImage(x); }
 

@@ -1,9 +1,11 @@
 #include "i2a/llm/limits.h"
 
+#include <optional>
 #include <string>
 
 #include "i2a/llm/angles.h"
 #include "i2a/llm/families/frame_parts.h"
+#include "i2a/llm/frames.h"
 #include "i2a/llm/lexicon.h"
 #include "i2a/llm/wordnet.h"
 
@@ -96,22 +98,24 @@ bool IsAction(const Token& x) {
          IsWordOf(x, lexicon::kSweepVerbs) || IsWordOf(x, lexicon::kRearrangeVerbs);
 }
 
-// where the first action verb stands, or t.size()
+// where the first action verb stands as a verb ("stack it", not "the stack"), or t.size()
 size_t FirstAction(const Tokens& t) {
   size_t i = 0;
-  while (i < t.size() && !IsAction(t[i])) ++i;
+  while (i < t.size() && !(IsAction(t[i]) && frames::VerbPosition(t, i))) ++i;
   return i;
 }
 
-// a verb in a verb's place that none of the frames placed, after an action it reads ("put it
-// in the bowl, then paint it", "and smash it"). The first verb is the action the reading took
-// ("build the stack like this"), when it took one
+// a verb of the imperative in a verb's place that none of the frames placed, beside an action
+// it reads ("put it in the bowl, then paint it", "wash it and put it in the bowl"). Without an
+// action it reads, the verb is the action the reading took ("build the stack like this"); a verb
+// not in its base form describes ("{before} becomes {after}")
 void RefuseUnknownActions(const Tokens& t, const Reading& reading) {
-  for (size_t i = FirstAction(t) + 1; i < t.size(); ++i) {
+  if (FirstAction(t) == t.size()) return;
+  for (size_t i = 0; i < t.size(); ++i) {
     const Token& x = t[i];
     if (!IsWord(x) || KnownWords().count(x.text) || !frames::VerbPosition(t, i)) continue;
     std::string verb = VerbOf(x);
-    if (verb.empty() || !wordnet::BaseForm(x.text, Pos::kAdverb).empty()) continue;
+    if (verb != x.text || !wordnet::BaseForm(x.text, Pos::kAdverb).empty()) continue;
     if (!ActsOnTheWorld(wordnet::VerbKind(verb)) || Governs(t, i)) continue;
     RefuseReading("it cannot " + x.Written() +
                       ": no action it has (put, rotate, rearrange, sweep ...) does that",
@@ -158,13 +162,24 @@ bool NamesPlace(const Tokens& t, size_t verb) {
   return false;
 }
 
+// whether t[i] stands in a clause that says when or whether, not what: "when you get a chance"
+bool InSubordinateClause(const Tokens& t, size_t i) {
+  static const char* const kSubordinators[] = {"when", "whenever", "if", "while", "because",
+                                               "since", "as"};
+  for (size_t k = i; k-- > 0;) {
+    if (t[k].kind == Token::Kind::kPunct) return false;
+    if (IsWordOf(t[k], kSubordinators)) return true;
+  }
+  return false;
+}
+
 // an action said after the one a one-action reading carries out ("put it into the bowl and
 // smash it", "rotate it, then throw it away"): the reading would leave it undone
 void RefuseLaterActions(const Tokens& t, const Reading& reading) {
   if (!OneAction(reading.family)) return;
   size_t said = MoveSaid(t, reading);
   for (size_t i = said == std::string::npos ? t.size() : said + 1; i < t.size(); ++i) {
-    if (!IsAction(t[i]) || !frames::VerbPosition(t, i)) continue;
+    if (!IsAction(t[i]) || !frames::VerbPosition(t, i) || InSubordinateClause(t, i)) continue;
     if (reading.family == Family::kRotate && !IsWordOf(t[i], lexicon::kRotateVerbs) &&
         !NamesPlace(t, i)) {
       continue;
@@ -202,6 +217,42 @@ void RefuseRelations(const Tokens& t, const Reading& reading) {
   }
 }
 
+// the word a place names after its preposition, past articles and a part of it ("into the
+// middle of the bowl"): t[i] is the preposition
+size_t PlaceHead(const Tokens& t, size_t i) {
+  static const char* const kArticles[] = {"the", "a", "an", "its", "their"};
+  size_t k = i + 1;
+  while (k < t.size() && IsWordOf(t[k], kArticles)) ++k;
+  if (k + 1 < t.size() && IsWord(t[k]) && t[k + 1].Is("of")) {
+    k += 2;
+    while (k < t.size() && IsWordOf(t[k], kArticles)) ++k;
+  }
+  return k;
+}
+
+// a place that is no object it knows ("into the refrigerator"), or several places at once
+// ("into two bowls", "at the same time"), for the families that put into one place at a time
+void RefusePlaces(const Tokens& t, const Reading& reading) {
+  if (!PutsInto(reading.family)) return;
+  static const char* const kIntoPlaces[] = {"into", "in", "inside", "onto", "on", "within", "atop"};
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i].Is("simultaneously") || MatchesAt(t, i, {"at", "the", "same", "time"})) {
+      RefuseReading("it puts an object into one place at a time", reading);
+    }
+    if (!IsWordOf(t[i], kIntoPlaces)) continue;
+    size_t k = PlaceHead(t, i);
+    if (k == t.size()) continue;
+    size_t used = 0;
+    std::optional<double> n = t[k].kind == Token::Kind::kNumber ? std::optional(t[k].number)
+                                                                  : NumberInWords(t, k, &used);
+    if (n && *n > 1) {
+      RefuseReading("it puts an object into one place at a time, not '" + Join(t, i, k + 2) + "'",
+                    reading);
+    }
+    RefuseUnknownThings(t, k, k + 1, /*phrase=*/true);
+  }
+}
+
 // ---- repetitions ----
 
 // "twice", "three times": each of its actions is done once
@@ -229,6 +280,7 @@ void RefuseWhatItCannotDo(const Tokens& t, const Reading& reading) {
   RefuseUnknownActions(t, reading);
   RefuseLaterActions(t, reading);
   RefuseRelations(t, reading);
+  RefusePlaces(t, reading);
   RefuseRepetitions(t, reading);
 }
 

@@ -61,6 +61,8 @@ bool VerbPosition(const Tokens& t, size_t i);
 
 // a placeholder that shows a scene ({scene}, {goal_scene})
 bool IsScene(const Token& t);
+// a placeholder that shows a frame of a sequence ({frame_0} ...)
+bool IsFrameImage(const Token& t);
 // a placeholder that shows an object (not a scene or a frame)
 bool IsObjectImage(const Token& x);
 

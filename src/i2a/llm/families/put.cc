@@ -86,6 +86,10 @@ Reading ReadPut(const Tokens& t, size_t verb, int clicks) {
   }
   // a scene named outside the object, or many objects, are for the frames to read
   if (ScenePlaceholder(t)) CannotRead("it names a scene, but not as where the object is seen");
+  // frames of a sequence show a motion or an order: "move {x} through the positions in {frame_0}"
+  if (std::any_of(t.begin(), t.end(), &frames::IsFrameImage)) {
+    CannotRead("it shows frames of a sequence, which no single put follows");
+  }
   size_t object_end = PhraseEnd(t, verb + 1, *prep);
   if (FindWord(t, lexicon::kAllWords, verb + 1, object_end) ||
       FindWord(t, lexicon::kEverything, verb + 1, object_end)) {
