@@ -8,6 +8,7 @@
 
 #include "i2a/llm/offline_writer.h"
 #include "i2a/llm/prompt.h"
+#include "i2a/llm/wordnet.h"
 #include "i2a/llm/writer.h"
 
 namespace i2a::llm {
@@ -198,6 +199,10 @@ TEST(ReadInstruction, AnglesInDegreesRadiansPiAndWords) {
   EXPECT_EQ(angle("Rotate the {dragged_obj} 90 degrees anticlockwise").value, -90);
   EXPECT_EQ(angle("Rotate the {dragged_obj} 90 degrees counter-clockwise").written, "-90");
   EXPECT_EQ(angle("Rotate the {dragged_obj} by -30 degrees").value, -30);
+  EXPECT_EQ(angle("Rotate the {dragged_obj} by minus 30 degrees").value, -30);
+  EXPECT_EQ(angle("Rotate the {dragged_obj} negative forty degrees").value, -40);
+  EXPECT_EQ(FailureOf("Rotate the {dragged_obj} 30 cm."),
+            "planner: cannot read instruction: '30 cm' is no angle (degrees or radians)");
 }
 
 TEST(ReadInstruction, ReadsTranscriptsOfSpokenInstructions) {
@@ -387,6 +392,57 @@ TEST(ReadByMeaning, WordNetPlacesVerbsTheFramesDoNotList) {
   Reading pivot = ReadInstruction("Pivot the {dragged_obj} by 30 degrees.", 0);
   EXPECT_EQ(pivot.family, Family::kRotate);
   EXPECT_EQ(pivot.angle.value, 30);
+}
+
+TEST(ReadByMeaning, WordNetPlacesInAMoveOnlyVerbsOfMotionOrContact) {
+  EXPECT_EQ(wordnet::VerbKind("slide"), "verb.motion");
+  EXPECT_EQ(wordnet::VerbKind("eat"), "verb.consumption");
+  EXPECT_EQ(wordnet::VerbKind("remember"), "verb.cognition");
+  EXPECT_EQ(wordnet::VerbKind("glorp"), "");
+  EXPECT_EQ(ReadInstruction("Slide the red heart into the green bowl.", 0).family, Family::kPut);
+  // "eat" reaches "take" only through taking in, which moves nothing
+  EXPECT_NE(MessageOf("Eat the red heart.").find("no action it knows"), std::string::npos);
+}
+
+TEST(ReadByMeaning, RefusesWhatNoReadingOfTheRestCarriesOut) {
+  EXPECT_EQ(FailureOf("Don't put the red heart into the green bowl."),
+            "planner: cannot read instruction: it is told not to put ('dont put') and does "
+            "nothing it is told not to do");
+  EXPECT_EQ(FailureOf("Put the red heart into the green bowl. Don't!"),
+            "planner: cannot read instruction: it is told not to ('dont!') and does nothing it is "
+            "told not to do");
+  EXPECT_EQ(FailureOf("Put the red heart into the green bowl, then eat it."),
+            "planner: cannot read instruction: it cannot eat: no action it has (put, rotate, "
+            "rearrange, sweep ...) does that");
+  EXPECT_EQ(FailureOf("Put the red heart next to the green bowl."),
+            "planner: cannot read instruction: it puts an object into or onto another, not next "
+            "to it");
+  EXPECT_EQ(FailureOf("Rotate the {dragged_obj} 30 degrees twice."),
+            "planner: cannot read instruction: it does each thing it is asked once, not 'twice'");
+  EXPECT_EQ(FailureOf("Put the red heart into three bowls."),
+            "planner: cannot read instruction: it puts an object into one place at a time, not "
+            "'into three bowls'");
+  // each says what it read of the rest
+  EXPECT_NE(MessageOf("Don't rotate the {dragged_obj} 30 degrees.")
+                .find("; read as rotate: object {dragged_obj}, angle 30 degrees"),
+            std::string::npos);
+  // what keeps those words and still asks for the action: a sweep's line, a reminder, an
+  // exclusion, a governing verb, a condition
+  EXPECT_EQ(ReadInstruction("Sweep all {swept_obj} into {bounds} and do not cross {constraint}.", 0)
+                .family,
+            Family::kSweep);
+  EXPECT_EQ(ReadInstruction("Don't forget to put the red heart into the green bowl.", 0).family,
+            Family::kPut);
+  EXPECT_EQ(ReadInstruction("Put the red heart into the green bowl, not the red one.", 0).family,
+            Family::kPut);
+  EXPECT_EQ(ReadInstruction("Hurry up and put the red heart into the green bowl.", 0).family,
+            Family::kPut);
+  EXPECT_EQ(
+      ReadInstruction("Put the red heart on top of the green bowl when you get a chance.", 0)
+          .family,
+      Family::kPut);
+  Reading back = ReadInstruction("Rotate the {dragged_obj} 30 degrees, then set it back down.", 0);
+  EXPECT_EQ(back.family, Family::kRotate);
 }
 
 TEST(ReadByMeaning, AnglesAsNounPhrasesScenesAndSplitReferences) {

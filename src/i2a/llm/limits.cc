@@ -31,6 +31,15 @@ size_t NextPast(const Tokens& t, size_t i, const char* const (&between)[N]) {
   return k;
 }
 
+// tokens [from, to) as the instruction wrote them, quoted
+std::string Quoted(const Tokens& t, size_t from, size_t to) {
+  std::string out;
+  for (size_t i = from; i < to && i < t.size(); ++i) {
+    out += (out.empty() || t[i].kind == Token::Kind::kPunct ? "" : " ") + t[i].Written();
+  }
+  return "'" + out + "'";
+}
+
 [[noreturn]] void RefuseReading(const std::string& why, const Reading& reading) {
   Refuse(why + "; read as " + DescribeReading(reading));
 }
@@ -56,7 +65,7 @@ void RefuseNegated(const Tokens& t, const Reading& reading) {
   for (size_t i = 0; i < t.size(); ++i) {
     if (!IsWordOf(t[i], kNegations)) continue;
     size_t k = NextPast(t, i, kAfterNegation);
-    std::string said = "'" + Join(t, i, std::min(k + 1, t.size())) + "'";
+    std::string said = Quoted(t, i, k + 1);
     if (k == t.size() || t[k].EndsSentence()) {
       RefuseReading("it is told not to (" + said + ") and does nothing it is told not to do",
                     reading);
@@ -98,10 +107,16 @@ bool IsAction(const Token& x) {
          IsWordOf(x, lexicon::kSweepVerbs) || IsWordOf(x, lexicon::kRearrangeVerbs);
 }
 
-// where the first action verb stands as a verb ("stack it", not "the stack"), or t.size()
+// t[i] as an action verb where a verb stands: "stack them", not "the stack" or "this stack"
+bool IsActionVerb(const Tokens& t, size_t i) {
+  static const char* const kDeterminers[] = {"this", "that", "these", "those"};
+  return IsAction(t[i]) && frames::VerbPosition(t, i) && !(i > 0 && IsWordOf(t[i - 1], kDeterminers));
+}
+
+// where the first action verb stands, or t.size()
 size_t FirstAction(const Tokens& t) {
   size_t i = 0;
-  while (i < t.size() && !(IsAction(t[i]) && frames::VerbPosition(t, i))) ++i;
+  while (i < t.size() && !IsActionVerb(t, i)) ++i;
   return i;
 }
 
@@ -179,7 +194,7 @@ void RefuseLaterActions(const Tokens& t, const Reading& reading) {
   if (!OneAction(reading.family)) return;
   size_t said = MoveSaid(t, reading);
   for (size_t i = said == std::string::npos ? t.size() : said + 1; i < t.size(); ++i) {
-    if (!IsAction(t[i]) || !frames::VerbPosition(t, i) || InSubordinateClause(t, i)) continue;
+    if (!IsActionVerb(t, i) || InSubordinateClause(t, i)) continue;
     if (reading.family == Family::kRotate && !IsWordOf(t[i], lexicon::kRotateVerbs) &&
         !NamesPlace(t, i)) {
       continue;
@@ -246,7 +261,7 @@ void RefusePlaces(const Tokens& t, const Reading& reading) {
     std::optional<double> n = t[k].kind == Token::Kind::kNumber ? std::optional(t[k].number)
                                                                   : NumberInWords(t, k, &used);
     if (n && *n > 1) {
-      RefuseReading("it puts an object into one place at a time, not '" + Join(t, i, k + 2) + "'",
+      RefuseReading("it puts an object into one place at a time, not " + Quoted(t, i, k + 2),
                     reading);
     }
     RefuseUnknownThings(t, k, k + 1, /*phrase=*/true);
@@ -268,8 +283,7 @@ void RefuseRepetitions(const Tokens& t, const Reading& reading) {
   for (size_t i = 0; i < t.size(); ++i) {
     if (!Repeats(t, i)) continue;
     size_t from = t[i].Is("times") ? i - 1 : i;
-    RefuseReading("it does each thing it is asked once, not '" + Join(t, from, i + 1) + "'",
-                  reading);
+    RefuseReading("it does each thing it is asked once, not " + Quoted(t, from, i + 1), reading);
   }
 }
 
