@@ -11,6 +11,7 @@
 #include "i2a/assets/texture.h"
 #include "i2a/perception/descriptors.h"
 #include "i2a/perception/height_split.h"
+#include "i2a/perception/mask_geometry.h"
 #include "i2a/perception/text_query.h"
 #include "i2a/perception/vocabulary.h"
 
@@ -67,6 +68,8 @@ constexpr double kMergedArea = 1.2;
 // objects show 60% to all of their catalogue footprint from above: a crop under this share of the
 // footprint of every shape named is none of them, unless part of it may be hidden
 constexpr double kMinFootprintShare = 0.4;
+// and a crop showing at least this share of a shape's footprint may show its whole outline
+constexpr double kWholeShare = 0.6;
 // Depth evidence for a base taken for an object inside it: an object stands at least this much
 // (metres) above the base's profile where it lies (the flattest object stands 10 mm tall); a
 // patch off the profile that is a ring (IsRing) is the base's own wall round its floor
@@ -211,6 +214,7 @@ struct Looks {
   // its size and its width across its narrowest side (in a 128-row view)
   double pixels = 0, across = 0;
   ShapeStats shape;    // its mask's shape, for the outline's word on a close call
+  MaskGeometry geometry;  // its mask's holes and corners, to rule out a shape named
   bool cut = false;    // another object or the image's edge may hide part of it
   bool holds = false;  // another crop lies within its box (an object in a bowl, segmented apart)
   // whether its depth shows something lying in or on what the rest of it shows (an object in
@@ -363,6 +367,7 @@ std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>&
       looks[i].kinds = Best(scores[i], kCandidateKinds);
       looks[i].kind_scores = std::move(scores[i]);
       looks[i].shape = ShapeOf(crops[i].mask, crops[i].frame_size.height / 128.0);
+      looks[i].geometry = ReadGeometry(crops[i].mask, crops[i].frame_size.height / 128.0);
       looks[i].layered = IsBase(v, looks[i].kinds[0]) ? HoldsSomething(crops[i], smallest)
                                                       : OnAnother(crops[i], smallest);
     }
@@ -490,9 +495,42 @@ bool SizeMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   });
 }
 
+// whether the crop shows its whole outline, and only its own, for its geometry to be read: large
+// enough (kWellSeenPixels), 60% or more of the smallest footprint among `kinds` and at most 1.2
+// times the largest (objects show 60% to all of theirs from above; more is several objects),
+// touching no other crop nor the image's edge, its depth showing nothing lying in or on it and no
+// other crop within its box
+bool OutlineSeenWhole(const Looks& l, const std::vector<const MaskGeometry*>& kinds) {
+  double smallest = kinds.front()->pixels, largest = smallest;
+  for (const MaskGeometry* g : kinds) {
+    smallest = std::min(smallest, g->pixels);
+    largest = std::max(largest, g->pixels);
+  }
+  double pixels = l.geometry.pixels;
+  return pixels >= kWellSeenPixels && pixels >= kWholeShare * smallest &&
+         pixels <= kMergedArea * largest && !l.cut && !l.layered.value_or(false) && !l.holds;
+}
+
+// whether the crop's own geometry rules out every shape the words may mean (a letter named is any
+// letter): each is an object the robot moves, the crop shows its whole outline and that outline
+// cannot be the shape's (mask_geometry.h, Contradicts). Only a veto: geometry never lets a crop
+// through.
+bool GeometryRulesOut(const TextQuery& q, const Vocabulary& v, const Looks& l) {
+  std::vector<const MaskGeometry*> meant;
+  for (size_t k = 0; k < v.kinds.size(); ++k) {
+    if (!KindAgrees(q, v, static_cast<int>(k))) continue;
+    const assets::ObjectKind& kind = assets::FindKind(v.kinds[k].name);
+    if (kind.role != assets::Role::kDragged) return false;
+    meant.push_back(&KindGeometry(kind));
+  }
+  if (meant.empty() || !OutlineSeenWhole(l, meant)) return false;
+  return std::all_of(meant.begin(), meant.end(),
+                     [&l](const MaskGeometry* g) { return Contradicts(l.geometry, *g); });
+}
+
 // whether a kind among the candidate's best, scoring within a margin of its best, agrees with the
-// shape named, its outline is like the one named and it is large enough; or any kind when its
-// best texture is what the words say and its shape may mislead
+// shape named, its outline is like the one named, it is large enough and its geometry does not
+// rule it out; or any kind when its best texture is what the words say and its shape may mislead
 bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   if (q.kinds.empty()) return true;
   if (ShapeMayMislead(q, v, l) && NamesATexture(q) && BestTextureAgrees(q, v, l)) return true;
@@ -500,7 +538,7 @@ bool KindMayBe(const TextQuery& q, const Vocabulary& v, const Looks& l) {
   bool close = std::any_of(l.kinds.begin(), l.kinds.end(), [&](int k) {
     return KindAgrees(q, v, k) && l.kind_scores[k] >= kKindMargin * best;
   });
-  return close && OutlineMayBe(q, v, l) && SizeMayBe(q, v, l);
+  return close && OutlineMayBe(q, v, l) && SizeMayBe(q, v, l) && !GeometryRulesOut(q, v, l);
 }
 
 // whether the words may describe a candidate that looks so. Any shape when its best kind is a

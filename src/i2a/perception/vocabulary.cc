@@ -10,36 +10,15 @@
 #include "i2a/assets/partitions.h"
 #include "i2a/assets/texture.h"
 #include "i2a/core/error.h"
+#include "i2a/perception/mask_geometry.h"
 
 namespace i2a::perception {
 namespace {
 
-// VIMA's top view shows 0.5 m of table over its 128 rows (3.9 mm per pixel)
-constexpr double kMetresPerPixel = 0.5 / 128;
 // the catalogue renders a texture's colours about this much darker on a lit top face
 constexpr double kLitGain = 0.984;
 
 const char* const kPatternWords[] = {"stripe", "polka dot", "swirl", "paisley"};
-
-// the footprint of a kind as the top camera sees it at scale 1 (a union of its convex parts)
-Mask FootprintMask(const assets::ObjectKind& kind) {
-  std::vector<assets::Polygon> outline = assets::KindOutline(kind, 1.0);
-  const assets::Vec2 lo = kind.footprint_min, hi = kind.footprint_max;
-  constexpr int kMargin = 3;
-  int rows = static_cast<int>(std::ceil((hi.x - lo.x) / kMetresPerPixel)) + 2 * kMargin;
-  int cols = static_cast<int>(std::ceil((hi.y - lo.y) / kMetresPerPixel)) + 2 * kMargin;
-  Mask mask = Mask::zeros(rows, cols, CV_8UC1);
-  for (const assets::Polygon& part : outline) {
-    std::vector<cv::Point> points;
-    for (const assets::Vec2& v : part) {
-      // rows run along +x and columns along +y, as in the top view
-      points.push_back({static_cast<int>(std::lround((v.y - lo.y) / kMetresPerPixel)) + kMargin,
-                        static_cast<int>(std::lround((v.x - lo.x) / kMetresPerPixel)) + kMargin});
-    }
-    cv::fillConvexPoly(mask, points, 255);
-  }
-  return mask;
-}
 
 TextureWord TextureEntry(const std::string& name) {
   const assets::Texture& t = assets::FindTexture(name);
@@ -55,7 +34,7 @@ Vocabulary BuildCatalogueVocabulary() {
   for (const std::string& name : assets::TextureNames()) v.textures.push_back(TextureEntry(name));
   v.untextured = TextureEntry(std::string(assets::kNeutralTexture));
   for (const assets::ObjectKind& kind : assets::Kinds()) {
-    v.kinds.push_back({kind.name, WordsOf(kind.name), ShapeOf(FootprintMask(kind), 1.0)});
+    v.kinds.push_back({kind.name, WordsOf(kind.name), ShapeOf(KindFootprint(kind), 1.0)});
   }
   v.colours = assets::ColourNames();
   v.patterns.assign(std::begin(kPatternWords), std::end(kPatternWords));
