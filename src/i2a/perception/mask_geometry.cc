@@ -12,8 +12,6 @@ namespace {
 
 // VIMA's top view shows 0.5 m of table over its 128 rows (3.9 mm per pixel)
 constexpr double kMetresPerPixel = 0.5 / 128;
-// the outline as a polygon keeps vertices this share of its length off the straight line
-constexpr double kCornerTolerance = 0.02;
 
 // the k-th Fourier coefficients of the outline's distance from `centre` as a function of the
 // angle, over the mean distance: the contour walked in order, each point weighing the angle it
@@ -24,7 +22,8 @@ std::array<double, kTopHarmonic - 1> Harmonics(const std::vector<cv::Point>& con
   double mean = 0;
   size_t n = contour.size();
   for (size_t i = 0; i < n; ++i) {
-    cv::Point2d a = cv::Point2d(contour[i]) - centre, b = cv::Point2d(contour[(i + 1) % n]) - centre;
+    cv::Point2d a = cv::Point2d(contour[i]) - centre,
+                b = cv::Point2d(contour[(i + 1) % n]) - centre;
     double ta = std::atan2(a.y, a.x), tb = std::atan2(b.y, b.x);
     double span = std::remainder(tb - ta, 2 * M_PI);
     double r = (std::hypot(a.x, a.y) + std::hypot(b.x, b.y)) / 2, t = ta + span / 2;
@@ -54,18 +53,11 @@ MaskGeometry ReadGeometry(const Mask& mask, double scale) {
   if (outer < 0 || area <= 0) return g;
   g.pixels = cv::countNonZero(mask) / (scale * scale);
   const std::vector<cv::Point>& outline = contours[outer];
-  std::vector<cv::Point> hull, polygon;
-  cv::convexHull(outline, hull);
-  g.solidity = std::min(1.0, area / std::max(cv::contourArea(hull), 1.0));
   // the holes inside the outer outline: its children in the two-level tree
   for (int h = tree[outer][2]; h >= 0; h = tree[h][0]) {
     double a = cv::contourArea(contours[h]);
-    if (a < kMinHoleShare * area) continue;
-    ++g.holes;
-    g.hole_share += a / area;
+    g.holes += a >= kMinHoleShare * area;
   }
-  cv::approxPolyDP(outline, polygon, kCornerTolerance * cv::arcLength(outline, true), true);
-  g.corners = static_cast<int>(polygon.size());
   cv::Moments m = cv::moments(outline);
   g.harmonics = Harmonics(outline, {m.m10 / m.m00, m.m01 / m.m00});
   return g;
@@ -93,7 +85,9 @@ Mask KindFootprint(const assets::ObjectKind& kind) {
 const MaskGeometry& KindGeometry(const assets::ObjectKind& kind) {
   static const std::map<std::string, MaskGeometry, std::less<>> kAll = [] {
     std::map<std::string, MaskGeometry, std::less<>> all;
-    for (const assets::ObjectKind& k : assets::Kinds()) all[k.name] = ReadGeometry(KindFootprint(k), 1);
+    for (const assets::ObjectKind& k : assets::Kinds()) {
+      all[k.name] = ReadGeometry(KindFootprint(k), 1);
+    }
     return all;
   }();
   return kAll.at(kind.name);

@@ -1,11 +1,12 @@
 // The geometry of an object's mask seen from above, finer than the zero-shot classifier's
-// reading of its shape: how convex its outline is, its holes, its corners and how strongly its
-// outline repeats k times round its centre (a hexagon's six corners, a pentagon's five; a round
-// and a ring none). Presence (presence.h) compares a crop's geometry with the catalogue
-// footprint of the shape named, to refuse words whose shape the crop's own outline contradicts.
+// reading of its shape: its holes and how strongly its outline repeats k times round its centre
+// (a hexagon's six corners, a pentagon's five; a round and a ring none). Presence (presence.h)
+// compares a crop's geometry with the catalogue footprint of the shape named, to refuse words whose
+// shape the crop's own outline contradicts.
 //
-//   perception::MaskGeometry g = perception::ReadGeometry(crop.mask, crop.frame_size.height / 128.0);
-//   // g.holes == 1 and g.solidity > 0.95 for a ring; g.Harmonic(6) about 0.027 for a hexagon
+//   double scale = crop.frame_size.height / 128.0;
+//   perception::MaskGeometry g = perception::ReadGeometry(crop.mask, scale);
+//   // g.holes == 1 for a ring; g.Harmonic(6) about 0.027 for a hexagon, under 0.01 for a round
 //   bool not_hexagon = perception::Contradicts(g, perception::KindGeometry(
 //       assets::FindKind("hexagon")));   // true for a round's or a pentagon's mask
 #pragma once
@@ -22,20 +23,18 @@ namespace i2a::perception {
 inline constexpr int kTopHarmonic = 8;
 
 struct MaskGeometry {
-  double pixels = 0;    // the mask's pixels, in a 128-row view
-  double solidity = 0;  // the outer outline's area (holes filled) over its convex hull's
-  int holes = 0;        // holes of at least kMinHoleShare of the outer outline's area
-  double hole_share = 0;  // the area of those holes over the outer outline's
-  int corners = 0;        // vertices of the outer outline as a polygon (within 2% of its length)
+  double pixels = 0;  // the mask's pixels, in a 128-row view
+  int holes = 0;      // holes of at least kMinHoleShare of the outer outline's area
   // the outline's distance from its centroid as a function of the angle, its k-th Fourier
   // coefficient's magnitude over its mean (k = 2 .. kTopHarmonic): 0 for a circle
   std::array<double, kTopHarmonic - 1> harmonics{};
   double Harmonic(int k) const { return harmonics[k - 2]; }
 };
 
-// a hole this share of the outer outline's area or more is the shape's own (a ring's, a letter
-// A's), not a speck of its texture the segmenter left out
-inline constexpr double kMinHoleShare = 0.03;
+// A hole this share of the outer outline's area or more is the shape's own (a ring's is 0.30 to
+// 0.36 of it as the top view shows it, a letter G's closed 0.40), not a speck of its texture the
+// segmenter left out (up to 0.06 of a polka dot triangle on the scenes the tasks generate).
+inline constexpr double kMinHoleShare = 0.15;
 
 // the geometry of the mask's largest outline (`scale`: the view's rows / 128); all zero for an
 // empty mask

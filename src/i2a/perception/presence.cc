@@ -213,10 +213,10 @@ struct Looks {
   std::vector<double> kind_scores, colours;
   // its size and its width across its narrowest side (in a 128-row view)
   double pixels = 0, across = 0;
-  ShapeStats shape;    // its mask's shape, for the outline's word on a close call
+  ShapeStats shape;       // its mask's shape, for the outline's word on a close call
   MaskGeometry geometry;  // its mask's holes and corners, to rule out a shape named
-  bool cut = false;    // another object or the image's edge may hide part of it
-  bool holds = false;  // another crop lies within its box (an object in a bowl, segmented apart)
+  bool cut = false;       // another object or the image's edge may hide part of it
+  bool holds = false;     // another crop lies within its box (an object in a bowl, segmented apart)
   // whether its depth shows something lying in or on what the rest of it shows (an object in
   // the base it is read as, or on another object: several objects in one crop); unknown without
   // depth
