@@ -5,7 +5,9 @@
 // (text_query.h, AgreesWith), the texture named scores within a margin of the crop's best where
 // the crop is large enough to show its texture well, the shape named scores within a margin of
 // the crop's best and its outline within a margin of the best-matching outline of the
-// catalogue's shapes, and the crop's own pixels show every colour named (a texture that is not
+// catalogue's shapes, its own geometry does not rule the shape out where it shows its whole
+// outline (a hole the shape has not, or too little of its corners: mask_geometry.h), and the
+// crop's own pixels show every colour named (a texture that is not
 // on the table leaves no pixels of its colours; a plain colour covers most of the object). Where
 // crops carry the depth image (Crop::depth), a base is taken for an object inside it only when
 // its depth shows something there. When none does, acting on the nearest match would act on a
