@@ -220,12 +220,13 @@ TEST(Presence, NamedObjectsOnTheTableAreFoundAndAbsentOnesRefusedOnEveryTask) {
   EXPECT_GE(tally.absent - tally.absent_found, 0.99 * tally.absent);
   EXPECT_GT(tally.absent, 0);
   // a shape named alone: every object's is found; one nothing has is refused unless the
-  // classifier's best shapes for something include it within the margins (2 of 126 passed on
-  // the default seeds, 2 of 420 on seeds 0-9, 4 of 840 on seeds 100-119, 26 of 4,200 on seeds
-  // 300-399)
+  // classifier's best shapes for something include it within the margins and its own geometry
+  // does not rule it out (mask_geometry.h): 0 of 126 passed on the default seeds, 0 of 420 on
+  // seeds 0-9, 1 of 840 on seeds 100-119, 6 of 4,200 on seeds 200-299, 17 and 8 of 4,200 on
+  // seeds 600-699 and 700-799 (before the geometry 2, 2, 4, 30, 40 and 17)
   EXPECT_GT(tally.shapes, 0);
   EXPECT_EQ(tally.shapes_refused, 0);
-  EXPECT_GE(tally.absent_shapes - tally.absent_shapes_found, 0.98 * tally.absent_shapes);
+  EXPECT_GE(tally.absent_shapes - tally.absent_shapes_found, 0.99 * tally.absent_shapes);
 }
 
 }  // namespace
