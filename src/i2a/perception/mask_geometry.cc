@@ -14,8 +14,8 @@ namespace {
 constexpr double kMetresPerPixel = 0.5 / 128;
 
 // the k-th Fourier coefficients of the outline's distance from `centre` as a function of the
-// angle, over the mean distance: the contour walked in order, each point weighing the angle it
-// spans
+// angle, over the mean distance: the contour walked in order, each step weighing the angle it
+// spans at its middle angle (whose powers give every harmonic's turn: one sine, not one per k)
 std::array<double, kTopHarmonic - 1> Harmonics(const std::vector<cv::Point>& contour,
                                                cv::Point2d centre) {
   std::array<std::complex<double>, kTopHarmonic - 1> sums{};
@@ -26,9 +26,10 @@ std::array<double, kTopHarmonic - 1> Harmonics(const std::vector<cv::Point>& con
                 b = cv::Point2d(contour[(i + 1) % n]) - centre;
     double ta = std::atan2(a.y, a.x), tb = std::atan2(b.y, b.x);
     double span = std::remainder(tb - ta, 2 * M_PI);
-    double r = (std::hypot(a.x, a.y) + std::hypot(b.x, b.y)) / 2, t = ta + span / 2;
+    double r = (std::hypot(a.x, a.y) + std::hypot(b.x, b.y)) / 2;
+    std::complex<double> turn = std::polar(1.0, -(ta + span / 2)), power = turn * turn;
     mean += r * span;
-    for (int k = 2; k <= kTopHarmonic; ++k) sums[k - 2] += r * span * std::polar(1.0, -k * t);
+    for (int k = 2; k <= kTopHarmonic; ++k, power *= turn) sums[k - 2] += r * span * power;
   }
   std::array<double, kTopHarmonic - 1> out{};
   if (std::abs(mean) < 1e-9) return out;

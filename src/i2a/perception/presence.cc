@@ -367,7 +367,9 @@ std::vector<Looks> Classify(const Retriever& retriever, const std::vector<Crop>&
       looks[i].kinds = Best(scores[i], kCandidateKinds);
       looks[i].kind_scores = std::move(scores[i]);
       looks[i].shape = ShapeOf(crops[i].mask, crops[i].frame_size.height / 128.0);
-      looks[i].geometry = ReadGeometry(crops[i].mask, crops[i].frame_size.height / 128.0);
+      if (!q.kinds.empty()) {
+        looks[i].geometry = ReadGeometry(crops[i].mask, crops[i].frame_size.height / 128.0);
+      }
       looks[i].layered = IsBase(v, looks[i].kinds[0]) ? HoldsSomething(crops[i], smallest)
                                                       : OnAnother(crops[i], smallest);
     }
