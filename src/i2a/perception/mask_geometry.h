@@ -54,8 +54,9 @@ int StrongestHarmonic(const MaskGeometry& g);
 
 // Whether an outline seen whole cannot be the kind's: it has a hole where the kind has none (a
 // ring is no round), or it shows under kCornerShare of the kind's strongest harmonic (a round or
-// a pentagon shows no hexagon's six corners; a ring none of a letter's). Objects seen whole show
-// 0.7 or more of their kind's (the catalogue's scenes), other kinds under 0.5.
+// a pentagon shows no hexagon's six corners; a ring none of a letter's). On seeds 200-299 the
+// objects seen whole show 0.65 or more of their own kind's, rings under 0.5 of every letter's,
+// rounds and pentagons under 0.3 of a hexagon's.
 inline constexpr double kCornerShare = 0.5;
 bool Contradicts(const MaskGeometry& seen, const MaskGeometry& kind);
 
