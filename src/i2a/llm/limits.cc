@@ -94,6 +94,8 @@ bool ActsOnTheWorld(const std::string& kind) {
 }
 
 const char* const kGoverned[] = {"up", "on", "ahead", "and", "to", "by", "over"};
+// verbs that say how a put lets go of its object: "put it in the bowl and leave it there"
+const char* const kLettingGo[] = {"leave", "release", "let"};
 
 // a verb that governs a verb the reader knows: "hurry up and put", "go put", "start by putting"
 bool Governs(const Tokens& t, size_t i) {
@@ -120,10 +122,20 @@ size_t FirstAction(const Tokens& t) {
   return i;
 }
 
-// a verb of the imperative in a verb's place that none of the frames placed, beside an action
-// it reads ("put it in the bowl, then paint it", "wash it and put it in the bowl"). Without an
-// action it reads, the verb is the action the reading took ("build the stack like this"); a verb
-// not in its base form describes ("{before} becomes {after}")
+// whether t[i] has an object: "eat it", "melt the heart", "paint {dragged_obj}" ("reach for
+// it" and "come back" have none)
+bool HasObject(const Tokens& t, size_t i) {
+  static const char* const kObjects[] = {"it", "them", "this", "that", "the", "a", "an",
+                                         "everything", "all", "each", "every"};
+  if (i + 1 >= t.size()) return false;
+  const Token& next = t[i + 1];
+  return next.IsPlaceholder() || IsWordOf(next, kObjects) || IsCatalogue(next);
+}
+
+// a verb of the imperative in a verb's place that none of the frames placed, acting on an
+// object, beside an action it reads ("put it in the bowl, then eat it", "melt it and put it in
+// the bowl"). Without an action it reads, the verb is the action the reading took ("build the
+// stack like this"); a verb not in its base form describes ("{before} becomes {after}")
 void RefuseUnknownActions(const Tokens& t, const Reading& reading) {
   if (FirstAction(t) == t.size()) return;
   for (size_t i = 0; i < t.size(); ++i) {
@@ -131,7 +143,8 @@ void RefuseUnknownActions(const Tokens& t, const Reading& reading) {
     if (!IsWord(x) || KnownWords().count(x.text) || !frames::VerbPosition(t, i)) continue;
     std::string verb = VerbOf(x);
     if (verb != x.text || !wordnet::BaseForm(x.text, Pos::kAdverb).empty()) continue;
-    if (!ActsOnTheWorld(wordnet::VerbKind(verb)) || Governs(t, i)) continue;
+    if (!ActsOnTheWorld(wordnet::VerbKind(verb)) || IsWordOf(x, kLettingGo)) continue;
+    if (!HasObject(t, i) || Governs(t, i)) continue;
     RefuseReading("it cannot " + x.Written() +
                       ": no action it has (put, rotate, rearrange, sweep ...) does that",
                   reading);
@@ -194,7 +207,9 @@ void RefuseLaterActions(const Tokens& t, const Reading& reading) {
   if (!OneAction(reading.family)) return;
   size_t said = MoveSaid(t, reading);
   for (size_t i = said == std::string::npos ? t.size() : said + 1; i < t.size(); ++i) {
-    if (!IsActionVerb(t, i) || InSubordinateClause(t, i)) continue;
+    if (!IsActionVerb(t, i) || InSubordinateClause(t, i) || OneOf(t[i].Written(), kLettingGo)) {
+      continue;
+    }
     if (reading.family == Family::kRotate && !IsWordOf(t[i], lexicon::kRotateVerbs) &&
         !NamesPlace(t, i)) {
       continue;
@@ -208,9 +223,9 @@ void RefuseLaterActions(const Tokens& t, const Reading& reading) {
 // ---- places it cannot put at ----
 
 // a place beside an object, not in or on it: "next to", "behind", "to the left of"
-const char* const kBeside[] = {"beside",  "near",   "nearby", "behind",     "under",
-                               "beneath", "below",  "above",  "underneath", "between",
-                               "outside", "across", "against", "away",      "along"};
+const char* const kBeside[] = {"beside",  "near",   "nearby",  "behind",     "under",
+                               "beneath", "below",  "above",   "underneath", "between",
+                               "outside", "across", "against", "along"};
 
 // the families that put an object into or onto another, whose target a relation would change
 bool PutsInto(Family f) {
@@ -255,8 +270,10 @@ void RefusePlaces(const Tokens& t, const Reading& reading) {
       RefuseReading("it puts an object into one place at a time", reading);
     }
     if (!IsWordOf(t[i], kIntoPlaces)) continue;
+    // "in a moment", "in a minute": when, not where
+    static const char* const kTimes[] = {"moment", "minute", "second", "sec", "jiffy", "while"};
     size_t k = PlaceHead(t, i);
-    if (k == t.size()) continue;
+    if (k == t.size() || IsWordOf(t[k], kTimes)) continue;
     size_t used = 0;
     std::optional<double> n = t[k].kind == Token::Kind::kNumber ? std::optional(t[k].number)
                                                                   : NumberInWords(t, k, &used);
