@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "i2a/llm/angles.h"
 #include "i2a/llm/families/frame_parts.h"
@@ -220,6 +221,44 @@ void RefuseLaterActions(const Tokens& t, const Reading& reading) {
   }
 }
 
+// whether a verb takes hold of an object, as the first verb of a pair does ("grab it and drop it
+// into the bowl"): one the put frame lists, or one whose senses (or their nearest hypernyms) are
+// a taking hold ("snatch" -> seize, "hoist" -> raise)
+bool TakesHold(const Token& verb) {
+  if (verb.written.empty()) return true;
+  static const char* const kHolds[] = {"take", "take hold of", "get", "get hold of", "seize",
+                                       "grab",  "grasp",        "lift", "raise",      "pick up",
+                                       "hold",  "catch",        "take up"};
+  std::string base = wordnet::BaseForm(verb.written, Pos::kVerb);
+  for (const wordnet::Sense& sense : wordnet::VerbSenses(base, 4, 1)) {
+    for (const std::vector<std::string>& level : sense.levels) {
+      for (const std::string& w : level) {
+        if (OneOf(w, kHolds)) return true;
+      }
+    }
+  }
+  return false;
+}
+
+// a verb pair whose first verb does something to the object before the put ("wash it and put it
+// in the bowl", "cut it and put it in the bowl"): a verb WordNet placed as a move by a far sense
+void RefuseFirstOfPairs(const Tokens& t, const Reading& reading) {
+  if (!OneAction(reading.family) || reading.family == Family::kRotate) return;
+  size_t said = MoveSaid(t, reading);
+  std::vector<size_t> verbs;
+  for (size_t i = 0; i < std::min(said, t.size()); ++i) {
+    if (IsActionVerb(t, i)) verbs.push_back(i);
+  }
+  for (size_t k = 0; k + 1 < verbs.size(); ++k) {
+    const Token& first = t[verbs[k]];
+    // "hurry up and put ...": a verb without an object is no pair's first
+    if (!HasObject(t, verbs[k]) || TakesHold(first)) continue;
+    RefuseReading("it cannot " + first.Written() + " an object: of a pair of actions on it, the "
+                  "first takes hold of it ('grab it and drop it in ...')",
+                  reading);
+  }
+}
+
 // ---- places it cannot put at ----
 
 // a place beside an object, not in or on it: "next to", "behind", "to the left of"
@@ -310,6 +349,7 @@ void RefuseWhatItCannotDo(const Tokens& t, const Reading& reading) {
   RefuseNegated(t, reading);
   RefuseUnknownActions(t, reading);
   RefuseLaterActions(t, reading);
+  RefuseFirstOfPairs(t, reading);
   RefuseRelations(t, reading);
   RefusePlaces(t, reading);
   RefuseRepetitions(t, reading);
