@@ -438,6 +438,10 @@ TEST(ReadByMeaning, RefusesWhatNoReadingOfTheRestCarriesOut) {
   EXPECT_EQ(ReadInstruction("Hurry up and put the red heart into the green bowl.", 0).family,
             Family::kPut);
   EXPECT_EQ(
+      ReadInstruction("Put the red heart into the green bowl; don't touch anything else.", 0)
+          .family,
+      Family::kPut);
+  EXPECT_EQ(
       ReadInstruction("Put the red heart on top of the green bowl when you get a chance.", 0)
           .family,
       Family::kPut);

@@ -60,6 +60,16 @@ bool IsSweepLimit(const Token& verb) {
          !IsWordOf(verb, lexicon::kRotateVerbs);
 }
 
+// whether the verb at t[k] is said of the other objects ("don't touch anything else", "without
+// moving the others"): the programs move only the objects they name
+bool AboutTheOthers(const Tokens& t, size_t k) {
+  static const char* const kOthers[] = {"else", "other", "others", "rest"};
+  for (size_t i = k + 1; i < t.size() && i <= k + 4 && t[i].kind != Token::Kind::kPunct; ++i) {
+    if (IsWordOf(t[i], kOthers)) return true;
+  }
+  return false;
+}
+
 // a negation of an action ("don't put", "never rotate", "without moving it"), of a description
 // ("the object that is not red") or of nothing said ("Don't!")
 void RefuseNegated(const Tokens& t, const Reading& reading) {
@@ -77,7 +87,7 @@ void RefuseNegated(const Tokens& t, const Reading& reading) {
     if (IsCatalogue(t[k])) {
       RefuseReading("it cannot find an object by what it is not (" + said + ")", reading);
     }
-    if (!verb || IsWordOf(t[k], kNegatedAsks)) continue;
+    if (!verb || IsWordOf(t[k], kNegatedAsks) || AboutTheOthers(t, k)) continue;
     RefuseReading("it is told not to " + t[k].text + " (" + said +
                       ") and does nothing it is told not to do",
                   reading);
