@@ -3,7 +3,14 @@
 // shows in the front views as a difference in height (MaskHeight), a colour word (lighter,
 // darker) from above as a difference in lightness (MaskColor), each pair's as a share of its
 // sum; the larger of the two says which the word is, and its sign which end of it.
+//
+// The examples are comparisons by a word the reader does not know, wherever they stand in a
+// sentence: "{a} is [more] kobar than {b}", "{b} is less kobar than {a}" (the pair reversed),
+// several joined by commas, "and" or semicolons, behind a lead-in ("Here's what kobar means:"),
+// and continued by pairs said after nothing but words that continue them ("same for {c} and
+// {d}, and for {e} and {f}", "so is {c} than {d}", "likewise {c} vs {d}").
 #include <algorithm>
+#include <optional>
 
 #include "i2a/llm/families/family_specs.h"
 #include "i2a/llm/families/readings.h"
@@ -30,51 +37,161 @@ std::vector<Example> Examples(const std::string& modality) {
            "novel_adj_and_noun"}};
 }
 
-const char* const kComparisonVerbs[] = {"is", "looks", "seems", "appears"};
+const char* const kComparisonVerbs[] = {"is", "s", "are", "looks", "seems", "appears"};
+// the words that lead in to, join or continue comparisons and say nothing else ("Here's what
+// kobar means:", "same for {c} and {d}", "and likewise for {e} vs {f}", "so is {c} than {d}")
+const char* const kComparisonWords[] = {
+    "same",    "for",      "and",      "likewise", "similarly", "so",     "is",      "are",
+    "too",     "also",     "ditto",    "again",    "as",        "with",   "the",     "goes",
+    "go",      "holds",    "hold",     "than",     "it",        "true",   "of",      "applies",
+    "apply",   "compared", "here",     "heres",    "what",      "means",  "mean",    "compare",
+    "look",    "see",      "example",  "examples", "instance",  "eg",     "note",    "that",
+    "since",   "because",  "given",    "now",      "ok",        "okay",   "well",    "first",
+    "second",  "third",    "finally",  "pair",     "pairs",     "this",   "these",   "shows",
+    "show",    "how",      "word",     "whats",    "learn",     "let",    "lets",    "me"};
+// what joins the two images of a continued pair: "same for {c} and {d}", "so is {c} than {d}"
+const char* const kPairJoiners[] = {"and", "than", "vs", "versus", "over"};
+// what may open what a sentence says after its comparisons: "..., so put the kobar {x} ..."
+const char* const kAfterComparisons[] = {"and", "so", "now", "then"};
 
-// the word of [from, to) when it is "{a} is [more] <word> than {b}", the word being none the
-// reader knows; "" otherwise
-std::string ComparisonWord(const Tokens& t, size_t from, size_t to) {
-  size_t w = from + 2;
-  if (w < to && t[w].Is("more")) ++w;
-  bool form = w + 3 == to && t[from].kind == Token::Kind::kPlaceholder &&
-              IsWordOf(t[from + 1], kComparisonVerbs) && t[w].kind == Token::Kind::kWord &&
-              t[w + 1].Is("than") && t[w + 2].kind == Token::Kind::kPlaceholder;
-  return form && !KnownWords().count(t[w].text) ? t[w].text : "";
+bool IsNewWord(const Token& x) { return x.kind == Token::Kind::kWord && !KnownWords().count(x.text); }
+
+// a comparison, or a pair that continues one, at [from, to) of a sentence: the word, and the
+// images compared, the one with more of the word first
+struct Compared {
+  size_t from, to;
+  std::string word;
+  std::pair<std::string, std::string> pair;
+  bool less;  // said as "{a} is less W than {b}": {b} has more of it
+};
+
+// "{a} is [more | less] W than {b}" at t[i], W being a word the reader does not know
+std::optional<Compared> ComparisonAt(const Tokens& t, size_t i, size_t end) {
+  if (i + 1 >= end || !t[i].IsPlaceholder() || !IsWordOf(t[i + 1], kComparisonVerbs)) {
+    return std::nullopt;
+  }
+  size_t w = i + 2;
+  bool less = w < end && t[w].Is("less");
+  if (w < end && (less || t[w].Is("more"))) ++w;
+  if (w + 2 >= end || !IsNewWord(t[w]) || !t[w + 1].Is("than") || !t[w + 2].IsPlaceholder()) {
+    return std::nullopt;
+  }
+  Compared c{i, w + 3, t[w].text, {t[i].text, t[w + 2].text}, less};
+  if (less) std::swap(c.pair.first, c.pair.second);
+  return c;
+}
+
+// "{c} and {d}" at t[i], continuing the comparison `last` in its direction
+std::optional<Compared> PairAt(const Tokens& t, size_t i, size_t end, const Compared& last) {
+  if (i + 2 >= end || !t[i].IsPlaceholder() || !IsWordOf(t[i + 1], kPairJoiners) ||
+      !t[i + 2].IsPlaceholder()) {
+    return std::nullopt;
+  }
+  Compared c{i, i + 3, last.word, {t[i].text, t[i + 2].text}, last.less};
+  if (c.less) std::swap(c.pair.first, c.pair.second);
+  return c;
+}
+
+// whether [from, to) says nothing but what leads in to, joins or continues comparisons by `word`
+bool OnlyComparisonWords(const Tokens& t, size_t from, size_t to, const std::string& word) {
+  for (size_t i = from; i < to; ++i) {
+    bool says_nothing = t[i].kind == Token::Kind::kPunct || t[i].Is(word.c_str()) ||
+                        IsWordOf(t[i], kComparisonWords);
+    if (!says_nothing) return false;
+  }
+  return true;
+}
+
+// the comparisons of the sentence [from, end) and the pairs that continue them ("same for {c}
+// and {d}", "so is {c} than {d}", "{c} than {d}"), each said after nothing but comparison words;
+// `last` is the comparison before the sentence, if any
+std::vector<Compared> SentenceComparisons(const Tokens& t, size_t from, size_t end,
+                                          std::optional<Compared> last) {
+  std::vector<Compared> out;
+  size_t gap = from;  // where the words since the last comparison or pair start
+  for (size_t i = from; i < end; ++i) {
+    std::optional<Compared> c = ComparisonAt(t, i, end);
+    if (!c && last && OnlyComparisonWords(t, gap, i, last->word)) c = PairAt(t, i, end, *last);
+    if (!c) continue;
+    out.push_back(*c);
+    last = c;
+    i = c->to - 1;
+    gap = c->to;
+  }
+  return out;
+}
+
+// what the sentence [from, next) says besides its comparisons `found`: each stretch between them
+// that says more than comparison words, without the joiners that open it
+Tokens BesidesComparisons(const Tokens& t, size_t from, size_t next,
+                          const std::vector<Compared>& found) {
+  Tokens out;
+  auto keep = [&](size_t a, size_t b) {
+    if (OnlyComparisonWords(t, a, b, found[0].word)) return;
+    while (a < b && (t[a].kind == Token::Kind::kPunct || IsWordOf(t[a], kAfterComparisons))) ++a;
+    out.insert(out.end(), t.begin() + a, t.begin() + b);
+  };
+  size_t at = from;
+  for (const Compared& c : found) {
+    keep(at, c.from);
+    at = c.to;
+  }
+  keep(at, next);
+  if (!out.empty() && !out.back().EndsSentence() && next > from && t[next - 1].EndsSentence()) {
+    out.push_back(t[next - 1]);
+  }
+  return out;
+}
+
+// whether the sentence [from, next) only leads in to the comparisons ("Here's what kobar means.")
+bool LeadsIn(const Tokens& t, size_t from, size_t next, const std::string& word) {
+  return Placeholders(t, from, next).empty() && OnlyComparisonWords(t, from, next, word) &&
+         std::any_of(t.begin() + from, t.begin() + next,
+                     [&](const Token& x) { return x.Is(word.c_str()); });
 }
 
 }  // namespace
 
-// takes the comparison sentences out of `t` into `*out`, and the word (with a "less" or "more"
-// before it, "less" setting `*less`) out of the sentences that use it
 Tokens TakeComparisons(const Tokens& t, Comparisons* out, bool* less) {
-  Tokens rest;
+  Tokens kept;
+  std::optional<Compared> last;
   for (size_t from = 0; from < t.size();) {
     size_t end = SentenceEnd(t, from), next = std::min(end + 1, t.size());
-    std::string word = ComparisonWord(t, from, end);
-    if (word.empty()) {
-      rest.insert(rest.end(), t.begin() + from, t.begin() + next);
-    } else if (!out->word.empty() && word != out->word) {
-      CannotRead("its examples compare by two words, '" + out->word + "' and '" + word + "'");
+    std::vector<Compared> found = SentenceComparisons(t, from, end, last);
+    for (const Compared& c : found) {
+      if (!out->word.empty() && c.word != out->word) {
+        CannotRead("its examples compare by two words, '" + out->word + "' and '" + c.word + "'");
+      }
+      out->word = c.word;
+      out->pairs.push_back(c.pair);
+    }
+    if (found.empty()) {
+      kept.insert(kept.end(), t.begin() + from, t.begin() + next);
     } else {
-      out->word = word;
-      out->pairs.push_back({t[from].text, t[end - 1].text});
+      Tokens besides = BesidesComparisons(t, from, next, found);
+      kept.insert(kept.end(), besides.begin(), besides.end());
+      last = found.back();
     }
     from = next;
   }
   if (out->word.empty()) return t;
   Tokens used;
   bool uses = false;
-  for (const Token& x : rest) {
-    if (!x.Is(out->word.c_str())) {
-      used.push_back(x);
-      continue;
+  for (size_t from = 0; from < kept.size();) {
+    size_t next = std::min(SentenceEnd(kept, from) + 1, kept.size());
+    for (size_t i = LeadsIn(kept, from, next, out->word) ? next : from; i < next; ++i) {
+      const Token& x = kept[i];
+      if (!x.Is(out->word.c_str())) {
+        used.push_back(x);
+        continue;
+      }
+      uses = true;
+      if (!used.empty() && (used.back().Is("less") || used.back().Is("more"))) {
+        *less = used.back().Is("less");
+        used.pop_back();
+      }
     }
-    uses = true;
-    if (!used.empty() && (used.back().Is("less") || used.back().Is("more"))) {
-      *less = used.back().Is("less");
-      used.pop_back();
-    }
+    from = next;
   }
   if (!uses) CannotRead("its examples show what '" + out->word + "' means, but it does not use it");
   return used;

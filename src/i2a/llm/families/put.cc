@@ -1,7 +1,6 @@
 // put (01, and 07's made-up nouns): an object into a base. put.py finds both by queries, the base
 // first so that the object to move is another one; put_pointing.py takes them from the clicks.
 #include <algorithm>
-#include <map>
 #include <optional>
 
 #include "i2a/llm/families/family_specs.h"
@@ -123,41 +122,7 @@ bool Claims(const Cues& c) { return c.put.has_value(); }
 
 Reading Read(const Cues& c) { return ReadPut(c.t, *c.put, c.clicks); }
 
-// whether [from, to) is "This is a <word> <what it is>", the word being none the reader knows
-bool Defines(const Tokens& t, size_t from, size_t to) {
-  return to >= from + 5 && t[from].Is("this") && t[from + 1].Is("is") &&
-         (t[from + 2].Is("a") || t[from + 2].Is("an")) && t[from + 3].kind == Token::Kind::kWord &&
-         !KnownWords().count(t[from + 3].text);
-}
-
 }  // namespace
-
-// "This is a dax {dragged_obj_1}." defines "dax" as what follows it (an image, or words: "This
-// is a dax letter A."). The definitions are taken out and each later use of a defined word
-// becomes what it stands for, so "Put a dax into a wug." reads as a put of those two objects.
-Tokens ApplyDefinitions(const Tokens& t) {
-  std::map<std::string, Tokens> defined;
-  Tokens rest;
-  for (size_t from = 0; from < t.size();) {
-    size_t end = SentenceEnd(t, from), next = std::min(end + 1, t.size());
-    if (Defines(t, from, end)) {
-      defined[t[from + 3].text] = Tokens(t.begin() + from + 4, t.begin() + end);
-    } else {
-      rest.insert(rest.end(), t.begin() + from, t.begin() + next);
-    }
-    from = next;
-  }
-  Tokens out;
-  for (const Token& x : rest) {
-    auto it = x.kind == Token::Kind::kWord ? defined.find(x.text) : defined.end();
-    if (it == defined.end()) {
-      out.push_back(x);
-    } else {
-      out.insert(out.end(), it->second.begin(), it->second.end());
-    }
-  }
-  return out;
-}
 
 // ---- the put frame: its verbs, and a put said again as put's sentence (or, into two places
 // or back, put_in_order's) ----

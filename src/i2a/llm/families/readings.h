@@ -2,7 +2,7 @@
 // (instruction.cc) finds where the instruction's action words stand (Cues); each family's file
 // says whether those cues ask for it (FamilySpec::claims) and reads the instruction when they do
 // (FamilySpec::read). Also the parts of the readings that instruction.cc applies around them:
-// words the instruction defines (07, put.cc) and comparisons by made-up adjectives (06,
+// words the instruction defines (07, definitions.cc) and comparisons by made-up adjectives (06,
 // novel_adj.cc).
 //
 //   llm::Tokens t = llm::Tokenize("Rotate the {dragged_obj} 90 degrees.");
@@ -44,18 +44,22 @@ std::optional<std::pair<size_t, Family>> SameAttribute(const Tokens& t);
 // throws WriteFailure unless a sequence shows at least two frames (families.cc)
 void CheckFrames(const std::vector<std::string>& frames);
 
-// "This is a dax {dragged_obj_1}." defines "dax" as what follows it; the definitions taken out,
-// and each later use of a defined word made what it stands for (put.cc)
+// a word the reader does not know, given to an image or a description and used later
+// ("This is a dax {dragged_obj_1}.", "{base_obj} is called a wug", "we call {x} a zup and {y} a
+// wug", "a dax is a square"): the definitions taken out, and each later use of a defined word
+// made what it stands for (definitions.cc)
 Tokens ApplyDefinitions(const Tokens& t);
 
-// what "{a} is kobar than {b}." sentences show: the word, and the pairs of images compared
-// (novel_adj.cc)
+// what comparisons by a made-up word show ("{a} is kobar than {b}", "{c} is less kobar than
+// {d}", "same for {e} and {f}"): the word, and the pairs of images compared, the one with more
+// of the word first (novel_adj.cc)
 struct Comparisons {
   std::string word;
   std::vector<std::pair<std::string, std::string>> pairs;
 };
-// takes the comparison sentences out of `t` into `*out`, and the word (with a "less" or "more"
-// before it, "less" setting `*less`) out of the sentences that use it
+// takes the comparisons (wherever they stand in a sentence, with their lead-ins and
+// continuations) out of `t` into `*out`, and the word (with a "less" or "more" before it, "less"
+// setting `*less`) out of the sentences that use it
 Tokens TakeComparisons(const Tokens& t, Comparisons* out, bool* less);
 // throws WriteFailure for "{a} is kobar than {b}" said of no two images
 void RefuseUnknownComparisons(const Tokens& t);
