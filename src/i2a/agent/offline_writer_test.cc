@@ -1040,6 +1040,38 @@ const Row kCarriedOut[] = {
      3},
     {"nouns_want", "novel_noun",
      Nouns("I want you to move the <<novel_name_dragged_obj>> to the <<novel_name_base_obj>>.")},
+    // 07's nouns defined in other words: named or called, after a colon, by "we call", word
+    // first, joined by "and" or commas; in words, a description given the word
+    {"nouns_called_named", "novel_noun",
+     "{dragged_obj_1} is named a <<novel_name_dragged_obj>>, and {base_obj} is called a "
+     "<<novel_name_base_obj>>. Put the <<novel_name_dragged_obj>> into the "
+     "<<novel_name_base_obj>>."},
+    {"nouns_here_colon", "novel_noun",
+     "Here is a <<novel_name_base_obj>>: {base_obj}. Here is a <<novel_name_dragged_obj>>: "
+     "{dragged_obj_1}. Move the <<novel_name_dragged_obj>> onto the <<novel_name_base_obj>>.",
+     "multi", 2},
+    {"nouns_lets_call", "novel_noun",
+     "Let's call {base_obj} a <<novel_name_base_obj>> and {dragged_obj_1} a "
+     "<<novel_name_dragged_obj>>. Now drop the <<novel_name_dragged_obj>> in the "
+     "<<novel_name_base_obj>>.",
+     "multi", 3},
+    {"nouns_word_first", "novel_noun",
+     "The <<novel_name_dragged_obj>> is {dragged_obj_1} and the <<novel_name_base_obj>> is "
+     "{base_obj}; place the <<novel_name_dragged_obj>> inside the <<novel_name_base_obj>>."},
+    {"nouns_known_as", "novel_noun",
+     "{dragged_obj_1} is known as a <<novel_name_dragged_obj>>, {base_obj} as a "
+     "<<novel_name_base_obj>>. The <<novel_name_dragged_obj>> goes into the "
+     "<<novel_name_base_obj>>.",
+     "multi", 2},
+    {"nouns_text_word_first", "novel_noun",
+     "A <<novel_name_dragged_obj>> is a <<dragged_obj_1>> and a <<novel_name_base_obj>> is a "
+     "<<base_obj>>. Put the <<novel_name_dragged_obj>> on the <<novel_name_base_obj>>.",
+     "text"},
+    {"nouns_text_called", "novel_noun",
+     "The <<dragged_obj_1>> is called a <<novel_name_dragged_obj>>, and the <<base_obj>> is "
+     "called a <<novel_name_base_obj>>. Drop the <<novel_name_dragged_obj>> into the "
+     "<<novel_name_base_obj>>.",
+     "text", 3},
     // 06 put, by an adjective the examples show
     {"adjective_verb_pair", "novel_adj",
      Compared("Grab the <<adv>><<novel_adj>> {dragged_obj} and drop it into the {base_obj}.")},
@@ -1065,6 +1097,52 @@ const Row kCarriedOut[] = {
     {"adjective_want", "novel_adj",
      Compared("I want you to put the <<adv>><<novel_adj>> {dragged_obj} into the {base_obj}."),
      "multi", 4},
+    // 06's comparisons in other words: several in a sentence, "less ... than" reversing the
+    // pair, lead-ins, pairs that continue them, the comparisons inside the put's sentence
+    {"adjective_as_is", "novel_adj",
+     "{demo_blicker_obj_1} is <<novel_adj>> than {demo_less_blicker_obj_1}, as is "
+     "{demo_blicker_obj_2} than {demo_less_blicker_obj_2}, and {demo_blicker_obj_3} than "
+     "{demo_less_blicker_obj_3}. Put the <<adv>><<novel_adj>> {dragged_obj} into the {base_obj}."},
+    {"adjective_less_likewise", "novel_adj",
+     "{demo_less_blicker_obj_1} is less <<novel_adj>> than {demo_blicker_obj_1}; "
+     "{demo_less_blicker_obj_2} is less <<novel_adj>> than {demo_blicker_obj_2}; likewise "
+     "{demo_less_blicker_obj_3} and {demo_blicker_obj_3}. Place the <<adv>><<novel_adj>> "
+     "{dragged_obj} in the {base_obj}.",
+     "multi", 4},
+    {"adjective_lead_in", "novel_adj",
+     "Let me show you what <<novel_adj>> means. {demo_blicker_obj_1} is <<novel_adj>> than "
+     "{demo_less_blicker_obj_1}. The same goes for {demo_blicker_obj_2} vs "
+     "{demo_less_blicker_obj_2} and {demo_blicker_obj_3} vs {demo_less_blicker_obj_3}. Move the "
+     "<<adv>><<novel_adj>> {dragged_obj} onto the {base_obj}.",
+     "multi", 2},
+    {"adjective_in_the_put", "novel_adj",
+     "Since {demo_blicker_obj_1} is <<novel_adj>> than {demo_less_blicker_obj_1}, "
+     "{demo_blicker_obj_2} than {demo_less_blicker_obj_2} and {demo_blicker_obj_3} than "
+     "{demo_less_blicker_obj_3}, put the <<adv>><<novel_adj>> {dragged_obj} into the {base_obj}.",
+     "multi", 3},
+    // 08: nouns and comparisons both in other words
+    {"adjective_nouns_called", "novel_adj_and_noun",
+     "{dragged_obj} is called a <<novel_name_dragged_obj>> and {base_obj} a "
+     "<<novel_name_base_obj>>. {demo_blicker_obj_1} is <<novel_adj>> than "
+     "{demo_less_blicker_obj_1}, {demo_blicker_obj_2} is <<novel_adj>> than "
+     "{demo_less_blicker_obj_2}, {demo_blicker_obj_3} is <<novel_adj>> than "
+     "{demo_less_blicker_obj_3}. Put the <<adv>><<novel_adj>> <<novel_name_dragged_obj>> into the "
+     "<<novel_name_base_obj>>.",
+     "multi", 1, "L4"},
+    {"adjective_nouns_so_is", "novel_adj_and_noun",
+     "The <<novel_name_base_obj>> is {base_obj}, the <<novel_name_dragged_obj>> is {dragged_obj}. "
+     "Compare: {demo_blicker_obj_1} is more <<novel_adj>> than {demo_less_blicker_obj_1}; so is "
+     "{demo_blicker_obj_2} than {demo_less_blicker_obj_2}; so is {demo_blicker_obj_3} than "
+     "{demo_less_blicker_obj_3}. Could you put the <<adv>><<novel_adj>> <<novel_name_dragged_obj>> "
+     "on the <<novel_name_base_obj>>?",
+     "multi", 2, "L4"},
+    {"adjective_nouns_we_call_less", "novel_adj_and_noun",
+     "We call {base_obj} a <<novel_name_base_obj>> and {dragged_obj} a "
+     "<<novel_name_dragged_obj>>. {demo_less_blicker_obj_1} is less <<novel_adj>> than "
+     "{demo_blicker_obj_1}, same for {demo_less_blicker_obj_2} and {demo_blicker_obj_2}, and for "
+     "{demo_less_blicker_obj_3} and {demo_blicker_obj_3}. The <<adv>><<novel_adj>> "
+     "<<novel_name_dragged_obj>> should go into the <<novel_name_base_obj>>.",
+     "multi", 3, "L4"},
     // corrections: the instruction after the correction is carried out
     {"correct_oops", "visual_manipulation",
      "Put the {base_obj} into the {dragged_obj}. Oops, I meant the other way: put the "

@@ -1,6 +1,8 @@
 // The family table and its program templates: every Family is in the table, in enum order, with
 // templates that exist, and every template file parses by the interpreter's own parser once its
-// <<slots>> are filled with values of the kinds the offline writer fills them with.
+// <<slots>> are filled with values of the kinds the offline writer fills them with. Also the
+// readings applied around the families': definitions of made-up nouns and comparisons by a
+// made-up adjective.
 #include "i2a/llm/families/families.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +14,7 @@
 #include "i2a/core/error.h"
 #include "i2a/llm/examples.h"
 #include "i2a/llm/families/frame_parts.h"
+#include "i2a/llm/families/readings.h"
 #include "i2a/llm/frames.h"
 #include "i2a/script/error.h"
 #include "i2a/script/outline.h"
@@ -209,6 +212,111 @@ TEST(FrameParts, EachFamilysPartReadsItsFramesPhrasing) {
     EXPECT_TRUE(said.by_its_part) << text;
     EXPECT_EQ(said.reading, reading) << text;
   }
+}
+
+// the instruction with its definitions taken out and their words made what they stand for
+std::string Defined(const std::string& text) {
+  Tokens t = internal::ApplyDefinitions(Tokenize(text));
+  return Join(t, 0, t.size());
+}
+
+TEST(Definitions, AreReadInTheWaysPeopleSayThem) {
+  const std::string put = "put the {dragged_obj_1} into the {base_obj}.";
+  for (const char* text : {
+           "This is a dax {dragged_obj_1}. This is a wug {base_obj}. Put the dax into the wug.",
+           "This is a wug: {base_obj}. And this one is a dax: {dragged_obj_1}. Put the dax into "
+           "the wug.",
+           "Here's a dax: {dragged_obj_1}, and here is the wug {base_obj}. Put the dax into the "
+           "wug.",
+           "{dragged_obj_1} is called a dax and {base_obj} is named a wug. Put the dax into the "
+           "wug.",
+           "{dragged_obj_1} is known as a dax, {base_obj} is a wug. Put the dax into the wug.",
+           "We call {dragged_obj_1} a dax and {base_obj} a wug. Put the dax into the wug.",
+           "Let's call {base_obj} the wug; call {dragged_obj_1} a dax. Put the dax into the wug.",
+           "The dax is {dragged_obj_1}, and a wug is {base_obj}. Put the dax into the wug.",
+           "Names: dax means {dragged_obj_1} and wug means {base_obj}. Put the dax into the wug.",
+       }) {
+    EXPECT_EQ(Defined(text), put) << text;
+  }
+}
+
+TEST(Definitions, GiveAWordToADescriptionThatMayHoldAnd) {
+  EXPECT_EQ(Defined("A dax is a red and yellow stripe heart, and a wug is an L-shaped block. "
+                    "Put the dax into the wug."),
+            "put the red and yellow stripe heart into the l shaped block.");
+  EXPECT_EQ(Defined("the diamond is a zup. the pallet is a blicket. put the zup in the blicket"),
+            "put the diamond in the pallet");
+}
+
+TEST(Definitions, AreOnlyOfUnknownWordsUsedLater) {
+  // the word is one the reader knows: a statement about the object, kept as it is
+  EXPECT_EQ(Defined("{base_obj} is a bowl. Put the {dragged_obj} into the bowl."),
+            "{base_obj} is a bowl. put the {dragged_obj} into the bowl.");
+  // a made-up word never used again defines nothing
+  EXPECT_EQ(Defined("This is a dax {dragged_obj}. Put the {dragged_obj} into the {base_obj}."),
+            "this is a dax {dragged_obj}. put the {dragged_obj} into the {base_obj}.");
+  EXPECT_EQ(Defined("Put the dax into the {base_obj}. {dragged_obj} is called a dax."),
+            "put the dax into the {base_obj}. {dragged_obj} is called a dax.");
+  // what a word is given to must be an object's image or a description of one
+  EXPECT_EQ(Defined("The dax is over there. Put the dax into the {base_obj}."),
+            "the dax is over there. put the dax into the {base_obj}.");
+  EXPECT_EQ(Defined("{scene} is a dax. Put the dax into the {base_obj}."),
+            "{scene} is a dax. put the dax into the {base_obj}.");
+}
+
+struct Taken {
+  std::string rest;
+  internal::Comparisons compared;
+  bool less = false;
+};
+
+Taken TakeComparisons(const std::string& text) {
+  Taken out;
+  Tokens t = internal::TakeComparisons(Tokenize(text), &out.compared, &out.less);
+  out.rest = Join(t, 0, t.size());
+  return out;
+}
+
+using Pairs = std::vector<std::pair<std::string, std::string>>;
+
+TEST(Comparisons, AreTakenWhereverTheyStand) {
+  const Pairs three = {{"a", "b"}, {"c", "d"}, {"e", "f"}};
+  for (const char* text : {
+           "{a} is kobar than {b}, {c} is kobar than {d} and {e} is kobar than {f}. Put the "
+           "kobar {x} into {y}.",
+           "Compare: {a} is kobar than {b}; {c} is more kobar than {d}; {e} looks kobar than "
+           "{f}. Put the kobar {x} into {y}.",
+           "Here's what kobar means. {a} is kobar than {b}. same for {c} and {d}, and for {e} "
+           "and {f}. Put the kobar {x} into {y}.",
+           "Here is what kobar means: {a} is kobar than {b}, so is {c} than {d}; likewise {e} vs "
+           "{f}. Put the kobar {x} into {y}.",
+           "Since {a} is kobar than {b}, {c} than {d} and {e} than {f}, put the kobar {x} into "
+           "{y}.",
+       }) {
+    Taken taken = TakeComparisons(text);
+    EXPECT_EQ(taken.compared.word, "kobar") << text;
+    EXPECT_EQ(taken.compared.pairs, three) << text;
+    EXPECT_EQ(taken.rest, "put the {x} into {y}.") << text;
+    EXPECT_FALSE(taken.less) << text;
+  }
+}
+
+TEST(Comparisons, LessReversesThePairAndItsContinuations) {
+  Taken taken = TakeComparisons(
+      "{b} is less kobar than {a}. The same goes for {d} and {c}. {e} is kobar than {f}. Put the "
+      "less kobar {x} into {y}.");
+  EXPECT_EQ(taken.compared.pairs, (Pairs{{"a", "b"}, {"c", "d"}, {"e", "f"}}));
+  EXPECT_TRUE(taken.less);
+  EXPECT_EQ(taken.rest, "put the {x} into {y}.");
+}
+
+TEST(Comparisons, APairIsAContinuationOnlyAfterWordsThatContinue) {
+  Taken taken =
+      TakeComparisons("{a} is kobar than {b}. Put the kobar {x} into {y}, then stack {c} and {d}.");
+  EXPECT_EQ(taken.compared.pairs, (Pairs{{"a", "b"}}));
+  EXPECT_EQ(taken.rest, "put the {x} into {y}, then stack {c} and {d}.");
+  // and none before a comparison
+  EXPECT_TRUE(TakeComparisons("same for {c} and {d}. Put {x} into {y}.").compared.pairs.empty());
 }
 
 TEST(FrameParts, ARotationWithoutAnAngleAsksHowFar) {

@@ -37,8 +37,6 @@ constexpr const char* kCallers[] = {"we", "lets", "i", "ill", "well", "you", "id
 // what joins two definitions
 constexpr const char* kJoiners[] = {"and", "also", "while", "whereas"};
 
-bool IsNewWord(const Token& x) { return x.kind == Token::Kind::kWord && !KnownWords().count(x.text); }
-
 // what a word may be defined as, from [from, to): one object image, or words that describe an
 // object (catalogue words and the few that join them); an article before either is left out
 std::optional<Tokens> Meaning(const Tokens& t, size_t from, size_t to) {
@@ -54,6 +52,15 @@ std::optional<Tokens> Meaning(const Tokens& t, size_t from, size_t to) {
   }
   if (!named) return std::nullopt;
   return Tokens(t.begin() + from, t.begin() + to);
+}
+
+// "is", or the "s" of "{x}'s"
+bool IsCopula(const Token& x) { return x.Is("is") || x.Is("s"); }
+
+// where "[a] W", the word last in [from, to), starts: at its article, if it has one
+size_t LastWordPhrase(const Tokens& t, size_t from, size_t to) {
+  size_t word = to - 1;
+  return word > from && IsWordOf(t[word - 1], kArticles) ? word - 1 : word;
 }
 
 std::optional<Definition> Defined(const Tokens& t, size_t word, size_t from, size_t to) {
@@ -72,7 +79,7 @@ std::optional<Definition> PointedAt(const Tokens& t, size_t from, size_t to) {
     if (i >= to || !IsWordOf(t[i], kPointers)) return std::nullopt;
     ++i;
     if (i < to && t[i].Is("one")) ++i;
-    if (i >= to || !(t[i].Is("is") || t[i].Is("s"))) return std::nullopt;
+    if (i >= to || !IsCopula(t[i])) return std::nullopt;
     ++i;
   }
   if (i < to && IsWordOf(t[i], kArticles)) ++i;
@@ -85,12 +92,11 @@ std::optional<Definition> PointedAt(const Tokens& t, size_t from, size_t to) {
 // "X is [called | named | known as] [a] W", the word last
 std::optional<Definition> NamedLast(const Tokens& t, size_t from, size_t to) {
   if (to < from + 3) return std::nullopt;
-  size_t word = to - 1, end = word;
-  if (IsWordOf(t[end - 1], kArticles)) --end;
-  if (end > from && t[end - 1].Is("as") && end - 1 > from && t[end - 2].Is("known")) end -= 2;
+  size_t end = LastWordPhrase(t, from, to);
+  if (end > from + 1 && t[end - 1].Is("as") && t[end - 2].Is("known")) end -= 2;
   if (end > from && (t[end - 1].Is("called") || t[end - 1].Is("named"))) --end;
-  if (end <= from + 1 || !(t[end - 1].Is("is") || t[end - 1].Is("s"))) return std::nullopt;
-  return Defined(t, word, from, end - 1);
+  if (end <= from + 1 || !IsCopula(t[end - 1])) return std::nullopt;
+  return Defined(t, to - 1, from, end - 1);
 }
 
 // "[we | let's] call X [a] W", "name X the W"
@@ -100,9 +106,7 @@ std::optional<Definition> CalledBy(const Tokens& t, size_t from, size_t to) {
   if (i < to && (t[i].Is("will") || t[i].Is("shall"))) ++i;
   if (i >= to || !(t[i].Is("call") || t[i].Is("name"))) return std::nullopt;
   if (to < i + 3) return std::nullopt;
-  size_t word = to - 1, end = word;
-  if (IsWordOf(t[end - 1], kArticles)) --end;
-  return Defined(t, word, i + 1, end);
+  return Defined(t, to - 1, i + 1, LastWordPhrase(t, i + 1, to));
 }
 
 // "[a | the] W is [a] X", "W means X", "the W is {x}"
@@ -111,16 +115,17 @@ std::optional<Definition> WordFirst(const Tokens& t, size_t from, size_t to) {
   if (i < to && IsWordOf(t[i], kArticles)) ++i;
   size_t word = i++;
   if (i >= to) return std::nullopt;
-  if (!(t[i].Is("is") || t[i].Is("s") || t[i].Is("means"))) return std::nullopt;
+  if (!IsCopula(t[i]) && !t[i].Is("means")) return std::nullopt;
   return Defined(t, word, i + 1, to);
 }
 
-// "X [a] W" after another definition, its verb left out: "we call {x} a zup and {y} a wug"
+// "X [as] [a] W" after another definition, its verb left out: "we call {x} a zup and {y} a
+// wug", "{x} is known as a zup, {y} as a wug"
 std::optional<Definition> VerbLeftOut(const Tokens& t, size_t from, size_t to) {
   if (to < from + 2) return std::nullopt;
-  size_t word = to - 1, end = word;
-  if (IsWordOf(t[end - 1], kArticles)) --end;
-  return Defined(t, word, from, end);
+  size_t end = LastWordPhrase(t, from, to);
+  if (end > from + 1 && t[end - 1].Is("as")) --end;
+  return Defined(t, to - 1, from, end);
 }
 
 // the definition [from, to) is; `after` says whether another one comes before it in its sentence
@@ -159,7 +164,8 @@ bool Definitions(const Tokens& t, size_t from, size_t to, bool after,
 
 // whether `word` is written in [from, to)
 bool Uses(const Tokens& t, const std::string& word, size_t from, size_t to) {
-  return std::any_of(t.begin() + from, t.begin() + to, [&](const Token& x) { return x.Is(word.c_str()); });
+  return std::any_of(t.begin() + from, t.begin() + to,
+                     [&](const Token& x) { return x.Is(word.c_str()); });
 }
 
 // the definitions of the sentence [from, end), each of a word used after it; a lead-in before
@@ -180,6 +186,10 @@ std::vector<Definition> SentenceDefinitions(const Tokens& t, size_t from, size_t
 }
 
 }  // namespace
+
+bool IsNewWord(const Token& x) {
+  return x.kind == Token::Kind::kWord && !KnownWords().count(x.text);
+}
 
 Tokens ApplyDefinitions(const Tokens& t) {
   std::map<std::string, Tokens> defined;

@@ -41,20 +41,18 @@ const char* const kComparisonVerbs[] = {"is", "s", "are", "looks", "seems", "app
 // the words that lead in to, join or continue comparisons and say nothing else ("Here's what
 // kobar means:", "same for {c} and {d}", "and likewise for {e} vs {f}", "so is {c} than {d}")
 const char* const kComparisonWords[] = {
-    "same",    "for",      "and",      "likewise", "similarly", "so",     "is",      "are",
-    "too",     "also",     "ditto",    "again",    "as",        "with",   "the",     "goes",
-    "go",      "holds",    "hold",     "than",     "it",        "true",   "of",      "applies",
-    "apply",   "compared", "here",     "heres",    "what",      "means",  "mean",    "compare",
-    "look",    "see",      "example",  "examples", "instance",  "eg",     "note",    "that",
-    "since",   "because",  "given",    "now",      "ok",        "okay",   "well",    "first",
-    "second",  "third",    "finally",  "pair",     "pairs",     "this",   "these",   "shows",
-    "show",    "how",      "word",     "whats",    "learn",     "let",    "lets",    "me"};
+    "same",   "for",      "and",     "likewise", "similarly", "so",    "is",    "are",
+    "too",    "also",     "ditto",   "again",    "as",        "with",  "the",   "goes",
+    "go",     "holds",    "hold",    "than",     "it",        "true",  "of",    "applies",
+    "apply",  "compared", "here",    "heres",    "what",      "means", "mean",  "compare",
+    "look",   "see",      "example", "examples", "instance",  "eg",    "note",  "that",
+    "since",  "because",  "given",   "now",      "ok",        "okay",  "well",  "first",
+    "second", "third",    "finally", "pair",     "pairs",     "this",  "these", "shows",
+    "show",   "how",      "word",    "whats",    "learn",     "let",   "lets",  "me"};
 // what joins the two images of a continued pair: "same for {c} and {d}", "so is {c} than {d}"
 const char* const kPairJoiners[] = {"and", "than", "vs", "versus", "over"};
 // what may open what a sentence says after its comparisons: "..., so put the kobar {x} ..."
 const char* const kAfterComparisons[] = {"and", "so", "now", "then"};
-
-bool IsNewWord(const Token& x) { return x.kind == Token::Kind::kWord && !KnownWords().count(x.text); }
 
 // a comparison, or a pair that continues one, at [from, to) of a sentence: the word, and the
 // images compared, the one with more of the word first

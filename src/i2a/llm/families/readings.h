@@ -44,6 +44,10 @@ std::optional<std::pair<size_t, Family>> SameAttribute(const Tokens& t);
 // throws WriteFailure unless a sequence shows at least two frames (families.cc)
 void CheckFrames(const std::vector<std::string>& frames);
 
+// whether `x` is a word the reader does not know, which an instruction may define or compare
+// by ("dax", "kobar") (definitions.cc)
+bool IsNewWord(const Token& x);
+
 // a word the reader does not know, given to an image or a description and used later
 // ("This is a dax {dragged_obj_1}.", "{base_obj} is called a wug", "we call {x} a zup and {y} a
 // wug", "a dax is a square"): the definitions taken out, and each later use of a defined word
