@@ -316,6 +316,37 @@ TEST(ReadInstruction, AMadeUpAdjectiveIsWhatItsComparisonsShow) {
             "an image");
 }
 
+TEST(ReadInstruction, DefinitionsAndComparisonsInOtherWordsAreReadByMeaning) {
+  Reading r = ReadInstruction(
+      "We call {dragged_obj} a dax and {base_obj} a wug. Here's what daxer means: {b1} is less "
+      "daxer than {a1}, same for {b2} and {a2}. Grab the daxer dax and drop it in the wug.",
+      0);
+  EXPECT_EQ(r.family, Family::kNovelAdj);
+  EXPECT_EQ(Object(r, "dragged_obj").text, "dragged_obj");
+  EXPECT_EQ(Object(r, "base_obj").text, "base_obj");
+  ASSERT_EQ(r.demos.size(), 2u);
+  EXPECT_EQ(r.demos[0], (std::pair<std::string, std::string>{"a1", "b1"}));
+  EXPECT_EQ(r.demos[1], (std::pair<std::string, std::string>{"a2", "b2"}));
+  EXPECT_FALSE(r.less);
+  // a known word is no definition: "the bowl" stays a description
+  Reading known = ReadInstruction("{base_obj} is a bowl. Put the {dragged_obj} into the bowl.", 0);
+  EXPECT_EQ(Object(known, "base_obj").kind, ObjectRef::Kind::kText);
+}
+
+TEST(ReadInstruction, ComparisonsItCannotReadAreRefused) {
+  const std::string refused =
+      "planner: cannot read instruction: it compares objects by 'kobar', a word it does not "
+      "know, and no example images show what it means";
+  for (const char* text : {
+           "{a} is as kobar as {b}. Put the kobar {dragged_obj} into the {base_obj}.",
+           "{a} is kobar compared to {b}. Put the kobar {dragged_obj} into the {base_obj}.",
+           "{a} and {c} are kobar than {b} and {d}. Put the kobar {dragged_obj} into the "
+           "{base_obj}.",
+       }) {
+    EXPECT_EQ(FailureOf(text), refused) << text;
+  }
+}
+
 TEST(ReadInstruction, WhatItCannotReadItSaysAndNeverGuesses) {
   EXPECT_EQ(FailureOf("Make me a sandwich."),
             "planner: cannot read instruction: no action it knows (put, rotate, rearrange, ...) "

@@ -37,7 +37,7 @@ std::vector<Example> Examples(const std::string& modality) {
            "novel_adj_and_noun"}};
 }
 
-const char* const kComparisonVerbs[] = {"is", "s", "are", "looks", "seems", "appears"};
+const char* const kComparisonVerbs[] = {"is", "s", "looks", "seems", "appears"};
 // the words that lead in to, join or continue comparisons and say nothing else ("Here's what
 // kobar means:", "same for {c} and {d}", "and likewise for {e} vs {f}", "so is {c} than {d}")
 const char* const kComparisonWords[] = {
@@ -195,12 +195,28 @@ Tokens TakeComparisons(const Tokens& t, Comparisons* out, bool* less) {
   return used;
 }
 
+namespace {
+
+// whether t[i] is a word the reader does not know said as a comparison: "is [more | less] W
+// than", "are W than", "is W compared to", "as W as"
+bool ComparesBy(const Tokens& t, size_t i) {
+  if (i == 0 || i + 1 >= t.size() || !IsNewWord(t[i])) return false;
+  if (t[i - 1].Is("as") && t[i + 1].Is("as")) return true;
+  size_t verb = i - 1;
+  if (verb > 0 && (t[verb].Is("more") || t[verb].Is("less"))) --verb;
+  return (IsWordOf(t[verb], kComparisonVerbs) || t[verb].Is("are")) &&
+         (t[i + 1].Is("than") || t[i + 1].Is("compared"));
+}
+
+}  // namespace
+
 // "{a} is kobar than {b}": a comparison by a word the reader does not know that is not between
-// two images, so nothing shows what it means; a program that ignored it would pick either object
+// two images, or not in a way it reads ("{a} is as kobar as {b}", "{a} and {c} are kobar than
+// {b} and {d}"), so nothing shows what it means; a program that ignored it would pick either
+// object
 void RefuseUnknownComparisons(const Tokens& t) {
   for (size_t i = 1; i + 1 < t.size(); ++i) {
-    if (t[i - 1].Is("is") && t[i].kind == Token::Kind::kWord && t[i + 1].Is("than") &&
-        !KnownWords().count(t[i].text)) {
+    if (ComparesBy(t, i)) {
       CannotRead("it compares objects by '" + t[i].text +
                  "', a word it does not know, and no example images show what it means");
     }
