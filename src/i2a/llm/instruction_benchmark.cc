@@ -1,6 +1,6 @@
 // What reading an instruction costs: a VIMA sentence (its family's reading takes it), a
-// person's phrasing (the frames read it after the family's reading could not) and one whose
-// verb only WordNet places. WordNet is opened once per process, and its answers are
+// person's phrasing (the frames read it after the family's reading could not), one whose
+// verb only WordNet places, and 08's nouns and comparisons said in other words. WordNet is opened once per process, and its answers are
 // remembered, so the first reading pays for opening it and later ones do not.
 #include <benchmark/benchmark.h>
 
@@ -32,6 +32,15 @@ void BM_ReadVerbPlacedByWordNet(benchmark::State& state) {
   Read(state, "Could you lodge the red heart in the green bowl, please?", 0);
 }
 BENCHMARK(BM_ReadVerbPlacedByWordNet);
+
+void BM_ReadDefinitionsAndComparisons(benchmark::State& state) {
+  Read(state,
+       "We call {dragged_obj} a dax and {base_obj} a wug. Here's what kobar means: {b1} is less "
+       "kobar than {a1}, same for {b2} and {a2}, and for {b3} and {a3}. Grab the kobar dax and "
+       "drop it into the wug.",
+       0);
+}
+BENCHMARK(BM_ReadDefinitionsAndComparisons);
 
 void BM_ReadRefusal(benchmark::State& state) {
   for (auto _ : state) {
