@@ -235,6 +235,12 @@ TEST(Definitions, AreReadInTheWaysPeopleSayThem) {
            "Let's call {base_obj} the wug; call {dragged_obj_1} a dax. Put the dax into the wug.",
            "The dax is {dragged_obj_1}, and a wug is {base_obj}. Put the dax into the wug.",
            "Names: dax means {dragged_obj_1} and wug means {base_obj}. Put the dax into the wug.",
+           "Meet the wug: {base_obj}. Let {dragged_obj_1} be a dax. Put the dax into the wug.",
+           "{dragged_obj_1} is what we call a dax, and {base_obj} will be called a wug. Put the "
+           "dax into the wug.",
+           "A dax looks like {dragged_obj_1} and the wug stands for {base_obj}. Put the dax into "
+           "the wug.",
+           "Let us call {dragged_obj_1} a dax. {base_obj} is our wug. Put the dax into the wug.",
        }) {
     EXPECT_EQ(Defined(text), put) << text;
   }
@@ -262,6 +268,11 @@ TEST(Definitions, AreOnlyOfUnknownWordsUsedLater) {
             "the dax is over there. put the dax into the {base_obj}.");
   EXPECT_EQ(Defined("{scene} is a dax. Put the dax into the {base_obj}."),
             "{scene} is a dax. put the dax into the {base_obj}.");
+  // where a thing is, or what it is like, is no definition
+  EXPECT_EQ(Defined("The dax is in the {base_obj}. Put the dax into the {base_obj}."),
+            "the dax is in the {base_obj}. put the dax into the {base_obj}.");
+  EXPECT_EQ(Defined("The dax is next to the bowl. Put the dax into the {base_obj}."),
+            "the dax is next to the bowl. put the dax into the {base_obj}.");
 }
 
 struct Taken {

@@ -3,9 +3,10 @@
 // later in the instruction. Each definition is taken out, and each later use of its word becomes
 // what it stands for.
 //
-//   this is a W {x}      this is a W: {x}      here is a W: {x}
-//   {x} is [called | named | known as] [a] W   the diamond is a W
-//   [we | let's | I] call {x} [a] W            [a | the] W is {x} / [a | the] W is a square
+//   this is a W {x}      this is a W: {x}      here is a W: {x}      meet the W: {x}
+//   {x} is [called | named | known as] [a] W   {x} is what we call a W   let {x} be a W
+//   the diamond is a W   [we | let's | I] call {x} [a] W   [a | the] W is {x}
+//   a W is a square      W means {x}           a W looks like {x}    the W stands for {x}
 //
 // Several are joined by "and" or commas ("{x} is a dax and {y} is a zup"); a description may hold
 // "and" itself ("a dax is a red and yellow stripe heart, and a wug is a bowl"), so a sentence is
@@ -29,11 +30,6 @@ struct Definition {
 constexpr const char* kArticles[] = {"a", "an", "the"};
 // the words a description may hold besides the catalogue's
 constexpr const char* kDescriptionWords[] = {"a", "an", "the", "and", "with", "of"};
-// what opens "this is a W ...": "this is", "here is", "and this one is" ...
-constexpr const char* kPointers[] = {"this", "that", "here", "there"};
-constexpr const char* kPointerIs[] = {"heres", "thats", "theres"};
-// who calls an object by the word: "we call {x} a dax", "let's call ...", "I'll call ..."
-constexpr const char* kCallers[] = {"we", "lets", "i", "ill", "well", "you", "id", "wed"};
 // what joins two definitions
 constexpr const char* kJoiners[] = {"and", "also", "while", "whereas"};
 
@@ -54,9 +50,6 @@ std::optional<Tokens> Meaning(const Tokens& t, size_t from, size_t to) {
   return Tokens(t.begin() + from, t.begin() + to);
 }
 
-// "is", or the "s" of "{x}'s"
-bool IsCopula(const Token& x) { return x.Is("is") || x.Is("s"); }
-
 // where "[a] W", the word last in [from, to), starts: at its article, if it has one
 size_t LastWordPhrase(const Tokens& t, size_t from, size_t to) {
   size_t word = to - 1;
@@ -70,18 +63,32 @@ std::optional<Definition> Defined(const Tokens& t, size_t word, size_t from, siz
   return Definition{t[word].text, *meaning};
 }
 
-// "this is a W [:] X", "here's a W: X", "this one is the W X"
-std::optional<Definition> PointedAt(const Tokens& t, size_t from, size_t to) {
-  size_t i = from;
-  if (i < to && IsWordOf(t[i], kPointerIs)) {
-    ++i;
-  } else {
-    if (i >= to || !IsWordOf(t[i], kPointers)) return std::nullopt;
-    ++i;
-    if (i < to && t[i].Is("one")) ++i;
-    if (i >= to || !IsCopula(t[i])) return std::nullopt;
-    ++i;
+using Phrases = std::vector<std::vector<std::string>>;
+
+// the length of the first of `phrases` that stands at t[i], or 0
+size_t PhraseAt(const Tokens& t, size_t i, const Phrases& phrases) {
+  for (const std::vector<std::string>& p : phrases) {
+    if (MatchesAt(t, i, p)) return p.size();
   }
+  return 0;
+}
+
+// "this is a W [:] X", "here's a W: X", "this one is the W X", "meet the W: X"
+std::optional<Definition> PointedAt(const Tokens& t, size_t from, size_t to) {
+  static const Phrases kPointing = {{"this", "is"},
+                                    {"this", "one", "is"},
+                                    {"this", "here", "is"},
+                                    {"that", "is"},
+                                    {"that", "one", "is"},
+                                    {"here", "is"},
+                                    {"heres"},
+                                    {"here", "we", "have"},
+                                    {"there", "is"},
+                                    {"theres"},
+                                    {"thats"},
+                                    {"meet"}};
+  size_t i = from + PhraseAt(t, from, kPointing);
+  if (i == from) return std::nullopt;
   if (i < to && IsWordOf(t[i], kArticles)) ++i;
   size_t word = i++;
   if (word >= to) return std::nullopt;
@@ -89,34 +96,76 @@ std::optional<Definition> PointedAt(const Tokens& t, size_t from, size_t to) {
   return Defined(t, word, i, to);
 }
 
-// "X is [called | named | known as] [a] W", the word last
+// "X is [called | named | known as] [a] W", "X is what we call a W", "let X be a W": the word
+// last
 std::optional<Definition> NamedLast(const Tokens& t, size_t from, size_t to) {
+  static const Phrases kNaming = {{"is"},
+                                  {"s"},
+                                  {"be"},
+                                  {"is", "called"},
+                                  {"is", "named"},
+                                  {"s", "called"},
+                                  {"is", "known", "as"},
+                                  {"is", "referred", "to", "as"},
+                                  {"will", "be"},
+                                  {"will", "be", "called"},
+                                  {"shall", "be"},
+                                  {"is", "going", "to", "be"},
+                                  {"is", "what", "we", "call"},
+                                  {"is", "what", "i", "call"},
+                                  {"is", "our"},
+                                  {"is", "my"},
+                                  {"we", "call"}};
   if (to < from + 3) return std::nullopt;
   size_t end = LastWordPhrase(t, from, to);
-  if (end > from + 1 && t[end - 1].Is("as") && t[end - 2].Is("known")) end -= 2;
-  if (end > from && (t[end - 1].Is("called") || t[end - 1].Is("named"))) --end;
-  if (end <= from + 1 || !IsCopula(t[end - 1])) return std::nullopt;
-  return Defined(t, to - 1, from, end - 1);
+  if (t[from].Is("let")) ++from;  // "let {x} be a dax"
+  for (const std::vector<std::string>& p : kNaming) {
+    if (end < from + p.size() + 1 || !MatchesAt(t, end - p.size(), p)) continue;
+    if (std::optional<Definition> d = Defined(t, to - 1, from, end - p.size())) return d;
+  }
+  return std::nullopt;
 }
 
 // "[we | let's] call X [a] W", "name X the W"
 std::optional<Definition> CalledBy(const Tokens& t, size_t from, size_t to) {
-  size_t i = from;
-  if (i < to && IsWordOf(t[i], kCallers)) ++i;
-  if (i < to && (t[i].Is("will") || t[i].Is("shall"))) ++i;
-  if (i >= to || !(t[i].Is("call") || t[i].Is("name"))) return std::nullopt;
-  if (to < i + 3) return std::nullopt;
-  return Defined(t, to - 1, i + 1, LastWordPhrase(t, i + 1, to));
+  static const Phrases kCalling = {{"call"},
+                                   {"name"},
+                                   {"we", "call"},
+                                   {"lets", "call"},
+                                   {"let", "us", "call"},
+                                   {"i", "call"},
+                                   {"ill", "call"},
+                                   {"well", "call"},
+                                   {"we", "will", "call"},
+                                   {"we", "shall", "call"},
+                                   {"i", "will", "call"},
+                                   {"you", "can", "call"},
+                                   {"we", "can", "call"},
+                                   {"we", "name"},
+                                   {"lets", "name"}};
+  size_t i = from + PhraseAt(t, from, kCalling);
+  if (i == from || to < i + 2) return std::nullopt;
+  return Defined(t, to - 1, i, LastWordPhrase(t, i, to));
 }
 
-// "[a | the] W is [a] X", "W means X", "the W is {x}"
+// "[a | the] W is [a] X", "W means X", "a W looks like X", "the W stands for X"
 std::optional<Definition> WordFirst(const Tokens& t, size_t from, size_t to) {
-  size_t i = from;
-  if (i < to && IsWordOf(t[i], kArticles)) ++i;
-  size_t word = i++;
-  if (i >= to) return std::nullopt;
-  if (!IsCopula(t[i]) && !t[i].Is("means")) return std::nullopt;
-  return Defined(t, word, i + 1, to);
+  static const Phrases kMeaning = {{"is"},
+                                   {"s"},
+                                   {"means"},
+                                   {"looks", "like"},
+                                   {"refers", "to"},
+                                   {"stands", "for"},
+                                   {"is", "shown", "in"},
+                                   {"is", "shown", "by"},
+                                   {"is", "represented", "by"},
+                                   {"is", "pictured", "in"}};
+  size_t word = from;
+  if (word < to && IsWordOf(t[word], kArticles)) ++word;
+  if (word + 1 >= to) return std::nullopt;
+  size_t said = PhraseAt(t, word + 1, kMeaning);
+  if (said == 0) return std::nullopt;
+  return Defined(t, word, word + 1 + said, to);
 }
 
 // "X [as] [a] W" after another definition, its verb left out: "we call {x} a zup and {y} a
