@@ -303,6 +303,8 @@ TEST(Comparisons, AreTakenWhereverTheyStand) {
            "{f}. Put the kobar {x} into {y}.",
            "Since {a} is kobar than {b}, {c} than {d} and {e} than {f}, put the kobar {x} into "
            "{y}.",
+           "{a} is a bit more kobar than {b}, {c} is kobar compared to {d}, and {e} looks "
+           "slightly kobar than {f}. Put the kobar {x} into {y}.",
        }) {
     Taken taken = TakeComparisons(text);
     EXPECT_EQ(taken.compared.word, "kobar") << text;

@@ -339,7 +339,8 @@ TEST(ReadInstruction, ComparisonsItCannotReadAreRefused) {
       "know, and no example images show what it means";
   for (const char* text : {
            "{a} is as kobar as {b}. Put the kobar {dragged_obj} into the {base_obj}.",
-           "{a} is kobar compared to {b}. Put the kobar {dragged_obj} into the {base_obj}.",
+           "The red heart is a bit more kobar than the blue heart. Put the kobar {dragged_obj} "
+           "into the {base_obj}.",
            "{a} and {c} are kobar than {b} and {d}. Put the kobar {dragged_obj} into the "
            "{base_obj}.",
        }) {

@@ -5,10 +5,11 @@
 // sum; the larger of the two says which the word is, and its sign which end of it.
 //
 // The examples are comparisons by a word the reader does not know, wherever they stand in a
-// sentence: "{a} is [more] kobar than {b}", "{b} is less kobar than {a}" (the pair reversed),
-// several joined by commas, "and" or semicolons, behind a lead-in ("Here's what kobar means:"),
-// and continued by pairs said after nothing but words that continue them ("same for {c} and
-// {d}, and for {e} and {f}", "so is {c} than {d}", "likewise {c} vs {d}").
+// sentence: "{a} is [a bit] [more] kobar than {b}" (or "compared to {b}"), "{b} is less kobar
+// than {a}" (the pair reversed), several joined by commas, "and" or semicolons, behind a lead-in
+// ("Here's what kobar means:"), and continued by pairs said after nothing but words that
+// continue them ("same for {c} and {d}, and for {e} and {f}", "so is {c} than {d}", "likewise
+// {c} vs {d}").
 #include <algorithm>
 #include <optional>
 
@@ -63,18 +64,32 @@ struct Compared {
   bool less;  // said as "{a} is less W than {b}": {b} has more of it
 };
 
-// "{a} is [more | less] W than {b}" at t[i], W being a word the reader does not know
+// how much more a comparison says ("{a} is a bit more kobar than {b}"), which it does not weigh
+const char* const kDegreeWords[] = {"a",       "bit",   "little",   "lot",       "slightly",
+                                    "much",    "far",   "somewhat", "even",      "way",
+                                    "clearly", "quite", "rather",   "noticeably"};
+
+// what stands between the word and the second image: "than", "compared to" ...
+size_t ThanAt(const Tokens& t, size_t i) {
+  if (t[i].Is("than")) return 1;
+  bool compared = t[i].Is("compared") || t[i].Is("relative");
+  return compared && i + 1 < t.size() && (t[i + 1].Is("to") || t[i + 1].Is("with")) ? 2 : 0;
+}
+
+// "{a} is [a bit] [more | less] W than {b}" (or "compared to {b}") at t[i], W being a word the
+// reader does not know
 std::optional<Compared> ComparisonAt(const Tokens& t, size_t i, size_t end) {
   if (i + 1 >= end || !t[i].IsPlaceholder() || !IsWordOf(t[i + 1], kComparisonVerbs)) {
     return std::nullopt;
   }
   size_t w = i + 2;
+  while (w < end && IsWordOf(t[w], kDegreeWords)) ++w;
   bool less = w < end && t[w].Is("less");
   if (w < end && (less || t[w].Is("more"))) ++w;
-  if (w + 2 >= end || !IsNewWord(t[w]) || !t[w + 1].Is("than") || !t[w + 2].IsPlaceholder()) {
-    return std::nullopt;
-  }
-  Compared c{i, w + 3, t[w].text, {t[i].text, t[w + 2].text}, less};
+  if (w + 2 >= end || !IsNewWord(t[w])) return std::nullopt;
+  size_t than = ThanAt(t, w + 1), b = w + 1 + than;
+  if (than == 0 || b >= end || !t[b].IsPlaceholder()) return std::nullopt;
+  Compared c{i, b + 1, t[w].text, {t[i].text, t[b].text}, less};
   if (less) std::swap(c.pair.first, c.pair.second);
   return c;
 }
@@ -204,8 +219,8 @@ bool ComparesBy(const Tokens& t, size_t i) {
   if (t[i - 1].Is("as") && t[i + 1].Is("as")) return true;
   size_t verb = i - 1;
   if (verb > 0 && (t[verb].Is("more") || t[verb].Is("less"))) --verb;
-  return (IsWordOf(t[verb], kComparisonVerbs) || t[verb].Is("are")) &&
-         (t[i + 1].Is("than") || t[i + 1].Is("compared"));
+  while (verb > 0 && IsWordOf(t[verb], kDegreeWords)) --verb;
+  return (IsWordOf(t[verb], kComparisonVerbs) || t[verb].Is("are")) && ThanAt(t, i + 1) > 0;
 }
 
 }  // namespace
