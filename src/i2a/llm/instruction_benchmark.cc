@@ -1,7 +1,8 @@
 // What reading an instruction costs: a VIMA sentence (its family's reading takes it), a
 // person's phrasing (the frames read it after the family's reading could not), one whose
-// verb only WordNet places, and 08's nouns and comparisons said in other words. WordNet is opened once per process, and its answers are
-// remembered, so the first reading pays for opening it and later ones do not.
+// verb only WordNet places, and 08's nouns and comparisons said in other words. WordNet is opened
+// once per process, and its answers are remembered, so the first reading pays for opening it and
+// later ones do not.
 #include <benchmark/benchmark.h>
 
 #include "i2a/llm/instruction.h"
