@@ -722,6 +722,16 @@ const Row kCarriedOut[] = {
     {"put_pointing_question", "visual_manipulation", "Could you move this one into that one?",
      "pointing"},
     {"put_pointing_goes", "visual_manipulation", "This goes in there.", "pointing"},
+    {"put_pointing_goes_there", "visual_manipulation", "this one goes there", "pointing"},
+    {"put_arrow", "visual_manipulation", "{dragged_obj} -> {base_obj}"},
+    {"put_when_you_can", "visual_manipulation",
+     "Take the {dragged_obj} and set it down in the {base_obj} when you get a chance."},
+    {"put_snatch_pair", "visual_manipulation",
+     "Snatch the {dragged_obj} and drop it in the {base_obj}."},
+    {"put_dont_forget", "visual_manipulation",
+     "Don't forget to put the {dragged_obj} into the {base_obj}."},
+    {"put_not_the_other", "visual_manipulation",
+     "Put the <<dragged_obj>> into the <<base_obj>>, not into the other one.", "text"},
     // 03 rotate
     {"rotate_noun_turn", "rotate", "Give the {dragged_obj} a <<angle>> degree turn."},
     {"rotate_modal_passive", "rotate", "The {dragged_obj} should be rotated by <<angle>> degrees."},
@@ -934,6 +944,8 @@ const Row kCarriedOut[] = {
      Twist("Now twist all the objects with the <<twist_obj_texture>> texture.")},
     {"twist_seed3", "twist",
      Twist("Twist the <<twist_obj_texture>> objects in the same way, please."), "multi", 3},
+    {"twist_do_the_same", "twist", Twist("Do the same to every <<twist_obj_texture>> object."),
+     "multi", 2},
     // 14 same texture (L4)
     {"texture_gather", "same_texture",
      "Gather all objects with the same texture as {base_obj} into it.", "multi", 1, "L4"},
@@ -999,6 +1011,10 @@ const Row kCarriedOut[] = {
     {"sweep_text_push_of", "sweep_without_exceeding",
      "Push <<det>> of the <<swept_obj>>s into the <<bounds>> without crossing the <<constraint>>.",
      "text", 3},
+    {"sweep_line_first", "sweep_without_exceeding",
+     "Without going past {constraint}, sweep <<det>> {swept_obj} into {bounds}.", "multi", 3},
+    {"sweep_dont_cross", "sweep_without_exceeding",
+     "Sweep <<det>> {swept_obj} into {bounds}, and make sure they do not cross {constraint}."},
     // 07 put, by nouns the instruction defines
     {"nouns_verb_pair", "novel_noun",
      Nouns("Grab the <<novel_name_dragged_obj>> and drop it into the <<novel_name_base_obj>>.")},
@@ -1024,6 +1040,38 @@ const Row kCarriedOut[] = {
      3},
     {"nouns_want", "novel_noun",
      Nouns("I want you to move the <<novel_name_dragged_obj>> to the <<novel_name_base_obj>>.")},
+    // 07's nouns defined in other words: named or called, after a colon, by "we call", word
+    // first, joined by "and" or commas; in words, a description given the word
+    {"nouns_called_named", "novel_noun",
+     "{dragged_obj_1} is named a <<novel_name_dragged_obj>>, and {base_obj} is called a "
+     "<<novel_name_base_obj>>. Put the <<novel_name_dragged_obj>> into the "
+     "<<novel_name_base_obj>>."},
+    {"nouns_here_colon", "novel_noun",
+     "Here is a <<novel_name_base_obj>>: {base_obj}. Here is a <<novel_name_dragged_obj>>: "
+     "{dragged_obj_1}. Move the <<novel_name_dragged_obj>> onto the <<novel_name_base_obj>>.",
+     "multi", 2},
+    {"nouns_lets_call", "novel_noun",
+     "Let's call {base_obj} a <<novel_name_base_obj>> and {dragged_obj_1} a "
+     "<<novel_name_dragged_obj>>. Now drop the <<novel_name_dragged_obj>> in the "
+     "<<novel_name_base_obj>>.",
+     "multi", 3},
+    {"nouns_word_first", "novel_noun",
+     "The <<novel_name_dragged_obj>> is {dragged_obj_1} and the <<novel_name_base_obj>> is "
+     "{base_obj}; place the <<novel_name_dragged_obj>> inside the <<novel_name_base_obj>>."},
+    {"nouns_known_as", "novel_noun",
+     "{dragged_obj_1} is known as a <<novel_name_dragged_obj>>, {base_obj} as a "
+     "<<novel_name_base_obj>>. The <<novel_name_dragged_obj>> goes into the "
+     "<<novel_name_base_obj>>.",
+     "multi", 2},
+    {"nouns_text_word_first", "novel_noun",
+     "A <<novel_name_dragged_obj>> is a <<dragged_obj_1>> and a <<novel_name_base_obj>> is a "
+     "<<base_obj>>. Put the <<novel_name_dragged_obj>> on the <<novel_name_base_obj>>.",
+     "text"},
+    {"nouns_text_called", "novel_noun",
+     "The <<dragged_obj_1>> is called a <<novel_name_dragged_obj>>, and the <<base_obj>> is "
+     "called a <<novel_name_base_obj>>. Drop the <<novel_name_dragged_obj>> into the "
+     "<<novel_name_base_obj>>.",
+     "text", 3},
     // 06 put, by an adjective the examples show
     {"adjective_verb_pair", "novel_adj",
      Compared("Grab the <<adv>><<novel_adj>> {dragged_obj} and drop it into the {base_obj}.")},
@@ -1049,6 +1097,52 @@ const Row kCarriedOut[] = {
     {"adjective_want", "novel_adj",
      Compared("I want you to put the <<adv>><<novel_adj>> {dragged_obj} into the {base_obj}."),
      "multi", 4},
+    // 06's comparisons in other words: several in a sentence, "less ... than" reversing the
+    // pair, lead-ins, pairs that continue them, the comparisons inside the put's sentence
+    {"adjective_as_is", "novel_adj",
+     "{demo_blicker_obj_1} is <<novel_adj>> than {demo_less_blicker_obj_1}, as is "
+     "{demo_blicker_obj_2} than {demo_less_blicker_obj_2}, and {demo_blicker_obj_3} than "
+     "{demo_less_blicker_obj_3}. Put the <<adv>><<novel_adj>> {dragged_obj} into the {base_obj}."},
+    {"adjective_less_likewise", "novel_adj",
+     "{demo_less_blicker_obj_1} is less <<novel_adj>> than {demo_blicker_obj_1}; "
+     "{demo_less_blicker_obj_2} is less <<novel_adj>> than {demo_blicker_obj_2}; likewise "
+     "{demo_less_blicker_obj_3} and {demo_blicker_obj_3}. Place the <<adv>><<novel_adj>> "
+     "{dragged_obj} in the {base_obj}.",
+     "multi", 4},
+    {"adjective_lead_in", "novel_adj",
+     "Let me show you what <<novel_adj>> means. {demo_blicker_obj_1} is <<novel_adj>> than "
+     "{demo_less_blicker_obj_1}. The same goes for {demo_blicker_obj_2} vs "
+     "{demo_less_blicker_obj_2} and {demo_blicker_obj_3} vs {demo_less_blicker_obj_3}. Move the "
+     "<<adv>><<novel_adj>> {dragged_obj} onto the {base_obj}.",
+     "multi", 2},
+    {"adjective_in_the_put", "novel_adj",
+     "Since {demo_blicker_obj_1} is <<novel_adj>> than {demo_less_blicker_obj_1}, "
+     "{demo_blicker_obj_2} than {demo_less_blicker_obj_2} and {demo_blicker_obj_3} than "
+     "{demo_less_blicker_obj_3}, put the <<adv>><<novel_adj>> {dragged_obj} into the {base_obj}.",
+     "multi", 3},
+    // 08: nouns and comparisons both in other words
+    {"adjective_nouns_called", "novel_adj_and_noun",
+     "{dragged_obj} is called a <<novel_name_dragged_obj>> and {base_obj} a "
+     "<<novel_name_base_obj>>. {demo_blicker_obj_1} is <<novel_adj>> than "
+     "{demo_less_blicker_obj_1}, {demo_blicker_obj_2} is <<novel_adj>> than "
+     "{demo_less_blicker_obj_2}, {demo_blicker_obj_3} is <<novel_adj>> than "
+     "{demo_less_blicker_obj_3}. Put the <<adv>><<novel_adj>> <<novel_name_dragged_obj>> into the "
+     "<<novel_name_base_obj>>.",
+     "multi", 1, "L4"},
+    {"adjective_nouns_so_is", "novel_adj_and_noun",
+     "The <<novel_name_base_obj>> is {base_obj}, the <<novel_name_dragged_obj>> is {dragged_obj}. "
+     "Compare: {demo_blicker_obj_1} is more <<novel_adj>> than {demo_less_blicker_obj_1}; so is "
+     "{demo_blicker_obj_2} than {demo_less_blicker_obj_2}; so is {demo_blicker_obj_3} than "
+     "{demo_less_blicker_obj_3}. Could you put the <<adv>><<novel_adj>> <<novel_name_dragged_obj>> "
+     "on the <<novel_name_base_obj>>?",
+     "multi", 2, "L4"},
+    {"adjective_nouns_we_call_less", "novel_adj_and_noun",
+     "We call {base_obj} a <<novel_name_base_obj>> and {dragged_obj} a "
+     "<<novel_name_dragged_obj>>. {demo_less_blicker_obj_1} is less <<novel_adj>> than "
+     "{demo_blicker_obj_1}, same for {demo_less_blicker_obj_2} and {demo_blicker_obj_2}, and for "
+     "{demo_less_blicker_obj_3} and {demo_blicker_obj_3}. The <<adv>><<novel_adj>> "
+     "<<novel_name_dragged_obj>> should go into the <<novel_name_base_obj>>.",
+     "multi", 3, "L4"},
     // corrections: the instruction after the correction is carried out
     {"correct_oops", "visual_manipulation",
      "Put the {base_obj} into the {dragged_obj}. Oops, I meant the other way: put the "
@@ -1170,6 +1264,52 @@ const Refusal kRefused[] = {
     {{"pointing_too_few_clicks", "visual_manipulation",
       "Move this into that one, then into this one.", "pointing"},
      kCannotRead},
+    // told not to, or to do what no family does: no reading of the rest is carried out
+    {{"negated_put", "visual_manipulation", "Don't put the {dragged_obj} into the {base_obj}."},
+     "planner: cannot read instruction: it is told not to put"},
+    {{"negated_rotate", "rotate", "Please never rotate the {dragged_obj} <<angle>> degrees."},
+     "planner: cannot read instruction: it is told not to rotate"},
+    {{"negated_want", "visual_manipulation", "I do not want the {dragged_obj} in the {base_obj}."},
+     "planner: cannot read instruction: it is told not to want"},
+    {{"without_moving", "visual_manipulation",
+      "Put the {dragged_obj} into the {base_obj} without moving it."},
+     "planner: cannot read instruction: it is told not to move"},
+    {{"negated_description", "visual_manipulation",
+      "Put the object that is not red into the <<base_obj>>.", "text"},
+     "planner: cannot read instruction: it cannot find an object by what it is not"},
+    {{"then_eat", "visual_manipulation", "Put the {dragged_obj} into the {base_obj}, then eat it."},
+     "planner: cannot read instruction: it cannot eat"},
+    {{"melt_first", "visual_manipulation",
+      "Melt the <<dragged_obj>> and then put it in the <<base_obj>>.", "text"},
+     "planner: cannot read instruction: it cannot melt"},
+    {{"cut_then_put", "visual_manipulation",
+      "Cut the {dragged_obj} and put it in the {base_obj}."},
+     "planner: cannot read instruction: it cannot cut an object"},
+    {{"and_smash", "visual_manipulation", "Put the {dragged_obj} into the {base_obj} and smash it."},
+     "planner: cannot read instruction: it does one action here, and 'smash'"},
+    {{"rotate_then_throw", "rotate",
+      "Rotate the {dragged_obj} <<angle>> degrees and then throw it away."},
+     "planner: cannot read instruction: it does one action here, and 'throw'"},
+    {{"left_of", "visual_manipulation", "Put the {dragged_obj} to the left of the {base_obj}."},
+     "planner: cannot read instruction: it puts an object into or onto another, not left of"},
+    {{"next_to", "visual_manipulation", "Place the {dragged_obj} next to the {base_obj}."},
+     "planner: cannot read instruction: it puts an object into or onto another, not next to"},
+    {{"under", "visual_manipulation", "Put the <<dragged_obj>> under the <<base_obj>>.", "text"},
+     kCannotRead},
+    {{"twice", "visual_manipulation", "Put the {dragged_obj} into the {base_obj} twice."},
+     "planner: cannot read instruction: it does each thing it is asked once, not 'twice'"},
+    {{"three_times", "rotate", "Rotate the {dragged_obj} <<angle>> degrees three times."},
+     "planner: cannot read instruction: it does each thing it is asked once, not 'three times'"},
+    {{"two_places", "visual_manipulation", "Put the {dragged_obj} into two bowls at once."},
+     "planner: cannot read instruction: it puts an object into one place at a time"},
+    {{"same_time", "pick_in_order_then_restore",
+      "Put {dragged_obj} into {base_obj_1} and {base_obj_2} at the same time."},
+     "planner: cannot read instruction: it puts an object into one place at a time"},
+    {{"unknown_place", "same_shape",
+      "Put all objects with the same profile as {base_obj} into the fridge."},
+     "planner: cannot read instruction: 'fridge' names no shape"},
+    {{"no_angle_unit", "rotate", "Rotate the {dragged_obj} 30 meters."},
+     "planner: cannot read instruction: '30 meters' is no angle"},
     {{"cancel_never_mind", "visual_manipulation",
       "Put the {dragged_obj} into the {base_obj}. Actually, never mind, don't do anything."},
      kCancels},

@@ -1,0 +1,368 @@
+#include "i2a/llm/limits.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "i2a/llm/angles.h"
+#include "i2a/llm/families/frame_parts.h"
+#include "i2a/llm/frames.h"
+#include "i2a/llm/lexicon.h"
+#include "i2a/llm/wordnet.h"
+
+namespace i2a::llm {
+namespace {
+
+using wordnet::Pos;
+
+bool IsWord(const Token& x) { return x.kind == Token::Kind::kWord; }
+
+std::string VerbOf(const Token& x) {
+  return IsWord(x) ? wordnet::BaseForm(x.text, Pos::kVerb) : std::string();
+}
+
+bool IsCatalogue(const Token& x) { return IsWord(x) && CatalogueWords().count(x.text) > 0; }
+
+// the word after t[i], past the words that may stand between a negation or a governing verb and
+// the verb it bears on ("do not ever put", "hurry up and put"), or t.size()
+template <size_t N>
+size_t NextPast(const Tokens& t, size_t i, const char* const (&between)[N]) {
+  size_t k = i + 1;
+  while (k < t.size() && (IsWordOf(t[k], between) || t[k].IsPunct(','))) ++k;
+  return k;
+}
+
+// tokens [from, to) as the instruction wrote them, quoted
+std::string Quoted(const Tokens& t, size_t from, size_t to) {
+  std::string out;
+  for (size_t i = from; i < to && i < t.size(); ++i) {
+    out += (out.empty() || t[i].kind == Token::Kind::kPunct ? "" : " ") + t[i].Written();
+  }
+  return "'" + out + "'";
+}
+
+[[noreturn]] void RefuseReading(const std::string& why, const Reading& reading) {
+  Refuse(why + "; read as " + DescribeReading(reading));
+}
+
+// ---- what it is told not to do ----
+
+const char* const kNegations[] = {"dont",     "never",  "not",    "doesnt",
+                                  "shouldnt", "mustnt", "without"};
+const char* const kAfterNegation[] = {"you", "please", "ever", "even", "just", "to", "be"};
+// verbs whose negation asks for the action: "don't forget to put it back"
+const char* const kNegatedAsks[] = {"forget", "fail", "hesitate", "neglect", "miss"};
+
+// whether a sweep's negation is its limit ("without touching the line", "don't cross it"):
+// every verb but the sweep's own and the other frames' actions
+bool IsSweepLimit(const Token& verb) {
+  return !IsWordOf(verb, lexicon::kSweepVerbs) && !IsWordOf(verb, lexicon::kPutVerbs) &&
+         !IsWordOf(verb, lexicon::kRotateVerbs);
+}
+
+// whether the verb at t[k] is said of the other objects ("don't touch anything else", "without
+// moving the others"): the programs move only the objects they name
+bool AboutTheOthers(const Tokens& t, size_t k) {
+  static const char* const kOthers[] = {"else", "other", "others", "rest"};
+  for (size_t i = k + 1; i < t.size() && i <= k + 4 && t[i].kind != Token::Kind::kPunct; ++i) {
+    if (IsWordOf(t[i], kOthers)) return true;
+  }
+  return false;
+}
+
+// a negation of an action ("don't put", "never rotate", "without moving it"), of a description
+// ("the object that is not red") or of nothing said ("Don't!")
+void RefuseNegated(const Tokens& t, const Reading& reading) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (!IsWordOf(t[i], kNegations)) continue;
+    size_t k = NextPast(t, i, kAfterNegation);
+    std::string said = Quoted(t, i, k + 1);
+    if (k == t.size() || t[k].EndsSentence()) {
+      RefuseReading("it is told not to (" + said + ") and does nothing it is told not to do",
+                    reading);
+    }
+    bool verb = !VerbOf(t[k]).empty();
+    // "make sure they don't cross the line": "cross" is also a shape
+    if (verb && reading.family == Family::kSweep && IsSweepLimit(t[k])) continue;
+    if (IsCatalogue(t[k])) {
+      RefuseReading("it cannot find an object by what it is not (" + said + ")", reading);
+    }
+    if (!verb || IsWordOf(t[k], kNegatedAsks) || AboutTheOthers(t, k)) continue;
+    RefuseReading("it is told not to " + t[k].text + " (" + said +
+                      ") and does nothing it is told not to do",
+                  reading);
+  }
+}
+
+// ---- actions no family does ----
+
+// the kinds of doing (WordNet's lexicographer files) that act on the world, as a robot's action would
+bool ActsOnTheWorld(const std::string& kind) {
+  static const char* const kActing[] = {
+      "verb.body",    "verb.change",      "verb.consumption", "verb.contact", "verb.creation",
+      "verb.motion",  "verb.competition", "verb.possession",  "verb.weather"};
+  return OneOf(kind, kActing);
+}
+
+const char* const kGoverned[] = {"up", "on", "ahead", "and", "to", "by", "over"};
+// verbs that say how a put lets go of its object: "put it in the bowl and leave it there"
+const char* const kLettingGo[] = {"leave", "release", "let"};
+
+// a verb that governs a verb the reader knows: "hurry up and put", "go put", "start by putting"
+bool Governs(const Tokens& t, size_t i) {
+  size_t k = NextPast(t, i, kGoverned);
+  return k < t.size() && KnownWords().count(t[k].text) > 0 && !VerbOf(t[k]).empty();
+}
+
+// an action verb the reader reads: put, rotate, sweep, rearrange and theirs
+bool IsAction(const Token& x) {
+  return IsWordOf(x, lexicon::kPutVerbs) || IsWordOf(x, lexicon::kRotateVerbs) ||
+         IsWordOf(x, lexicon::kSweepVerbs) || IsWordOf(x, lexicon::kRearrangeVerbs);
+}
+
+// t[i] as an action verb where a verb stands: "stack them", not "the stack" or "this stack"
+bool IsActionVerb(const Tokens& t, size_t i) {
+  static const char* const kDeterminers[] = {"this", "that", "these", "those"};
+  return IsAction(t[i]) && frames::VerbPosition(t, i) && !(i > 0 && IsWordOf(t[i - 1], kDeterminers));
+}
+
+// where the first action verb stands, or t.size()
+size_t FirstAction(const Tokens& t) {
+  size_t i = 0;
+  while (i < t.size() && !IsActionVerb(t, i)) ++i;
+  return i;
+}
+
+// whether t[i] has an object: "eat it", "melt the heart", "paint {dragged_obj}" ("reach for
+// it" and "come back" have none)
+bool HasObject(const Tokens& t, size_t i) {
+  static const char* const kObjects[] = {"it", "them", "this", "that", "the", "a", "an",
+                                         "everything", "all", "each", "every"};
+  if (i + 1 >= t.size()) return false;
+  const Token& next = t[i + 1];
+  return next.IsPlaceholder() || IsWordOf(next, kObjects) || IsCatalogue(next);
+}
+
+// a verb of the imperative in a verb's place that none of the frames placed, acting on an
+// object, beside an action it reads ("put it in the bowl, then eat it", "melt it and put it in
+// the bowl"). Without an action it reads, the verb is the action the reading took ("build the
+// stack like this"); a verb not in its base form describes ("{before} becomes {after}")
+void RefuseUnknownActions(const Tokens& t, const Reading& reading) {
+  if (FirstAction(t) == t.size()) return;
+  for (size_t i = 0; i < t.size(); ++i) {
+    const Token& x = t[i];
+    if (!IsWord(x) || KnownWords().count(x.text) || !frames::VerbPosition(t, i)) continue;
+    std::string verb = VerbOf(x);
+    if (verb != x.text || !wordnet::BaseForm(x.text, Pos::kAdverb).empty()) continue;
+    if (!ActsOnTheWorld(wordnet::VerbKind(verb)) || IsWordOf(x, kLettingGo)) continue;
+    if (!HasObject(t, i) || Governs(t, i)) continue;
+    RefuseReading("it cannot " + x.Written() +
+                      ": no action it has (put, rotate, rearrange, sweep ...) does that",
+                  reading);
+  }
+}
+
+// ---- actions after the one it reads ----
+
+// the families whose reading is one action: a put, a rotation
+bool OneAction(Family f) {
+  return f == Family::kPut || f == Family::kPutFromScene || f == Family::kNovelAdj ||
+         f == Family::kRotate;
+}
+
+const char* const kPlaces[] = {"into", "in", "inside", "onto", "on", "to", "within", "atop"};
+
+// where a single move is said: after the rotation's verb, or after the first place a put names
+// ("put the {dragged_obj} into ..."), or npos
+size_t MoveSaid(const Tokens& t, const Reading& reading) {
+  size_t verb = FirstAction(t);
+  if (verb == t.size()) return std::string::npos;
+  if (reading.family == Family::kRotate) {
+    for (size_t i = verb; i < t.size(); ++i) {
+      if (IsWordOf(t[i], lexicon::kRotateVerbs)) return i;
+    }
+    return std::string::npos;
+  }
+  for (size_t i = verb + 1; i < t.size(); ++i) {
+    size_t k = i + 1 < t.size() && t[i + 1].Is("the") ? i + 2 : i + 1;
+    // "the red object in {scene}" says where the object is seen, not where it goes
+    if (IsWordOf(t[i], kPlaces) && !(k < t.size() && frames::IsScene(t[k]))) return i;
+  }
+  return std::string::npos;
+}
+
+
+// a rotation's object is put down where it was: "rotate it, then set it back down" says no
+// other place
+bool NamesPlace(const Tokens& t, size_t verb) {
+  for (size_t i = verb + 1; i < t.size() && !t[i].EndsSentence(); ++i) {
+    if (IsWordOf(t[i], kPlaces) || t[i].Is("away")) return true;
+  }
+  return false;
+}
+
+// whether t[i] stands in a clause that says when or whether, not what: "when you get a chance"
+bool InSubordinateClause(const Tokens& t, size_t i) {
+  static const char* const kSubordinators[] = {"when", "whenever", "if", "while", "because",
+                                               "since", "as"};
+  for (size_t k = i; k-- > 0;) {
+    if (t[k].kind == Token::Kind::kPunct) return false;
+    if (IsWordOf(t[k], kSubordinators)) return true;
+  }
+  return false;
+}
+
+// an action said after the one a one-action reading carries out ("put it into the bowl and
+// smash it", "rotate it, then throw it away"): the reading would leave it undone
+void RefuseLaterActions(const Tokens& t, const Reading& reading) {
+  if (!OneAction(reading.family)) return;
+  size_t said = MoveSaid(t, reading);
+  for (size_t i = said == std::string::npos ? t.size() : said + 1; i < t.size(); ++i) {
+    if (!IsActionVerb(t, i) || InSubordinateClause(t, i) || OneOf(t[i].Written(), kLettingGo)) {
+      continue;
+    }
+    if (reading.family == Family::kRotate && !IsWordOf(t[i], lexicon::kRotateVerbs) &&
+        !NamesPlace(t, i)) {
+      continue;
+    }
+    RefuseReading("it does one action here, and '" + t[i].Written() +
+                      "' asks for another after it",
+                  reading);
+  }
+}
+
+// whether a verb takes hold of an object, as the first verb of a pair does ("grab it and drop it
+// into the bowl"): one the put frame lists, or one whose senses (or their nearest hypernyms) are
+// a taking hold ("snatch" -> seize, "hoist" -> raise)
+bool TakesHold(const Token& verb) {
+  if (verb.written.empty()) return true;
+  static const char* const kHolds[] = {"take", "take hold of", "get", "get hold of", "seize",
+                                       "grab",  "grasp",        "lift", "raise",      "pick up",
+                                       "hold",  "catch",        "take up"};
+  std::string base = wordnet::BaseForm(verb.written, Pos::kVerb);
+  for (const wordnet::Sense& sense : wordnet::VerbSenses(base, 4, 1)) {
+    for (const std::vector<std::string>& level : sense.levels) {
+      for (const std::string& w : level) {
+        if (OneOf(w, kHolds)) return true;
+      }
+    }
+  }
+  return false;
+}
+
+// a verb pair whose first verb does something to the object before the put ("wash it and put it
+// in the bowl", "cut it and put it in the bowl"): a verb WordNet placed as a move by a far sense
+void RefuseFirstOfPairs(const Tokens& t, const Reading& reading) {
+  if (!OneAction(reading.family) || reading.family == Family::kRotate) return;
+  size_t said = MoveSaid(t, reading);
+  std::vector<size_t> verbs;
+  for (size_t i = 0; i < std::min(said, t.size()); ++i) {
+    if (IsActionVerb(t, i)) verbs.push_back(i);
+  }
+  for (size_t k = 0; k + 1 < verbs.size(); ++k) {
+    const Token& first = t[verbs[k]];
+    // "hurry up and put ...": a verb without an object is no pair's first
+    if (!HasObject(t, verbs[k]) || TakesHold(first)) continue;
+    RefuseReading("it cannot " + first.Written() + " an object: of a pair of actions on it, the "
+                  "first takes hold of it ('grab it and drop it in ...')",
+                  reading);
+  }
+}
+
+// ---- places it cannot put at ----
+
+// a place beside an object, not in or on it: "next to", "behind", "to the left of"
+const char* const kBeside[] = {"beside",  "near",   "nearby",  "behind",     "under",
+                               "beneath", "below",  "above",   "underneath", "between",
+                               "outside", "across", "against", "along"};
+
+// the families that put an object into or onto another, whose target a relation would change
+bool PutsInto(Family f) {
+  return f == Family::kPut || f == Family::kPutFromScene || f == Family::kPutInOrder ||
+         f == Family::kNovelAdj || f == Family::kSameTexture || f == Family::kSameProfile;
+}
+
+void RefuseRelations(const Tokens& t, const Reading& reading) {
+  if (!PutsInto(reading.family)) return;
+  for (size_t i = 0; i < t.size(); ++i) {
+    bool beside = IsWordOf(t[i], kBeside);
+    bool next_to = t[i].Is("next") && i + 1 < t.size() && t[i + 1].Is("to");
+    bool side_of = (t[i].Is("left") || t[i].Is("right") || t[i].Is("front")) &&
+                   i + 1 < t.size() && t[i + 1].Is("of");
+    if (!beside && !next_to && !side_of) continue;
+    RefuseReading("it puts an object into or onto another, not " + t[i].Written() +
+                      (next_to || side_of ? " " + t[i + 1].Written() : "") + " it",
+                  reading);
+  }
+}
+
+// the word a place names after its preposition, past articles and a part of it ("into the
+// middle of the bowl"): t[i] is the preposition
+size_t PlaceHead(const Tokens& t, size_t i) {
+  static const char* const kArticles[] = {"the", "a", "an", "its", "their"};
+  size_t k = i + 1;
+  while (k < t.size() && IsWordOf(t[k], kArticles)) ++k;
+  if (k + 1 < t.size() && IsWord(t[k]) && t[k + 1].Is("of")) {
+    k += 2;
+    while (k < t.size() && IsWordOf(t[k], kArticles)) ++k;
+  }
+  return k;
+}
+
+// a place that is no object it knows ("into the refrigerator"), or several places at once
+// ("into two bowls", "at the same time"), for the families that put into one place at a time
+void RefusePlaces(const Tokens& t, const Reading& reading) {
+  if (!PutsInto(reading.family)) return;
+  static const char* const kIntoPlaces[] = {"into", "in", "inside", "onto", "on", "within", "atop"};
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i].Is("simultaneously") || MatchesAt(t, i, {"at", "the", "same", "time"})) {
+      RefuseReading("it puts an object into one place at a time", reading);
+    }
+    if (!IsWordOf(t[i], kIntoPlaces)) continue;
+    // "in a moment", "in a minute": when, not where
+    static const char* const kTimes[] = {"moment", "minute", "second", "sec", "jiffy", "while"};
+    size_t k = PlaceHead(t, i);
+    if (k == t.size() || IsWordOf(t[k], kTimes)) continue;
+    size_t used = 0;
+    std::optional<double> n = t[k].kind == Token::Kind::kNumber ? std::optional(t[k].number)
+                                                                  : NumberInWords(t, k, &used);
+    if (n && *n > 1) {
+      RefuseReading("it puts an object into one place at a time, not " + Quoted(t, i, k + 2),
+                    reading);
+    }
+    RefuseUnknownThings(t, k, k + 1, /*phrase=*/true);
+  }
+}
+
+// ---- repetitions ----
+
+// "twice", "three times": each of its actions is done once
+bool Repeats(const Tokens& t, size_t i) {
+  if (t[i].Is("twice") || t[i].Is("thrice") || t[i].Is("repeatedly")) return true;
+  if (!t[i].Is("times") || i == 0) return false;
+  size_t used = 0;
+  return t[i - 1].kind == Token::Kind::kNumber || NumberInWords(t, i - 1, &used) ||
+         t[i - 1].Is("many") || t[i - 1].Is("several") || t[i - 1].Is("multiple");
+}
+
+void RefuseRepetitions(const Tokens& t, const Reading& reading) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (!Repeats(t, i)) continue;
+    size_t from = t[i].Is("times") ? i - 1 : i;
+    RefuseReading("it does each thing it is asked once, not " + Quoted(t, from, i + 1), reading);
+  }
+}
+
+}  // namespace
+
+void RefuseWhatItCannotDo(const Tokens& t, const Reading& reading) {
+  RefuseNegated(t, reading);
+  RefuseUnknownActions(t, reading);
+  RefuseLaterActions(t, reading);
+  RefuseFirstOfPairs(t, reading);
+  RefuseRelations(t, reading);
+  RefusePlaces(t, reading);
+  RefuseRepetitions(t, reading);
+}
+
+}  // namespace i2a::llm
