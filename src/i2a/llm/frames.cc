@@ -285,6 +285,26 @@ Frame VerbFrame(const Token& x) {
   return it == Lexicons().heads.end() ? Frame::kNone : it->second;
 }
 
+// a subject-first put said from its place: the place first ("Into the {base_obj} goes the
+// {dragged_obj}"), or as what the clause is about ("The {base_obj} is where the {dragged_obj}
+// should end up"); sets r's object and target when the clause says one of them
+void ReadInvertedPlace(const Tokens& t, Span c, Clause& r) {
+  Phrase place, object;
+  if (IsWordOf(t[c.from], kPrepositions)) {
+    place = FindPhrase(t, c.from + 1, r.verb);
+    object = FindPhrase(t, r.verb + 1, c.to);
+  } else {
+    for (size_t i = c.from + 1; i + 1 < r.verb; ++i) {
+      if (!t[i].Is("where") || !(t[i - 1].Is("is") || t[i - 1].Is("s"))) continue;
+      place = FindPhrase(t, c.from, i - 1);
+      object = FindPhrase(t, i + 1, r.verb);
+    }
+  }
+  if (place.empty() || object.empty()) return;
+  r.target = place;
+  r.object = object;
+}
+
 Clause ReadClause(const Tokens& t, Span c) {
   Clause r;
   r.span = c;
@@ -316,6 +336,7 @@ Clause ReadClause(const Tokens& t, Span c) {
   }
   if (r.object.empty() && r.verb != std::string::npos) r.object = FindPhrase(t, c.from, r.verb);
   if (r.object.empty() && r.verb == std::string::npos) r.object = FindPhrase(t, c.from, object_end);
+  if (r.frame == Frame::kLocate && r.target.empty()) ReadInvertedPlace(t, c, r);
   return r;
 }
 
@@ -427,6 +448,16 @@ const std::vector<std::string>& FrameWords() {
   return words;
 }
 
+namespace {
+
+// whether t[i], a plural noun after a catalogue word ("the striped pyramids"), is the noun a
+// description ends in rather than a verb after its subject; `noun` is its base form as a noun
+bool EndsDescription(const Tokens& t, size_t i, const std::string& noun) {
+  return i > 0 && !noun.empty() && noun != t[i].text && frames::IsCatalogue(t[i - 1]);
+}
+
+}  // namespace
+
 void PlaceWords(Tokens& t) {
   for (size_t i = 0; i < t.size(); ++i) {
     Token& x = t[i];
@@ -438,7 +469,7 @@ void PlaceWords(Tokens& t) {
       x.text = verb;  // "placed", "rotated", "shaped"
     } else if (!noun.empty() && noun != x.text && CatalogueWords().count(noun)) {
       x.text = noun;  // "hearts", "bowls"
-    } else if (!verb.empty() && frames::VerbPosition(t, i)) {
+    } else if (!verb.empty() && frames::VerbPosition(t, i) && !EndsDescription(t, i, noun)) {
       frames::Placed placed = frames::FrameThroughWordNet(verb);
       if (placed.frame == frames::Frame::kNone) continue;
       x.text = frames::Lexicons().verbs.at(placed.frame);  // "stick", "pivot"
@@ -470,6 +501,15 @@ void RefuseUnknownThings(const Tokens& t, size_t from, size_t to, bool phrase) {
 // the first part that asks for the instruction says it again as its frame's sentence
 Rephrasing Rephrase(const Tokens& t, int clicks) {
   frames::Reader reader(t, clicks);
+  // a description ends at the first word it does not know: a thing named there ("the striped
+  // pyramids") is one its description names nothing of the catalogue for
+  for (const frames::Clause& c : reader.clauses()) {
+    for (const frames::Phrase* p : {&c.object, &c.target}) {
+      if (p->kind == frames::Phrase::Kind::kWords) {
+        RefuseUnknownThings(t, p->span.to, p->span.to + 1, /*phrase=*/true);
+      }
+    }
+  }
   Rephrasing out;
   auto part = std::find_if(frames::Parts().begin(), frames::Parts().end(),
                            [&reader](const frames::Part* p) { return p->asks(reader); });

@@ -8,6 +8,7 @@
 
 #include "i2a/llm/offline_writer.h"
 #include "i2a/llm/prompt.h"
+#include "i2a/llm/tokens.h"
 #include "i2a/llm/wordnet.h"
 #include "i2a/llm/writer.h"
 
@@ -479,6 +480,29 @@ TEST(ReadByMeaning, RefusesWhatNoReadingOfTheRestCarriesOut) {
       Family::kPut);
   Reading back = ReadInstruction("Rotate the {dragged_obj} 30 degrees, then set it back down.", 0);
   EXPECT_EQ(back.family, Family::kRotate);
+}
+
+TEST(ReadByMeaning, APlaceSaidFirstOrAsWhatTheClauseIsAbout) {
+  for (const char* text : {"Into the {base_obj} goes the {dragged_obj}.",
+                           "The {base_obj} is where the {dragged_obj} should end up."}) {
+    Reading r = ReadInstruction(text, 0);
+    EXPECT_EQ(r.family, Family::kPut) << text;
+    EXPECT_EQ(Object(r, "dragged_obj").text, "dragged_obj") << text;
+    EXPECT_EQ(Object(r, "base_obj").text, "base_obj") << text;
+  }
+  Reading scene =
+      ReadInstruction("Into the green object, put the red swirl object in {scene}.", 0);
+  EXPECT_EQ(scene.family, Family::kPutFromScene);
+  EXPECT_EQ(scene.dragged_texture, "red swirl object");
+  EXPECT_EQ(scene.base_texture, "green object");
+}
+
+TEST(Tokenize, APossessiveIsItsNoun) {
+  Tokens t = Tokenize("the red frame's texture, it's");
+  ASSERT_EQ(t.size(), 6u);
+  EXPECT_TRUE(t[2].Is("frame"));
+  EXPECT_TRUE(t[3].Is("texture"));
+  EXPECT_TRUE(t[5].Is("its"));
 }
 
 TEST(ReadByMeaning, AnglesAsNounPhrasesScenesAndSplitReferences) {

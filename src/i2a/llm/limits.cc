@@ -94,6 +94,25 @@ void RefuseNegated(const Tokens& t, const Reading& reading) {
   }
 }
 
+// "leave it where it is", "leave it alone": the object is not to be moved, whatever else is said
+void RefuseLeftInPlace(const Tokens& t, const Reading& reading) {
+  static const char* const kObjects[] = {"it", "them", "everything"};
+  static const char* const kBetween[] = {"exactly", "just", "right"};
+  for (size_t i = 0; i + 2 < t.size(); ++i) {
+    if (!(t[i].Is("leave") || t[i].Is("keep")) || !IsWordOf(t[i + 1], kObjects)) continue;
+    size_t k = NextPast(t, i + 1, kBetween);
+    bool stays = k < t.size() && (t[k].Is("alone") || t[k].Is("untouched") ||
+                                  (t[k].Is("where") && k + 2 < t.size() &&
+                                   (t[k + 2].Is("is") || t[k + 2].Is("are"))) ||
+                                  MatchesAt(t, k, {"as", "it", "is"}));
+    if (stays) {
+      RefuseReading("it is told to leave the object as it is (" + Quoted(t, i, k + 1) +
+                        ") and does nothing it is told not to do",
+                    reading);
+    }
+  }
+}
+
 // ---- actions no family does ----
 
 // the kinds of doing (WordNet's lexicographer files) that act on the world, as a robot's action would
@@ -357,6 +376,7 @@ void RefuseRepetitions(const Tokens& t, const Reading& reading) {
 
 void RefuseWhatItCannotDo(const Tokens& t, const Reading& reading) {
   RefuseNegated(t, reading);
+  RefuseLeftInPlace(t, reading);
   RefuseUnknownActions(t, reading);
   RefuseLaterActions(t, reading);
   RefuseFirstOfPairs(t, reading);

@@ -32,17 +32,20 @@ namespace {
 std::pair<std::string, std::string> SceneObjects(const frames::Reader& r) {
   using frames::Phrase;
   const Tokens& t = r.tokens();
-  Phrase mention;
+  Phrase mention, place;
   for (const frames::Clause& c : r.clauses()) {
     Phrase object = c.object;
     if (object.kind == Phrase::Kind::kPronoun && !mention.empty()) object = mention;
     bool put = c.frame == frames::Frame::kPut || c.frame == frames::Frame::kLocate ||
                c.verb == std::string::npos;
-    if (put && !c.target.empty() && object.kind == Phrase::Kind::kWords &&
-        c.target.kind == Phrase::Kind::kWords) {
-      return {frames::CatalogueText(t, object), frames::CatalogueText(t, c.target)};
+    // "Into the green object, put the red object in {scene}": the place said first, alone
+    Phrase target = c.target.empty() ? place : c.target;
+    if (put && !target.empty() && object.kind == Phrase::Kind::kWords &&
+        target.kind == Phrase::Kind::kWords) {
+      return {frames::CatalogueText(t, object), frames::CatalogueText(t, target)};
     }
     if (object.kind == Phrase::Kind::kWords) mention = object;
+    if (c.verb == std::string::npos && c.object.empty()) place = c.target;
   }
   return {};
 }

@@ -90,8 +90,9 @@ Reading ReadSweep(const Tokens& t, size_t verb, int clicks) {
   if (!prep) CannotRead("it does not say where to sweep the objects (into ...)");
   std::optional<size_t> without = std::nullopt;
   for (size_t i = *prep; i < end && !without; ++i) {
+    bool negated = t[i].Is("not") || t[i].Is("dont") || t[i].Is("never");
     if (t[i].Is("without") ||
-        (t[i].Is("not") && i + 1 < end && IsWordOf(t[i + 1], lexicon::kSweepLimits))) {
+        (negated && i + 1 < end && IsWordOf(t[i + 1], lexicon::kSweepLimits))) {
       without = i;
     }
   }
@@ -103,7 +104,13 @@ Reading ReadSweep(const Tokens& t, size_t verb, int clicks) {
   ObjectRef swept = objects.Read(from, *prep, "dragged_obj");
   if (swept.kind == ObjectRef::Kind::kText) swept.text = Singular(swept.text);
   r.objects["swept_obj"] = swept;
-  r.objects["bounds"] = objects.Read(*prep + 1, *without, "base_obj");
+  // "... into {bounds} and don't touch {constraint}": the joiner is no part of the zone
+  size_t bounds_end = *without;
+  while (bounds_end > *prep + 1 && (t[bounds_end - 1].Is("and") || t[bounds_end - 1].Is("but") ||
+                                    t[bounds_end - 1].kind == Token::Kind::kPunct)) {
+    --bounds_end;
+  }
+  r.objects["bounds"] = objects.Read(*prep + 1, bounds_end, "base_obj");
   r.objects["constraint"] = objects.Read(*limit + 1, end, "base_obj");
   return r;
 }
