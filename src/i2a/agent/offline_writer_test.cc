@@ -814,6 +814,9 @@ const Row kCarriedOut[] = {
     {"order_then_back", "pick_in_order_then_restore",
      "Put {dragged_obj} into {base_obj_1}, then into {base_obj_2}, and then put it back where it "
      "was."},
+    {"order_at_the_end", "pick_in_order_then_restore",
+     "put {dragged_obj} in {base_obj_1} then in {base_obj_2} and at the end restore it to the "
+     "container it was in"},
     {"order_subject_first", "pick_in_order_then_restore",
      "First the {dragged_obj} goes into the {base_obj_1}; next move it to the {base_obj_2}; "
      "finally return it to its starting container."},
@@ -1022,6 +1025,8 @@ const Row kCarriedOut[] = {
     {"sweep_do_not_exceed", "sweep_without_exceeding",
      "sweep <<det>> of the <<swept_obj>>s into the <<bounds>> and do not exceed the <<constraint>>",
      "text"},
+    {"sweep_without_pushing_past", "sweep_without_exceeding",
+     "Please sweep <<det>> {swept_obj} into {bounds} without pushing them past {constraint}."},
     {"sweep_line_first", "sweep_without_exceeding",
      "Without going past {constraint}, sweep <<det>> {swept_obj} into {bounds}.", "multi", 3},
     {"sweep_dont_cross", "sweep_without_exceeding",

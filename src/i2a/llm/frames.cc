@@ -456,9 +456,25 @@ bool EndsDescription(const Tokens& t, size_t i, const std::string& noun) {
   return i > 0 && !noun.empty() && noun != t[i].text && frames::IsCatalogue(t[i - 1]);
 }
 
+// "at the end", "in the end", "at last" say what "finally" says, as one word
+void JoinThenPhrases(Tokens& t) {
+  static const std::vector<std::vector<std::string>> kPhrases = {
+      {"at", "the", "end"}, {"in", "the", "end"}, {"at", "last"}};
+  for (size_t i = 0; i < t.size(); ++i) {
+    for (const std::vector<std::string>& p : kPhrases) {
+      if (!MatchesAt(t, i, p)) continue;
+      std::string written = Join(t, i, i + p.size());
+      t.erase(t.begin() + static_cast<long>(i) + 1, t.begin() + static_cast<long>(i + p.size()));
+      t[i] = {Token::Kind::kWord, "finally", 0, written};
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 void PlaceWords(Tokens& t) {
+  JoinThenPhrases(t);
   for (size_t i = 0; i < t.size(); ++i) {
     Token& x = t[i];
     if (x.kind != Token::Kind::kWord || frames::Known(x.text)) continue;

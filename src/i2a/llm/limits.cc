@@ -70,6 +70,15 @@ bool AboutTheOthers(const Tokens& t, size_t k) {
   return false;
 }
 
+// whether a limit follows the sweep verb at t[k]: "without pushing them past the line"
+bool LimitFollows(const Tokens& t, size_t k) {
+  static const char* const kBeyond[] = {"past", "beyond", "over", "across", "through"};
+  for (size_t i = k + 1; i < t.size() && i <= k + 3; ++i) {
+    if (IsWordOf(t[i], kBeyond) || IsWordOf(t[i], lexicon::kSweepLimits)) return true;
+  }
+  return false;
+}
+
 // a negation of an action ("don't put", "never rotate", "without moving it"), of a description
 // ("the object that is not red") or of nothing said ("Don't!")
 void RefuseNegated(const Tokens& t, const Reading& reading) {
@@ -83,7 +92,9 @@ void RefuseNegated(const Tokens& t, const Reading& reading) {
     }
     bool verb = !VerbOf(t[k]).empty();
     // "make sure they don't cross the line": "cross" is also a shape
-    if (verb && reading.family == Family::kSweep && IsSweepLimit(t[k])) continue;
+    if (verb && reading.family == Family::kSweep && (IsSweepLimit(t[k]) || LimitFollows(t, k))) {
+      continue;
+    }
     if (IsCatalogue(t[k])) {
       RefuseReading("it cannot find an object by what it is not (" + said + ")", reading);
     }
