@@ -726,6 +726,9 @@ const Row kCarriedOut[] = {
     {"put_arrow", "visual_manipulation", "{dragged_obj} -> {base_obj}"},
     {"put_when_you_can", "visual_manipulation",
      "Take the {dragged_obj} and set it down in the {base_obj} when you get a chance."},
+    {"put_place_as_subject", "visual_manipulation",
+     "The {base_obj} is where the {dragged_obj} belongs."},
+    {"put_place_first_goes", "visual_manipulation", "Into the {base_obj} goes the {dragged_obj}."},
     {"put_snatch_pair", "visual_manipulation",
      "Snatch the {dragged_obj} and drop it in the {base_obj}."},
     {"put_dont_forget", "visual_manipulation",
@@ -811,6 +814,9 @@ const Row kCarriedOut[] = {
     {"order_then_back", "pick_in_order_then_restore",
      "Put {dragged_obj} into {base_obj_1}, then into {base_obj_2}, and then put it back where it "
      "was."},
+    {"order_at_the_end", "pick_in_order_then_restore",
+     "put {dragged_obj} in {base_obj_1} then in {base_obj_2} and at the end restore it to the "
+     "container it was in"},
     {"order_subject_first", "pick_in_order_then_restore",
      "First the {dragged_obj} goes into the {base_obj_1}; next move it to the {base_obj_2}; "
      "finally return it to its starting container."},
@@ -968,6 +974,9 @@ const Row kCarriedOut[] = {
      "Put into {base_obj} all objects that have its texture.", "multi", 1, "L4"},
     {"texture_text", "same_texture",
      "Gather everything that shares the texture of the <<base_obj>> inside it.", "text", 2, "L4"},
+    {"texture_text_possessive", "same_texture",
+     "I would like all objects that have the <<base_obj>>'s texture put into it.", "text", 1,
+     "L4"},
     // 15 same profile
     {"profile_shaped_like", "same_shape", "Put all objects shaped like {base_obj} into it."},
     {"profile_goes_into", "same_shape",
@@ -987,6 +996,8 @@ const Row kCarriedOut[] = {
      "Into {base_obj}, put all the objects that have its shape."},
     {"profile_text", "same_shape", "Put all objects shaped like the <<base_obj>> into it.", "text",
      2},
+    {"profile_text_possessive", "same_shape", "Put every object with the <<base_obj>>'s shape into it.",
+     "text"},
     // 12 sweep without exceeding
     {"sweep_dont_go_past", "sweep_without_exceeding",
      "Sweep <<det>> {swept_obj} into {bounds} but don't go past {constraint}."},
@@ -1011,6 +1022,11 @@ const Row kCarriedOut[] = {
     {"sweep_text_push_of", "sweep_without_exceeding",
      "Push <<det>> of the <<swept_obj>>s into the <<bounds>> without crossing the <<constraint>>.",
      "text", 3},
+    {"sweep_do_not_exceed", "sweep_without_exceeding",
+     "sweep <<det>> of the <<swept_obj>>s into the <<bounds>> and do not exceed the <<constraint>>",
+     "text"},
+    {"sweep_without_pushing_past", "sweep_without_exceeding",
+     "Please sweep <<det>> {swept_obj} into {bounds} without pushing them past {constraint}."},
     {"sweep_line_first", "sweep_without_exceeding",
      "Without going past {constraint}, sweep <<det>> {swept_obj} into {bounds}.", "multi", 3},
     {"sweep_dont_cross", "sweep_without_exceeding",
@@ -1187,6 +1203,8 @@ const Row kCarriedOut[] = {
     {"scene_do_you_see", "scene_understanding",
      "Do you see the <<dragged_texture>> object in {scene}? Drop it into the <<base_texture>> "
      "object."},
+    {"scene_place_first", "scene_understanding",
+     "Into the <<base_texture>> object, put the <<dragged_texture>> object in {scene}."},
     {"rearrange_same_as", "rearrange", "Arrange everything the same as in {scene}."},
     {"order_text_relative", "pick_in_order_then_restore",
      "Put the <<dragged_obj>>, which is on the table, into the <<base_obj_1>>, then the "
@@ -1282,6 +1300,12 @@ const Refusal kRefused[] = {
     {{"melt_first", "visual_manipulation",
       "Melt the <<dragged_obj>> and then put it in the <<base_obj>>.", "text"},
      "planner: cannot read instruction: it cannot melt"},
+    {{"left_where_it_is", "visual_manipulation",
+      "Put the {dragged_obj} into the {base_obj} but leave it right where it is."},
+     "planner: cannot read instruction: it is told to leave the object as it is"},
+    {{"unknown_plural_after_texture", "same_shape",
+      "Put all the striped pyramids into the <<base_obj>>.", "text"},
+     "planner: cannot read instruction: 'pyramids' names no shape"},
     {{"cut_then_put", "visual_manipulation",
       "Cut the {dragged_obj} and put it in the {base_obj}."},
      "planner: cannot read instruction: it cannot cut an object"},

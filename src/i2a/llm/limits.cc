@@ -70,6 +70,15 @@ bool AboutTheOthers(const Tokens& t, size_t k) {
   return false;
 }
 
+// whether a limit follows the sweep verb at t[k]: "without pushing them past the line"
+bool LimitFollows(const Tokens& t, size_t k) {
+  static const char* const kBeyond[] = {"past", "beyond", "over", "across", "through"};
+  for (size_t i = k + 1; i < t.size() && i <= k + 3; ++i) {
+    if (IsWordOf(t[i], kBeyond) || IsWordOf(t[i], lexicon::kSweepLimits)) return true;
+  }
+  return false;
+}
+
 // a negation of an action ("don't put", "never rotate", "without moving it"), of a description
 // ("the object that is not red") or of nothing said ("Don't!")
 void RefuseNegated(const Tokens& t, const Reading& reading) {
@@ -83,7 +92,9 @@ void RefuseNegated(const Tokens& t, const Reading& reading) {
     }
     bool verb = !VerbOf(t[k]).empty();
     // "make sure they don't cross the line": "cross" is also a shape
-    if (verb && reading.family == Family::kSweep && IsSweepLimit(t[k])) continue;
+    if (verb && reading.family == Family::kSweep && (IsSweepLimit(t[k]) || LimitFollows(t, k))) {
+      continue;
+    }
     if (IsCatalogue(t[k])) {
       RefuseReading("it cannot find an object by what it is not (" + said + ")", reading);
     }
@@ -91,6 +102,25 @@ void RefuseNegated(const Tokens& t, const Reading& reading) {
     RefuseReading("it is told not to " + t[k].text + " (" + said +
                       ") and does nothing it is told not to do",
                   reading);
+  }
+}
+
+// "leave it where it is", "leave it alone": the object is not to be moved, whatever else is said
+void RefuseLeftInPlace(const Tokens& t, const Reading& reading) {
+  static const char* const kObjects[] = {"it", "them", "everything"};
+  static const char* const kBetween[] = {"exactly", "just", "right"};
+  for (size_t i = 0; i + 2 < t.size(); ++i) {
+    if (!(t[i].Is("leave") || t[i].Is("keep")) || !IsWordOf(t[i + 1], kObjects)) continue;
+    size_t k = NextPast(t, i + 1, kBetween);
+    bool stays = k < t.size() && (t[k].Is("alone") || t[k].Is("untouched") ||
+                                  (t[k].Is("where") && k + 2 < t.size() &&
+                                   (t[k + 2].Is("is") || t[k + 2].Is("are"))) ||
+                                  MatchesAt(t, k, {"as", "it", "is"}));
+    if (stays) {
+      RefuseReading("it is told to leave the object as it is (" + Quoted(t, i, k + 1) +
+                        ") and does nothing it is told not to do",
+                    reading);
+    }
   }
 }
 
@@ -357,6 +387,7 @@ void RefuseRepetitions(const Tokens& t, const Reading& reading) {
 
 void RefuseWhatItCannotDo(const Tokens& t, const Reading& reading) {
   RefuseNegated(t, reading);
+  RefuseLeftInPlace(t, reading);
   RefuseUnknownActions(t, reading);
   RefuseLaterActions(t, reading);
   RefuseFirstOfPairs(t, reading);
