@@ -33,9 +33,9 @@ bool IsUnit(const Token& t, bool* radians) {
 // units of what is no angle: "rotate it 30 meters" names no rotation
 bool IsOtherUnit(const Token& t) {
   static const char* const kUnits[] = {
-      "meter",  "meters", "metre",      "metres",      "cm",     "centimeter", "centimeters",
-      "mm",     "inch",   "inches",     "foot",        "feet",   "ft",         "millimeters",
-      "second", "seconds", "minute",    "minutes",     "percent", "centimetre", "centimetres"};
+      "meter",  "meters",  "metre",  "metres",  "cm",      "centimeter", "centimeters",
+      "mm",     "inch",    "inches", "foot",    "feet",    "ft",         "millimeters",
+      "second", "seconds", "minute", "minutes", "percent", "centimetre", "centimetres"};
   return IsWordOf(t, kUnits);
 }
 

@@ -124,7 +124,6 @@ bool NamesCatalogue(const Tokens& t, size_t i) {
   return IsCatalogue(t[i]);
 }
 
-
 // ---- words to frames, through WordNet ----
 
 struct Placed {

@@ -99,9 +99,9 @@ void RefuseNegated(const Tokens& t, const Reading& reading) {
       RefuseReading("it cannot find an object by what it is not (" + said + ")", reading);
     }
     if (!verb || IsWordOf(t[k], kNegatedAsks) || AboutTheOthers(t, k)) continue;
-    RefuseReading("it is told not to " + t[k].text + " (" + said +
-                      ") and does nothing it is told not to do",
-                  reading);
+    RefuseReading(
+        "it is told not to " + t[k].text + " (" + said + ") and does nothing it is told not to do",
+        reading);
   }
 }
 
@@ -112,10 +112,11 @@ void RefuseLeftInPlace(const Tokens& t, const Reading& reading) {
   for (size_t i = 0; i + 2 < t.size(); ++i) {
     if (!(t[i].Is("leave") || t[i].Is("keep")) || !IsWordOf(t[i + 1], kObjects)) continue;
     size_t k = NextPast(t, i + 1, kBetween);
-    bool stays = k < t.size() && (t[k].Is("alone") || t[k].Is("untouched") ||
-                                  (t[k].Is("where") && k + 2 < t.size() &&
-                                   (t[k + 2].Is("is") || t[k + 2].Is("are"))) ||
-                                  MatchesAt(t, k, {"as", "it", "is"}));
+    bool stays =
+        k < t.size() &&
+        (t[k].Is("alone") || t[k].Is("untouched") ||
+         (t[k].Is("where") && k + 2 < t.size() && (t[k + 2].Is("is") || t[k + 2].Is("are"))) ||
+         MatchesAt(t, k, {"as", "it", "is"}));
     if (stays) {
       RefuseReading("it is told to leave the object as it is (" + Quoted(t, i, k + 1) +
                         ") and does nothing it is told not to do",
@@ -126,11 +127,11 @@ void RefuseLeftInPlace(const Tokens& t, const Reading& reading) {
 
 // ---- actions no family does ----
 
-// the kinds of doing (WordNet's lexicographer files) that act on the world, as a robot's action would
+// the kinds of doing (WordNet's lexicographer files) that act on the world
 bool ActsOnTheWorld(const std::string& kind) {
-  static const char* const kActing[] = {
-      "verb.body",    "verb.change",      "verb.consumption", "verb.contact", "verb.creation",
-      "verb.motion",  "verb.competition", "verb.possession",  "verb.weather"};
+  static const char* const kActing[] = {"verb.body",        "verb.change",     "verb.consumption",
+                                        "verb.contact",     "verb.creation",   "verb.motion",
+                                        "verb.competition", "verb.possession", "verb.weather"};
   return OneOf(kind, kActing);
 }
 
@@ -153,7 +154,8 @@ bool IsAction(const Token& x) {
 // t[i] as an action verb where a verb stands: "stack them", not "the stack" or "this stack"
 bool IsActionVerb(const Tokens& t, size_t i) {
   static const char* const kDeterminers[] = {"this", "that", "these", "those"};
-  return IsAction(t[i]) && frames::VerbPosition(t, i) && !(i > 0 && IsWordOf(t[i - 1], kDeterminers));
+  return IsAction(t[i]) && frames::VerbPosition(t, i) &&
+         !(i > 0 && IsWordOf(t[i - 1], kDeterminers));
 }
 
 // where the first action verb stands, or t.size()
@@ -166,8 +168,8 @@ size_t FirstAction(const Tokens& t) {
 // whether t[i] has an object: "eat it", "melt the heart", "paint {dragged_obj}" ("reach for
 // it" and "come back" have none)
 bool HasObject(const Tokens& t, size_t i) {
-  static const char* const kObjects[] = {"it", "them", "this", "that", "the", "a", "an",
-                                         "everything", "all", "each", "every"};
+  static const char* const kObjects[] = {"it", "them",       "this", "that", "the",  "a",
+                                         "an", "everything", "all",  "each", "every"};
   if (i + 1 >= t.size()) return false;
   const Token& next = t[i + 1];
   return next.IsPlaceholder() || IsWordOf(next, kObjects) || IsCatalogue(next);
@@ -221,7 +223,6 @@ size_t MoveSaid(const Tokens& t, const Reading& reading) {
   return std::string::npos;
 }
 
-
 // a rotation's object is put down where it was: "rotate it, then set it back down" says no
 // other place
 bool NamesPlace(const Tokens& t, size_t verb) {
@@ -233,8 +234,8 @@ bool NamesPlace(const Tokens& t, size_t verb) {
 
 // whether t[i] stands in a clause that says when or whether, not what: "when you get a chance"
 bool InSubordinateClause(const Tokens& t, size_t i) {
-  static const char* const kSubordinators[] = {"when", "whenever", "if", "while", "because",
-                                               "since", "as"};
+  static const char* const kSubordinators[] = {"when",    "whenever", "if", "while",
+                                               "because", "since",    "as"};
   for (size_t k = i; k-- > 0;) {
     if (t[k].kind == Token::Kind::kPunct) return false;
     if (IsWordOf(t[k], kSubordinators)) return true;
@@ -255,8 +256,7 @@ void RefuseLaterActions(const Tokens& t, const Reading& reading) {
         !NamesPlace(t, i)) {
       continue;
     }
-    RefuseReading("it does one action here, and '" + t[i].Written() +
-                      "' asks for another after it",
+    RefuseReading("it does one action here, and '" + t[i].Written() + "' asks for another after it",
                   reading);
   }
 }
@@ -266,9 +266,9 @@ void RefuseLaterActions(const Tokens& t, const Reading& reading) {
 // a taking hold ("snatch" -> seize, "hoist" -> raise)
 bool TakesHold(const Token& verb) {
   if (verb.written.empty()) return true;
-  static const char* const kHolds[] = {"take", "take hold of", "get", "get hold of", "seize",
-                                       "grab",  "grasp",        "lift", "raise",      "pick up",
-                                       "hold",  "catch",        "take up"};
+  static const char* const kHolds[] = {"take", "take hold of", "get",    "get hold of", "seize",
+                                       "grab", "grasp",        "lift",   "raise",       "pick up",
+                                       "hold", "catch",        "take up"};
   std::string base = wordnet::BaseForm(verb.written, Pos::kVerb);
   for (const wordnet::Sense& sense : wordnet::VerbSenses(base, 4, 1)) {
     for (const std::vector<std::string>& level : sense.levels) {
@@ -293,8 +293,9 @@ void RefuseFirstOfPairs(const Tokens& t, const Reading& reading) {
     const Token& first = t[verbs[k]];
     // "hurry up and put ...": a verb without an object is no pair's first
     if (!HasObject(t, verbs[k]) || TakesHold(first)) continue;
-    RefuseReading("it cannot " + first.Written() + " an object: of a pair of actions on it, the "
-                  "first takes hold of it ('grab it and drop it in ...')",
+    RefuseReading("it cannot " + first.Written() +
+                      " an object: of a pair of actions on it, the "
+                      "first takes hold of it ('grab it and drop it in ...')",
                   reading);
   }
 }
@@ -317,8 +318,8 @@ void RefuseRelations(const Tokens& t, const Reading& reading) {
   for (size_t i = 0; i < t.size(); ++i) {
     bool beside = IsWordOf(t[i], kBeside);
     bool next_to = t[i].Is("next") && i + 1 < t.size() && t[i + 1].Is("to");
-    bool side_of = (t[i].Is("left") || t[i].Is("right") || t[i].Is("front")) &&
-                   i + 1 < t.size() && t[i + 1].Is("of");
+    bool side_of = (t[i].Is("left") || t[i].Is("right") || t[i].Is("front")) && i + 1 < t.size() &&
+                   t[i + 1].Is("of");
     if (!beside && !next_to && !side_of) continue;
     RefuseReading("it puts an object into or onto another, not " + t[i].Written() +
                       (next_to || side_of ? " " + t[i + 1].Written() : "") + " it",
@@ -354,8 +355,8 @@ void RefusePlaces(const Tokens& t, const Reading& reading) {
     size_t k = PlaceHead(t, i);
     if (k == t.size() || IsWordOf(t[k], kTimes)) continue;
     size_t used = 0;
-    std::optional<double> n = t[k].kind == Token::Kind::kNumber ? std::optional(t[k].number)
-                                                                  : NumberInWords(t, k, &used);
+    std::optional<double> n =
+        t[k].kind == Token::Kind::kNumber ? std::optional(t[k].number) : NumberInWords(t, k, &used);
     if (n && *n > 1) {
       RefuseReading("it puts an object into one place at a time, not " + Quoted(t, i, k + 2),
                     reading);

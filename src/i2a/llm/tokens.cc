@@ -48,8 +48,8 @@ Tokens Tokenize(const std::string& text) {
                      [](unsigned char x) { return std::tolower(x); });
       // a possessive is its noun ("the red frame's texture" is no "frames"); a contraction is
       // one word ("it's" -> "its", "let's" -> "lets")
-      static const char* const kContracted[] = {"it",   "that", "here", "there", "let", "what",
-                                                "who",  "he",   "she",  "where", "how"};
+      static const char* const kContracted[] = {"it",  "that", "here", "there", "let", "what",
+                                                "who", "he",   "she",  "where", "how"};
       if (w.size() > 2 && w.compare(w.size() - 2, 2, "'s") == 0 &&
           !OneOf(w.substr(0, w.size() - 2), kContracted)) {
         w.resize(w.size() - 2);
