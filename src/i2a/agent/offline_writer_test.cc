@@ -1083,6 +1083,9 @@ const Row kCarriedOut[] = {
      "A <<novel_name_dragged_obj>> is a <<dragged_obj_1>> and a <<novel_name_base_obj>> is a "
      "<<base_obj>>. Put the <<novel_name_dragged_obj>> on the <<novel_name_base_obj>>.",
      "text"},
+    {"nouns_by_i_mean", "novel_noun",
+     "By <<novel_name_dragged_obj>> I mean {dragged_obj_1}, and by <<novel_name_base_obj>> I mean "
+     "{base_obj}. Put a <<novel_name_dragged_obj>> into a <<novel_name_base_obj>>, please."},
     {"nouns_text_called", "novel_noun",
      "The <<dragged_obj_1>> is called a <<novel_name_dragged_obj>>, and the <<base_obj>> is "
      "called a <<novel_name_base_obj>>. Drop the <<novel_name_dragged_obj>> into the "
@@ -1125,6 +1128,14 @@ const Row kCarriedOut[] = {
      "{demo_less_blicker_obj_3} and {demo_blicker_obj_3}. Place the <<adv>><<novel_adj>> "
      "{dragged_obj} in the {base_obj}.",
      "multi", 4},
+    {"adjective_compared_with", "novel_adj",
+     "Compared with {demo_less_blicker_obj_1}, {demo_blicker_obj_1} is <<novel_adj>>. The same "
+     "goes for {demo_blicker_obj_2} versus {demo_less_blicker_obj_2} and for {demo_blicker_obj_3} "
+     "versus {demo_less_blicker_obj_3}. Put the <<adv>><<novel_adj>> {dragged_obj} into the "
+     "{base_obj}."},
+    {"adjective_not_as", "novel_adj",
+     Compared("Take the {dragged_obj} that is not as <<novel_adj>> and put it into the "
+              "{base_obj}.")},
     {"adjective_lead_in", "novel_adj",
      "Let me show you what <<novel_adj>> means. {demo_blicker_obj_1} is <<novel_adj>> than "
      "{demo_less_blicker_obj_1}. The same goes for {demo_blicker_obj_2} vs "

@@ -7,6 +7,7 @@
 //   {x} is [called | named | known as] [a] W   {x} is what we call a W   let {x} be a W
 //   the diamond is a W   [we | let's | I] call {x} [a] W   [a | the] W is {x}
 //   a W is a square      W means {x}           a W looks like {x}    the W stands for {x}
+//   by W I mean {x}
 //
 // Several are joined by "and" or commas ("{x} is a dax and {y} is a zup"); a description may hold
 // "and" itself ("a dax is a red and yellow stripe heart, and a wug is a bowl"), so a sentence is
@@ -177,9 +178,18 @@ std::optional<Definition> VerbLeftOut(const Tokens& t, size_t from, size_t to) {
   return Defined(t, to - 1, from, end);
 }
 
+// "by W [I | we] mean X": the word first, said as what the speaker means by it
+std::optional<Definition> MeantBy(const Tokens& t, size_t from, size_t to) {
+  static const Phrases kMeaning = {{"i", "mean"}, {"we", "mean"}, {"mean"}, {"i", "meant"}};
+  if (to < from + 4 || !t[from].Is("by")) return std::nullopt;
+  size_t said = PhraseAt(t, from + 2, kMeaning);
+  if (said == 0) return std::nullopt;
+  return Defined(t, from + 1, from + 2 + said, to);
+}
+
 // the definition [from, to) is; `after` says whether another one comes before it in its sentence
 std::optional<Definition> OneDefinition(const Tokens& t, size_t from, size_t to, bool after) {
-  for (auto form : {&PointedAt, &NamedLast, &CalledBy, &WordFirst}) {
+  for (auto form : {&PointedAt, &NamedLast, &CalledBy, &WordFirst, &MeantBy}) {
     if (std::optional<Definition> d = form(t, from, to)) return d;
   }
   return after ? VerbLeftOut(t, from, to) : std::nullopt;

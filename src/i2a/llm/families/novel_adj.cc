@@ -94,6 +94,26 @@ std::optional<Compared> ComparisonAt(const Tokens& t, size_t i, size_t end) {
   return c;
 }
 
+// "compared with {b}, {a} is [more | less] W" (or "next to {b}") at t[i], W being a word the
+// reader does not know
+std::optional<Compared> ComparedFirstAt(const Tokens& t, size_t i, size_t end) {
+  size_t b = i + ThanAt(t, i);
+  if (b == i && i + 2 < end && t[i].Is("next") && t[i + 1].Is("to")) b = i + 2;
+  if (b == i || b + 3 >= end || !t[b].IsPlaceholder()) return std::nullopt;
+  size_t a = t[b + 1].IsPunct(',') ? b + 2 : b + 1;
+  if (a + 2 >= end || !t[a].IsPlaceholder() || !IsWordOf(t[a + 1], kComparisonVerbs)) {
+    return std::nullopt;
+  }
+  size_t w = a + 2;
+  while (w < end && IsWordOf(t[w], kDegreeWords)) ++w;
+  bool less = w < end && t[w].Is("less");
+  if (w < end && (less || t[w].Is("more"))) ++w;
+  if (w >= end || !IsNewWord(t[w])) return std::nullopt;
+  Compared c{i, w + 1, t[w].text, {t[a].text, t[b].text}, less};
+  if (less) std::swap(c.pair.first, c.pair.second);
+  return c;
+}
+
 // "{c} and {d}" at t[i], continuing the comparison `last` in its direction
 std::optional<Compared> PairAt(const Tokens& t, size_t i, size_t end, const Compared& last) {
   if (i + 2 >= end || !t[i].IsPlaceholder() || !IsWordOf(t[i + 1], kPairJoiners) ||
@@ -124,6 +144,7 @@ std::vector<Compared> SentenceComparisons(const Tokens& t, size_t from, size_t e
   size_t gap = from;  // where the words since the last comparison or pair start
   for (size_t i = from; i < end; ++i) {
     std::optional<Compared> c = ComparisonAt(t, i, end);
+    if (!c) c = ComparedFirstAt(t, i, end);
     if (!c && last && OnlyComparisonWords(t, gap, i, last->word)) c = PairAt(t, i, end, *last);
     if (!c) continue;
     out.push_back(*c);
@@ -202,6 +223,9 @@ Tokens TakeComparisons(const Tokens& t, Comparisons* out, bool* less) {
       if (!used.empty() && (used.back().Is("less") || used.back().Is("more"))) {
         *less = used.back().Is("less");
         used.pop_back();
+      } else if (used.size() >= 2 && used.back().Is("as") && used[used.size() - 2].Is("not")) {
+        *less = true;  // "the {dragged_obj} that is not as kobar"
+        used.resize(used.size() - 2);
       }
     }
     from = next;
