@@ -344,12 +344,12 @@ size_t PlaceHead(const Tokens& t, size_t i) {
 // ("into two bowls", "at the same time"), for the families that put into one place at a time
 void RefusePlaces(const Tokens& t, const Reading& reading) {
   if (!PutsInto(reading.family)) return;
-  static const char* const kIntoPlaces[] = {"into", "in", "inside", "onto", "on", "within", "atop"};
   for (size_t i = 0; i < t.size(); ++i) {
     if (t[i].Is("simultaneously") || MatchesAt(t, i, {"at", "the", "same", "time"})) {
       RefuseReading("it puts an object into one place at a time", reading);
     }
-    if (!IsWordOf(t[i], kIntoPlaces)) continue;
+    // "to" also says what for ("to match {scene}")
+    if (!IsWordOf(t[i], kPlaces) || t[i].Is("to")) continue;
     // "in a moment", "in a minute": when, not where
     static const char* const kTimes[] = {"moment", "minute", "second", "sec", "jiffy", "while"};
     size_t k = PlaceHead(t, i);

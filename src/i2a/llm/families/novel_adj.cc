@@ -76,42 +76,48 @@ size_t ThanAt(const Tokens& t, size_t i) {
   return compared && i + 1 < t.size() && (t[i + 1].Is("to") || t[i + 1].Is("with")) ? 2 : 0;
 }
 
-// "{a} is [a bit] [more | less] W than {b}" (or "compared to {b}") at t[i], W being a word the
-// reader does not know
-std::optional<Compared> ComparisonAt(const Tokens& t, size_t i, size_t end) {
-  if (i + 1 >= end || !t[i].IsPlaceholder() || !IsWordOf(t[i + 1], kComparisonVerbs)) {
-    return std::nullopt;
+// where W stands in "{a} is [a bit] [more | less] W" at t[a], W being a word the reader does not
+// know, and whether it says "less"; npos when t[a] says no such thing
+size_t AdjectiveAt(const Tokens& t, size_t a, size_t end, bool* less) {
+  if (a + 1 >= end || !t[a].IsPlaceholder() || !IsWordOf(t[a + 1], kComparisonVerbs)) {
+    return std::string::npos;
   }
-  size_t w = i + 2;
+  size_t w = a + 2;
   while (w < end && IsWordOf(t[w], kDegreeWords)) ++w;
-  bool less = w < end && t[w].Is("less");
-  if (w < end && (less || t[w].Is("more"))) ++w;
-  if (w + 2 >= end || !IsNewWord(t[w])) return std::nullopt;
-  size_t than = ThanAt(t, w + 1), b = w + 1 + than;
-  if (than == 0 || b >= end || !t[b].IsPlaceholder()) return std::nullopt;
-  Compared c{i, b + 1, t[w].text, {t[i].text, t[b].text}, less};
+  *less = w < end && t[w].Is("less");
+  if (w < end && (*less || t[w].Is("more"))) ++w;
+  return w < end && IsNewWord(t[w]) ? w : std::string::npos;
+}
+
+// the comparison [from, to) by `word` of {a} with {b}, said with "less" or not: the one with
+// more of the word first
+Compared ComparedPair(size_t from, size_t to, const std::string& word, const std::string& a,
+                      const std::string& b, bool less) {
+  Compared c{from, to, word, {a, b}, less};
   if (less) std::swap(c.pair.first, c.pair.second);
   return c;
 }
 
-// "compared with {b}, {a} is [more | less] W" (or "next to {b}") at t[i], W being a word the
-// reader does not know
+// "{a} is [a bit] [more | less] W than {b}" (or "compared to {b}") at t[i]
+std::optional<Compared> ComparisonAt(const Tokens& t, size_t i, size_t end) {
+  bool less = false;
+  size_t w = AdjectiveAt(t, i, end, &less);
+  if (w == std::string::npos || w + 2 >= end) return std::nullopt;
+  size_t than = ThanAt(t, w + 1), b = w + 1 + than;
+  if (than == 0 || b >= end || !t[b].IsPlaceholder()) return std::nullopt;
+  return ComparedPair(i, b + 1, t[w].text, t[i].text, t[b].text, less);
+}
+
+// "compared with {b}, {a} is [more | less] W" (or "next to {b}, ...") at t[i]
 std::optional<Compared> ComparedFirstAt(const Tokens& t, size_t i, size_t end) {
   size_t b = i + ThanAt(t, i);
   if (b == i && i + 2 < end && t[i].Is("next") && t[i + 1].Is("to")) b = i + 2;
   if (b == i || b + 3 >= end || !t[b].IsPlaceholder()) return std::nullopt;
   size_t a = t[b + 1].IsPunct(',') ? b + 2 : b + 1;
-  if (a + 2 >= end || !t[a].IsPlaceholder() || !IsWordOf(t[a + 1], kComparisonVerbs)) {
-    return std::nullopt;
-  }
-  size_t w = a + 2;
-  while (w < end && IsWordOf(t[w], kDegreeWords)) ++w;
-  bool less = w < end && t[w].Is("less");
-  if (w < end && (less || t[w].Is("more"))) ++w;
-  if (w >= end || !IsNewWord(t[w])) return std::nullopt;
-  Compared c{i, w + 1, t[w].text, {t[a].text, t[b].text}, less};
-  if (less) std::swap(c.pair.first, c.pair.second);
-  return c;
+  bool less = false;
+  size_t w = AdjectiveAt(t, a, end, &less);
+  if (w == std::string::npos) return std::nullopt;
+  return ComparedPair(i, w + 1, t[w].text, t[a].text, t[b].text, less);
 }
 
 // "{c} and {d}" at t[i], continuing the comparison `last` in its direction
@@ -120,9 +126,7 @@ std::optional<Compared> PairAt(const Tokens& t, size_t i, size_t end, const Comp
       !t[i + 2].IsPlaceholder()) {
     return std::nullopt;
   }
-  Compared c{i, i + 3, last.word, {t[i].text, t[i + 2].text}, last.less};
-  if (c.less) std::swap(c.pair.first, c.pair.second);
-  return c;
+  return ComparedPair(i, i + 3, last.word, t[i].text, t[i + 2].text, last.less);
 }
 
 // whether [from, to) says nothing but what leads in to, joins or continues comparisons by `word`
