@@ -252,17 +252,39 @@ TEST(Definitions, GiveAWordToADescriptionThatMayHoldAnd) {
             "put the red and yellow stripe heart into the l shaped block.");
   EXPECT_EQ(Defined("the diamond is a zup. the pallet is a blicket. put the zup in the blicket"),
             "put the diamond in the pallet");
+  // said after the instruction, in parentheses, or in its sentence before or after a cut
+  EXPECT_EQ(Defined("Put the dax into the {base_obj}. {dragged_obj} is called a dax."),
+            "put the {dragged_obj} into the {base_obj}.");
+  EXPECT_EQ(Defined("into the dax put the wug ({base_obj} is a dax, {dragged_obj} is a wug)"),
+            "into the {base_obj} put the {dragged_obj}");
+  EXPECT_EQ(Defined("hey, the heart is a dax and the pan is a wug, so stick the dax in the wug"),
+            "stick the heart in the pan");
+  EXPECT_EQ(Defined("put the dax into the wug, where {dragged_obj} is a dax and {base_obj} is a "
+                    "wug."),
+            "put the {dragged_obj} into the {base_obj}.");
+  // in other words: what I mean, what it counts as, "=", "think of ... as", "the word W means"
+  EXPECT_EQ(Defined("{dragged_obj} is what I mean by dax. {base_obj} counts as a wug. Put the dax "
+                    "into the wug."),
+            "put the {dragged_obj} into the {base_obj}.");
+  EXPECT_EQ(Defined("{dragged_obj} = dax, {base_obj} = wug. Put the dax into the wug."),
+            "put the {dragged_obj} into the {base_obj}.");
+  EXPECT_EQ(Defined("Think of the pallet as a wug and the heart as a dax. Put a dax in a wug."),
+            "put a heart in a pallet.");
+  EXPECT_EQ(Defined("The word zup means {dragged_obj}. Let's say {base_obj} is a dax. Put the zup "
+                    "in the dax."),
+            "put the {dragged_obj} in the {base_obj}.");
+  // a word compared by is an adjective, which no definition names
+  EXPECT_EQ(Defined("{b} is less daxer, while {a} is daxer. Put the daxer {x} into {y}."),
+            "{b} is less daxer, while {a} is daxer. put the daxer {x} into {y}.");
 }
 
-TEST(Definitions, AreOnlyOfUnknownWordsUsedLater) {
+TEST(Definitions, AreOnlyOfUnknownWordsUsedElsewhere) {
   // the word is one the reader knows: a statement about the object, kept as it is
   EXPECT_EQ(Defined("{base_obj} is a bowl. Put the {dragged_obj} into the bowl."),
             "{base_obj} is a bowl. put the {dragged_obj} into the bowl.");
   // a made-up word never used again defines nothing
   EXPECT_EQ(Defined("This is a dax {dragged_obj}. Put the {dragged_obj} into the {base_obj}."),
             "this is a dax {dragged_obj}. put the {dragged_obj} into the {base_obj}.");
-  EXPECT_EQ(Defined("Put the dax into the {base_obj}. {dragged_obj} is called a dax."),
-            "put the dax into the {base_obj}. {dragged_obj} is called a dax.");
   // what a word is given to must be an object's image or a description of one
   EXPECT_EQ(Defined("The dax is over there. Put the dax into the {base_obj}."),
             "the dax is over there. put the dax into the {base_obj}.");

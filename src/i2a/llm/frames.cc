@@ -109,7 +109,7 @@ const char* const kFunctionWords[] = {
     "sure",  "make",   "makes",  "look",    "looks",   "see",     "find",     "has",    "have",
     "had",   "using",  "use",    "staying", "keep",    "keeping", "together", "into",   "out",
     "off",   "no",     "wait",   "scratch", "thought", "oops",    "rather",   "bother", "mean",
-    "or"};
+    "or",    "careful", "care",     "while"};
 
 bool Known(const std::string& w) { return KnownWords().count(w) > 0; }
 
@@ -335,7 +335,9 @@ Clause ReadClause(const Tokens& t, Span c) {
   }
   if (r.object.empty() && r.verb != std::string::npos) r.object = FindPhrase(t, c.from, r.verb);
   if (r.object.empty() && r.verb == std::string::npos) r.object = FindPhrase(t, c.from, object_end);
-  if (r.frame == Frame::kLocate && r.target.empty()) ReadInvertedPlace(t, c, r);
+  // "into the {base_obj} put the {dragged_obj}": a place before any verb
+  bool place_first = r.verb != std::string::npos && IsWordOf(t[c.from], kPrepositions);
+  if ((r.frame == Frame::kLocate || place_first) && r.target.empty()) ReadInvertedPlace(t, c, r);
   return r;
 }
 
@@ -470,10 +472,41 @@ void JoinThenPhrases(Tokens& t) {
   }
 }
 
+// "while doing it", "while you sweep them", "as you do so", "while you're at it": a clause that
+// says the action again, or nothing, as the time it is done; it ends where its words do
+size_t MannerClauseEnd(const Tokens& t, size_t i) {
+  static const char* const kSubjects[] = {"you",  "youre", "i",  "im",   "we",   "were",
+                                          "are",  "re",    "am", "m",    "doing", "do",
+                                          "it",   "so",    "this", "that", "them", "at"};
+  if (!(t[i].Is("while") || t[i].Is("as")) || i == 0 || t[i - 1].kind == Token::Kind::kPunct) {
+    return i;
+  }
+  size_t k = i + 1;
+  bool says = false;  // whether it says the action again, or "doing" or "at it"
+  while (k < t.size() && t[k].kind == Token::Kind::kWord) {
+    std::string verb = wordnet::BaseForm(t[k].text, wordnet::Pos::kVerb);
+    bool action =
+        !IsWordOf(t[k], kSubjects) && !verb.empty() && frames::Lexicons().heads.count(verb);
+    if (!action && !IsWordOf(t[k], kSubjects)) break;
+    says |= action || t[k].Is("doing") || t[k].Is("do") || t[k].Is("at");
+    ++k;
+  }
+  bool ends = k == t.size() || t[k].kind == Token::Kind::kPunct;
+  return says && ends && k > i + 1 ? k : i;
+}
+
+void DropMannerClauses(Tokens& t) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    size_t end = MannerClauseEnd(t, i);
+    if (end > i) t.erase(t.begin() + static_cast<long>(i), t.begin() + static_cast<long>(end));
+  }
+}
+
 }  // namespace
 
 void PlaceWords(Tokens& t) {
   JoinThenPhrases(t);
+  DropMannerClauses(t);
   for (size_t i = 0; i < t.size(); ++i) {
     Token& x = t[i];
     if (x.kind != Token::Kind::kWord || frames::Known(x.text)) continue;

@@ -160,11 +160,12 @@ Reading ReadByFrames(const Tokens& t, int clicks, const std::string& text,
 
 Reading ReadInstruction(const std::string& text, int clicks) {
   // defined words are read before spelling is corrected: they are nobody's misspelling
-  // and so are the made-up adjectives its examples compare by
+  // and so are the made-up adjectives its examples compare by. The comparisons are taken
+  // first: "compared with {b}, {a} is kobar" defines no noun "kobar"
   internal::Comparisons compared;
   bool less = false;
   Tokens all =
-      internal::TakeComparisons(internal::ApplyDefinitions(Tokenize(text)), &compared, &less);
+      internal::ApplyDefinitions(internal::TakeComparisons(Tokenize(text), &compared, &less));
   PlaceWords(all);
   CorrectSpelling(all);
   Tokens t = FollowCorrection(all);

@@ -329,6 +329,20 @@ TEST(ReadInstruction, DefinitionsAndComparisonsInOtherWordsAreReadByMeaning) {
   EXPECT_EQ(r.demos[0], (std::pair<std::string, std::string>{"a1", "b1"}));
   EXPECT_EQ(r.demos[1], (std::pair<std::string, std::string>{"a2", "b2"}));
   EXPECT_FALSE(r.less);
+  // a contrast ("{a} is W and {b} is less so") and a rule said of the pairs listed after it
+  Reading contrast = ReadInstruction(
+      "{a1} is daxer and {b1} is less so. {a2} is daxer, but {b2} isn't. {b3} is less daxer "
+      "whereas {a3} is more so. Put the daxer {dragged_obj} into the {base_obj}.",
+      0);
+  EXPECT_EQ(contrast.family, Family::kNovelAdj);
+  EXPECT_EQ(contrast.demos, (std::vector<std::pair<std::string, std::string>>{
+                                {"a1", "b1"}, {"a2", "b2"}, {"a3", "b3"}}));
+  Reading rule = ReadInstruction(
+      "In each pair the second one is daxer than the first: {b1} and {a1}, {b2} vs {a2}. Put "
+      "the daxer {dragged_obj} into the {base_obj}.",
+      0);
+  EXPECT_EQ(rule.demos,
+            (std::vector<std::pair<std::string, std::string>>{{"a1", "b1"}, {"a2", "b2"}}));
   // a known word is no definition: "the bowl" stays a description
   Reading known = ReadInstruction("{base_obj} is a bowl. Put the {dragged_obj} into the bowl.", 0);
   EXPECT_EQ(Object(known, "base_obj").kind, ObjectRef::Kind::kText);
@@ -382,9 +396,9 @@ TEST(OfflineWriter, WritesTheExampleProgramWithTheInstructionFilledIn) {
   EXPECT_NE(a.program.find("\"\"\"Spin the {dragged_obj} 0.5 radians anticlockwise.\"\"\""),
             std::string::npos);
   // quotes in the instruction cannot break out of the docstring or a query
-  q.instruction = "Put the \"red\" heart's twin \"\"\" into the blue bowl \\";
+  q.instruction = "Put the \"red\" heart's \"\"\" into the blue bowl \\";
   Answer quoted = w->Write(q);
-  EXPECT_NE(quoted.program.find("query='the red heart twin'"), std::string::npos) << quoted.program;
+  EXPECT_NE(quoted.program.find("query='the red heart'"), std::string::npos) << quoted.program;
   EXPECT_NE(quoted.program.find("\\\"\\\"\\\""), std::string::npos);
   // a cancelled task gets no program
   q.instruction = "Put the {dragged_obj} into the {base_obj}. I cancel this task. Stop!";
@@ -480,6 +494,44 @@ TEST(ReadByMeaning, RefusesWhatNoReadingOfTheRestCarriesOut) {
       Family::kPut);
   Reading back = ReadInstruction("Rotate the {dragged_obj} 30 degrees, then set it back down.", 0);
   EXPECT_EQ(back.family, Family::kRotate);
+}
+
+TEST(ReadByMeaning, RefusesThingsItHasNotGotConditionsAndWhatIsDoneMeanwhile) {
+  EXPECT_EQ(FailureOf("Rotate the {dragged_obj} 60 degrees and then make me a coffee."),
+            "planner: cannot read instruction: 'coffee' is no object it sees or has, and it acts "
+            "only on the objects on the table");
+  EXPECT_EQ(FailureOf("Put the {dragged_obj} into the {base_obj} and tell me a joke."),
+            "planner: cannot read instruction: 'joke' is no object it sees or has, and it acts "
+            "only on the objects on the table");
+  EXPECT_EQ(FailureOf("Rotate the {dragged_obj} 30 degrees while keeping it perfectly still."),
+            "planner: cannot read instruction: it is told to leave the object as it is ('keeping "
+            "it perfectly still') and does nothing it is told not to do");
+  EXPECT_EQ(FailureOf("Put the red heart into the green bowl unless it is striped."),
+            "planner: cannot read instruction: it checks no condition before it acts, and "
+            "'unless it is striped' makes what it does depend on one");
+  EXPECT_EQ(FailureOf("If {base_obj} is green, put {dragged_obj} into {base_obj}."),
+            "planner: cannot read instruction: it checks no condition before it acts, and 'if "
+            "{base_obj} is green' makes what it does depend on one");
+  EXPECT_EQ(FailureOf("Put the {dragged_obj} into the {base_obj} while singing."),
+            "planner: cannot read instruction: it does one thing at a time, and 'while singing' "
+            "asks for another at the same time");
+  // a wish, a favour, a polite condition, a part of the catalogue's object and what says the
+  // action again are read past
+  for (const char* text : {"I'd love it if the red heart were placed in the green bowl.",
+                           "Do me a favor and put the red heart into the green bowl if you can.",
+                           "If it's not too much trouble, put the red heart into the green bowl.",
+                           "Put the red heart into the green bowl while you're at it.",
+                           "Give me a hand and put the red heart into the green bowl.",
+                           "Put the {dragged_obj} into the {base_obj}; hold it steady."}) {
+    EXPECT_EQ(ReadInstruction(text, 0).family, Family::kPut) << text;
+  }
+  Reading sweep = ReadInstruction(
+      "Into {bounds}, sweep two {swept_obj}; be careful not to cross {constraint} while doing it.",
+      0);
+  EXPECT_EQ(sweep.family, Family::kSweep);
+  EXPECT_EQ(Object(sweep, "bounds").text, "bounds");
+  EXPECT_EQ(Object(sweep, "constraint").text, "constraint");
+  EXPECT_EQ(sweep.count, 2);
 }
 
 TEST(ReadByMeaning, APlaceSaidFirstOrAsWhatTheClauseIsAbout) {

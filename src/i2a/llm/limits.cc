@@ -1,5 +1,6 @@
 #include "i2a/llm/limits.h"
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,7 +37,8 @@ size_t NextPast(const Tokens& t, size_t i, const char* const (&between)[N]) {
 std::string Quoted(const Tokens& t, size_t from, size_t to) {
   std::string out;
   for (size_t i = from; i < to && i < t.size(); ++i) {
-    out += (out.empty() || t[i].kind == Token::Kind::kPunct ? "" : " ") + t[i].Written();
+    std::string word = t[i].IsPlaceholder() ? "{" + t[i].text + "}" : t[i].Written();
+    out += (out.empty() || t[i].kind == Token::Kind::kPunct ? "" : " ") + word;
   }
   return "'" + out + "'";
 }
@@ -105,16 +107,22 @@ void RefuseNegated(const Tokens& t, const Reading& reading) {
   }
 }
 
-// "leave it where it is", "leave it alone": the object is not to be moved, whatever else is said
+// "leave it where it is", "leave it alone", "while keeping it perfectly still": the object is not
+// to be moved, whatever else is said ("hold it steady" says how to move it, and is read past)
 void RefuseLeftInPlace(const Tokens& t, const Reading& reading) {
   static const char* const kObjects[] = {"it", "them", "everything"};
-  static const char* const kBetween[] = {"exactly", "just", "right"};
+  static const char* const kBetween[] = {"exactly", "just",       "right",   "perfectly", "completely",
+                                         "totally", "absolutely", "entirely", "very",     "quite"};
+  static const char* const kUnmoved[] = {"alone",      "untouched", "still",    "motionless",
+                                         "stationary", "unmoved",   "immobile", "put"};
   for (size_t i = 0; i + 2 < t.size(); ++i) {
-    if (!(t[i].Is("leave") || t[i].Is("keep")) || !IsWordOf(t[i + 1], kObjects)) continue;
+    std::string verb = VerbOf(t[i]);
+    bool keeps = verb == "leave" || verb == "keep" || verb == "hold";
+    if (!keeps || !IsWordOf(t[i + 1], kObjects)) continue;
     size_t k = NextPast(t, i + 1, kBetween);
     bool stays =
         k < t.size() &&
-        (t[k].Is("alone") || t[k].Is("untouched") ||
+        (IsWordOf(t[k], kUnmoved) ||
          (t[k].Is("where") && k + 2 < t.size() && (t[k + 2].Is("is") || t[k + 2].Is("are"))) ||
          MatchesAt(t, k, {"as", "it", "is"}));
     if (stays) {
@@ -190,6 +198,98 @@ void RefuseUnknownActions(const Tokens& t, const Reading& reading) {
     if (!HasObject(t, i) || Governs(t, i)) continue;
     RefuseReading("it cannot " + x.Written() +
                       ": no action it has (put, rotate, rearrange, sweep ...) does that",
+                  reading);
+  }
+}
+
+// ---- what it is asked to do at the same time, or only on a condition ----
+
+// the doing a "while" clause asks for beside the action ("while you dance", "while singing a
+// song"): a verb no family reads that acts on the world. The clause that says how the action
+// is done ("while doing it", "while you sweep them") is read past
+void RefuseSimultaneous(const Tokens& t, const Reading& reading) {
+  static const char* const kSubjects[] = {"you", "youre", "i", "im", "we", "are", "re", "am", "m"};
+  for (size_t i = 0; i + 1 < t.size(); ++i) {
+    if (!t[i].Is("while")) continue;
+    size_t k = NextPast(t, i, kSubjects);
+    if (k == t.size() || KnownWords().count(t[k].text)) continue;
+    std::string verb = VerbOf(t[k]);
+    if (verb.empty() || !ActsOnTheWorld(wordnet::VerbKind(verb))) continue;
+    RefuseReading("it does one thing at a time, and " + Quoted(t, i, k + 1) +
+                      " asks for another at the same time",
+                  reading);
+  }
+}
+
+// whether [from, to) says something of the objects: a catalogue word, an image, or whether
+// one is there
+bool SaysOfObjects(const Tokens& t, size_t from, size_t to) {
+  static const char* const kStates[] = {"empty",   "full",      "visible", "there", "present",
+                                        "missing", "available", "exists",  "free",  "occupied"};
+  for (size_t i = from; i < to; ++i) {
+    if (t[i].IsPlaceholder() || IsCatalogue(t[i]) || IsWordOf(t[i], kStates)) return true;
+  }
+  return false;
+}
+
+// a condition on the table ("unless it is red", "if the bowl is empty", "only if {x} is
+// there"): the programs check no condition, so a reading that left it out would act either way.
+// A condition on the asking ("if you can", "if it's not too much trouble") is read past
+void RefuseConditions(const Tokens& t, const Reading& reading) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (!(t[i].Is("if") || t[i].Is("unless"))) continue;
+    size_t end = i + 1;
+    while (end < t.size() && t[end].kind != Token::Kind::kPunct && !t[end].Is("then")) ++end;
+    // "I'd love it if {x} were placed in {y}" wishes for the action, and is no condition
+    bool wishes = std::any_of(t.begin() + i, t.begin() + end, IsAction);
+    if (!t[i].Is("unless") && (!SaysOfObjects(t, i + 1, end) || wishes)) continue;
+    RefuseReading("it checks no condition before it acts, and " + Quoted(t, i, end) +
+                      " makes what it does depend on one",
+                  reading);
+  }
+}
+
+// ---- things the catalogue has not got ----
+
+// the kinds of thing (WordNet's lexicographer files) that are no object on the table and that
+// it cannot make or fetch: "a coffee" (food), "the umbrella" (artifact), "my mom" (person),
+// "a joke" (communication)
+bool IsThing(const std::string& kind) {
+  static const char* const kThings[] = {"noun.artifact", "noun.food",   "noun.animal",
+                                        "noun.person",   "noun.plant",  "noun.object",
+                                        "noun.substance", "noun.communication"};
+  return OneOf(kind, kThings);
+}
+
+// whether t[i] may stand in a noun phrase before its head: a catalogue word, or a word WordNet
+// knows as a noun or adjective that the reader does not ("the kitchen pan", "a hot coffee")
+bool InNounPhrase(const Token& x) {
+  if (!IsWord(x)) return false;
+  if (IsCatalogue(x)) return true;
+  return !KnownWords().count(x.text) && (!wordnet::BaseForm(x.text, Pos::kNoun).empty() ||
+                                         !wordnet::BaseForm(x.text, Pos::kAdjective).empty());
+}
+
+// a thing that is not in the catalogue, named as what a verb acts on ("then make me a coffee",
+// "bring me the umbrella", "call my mom", "tell me a joke"): the head of the noun phrase after
+// the verb (past whom it is for) and its determiner
+void RefuseAbsentThings(const Tokens& t, const Reading& reading) {
+  static const char* const kReceivers[] = {"me", "us", "him", "her", "it", "them"};
+  static const char* const kDeterminers[] = {"a",   "an",    "the",   "my",   "your",   "his",
+                                             "her", "our",   "their", "some", "another"};
+  for (size_t i = 0; i + 2 < t.size(); ++i) {
+    if (VerbOf(t[i]).empty() || !frames::VerbPosition(t, i)) continue;
+    size_t k = i + 1;
+    if (IsWordOf(t[k], kReceivers)) ++k;
+    if (k + 1 >= t.size() || !IsWordOf(t[k], kDeterminers)) continue;
+    size_t head = k + 1;
+    while (head + 1 < t.size() && InNounPhrase(t[head]) && InNounPhrase(t[head + 1])) ++head;
+    const Token& x = t[head];
+    if (!IsWord(x) || IsCatalogue(x) || KnownWords().count(x.text)) continue;
+    std::string noun = wordnet::BaseForm(x.text, Pos::kNoun);
+    if (noun.empty() || !IsThing(wordnet::NounKind(noun))) continue;
+    RefuseReading("'" + x.Written() + "' is no object it sees or has, and it acts only on " +
+                      "the objects on the table",
                   reading);
   }
 }
@@ -389,6 +489,9 @@ void RefuseRepetitions(const Tokens& t, const Reading& reading) {
 void RefuseWhatItCannotDo(const Tokens& t, const Reading& reading) {
   RefuseNegated(t, reading);
   RefuseLeftInPlace(t, reading);
+  RefuseSimultaneous(t, reading);
+  RefuseConditions(t, reading);
+  RefuseAbsentThings(t, reading);
   RefuseUnknownActions(t, reading);
   RefuseLaterActions(t, reading);
   RefuseFirstOfPairs(t, reading);

@@ -65,12 +65,15 @@ Tokens Tokenize(const std::string& text) {
       size_t size = text[i] == '\xe2' ? 3 : 2;
       out.push_back({Token::Kind::kWord, "to", 0, text.substr(i, size)});
       i += size;
+    } else if (c == '=') {  // "{x} = blicket" says "is"
+      out.push_back({Token::Kind::kWord, "is", 0, "="});
+      ++i;
     } else if (c == '-' && i + 1 < text.size() && std::isdigit(text[i + 1]) &&
                (out.empty() || out.back().kind != Token::Kind::kNumber)) {
       out.push_back({Token::Kind::kPunct, "-"});
       ++i;
     } else {
-      if (std::string(".,;:!?/*").find(c) != std::string::npos) {
+      if (std::string(".,;:!?/*()").find(c) != std::string::npos) {
         out.push_back({Token::Kind::kPunct, std::string(1, c)});
       }
       ++i;

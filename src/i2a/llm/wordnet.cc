@@ -115,4 +115,19 @@ std::string VerbKind(const std::string& base) {
   return first.empty() ? "" : first[0].kind;
 }
 
+std::string NounKind(const std::string& base) {
+  static std::map<std::string, std::string> known;
+  std::lock_guard<std::mutex> hold(Lock());
+  if (auto it = known.find(base); it != known.end()) return it->second;
+  std::string out;
+  if (Open() && !base.empty()) {
+    std::string buffer = Underscored(base);
+    if (SynsetPtr found = findtheinfo_ds(buffer.data(), NOUN, -HYPERPTR, ALLSENSES)) {
+      out = lexfiles[found->fnum];
+      free_syns(found);
+    }
+  }
+  return known[base] = out;
+}
+
 }  // namespace i2a::llm::wordnet

@@ -39,4 +39,9 @@ std::vector<Sense> VerbSenses(const std::string& base, int max_senses = 4, int m
 // a verb
 std::string VerbKind(const std::string& base);
 
+// the kind of thing a noun's most frequent sense names (its lexicographer file: "noun.food" for
+// "coffee", "noun.artifact" for "umbrella", "noun.time" for "minute"), or "" for a word WordNet
+// does not know as a noun
+std::string NounKind(const std::string& base);
+
 }  // namespace i2a::llm::wordnet

@@ -7,7 +7,12 @@
 //   {x} is [called | named | known as] [a] W   {x} is what we call a W   let {x} be a W
 //   the diamond is a W   [we | let's | I] call {x} [a] W   [a | the] W is {x}
 //   a W is a square      W means {x}           a W looks like {x}    the W stands for {x}
-//   by W I mean {x}
+//   by W I mean {x}        {x} is what I mean by W          {x} counts as a W     {x} = W
+//   the word W means {x}   think of {x} as a W   treat {x} as a W   let's say {x} is a W
+//
+// A definition may stand before or after the instruction that uses its word, in a sentence of
+// its own, in parentheses, or before the instruction in its sentence ("the round is a dax, so
+// stick the dax into ..."); a lead-in ("hey", "here", "so", "let's say") is left out.
 //
 // Several are joined by "and" or commas ("{x} is a dax and {y} is a zup"); a description may hold
 // "and" itself ("a dax is a red and yellow stripe heart, and a wug is a bowl"), so a sentence is
@@ -38,6 +43,10 @@ constexpr const char* kJoiners[] = {"and", "also", "while", "whereas"};
 // object (catalogue words and the few that join them); an article before either is left out
 std::optional<Tokens> Meaning(const Tokens& t, size_t from, size_t to) {
   if (from < to && IsWordOf(t[from], kArticles)) ++from;
+  // "this {x} is a dax"
+  if (from + 1 < to && (t[from].Is("this") || t[from].Is("that")) && t[from + 1].IsPlaceholder()) {
+    ++from;
+  }
   if (from >= to) return std::nullopt;
   if (to == from + 1 && frames::IsObjectImage(t[from])) return Tokens{t[from]};
   bool named = false;
@@ -57,8 +66,19 @@ size_t LastWordPhrase(const Tokens& t, size_t from, size_t to) {
   return word > from && IsWordOf(t[word - 1], kArticles) ? word - 1 : word;
 }
 
+// whether `word` is said somewhere as a degree ("less blicker", "blicker than"): an adjective
+// the examples compare by, which no definition names
+bool ComparesBy(const Tokens& t, const std::string& word) {
+  for (size_t k = 0; k < t.size(); ++k) {
+    if (!t[k].Is(word.c_str())) continue;
+    if (k > 0 && (t[k - 1].Is("more") || t[k - 1].Is("less"))) return true;
+    if (k + 1 < t.size() && t[k + 1].Is("than")) return true;
+  }
+  return false;
+}
+
 std::optional<Definition> Defined(const Tokens& t, size_t word, size_t from, size_t to) {
-  if (!IsNewWord(t[word])) return std::nullopt;
+  if (!IsNewWord(t[word]) || ComparesBy(t, t[word].text)) return std::nullopt;
   std::optional<Tokens> meaning = Meaning(t, from, to);
   if (!meaning) return std::nullopt;
   return Definition{t[word].text, *meaning};
@@ -114,6 +134,14 @@ std::optional<Definition> NamedLast(const Tokens& t, size_t from, size_t to) {
                                   {"is", "going", "to", "be"},
                                   {"is", "what", "we", "call"},
                                   {"is", "what", "i", "call"},
+                                  {"is", "what", "i", "mean", "by"},
+                                  {"is", "what", "we", "mean", "by"},
+                                  {"is", "what", "i", "meant", "by"},
+                                  {"counts", "as"},
+                                  {"will", "count", "as"},
+                                  {"is", "going", "to", "be", "called"},
+                                  {"stands", "for"},
+                                  {"shall", "be", "called"},
                                   {"is", "our"},
                                   {"is", "my"},
                                   {"we", "call"}};
@@ -163,6 +191,7 @@ std::optional<Definition> WordFirst(const Tokens& t, size_t from, size_t to) {
                                    {"is", "pictured", "in"}};
   size_t word = from;
   if (word < to && IsWordOf(t[word], kArticles)) ++word;
+  if (word + 1 < to && t[word].Is("word")) ++word;  // "the word zup means {x}"
   if (word + 1 >= to) return std::nullopt;
   size_t said = PhraseAt(t, word + 1, kMeaning);
   if (said == 0) return std::nullopt;
@@ -187,10 +216,38 @@ std::optional<Definition> MeantBy(const Tokens& t, size_t from, size_t to) {
   return Defined(t, from + 1, from + 2 + said, to);
 }
 
+// "think of {x} as a W", "treat {x} as a W", "consider {x} a W": the verb that asks to take an
+// object as the word, before the object and the word
+std::optional<Definition> TakenAs(const Tokens& t, size_t from, size_t to) {
+  static const Phrases kTaking = {{"think", "of"}, {"treat"}, {"consider"}, {"regard"},
+                                  {"see"},         {"view"},  {"take"}};
+  size_t i = from + PhraseAt(t, from, kTaking);
+  return i == from ? std::nullopt : VerbLeftOut(t, i, to);
+}
+
+// the words that lead in to a definition and say nothing else: "hey, ...", "here a W means
+// {x}", "let's say {x} is a W", "suppose that ..."
+size_t PastLeadIn(const Tokens& t, size_t from, size_t to) {
+  static const Phrases kLeadIns = {{"hey"},     {"ok"},        {"okay"},     {"so"},
+                                   {"now"},     {"also"},      {"here"},     {"note"},
+                                   {"first"},   {"remember"},  {"robot"},    {"lets", "say"},
+                                   {"say"},     {"suppose"},   {"imagine"},  {"pretend"},
+                                   {"assume"},  {"that"},      {"and"},      {"well"},
+                                   {"alright"}, {"new", "words"}, {"for", "this", "task"}};
+  for (size_t n = PhraseAt(t, from, kLeadIns); n > 0 && from + n < to;
+       n = PhraseAt(t, from, kLeadIns)) {
+    from += n;
+    while (from < to && t[from].IsPunct(',')) ++from;
+  }
+  return from;
+}
+
 // the definition [from, to) is; `after` says whether another one comes before it in its sentence
 std::optional<Definition> OneDefinition(const Tokens& t, size_t from, size_t to, bool after) {
-  for (auto form : {&PointedAt, &NamedLast, &CalledBy, &WordFirst, &MeantBy}) {
-    if (std::optional<Definition> d = form(t, from, to)) return d;
+  for (size_t start : {from, PastLeadIn(t, from, to)}) {
+    for (auto form : {&PointedAt, &NamedLast, &CalledBy, &WordFirst, &MeantBy, &TakenAs}) {
+      if (std::optional<Definition> d = form(t, start, to)) return d;
+    }
   }
   return after ? VerbLeftOut(t, from, to) : std::nullopt;
 }
@@ -227,21 +284,66 @@ bool Uses(const Tokens& t, const std::string& word, size_t from, size_t to) {
                      [&](const Token& x) { return x.Is(word.c_str()); });
 }
 
-// the definitions of the sentence [from, end), each of a word used after it; a lead-in before
-// a colon ("Names: {x} is a dax, {y} is a wug.") is allowed when it shows no object
-std::vector<Definition> SentenceDefinitions(const Tokens& t, size_t from, size_t end) {
+// definitions said in [from, to) of `t`, which the tokens [from, to) are taken out for
+struct Said {
   std::vector<Definition> defs;
-  bool read = Definitions(t, from, end, /*after=*/false, defs);
-  for (size_t colon = from; !read && colon < end; ++colon) {
-    if (!t[colon].IsPunct(':')) continue;
-    if (!Placeholders(t, from, colon).empty()) break;
-    read = Definitions(t, colon + 1, end, /*after=*/false, defs);
-    break;
+  size_t from, to;
+};
+
+// the definitions [from, to) is made of, each of a word used outside [out_from, out_to)
+std::optional<Said> DefinitionsUsedElsewhere(const Tokens& t, size_t from, size_t to,
+                                             size_t out_from, size_t out_to) {
+  std::vector<Definition> defs;
+  if (!Definitions(t, from, to, /*after=*/false, defs)) return std::nullopt;
+  bool used = std::all_of(defs.begin(), defs.end(), [&](const Definition& d) {
+    return Uses(t, d.word, 0, out_from) || Uses(t, d.word, out_to, t.size());
+  });
+  if (!used) return std::nullopt;
+  return Said{defs, out_from, out_to};
+}
+
+// where a sentence may be cut between its definitions and what it asks: "the round is a dax,
+// so stick the dax into the wug", "put the dax into the wug, where {x} is a dax"
+bool CutsSentence(const Token& x) {
+  static const char* const kCuts[] = {"so", "now", "then", "where", "with"};
+  return x.IsPunct(',') || x.IsPunct(':') || IsWordOf(x, kCuts);
+}
+
+// the definitions of the sentence [from, end) (`next` past its last mark), each of a word used
+// outside them: the sentence's parenthesised parts, the whole sentence, or a part before or after
+// a cut. A lead-in before a colon ("Names: {x} is a dax, {y} is a wug.") is allowed when it shows
+// no object
+std::vector<Said> SentenceDefinitions(const Tokens& t, size_t from, size_t end, size_t next) {
+  std::vector<Said> out;
+  for (size_t open = from; open < end; ++open) {
+    if (!t[open].IsPunct('(')) continue;
+    size_t close = open + 1;
+    while (close < end && !t[close].IsPunct(')')) ++close;
+    if (close == end) break;
+    if (auto said = DefinitionsUsedElsewhere(t, open + 1, close, open, close + 1)) {
+      out.push_back(*said);
+    }
+    open = close;
   }
-  bool used = read && std::all_of(defs.begin(), defs.end(), [&](const Definition& d) {
-                return Uses(t, d.word, end, t.size());
-              });
-  return used ? defs : std::vector<Definition>{};
+  if (!out.empty()) return out;
+  if (auto said = DefinitionsUsedElsewhere(t, from, end, from, next)) return {*said};
+  for (size_t cut = from + 1; cut + 1 < end; ++cut) {
+    // a lead-in before a colon that shows no object
+    if (!t[cut].IsPunct(':') || !Placeholders(t, from, cut).empty()) continue;
+    if (auto said = DefinitionsUsedElsewhere(t, cut + 1, end, from, next)) return {*said};
+  }
+  // the longest part before a cut, then the longest after one
+  for (size_t cut = end; cut-- > from + 1;) {
+    if (!CutsSentence(t[cut])) continue;
+    if (auto said = DefinitionsUsedElsewhere(t, from, cut, from, cut + 1)) return {*said};
+  }
+  for (size_t cut = from + 1; cut + 1 < end; ++cut) {
+    if (!CutsSentence(t[cut])) continue;
+    size_t taken = cut;  // with the commas before the cut: "..., where {x} is a dax"
+    while (taken > from && t[taken - 1].IsPunct(',')) --taken;
+    if (auto said = DefinitionsUsedElsewhere(t, cut + 1, end, taken, end)) return {*said};
+  }
+  return {};
 }
 
 }  // namespace
@@ -252,16 +354,19 @@ bool IsNewWord(const Token& x) {
 
 Tokens ApplyDefinitions(const Tokens& t) {
   std::map<std::string, Tokens> defined;
-  Tokens rest;
+  std::vector<bool> taken(t.size(), false);
   for (size_t from = 0; from < t.size();) {
     size_t end = SentenceEnd(t, from), next = std::min(end + 1, t.size());
-    std::vector<Definition> defs = SentenceDefinitions(t, from, end);
-    if (defs.empty()) rest.insert(rest.end(), t.begin() + from, t.begin() + next);
-    for (Definition& d : defs) defined[d.word] = std::move(d.meaning);
+    for (Said& said : SentenceDefinitions(t, from, end, next)) {
+      std::fill(taken.begin() + said.from, taken.begin() + said.to, true);
+      for (Definition& d : said.defs) defined[d.word] = std::move(d.meaning);
+    }
     from = next;
   }
   Tokens out;
-  for (const Token& x : rest) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (taken[i]) continue;
+    const Token& x = t[i];
     auto it = x.kind == Token::Kind::kWord ? defined.find(x.text) : defined.end();
     if (it == defined.end()) {
       out.push_back(x);

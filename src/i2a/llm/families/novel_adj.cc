@@ -49,7 +49,8 @@ const char* const kComparisonWords[] = {
     "look",   "see",      "example", "examples", "instance",  "eg",    "note",  "that",
     "since",  "because",  "given",   "now",      "ok",        "okay",  "well",  "first",
     "second", "third",    "finally", "pair",     "pairs",     "this",  "these", "shows",
-    "show",   "how",      "word",    "whats",    "learn",     "let",   "lets",  "me"};
+    "show",   "how",      "word",    "whats",    "learn",     "let",   "lets",  "me",
+    "in",     "each",     "every",   "one",      "ones",      "below", "following"};
 // what joins the two images of a continued pair: "same for {c} and {d}", "so is {c} than {d}"
 const char* const kPairJoiners[] = {"and", "than", "vs", "versus", "over"};
 // what may open what a sentence says after its comparisons: "..., so put the kobar {x} ..."
@@ -79,10 +80,9 @@ size_t ThanAt(const Tokens& t, size_t i) {
 // where W stands in "{a} is [a bit] [more | less] W" at t[a], W being a word the reader does not
 // know, and whether it says "less"; npos when t[a] says no such thing
 size_t AdjectiveAt(const Tokens& t, size_t a, size_t end, bool* less) {
-  if (a + 1 >= end || !t[a].IsPlaceholder() || !IsWordOf(t[a + 1], kComparisonVerbs)) {
-    return std::string::npos;
-  }
-  size_t w = a + 2;
+  if (a + 1 >= end || !t[a].IsPlaceholder()) return std::string::npos;
+  // the verb may be left out, as in a list: "{a} modier than {b}, {c} modier than {d}"
+  size_t w = IsWordOf(t[a + 1], kComparisonVerbs) ? a + 2 : a + 1;
   while (w < end && IsWordOf(t[w], kDegreeWords)) ++w;
   *less = w < end && t[w].Is("less");
   if (w < end && (*less || t[w].Is("more"))) ++w;
@@ -120,6 +120,78 @@ std::optional<Compared> ComparedFirstAt(const Tokens& t, size_t i, size_t end) {
   return ComparedPair(i, w + 1, t[w].text, t[a].text, t[b].text, less);
 }
 
+// how the second of a contrast lacks the word: "{b} is less so", "{b} is not", "{b} isn't as
+// much", and the words that may follow it
+const char* const kLacks[] = {"less", "not", "isnt", "doesnt", "arent"};
+const char* const kAfterLack[] = {"so",    "as",     "much", "at",     "all",
+                                  "quite", "really", "very", "nearly", "that"};
+
+// "{a} is W and {b} is less so", "{a} is W, but {b} isn't", "{a} is more W whereas {b} is less
+// W" at t[i]: the first has the word, the second lacks it (the other way round when the first
+// is said "less W" and the second "more")
+std::optional<Compared> ContrastAt(const Tokens& t, size_t i, size_t end) {
+  static const char* const kContrasts[] = {"and", "but", "while", "whereas", "yet", "though"};
+  bool less = false;
+  size_t w = AdjectiveAt(t, i, end, &less);
+  if (w == std::string::npos) return std::nullopt;
+  size_t b = w + 1;
+  while (b < end && (t[b].kind == Token::Kind::kPunct || IsWordOf(t[b], kContrasts))) ++b;
+  if (b == w + 1 || b + 1 >= end || !t[b].IsPlaceholder()) return std::nullopt;
+  size_t k = b + 1;
+  if (IsWordOf(t[k], kComparisonVerbs) || t[k].Is("does")) ++k;
+  bool lacks = k < end && IsWordOf(t[k], kLacks);
+  bool more = k < end && t[k].Is("more");
+  if (!(less ? more : lacks)) return std::nullopt;
+  for (++k; k < end && (IsWordOf(t[k], kAfterLack) || t[k].Is(t[w].text.c_str())); ++k) {
+  }
+  if (k < end && !t[k].EndsSentence() && !t[k].IsPunct(',') && !t[k].IsPunct(';')) {
+    return std::nullopt;
+  }
+  return ComparedPair(i, k, t[w].text, t[i].text, t[b].text, less);
+}
+
+// "the first [one] is [more | less] W [than the second]" at t[i], said of pairs listed after
+// it ("In each pair the first one is kobar than the second: {a} and {b}, {c} and {d}"): a rule
+// with no pair of its own that the listed pairs continue
+std::optional<Compared> OrderRuleAt(const Tokens& t, size_t i, size_t end) {
+  static const char* const kFirst[] = {"first", "former"};
+  static const char* const kSecond[] = {"second", "latter"};
+  static const char* const kNouns[] = {"one", "image", "object", "picture", "item", "thing"};
+  bool first = IsWordOf(t[i], kFirst);
+  if (!first && !IsWordOf(t[i], kSecond)) return std::nullopt;
+  size_t v = i + 1 < end && IsWordOf(t[i + 1], kNouns) ? i + 2 : i + 1;
+  if (v + 1 >= end || !IsWordOf(t[v], kComparisonVerbs)) return std::nullopt;
+  size_t w = v + 1;
+  while (w < end && IsWordOf(t[w], kDegreeWords)) ++w;
+  bool less = w < end && t[w].Is("less");
+  if (w < end && (less || t[w].Is("more"))) ++w;
+  if (w >= end || !IsNewWord(t[w])) return std::nullopt;
+  size_t to = w + 1;
+  if (to < end && t[to].Is("than")) {
+    ++to;
+    if (to < end && t[to].Is("the")) ++to;
+    if (to < end && IsWordOf(t[to], first ? kSecond : kFirst)) ++to;
+    if (to < end && IsWordOf(t[to], kNouns)) ++to;
+  }
+  return Compared{i, to, t[w].text, {}, less != !first};
+}
+
+// "between {a} and {b}, the first is W", "of {a} and {b} the second one is less W": a pair, then
+// an order rule said of it
+std::optional<Compared> PairThenRuleAt(const Tokens& t, size_t i, size_t end) {
+  static const char* const kOpeners[] = {"between", "of", "for", "among"};
+  static const char* const kBefore[] = {"the", "again", "here", "also"};
+  if (i + 4 >= end || !IsWordOf(t[i], kOpeners) || !t[i + 1].IsPlaceholder() ||
+      !(IsWordOf(t[i + 2], kPairJoiners) || t[i + 2].IsPunct(',')) || !t[i + 3].IsPlaceholder()) {
+    return std::nullopt;
+  }
+  size_t k = i + 4;
+  while (k < end && (t[k].kind == Token::Kind::kPunct || IsWordOf(t[k], kBefore))) ++k;
+  std::optional<Compared> rule = k < end ? OrderRuleAt(t, k, end) : std::nullopt;
+  if (!rule) return std::nullopt;
+  return ComparedPair(i, rule->to, rule->word, t[i + 1].text, t[i + 3].text, rule->less);
+}
+
 // "{c} and {d}" at t[i], continuing the comparison `last` in its direction
 std::optional<Compared> PairAt(const Tokens& t, size_t i, size_t end, const Compared& last) {
   if (i + 2 >= end || !t[i].IsPlaceholder() || !IsWordOf(t[i + 1], kPairJoiners) ||
@@ -149,6 +221,9 @@ std::vector<Compared> SentenceComparisons(const Tokens& t, size_t from, size_t e
   for (size_t i = from; i < end; ++i) {
     std::optional<Compared> c = ComparisonAt(t, i, end);
     if (!c) c = ComparedFirstAt(t, i, end);
+    if (!c) c = ContrastAt(t, i, end);
+    if (!c) c = PairThenRuleAt(t, i, end);
+    if (!c) c = OrderRuleAt(t, i, end);
     if (!c && last && OnlyComparisonWords(t, gap, i, last->word)) c = PairAt(t, i, end, *last);
     if (!c) continue;
     out.push_back(*c);
@@ -201,7 +276,7 @@ Tokens TakeComparisons(const Tokens& t, Comparisons* out, bool* less) {
         CannotRead("its examples compare by two words, '" + out->word + "' and '" + c.word + "'");
       }
       out->word = c.word;
-      out->pairs.push_back(c.pair);
+      if (!c.pair.first.empty()) out->pairs.push_back(c.pair);  // a rule has no pair of its own
     }
     if (found.empty()) {
       kept.insert(kept.end(), t.begin() + from, t.begin() + next);

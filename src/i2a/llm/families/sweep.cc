@@ -91,8 +91,10 @@ Reading ReadSweep(const Tokens& t, size_t verb, int clicks) {
   std::optional<size_t> without = std::nullopt;
   for (size_t i = *prep; i < end && !without; ++i) {
     bool negated = t[i].Is("not") || t[i].Is("dont") || t[i].Is("never");
+    // "not to cross", "don't ever touch"
+    size_t limit = i + 1 < end && (t[i + 1].Is("to") || t[i + 1].Is("ever")) ? i + 2 : i + 1;
     if (t[i].Is("without") ||
-        (negated && i + 1 < end && IsWordOf(t[i + 1], lexicon::kSweepLimits))) {
+        (negated && limit < end && IsWordOf(t[limit], lexicon::kSweepLimits))) {
       without = i;
     }
   }
@@ -150,6 +152,10 @@ std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
       *std::find_if(r.clauses().begin(), r.clauses().end(),
                     [](const frames::Clause& c) { return c.frame == frames::Frame::kSweep; });
   frames::Phrase objects = sweep.object, bounds = sweep.target;
+  // "Into {bounds}, sweep ...": the zone said before the sweep
+  if (size_t into = FindWordAt(t, lexicon::kPrepositions, 0, sweep.span.from); bounds.empty()) {
+    if (into != std::string::npos) bounds = frames::FindPhrase(t, into + 1, sweep.span.from);
+  }
   // the count words before the objects, wherever they stand
   std::string count;
   size_t i = objects.empty() ? sweep.verb + 1 : objects.span.from;
