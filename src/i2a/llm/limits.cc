@@ -110,7 +110,9 @@ void RefuseNegated(const Tokens& t, const Reading& reading) {
 // "leave it where it is", "leave it alone", "while keeping it perfectly still": the object is not
 // to be moved, whatever else is said ("hold it steady" says how to move it, and is read past)
 void RefuseLeftInPlace(const Tokens& t, const Reading& reading) {
-  static const char* const kObjects[] = {"it", "them", "everything"};
+  static const char* const kObjects[] = {"it",   "them",   "everything", "every", "each", "all",
+                                         "of",   "the",    "object",     "objects", "one",
+                                         "ones", "thing",  "things",     "these",   "those"};
   static const char* const kBetween[] = {"exactly", "just",       "right",   "perfectly", "completely",
                                          "totally", "absolutely", "entirely", "very",     "quite"};
   static const char* const kUnmoved[] = {"alone",      "untouched", "still",    "motionless",
@@ -118,8 +120,15 @@ void RefuseLeftInPlace(const Tokens& t, const Reading& reading) {
   for (size_t i = 0; i + 2 < t.size(); ++i) {
     std::string verb = VerbOf(t[i]);
     bool keeps = verb == "leave" || verb == "keep" || verb == "hold";
-    if (!keeps || !IsWordOf(t[i + 1], kObjects)) continue;
-    size_t k = NextPast(t, i + 1, kBetween);
+    // "leave everything else where it is" says it of the other objects
+    if (!keeps || AboutTheOthers(t, i)) continue;
+    size_t object = i + 1;  // "it", "them all", "every object", "all of the objects", {x}
+    while (object < t.size() && object < i + 5 &&
+           (IsWordOf(t[object], kObjects) || t[object].IsPlaceholder() || IsCatalogue(t[object]))) {
+      ++object;
+    }
+    if (object == i + 1) continue;
+    size_t k = NextPast(t, object - 1, kBetween);
     bool stays =
         k < t.size() &&
         (IsWordOf(t[k], kUnmoved) ||
@@ -194,7 +203,9 @@ void RefuseUnknownActions(const Tokens& t, const Reading& reading) {
     if (!IsWord(x) || KnownWords().count(x.text) || !frames::VerbPosition(t, i)) continue;
     std::string verb = VerbOf(x);
     if (verb != x.text || !wordnet::BaseForm(x.text, Pos::kAdverb).empty()) continue;
-    if (!ActsOnTheWorld(wordnet::VerbKind(verb)) || IsWordOf(x, kLettingGo)) continue;
+    // after "then" it is a step of its own whatever its kind: "and then weigh them for me"
+    bool step = i > 0 && IsWordOf(t[i - 1], lexicon::kThenWords);
+    if (!(step || ActsOnTheWorld(wordnet::VerbKind(verb))) || IsWordOf(x, kLettingGo)) continue;
     if (!HasObject(t, i) || Governs(t, i)) continue;
     RefuseReading("it cannot " + x.Written() +
                       ": no action it has (put, rotate, rearrange, sweep ...) does that",
@@ -203,6 +214,20 @@ void RefuseUnknownActions(const Tokens& t, const Reading& reading) {
 }
 
 // ---- what it is asked to do at the same time, or only on a condition ----
+
+// how long a moment is, which says when, not what: "in a minute", "when you have a second"
+const char* const kDurations[] = {"moment", "minute", "second", "sec", "jiffy", "while"};
+
+// the kinds of thing (WordNet's lexicographer files) that are no object on the table and that
+// it cannot make or fetch: "a coffee" (food), "the umbrella" (artifact), "my mom" (person),
+// "a joke" (communication)
+bool IsThing(const std::string& kind) {
+  static const char* const kThings[] = {"noun.artifact", "noun.food",   "noun.animal",
+                                        "noun.person",   "noun.plant",  "noun.object",
+                                        "noun.substance", "noun.communication"};
+  return OneOf(kind, kThings);
+}
+
 
 // the doing a "while" clause asks for beside the action ("while you dance", "while singing a
 // song"): a verb no family reads that acts on the world. The clause that says how the action
@@ -221,28 +246,48 @@ void RefuseSimultaneous(const Tokens& t, const Reading& reading) {
   }
 }
 
-// whether [from, to) says something of the objects: a catalogue word, an image, or whether
-// one is there
+// whether [from, to) says something of the objects: a catalogue word, an image, an object
+// pointed at, or whether one is there
 bool SaysOfObjects(const Tokens& t, size_t from, size_t to) {
   static const char* const kStates[] = {"empty",   "full",      "visible", "there", "present",
-                                        "missing", "available", "exists",  "free",  "occupied"};
+                                        "missing", "available", "exists",  "free",  "occupied",
+                                        "this",    "these",     "those",   "weighs"};
   for (size_t i = from; i < to; ++i) {
     if (t[i].IsPlaceholder() || IsCatalogue(t[i]) || IsWordOf(t[i], kStates)) return true;
   }
   return false;
 }
 
-// a condition on the table ("unless it is red", "if the bowl is empty", "only if {x} is
-// there"): the programs check no condition, so a reading that left it out would act either way.
-// A condition on the asking ("if you can", "if it's not too much trouble") is read past
+// whether [from, to) says something of the world away from the table: a thing no object is
+// ("when the doorbell rings", "while I'm out of the room"), a time of day ("after midnight"),
+// or the weather ("if it's raining")
+bool SaysOfTheWorld(const Tokens& t, size_t from, size_t to) {
+  for (size_t i = from; i < to; ++i) {
+    if (!IsWord(t[i]) || KnownWords().count(t[i].text) || IsCatalogue(t[i])) continue;
+    std::string noun = wordnet::BaseForm(t[i].text, Pos::kNoun);
+    std::string kind = noun.empty() ? "" : wordnet::NounKind(noun);
+    if (IsThing(kind) || (kind == "noun.time" && !IsWordOf(t[i], kDurations))) return true;
+    std::string verb = VerbOf(t[i]);
+    if (!verb.empty() && wordnet::VerbKind(verb) == "verb.weather") return true;
+  }
+  return false;
+}
+
+// a condition on the table or the world ("unless it is red", "if the bowl is empty", "when the
+// doorbell rings", "but only once the sun has set"): the programs check no condition, so a
+// reading that left it out would act either way. A condition on the asking ("if you can", "when
+// you get a chance", "once you're done") is read past
 void RefuseConditions(const Tokens& t, const Reading& reading) {
+  static const char* const kWhen[] = {"if", "unless", "when", "whenever", "once", "until",
+                                      "till", "while", "after", "before"};
   for (size_t i = 0; i < t.size(); ++i) {
-    if (!(t[i].Is("if") || t[i].Is("unless"))) continue;
+    if (!IsWordOf(t[i], kWhen)) continue;
     size_t end = i + 1;
     while (end < t.size() && t[end].kind != Token::Kind::kPunct && !t[end].Is("then")) ++end;
     // "I'd love it if {x} were placed in {y}" wishes for the action, and is no condition
     bool wishes = std::any_of(t.begin() + i, t.begin() + end, IsAction);
-    if (!t[i].Is("unless") && (!SaysOfObjects(t, i + 1, end) || wishes)) continue;
+    bool on_objects = (t[i].Is("if") || t[i].Is("unless")) && SaysOfObjects(t, i + 1, end);
+    if (!t[i].Is("unless") && (wishes || !on_objects) && !SaysOfTheWorld(t, i + 1, end)) continue;
     RefuseReading("it checks no condition before it acts, and " + Quoted(t, i, end) +
                       " makes what it does depend on one",
                   reading);
@@ -250,16 +295,6 @@ void RefuseConditions(const Tokens& t, const Reading& reading) {
 }
 
 // ---- things the catalogue has not got ----
-
-// the kinds of thing (WordNet's lexicographer files) that are no object on the table and that
-// it cannot make or fetch: "a coffee" (food), "the umbrella" (artifact), "my mom" (person),
-// "a joke" (communication)
-bool IsThing(const std::string& kind) {
-  static const char* const kThings[] = {"noun.artifact", "noun.food",   "noun.animal",
-                                        "noun.person",   "noun.plant",  "noun.object",
-                                        "noun.substance", "noun.communication"};
-  return OneOf(kind, kThings);
-}
 
 // whether t[i] may stand in a noun phrase before its head: a catalogue word, or a word WordNet
 // knows as a noun or adjective that the reader does not ("the kitchen pan", "a hot coffee")
@@ -274,6 +309,19 @@ bool InNounPhrase(const Token& x) {
 // "bring me the umbrella", "call my mom", "tell me a joke"): the head of the noun phrase after
 // the verb (past whom it is for) and its determiner
 void RefuseAbsentThings(const Tokens& t, const Reading& reading) {
+  static const char* const kOwners[] = {"your", "my", "his", "her", "our", "their"};
+  static const char* const kAt[] = {"over", "above", "on", "onto", "in", "into", "under", "to"};
+  // a place on someone ("lift it over your head", "put it in my hand")
+  for (size_t i = 0; i + 2 < t.size(); ++i) {
+    if (!IsWordOf(t[i], kAt) || !IsWordOf(t[i + 1], kOwners)) continue;
+    const Token& x = t[i + 2];
+    if (!IsWord(x) || IsCatalogue(x) || KnownWords().count(x.text)) continue;
+    std::string noun = wordnet::BaseForm(x.text, Pos::kNoun);
+    std::string kind = noun.empty() ? "" : wordnet::NounKind(noun);
+    if (!IsThing(kind) && kind != "noun.body") continue;
+    RefuseReading(Quoted(t, i, i + 3) + " is no place on the table, and it puts objects only "
+                  "there", reading);
+  }
   static const char* const kReceivers[] = {"me", "us", "him", "her", "it", "them"};
   static const char* const kDeterminers[] = {"a",   "an",    "the",   "my",   "your",   "his",
                                              "her", "our",   "their", "some", "another"};
@@ -427,6 +475,21 @@ void RefuseRelations(const Tokens& t, const Reading& reading) {
   }
 }
 
+// "at the same time", "simultaneously", "at once": several actions, or several places, at once
+void RefuseAtOnce(const Tokens& t, const Reading& reading) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    size_t said = t[i].Is("simultaneously")                     ? 1
+                  : MatchesAt(t, i, {"at", "the", "same", "time"}) ? 4
+                  : MatchesAt(t, i, {"at", "once"})                ? 2
+                                                                   : 0;
+    if (said == 0) continue;
+    RefuseReading(std::string(PutsInto(reading.family) ? "it puts an object into one place"
+                                                        : "it does one thing") +
+                      " at a time, not " + Quoted(t, i, i + said),
+                  reading);
+  }
+}
+
 // the word a place names after its preposition, past articles and a part of it ("into the
 // middle of the bowl"): t[i] is the preposition
 size_t PlaceHead(const Tokens& t, size_t i) {
@@ -445,15 +508,11 @@ size_t PlaceHead(const Tokens& t, size_t i) {
 void RefusePlaces(const Tokens& t, const Reading& reading) {
   if (!PutsInto(reading.family)) return;
   for (size_t i = 0; i < t.size(); ++i) {
-    if (t[i].Is("simultaneously") || MatchesAt(t, i, {"at", "the", "same", "time"})) {
-      RefuseReading("it puts an object into one place at a time", reading);
-    }
     // "to" also says what for ("to match {scene}")
     if (!IsWordOf(t[i], kPlaces) || t[i].Is("to")) continue;
     // "in a moment", "in a minute": when, not where
-    static const char* const kTimes[] = {"moment", "minute", "second", "sec", "jiffy", "while"};
     size_t k = PlaceHead(t, i);
-    if (k == t.size() || IsWordOf(t[k], kTimes)) continue;
+    if (k == t.size() || IsWordOf(t[k], kDurations)) continue;
     size_t used = 0;
     std::optional<double> n =
         t[k].kind == Token::Kind::kNumber ? std::optional(t[k].number) : NumberInWords(t, k, &used);
@@ -465,11 +524,47 @@ void RefusePlaces(const Tokens& t, const Reading& reading) {
   }
 }
 
+// ---- a sweep told to cross its line ----
+
+// "..., and also push them past the line": a sweep told, besides keeping its line clear, to take
+// the objects across it. A crossing word counts when no word before it in its clause keeps
+// clear ("without", "not", "avoid", "careful", "short of")
+void RefuseCrossedLine(const Tokens& t, const Reading& reading) {
+  if (reading.family != Family::kSweep) return;
+  static const char* const kCrossing[] = {"past", "beyond", "across"};
+  static const char* const kKeepingClear[] = {"without", "not",     "dont",  "never",    "avoid",
+                                              "avoiding", "careful", "clear", "short",    "no",
+                                              "stop",     "before",  "stay",  "staying", "keep"};
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (!IsWordOf(t[i], kCrossing)) continue;
+    bool clear = false;
+    for (size_t k = i; k-- > 0 && t[k].kind != Token::Kind::kPunct && !t[k].Is("and");) {
+      clear |= IsWordOf(t[k], kKeepingClear);
+    }
+    if (!clear) {
+      RefuseReading("it keeps the objects clear of the line, and " + Quoted(t, i, i + 1) +
+                        " asks to take them across it",
+                    reading);
+    }
+  }
+}
+
 // ---- repetitions ----
 
 // "twice", "three times": each of its actions is done once
 bool Repeats(const Tokens& t, size_t i) {
-  if (t[i].Is("twice") || t[i].Is("thrice") || t[i].Is("repeatedly")) return true;
+  static const char* const kAgain[] = {"twice",        "thrice",   "repeatedly", "forever",
+                                       "endlessly",    "nonstop",  "indefinitely",
+                                       "continuously", "constantly"};
+  if (IsWordOf(t[i], kAgain) || MatchesAt(t, i, {"over", "and", "over"}) ||
+      MatchesAt(t, i, {"again", "and", "again"})) {
+    return true;
+  }
+  // "keep spinning it": an action said as going on
+  if (VerbOf(t[i]) == "keep" && i + 1 < t.size()) {
+    const std::string& next = t[i + 1].Written();
+    return next.size() > 3 && next.compare(next.size() - 3, 3, "ing") == 0 && IsAction(t[i + 1]);
+  }
   if (!t[i].Is("times") || i == 0) return false;
   size_t used = 0;
   return t[i - 1].kind == Token::Kind::kNumber || NumberInWords(t, i - 1, &used) ||
@@ -480,7 +575,8 @@ void RefuseRepetitions(const Tokens& t, const Reading& reading) {
   for (size_t i = 0; i < t.size(); ++i) {
     if (!Repeats(t, i)) continue;
     size_t from = t[i].Is("times") ? i - 1 : i;
-    RefuseReading("it does each thing it is asked once, not " + Quoted(t, from, i + 1), reading);
+    size_t to = t[i].Is("over") || t[i].Is("again") || VerbOf(t[i]) == "keep" ? i + 3 : i + 1;
+    RefuseReading("it does each thing it is asked once, not " + Quoted(t, from, to), reading);
   }
 }
 
@@ -496,8 +592,10 @@ void RefuseWhatItCannotDo(const Tokens& t, const Reading& reading) {
   RefuseLaterActions(t, reading);
   RefuseFirstOfPairs(t, reading);
   RefuseRelations(t, reading);
+  RefuseAtOnce(t, reading);
   RefusePlaces(t, reading);
   RefuseRepetitions(t, reading);
+  RefuseCrossedLine(t, reading);
 }
 
 }  // namespace i2a::llm
