@@ -1086,6 +1086,16 @@ const Row kCarriedOut[] = {
     {"nouns_by_i_mean", "novel_noun",
      "By <<novel_name_dragged_obj>> I mean {dragged_obj_1}, and by <<novel_name_base_obj>> I mean "
      "{base_obj}. Put a <<novel_name_dragged_obj>> into a <<novel_name_base_obj>>, please."},
+    {"nouns_in_parentheses", "novel_noun",
+     "into the <<novel_name_base_obj>> put the <<novel_name_dragged_obj>> ({base_obj} is a "
+     "<<novel_name_base_obj>>, {dragged_obj_1} is a <<novel_name_dragged_obj>>)"},
+    {"nouns_what_i_mean", "novel_noun",
+     "this {dragged_obj_1} is what i mean by <<novel_name_dragged_obj>>, and this {base_obj} is "
+     "what i mean by <<novel_name_base_obj>>. place the <<novel_name_dragged_obj>> in the "
+     "<<novel_name_base_obj>>"},
+    {"nouns_equals", "novel_noun",
+     "{dragged_obj_1} = <<novel_name_dragged_obj>>, {base_obj} = <<novel_name_base_obj>>. Put the "
+     "<<novel_name_dragged_obj>> into the <<novel_name_base_obj>>."},
     {"nouns_text_called", "novel_noun",
      "The <<dragged_obj_1>> is called a <<novel_name_dragged_obj>>, and the <<base_obj>> is "
      "called a <<novel_name_base_obj>>. Drop the <<novel_name_dragged_obj>> into the "
@@ -1147,6 +1157,23 @@ const Row kCarriedOut[] = {
      "{demo_blicker_obj_2} than {demo_less_blicker_obj_2} and {demo_blicker_obj_3} than "
      "{demo_less_blicker_obj_3}, put the <<adv>><<novel_adj>> {dragged_obj} into the {base_obj}.",
      "multi", 3},
+    {"adjective_contrast", "novel_adj",
+     "{demo_blicker_obj_1} is <<novel_adj>> and {demo_less_blicker_obj_1} is less so. "
+     "{demo_blicker_obj_2} is <<novel_adj>>, but {demo_less_blicker_obj_2} isn't. "
+     "{demo_blicker_obj_3} is <<novel_adj>> whereas {demo_less_blicker_obj_3} is not. Put the "
+     "<<adv>><<novel_adj>> {dragged_obj} into the {base_obj}.",
+     "multi", 2},
+    {"adjective_between_first", "novel_adj",
+     "Between {demo_blicker_obj_1} and {demo_less_blicker_obj_1}, the first is <<novel_adj>>; the "
+     "same holds for {demo_blicker_obj_2} over {demo_less_blicker_obj_2} and for "
+     "{demo_blicker_obj_3} over {demo_less_blicker_obj_3}. Put the <<adv>><<novel_adj>> "
+     "{dragged_obj} into the {base_obj}.",
+     "multi", 3},
+    {"adjective_verb_left_out", "novel_adj",
+     "look: {demo_blicker_obj_1} <<novel_adj>> than {demo_less_blicker_obj_1}, "
+     "{demo_blicker_obj_2} <<novel_adj>> than {demo_less_blicker_obj_2}, {demo_blicker_obj_3} "
+     "<<novel_adj>> than {demo_less_blicker_obj_3}. put the <<adv>><<novel_adj>> {dragged_obj} in "
+     "the {base_obj} pls"},
     // 08: nouns and comparisons both in other words
     {"adjective_nouns_called", "novel_adj_and_noun",
      "{dragged_obj} is called a <<novel_name_dragged_obj>> and {base_obj} a "
@@ -1163,6 +1190,20 @@ const Row kCarriedOut[] = {
      "{demo_less_blicker_obj_3}. Could you put the <<adv>><<novel_adj>> <<novel_name_dragged_obj>> "
      "on the <<novel_name_base_obj>>?",
      "multi", 2, "L4"},
+    {"adjective_nouns_order_rule", "novel_adj_and_noun",
+     "We call {dragged_obj} a <<novel_name_dragged_obj>> and {base_obj} a "
+     "<<novel_name_base_obj>>. In each of these pairs the first one is <<novel_adj>> than the "
+     "second: {demo_blicker_obj_1} and {demo_less_blicker_obj_1}, {demo_blicker_obj_2} and "
+     "{demo_less_blicker_obj_2}, {demo_blicker_obj_3} and {demo_less_blicker_obj_3}. Please move "
+     "the <<adv>><<novel_adj>> <<novel_name_dragged_obj>> into the <<novel_name_base_obj>>.",
+     "multi", 4, "L4"},
+    {"adjective_nouns_defined_after", "novel_adj_and_noun",
+     "Into the <<novel_name_base_obj>>, put the <<adv>><<novel_adj>> <<novel_name_dragged_obj>>. "
+     "Here a <<novel_name_dragged_obj>> means {dragged_obj} and a <<novel_name_base_obj>> means "
+     "{base_obj}; {demo_blicker_obj_1} is <<novel_adj>> than {demo_less_blicker_obj_1}, "
+     "{demo_blicker_obj_2} is <<novel_adj>> than {demo_less_blicker_obj_2} and "
+     "{demo_blicker_obj_3} is <<novel_adj>> than {demo_less_blicker_obj_3}.",
+     "multi", 5, "L4"},
     {"adjective_nouns_we_call_less", "novel_adj_and_noun",
      "We call {base_obj} a <<novel_name_base_obj>> and {dragged_obj} a "
      "<<novel_name_dragged_obj>>. {demo_less_blicker_obj_1} is less <<novel_adj>> than "
@@ -1326,6 +1367,38 @@ const Refusal kRefused[] = {
     {{"rotate_then_throw", "rotate",
       "Rotate the {dragged_obj} <<angle>> degrees and then throw it away."},
      "planner: cannot read instruction: it does one action here, and 'throw'"},
+    {{"then_make_me", "rotate",
+      "Rotate the {dragged_obj} <<angle>> degrees and then make me a coffee."},
+     "planner: cannot read instruction: 'coffee' is no object it sees or has"},
+    {{"keeping_it_still", "rotate",
+      "Rotate the {dragged_obj} <<angle>> degrees while keeping it perfectly still."},
+     "planner: cannot read instruction: it is told to leave the object as it is"},
+    {{"when_the_doorbell", "visual_manipulation",
+      "When the doorbell rings, put the {dragged_obj} into the {base_obj}."},
+     "planner: cannot read instruction: it checks no condition before it acts"},
+    {{"unless_striped", "visual_manipulation",
+      "Put the {dragged_obj} into the {base_obj} unless it is striped."},
+     "planner: cannot read instruction: it checks no condition before it acts"},
+    {{"over_your_head", "manipulate_old_neighbor",
+      "Put {dragged_obj} into {base_obj}, then put the object that was to its <<direction>> into "
+      "the same {base_obj}, and then lift {base_obj} over your head."},
+     "planner: cannot read instruction: 'over your head' is no place on the table"},
+    {{"keep_spinning", "rotate", "Rotate the {dragged_obj} <<angle>> degrees and keep spinning it."},
+     "planner: cannot read instruction: it does each thing it is asked once"},
+    {{"then_weigh", "sweep_without_exceeding",
+      "Sweep <<det>> {swept_obj} into {bounds} without exceeding {constraint}, and then weigh "
+      "them for me."},
+     "planner: cannot read instruction: it cannot weigh"},
+    {{"push_past_after_all", "sweep_without_exceeding",
+      "Sweep <<det>> {swept_obj} into {bounds} without exceeding {constraint}, and also push them "
+      "past {constraint}."},
+     "planner: cannot read instruction: it keeps the objects clear of the line"},
+    {{"upside_down", "visual_manipulation",
+      "Put the {dragged_obj} into the {base_obj} upside down."},
+     "planner: cannot read instruction: it sets objects down as they lie"},
+    {{"two_angles_at_once", "rotate",
+      "Rotate the {dragged_obj} 90 degrees and 180 degrees at the same time."},
+     "planner: cannot read instruction: it does one thing at a time"},
     {{"left_of", "visual_manipulation", "Put the {dragged_obj} to the left of the {base_obj}."},
      "planner: cannot read instruction: it puts an object into or onto another, not left of"},
     {{"next_to", "visual_manipulation", "Place the {dragged_obj} next to the {base_obj}."},

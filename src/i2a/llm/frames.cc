@@ -226,11 +226,13 @@ Phrase FindPhrase(const Tokens& t, size_t from, size_t to) {
   for (size_t i = from; i < to; ++i) {
     if (!IsDescriptionWord(t, i)) continue;
     size_t end = i;
-    bool named = false;
-    for (; end < to && IsDescriptionWord(t, end); ++end) named |= NamesCatalogue(t, end);
-    // a run of one article and a generic head names an object by pronoun ("the other one")
+    while (end < to && IsDescriptionWord(t, end)) ++end;
+    // a run of one article and a generic head names an object by pronoun ("the other one"); the
+    // article after it ("this one a 30 degree turn") is no letter A
     while (end > i && (t[end - 1].Is("and") || IsWordOf(t[end - 1], kArticles))) --end;
-    if (named && end > i) return {{i, end}, Phrase::Kind::kWords};
+    bool named = false;
+    for (size_t k = i; k < end; ++k) named |= NamesCatalogue(t, k);
+    if (named) return {{i, end}, Phrase::Kind::kWords};
     i = end;
   }
   for (size_t i = from; i < to; ++i) {

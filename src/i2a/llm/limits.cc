@@ -524,6 +524,36 @@ void RefusePlaces(const Tokens& t, const Reading& reading) {
   }
 }
 
+// ---- how it cannot place an object ----
+
+// what its pick and place cannot do to an object: turn it over ("upside down", "on its side"),
+// leave it part way ("halfway into the bowl"), or keep to a time ("in exactly 5 seconds")
+void RefuseManners(const Tokens& t, const Reading& reading) {
+  static const std::vector<std::vector<std::string>> kOver = {
+      {"upside", "down"}, {"on", "its", "side"}, {"on", "its", "edge"}, {"on", "its", "end"},
+      {"on", "end"},      {"face", "down"},      {"standing", "up"},    {"inside", "out"}};
+  static const char* const kPartWay[] = {"halfway", "partly", "partially", "part", "half"};
+  static const char* const kUnits[] = {"second", "seconds", "secs", "minute", "minutes",
+                                       "mins",   "hour",    "hours", "ms",    "milliseconds"};
+  for (size_t i = 0; i < t.size(); ++i) {
+    for (const std::vector<std::string>& p : kOver) {
+      if (!MatchesAt(t, i, p)) continue;
+      RefuseReading("it sets objects down as they lie, and cannot turn one " +
+                        Quoted(t, i, i + p.size()),
+                    reading);
+    }
+    if (IsWordOf(t[i], kPartWay) && i + 1 < t.size() && IsWordOf(t[i + 1], kPlaces)) {
+      RefuseReading("it puts an object all the way in, not " + Quoted(t, i, i + 2), reading);
+    }
+    size_t used = 0;
+    bool number = t[i].kind == Token::Kind::kNumber || NumberInWords(t, i, &used);
+    size_t unit = i + std::max<size_t>(used, 1);
+    if (number && unit < t.size() && IsWordOf(t[unit], kUnits)) {
+      RefuseReading("it cannot keep to a time (" + Quoted(t, i, unit + 1) + ")", reading);
+    }
+  }
+}
+
 // ---- a sweep told to cross its line ----
 
 // "..., and also push them past the line": a sweep told, besides keeping its line clear, to take
@@ -593,6 +623,7 @@ void RefuseWhatItCannotDo(const Tokens& t, const Reading& reading) {
   RefuseFirstOfPairs(t, reading);
   RefuseRelations(t, reading);
   RefuseAtOnce(t, reading);
+  RefuseManners(t, reading);
   RefusePlaces(t, reading);
   RefuseRepetitions(t, reading);
   RefuseCrossedLine(t, reading);

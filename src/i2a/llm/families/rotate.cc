@@ -144,7 +144,10 @@ std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
       rest += " " + Join(t, i, i + 1);
     }
   }
-  std::string said = frames::Text(t, object);
+  // "this one" is said as "this": "one" would read as a number of degrees
+  std::string said = object.kind == frames::Phrase::Kind::kPointing
+                         ? Join(t, object.span.from, object.span.from + 1)
+                         : frames::Text(t, object);
   out.reading = "rotate: object " + said + ", angle from '" + rest.substr(1) + "'";
   return "rotate " + said + " by" + rest + ".";
 }
