@@ -179,16 +179,22 @@ std::vector<Span> Clauses(const Tokens& t) {
   auto close = [&](size_t end) {
     if (end > start) out.push_back({start, end});
   };
+  bool place = false;  // whether the clause so far names a place
   for (size_t i = 0; i < t.size(); ++i) {
     const Token& x = t[i];
     bool verb_after = i + 1 < t.size() && (IsWordOf(t[i + 1], kThenWords) || OpensClause(t[i + 1]));
+    // "into {base_obj_1} first and {base_obj_2} second": a second place, said alone
+    verb_after |= place && i + 1 < t.size() && IsObjectImage(t[i + 1]);
     if (x.EndsSentence() || x.IsPunct(',') || x.IsPunct(':')) {
       close(i);
       start = i + 1;
+      place = false;
     } else if (IsWordOf(x, kThenWords) || (x.Is("and") && verb_after)) {
       close(i);
       start = i;
+      place = false;
     }
+    place |= IsWordOf(x, kPrepositions);
   }
   close(t.size());
   return out;
@@ -274,7 +280,10 @@ size_t TargetStart(const Tokens& t, size_t from, size_t to) {
                                  t[i + 1].Is("was"));
     // "put it there", "this one goes there": "there" after the clause's verb or its object
     bool after_word = i > from || (i > 0 && t[i - 1].kind == Token::Kind::kWord);
-    if ((t[i].Is("there") || t[i].Is("here")) && after_word && !exists) return i - 1;
+    // "the red object shown there": where it is seen, not where it goes
+    static const char* const kSeen[] = {"shown", "seen", "pictured", "visible", "depicted"};
+    bool seen = i > 0 && (IsWordOf(t[i - 1], kSeen) || OneOf(t[i - 1].Written(), kSeen));
+    if ((t[i].Is("there") || t[i].Is("here")) && after_word && !exists && !seen) return i - 1;
   }
   return std::string::npos;
 }
@@ -497,6 +506,30 @@ size_t MannerClauseEnd(const Tokens& t, size_t i) {
   return says && ends && k > i + 1 ? k : i;
 }
 
+// "get the block into the zone by sweeping it": the action is said by the gerund after "by",
+// and the verb before it says only that the object is moved; the gerund takes the verb's place
+void TakeActionByGerund(Tokens& t) {
+  static const char* const kObjects[] = {"it", "them", "this", "that"};
+  for (size_t by = 0; by + 1 < t.size(); ++by) {
+    if (!t[by].Is("by")) continue;
+    std::string verb = wordnet::BaseForm(t[by + 1].text, wordnet::Pos::kVerb);
+    auto head = frames::Lexicons().heads.find(verb);
+    if (head == frames::Lexicons().heads.end() || head->second == frames::Frame::kPut ||
+        head->second == frames::Frame::kLocate) {
+      continue;
+    }
+    size_t from = by;
+    while (from > 0 && !t[from - 1].EndsSentence()) --from;
+    for (size_t v = from; v < by; ++v) {
+      if (frames::VerbFrame(t[v]) != frames::Frame::kPut) continue;
+      t[v] = {Token::Kind::kWord, verb, 0, t[v].Written()};
+      size_t end = by + 2 < t.size() && IsWordOf(t[by + 2], kObjects) ? by + 3 : by + 2;
+      t.erase(t.begin() + static_cast<long>(by), t.begin() + static_cast<long>(end));
+      return;
+    }
+  }
+}
+
 void DropMannerClauses(Tokens& t) {
   for (size_t i = 0; i < t.size(); ++i) {
     size_t end = MannerClauseEnd(t, i);
@@ -509,6 +542,7 @@ void DropMannerClauses(Tokens& t) {
 void PlaceWords(Tokens& t) {
   JoinThenPhrases(t);
   DropMannerClauses(t);
+  TakeActionByGerund(t);
   for (size_t i = 0; i < t.size(); ++i) {
     Token& x = t[i];
     if (x.kind != Token::Kind::kWord || frames::Known(x.text)) continue;

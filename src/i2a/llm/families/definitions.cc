@@ -242,10 +242,18 @@ size_t PastLeadIn(const Tokens& t, size_t from, size_t to) {
   return from;
 }
 
+// "the zup: {x}" (as after "meet the dax: {y}. And ..."): the word, a colon, what it stands for
+std::optional<Definition> WordThenColon(const Tokens& t, size_t from, size_t to) {
+  size_t word = from < to && IsWordOf(t[from], kArticles) ? from + 1 : from;
+  if (word + 2 >= to || !t[word + 1].IsPunct(':')) return std::nullopt;
+  return Defined(t, word, word + 2, to);
+}
+
 // the definition [from, to) is; `after` says whether another one comes before it in its sentence
 std::optional<Definition> OneDefinition(const Tokens& t, size_t from, size_t to, bool after) {
   for (size_t start : {from, PastLeadIn(t, from, to)}) {
-    for (auto form : {&PointedAt, &NamedLast, &CalledBy, &WordFirst, &MeantBy, &TakenAs}) {
+    for (auto form :
+         {&PointedAt, &NamedLast, &CalledBy, &WordFirst, &MeantBy, &TakenAs, &WordThenColon}) {
       if (std::optional<Definition> d = form(t, start, to)) return d;
     }
   }

@@ -132,13 +132,16 @@ Move Moves(const frames::Reader& r, Rephrasing& out) {
   const Tokens& t = r.tokens();
   Move m;
   Phrase mention;
+  // a pronoun with nothing before it to stand for, unless a later clause names the object
+  // ("put one into the other: the {x} into the {y}")
+  std::string unnamed;
   for (const frames::Clause& c : r.clauses()) {
     Phrase object = c.object;
     bool pronoun = object.kind == Phrase::Kind::kPronoun;
     if (pronoun && !mention.empty()) object = mention;
     if (m.object.empty() && !object.empty() && !pronoun) m.object = object;
-    if (m.object.empty() && pronoun && mention.empty() && !c.target.empty()) {
-      out.question = "which object goes into " + frames::Text(t, c.target) + "?";
+    if (m.object.empty() && pronoun && mention.empty() && !c.target.empty() && unnamed.empty()) {
+      unnamed = "which object goes into " + frames::Text(t, c.target) + "?";
     }
     // "into {a}, then {b}": a place said alone after the first is another place
     if (c.verb == std::string::npos && c.target.empty() && !m.targets.empty() && !c.restore &&
@@ -162,6 +165,7 @@ Move Moves(const frames::Reader& r, Rephrasing& out) {
     }
     if (!object.empty() && object.kind != Phrase::Kind::kPronoun) mention = object;
   }
+  if (m.object.empty() && !unnamed.empty()) out.question = unnamed;
   if (m.object.empty() && out.question.empty()) {
     out.question = m.targets.empty()
                        ? "which object should be moved, and where to?"
