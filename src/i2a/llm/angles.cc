@@ -73,6 +73,37 @@ std::optional<double> NumberInWords(const Tokens& t, size_t i, size_t* used) {
   return value;
 }
 
+namespace {
+
+// "a quarter turn", "a third of a turn", "two thirds of a rotation": a fraction of a full turn at
+// t[i] (its numerator, if any, before it), in degrees
+std::optional<double> FractionOfTurn(const Tokens& t, size_t i, size_t to) {
+  static const std::pair<const char*, double> kParts[] = {
+      {"half", 2},    {"halves", 2},  {"third", 3},   {"thirds", 3},    {"quarter", 4},
+      {"quarters", 4}, {"fifth", 5},  {"fifths", 5},  {"sixth", 6},     {"sixths", 6},
+      {"eighth", 8},  {"eighths", 8}, {"twelfth", 12}, {"twelfths", 12}};
+  static const char* const kBetween[] = {"of", "a", "an", "full"};
+  static const char* const kTurns[] = {"turn", "turns", "rotation", "revolution", "circle"};
+  double parts = 0;
+  for (const auto& [word, n] : kParts) {
+    if (t[i].Is(word)) parts = n;
+  }
+  if (parts == 0) return std::nullopt;
+  size_t k = i + 1;
+  while (k < to && IsWordOf(t[k], kBetween)) ++k;
+  if (k >= to || !IsWordOf(t[k], kTurns)) return std::nullopt;
+  double numerator = 1;
+  size_t used = 0;
+  if (i > 0 && t[i - 1].kind == Token::Kind::kNumber) {
+    numerator = t[i - 1].number;
+  } else if (i > 0) {
+    if (std::optional<double> n = NumberInWords(t, i - 1, &used); n && used == 1) numerator = *n;
+  }
+  return 360.0 * numerator / parts;
+}
+
+}  // namespace
+
 std::optional<Angle> FindAngle(const Tokens& t, size_t from, size_t to, size_t* at) {
   std::optional<Angle> angle;
   for (size_t i = from; i < to && !angle; ++i) {
@@ -120,8 +151,8 @@ std::optional<Angle> FindAngle(const Tokens& t, size_t from, size_t to, size_t* 
         angle->written = "-" + angle->written;
       }
       *at = negative ? i - 1 : i;
-    } else if ((t[i].Is("quarter") || t[i].Is("half")) && i + 1 < to && t[i + 1].Is("turn")) {
-      angle = Angle{t[i].Is("quarter") ? 90.0 : 180.0, false, t[i].Is("quarter") ? "90" : "180"};
+    } else if (std::optional<double> turn = FractionOfTurn(t, i, to)) {
+      angle = Angle{*turn, false, Number(*turn)};
       *at = i;
     }
   }

@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "i2a/llm/angles.h"
 #include "i2a/llm/families/families.h"
 #include "i2a/llm/families/frame_parts.h"
 #include "i2a/llm/wordnet.h"
@@ -346,6 +347,13 @@ Clause ReadClause(const Tokens& t, Span c) {
   }
   if (r.object.empty() && r.verb != std::string::npos) r.object = FindPhrase(t, c.from, r.verb);
   if (r.object.empty() && r.verb == std::string::npos) r.object = FindPhrase(t, c.from, object_end);
+  // "the {base_obj} should get the {dragged_obj}": the place is the subject of a verb of receiving
+  static const char* const kReceiving[] = {"get", "receive", "take", "hold", "have", "contain"};
+  if (r.verb != std::string::npos && r.target.empty() && OneOf(t[r.verb].Written(), kReceiving)) {
+    Phrase subject = FindPhrase(t, c.from, r.verb);
+    bool named = subject.kind == Phrase::Kind::kImage || subject.kind == Phrase::Kind::kWords;
+    if (named && !r.object.empty() && r.object.span.from > r.verb) r.target = subject;
+  }
   // "into the {base_obj} put the {dragged_obj}": a place before any verb
   bool place_first = r.verb != std::string::npos && IsWordOf(t[c.from], kPrepositions);
   if ((r.frame == Frame::kLocate || place_first) && r.target.empty()) ReadInvertedPlace(t, c, r);
@@ -530,6 +538,34 @@ void TakeActionByGerund(Tokens& t) {
   }
 }
 
+// "Three steps: 1. {x} into {a}. 2. Then ...": the marks of a numbered list ("1.", "2)", "step 1:",
+// "three steps:") at a sentence's start say nothing of what to do
+void DropListMarks(Tokens& t) {
+  static const char* const kItems[] = {"step", "steps", "thing", "things", "part", "parts",
+                                       "task", "tasks"};
+  auto number = [&t](size_t i) {
+    size_t used = 0;
+    return i < t.size() && (t[i].kind == Token::Kind::kNumber || NumberInWords(t, i, &used));
+  };
+  auto mark = [&t](size_t i) {
+    return i < t.size() && (t[i].IsPunct('.') || t[i].IsPunct(')') || t[i].IsPunct(':'));
+  };
+  for (size_t i = 0; i < t.size();) {
+    bool start = i == 0 || t[i - 1].EndsSentence() || t[i - 1].IsPunct(':');
+    size_t end = i;
+    if (start && number(i) && mark(i + 1)) end = i + 2;  // "1."
+    if (start && IsWordOf(t[i], kItems) && number(i + 1) && mark(i + 2)) end = i + 3;  // "step 1:"
+    if (start && number(i) && i + 1 < t.size() && IsWordOf(t[i + 1], kItems) && mark(i + 2)) {
+      end = i + 3;  // "three steps:"
+    }
+    if (end == i) {
+      ++i;
+      continue;
+    }
+    t.erase(t.begin() + static_cast<long>(i), t.begin() + static_cast<long>(end));
+  }
+}
+
 void DropMannerClauses(Tokens& t) {
   for (size_t i = 0; i < t.size(); ++i) {
     size_t end = MannerClauseEnd(t, i);
@@ -541,6 +577,7 @@ void DropMannerClauses(Tokens& t) {
 
 void PlaceWords(Tokens& t) {
   JoinThenPhrases(t);
+  DropListMarks(t);
   DropMannerClauses(t);
   TakeActionByGerund(t);
   for (size_t i = 0; i < t.size(); ++i) {

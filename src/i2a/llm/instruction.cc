@@ -19,6 +19,11 @@ namespace {
 
 // ---- corrections and cancellations ----
 
+// what names a request: "ignore that request", "disregard the last instruction"
+const char* const kAskedWords[] = {"request", "instruction", "instructions", "order",
+                                   "command", "task",        "previous",     "last",
+                                   "above"};
+
 // the tokens after the last correction ("use this one:", "instead:", "I meant"), or all
 Tokens FollowCorrection(const Tokens& t) {
   static const std::vector<std::vector<std::string>> kMarkers = {{"use", "this", "one"},
@@ -33,6 +38,9 @@ Tokens FollowCorrection(const Tokens& t) {
                                                                  {"actually"},
                                                                  {"oops"},
                                                                  {"or", "rather"},
+                                                                 {"ignore", "that"},
+                                                                 {"disregard", "that"},
+                                                                 {"forget", "that"},
                                                                  {"make", "that"}};
   size_t from = 0;
   for (size_t i = 0; i < t.size(); ++i) {
@@ -40,7 +48,11 @@ Tokens FollowCorrection(const Tokens& t) {
       if (!MatchesAt(t, i, m)) continue;
       size_t after = i + m.size();
       if (after < t.size() && t[after].Is("of")) continue;  // "instead of that"
-      while (after < t.size() && t[after].kind == Token::Kind::kPunct) ++after;
+      // "ignore that request.": what is taken back, named, is no new instruction
+      while (after < t.size() &&
+             (t[after].kind == Token::Kind::kPunct || IsWordOf(t[after], kAskedWords))) {
+        ++after;
+      }
       // "put it there instead." ends on the marker: nothing follows to replace the rest
       bool words_follow = false;
       for (size_t k = after; k < t.size(); ++k) words_follow |= t[k].kind != Token::Kind::kPunct;
@@ -51,12 +63,24 @@ Tokens FollowCorrection(const Tokens& t) {
   return Tokens(t.begin() + static_cast<long>(from), t.end());
 }
 
+// "ignore that request", "disregard all of it", "forget about it": what was asked is taken back
+bool TakenBack(const Tokens& t, size_t i) {
+  static const char* const kWhat[] = {"that", "this", "it", "everything", "all", "my", "the"};
+  bool ignore = t[i].Is("ignore") || t[i].Is("disregard") ||
+                (t[i].Is("forget") && i + 1 < t.size() && t[i + 1].Is("about"));
+  size_t k = t[i].Is("forget") ? i + 2 : i + 1;
+  if (!ignore || k >= t.size() || !IsWordOf(t[k], kWhat)) return false;
+  // "ignore the red one and put ...": an object to leave, not the request
+  return !t[k].Is("the") || (k + 1 < t.size() && IsWordOf(t[k + 1], kAskedWords));
+}
+
 bool Cancels(const Tokens& t) {
   for (size_t i = 0; i < t.size(); ++i) {
     if (IsWordOf(t[i], lexicon::kCancelWords) || MatchesAt(t, i, {"never", "mind"}) ||
         MatchesAt(t, i, {"forget", "it"}) || MatchesAt(t, i, {"do", "nothing"}) ||
         MatchesAt(t, i, {"dont", "do"}) || MatchesAt(t, i, {"do", "not", "do"}) ||
-        MatchesAt(t, i, {"scratch", "that"}) || MatchesAt(t, i, {"dont", "bother"})) {
+        MatchesAt(t, i, {"scratch", "that"}) || MatchesAt(t, i, {"dont", "bother"}) ||
+        TakenBack(t, i)) {
       return true;
     }
   }

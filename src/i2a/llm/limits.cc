@@ -93,10 +93,11 @@ void RefuseNegated(const Tokens& t, const Reading& reading) {
                     reading);
     }
     bool verb = !VerbOf(t[k]).empty();
-    // "make sure they don't cross the line": "cross" is also a shape
-    if (verb && reading.family == Family::kSweep && (IsSweepLimit(t[k]) || LimitFollows(t, k))) {
-      continue;
-    }
+    // "make sure they don't cross the line": "cross" is also a shape; "I don't want ..." is no
+    // line's limit
+    static const char* const kWishes[] = {"want", "need", "like", "wish", "intend", "mean"};
+    bool limit = !IsWordOf(t[k], kWishes) && (IsSweepLimit(t[k]) || LimitFollows(t, k));
+    if (verb && reading.family == Family::kSweep && limit) continue;
     if (IsCatalogue(t[k])) {
       RefuseReading("it cannot find an object by what it is not (" + said + ")", reading);
     }

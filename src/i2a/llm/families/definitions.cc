@@ -42,6 +42,7 @@ constexpr const char* kJoiners[] = {"and", "also", "while", "whereas"};
 // what a word may be defined as, from [from, to): one object image, or words that describe an
 // object (catalogue words and the few that join them); an article before either is left out
 std::optional<Tokens> Meaning(const Tokens& t, size_t from, size_t to) {
+  if (from < to && t[from].IsPunct(':')) ++from;  // "a wug is this: {x}"
   if (from < to && IsWordOf(t[from], kArticles)) ++from;
   // "this {x} is a dax"
   if (from + 1 < to && (t[from].Is("this") || t[from].Is("that")) && t[from + 1].IsPlaceholder()) {
@@ -179,7 +180,12 @@ std::optional<Definition> CalledBy(const Tokens& t, size_t from, size_t to) {
 
 // "[a | the] W is [a] X", "W means X", "a W looks like X", "the W stands for X"
 std::optional<Definition> WordFirst(const Tokens& t, size_t from, size_t to) {
-  static const Phrases kMeaning = {{"is"},
+  static const Phrases kMeaning = {{"is", "this", "one"},
+                                   {"is", "this"},
+                                   {"is", "that", "one"},
+                                   {"is", "that"},
+                                   {"looks", "like", "this"},
+                                   {"is"},
                                    {"s"},
                                    {"means"},
                                    {"looks", "like"},
@@ -251,6 +257,9 @@ std::optional<Definition> WordThenColon(const Tokens& t, size_t from, size_t to)
 
 // the definition [from, to) is; `after` says whether another one comes before it in its sentence
 std::optional<Definition> OneDefinition(const Tokens& t, size_t from, size_t to, bool after) {
+  // "a frame is a dax here": where or when it holds says nothing of what the word means
+  static const char* const kTrailing[] = {"here", "now", "today", "too", "then", "please"};
+  while (to > from + 2 && IsWordOf(t[to - 1], kTrailing)) --to;
   for (size_t start : {from, PastLeadIn(t, from, to)}) {
     for (auto form :
          {&PointedAt, &NamedLast, &CalledBy, &WordFirst, &MeantBy, &TakenAs, &WordThenColon}) {
@@ -318,22 +327,9 @@ bool CutsSentence(const Token& x) {
 }
 
 // the definitions of the sentence [from, end) (`next` past its last mark), each of a word used
-// outside them: the sentence's parenthesised parts, the whole sentence, or a part before or after
-// a cut. A lead-in before a colon ("Names: {x} is a dax, {y} is a wug.") is allowed when it shows
+// outside them: the whole sentence, or a part before or after a cut. A lead-in before a colon ("Names: {x} is a dax, {y} is a wug.") is allowed when it shows
 // no object
 std::vector<Said> SentenceDefinitions(const Tokens& t, size_t from, size_t end, size_t next) {
-  std::vector<Said> out;
-  for (size_t open = from; open < end; ++open) {
-    if (!t[open].IsPunct('(')) continue;
-    size_t close = open + 1;
-    while (close < end && !t[close].IsPunct(')')) ++close;
-    if (close == end) break;
-    if (auto said = DefinitionsUsedElsewhere(t, open + 1, close, open, close + 1)) {
-      out.push_back(*said);
-    }
-    open = close;
-  }
-  if (!out.empty()) return out;
   if (auto said = DefinitionsUsedElsewhere(t, from, end, from, next)) return {*said};
   for (size_t cut = from + 1; cut + 1 < end; ++cut) {
     // a lead-in before a colon that shows no object
@@ -360,16 +356,47 @@ bool IsNewWord(const Token& x) {
   return x.kind == Token::Kind::kWord && !KnownWords().count(x.text);
 }
 
+// "(The blicket is the pallet; the wug is the star.)": a part in parentheses whose every sentence
+// is definitions, of words used outside it
+std::vector<Said> ParenthesisedDefinitions(const Tokens& t) {
+  std::vector<Said> out;
+  for (size_t open = 0; open < t.size(); ++open) {
+    if (!t[open].IsPunct('(')) continue;
+    size_t close = open + 1;
+    while (close < t.size() && !t[close].IsPunct(')')) ++close;
+    if (close == t.size()) break;
+    Said group{{}, open, close + 1};
+    bool all = true;
+    for (size_t from = open + 1; from < close && all;) {
+      size_t end = std::min(SentenceEnd(t, from), close);
+      auto said = DefinitionsUsedElsewhere(t, from, end, open, close + 1);
+      all = said.has_value();
+      if (said) group.defs.insert(group.defs.end(), said->defs.begin(), said->defs.end());
+      from = end + 1;
+    }
+    if (all && !group.defs.empty()) out.push_back(group);
+    open = close;
+  }
+  return out;
+}
+
 Tokens ApplyDefinitions(const Tokens& t) {
   std::map<std::string, Tokens> defined;
   std::vector<bool> taken(t.size(), false);
+  std::vector<Said> found = ParenthesisedDefinitions(t);
+  for (const Said& said : found) std::fill(taken.begin() + said.from, taken.begin() + said.to, true);
   for (size_t from = 0; from < t.size();) {
     size_t end = SentenceEnd(t, from), next = std::min(end + 1, t.size());
-    for (Said& said : SentenceDefinitions(t, from, end, next)) {
-      std::fill(taken.begin() + said.from, taken.begin() + said.to, true);
-      for (Definition& d : said.defs) defined[d.word] = std::move(d.meaning);
+    bool free = std::none_of(taken.begin() + from, taken.begin() + next, [](bool x) { return x; });
+    if (free) {
+      std::vector<Said> said = SentenceDefinitions(t, from, end, next);
+      found.insert(found.end(), said.begin(), said.end());
     }
     from = next;
+  }
+  for (Said& said : found) {
+    std::fill(taken.begin() + said.from, taken.begin() + said.to, true);
+    for (Definition& d : said.defs) defined[d.word] = std::move(d.meaning);
   }
   Tokens out;
   for (size_t i = 0; i < t.size(); ++i) {

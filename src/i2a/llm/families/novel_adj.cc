@@ -50,7 +50,8 @@ const char* const kComparisonWords[] = {
     "since",  "because",  "given",   "now",      "ok",        "okay",  "well",  "first",
     "second", "third",    "finally", "pair",     "pairs",     "this",  "these", "shows",
     "show",   "how",      "word",    "whats",    "learn",     "let",   "lets",  "me",
-    "in",     "each",     "every",   "one",      "ones",      "below", "following"};
+    "in",     "each",     "every",   "one",      "ones",      "below", "following",
+    "think",  "way",      "if",      "then"};
 // what joins the two images of a continued pair: "same for {c} and {d}", "so is {c} than {d}"
 const char* const kPairJoiners[] = {"and", "than", "vs", "versus", "over"};
 // what may open what a sentence says after its comparisons: "..., so put the kobar {x} ..."
@@ -73,6 +74,10 @@ const char* const kDegreeWords[] = {"a",       "bit",   "little",   "lot",      
 // what stands between the word and the second image: "than", "compared to" ...
 size_t ThanAt(const Tokens& t, size_t i) {
   if (t[i].Is("than")) return 1;
+  // "{a} is not as W as {b}"
+  if (t[i].Is("as") && i >= 3 && t[i - 2].Is("as") && (t[i - 3].Is("not") || t[i - 3].Is("isnt"))) {
+    return 1;
+  }
   bool compared = t[i].Is("compared") || t[i].Is("relative");
   return compared && i + 1 < t.size() && (t[i + 1].Is("to") || t[i + 1].Is("with")) ? 2 : 0;
 }
@@ -84,6 +89,12 @@ size_t AdjectiveAt(const Tokens& t, size_t a, size_t end, bool* less) {
   // the verb may be left out, as in a list: "{a} modier than {b}, {c} modier than {d}"
   size_t w = IsWordOf(t[a + 1], kComparisonVerbs) ? a + 2 : a + 1;
   while (w < end && IsWordOf(t[w], kDegreeWords)) ++w;
+  // "{a} is not as W as {b}", "{a} isn't as W": {a} has less of it
+  if (w + 1 < end && (t[w].Is("not") || t[w].Is("isnt")) && t[w + 1].Is("as")) {
+    *less = true;
+    w += 2;
+    return w < end && IsNewWord(t[w]) ? w : std::string::npos;
+  }
   *less = w < end && t[w].Is("less");
   if (w < end && (*less || t[w].Is("more"))) ++w;
   return w < end && IsNewWord(t[w]) ? w : std::string::npos;
@@ -194,11 +205,12 @@ std::optional<Compared> PairThenRuleAt(const Tokens& t, size_t i, size_t end) {
 
 // "{c} and {d}" at t[i], continuing the comparison `last` in its direction
 std::optional<Compared> PairAt(const Tokens& t, size_t i, size_t end, const Compared& last) {
-  if (i + 2 >= end || !t[i].IsPlaceholder() || !IsWordOf(t[i + 1], kPairJoiners) ||
-      !t[i + 2].IsPlaceholder()) {
-    return std::nullopt;
-  }
-  return ComparedPair(i, i + 3, last.word, t[i].text, t[i + 2].text, last.less);
+  if (i + 2 >= end || !t[i].IsPlaceholder()) return std::nullopt;
+  // "and {c} compared to {d}"
+  size_t joiner = IsWordOf(t[i + 1], kPairJoiners) ? 1 : ThanAt(t, i + 1);
+  size_t b = i + 1 + joiner;
+  if (joiner == 0 || b >= end || !t[b].IsPlaceholder()) return std::nullopt;
+  return ComparedPair(i, b + 1, last.word, t[i].text, t[b].text, last.less);
 }
 
 // whether [from, to) says nothing but what leads in to, joins or continues comparisons by `word`
@@ -263,6 +275,42 @@ bool LeadsIn(const Tokens& t, size_t from, size_t next, const std::string& word)
                      [&](const Token& x) { return x.Is(word.c_str()); });
 }
 
+// "[So] which {x} is [the] [less | more] W [one]?" at the sentence [from, next): the object a
+// question asks for, said before the put that names it by a pronoun ("Put that one into ...")
+bool AsksWhich(const Tokens& t, size_t from, size_t next, const std::string& word, Tokens* chosen,
+               bool* less) {
+  size_t i = from;
+  while (i < next && IsWordOf(t[i], kAfterComparisons)) ++i;
+  if (i + 3 >= next || !t[i].Is("which") || !t[next - 1].IsPunct('?')) return false;
+  size_t verb = i + 1;
+  while (verb < next && !IsWordOf(t[verb], kComparisonVerbs)) ++verb;
+  size_t w = verb + 1;
+  if (w < next && t[w].Is("the")) ++w;
+  bool said_less = w < next && t[w].Is("less");
+  if (w < next && (said_less || t[w].Is("more"))) ++w;
+  if (verb == i + 1 || w >= next || !t[w].Is(word.c_str())) return false;
+  *chosen = Tokens(t.begin() + i + 1, t.begin() + verb);
+  *less = said_less;
+  return true;
+}
+
+// the first pronoun of the sentence [from, next) ("that one", "it") made the object `chosen`
+void ChosenForPronoun(Tokens& t, size_t from, size_t next, Tokens& chosen) {
+  static const char* const kPronouns[] = {"it", "that", "this", "one"};
+  for (size_t i = from; i < next; ++i) {
+    if (!IsWordOf(t[i], kPronouns)) continue;
+    size_t end = (t[i].Is("that") || t[i].Is("this")) && i + 1 < next && t[i + 1].Is("one")
+                     ? i + 2
+                     : i + 1;
+    Tokens said = chosen;
+    if (!said[0].IsPlaceholder()) said.insert(said.begin(), {Token::Kind::kWord, "the"});
+    t.erase(t.begin() + static_cast<long>(i), t.begin() + static_cast<long>(end));
+    t.insert(t.begin() + static_cast<long>(i), said.begin(), said.end());
+    chosen.clear();
+    return;
+  }
+}
+
 }  // namespace
 
 Tokens TakeComparisons(const Tokens& t, Comparisons* out, bool* less) {
@@ -290,8 +338,18 @@ Tokens TakeComparisons(const Tokens& t, Comparisons* out, bool* less) {
   if (out->word.empty()) return t;
   Tokens used;
   bool uses = false;
+  Tokens chosen;  // the object a question chose ("Which {x} is kobar? Put it into ...")
   for (size_t from = 0; from < kept.size();) {
     size_t next = std::min(SentenceEnd(kept, from) + 1, kept.size());
+    if (AsksWhich(kept, from, next, out->word, &chosen, less)) {
+      uses = true;
+      from = next;
+      continue;
+    }
+    if (!chosen.empty()) {
+      ChosenForPronoun(kept, from, next, chosen);
+      next = std::min(SentenceEnd(kept, from) + 1, kept.size());
+    }
     for (size_t i = LeadsIn(kept, from, next, out->word) ? next : from; i < next; ++i) {
       const Token& x = kept[i];
       if (!x.Is(out->word.c_str())) {

@@ -84,7 +84,8 @@ bool IsNumberWord(const Token& t) {
   static const char* const kNumbers[] = {
       "zero",  "one",     "two",    "three",   "four",    "five",   "six",     "seven",
       "eight", "nine",    "ten",    "fifteen", "twenty",  "thirty", "forty",   "fifty",
-      "sixty", "seventy", "eighty", "ninety",  "hundred", "pi",     "quarter", "half"};
+      "sixty", "seventy", "eighty", "ninety",  "hundred", "pi",     "quarter", "half",
+      "third", "thirds",  "fifth",  "sixth",   "eighth",  "twelfth", "quarters"};
   return t.kind == Token::Kind::kNumber || IsWordOf(t, kNumbers);
 }
 

@@ -170,9 +170,22 @@ std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
     line = p;
     k = p.span.to;
   }
-  // "Without touching {constraint}, sweep ...": the line said before the sweep
-  if (size_t before = FindWordAt(t, kLimitCues, 0, sweep.span.from); line.empty()) {
-    if (before != std::string::npos) line = frames::FindPhrase(t, before, sweep.span.from);
+  // "Without touching {constraint}, sweep ...", "Don't touch {constraint} while you sweep ...":
+  // the line said before the sweep
+  if (size_t before = FindWordAt(t, kLimitCues, 0, sweep.verb); line.empty()) {
+    if (before != std::string::npos) line = frames::FindPhrase(t, before, sweep.verb);
+    // "I don't want any {swept_obj} swept ...": the objects said first are no line
+    if (!line.empty() && !objects.empty() && line.span.from == objects.span.from) line = {};
+  }
+  // "...; the line must not be exceeded": the line is the subject of its limit
+  if (line.empty() && cue != std::string::npos) {
+    size_t subject = cue;
+    while (subject > 0 && !t[subject - 1].EndsSentence() && !t[subject - 1].IsPunct(',')) {
+      --subject;
+    }
+    if (subject >= (bounds.empty() ? i : bounds.span.to)) {
+      line = frames::FindPhrase(t, subject, cue);
+    }
   }
   auto said = [&t](const frames::Phrase& p) { return p.empty() ? "?" : frames::Text(t, p); };
   out.reading = "sweep: objects " + (objects.empty() ? "?" : count + said(objects)) + ", zone " +
