@@ -534,6 +534,47 @@ TEST(ReadByMeaning, RefusesThingsItHasNotGotConditionsAndWhatIsDoneMeanwhile) {
   EXPECT_EQ(sweep.count, 2);
 }
 
+TEST(ReadByMeaning, RefusesChoicesExceptionsQuestionsTimesAndWhatItCannotPlace) {
+  const std::pair<const char*, const char*> kRefused[] = {
+      {"Either put {x} into {y} or rotate it 30 degrees.",
+       "it does what it is told, and 'either put' leaves it a choice to make"},
+      {"Put {x} into {y} or {z}.", "it does what it is told, and 'or {z}' leaves it a choice"},
+      {"Put all objects with the same texture as {y} into it, except the red ones.",
+       "it cannot leave out what 'except' excepts"},
+      {"Stack objects in this order {frame_0} {frame_1} {frame_2} but in reverse.",
+       "it keeps the order it is shown, not 'reverse'"},
+      {"Is {x} in {y}?", "it is asked 'is', which no action answers"},
+      {"Tell me when {x} is in {y}.", "it is asked 'tell', which no action answers"},
+      {"Put {x} into {y} tomorrow.", "it acts when it is asked, not at a time ('tomorrow')"},
+      {"Put {x} into {y} in exactly 5 seconds.", "it cannot keep to a time ('5 seconds')"},
+      {"Put {x} into {y} upside down.", "it sets objects down as they lie"},
+      {"Put {x} halfway into {y}.", "it puts an object all the way in, not 'halfway into'"},
+      {"Put {x} into {y} with your left hand.", "it moves objects with its gripper"},
+      {"Put {x} into {y}, then lift {y} over your head.", "'over your head' is no place"},
+      {"Put {x} into {y} and {y} into {x}.", "it does one action here, and '{y} into'"},
+      {"Put {x} into {y} and count to ten.", "it cannot count"},
+      {"Rotate {x} 30 degrees and keep spinning it.", "it does each thing it is asked once"},
+      {"Sweep all {s} into {b} without exceeding {c}, and push them past {c}.",
+       "it keeps the objects clear of the line, and 'past' asks to take them across it"},
+      {"Put all objects with the same texture as {y} into it and then throw it away.",
+       "it does one action here, and 'throw' asks for another after it"},
+      {"Put {x} into {y}. Oh wait, ignore that request.", ""}};
+  for (const auto& [text, why] : kRefused) {
+    std::string message = MessageOf(text);
+    if (std::string(why).empty()) {
+      EXPECT_FALSE(ReadInstruction(text, 0).cancelled.empty()) << text;
+    } else {
+      EXPECT_NE(message.find(why), std::string::npos) << text << "\n" << message;
+    }
+  }
+  // read past: a robot's own part, "or so", thanks, "the same ... as" before a later clause
+  for (const char* text : {"With your gripper, put {x} into {y}.", "Put {x} into {y} and thanks!",
+                           "Put all objects with the same profile as {y} into it, please."}) {
+    EXPECT_NO_THROW(ReadInstruction(text, 0)) << text;
+  }
+  EXPECT_EQ(ReadInstruction("Rotate {x} 30 degrees or so.", 0).family, Family::kRotate);
+}
+
 TEST(ReadByMeaning, APlaceSaidFirstOrAsWhatTheClauseIsAbout) {
   for (const char* text : {"Into the {base_obj} goes the {dragged_obj}.",
                            "The {base_obj} is where the {dragged_obj} should end up."}) {

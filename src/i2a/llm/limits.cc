@@ -134,7 +134,7 @@ void RefuseLeftInPlace(const Tokens& t, const Reading& reading) {
         k < t.size() &&
         (IsWordOf(t[k], kUnmoved) ||
          (t[k].Is("where") && k + 2 < t.size() && (t[k + 2].Is("is") || t[k + 2].Is("are"))) ||
-         MatchesAt(t, k, {"as", "it", "is"}));
+         MatchesAt(t, k, {"as", "it", "is"}) || MatchesAt(t, k, {"on", "the", "table"}));
     if (stays) {
       RefuseReading("it is told to leave the object as it is (" + Quoted(t, i, k + 1) +
                         ") and does nothing it is told not to do",
@@ -156,6 +156,9 @@ bool ActsOnTheWorld(const std::string& kind) {
 const char* const kGoverned[] = {"up", "on", "ahead", "and", "to", "by", "over"};
 // verbs that say how a put lets go of its object: "put it in the bowl and leave it there"
 const char* const kLettingGo[] = {"leave", "release", "let"};
+
+// what a request may end with and asks nothing more: "and thanks", "and hurry"
+const char* const kPolite[] = {"thank", "thanks", "hurry", "enjoy", "relax", "smile"};
 
 // a verb that governs a verb the reader knows: "hurry up and put", "go put", "start by putting"
 bool Governs(const Tokens& t, size_t i) {
@@ -204,10 +207,16 @@ void RefuseUnknownActions(const Tokens& t, const Reading& reading) {
     if (!IsWord(x) || KnownWords().count(x.text) || !frames::VerbPosition(t, i)) continue;
     std::string verb = VerbOf(x);
     if (verb != x.text || !wordnet::BaseForm(x.text, Pos::kAdverb).empty()) continue;
-    // after "then" it is a step of its own whatever its kind: "and then weigh them for me"
+    // after "then" it is a step of its own whatever its kind: "and then weigh them for me";
+    // after the action, joined by "and" or "then", it is one with or without an object ("and
+    // count to ten", "then wave at me", "and tell me what colour it is")
     bool step = i > 0 && IsWordOf(t[i - 1], lexicon::kThenWords);
-    if (!(step || ActsOnTheWorld(wordnet::VerbKind(verb))) || IsWordOf(x, kLettingGo)) continue;
-    if (!HasObject(t, i) || Governs(t, i)) continue;
+    bool later = i > FirstAction(t) && i > 0 &&
+                 (step || t[i - 1].Is("and") || t[i - 1].Is("also")) && !IsWordOf(x, kPolite);
+    if (!(step || later || ActsOnTheWorld(wordnet::VerbKind(verb))) || IsWordOf(x, kLettingGo)) {
+      continue;
+    }
+    if ((!HasObject(t, i) && !later) || Governs(t, i)) continue;
     RefuseReading("it cannot " + x.Written() +
                       ": no action it has (put, rotate, rearrange, sweep ...) does that",
                   reading);
@@ -218,6 +227,9 @@ void RefuseUnknownActions(const Tokens& t, const Reading& reading) {
 
 // how long a moment is, which says when, not what: "in a minute", "when you have a second"
 const char* const kDurations[] = {"moment", "minute", "second", "sec", "jiffy", "while"};
+
+// whose a thing is: "over your head", "with your left hand"
+const char* const kOwners[] = {"your", "my", "his", "her", "our", "their"};
 
 // the kinds of thing (WordNet's lexicographer files) that are no object on the table and that
 // it cannot make or fetch: "a coffee" (food), "the umbrella" (artifact), "my mom" (person),
@@ -310,7 +322,6 @@ bool InNounPhrase(const Token& x) {
 // "bring me the umbrella", "call my mom", "tell me a joke"): the head of the noun phrase after
 // the verb (past whom it is for) and its determiner
 void RefuseAbsentThings(const Tokens& t, const Reading& reading) {
-  static const char* const kOwners[] = {"your", "my", "his", "her", "our", "their"};
   static const char* const kAt[] = {"over", "above", "on", "onto", "in", "into", "under", "to"};
   // a place on someone ("lift it over your head", "put it in my hand")
   for (size_t i = 0; i + 2 < t.size(); ++i) {
@@ -385,9 +396,12 @@ bool NamesPlace(const Tokens& t, size_t verb) {
 bool InSubordinateClause(const Tokens& t, size_t i) {
   static const char* const kSubordinators[] = {"when",    "whenever", "if", "while",
                                                "because", "since",    "as"};
+  static const char* const kSubjects[] = {"you", "i", "we", "it", "they", "soon"};
   for (size_t k = i; k-- > 0;) {
     if (t[k].kind == Token::Kind::kPunct) return false;
-    if (IsWordOf(t[k], kSubordinators)) return true;
+    // "as" opens a clause ("as you go"), not a comparison ("the same texture as {x}")
+    bool as = t[k].Is("as") && !(k + 1 < t.size() && IsWordOf(t[k + 1], kSubjects));
+    if (IsWordOf(t[k], kSubordinators) && !as) return true;
   }
   return false;
 }
@@ -395,9 +409,22 @@ bool InSubordinateClause(const Tokens& t, size_t i) {
 // an action said after the one a one-action reading carries out ("put it into the bowl and
 // smash it", "rotate it, then throw it away"): the reading would leave it undone
 void RefuseLaterActions(const Tokens& t, const Reading& reading) {
-  if (!OneAction(reading.family)) return;
+  bool into_one = reading.family == Family::kSameTexture || reading.family == Family::kSameProfile;
+  if (!OneAction(reading.family) && !into_one) return;
   size_t said = MoveSaid(t, reading);
   for (size_t i = said == std::string::npos ? t.size() : said + 1; i < t.size(); ++i) {
+    // "put {x} into {y} and {y} into {x}": a second move, its verb left out (not the object
+    // said again: "put one into the other: {x} into {y}")
+    auto dragged = reading.objects.find("dragged_obj");
+    bool again = dragged != reading.objects.end() && dragged->second.text == t[i].text;
+    bool joined = t[i - 1].Is("and") || t[i - 1].IsPunct(',') ||
+                  IsWordOf(t[i - 1], lexicon::kThenWords);
+    if (t[i].IsPlaceholder() && joined && i + 1 < t.size() && IsWordOf(t[i + 1], kPlaces) &&
+        !again && reading.family != Family::kRotate) {
+      RefuseReading("it does one action here, and " + Quoted(t, i, i + 2) +
+                        " asks for another after it",
+                    reading);
+    }
     if (!IsActionVerb(t, i) || InSubordinateClause(t, i) || OneOf(t[i].Written(), kLettingGo)) {
       continue;
     }
@@ -535,7 +562,9 @@ void RefuseManners(const Tokens& t, const Reading& reading) {
       {"on", "end"},      {"face", "down"},      {"standing", "up"},    {"inside", "out"}};
   static const char* const kPartWay[] = {"halfway", "partly", "partially", "part", "half"};
   static const char* const kUnits[] = {"second", "seconds", "secs", "minute", "minutes",
-                                       "mins",   "hour",    "hours", "ms",    "milliseconds"};
+                                       "mins",   "hour",    "hours", "ms",    "milliseconds",
+                                       "pm",     "am",      "oclock"};
+  static const char* const kWhen[] = {"tomorrow", "tonight", "yesterday", "noon", "midnight"};
   for (size_t i = 0; i < t.size(); ++i) {
     for (const std::vector<std::string>& p : kOver) {
       if (!MatchesAt(t, i, p)) continue;
@@ -546,12 +575,104 @@ void RefuseManners(const Tokens& t, const Reading& reading) {
     if (IsWordOf(t[i], kPartWay) && i + 1 < t.size() && IsWordOf(t[i + 1], kPlaces)) {
       RefuseReading("it puts an object all the way in, not " + Quoted(t, i, i + 2), reading);
     }
+    if (IsWordOf(t[i], kWhen) || MatchesAt(t, i, {"next", "week"}) ||
+        MatchesAt(t, i, {"later", "today"})) {
+      RefuseReading("it acts when it is asked, not at a time (" + Quoted(t, i, i + 1) + ")",
+                    reading);
+    }
+    // "with your left hand", "using only your mind": a body or a mind it has not got (its tools
+    // are artifacts: "with your gripper")
+    if ((t[i].Is("with") || t[i].Is("using")) && i + 2 < t.size()) {
+      size_t k = t[i + 1].Is("only") || t[i + 1].Is("just") ? i + 2 : i + 1;
+      // the phrase's last word ("your left hand"), its robot's own parts aside
+      size_t head = k + 1;
+      while (head + 1 < t.size() && head < k + 3 && IsWord(t[head + 1]) &&
+             !IsWordOf(t[head + 1], kPlaces) && !t[head + 1].Is("and")) {
+        ++head;
+      }
+      static const char* const kOwnParts[] = {"arm", "arms", "gripper", "grippers", "camera"};
+      if (head < t.size() && IsWordOf(t[k], kOwners) && IsWord(t[head]) &&
+          !IsWordOf(t[head], kOwnParts)) {
+        std::string noun = wordnet::BaseForm(t[head].text, Pos::kNoun);
+        std::string kind = noun.empty() ? "" : wordnet::NounKind(noun);
+        if (kind == "noun.body" || kind == "noun.cognition") {
+          RefuseReading("it moves objects with its gripper, not " + Quoted(t, i, head + 1),
+                        reading);
+        }
+      }
+    }
     size_t used = 0;
     bool number = t[i].kind == Token::Kind::kNumber || NumberInWords(t, i, &used);
     size_t unit = i + std::max<size_t>(used, 1);
     if (number && unit < t.size() && IsWordOf(t[unit], kUnits)) {
       RefuseReading("it cannot keep to a time (" + Quoted(t, i, unit + 1) + ")", reading);
     }
+  }
+}
+
+// ---- what it would have to choose, leave out, or only answer ----
+
+// the families whose reading keeps an order of images or places
+bool KeepsAnOrder(Family f) {
+  return f == Family::kFollowOrder || f == Family::kFollowMotion || f == Family::kPutInOrder ||
+         f == Family::kRearrange || f == Family::kRearrangeRestore;
+}
+
+// "but in reverse", "backwards", "the other way round": the order shown, undone
+void RefuseReversed(const Tokens& t, const Reading& reading) {
+  if (!KeepsAnOrder(reading.family)) return;
+  for (size_t i = 0; i < t.size(); ++i) {
+    bool reverse = t[i].Is("reverse") || t[i].Is("reversed") || t[i].Is("backwards") ||
+                   t[i].Is("backward") || MatchesAt(t, i, {"opposite", "order"}) ||
+                   MatchesAt(t, i, {"other", "way", "round"}) ||
+                   MatchesAt(t, i, {"other", "way", "around"});
+    if (reverse) {
+      RefuseReading("it keeps the order it is shown, not " + Quoted(t, i, i + 1), reading);
+    }
+  }
+}
+
+// "except the red ones", "apart from {x}": an exception its programs cannot leave out
+void RefuseExceptions(const Tokens& t, const Reading& reading) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    bool except = t[i].Is("except") || t[i].Is("excluding") || MatchesAt(t, i, {"apart", "from"}) ||
+                  MatchesAt(t, i, {"other", "than"}) || MatchesAt(t, i, {"save", "for"});
+    if (except) {
+      RefuseReading("it cannot leave out what " + Quoted(t, i, i + 1) + " excepts", reading);
+    }
+  }
+}
+
+// "either put it in the bowl or rotate it", "into the bowl or the pan": a choice it would make
+// for the user
+void RefuseAlternatives(const Tokens& t, const Reading& reading) {
+  for (size_t i = 0; i + 1 < t.size(); ++i) {
+    bool either = t[i].Is("either");
+    bool choice = t[i].Is("or") && (IsActionVerb(t, i + 1) || t[i + 1].IsPlaceholder() ||
+                                    (t[i + 1].Is("the") && i + 2 < t.size() &&
+                                     (IsCatalogue(t[i + 2]) || t[i + 2].IsPlaceholder())));
+    if (either || choice) {
+      RefuseReading("it does what it is told, and " + Quoted(t, i, i + 2) +
+                        " leaves it a choice to make",
+                    reading);
+    }
+  }
+}
+
+// a question that asks nothing to be done ("Is {x} in {y}?", "Does it fit?", "Do you think ...
+// fits ...?"), or a request to tell ("tell me when ...", "check that ..."), with no action verb
+// in the instruction: it would answer, and it only acts
+void RefuseQuestions(const Tokens& t, const Reading& reading) {
+  if (std::any_of(t.begin(), t.end(), IsAction)) return;
+  static const char* const kAsking[] = {"is",   "are",   "does", "did",   "was",  "were",
+                                        "what", "whats", "where", "how",  "why",  "who",
+                                        "tell", "check", "verify", "confirm", "explain",
+                                        "describe", "report", "count", "say"};
+  bool thinks = MatchesAt(t, 0, {"do", "you", "think"}) || MatchesAt(t, 0, {"do", "you", "know"});
+  if (!t.empty() && (IsWordOf(t[0], kAsking) || thinks)) {
+    RefuseReading("it is asked " + Quoted(t, 0, thinks ? 3 : 1) +
+                      ", which no action answers, and it only acts",
+                  reading);
   }
 }
 
@@ -628,6 +749,10 @@ void RefuseWhatItCannotDo(const Tokens& t, const Reading& reading) {
   RefusePlaces(t, reading);
   RefuseRepetitions(t, reading);
   RefuseCrossedLine(t, reading);
+  RefuseReversed(t, reading);
+  RefuseExceptions(t, reading);
+  RefuseAlternatives(t, reading);
+  RefuseQuestions(t, reading);
 }
 
 }  // namespace i2a::llm
