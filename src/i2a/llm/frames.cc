@@ -94,7 +94,8 @@ const char* const kSceneNouns[] = {
     "robot",   "arm",      "way",       "order",         "sequence",    "step",    "steps",
     "side",    "place",    "position",  "spot",          "time",        "example", "examples",
     "degree",  "degrees",  "radian",    "radians",       "clockwise",   "thanks",  "please",
-    "bit",     "rest",     "stuff",     "configuration", "state"};
+    "bit",     "rest",     "stuff",     "configuration", "state",   "photo",   "photograph",
+    "snapshot", "screenshot", "pic",    "diagram",       "drawing"};
 
 // function words the frames read past: "for", "with", "as", "like"
 const char* const kFunctionWords[] = {
@@ -122,6 +123,8 @@ bool IsCatalogue(const Token& t) {
 // what objects share: "shaped like {base_obj}")
 bool NamesCatalogue(const Tokens& t, size_t i) {
   if (t[i].Is("shaped")) return i > 0 && t[i - 1].Is("l");
+  // "three" names a shape only in "three-sided rectangle" ("three of the blocks" counts them)
+  if (t[i].Is("three")) return i + 1 < t.size() && t[i + 1].Is("sided");
   return IsCatalogue(t[i]);
 }
 
@@ -316,11 +319,22 @@ void ReadInvertedPlace(const Tokens& t, Span c, Clause& r) {
   r.object = object;
 }
 
+// whether t[i] is a verb of receiving after an object named in clause `c` ("the {base_obj}
+// should get ...", "the tiger object should receive ...")
+bool Receives(const Tokens& t, Span c, size_t i) {
+  static const char* const kReceiving[] = {"get", "receive", "take", "hold", "have", "contain"};
+  std::string verb = wordnet::BaseForm(t[i].Written(), Pos::kVerb);
+  if (!OneOf(verb, kReceiving) || i == c.from) return false;
+  Phrase subject = FindPhrase(t, c.from, i);
+  return subject.kind == Phrase::Kind::kImage || subject.kind == Phrase::Kind::kWords;
+}
+
 Clause ReadClause(const Tokens& t, Span c) {
   Clause r;
   r.span = c;
   for (size_t i = c.from; i < c.to && r.verb == std::string::npos; ++i) {
     Frame f = VerbFrame(t[i]);
+    if (f == Frame::kNone && Receives(t, c, i)) f = Frame::kPut;
     // "be" is a frame only before a place: "{x} should be in {y}"
     if (f == Frame::kNone || (t[i].Is("be") && TargetStart(t, i + 1, c.to) != i + 1)) continue;
     r.frame = f;
@@ -340,7 +354,10 @@ Clause ReadClause(const Tokens& t, Span c) {
       r.target = {{target + 1, target + 2}, Phrase::Kind::kPointing};
     }
   }
-  size_t object_end = target == std::string::npos ? c.to : target;
+  // "move this here": the word before "here" is the object's, not a preposition
+  bool here = target != std::string::npos && target + 1 < c.to && !IsWordOf(t[target], kPrepositions) &&
+              (t[target + 1].Is("there") || t[target + 1].Is("here"));
+  size_t object_end = target == std::string::npos ? c.to : here ? target + 1 : target;
   // the verb's object, or (kLocate, a passive, a desire) the phrase before the verb
   if (r.frame != Frame::kLocate && r.verb != std::string::npos) {
     r.object = FindPhrase(t, r.verb + 1, object_end);
@@ -348,11 +365,9 @@ Clause ReadClause(const Tokens& t, Span c) {
   if (r.object.empty() && r.verb != std::string::npos) r.object = FindPhrase(t, c.from, r.verb);
   if (r.object.empty() && r.verb == std::string::npos) r.object = FindPhrase(t, c.from, object_end);
   // "the {base_obj} should get the {dragged_obj}": the place is the subject of a verb of receiving
-  static const char* const kReceiving[] = {"get", "receive", "take", "hold", "have", "contain"};
-  if (r.verb != std::string::npos && r.target.empty() && OneOf(t[r.verb].Written(), kReceiving)) {
-    Phrase subject = FindPhrase(t, c.from, r.verb);
-    bool named = subject.kind == Phrase::Kind::kImage || subject.kind == Phrase::Kind::kWords;
-    if (named && !r.object.empty() && r.object.span.from > r.verb) r.target = subject;
+  if (r.verb != std::string::npos && r.target.empty() && Receives(t, c, r.verb) &&
+      !r.object.empty() && r.object.span.from > r.verb) {
+    r.target = FindPhrase(t, c.from, r.verb);
   }
   // "into the {base_obj} put the {dragged_obj}": a place before any verb
   bool place_first = r.verb != std::string::npos && IsWordOf(t[c.from], kPrepositions);

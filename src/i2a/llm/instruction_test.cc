@@ -558,6 +558,14 @@ TEST(ReadByMeaning, RefusesChoicesExceptionsQuestionsTimesAndWhatItCannotPlace) 
        "it keeps the objects clear of the line, and 'past' asks to take them across it"},
       {"Put all objects with the same texture as {y} into it and then throw it away.",
        "it does one action here, and 'throw' asks for another after it"},
+      {"This is a dax cross. This is a blicket bowl. Put a glorp into a blicket.",
+       "'glorp' is a word it does not know, and nothing here defines it"},
+      {"Give me the red swirl object from {scene}.",
+       "it puts objects on the table, not into someone's hands"},
+      {"Look at {scene} and sort of tidy things up.", "it does not act on a guess"},
+      {"Rearrange to this {scene}, then wash all the objects in the sink.", "'sink' names no"},
+      {"Rotate {x} 30 degrees and 60 degrees at the same moment.",
+       "it does one thing at a time, not 'at the same moment'"},
       {"Put {x} into {y}. Oh wait, ignore that request.", ""}};
   for (const auto& [text, why] : kRefused) {
     std::string message = MessageOf(text);
@@ -569,10 +577,41 @@ TEST(ReadByMeaning, RefusesChoicesExceptionsQuestionsTimesAndWhatItCannotPlace) 
   }
   // read past: a robot's own part, "or so", thanks, "the same ... as" before a later clause
   for (const char* text : {"With your gripper, put {x} into {y}.", "Put {x} into {y} and thanks!",
-                           "Put all objects with the same profile as {y} into it, please."}) {
+                           "Put all objects with the same profile as {y} into it, please.",
+                           "Put the red heart in the green bowl when you can.",
+                           "Give me a hand and put {x} into {y}."}) {
     EXPECT_NO_THROW(ReadInstruction(text, 0)) << text;
   }
   EXPECT_EQ(ReadInstruction("Rotate {x} 30 degrees or so.", 0).family, Family::kRotate);
+}
+
+TEST(ReadByMeaning, TerseListsReceiversScenesSeenThereAndSweepsSaidOtherwise) {
+  Reading listed = ReadInstruction("{x}: {a}, then {b}, then back to its original container", 0);
+  EXPECT_EQ(listed.family, Family::kPutInOrder);
+  EXPECT_EQ(Object(listed, "base_obj_2").text, "b");
+  EXPECT_TRUE(listed.restore);
+  Reading numbered = ReadInstruction(
+      "Three steps: 1. {x} into {a}. 2. Then into {b}. 3. Back into its original container.", 0);
+  EXPECT_EQ(numbered.family, Family::kPutInOrder);
+  Reading receives = ReadInstruction("The {y} should get the {x}.", 0);
+  EXPECT_EQ(Object(receives, "base_obj").text, "y");
+  EXPECT_EQ(Object(receives, "dragged_obj").text, "x");
+  Reading seen = ReadInstruction(
+      "Look at {scene}. Move the red object shown there into the green object.", 0);
+  EXPECT_EQ(seen.family, Family::kPutFromScene);
+  EXPECT_EQ(seen.dragged_texture, "red object");
+  EXPECT_EQ(ReadInstruction("Rotate {x} by a third of a turn.", 0).angle.value, 120);
+  EXPECT_NEAR(ReadInstruction("Rotate {x} by 2\u03c0/3 radians.", 0).angle.value, 2 * M_PI / 3,
+              1e-9);
+  for (const char* text :
+       {"every {s} -> {b}, don't exceed {c}",
+        "The {c} must not be exceeded while you sweep one {s} into {b}.",
+        "Get one {s} into {b} by sweeping it, without touching {c}.",
+        "Sweep three of the {s} into {b}, and keep clear of {c} so you never touch it."}) {
+    Reading sweep = ReadInstruction(text, 0);
+    EXPECT_EQ(sweep.family, Family::kSweep) << text;
+    EXPECT_EQ(Object(sweep, "constraint").text, "c") << text;
+  }
 }
 
 TEST(ReadByMeaning, APlaceSaidFirstOrAsWhatTheClauseIsAbout) {

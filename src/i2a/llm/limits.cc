@@ -168,8 +168,11 @@ bool Governs(const Tokens& t, size_t i) {
 
 // an action verb the reader reads: put, rotate, sweep, rearrange and theirs
 bool IsAction(const Token& x) {
+  using frames::Frame;
   return IsWordOf(x, lexicon::kPutVerbs) || IsWordOf(x, lexicon::kRotateVerbs) ||
-         IsWordOf(x, lexicon::kSweepVerbs) || IsWordOf(x, lexicon::kRearrangeVerbs);
+         IsWordOf(x, lexicon::kSweepVerbs) || IsWordOf(x, lexicon::kRearrangeVerbs) ||
+         frames::Says(x, Frame::kPut) || frames::Says(x, Frame::kRotate) ||
+         frames::Says(x, Frame::kSweep);  // the frames' own verbs too: "lift", "grab", "pivot"
 }
 
 // t[i] as an action verb where a verb stands: "stack them", not "the stack" or "this stack"
@@ -417,8 +420,9 @@ void RefuseLaterActions(const Tokens& t, const Reading& reading) {
     // said again: "put one into the other: {x} into {y}")
     auto dragged = reading.objects.find("dragged_obj");
     bool again = dragged != reading.objects.end() && dragged->second.text == t[i].text;
-    bool joined = t[i - 1].Is("and") || t[i - 1].IsPunct(',') ||
-                  IsWordOf(t[i - 1], lexicon::kThenWords);
+    size_t before = i > 1 && t[i - 1].Is("the") ? i - 2 : i - 1;  // "and, ..., the {y} into"
+    bool joined = t[before].Is("and") || t[before].IsPunct(',') ||
+                  IsWordOf(t[before], lexicon::kThenWords);
     if (t[i].IsPlaceholder() && joined && i + 1 < t.size() && IsWordOf(t[i + 1], kPlaces) &&
         !again && reading.family != Family::kRotate) {
       RefuseReading("it does one action here, and " + Quoted(t, i, i + 2) +
@@ -506,10 +510,12 @@ void RefuseRelations(const Tokens& t, const Reading& reading) {
 // "at the same time", "simultaneously", "at once": several actions, or several places, at once
 void RefuseAtOnce(const Tokens& t, const Reading& reading) {
   for (size_t i = 0; i < t.size(); ++i) {
-    size_t said = t[i].Is("simultaneously")                     ? 1
-                  : MatchesAt(t, i, {"at", "the", "same", "time"}) ? 4
-                  : MatchesAt(t, i, {"at", "once"})                ? 2
-                                                                   : 0;
+    bool same = MatchesAt(t, i, {"at", "the", "same"}) && i + 3 < t.size() &&
+                (t[i + 3].Is("time") || t[i + 3].Is("moment") || t[i + 3].Is("instant"));
+    size_t said = t[i].Is("simultaneously")        ? 1
+                  : same                            ? 4
+                  : MatchesAt(t, i, {"at", "once"}) ? 2
+                                                    : 0;
     if (said == 0) continue;
     RefuseReading(std::string(PutsInto(reading.family) ? "it puts an object into one place"
                                                         : "it does one thing") +
@@ -534,7 +540,6 @@ size_t PlaceHead(const Tokens& t, size_t i) {
 // a place that is no object it knows ("into the refrigerator"), or several places at once
 // ("into two bowls", "at the same time"), for the families that put into one place at a time
 void RefusePlaces(const Tokens& t, const Reading& reading) {
-  if (!PutsInto(reading.family)) return;
   for (size_t i = 0; i < t.size(); ++i) {
     // "to" also says what for ("to match {scene}")
     if (!IsWordOf(t[i], kPlaces) || t[i].Is("to")) continue;
@@ -544,7 +549,7 @@ void RefusePlaces(const Tokens& t, const Reading& reading) {
     size_t used = 0;
     std::optional<double> n =
         t[k].kind == Token::Kind::kNumber ? std::optional(t[k].number) : NumberInWords(t, k, &used);
-    if (n && *n > 1) {
+    if (n && *n > 1 && PutsInto(reading.family)) {
       RefuseReading("it puts an object into one place at a time, not " + Quoted(t, i, k + 2),
                     reading);
     }
@@ -676,6 +681,77 @@ void RefuseQuestions(const Tokens& t, const Reading& reading) {
   }
 }
 
+// whether x is a word neither the reader nor WordNet knows ("glorp"): after spelling is
+// corrected and definitions are applied, a word that names nothing
+bool NamesNothing(const Token& x) {
+  // the words that join clauses, which WordNet does not hold either
+  static const char* const kJoining[] = {"when",  "whenever", "while", "whilst",  "where",
+                                         "which", "whose",    "whom",  "whether", "unless",
+                                         "until", "though",   "although", "whereas", "yet"};
+  if (!IsWord(x) || KnownWords().count(x.text) || IsCatalogue(x) || x.text.size() < 3 ||
+      IsWordOf(x, kJoining)) {
+    return false;
+  }
+  for (Pos pos : {Pos::kNoun, Pos::kVerb, Pos::kAdjective, Pos::kAdverb}) {
+    if (!wordnet::BaseForm(x.text, pos).empty()) return false;
+  }
+  return true;
+}
+
+// "put a glorp into the bowl": a made-up word where an object is named that nothing defined;
+// a reading that read past it would move some other object
+void RefuseUndefinedNames(const Tokens& t, const Reading& reading) {
+  static const char* const kDeterminers[] = {"a",    "an",   "the",   "this", "that", "these",
+                                             "those", "some", "every", "each", "any",  "my"};
+  for (size_t i = 0; i + 1 < t.size(); ++i) {
+    if (!IsWordOf(t[i], kDeterminers)) continue;
+    size_t k = i + 1;
+    while (k + 1 < t.size() && IsCatalogue(t[k])) ++k;  // "the red glorp"
+    // a name ends its phrase: "a glorp into", "the glorp."
+    bool ends = k + 1 == t.size() || t[k + 1].kind == Token::Kind::kPunct ||
+                IsWordOf(t[k + 1], kPlaces) || t[k + 1].Is("and") || t[k + 1].Is("then");
+    if (ends && NamesNothing(t[k])) {
+      RefuseReading("'" + t[k].Written() + "' is a word it does not know, and nothing here " +
+                        "defines it; which object is the " + t[k].Written() + "?",
+                    reading);
+    }
+  }
+}
+
+// "give me the red object", "hand it right to me": a put into someone's hands
+void RefuseHandedOver(const Tokens& t, const Reading& reading) {
+  static const char* const kGiving[] = {"give", "hand", "pass", "bring", "fetch", "throw", "toss"};
+  static const char* const kPeople[] = {"me", "us", "him", "her"};
+  static const char* const kObjects[] = {"it", "them", "this", "that", "everything", "all"};
+  // what is given names an object ("give me the red object"), not help ("give me a hand")
+  auto names_object = [&t](size_t k) {
+    while (k < t.size() && (t[k].Is("the") || t[k].Is("a") || t[k].Is("an"))) ++k;
+    return k < t.size() && (t[k].IsPlaceholder() || IsCatalogue(t[k]) || IsWordOf(t[k], kObjects));
+  };
+  for (size_t i = 0; i + 1 < t.size(); ++i) {
+    bool gives = IsWordOf(t[i], kGiving) || OneOf(t[i].Written(), kGiving);
+    bool to_someone = t[i].Is("to") && IsWordOf(t[i + 1], kPeople);
+    if ((gives && IsWordOf(t[i + 1], kPeople) && names_object(i + 2)) || to_someone) {
+      RefuseReading("it puts objects on the table, not into someone's hands (" +
+                        Quoted(t, i, i + 2) + ")",
+                    reading);
+    }
+  }
+}
+
+// "sort of tidy things up", "kind of move it": a hedge on what is asked, which a reading would
+// have to guess
+void RefuseHedges(const Tokens& t, const Reading& reading) {
+  for (size_t i = 0; i + 2 < t.size(); ++i) {
+    bool hedge = (t[i].Is("sort") || t[i].Is("kind")) && t[i + 1].Is("of") &&
+                 !VerbOf(t[i + 2]).empty() && frames::VerbPosition(t, i);
+    if (hedge || MatchesAt(t, i, {"or", "something"}) || MatchesAt(t, i, {"or", "whatever"})) {
+      RefuseReading("it does not act on a guess at what " + Quoted(t, i, i + 2) + " means",
+                    reading);
+    }
+  }
+}
+
 // ---- a sweep told to cross its line ----
 
 // "..., and also push them past the line": a sweep told, besides keeping its line clear, to take
@@ -753,6 +829,9 @@ void RefuseWhatItCannotDo(const Tokens& t, const Reading& reading) {
   RefuseExceptions(t, reading);
   RefuseAlternatives(t, reading);
   RefuseQuestions(t, reading);
+  RefuseHandedOver(t, reading);
+  RefuseHedges(t, reading);
+  RefuseUndefinedNames(t, reading);
 }
 
 }  // namespace i2a::llm

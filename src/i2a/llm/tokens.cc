@@ -65,6 +65,9 @@ Tokens Tokenize(const std::string& text) {
       size_t size = text[i] == '\xe2' ? 3 : 2;
       out.push_back({Token::Kind::kWord, "to", 0, text.substr(i, size)});
       i += size;
+    } else if (text.compare(i, 2, "\xcf\x80") == 0) {  // π in UTF-8
+      out.push_back({Token::Kind::kWord, "pi", 0, "\xcf\x80"});
+      i += 2;
     } else if (c == '=') {  // "{x} = blicket" says "is"
       out.push_back({Token::Kind::kWord, "is", 0, "="});
       ++i;

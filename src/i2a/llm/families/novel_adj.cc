@@ -51,7 +51,8 @@ const char* const kComparisonWords[] = {
     "second", "third",    "finally", "pair",     "pairs",     "this",  "these", "shows",
     "show",   "how",      "word",    "whats",    "learn",     "let",   "lets",  "me",
     "in",     "each",     "every",   "one",      "ones",      "below", "following",
-    "think",  "way",      "if",      "then"};
+    "think",  "way",      "if",      "then",     "compares",  "two",   "things",
+    "objects", "explain", "to",      "time"};
 // what joins the two images of a continued pair: "same for {c} and {d}", "so is {c} than {d}"
 const char* const kPairJoiners[] = {"and", "than", "vs", "versus", "over"};
 // what may open what a sentence says after its comparisons: "..., so put the kobar {x} ..."
@@ -189,8 +190,26 @@ std::optional<Compared> OrderRuleAt(const Tokens& t, size_t i, size_t end) {
 
 // "between {a} and {b}, the first is W", "of {a} and {b} the second one is less W": a pair, then
 // an order rule said of it
+// "the [more | less] W one is {c}" at t[k], of the pair {a}, {b} said before it: the pair, the
+// one with more of the word first
+std::optional<Compared> NamedOfPairAt(const Tokens& t, size_t k, size_t end, size_t from,
+                                      const std::string& a, const std::string& b) {
+  static const char* const kNouns[] = {"one", "object", "image", "picture", "item", "thing"};
+  bool less = k < end && t[k].Is("less");
+  if (k < end && (less || t[k].Is("more"))) ++k;
+  if (k + 2 >= end || !IsNewWord(t[k])) return std::nullopt;
+  size_t w = k++;
+  if (IsWordOf(t[k], kNouns)) ++k;
+  if (k + 1 >= end || !IsWordOf(t[k], kComparisonVerbs) || !t[k + 1].IsPlaceholder()) {
+    return std::nullopt;
+  }
+  const std::string& named = t[k + 1].text;
+  if (named != a && named != b) return std::nullopt;
+  return ComparedPair(from, k + 2, t[w].text, named, named == a ? b : a, less);
+}
+
 std::optional<Compared> PairThenRuleAt(const Tokens& t, size_t i, size_t end) {
-  static const char* const kOpeners[] = {"between", "of", "for", "among"};
+  static const char* const kOpeners[] = {"between", "of", "for", "among", "compare", "comparing"};
   static const char* const kBefore[] = {"the", "again", "here", "also"};
   if (i + 4 >= end || !IsWordOf(t[i], kOpeners) || !t[i + 1].IsPlaceholder() ||
       !(IsWordOf(t[i + 2], kPairJoiners) || t[i + 2].IsPunct(',')) || !t[i + 3].IsPlaceholder()) {
@@ -198,6 +217,9 @@ std::optional<Compared> PairThenRuleAt(const Tokens& t, size_t i, size_t end) {
   }
   size_t k = i + 4;
   while (k < end && (t[k].kind == Token::Kind::kPunct || IsWordOf(t[k], kBefore))) ++k;
+  if (std::optional<Compared> named = NamedOfPairAt(t, k, end, i, t[i + 1].text, t[i + 3].text)) {
+    return named;  // "between {a} and {b}, the daxer one is {a}"
+  }
   std::optional<Compared> rule = k < end ? OrderRuleAt(t, k, end) : std::nullopt;
   if (!rule) return std::nullopt;
   return ComparedPair(i, rule->to, rule->word, t[i + 1].text, t[i + 3].text, rule->less);
@@ -251,17 +273,25 @@ std::vector<Compared> SentenceComparisons(const Tokens& t, size_t from, size_t e
 Tokens BesidesComparisons(const Tokens& t, size_t from, size_t next,
                           const std::vector<Compared>& found) {
   Tokens out;
-  auto keep = [&](size_t a, size_t b) {
-    if (OnlyComparisonWords(t, a, b, found[0].word)) return;
+  const std::string& word = found[0].word;
+  auto keep = [&](size_t a, size_t b, bool before_comparison) {
+    if (OnlyComparisonWords(t, a, b, word)) return;
     while (a < b && (t[a].kind == Token::Kind::kPunct || IsWordOf(t[a], kAfterComparisons))) ++a;
+    // the lead-in that ends a stretch before comparisons, after its last mark: "a blicket is
+    // {y}, and kobar compares two things:"
+    size_t end = b;
+    while (before_comparison && end > a && t[end - 1].kind == Token::Kind::kPunct) --end;
+    size_t mark = end;
+    while (before_comparison && mark > a && t[mark - 1].kind != Token::Kind::kPunct) --mark;
+    if (before_comparison && mark > a && OnlyComparisonWords(t, mark, end, word)) b = mark - 1;
     out.insert(out.end(), t.begin() + a, t.begin() + b);
   };
   size_t at = from;
   for (const Compared& c : found) {
-    keep(at, c.from);
+    keep(at, c.from, /*before_comparison=*/true);
     at = c.to;
   }
-  keep(at, next);
+  keep(at, next, /*before_comparison=*/false);
   if (!out.empty() && !out.back().EndsSentence() && next > from && t[next - 1].EndsSentence()) {
     out.push_back(t[next - 1]);
   }

@@ -135,6 +135,7 @@ Move Moves(const frames::Reader& r, Rephrasing& out) {
   // a pronoun with nothing before it to stand for, unless a later clause names the object
   // ("put one into the other: the {x} into the {y}")
   std::string unnamed;
+  bool colon = false;  // whether the clause before was an object image said alone, then ':'
   for (const frames::Clause& c : r.clauses()) {
     Phrase object = c.object;
     bool pronoun = object.kind == Phrase::Kind::kPronoun;
@@ -143,11 +144,15 @@ Move Moves(const frames::Reader& r, Rephrasing& out) {
     if (m.object.empty() && pronoun && mention.empty() && !c.target.empty() && unnamed.empty()) {
       unnamed = "which object goes into " + frames::Text(t, c.target) + "?";
     }
+    // "{x}: {a}, then {b}": after an object said alone before a colon, a place said alone
+    bool listed = !m.targets.empty() || (!m.object.empty() && colon);
+    colon = c.span.to < t.size() && t[c.span.to].IsPunct(':') && c.verb == std::string::npos &&
+            c.target.empty() && c.object.kind == Phrase::Kind::kImage;
     // "into {a}, then {b}": a place said alone after the first is another place
-    if (c.verb == std::string::npos && c.target.empty() && !m.targets.empty() && !c.restore &&
+    if (c.verb == std::string::npos && c.target.empty() && listed && !c.restore &&
         (c.object.kind == Phrase::Kind::kImage || c.object.kind == Phrase::Kind::kWords ||
          c.object.kind == Phrase::Kind::kPointing)) {
-      if (frames::Text(t, m.targets.back()) != frames::Text(t, c.object)) {
+      if (m.targets.empty() || frames::Text(t, m.targets.back()) != frames::Text(t, c.object)) {
         m.targets.push_back(c.object);
       }
       continue;
@@ -196,8 +201,11 @@ constexpr frames::Lexicon kPutLexicons[] = {
 
 // a clause with a place and an object, and no verb of another frame ("{x} into {y}, please")
 bool HasTargetOnly(const frames::Reader& r) {
-  return std::any_of(r.clauses().begin(), r.clauses().end(), [](const frames::Clause& c) {
-    return !c.target.empty() && !c.object.empty();
+  const Tokens& t = r.tokens();
+  return std::any_of(r.clauses().begin(), r.clauses().end(), [&t](const frames::Clause& c) {
+    bool listed = c.span.to < t.size() && t[c.span.to].IsPunct(':') &&
+                  c.object.kind == frames::Phrase::Kind::kImage;  // "{x}: {a}, then {b}"
+    return (!c.target.empty() && !c.object.empty()) || listed;
   });
 }
 

@@ -142,15 +142,42 @@ constexpr frames::Words kSweepKnown[] = {kLimitCues};
 constexpr const char* kSweepCounts[] = {"all",  "any", "one",   "two",  "three", "four",
                                         "five", "of",  "every", "each", "single"};
 
-bool FrameAsks(const frames::Reader& r) { return r.Has(frames::Frame::kSweep); }
+// a line kept clear, said by a negation before a verb of going past it ("don't exceed the line")
+bool KeepsLineClear(const Tokens& t) {
+  static const char* const kNegations[] = {"dont", "not", "never", "without"};
+  for (size_t i = 0; i + 1 < t.size(); ++i) {
+    size_t verb = i + 1 < t.size() && t[i + 1].Is("to") ? i + 2 : i + 1;
+    if (IsWordOf(t[i], kNegations) && verb < t.size() &&
+        IsWordOf(t[verb], lexicon::kSweepLimits)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// a sweep verb, or a move said without one whose line is kept clear ("every small block ->
+// the rectangle, don't exceed the line"): only a sweep keeps a line clear
+bool FrameAsks(const frames::Reader& r) {
+  return r.Has(frames::Frame::kSweep) || KeepsLineClear(r.tokens());
+}
+
+// the clause of the sweep: its verb's, or the first that names a place
+const frames::Clause& SweepClause(const frames::Reader& r) {
+  auto sweep = std::find_if(r.clauses().begin(), r.clauses().end(),
+                            [](const frames::Clause& c) { return c.frame == frames::Frame::kSweep; });
+  if (sweep != r.clauses().end()) return *sweep;
+  auto placed = std::find_if(r.clauses().begin(), r.clauses().end(),
+                             [](const frames::Clause& c) { return !c.target.empty(); });
+  return placed != r.clauses().end() ? *placed : r.clauses().front();
+}
 
 // the objects of the first sweep and how many, its zone, and the line: the last object named
 // after a cue of keeping clear of it
 std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
   const Tokens& t = r.tokens();
-  const frames::Clause& sweep =
-      *std::find_if(r.clauses().begin(), r.clauses().end(),
-                    [](const frames::Clause& c) { return c.frame == frames::Frame::kSweep; });
+  const frames::Clause& sweep = SweepClause(r);
+  // where the sweep's verb stands, or its clause starts when it has none
+  size_t verb = sweep.verb == std::string::npos ? sweep.span.from : sweep.verb;
   frames::Phrase objects = sweep.object, bounds = sweep.target;
   // "Into {bounds}, sweep ...": the zone said before the sweep
   if (size_t into = FindWordAt(t, lexicon::kPrepositions, 0, sweep.span.from); bounds.empty()) {
@@ -158,7 +185,7 @@ std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
   }
   // the count words before the objects, wherever they stand
   std::string count;
-  size_t i = objects.empty() ? sweep.verb + 1 : objects.span.from;
+  size_t i = objects.empty() ? verb + 1 : objects.span.from;
   size_t first = i;
   while (first > 0 && (IsWordOf(t[first - 1], kSweepCounts) || t[first - 1].Is("the"))) --first;
   for (size_t k = first; k < i; ++k) count += t[k].text + " ";
@@ -167,13 +194,16 @@ std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
   for (size_t k = cue; k < t.size();) {
     frames::Phrase p = frames::FindPhrase(t, k, t.size());
     if (p.empty()) break;
-    line = p;
+    // "... the blue line so you never touch it": the line, not the pronoun that stands for it
+    if (p.kind != frames::Phrase::Kind::kPronoun || line.empty()) line = p;
     k = p.span.to;
   }
   // "Without touching {constraint}, sweep ...", "Don't touch {constraint} while you sweep ...":
   // the line said before the sweep
-  if (size_t before = FindWordAt(t, kLimitCues, 0, sweep.verb); line.empty()) {
-    if (before != std::string::npos) line = frames::FindPhrase(t, before, sweep.verb);
+  if (size_t before = FindWordAt(t, kLimitCues, 0, verb); line.empty()) {
+    if (before != std::string::npos) line = frames::FindPhrase(t, before, verb);
+    // "The line must not be exceeded while you sweep ...": the line is the subject of its limit
+    if (line.empty() && before != std::string::npos) line = frames::FindPhrase(t, 0, before);
     // "I don't want any {swept_obj} swept ...": the objects said first are no line
     if (!line.empty() && !objects.empty() && line.span.from == objects.span.from) line = {};
   }
