@@ -74,8 +74,16 @@ bool TakenBack(const Tokens& t, size_t i) {
   return !t[k].Is("the") || (k + 1 < t.size() && IsWordOf(t[k + 1], kAskedWords));
 }
 
+// "stop before the line", "halt at {constraint}": where to stop, not a cancellation
+bool SaysWhereToStop(const Tokens& t, size_t i) {
+  static const char* const kWhere[] = {"before", "at", "short", "just", "right", "once",
+                                       "when",   "as", "after"};
+  return (t[i].Is("stop") || t[i].Is("halt")) && i + 1 < t.size() && IsWordOf(t[i + 1], kWhere);
+}
+
 bool Cancels(const Tokens& t) {
   for (size_t i = 0; i < t.size(); ++i) {
+    if (SaysWhereToStop(t, i)) continue;
     if (IsWordOf(t[i], lexicon::kCancelWords) || MatchesAt(t, i, {"never", "mind"}) ||
         MatchesAt(t, i, {"forget", "it"}) || MatchesAt(t, i, {"do", "nothing"}) ||
         MatchesAt(t, i, {"dont", "do"}) || MatchesAt(t, i, {"do", "not", "do"}) ||

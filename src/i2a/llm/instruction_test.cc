@@ -593,6 +593,9 @@ TEST(ReadByMeaning, TerseListsReceiversScenesSeenThereAndSweepsSaidOtherwise) {
   Reading numbered = ReadInstruction(
       "Three steps: 1. {x} into {a}. 2. Then into {b}. 3. Back into its original container.", 0);
   EXPECT_EQ(numbered.family, Family::kPutInOrder);
+  EXPECT_EQ(ReadInstruction("{x} into {y}; then whatever was north of it, into {y} as well", 0)
+                .family,
+            Family::kOldNeighbour);
   Reading receives = ReadInstruction("The {y} should get the {x}.", 0);
   EXPECT_EQ(Object(receives, "base_obj").text, "y");
   EXPECT_EQ(Object(receives, "dragged_obj").text, "x");
@@ -607,7 +610,8 @@ TEST(ReadByMeaning, TerseListsReceiversScenesSeenThereAndSweepsSaidOtherwise) {
        {"every {s} -> {b}, don't exceed {c}",
         "The {c} must not be exceeded while you sweep one {s} into {b}.",
         "Get one {s} into {b} by sweeping it, without touching {c}.",
-        "Sweep three of the {s} into {b}, and keep clear of {c} so you never touch it."}) {
+        "Sweep three of the {s} into {b}, and keep clear of {c} so you never touch it.",
+        "sweep any {s} into {b}, {c} is the limit", "push any {s} into {b} but stop before {c}"}) {
     Reading sweep = ReadInstruction(text, 0);
     EXPECT_EQ(sweep.family, Family::kSweep) << text;
     EXPECT_EQ(Object(sweep, "constraint").text, "c") << text;

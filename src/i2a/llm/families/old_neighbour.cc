@@ -67,7 +67,10 @@ constexpr const char* kDirectionWords[] = {"north", "south", "east", "west"};
 
 // the direction word of a put, or npos
 size_t Direction(const frames::Reader& r) {
-  bool put = r.Has(frames::Frame::kPut) || r.Has(frames::Frame::kLocate);
+  // a put, said by its verb or by a place alone ("{x} into {y}; then whatever was north of it")
+  bool put = r.Has(frames::Frame::kPut) || r.Has(frames::Frame::kLocate) ||
+             std::any_of(r.clauses().begin(), r.clauses().end(),
+                         [](const frames::Clause& c) { return !c.target.empty(); });
   return put ? FindWordAt(r.tokens(), kDirectionWords, 0, r.tokens().size()) : std::string::npos;
 }
 

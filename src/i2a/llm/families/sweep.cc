@@ -136,7 +136,8 @@ constexpr frames::Lexicon kSweepLexicons[] = {
 constexpr const char* kLimitCues[] = {"without",  "not",       "dont",  "never",    "avoid",
                                       "avoiding", "clear",     "short", "past",     "beyond",
                                       "exceed",   "exceeding", "cross", "crossing", "touch",
-                                      "touching", "behind",    "before"};
+                                      "touching", "behind",    "before", "limit",
+                                      "boundary", "border"};
 constexpr frames::Words kSweepKnown[] = {kLimitCues};
 // how many objects: "all", "two of the"
 constexpr const char* kSweepCounts[] = {"all",  "any", "one",   "two",  "three", "four",
