@@ -326,6 +326,22 @@ bool InNounPhrase(const Token& x) {
 // the verb (past whom it is for) and its determiner
 void RefuseAbsentThings(const Tokens& t, const Reading& reading) {
   static const char* const kAt[] = {"over", "above", "on", "onto", "in", "into", "under", "to"};
+  // "take a picture of it", "make it bigger": what a camera or a change of the object would do
+  static const char* const kShots[] = {"picture", "photo", "photograph", "snapshot",
+                                       "video",   "selfie", "screenshot", "pic"};
+  static const char* const kMade[] = {"it", "them", "this", "that", "everything"};
+  static const char* const kManners[] = {"sure", "certain", "quick", "fast"};
+  for (size_t i = 0; i + 2 < t.size(); ++i) {
+    std::string verb = VerbOf(t[i]);
+    bool shot = (verb == "take" || verb == "snap" || verb == "shoot" || verb == "make") &&
+                (t[i + 1].Is("a") || t[i + 1].Is("an")) && IsWordOf(t[i + 2], kShots);
+    bool changed = verb == "make" && IsWordOf(t[i + 1], kMade) && !IsWordOf(t[i + 2], kManners) &&
+                   (!wordnet::BaseForm(t[i + 2].text, Pos::kAdjective).empty() ||
+                    IsCatalogue(t[i + 2]));
+    if (shot || changed) {
+      RefuseReading("it can move objects, not " + Quoted(t, i, i + 3), reading);
+    }
+  }
   // a place on someone ("lift it over your head", "put it in my hand")
   for (size_t i = 0; i + 2 < t.size(); ++i) {
     if (!IsWordOf(t[i], kAt) || !IsWordOf(t[i + 1], kOwners)) continue;
@@ -412,9 +428,20 @@ bool InSubordinateClause(const Tokens& t, size_t i) {
 // an action said after the one a one-action reading carries out ("put it into the bowl and
 // smash it", "rotate it, then throw it away"): the reading would leave it undone
 void RefuseLaterActions(const Tokens& t, const Reading& reading) {
+  size_t said = MoveSaid(t, reading);
+  // "put {y} into {x}, then put {x} into {y}": a later move of another object
+  auto dragged = reading.objects.find("dragged_obj");
+  for (size_t i = said == std::string::npos ? t.size() : said + 1; i + 1 < t.size(); ++i) {
+    bool other = t[i + 1].IsPlaceholder() && dragged != reading.objects.end() &&
+                 dragged->second.kind == ObjectRef::Kind::kPlaceholder &&
+                 dragged->second.text != t[i + 1].text;
+    if (reading.family == Family::kPutInOrder && IsActionVerb(t, i) && other) {
+      RefuseReading("it moves one object here, and " + Quoted(t, i, i + 2) + " moves another",
+                    reading);
+    }
+  }
   bool into_one = reading.family == Family::kSameTexture || reading.family == Family::kSameProfile;
   if (!OneAction(reading.family) && !into_one) return;
-  size_t said = MoveSaid(t, reading);
   for (size_t i = said == std::string::npos ? t.size() : said + 1; i < t.size(); ++i) {
     // "put {x} into {y} and {y} into {x}": a second move, its verb left out (not the object
     // said again: "put one into the other: {x} into {y}")
@@ -495,6 +522,13 @@ bool PutsInto(Family f) {
 
 void RefuseRelations(const Tokens& t, const Reading& reading) {
   if (!PutsInto(reading.family)) return;
+  // "put it into the bowl and out of the bowl": out of a place after it is put into one
+  size_t said = MoveSaid(t, reading);
+  for (size_t i = said == std::string::npos ? t.size() : said + 1; i + 1 < t.size(); ++i) {
+    if (t[i].Is("out") && t[i + 1].Is("of")) {
+      RefuseReading("it puts an object into or onto another, not out of it", reading);
+    }
+  }
   for (size_t i = 0; i < t.size(); ++i) {
     bool beside = IsWordOf(t[i], kBeside);
     bool next_to = t[i].Is("next") && i + 1 < t.size() && t[i + 1].Is("to");
@@ -562,6 +596,17 @@ void RefusePlaces(const Tokens& t, const Reading& reading) {
 // what its pick and place cannot do to an object: turn it over ("upside down", "on its side"),
 // leave it part way ("halfway into the bowl"), or keep to a time ("in exactly 5 seconds")
 void RefuseManners(const Tokens& t, const Reading& reading) {
+  // "90 degrees clockwise and counterclockwise": both senses of a turn at once
+  bool clockwise = false, anticlockwise = false;
+  for (size_t i = 0; i < t.size(); ++i) {
+    bool anti = t[i].Is("anticlockwise") || t[i].Is("counterclockwise") ||
+                (i > 0 && t[i].Is("clockwise") && (t[i - 1].Is("counter") || t[i - 1].Is("anti")));
+    anticlockwise |= anti;
+    clockwise |= t[i].Is("clockwise") && !anti;
+  }
+  if (clockwise && anticlockwise) {
+    RefuseReading("it turns an object one way, not both clockwise and anticlockwise", reading);
+  }
   static const std::vector<std::vector<std::string>> kOver = {
       {"upside", "down"}, {"on", "its", "side"}, {"on", "its", "edge"}, {"on", "its", "end"},
       {"on", "end"},      {"face", "down"},      {"standing", "up"},    {"inside", "out"}};

@@ -141,6 +141,14 @@ Move Moves(const frames::Reader& r, Rephrasing& out) {
     bool pronoun = object.kind == Phrase::Kind::kPronoun;
     if (pronoun && !mention.empty()) object = mention;
     if (m.object.empty() && !object.empty() && !pronoun) m.object = object;
+    // "put {y} into {x}, then put {x} into {y}": a second object, moved by a clause of its own
+    bool another = !m.object.empty() && !pronoun && !object.empty() &&
+                   c.frame == frames::Frame::kPut && !c.target.empty() &&
+                   frames::Text(t, object) != frames::Text(t, m.object);
+    if (another && out.question.empty()) {
+      out.question = "it moves one object here: which, " + frames::Text(t, m.object) + " or " +
+                     frames::Text(t, object) + "?";
+    }
     if (m.object.empty() && pronoun && mention.empty() && !c.target.empty() && unnamed.empty()) {
       unnamed = "which object goes into " + frames::Text(t, c.target) + "?";
     }
