@@ -1383,7 +1383,8 @@ const Refusal kRefused[] = {
       "Put {dragged_obj} into {base_obj}, then put the object that was to its <<direction>> into "
       "the same {base_obj}, and then lift {base_obj} over your head."},
      "planner: cannot read instruction: 'over your head' is no place on the table"},
-    {{"keep_spinning", "rotate", "Rotate the {dragged_obj} <<angle>> degrees and keep spinning it."},
+    {{"keep_spinning", "rotate",
+      "Rotate the {dragged_obj} <<angle>> degrees and keep spinning it."},
      "planner: cannot read instruction: it does each thing it is asked once"},
     {{"then_weigh", "sweep_without_exceeding",
       "Sweep <<det>> {swept_obj} into {bounds} without exceeding {constraint}, and then weigh "

@@ -79,9 +79,9 @@ namespace {
 // t[i] (its numerator, if any, before it), in degrees
 std::optional<double> FractionOfTurn(const Tokens& t, size_t i, size_t to) {
   static const std::pair<const char*, double> kParts[] = {
-      {"half", 2},    {"halves", 2},  {"third", 3},   {"thirds", 3},    {"quarter", 4},
-      {"quarters", 4}, {"fifth", 5},  {"fifths", 5},  {"sixth", 6},     {"sixths", 6},
-      {"eighth", 8},  {"eighths", 8}, {"twelfth", 12}, {"twelfths", 12}};
+      {"half", 2},     {"halves", 2},  {"third", 3},    {"thirds", 3},   {"quarter", 4},
+      {"quarters", 4}, {"fifth", 5},   {"fifths", 5},   {"sixth", 6},    {"sixths", 6},
+      {"eighth", 8},   {"eighths", 8}, {"twelfth", 12}, {"twelfths", 12}};
   static const char* const kBetween[] = {"of", "a", "an", "full"};
   static const char* const kTurns[] = {"turn", "turns", "rotation", "revolution", "circle"};
   double parts = 0;

@@ -273,6 +273,13 @@ TEST(Definitions, GiveAWordToADescriptionThatMayHoldAnd) {
   EXPECT_EQ(Defined("The word zup means {dragged_obj}. Let's say {base_obj} is a dax. Put the zup "
                     "in the dax."),
             "put the {dragged_obj} in the {base_obj}.");
+  EXPECT_EQ(Defined("When I say dax I mean {dragged_obj}, and when I say wug I mean {base_obj}. "
+                    "Put the dax in the wug."),
+            "put the {dragged_obj} in the {base_obj}.");
+  EXPECT_EQ(Defined("In my language a heart is a 'dax' and a pan is a 'wug'. Put a dax in a wug."),
+            "put a heart in a pan.");
+  EXPECT_EQ(Defined("Into the wug, put the dax. (The wug is the pallet; the dax is the star.)"),
+            "into the pallet, put the star.");
   // a word compared by is an adjective, which no definition names
   EXPECT_EQ(Defined("{b} is less daxer, while {a} is daxer. Put the daxer {x} into {y}."),
             "{b} is less daxer, while {a} is daxer. put the daxer {x} into {y}.");

@@ -89,29 +89,29 @@ const char* const kGenericHeads[] = {"object", "objects", "one",   "ones",  "thi
 // things that are there besides the objects, which an instruction may name without naming an
 // object: "on the table", "in the workspace"
 const char* const kSceneNouns[] = {
-    "table",   "tabletop", "workspace", "desk",          "surface",     "scene",   "image",
-    "picture", "frame",    "frames",    "layout",        "arrangement", "setup",   "spatula",
-    "robot",   "arm",      "way",       "order",         "sequence",    "step",    "steps",
-    "side",    "place",    "position",  "spot",          "time",        "example", "examples",
-    "degree",  "degrees",  "radian",    "radians",       "clockwise",   "thanks",  "please",
-    "bit",     "rest",     "stuff",     "configuration", "state",   "photo",   "photograph",
-    "snapshot", "screenshot", "pic",    "diagram",       "drawing"};
+    "table",    "tabletop",   "workspace", "desk",          "surface",     "scene",   "image",
+    "picture",  "frame",      "frames",    "layout",        "arrangement", "setup",   "spatula",
+    "robot",    "arm",        "way",       "order",         "sequence",    "step",    "steps",
+    "side",     "place",      "position",  "spot",          "time",        "example", "examples",
+    "degree",   "degrees",    "radian",    "radians",       "clockwise",   "thanks",  "please",
+    "bit",      "rest",       "stuff",     "configuration", "state",       "photo",   "photograph",
+    "snapshot", "screenshot", "pic",       "diagram",       "drawing"};
 
 // function words the frames read past: "for", "with", "as", "like"
 const char* const kFunctionWords[] = {
-    "for",   "with",   "as",     "like",    "of",      "at",      "by",       "its",    "their",
-    "they",  "is",     "are",    "was",     "were",    "be",      "been",     "will",   "can",
-    "could", "would",  "should", "must",    "need",    "needs",   "want",     "wants",  "like",
-    "love",  "please", "so",     "that",    "which",   "whose",   "who",      "what",   "where",
-    "how",   "there",  "here",   "i",       "id",      "im",      "me",       "my",     "you",
-    "your",  "we",     "us",     "lets",    "let",     "just",    "also",     "too",    "well",
-    "very",  "now",    "first",  "done",    "if",      "were",    "them",     "all",    "both",
-    "other", "same",   "way",    "shown",   "show",    "shows",   "these",    "those",  "up",
-    "down",  "around", "over",   "thanks",  "than",    "d",       "ll",       "s",      "mind",
-    "sure",  "make",   "makes",  "look",    "looks",   "see",     "find",     "has",    "have",
-    "had",   "using",  "use",    "staying", "keep",    "keeping", "together", "into",   "out",
-    "off",   "no",     "wait",   "scratch", "thought", "oops",    "rather",   "bother", "mean",
-    "or",    "careful", "care",     "while"};
+    "for", "with", "as", "like", "of", "at", "by", "its", "their", "they", "is", "are", "was",
+    "were", "be", "been", "will", "can", "could", "would", "should", "must", "need", "needs",
+    "want", "wants", "like", "love", "please", "so", "that", "which", "whose", "who", "what",
+    "where", "how", "there", "here", "i", "id", "im", "me", "my", "you", "your", "we", "us", "lets",
+    "let", "just", "also", "too", "well", "very", "now", "first", "done", "if", "were", "them",
+    "all", "both", "other", "same", "way", "shown", "show", "shows", "these", "those", "up", "down",
+    "around", "over", "thanks", "than", "d", "ll", "s", "mind", "sure", "make", "makes", "look",
+    "looks", "see", "find", "has", "have", "had", "using", "use", "staying", "keep", "keeping",
+    "together", "into", "out", "off", "no", "wait", "scratch", "thought", "oops", "rather",
+    "bother", "mean", "or", "careful", "care", "while",
+    // chatter and its short forms: "pls", "thx", "can u ...", "hey robot"
+    "pls", "plz", "thx", "thanx", "ty", "u", "ur", "btw", "asap", "lol", "cheers", "ta", "yo",
+    "hey", "hi", "hello", "dear", "sir", "buddy", "pal", "mate", "okay", "ok", "alright"};
 
 bool Known(const std::string& w) { return KnownWords().count(w) > 0; }
 
@@ -355,7 +355,8 @@ Clause ReadClause(const Tokens& t, Span c) {
     }
   }
   // "move this here": the word before "here" is the object's, not a preposition
-  bool here = target != std::string::npos && target + 1 < c.to && !IsWordOf(t[target], kPrepositions) &&
+  bool here = target != std::string::npos && target + 1 < c.to &&
+              !IsWordOf(t[target], kPrepositions) &&
               (t[target + 1].Is("there") || t[target + 1].Is("here"));
   size_t object_end = target == std::string::npos ? c.to : here ? target + 1 : target;
   // the verb's object, or (kLocate, a passive, a desire) the phrase before the verb
@@ -509,9 +510,9 @@ void JoinThenPhrases(Tokens& t) {
 // "while doing it", "while you sweep them", "as you do so", "while you're at it": a clause that
 // says the action again, or nothing, as the time it is done; it ends where its words do
 size_t MannerClauseEnd(const Tokens& t, size_t i) {
-  static const char* const kSubjects[] = {"you",  "youre", "i",  "im",   "we",   "were",
-                                          "are",  "re",    "am", "m",    "doing", "do",
-                                          "it",   "so",    "this", "that", "them", "at"};
+  static const char* const kSubjects[] = {"you", "youre", "i",    "im",   "we",    "were",
+                                          "are", "re",    "am",   "m",    "doing", "do",
+                                          "it",  "so",    "this", "that", "them",  "at"};
   if (!(t[i].Is("while") || t[i].Is("as")) || i == 0 || t[i - 1].kind == Token::Kind::kPunct) {
     return i;
   }
@@ -556,8 +557,8 @@ void TakeActionByGerund(Tokens& t) {
 // "Three steps: 1. {x} into {a}. 2. Then ...": the marks of a numbered list ("1.", "2)", "step 1:",
 // "three steps:") at a sentence's start say nothing of what to do
 void DropListMarks(Tokens& t) {
-  static const char* const kItems[] = {"step", "steps", "thing", "things", "part", "parts",
-                                       "task", "tasks"};
+  static const char* const kItems[] = {"step", "steps", "thing", "things",
+                                       "part", "parts", "task",  "tasks"};
   auto number = [&t](size_t i) {
     size_t used = 0;
     return i < t.size() && (t[i].kind == Token::Kind::kNumber || NumberInWords(t, i, &used));
@@ -568,7 +569,7 @@ void DropListMarks(Tokens& t) {
   for (size_t i = 0; i < t.size();) {
     bool start = i == 0 || t[i - 1].EndsSentence() || t[i - 1].IsPunct(':');
     size_t end = i;
-    if (start && number(i) && mark(i + 1)) end = i + 2;  // "1."
+    if (start && number(i) && mark(i + 1)) end = i + 2;                                // "1."
     if (start && IsWordOf(t[i], kItems) && number(i + 1) && mark(i + 2)) end = i + 3;  // "step 1:"
     if (start && number(i) && i + 1 < t.size() && IsWordOf(t[i + 1], kItems) && mark(i + 2)) {
       end = i + 3;  // "three steps:"

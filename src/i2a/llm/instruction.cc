@@ -20,9 +20,8 @@ namespace {
 // ---- corrections and cancellations ----
 
 // what names a request: "ignore that request", "disregard the last instruction"
-const char* const kAskedWords[] = {"request", "instruction", "instructions", "order",
-                                   "command", "task",        "previous",     "last",
-                                   "above"};
+const char* const kAskedWords[] = {"request", "instruction", "instructions", "order", "command",
+                                   "task",    "previous",    "last",         "above"};
 
 // the tokens after the last correction ("use this one:", "instead:", "I meant"), or all
 Tokens FollowCorrection(const Tokens& t) {
@@ -76,8 +75,8 @@ bool TakenBack(const Tokens& t, size_t i) {
 
 // "stop before the line", "halt at {constraint}": where to stop, not a cancellation
 bool SaysWhereToStop(const Tokens& t, size_t i) {
-  static const char* const kWhere[] = {"before", "at", "short", "just", "right", "once",
-                                       "when",   "as", "after"};
+  static const char* const kWhere[] = {"before", "at",   "short", "just", "right",
+                                       "once",   "when", "as",    "after"};
   return (t[i].Is("stop") || t[i].Is("halt")) && i + 1 < t.size() && IsWordOf(t[i + 1], kWhere);
 }
 

@@ -484,14 +484,12 @@ TEST(ReadByMeaning, RefusesWhatNoReadingOfTheRestCarriesOut) {
             Family::kPut);
   EXPECT_EQ(ReadInstruction("Hurry up and put the red heart into the green bowl.", 0).family,
             Family::kPut);
-  EXPECT_EQ(
-      ReadInstruction("Put the red heart into the green bowl; don't touch anything else.", 0)
-          .family,
-      Family::kPut);
-  EXPECT_EQ(
-      ReadInstruction("Put the red heart on top of the green bowl when you get a chance.", 0)
-          .family,
-      Family::kPut);
+  EXPECT_EQ(ReadInstruction("Put the red heart into the green bowl; don't touch anything else.", 0)
+                .family,
+            Family::kPut);
+  EXPECT_EQ(ReadInstruction("Put the red heart on top of the green bowl when you get a chance.", 0)
+                .family,
+            Family::kPut);
   Reading back = ReadInstruction("Rotate the {dragged_obj} 30 degrees, then set it back down.", 0);
   EXPECT_EQ(back.family, Family::kRotate);
 }
@@ -566,6 +564,15 @@ TEST(ReadByMeaning, RefusesChoicesExceptionsQuestionsTimesAndWhatItCannotPlace) 
       {"Rearrange to this {scene}, then wash all the objects in the sink.", "'sink' names no"},
       {"Rotate {x} 30 degrees and 60 degrees at the same moment.",
        "it does one thing at a time, not 'at the same moment'"},
+      {"Rotate {x} 90 degrees clockwise and counterclockwise.",
+       "it turns an object one way, not both clockwise and anticlockwise"},
+      {"Rotate {x} 90 degrees, then make it bigger.", "it can move objects, not 'make it bigger'"},
+      {"Rearrange to this {scene} and then take a picture of it.",
+       "it can move objects, not 'take a picture'"},
+      {"Put {x} into {y} and out of {y}.", "it puts an object into or onto another, not out of"},
+      {"Put {y} into {x}, then put {x} into {y}.",
+       "it moves one object here, and 'put {x}' moves another"},
+      {"Sweep one {s} into {b} while touching {c}.", "'touching' asks to take them across it"},
       {"Put {x} into {y}. Oh wait, ignore that request.", ""}};
   for (const auto& [text, why] : kRefused) {
     std::string message = MessageOf(text);
@@ -576,10 +583,14 @@ TEST(ReadByMeaning, RefusesChoicesExceptionsQuestionsTimesAndWhatItCannotPlace) 
     }
   }
   // read past: a robot's own part, "or so", thanks, "the same ... as" before a later clause
-  for (const char* text : {"With your gripper, put {x} into {y}.", "Put {x} into {y} and thanks!",
-                           "Put all objects with the same profile as {y} into it, please.",
-                           "Put the red heart in the green bowl when you can.",
-                           "Give me a hand and put {x} into {y}."}) {
+  for (const char* text :
+       {"With your gripper, put {x} into {y}.", "Put {x} into {y} and thanks!",
+        "Put all objects with the same profile as {y} into it, please.",
+        "Put the red heart in the green bowl when you can.", "Give me a hand and put {x} into {y}.",
+        "Sweep all {s} into {b} w/o touching {c}.",
+        "Sweep every {s} into {b}; make sure none of them touches {c}.",
+        "The goal is {scene}; keep moving objects until the table matches it.",
+        "{x} into {y} pls, thx"}) {
     EXPECT_NO_THROW(ReadInstruction(text, 0)) << text;
   }
   EXPECT_EQ(ReadInstruction("Rotate {x} 30 degrees or so.", 0).family, Family::kRotate);
@@ -593,14 +604,29 @@ TEST(ReadByMeaning, TerseListsReceiversScenesSeenThereAndSweepsSaidOtherwise) {
   Reading numbered = ReadInstruction(
       "Three steps: 1. {x} into {a}. 2. Then into {b}. 3. Back into its original container.", 0);
   EXPECT_EQ(numbered.family, Family::kPutInOrder);
-  EXPECT_EQ(ReadInstruction("{x} into {y}; then whatever was north of it, into {y} as well", 0)
+  Reading restored = ReadInstruction(
+      "The {x} should go into {a} and then into {b} before it is returned to its original "
+      "container.",
+      0);
+  EXPECT_EQ(Object(restored, "base_obj_2").text, "b");
+  EXPECT_TRUE(restored.restore);
+  EXPECT_EQ(ReadInstruction("Before you finish, return every object to its starting spot, but "
+                            "first make the table look like {scene}.",
+                            0)
                 .family,
-            Family::kOldNeighbour);
+            Family::kRearrangeRestore);
+  Reading pronoun = ReadInstruction(
+      "in {scene} there is one cyan thing, please pick it and put inside the red object", 0);
+  EXPECT_EQ(pronoun.family, Family::kPutFromScene);
+  EXPECT_EQ(pronoun.dragged_texture, "cyan object");
+  EXPECT_EQ(
+      ReadInstruction("{x} into {y}; then whatever was north of it, into {y} as well", 0).family,
+      Family::kOldNeighbour);
   Reading receives = ReadInstruction("The {y} should get the {x}.", 0);
   EXPECT_EQ(Object(receives, "base_obj").text, "y");
   EXPECT_EQ(Object(receives, "dragged_obj").text, "x");
-  Reading seen = ReadInstruction(
-      "Look at {scene}. Move the red object shown there into the green object.", 0);
+  Reading seen =
+      ReadInstruction("Look at {scene}. Move the red object shown there into the green object.", 0);
   EXPECT_EQ(seen.family, Family::kPutFromScene);
   EXPECT_EQ(seen.dragged_texture, "red object");
   EXPECT_EQ(ReadInstruction("Rotate {x} by a third of a turn.", 0).angle.value, 120);
@@ -626,8 +652,7 @@ TEST(ReadByMeaning, APlaceSaidFirstOrAsWhatTheClauseIsAbout) {
     EXPECT_EQ(Object(r, "dragged_obj").text, "dragged_obj") << text;
     EXPECT_EQ(Object(r, "base_obj").text, "base_obj") << text;
   }
-  Reading scene =
-      ReadInstruction("Into the green object, put the red swirl object in {scene}.", 0);
+  Reading scene = ReadInstruction("Into the green object, put the red swirl object in {scene}.", 0);
   EXPECT_EQ(scene.family, Family::kPutFromScene);
   EXPECT_EQ(scene.dragged_texture, "red swirl object");
   EXPECT_EQ(scene.base_texture, "green object");

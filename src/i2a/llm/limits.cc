@@ -111,11 +111,12 @@ void RefuseNegated(const Tokens& t, const Reading& reading) {
 // "leave it where it is", "leave it alone", "while keeping it perfectly still": the object is not
 // to be moved, whatever else is said ("hold it steady" says how to move it, and is read past)
 void RefuseLeftInPlace(const Tokens& t, const Reading& reading) {
-  static const char* const kObjects[] = {"it",   "them",   "everything", "every", "each", "all",
-                                         "of",   "the",    "object",     "objects", "one",
-                                         "ones", "thing",  "things",     "these",   "those"};
-  static const char* const kBetween[] = {"exactly", "just",       "right",   "perfectly", "completely",
-                                         "totally", "absolutely", "entirely", "very",     "quite"};
+  static const char* const kObjects[] = {"it",    "them",   "everything", "every",   "each", "all",
+                                         "of",    "the",    "object",     "objects", "one",  "ones",
+                                         "thing", "things", "these",      "those"};
+  static const char* const kBetween[] = {"exactly",    "just",    "right",      "perfectly",
+                                         "completely", "totally", "absolutely", "entirely",
+                                         "very",       "quite"};
   static const char* const kUnmoved[] = {"alone",      "untouched", "still",    "motionless",
                                          "stationary", "unmoved",   "immobile", "put"};
   for (size_t i = 0; i + 2 < t.size(); ++i) {
@@ -238,12 +239,11 @@ const char* const kOwners[] = {"your", "my", "his", "her", "our", "their"};
 // it cannot make or fetch: "a coffee" (food), "the umbrella" (artifact), "my mom" (person),
 // "a joke" (communication)
 bool IsThing(const std::string& kind) {
-  static const char* const kThings[] = {"noun.artifact", "noun.food",   "noun.animal",
-                                        "noun.person",   "noun.plant",  "noun.object",
+  static const char* const kThings[] = {"noun.artifact",  "noun.food",         "noun.animal",
+                                        "noun.person",    "noun.plant",        "noun.object",
                                         "noun.substance", "noun.communication"};
   return OneOf(kind, kThings);
 }
-
 
 // the doing a "while" clause asks for beside the action ("while you dance", "while singing a
 // song"): a verb no family reads that acts on the world. The clause that says how the action
@@ -294,8 +294,8 @@ bool SaysOfTheWorld(const Tokens& t, size_t from, size_t to) {
 // reading that left it out would act either way. A condition on the asking ("if you can", "when
 // you get a chance", "once you're done") is read past
 void RefuseConditions(const Tokens& t, const Reading& reading) {
-  static const char* const kWhen[] = {"if", "unless", "when", "whenever", "once", "until",
-                                      "till", "while", "after", "before"};
+  static const char* const kWhen[] = {"if",    "unless", "when",  "whenever", "once",
+                                      "until", "till",   "while", "after",    "before"};
   for (size_t i = 0; i < t.size(); ++i) {
     if (!IsWordOf(t[i], kWhen)) continue;
     size_t end = i + 1;
@@ -327,7 +327,7 @@ bool InNounPhrase(const Token& x) {
 void RefuseAbsentThings(const Tokens& t, const Reading& reading) {
   static const char* const kAt[] = {"over", "above", "on", "onto", "in", "into", "under", "to"};
   // "take a picture of it", "make it bigger": what a camera or a change of the object would do
-  static const char* const kShots[] = {"picture", "photo", "photograph", "snapshot",
+  static const char* const kShots[] = {"picture", "photo",  "photograph", "snapshot",
                                        "video",   "selfie", "screenshot", "pic"};
   static const char* const kMade[] = {"it", "them", "this", "that", "everything"};
   static const char* const kManners[] = {"sure", "certain", "quick", "fast"};
@@ -335,9 +335,9 @@ void RefuseAbsentThings(const Tokens& t, const Reading& reading) {
     std::string verb = VerbOf(t[i]);
     bool shot = (verb == "take" || verb == "snap" || verb == "shoot" || verb == "make") &&
                 (t[i + 1].Is("a") || t[i + 1].Is("an")) && IsWordOf(t[i + 2], kShots);
-    bool changed = verb == "make" && IsWordOf(t[i + 1], kMade) && !IsWordOf(t[i + 2], kManners) &&
-                   (!wordnet::BaseForm(t[i + 2].text, Pos::kAdjective).empty() ||
-                    IsCatalogue(t[i + 2]));
+    bool changed =
+        verb == "make" && IsWordOf(t[i + 1], kMade) && !IsWordOf(t[i + 2], kManners) &&
+        (!wordnet::BaseForm(t[i + 2].text, Pos::kAdjective).empty() || IsCatalogue(t[i + 2]));
     if (shot || changed) {
       RefuseReading("it can move objects, not " + Quoted(t, i, i + 3), reading);
     }
@@ -350,12 +350,14 @@ void RefuseAbsentThings(const Tokens& t, const Reading& reading) {
     std::string noun = wordnet::BaseForm(x.text, Pos::kNoun);
     std::string kind = noun.empty() ? "" : wordnet::NounKind(noun);
     if (!IsThing(kind) && kind != "noun.body") continue;
-    RefuseReading(Quoted(t, i, i + 3) + " is no place on the table, and it puts objects only "
-                  "there", reading);
+    RefuseReading(Quoted(t, i, i + 3) +
+                      " is no place on the table, and it puts objects only "
+                      "there",
+                  reading);
   }
   static const char* const kReceivers[] = {"me", "us", "him", "her", "it", "them"};
-  static const char* const kDeterminers[] = {"a",   "an",    "the",   "my",   "your",   "his",
-                                             "her", "our",   "their", "some", "another"};
+  static const char* const kDeterminers[] = {"a",   "an",  "the",   "my",   "your",   "his",
+                                             "her", "our", "their", "some", "another"};
   for (size_t i = 0; i + 2 < t.size(); ++i) {
     if (VerbOf(t[i]).empty() || !frames::VerbPosition(t, i)) continue;
     size_t k = i + 1;
@@ -448,13 +450,13 @@ void RefuseLaterActions(const Tokens& t, const Reading& reading) {
     auto dragged = reading.objects.find("dragged_obj");
     bool again = dragged != reading.objects.end() && dragged->second.text == t[i].text;
     size_t before = i > 1 && t[i - 1].Is("the") ? i - 2 : i - 1;  // "and, ..., the {y} into"
-    bool joined = t[before].Is("and") || t[before].IsPunct(',') ||
-                  IsWordOf(t[before], lexicon::kThenWords);
+    bool joined =
+        t[before].Is("and") || t[before].IsPunct(',') || IsWordOf(t[before], lexicon::kThenWords);
     if (t[i].IsPlaceholder() && joined && i + 1 < t.size() && IsWordOf(t[i + 1], kPlaces) &&
         !again && reading.family != Family::kRotate) {
-      RefuseReading("it does one action here, and " + Quoted(t, i, i + 2) +
-                        " asks for another after it",
-                    reading);
+      RefuseReading(
+          "it does one action here, and " + Quoted(t, i, i + 2) + " asks for another after it",
+          reading);
     }
     if (!IsActionVerb(t, i) || InSubordinateClause(t, i) || OneOf(t[i].Written(), kLettingGo)) {
       continue;
@@ -546,13 +548,13 @@ void RefuseAtOnce(const Tokens& t, const Reading& reading) {
   for (size_t i = 0; i < t.size(); ++i) {
     bool same = MatchesAt(t, i, {"at", "the", "same"}) && i + 3 < t.size() &&
                 (t[i + 3].Is("time") || t[i + 3].Is("moment") || t[i + 3].Is("instant"));
-    size_t said = t[i].Is("simultaneously")        ? 1
+    size_t said = t[i].Is("simultaneously")         ? 1
                   : same                            ? 4
                   : MatchesAt(t, i, {"at", "once"}) ? 2
                                                     : 0;
     if (said == 0) continue;
     RefuseReading(std::string(PutsInto(reading.family) ? "it puts an object into one place"
-                                                        : "it does one thing") +
+                                                       : "it does one thing") +
                       " at a time, not " + Quoted(t, i, i + said),
                   reading);
   }
@@ -611,16 +613,16 @@ void RefuseManners(const Tokens& t, const Reading& reading) {
       {"upside", "down"}, {"on", "its", "side"}, {"on", "its", "edge"}, {"on", "its", "end"},
       {"on", "end"},      {"face", "down"},      {"standing", "up"},    {"inside", "out"}};
   static const char* const kPartWay[] = {"halfway", "partly", "partially", "part", "half"};
-  static const char* const kUnits[] = {"second", "seconds", "secs", "minute", "minutes",
-                                       "mins",   "hour",    "hours", "ms",    "milliseconds",
+  static const char* const kUnits[] = {"second", "seconds", "secs",  "minute", "minutes",
+                                       "mins",   "hour",    "hours", "ms",     "milliseconds",
                                        "pm",     "am",      "oclock"};
   static const char* const kWhen[] = {"tomorrow", "tonight", "yesterday", "noon", "midnight"};
   for (size_t i = 0; i < t.size(); ++i) {
     for (const std::vector<std::string>& p : kOver) {
       if (!MatchesAt(t, i, p)) continue;
-      RefuseReading("it sets objects down as they lie, and cannot turn one " +
-                        Quoted(t, i, i + p.size()),
-                    reading);
+      RefuseReading(
+          "it sets objects down as they lie, and cannot turn one " + Quoted(t, i, i + p.size()),
+          reading);
     }
     if (IsWordOf(t[i], kPartWay) && i + 1 < t.size() && IsWordOf(t[i + 1], kPlaces)) {
       RefuseReading("it puts an object all the way in, not " + Quoted(t, i, i + 2), reading);
@@ -702,9 +704,9 @@ void RefuseAlternatives(const Tokens& t, const Reading& reading) {
                                     (t[i + 1].Is("the") && i + 2 < t.size() &&
                                      (IsCatalogue(t[i + 2]) || t[i + 2].IsPlaceholder())));
     if (either || choice) {
-      RefuseReading("it does what it is told, and " + Quoted(t, i, i + 2) +
-                        " leaves it a choice to make",
-                    reading);
+      RefuseReading(
+          "it does what it is told, and " + Quoted(t, i, i + 2) + " leaves it a choice to make",
+          reading);
     }
   }
 }
@@ -714,10 +716,10 @@ void RefuseAlternatives(const Tokens& t, const Reading& reading) {
 // in the instruction: it would answer, and it only acts
 void RefuseQuestions(const Tokens& t, const Reading& reading) {
   if (std::any_of(t.begin(), t.end(), IsAction)) return;
-  static const char* const kAsking[] = {"is",   "are",   "does", "did",   "was",  "were",
-                                        "what", "whats", "where", "how",  "why",  "who",
-                                        "tell", "check", "verify", "confirm", "explain",
-                                        "describe", "report", "count", "say"};
+  static const char* const kAsking[] = {
+      "is",     "are",     "does",    "did",      "was",    "were",  "what",
+      "whats",  "where",   "how",     "why",      "who",    "tell",  "check",
+      "verify", "confirm", "explain", "describe", "report", "count", "say"};
   bool thinks = MatchesAt(t, 0, {"do", "you", "think"}) || MatchesAt(t, 0, {"do", "you", "know"});
   if (!t.empty() && (IsWordOf(t[0], kAsking) || thinks)) {
     RefuseReading("it is asked " + Quoted(t, 0, thinks ? 3 : 1) +
@@ -730,8 +732,8 @@ void RefuseQuestions(const Tokens& t, const Reading& reading) {
 // corrected and definitions are applied, a word that names nothing
 bool NamesNothing(const Token& x) {
   // the words that join clauses, which WordNet does not hold either
-  static const char* const kJoining[] = {"when",  "whenever", "while", "whilst",  "where",
-                                         "which", "whose",    "whom",  "whether", "unless",
+  static const char* const kJoining[] = {"when",  "whenever", "while",    "whilst",  "where",
+                                         "which", "whose",    "whom",     "whether", "unless",
                                          "until", "though",   "although", "whereas", "yet"};
   if (!IsWord(x) || KnownWords().count(x.text) || IsCatalogue(x) || x.text.size() < 3 ||
       IsWordOf(x, kJoining)) {
@@ -746,7 +748,7 @@ bool NamesNothing(const Token& x) {
 // "put a glorp into the bowl": a made-up word where an object is named that nothing defined;
 // a reading that read past it would move some other object
 void RefuseUndefinedNames(const Tokens& t, const Reading& reading) {
-  static const char* const kDeterminers[] = {"a",    "an",   "the",   "this", "that", "these",
+  static const char* const kDeterminers[] = {"a",     "an",   "the",   "this", "that", "these",
                                              "those", "some", "every", "each", "any",  "my"};
   for (size_t i = 0; i + 1 < t.size(); ++i) {
     if (!IsWordOf(t[i], kDeterminers)) continue;
@@ -777,9 +779,9 @@ void RefuseHandedOver(const Tokens& t, const Reading& reading) {
     bool gives = IsWordOf(t[i], kGiving) || OneOf(t[i].Written(), kGiving);
     bool to_someone = t[i].Is("to") && IsWordOf(t[i + 1], kPeople);
     if ((gives && IsWordOf(t[i + 1], kPeople) && names_object(i + 2)) || to_someone) {
-      RefuseReading("it puts objects on the table, not into someone's hands (" +
-                        Quoted(t, i, i + 2) + ")",
-                    reading);
+      RefuseReading(
+          "it puts objects on the table, not into someone's hands (" + Quoted(t, i, i + 2) + ")",
+          reading);
     }
   }
 }
@@ -804,10 +806,14 @@ void RefuseHedges(const Tokens& t, const Reading& reading) {
 // clear ("without", "not", "avoid", "careful", "short of")
 void RefuseCrossedLine(const Tokens& t, const Reading& reading) {
   if (reading.family != Family::kSweep) return;
-  static const char* const kCrossing[] = {"past", "beyond", "across"};
-  static const char* const kKeepingClear[] = {"without", "not",     "dont",  "never",    "avoid",
-                                              "avoiding", "careful", "clear", "short",    "no",
-                                              "stop",     "before",  "stay",  "staying", "keep"};
+  // "past", "across", and the limit verbs said without a negation ("while touching the line")
+  static const char* const kCrossing[] = {"past",     "beyond",    "across", "touching",
+                                          "crossing", "exceeding", "touch",  "cross",
+                                          "exceed",   "reaching",  "hitting"};
+  static const char* const kKeepingClear[] = {"without",  "not",     "dont",  "never",   "avoid",
+                                              "avoiding", "careful", "clear", "short",   "no",
+                                              "stop",     "before",  "stay",  "staying", "keep",
+                                              "none",     "nothing", "nor",   "neither", "free"};
   for (size_t i = 0; i < t.size(); ++i) {
     if (!IsWordOf(t[i], kCrossing)) continue;
     bool clear = false;
@@ -826,9 +832,9 @@ void RefuseCrossedLine(const Tokens& t, const Reading& reading) {
 
 // "twice", "three times": each of its actions is done once
 bool Repeats(const Tokens& t, size_t i) {
-  static const char* const kAgain[] = {"twice",        "thrice",   "repeatedly", "forever",
-                                       "endlessly",    "nonstop",  "indefinitely",
-                                       "continuously", "constantly"};
+  static const char* const kAgain[] = {"twice",        "thrice",       "repeatedly",
+                                       "forever",      "endlessly",    "nonstop",
+                                       "indefinitely", "continuously", "constantly"};
   if (IsWordOf(t[i], kAgain) || MatchesAt(t, i, {"over", "and", "over"}) ||
       MatchesAt(t, i, {"again", "and", "again"})) {
     return true;
@@ -836,7 +842,12 @@ bool Repeats(const Tokens& t, size_t i) {
   // "keep spinning it": an action said as going on
   if (VerbOf(t[i]) == "keep" && i + 1 < t.size()) {
     const std::string& next = t[i + 1].Written();
-    return next.size() > 3 && next.compare(next.size() - 3, 3, "ing") == 0 && IsAction(t[i + 1]);
+    // "keep moving objects until the table matches it" says when to stop
+    size_t end = i + 1;
+    while (end < t.size() && !t[end].EndsSentence() && !t[end].Is("until")) ++end;
+    bool until = end < t.size() && t[end].Is("until");
+    return !until && next.size() > 3 && next.compare(next.size() - 3, 3, "ing") == 0 &&
+           IsAction(t[i + 1]);
   }
   if (!t[i].Is("times") || i == 0) return false;
   size_t used = 0;

@@ -25,7 +25,12 @@ Tokens Tokenize(const std::string& text) {
   Tokens out;
   for (size_t i = 0; i < text.size();) {
     unsigned char c = text[i];
-    if (c == '{') {
+    bool starts_word = i == 0 || !IsWordChar(static_cast<unsigned char>(text[i - 1]));
+    if ((c == 'w' || c == 'W') && starts_word && text.compare(i + 1, 2, "/o") == 0 &&
+        (i + 3 == text.size() || !IsWordChar(static_cast<unsigned char>(text[i + 3])))) {
+      out.push_back({Token::Kind::kWord, "without", 0, text.substr(i, 3)});  // "w/o"
+      i += 3;
+    } else if (c == '{') {
       size_t close = text.find('}', i);
       if (close == std::string::npos) CannotRead("a '{' without its '}'");
       out.push_back({Token::Kind::kPlaceholder, text.substr(i + 1, close - i - 1)});

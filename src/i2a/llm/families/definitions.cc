@@ -213,13 +213,17 @@ std::optional<Definition> VerbLeftOut(const Tokens& t, size_t from, size_t to) {
   return Defined(t, to - 1, from, end);
 }
 
-// "by W [I | we] mean X": the word first, said as what the speaker means by it
+// "by W [I | we] mean X", "when I say W I mean X": the word first, said as what the speaker
+// means by it
 std::optional<Definition> MeantBy(const Tokens& t, size_t from, size_t to) {
   static const Phrases kMeaning = {{"i", "mean"}, {"we", "mean"}, {"mean"}, {"i", "meant"}};
-  if (to < from + 4 || !t[from].Is("by")) return std::nullopt;
-  size_t said = PhraseAt(t, from + 2, kMeaning);
+  static const Phrases kSaying = {
+      {"by"}, {"when", "i", "say"}, {"when", "we", "say"}, {"if", "i", "say"}};
+  size_t word = from + PhraseAt(t, from, kSaying);
+  if (word == from || to < word + 3) return std::nullopt;
+  size_t said = PhraseAt(t, word + 1, kMeaning);
   if (said == 0) return std::nullopt;
-  return Defined(t, from + 1, from + 2 + said, to);
+  return Defined(t, word, word + 1 + said, to);
 }
 
 // "think of {x} as a W", "treat {x} as a W", "consider {x} a W": the verb that asks to take an
@@ -234,12 +238,32 @@ std::optional<Definition> TakenAs(const Tokens& t, size_t from, size_t to) {
 // the words that lead in to a definition and say nothing else: "hey, ...", "here a W means
 // {x}", "let's say {x} is a W", "suppose that ..."
 size_t PastLeadIn(const Tokens& t, size_t from, size_t to) {
-  static const Phrases kLeadIns = {{"hey"},     {"ok"},        {"okay"},     {"so"},
-                                   {"now"},     {"also"},      {"here"},     {"note"},
-                                   {"first"},   {"remember"},  {"robot"},    {"lets", "say"},
-                                   {"say"},     {"suppose"},   {"imagine"},  {"pretend"},
-                                   {"assume"},  {"that"},      {"and"},      {"well"},
-                                   {"alright"}, {"new", "words"}, {"for", "this", "task"}};
+  static const Phrases kLeadIns = {{"hey"},
+                                   {"ok"},
+                                   {"okay"},
+                                   {"so"},
+                                   {"now"},
+                                   {"also"},
+                                   {"here"},
+                                   {"note"},
+                                   {"first"},
+                                   {"remember"},
+                                   {"robot"},
+                                   {"lets", "say"},
+                                   {"say"},
+                                   {"suppose"},
+                                   {"imagine"},
+                                   {"pretend"},
+                                   {"assume"},
+                                   {"that"},
+                                   {"and"},
+                                   {"well"},
+                                   {"alright"},
+                                   {"new", "words"},
+                                   {"for", "this", "task"},
+                                   {"in", "my", "language"},
+                                   {"in", "our", "language"},
+                                   {"in", "my", "words"}};
   for (size_t n = PhraseAt(t, from, kLeadIns); n > 0 && from + n < to;
        n = PhraseAt(t, from, kLeadIns)) {
     from += n;
@@ -327,8 +351,8 @@ bool CutsSentence(const Token& x) {
 }
 
 // the definitions of the sentence [from, end) (`next` past its last mark), each of a word used
-// outside them: the whole sentence, or a part before or after a cut. A lead-in before a colon ("Names: {x} is a dax, {y} is a wug.") is allowed when it shows
-// no object
+// outside them: the whole sentence, or a part before or after a cut. A lead-in before a colon
+// ("Names: {x} is a dax, {y} is a wug.") is allowed when it shows no object
 std::vector<Said> SentenceDefinitions(const Tokens& t, size_t from, size_t end, size_t next) {
   if (auto said = DefinitionsUsedElsewhere(t, from, end, from, next)) return {*said};
   for (size_t cut = from + 1; cut + 1 < end; ++cut) {
@@ -384,7 +408,8 @@ Tokens ApplyDefinitions(const Tokens& t) {
   std::map<std::string, Tokens> defined;
   std::vector<bool> taken(t.size(), false);
   std::vector<Said> found = ParenthesisedDefinitions(t);
-  for (const Said& said : found) std::fill(taken.begin() + said.from, taken.begin() + said.to, true);
+  for (const Said& said : found)
+    std::fill(taken.begin() + said.from, taken.begin() + said.to, true);
   for (size_t from = 0; from < t.size();) {
     size_t end = SentenceEnd(t, from), next = std::min(end + 1, t.size());
     bool free = std::none_of(taken.begin() + from, taken.begin() + next, [](bool x) { return x; });

@@ -42,17 +42,17 @@ const char* const kComparisonVerbs[] = {"is", "s", "looks", "seems", "appears"};
 // the words that lead in to, join or continue comparisons and say nothing else ("Here's what
 // kobar means:", "same for {c} and {d}", "and likewise for {e} vs {f}", "so is {c} than {d}")
 const char* const kComparisonWords[] = {
-    "same",   "for",      "and",     "likewise", "similarly", "so",    "is",    "are",
-    "too",    "also",     "ditto",   "again",    "as",        "with",  "the",   "goes",
-    "go",     "holds",    "hold",    "than",     "it",        "true",  "of",    "applies",
-    "apply",  "compared", "here",    "heres",    "what",      "means", "mean",  "compare",
-    "look",   "see",      "example", "examples", "instance",  "eg",    "note",  "that",
-    "since",  "because",  "given",   "now",      "ok",        "okay",  "well",  "first",
-    "second", "third",    "finally", "pair",     "pairs",     "this",  "these", "shows",
-    "show",   "how",      "word",    "whats",    "learn",     "let",   "lets",  "me",
-    "in",     "each",     "every",   "one",      "ones",      "below", "following",
-    "think",  "way",      "if",      "then",     "compares",  "two",   "things",
-    "objects", "explain", "to",      "time"};
+    "same",   "for",      "and",     "likewise", "similarly", "so",     "is",        "are",
+    "too",    "also",     "ditto",   "again",    "as",        "with",   "the",       "goes",
+    "go",     "holds",    "hold",    "than",     "it",        "true",   "of",        "applies",
+    "apply",  "compared", "here",    "heres",    "what",      "means",  "mean",      "compare",
+    "look",   "see",      "example", "examples", "instance",  "eg",     "note",      "that",
+    "since",  "because",  "given",   "now",      "ok",        "okay",   "well",      "first",
+    "second", "third",    "finally", "pair",     "pairs",     "this",   "these",     "shows",
+    "show",   "how",      "word",    "whats",    "learn",     "let",    "lets",      "me",
+    "in",     "each",     "every",   "one",      "ones",      "below",  "following", "think",
+    "way",    "if",       "then",    "compares", "two",       "things", "objects",   "explain",
+    "to",     "time"};
 // what joins the two images of a continued pair: "same for {c} and {d}", "so is {c} than {d}"
 const char* const kPairJoiners[] = {"and", "than", "vs", "versus", "over"};
 // what may open what a sentence says after its comparisons: "..., so put the kobar {x} ..."
@@ -329,9 +329,8 @@ void ChosenForPronoun(Tokens& t, size_t from, size_t next, Tokens& chosen) {
   static const char* const kPronouns[] = {"it", "that", "this", "one"};
   for (size_t i = from; i < next; ++i) {
     if (!IsWordOf(t[i], kPronouns)) continue;
-    size_t end = (t[i].Is("that") || t[i].Is("this")) && i + 1 < next && t[i + 1].Is("one")
-                     ? i + 2
-                     : i + 1;
+    size_t end =
+        (t[i].Is("that") || t[i].Is("this")) && i + 1 < next && t[i + 1].Is("one") ? i + 2 : i + 1;
     Tokens said = chosen;
     if (!said[0].IsPlaceholder()) said.insert(said.begin(), {Token::Kind::kWord, "the"});
     t.erase(t.begin() + static_cast<long>(i), t.begin() + static_cast<long>(end));

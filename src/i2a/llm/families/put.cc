@@ -167,7 +167,22 @@ Move Moves(const frames::Reader& r, Rephrasing& out) {
     }
     bool back = c.restore && (c.target.empty() || c.target.kind == Phrase::Kind::kWords ||
                               c.target.kind == Phrase::Kind::kPronoun);
-    if (back && c.span.from > 0) {
+    // "then into the purple pallet before it is returned to its original container": a place,
+    // then the restore after it
+    size_t restore_at = c.span.from;
+    while (restore_at < c.span.to && !frames::Says(t[restore_at], frames::Frame::kRestore)) {
+      ++restore_at;
+    }
+    size_t into = FindWordAt(t, lexicon::kPrepositions, c.span.from, restore_at);
+    Phrase place =
+        into == std::string::npos ? Phrase{} : frames::FindPhrase(t, into + 1, restore_at);
+    bool place_then_back =
+        back && !m.targets.empty() &&
+        (place.kind == Phrase::Kind::kWords || place.kind == Phrase::Kind::kImage);
+    if (place_then_back) {
+      m.targets.push_back(place);
+      m.restore = true;
+    } else if (back && c.span.from > 0) {
       m.restore = true;
     } else if (!c.target.empty() && c.target.kind != Phrase::Kind::kPronoun &&
                (c.frame != frames::Frame::kNone || !m.targets.empty() ||

@@ -35,9 +35,11 @@ std::pair<std::string, std::string> SceneObjects(const frames::Reader& r) {
   Phrase mention, place;
   for (const frames::Clause& c : r.clauses()) {
     Phrase object = c.object;
-    if (object.kind == Phrase::Kind::kPronoun && !mention.empty()) object = mention;
     bool put = c.frame == frames::Frame::kPut || c.frame == frames::Frame::kLocate ||
                c.verb == std::string::npos;
+    // "..., please pick it and put inside the red object": the object of a put said alone
+    bool unsaid = object.empty() && c.frame == frames::Frame::kPut;
+    if ((object.kind == Phrase::Kind::kPronoun || unsaid) && !mention.empty()) object = mention;
     // "Into the green object, put the red object in {scene}": the place said first, alone
     Phrase target = c.target.empty() ? place : c.target;
     if (put && !target.empty() && object.kind == Phrase::Kind::kWords &&

@@ -33,14 +33,24 @@ constexpr frames::Lexicon kRestoreLexicons[] = {{frames::Frame::kRestore, "resto
                                                  kRestoreWords, kRestoreAnchors,
                                                  /*opens_clause=*/true}};
 
-// a scene, and a restore after it; "rearrange the objects back to how they were in {scene}"
-// names the scene as the goal
+// what says a clause comes first though said later: "..., but first make the table look like"
+constexpr const char* kFirstWords[] = {"first", "beforehand", "initially"};
+
+// a scene, and a restore after it (or before it, said to come after: "..., but first ...");
+// "rearrange the objects back to how they were in {scene}" names the scene as the goal
 bool FrameAsks(const frames::Reader& r) {
   size_t scene = r.ScenePos();
   if (scene == std::string::npos) return false;
   const std::vector<frames::Clause>& clauses = r.clauses();
+  const Tokens& t = r.tokens();
+  // "return every object to its starting spot, but first make the table look like {scene}"
+  size_t from = scene;
+  while (from > 0 && !t[from - 1].EndsSentence() && !t[from - 1].IsPunct(',')) --from;
+  bool first = FindWordAt(t, kFirstWords, from, scene) != std::string::npos;
   return std::any_of(clauses.begin(), clauses.end(),
-                     [&](const frames::Clause& c) { return c.restore && c.span.from > scene; }) &&
+                     [&](const frames::Clause& c) {
+                       return c.restore && (c.span.from > scene || (first && c.span.to <= from));
+                     }) &&
          !std::any_of(clauses.begin(), clauses.end(), [&](const frames::Clause& c) {
            return c.restore && c.span.from <= scene && scene < c.span.to;
          });

@@ -82,9 +82,9 @@ constexpr frames::Lexicon kRotateLexicons[] = {
 
 bool IsNumberWord(const Token& t) {
   static const char* const kNumbers[] = {
-      "zero",  "one",     "two",    "three",   "four",    "five",   "six",     "seven",
-      "eight", "nine",    "ten",    "fifteen", "twenty",  "thirty", "forty",   "fifty",
-      "sixty", "seventy", "eighty", "ninety",  "hundred", "pi",     "quarter", "half",
+      "zero",  "one",     "two",    "three",   "four",    "five",    "six",     "seven",
+      "eight", "nine",    "ten",    "fifteen", "twenty",  "thirty",  "forty",   "fifty",
+      "sixty", "seventy", "eighty", "ninety",  "hundred", "pi",      "quarter", "half",
       "third", "thirds",  "fifth",  "sixth",   "eighth",  "twelfth", "quarters"};
   return t.kind == Token::Kind::kNumber || IsWordOf(t, kNumbers);
 }

@@ -86,8 +86,8 @@ std::optional<std::pair<size_t, Family>> SameAttribute(const Tokens& t) {
 
 namespace {
 
-constexpr const char* kQuantifiers[] = {"all",  "every",    "each",     "everything",
-                                        "any",  "anything", "whatever", "whichever", "both"};
+constexpr const char* kQuantifiers[] = {"all",      "every",    "each",      "everything", "any",
+                                        "anything", "whatever", "whichever", "both"};
 constexpr const char* kTextureWords[] = {"texture", "textures", "textured",  "colour",
                                          "colours", "color",    "colors",    "coloured",
                                          "colored", "pattern",  "patterned", "patterns"};

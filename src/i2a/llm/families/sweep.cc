@@ -133,11 +133,10 @@ constexpr const char* kSweepAnchors[] = {"sweep", "push", "brush", "shove"};
 constexpr frames::Lexicon kSweepLexicons[] = {
     {frames::Frame::kSweep, "sweep", kSweepVerbs, {}, kSweepAnchors, /*opens_clause=*/true}};
 // how a sweep keeps a line clear: "without exceeding", "but don't go past", "staying clear of"
-constexpr const char* kLimitCues[] = {"without",  "not",       "dont",  "never",    "avoid",
-                                      "avoiding", "clear",     "short", "past",     "beyond",
-                                      "exceed",   "exceeding", "cross", "crossing", "touch",
-                                      "touching", "behind",    "before", "limit",
-                                      "boundary", "border"};
+constexpr const char* kLimitCues[] = {
+    "without", "not",    "dont",   "never",     "avoid",  "avoiding", "clear", "short",
+    "past",    "beyond", "exceed", "exceeding", "cross",  "crossing", "touch", "touching",
+    "behind",  "before", "limit",  "boundary",  "border", "off"};
 constexpr frames::Words kSweepKnown[] = {kLimitCues};
 // how many objects: "all", "two of the"
 constexpr const char* kSweepCounts[] = {"all",  "any", "one",   "two",  "three", "four",
@@ -148,8 +147,7 @@ bool KeepsLineClear(const Tokens& t) {
   static const char* const kNegations[] = {"dont", "not", "never", "without"};
   for (size_t i = 0; i + 1 < t.size(); ++i) {
     size_t verb = i + 1 < t.size() && t[i + 1].Is("to") ? i + 2 : i + 1;
-    if (IsWordOf(t[i], kNegations) && verb < t.size() &&
-        IsWordOf(t[verb], lexicon::kSweepLimits)) {
+    if (IsWordOf(t[i], kNegations) && verb < t.size() && IsWordOf(t[verb], lexicon::kSweepLimits)) {
       return true;
     }
   }
@@ -164,8 +162,9 @@ bool FrameAsks(const frames::Reader& r) {
 
 // the clause of the sweep: its verb's, or the first that names a place
 const frames::Clause& SweepClause(const frames::Reader& r) {
-  auto sweep = std::find_if(r.clauses().begin(), r.clauses().end(),
-                            [](const frames::Clause& c) { return c.frame == frames::Frame::kSweep; });
+  auto sweep = std::find_if(r.clauses().begin(), r.clauses().end(), [](const frames::Clause& c) {
+    return c.frame == frames::Frame::kSweep;
+  });
   if (sweep != r.clauses().end()) return *sweep;
   auto placed = std::find_if(r.clauses().begin(), r.clauses().end(),
                              [](const frames::Clause& c) { return !c.target.empty(); });
