@@ -280,6 +280,11 @@ TEST(Definitions, GiveAWordToADescriptionThatMayHoldAnd) {
             "put a heart in a pan.");
   EXPECT_EQ(Defined("Into the wug, put the dax. (The wug is the pallet; the dax is the star.)"),
             "into the pallet, put the star.");
+  EXPECT_EQ(Defined("I would like the dax placed in the wug (by dax I mean the heart, and by wug "
+                    "the pan)."),
+            "i would like the heart placed in the pan.");
+  EXPECT_EQ(Defined("this is a dax {x} and this a wug {y}, put the dax into the wug"),
+            "put the {x} into the {y}");
   // a word compared by is an adjective, which no definition names
   EXPECT_EQ(Defined("{b} is less daxer, while {a} is daxer. Put the daxer {x} into {y}."),
             "{b} is less daxer, while {a} is daxer. put the daxer {x} into {y}.");

@@ -591,6 +591,19 @@ void DropMannerClauses(Tokens& t) {
 
 }  // namespace
 
+// a past or a gerund written with the consonant doubled where the verb does not double it
+// ("spinned", "spinning" are WordNet's; "spinned" is not): its base, or ""
+std::string DoubledBase(const std::string& w) {
+  for (const char* suffix : {"ed", "ing"}) {
+    size_t n = std::string(suffix).size();
+    if (w.size() < n + 3 || w.compare(w.size() - n, n, suffix) != 0) continue;
+    std::string stem = w.substr(0, w.size() - n);
+    if (stem[stem.size() - 1] == stem[stem.size() - 2]) stem.pop_back();
+    if (frames::Known(stem)) return stem;
+  }
+  return "";
+}
+
 void PlaceWords(Tokens& t) {
   JoinThenPhrases(t);
   DropListMarks(t);
@@ -601,6 +614,7 @@ void PlaceWords(Tokens& t) {
     if (x.kind != Token::Kind::kWord || frames::Known(x.text)) continue;
     std::string written = x.text;
     std::string verb = wordnet::BaseForm(x.text, wordnet::Pos::kVerb);
+    if (verb.empty()) verb = DoubledBase(x.text);
     std::string noun = wordnet::BaseForm(x.text, wordnet::Pos::kNoun);
     if (!verb.empty() && verb != x.text && frames::Known(verb)) {
       x.text = verb;  // "placed", "rotated", "shaped"

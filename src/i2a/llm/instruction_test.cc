@@ -573,6 +573,11 @@ TEST(ReadByMeaning, RefusesChoicesExceptionsQuestionsTimesAndWhatItCannotPlace) 
       {"Put {y} into {x}, then put {x} into {y}.",
        "it moves one object here, and 'put {x}' moves another"},
       {"Sweep one {s} into {b} while touching {c}.", "'touching' asks to take them across it"},
+      {"Melt all the objects with the same shape as {y}.", "it cannot melt"},
+      {"Put the red object in {scene} behind the wooden object.", "it does not say"},
+      {"Stack objects in this order {frame_0} {frame_1} {frame_2}, then carry the stack to the "
+       "kitchen.",
+       "'kitchen' names no shape"},
       {"Put {x} into {y}. Oh wait, ignore that request.", ""}};
   for (const auto& [text, why] : kRefused) {
     std::string message = MessageOf(text);
@@ -604,6 +609,15 @@ TEST(ReadByMeaning, TerseListsReceiversScenesSeenThereAndSweepsSaidOtherwise) {
   Reading numbered = ReadInstruction(
       "Three steps: 1. {x} into {a}. 2. Then into {b}. 3. Back into its original container.", 0);
   EXPECT_EQ(numbered.family, Family::kPutInOrder);
+  EXPECT_EQ(ReadInstruction("Could {x} be spinned a hundred and fifty degrees?", 0).angle.value,
+            150);
+  Reading pointed = ReadInstruction("This object, into that one, please.", 2);
+  EXPECT_EQ(pointed.family, Family::kPut);
+  EXPECT_EQ(Object(pointed, "base_obj").click, 1);
+  for (const char* text : {"any {s} into {b}, no contact with {c}",
+                           "I need all {s} swept into {b} and none of it over {c}"}) {
+    EXPECT_EQ(Object(ReadInstruction(text, 0), "constraint").text, "c") << text;
+  }
   Reading restored = ReadInstruction(
       "The {x} should go into {a} and then into {b} before it is returned to its original "
       "container.",

@@ -200,12 +200,32 @@ bool HasObject(const Tokens& t, size_t i) {
   return next.IsPlaceholder() || IsWordOf(next, kObjects) || IsCatalogue(next);
 }
 
+// an instruction whose only action is a verb no family does that acts on an object ("melt all
+// the objects with the same shape as ..."): the reading took its other words for a family's
+void RefuseUnknownFirstVerb(const Tokens& t, const Reading& reading) {
+  static const char* const kOpeners[] = {"please", "can", "could", "would", "you", "kindly", "now"};
+  size_t i = 0;
+  while (i < t.size() && IsWordOf(t[i], kOpeners)) ++i;
+  if (i >= t.size() || !IsWord(t[i]) || KnownWords().count(t[i].text)) return;
+  std::string verb = VerbOf(t[i]);
+  // a change to the object, not a light verb a frame takes ("give it a turn", "build the stack")
+  static const char* const kChanging[] = {"verb.change", "verb.consumption", "verb.body",
+                                          "verb.weather", "verb.competition"};
+  if (verb != t[i].text || !OneOf(wordnet::VerbKind(verb), kChanging) || !HasObject(t, i)) return;
+  RefuseReading("it cannot " + t[i].Written() +
+                    ": no action it has (put, rotate, rearrange, sweep ...) does that",
+                reading);
+}
+
 // a verb of the imperative in a verb's place that none of the frames placed, acting on an
 // object, beside an action it reads ("put it in the bowl, then eat it", "melt it and put it in
 // the bowl"). Without an action it reads, the verb is the action the reading took ("build the
 // stack like this"); a verb not in its base form describes ("{before} becomes {after}")
 void RefuseUnknownActions(const Tokens& t, const Reading& reading) {
-  if (FirstAction(t) == t.size()) return;
+  if (FirstAction(t) == t.size()) {
+    RefuseUnknownFirstVerb(t, reading);
+    return;
+  }
   for (size_t i = 0; i < t.size(); ++i) {
     const Token& x = t[i];
     if (!IsWord(x) || KnownWords().count(x.text) || !frames::VerbPosition(t, i)) continue;
@@ -577,8 +597,9 @@ size_t PlaceHead(const Tokens& t, size_t i) {
 // ("into two bowls", "at the same time"), for the families that put into one place at a time
 void RefusePlaces(const Tokens& t, const Reading& reading) {
   for (size_t i = 0; i < t.size(); ++i) {
-    // "to" also says what for ("to match {scene}")
-    if (!IsWordOf(t[i], kPlaces) || t[i].Is("to")) continue;
+    // "to" also says what for ("to match {scene}"), but not before an article ("to the kitchen")
+    bool to_place = t[i].Is("to") && i + 1 < t.size() && (t[i + 1].Is("the") || t[i + 1].Is("a"));
+    if (!IsWordOf(t[i], kPlaces) || (t[i].Is("to") && !to_place)) continue;
     // "in a moment", "in a minute": when, not where
     size_t k = PlaceHead(t, i);
     if (k == t.size() || IsWordOf(t[k], kDurations)) continue;

@@ -108,7 +108,8 @@ std::optional<Definition> PointedAt(const Tokens& t, size_t from, size_t to) {
                                     {"there", "is"},
                                     {"theres"},
                                     {"thats"},
-                                    {"meet"}};
+                                    {"meet"},
+                                    {"this"}};  // "this is a wug {x} and this a zup {y}"
   size_t i = from + PhraseAt(t, from, kPointing);
   if (i == from) return std::nullopt;
   if (i < to && IsWordOf(t[i], kArticles)) ++i;
@@ -290,7 +291,12 @@ std::optional<Definition> OneDefinition(const Tokens& t, size_t from, size_t to,
       if (std::optional<Definition> d = form(t, start, to)) return d;
     }
   }
-  return after ? VerbLeftOut(t, from, to) : std::nullopt;
+  if (!after) return std::nullopt;
+  // "by blicket I mean the hexagon, and by zup the pan"
+  if (to > from + 2 && t[from].Is("by")) {
+    if (std::optional<Definition> d = Defined(t, from + 1, from + 2, to)) return d;
+  }
+  return VerbLeftOut(t, from, to);
 }
 
 bool IsJoiner(const Token& x) { return x.IsPunct(',') || IsWordOf(x, kJoiners); }

@@ -52,7 +52,7 @@ const char* const kComparisonWords[] = {
     "show",   "how",      "word",    "whats",    "learn",     "let",    "lets",      "me",
     "in",     "each",     "every",   "one",      "ones",      "below",  "following", "think",
     "way",    "if",       "then",    "compares", "two",       "things", "objects",   "explain",
-    "to",     "time"};
+    "to",     "time",     "notice",  "noticed"};
 // what joins the two images of a continued pair: "same for {c} and {d}", "so is {c} than {d}"
 const char* const kPairJoiners[] = {"and", "than", "vs", "versus", "over"};
 // what may open what a sentence says after its comparisons: "..., so put the kobar {x} ..."
@@ -79,7 +79,7 @@ size_t ThanAt(const Tokens& t, size_t i) {
   if (t[i].Is("as") && i >= 3 && t[i - 2].Is("as") && (t[i - 3].Is("not") || t[i - 3].Is("isnt"))) {
     return 1;
   }
-  bool compared = t[i].Is("compared") || t[i].Is("relative");
+  bool compared = t[i].Is("compared") || t[i].Is("relative") || t[i].Is("next");
   return compared && i + 1 < t.size() && (t[i + 1].Is("to") || t[i + 1].Is("with")) ? 2 : 0;
 }
 

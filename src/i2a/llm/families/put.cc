@@ -225,11 +225,18 @@ constexpr frames::Lexicon kPutLexicons[] = {
 // a clause with a place and an object, and no verb of another frame ("{x} into {y}, please")
 bool HasTargetOnly(const frames::Reader& r) {
   const Tokens& t = r.tokens();
-  return std::any_of(r.clauses().begin(), r.clauses().end(), [&t](const frames::Clause& c) {
+  const std::vector<frames::Clause>& clauses = r.clauses();
+  for (size_t k = 0; k < clauses.size(); ++k) {
+    const frames::Clause& c = clauses[k];
     bool listed = c.span.to < t.size() && t[c.span.to].IsPunct(':') &&
                   c.object.kind == frames::Phrase::Kind::kImage;  // "{x}: {a}, then {b}"
-    return (!c.target.empty() && !c.object.empty()) || listed;
-  });
+    // "this object, into that container": a place alone after an object alone
+    bool after_object = k > 0 && c.object.empty() && c.verb == std::string::npos &&
+                        !clauses[k - 1].object.empty() && clauses[k - 1].target.empty() &&
+                        clauses[k - 1].verb == std::string::npos;
+    if ((!c.target.empty() && (!c.object.empty() || after_object)) || listed) return true;
+  }
+  return false;
 }
 
 bool FrameAsks(const frames::Reader& r) {

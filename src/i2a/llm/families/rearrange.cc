@@ -1,5 +1,7 @@
 // rearrange (04): the objects to a goal scene seen by the same camera, whose masks mark the
 // places; objects not in the scene go out of the way first.
+#include <algorithm>
+
 #include "i2a/llm/families/family_specs.h"
 #include "i2a/llm/families/frame_parts.h"
 #include "i2a/llm/families/readings.h"
@@ -48,8 +50,24 @@ constexpr frames::Lexicon kRearrangeLexicons[] = {{frames::Frame::kRearrange,
                                                    kRearrangeAnchors,
                                                    /*opens_clause=*/false}};
 
-// a scene (put_from_scene's part and rearrange_restore's are asked first)
-bool FrameAsks(const frames::Reader& r) { return r.ScenePos() != std::string::npos; }
+// whether a put names one object to move ("put the red object in {scene} behind the wooden
+// one"): the scene is then where it is seen, and the rest is no rearrangement
+bool MovesOneObject(const frames::Reader& r) {
+  static const char* const kMany[] = {"objects", "things", "items", "pieces",
+                                      "ones",    "blocks", "shapes"};
+  const Tokens& t = r.tokens();
+  return std::any_of(r.clauses().begin(), r.clauses().end(), [&t](const frames::Clause& c) {
+    bool named = c.object.kind == frames::Phrase::Kind::kWords ||
+                 c.object.kind == frames::Phrase::Kind::kImage;
+    return c.frame == frames::Frame::kPut && named && !IsWordOf(t[c.object.span.to - 1], kMany);
+  });
+}
+
+// a scene, and no single object to move (put_from_scene's part and rearrange_restore's are asked
+// first)
+bool FrameAsks(const frames::Reader& r) {
+  return r.ScenePos() != std::string::npos && !MovesOneObject(r);
+}
 
 std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
   out.reading = "rearrange: scene " + r.SceneImage();

@@ -134,9 +134,10 @@ constexpr frames::Lexicon kSweepLexicons[] = {
     {frames::Frame::kSweep, "sweep", kSweepVerbs, {}, kSweepAnchors, /*opens_clause=*/true}};
 // how a sweep keeps a line clear: "without exceeding", "but don't go past", "staying clear of"
 constexpr const char* kLimitCues[] = {
-    "without", "not",    "dont",   "never",     "avoid",  "avoiding", "clear", "short",
-    "past",    "beyond", "exceed", "exceeding", "cross",  "crossing", "touch", "touching",
-    "behind",  "before", "limit",  "boundary",  "border", "off"};
+    "without", "not",      "dont",   "never",  "avoid",     "avoiding", "clear",
+    "short",   "past",     "beyond", "exceed", "exceeding", "cross",    "crossing",
+    "touch",   "touching", "behind", "before", "limit",     "boundary", "border",
+    "off",     "over",     "none",   "no",     "contact"};
 constexpr frames::Words kSweepKnown[] = {kLimitCues};
 // how many objects: "all", "two of the"
 constexpr const char* kSweepCounts[] = {"all",  "any", "one",   "two",  "three", "four",
@@ -148,6 +149,10 @@ bool KeepsLineClear(const Tokens& t) {
   for (size_t i = 0; i + 1 < t.size(); ++i) {
     size_t verb = i + 1 < t.size() && t[i + 1].Is("to") ? i + 2 : i + 1;
     if (IsWordOf(t[i], kNegations) && verb < t.size() && IsWordOf(t[verb], lexicon::kSweepLimits)) {
+      return true;
+    }
+    // "no contact with the line", "none of it over the line"
+    if ((t[i].Is("no") && t[i + 1].Is("contact")) || (t[i].Is("none") && t[i + 1].Is("of"))) {
       return true;
     }
   }
