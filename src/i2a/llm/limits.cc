@@ -206,7 +206,12 @@ void RefuseUnknownFirstVerb(const Tokens& t, const Reading& reading) {
   static const char* const kOpeners[] = {"please", "can", "could", "would", "you", "kindly", "now"};
   size_t i = 0;
   while (i < t.size() && IsWordOf(t[i], kOpeners)) ++i;
-  if (i >= t.size() || !IsWord(t[i]) || KnownWords().count(t[i].text)) return;
+  // verbs that say an action by its noun: "apply a 30 degree rotation to it", "perform a turn"
+  static const char* const kLight[] = {"apply",   "perform", "do",     "make",    "give",
+                                       "execute", "carry",   "effect", "conduct", "attempt"};
+  if (i >= t.size() || !IsWord(t[i]) || KnownWords().count(t[i].text) || IsWordOf(t[i], kLight)) {
+    return;
+  }
   std::string verb = VerbOf(t[i]);
   // a change to the object, not a light verb a frame takes ("give it a turn", "build the stack")
   static const char* const kChanging[] = {"verb.change", "verb.consumption", "verb.body",
