@@ -90,6 +90,14 @@ Tokens Tokenize(const std::string& text) {
   return out;
 }
 
+bool MatchesAt(const Tokens& t, size_t i, std::initializer_list<const char*> words) {
+  if (i + words.size() > t.size()) return false;
+  for (const char* w : words) {
+    if (!t[i++].Is(w)) return false;
+  }
+  return true;
+}
+
 bool MatchesAt(const Tokens& t, size_t i, const std::vector<std::string>& words) {
   if (i + words.size() > t.size()) return false;
   for (size_t k = 0; k < words.size(); ++k) {

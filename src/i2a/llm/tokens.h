@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
@@ -89,6 +90,8 @@ std::optional<std::string> ScenePlaceholder(const Tokens& t);
 
 // whether `words` stand at t[i], t[i + 1], ...
 bool MatchesAt(const Tokens& t, size_t i, const std::vector<std::string>& words);
+// the same for a phrase written in place ({"at", "the", "same", "time"}), without building strings
+bool MatchesAt(const Tokens& t, size_t i, std::initializer_list<const char*> words);
 
 // where the sentence that holds `from` ends (its '.', '!', '?' or ';', or the end)
 size_t SentenceEnd(const Tokens& t, size_t from);

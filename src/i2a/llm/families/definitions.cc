@@ -360,6 +360,8 @@ bool CutsSentence(const Token& x) {
 // outside them: the whole sentence, or a part before or after a cut. A lead-in before a colon
 // ("Names: {x} is a dax, {y} is a wug.") is allowed when it shows no object
 std::vector<Said> SentenceDefinitions(const Tokens& t, size_t from, size_t end, size_t next) {
+  // a definition gives a word the reader does not know; a sentence without one has none
+  if (std::none_of(t.begin() + from, t.begin() + end, IsNewWord)) return {};
   if (auto said = DefinitionsUsedElsewhere(t, from, end, from, next)) return {*said};
   for (size_t cut = from + 1; cut + 1 < end; ++cut) {
     // a lead-in before a colon that shows no object
