@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <utility>
 
 namespace i2a::llm {
 namespace {
@@ -75,23 +76,18 @@ std::optional<double> NumberInWords(const Tokens& t, size_t i, size_t* used) {
 
 namespace {
 
-// "a quarter turn", "a third of a turn", "two thirds of a rotation": a fraction of a full turn at
-// t[i] (its numerator, if any, before it), in degrees
-std::optional<double> FractionOfTurn(const Tokens& t, size_t i, size_t to) {
+// the fraction a word of parts at t[i] says, with its numerator before it if any ("a third",
+// "two thirds"), as numerator and parts, or nothing
+std::optional<std::pair<double, double>> PartOf(const Tokens& t, size_t i) {
   static const std::pair<const char*, double> kParts[] = {
       {"half", 2},     {"halves", 2},  {"third", 3},    {"thirds", 3},   {"quarter", 4},
       {"quarters", 4}, {"fifth", 5},   {"fifths", 5},   {"sixth", 6},    {"sixths", 6},
       {"eighth", 8},   {"eighths", 8}, {"twelfth", 12}, {"twelfths", 12}};
-  static const char* const kBetween[] = {"of", "a", "an", "full"};
-  static const char* const kTurns[] = {"turn", "turns", "rotation", "revolution", "circle"};
   double parts = 0;
   for (const auto& [word, n] : kParts) {
     if (t[i].Is(word)) parts = n;
   }
   if (parts == 0) return std::nullopt;
-  size_t k = i + 1;
-  while (k < to && IsWordOf(t[k], kBetween)) ++k;
-  if (k >= to || !IsWordOf(t[k], kTurns)) return std::nullopt;
   double numerator = 1;
   size_t used = 0;
   if (i > 0 && t[i - 1].kind == Token::Kind::kNumber) {
@@ -99,7 +95,20 @@ std::optional<double> FractionOfTurn(const Tokens& t, size_t i, size_t to) {
   } else if (i > 0) {
     if (std::optional<double> n = NumberInWords(t, i - 1, &used); n && used == 1) numerator = *n;
   }
-  return 360.0 * numerator / parts;
+  return std::pair{numerator, parts};
+}
+
+// "a quarter turn", "a third of a turn", "two thirds of a rotation": a fraction of a full turn at
+// t[i] (its numerator, if any, before it), in degrees
+std::optional<double> FractionOfTurn(const Tokens& t, size_t i, size_t to) {
+  static const char* const kBetween[] = {"of", "a", "an", "full"};
+  static const char* const kTurns[] = {"turn", "turns", "rotation", "revolution", "circle"};
+  std::optional<std::pair<double, double>> part = PartOf(t, i);
+  if (!part) return std::nullopt;
+  size_t k = i + 1;
+  while (k < to && IsWordOf(t[k], kBetween)) ++k;
+  if (k >= to || !IsWordOf(t[k], kTurns)) return std::nullopt;
+  return 360.0 * part->first / part->second;
 }
 
 }  // namespace
@@ -130,6 +139,14 @@ std::optional<Angle> FindAngle(const Tokens& t, size_t from, size_t to, size_t* 
         k += 2;
       }
       if (divisor == 0) CannotRead("an angle divided by zero");
+      // "two thirds of pi", "a quarter of pi": the fraction said before "of pi"
+      if (t[i].Is("pi") && i >= 2 && t[i - 1].Is("of")) {
+        if (std::optional<std::pair<double, double>> part = PartOf(t, i - 2)) {
+          factor = part->first;
+          divisor = part->second;
+          *at = i - 2;
+        }
+      }
       std::string written = factor == 1 ? "math.pi" : Number(factor) + " * math.pi";
       if (divisor != 1) written += " / " + Number(divisor);
       angle = Angle{factor * M_PI / divisor, true, written};

@@ -239,7 +239,10 @@ Phrase FindPhrase(const Tokens& t, size_t from, size_t to) {
     while (end < to && IsDescriptionWord(t, end)) ++end;
     // a run of one article and a generic head names an object by pronoun ("the other one"); the
     // article after it ("this one a 30 degree turn") is no letter A
-    while (end > i && (t[end - 1].Is("and") || IsWordOf(t[end - 1], kArticles))) --end;
+    while (end > i && (t[end - 1].Is("and") || IsWordOf(t[end - 1], kArticles)) &&
+           !(end >= 2 && t[end - 2].Is("letter"))) {
+      --end;
+    }
     bool named = false;
     for (size_t k = i; k < end; ++k) named |= NamesCatalogue(t, k);
     if (named) return {{i, end}, Phrase::Kind::kWords};
@@ -269,8 +272,13 @@ size_t TargetStart(const Tokens& t, size_t from, size_t to) {
   for (size_t i = from; i < to; ++i) {
     if (IsWordOf(t[i], kPrepositions)) {
       size_t k = i + 1;
-      if (k < to && t[k].Is("the")) ++k;
+      // "in the {scene}", "in this picture {scene}": where an object is seen
+      static const char* const kShown[] = {"the",   "this",  "that",     "picture", "image",
+                                           "photo", "scene", "snapshot", "view"};
+      while (k < to && k < i + 4 && IsWordOf(t[k], kShown)) ++k;
       if (k < to && IsScene(t[k])) continue;
+      k = i + 1;
+      if (k < to && t[k].Is("the")) ++k;
       if (t[i].Is("to") && k < to && t[k].kind == Token::Kind::kWord &&
           !wordnet::BaseForm(t[k].text, Pos::kVerb).empty() && !IsCatalogue(t[k]) &&
           !IsWordOf(t[k], kArticles) && !IsWordOf(t[k], kPointingWords) &&
@@ -489,7 +497,12 @@ namespace {
 // whether t[i], a plural noun after a catalogue word ("the striped pyramids"), is the noun a
 // description ends in rather than a verb after its subject; `noun` is its base form as a noun
 bool EndsDescription(const Tokens& t, size_t i, const std::string& noun) {
-  return i > 0 && !noun.empty() && noun != t[i].text && frames::IsCatalogue(t[i - 1]);
+  if (i == 0 || noun.empty() || !frames::IsCatalogue(t[i - 1])) return false;
+  if (noun != t[i].text) return true;
+  // "the red bicycle": a noun after an article and catalogue words, not a verb
+  size_t k = i - 1;
+  while (k > 0 && frames::IsCatalogue(t[k])) --k;
+  return t[k].Is("the") || t[k].Is("a") || t[k].Is("an");
 }
 
 // "at the end", "in the end", "at last" say what "finally" says, as one word

@@ -578,6 +578,9 @@ TEST(ReadByMeaning, RefusesChoicesExceptionsQuestionsTimesAndWhatItCannotPlace) 
       {"Stack objects in this order {frame_0} {frame_1} {frame_2}, then carry the stack to the "
        "kitchen.",
        "'kitchen' names no shape"},
+      {"Rotate {x} 90 degrees and then make it disappear.", "it can move objects, not"},
+      {"Rotate the red bicycle 90 degrees.", "'bicycle' names no shape"},
+      {"Put {x} in {a} and in {b} at the very same moment.", "one place at a time"},
       {"Put {x} into {y}. Oh wait, ignore that request.", ""}};
   for (const auto& [text, why] : kRefused) {
     std::string message = MessageOf(text);
@@ -618,6 +621,24 @@ TEST(ReadByMeaning, TerseListsReceiversScenesSeenThereAndSweepsSaidOtherwise) {
                            "I need all {s} swept into {b} and none of it over {c}"}) {
     EXPECT_EQ(Object(ReadInstruction(text, 0), "constraint").text, "c") << text;
   }
+  EXPECT_EQ(ReadInstruction("rotate {x} thirty degres", 0).angle.value, 30);
+  EXPECT_NEAR(ReadInstruction("rotate {x} by two thirds of pi radians", 0).angle.value,
+              2 * M_PI / 3, 1e-9);
+  EXPECT_EQ(ReadInstruction("in this picture {scene} there's a red object, put it into the green "
+                            "object",
+                            0)
+                .family,
+            Family::kPutFromScene);
+  EXPECT_EQ(ReadInstruction("I'm tidying up before my guests arrive, so the {x} has to go into "
+                            "the {y}.",
+                            0)
+                .family,
+            Family::kPut);
+  Reading compared = ReadInstruction(
+      "Compare: {a1} vs {b1}, the first is daxer. Same for {a2} vs {b2}. The first of each pair "
+      "is daxer than the second: {a3} and {b3}. Put the daxer {x} into {y}.",
+      0);
+  EXPECT_EQ(compared.demos.size(), 3u);
   Reading restored = ReadInstruction(
       "The {x} should go into {a} and then into {b} before it is returned to its original "
       "container.",

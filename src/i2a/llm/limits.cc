@@ -319,8 +319,9 @@ bool SaysOfTheWorld(const Tokens& t, size_t from, size_t to) {
 // reading that left it out would act either way. A condition on the asking ("if you can", "when
 // you get a chance", "once you're done") is read past
 void RefuseConditions(const Tokens& t, const Reading& reading) {
-  static const char* const kWhen[] = {"if",    "unless", "when",  "whenever", "once",
-                                      "until", "till",   "while", "after",    "before"};
+  // "before" and "after" more often say why or in what order ("before my guests arrive")
+  static const char* const kWhen[] = {"if",   "unless", "when", "whenever",
+                                      "once", "until",  "till", "while"};
   for (size_t i = 0; i < t.size(); ++i) {
     if (!IsWordOf(t[i], kWhen)) continue;
     size_t end = i + 1;
@@ -360,9 +361,11 @@ void RefuseAbsentThings(const Tokens& t, const Reading& reading) {
     std::string verb = VerbOf(t[i]);
     bool shot = (verb == "take" || verb == "snap" || verb == "shoot" || verb == "make") &&
                 (t[i + 1].Is("a") || t[i + 1].Is("an")) && IsWordOf(t[i + 2], kShots);
+    // "make it bigger", "make it red", "make it disappear"
     bool changed =
         verb == "make" && IsWordOf(t[i + 1], kMade) && !IsWordOf(t[i + 2], kManners) &&
-        (!wordnet::BaseForm(t[i + 2].text, Pos::kAdjective).empty() || IsCatalogue(t[i + 2]));
+        (!wordnet::BaseForm(t[i + 2].text, Pos::kAdjective).empty() || IsCatalogue(t[i + 2]) ||
+         (!KnownWords().count(t[i + 2].text) && VerbOf(t[i + 2]) == t[i + 2].text));
     if (shot || changed) {
       RefuseReading("it can move objects, not " + Quoted(t, i, i + 3), reading);
     }
@@ -571,10 +574,12 @@ void RefuseRelations(const Tokens& t, const Reading& reading) {
 // "at the same time", "simultaneously", "at once": several actions, or several places, at once
 void RefuseAtOnce(const Tokens& t, const Reading& reading) {
   for (size_t i = 0; i < t.size(); ++i) {
-    bool same = MatchesAt(t, i, {"at", "the", "same"}) && i + 3 < t.size() &&
-                (t[i + 3].Is("time") || t[i + 3].Is("moment") || t[i + 3].Is("instant"));
+    size_t very = MatchesAt(t, i, {"at", "the", "very", "same"}) ? 1 : 0;
+    bool same = (very || MatchesAt(t, i, {"at", "the", "same"})) && i + very + 3 < t.size() &&
+                (t[i + very + 3].Is("time") || t[i + very + 3].Is("moment") ||
+                 t[i + very + 3].Is("instant"));
     size_t said = t[i].Is("simultaneously")         ? 1
-                  : same                            ? 4
+                  : same                            ? 4 + very
                   : MatchesAt(t, i, {"at", "once"}) ? 2
                                                     : 0;
     if (said == 0) continue;

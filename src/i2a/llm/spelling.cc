@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <set>
+#include <vector>
 
 #include "i2a/core/edit_distance.h"
 #include "i2a/llm/lexicon.h"
@@ -40,8 +41,8 @@ std::string Corrected(const std::string& word) {
   // a word one letter off a short cancel word ("step", "salt") is too likely another word
   static const std::set<std::string> kNeverGuessed = {"stop", "halt", "abort", "cancel"};
   int allowed = word.size() >= 8 ? 2 : 1;
-  std::string best;
-  int best_distance = allowed + 1, ties = 0;
+  std::vector<std::string> best;
+  int best_distance = allowed + 1;
   for (const std::string& k : known) {
     if (kNeverGuessed.count(k)) continue;
     if (std::abs(static_cast<int>(k.size()) - static_cast<int>(word.size())) > allowed) continue;
@@ -49,13 +50,23 @@ std::string Corrected(const std::string& word) {
     int d = EditDistance(word, k, /*swaps=*/true);
     if (d < best_distance) {
       best_distance = d;
-      best = k;
-      ties = 1;
+      best = {k};
     } else if (d == best_distance) {
-      ++ties;
+      best.push_back(k);
     }
   }
-  return best_distance <= allowed && ties == 1 ? best : word;
+  if (best_distance > allowed || best.empty()) return word;
+  if (best.size() == 1) return best[0];
+  // a word and its plural tie ("degres": degree, degrees): one noun either way, written as the
+  // misspelling ends
+  std::string noun = wordnet::BaseForm(best[0], wordnet::Pos::kNoun);
+  for (const std::string& k : best) {
+    if (noun.empty() || wordnet::BaseForm(k, wordnet::Pos::kNoun) != noun) return word;
+  }
+  for (const std::string& k : best) {
+    if (k.back() == word.back()) return k;
+  }
+  return best[0];
 }
 
 }  // namespace

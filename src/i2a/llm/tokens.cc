@@ -60,7 +60,12 @@ Tokens Tokenize(const std::string& text) {
         w.resize(w.size() - 2);
       }
       w.erase(std::remove(w.begin(), w.end(), '\''), w.end());
-      if (!w.empty()) out.push_back({Token::Kind::kWord, w});
+      if (w == "theres") {  // "there's a red object": "there is", as it reads in a scene
+        out.push_back({Token::Kind::kWord, "there"});
+        out.push_back({Token::Kind::kWord, "is"});
+      } else if (!w.empty()) {
+        out.push_back({Token::Kind::kWord, w});
+      }
       i = end;
     } else if (text.compare(i, 2, "\xc2\xb0") == 0) {  // the degree sign in UTF-8
       out.push_back({Token::Kind::kWord, "degrees"});

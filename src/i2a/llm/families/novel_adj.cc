@@ -87,8 +87,10 @@ size_t ThanAt(const Tokens& t, size_t i) {
 // know, and whether it says "less"; npos when t[a] says no such thing
 size_t AdjectiveAt(const Tokens& t, size_t a, size_t end, bool* less) {
   if (a + 1 >= end || !t[a].IsPlaceholder()) return std::string::npos;
-  // the verb may be left out, as in a list: "{a} modier than {b}, {c} modier than {d}"
-  size_t w = IsWordOf(t[a + 1], kComparisonVerbs) ? a + 2 : a + 1;
+  // the verb may be left out, as in a list: "{a} modier than {b}, {c} modier than {d}"; the
+  // image may be said again by a pronoun: "you see {a}, it is modier than {b}"
+  size_t v = a + 1 < end && t[a + 1].Is("it") ? a + 2 : a + 1;
+  size_t w = v < end && IsWordOf(t[v], kComparisonVerbs) ? v + 1 : v;
   while (w < end && IsWordOf(t[w], kDegreeWords)) ++w;
   // "{a} is not as W as {b}", "{a} isn't as W": {a} has less of it
   if (w + 1 < end && (t[w].Is("not") || t[w].Is("isnt")) && t[w + 1].Is("as")) {
@@ -169,9 +171,11 @@ std::optional<Compared> OrderRuleAt(const Tokens& t, size_t i, size_t end) {
   static const char* const kFirst[] = {"first", "former"};
   static const char* const kSecond[] = {"second", "latter"};
   static const char* const kNouns[] = {"one", "image", "object", "picture", "item", "thing"};
+  static const char* const kOfPairs[] = {"of", "in", "each", "every", "the", "pair", "pairs"};
   bool first = IsWordOf(t[i], kFirst);
   if (!first && !IsWordOf(t[i], kSecond)) return std::nullopt;
   size_t v = i + 1 < end && IsWordOf(t[i + 1], kNouns) ? i + 2 : i + 1;
+  while (v < end && IsWordOf(t[v], kOfPairs)) ++v;  // "the first of each pair is ..."
   if (v + 1 >= end || !IsWordOf(t[v], kComparisonVerbs)) return std::nullopt;
   size_t w = v + 1;
   while (w < end && IsWordOf(t[w], kDegreeWords)) ++w;
@@ -211,28 +215,34 @@ std::optional<Compared> NamedOfPairAt(const Tokens& t, size_t k, size_t end, siz
 std::optional<Compared> PairThenRuleAt(const Tokens& t, size_t i, size_t end) {
   static const char* const kOpeners[] = {"between", "of", "for", "among", "compare", "comparing"};
   static const char* const kBefore[] = {"the", "again", "here", "also"};
-  if (i + 4 >= end || !IsWordOf(t[i], kOpeners) || !t[i + 1].IsPlaceholder() ||
-      !(IsWordOf(t[i + 2], kPairJoiners) || t[i + 2].IsPunct(',')) || !t[i + 3].IsPlaceholder()) {
+  // the pair's first image: after the opener, or first itself ("Compare: {a} vs {b}, the first is
+  // W", the opener before a colon or left out)
+  size_t a = IsWordOf(t[i], kOpeners) ? i + 1 : i;
+  if (a + 3 >= end || !t[a].IsPlaceholder() ||
+      !(IsWordOf(t[a + 1], kPairJoiners) || t[a + 1].IsPunct(',')) || !t[a + 2].IsPlaceholder()) {
     return std::nullopt;
   }
-  size_t k = i + 4;
+  size_t k = a + 3;
   while (k < end && (t[k].kind == Token::Kind::kPunct || IsWordOf(t[k], kBefore))) ++k;
-  if (std::optional<Compared> named = NamedOfPairAt(t, k, end, i, t[i + 1].text, t[i + 3].text)) {
+  if (std::optional<Compared> named = NamedOfPairAt(t, k, end, i, t[a].text, t[a + 2].text)) {
     return named;  // "between {a} and {b}, the daxer one is {a}"
   }
   std::optional<Compared> rule = k < end ? OrderRuleAt(t, k, end) : std::nullopt;
   if (!rule) return std::nullopt;
-  return ComparedPair(i, rule->to, rule->word, t[i + 1].text, t[i + 3].text, rule->less);
+  return ComparedPair(i, rule->to, rule->word, t[a].text, t[a + 2].text, rule->less);
 }
 
 // "{c} and {d}" at t[i], continuing the comparison `last` in its direction
 std::optional<Compared> PairAt(const Tokens& t, size_t i, size_t end, const Compared& last) {
   if (i + 2 >= end || !t[i].IsPlaceholder()) return std::nullopt;
-  // "and {c} compared to {d}"
-  size_t joiner = IsWordOf(t[i + 1], kPairJoiners) ? 1 : ThanAt(t, i + 1);
+  // "and {c} compared to {d}", "also {c} more than {d}"
+  bool more_than =
+      i + 3 < end && (t[i + 1].Is("more") || t[i + 1].Is("less")) && t[i + 2].Is("than");
+  size_t joiner = more_than ? 2 : IsWordOf(t[i + 1], kPairJoiners) ? 1 : ThanAt(t, i + 1);
   size_t b = i + 1 + joiner;
   if (joiner == 0 || b >= end || !t[b].IsPlaceholder()) return std::nullopt;
-  return ComparedPair(i, b + 1, last.word, t[i].text, t[b].text, last.less);
+  bool reversed = more_than && t[i + 1].Is("less");
+  return ComparedPair(i, b + 1, last.word, t[i].text, t[b].text, last.less != reversed);
 }
 
 // whether [from, to) says nothing but what leads in to, joins or continues comparisons by `word`

@@ -209,10 +209,10 @@ namespace {
 
 // the verbs of a put, as base forms; of a put said from the object ("{x} goes in {y}")
 constexpr const char* kPutVerbs[] = {
-    "put",      "place",    "move",  "drop", "set",      "bring",   "stack", "insert",
-    "pick",     "take",     "carry", "lay",  "transfer", "deposit", "load",  "get",
-    "position", "relocate", "grab",  "lift", "gather",   "collect", "pile",  "stick",
-    "pop",      "slide",    "shift", "toss", "plop",     "stuff",   "fetch", "grasp"};
+    "put",  "place", "move",   "drop",     "set",     "bring", "stack", "insert",   "pick",
+    "take", "carry", "lay",    "transfer", "deposit", "load",  "get",   "position", "relocate",
+    "grab", "lift",  "gather", "collect",  "pile",    "stick", "pop",   "slide",    "shift",
+    "toss", "plop",  "stuff",  "fetch",    "grasp",   "visit"};
 constexpr const char* kLocateVerbs[] = {"go",   "belong", "end",  "sit",  "land", "be",
                                         "stay", "fit",    "rest", "wind", "lie"};
 constexpr const char* kPutAnchors[] = {"put",     "place",       "set",   "lay",      "position",

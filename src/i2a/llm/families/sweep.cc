@@ -134,10 +134,10 @@ constexpr frames::Lexicon kSweepLexicons[] = {
     {frames::Frame::kSweep, "sweep", kSweepVerbs, {}, kSweepAnchors, /*opens_clause=*/true}};
 // how a sweep keeps a line clear: "without exceeding", "but don't go past", "staying clear of"
 constexpr const char* kLimitCues[] = {
-    "without", "not",      "dont",   "never",  "avoid",     "avoiding", "clear",
-    "short",   "past",     "beyond", "exceed", "exceeding", "cross",    "crossing",
-    "touch",   "touching", "behind", "before", "limit",     "boundary", "border",
-    "off",     "over",     "none",   "no",     "contact"};
+    "without", "not",     "dont",    "never",     "avoid",  "avoiding", "clear", "short",
+    "past",    "beyond",  "exceed",  "exceeding", "cross",  "crossing", "touch", "touching",
+    "behind",  "before",  "limit",   "boundary",  "border", "off",      "over",  "none",
+    "no",      "contact", "keeping", "staying",   "stay"};
 constexpr frames::Words kSweepKnown[] = {kLimitCues};
 // how many objects: "all", "two of the"
 constexpr const char* kSweepCounts[] = {"all",  "any", "one",   "two",  "three", "four",
