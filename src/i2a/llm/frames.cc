@@ -617,8 +617,26 @@ std::string DoubledBase(const std::string& w) {
   return "";
 }
 
+// "its northern neighbour" says the direction "north"; "visit {a}" says "go into {a}"
+void SayPlainly(Tokens& t) {
+  static const std::pair<const char*, const char*> kDirections[] = {
+      {"northern", "north"}, {"southern", "south"}, {"eastern", "east"}, {"western", "west"}};
+  for (size_t i = 0; i < t.size(); ++i) {
+    for (const auto& [said, plain] : kDirections) {
+      if (t[i].Is(said)) t[i] = {Token::Kind::kWord, plain, 0, t[i].Written()};
+    }
+    std::string verb = wordnet::BaseForm(t[i].text, wordnet::Pos::kVerb);
+    if (t[i].kind == Token::Kind::kWord && verb == "visit") {
+      std::string written = t[i].Written();
+      t[i] = {Token::Kind::kWord, "go", 0, written};
+      t.insert(t.begin() + static_cast<long>(i) + 1, {Token::Kind::kWord, "into", 0, ""});
+    }
+  }
+}
+
 void PlaceWords(Tokens& t) {
   JoinThenPhrases(t);
+  SayPlainly(t);
   DropListMarks(t);
   DropMannerClauses(t);
   TakeActionByGerund(t);

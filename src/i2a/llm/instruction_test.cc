@@ -581,6 +581,8 @@ TEST(ReadByMeaning, RefusesChoicesExceptionsQuestionsTimesAndWhatItCannotPlace) 
       {"Rotate {x} 90 degrees and then make it disappear.", "it can move objects, not"},
       {"Rotate the red bicycle 90 degrees.", "'bicycle' names no shape"},
       {"Put {x} in {a} and in {b} at the very same moment.", "one place at a time"},
+      {"Sing me a song about {scene}.", "'song' is no object it sees or has"},
+      {"Put the glorpier {x} into the {y}.", "'glorpier' is a word it does not know"},
       {"Put {x} into {y}. Oh wait, ignore that request.", ""}};
   for (const auto& [text, why] : kRefused) {
     std::string message = MessageOf(text);
@@ -639,6 +641,31 @@ TEST(ReadByMeaning, TerseListsReceiversScenesSeenThereAndSweepsSaidOtherwise) {
       "is daxer than the second: {a3} and {b3}. Put the daxer {x} into {y}.",
       0);
   EXPECT_EQ(compared.demos.size(), 3u);
+  EXPECT_EQ(ReadInstruction("dax = {y}, zup = {x}. daxer: {a1} more than {b1}, {a2} more than "
+                            "{b2}. less daxer zup -> dax",
+                            0)
+                .demos.size(),
+            2u);
+  EXPECT_EQ(ReadInstruction("dax means {x} and zup means {y} and {a} is modier than {b} so put "
+                            "the less modier dax into the zup",
+                            0)
+                .family,
+            Family::kNovelAdj);
+  EXPECT_TRUE(ReadInstruction("{a} is modier than {b}. Into the {y} put the {x} which is not so "
+                              "modier.",
+                              0)
+                  .less);
+  EXPECT_EQ(ReadInstruction("Move {x} into {y} and then also move its former northern neighbour "
+                            "into the same {y}.",
+                            0)
+                .direction,
+            "north");
+  EXPECT_EQ(Object(ReadInstruction("The {s}, all of them, should be swept into {b} without ever "
+                                   "touching {c}.",
+                                   0),
+                   "swept_obj")
+                .text,
+            "s");
   Reading restored = ReadInstruction(
       "The {x} should go into {a} and then into {b} before it is returned to its original "
       "container.",

@@ -341,7 +341,8 @@ void RefuseConditions(const Tokens& t, const Reading& reading) {
 // whether t[i] may stand in a noun phrase before its head: a catalogue word, or a word WordNet
 // knows as a noun or adjective that the reader does not ("the kitchen pan", "a hot coffee")
 bool InNounPhrase(const Token& x) {
-  if (!IsWord(x)) return false;
+  static const char* const kEnds[] = {"about", "of", "for", "with", "from", "by", "at", "like"};
+  if (!IsWord(x) || IsWordOf(x, kEnds)) return false;
   if (IsCatalogue(x)) return true;
   return !KnownWords().count(x.text) && (!wordnet::BaseForm(x.text, Pos::kNoun).empty() ||
                                          !wordnet::BaseForm(x.text, Pos::kAdjective).empty());
@@ -786,8 +787,10 @@ void RefuseUndefinedNames(const Tokens& t, const Reading& reading) {
     size_t k = i + 1;
     while (k + 1 < t.size() && IsCatalogue(t[k])) ++k;  // "the red glorp"
     // a name ends its phrase: "a glorp into", "the glorp."
+    // ... or stands before an image it would describe: "the glorpier {x}"
     bool ends = k + 1 == t.size() || t[k + 1].kind == Token::Kind::kPunct ||
-                IsWordOf(t[k + 1], kPlaces) || t[k + 1].Is("and") || t[k + 1].Is("then");
+                t[k + 1].IsPlaceholder() || IsWordOf(t[k + 1], kPlaces) || t[k + 1].Is("and") ||
+                t[k + 1].Is("then");
     if (ends && NamesNothing(t[k])) {
       RefuseReading("'" + t[k].Written() + "' is a word it does not know, and nothing here " +
                         "defines it; which object is the " + t[k].Written() + "?",

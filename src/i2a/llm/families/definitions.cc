@@ -45,8 +45,9 @@ std::optional<Tokens> Meaning(const Tokens& t, size_t from, size_t to) {
   if (from < to && t[from].IsPunct(':')) ++from;  // "a wug is this: {x}"
   if (from < to && IsWordOf(t[from], kArticles)) ++from;
   // "this {x} is a dax"
-  if (from + 1 < to && (t[from].Is("this") || t[from].Is("that")) && t[from + 1].IsPlaceholder()) {
-    ++from;
+  if (from + 1 < to && (t[from].Is("this") || t[from].Is("that"))) {
+    size_t image = from + 1 < to && t[from + 1].Is("one") ? from + 2 : from + 1;  // "this one {x}"
+    if (image < to && t[image].IsPlaceholder()) from = image;
   }
   if (from >= to) return std::nullopt;
   if (to == from + 1 && frames::IsObjectImage(t[from])) return Tokens{t[from]};

@@ -232,6 +232,17 @@ std::optional<Compared> PairThenRuleAt(const Tokens& t, size_t i, size_t end) {
   return ComparedPair(i, rule->to, rule->word, t[a].text, t[a + 2].text, rule->less);
 }
 
+// "daxer: {a} more than {b}, {c} more than {d}": the word said before a colon, then its pairs
+std::optional<Compared> WordThenPairsAt(const Tokens& t, size_t i, size_t end) {
+  if (i + 5 >= end || !IsNewWord(t[i]) || !t[i + 1].IsPunct(':') || !t[i + 2].IsPlaceholder()) {
+    return std::nullopt;
+  }
+  bool less = t[i + 3].Is("less");
+  bool than = (less || t[i + 3].Is("more")) && t[i + 4].Is("than");
+  if (!than || !t[i + 5].IsPlaceholder()) return std::nullopt;
+  return ComparedPair(i, i + 6, t[i].text, t[i + 2].text, t[i + 5].text, less);
+}
+
 // "{c} and {d}" at t[i], continuing the comparison `last` in its direction
 std::optional<Compared> PairAt(const Tokens& t, size_t i, size_t end, const Compared& last) {
   if (i + 2 >= end || !t[i].IsPlaceholder()) return std::nullopt;
@@ -267,6 +278,7 @@ std::vector<Compared> SentenceComparisons(const Tokens& t, size_t from, size_t e
     if (!c) c = ComparedFirstAt(t, i, end);
     if (!c) c = ContrastAt(t, i, end);
     if (!c) c = PairThenRuleAt(t, i, end);
+    if (!c) c = WordThenPairsAt(t, i, end);
     if (!c) c = OrderRuleAt(t, i, end);
     if (!c && last && OnlyComparisonWords(t, gap, i, last->word)) c = PairAt(t, i, end, *last);
     if (!c) continue;
@@ -294,6 +306,12 @@ Tokens BesidesComparisons(const Tokens& t, size_t from, size_t next,
     size_t mark = end;
     while (before_comparison && mark > a && t[mark - 1].kind != Token::Kind::kPunct) --mark;
     if (before_comparison && mark > a && OnlyComparisonWords(t, mark, end, word)) b = mark - 1;
+    if (a >= b) return;
+    // "dax means {x} and zup means {y} and {a} is W than {b} so put ...": the stretches kept stay
+    // apart, so that what defines and what asks do not run into one clause
+    if (!out.empty() && out.back().kind != Token::Kind::kPunct) {
+      out.push_back({Token::Kind::kPunct, ","});
+    }
     out.insert(out.end(), t.begin() + a, t.begin() + b);
   };
   size_t at = from;
@@ -399,7 +417,8 @@ Tokens TakeComparisons(const Tokens& t, Comparisons* out, bool* less) {
       if (!used.empty() && (used.back().Is("less") || used.back().Is("more"))) {
         *less = used.back().Is("less");
         used.pop_back();
-      } else if (used.size() >= 2 && used.back().Is("as") && used[used.size() - 2].Is("not")) {
+      } else if (used.size() >= 2 && (used.back().Is("as") || used.back().Is("so")) &&
+                 used[used.size() - 2].Is("not")) {
         *less = true;  // "the {dragged_obj} that is not as kobar"
         used.resize(used.size() - 2);
       }

@@ -134,10 +134,10 @@ constexpr frames::Lexicon kSweepLexicons[] = {
     {frames::Frame::kSweep, "sweep", kSweepVerbs, {}, kSweepAnchors, /*opens_clause=*/true}};
 // how a sweep keeps a line clear: "without exceeding", "but don't go past", "staying clear of"
 constexpr const char* kLimitCues[] = {
-    "without", "not",     "dont",    "never",     "avoid",  "avoiding", "clear", "short",
-    "past",    "beyond",  "exceed",  "exceeding", "cross",  "crossing", "touch", "touching",
-    "behind",  "before",  "limit",   "boundary",  "border", "off",      "over",  "none",
-    "no",      "contact", "keeping", "staying",   "stay"};
+    "without", "not",     "dont",    "never",     "avoid",   "avoiding", "clear", "short",
+    "past",    "beyond",  "exceed",  "exceeding", "cross",   "crossing", "touch", "touching",
+    "behind",  "before",  "limit",   "boundary",  "border",  "off",      "over",  "none",
+    "no",      "contact", "keeping", "away",      "staying", "stay"};
 constexpr frames::Words kSweepKnown[] = {kLimitCues};
 // how many objects: "all", "two of the"
 constexpr const char* kSweepCounts[] = {"all",  "any", "one",   "two",  "three", "four",
@@ -190,6 +190,16 @@ std::string FrameSays(const frames::Reader& r, Rephrasing& out) {
   }
   // the count words before the objects, wherever they stand
   std::string count;
+  // "The blue small blocks, all of them, should be swept into ...": the objects said first
+  if (objects.empty() && sweep.verb != std::string::npos) {
+    size_t from = verb;
+    while (from > 0 && !t[from - 1].EndsSentence()) --from;
+    frames::Phrase before = frames::FindPhrase(t, from, verb);
+    if (before.kind == frames::Phrase::Kind::kWords ||
+        before.kind == frames::Phrase::Kind::kImage) {
+      objects = before;
+    }
+  }
   size_t i = objects.empty() ? verb + 1 : objects.span.from;
   size_t first = i;
   while (first > 0 && (IsWordOf(t[first - 1], kSweepCounts) || t[first - 1].Is("the"))) --first;
