@@ -285,6 +285,9 @@ TEST(Definitions, GiveAWordToADescriptionThatMayHoldAnd) {
             "i would like the heart placed in the pan.");
   EXPECT_EQ(Defined("this is a dax {x} and this a wug {y}, put the dax into the wug"),
             "put the {x} into the {y}");
+  EXPECT_EQ(Defined("The thing like {y} is a dax; the thing like {x} is a wug. Put the wug in the "
+                    "dax."),
+            "put the {x} in the {y}.");
   // a word compared by is an adjective, which no definition names
   EXPECT_EQ(Defined("{b} is less daxer, while {a} is daxer. Put the daxer {x} into {y}."),
             "{b} is less daxer, while {a} is daxer. put the daxer {x} into {y}.");

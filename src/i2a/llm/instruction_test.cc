@@ -583,6 +583,8 @@ TEST(ReadByMeaning, RefusesChoicesExceptionsQuestionsTimesAndWhatItCannotPlace) 
       {"Put {x} in {a} and in {b} at the very same moment.", "one place at a time"},
       {"Sing me a song about {scene}.", "'song' is no object it sees or has"},
       {"Put the glorpier {x} into the {y}.", "'glorpier' is a word it does not know"},
+      {"Put {x} into {y} once you have painted it blue.", "it cannot paint"},
+      {"After you melt {x}, put it into {y}.", "it cannot melt"},
       {"Put {x} into {y}. Oh wait, ignore that request.", ""}};
   for (const auto& [text, why] : kRefused) {
     std::string message = MessageOf(text);
@@ -666,6 +668,10 @@ TEST(ReadByMeaning, TerseListsReceiversScenesSeenThereAndSweepsSaidOtherwise) {
                    "swept_obj")
                 .text,
             "s");
+  // a misspelling it cannot settle is read past, not refused as a made-up name
+  EXPECT_EQ(ReadInstruction("Move the {x} along this pth: {frame_0} {frame_1} {frame_2}.", 0)
+                .family,
+            Family::kFollowMotion);
   Reading restored = ReadInstruction(
       "The {x} should go into {a} and then into {b} before it is returned to its original "
       "container.",

@@ -9,6 +9,7 @@
 #include "i2a/llm/families/frame_parts.h"
 #include "i2a/llm/frames.h"
 #include "i2a/llm/lexicon.h"
+#include "i2a/llm/spelling.h"
 #include "i2a/llm/wordnet.h"
 
 namespace i2a::llm {
@@ -314,6 +315,21 @@ bool SaysOfTheWorld(const Tokens& t, size_t from, size_t to) {
   return false;
 }
 
+// "once you have painted it blue", "after you melt it": a doing no family does, in a clause that
+// says when, asked before the action
+void RefuseStepInClause(const Tokens& t, size_t from, size_t end, const Reading& reading) {
+  for (size_t k = from; k < end; ++k) {
+    std::string verb = VerbOf(t[k]);
+    if (verb.empty() || KnownWords().count(t[k].text) || IsCatalogue(t[k]) ||
+        !ActsOnTheWorld(wordnet::VerbKind(verb)) || !HasObject(t, k)) {
+      continue;
+    }
+    RefuseReading("it cannot " + verb + ": no action it has (put, rotate, rearrange, sweep ...) " +
+                      "does that",
+                  reading);
+  }
+}
+
 // a condition on the table or the world ("unless it is red", "if the bowl is empty", "when the
 // doorbell rings", "but only once the sun has set"): the programs check no condition, so a
 // reading that left it out would act either way. A condition on the asking ("if you can", "when
@@ -323,9 +339,12 @@ void RefuseConditions(const Tokens& t, const Reading& reading) {
   static const char* const kWhen[] = {"if",   "unless", "when", "whenever",
                                       "once", "until",  "till", "while"};
   for (size_t i = 0; i < t.size(); ++i) {
-    if (!IsWordOf(t[i], kWhen)) continue;
+    bool order = t[i].Is("after") || t[i].Is("before");
+    if (!IsWordOf(t[i], kWhen) && !order) continue;
     size_t end = i + 1;
     while (end < t.size() && t[end].kind != Token::Kind::kPunct && !t[end].Is("then")) ++end;
+    RefuseStepInClause(t, i + 1, end, reading);
+    if (order) continue;
     // "I'd love it if {x} were placed in {y}" wishes for the action, and is no condition
     bool wishes = std::any_of(t.begin() + i, t.begin() + end, IsAction);
     bool on_objects = (t[i].Is("if") || t[i].Is("unless")) && SaysOfObjects(t, i + 1, end);
@@ -767,8 +786,9 @@ bool NamesNothing(const Token& x) {
   static const char* const kJoining[] = {"when",  "whenever", "while",    "whilst",  "where",
                                          "which", "whose",    "whom",     "whether", "unless",
                                          "until", "though",   "although", "whereas", "yet"};
+  // a misspelling spelling correction could not settle ("pth" for "path") is read past
   if (!IsWord(x) || KnownWords().count(x.text) || IsCatalogue(x) || x.text.size() < 3 ||
-      IsWordOf(x, kJoining)) {
+      IsWordOf(x, kJoining) || NearKnownWord(x.text)) {
     return false;
   }
   for (Pos pos : {Pos::kNoun, Pos::kVerb, Pos::kAdjective, Pos::kAdverb}) {

@@ -71,6 +71,15 @@ std::string Corrected(const std::string& word) {
 
 }  // namespace
 
+bool NearKnownWord(const std::string& word) {
+  int allowed = word.size() >= 8 ? 2 : 1;
+  for (const std::string& k : KnownWords()) {
+    if (std::abs(static_cast<int>(k.size()) - static_cast<int>(word.size())) > allowed) continue;
+    if (EditDistance(word, k, /*swaps=*/true) <= allowed) return true;
+  }
+  return false;
+}
+
 void CorrectSpelling(Tokens& tokens) {
   for (Token& t : tokens) {
     if (t.kind == Token::Kind::kWord) t.text = Corrected(t.text);

@@ -18,6 +18,10 @@ namespace i2a::llm {
 // may still be a shape's misspelling ("hart")
 bool MayCorrect(const std::string& word);
 
+// whether a word the reader knows is as close to `word` as a misspelling may be ("pth" to
+// "path"), though spelling correction could not settle on one: a typo, not a made-up name
+bool NearKnownWord(const std::string& word);
+
 // every word of `tokens` that is not one the reader knows, corrected where it can be
 void CorrectSpelling(Tokens& tokens);
 

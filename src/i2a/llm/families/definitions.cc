@@ -44,6 +44,10 @@ constexpr const char* kJoiners[] = {"and", "also", "while", "whereas"};
 std::optional<Tokens> Meaning(const Tokens& t, size_t from, size_t to) {
   if (from < to && t[from].IsPunct(':')) ++from;  // "a wug is this: {x}"
   if (from < to && IsWordOf(t[from], kArticles)) ++from;
+  // "the thing like {x} is a dax", "the object in {x}"
+  static const char* const kHeads[] = {"thing", "object", "one", "item"};
+  static const char* const kLike[] = {"like", "in", "shown"};
+  if (from + 2 < to && IsWordOf(t[from], kHeads) && IsWordOf(t[from + 1], kLike)) from += 2;
   // "this {x} is a dax"
   if (from + 1 < to && (t[from].Is("this") || t[from].Is("that"))) {
     size_t image = from + 1 < to && t[from + 1].Is("one") ? from + 2 : from + 1;  // "this one {x}"
