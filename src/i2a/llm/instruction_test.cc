@@ -669,9 +669,9 @@ TEST(ReadByMeaning, TerseListsReceiversScenesSeenThereAndSweepsSaidOtherwise) {
                 .text,
             "s");
   // a misspelling it cannot settle is read past, not refused as a made-up name
-  EXPECT_EQ(ReadInstruction("Move the {x} along this pth: {frame_0} {frame_1} {frame_2}.", 0)
-                .family,
-            Family::kFollowMotion);
+  EXPECT_EQ(
+      ReadInstruction("Move the {x} along this pth: {frame_0} {frame_1} {frame_2}.", 0).family,
+      Family::kFollowMotion);
   Reading restored = ReadInstruction(
       "The {x} should go into {a} and then into {b} before it is returned to its original "
       "container.",
