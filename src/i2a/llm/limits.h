@@ -1,7 +1,10 @@
 // What the instruction reader refuses whatever reading it made of the rest: an instruction
 // that says not to do what it reads ("don't put ...", "without moving it"), asks for an action
-// no family does ("... and then paint it"), a place beside an object rather than in or on it
-// ("to the left of", "next to", "under"), or a repetition ("twice", "three times"). A reading
+// no family does ("... and then paint it", "once you have painted it"), a place beside an object
+// rather than in or on it ("to the left of", "next to", "under"), a repetition ("twice", "keep
+// spinning it"), a thing the table has not got ("make me a coffee", "a glorp"), a condition
+// ("unless it is red", "when the doorbell rings"), something meanwhile or at once, a choice, an
+// exception, a question, a time, or what its pick and place cannot do ("upside down"). A reading
 // takes the words it knows and reads past the others, so without this check "Put the
 // {dragged_obj} into the {base_obj} and smash it" would be carried out as the put alone.
 // Internal to llm/ (instruction.cc).
