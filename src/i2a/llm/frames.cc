@@ -352,20 +352,19 @@ Clause ReadClause(const Tokens& t, Span c) {
                           [](const Token& x) { return Says(x, Frame::kRestore); });
   size_t after = r.verb == std::string::npos ? c.from : r.verb + 1;
   size_t target = TargetStart(t, after, c.to);
+  // the place a clause names is "there" or "here" ("put it there", "move this here")
+  bool there = target != std::string::npos && target + 1 < c.to &&
+               (t[target + 1].Is("there") || t[target + 1].Is("here"));
   if (target != std::string::npos) {
     size_t k = target + 1;
     if (t[target].Is("to") && k < c.to && IsWordOf(t[k], kPrepositions)) ++k;  // "on to"
-    r.target =
-        FindPhrase(t, t[target + 1].Is("there") || t[target + 1].Is("here") ? target + 1 : k, c.to);
-    if (t[target].kind == Token::Kind::kWord &&
-        (t[target + 1].Is("there") || t[target + 1].Is("here"))) {
+    r.target = FindPhrase(t, there ? target + 1 : k, c.to);
+    if (t[target].kind == Token::Kind::kWord && there) {
       r.target = {{target + 1, target + 2}, Phrase::Kind::kPointing};
     }
   }
   // "move this here": the word before "here" is the object's, not a preposition
-  bool here = target != std::string::npos && target + 1 < c.to &&
-              !IsWordOf(t[target], kPrepositions) &&
-              (t[target + 1].Is("there") || t[target + 1].Is("here"));
+  bool here = there && !IsWordOf(t[target], kPrepositions);
   size_t object_end = target == std::string::npos ? c.to : here ? target + 1 : target;
   // the verb's object, or (kLocate, a passive, a desire) the phrase before the verb
   if (r.frame != Frame::kLocate && r.verb != std::string::npos) {

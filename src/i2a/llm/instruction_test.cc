@@ -712,6 +712,13 @@ TEST(ReadByMeaning, TerseListsReceiversScenesSeenThereAndSweepsSaidOtherwise) {
   }
 }
 
+TEST(ReadByMeaning, APrepositionThatEndsTheInstructionNamesNoPlace) {
+  // the clause's last word is its preposition: there is no word after it to read
+  for (const char* text : {". , hexagon do in", "put the heart in", "rotate it to"}) {
+    EXPECT_THROW(ReadInstruction(text, 0), WriteFailure) << text;
+  }
+}
+
 TEST(ReadByMeaning, APlaceSaidFirstOrAsWhatTheClauseIsAbout) {
   for (const char* text : {"Into the {base_obj} goes the {dragged_obj}.",
                            "The {base_obj} is where the {dragged_obj} should end up."}) {
