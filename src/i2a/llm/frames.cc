@@ -403,9 +403,13 @@ std::string CatalogueText(const Tokens& t, const Phrase& p) {
 Reader::Reader(const Tokens& t, int clicks) : t_(t), clicks_(clicks) {
   for (Span c : Clauses(t)) {
     Clause r = ReadClause(t, c);
-    // without clicks, "this" and "that" point at nothing: they stand for what was named
+    // without clicks, "this" and "that" point at nothing: they stand for what was named; with
+    // them, "that container" points at the one clicked
     for (Phrase* p : {&r.object, &r.target}) {
       if (clicks == 0 && p->kind == Phrase::Kind::kPointing) p->kind = Phrase::Kind::kPronoun;
+      bool pointed = p->kind == Phrase::Kind::kWords && p->span.from > 0 &&
+                     IsWordOf(t[p->span.from - 1], kPointingWords);
+      if (clicks > 0 && pointed) *p = {{p->span.from - 1, p->span.to}, Phrase::Kind::kPointing};
     }
     clauses_.push_back(r);
   }

@@ -618,7 +618,7 @@ TEST(ReadByMeaning, TerseListsReceiversScenesSeenThereAndSweepsSaidOtherwise) {
   EXPECT_EQ(numbered.family, Family::kPutInOrder);
   EXPECT_EQ(ReadInstruction("Could {x} be spinned a hundred and fifty degrees?", 0).angle.value,
             150);
-  Reading pointed = ReadInstruction("This object, into that one, please.", 2);
+  Reading pointed = ReadInstruction("This object, into that container, please.", 2);
   EXPECT_EQ(pointed.family, Family::kPut);
   EXPECT_EQ(Object(pointed, "base_obj").click, 1);
   for (const char* text : {"any {s} into {b}, no contact with {c}",

@@ -48,6 +48,19 @@ std::string Quoted(const Tokens& t, size_t from, size_t to) {
   Refuse(why + "; read as " + DescribeReading(reading));
 }
 
+// a doing no family does: "it cannot paint: no action it has ... does that"
+[[noreturn]] void RefuseDoing(const std::string& verb, const Reading& reading) {
+  RefuseReading(
+      "it cannot " + verb + ": no action it has (put, rotate, rearrange, sweep ...) does that",
+      reading);
+}
+
+// what kind of thing WordNet's most frequent noun sense of x names ("noun.food"), or ""
+std::string NounKindOf(const Token& x) {
+  std::string noun = wordnet::BaseForm(x.text, Pos::kNoun);
+  return noun.empty() ? "" : wordnet::NounKind(noun);
+}
+
 // ---- what it is told not to do ----
 
 const char* const kNegations[] = {"dont",     "never",  "not",    "doesnt",
@@ -218,9 +231,7 @@ void RefuseUnknownFirstVerb(const Tokens& t, const Reading& reading) {
   static const char* const kChanging[] = {"verb.change", "verb.consumption", "verb.body",
                                           "verb.weather", "verb.competition"};
   if (verb != t[i].text || !OneOf(wordnet::VerbKind(verb), kChanging) || !HasObject(t, i)) return;
-  RefuseReading("it cannot " + t[i].Written() +
-                    ": no action it has (put, rotate, rearrange, sweep ...) does that",
-                reading);
+  RefuseDoing(t[i].Written(), reading);
 }
 
 // a verb of the imperative in a verb's place that none of the frames placed, acting on an
@@ -247,9 +258,7 @@ void RefuseUnknownActions(const Tokens& t, const Reading& reading) {
       continue;
     }
     if ((!HasObject(t, i) && !later) || Governs(t, i)) continue;
-    RefuseReading("it cannot " + x.Written() +
-                      ": no action it has (put, rotate, rearrange, sweep ...) does that",
-                  reading);
+    RefuseDoing(x.Written(), reading);
   }
 }
 
@@ -306,8 +315,7 @@ bool SaysOfObjects(const Tokens& t, size_t from, size_t to) {
 bool SaysOfTheWorld(const Tokens& t, size_t from, size_t to) {
   for (size_t i = from; i < to; ++i) {
     if (!IsWord(t[i]) || KnownWords().count(t[i].text) || IsCatalogue(t[i])) continue;
-    std::string noun = wordnet::BaseForm(t[i].text, Pos::kNoun);
-    std::string kind = noun.empty() ? "" : wordnet::NounKind(noun);
+    std::string kind = NounKindOf(t[i]);
     if (IsThing(kind) || (kind == "noun.time" && !IsWordOf(t[i], kDurations))) return true;
     std::string verb = VerbOf(t[i]);
     if (!verb.empty() && wordnet::VerbKind(verb) == "verb.weather") return true;
@@ -324,9 +332,7 @@ void RefuseStepInClause(const Tokens& t, size_t from, size_t end, const Reading&
         !ActsOnTheWorld(wordnet::VerbKind(verb)) || !HasObject(t, k)) {
       continue;
     }
-    RefuseReading("it cannot " + verb + ": no action it has (put, rotate, rearrange, sweep ...) " +
-                      "does that",
-                  reading);
+    RefuseDoing(verb, reading);
   }
 }
 
@@ -395,8 +401,7 @@ void RefuseAbsentThings(const Tokens& t, const Reading& reading) {
     if (!IsWordOf(t[i], kAt) || !IsWordOf(t[i + 1], kOwners)) continue;
     const Token& x = t[i + 2];
     if (!IsWord(x) || IsCatalogue(x) || KnownWords().count(x.text)) continue;
-    std::string noun = wordnet::BaseForm(x.text, Pos::kNoun);
-    std::string kind = noun.empty() ? "" : wordnet::NounKind(noun);
+    std::string kind = NounKindOf(x);
     if (!IsThing(kind) && kind != "noun.body") continue;
     RefuseReading(Quoted(t, i, i + 3) +
                       " is no place on the table, and it puts objects only "
@@ -415,8 +420,7 @@ void RefuseAbsentThings(const Tokens& t, const Reading& reading) {
     while (head + 1 < t.size() && InNounPhrase(t[head]) && InNounPhrase(t[head + 1])) ++head;
     const Token& x = t[head];
     if (!IsWord(x) || IsCatalogue(x) || KnownWords().count(x.text)) continue;
-    std::string noun = wordnet::BaseForm(x.text, Pos::kNoun);
-    if (noun.empty() || !IsThing(wordnet::NounKind(noun))) continue;
+    if (!IsThing(NounKindOf(x))) continue;
     RefuseReading("'" + x.Written() + "' is no object it sees or has, and it acts only on " +
                       "the objects on the table",
                   reading);
@@ -696,8 +700,7 @@ void RefuseManners(const Tokens& t, const Reading& reading) {
       static const char* const kOwnParts[] = {"arm", "arms", "gripper", "grippers", "camera"};
       if (head < t.size() && IsWordOf(t[k], kOwners) && IsWord(t[head]) &&
           !IsWordOf(t[head], kOwnParts)) {
-        std::string noun = wordnet::BaseForm(t[head].text, Pos::kNoun);
-        std::string kind = noun.empty() ? "" : wordnet::NounKind(noun);
+        std::string kind = NounKindOf(t[head]);
         if (kind == "noun.body" || kind == "noun.cognition") {
           RefuseReading("it moves objects with its gripper, not " + Quoted(t, i, head + 1),
                         reading);
